@@ -1,0 +1,63 @@
+#include "common/features.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace volpaint {
+
+Offset neighbour_offset(int k) {
+    static constexpr Offset kUnit[] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                       {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
+    const int scale = 1 + k / 6;
+    const Offset u = kUnit[k % 6];
+    return {u.dx * scale, u.dy * scale, u.dz * scale};
+}
+
+namespace {
+std::int64_t clamp_index(std::int64_t i, std::int64_t n) {
+    return std::clamp<std::int64_t>(i, 0, n - 1);
+}
+
+float clamped_at(const Volume& v, std::int64_t x, std::int64_t y, std::int64_t z, int c) {
+    const Dims& d = v.dims();
+    return v.at(clamp_index(x, d.x), clamp_index(y, d.y), clamp_index(z, d.z), c);
+}
+
+float normalised_position(std::int64_t i, std::int64_t n) {
+    return n > 1 ? static_cast<float>(i) / static_cast<float>(n - 1) : 0.0f;
+}
+}  // namespace
+
+void extract_features(const Volume& volume, const FeatureSpec& spec, std::int64_t x, std::int64_t y,
+                      std::int64_t z, std::span<float> out) {
+    if (out.size() < static_cast<std::size_t>(spec.input_count()))
+        throw std::invalid_argument("extract_features: output span too small");
+    const int channels = volume.channels();
+    std::size_t n = 0;
+    if (spec.value)
+        for (int c = 0; c < channels; ++c) out[n++] = volume.at(x, y, z, c);
+    if (spec.gradient && channels == 1) {
+        const Spacing& s = volume.spacing();
+        const float gx =
+            (clamped_at(volume, x + 1, y, z, 0) - clamped_at(volume, x - 1, y, z, 0)) / (2 * s.x);
+        const float gy =
+            (clamped_at(volume, x, y + 1, z, 0) - clamped_at(volume, x, y - 1, z, 0)) / (2 * s.y);
+        const float gz =
+            (clamped_at(volume, x, y, z + 1, 0) - clamped_at(volume, x, y, z - 1, 0)) / (2 * s.z);
+        out[n++] = std::sqrt(gx * gx + gy * gy + gz * gz);
+    }
+    for (int k = 0; k < spec.neighbours; ++k) {
+        const Offset o = neighbour_offset(k);
+        for (int c = 0; c < channels; ++c)
+            out[n++] = clamped_at(volume, x + o.dx, y + o.dy, z + o.dz, c);
+    }
+    if (spec.position) {
+        const Dims& d = volume.dims();
+        out[n++] = normalised_position(x, d.x);
+        out[n++] = normalised_position(y, d.y);
+        out[n++] = normalised_position(z, d.z);
+    }
+}
+
+}  // namespace volpaint

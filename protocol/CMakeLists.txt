@@ -1,0 +1,4 @@
+volpaint_folder_library(volpaint_protocol protocol)
+target_include_directories(volpaint_protocol PUBLIC ${ASIO_INCLUDE_DIR})
+target_compile_definitions(volpaint_protocol PUBLIC ASIO_STANDALONE ASIO_NO_DEPRECATED)
+target_link_libraries(volpaint_protocol PUBLIC volpaint_common)

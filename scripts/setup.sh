@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs the Debian packages volpaint needs (idempotent), then configures and builds.
+# Usage: scripts/setup.sh [--no-build]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+# Why each package: GLFW/GL/OSMesa/GLM for the renderer (windowed and off-screen), Asio for the
+# wire, nlohmann-json for SCENE messages and sidecars, zlib for .nii.gz, GoogleTest and Google
+# Benchmark for tests and figures, Dear ImGui for the trainer's window, mricron-data for the
+# Colin27 MRI head (the bundled real data set), clang for the libFuzzer targets.
+packages=(
+  build-essential cmake pkg-config
+  libglfw3-dev libglm-dev libasio-dev nlohmann-json3-dev
+  libgl-dev libosmesa6-dev libimgui-dev
+  zlib1g-dev libgtest-dev libbenchmark-dev
+  mricron-data clang
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}"
+  sudo_cmd=()
+  [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
+  "${sudo_cmd[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+[ "${1:-}" = "--no-build" ] && exit 0
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build build -j"$(nproc)"

@@ -1,0 +1,38 @@
+#include "common/feature_spec.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace volpaint {
+
+TEST(FeatureSpec, InputCountsMatchThePaper) {
+    EXPECT_EQ(FeatureSpec::paper_scalar().input_count(), 11);
+    EXPECT_EQ(FeatureSpec::paper_rgb(6).input_count(), 24);
+    EXPECT_EQ(FeatureSpec::paper_rgb(12).input_count(), 42);
+    FeatureSpec value_only{
+        .channels = 1, .value = true, .gradient = false, .neighbours = 0, .position = false};
+    EXPECT_EQ(value_only.input_count(), 1);
+}
+
+TEST(FeatureSpec, NamesFollowTheFixedOrder) {
+    const auto names = FeatureSpec::paper_scalar().input_names();
+    ASSERT_EQ(names.size(), 11u);
+    EXPECT_EQ(names[0], "value");
+    EXPECT_EQ(names[1], "grad");
+    EXPECT_EQ(names[2], "n+x1");
+    EXPECT_EQ(names[7], "n-z1");
+    EXPECT_EQ(names[10], "pos_z");
+}
+
+TEST(FeatureSpec, JsonRoundTripAndValidation) {
+    const auto spec = FeatureSpec::paper_rgb(12);
+    nlohmann::json j = spec;
+    EXPECT_EQ(j.get<FeatureSpec>(), spec);
+    j["neighbours"] = 7;
+    EXPECT_THROW(j.get<FeatureSpec>(), std::invalid_argument);
+    j["neighbours"] = 6;
+    j["gradient"] = true;
+    EXPECT_THROW(j.get<FeatureSpec>(), std::invalid_argument);
+}
+
+}  // namespace volpaint
