@@ -9,3 +9,4 @@ target_link_libraries(volpaint_tests PRIVATE volpaint_renderer volpaint_trainer 
 target_compile_definitions(volpaint_tests PRIVATE
   VOLPAINT_SOURCE_DIR="${CMAKE_SOURCE_DIR}" VOLPAINT_SCRATCH_DIR="${CMAKE_BINARY_DIR}/scratch")
 gtest_discover_tests(volpaint_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+add_subdirectory(bench)
