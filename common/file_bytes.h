@@ -1,0 +1,26 @@
+#pragma once
+// Whole-file reads and atomic writes, with gzip handled transparently (by the gzip magic, not the
+// name) and a size limit that refuses a file, or a gzip bomb, before it exhausts memory.
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace volpaint {
+
+// Reads `path`, inflating it if it is gzip. Throws VolumeError when the file is missing,
+// unreadable, a corrupt or truncated gzip stream, or larger than max_bytes once inflated.
+std::vector<std::uint8_t> read_file_bytes(const std::string& path, std::uint64_t max_bytes);
+
+// Inflates a gzip stream held in memory; `name` is used in error messages.
+std::vector<std::uint8_t> gunzip(std::span<const std::uint8_t> compressed, const std::string& name,
+                                 std::uint64_t max_bytes);
+
+// Writes `bytes` to `path` (gzip-compressed when `compress`) through a temporary file, fsync and
+// rename, so a crash never leaves a half-written file under the final name.
+void write_file_atomically(const std::string& path, std::span<const std::uint8_t> bytes,
+                           bool compress);
+
+bool is_gzip(std::span<const std::uint8_t> bytes);
+
+}  // namespace volpaint
