@@ -67,16 +67,16 @@ enum class HeadTissue { Background, Scalp, Skull, Shell, Brain };
 
 HeadTissue head_tissue(float x, float y, float z) {
     const float q = std::sqrt(x * x / 0.64f + y * y / 0.81f + z * z / 0.64f);
-    if (q < 0.62f) return HeadTissue::Brain;
-    if (q < 0.78f) return HeadTissue::Shell;
-    if (q < 0.84f) return HeadTissue::Skull;
-    if (q < 0.95f) return HeadTissue::Scalp;
+    if (q < 0.68f) return HeadTissue::Brain;
+    if (q < 0.82f) return HeadTissue::Shell;
+    if (q < 0.88f) return HeadTissue::Skull;
+    if (q < 0.96f) return HeadTissue::Scalp;
     return HeadTissue::Background;
 }
 
 float head_value(HeadTissue t, std::uint64_t seed, std::int64_t x, std::int64_t y, std::int64_t z,
                  int size) {
-    const float cell = std::max(2.0f, size / 24.0f);
+    const float cell = std::max(3.0f, size / 12.0f);
     switch (t) {
         case HeadTissue::Brain:  // smooth blotches: neighbours agree with the centre
             return 100 + 60 * (value_noise(seed, x, y, z, cell, 1) - 0.5f) +
