@@ -168,6 +168,16 @@ Volume load_raw(const std::string& sidecar_path, const LoadOptions& options) {
 
 }  // namespace
 
+Volume load_nifti_from_memory(std::span<const std::uint8_t> bytes, const std::string& name,
+                              const LoadOptions& options) {
+    if (is_gzip(bytes))
+        return load_nifti_from_memory(gunzip(bytes, name, limit_of(options) + (1 << 20)), name, options);
+    const NiftiHeader h = parse_nifti_header(bytes, name);
+    if (!h.single_file)
+        throw VolumeError(name, "header of a .hdr/.img pair; its voxels are in the .img file");
+    return decode_nifti(h, bytes, static_cast<std::uint64_t>(h.vox_offset), name, name, options);
+}
+
 std::uint64_t default_memory_limit() {
     const long pages = ::sysconf(_SC_PHYS_PAGES);
     const long page_size = ::sysconf(_SC_PAGE_SIZE);

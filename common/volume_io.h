@@ -2,6 +2,7 @@
 // Loading and saving volumes: NIfTI-1 (.nii, .nii.gz, .hdr/.img pairs, either byte order) and raw
 // voxels described by a JSON sidecar. Every failure throws VolumeError naming the file and reason.
 #include <cstdint>
+#include <span>
 #include <string>
 
 #include "common/volume.h"
@@ -26,6 +27,10 @@ std::uint64_t default_memory_limit();
 // Chooses the reader by name: *.nii, *.nii.gz, *.hdr / *.img (pair), *.json (raw sidecar), or a
 // raw file whose sidecar is "<file>.json".
 Volume load_volume(const std::string& path, const LoadOptions& options = {});
+
+// A single-file NIfTI (.nii, or its gzip) already in memory; `name` is used in errors.
+Volume load_nifti_from_memory(std::span<const std::uint8_t> bytes, const std::string& name,
+                              const LoadOptions& options = {});
 
 // The same for a mask: voxels > 0 become 1.
 LabelVolume load_mask(const std::string& path, const LoadOptions& options = {});

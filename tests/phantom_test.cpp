@@ -46,9 +46,11 @@ Counts value_and_texture_rule(const Phantom& p, float lo, float hi, float max_ro
         for (std::int64_t y = 1; y < d.y - 1; ++y)
             for (std::int64_t x = 1; x < d.x - 1; ++x) {
                 const float c = v.at(x, y, z);
-                const float rough = (std::abs(v.at(x + 1, y, z) - c) + std::abs(v.at(x - 1, y, z) - c) +
-                                     std::abs(v.at(x, y + 1, z) - c) + std::abs(v.at(x, y - 1, z) - c) +
-                                     std::abs(v.at(x, y, z + 1) - c) + std::abs(v.at(x, y, z - 1) - c)) / 6;
+                const float rough =
+                    (std::abs(v.at(x + 1, y, z) - c) + std::abs(v.at(x - 1, y, z) - c) +
+                     std::abs(v.at(x, y + 1, z) - c) + std::abs(v.at(x, y - 1, z) - c) +
+                     std::abs(v.at(x, y, z + 1) - c) + std::abs(v.at(x, y, z - 1) - c)) /
+                    6;
                 const bool called = c >= lo && c <= hi && rough <= max_roughness;
                 const bool truth = p.truth.at(x, y, z) != 0;
                 counts.tp += called && truth;
@@ -59,7 +61,8 @@ Counts value_and_texture_rule(const Phantom& p, float lo, float hi, float max_ro
 }
 
 TEST(Phantom, ReproducibleBySeedAndDifferentAcrossSeeds) {
-    const Phantom a = make_head_phantom(32, 7), b = make_head_phantom(32, 7), c = make_head_phantom(32, 8);
+    const Phantom a = make_head_phantom(32, 7), b = make_head_phantom(32, 7),
+                  c = make_head_phantom(32, 8);
     EXPECT_EQ(a.volume.data(), b.volume.data());
     EXPECT_EQ(a.truth.data(), b.truth.data());
     EXPECT_NE(a.volume.data(), c.volume.data());
@@ -77,10 +80,11 @@ TEST(Phantom, HeadCannotBeSeparatedByValueAloneButCanWithTexture) {
     EXPECT_LT(one_d.dice(), 0.80) << "best 1-D Dice " << one_d.dice();
     double best_texture_dice = 0;
     for (float roughness : {4.0f, 6.0f, 8.0f, 10.0f})
-        best_texture_dice = std::max(best_texture_dice, value_and_texture_rule(p, 55, 145, roughness).dice());
+        best_texture_dice =
+            std::max(best_texture_dice, value_and_texture_rule(p, 55, 145, roughness).dice());
     EXPECT_GT(best_texture_dice, 0.85) << "value + texture Dice " << best_texture_dice;
-    std::printf("head phantom 64^3: best 1-D Dice %.3f, value+texture rule Dice %.3f\n", one_d.dice(),
-                best_texture_dice);
+    std::printf("head phantom 64^3: best 1-D Dice %.3f, value+texture rule Dice %.3f\n",
+                one_d.dice(), best_texture_dice);
 }
 
 TEST(Phantom, RgbTargetAndDistractorShareAColour) {

@@ -21,8 +21,9 @@ using testing::scratch_dir;
 // A small volume whose values fit every datatype's range (0..100, plus negatives for signed).
 Volume ramp_volume(DataType type) {
     Volume v({5, 4, 3}, 1, {0.5f, 1.25f, 2.0f});
-    const bool is_signed = type == DataType::Int8 || type == DataType::Int16 || type == DataType::Int32 ||
-                           type == DataType::Float32 || type == DataType::Float64;
+    const bool is_signed = type == DataType::Int8 || type == DataType::Int16 ||
+                           type == DataType::Int32 || type == DataType::Float32 ||
+                           type == DataType::Float64;
     for (std::size_t i = 0; i < v.data().size(); ++i)
         v.data()[i] = static_cast<float>(i % 101) - (is_signed ? 40.0f : 0.0f);
     if (type == DataType::Float32 || type == DataType::Float64) v.data()[7] = 1.5e-6f;
@@ -38,7 +39,8 @@ std::vector<std::uint8_t> read_raw(const std::filesystem::path& p) {
 
 void write_raw(const std::filesystem::path& p, const std::vector<std::uint8_t>& bytes) {
     std::ofstream out(p, std::ios::binary);
-    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    out.write(reinterpret_cast<const char*>(bytes.data()),
+              static_cast<std::streamsize>(bytes.size()));
 }
 
 std::string error_of(const std::string& path, const LoadOptions& options = {}) {
@@ -74,15 +76,17 @@ std::string datatype_case_name(const ::testing::TestParamInfo<EveryDatatype::Par
 }
 
 INSTANTIATE_TEST_SUITE_P(Nifti, EveryDatatype,
-                         ::testing::Combine(::testing::Values(DataType::UInt8, DataType::Int8, DataType::Int16,
-                                                              DataType::UInt16, DataType::Int32, DataType::UInt32,
+                         ::testing::Combine(::testing::Values(DataType::UInt8, DataType::Int8,
+                                                              DataType::Int16, DataType::UInt16,
+                                                              DataType::Int32, DataType::UInt32,
                                                               DataType::Float32, DataType::Float64),
                                             ::testing::Bool(), ::testing::Bool()),
                          datatype_case_name);
 
 TEST(Nifti, BigEndianFileReallyIsBigEndian) {
     const auto dir = scratch_dir();
-    write_nifti((dir / "v.nii").string(), ramp_volume(DataType::Int16), {.datatype = DataType::Int16, .big_endian = true});
+    write_nifti((dir / "v.nii").string(), ramp_volume(DataType::Int16),
+                {.datatype = DataType::Int16, .big_endian = true});
     const auto bytes = read_raw(dir / "v.nii");
     EXPECT_EQ(load_value<std::int32_t>(bytes.data(), !host_is_big_endian()), 348);
 }
@@ -126,7 +130,8 @@ TEST(Nifti, ScalingIsAppliedWhenSlopeIsNonZero) {
     patch_header<float>(path, 116, -5.0f);  // scl_inter
     const Volume v = load_volume(path.string());
     const Volume ref = ramp_volume(DataType::Int16);
-    for (std::size_t i = 0; i < v.data().size(); ++i) ASSERT_FLOAT_EQ(v.data()[i], ref.data()[i] * 2 - 5);
+    for (std::size_t i = 0; i < v.data().size(); ++i)
+        ASSERT_FLOAT_EQ(v.data()[i], ref.data()[i] * 2 - 5);
     patch_header<float>(path, 112, 0.0f);  // slope 0 means "no scaling"
     EXPECT_EQ(load_volume(path.string()).data(), ref.data());
 }
@@ -143,7 +148,8 @@ TEST(Nifti, FourDimensionalWithOneVolumeIsAcceptedSeveralRefused) {
 }
 
 TEST(BadInput, MissingFile) {
-    EXPECT_NE(error_of("no/such/file.nii").find("no/such/file.nii: no such file"), std::string::npos);
+    EXPECT_NE(error_of("no/such/file.nii").find("no/such/file.nii: no such file"),
+              std::string::npos);
 }
 
 TEST(BadInput, TruncatedHeaderAndPayload) {
@@ -173,10 +179,12 @@ TEST(BadInput, DimensionsOverflowOrExceedTheMemoryLimit) {
     const auto dir = scratch_dir();
     const auto path = dir / "v.nii";
     write_nifti(path.string(), ramp_volume(DataType::UInt8), {.datatype = DataType::UInt8});
-    EXPECT_NE(error_of(path.string(), {.max_bytes = 100}).find("over the memory limit of 100"), std::string::npos);
+    EXPECT_NE(error_of(path.string(), {.max_bytes = 100}).find("over the memory limit of 100"),
+              std::string::npos);
     // A raw sidecar can state dimensions whose product overflows 64 bits.
     const auto sidecar = dir / "huge.raw.json";
-    std::ofstream(sidecar) << R"({"format":"volpaint-raw/1","file":"huge.raw","dims":[4294967296,4294967296,4294967296],"datatype":"uint8"})";
+    std::ofstream(sidecar)
+        << R"({"format":"volpaint-raw/1","file":"huge.raw","dims":[4294967296,4294967296,4294967296],"datatype":"uint8"})";
     write_raw(dir / "huge.raw", {1, 2, 3});
     EXPECT_NE(error_of((dir / "huge.raw").string()).find("overflow 64 bits"), std::string::npos);
 }
@@ -186,7 +194,8 @@ TEST(BadInput, UnsupportedDatatypeAndNon3D) {
     const auto path = dir / "v.nii";
     write_nifti(path.string(), ramp_volume(DataType::UInt8), {.datatype = DataType::UInt8});
     patch_header<std::int16_t>(path, 70, 32);  // complex64
-    EXPECT_NE(error_of(path.string()).find("unsupported NIfTI datatype 32 (complex64)"), std::string::npos);
+    EXPECT_NE(error_of(path.string()).find("unsupported NIfTI datatype 32 (complex64)"),
+              std::string::npos);
     patch_header<std::int16_t>(path, 70, 2);
     patch_header<std::int16_t>(path, 40, 2);  // dim[0] = 2
     EXPECT_NE(error_of(path.string()).find("2-D; volpaint needs a 3-D volume"), std::string::npos);
@@ -218,7 +227,8 @@ TEST(BadInput, NonFiniteVoxelsAreCountedThenReplacedOrRejected) {
     EXPECT_FLOAT_EQ(lowest, -40.0f);
     EXPECT_EQ(back.data()[3], lowest);
     EXPECT_EQ(back.data()[9], lowest);
-    EXPECT_NE(error_of(path, {.nonfinite = NonFinitePolicy::Reject}).find("2 NaN/Inf voxels"), std::string::npos);
+    EXPECT_NE(error_of(path, {.nonfinite = NonFinitePolicy::Reject}).find("2 NaN/Inf voxels"),
+              std::string::npos);
 }
 
 TEST(BadInput, NotNiftiAtAll) {
@@ -250,10 +260,12 @@ TEST(RawSidecar, BadSidecarsNameTheFieldAndTheFile) {
     write_raw(dir / "v.raw", std::vector<std::uint8_t>(10, 0));
     std::ofstream(sidecar) << "{ not json";
     EXPECT_NE(error_of(sidecar.string()).find("not valid JSON"), std::string::npos);
-    std::ofstream(sidecar) << R"({"format":"volpaint-raw/1","file":"v.raw","dims":[2,2,2],"datatype":"int16"})";
+    std::ofstream(sidecar)
+        << R"({"format":"volpaint-raw/1","file":"v.raw","dims":[2,2,2],"datatype":"int16"})";
     const std::string e = error_of(sidecar.string());
     EXPECT_NE(e.find("v.raw: truncated: sidecar says 16 bytes"), std::string::npos) << e;
-    std::ofstream(sidecar) << R"({"format":"volpaint-raw/1","file":"v.raw","dims":[2,2,2],"datatype":"complex"})";
+    std::ofstream(sidecar)
+        << R"({"format":"volpaint-raw/1","file":"v.raw","dims":[2,2,2],"datatype":"complex"})";
     EXPECT_NE(error_of(sidecar.string()).find("unknown datatype 'complex'"), std::string::npos);
 }
 
@@ -273,7 +285,8 @@ TEST(LabelWriter, MaskRoundTripsAsUint8WithGeometry) {
 
 TEST(Colin27, LoadsWithItsDimensionsSpacingAndRange) {
     const std::string path = "/usr/share/mricron/templates/ch2.nii.gz";
-    if (!std::filesystem::exists(path)) GTEST_SKIP() << "mricron-data is not installed (scripts/setup.sh installs it)";
+    if (!std::filesystem::exists(path))
+        GTEST_SKIP() << "mricron-data is not installed (scripts/setup.sh installs it)";
     const Volume v = load_volume(path);
     EXPECT_EQ(v.dims(), (Dims{181, 217, 181}));
     EXPECT_FLOAT_EQ(v.spacing().x, 1.0f);
