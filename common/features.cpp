@@ -39,13 +39,14 @@ void extract_features(const Volume& volume, const FeatureSpec& spec, std::int64_
         for (int c = 0; c < channels; ++c) out[n++] = volume.at(x, y, z, c);
     if (spec.gradient && channels == 1) {
         const Spacing& s = volume.spacing();
-        const float gx =
-            (clamped_at(volume, x + 1, y, z, 0) - clamped_at(volume, x - 1, y, z, 0)) / (2 * s.x);
-        const float gy =
-            (clamped_at(volume, x, y + 1, z, 0) - clamped_at(volume, x, y - 1, z, 0)) / (2 * s.y);
-        const float gz =
-            (clamped_at(volume, x, y, z + 1, 0) - clamped_at(volume, x, y, z - 1, 0)) / (2 * s.z);
-        out[n++] = std::sqrt(gx * gx + gy * gy + gz * gz);
+        // Double: differences and squares of values near +-1e30 would overflow float.
+        auto diff = [&](std::int64_t ax, std::int64_t ay, std::int64_t az, float h) {
+            return (double(clamped_at(volume, x + ax, y + ay, z + az, 0)) -
+                    double(clamped_at(volume, x - ax, y - ay, z - az, 0))) /
+                   (2.0 * h);
+        };
+        const double gx = diff(1, 0, 0, s.x), gy = diff(0, 1, 0, s.y), gz = diff(0, 0, 1, s.z);
+        out[n++] = static_cast<float>(std::sqrt(gx * gx + gy * gy + gz * gz));
     }
     for (int k = 0; k < spec.neighbours; ++k) {
         const Offset o = neighbour_offset(k);

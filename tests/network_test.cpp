@@ -1,0 +1,119 @@
+#include "common/network.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "common/normalisation.h"
+#include "common/random.h"
+#include "common/trainer.h"
+#include "synthetic_samples.h"
+
+namespace volpaint {
+
+TEST(Network, BackpropagationMatchesFiniteDifferences) {
+    Network net(5, 4, 7);
+    SplitMix64 rng(3);
+    for (auto& p : net.parameters()) p = rng.uniform(-1.5f, 1.5f);
+    std::vector<float> x = {0.3f, -1.2f, 0.8f, 2.0f, -0.4f};
+    for (float target : {0.0f, 1.0f}) {
+        std::vector<float> grad(net.parameter_count(), 0.0f);
+        net.accumulate_gradient(x, target, 1.0f, grad);
+        for (std::size_t j = 0; j < net.parameter_count(); ++j) {
+            // Central differences in double around the float parameter.
+            const float saved = net.parameters()[j];
+            const float h = 1e-2f;
+            net.parameters()[j] = saved + h;
+            const double up = cross_entropy_from_logit(net.logit(x), target);
+            net.parameters()[j] = saved - h;
+            const double down = cross_entropy_from_logit(net.logit(x), target);
+            net.parameters()[j] = saved;
+            const double numeric = (up - down) / (2.0 * h);
+            EXPECT_NEAR(grad[j], numeric, 2e-3 + 2e-3 * std::abs(numeric))
+                << "parameter " << j << " target " << target;
+        }
+    }
+}
+
+TEST(Network, GradientIsWeightedAndAccumulated) {
+    Network net(3, 2, 1);
+    std::vector<float> x = {1, 2, 3};
+    std::vector<float> once(net.parameter_count()), twice(net.parameter_count());
+    net.accumulate_gradient(x, 1.0f, 2.0f, once);
+    net.accumulate_gradient(x, 1.0f, 1.0f, twice);
+    net.accumulate_gradient(x, 1.0f, 1.0f, twice);
+    for (std::size_t j = 0; j < once.size(); ++j) EXPECT_NEAR(once[j], twice[j], 1e-6);
+}
+
+TEST(Network, FoldedExportEqualsTheUnfoldedNetwork) {
+    // CT-like units beside [0, 1] positions: the fold must carry both.
+    Normalisation norm{{1000.0f, 40.0f, 0.5f}, {1.0f / 300.0f, 1.0f / 25.0f, 3.4f}};
+    Network net(3, 6, 11);
+    SplitMix64 rng(5);
+    for (auto& p : net.parameters()) p = rng.uniform(-2.0f, 2.0f);
+    const WeightSet ws = net.export_folded(norm, 4, 9);
+    ASSERT_TRUE(ws.shape_ok());
+    EXPECT_EQ(ws.material_id, 4u);
+    EXPECT_EQ(ws.version, 9u);
+    for (int k = 0; k < 200; ++k) {
+        std::vector<float> raw = {rng.uniform(-1024, 3071), rng.uniform(0, 200), rng.unit()};
+        std::vector<float> x(3);
+        norm.apply(raw, x);
+        EXPECT_NEAR(ws.evaluate(raw), net.probability(x), 1e-5);
+    }
+}
+
+TEST(Network, SameSeedSameTraining) {
+    using testing::make_volume;
+    const auto v = make_volume(12, [](int x, int, int) { return x < 6 ? 10.0f : 50.0f; });
+    const auto spec = FeatureSpec::paper_scalar();
+    const auto samples = testing::sample_lattice(v, spec, [](int x, int, int) { return x >= 6; });
+    auto run = [&](std::uint64_t seed) {
+        TrainingOptions o;
+        o.seed = seed;
+        Trainer t(spec.input_count(), normalisation_from_volume(v, spec), o);
+        t.set_samples(samples);
+        testing::train_steps(t, 50);
+        return t.export_weights();
+    };
+    EXPECT_EQ(run(3), run(3));
+    EXPECT_NE(run(3), run(4));
+}
+
+class BothOptimisers : public ::testing::TestWithParam<OptimiserKind> {};
+
+TEST_P(BothOptimisers, LearnASphere) {
+    const auto v = testing::make_volume(16, [](int x, int y, int z) {
+        const float r2 = float((x - 8) * (x - 8) + (y - 8) * (y - 8) + (z - 8) * (z - 8));
+        return r2 < 25 ? 120.0f : 60.0f;
+    });
+    const auto spec = FeatureSpec::paper_scalar();
+    const auto samples =
+        testing::sample_lattice(v, spec, [&](int x, int y, int z) { return v.at(x, y, z) > 100; });
+    TrainingOptions o;
+    o.optimiser = GetParam();
+    o.learning_rate = GetParam() == OptimiserKind::Adam ? 0.01f : 0.1f;
+    Trainer t(spec.input_count(), normalisation_from_volume(v, spec), o);
+    t.set_samples(samples);
+    testing::train_steps(t, 400);
+    EXPECT_LT(t.score().balanced_error, 0.02);
+    EXPECT_LT(t.score().loss, 0.2);
+    EXPECT_EQ(t.divergences(), 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Network, BothOptimisers,
+                         ::testing::Values(OptimiserKind::SgdMomentum, OptimiserKind::Adam));
+
+TEST(Trainer, ClassBalanceKeepsTheRareClass) {
+    // 1 material sample in 50: an unweighted loss would call everything background.
+    SampleSet s(1);
+    for (int i = 0; i < 490; ++i) s.add(std::vector<float>{float(i % 49) / 49.0f}, false);
+    for (int i = 0; i < 10; ++i) s.add(std::vector<float>{1.5f + 0.01f * i}, true);
+    TrainingOptions o;
+    Trainer t(1, normalisation_from_samples(s.features, 1), o);
+    t.set_samples(s);
+    testing::train_steps(t, 300);
+    EXPECT_LT(t.score().balanced_error, 0.05);
+}
+
+}  // namespace volpaint
