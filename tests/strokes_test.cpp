@@ -1,0 +1,130 @@
+#include "common/strokes.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "common/paint_layer.h"
+#include "synthetic_samples.h"
+
+namespace volpaint {
+
+namespace {
+std::string scratch_file(const std::string& name, const std::string& text) {
+    std::filesystem::create_directories(VOLPAINT_SCRATCH_DIR);
+    const std::string path = std::string(VOLPAINT_SCRATCH_DIR) + "/" + name;
+    std::ofstream(path) << text;
+    return path;
+}
+
+std::string error_of(const std::string& text) {
+    const std::string path = scratch_file("bad_strokes.json", text);
+    try {
+        read_strokes(path);
+    } catch (const StrokeError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("bad_strokes.json"), std::string::npos) << what;
+        return what;
+    }
+    ADD_FAILURE() << "accepted: " << text;
+    return "";
+}
+
+const std::string kHead = R"({"format": "volpaint-strokes/1", "strokes": [)";
+}  // namespace
+
+TEST(Strokes, ReadsTheBenchFiles) {
+    const auto f =
+        read_strokes(std::string(VOLPAINT_SOURCE_DIR) + "/../shared/bench/brain_K20_seed0.json");
+    EXPECT_EQ(f.volume, "ch2.nii.gz");
+    EXPECT_EQ(f.task, "brain");
+    EXPECT_EQ(f.ground_truth, "ch2bet.nii.gz > 0");
+    ASSERT_EQ(f.strokes.size(), 120u);
+    EXPECT_EQ(f.strokes[0], (Stroke{2, {137, 136, 72}, 4.0, Paint::Material}));
+    int background = 0;
+    for (const auto& s : f.strokes) background += s.paint == Paint::Background;
+    EXPECT_EQ(background, 60);
+}
+
+TEST(Strokes, MalformedFilesNameTheFileAndTheReason) {
+    EXPECT_NE(error_of("{not json").find("not valid JSON"), std::string::npos);
+    EXPECT_NE(error_of("[1, 2]").find("JSON object"), std::string::npos);
+    EXPECT_NE(error_of(R"({"strokes": []})").find("missing 'format'"), std::string::npos);
+    EXPECT_NE(error_of(R"({"format": "volpaint-strokes/2", "strokes": []})").find("unsupported"),
+              std::string::npos);
+    EXPECT_NE(error_of(R"({"format": "volpaint-strokes/1"})").find("'strokes'"), std::string::npos);
+    const auto stroke_error = [](const std::string& stroke) {
+        return error_of(kHead + stroke + "]}");
+    };
+    EXPECT_NE(stroke_error(R"({"axis": 3, "center": [1,2,3], "radius": 1, "paint": "material"})")
+                  .find("stroke 0: 'axis' must be 0, 1 or 2"),
+              std::string::npos);
+    EXPECT_NE(stroke_error(R"({"axis": 0, "center": [1,2], "radius": 1, "paint": "material"})")
+                  .find("'center'"),
+              std::string::npos);
+    EXPECT_NE(stroke_error(R"({"axis": 0, "center": [1,2.5,3], "radius": 1, "paint": "material"})")
+                  .find("integer"),
+              std::string::npos);
+    EXPECT_NE(stroke_error(R"({"axis": 0, "center": [1,2,3], "radius": -1, "paint": "material"})")
+                  .find("'radius'"),
+              std::string::npos);
+    EXPECT_NE(stroke_error(R"({"axis": 0, "center": [1,2,3], "radius": 1, "paint": "bone"})")
+                  .find("'paint'"),
+              std::string::npos);
+    EXPECT_NE(
+        stroke_error(R"({"axis": 0, "center": [1,2,3], "paint": "bone"})").find("missing 'radius'"),
+        std::string::npos);
+}
+
+TEST(Strokes, MissingFileIsNamed) {
+    try {
+        read_strokes("no/such/strokes.json");
+        FAIL();
+    } catch (const StrokeError& e) {
+        EXPECT_NE(std::string(e.what()).find("no/such/strokes.json"), std::string::npos);
+        EXPECT_NE(std::string(e.what()).find("cannot open"), std::string::npos);
+    }
+}
+
+TEST(PaintLayer, DisksInTheSlicePlaneLaterStrokesWin) {
+    PaintLayer paint({10, 10, 10});
+    // Radius 1 on axis 2: the centre and its 4 in-plane face neighbours.
+    EXPECT_EQ(paint.apply({2, {5, 5, 5}, 1.0, Paint::Material}, 0), 5);
+    EXPECT_EQ(paint.at(5, 5, 5), Paint::Material);
+    EXPECT_EQ(paint.at(6, 5, 5), Paint::Material);
+    EXPECT_EQ(paint.at(6, 6, 5), Paint::None);  // distance^2 = 2 > 1
+    EXPECT_EQ(paint.at(5, 5, 6), Paint::None);  // another slice
+    // Axis 0 paints in the y-z plane, clipped at the border.
+    EXPECT_EQ(paint.apply({0, {5, 0, 5}, 1.0, Paint::Background}, 1), 4);
+    EXPECT_EQ(paint.at(5, 0, 5), Paint::Background);
+    EXPECT_EQ(paint.stroke_at(5, 0, 5), 1);
+    EXPECT_EQ(paint.at(5, 5, 5), Paint::Material);
+    EXPECT_EQ(paint.apply({2, {5, 5, 5}, 0.0, Paint::Background}, 2), 1);
+    EXPECT_EQ(paint.at(5, 5, 5), Paint::Background);
+    EXPECT_EQ(paint.count(Paint::Material), 4);
+    EXPECT_EQ(paint.apply({2, {5, 5, 99}, 3.0, Paint::Material}, 3), 0);
+    paint.apply({2, {5, 5, 5}, 1.0, Paint::None}, 4);
+    EXPECT_EQ(paint.count(Paint::Material), 0);
+}
+
+TEST(PaintLayer, SamplesCarryFeaturesLabelsAndStrokes) {
+    const auto v =
+        testing::make_volume(8, [](int x, int y, int z) { return float(x + 10 * y + 100 * z); });
+    PaintLayer paint(v.dims());
+    paint.apply({2, {2, 2, 3}, 0.0, Paint::Material}, 7);
+    paint.apply({1, {6, 4, 1}, 0.0, Paint::Background}, 8);
+    const FeatureSpec spec = FeatureSpec::paper_scalar();
+    const SampleSet s = extract_samples(v, spec, paint);
+    ASSERT_EQ(s.size(), 2u);
+    EXPECT_EQ(s.inputs, 11);
+    // Painted voxels come in index order: (6, 4, 1) before (2, 2, 3).
+    EXPECT_EQ(s.row(0)[0], 6 + 40 + 100);
+    EXPECT_EQ(s.labels[0], 0);
+    EXPECT_EQ(s.groups[0], 8);
+    EXPECT_EQ(s.row(1)[0], 2 + 20 + 300);
+    EXPECT_EQ(s.labels[1], 1);
+    EXPECT_EQ(s.groups[1], 7);
+}
+
+}  // namespace volpaint
