@@ -1,0 +1,357 @@
+#include "common/classify.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+#include "common/classify_kernel.h"
+#include "common/features.h"
+
+namespace volpaint {
+
+namespace {
+
+using detail::RowKernelArgs;
+
+constexpr int kPad = 2;  // x neighbours reach two voxels either side
+
+// Where a varying input's values come from, relative to the row (y, z).
+struct Source {
+    enum Kind { Shifted, Gradient, PositionX } kind;
+    int channel = 0, dx = 0, dy = 0, dz = 0;  // Shifted: value at (x + dx, y + dy, z + dz)
+};
+
+// Everything about a (spec, weights, volume) triple that does not change from row to row.
+struct Plan {
+    std::vector<Source> sources;
+    std::vector<std::pair<int, int>> rows;  // distinct (dy, dz) the sources read
+    bool gradient = false;
+    int hidden_padded = 0;
+    std::vector<float> w1t, b1, w2, w_pos_y, w_pos_z;
+    float b2 = 0;
+    std::vector<float> pos_x;
+};
+
+int row_slot(Plan& p, int dy, int dz) {
+    for (std::size_t i = 0; i < p.rows.size(); ++i)
+        if (p.rows[i] == std::pair{dy, dz}) return static_cast<int>(i);
+    p.rows.emplace_back(dy, dz);
+    return static_cast<int>(p.rows.size()) - 1;
+}
+
+void check_inputs(const Volume& volume, const FeatureSpec& spec, const WeightSet& weights,
+                  std::size_t out_size, std::size_t expected) {
+    spec.validate();
+    if (volume.channels() != spec.channels)
+        throw std::invalid_argument("classify: the volume has " +
+                                    std::to_string(volume.channels()) +
+                                    " channels, the feature spec " + std::to_string(spec.channels));
+    if (!weights.shape_ok() || weights.inputs != spec.input_count())
+        throw std::invalid_argument("classify: weights for " + std::to_string(weights.inputs) +
+                                    " inputs do not fit a spec with " +
+                                    std::to_string(spec.input_count()));
+    if (out_size != expected)
+        throw std::invalid_argument("classify: output holds " + std::to_string(out_size) +
+                                    " values, expected " + std::to_string(expected));
+}
+
+Plan make_plan(const Volume& volume, const FeatureSpec& spec, const WeightSet& w) {
+    Plan p;
+    row_slot(p, 0, 0);
+    std::vector<int> varying;  // weight-set input index of each source
+    int input = 0;
+    const int channels = spec.channels;
+    if (spec.value)
+        for (int c = 0; c < channels; ++c, ++input) {
+            p.sources.push_back({Source::Shifted, c});
+            varying.push_back(input);
+        }
+    if (spec.gradient && channels == 1) {
+        p.gradient = true;
+        for (const auto& [dy, dz] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}})
+            row_slot(p, dy, dz);
+        p.sources.push_back({Source::Gradient});
+        varying.push_back(input++);
+    }
+    for (int k = 0; k < spec.neighbours; ++k) {
+        const Offset o = neighbour_offset(k);
+        row_slot(p, o.dy, o.dz);
+        for (int c = 0; c < channels; ++c, ++input) {
+            p.sources.push_back({Source::Shifted, c, o.dx, o.dy, o.dz});
+            varying.push_back(input);
+        }
+    }
+    int pos = -1;
+    if (spec.position) {
+        pos = input;
+        p.sources.push_back({Source::PositionX});
+        varying.push_back(input);
+    }
+    p.hidden_padded = (w.hidden + 3) / 4 * 4;
+    const int hp = p.hidden_padded;
+    p.w1t.assign(varying.size() * hp, 0.0f);
+    for (std::size_t s = 0; s < varying.size(); ++s)
+        for (int h = 0; h < w.hidden; ++h)
+            p.w1t[s * hp + h] = w.w1[std::size_t(h) * w.inputs + varying[s]];
+    p.b1.assign(hp, 0.0f);
+    p.w2.assign(hp, 0.0f);
+    p.w_pos_y.assign(hp, 0.0f);
+    p.w_pos_z.assign(hp, 0.0f);
+    for (int h = 0; h < w.hidden; ++h) {
+        p.b1[h] = w.b1[h];
+        p.w2[h] = w.w2[h];
+        if (pos >= 0) {
+            p.w_pos_y[h] = w.w1[std::size_t(h) * w.inputs + pos + 1];
+            p.w_pos_z[h] = w.w1[std::size_t(h) * w.inputs + pos + 2];
+        }
+    }
+    p.b2 = w.b2;
+    const auto nx = volume.dims().x;
+    p.pos_x.resize(nx);
+    for (std::int64_t x = 0; x < nx; ++x)
+        p.pos_x[x] = nx > 1 ? static_cast<float>(x) / static_cast<float>(nx - 1) : 0.0f;
+    return p;
+}
+
+float position(std::int64_t i, std::int64_t n) {
+    return n > 1 ? static_cast<float>(i) / static_cast<float>(n - 1) : 0.0f;
+}
+
+// Per-thread buffers: planar, x-padded copies of the rows a segment reads.
+class RowWorkspace {
+  public:
+    RowWorkspace(const Plan& plan, const Volume& volume)
+        : plan_(plan), volume_(volume), channels_(volume.channels()) {
+        const std::size_t width = volume.dims().x + 2 * kPad;
+        rows_.assign(plan.rows.size() * channels_, std::vector<float>(width));
+        gradient_.resize(volume.dims().x);
+        inputs_.resize(plan.sources.size());
+        b1_.resize(plan.hidden_padded);
+    }
+
+    // Classifies voxels [x0, x1) of row (y, z) into out.
+    void classify(std::int64_t y, std::int64_t z, std::int64_t x0, std::int64_t x1, float* out,
+                  Kernel kernel) {
+        const Dims& d = volume_.dims();
+        for (std::size_t r = 0; r < plan_.rows.size(); ++r)
+            load_row(r, std::clamp<std::int64_t>(y + plan_.rows[r].first, 0, d.y - 1),
+                     std::clamp<std::int64_t>(z + plan_.rows[r].second, 0, d.z - 1), x0, x1);
+        if (plan_.gradient) compute_gradient(x1 - x0);
+        for (std::size_t s = 0; s < plan_.sources.size(); ++s) inputs_[s] = source(s, x0);
+        const float py = position(y, d.y), pz = position(z, d.z);
+        for (int h = 0; h < plan_.hidden_padded; ++h)
+            b1_[h] = plan_.b1[h] + plan_.w_pos_y[h] * py + plan_.w_pos_z[h] * pz;
+        const RowKernelArgs args{inputs_.data(),
+                                 static_cast<int>(inputs_.size()),
+                                 plan_.hidden_padded,
+                                 plan_.w1t.data(),
+                                 b1_.data(),
+                                 plan_.w2.data(),
+                                 plan_.b2,
+                                 static_cast<int>(x1 - x0),
+                                 out};
+        if (kernel == Kernel::Avx512)
+            detail::evaluate_row_avx512(args);
+        else
+            detail::evaluate_row_avx2(args);
+    }
+
+  private:
+    float* row(std::size_t slot, int c) { return rows_[slot * channels_ + c].data() + kPad; }
+
+    // Row segment [x0 - kPad, x1 + kPad), clamped at the volume's x borders, de-interleaved.
+    void load_row(std::size_t slot, std::int64_t y, std::int64_t z, std::int64_t x0,
+                  std::int64_t x1) {
+        const std::int64_t nx = volume_.dims().x;
+        const float* src = volume_.data().data() + volume_.index(0, y, z);
+        for (int c = 0; c < channels_; ++c) {
+            float* dst = row(slot, c) - x0;  // dst[x] for x in [x0 - kPad, x1 + kPad)
+            const std::int64_t lo = std::max<std::int64_t>(x0 - kPad, 0);
+            const std::int64_t hi = std::min<std::int64_t>(x1 + kPad, nx);
+            for (std::int64_t x = x0 - kPad; x < lo; ++x) dst[x] = src[c];
+            if (channels_ == 1)
+                std::copy(src + lo, src + hi, dst + lo);
+            else
+                for (std::int64_t x = lo; x < hi; ++x) dst[x] = src[x * channels_ + c];
+            for (std::int64_t x = hi; x < x1 + kPad; ++x) dst[x] = src[(nx - 1) * channels_ + c];
+        }
+    }
+
+    void compute_gradient(std::int64_t count) {
+        // Row slots 1..4 are (+y, -y, +z, -z), in make_plan's order. Double, as the reference.
+        const Spacing& s = volume_.spacing();
+        const double hx = 0.5 / s.x, hy = 0.5 / s.y, hz = 0.5 / s.z;
+        const float *c = row(0, 0), *yp = row(1, 0), *ym = row(2, 0), *zp = row(3, 0),
+                    *zm = row(4, 0);
+        for (std::int64_t x = 0; x < count; ++x) {
+            const double gx = (double(c[x + 1]) - c[x - 1]) * hx;
+            const double gy = (double(yp[x]) - ym[x]) * hy;
+            const double gz = (double(zp[x]) - zm[x]) * hz;
+            gradient_[x] = static_cast<float>(std::sqrt(gx * gx + gy * gy + gz * gz));
+        }
+    }
+
+    const float* source(std::size_t s, std::int64_t x0) {
+        const Source& src = plan_.sources[s];
+        switch (src.kind) {
+            case Source::Gradient:
+                return gradient_.data();
+            case Source::PositionX:
+                return plan_.pos_x.data() + x0;
+            case Source::Shifted:
+            default:
+                break;
+        }
+        for (std::size_t r = 0; r < plan_.rows.size(); ++r)
+            if (plan_.rows[r] == std::pair{src.dy, src.dz}) return row(r, src.channel) + src.dx;
+        return nullptr;  // unreachable: make_plan registered every row
+    }
+
+    const Plan& plan_;
+    const Volume& volume_;
+    int channels_;
+    std::vector<std::vector<float>> rows_;
+    std::vector<float> gradient_;
+    std::vector<const float*> inputs_;
+    std::vector<float> b1_;
+};
+
+Kernel resolve(Kernel k) {
+    const bool has512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+                        __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl");
+    if (k == Kernel::Best) return has512 ? Kernel::Avx512 : Kernel::Avx2;
+    if (k == Kernel::Avx512 && !has512)
+        throw std::invalid_argument("classify: this CPU has no AVX-512");
+    return k;
+}
+
+int thread_count(const ClassifyOptions& o, std::int64_t work) {
+    const int n = o.threads > 0
+                      ? o.threads
+                      : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    return static_cast<int>(std::clamp<std::int64_t>(work, 1, n));
+}
+
+// Runs row(y, z, out_row) for every row of the volume, slices handed out one z at a time.
+template <class Emit>
+void for_each_row_parallel(const Volume& volume, const Plan& plan, const ClassifyOptions& o,
+                           Emit emit) {
+    const Dims& d = volume.dims();
+    const Kernel kernel = resolve(o.kernel);
+    std::atomic<std::int64_t> next_z{0};
+    auto worker = [&] {
+        RowWorkspace ws(plan, volume);
+        std::vector<float> probabilities(d.x);
+        for (std::int64_t z; (z = next_z.fetch_add(1)) < d.z;)
+            for (std::int64_t y = 0; y < d.y; ++y) {
+                ws.classify(y, z, 0, d.x, probabilities.data(), kernel);
+                emit(static_cast<std::size_t>((z * d.y + y) * d.x), probabilities);
+            }
+    };
+    const int threads = thread_count(o, d.z);
+    std::vector<std::jthread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+    worker();
+}
+
+template <class T>
+void classify_volume_as(const Volume& volume, const FeatureSpec& spec, const WeightSet& weights,
+                        std::span<T> out, const ClassifyOptions& options) {
+    check_inputs(volume, spec, weights, out.size(),
+                 static_cast<std::size_t>(volume.dims().count()));
+    if (out.empty()) return;
+    const Plan plan = make_plan(volume, spec, weights);
+    for_each_row_parallel(volume, plan, options, [&](std::size_t at, const std::vector<float>& p) {
+        if constexpr (std::is_same_v<T, float>)
+            std::copy(p.begin(), p.end(), out.begin() + at);
+        else
+            for (std::size_t x = 0; x < p.size(); ++x) out[at + x] = probability_to_byte(p[x]);
+    });
+}
+
+template <class T>
+void classify_slice_as(const Volume& volume, const FeatureSpec& spec, const WeightSet& weights,
+                       int axis, std::int64_t index, std::span<T> out,
+                       const ClassifyOptions& options) {
+    const Dims& d = volume.dims();
+    const std::int64_t extent[3] = {d.x, d.y, d.z};
+    if (axis < 0 || axis > 2) throw std::invalid_argument("classify_slice: axis must be 0, 1 or 2");
+    if (index < 0 || index >= extent[axis])
+        throw std::invalid_argument("classify_slice: index " + std::to_string(index) +
+                                    " outside the volume's " + std::to_string(extent[axis]));
+    const std::int64_t u = axis == 0 ? d.y : d.x, v = axis == 2 ? d.y : d.z;
+    check_inputs(volume, spec, weights, out.size(), static_cast<std::size_t>(u * v));
+    const Plan plan = make_plan(volume, spec, weights);
+    const Kernel kernel = resolve(options.kernel);
+    RowWorkspace ws(plan, volume);
+    std::vector<float> p(d.x);
+    auto put = [&](std::size_t at, std::int64_t n) {
+        for (std::int64_t i = 0; i < n; ++i) {
+            if constexpr (std::is_same_v<T, float>)
+                out[at + i] = p[i];
+            else
+                out[at + i] = probability_to_byte(p[i]);
+        }
+    };
+    for (std::int64_t b = 0; b < v; ++b) {
+        if (axis == 0) {
+            // The slice's rows run along y: one voxel per volume row.
+            for (std::int64_t a = 0; a < u; ++a) {
+                ws.classify(a, b, index, index + 1, p.data(), kernel);
+                put(static_cast<std::size_t>(b * u + a), 1);
+            }
+            continue;
+        }
+        const std::int64_t y = axis == 2 ? b : index, z = axis == 2 ? index : b;
+        ws.classify(y, z, 0, d.x, p.data(), kernel);
+        put(static_cast<std::size_t>(b * u), d.x);
+    }
+}
+
+}  // namespace
+
+std::string best_kernel_name() {
+    return resolve(Kernel::Best) == Kernel::Avx512 ? "avx512" : "avx2";
+}
+
+void classify_volume(const Volume& volume, const FeatureSpec& spec, const WeightSet& weights,
+                     std::span<float> out, const ClassifyOptions& options) {
+    classify_volume_as(volume, spec, weights, out, options);
+}
+
+void classify_volume(const Volume& volume, const FeatureSpec& spec, const WeightSet& weights,
+                     std::span<std::uint8_t> out, const ClassifyOptions& options) {
+    classify_volume_as(volume, spec, weights, out, options);
+}
+
+void classify_slice(const Volume& volume, const FeatureSpec& spec, const WeightSet& weights,
+                    int axis, std::int64_t index, std::span<float> out,
+                    const ClassifyOptions& options) {
+    classify_slice_as(volume, spec, weights, axis, index, out, options);
+}
+
+void classify_slice(const Volume& volume, const FeatureSpec& spec, const WeightSet& weights,
+                    int axis, std::int64_t index, std::span<std::uint8_t> out,
+                    const ClassifyOptions& options) {
+    classify_slice_as(volume, spec, weights, axis, index, out, options);
+}
+
+void classify_volume_reference(const Volume& volume, const FeatureSpec& spec,
+                               const WeightSet& weights, std::span<float> out) {
+    check_inputs(volume, spec, weights, out.size(),
+                 static_cast<std::size_t>(volume.dims().count()));
+    const Dims& d = volume.dims();
+    std::vector<float> raw(spec.input_count());
+    std::size_t i = 0;
+    for (std::int64_t z = 0; z < d.z; ++z)
+        for (std::int64_t y = 0; y < d.y; ++y)
+            for (std::int64_t x = 0; x < d.x; ++x, ++i) {
+                extract_features(volume, spec, x, y, z, raw);
+                out[i] = weights.evaluate(raw);
+            }
+}
+
+}  // namespace volpaint

@@ -1,0 +1,152 @@
+#include "common/classify.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "common/network.h"
+#include "common/normalisation.h"
+#include "synthetic_samples.h"
+
+namespace volpaint {
+
+namespace {
+
+Volume random_volume(Dims d, int channels, std::uint64_t seed, float scale = 100.0f) {
+    Volume v(d, channels, Spacing{1.0f, 1.5f, 0.75f});
+    SplitMix64 rng(seed);
+    // Smooth-ish content plus noise, so gradients and neighbours matter.
+    std::size_t i = 0;
+    for (int z = 0; z < d.z; ++z)
+        for (int y = 0; y < d.y; ++y)
+            for (int x = 0; x < d.x; ++x)
+                for (int c = 0; c < channels; ++c, ++i)
+                    v.data()[i] = scale * (std::sin(0.4f * x + c) + std::cos(0.3f * y * (c + 1)) +
+                                           0.5f * std::sin(0.5f * z) + 0.5f * rng.unit());
+    return v;
+}
+
+WeightSet random_weights(const Volume& v, const FeatureSpec& spec, int hidden, std::uint64_t seed) {
+    Network net(spec.input_count(), hidden, seed);
+    SplitMix64 rng(seed + 1);
+    for (auto& p : net.parameters()) p = rng.uniform(-1.5f, 1.5f);
+    return net.export_folded(normalisation_from_volume(v, spec));
+}
+
+struct Case {
+    const char* name;
+    FeatureSpec spec;
+    int hidden;
+};
+
+const Case kCases[] = {
+    {"paper11", FeatureSpec::paper_scalar(), 8},
+    {"value",
+     {.channels = 1, .value = true, .gradient = false, .neighbours = 0, .position = false},
+     4},
+    {"value_grad",
+     {.channels = 1, .value = true, .gradient = true, .neighbours = 0, .position = false},
+     5},
+    {"scalar12",
+     {.channels = 1, .value = true, .gradient = true, .neighbours = 12, .position = true},
+     20},
+    {"neighbours_only",
+     {.channels = 1, .value = false, .gradient = false, .neighbours = 6, .position = false},
+     3},
+    {"rgb24", FeatureSpec::paper_rgb(6), 8},
+    {"rgb42", FeatureSpec::paper_rgb(12), 12},
+};
+
+std::vector<Kernel> kernels() {
+    std::vector<Kernel> k = {Kernel::Avx2};
+    if (best_kernel_name() == "avx512") k.push_back(Kernel::Avx512);
+    return k;
+}
+
+}  // namespace
+
+TEST(Classify, VolumeMatchesTheScalarReferenceWithin1Over255) {
+    const Dims dims{21, 13, 7};  // odd sizes: vector tails and clamped borders everywhere
+    for (const Case& c : kCases) {
+        const Volume v = random_volume(dims, c.spec.channels, 4);
+        const WeightSet w = random_weights(v, c.spec, c.hidden, 9);
+        std::vector<float> ref(dims.count());
+        classify_volume_reference(v, c.spec, w, ref);
+        double spread = 0;
+        for (float p : ref) spread += std::abs(p - ref[0]);
+        EXPECT_GT(spread / ref.size(), 0.01) << c.name << ": a constant answer proves nothing";
+        for (Kernel k : kernels())
+            for (int threads : {1, 3}) {
+                std::vector<float> fast(dims.count());
+                std::vector<std::uint8_t> bytes(dims.count());
+                classify_volume(v, c.spec, w, fast, {threads, k});
+                classify_volume(v, c.spec, w, std::span<std::uint8_t>(bytes), {threads, k});
+                float worst = 0;
+                for (std::size_t i = 0; i < ref.size(); ++i) {
+                    worst = std::max(worst, std::abs(fast[i] - ref[i]));
+                    ASSERT_LE(std::abs(bytes[i] - ref[i] * 255.0f), 1.0f) << c.name << " at " << i;
+                }
+                EXPECT_LE(worst, 1.0f / 255.0f) << c.name;
+                EXPECT_LE(worst, 1e-4f) << c.name << " (the kernel is far better than required)";
+            }
+    }
+}
+
+TEST(Classify, SlicesOnEveryAxisMatchTheVolume) {
+    const Dims dims{11, 9, 6};
+    for (const Case& c : {kCases[0], kCases[6]}) {
+        const Volume v = random_volume(dims, c.spec.channels, 5);
+        const WeightSet w = random_weights(v, c.spec, c.hidden, 3);
+        std::vector<float> ref(dims.count());
+        classify_volume_reference(v, c.spec, w, ref);
+        auto at = [&](std::int64_t x, std::int64_t y, std::int64_t z) {
+            return ref[(z * dims.y + y) * dims.x + x];
+        };
+        std::vector<float> s2(dims.x * dims.y), s1(dims.x * dims.z), s0(dims.y * dims.z);
+        std::vector<std::uint8_t> b0(dims.y * dims.z);
+        classify_slice(v, c.spec, w, 2, 4, s2);
+        classify_slice(v, c.spec, w, 1, 8, s1);
+        classify_slice(v, c.spec, w, 0, 0, s0);
+        classify_slice(v, c.spec, w, 0, 0, std::span<std::uint8_t>(b0));
+        for (int y = 0; y < dims.y; ++y)
+            for (int x = 0; x < dims.x; ++x) EXPECT_NEAR(s2[y * dims.x + x], at(x, y, 4), 1e-4);
+        for (int z = 0; z < dims.z; ++z)
+            for (int x = 0; x < dims.x; ++x) EXPECT_NEAR(s1[z * dims.x + x], at(x, 8, z), 1e-4);
+        for (int z = 0; z < dims.z; ++z)
+            for (int y = 0; y < dims.y; ++y) {
+                EXPECT_NEAR(s0[z * dims.y + y], at(0, y, z), 1e-4);
+                EXPECT_LE(std::abs(b0[z * dims.y + y] - at(0, y, z) * 255), 1.0f);
+            }
+    }
+}
+
+TEST(Classify, OneVoxelThickAndExtremeValues) {
+    const FeatureSpec spec = FeatureSpec::paper_scalar();
+    for (float scale : {1e-6f, 1e6f, 1e30f}) {
+        const Volume v = random_volume({1, 17, 5}, 1, 2, scale);
+        const WeightSet w = random_weights(v, spec, 8, 1);
+        std::vector<float> ref(v.dims().count()), fast(v.dims().count());
+        classify_volume_reference(v, spec, w, ref);
+        classify_volume(v, spec, w, fast);
+        for (std::size_t i = 0; i < ref.size(); ++i) EXPECT_NEAR(fast[i], ref[i], 1e-3) << scale;
+    }
+}
+
+TEST(Classify, MismatchesAreRejectedWithAReason) {
+    const Volume v = random_volume({4, 4, 4}, 1, 1);
+    const FeatureSpec spec = FeatureSpec::paper_scalar();
+    const WeightSet w = random_weights(v, spec, 4, 1);
+    std::vector<float> out(63);
+    EXPECT_THROW(classify_volume(v, spec, w, out), std::invalid_argument);
+    out.resize(64);
+    EXPECT_THROW(classify_volume(v, FeatureSpec::paper_rgb(6), w, out), std::invalid_argument);
+    FeatureSpec fewer = spec;
+    fewer.position = false;
+    EXPECT_THROW(classify_volume(v, fewer, w, out), std::invalid_argument);
+    EXPECT_THROW(classify_slice(v, spec, w, 2, 4, std::span<float>(out).first(16)),
+                 std::invalid_argument);
+    EXPECT_THROW(classify_slice(v, spec, w, 3, 0, std::span<float>(out).first(16)),
+                 std::invalid_argument);
+}
+
+}  // namespace volpaint
