@@ -1,0 +1,15 @@
+#pragma once
+// FeatureSpec from and to the short text of the command line: `--features paper`,
+// `--features value,gradient,n12,position`, `--features rgb6`.
+#include <string>
+
+#include "common/feature_spec.h"
+
+namespace volpaint {
+
+// Names: paper (value,gradient,n6,position), value, tf2d (value,gradient), rgb6, rgb12, or a comma
+// list of value, gradient, n0/n6/n12, position, rgb. Throws std::invalid_argument naming the token.
+FeatureSpec parse_feature_spec(const std::string& text);
+std::string format_feature_spec(const FeatureSpec& spec);
+
+}  // namespace volpaint

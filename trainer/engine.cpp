@@ -1,0 +1,163 @@
+#include "trainer/engine.h"
+
+#include <stdexcept>
+#include <thread>
+
+#include "common/classify.h"
+
+namespace volpaint {
+
+namespace {
+Material untrained_material(std::uint32_t id, MaterialStyle style, Dims dims) {
+    Material m;
+    m.id = id;
+    m.style = std::move(style);
+    m.paint = PaintLayer(dims);
+    return m;
+}
+}  // namespace
+
+Engine::Engine(std::shared_ptr<const Volume> volume, FeatureSpec spec, TrainingOptions options)
+    : volume_(std::move(volume)), spec_(spec), options_(options) {
+    if (!volume_) throw std::invalid_argument("engine: no volume");
+    spec_.validate();
+    if (spec_.channels != volume_->channels())
+        throw std::invalid_argument("engine: feature spec has " + std::to_string(spec_.channels) +
+                                    " channel(s), the volume " +
+                                    std::to_string(volume_->channels()));
+    normalisation_ = normalisation_from_volume(*volume_, spec_);
+    materials_.push_back(untrained_material(0, MaterialStyle{}, volume_->dims()));
+    restart_loop();
+}
+
+Engine::~Engine() = default;
+
+void Engine::restart_loop() {
+    loop_.reset();  // joins the old worker before a new one starts
+    seen_snapshot_.reset();
+    loop_ =
+        std::make_unique<TrainingLoop>(spec_.input_count(), normalisation_, options_, live().id);
+    update_samples();
+    if (training_) loop_->resume();
+}
+
+void Engine::update_samples() {
+    loop_->set_samples(extract_samples(*volume_, spec_, live().paint));
+}
+
+void Engine::add_material(MaterialStyle style) {
+    loop_->pause();
+    refresh_weights();
+    Material& old = materials_.back();
+    old.frozen = true;
+    old.redo.clear();
+    const std::uint32_t id = old.id + 1;
+    materials_.push_back(untrained_material(id, std::move(style), volume_->dims()));
+    restart_loop();
+}
+
+void Engine::set_style(std::size_t material, MaterialStyle style) {
+    materials_.at(material).style = std::move(style);
+}
+
+void Engine::paint(const Stroke& stroke) {
+    Material& m = materials_.back();
+    m.strokes.push_back(stroke);
+    m.redo.clear();
+    m.paint.apply(stroke, static_cast<std::int32_t>(m.strokes.size() - 1));
+    update_samples();
+}
+
+bool Engine::undo() {
+    Material& m = materials_.back();
+    if (m.strokes.empty()) return false;
+    m.redo.push_back(m.strokes.back());
+    m.strokes.pop_back();
+    m.paint.clear();
+    m.paint.apply_all(m.strokes);
+    update_samples();
+    return true;
+}
+
+bool Engine::redo() {
+    Material& m = materials_.back();
+    if (m.redo.empty()) return false;
+    const Stroke s = m.redo.back();
+    m.redo.pop_back();
+    m.strokes.push_back(s);
+    m.paint.apply(s, static_cast<std::int32_t>(m.strokes.size() - 1));
+    update_samples();
+    return true;
+}
+
+void Engine::set_spec(FeatureSpec spec) {
+    spec.validate();
+    if (spec.channels != volume_->channels())
+        throw std::invalid_argument("engine: feature spec channels differ from the volume's");
+    if (spec == spec_) return;
+    if (materials_.size() > 1)
+        throw std::invalid_argument(
+            "engine: the feature spec is shared by all materials; change it before adding a "
+            "second");
+    spec_ = spec;
+    normalisation_ = normalisation_from_volume(*volume_, spec_);
+    materials_.back().weights.reset();
+    restart_loop();
+}
+
+void Engine::set_hidden(int hidden) {
+    if (hidden < 1 || hidden > 64)
+        throw std::invalid_argument("engine: hidden units must be 1..64");
+    if (hidden == options_.hidden) return;
+    options_.hidden = hidden;
+    materials_.back().weights.reset();
+    restart_loop();
+}
+
+void Engine::start_training() {
+    training_ = true;
+    loop_->resume();
+}
+
+void Engine::pause_training() {
+    training_ = false;
+    loop_->pause();
+}
+
+bool Engine::refresh_weights() {
+    auto snapshot = loop_->latest();
+    if (!snapshot || snapshot == seen_snapshot_) return false;
+    seen_snapshot_ = snapshot;
+    auto stamped = std::make_shared<WeightSet>(*snapshot);
+    stamped->material_id = live().id;
+    stamped->version = ++version_;
+    materials_.back().weights = std::move(stamped);
+    return true;
+}
+
+std::vector<WeightSet> Engine::weights() const {
+    std::vector<WeightSet> out;
+    for (const Material& m : materials_)
+        if (m.weights) out.push_back(*m.weights);
+    return out;
+}
+
+bool Engine::wait_for_new_weights(std::uint64_t version, std::chrono::milliseconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < deadline) {
+        refresh_weights();
+        if (version_ > version) return true;
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    return false;
+}
+
+bool Engine::classify_slice(std::size_t material, int axis, std::int64_t index,
+                            std::span<float> out) const {
+    const auto& w = materials_.at(material).weights;
+    if (!w) return false;
+    volpaint::classify_slice(*volume_, spec_, *w, axis, index, out, {.threads = 1});
+    return true;
+}
+
+}  // namespace volpaint

@@ -1,0 +1,97 @@
+#pragma once
+// The trainer's engine: a volume, its materials (the newest one trains, older ones are frozen),
+// their paint, and the newest weights. The window and the headless mode are both views onto it,
+// so tests drive the same code a user does. Used from one thread (the UI or headless loop);
+// training runs on the TrainingLoop's own thread.
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "common/feature_spec.h"
+#include "common/material.h"
+#include "common/normalisation.h"
+#include "common/paint_layer.h"
+#include "common/strokes.h"
+#include "common/trainer.h"
+#include "common/training_loop.h"
+#include "common/volume.h"
+#include "common/weight_set.h"
+
+namespace volpaint {
+
+struct Material {
+    std::uint32_t id = 0;
+    MaterialStyle style;
+    bool frozen = false;
+    std::vector<Stroke> strokes;  // applied in order; undo pops, redo pushes back
+    std::vector<Stroke> redo;
+    PaintLayer paint;
+    std::shared_ptr<const WeightSet> weights;  // frozen: final; live: refreshed from training
+};
+
+class Engine {
+  public:
+    Engine(std::shared_ptr<const Volume> volume, FeatureSpec spec, TrainingOptions options);
+    ~Engine();
+    Engine(const Engine&) = delete;
+    Engine& operator=(const Engine&) = delete;
+
+    const Volume& volume() const { return *volume_; }
+    std::shared_ptr<const Volume> shared_volume() const { return volume_; }
+    const FeatureSpec& spec() const { return spec_; }
+    const TrainingOptions& options() const { return options_; }
+    const std::vector<Material>& materials() const { return materials_; }
+    const Material& live() const { return materials_.back(); }
+
+    // Freezes the live material at its newest weights and starts a new, untrained one.
+    void add_material(MaterialStyle style);
+    void set_style(std::size_t material, MaterialStyle style);
+
+    // Paint on the live material. Paint::None erases. Samples update at once; training resumes
+    // from the current weights.
+    void paint(const Stroke& stroke);
+    bool undo();
+    bool redo();
+
+    // Changing what the network sees or its size retrains the live material from scratch.
+    void set_spec(FeatureSpec spec);
+    void set_hidden(int hidden);
+
+    void start_training();
+    void pause_training();
+    bool training() const { return training_; }
+    TrainingStatus status() const { return loop_->status(); }
+
+    // Picks up the newest live snapshot; returns true when it changed. Each change gets a new,
+    // engine-wide increasing version, so renderers see versions rise across retrains.
+    bool refresh_weights();
+    // The newest weights of every material that has any (frozen first, live last).
+    std::vector<WeightSet> weights() const;
+    std::uint64_t version() const { return version_; }
+    // Blocks until the live material has weights newer than `version`, or the timeout passes.
+    bool wait_for_new_weights(std::uint64_t version, std::chrono::milliseconds timeout);
+
+    // Probability of material `index` over the slice normal to `axis` (classify_slice layout),
+    // or nothing when that material has no weights yet.
+    bool classify_slice(std::size_t material, int axis, std::int64_t index,
+                        std::span<float> out) const;
+
+  private:
+    void restart_loop();
+    void update_samples();
+
+    std::shared_ptr<const Volume> volume_;
+    FeatureSpec spec_;
+    TrainingOptions options_;
+    Normalisation normalisation_;
+    std::vector<Material> materials_;
+    std::shared_ptr<const WeightSet> seen_snapshot_;
+    std::uint64_t version_ = 0;
+    bool training_ = false;
+    std::unique_ptr<TrainingLoop> loop_;
+};
+
+}  // namespace volpaint

@@ -1,0 +1,40 @@
+#pragma once
+// The trainer without a window: stroke scripts in, trained materials, tables and files out. A
+// stable command line that scripts and integration tests drive (see volpaint-trainer --help).
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/feature_spec.h"
+#include "common/trainer.h"
+
+namespace volpaint {
+
+class Engine;
+
+struct HeadlessOptions {
+    std::string volume;
+    std::vector<std::string> strokes;
+    FeatureSpec spec = FeatureSpec::paper_scalar();
+    TrainingOptions training;
+    double train_seconds = 3.0;    // per material
+    double sample_interval = 0.1;  // seconds of training between rows of the error table
+    std::string ground_truth;      // mask of the first material (voxels > 0)
+    std::string error_csv;
+    std::string export_probability;  // NIfTI; more materials add "-<name>" before the extension
+    std::string export_labels;       // uint8 NIfTI: 0 none, k = material k (highest p >= 0.5)
+    std::string export_slices;       // folder for PNGs
+};
+
+// Called each time the live material's weights change (the server publishes from it) and once a
+// material is frozen; returning false stops training early.
+using WeightsListener = std::function<void(const Engine&)>;
+
+// Runs the whole headless job; throws with a clear message on bad input. Returns the engine so
+// --serve can keep serving its final weights.
+std::unique_ptr<Engine> run_headless(const HeadlessOptions& options,
+                                     const WeightsListener& listener);
+
+}  // namespace volpaint

@@ -1,0 +1,43 @@
+#pragma once
+// Pictures of slices as the trainer shows them: the grey slice with paint on top, and the
+// classified slice through the paper's colour bar (blue = not material, through red and green, to
+// pink = material), with the bar drawn and labelled. Rows run top-down, higher voxel index on top.
+#include <array>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "common/paint_layer.h"
+#include "common/volume.h"
+
+namespace volpaint {
+
+struct RgbImage {
+    int width = 0, height = 0;
+    std::vector<std::uint8_t> rgb;  // width * height * 3
+    RgbImage() = default;
+    RgbImage(int w, int h) : width(w), height(h), rgb(std::size_t(w) * h * 3, 0) {}
+    std::uint8_t* pixel(int x, int y) { return &rgb[(std::size_t(y) * width + x) * 3]; }
+};
+
+// The in-plane size of the slice normal to `axis` (classify_slice layout: lower axis fastest).
+std::array<std::int64_t, 2> slice_size(Dims dims, int axis);
+
+// The colour bar: p in [0, 1] to RGB.
+std::array<std::uint8_t, 3> probability_colour(float p);
+// Highlights probabilities near 0.5 (where more paint helps most): bright at 0.5, dark at 0 or 1.
+std::array<std::uint8_t, 3> uncertainty_colour(float p);
+
+// The grey slice, windowed to the volume's range, paint blended on top (material pink,
+// background blue).
+RgbImage grey_slice(const Volume& volume, const PaintLayer* paint, int axis, std::int64_t index);
+// A probability slice (classify_slice layout) through the colour bar.
+RgbImage probability_slice(std::span<const float> probability, Dims dims, int axis,
+                           bool uncertainty = false);
+// The image with the colour bar and its labels (0, 0.5, 1) to its right.
+RgbImage with_colour_bar(const RgbImage& image);
+// Images side by side, separated by a dark gap.
+RgbImage side_by_side(const std::vector<RgbImage>& images);
+
+}  // namespace volpaint
