@@ -152,6 +152,56 @@ bool Engine::wait_for_new_weights(std::uint64_t version, std::chrono::millisecon
     return false;
 }
 
+Session Engine::to_session(const std::string& volume_path, const std::string& volume_hash) const {
+    Session s;
+    s.volume_path = volume_path;
+    s.volume_hash = volume_hash;
+    s.dims = volume_->dims();
+    s.channels = volume_->channels();
+    s.spec = spec_;
+    s.training = options_;
+    s.version = version_;
+    for (const Material& m : materials_) {
+        SessionMaterial sm{.id = m.id,
+                           .style = m.style,
+                           .frozen = m.frozen,
+                           .strokes = m.strokes,
+                           .weights = std::nullopt,
+                           .network_parameters = {}};
+        if (m.weights) sm.weights = *m.weights;
+        s.materials.push_back(std::move(sm));
+    }
+    return s;
+}
+
+std::unique_ptr<Engine> Engine::restore(std::shared_ptr<const Volume> volume,
+                                        const Session& session) {
+    if (volume->dims() != session.dims || volume->channels() != session.channels)
+        throw SessionError("session was painted on a volume of another size or channel count");
+    auto engine = std::make_unique<Engine>(std::move(volume), session.spec, session.training);
+    engine->loop_.reset();
+    engine->materials_.clear();
+    for (const SessionMaterial& sm : session.materials) {
+        Material m = untrained_material(sm.id, sm.style, engine->volume_->dims());
+        m.frozen = sm.frozen;
+        m.strokes = sm.strokes;
+        m.paint.apply_all(m.strokes);
+        if (sm.weights) {
+            if (sm.weights->inputs != session.spec.input_count() || !sm.weights->shape_ok())
+                throw SessionError("session weights of material '" + sm.style.name +
+                                   "' do not fit its feature spec");
+            m.weights = std::make_shared<const WeightSet>(*sm.weights);
+        }
+        engine->materials_.push_back(std::move(m));
+    }
+    engine->version_ = session.version;
+    auto kept = engine->materials_.back().weights;
+    engine->restart_loop();
+    // Until the user paints again the saved weights stand, so the classification is the saved one.
+    engine->materials_.back().weights = kept;
+    return engine;
+}
+
 bool Engine::classify_slice(std::size_t material, int axis, std::int64_t index,
                             std::span<float> out) const {
     const auto& w = materials_.at(material).weights;

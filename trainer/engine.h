@@ -14,6 +14,7 @@
 #include "common/material.h"
 #include "common/normalisation.h"
 #include "common/paint_layer.h"
+#include "common/session.h"
 #include "common/strokes.h"
 #include "common/trainer.h"
 #include "common/training_loop.h"
@@ -73,6 +74,12 @@ class Engine {
     std::uint64_t version() const { return version_; }
     // Blocks until the live material has weights newer than `version`, or the timeout passes.
     bool wait_for_new_weights(std::uint64_t version, std::chrono::milliseconds timeout);
+
+    // The session as it stands (strokes, looks, newest weights), and an engine rebuilt from one:
+    // the same paint, the same weights, hence the same classification.
+    Session to_session(const std::string& volume_path, const std::string& volume_hash) const;
+    static std::unique_ptr<Engine> restore(std::shared_ptr<const Volume> volume,
+                                           const Session& session);
 
     // Probability of material `index` over the slice normal to `axis` (classify_slice layout),
     // or nothing when that material has no weights yet.

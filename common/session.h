@@ -1,0 +1,54 @@
+#pragma once
+// A painting session on disk: which volume, the feature spec, the training options, and per
+// material its look, its strokes and its newest weights. One file: a small binary frame holding a
+// JSON document and the float32 weights, written atomically (temporary file, fsync, rename) so
+// that a crash leaves the previous session intact. Truncated, corrupt or foreign files are refused
+// with a message naming the file.
+//
+// Layout (little-endian): "VPSESS01" | u64 json bytes | u64 weight bytes | u32 CRC-32 of both |
+// JSON (UTF-8) | weights (float32). Each material's JSON names the float offset of its weights.
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "common/feature_spec.h"
+#include "common/material.h"
+#include "common/strokes.h"
+#include "common/trainer.h"
+#include "common/volume.h"
+#include "common/weight_set.h"
+
+namespace volpaint {
+
+class SessionError : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
+struct SessionMaterial {
+    std::uint32_t id = 0;
+    MaterialStyle style;
+    bool frozen = false;
+    std::vector<Stroke> strokes;  // Paint::None = erase
+    std::optional<WeightSet> weights;
+    std::vector<float> network_parameters;  // the unfolded live network, to resume training
+    bool operator==(const SessionMaterial&) const = default;
+};
+
+struct Session {
+    std::string volume_path;
+    std::string volume_hash;  // format_volume_hash of the volume; checked on load
+    Dims dims;
+    int channels = 1;
+    FeatureSpec spec;
+    TrainingOptions training;
+    std::uint64_t version = 0;  // newest weight version handed out
+    std::vector<SessionMaterial> materials;
+};
+
+void save_session(const std::string& path, const Session& session);
+Session load_session(const std::string& path);
+
+}  // namespace volpaint

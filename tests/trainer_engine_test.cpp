@@ -1,0 +1,124 @@
+#include <chrono>
+
+#include <gtest/gtest.h>
+
+#include "common/classify.h"
+#include "common/phantom.h"
+#include "common/segmentation_score.h"
+#include "trainer/engine.h"
+#include "trainer/slice_image.h"
+
+namespace volpaint {
+namespace {
+
+using namespace std::chrono_literals;
+
+// Strokes a user might paint on the 32^3 head phantom's middle slices: brain inside, shell,
+// skull and background outside.
+std::vector<Stroke> phantom_strokes() {
+    std::vector<Stroke> s;
+    for (int axis = 0; axis < 3; ++axis) {
+        std::array<std::int64_t, 3> c{16, 16, 16};
+        s.push_back({axis, c, 4, Paint::Material});
+        for (std::int64_t offset : {-12, 12}) {
+            auto o = c;
+            o[(axis + 1) % 3] += offset;
+            s.push_back({axis, o, 2, Paint::Background});
+        }
+        auto corner = c;
+        corner[(axis + 1) % 3] = 1;
+        corner[(axis + 2) % 3] = 1;
+        s.push_back({axis, corner, 2, Paint::Background});
+    }
+    return s;
+}
+
+std::shared_ptr<const Volume> phantom_volume() {
+    return std::make_shared<const Volume>(make_head_phantom(32, 3).volume);
+}
+
+TEST(Engine, PaintTrainsAndPublishesRisingVersions) {
+    Engine engine(phantom_volume(), FeatureSpec::paper_scalar(), TrainingOptions{.hidden = 8});
+    for (const Stroke& s : phantom_strokes()) engine.paint(s);
+    EXPECT_GT(engine.live().paint.count(Paint::Material), 100);
+    engine.start_training();
+    ASSERT_TRUE(engine.wait_for_new_weights(0, 5s));
+    const std::uint64_t first = engine.version();
+    ASSERT_TRUE(engine.wait_for_new_weights(first, 5s));
+    EXPECT_GT(engine.version(), first);
+    const auto weights = engine.weights();
+    ASSERT_EQ(weights.size(), 1u);
+    EXPECT_EQ(weights[0].version, engine.version());
+    EXPECT_EQ(weights[0].inputs, 11);
+}
+
+TEST(Engine, UndoRedoRestoreThePaint) {
+    Engine engine(phantom_volume(), FeatureSpec::paper_scalar(), TrainingOptions{});
+    engine.paint({2, {16, 16, 16}, 3, Paint::Material});
+    const auto painted = engine.live().paint.count(Paint::Material);
+    engine.paint({2, {16, 16, 16}, 2, Paint::None});  // erase the middle
+    EXPECT_LT(engine.live().paint.count(Paint::Material), painted);
+    EXPECT_EQ(engine.live().paint.at(16, 16, 16), Paint::None);
+    EXPECT_TRUE(engine.undo());
+    EXPECT_EQ(engine.live().paint.count(Paint::Material), painted);
+    EXPECT_TRUE(engine.redo());
+    EXPECT_EQ(engine.live().paint.at(16, 16, 16), Paint::None);
+    EXPECT_TRUE(engine.undo());
+    EXPECT_TRUE(engine.undo());
+    EXPECT_FALSE(engine.undo());
+    EXPECT_EQ(engine.live().paint.count(Paint::Material), 0);
+}
+
+TEST(Engine, AddingAMaterialFreezesTheLiveOne) {
+    Engine engine(phantom_volume(), FeatureSpec::paper_scalar(), TrainingOptions{.hidden = 4});
+    for (const Stroke& s : phantom_strokes()) engine.paint(s);
+    engine.start_training();
+    ASSERT_TRUE(engine.wait_for_new_weights(0, 5s));
+    engine.add_material({"shell", {0.9f, 0.8f, 0.6f}, 0.3f});
+    ASSERT_EQ(engine.materials().size(), 2u);
+    EXPECT_TRUE(engine.materials()[0].frozen);
+    const WeightSet frozen = *engine.materials()[0].weights;
+    engine.paint({2, {16, 16, 16}, 3, Paint::Background});
+    engine.paint({2, {16, 4, 16}, 2, Paint::Material});
+    ASSERT_TRUE(engine.wait_for_new_weights(engine.version(), 5s));
+    EXPECT_EQ(*engine.materials()[0].weights, frozen);  // only the newest trains
+    const auto all = engine.weights();
+    ASSERT_EQ(all.size(), 2u);
+    EXPECT_EQ(all[1].material_id, 1u);
+}
+
+TEST(Engine, SessionRestoresTheSameClassification) {
+    auto volume = phantom_volume();
+    Engine engine(volume, FeatureSpec::paper_scalar(), TrainingOptions{.hidden = 8});
+    for (const Stroke& s : phantom_strokes()) engine.paint(s);
+    engine.start_training();
+    ASSERT_TRUE(engine.wait_for_new_weights(3, 5s));
+    engine.pause_training();
+    engine.refresh_weights();
+    const Session session = engine.to_session("phantom", "hash");
+    const auto restored = Engine::restore(volume, session);
+    std::vector<float> a(32 * 32), b(32 * 32);
+    ASSERT_TRUE(engine.classify_slice(0, 2, 16, a));
+    ASSERT_TRUE(restored->classify_slice(0, 2, 16, b));
+    EXPECT_EQ(a, b);
+    EXPECT_EQ(restored->live().paint.count(Paint::Material),
+              engine.live().paint.count(Paint::Material));
+    EXPECT_EQ(restored->version(), engine.version());
+}
+
+TEST(SliceImage, ColourBarRunsFromBlueToPinkAndLayoutFollowsTheAxis) {
+    const auto blue = probability_colour(0), pink = probability_colour(1),
+               nan = probability_colour(std::nanf(""));
+    EXPECT_GT(blue[2], blue[0]);
+    EXPECT_GT(pink[0], 200);
+    EXPECT_EQ(nan, blue);
+    EXPECT_EQ((slice_size({3, 4, 5}, 0)), (std::array<std::int64_t, 2>{4, 5}));
+    EXPECT_EQ((slice_size({3, 4, 5}, 1)), (std::array<std::int64_t, 2>{3, 5}));
+    const RgbImage bar = with_colour_bar(RgbImage(40, 30));
+    EXPECT_GT(bar.width, 40);
+    EXPECT_EQ(uncertainty_colour(0.5f)[0], 255);
+    EXPECT_EQ(uncertainty_colour(0.0f)[0], 0);
+}
+
+}  // namespace
+}  // namespace volpaint
