@@ -20,6 +20,7 @@ Material untrained_material(std::uint32_t id, MaterialStyle style, Dims dims) {
 Engine::Engine(std::shared_ptr<const Volume> volume, FeatureSpec spec, TrainingOptions options)
     : volume_(std::move(volume)), spec_(spec), options_(options) {
     if (!volume_) throw std::invalid_argument("engine: no volume");
+    display_range_ = volume_->value_range();
     spec_.validate();
     if (spec_.channels != volume_->channels())
         throw std::invalid_argument("engine: feature spec has " + std::to_string(spec_.channels) +

@@ -43,6 +43,8 @@ class Engine {
     const Volume& volume() const { return *volume_; }
     std::shared_ptr<const Volume> shared_volume() const { return volume_; }
     const FeatureSpec& spec() const { return spec_; }
+    // The grey window of slice views: the volume's value range, computed once.
+    std::pair<float, float> display_range() const { return display_range_; }
     const TrainingOptions& options() const { return options_; }
     const std::vector<Material>& materials() const { return materials_; }
     const Material& live() const { return materials_.back(); }
@@ -91,6 +93,7 @@ class Engine {
     void update_samples();
 
     std::shared_ptr<const Volume> volume_;
+    std::pair<float, float> display_range_;
     FeatureSpec spec_;
     TrainingOptions options_;
     Normalisation normalisation_;

@@ -177,9 +177,9 @@ void export_slices(const Engine& engine, const std::string& folder) {
             const auto [w, h] = slice_size(d, axis);
             std::vector<float> p(static_cast<std::size_t>(w * h));
             engine.classify_slice(m, axis, index, p);
-            const RgbImage image =
-                side_by_side({grey_slice(engine.volume(), &mat.paint, axis, index),
-                              with_colour_bar(probability_slice(p, d, axis))});
+            const RgbImage image = side_by_side(
+                {grey_slice(engine.volume(), &mat.paint, axis, index, engine.display_range()),
+                 with_colour_bar(probability_slice(p, d, axis))});
             const std::string path = folder + "/" + mat.style.name + "_axis" +
                                      std::to_string(axis) + "_" + std::to_string(index) + ".png";
             write_png_rgb(path, image.width, image.height, image.rgb);

@@ -1,12 +1,19 @@
 // volpaint-trainer: paint material / not material on slices; a network trains and is served.
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
+#include <filesystem>
 
 #include "common/command_line.h"
 #include "common/feature_spec_text.h"
 #include "common/optimiser.h"
+#include "common/session.h"
+#include "common/volume_io.h"
+#include "common/volume_summary.h"
 #include "trainer/engine.h"
 #include "trainer/headless.h"
+#include "trainer/stroke_script.h"
+#include "trainer/trainer_window.h"
 
 namespace {
 
@@ -32,6 +39,13 @@ void declare_flags(volpaint::CommandLine& cli) {
                "float32 probability (more materials: OUT-<name>.nii.gz)");
     cli.option("export-labels", "OUT.nii.gz", "uint8 label map: 0 none, k = material k");
     cli.option("export-slices", "DIR", "classified x, y, z slices as PNG with the colour bar");
+    cli.option("session", "PATH", "window: session file, loaded if it exists, autosaved",
+               "volpaint-session.vps");
+    cli.option("autosave-seconds", "S", "window: autosave interval (0: off)", "5");
+    cli.option("size", "WxH", "window: size", "1280x800");
+    cli.option("exit-after", "S", "window (tests): quit after S seconds", "0");
+    cli.option("screenshot", "PNG", "window (tests): screenshot written when quitting");
+    cli.option("frame-log", "FILE", "window (tests): one line per frame with its milliseconds");
 }
 
 volpaint::HeadlessOptions headless_options(const volpaint::CommandLine& cli) {
@@ -56,6 +70,36 @@ volpaint::HeadlessOptions headless_options(const volpaint::CommandLine& cli) {
     return o;
 }
 
+bool display_available() {
+    return std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY");
+}
+
+void run_window_mode(const volpaint::CommandLine& cli) {
+    using namespace volpaint;
+    const HeadlessOptions o = headless_options(cli);
+    auto volume = std::make_shared<const Volume>(load_volume(o.volume));
+    std::printf("%s\n", describe(*volume).c_str());
+    WindowOptions w;
+    w.session_path = cli.get("session");
+    w.autosave_seconds = cli.get_double("autosave-seconds");
+    w.exit_after_seconds = cli.get_double("exit-after");
+    w.volume_path = o.volume;
+    if (cli.has("screenshot")) w.screenshot_path = cli.get("screenshot");
+    if (cli.has("frame-log")) w.frame_log_path = cli.get("frame-log");
+    if (std::sscanf(cli.get("size").c_str(), "%dx%d", &w.width, &w.height) != 2)
+        throw std::invalid_argument("--size expects WxH, e.g. 1280x800");
+    std::unique_ptr<Engine> engine;
+    if (std::filesystem::exists(w.session_path)) {
+        engine = Engine::restore(volume, load_session(w.session_path));
+        std::printf("restored session %s\n", w.session_path.c_str());
+    } else {
+        engine = std::make_unique<Engine>(volume, o.spec, o.training);
+    }
+    for (const auto& path : o.strokes)
+        for (const Stroke& s : read_stroke_script(path, 0).file.strokes) engine->paint(s);
+    run_trainer_window(engine, w, WindowHooks{});
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -65,10 +109,11 @@ int main(int argc, char** argv) {
     declare_flags(cli);
     try {
         if (!cli.parse(argc, argv)) return 0;
-        if (!cli.has("headless")) {
-            std::fprintf(stderr, "volpaint-trainer: the window is not built yet; use --headless\n");
-            return 2;
+        if (!cli.has("headless") && display_available()) {
+            run_window_mode(cli);
+            return 0;
         }
+        if (!cli.has("headless")) std::printf("no display: running headless\n");
         run_headless(headless_options(cli), nullptr);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "volpaint-trainer: %s\n", e.what());

@@ -80,10 +80,11 @@ std::array<std::uint8_t, 3> uncertainty_colour(float p) {
     return {to_byte(255 * u), to_byte(220 * u * u), to_byte(40 * u)};
 }
 
-RgbImage grey_slice(const Volume& volume, const PaintLayer* paint, int axis, std::int64_t index) {
+RgbImage grey_slice(const Volume& volume, const PaintLayer* paint, int axis, std::int64_t index,
+                    std::pair<float, float> range) {
     const auto [w, h] = slice_size(volume.dims(), axis);
     RgbImage img(static_cast<int>(w), static_cast<int>(h));
-    const auto [lo, hi] = volume.value_range();
+    const auto [lo, hi] = range;
     const float scale = hi > lo ? 255.0f / (hi - lo) : 0.0f;
     for (std::int64_t v = 0; v < h; ++v)
         for (std::int64_t u = 0; u < w; ++u) {

@@ -31,7 +31,9 @@ std::array<std::uint8_t, 3> uncertainty_colour(float p);
 
 // The grey slice, windowed to the volume's range, paint blended on top (material pink,
 // background blue).
-RgbImage grey_slice(const Volume& volume, const PaintLayer* paint, int axis, std::int64_t index);
+// `range` is the value window (lo, hi); pass the volume's value_range(), computed once.
+RgbImage grey_slice(const Volume& volume, const PaintLayer* paint, int axis, std::int64_t index,
+                    std::pair<float, float> range);
 // A probability slice (classify_slice layout) through the colour bar.
 RgbImage probability_slice(std::span<const float> probability, Dims dims, int axis,
                            bool uncertainty = false);

@@ -1,0 +1,43 @@
+#pragma once
+// One axis-aligned slicer of the trainer window: which slice, zoom and pan, the textures it shows
+// (grey + paint, classified), and the mapping from the mouse to a voxel.
+#include <array>
+#include <cstdint>
+#include <optional>
+
+#include <imgui.h>
+
+#include "trainer/gl_texture.h"
+
+namespace volpaint {
+
+class Engine;
+
+enum class ClassifiedView { SideBySide, Overlay, Uncertainty };
+
+struct SlicerView {
+    int axis = 2;
+    std::int64_t index = 0;
+    float zoom = 1.0f;
+    ImVec2 pan{0, 0};
+    bool paint_dirty = true;
+    bool classified_dirty = true;
+    GlTexture slice_texture, classified_texture;
+    ImVec2 image_min{0, 0}, image_max{0, 0};  // where the slice was drawn last frame
+    std::optional<ImVec2> last_dab;           // in voxel units, while a drag paints
+
+    // Slice extent in voxels (width, height).
+    std::array<std::int64_t, 2> extent(const Engine& engine) const;
+    // The voxel under a screen point, if it lies on the slice.
+    std::optional<std::array<std::int64_t, 3>> voxel_at(const Engine& engine, ImVec2 screen) const;
+    // In-plane (u, v) of a screen point in voxel units (may lie outside).
+    ImVec2 plane_at(const Engine& engine, ImVec2 screen) const;
+    std::array<std::int64_t, 3> voxel_of(ImVec2 plane) const;
+
+    void refresh_textures(const Engine& engine, std::size_t material, ClassifiedView view);
+    // Draws the slice (and, side by side, its classification) into a box; returns true if hovered.
+    bool draw(const Engine& engine, ImVec2 box, ClassifiedView view,
+              const std::array<std::int64_t, 3>& cursor);
+};
+
+}  // namespace volpaint
