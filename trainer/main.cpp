@@ -46,6 +46,7 @@ void declare_flags(volpaint::CommandLine& cli) {
     cli.option("exit-after", "S", "window (tests): quit after S seconds", "0");
     cli.option("screenshot", "PNG", "window (tests): screenshot written when quitting");
     cli.option("frame-log", "FILE", "window (tests): one line per frame with its milliseconds");
+    cli.flag("print-layout", "window (tests): print where each slicer draws its slice");
 }
 
 volpaint::HeadlessOptions headless_options(const volpaint::CommandLine& cli) {
@@ -86,6 +87,7 @@ void run_window_mode(const volpaint::CommandLine& cli) {
     w.volume_path = o.volume;
     if (cli.has("screenshot")) w.screenshot_path = cli.get("screenshot");
     if (cli.has("frame-log")) w.frame_log_path = cli.get("frame-log");
+    w.print_layout = cli.has("print-layout");
     if (std::sscanf(cli.get("size").c_str(), "%dx%d", &w.width, &w.height) != 2)
         throw std::invalid_argument("--size expects WxH, e.g. 1280x800");
     std::unique_ptr<Engine> engine;

@@ -89,6 +89,7 @@ struct UiState {
     bool unsaved = false;
     Clock::time_point last_save = Clock::now();
     char name_edit[64] = {};
+    std::array<ImVec2, 3> printed_layout{};
 };
 
 void mark_all(UiState& ui, bool paint, bool classified) {
@@ -317,6 +318,21 @@ void file_panel(std::unique_ptr<Engine>& engine, UiState& ui, const WindowOption
     if (!ui.message.empty()) ImGui::TextWrapped("%s", ui.message.c_str());
 }
 
+// For GUI tests driving the mouse: where each slicer drew its slice, in window pixels.
+void print_layout(UiState& ui, const Engine& engine) {
+    for (const auto& s : ui.slicers) {
+        ImVec2& printed = ui.printed_layout[s.axis];
+        if (printed.x == s.image_min.x && printed.y == s.image_min.y) continue;
+        printed = s.image_min;
+        const auto [w, h] = s.extent(engine);
+        std::printf("layout slicer %d slice %lld image %.1f %.1f %.1f %.1f voxels %lld %lld\n",
+                    s.axis, static_cast<long long>(s.index), s.image_min.x, s.image_min.y,
+                    s.image_max.x, s.image_max.y, static_cast<long long>(w),
+                    static_cast<long long>(h));
+        std::fflush(stdout);
+    }
+}
+
 void write_screenshot(const std::string& path, int w, int h) {
     std::vector<std::uint8_t> rgb(std::size_t(w) * h * 3), flipped(rgb.size());
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -391,6 +407,7 @@ void run_trainer_window(std::unique_ptr<Engine>& engine, const WindowOptions& op
         }
         ImGui::End();
         ImGui::PopStyleVar();
+        if (options.print_layout) print_layout(ui, *engine);
 
         ImGui::Render();
         int fw, fh;

@@ -19,6 +19,7 @@ struct WindowOptions {
     double exit_after_seconds = 0;
     std::string screenshot_path;
     std::string frame_log_path;
+    bool print_layout = false;  // print each slicer's image rectangle once it is known
 };
 
 struct WindowHooks {

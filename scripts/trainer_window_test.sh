@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# The trainer window as a person uses it: under Xvfb, paint with real mouse events (xdotool) on the
+# axial slicer, let it train, then check the session recorded the strokes in the expected voxels
+# and that the classified slice changed. Prints PASS or SKIP (when Xvfb or xdotool is missing).
+set -uo pipefail
+cd "$(dirname "$0")/.."
+name=trainer_window
+for tool in Xvfb xdotool python3; do
+  command -v "$tool" >/dev/null || { echo "SKIP $name: $tool is not installed"; exit 0; }
+done
+volume=/usr/share/mricron/templates/ch2.nii.gz
+[ -f "$volume" ] || { echo "SKIP $name: $volume missing (scripts/setup.sh installs mricron-data)"; exit 0; }
+out=${VOLPAINT_GUI_OUT:-build/gui-test}
+rm -rf "$out"; mkdir -p "$out"
+display=:$((90 + RANDOM % 400))
+Xvfb "$display" -screen 0 1280x800x24 -nolisten tcp >"$out/xvfb.log" 2>&1 &
+xvfb=$!
+trainer=
+cleanup() { [ -n "$trainer" ] && kill "$trainer" 2>/dev/null; kill "$xvfb" 2>/dev/null; wait 2>/dev/null; }
+trap cleanup EXIT
+sleep 1
+export DISPLAY=$display
+build/bin/volpaint-trainer --volume "$volume" --session "$out/session.vps" --exit-after 25 \
+  --screenshot "$out/trainer.png" --frame-log "$out/frames.txt" --print-layout --autosave-seconds 2 \
+  >"$out/trainer.log" 2>&1 &
+trainer=$!
+for _ in $(seq 100); do grep -q "layout slicer 2" "$out/trainer.log" && break; sleep 0.1; done
+layout=$(grep "layout slicer 2" "$out/trainer.log" | tail -1)
+[ -n "$layout" ] || { echo "FAIL $name: the window never drew its slicers"; cat "$out/trainer.log"; exit 1; }
+read -r _ _ _ _ slice _ x0 y0 x1 y1 _ w h <<<"$layout"
+read -r _ _ _ _ _ _ cx0 cy0 cx1 cy1 _ _ _ <<<"$layout"
+# Screen point of in-plane voxel (u, v): rows are drawn with the highest v on top.
+screen() { python3 -c "import sys; u,v=map(float,sys.argv[1:3]); x0,y0,x1,y1,w,h=map(float,sys.argv[3:]); print(int(x0+(u+0.5)/w*(x1-x0)), int(y1-(v+0.5)/h*(y1-y0)))" "$@" "$x0" "$y0" "$x1" "$y1" "$w" "$h"; }
+drag() {  # drag from voxel ($1,$2) to ($3,$4) with mouse button $5
+  read -r sx sy <<<"$(screen "$1" "$2")"; read -r ex ey <<<"$(screen "$3" "$4")"
+  xdotool mousemove "$sx" "$sy" sleep 0.2 mousedown "$5"
+  for t in 1 2 3 4 5 6 7 8; do
+    xdotool mousemove $((sx + (ex - sx) * t / 8)) $((sy + (ey - sy) * t / 8)) sleep 0.05
+  done
+  xdotool mouseup "$5" sleep 0.3
+}
+drag 80 100 100 120 1                  # material: inside the brain
+xdotool key bracketright bracketright  # bigger brush
+# "not material" is the second paint: pick it in the panel, then paint outside the head.
+xdotool mousemove 110 176 click 1 sleep 0.3
+drag 10 10 10 60 1
+drag 170 10 170 60 1
+wait "$trainer"; status=$?; trainer=
+[ $status -eq 0 ] || { echo "FAIL $name: trainer exited with $status"; tail -20 "$out/trainer.log"; exit 1; }
+# The classified pane is the right half of the slicer's row.
+box="[$(python3 -c "print(int(${x1}+20), int(${y0}), 1280, int(${y1}))" | tr ' ' ',')]"
+expect="{\"axis\": 2, \"slice\": $slice, \"material\": [[80, 100], [100, 120]], \"background\": [[10, 10], [10, 60], [170, 10]], \"classified_box\": $box}"
+if python3 tests/gui/check_trainer_window.py "$out/session.vps" "$out/trainer.png" "$expect"; then
+  sort -n "$out/frames.txt" | awk '{a[NR]=$1} END {printf "frames %d, median %.1f ms, max %.1f ms\n", NR, a[int(NR/2)+1], a[NR]}'
+  echo "PASS $name (screenshot: $out/trainer.png)"
+else
+  echo "FAIL $name"; exit 1
+fi
