@@ -1,0 +1,66 @@
+#pragma once
+// What a renderer must know besides the weights: which volume, which inputs, which materials.
+// Travels as JSON in SCENE frames; changes rarely (new volume, material added, spec changed).
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "common/feature_spec.h"
+#include "common/volume.h"
+
+namespace volpaint::protocol {
+
+struct VolumeIdentity {
+    Dims dims;
+    Spacing spacing;
+    int channels = 1;
+    std::string datatype = "float32";  // on disk, as common/volume.h names it
+    std::uint64_t hash = 0;            // common/volume_hash.h; JSON "xxh64:<16 hex>"
+
+    std::size_t voxel_bytes() const {  // float32 voxels as they travel in VOLUME_CHUNK
+        return std::size_t(dims.count()) * std::size_t(channels) * sizeof(float);
+    }
+    bool operator==(const VolumeIdentity&) const = default;
+};
+
+// Computes the hash: O(voxels), tens of milliseconds for 256^3.
+VolumeIdentity identify_volume(const Volume& volume);
+
+struct MaterialInfo {
+    std::uint32_t id = 0;
+    std::string name;
+    std::array<float, 3> colour{1, 1, 1};  // linear RGB in [0, 1]
+    float opacity = 1;
+    bool frozen = false;  // frozen: baked into a classified texture; live: evaluated in the shader
+    int hidden = 8;       // hidden units of its m-n-1 network (m comes from the spec)
+    bool operator==(const MaterialInfo&) const = default;
+};
+
+struct Scene {
+    std::uint64_t version = 0;  // the trainer's own count; bumped on every change
+    VolumeIdentity volume;
+    FeatureSpec spec;
+    std::vector<MaterialInfo> materials;
+    bool operator==(const Scene&) const = default;
+};
+
+// What differs between two scenes, so a renderer rebuilds only what it must.
+struct SceneChange {
+    bool volume = false;     // another volume: reload or fetch it
+    bool spec = false;       // other inputs: regenerate the shader
+    bool materials = false;  // added, removed, renamed, recoloured, frozen...
+    bool any() const { return volume || spec || materials; }
+};
+SceneChange compare_scenes(const Scene& before, const Scene& after);
+
+void to_json(nlohmann::json& j, const VolumeIdentity& v);
+void from_json(const nlohmann::json& j, VolumeIdentity& v);
+void to_json(nlohmann::json& j, const MaterialInfo& m);
+void from_json(const nlohmann::json& j, MaterialInfo& m);
+void to_json(nlohmann::json& j, const Scene& s);
+void from_json(const nlohmann::json& j, Scene& s);  // throws nlohmann or std::invalid_argument
+
+}  // namespace volpaint::protocol

@@ -1,0 +1,199 @@
+#include "protocol/server.h"
+
+#include <iostream>
+#include <mutex>
+#include <set>
+#include <stdexcept>
+#include <thread>
+
+#include <asio.hpp>
+
+#include "common/volume_hash.h"
+#include "protocol/messages.h"
+#include "protocol/server_session.h"
+#include "protocol/server_state.h"
+
+namespace volpaint::protocol {
+
+void ServerState::log(const std::string& line) const {
+    if (options.log)
+        options.log(line);
+    else
+        std::clog << line << '\n';
+}
+
+class Server::Impl {
+  public:
+    explicit Impl(ServerOptions options) : acceptor_(io_) {
+        state_.options = std::move(options);
+        listen();
+        accept_next();
+        thread_ = std::thread([this] { io_.run(); });
+    }
+
+    ~Impl() {
+        asio::post(io_, [this] {
+            asio::error_code ignored;
+            acceptor_.close(ignored);
+            retry_timer_.cancel();
+            const auto sessions = sessions_;  // stop() erases from sessions_
+            for (const auto& s : sessions) s->stop();
+            io_.stop();
+        });
+        thread_.join();
+    }
+
+    std::uint16_t port() const { return bound_.port; }
+    std::string listen_address() const { return bound_.to_string(); }
+    bool token_required() const { return !state_.options.token.empty(); }
+
+    std::uint64_t publish(std::vector<WeightSet> sets) {
+        std::set<std::uint32_t> ids;
+        for (const auto& s : sets) {
+            validate_for_wire(s);
+            if (!ids.insert(s.material_id).second)
+                throw std::invalid_argument("publish: material " + std::to_string(s.material_id) +
+                                            " appears twice");
+        }
+        std::lock_guard lock(publish_mutex_);  // orders concurrent publishers; never the network
+        const std::uint64_t generation = ++generation_;
+        auto frame = std::make_shared<const std::vector<std::uint8_t>>(
+            encode(WeightsMessage{generation, std::move(sets)}));
+        state_.weights.store(
+            std::make_shared<const WeightsSnapshot>(WeightsSnapshot{generation, std::move(frame)}));
+        wake_sessions();
+        return generation;
+    }
+
+    void set_scene(Scene scene) {
+        std::lock_guard lock(publish_mutex_);
+        auto frame = std::make_shared<const std::vector<std::uint8_t>>(encode(scene));
+        state_.scene.store(
+            std::make_shared<const SceneSnapshot>(SceneSnapshot{++scene_sequence_, frame}));
+        wake_sessions();
+    }
+
+    void set_volume(std::shared_ptr<const Volume> volume) {
+        std::shared_ptr<const VolumeSnapshot> snapshot;
+        if (volume) {
+            const std::uint64_t hash = volume_hash(*volume);
+            snapshot = std::make_shared<const VolumeSnapshot>(VolumeSnapshot{volume, hash});
+        }
+        state_.volume.store(snapshot);
+    }
+
+    std::uint64_t generation() const {
+        auto w = state_.weights.load();
+        return w ? w->generation : 0;
+    }
+
+    ServerStats stats() const {
+        const auto& c = state_.counters;
+        return {c.accepted.load(),         c.handshakes.load(),     c.clients.load(),
+                c.refused.load(),          c.write_timeouts.load(), c.weights_sent.load(),
+                c.volume_bytes_sent.load()};
+    }
+
+  private:
+    void listen() {
+        const HostPort& want = state_.options.listen;
+        try {
+            const auto address = asio::ip::make_address(want.host);
+            const asio::ip::tcp::endpoint endpoint(address, want.port);
+            acceptor_.open(endpoint.protocol());
+            acceptor_.set_option(asio::ip::tcp::acceptor::reuse_address(true));
+            acceptor_.bind(endpoint);
+            acceptor_.listen(asio::socket_base::max_listen_connections);
+            bound_ = {want.host, acceptor_.local_endpoint().port()};
+        } catch (const std::exception& e) {
+            throw std::runtime_error("protocol server: cannot listen on " + want.to_string() +
+                                     ": " + e.what());
+        }
+        state_.log("protocol server: listening on " + bound_.to_string() +
+                   (token_required() ? ", token required"
+                                     : ", no token required (anyone who reaches it may connect)"));
+    }
+
+    void accept_next() {
+        acceptor_.async_accept([this](const asio::error_code& ec, asio::ip::tcp::socket socket) {
+            if (ec == asio::error::operation_aborted) return;
+            if (ec) {  // e.g. out of file descriptors: wait rather than spin
+                state_.log("protocol server: accept failed: " + ec.message());
+                retry_timer_.expires_after(std::chrono::milliseconds(100));
+                retry_timer_.async_wait([this](const asio::error_code& e) {
+                    if (!e) accept_next();
+                });
+                return;
+            }
+            start_session(std::move(socket));
+            accept_next();
+        });
+    }
+
+    void start_session(asio::ip::tcp::socket socket) {
+        state_.counters.accepted++;
+        state_.counters.clients++;
+        const bool full = sessions_.size() >= state_.options.max_clients;
+        auto session = std::make_shared<ServerSession>(
+            std::move(socket), state_, [this](ServerSession* closed) {
+                state_.counters.clients--;
+                std::erase_if(sessions_, [closed](const auto& s) { return s.get() == closed; });
+            });
+        sessions_.insert(session);
+        if (full)
+            session->refuse(
+                ErrorCode::ServerFull,
+                "server already serves " + std::to_string(state_.options.max_clients) + " clients");
+        else
+            session->start();
+    }
+
+    // Coalesced: a burst of publishes wakes the server thread once.
+    void wake_sessions() {
+        if (wake_pending_.exchange(true)) return;
+        asio::post(io_, [this] {
+            wake_pending_ = false;
+            for (const auto& s : sessions_) s->pump();
+        });
+    }
+
+    asio::io_context io_;
+    asio::ip::tcp::acceptor acceptor_;
+    asio::steady_timer retry_timer_{io_};
+    ServerState state_;
+    HostPort bound_;
+    std::set<std::shared_ptr<ServerSession>> sessions_;  // server thread only
+    std::mutex publish_mutex_;
+    std::uint64_t generation_ = 0, scene_sequence_ = 0;
+    std::atomic<bool> wake_pending_{false};
+    std::thread thread_;
+};
+
+Server::Server(ServerOptions options) : impl_(std::make_unique<Impl>(std::move(options))) {}
+Server::~Server() = default;
+std::uint16_t Server::port() const {
+    return impl_->port();
+}
+std::string Server::listen_address() const {
+    return impl_->listen_address();
+}
+bool Server::token_required() const {
+    return impl_->token_required();
+}
+std::uint64_t Server::publish(std::vector<WeightSet> sets) {
+    return impl_->publish(std::move(sets));
+}
+void Server::set_scene(Scene scene) {
+    impl_->set_scene(std::move(scene));
+}
+void Server::set_volume(std::shared_ptr<const Volume> volume) {
+    impl_->set_volume(std::move(volume));
+}
+std::uint64_t Server::generation() const {
+    return impl_->generation();
+}
+ServerStats Server::stats() const {
+    return impl_->stats();
+}
+
+}  // namespace volpaint::protocol

@@ -1,0 +1,75 @@
+#pragma once
+// The trainer's side of the wire: one thread of its own serves any number of renderers.
+// publish(), set_scene() and set_volume() swap an immutable snapshot and wake the server thread;
+// they never wait for the network. Each client long-polls (GET_WEIGHTS with the generation it
+// holds), so a client is sent the newest generation when it next asks: nothing queues behind a
+// slow client, and it cannot delay anyone else.
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/volume.h"
+#include "common/weight_set.h"
+#include "protocol/endpoint.h"
+#include "protocol/scene.h"
+
+namespace volpaint::protocol {
+
+struct ServerOptions {
+    HostPort listen{"127.0.0.1", kDefaultPort};  // port 0: any free port (see Server::port())
+    std::string token;                           // empty: no token required
+    std::string name = "volpaint-trainer";
+    std::chrono::milliseconds handshake_timeout{5000};  // connect to HELLO
+    std::chrono::milliseconds idle_timeout{30000};      // silence from a client after HELLO
+    std::chrono::milliseconds write_timeout{5000};      // one frame not taken by the peer
+    std::chrono::milliseconds keepalive{1000};  // a held GET_WEIGHTS is answered NOT_MODIFIED
+    std::chrono::milliseconds linger{500};      // after a fatal ERROR: time for the peer to read it
+    std::size_t max_clients = 4096;
+    std::size_t volume_chunk_bytes = 1u << 20;  // capped at kMaxChunkBytes
+    // One line per event worth a log (start-up, refusals, drops); default: std::clog.
+    std::function<void(const std::string&)> log;
+};
+
+struct ServerStats {
+    std::uint64_t accepted = 0;        // TCP connections
+    std::uint64_t handshakes = 0;      // HELLOs accepted
+    std::uint64_t clients = 0;         // connections open now
+    std::uint64_t refused = 0;         // closed after a fatal ERROR (bad peer, timeout, full)
+    std::uint64_t write_timeouts = 0;  // dropped because they stopped reading
+    std::uint64_t weights_sent = 0;    // WEIGHTS frames
+    std::uint64_t volume_bytes_sent = 0;
+};
+
+class Server {
+  public:
+    // Binds and starts serving; logs where it listens and whether a token is required.
+    // Throws std::runtime_error naming the address when it cannot listen.
+    explicit Server(ServerOptions options);
+    ~Server();  // closes every connection and joins the server thread
+    Server(const Server&) = delete;
+    Server& operator=(const Server&) = delete;
+
+    std::uint16_t port() const;          // the bound port (useful with port 0)
+    std::string listen_address() const;  // "127.0.0.1:47800"
+    bool token_required() const;
+
+    // Thread-safe, non-blocking. Each call is one generation (1, 2, ...) carrying every
+    // material's newest WeightSet. Throws std::invalid_argument for a set the wire cannot carry
+    // (shape mismatch, NaN, duplicate material id); nothing is published then.
+    std::uint64_t publish(std::vector<WeightSet> sets);
+    void set_scene(Scene scene);  // sent to every client now and to each one on HELLO
+    // Served to VOLUME_REQUESTs naming its hash (computed here: O(voxels)); nullptr: none.
+    void set_volume(std::shared_ptr<const Volume> volume);
+
+    std::uint64_t generation() const;  // of the newest publish, 0 before the first
+    ServerStats stats() const;
+
+  private:
+    class Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace volpaint::protocol

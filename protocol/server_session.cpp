@@ -1,0 +1,322 @@
+#include "protocol/server_session.h"
+
+#include <algorithm>
+#include <cstring>
+
+#include "common/volume_hash.h"
+#include "protocol/token.h"
+
+namespace volpaint::protocol {
+
+namespace {
+
+std::string describe_peer(const asio::ip::tcp::socket& socket) {
+    asio::error_code ec;
+    const auto ep = socket.remote_endpoint(ec);
+    if (ec) return "unknown peer";
+    return HostPort{ep.address().to_string(), ep.port()}.to_string();
+}
+
+std::string ms(std::chrono::milliseconds d) {
+    return std::to_string(d.count()) + " ms";
+}
+
+}  // namespace
+
+ServerSession::ServerSession(asio::ip::tcp::socket socket, ServerState& state, OnClosed on_closed)
+    : socket_(std::move(socket)),
+      state_(state),
+      on_closed_(std::move(on_closed)),
+      peer_(describe_peer(socket_)),
+      deadline_(socket_.get_executor()),
+      write_timer_(socket_.get_executor()),
+      keepalive_timer_(socket_.get_executor()) {
+    asio::error_code ignored;
+    socket_.set_option(asio::ip::tcp::no_delay(true), ignored);  // small frames, low latency
+}
+
+void ServerSession::start() {
+    arm_deadline(state_.options.handshake_timeout, ErrorCode::HandshakeTimeout,
+                 "no HELLO within " + ms(state_.options.handshake_timeout));
+    read_more();
+}
+
+void ServerSession::refuse(ErrorCode code, const std::string& reason) {
+    read_more();  // drains whatever the peer sends while it reads the refusal
+    fail(code, reason);
+}
+
+void ServerSession::stop() {
+    close();
+}
+
+void ServerSession::arm_deadline(std::chrono::milliseconds after, ErrorCode code,
+                                 const std::string& reason) {
+    deadline_.expires_after(after);
+    deadline_.async_wait([self = shared_from_this(), code, reason](const asio::error_code& ec) {
+        if (ec || self->phase_ == Phase::Closed) return;
+        if (self->phase_ == Phase::Closing) return self->close();  // linger over
+        self->fail(code, reason);
+    });
+}
+
+void ServerSession::read_more() {
+    if (phase_ == Phase::Closed) return;
+    socket_.async_read_some(asio::buffer(read_buffer_),
+                            [self = shared_from_this()](const asio::error_code& ec, std::size_t n) {
+                                self->on_read(ec, n);
+                            });
+}
+
+void ServerSession::on_read(const asio::error_code& ec, std::size_t n) {
+    if (phase_ == Phase::Closed) return;
+    if (phase_ == Phase::Closing) {  // draining until the peer has read our ERROR
+        if (!ec) return read_more();
+        if (!writing_ && !error_frame_) close();  // else the write or the linger ends it
+        return;
+    }
+    if (ec == asio::error::eof && decoder_.mid_frame())
+        return fail(
+            ErrorCode::TruncatedFrame,
+            "connection ended " + std::to_string(decoder_.buffered()) + " bytes into a frame");
+    if (ec) return close();
+    try {
+        decoder_.feed(std::span(read_buffer_.data(), n));
+        while (phase_ != Phase::Closing && phase_ != Phase::Closed) {
+            auto frame = decoder_.next();
+            if (!frame) break;
+            handle(*frame);
+        }
+    } catch (const ProtocolError& e) {
+        fail(e.code(), e.what());
+    }
+    read_more();  // in Closing, drains: closing with unread input would reset the ERROR away
+}
+
+void ServerSession::handle(const Frame& frame) {
+    if (frame.version != kProtocolVersion)
+        return fail(ErrorCode::VersionMismatch,
+                    "peer speaks protocol version " + std::to_string(frame.version) +
+                        ", this server speaks version " + std::to_string(kProtocolVersion));
+    if (!is_known(static_cast<std::uint16_t>(frame.type)))
+        return fail(ErrorCode::UnknownType,
+                    "unknown message type " + std::to_string(static_cast<unsigned>(frame.type)));
+    if (phase_ == Phase::Handshake) {
+        if (frame.type != MessageType::Hello)
+            return fail(ErrorCode::ExpectedHello,
+                        "the first frame must be HELLO, got " + to_string(frame.type));
+        return handle_hello(frame);
+    }
+    arm_deadline(state_.options.idle_timeout, ErrorCode::IdleTimeout,
+                 "no request within " + ms(state_.options.idle_timeout));
+    switch (frame.type) {
+        case MessageType::GetWeights:
+            return handle_get_weights(decode_get_weights(frame));
+        case MessageType::VolumeRequest:
+            return handle_volume_request(decode_volume_request(frame));
+        case MessageType::Error: {
+            const auto e = decode_error(frame);
+            state_.log("protocol server: " + peer_ + " reported " + e.code + ": " + e.reason);
+            if (e.fatal) close();
+            return;
+        }
+        case MessageType::Hello:
+            return fail(ErrorCode::BadRequest, "a second HELLO");
+        default:
+            return fail(ErrorCode::BadRequest, to_string(frame.type) + " is a server message");
+    }
+}
+
+void ServerSession::handle_hello(const Frame& frame) {
+    const Hello hello = decode_hello(frame);
+    const std::string& expected = state_.options.token;
+    if (!expected.empty() && hello.token.empty())
+        return fail(ErrorCode::Unauthorized, "this server requires a token (--token)");
+    if (!expected.empty() && !tokens_equal(expected, hello.token))
+        return fail(ErrorCode::Unauthorized, "wrong token");
+    phase_ = Phase::Ready;
+    peer_ += " (" + hello.client + ")";
+    state_.counters.handshakes++;
+    welcome_or_notice_ = encode(Welcome{state_.options.name, !expected.empty()});
+    arm_deadline(state_.options.idle_timeout, ErrorCode::IdleTimeout,
+                 "no request within " + ms(state_.options.idle_timeout));
+    pump();
+}
+
+void ServerSession::handle_get_weights(std::uint64_t held) {
+    held_generation_ = held;
+    keepalive_due_ = false;
+    keepalive_timer_.expires_after(state_.options.keepalive);
+    keepalive_timer_.async_wait([self = shared_from_this()](const asio::error_code& ec) {
+        if (ec || !self->held_generation_) return;
+        self->keepalive_due_ = true;
+        self->pump();
+    });
+    pump();
+}
+
+void ServerSession::handle_volume_request(const VolumeRequest& request) {
+    auto volume = state_.volume.load();
+    if (!volume) return notice(ErrorCode::VolumeUnavailable, "this server holds no volume");
+    if (volume->hash != request.hash)
+        return notice(ErrorCode::VolumeUnavailable,
+                      "this server holds volume " + format_volume_hash(volume->hash) + ", not " +
+                          format_volume_hash(request.hash));
+    if (request.offset > volume->bytes())
+        return fail(ErrorCode::BadRequest,
+                    "VOLUME_REQUEST offset " + std::to_string(request.offset) +
+                        " is past the end of " + std::to_string(volume->bytes()) + " bytes");
+    const std::uint64_t left = volume->bytes() - request.offset;
+    const std::uint64_t end =
+        request.offset + (request.length == 0 ? left : std::min(left, request.length));
+    cursor_ = VolumeCursor{volume, request.offset, end};
+    if (end == request.offset) cursor_.reset();  // nothing wanted: cancels a running fetch
+    pump();
+}
+
+void ServerSession::fail(ErrorCode code, const std::string& reason) {
+    if (phase_ == Phase::Closing || phase_ == Phase::Closed) return;
+    state_.log("protocol server: refusing " + peer_ + ": " + to_string(code) + ": " + reason);
+    state_.counters.refused++;
+    phase_ = Phase::Closing;
+    error_frame_ = encode(ErrorMessage{to_string(code), reason, true});
+    cursor_.reset();
+    held_generation_.reset();
+    keepalive_timer_.cancel();
+    deadline_.cancel();
+    pump();
+}
+
+void ServerSession::notice(ErrorCode code, const std::string& reason) {
+    welcome_or_notice_ = encode(ErrorMessage{to_string(code), reason, false});
+    pump();
+}
+
+void ServerSession::pump() {
+    if (writing_ || phase_ == Phase::Closed) return;
+    write_next();
+}
+
+bool ServerSession::write_next() {
+    if (error_frame_) {
+        close_after_write_ = true;
+        write_owned(std::move(*error_frame_));
+        error_frame_.reset();
+        return true;
+    }
+    if (phase_ != Phase::Ready) return false;
+    if (welcome_or_notice_) {
+        write_owned(std::move(*welcome_or_notice_));
+        welcome_or_notice_.reset();
+        return true;
+    }
+    if (auto scene = state_.scene.load(); scene && scene->sequence != scene_sent_) {
+        scene_sent_ = scene->sequence;
+        write_shared(scene->frame);
+        return true;
+    }
+    if (write_weights_if_due()) return true;
+    if (cursor_) {
+        write_chunk();
+        return true;
+    }
+    return false;
+}
+
+bool ServerSession::write_weights_if_due() {
+    if (!held_generation_) return false;
+    auto weights = state_.weights.load();
+    // Not ">": a client that reconnects to a restarted server may hold a larger generation.
+    if (weights && weights->generation != *held_generation_) {
+        held_generation_.reset();
+        keepalive_timer_.cancel();
+        state_.counters.weights_sent++;
+        write_shared(weights->frame);
+        return true;
+    }
+    if (keepalive_due_) {
+        held_generation_.reset();
+        keepalive_due_ = false;
+        write_owned(encode_not_modified(weights ? weights->generation : 0));
+        return true;
+    }
+    return false;
+}
+
+void ServerSession::write_chunk() {
+    VolumeCursor& c = *cursor_;
+    const std::uint64_t chunk_cap =
+        std::clamp<std::uint64_t>(state_.options.volume_chunk_bytes, 1, kMaxChunkBytes);
+    const std::uint64_t n = std::min(chunk_cap, c.end - c.offset);
+    const VolumeChunk chunk{c.volume->hash, c.offset, c.volume->bytes(),
+                            std::span(c.volume->data() + c.offset, n)};
+    const auto header = encode_header(MessageType::VolumeChunk, kVolumeChunkHeaderBytes + n,
+                                      volume_chunk_crc(chunk));
+    const auto fields = encode_chunk_fields(chunk);
+    std::memcpy(chunk_head_.data(), header.data(), kHeaderBytes);
+    std::memcpy(chunk_head_.data() + kHeaderBytes, fields.data(), fields.size());
+    out_volume_ = c.volume;
+    state_.counters.volume_bytes_sent += n;
+    c.offset += n;
+    if (c.offset == c.end) cursor_.reset();
+    const std::array<asio::const_buffer, 2> buffers{asio::buffer(chunk_head_),
+                                                    asio::buffer(chunk.bytes.data(), n)};
+    start_write(buffers);
+}
+
+void ServerSession::write_owned(std::vector<std::uint8_t> frame) {
+    out_owned_ = std::move(frame);
+    start_write(asio::buffer(out_owned_));
+}
+
+void ServerSession::write_shared(SharedBytes frame) {
+    out_shared_ = std::move(frame);
+    start_write(asio::buffer(*out_shared_));
+}
+
+template <typename Buffers>
+void ServerSession::start_write(const Buffers& buffers) {
+    writing_ = true;
+    write_timer_.expires_after(state_.options.write_timeout);
+    write_timer_.async_wait([self = shared_from_this()](const asio::error_code& ec) {
+        if (ec || !self->writing_ || self->phase_ == Phase::Closed) return;
+        self->state_.counters.write_timeouts++;
+        self->state_.log("protocol server: dropping " + self->peer_ + ": it took no data for " +
+                         ms(self->state_.options.write_timeout));
+        self->close();
+    });
+    asio::async_write(socket_, buffers,
+                      [self = shared_from_this()](const asio::error_code& ec, std::size_t) {
+                          self->on_written(ec);
+                      });
+}
+
+void ServerSession::on_written(const asio::error_code& ec) {
+    writing_ = false;
+    write_timer_.cancel();
+    out_shared_.reset();
+    out_volume_.reset();
+    if (phase_ == Phase::Closed) return;
+    if (ec) return close();
+    if (close_after_write_) {
+        // FIN after the ERROR, then wait (draining reads) so the peer can read it before a reset.
+        asio::error_code ignored;
+        socket_.shutdown(asio::ip::tcp::socket::shutdown_send, ignored);
+        arm_deadline(state_.options.linger, ErrorCode::Remote, "");
+        return;
+    }
+    pump();
+}
+
+void ServerSession::close() {
+    if (phase_ == Phase::Closed) return;
+    phase_ = Phase::Closed;
+    asio::error_code ignored;
+    deadline_.cancel();
+    write_timer_.cancel();
+    keepalive_timer_.cancel();
+    socket_.close(ignored);
+    if (on_closed_) on_closed_(this);
+}
+
+}  // namespace volpaint::protocol
