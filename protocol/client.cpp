@@ -65,6 +65,7 @@ class Client::Impl : public std::enable_shared_from_this<Impl> {
         if (!scene_ || scene_->volume.dims.count() <= 0) return;
         const bool held =
             fetch_.progress().state == FetchState::Done && fetch_.identity() == scene_->volume;
+        want_volume_ = true;  // from now on, follow the scene's volume
         if (held || (fetch_.active() && fetch_.identity() == scene_->volume)) return;
         fetch_.start(scene_->volume);
         if (welcomed_) request_volume();
@@ -138,10 +139,9 @@ class Client::Impl : public std::enable_shared_from_this<Impl> {
 
     void on_read(const asio::error_code& ec, std::size_t n) {
         if (ec) {
-            const bool mid = decoder_.mid_frame();
-            return lose(ec == asio::error::eof ? (mid ? "connection closed in the middle of a frame"
-                                                      : "connection closed by the server")
-                                               : "connection lost: " + ec.message());
+            const std::string where = decoder_.mid_frame() ? " in the middle of a frame" : "";
+            return lose(ec == asio::error::eof ? "connection closed by the server" + where
+                                               : "connection lost" + where + ": " + ec.message());
         }
         counters_.bytes_received += n;
         const auto epoch = epoch_;
@@ -206,13 +206,12 @@ class Client::Impl : public std::enable_shared_from_this<Impl> {
             pending.materials |= change.materials;
         }
         scene_ = std::move(scene);
-        if (fetch_.active()) {
-            if (!(fetch_.identity() == scene_->volume)) {
-                fetch_.start(scene_->volume);  // another volume now: what we hold is not it
-                volume_requested_ = false;
-            }
-            if (!volume_requested_) request_volume();
+        if (!want_volume_ || scene_->volume.dims.count() <= 0) return;
+        if (!(fetch_.identity() == scene_->volume)) {
+            fetch_.start(scene_->volume);  // another volume now: what we hold is not it
+            volume_requested_ = false;
         }
+        if (fetch_.active() && !volume_requested_) request_volume();
     }
 
     void on_weights(WeightsMessage m) {
@@ -299,6 +298,7 @@ class Client::Impl : public std::enable_shared_from_this<Impl> {
     std::mt19937 jitter_;
     std::uint64_t epoch_ = 0;
     bool welcomed_ = false;
+    bool want_volume_ = false;
     bool volume_requested_ = false;
     FrameDecoder decoder_{kMaxPayloadBytes};
     std::unique_ptr<std::array<std::uint8_t, 65536>> read_buffer_;

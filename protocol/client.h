@@ -84,7 +84,8 @@ class Client {
     std::optional<SceneChange> take_scene_change();
 
     // Fetches scene()->volume from the server (no-op without a scene or when it is already
-    // held). Resumes by itself after a reconnect; restarts if the scene names another volume.
+    // held). Resumes by itself after a reconnect; from then on it follows the scene: a SCENE
+    // naming another volume starts fetching that one.
     void fetch_volume();
     const FetchProgress& volume_progress() const;
     std::shared_ptr<const Volume> fetched_volume() const;  // once Done and hash-checked

@@ -184,10 +184,10 @@ TEST_F(ProtocolBadPeer, UnknownMessageType) {
 TEST_F(ProtocolBadPeer, WrongProtocolVersionGetsAClearError) {
     RawPeer peer(server_->port());
     const std::string json = R"({"client":"future"})";
-    peer.send(encode_frame(MessageType::Hello,
-                           std::span(reinterpret_cast<const std::uint8_t*>(json.data()),
-                                     json.size()),
-                           kProtocolVersion + 1));
+    peer.send(
+        encode_frame(MessageType::Hello,
+                     std::span(reinterpret_cast<const std::uint8_t*>(json.data()), json.size()),
+                     kProtocolVersion + 1));
     auto error = peer.read_frame_of(MessageType::Error);
     ASSERT_TRUE(error);
     const auto e = decode_error(*error);
@@ -263,9 +263,8 @@ TEST_F(ProtocolBadPeer, MissingOrWrongToken) {
     EXPECT_TRUE(peer.read_frame_of(MessageType::Hello));
     // A Client with the wrong token reports why and keeps trying (with back-off).
     Client wrong(fast_client_options(server_->port(), "nope"));
-    EXPECT_TRUE(poll_until(wrong, [&] {
-        return wrong.last_error().find("unauthorized") != std::string::npos;
-    }));
+    EXPECT_TRUE(poll_until(
+        wrong, [&] { return wrong.last_error().find("unauthorized") != std::string::npos; }));
     EXPECT_EQ(wrong.state(), ClientState::Reconnecting);
 }
 
