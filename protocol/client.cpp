@@ -130,8 +130,7 @@ class Client::Impl : public std::enable_shared_from_this<Impl> {
     }
 
     void read_more() {
-        if (!read_buffer_) read_buffer_ = std::make_unique<std::array<std::uint8_t, 65536>>();
-        socket_.async_read_some(asio::buffer(*read_buffer_),
+        socket_.async_read_some(asio::buffer(read_buffer_),
                                 guarded([](Impl& self, const asio::error_code& ec, std::size_t n) {
                                     self.on_read(ec, n);
                                 }));
@@ -146,7 +145,10 @@ class Client::Impl : public std::enable_shared_from_this<Impl> {
         counters_.bytes_received += n;
         const auto epoch = epoch_;
         try {
-            decoder_.feed(std::span(read_buffer_->data(), n));
+            decoder_.feed(std::span(read_buffer_.data(), n));
+            // Weights frames are small; grow only for a stream that fills the buffer (volume).
+            if (n == read_buffer_.size() && n < kLargeReadBytes)
+                read_buffer_.resize(kLargeReadBytes);
             while (epoch == epoch_) {
                 auto frame = decoder_.next();
                 if (!frame) break;
@@ -301,7 +303,8 @@ class Client::Impl : public std::enable_shared_from_this<Impl> {
     bool want_volume_ = false;
     bool volume_requested_ = false;
     FrameDecoder decoder_{kMaxPayloadBytes};
-    std::unique_ptr<std::array<std::uint8_t, 65536>> read_buffer_;
+    static constexpr std::size_t kLargeReadBytes = 256u << 10;
+    std::vector<std::uint8_t> read_buffer_ = std::vector<std::uint8_t>(4096);
     std::deque<std::vector<std::uint8_t>> outgoing_;  // HELLO, GET_WEIGHTS, VOLUME_REQUEST only
     bool writing_ = false;
     Clock::time_point last_heard_ = Clock::now();

@@ -1,0 +1,133 @@
+// volpaint-probe HOST:PORT [--token T] [--timeout SECONDS] [--fetch-volume] [--name NAME]
+// Connects like a renderer and prints the scene JSON and the newest weights; for checking that a
+// trainer is reachable from another machine. Exit status: 0 with scene and weights, 1 when it
+// gave up (the reason is printed), 2 for bad arguments.
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "common/volume_hash.h"
+#include "protocol/client.h"
+
+namespace {
+
+using namespace volpaint;
+using namespace volpaint::protocol;
+
+struct ProbeArgs {
+    ClientOptions client;
+    double timeout_s = 5;
+    bool fetch_volume = false;
+};
+
+[[noreturn]] void usage(const std::string& why) {
+    std::cerr << "volpaint-probe: " << why << "\n"
+              << "usage: volpaint-probe HOST:PORT [--token T] [--timeout SECONDS] "
+                 "[--fetch-volume] [--name NAME]\n";
+    std::exit(2);
+}
+
+ProbeArgs parse(int argc, char** argv) {
+    ProbeArgs a;
+    a.client.name = "volpaint-probe";
+    bool have_address = false;
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        const auto value = [&]() -> std::string {
+            if (i + 1 >= argc) usage(arg + " needs a value");
+            return argv[++i];
+        };
+        if (arg == "--token")
+            a.client.token = value();
+        else if (arg == "--timeout")
+            a.timeout_s = std::stod(value());
+        else if (arg == "--name")
+            a.client.name = value();
+        else if (arg == "--fetch-volume")
+            a.fetch_volume = true;
+        else if (arg == "-h" || arg == "--help")
+            usage("help");
+        else if (!have_address) {
+            try {
+                a.client.server = parse_host_port(arg);
+            } catch (const std::invalid_argument& e) {
+                usage(e.what());
+            }
+            have_address = true;
+        } else
+            usage("unexpected argument '" + arg + "'");
+    }
+    if (!have_address) usage("no HOST:PORT");
+    return a;
+}
+
+nlohmann::json weights_json(const WeightSet& w) {
+    return {{"material_id", w.material_id},
+            {"version", w.version},
+            {"shape", {w.inputs, w.hidden, 1}},
+            {"w1", w.w1},
+            {"b1", w.b1},
+            {"w2", w.w2},
+            {"b2", w.b2}};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const ProbeArgs args = parse(argc, argv);
+    Client client(args.client);
+    const auto deadline =
+        std::chrono::steady_clock::now() + std::chrono::duration<double>(args.timeout_s);
+    ClientState shown = client.state();
+    std::cerr << "probe: " << to_string(shown) << " to " << args.client.server.to_string() << "\n";
+    bool asked_volume = false;
+    while (std::chrono::steady_clock::now() < deadline) {
+        client.poll();
+        if (client.state() != shown) {
+            shown = client.state();
+            std::cerr << "probe: " << to_string(shown)
+                      << (client.last_error().empty() ? "" : " (" + client.last_error() + ")")
+                      << "\n";
+        }
+        if (args.fetch_volume && client.scene() && !asked_volume) {
+            client.fetch_volume();
+            asked_volume = true;
+        }
+        const bool volume_settled =
+            !args.fetch_volume ||
+            (asked_volume && client.volume_progress().state != FetchState::Fetching);
+        if (client.scene() && !client.weights().empty() && volume_settled) break;
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    if (!client.scene() || client.weights().empty()) {
+        std::cerr << "probe: gave up after " << args.timeout_s << " s: "
+                  << (client.last_error().empty()
+                          ? std::string(client.scene() ? "no weights published yet"
+                                                       : "no scene received")
+                          : client.last_error())
+                  << "\n";
+        if (client.scene()) std::cout << nlohmann::json(*client.scene()).dump(2) << "\n";
+        return 1;
+    }
+    nlohmann::json out{{"server", client.server_name()},
+                       {"scene", *client.scene()},
+                       {"weights_generation", client.weights_generation()},
+                       {"materials_with_weights", client.weights().size()}};
+    if (args.fetch_volume) {
+        const auto& p = client.volume_progress();
+        out["volume_fetch"] = {{"state", to_string(p.state)},
+                               {"received", p.received},
+                               {"total", p.total},
+                               {"error", p.error}};
+        if (auto v = client.fetched_volume())
+            out["volume_fetch"]["hash"] = format_volume_hash(volume_hash(*v));
+    }
+    std::cout << out.dump(2) << "\n";
+    // One compact line per material: readable next to the scene, easy to diff between machines.
+    for (const auto& w : client.weights()) std::cout << weights_json(w).dump() << "\n";
+    return args.fetch_volume && client.volume_progress().state != FetchState::Done ? 1 : 0;
+}

@@ -1,0 +1,266 @@
+// Protocol figures on loopback: publish-to-poll latency (1 and 64 clients), WEIGHTS frame size,
+// how many clients one server takes, and volume fetch throughput.
+// Prints `figure NAME VALUE UNIT` lines (scripts/bench_protocol.sh passes them on).
+//
+// Usage: volpaint-bench-protocol [--publishes N] [--max-clients N] [--fetches N]
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <asio.hpp>
+
+#include "protocol/client.h"
+#include "protocol/messages.h"
+#include "protocol/server.h"
+
+namespace {
+
+using namespace volpaint;
+using namespace volpaint::protocol;
+using Clock = std::chrono::steady_clock;
+using namespace std::chrono_literals;
+
+struct Args {
+    int publishes = 10000;
+    int max_clients = 16384;
+    int fetches = 5;
+};
+
+Args parse_args(int argc, char** argv) {
+    Args a;
+    for (int i = 1; i + 1 < argc; i += 2) {
+        const std::string k = argv[i];
+        const int v = std::stoi(argv[i + 1]);
+        if (k == "--publishes")
+            a.publishes = v;
+        else if (k == "--max-clients")
+            a.max_clients = v;
+        else if (k == "--fetches")
+            a.fetches = v;
+    }
+    return a;
+}
+
+WeightSet network(int inputs, int hidden, std::uint64_t version) {
+    WeightSet w;
+    w.material_id = 1;
+    w.version = version;
+    w.inputs = inputs;
+    w.hidden = hidden;
+    w.w1.assign(std::size_t(inputs) * hidden, 0.25f);
+    w.b1.assign(hidden, 0.5f);
+    w.w2.assign(hidden, -0.5f);
+    w.b2 = float(version);
+    return w;
+}
+
+ServerOptions quiet_server() {
+    ServerOptions o;
+    o.listen = {"127.0.0.1", 0};
+    o.max_clients = 1u << 20;
+    o.log = [](const std::string&) {};
+    return o;
+}
+
+ClientOptions client_for(const Server& server) {
+    ClientOptions o;
+    o.server = {"127.0.0.1", server.port()};
+    return o;
+}
+
+template <typename Done>
+bool spin_until(std::vector<Client*>& clients, Done done, std::chrono::milliseconds timeout) {
+    const auto until = Clock::now() + timeout;
+    while (Clock::now() < until) {
+        for (Client* c : clients) c->poll();
+        if (done()) return true;
+        std::this_thread::yield();  // the server thread may need this core
+    }
+    return false;
+}
+
+double percentile(std::vector<double> v, double p) {
+    if (v.empty()) return 0;
+    std::sort(v.begin(), v.end());
+    return v[std::min(v.size() - 1, std::size_t(p * double(v.size())))];
+}
+
+// Each publish, then every client polled in turn (as each renderer would in its frame loop)
+// until all hold it; a client's sample is the time from publish() to the poll that saw it.
+// With shared_io the clients share one io_context, so one poll reads every socket that is ready
+// (as 64 renderers on 64 machines would, in parallel); without it each polls its own in turn.
+void bench_latency(int client_count, int publishes, bool shared_io, const char* figure) {
+    Server server(quiet_server());
+    asio::io_context io(1);
+    std::vector<std::unique_ptr<Client>> owned;
+    std::vector<Client*> clients;
+    for (int i = 0; i < client_count; ++i) {
+        owned.push_back(shared_io ? std::make_unique<Client>(io, client_for(server))
+                                  : std::make_unique<Client>(client_for(server)));
+        clients.push_back(owned.back().get());
+    }
+    spin_until(
+        clients,
+        [&] {
+            return std::all_of(clients.begin(), clients.end(),
+                               [](Client* c) { return c->state() == ClientState::Connected; });
+        },
+        10s);
+    std::vector<double> samples;
+    samples.reserve(std::size_t(client_count) * publishes);
+    int timeouts = 0;
+    for (int i = 1; i <= publishes; ++i) {
+        const auto t0 = Clock::now();
+        const std::uint64_t gen = server.publish({network(11, 8, std::uint64_t(i))});
+        std::vector<bool> seen(clients.size(), false);
+        std::size_t left = clients.size();
+        while (left > 0 && Clock::now() - t0 < 1s) {
+            for (std::size_t c = 0; c < clients.size(); ++c) {
+                if (seen[c]) continue;
+                clients[c]->poll();
+                if (clients[c]->weights_generation() == gen) {
+                    seen[c] = true;
+                    --left;
+                    samples.push_back(
+                        std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+                }
+            }
+            std::this_thread::yield();
+        }
+        timeouts += int(left);
+    }
+    std::printf(
+        "latency %d client(s) %s, %d publishes: median %.3f ms, p99 %.3f ms, "
+        "max %.3f ms, %d missed (1 s)\n",
+        client_count, shared_io ? "sharing one io_context" : "each with its own io_context",
+        publishes, percentile(samples, 0.5), percentile(samples, 0.99), percentile(samples, 1.0),
+        timeouts);
+    if (figure) std::printf("figure %s %.3f ms\n", figure, percentile(samples, 0.99));
+}
+
+// Raises the descriptor limit as far as allowed; each in-process client costs two descriptors
+// (its socket and the server's), all clients sharing one io_context.
+int client_capacity(int wanted) {
+    rlimit limit{};
+    getrlimit(RLIMIT_NOFILE, &limit);
+    limit.rlim_cur = limit.rlim_max;
+    setrlimit(RLIMIT_NOFILE, &limit);
+    getrlimit(RLIMIT_NOFILE, &limit);
+    const int by_fds = int(std::min<rlim_t>(limit.rlim_cur, 1 << 22) - 64) / 2;
+    std::printf("descriptor limit %llu: room for %d in-process clients\n",
+                static_cast<unsigned long long>(limit.rlim_cur), by_fds);
+    return std::min(wanted, by_fds);
+}
+
+void bench_max_clients(int wanted) {
+    const int cap = client_capacity(wanted);
+    Server server(quiet_server());
+    server.publish({network(11, 8, 1)});
+    asio::io_context io(1);
+    std::vector<std::unique_ptr<Client>> clients;
+    const auto t0 = Clock::now();
+    int connected = 0;
+    std::string stop = "bench cap (" + std::to_string(cap) + ")";
+    while (int(clients.size()) < cap) {
+        const int batch = std::min(256, cap - int(clients.size()));
+        for (int i = 0; i < batch; ++i)
+            clients.push_back(std::make_unique<Client>(io, client_for(server)));
+        std::vector<Client*> all;
+        for (auto& c : clients) all.push_back(c.get());
+        const bool ok = spin_until(
+            all,
+            [&] {
+                return std::all_of(all.begin(), all.end(),
+                                   [](Client* c) { return c->weights_generation() == 1; });
+            },
+            10s);
+        connected = int(std::count_if(all.begin(), all.end(),
+                                      [](Client* c) { return c->weights_generation() == 1; }));
+        if (!ok) {
+            for (Client* c : all)
+                if (c->weights_generation() != 1) {
+                    stop = "a client failed: " + c->last_error();
+                    break;
+                }
+            break;
+        }
+    }
+    // All of them still served: one more publish reaches every client.
+    std::vector<Client*> all;
+    for (auto& c : clients) all.push_back(c.get());
+    const auto tp = Clock::now();
+    server.publish({network(11, 8, 2)});
+    spin_until(
+        all,
+        [&] {
+            return std::all_of(all.begin(), all.end(),
+                               [](Client* c) { return c->weights_generation() == 2; });
+        },
+        20s);
+    const int reached = int(std::count_if(all.begin(), all.end(),
+                                          [](Client* c) { return c->weights_generation() == 2; }));
+    std::printf(
+        "clients: %d connected and served in %.1f s; stopped by %s; one publish reached "
+        "%d of them in %.1f ms; server reports %llu open\n",
+        connected, std::chrono::duration<double>(tp - t0).count(), stop.c_str(), reached,
+        std::chrono::duration<double, std::milli>(Clock::now() - tp).count(),
+        static_cast<unsigned long long>(server.stats().clients));
+    std::printf("figure max_clients %d clients\n", std::min(connected, reached));
+}
+
+void bench_volume_fetch(int fetches) {
+    auto volume = std::make_shared<Volume>(Dims{181, 217, 181}, 1);
+    for (std::size_t i = 0; i < volume->data().size(); ++i) volume->data()[i] = float(i % 251);
+    Server server(quiet_server());
+    Scene scene;
+    scene.volume = identify_volume(*volume);
+    scene.materials = {{1, "brain", {1, 1, 1}, 1, false, 8}};
+    server.set_scene(scene);
+    server.set_volume(volume);
+    std::vector<double> rates;
+    for (int i = 0; i < fetches; ++i) {
+        Client client(client_for(server));
+        std::vector<Client*> one{&client};
+        spin_until(
+            one, [&] { return client.scene().has_value(); }, 5s);
+        const auto t0 = Clock::now();
+        client.fetch_volume();
+        spin_until(
+            one, [&] { return client.volume_progress().state != FetchState::Fetching; }, 60s);
+        const double s = std::chrono::duration<double>(Clock::now() - t0).count();
+        if (client.volume_progress().state != FetchState::Done) {
+            std::printf("volume fetch failed: %s\n", client.volume_progress().error.c_str());
+            continue;
+        }
+        rates.push_back(double(scene.volume.voxel_bytes()) / 1e6 / s);
+    }
+    std::printf(
+        "volume fetch 181x217x181 float32 (%.1f MB), hash-checked, %d runs: median "
+        "%.0f MB/s\n",
+        double(scene.volume.voxel_bytes()) / 1e6, fetches, percentile(rates, 0.5));
+    std::printf("figure volume_fetch_mb_per_s %.0f MB/s\n", percentile(rates, 0.5));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const Args args = parse_args(argc, argv);
+    const auto frame = encode(WeightsMessage{1, {network(11, 8, 1)}});
+    const auto rgb = encode(WeightsMessage{1, {network(42, 8, 1)}});
+    std::printf("WEIGHTS frame, header included: 11-8-1 %zu bytes, 42-8-1 %zu bytes\n",
+                frame.size(), rgb.size());
+    std::printf("figure weights_frame_bytes_11x8 %zu bytes\n", frame.size());
+    bench_latency(1, args.publishes, false, "publish_to_poll_p99_ms");
+    bench_latency(64, args.publishes, false, "publish_to_poll_p99_ms_64_clients");
+    bench_latency(64, args.publishes / 4, true, nullptr);
+    bench_volume_fetch(args.fetches);
+    bench_max_clients(args.max_clients);
+    return 0;
+}
