@@ -157,6 +157,8 @@ class Client::Impl : public std::enable_shared_from_this<Impl> {
             }
         } catch (const ProtocolError& e) {
             return lose(std::string("protocol error: ") + to_string(e.code()) + ": " + e.what());
+        } catch (const std::exception& e) {  // e.g. no memory for a volume: never out of poll()
+            return lose(std::string("cannot take the server's data: ") + e.what());
         }
         if (epoch == epoch_) read_more();
     }

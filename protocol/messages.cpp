@@ -18,7 +18,8 @@ void expect_type(const Frame& f, MessageType type) {
 }
 
 std::vector<std::uint8_t> json_frame(MessageType type, const nlohmann::json& j) {
-    const std::string text = j.dump();
+    // Replace, not throw, on invalid UTF-8: a reason may quote a bad peer's bytes.
+    const std::string text = j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
     return encode_frame(type,
                         std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
 }

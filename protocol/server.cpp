@@ -5,6 +5,7 @@
 #include <set>
 #include <stdexcept>
 #include <thread>
+#include <unordered_map>
 
 #include <asio.hpp>
 
@@ -28,7 +29,7 @@ class Server::Impl {
         state_.options = std::move(options);
         listen();
         accept_next();
-        thread_ = std::thread([this] { io_.run(); });
+        thread_ = std::thread([this] { run(); });
     }
 
     ~Impl() {
@@ -37,7 +38,7 @@ class Server::Impl {
             acceptor_.close(ignored);
             retry_timer_.cancel();
             const auto sessions = sessions_;  // stop() erases from sessions_
-            for (const auto& s : sessions) s->stop();
+            for (const auto& [raw, s] : sessions) s->stop();
             io_.stop();
         });
         thread_.join();
@@ -95,6 +96,19 @@ class Server::Impl {
     }
 
   private:
+    // A handler that throws is a bug, but it must not take the trainer down with it.
+    void run() {
+        for (;;) {
+            try {
+                io_.run();
+                return;
+            } catch (const std::exception& e) {
+                state_.log(std::string("protocol server: internal error (continuing): ") +
+                           e.what());
+            }
+        }
+    }
+
     void listen() {
         const HostPort& want = state_.options.listen;
         try {
@@ -134,12 +148,12 @@ class Server::Impl {
         state_.counters.accepted++;
         state_.counters.clients++;
         const bool full = sessions_.size() >= state_.options.max_clients;
-        auto session = std::make_shared<ServerSession>(
-            std::move(socket), state_, [this](ServerSession* closed) {
-                state_.counters.clients--;
-                std::erase_if(sessions_, [closed](const auto& s) { return s.get() == closed; });
-            });
-        sessions_.insert(session);
+        auto session = std::make_shared<ServerSession>(std::move(socket), state_,
+                                                       [this](ServerSession* closed) {
+                                                           state_.counters.clients--;
+                                                           sessions_.erase(closed);
+                                                       });
+        sessions_.emplace(session.get(), session);
         if (full)
             session->refuse(
                 ErrorCode::ServerFull,
@@ -153,7 +167,7 @@ class Server::Impl {
         if (wake_pending_.exchange(true)) return;
         asio::post(io_, [this] {
             wake_pending_ = false;
-            for (const auto& s : sessions_) s->pump();
+            for (const auto& [raw, s] : sessions_) s->pump();
         });
     }
 
@@ -162,7 +176,7 @@ class Server::Impl {
     asio::steady_timer retry_timer_{io_};
     ServerState state_;
     HostPort bound_;
-    std::set<std::shared_ptr<ServerSession>> sessions_;  // server thread only
+    std::unordered_map<ServerSession*, std::shared_ptr<ServerSession>> sessions_;  // server thread
     std::mutex publish_mutex_;
     std::uint64_t generation_ = 0, scene_sequence_ = 0;
     std::atomic<bool> wake_pending_{false};

@@ -27,7 +27,12 @@ void VolumeFetch::start(const VolumeIdentity& identity) {
     identity_ = identity;
     progress_ = FetchProgress{FetchState::Fetching, 0, identity.voxel_bytes(), 0, 0, {}};
     done_.reset();
-    building_ = std::make_unique<Volume>(identity.dims, identity.channels, identity.spacing);
+    try {
+        building_ = std::make_unique<Volume>(identity.dims, identity.channels, identity.spacing);
+    } catch (const std::bad_alloc&) {
+        fail("cannot allocate " + std::to_string(identity.voxel_bytes()) + " bytes for the volume");
+        return;
+    }
     try {
         building_->source.datatype = data_type_from_string(identity.datatype);
     } catch (const std::invalid_argument&) {

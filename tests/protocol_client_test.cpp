@@ -302,8 +302,14 @@ TEST(ProtocolVolumeFetch, AnotherVolumeAfterARestartStartsAFreshFetch) {
     server = std::make_unique<Server>(options);
     server->set_scene(make_scene(2, identify_volume(*second)));
     server->set_volume(second);
+    // Scene 2 restarts the fetch as it arrives, so Done after it means the second volume.
     ASSERT_TRUE(poll_until(
-        client, [&] { return client.volume_progress().state == FetchState::Done; }, 5s))
+        client,
+        [&] {
+            return client.scene()->version == 2 &&
+                   client.volume_progress().state == FetchState::Done;
+        },
+        5s))
         << client.volume_progress().error;
     EXPECT_EQ(client.fetched_volume()->data(), second->data());
     auto change = client.take_scene_change();

@@ -198,6 +198,14 @@ TEST_F(ProtocolBadPeer, WrongProtocolVersionGetsAClearError) {
     expect_good_client_unaffected();
 }
 
+TEST_F(ProtocolBadPeer, HelloThatIsNotJson) {
+    RawPeer peer(server_->port());
+    // Bytes that are not UTF-8 end up quoted in the parser's reason; the ERROR must still go out.
+    const std::vector<std::uint8_t> junk{'{', '"', 'c', 0xff, 0xfe, 0x80, '"', ':'};
+    peer.send(encode_frame(MessageType::Hello, junk));
+    expect_refused(peer, "bad_payload");
+}
+
 TEST_F(ProtocolBadPeer, FirstFrameNotHello) {
     RawPeer peer(server_->port());
     peer.send(encode_get_weights(0));
