@@ -1,4 +1,8 @@
 // volpaint-trainer: paint material / not material on slices; a network trains and is served.
+#include <pthread.h>
+#include <signal.h>
+
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -14,6 +18,7 @@
 #include "trainer/headless.h"
 #include "trainer/stroke_script.h"
 #include "trainer/trainer_window.h"
+#include "trainer/weight_server.h"
 
 namespace {
 
@@ -39,6 +44,14 @@ void declare_flags(volpaint::CommandLine& cli) {
                "float32 probability (more materials: OUT-<name>.nii.gz)");
     cli.option("export-labels", "OUT.nii.gz", "uint8 label map: 0 none, k = material k");
     cli.option("export-slices", "DIR", "classified x, y, z slices as PNG with the colour bar");
+    cli.flag("serve",
+             "serve the newest weights to renderers (headless: until stopped or --serve-seconds)");
+    cli.option("listen", "ADDR:PORT",
+               "where to serve (another address than loopback exposes the trainer)",
+               "127.0.0.1:47800");
+    cli.option("token", "T", "renderers must present this token");
+    cli.option("serve-seconds", "S",
+               "headless --serve: stop after S seconds (0: until SIGINT/SIGTERM)", "0");
     cli.option("session", "PATH", "window: session file, loaded if it exists, autosaved",
                "volpaint-session.vps");
     cli.option("autosave-seconds", "S", "window: autosave interval (0: off)", "5");
@@ -71,6 +84,36 @@ volpaint::HeadlessOptions headless_options(const volpaint::CommandLine& cli) {
     return o;
 }
 
+std::unique_ptr<volpaint::WeightServer> start_server(const volpaint::CommandLine& cli,
+                                                     const volpaint::Engine& engine) {
+    volpaint::protocol::ServerOptions options;
+    options.listen = volpaint::protocol::parse_host_port(cli.get("listen"));
+    if (cli.has("token")) options.token = cli.get("token");
+    return std::make_unique<volpaint::WeightServer>(engine, std::move(options));
+}
+
+// Blocks SIGINT and SIGTERM in every thread (call before any thread starts) so that the main
+// thread can wait for them with sigwait: no handler, no global flag.
+sigset_t block_stop_signals() {
+    sigset_t set;
+    sigemptyset(&set);
+    sigaddset(&set, SIGINT);
+    sigaddset(&set, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &set, nullptr);
+    return set;
+}
+
+void serve_until_stopped(const sigset_t& signals, double seconds) {
+    if (seconds > 0) {
+        const timespec limit{static_cast<time_t>(seconds),
+                             static_cast<long>((seconds - std::floor(seconds)) * 1e9)};
+        sigtimedwait(&signals, nullptr, &limit);
+    } else {
+        int received = 0;
+        sigwait(&signals, &received);
+    }
+}
+
 bool display_available() {
     return std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY");
 }
@@ -99,7 +142,15 @@ void run_window_mode(const volpaint::CommandLine& cli) {
     }
     for (const auto& path : o.strokes)
         for (const Stroke& s : read_stroke_script(path, 0).file.strokes) engine->paint(s);
-    run_trainer_window(engine, w, WindowHooks{});
+    std::unique_ptr<WeightServer> server;
+    if (cli.has("serve")) server = start_server(cli, *engine);
+    WindowHooks hooks;
+    if (server) {
+        hooks.weights_changed = [&server](const Engine& e) { server->publish(e); };
+        hooks.scene_changed = [&server](const Engine& e) { server->update_scene(e); };
+        hooks.server_status = [&server] { return server->status(); };
+    }
+    run_trainer_window(engine, w, hooks);
 }
 
 }  // namespace
@@ -116,7 +167,24 @@ int main(int argc, char** argv) {
             return 0;
         }
         if (!cli.has("headless")) std::printf("no display: running headless\n");
-        run_headless(headless_options(cli), nullptr);
+        const sigset_t stop = block_stop_signals();
+        std::unique_ptr<WeightServer> server;
+        WeightsListener listener;
+        if (cli.has("serve"))
+            listener = [&](const Engine& e) {
+                if (!server) server = start_server(cli, e);
+                server->publish(e);
+            };
+        auto engine = run_headless(headless_options(cli), listener);
+        if (cli.has("serve")) {
+            if (!server) server = start_server(cli, *engine);
+            server->publish(*engine);
+            std::printf("serving the final weights (version %llu)%s\n",
+                        static_cast<unsigned long long>(engine->version()),
+                        cli.get_double("serve-seconds") > 0 ? "" : " until SIGINT/SIGTERM");
+            std::fflush(stdout);
+            serve_until_stopped(stop, cli.get_double("serve-seconds"));
+        }
     } catch (const std::exception& e) {
         std::fprintf(stderr, "volpaint-trainer: %s\n", e.what());
         return 1;

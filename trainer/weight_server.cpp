@@ -1,0 +1,58 @@
+#include "trainer/weight_server.h"
+
+#include <cstdio>
+
+#include "trainer/engine.h"
+
+namespace volpaint {
+
+WeightServer::WeightServer(const Engine& engine, protocol::ServerOptions options)
+    : volume_(protocol::identify_volume(engine.volume())),
+      server_(std::make_unique<protocol::Server>(std::move(options))) {
+    server_->set_volume(engine.shared_volume());
+    update_scene(engine);
+    publish(engine);
+}
+
+protocol::Scene WeightServer::scene_of(const Engine& engine) const {
+    protocol::Scene scene;
+    scene.volume = volume_;
+    scene.spec = engine.spec();
+    for (const Material& m : engine.materials())
+        scene.materials.push_back(
+            {.id = m.id,
+             .name = m.style.name,
+             .colour = m.style.colour,
+             .opacity = m.style.opacity,
+             .frozen = m.frozen,
+             .hidden = m.weights ? m.weights->hidden : engine.options().hidden});
+    return scene;
+}
+
+void WeightServer::update_scene(const Engine& engine) {
+    protocol::Scene next = scene_of(engine);
+    next.version = scene_.version;
+    if (scene_.version != 0 && next == scene_) return;
+    next.version = scene_.version + 1;
+    scene_ = next;
+    server_->set_scene(scene_);
+}
+
+void WeightServer::publish(const Engine& engine) {
+    update_scene(engine);  // a retrained material may have a new shape
+    auto sets = engine.weights();
+    if (!sets.empty()) server_->publish(std::move(sets));
+}
+
+std::string WeightServer::status() const {
+    const protocol::ServerStats s = server_->stats();
+    char line[256];
+    std::snprintf(line, sizeof line, "%s%s\n%llu renderer(s) connected, %llu weight frames sent",
+                  server_->listen_address().c_str(),
+                  server_->token_required() ? " (token required)" : "",
+                  static_cast<unsigned long long>(s.clients),
+                  static_cast<unsigned long long>(s.weights_sent));
+    return line;
+}
+
+}  // namespace volpaint

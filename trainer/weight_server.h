@@ -1,0 +1,34 @@
+#pragma once
+// The trainer's end of the wire: keeps the protocol server's scene and weights in step with the
+// engine. The server runs on its own thread; everything here only swaps snapshots.
+#include <memory>
+#include <string>
+
+#include "protocol/scene.h"
+#include "protocol/server.h"
+
+namespace volpaint {
+
+class Engine;
+
+class WeightServer {
+  public:
+    // Starts listening (and says where); hashes the volume once for SCENE and volume fetches.
+    WeightServer(const Engine& engine, protocol::ServerOptions options);
+
+    // Publishes the newest weights of every material (never blocks).
+    void publish(const Engine& engine);
+    // Re-sends the scene when materials or the spec changed.
+    void update_scene(const Engine& engine);
+    std::string status() const;
+    protocol::Server& server() { return *server_; }
+
+  private:
+    protocol::Scene scene_of(const Engine& engine) const;
+
+    protocol::VolumeIdentity volume_;
+    std::unique_ptr<protocol::Server> server_;
+    protocol::Scene scene_;
+};
+
+}  // namespace volpaint
