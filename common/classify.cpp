@@ -109,6 +109,11 @@ Plan make_plan(const Volume& volume, const FeatureSpec& spec, const WeightSet& w
         }
     }
     p.b2 = w.b2;
+    // The kernels take weights pre-multiplied by -log2(e) (see classify_kernel.h).
+    constexpr float kMinusLog2e = -1.44269504088896341f;
+    for (auto* v : {&p.w1t, &p.b1, &p.w2, &p.w_pos_y, &p.w_pos_z})
+        for (float& x : *v) x *= kMinusLog2e;
+    p.b2 *= kMinusLog2e;
     const auto nx = volume.dims().x;
     p.pos_x.resize(nx);
     for (std::int64_t x = 0; x < nx; ++x)
@@ -127,6 +132,7 @@ class RowWorkspace {
         : plan_(plan), volume_(volume), channels_(volume.channels()) {
         const std::size_t width = volume.dims().x + 2 * kPad;
         rows_.assign(plan.rows.size() * channels_, std::vector<float>(width));
+        views_.resize(rows_.size());
         gradient_.resize(volume.dims().x);
         inputs_.resize(plan.sources.size());
         b1_.resize(plan.hidden_padded);
@@ -139,7 +145,7 @@ class RowWorkspace {
         for (std::size_t r = 0; r < plan_.rows.size(); ++r)
             load_row(r, std::clamp<std::int64_t>(y + plan_.rows[r].first, 0, d.y - 1),
                      std::clamp<std::int64_t>(z + plan_.rows[r].second, 0, d.z - 1), x0, x1);
-        if (plan_.gradient) compute_gradient(x1 - x0);
+        if (plan_.gradient) compute_gradient(x1 - x0, kernel);
         for (std::size_t s = 0; s < plan_.sources.size(); ++s) inputs_[s] = source(s, x0);
         const float py = position(y, d.y), pz = position(z, d.z);
         for (int h = 0; h < plan_.hidden_padded; ++h)
@@ -161,36 +167,64 @@ class RowWorkspace {
 
   private:
     float* row(std::size_t slot, int c) { return rows_[slot * channels_ + c].data() + kPad; }
+    // Where a slot's segment is read from: its buffer, or for scalar rows other than the centre
+    // (never shifted along x) straight from the volume.
+    const float* view(std::size_t slot, int c) const { return views_[slot * channels_ + c]; }
 
     // Row segment [x0 - kPad, x1 + kPad), clamped at the volume's x borders, de-interleaved.
     void load_row(std::size_t slot, std::int64_t y, std::int64_t z, std::int64_t x0,
                   std::int64_t x1) {
         const std::int64_t nx = volume_.dims().x;
         const float* src = volume_.data().data() + volume_.index(0, y, z);
+        if (channels_ == 1 && slot != 0) {
+            views_[slot] = src + x0;
+            return;
+        }
         for (int c = 0; c < channels_; ++c) {
+            views_[slot * channels_ + c] = row(slot, c);
             float* dst = row(slot, c) - x0;  // dst[x] for x in [x0 - kPad, x1 + kPad)
             const std::int64_t lo = std::max<std::int64_t>(x0 - kPad, 0);
             const std::int64_t hi = std::min<std::int64_t>(x1 + kPad, nx);
             for (std::int64_t x = x0 - kPad; x < lo; ++x) dst[x] = src[c];
-            if (channels_ == 1)
-                std::copy(src + lo, src + hi, dst + lo);
-            else
-                for (std::int64_t x = lo; x < hi; ++x) dst[x] = src[x * channels_ + c];
+            if (channels_ == 1) std::copy(src + lo, src + hi, dst + lo);
             for (std::int64_t x = hi; x < x1 + kPad; ++x) dst[x] = src[(nx - 1) * channels_ + c];
+        }
+        if (channels_ == 3) deinterleave_rgb(slot, src, x0, x1);
+    }
+
+    // One loop over all three channels with a constant stride, which the compiler turns into
+    // vector loads and permutes; per-channel strided loops run scalar.
+    void deinterleave_rgb(std::size_t slot, const float* src, std::int64_t x0, std::int64_t x1) {
+        const std::int64_t lo = std::max<std::int64_t>(x0 - kPad, 0);
+        const std::int64_t hi = std::min<std::int64_t>(x1 + kPad, volume_.dims().x);
+        float* __restrict r = row(slot, 0) - x0;
+        float* __restrict g = row(slot, 1) - x0;
+        float* __restrict b = row(slot, 2) - x0;
+        for (std::int64_t x = lo; x < hi; ++x) {
+            r[x] = src[3 * x];
+            g[x] = src[3 * x + 1];
+            b[x] = src[3 * x + 2];
         }
     }
 
-    void compute_gradient(std::int64_t count) {
-        // Row slots 1..4 are (+y, -y, +z, -z), in make_plan's order. Double, as the reference.
+    void compute_gradient(std::int64_t count, Kernel kernel) {
+        // Row slots 1..4 are (+y, -y, +z, -z), in make_plan's order. Float, vectorised; a row
+        // whose squares overflow float (values beyond ~1e18) is redone in double, as the
+        // reference computes it.
         const Spacing& s = volume_.spacing();
-        const double hx = 0.5 / s.x, hy = 0.5 / s.y, hz = 0.5 / s.z;
-        const float *c = row(0, 0), *yp = row(1, 0), *ym = row(2, 0), *zp = row(3, 0),
-                    *zm = row(4, 0);
+        const float *c = view(0, 0), *yp = view(1, 0), *ym = view(2, 0), *zp = view(3, 0),
+                    *zm = view(4, 0);
+        float* g = gradient_.data();
+        const detail::GradientArgs args{
+            c, yp, ym, zp, zm, 0.5f / s.x, 0.5f / s.y, 0.5f / s.z, static_cast<int>(count), g};
+        const bool fits = kernel == Kernel::Avx512 ? detail::gradient_row_avx512(args)
+                                                   : detail::gradient_row_avx2(args);
+        if (fits) return;
         for (std::int64_t x = 0; x < count; ++x) {
-            const double gx = (double(c[x + 1]) - c[x - 1]) * hx;
-            const double gy = (double(yp[x]) - ym[x]) * hy;
-            const double gz = (double(zp[x]) - zm[x]) * hz;
-            gradient_[x] = static_cast<float>(std::sqrt(gx * gx + gy * gy + gz * gz));
+            const double gx = (double(c[x + 1]) - c[x - 1]) / (2.0 * s.x);
+            const double gy = (double(yp[x]) - ym[x]) / (2.0 * s.y);
+            const double gz = (double(zp[x]) - zm[x]) / (2.0 * s.z);
+            g[x] = static_cast<float>(std::sqrt(gx * gx + gy * gy + gz * gz));
         }
     }
 
@@ -206,7 +240,7 @@ class RowWorkspace {
                 break;
         }
         for (std::size_t r = 0; r < plan_.rows.size(); ++r)
-            if (plan_.rows[r] == std::pair{src.dy, src.dz}) return row(r, src.channel) + src.dx;
+            if (plan_.rows[r] == std::pair{src.dy, src.dz}) return view(r, src.channel) + src.dx;
         return nullptr;  // unreachable: make_plan registered every row
     }
 
@@ -214,6 +248,7 @@ class RowWorkspace {
     const Volume& volume_;
     int channels_;
     std::vector<std::vector<float>> rows_;
+    std::vector<const float*> views_;
     std::vector<float> gradient_;
     std::vector<const float*> inputs_;
     std::vector<float> b1_;
@@ -236,9 +271,9 @@ int thread_count(const ClassifyOptions& o, std::int64_t work) {
 }
 
 // Runs row(y, z, out_row) for every row of the volume, slices handed out one z at a time.
-template <class Emit>
+template <class Sink>
 void for_each_row_parallel(const Volume& volume, const Plan& plan, const ClassifyOptions& o,
-                           Emit emit) {
+                           const Sink& emit) {
     const Dims& d = volume.dims();
     const Kernel kernel = resolve(o.kernel);
     std::atomic<std::int64_t> next_z{0};
@@ -247,8 +282,9 @@ void for_each_row_parallel(const Volume& volume, const Plan& plan, const Classif
         std::vector<float> probabilities(d.x);
         for (std::int64_t z; (z = next_z.fetch_add(1)) < d.z;)
             for (std::int64_t y = 0; y < d.y; ++y) {
-                ws.classify(y, z, 0, d.x, probabilities.data(), kernel);
-                emit(static_cast<std::size_t>((z * d.y + y) * d.x), probabilities);
+                const auto at = static_cast<std::size_t>((z * d.y + y) * d.x);
+                ws.classify(y, z, 0, d.x, emit.row_buffer(at, probabilities), kernel);
+                emit.finish(at, probabilities);
             }
     };
     const int threads = thread_count(o, d.z);
@@ -257,6 +293,24 @@ void for_each_row_parallel(const Volume& volume, const Plan& plan, const Classif
     worker();
 }
 
+// Where a row's probabilities go: float rows straight into the output, byte rows through a
+// per-thread float buffer.
+template <class T>
+struct RowSink {
+    std::span<T> out;
+    float* row_buffer(std::size_t at, std::vector<float>& buffer) const {
+        if constexpr (std::is_same_v<T, float>)
+            return out.data() + at;
+        else
+            return buffer.data();
+    }
+    void finish(std::size_t at, const std::vector<float>& buffer) const {
+        if constexpr (!std::is_same_v<T, float>)
+            for (std::size_t x = 0; x < buffer.size(); ++x)
+                out[at + x] = probability_to_byte(buffer[x]);
+    }
+};
+
 template <class T>
 void classify_volume_as(const Volume& volume, const FeatureSpec& spec, const WeightSet& weights,
                         std::span<T> out, const ClassifyOptions& options) {
@@ -264,12 +318,7 @@ void classify_volume_as(const Volume& volume, const FeatureSpec& spec, const Wei
                  static_cast<std::size_t>(volume.dims().count()));
     if (out.empty()) return;
     const Plan plan = make_plan(volume, spec, weights);
-    for_each_row_parallel(volume, plan, options, [&](std::size_t at, const std::vector<float>& p) {
-        if constexpr (std::is_same_v<T, float>)
-            std::copy(p.begin(), p.end(), out.begin() + at);
-        else
-            for (std::size_t x = 0; x < p.size(); ++x) out[at + x] = probability_to_byte(p[x]);
-    });
+    for_each_row_parallel(volume, plan, options, RowSink<T>{out});
 }
 
 template <class T>

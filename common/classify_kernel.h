@@ -16,7 +16,21 @@ struct RowKernelArgs {
     float* out;  // count probabilities
 };
 
+// Every weight and bias arrives multiplied by -log2(e), so an accumulator holds t = -a log2(e)
+// and the sigmoid is 1 / (1 + 2^t) without a multiply.
 void evaluate_row_avx2(const RowKernelArgs& args);
 void evaluate_row_avx512(const RowKernelArgs& args);
+
+// Gradient magnitude along a row segment from the centre row (read at x - 1 and x + 1) and the
+// +y, -y, +z, -z rows. Returns false when a squared component sum reached 1e36 (float overflow
+// is near): the caller recomputes that row in double.
+struct GradientArgs {
+    const float *centre, *y_plus, *y_minus, *z_plus, *z_minus;
+    float half_inv_x, half_inv_y, half_inv_z;  // 0.5 / spacing
+    int count;
+    float* out;
+};
+bool gradient_row_avx2(const GradientArgs& args);
+bool gradient_row_avx512(const GradientArgs& args);
 
 }  // namespace volpaint::detail

@@ -1,0 +1,101 @@
+// Whole-volume CPU classification of a 256^3 volume: 11-8-1 and 11-20-1 (the paper's scalar
+// inputs), 42-8-1 (RGB, 12 neighbours), and the plain scalar reference for 11-8-1.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <memory>
+
+#include "common/classify.h"
+#include "common/network.h"
+#include "common/normalisation.h"
+#include "common/random.h"
+
+namespace volpaint {
+namespace {
+
+constexpr std::int64_t kSize = 256;
+
+Volume make_volume(int channels) {
+    Volume v({kSize, kSize, kSize}, channels);
+    SplitMix64 rng(1);
+    std::size_t i = 0;
+    for (int z = 0; z < kSize; ++z)
+        for (int y = 0; y < kSize; ++y)
+            for (int x = 0; x < kSize; ++x)
+                for (int c = 0; c < channels; ++c, ++i)
+                    v.data()[i] = 100.0f * (std::sin(0.05f * x + c) * std::cos(0.07f * y) +
+                                            std::sin(0.03f * z)) +
+                                  10.0f * rng.unit();
+    return v;
+}
+
+const Volume& volume(int channels) {
+    static const Volume scalar = make_volume(1);
+    static const Volume rgb = make_volume(3);
+    return channels == 1 ? scalar : rgb;
+}
+
+WeightSet weights(const Volume& v, const FeatureSpec& spec, int hidden) {
+    Network net(spec.input_count(), hidden, 7);
+    return net.export_folded(normalisation_from_volume(v, spec));
+}
+
+void run(benchmark::State& state, const FeatureSpec& spec, int hidden, bool reference,
+         int threads = 0) {
+    const Volume& v = volume(spec.channels);
+    const WeightSet w = weights(v, spec, hidden);
+    std::vector<float> out(v.dims().count());
+    for (auto _ : state) {
+        if (reference)
+            classify_volume_reference(v, spec, w, out);
+        else
+            classify_volume(v, spec, w, out, {threads});
+        benchmark::DoNotOptimize(out.data());
+    }
+    state.counters["voxels_per_s"] =
+        benchmark::Counter(double(v.dims().count()), benchmark::Counter::kIsIterationInvariantRate);
+    state.SetLabel(reference ? "scalar reference" : best_kernel_name());
+}
+
+void classify_256_11x8(benchmark::State& s) {
+    run(s, FeatureSpec::paper_scalar(), 8, false);
+}
+void classify_256_42x8(benchmark::State& s) {
+    run(s, FeatureSpec::paper_rgb(12), 8, false);
+}
+void classify_256_11x20(benchmark::State& s) {
+    run(s, FeatureSpec::paper_scalar(), 20, false);
+}
+void classify_256_11x8_scalar(benchmark::State& s) {
+    run(s, FeatureSpec::paper_scalar(), 8, true);
+}
+// One thread: its CPU time is the per-core cost, whatever else the machine is running.
+void classify_256_11x8_1thread(benchmark::State& s) {
+    run(s, FeatureSpec::paper_scalar(), 8, false, 1);
+}
+void classify_256_42x8_1thread(benchmark::State& s) {
+    run(s, FeatureSpec::paper_rgb(12), 8, false, 1);
+}
+void classify_256_11x8_u8(benchmark::State& state) {
+    const Volume& v = volume(1);
+    const FeatureSpec spec = FeatureSpec::paper_scalar();
+    const WeightSet w = weights(v, spec, 8);
+    std::vector<std::uint8_t> out(v.dims().count());
+    for (auto _ : state) {
+        classify_volume(v, spec, w, std::span<std::uint8_t>(out));
+        benchmark::DoNotOptimize(out.data());
+    }
+}
+
+BENCHMARK(classify_256_11x8)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+BENCHMARK(classify_256_42x8)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+BENCHMARK(classify_256_11x20)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+BENCHMARK(classify_256_11x8_1thread)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+BENCHMARK(classify_256_42x8_1thread)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+BENCHMARK(classify_256_11x8_u8)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+BENCHMARK(classify_256_11x8_scalar)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
+}  // namespace
+}  // namespace volpaint
+
+BENCHMARK_MAIN();
