@@ -128,8 +128,14 @@ float position(std::int64_t i, std::int64_t n) {
 // Per-thread buffers: planar, x-padded copies of the rows a segment reads.
 class RowWorkspace {
   public:
-    RowWorkspace(const Plan& plan, const Volume& volume)
+    // With plane_cache, colour planes are de-interleaved once each into a ring of 5 (the z reach
+    // of 12 neighbours), for callers that walk z in order; otherwise rows are de-interleaved as
+    // they are read.
+    RowWorkspace(const Plan& plan, const Volume& volume, bool plane_cache)
         : plan_(plan), volume_(volume), channels_(volume.channels()) {
+        if (plane_cache && channels_ > 1)
+            planes_.assign(kRing, std::vector<float>(static_cast<std::size_t>(
+                                      volume.dims().x * volume.dims().y * channels_)));
         const std::size_t width = volume.dims().x + 2 * kPad;
         rows_.assign(plan.rows.size() * channels_, std::vector<float>(width));
         views_.resize(rows_.size());
@@ -171,40 +177,65 @@ class RowWorkspace {
     // (never shifted along x) straight from the volume.
     const float* view(std::size_t slot, int c) const { return views_[slot * channels_ + c]; }
 
-    // Row segment [x0 - kPad, x1 + kPad), clamped at the volume's x borders, de-interleaved.
+    // Row segment [x0 - kPad, x1 + kPad), clamped at the volume's x borders, planar.
     void load_row(std::size_t slot, std::int64_t y, std::int64_t z, std::int64_t x0,
                   std::int64_t x1) {
         const std::int64_t nx = volume_.dims().x;
         const float* src = volume_.data().data() + volume_.index(0, y, z);
-        if (channels_ == 1 && slot != 0) {
-            views_[slot] = src + x0;
+        if (channels_ > 1 && planes_.empty()) {
+            deinterleave_row(slot, src, x0, x1);
             return;
         }
         for (int c = 0; c < channels_; ++c) {
-            views_[slot * channels_ + c] = row(slot, c);
+            const float* planar = channels_ == 1 ? src : plane(z, c) + y * nx;
+            if (slot != 0) {  // only the centre row is read shifted along x
+                views_[slot * channels_ + c] = planar + x0;
+                continue;
+            }
             float* dst = row(slot, c) - x0;  // dst[x] for x in [x0 - kPad, x1 + kPad)
             const std::int64_t lo = std::max<std::int64_t>(x0 - kPad, 0);
             const std::int64_t hi = std::min<std::int64_t>(x1 + kPad, nx);
-            for (std::int64_t x = x0 - kPad; x < lo; ++x) dst[x] = src[c];
-            if (channels_ == 1) std::copy(src + lo, src + hi, dst + lo);
-            for (std::int64_t x = hi; x < x1 + kPad; ++x) dst[x] = src[(nx - 1) * channels_ + c];
+            for (std::int64_t x = x0 - kPad; x < lo; ++x) dst[x] = planar[0];
+            std::copy(planar + lo, planar + hi, dst + lo);
+            for (std::int64_t x = hi; x < x1 + kPad; ++x) dst[x] = planar[nx - 1];
+            views_[slot * channels_ + c] = row(slot, c);
         }
-        if (channels_ == 3) deinterleave_rgb(slot, src, x0, x1);
+    }
+
+    // Plane z, channel c, de-interleaved: from the ring, filling its slot on first use.
+    const float* plane(std::int64_t z, int c) {
+        const std::size_t slot = static_cast<std::size_t>(z % kRing);
+        const std::size_t area = static_cast<std::size_t>(volume_.dims().x * volume_.dims().y);
+        std::vector<float>& p = planes_[slot];
+        if (held_[slot] != z) {
+            const float* src = volume_.data().data() + volume_.index(0, 0, z);
+            float* __restrict r = p.data();
+            float* __restrict g = r + area;
+            float* __restrict b = g + area;
+            for (std::size_t i = 0; i < area; ++i) {
+                r[i] = src[3 * i];
+                g[i] = src[3 * i + 1];
+                b[i] = src[3 * i + 2];
+            }
+            held_[slot] = z;
+        }
+        return p.data() + c * area;
     }
 
     // One loop over all three channels with a constant stride, which the compiler turns into
     // vector loads and permutes; per-channel strided loops run scalar.
-    void deinterleave_rgb(std::size_t slot, const float* src, std::int64_t x0, std::int64_t x1) {
-        const std::int64_t lo = std::max<std::int64_t>(x0 - kPad, 0);
-        const std::int64_t hi = std::min<std::int64_t>(x1 + kPad, volume_.dims().x);
+    void deinterleave_row(std::size_t slot, const float* src, std::int64_t x0, std::int64_t x1) {
+        const std::int64_t nx = volume_.dims().x;
         float* __restrict r = row(slot, 0) - x0;
         float* __restrict g = row(slot, 1) - x0;
         float* __restrict b = row(slot, 2) - x0;
-        for (std::int64_t x = lo; x < hi; ++x) {
-            r[x] = src[3 * x];
-            g[x] = src[3 * x + 1];
-            b[x] = src[3 * x + 2];
+        for (std::int64_t x = x0 - kPad; x < x1 + kPad; ++x) {
+            const std::int64_t i = 3 * std::clamp<std::int64_t>(x, 0, nx - 1);
+            r[x] = src[i];
+            g[x] = src[i + 1];
+            b[x] = src[i + 2];
         }
+        for (int c = 0; c < 3; ++c) views_[slot * 3 + c] = row(slot, c);
     }
 
     void compute_gradient(std::int64_t count, Kernel kernel) {
@@ -249,6 +280,9 @@ class RowWorkspace {
     int channels_;
     std::vector<std::vector<float>> rows_;
     std::vector<const float*> views_;
+    static constexpr std::size_t kRing = 5;
+    std::vector<std::vector<float>> planes_;
+    std::int64_t held_[kRing] = {-1, -1, -1, -1, -1};
     std::vector<float> gradient_;
     std::vector<const float*> inputs_;
     std::vector<float> b1_;
@@ -270,27 +304,28 @@ int thread_count(const ClassifyOptions& o, std::int64_t work) {
     return static_cast<int>(std::clamp<std::int64_t>(work, 1, n));
 }
 
-// Runs row(y, z, out_row) for every row of the volume, slices handed out one z at a time.
+// Classifies every row of the volume into the sink, one contiguous z slab per thread.
 template <class Sink>
 void for_each_row_parallel(const Volume& volume, const Plan& plan, const ClassifyOptions& o,
                            const Sink& emit) {
     const Dims& d = volume.dims();
     const Kernel kernel = resolve(o.kernel);
-    std::atomic<std::int64_t> next_z{0};
-    auto worker = [&] {
-        RowWorkspace ws(plan, volume);
+    const int threads = thread_count(o, d.z);
+    const std::int64_t slab = (d.z + threads - 1) / threads;
+    // Contiguous z slabs, walked in order, so each thread's plane ring fills each plane once.
+    auto worker = [&](int t) {
+        RowWorkspace ws(plan, volume, true);
         std::vector<float> probabilities(d.x);
-        for (std::int64_t z; (z = next_z.fetch_add(1)) < d.z;)
+        for (std::int64_t z = t * slab; z < std::min(d.z, (t + 1) * slab); ++z)
             for (std::int64_t y = 0; y < d.y; ++y) {
                 const auto at = static_cast<std::size_t>((z * d.y + y) * d.x);
                 ws.classify(y, z, 0, d.x, emit.row_buffer(at, probabilities), kernel);
                 emit.finish(at, probabilities);
             }
     };
-    const int threads = thread_count(o, d.z);
     std::vector<std::jthread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-    worker();
+    for (int t = 1; t < threads; ++t) pool.emplace_back(worker, t);
+    worker(0);
 }
 
 // Where a row's probabilities go: float rows straight into the output, byte rows through a
@@ -335,7 +370,7 @@ void classify_slice_as(const Volume& volume, const FeatureSpec& spec, const Weig
     check_inputs(volume, spec, weights, out.size(), static_cast<std::size_t>(u * v));
     const Plan plan = make_plan(volume, spec, weights);
     const Kernel kernel = resolve(options.kernel);
-    RowWorkspace ws(plan, volume);
+    RowWorkspace ws(plan, volume, false);
     std::vector<float> p(d.x);
     auto put = [&](std::size_t at, std::int64_t n) {
         for (std::int64_t i = 0; i < n; ++i) {
