@@ -20,7 +20,7 @@ constexpr int kPad = 2;  // x neighbours reach two voxels either side
 
 // Where a varying input's values come from, relative to the row (y, z).
 struct Source {
-    enum Kind { Shifted, Gradient, PositionX } kind;
+    enum Kind { Shifted, Gradient, PositionX, PositionX2 } kind;
     int channel = 0, dx = 0, dy = 0, dz = 0;  // Shifted: value at (x + dx, y + dy, z + dz)
 };
 
@@ -32,7 +32,8 @@ struct Plan {
     int hidden_padded = 0;
     std::vector<float> w1t, b1, w2, w_pos_y, w_pos_z;
     float b2 = 0;
-    std::vector<float> pos_x;
+    std::vector<float> pos_x, pos_x2;
+    std::vector<float> w_pos_y2, w_pos_z2;
 };
 
 int row_slot(Plan& p, int dy, int dz) {
@@ -56,6 +57,12 @@ void check_inputs(const Volume& volume, const FeatureSpec& spec, const WeightSet
     if (out_size != expected)
         throw std::invalid_argument("classify: output holds " + std::to_string(out_size) +
                                     " values, expected " + std::to_string(expected));
+}
+
+// (2p - 1)^2, as extract_features computes it.
+float squared_centred(float p) {
+    const float c = 2.0f * p - 1.0f;
+    return c * c;
 }
 
 Plan make_plan(const Volume& volume, const FeatureSpec& spec, const WeightSet& w) {
@@ -90,6 +97,12 @@ Plan make_plan(const Volume& volume, const FeatureSpec& spec, const WeightSet& w
         p.sources.push_back({Source::PositionX});
         varying.push_back(input);
     }
+    int pos2 = -1;
+    if (spec.position_squared) {
+        pos2 = spec.position ? input + 3 : input;
+        p.sources.push_back({Source::PositionX2});
+        varying.push_back(pos2);
+    }
     p.hidden_padded = (w.hidden + 3) / 4 * 4;
     const int hp = p.hidden_padded;
     p.w1t.assign(varying.size() * hp, 0.0f);
@@ -100,7 +113,13 @@ Plan make_plan(const Volume& volume, const FeatureSpec& spec, const WeightSet& w
     p.w2.assign(hp, 0.0f);
     p.w_pos_y.assign(hp, 0.0f);
     p.w_pos_z.assign(hp, 0.0f);
+    p.w_pos_y2.assign(hp, 0.0f);
+    p.w_pos_z2.assign(hp, 0.0f);
     for (int h = 0; h < w.hidden; ++h) {
+        if (pos2 >= 0) {
+            p.w_pos_y2[h] = w.w1[std::size_t(h) * w.inputs + pos2 + 1];
+            p.w_pos_z2[h] = w.w1[std::size_t(h) * w.inputs + pos2 + 2];
+        }
         p.b1[h] = w.b1[h];
         p.w2[h] = w.w2[h];
         if (pos >= 0) {
@@ -111,13 +130,15 @@ Plan make_plan(const Volume& volume, const FeatureSpec& spec, const WeightSet& w
     p.b2 = w.b2;
     // The kernels take weights pre-multiplied by -log2(e) (see classify_kernel.h).
     constexpr float kMinusLog2e = -1.44269504088896341f;
-    for (auto* v : {&p.w1t, &p.b1, &p.w2, &p.w_pos_y, &p.w_pos_z})
+    for (auto* v : {&p.w1t, &p.b1, &p.w2, &p.w_pos_y, &p.w_pos_z, &p.w_pos_y2, &p.w_pos_z2})
         for (float& x : *v) x *= kMinusLog2e;
     p.b2 *= kMinusLog2e;
     const auto nx = volume.dims().x;
     p.pos_x.resize(nx);
     for (std::int64_t x = 0; x < nx; ++x)
         p.pos_x[x] = nx > 1 ? static_cast<float>(x) / static_cast<float>(nx - 1) : 0.0f;
+    p.pos_x2.resize(nx);
+    for (std::int64_t x = 0; x < nx; ++x) p.pos_x2[x] = squared_centred(p.pos_x[x]);
     return p;
 }
 
@@ -155,7 +176,9 @@ class RowWorkspace {
         for (std::size_t s = 0; s < plan_.sources.size(); ++s) inputs_[s] = source(s, x0);
         const float py = position(y, d.y), pz = position(z, d.z);
         for (int h = 0; h < plan_.hidden_padded; ++h)
-            b1_[h] = plan_.b1[h] + plan_.w_pos_y[h] * py + plan_.w_pos_z[h] * pz;
+            b1_[h] = plan_.b1[h] + plan_.w_pos_y[h] * py + plan_.w_pos_z[h] * pz +
+                     plan_.w_pos_y2[h] * squared_centred(py) +
+                     plan_.w_pos_z2[h] * squared_centred(pz);
         const RowKernelArgs args{inputs_.data(),
                                  static_cast<int>(inputs_.size()),
                                  plan_.hidden_padded,
@@ -266,6 +289,8 @@ class RowWorkspace {
                 return gradient_.data();
             case Source::PositionX:
                 return plan_.pos_x.data() + x0;
+            case Source::PositionX2:
+                return plan_.pos_x2.data() + x0;
             case Source::Shifted:
             default:
                 break;

@@ -34,8 +34,7 @@ bool CommandLine::parse(int argc, const char* const* argv) {
     for (int i = 1; i < argc; ++i) {
         std::string arg = argv[i];
         if (arg.rfind("--", 0) != 0)
-            throw std::invalid_argument("unexpected argument '" + arg +
-                                        "' (see --help)");
+            throw std::invalid_argument("unexpected argument '" + arg + "' (see --help)");
         arg = arg.substr(2);
         std::optional<std::string> inline_value;
         if (const auto eq = arg.find('='); eq != std::string::npos) {
@@ -44,14 +43,12 @@ bool CommandLine::parse(int argc, const char* const* argv) {
         }
         const Spec& spec = spec_of(arg);
         if (!spec.takes_value) {
-            if (inline_value)
-                throw std::invalid_argument("--" + arg + " takes no value");
+            if (inline_value) throw std::invalid_argument("--" + arg + " takes no value");
             values_[arg] = {"1"};
             continue;
         }
         if (!inline_value) {
-            if (i + 1 >= argc)
-                throw std::invalid_argument("--" + arg + " needs a value");
+            if (i + 1 >= argc) throw std::invalid_argument("--" + arg + " needs a value");
             inline_value = argv[++i];
         }
         auto& slot = values_[arg];
@@ -97,8 +94,7 @@ double CommandLine::get_double(const std::string& name) const {
 int CommandLine::get_int(const std::string& name) const {
     const double v = get_double(name);
     if (v != static_cast<int>(v))
-        throw std::invalid_argument("--" + name + " expects an integer, got '" +
-                                    get(name) + "'");
+        throw std::invalid_argument("--" + name + " expects an integer, got '" + get(name) + "'");
     return static_cast<int>(v);
 }
 

@@ -12,6 +12,7 @@ int FeatureSpec::input_count() const {
     if (gradient && channels == 1) n += 1;
     n += neighbours * channels;
     if (position) n += 3;
+    if (position_squared) n += 3;
     return n;
 }
 
@@ -35,6 +36,11 @@ std::vector<std::string> FeatureSpec::input_names() const {
         names.push_back("pos_x");
         names.push_back("pos_y");
         names.push_back("pos_z");
+    }
+    if (position_squared) {
+        names.push_back("pos_x2");
+        names.push_back("pos_y2");
+        names.push_back("pos_z2");
     }
     return names;
 }
@@ -64,9 +70,10 @@ FeatureSpec FeatureSpec::paper_rgb(int neighbours) {
 }
 
 void to_json(nlohmann::json& j, const FeatureSpec& spec) {
-    j = nlohmann::json{{"channels", spec.channels}, {"value", spec.value},
-                       {"gradient", spec.gradient}, {"neighbours", spec.neighbours},
-                       {"position", spec.position}, {"inputs", spec.input_count()}};
+    j = nlohmann::json{{"channels", spec.channels},   {"value", spec.value},
+                       {"gradient", spec.gradient},   {"neighbours", spec.neighbours},
+                       {"position", spec.position},   {"position_squared", spec.position_squared},
+                       {"inputs", spec.input_count()}};
 }
 
 void from_json(const nlohmann::json& j, FeatureSpec& spec) {
@@ -76,6 +83,7 @@ void from_json(const nlohmann::json& j, FeatureSpec& spec) {
     s.gradient = j.at("gradient").get<bool>();
     s.neighbours = j.at("neighbours").get<int>();
     s.position = j.at("position").get<bool>();
+    s.position_squared = j.value("position_squared", false);  // absent in older messages
     s.validate();
     spec = s;
 }

@@ -15,6 +15,8 @@ namespace volpaint {
 //   3. neighbours: offsets +x, -x, +y, -y, +z, -z at distance 1, then the same six at
 //      distance 2 when there are 12; each gives `channels` values          [neighbours * channels]
 //   4. position: x, y, z scaled to [0, 1] (i / (n - 1), 0 for n == 1)      [3]
+//   5. position squared: (2x - 1)^2, (2y - 1)^2, (2z - 1)^2 of those x, y, z [3]
+//      (lets one hidden unit draw an axis-aligned ellipsoid; no texture fetch in a shader)
 // Borders clamp, as a GL texture with CLAMP_TO_EDGE sampled at voxel centres does.
 struct FeatureSpec {
     int channels = 1;  // 1 scalar, 3 RGB
@@ -22,6 +24,7 @@ struct FeatureSpec {
     bool gradient = true;  // ignored (and rejected by validate) for RGB
     int neighbours = 6;    // 0, 6 or 12
     bool position = true;
+    bool position_squared = false;  // added after the paper's inputs; default off
 
     int input_count() const;
     std::vector<std::string> input_names() const;  // e.g. "value", "grad", "n+x1", "pos_x"

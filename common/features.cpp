@@ -59,6 +59,14 @@ void extract_features(const Volume& volume, const FeatureSpec& spec, std::int64_
         out[n++] = normalised_position(y, d.y);
         out[n++] = normalised_position(z, d.z);
     }
+    if (spec.position_squared) {
+        const Dims& d = volume.dims();
+        for (const float p : {normalised_position(x, d.x), normalised_position(y, d.y),
+                              normalised_position(z, d.z)}) {
+            const float c = 2.0f * p - 1.0f;
+            out[n++] = c * c;
+        }
+    }
 }
 
 }  // namespace volpaint

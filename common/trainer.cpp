@@ -121,8 +121,34 @@ double Trainer::step() {
         recover_from_divergence();
         return loss;
     }
+    update_average();
     maybe_checkpoint(loss);
     return loss;
+}
+
+void Trainer::restart_average() {
+    const auto p = network_.parameters();
+    average_.assign(p.begin(), p.end());
+    averaged_steps_ = 0;
+}
+
+void Trainer::update_average() {
+    if (options_.average_steps <= 0) return;
+    if (average_.size() != network_.parameter_count()) restart_average();
+    // Warm-up: a plain mean of the steps so far until there are average_steps of them.
+    ++averaged_steps_;
+    const double keep = std::min(1.0 - 1.0 / options_.average_steps,
+                                 1.0 - 1.0 / static_cast<double>(averaged_steps_ + 1));
+    const auto p = network_.parameters();
+    for (std::size_t i = 0; i < average_.size(); ++i)
+        average_[i] = static_cast<float>(keep * average_[i] + (1.0 - keep) * p[i]);
+}
+
+Network Trainer::evaluated() const {
+    Network n = network_;
+    if (options_.average_steps > 0 && average_.size() == n.parameter_count())
+        std::copy(average_.begin(), average_.end(), n.parameters().begin());
+    return n;
 }
 
 bool Trainer::diverged(double batch_loss) const {
@@ -134,6 +160,7 @@ void Trainer::recover_from_divergence() {
     std::copy(good_params_.begin(), good_params_.end(), network_.parameters().begin());
     optimiser_.reset();
     optimiser_.set_learning_rate(optimiser_.learning_rate() * kStepReduction);
+    restart_average();
     window_loss_ = 0;
     window_steps_ = 0;
 }
@@ -159,11 +186,12 @@ SampleScore Trainer::score(const SampleSet& samples) const {
 
 SampleScore Trainer::score(const std::vector<float>& x,
                            const std::vector<std::uint8_t>& labels) const {
+    const Network net = evaluated();
     double loss[2] = {0, 0}, wrong[2] = {0, 0};
     std::size_t count[2] = {0, 0};
     for (std::size_t i = 0; i < labels.size(); ++i) {
         const int y = labels[i];
-        const float z = network_.logit(std::span<const float>(x.data() + i * inputs_, inputs_));
+        const float z = net.logit(std::span<const float>(x.data() + i * inputs_, inputs_));
         loss[y] += cross_entropy_from_logit(z, y);
         wrong[y] += (z >= 0) != (y == 1);
         ++count[y];

@@ -25,6 +25,9 @@ struct TrainingOptions {
     bool class_balance = true;  // weight classes equally whatever their paint counts
     float weight_decay = 0.0f;  // L2 on weights (not biases), per step
     float input_noise = 0.0f;   // Gaussian noise (in normalised units) added to training inputs
+    // Exported and scored weights are an exponential moving average of the iterates (Polyak
+    // averaging) over about this many steps; 0 exports the raw iterate.
+    int average_steps = 0;
     std::uint64_t seed = 1;
 };
 
@@ -53,8 +56,11 @@ class Trainer {
     SampleScore score(const SampleSet& samples) const;
 
     WeightSet export_weights(std::uint32_t material_id = 0, std::uint64_t version = 0) const {
-        return network_.export_folded(normalisation_, material_id, version);
+        return evaluated().export_folded(normalisation_, material_id, version);
     }
+    // The network that scores and exports use: the averaged weights when averaging is on.
+    Network evaluated() const;
+    // The raw iterate the optimiser moves.
     const Network& network() const { return network_; }
     Network& network() { return network_; }
     const Normalisation& normalisation() const { return normalisation_; }
@@ -70,6 +76,8 @@ class Trainer {
     bool diverged(double batch_loss) const;
     void recover_from_divergence();
     void maybe_checkpoint(double batch_loss);
+    void update_average();
+    void restart_average();
 
     int inputs_;
     Normalisation normalisation_;
@@ -86,6 +94,8 @@ class Trainer {
 
     std::vector<float> grad_, noisy_row_;
     std::vector<float> good_params_;
+    std::vector<float> average_;
+    std::int64_t averaged_steps_ = 0;
     double good_loss_ = 0;
     double window_loss_ = 0;
     int window_steps_ = 0;

@@ -171,7 +171,8 @@ Volume load_raw(const std::string& sidecar_path, const LoadOptions& options) {
 Volume load_nifti_from_memory(std::span<const std::uint8_t> bytes, const std::string& name,
                               const LoadOptions& options) {
     if (is_gzip(bytes))
-        return load_nifti_from_memory(gunzip(bytes, name, limit_of(options) + (1 << 20)), name, options);
+        return load_nifti_from_memory(gunzip(bytes, name, limit_of(options) + (1 << 20)), name,
+                                      options);
     const NiftiHeader h = parse_nifti_header(bytes, name);
     if (!h.single_file)
         throw VolumeError(name, "header of a .hdr/.img pair; its voxels are in the .img file");

@@ -24,6 +24,17 @@ TEST(FeatureSpec, NamesFollowTheFixedOrder) {
     EXPECT_EQ(names[10], "pos_z");
 }
 
+TEST(FeatureSpec, PositionSquaredIsAppendedAndOptionalInJson) {
+    FeatureSpec spec = FeatureSpec::paper_scalar();
+    spec.position_squared = true;
+    EXPECT_EQ(spec.input_count(), 14);
+    EXPECT_EQ(spec.input_names()[11], "pos_x2");
+    nlohmann::json j = spec;
+    EXPECT_EQ(j.get<FeatureSpec>(), spec);
+    j.erase("position_squared");
+    EXPECT_FALSE(j.get<FeatureSpec>().position_squared);
+}
+
 TEST(FeatureSpec, JsonRoundTripAndValidation) {
     const auto spec = FeatureSpec::paper_rgb(12);
     nlohmann::json j = spec;

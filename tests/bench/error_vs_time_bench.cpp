@@ -40,6 +40,14 @@ FeatureSpec spec_by_name(const std::string& name) {
     if (name == "value_grad") return s.gradient = true, s;
     if (name == "paper11") return FeatureSpec::paper_scalar();
     if (name == "nbr6") return s.neighbours = 6, s;
+    if (name == "paper11_sq") {
+        FeatureSpec p = FeatureSpec::paper_scalar();
+        p.position_squared = true;
+        return p;
+    }
+    if (name == "value_grad_sq")
+        return s.gradient = true, s.position = true, s.position_squared = true, s;
+    if (name == "nbr6_sq") return s.neighbours = 6, s.position = true, s.position_squared = true, s;
     if (name == "nbr6_pos") return s.neighbours = 6, s.position = true, s;
     if (name == "nbr12_pos") return s.neighbours = 12, s.position = true, s.gradient = true, s;
     throw std::invalid_argument("unknown spec '" + name + "'");
@@ -236,6 +244,7 @@ int run_main(int argc, char** argv) {
     cl.option("weight-decay", "L2", "L2 on weights", "0");
     cl.option("input-noise", "SIGMA", "Gaussian input noise (normalised units)", "0");
     cl.option("seed", "N", "network seed", "1");
+    cl.option("average", "STEPS", "export the moving average of the weights over STEPS", "0");
     cl.option("csv", "PATH", "write every evaluation here", "error_vs_time.csv");
     if (!cl.parse(argc, argv)) return 0;
 
@@ -249,6 +258,7 @@ int run_main(int argc, char** argv) {
     o.training.weight_decay = static_cast<float>(cl.get_double("weight-decay"));
     o.training.input_noise = static_cast<float>(cl.get_double("input-noise"));
     o.training.seed = static_cast<std::uint64_t>(cl.get_int("seed"));
+    o.training.average_steps = cl.get_int("average");
     std::vector<NamedSpec> specs;
     std::vector<std::string> spec_names = cl.get_all("spec");
     if (spec_names.empty()) spec_names = {"value", "value_grad", "paper11"};
