@@ -20,7 +20,7 @@ constexpr int kPad = 2;  // x neighbours reach two voxels either side
 
 // Where a varying input's values come from, relative to the row (y, z).
 struct Source {
-    enum Kind { Shifted, Gradient, PositionX } kind;
+    enum Kind { Shifted, Gradient, PositionX, PositionX2 } kind;
     int channel = 0, dx = 0, dy = 0, dz = 0;  // Shifted: value at (x + dx, y + dy, z + dz)
 };
 
@@ -32,7 +32,8 @@ struct Plan {
     int hidden_padded = 0;
     std::vector<float> w1t, b1, w2, w_pos_y, w_pos_z;
     float b2 = 0;
-    std::vector<float> pos_x;
+    std::vector<float> pos_x, pos_x2;
+    std::vector<float> w_pos_y2, w_pos_z2;
 };
 
 int row_slot(Plan& p, int dy, int dz) {
@@ -56,6 +57,12 @@ void check_inputs(const Volume& volume, const FeatureSpec& spec, const WeightSet
     if (out_size != expected)
         throw std::invalid_argument("classify: output holds " + std::to_string(out_size) +
                                     " values, expected " + std::to_string(expected));
+}
+
+// (2p - 1)^2, as extract_features computes it.
+float squared_centred(float p) {
+    const float c = 2.0f * p - 1.0f;
+    return c * c;
 }
 
 Plan make_plan(const Volume& volume, const FeatureSpec& spec, const WeightSet& w) {
@@ -90,6 +97,12 @@ Plan make_plan(const Volume& volume, const FeatureSpec& spec, const WeightSet& w
         p.sources.push_back({Source::PositionX});
         varying.push_back(input);
     }
+    int pos2 = -1;
+    if (spec.position_squared) {
+        pos2 = spec.position ? input + 3 : input;
+        p.sources.push_back({Source::PositionX2});
+        varying.push_back(pos2);
+    }
     p.hidden_padded = (w.hidden + 3) / 4 * 4;
     const int hp = p.hidden_padded;
     p.w1t.assign(varying.size() * hp, 0.0f);
@@ -100,7 +113,13 @@ Plan make_plan(const Volume& volume, const FeatureSpec& spec, const WeightSet& w
     p.w2.assign(hp, 0.0f);
     p.w_pos_y.assign(hp, 0.0f);
     p.w_pos_z.assign(hp, 0.0f);
+    p.w_pos_y2.assign(hp, 0.0f);
+    p.w_pos_z2.assign(hp, 0.0f);
     for (int h = 0; h < w.hidden; ++h) {
+        if (pos2 >= 0) {
+            p.w_pos_y2[h] = w.w1[std::size_t(h) * w.inputs + pos2 + 1];
+            p.w_pos_z2[h] = w.w1[std::size_t(h) * w.inputs + pos2 + 2];
+        }
         p.b1[h] = w.b1[h];
         p.w2[h] = w.w2[h];
         if (pos >= 0) {
@@ -109,10 +128,17 @@ Plan make_plan(const Volume& volume, const FeatureSpec& spec, const WeightSet& w
         }
     }
     p.b2 = w.b2;
+    // The kernels take weights pre-multiplied by -log2(e) (see classify_kernel.h).
+    constexpr float kMinusLog2e = -1.44269504088896341f;
+    for (auto* v : {&p.w1t, &p.b1, &p.w2, &p.w_pos_y, &p.w_pos_z, &p.w_pos_y2, &p.w_pos_z2})
+        for (float& x : *v) x *= kMinusLog2e;
+    p.b2 *= kMinusLog2e;
     const auto nx = volume.dims().x;
     p.pos_x.resize(nx);
     for (std::int64_t x = 0; x < nx; ++x)
         p.pos_x[x] = nx > 1 ? static_cast<float>(x) / static_cast<float>(nx - 1) : 0.0f;
+    p.pos_x2.resize(nx);
+    for (std::int64_t x = 0; x < nx; ++x) p.pos_x2[x] = squared_centred(p.pos_x[x]);
     return p;
 }
 
@@ -123,10 +149,17 @@ float position(std::int64_t i, std::int64_t n) {
 // Per-thread buffers: planar, x-padded copies of the rows a segment reads.
 class RowWorkspace {
   public:
-    RowWorkspace(const Plan& plan, const Volume& volume)
+    // With plane_cache, colour planes are de-interleaved once each into a ring of 5 (the z reach
+    // of 12 neighbours), for callers that walk z in order; otherwise rows are de-interleaved as
+    // they are read.
+    RowWorkspace(const Plan& plan, const Volume& volume, bool plane_cache)
         : plan_(plan), volume_(volume), channels_(volume.channels()) {
+        if (plane_cache && channels_ > 1)
+            planes_.assign(kRing, std::vector<float>(static_cast<std::size_t>(
+                                      volume.dims().x * volume.dims().y * channels_)));
         const std::size_t width = volume.dims().x + 2 * kPad;
         rows_.assign(plan.rows.size() * channels_, std::vector<float>(width));
+        views_.resize(rows_.size());
         gradient_.resize(volume.dims().x);
         inputs_.resize(plan.sources.size());
         b1_.resize(plan.hidden_padded);
@@ -139,11 +172,13 @@ class RowWorkspace {
         for (std::size_t r = 0; r < plan_.rows.size(); ++r)
             load_row(r, std::clamp<std::int64_t>(y + plan_.rows[r].first, 0, d.y - 1),
                      std::clamp<std::int64_t>(z + plan_.rows[r].second, 0, d.z - 1), x0, x1);
-        if (plan_.gradient) compute_gradient(x1 - x0);
+        if (plan_.gradient) compute_gradient(x1 - x0, kernel);
         for (std::size_t s = 0; s < plan_.sources.size(); ++s) inputs_[s] = source(s, x0);
         const float py = position(y, d.y), pz = position(z, d.z);
         for (int h = 0; h < plan_.hidden_padded; ++h)
-            b1_[h] = plan_.b1[h] + plan_.w_pos_y[h] * py + plan_.w_pos_z[h] * pz;
+            b1_[h] = plan_.b1[h] + plan_.w_pos_y[h] * py + plan_.w_pos_z[h] * pz +
+                     plan_.w_pos_y2[h] * squared_centred(py) +
+                     plan_.w_pos_z2[h] * squared_centred(pz);
         const RowKernelArgs args{inputs_.data(),
                                  static_cast<int>(inputs_.size()),
                                  plan_.hidden_padded,
@@ -161,36 +196,89 @@ class RowWorkspace {
 
   private:
     float* row(std::size_t slot, int c) { return rows_[slot * channels_ + c].data() + kPad; }
+    // Where a slot's segment is read from: its buffer, or for scalar rows other than the centre
+    // (never shifted along x) straight from the volume.
+    const float* view(std::size_t slot, int c) const { return views_[slot * channels_ + c]; }
 
-    // Row segment [x0 - kPad, x1 + kPad), clamped at the volume's x borders, de-interleaved.
+    // Row segment [x0 - kPad, x1 + kPad), clamped at the volume's x borders, planar.
     void load_row(std::size_t slot, std::int64_t y, std::int64_t z, std::int64_t x0,
                   std::int64_t x1) {
         const std::int64_t nx = volume_.dims().x;
         const float* src = volume_.data().data() + volume_.index(0, y, z);
+        if (channels_ > 1 && planes_.empty()) {
+            deinterleave_row(slot, src, x0, x1);
+            return;
+        }
         for (int c = 0; c < channels_; ++c) {
+            const float* planar = channels_ == 1 ? src : plane(z, c) + y * nx;
+            if (slot != 0) {  // only the centre row is read shifted along x
+                views_[slot * channels_ + c] = planar + x0;
+                continue;
+            }
             float* dst = row(slot, c) - x0;  // dst[x] for x in [x0 - kPad, x1 + kPad)
             const std::int64_t lo = std::max<std::int64_t>(x0 - kPad, 0);
             const std::int64_t hi = std::min<std::int64_t>(x1 + kPad, nx);
-            for (std::int64_t x = x0 - kPad; x < lo; ++x) dst[x] = src[c];
-            if (channels_ == 1)
-                std::copy(src + lo, src + hi, dst + lo);
-            else
-                for (std::int64_t x = lo; x < hi; ++x) dst[x] = src[x * channels_ + c];
-            for (std::int64_t x = hi; x < x1 + kPad; ++x) dst[x] = src[(nx - 1) * channels_ + c];
+            for (std::int64_t x = x0 - kPad; x < lo; ++x) dst[x] = planar[0];
+            std::copy(planar + lo, planar + hi, dst + lo);
+            for (std::int64_t x = hi; x < x1 + kPad; ++x) dst[x] = planar[nx - 1];
+            views_[slot * channels_ + c] = row(slot, c);
         }
     }
 
-    void compute_gradient(std::int64_t count) {
-        // Row slots 1..4 are (+y, -y, +z, -z), in make_plan's order. Double, as the reference.
+    // Plane z, channel c, de-interleaved: from the ring, filling its slot on first use.
+    const float* plane(std::int64_t z, int c) {
+        const std::size_t slot = static_cast<std::size_t>(z % kRing);
+        const std::size_t area = static_cast<std::size_t>(volume_.dims().x * volume_.dims().y);
+        std::vector<float>& p = planes_[slot];
+        if (held_[slot] != z) {
+            const float* src = volume_.data().data() + volume_.index(0, 0, z);
+            float* __restrict r = p.data();
+            float* __restrict g = r + area;
+            float* __restrict b = g + area;
+            for (std::size_t i = 0; i < area; ++i) {
+                r[i] = src[3 * i];
+                g[i] = src[3 * i + 1];
+                b[i] = src[3 * i + 2];
+            }
+            held_[slot] = z;
+        }
+        return p.data() + c * area;
+    }
+
+    // One loop over all three channels with a constant stride, which the compiler turns into
+    // vector loads and permutes; per-channel strided loops run scalar.
+    void deinterleave_row(std::size_t slot, const float* src, std::int64_t x0, std::int64_t x1) {
+        const std::int64_t nx = volume_.dims().x;
+        float* __restrict r = row(slot, 0) - x0;
+        float* __restrict g = row(slot, 1) - x0;
+        float* __restrict b = row(slot, 2) - x0;
+        for (std::int64_t x = x0 - kPad; x < x1 + kPad; ++x) {
+            const std::int64_t i = 3 * std::clamp<std::int64_t>(x, 0, nx - 1);
+            r[x] = src[i];
+            g[x] = src[i + 1];
+            b[x] = src[i + 2];
+        }
+        for (int c = 0; c < 3; ++c) views_[slot * 3 + c] = row(slot, c);
+    }
+
+    void compute_gradient(std::int64_t count, Kernel kernel) {
+        // Row slots 1..4 are (+y, -y, +z, -z), in make_plan's order. Float, vectorised; a row
+        // whose squares overflow float (values beyond ~1e18) is redone in double, as the
+        // reference computes it.
         const Spacing& s = volume_.spacing();
-        const double hx = 0.5 / s.x, hy = 0.5 / s.y, hz = 0.5 / s.z;
-        const float *c = row(0, 0), *yp = row(1, 0), *ym = row(2, 0), *zp = row(3, 0),
-                    *zm = row(4, 0);
+        const float *c = view(0, 0), *yp = view(1, 0), *ym = view(2, 0), *zp = view(3, 0),
+                    *zm = view(4, 0);
+        float* g = gradient_.data();
+        const detail::GradientArgs args{
+            c, yp, ym, zp, zm, 0.5f / s.x, 0.5f / s.y, 0.5f / s.z, static_cast<int>(count), g};
+        const bool fits = kernel == Kernel::Avx512 ? detail::gradient_row_avx512(args)
+                                                   : detail::gradient_row_avx2(args);
+        if (fits) return;
         for (std::int64_t x = 0; x < count; ++x) {
-            const double gx = (double(c[x + 1]) - c[x - 1]) * hx;
-            const double gy = (double(yp[x]) - ym[x]) * hy;
-            const double gz = (double(zp[x]) - zm[x]) * hz;
-            gradient_[x] = static_cast<float>(std::sqrt(gx * gx + gy * gy + gz * gz));
+            const double gx = (double(c[x + 1]) - c[x - 1]) / (2.0 * s.x);
+            const double gy = (double(yp[x]) - ym[x]) / (2.0 * s.y);
+            const double gz = (double(zp[x]) - zm[x]) / (2.0 * s.z);
+            g[x] = static_cast<float>(std::sqrt(gx * gx + gy * gy + gz * gz));
         }
     }
 
@@ -201,12 +289,14 @@ class RowWorkspace {
                 return gradient_.data();
             case Source::PositionX:
                 return plan_.pos_x.data() + x0;
+            case Source::PositionX2:
+                return plan_.pos_x2.data() + x0;
             case Source::Shifted:
             default:
                 break;
         }
         for (std::size_t r = 0; r < plan_.rows.size(); ++r)
-            if (plan_.rows[r] == std::pair{src.dy, src.dz}) return row(r, src.channel) + src.dx;
+            if (plan_.rows[r] == std::pair{src.dy, src.dz}) return view(r, src.channel) + src.dx;
         return nullptr;  // unreachable: make_plan registered every row
     }
 
@@ -214,6 +304,10 @@ class RowWorkspace {
     const Volume& volume_;
     int channels_;
     std::vector<std::vector<float>> rows_;
+    std::vector<const float*> views_;
+    static constexpr std::size_t kRing = 5;
+    std::vector<std::vector<float>> planes_;
+    std::int64_t held_[kRing] = {-1, -1, -1, -1, -1};
     std::vector<float> gradient_;
     std::vector<const float*> inputs_;
     std::vector<float> b1_;
@@ -235,27 +329,47 @@ int thread_count(const ClassifyOptions& o, std::int64_t work) {
     return static_cast<int>(std::clamp<std::int64_t>(work, 1, n));
 }
 
-// Runs row(y, z, out_row) for every row of the volume, slices handed out one z at a time.
-template <class Emit>
+// Classifies every row of the volume into the sink, one contiguous z slab per thread.
+template <class Sink>
 void for_each_row_parallel(const Volume& volume, const Plan& plan, const ClassifyOptions& o,
-                           Emit emit) {
+                           const Sink& emit) {
     const Dims& d = volume.dims();
     const Kernel kernel = resolve(o.kernel);
-    std::atomic<std::int64_t> next_z{0};
-    auto worker = [&] {
-        RowWorkspace ws(plan, volume);
+    const int threads = thread_count(o, d.z);
+    const std::int64_t slab = (d.z + threads - 1) / threads;
+    // Contiguous z slabs, walked in order, so each thread's plane ring fills each plane once.
+    auto worker = [&](int t) {
+        RowWorkspace ws(plan, volume, true);
         std::vector<float> probabilities(d.x);
-        for (std::int64_t z; (z = next_z.fetch_add(1)) < d.z;)
+        for (std::int64_t z = t * slab; z < std::min(d.z, (t + 1) * slab); ++z)
             for (std::int64_t y = 0; y < d.y; ++y) {
-                ws.classify(y, z, 0, d.x, probabilities.data(), kernel);
-                emit(static_cast<std::size_t>((z * d.y + y) * d.x), probabilities);
+                const auto at = static_cast<std::size_t>((z * d.y + y) * d.x);
+                ws.classify(y, z, 0, d.x, emit.row_buffer(at, probabilities), kernel);
+                emit.finish(at, probabilities);
             }
     };
-    const int threads = thread_count(o, d.z);
     std::vector<std::jthread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-    worker();
+    for (int t = 1; t < threads; ++t) pool.emplace_back(worker, t);
+    worker(0);
 }
+
+// Where a row's probabilities go: float rows straight into the output, byte rows through a
+// per-thread float buffer.
+template <class T>
+struct RowSink {
+    std::span<T> out;
+    float* row_buffer(std::size_t at, std::vector<float>& buffer) const {
+        if constexpr (std::is_same_v<T, float>)
+            return out.data() + at;
+        else
+            return buffer.data();
+    }
+    void finish(std::size_t at, const std::vector<float>& buffer) const {
+        if constexpr (!std::is_same_v<T, float>)
+            for (std::size_t x = 0; x < buffer.size(); ++x)
+                out[at + x] = probability_to_byte(buffer[x]);
+    }
+};
 
 template <class T>
 void classify_volume_as(const Volume& volume, const FeatureSpec& spec, const WeightSet& weights,
@@ -264,12 +378,7 @@ void classify_volume_as(const Volume& volume, const FeatureSpec& spec, const Wei
                  static_cast<std::size_t>(volume.dims().count()));
     if (out.empty()) return;
     const Plan plan = make_plan(volume, spec, weights);
-    for_each_row_parallel(volume, plan, options, [&](std::size_t at, const std::vector<float>& p) {
-        if constexpr (std::is_same_v<T, float>)
-            std::copy(p.begin(), p.end(), out.begin() + at);
-        else
-            for (std::size_t x = 0; x < p.size(); ++x) out[at + x] = probability_to_byte(p[x]);
-    });
+    for_each_row_parallel(volume, plan, options, RowSink<T>{out});
 }
 
 template <class T>
@@ -286,7 +395,7 @@ void classify_slice_as(const Volume& volume, const FeatureSpec& spec, const Weig
     check_inputs(volume, spec, weights, out.size(), static_cast<std::size_t>(u * v));
     const Plan plan = make_plan(volume, spec, weights);
     const Kernel kernel = resolve(options.kernel);
-    RowWorkspace ws(plan, volume);
+    RowWorkspace ws(plan, volume, false);
     std::vector<float> p(d.x);
     auto put = [&](std::size_t at, std::int64_t n) {
         for (std::int64_t i = 0; i < n; ++i) {

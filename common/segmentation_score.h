@@ -1,7 +1,6 @@
 #pragma once
-// How well a probability volume matches a ground-truth mask: the figures of the error-against-time
-// tables (Dice of p >= 0.5, balanced error).
-#include <cstdint>
+// How well a classified volume matches a ground-truth mask: Dice of (probability >= 0.5) and the
+// balanced error (mean of the miss rate inside the truth and the false-alarm rate outside).
 #include <span>
 
 #include "common/volume.h"
@@ -9,13 +8,14 @@
 namespace volpaint {
 
 struct SegmentationScore {
-    double dice = 0;            // 2 TP / (2 TP + FP + FN); 1 when both are empty
-    double balanced_error = 0;  // mean of the false-negative and false-positive rates
+    double dice = 0;
+    double balanced_error = 0;
     std::int64_t true_positive = 0, false_positive = 0, false_negative = 0, true_negative = 0;
 };
 
-SegmentationScore score_segmentation(std::span<const float> probability, const LabelVolume& truth);
-SegmentationScore score_segmentation(std::span<const std::uint8_t> probability_bytes,
+// probabilities: one per voxel in Volume index order. Throws std::invalid_argument on a size
+// mismatch.
+SegmentationScore score_segmentation(std::span<const float> probabilities,
                                      const LabelVolume& truth);
 
 }  // namespace volpaint
