@@ -188,10 +188,19 @@ void export_slices(const Engine& engine, const std::string& folder) {
     }
 }
 
+// Output files may name folders that do not exist yet.
+void make_parent_folder(const std::string& path) {
+    const auto parent = std::filesystem::path(path).parent_path();
+    if (!parent.empty()) std::filesystem::create_directories(parent);
+}
+
 }  // namespace
 
 std::unique_ptr<Engine> run_headless(const HeadlessOptions& options,
                                      const WeightsListener& listener) {
+    for (const std::string* out :
+         {&options.error_csv, &options.export_probability, &options.export_labels})
+        if (!out->empty()) make_parent_folder(*out);
     auto volume = std::make_shared<Volume>(load_volume(options.volume));
     std::printf("%s\n", describe(*volume).c_str());
     std::optional<LabelVolume> truth;

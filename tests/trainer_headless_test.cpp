@@ -1,0 +1,101 @@
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "common/phantom.h"
+#include "common/segmentation_score.h"
+#include "common/volume_io.h"
+#include "tests/scratch_dir.h"
+#include "trainer/engine.h"
+#include "trainer/headless.h"
+
+namespace volpaint {
+namespace {
+
+// Strokes on the 48^3 head phantom's middle slices: brain inside, shell, skull and air outside.
+std::string phantom_strokes(const std::string& task, bool brain_is_material) {
+    const char* in = brain_is_material ? "material" : "background";
+    const char* out = brain_is_material ? "background" : "material";
+    std::string s = R"({"format": "volpaint-strokes/1", "task": ")" + task + R"(", "strokes": [)";
+    bool first = true;
+    auto add = [&](int axis, int x, int y, int z, int r, const char* paint) {
+        s += (first ? "" : ", ") + std::string("{\"axis\": ") + std::to_string(axis) +
+             ", \"center\": [" + std::to_string(x) + ", " + std::to_string(y) + ", " +
+             std::to_string(z) + "], \"radius\": " + std::to_string(r) + ", \"paint\": \"" + paint +
+             "\"}";
+        first = false;
+    };
+    for (int axis = 0; axis < 3; ++axis) {
+        add(axis, 24, 24, 24, 6, in);
+        add(axis, axis == 0 ? 24 : 4, axis == 0 ? 4 : 24, 24, 2, out);    // air / scalp
+        add(axis, axis == 0 ? 24 : 44, axis == 0 ? 44 : 24, 24, 2, out);  // the other side
+        add(axis, axis == 0 ? 24 : 8, 24, axis == 0 ? 8 : 24, 2, out);    // shell
+        add(axis, axis == 0 ? 24 : 40, 24, axis == 0 ? 40 : 24, 2, out);
+    }
+    return s + "]}";
+}
+
+TEST(Headless, TrainsExportsAndBuildsTwoMaterials) {
+    const auto dir = testing::scratch_dir();
+    const Phantom p = make_head_phantom(48, 11);
+    write_nifti((dir / "head.nii.gz").string(), p.volume);
+    write_nifti((dir / "brain.nii.gz").string(), p.truth);
+    std::ofstream(dir / "brain.json") << phantom_strokes("brain", true);
+    std::ofstream(dir / "rest.json") << phantom_strokes("rest", false);
+
+    HeadlessOptions o;
+    o.volume = (dir / "head.nii.gz").string();
+    o.strokes = {(dir / "brain.json").string(), (dir / "rest.json").string()};
+    o.train_seconds = 0.6;
+    o.ground_truth = (dir / "brain.nii.gz").string();
+    o.error_csv = (dir / "out" / "error.csv").string();
+    o.export_probability = (dir / "out" / "p.nii.gz").string();
+    o.export_labels = (dir / "out" / "labels.nii.gz").string();
+    o.export_slices = (dir / "out" / "slices").string();
+    int published = 0;
+    const auto engine = run_headless(o, [&published](const Engine&) { ++published; });
+
+    ASSERT_EQ(engine->materials().size(), 2u);
+    EXPECT_TRUE(engine->materials()[0].frozen);
+    EXPECT_EQ(engine->materials()[1].style.name, "rest");
+    EXPECT_GT(published, 4);
+    const Volume brain_p = load_volume(o.export_probability);
+    const SegmentationScore score = score_segmentation(brain_p.data(), p.truth);
+    EXPECT_GT(score.dice, 0.65) << "brain Dice " << score.dice;
+    EXPECT_TRUE(std::filesystem::exists(dir / "out" / "p-rest.nii.gz"));
+    const LabelVolume labels = load_mask(o.export_labels);
+    EXPECT_GT(labels.count_nonzero(), p.truth.count_nonzero());
+    std::ifstream csv(o.error_csv);
+    std::string header, row;
+    std::getline(csv, header);
+    EXPECT_EQ(header, "material,seconds,steps,loss,sample_error,dice,balanced_error");
+    int rows = 0;
+    while (std::getline(csv, row)) ++rows;
+    EXPECT_GE(rows, 8);  // two materials, every 0.1 s of 0.6 s
+    int pngs = 0;
+    for (const auto& f : std::filesystem::directory_iterator(dir / "out" / "slices"))
+        pngs += f.path().extension() == ".png";
+    EXPECT_EQ(pngs, 6);
+}
+
+TEST(Headless, BadInputsNameTheFile) {
+    HeadlessOptions o;
+    o.volume = "missing.nii.gz";
+    o.strokes = {"x.json"};
+    EXPECT_THROW(run_headless(o, nullptr), std::exception);
+    const auto dir = testing::scratch_dir();
+    write_nifti((dir / "head.nii.gz").string(), make_head_phantom(16, 1).volume);
+    std::ofstream(dir / "bad.json") << R"({"format": "volpaint-strokes/9", "strokes": []})";
+    o.volume = (dir / "head.nii.gz").string();
+    o.strokes = {(dir / "bad.json").string()};
+    try {
+        run_headless(o, nullptr);
+        FAIL() << "a foreign stroke format was accepted";
+    } catch (const std::exception& e) {
+        EXPECT_NE(std::string(e.what()).find("bad.json"), std::string::npos) << e.what();
+    }
+}
+
+}  // namespace
+}  // namespace volpaint
