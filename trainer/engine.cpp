@@ -36,8 +36,9 @@ Engine::~Engine() = default;
 void Engine::restart_loop() {
     loop_.reset();  // joins the old worker before a new one starts
     seen_snapshot_.reset();
-    loop_ =
-        std::make_unique<TrainingLoop>(spec_.input_count(), normalisation_, options_, live().id);
+    loop_ = std::make_unique<TrainingLoop>(
+        spec_.input_count(), normalisation_, options_, live().id,
+        std::chrono::milliseconds(20));  // a stroke reaches renderers in ~a frame
     update_samples();
     if (training_) loop_->resume();
 }
