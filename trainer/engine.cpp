@@ -8,8 +8,8 @@
 namespace volpaint {
 
 namespace {
-Material untrained_material(std::uint32_t id, MaterialStyle style, Dims dims) {
-    Material m;
+PaintedMaterial untrained_material(std::uint32_t id, MaterialStyle style, Dims dims) {
+    PaintedMaterial m;
     m.id = id;
     m.style = std::move(style);
     m.paint = PaintLayer(dims);
@@ -50,7 +50,7 @@ void Engine::update_samples() {
 void Engine::add_material(MaterialStyle style) {
     loop_->pause();
     refresh_weights();
-    Material& old = materials_.back();
+    PaintedMaterial& old = materials_.back();
     old.frozen = true;
     old.redo.clear();
     const std::uint32_t id = old.id + 1;
@@ -63,7 +63,7 @@ void Engine::set_style(std::size_t material, MaterialStyle style) {
 }
 
 void Engine::paint(const Stroke& stroke) {
-    Material& m = materials_.back();
+    PaintedMaterial& m = materials_.back();
     m.strokes.push_back(stroke);
     m.redo.clear();
     m.paint.apply(stroke, static_cast<std::int32_t>(m.strokes.size() - 1));
@@ -71,7 +71,7 @@ void Engine::paint(const Stroke& stroke) {
 }
 
 bool Engine::undo() {
-    Material& m = materials_.back();
+    PaintedMaterial& m = materials_.back();
     if (m.strokes.empty()) return false;
     m.redo.push_back(m.strokes.back());
     m.strokes.pop_back();
@@ -82,7 +82,7 @@ bool Engine::undo() {
 }
 
 bool Engine::redo() {
-    Material& m = materials_.back();
+    PaintedMaterial& m = materials_.back();
     if (m.redo.empty()) return false;
     const Stroke s = m.redo.back();
     m.redo.pop_back();
@@ -139,7 +139,7 @@ bool Engine::refresh_weights() {
 
 std::vector<WeightSet> Engine::weights() const {
     std::vector<WeightSet> out;
-    for (const Material& m : materials_)
+    for (const PaintedMaterial& m : materials_)
         if (m.weights) out.push_back(*m.weights);
     return out;
 }
@@ -163,7 +163,7 @@ Session Engine::to_session(const std::string& volume_path, const std::string& vo
     s.spec = spec_;
     s.training = options_;
     s.version = version_;
-    for (const Material& m : materials_) {
+    for (const PaintedMaterial& m : materials_) {
         SessionMaterial sm{.id = m.id,
                            .style = m.style,
                            .frozen = m.frozen,
@@ -184,7 +184,7 @@ std::unique_ptr<Engine> Engine::restore(std::shared_ptr<const Volume> volume,
     engine->loop_.reset();
     engine->materials_.clear();
     for (const SessionMaterial& sm : session.materials) {
-        Material m = untrained_material(sm.id, sm.style, engine->volume_->dims());
+        PaintedMaterial m = untrained_material(sm.id, sm.style, engine->volume_->dims());
         m.frozen = sm.frozen;
         m.strokes = sm.strokes;
         m.paint.apply_all(m.strokes);

@@ -23,7 +23,7 @@
 
 namespace volpaint {
 
-struct Material {
+struct PaintedMaterial {
     std::uint32_t id = 0;
     MaterialStyle style;
     bool frozen = false;
@@ -46,8 +46,8 @@ class Engine {
     // The grey window of slice views: the volume's value range, computed once.
     std::pair<float, float> display_range() const { return display_range_; }
     const TrainingOptions& options() const { return options_; }
-    const std::vector<Material>& materials() const { return materials_; }
-    const Material& live() const { return materials_.back(); }
+    const std::vector<PaintedMaterial>& materials() const { return materials_; }
+    const PaintedMaterial& live() const { return materials_.back(); }
 
     // Freezes the live material at its newest weights and starts a new, untrained one.
     void add_material(MaterialStyle style);
@@ -97,7 +97,7 @@ class Engine {
     FeatureSpec spec_;
     TrainingOptions options_;
     Normalisation normalisation_;
-    std::vector<Material> materials_;
+    std::vector<PaintedMaterial> materials_;
     std::shared_ptr<const WeightSet> seen_snapshot_;
     std::uint64_t version_ = 0;
     bool training_ = false;

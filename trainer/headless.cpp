@@ -159,7 +159,7 @@ void export_labels(const Engine& engine, const std::string& path) {
 }
 
 // The slice each axis was painted on first, or the middle one.
-std::int64_t slice_to_show(const Material& m, const Dims& d, int axis) {
+std::int64_t slice_to_show(const PaintedMaterial& m, const Dims& d, int axis) {
     for (const Stroke& s : m.strokes)
         if (s.axis == axis) return s.center[axis];
     const std::int64_t n[3] = {d.x, d.y, d.z};
@@ -170,7 +170,7 @@ void export_slices(const Engine& engine, const std::string& folder) {
     std::filesystem::create_directories(folder);
     const Dims d = engine.volume().dims();
     for (std::size_t m = 0; m < engine.materials().size(); ++m) {
-        const Material& mat = engine.materials()[m];
+        const PaintedMaterial& mat = engine.materials()[m];
         if (!mat.weights) continue;
         for (int axis = 0; axis < 3; ++axis) {
             const std::int64_t index = slice_to_show(mat, d, axis);

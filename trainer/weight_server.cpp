@@ -18,7 +18,7 @@ protocol::Scene WeightServer::scene_of(const Engine& engine) const {
     protocol::Scene scene;
     scene.volume = volume_;
     scene.spec = engine.spec();
-    for (const Material& m : engine.materials())
+    for (const PaintedMaterial& m : engine.materials())
         scene.materials.push_back(
             {.id = m.id,
              .name = m.style.name,
