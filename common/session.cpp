@@ -164,6 +164,11 @@ Session session_from(const nlohmann::json& j, const std::vector<float>& blob) {
                    jm.at("opacity").get<float>()};
         m.frozen = jm.at("frozen").get<bool>();
         for (const auto& st : jm.at("strokes")) m.strokes.push_back(stroke_from_json(st));
+        m.action_ends = jm.value("action_ends", std::vector<std::size_t>{});
+        for (std::size_t k = 0; k < m.action_ends.size(); ++k)
+            if (m.action_ends[k] > m.strokes.size() ||
+                (k && m.action_ends[k] < m.action_ends[k - 1]))
+                throw std::invalid_argument("action_ends out of order or past the strokes");
         if (!jm.at("weights").is_null()) m.weights = weights_from_json(jm.at("weights"), blob);
         std::size_t at = jm.at("network").at("offset").get<std::size_t>();
         m.network_parameters =

@@ -31,7 +31,8 @@ struct SessionMaterial {
     std::uint32_t id = 0;
     MaterialStyle style;
     bool frozen = false;
-    std::vector<Stroke> strokes;  // Paint::None = erase
+    std::vector<Stroke> strokes;           // Paint::None = erase
+    std::vector<std::size_t> action_ends;  // undo groups: strokes[ends[k-1], ends[k])
     std::optional<WeightSet> weights;
     std::vector<float> network_parameters;  // the unfolded live network, to resume training
     bool operator==(const SessionMaterial&) const = default;

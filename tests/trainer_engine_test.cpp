@@ -69,6 +69,26 @@ TEST(Engine, UndoRedoRestoreThePaint) {
     EXPECT_EQ(engine.live().paint.count(Paint::Material), 0);
 }
 
+TEST(Engine, ADragIsOneActionForUndo) {
+    Engine engine(phantom_volume(), FeatureSpec::paper_scalar(), TrainingOptions{});
+    engine.paint({2, {5, 5, 16}, 2, Paint::Background});
+    const std::vector<Stroke> first = {{2, {14, 16, 16}, 2, Paint::Material},
+                                       {2, {15, 16, 16}, 2, Paint::Material}};
+    const std::vector<Stroke> more = {{2, {16, 16, 16}, 2, Paint::Material},
+                                      {2, {18, 16, 16}, 2, Paint::Material}};
+    engine.paint(first, false);
+    engine.paint(more, true);  // the same drag, a frame later
+    EXPECT_EQ(engine.live().strokes.size(), 5u);
+    EXPECT_EQ(engine.live().paint.stroke_at(18, 16, 16), 1);  // sample group = the action
+    ASSERT_TRUE(engine.undo());
+    EXPECT_EQ(engine.live().strokes.size(), 1u);
+    EXPECT_EQ(engine.live().paint.count(Paint::Material), 0);
+    EXPECT_GT(engine.live().paint.count(Paint::Background), 0);
+    ASSERT_TRUE(engine.redo());
+    EXPECT_EQ(engine.live().strokes.size(), 5u);
+    EXPECT_EQ(engine.live().paint.at(18, 16, 16), Paint::Material);
+}
+
 TEST(Engine, AddingAMaterialFreezesTheLiveOne) {
     Engine engine(phantom_volume(), FeatureSpec::paper_scalar(), TrainingOptions{.hidden = 4});
     for (const Stroke& s : phantom_strokes()) engine.paint(s);

@@ -62,21 +62,41 @@ void Engine::set_style(std::size_t material, MaterialStyle style) {
     materials_.at(material).style = std::move(style);
 }
 
-void Engine::paint(const Stroke& stroke) {
+void Engine::paint(std::span<const Stroke> strokes, bool continue_action) {
+    if (strokes.empty()) return;
     PaintedMaterial& m = materials_.back();
-    m.strokes.push_back(stroke);
+    if (!continue_action || m.action_ends.empty()) m.action_ends.push_back(m.strokes.size());
+    const auto action = static_cast<std::int32_t>(m.action_ends.size() - 1);
+    for (const Stroke& s : strokes) {
+        m.strokes.push_back(s);
+        m.paint.apply(s, action);
+    }
+    m.action_ends.back() = m.strokes.size();
     m.redo.clear();
-    m.paint.apply(stroke, static_cast<std::int32_t>(m.strokes.size() - 1));
     update_samples();
 }
 
+namespace {
+void replay(PaintedMaterial& m) {
+    m.paint.clear();
+    std::size_t begin = 0;
+    for (std::size_t a = 0; a < m.action_ends.size(); ++a) {
+        for (std::size_t i = begin; i < m.action_ends[a]; ++i)
+            m.paint.apply(m.strokes[i], static_cast<std::int32_t>(a));
+        begin = m.action_ends[a];
+    }
+}
+}  // namespace
+
 bool Engine::undo() {
     PaintedMaterial& m = materials_.back();
-    if (m.strokes.empty()) return false;
-    m.redo.push_back(m.strokes.back());
-    m.strokes.pop_back();
-    m.paint.clear();
-    m.paint.apply_all(m.strokes);
+    if (m.action_ends.empty()) return false;
+    const std::size_t begin =
+        m.action_ends.size() > 1 ? m.action_ends[m.action_ends.size() - 2] : 0;
+    m.redo.emplace_back(m.strokes.begin() + static_cast<std::ptrdiff_t>(begin), m.strokes.end());
+    m.strokes.resize(begin);
+    m.action_ends.pop_back();
+    replay(m);
     update_samples();
     return true;
 }
@@ -84,11 +104,11 @@ bool Engine::undo() {
 bool Engine::redo() {
     PaintedMaterial& m = materials_.back();
     if (m.redo.empty()) return false;
-    const Stroke s = m.redo.back();
+    std::vector<Stroke> action = std::move(m.redo.back());
     m.redo.pop_back();
-    m.strokes.push_back(s);
-    m.paint.apply(s, static_cast<std::int32_t>(m.strokes.size() - 1));
-    update_samples();
+    auto redo_rest = std::move(m.redo);
+    paint(action, false);
+    m.redo = std::move(redo_rest);
     return true;
 }
 
@@ -168,6 +188,7 @@ Session Engine::to_session(const std::string& volume_path, const std::string& vo
                            .style = m.style,
                            .frozen = m.frozen,
                            .strokes = m.strokes,
+                           .action_ends = m.action_ends,
                            .weights = std::nullopt,
                            .network_parameters = {}};
         if (m.weights) sm.weights = *m.weights;
@@ -187,7 +208,12 @@ std::unique_ptr<Engine> Engine::restore(std::shared_ptr<const Volume> volume,
         PaintedMaterial m = untrained_material(sm.id, sm.style, engine->volume_->dims());
         m.frozen = sm.frozen;
         m.strokes = sm.strokes;
-        m.paint.apply_all(m.strokes);
+        m.action_ends = sm.action_ends;
+        if (m.action_ends.empty() || m.action_ends.back() != m.strokes.size()) {
+            m.action_ends.clear();  // an older or foreign session: one action per stroke
+            for (std::size_t i = 1; i <= m.strokes.size(); ++i) m.action_ends.push_back(i);
+        }
+        replay(m);
         if (sm.weights) {
             if (sm.weights->inputs != session.spec.input_count() || !sm.weights->shape_ok())
                 throw SessionError("session weights of material '" + sm.style.name +

@@ -27,8 +27,9 @@ struct PaintedMaterial {
     std::uint32_t id = 0;
     MaterialStyle style;
     bool frozen = false;
-    std::vector<Stroke> strokes;  // applied in order; undo pops, redo pushes back
-    std::vector<Stroke> redo;
+    std::vector<Stroke> strokes;            // applied in order
+    std::vector<std::size_t> action_ends;   // strokes[action_ends[k-1], action_ends[k]) = action k
+    std::vector<std::vector<Stroke>> redo;  // undone actions, newest last
     PaintLayer paint;
     std::shared_ptr<const WeightSet> weights;  // frozen: final; live: refreshed from training
 };
@@ -55,7 +56,11 @@ class Engine {
 
     // Paint on the live material. Paint::None erases. Samples update at once; training resumes
     // from the current weights.
-    void paint(const Stroke& stroke);
+    // A user action (a click, or one drag) is undone as a whole; its strokes share one sample
+    // group, so validation holds out actions, not neighbouring dabs of one drag.
+    void paint(const Stroke& stroke) { paint(std::span(&stroke, 1), false); }
+    // Paints dabs; with continue_action they join the last action (the next frames of a drag).
+    void paint(std::span<const Stroke> strokes, bool continue_action);
     bool undo();
     bool redo();
 

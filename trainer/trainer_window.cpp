@@ -121,19 +121,26 @@ void save(Engine& engine, UiState& ui, const WindowOptions& options) {
     ui.last_save = Clock::now();
 }
 
-// Paints dabs from the last drag position to this one, so a fast stroke leaves no gaps.
+// Paints dabs from the last drag position to this one, so a fast stroke leaves no gaps; a drag is
+// one action for undo.
 void paint_drag(Engine& engine, UiState& ui, SlicerView& s, ImVec2 screen, Paint paint) {
     const ImVec2 p = s.plane_at(engine, screen);
+    const bool continuing = s.last_dab.has_value();
     const ImVec2 from = s.last_dab.value_or(p);
     const float dx = p.x - from.x, dy = p.y - from.y;
     const float step = std::max(0.5f, ui.brush_radius * 0.5f);
-    const int dabs = std::max(1, static_cast<int>(std::ceil(std::sqrt(dx * dx + dy * dy) / step)));
-    for (int i = s.last_dab ? 1 : 0; i <= dabs; ++i) {
+    const float distance = std::sqrt(dx * dx + dy * dy);
+    if (continuing && distance < step) return;  // a held, resting mouse adds nothing
+    const int dabs = std::max(1, static_cast<int>(std::ceil(distance / step)));
+    std::vector<Stroke> strokes;
+    for (int i = continuing ? 1 : 0; i <= dabs; ++i) {
         const float t = float(i) / float(dabs);
-        const auto voxel = s.voxel_of({from.x + t * dx, from.y + t * dy});
-        engine.paint(
-            Stroke{.axis = s.axis, .center = voxel, .radius = ui.brush_radius, .paint = paint});
+        strokes.push_back({.axis = s.axis,
+                           .center = s.voxel_of({from.x + t * dx, from.y + t * dy}),
+                           .radius = ui.brush_radius,
+                           .paint = paint});
     }
+    engine.paint(strokes, continuing);
     s.last_dab = p;
     ui.unsaved = true;
     mark_all(ui, true, false);
