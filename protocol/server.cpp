@@ -123,6 +123,8 @@ class Server::Impl {
             throw std::runtime_error("protocol server: cannot listen on " + want.to_string() +
                                      ": " + e.what());
         }
+        if (!acceptor_.local_endpoint().address().is_loopback() && !token_required())
+            state_.log("protocol server: warning: reachable from other machines without a token");
         state_.log("protocol server: listening on " + bound_.to_string() +
                    (token_required() ? ", token required"
                                      : ", no token required (anyone who reaches it may connect)"));
