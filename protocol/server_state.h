@@ -1,6 +1,6 @@
 #pragma once
-// What the server thread's sessions share with the publishing thread: immutable snapshots behind
-// atomic pointers, counters, options. Internal to the protocol library.
+// What the server thread's sessions share with the publishing thread: immutable snapshots in
+// slots that swap a pointer, counters, options. Internal to the protocol library.
 #include <atomic>
 #include <cstdint>
 #include <memory>
@@ -8,6 +8,7 @@
 
 #include "common/volume.h"
 #include "protocol/server.h"
+#include "protocol/snapshot_slot.h"
 
 namespace volpaint::protocol {
 
@@ -37,9 +38,9 @@ struct ServerCounters {
 
 struct ServerState {
     ServerOptions options;
-    std::atomic<std::shared_ptr<const WeightsSnapshot>> weights;
-    std::atomic<std::shared_ptr<const SceneSnapshot>> scene;
-    std::atomic<std::shared_ptr<const VolumeSnapshot>> volume;
+    SnapshotSlot<WeightsSnapshot> weights;
+    SnapshotSlot<SceneSnapshot> scene;
+    SnapshotSlot<VolumeSnapshot> volume;
     ServerCounters counters;
     void log(const std::string& line) const;
 };
