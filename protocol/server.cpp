@@ -173,7 +173,7 @@ class Server::Impl {
         });
     }
 
-    asio::io_context io_;
+    asio::io_context io_{1};  // one thread runs it (others only post)
     asio::ip::tcp::acceptor acceptor_;
     asio::steady_timer retry_timer_{io_};
     ServerState state_;

@@ -132,7 +132,7 @@ void bench_latency(int client_count, int publishes, bool shared_io, const char* 
                         std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
                 }
             }
-            std::this_thread::yield();
+            std::this_thread::yield();  // the server thread may need this core
         }
         timeouts += int(left);
     }
