@@ -167,7 +167,8 @@ void bench_max_clients(int wanted) {
     std::vector<std::unique_ptr<Client>> clients;
     const auto t0 = Clock::now();
     int connected = 0;
-    std::string stop = "bench cap (" + std::to_string(cap) + ")";
+    std::string stop = "the bench's limit of " + std::to_string(cap) +
+                       " (--max-clients, or the descriptors: two per in-process client)";
     while (int(clients.size()) < cap) {
         const int batch = std::min(256, cap - int(clients.size()));
         for (int i = 0; i < batch; ++i)
