@@ -132,7 +132,7 @@ void bench_latency(int client_count, int publishes, bool shared_io, const char* 
                         std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
                 }
             }
-            std::this_thread::yield();
+            std::this_thread::yield();  // the server thread may need this core
         }
         timeouts += int(left);
     }
@@ -167,7 +167,8 @@ void bench_max_clients(int wanted) {
     std::vector<std::unique_ptr<Client>> clients;
     const auto t0 = Clock::now();
     int connected = 0;
-    std::string stop = "bench cap (" + std::to_string(cap) + ")";
+    std::string stop = "the bench's limit of " + std::to_string(cap) +
+                       " (--max-clients, or the descriptors: two per in-process client)";
     while (int(clients.size()) < cap) {
         const int batch = std::min(256, cap - int(clients.size()));
         for (int i = 0; i < batch; ++i)
