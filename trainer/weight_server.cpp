@@ -41,7 +41,14 @@ void WeightServer::update_scene(const Engine& engine) {
 void WeightServer::publish(const Engine& engine) {
     update_scene(engine);  // a retrained material may have a new shape
     auto sets = engine.weights();
-    if (!sets.empty()) server_->publish(std::move(sets));
+    if (sets.empty()) return;
+    try {
+        server_->publish(std::move(sets));
+    } catch (const std::invalid_argument& e) {
+        // Training restores the last good weights on divergence, so a bad set is a bug worth a
+        // line, never a reason to stop serving the good ones already out.
+        std::fprintf(stderr, "volpaint-trainer: weights not published: %s\n", e.what());
+    }
 }
 
 std::string WeightServer::status() const {
