@@ -61,6 +61,12 @@ FeatureSpec FeatureSpec::paper_scalar() {
     return FeatureSpec{};
 }
 
+FeatureSpec FeatureSpec::recommended_scalar() {
+    FeatureSpec s = paper_scalar();
+    s.position_squared = true;
+    return s;
+}
+
 FeatureSpec FeatureSpec::paper_rgb(int neighbours) {
     return FeatureSpec{.channels = 3,
                        .value = true,

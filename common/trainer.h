@@ -17,17 +17,18 @@
 namespace volpaint {
 
 struct TrainingOptions {
-    int hidden = 8;
+    // Defaults measured on the Colin27 brain strokes (tests/bench/error_vs_time_bench.cpp).
+    int hidden = 16;
     OptimiserKind optimiser = OptimiserKind::Adam;
     float learning_rate = 0.01f;  // a sound default for Adam; SGD wants about 0.1
     float momentum = 0.9f;        // SGD only
     int batch_size = 128;
-    bool class_balance = true;  // weight classes equally whatever their paint counts
-    float weight_decay = 0.0f;  // L2 on weights (not biases), per step
-    float input_noise = 0.0f;   // Gaussian noise (in normalised units) added to training inputs
+    bool class_balance = true;   // weight classes equally whatever their paint counts
+    float weight_decay = 1e-3f;  // L2 on weights (not biases), per step
+    float input_noise = 0.3f;    // Gaussian noise (in normalised units) added to training inputs
     // Exported and scored weights are an exponential moving average of the iterates (Polyak
     // averaging) over about this many steps; 0 exports the raw iterate.
-    int average_steps = 0;
+    int average_steps = 300;
     std::uint64_t seed = 1;
 };
 

@@ -4,6 +4,7 @@
 // Compares feature specs in one run. Prints tables, writes CSV. A plain main, not Google Benchmark.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -40,11 +41,7 @@ FeatureSpec spec_by_name(const std::string& name) {
     if (name == "value_grad") return s.gradient = true, s;
     if (name == "paper11") return FeatureSpec::paper_scalar();
     if (name == "nbr6") return s.neighbours = 6, s;
-    if (name == "paper11_sq") {
-        FeatureSpec p = FeatureSpec::paper_scalar();
-        p.position_squared = true;
-        return p;
-    }
+    if (name == "paper11_sq") return FeatureSpec::recommended_scalar();
     if (name == "value_grad_sq")
         return s.gradient = true, s.position = true, s.position_squared = true, s;
     if (name == "nbr6_sq") return s.neighbours = 6, s.position = true, s.position_squared = true, s;
@@ -54,7 +51,7 @@ FeatureSpec spec_by_name(const std::string& name) {
 }
 
 struct Sample {
-    double seconds, loss, sample_error, dice, balanced_error;
+    double seconds, loss, sample_error, dice, balanced_error, weight_norm;
 };
 
 struct Run {
@@ -110,8 +107,11 @@ Run train_and_measure(const Volume& volume, const LabelVolume& truth, const Name
         classify_volume(volume, spec.spec, trainer.export_weights(), probabilities,
                         {o.eval_threads});
         const SegmentationScore seg = score_segmentation(probabilities, truth);
+        double norm = 0;
+        const Network evaluated = trainer.evaluated();
+        for (float p : evaluated.parameters()) norm += double(p) * p;
         run.curve.push_back({std::chrono::duration<double>(trained).count(), on_samples.loss,
-                             on_samples.error, seg.dice, seg.balanced_error});
+                             on_samples.error, seg.dice, seg.balanced_error, std::sqrt(norm)});
     }
     return run;
 }
@@ -120,19 +120,21 @@ void print_curve(const Run& r) {
     std::printf("  %-10s %-28s", r.spec.c_str(), r.strokes.c_str());
     for (double t : {0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0})
         if (t <= r.curve.back().seconds + 1e-6) std::printf(" %6.3f", r.dice_at(t));
-    std::printf("  best %.3f @%.1fs  loss %.3f  sample_err %.3f  bal_err %.3f\n", r.best_dice(),
-                r.seconds_to_best(), r.curve.back().loss, r.curve.back().sample_error,
-                r.curve.back().balanced_error);
+    std::printf("  best %.3f @%.1fs  loss %.3f  sample_err %.3f  bal_err %.3f  |w| %.1f\n",
+                r.best_dice(), r.seconds_to_best(), r.curve.back().loss,
+                r.curve.back().sample_error, r.curve.back().balanced_error,
+                r.curve.back().weight_norm);
 }
 
 void write_csv(const std::string& path, const std::vector<Run>& runs) {
     std::ofstream out(path);
     if (!out) throw std::runtime_error("cannot write CSV '" + path + "'");
-    out << "spec,strokes,seconds,loss,sample_error,dice,balanced_error\n";
+    out << "spec,strokes,seconds,loss,sample_error,dice,balanced_error,weight_norm\n";
     for (const auto& r : runs)
         for (const auto& s : r.curve)
             out << r.spec << ',' << r.strokes << ',' << s.seconds << ',' << s.loss << ','
-                << s.sample_error << ',' << s.dice << ',' << s.balanced_error << '\n';
+                << s.sample_error << ',' << s.dice << ',' << s.balanced_error << ','
+                << s.weight_norm << '\n';
 }
 
 std::string base_name(const std::string& path) {
@@ -237,14 +239,18 @@ int run_main(int argc, char** argv) {
     cl.option("headline", "NAME", "the spec whose brain figures are printed", "paper11");
     cl.option("seconds", "S", "training seconds per run", "10");
     cl.option("interval", "S", "seconds of training between evaluations", "0.1");
-    cl.option("hidden", "N", "hidden units", "8");
-    cl.option("optimiser", "NAME", "adam or sgd", "adam");
-    cl.option("learning-rate", "LR", "step size", "0.01");
-    cl.option("batch", "N", "mini-batch size", "128");
-    cl.option("weight-decay", "L2", "L2 on weights", "0");
-    cl.option("input-noise", "SIGMA", "Gaussian input noise (normalised units)", "0");
+    const TrainingOptions defaults;
+    cl.option("hidden", "N", "hidden units", std::to_string(defaults.hidden));
+    cl.option("optimiser", "NAME", "adam or sgd", to_string(defaults.optimiser));
+    cl.option("learning-rate", "LR", "step size", std::to_string(defaults.learning_rate));
+    cl.option("batch", "N", "mini-batch size", std::to_string(defaults.batch_size));
+    cl.option("weight-decay", "L2", "L2 on weights", std::to_string(defaults.weight_decay));
+    cl.option("input-noise", "SIGMA", "Gaussian input noise (normalised units)",
+              std::to_string(defaults.input_noise));
     cl.option("seed", "N", "network seed", "1");
-    cl.option("average", "STEPS", "export the moving average of the weights over STEPS", "0");
+    cl.option("average", "STEPS", "export the moving average of the weights over STEPS",
+              std::to_string(defaults.average_steps));
+    cl.option("compare-seconds", "S", "training seconds for specs other than the headline", "");
     cl.option("csv", "PATH", "write every evaluation here", "error_vs_time.csv");
     if (!cl.parse(argc, argv)) return 0;
 
@@ -279,8 +285,8 @@ int run_main(int argc, char** argv) {
         Dataset ph{"phantom", std::move(p.volume), std::move(p.truth), {}};
         for (int s = 0; s < cl.get_int("phantom-seeds"); ++s) {
             PaintLayer paint(ph.volume.dims());
-            paint.apply_all(phantom_strokes(ph.truth, 10, std::max(1.0, size / 48.0), s));
-            ph.paintings.emplace_back("phantom_K10_seed" + std::to_string(s), std::move(paint));
+            paint.apply_all(phantom_strokes(ph.truth, 20, std::max(1.0, size / 24.0), s));
+            ph.paintings.emplace_back("phantom_K20_seed" + std::to_string(s), std::move(paint));
         }
         datasets.push_back(std::move(ph));
     }
@@ -296,7 +302,11 @@ int run_main(int argc, char** argv) {
         std::vector<Run> runs;
         for (const auto& spec : specs)
             for (const auto& [name, paint] : ds.paintings) {
-                runs.push_back(train_and_measure(ds.volume, ds.truth, spec, paint, name, o));
+                Options spec_options = o;
+                if (spec.name != cl.get("headline") && !cl.get("compare-seconds").empty())
+                    spec_options.seconds = cl.get_double("compare-seconds");
+                runs.push_back(
+                    train_and_measure(ds.volume, ds.truth, spec, paint, name, spec_options));
                 print_curve(runs.back());
                 std::fflush(stdout);
             }
