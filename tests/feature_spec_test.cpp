@@ -1,4 +1,5 @@
 #include "common/feature_spec.h"
+#include "common/features.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -33,6 +34,22 @@ TEST(FeatureSpec, PositionSquaredIsAppendedAndOptionalInJson) {
     EXPECT_EQ(j.get<FeatureSpec>(), spec);
     j.erase("position_squared");
     EXPECT_FALSE(j.get<FeatureSpec>().position_squared);
+}
+
+TEST(FeatureSpec, PositionSquaredValues) {
+    FeatureSpec spec{.channels = 1,
+                     .value = false,
+                     .gradient = false,
+                     .neighbours = 0,
+                     .position = true,
+                     .position_squared = true};
+    Volume v({5, 3, 1}, 1);
+    std::vector<float> f(6);
+    extract_features(v, spec, 0, 1, 0, f);
+    EXPECT_EQ(f, (std::vector<float>{0.0f, 0.5f, 0.0f, 1.0f, 0.0f, 1.0f}));  // n == 1: pos 0
+    extract_features(v, spec, 3, 2, 0, f);
+    EXPECT_FLOAT_EQ(f[3], 0.25f);  // (2 * 0.75 - 1)^2
+    EXPECT_FLOAT_EQ(f[4], 1.0f);
 }
 
 TEST(FeatureSpec, JsonRoundTripAndValidation) {

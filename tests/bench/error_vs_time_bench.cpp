@@ -196,13 +196,13 @@ void summarise(const std::string& dataset, const std::vector<Run>& runs,
     std::printf("\n%s summary (mean over stroke files; Dice at 0.5 s, at the end, best, drop):\n",
                 dataset.c_str());
     for (const auto& spec : spec_names)
-        for (const std::string group : {"K10", "K20", ""}) {
+        for (const std::string group : {"K10", "K20"}) {
             std::vector<const Run*> rs;
             for (const auto& r : runs)
                 if (r.spec == spec &&
                     (group.empty() || r.strokes.find("_" + group + "_") != std::string::npos))
                     rs.push_back(&r);
-            if (rs.empty() || (group.empty() && dataset == "brain")) continue;
+            if (rs.empty()) continue;
             double at_half = 0, end = 0, best = 0, to_best = 0, drop = 0;
             for (const Run* r : rs) {
                 at_half += r->dice_at(0.5) / rs.size();
@@ -291,11 +291,11 @@ int run_main(int argc, char** argv) {
         datasets.push_back(std::move(ph));
     }
     std::printf(
-        "training %s, %d hidden, lr %g, batch %d, weight decay %g, input noise %g; "
-        "%.1f s per run, evaluated every %.2f s; classify kernel %s\n",
+        "training %s, %d hidden, lr %g, batch %d, weight decay %g, input noise %g, weight "
+        "average over %d steps; %.1f s per run, evaluated every %.2f s; classify kernel %s\n",
         to_string(o.training.optimiser).c_str(), o.training.hidden, o.training.learning_rate,
-        o.training.batch_size, o.training.weight_decay, o.training.input_noise, o.seconds,
-        o.interval, best_kernel_name().c_str());
+        o.training.batch_size, o.training.weight_decay, o.training.input_noise,
+        o.training.average_steps, o.seconds, o.interval, best_kernel_name().c_str());
     std::vector<Run> all;
     for (const auto& ds : datasets) {
         std::printf("\n%s: Dice at 0.1 0.2 0.5 1 2 5 10 s of training\n", ds.name.c_str());
