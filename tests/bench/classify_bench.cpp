@@ -93,7 +93,11 @@ BENCHMARK(classify_256_11x20)->Unit(benchmark::kMillisecond)->UseRealTime()->Min
 BENCHMARK(classify_256_11x8_1thread)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(classify_256_42x8_1thread)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(classify_256_11x8_u8)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
-BENCHMARK(classify_256_11x8_scalar)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(classify_256_11x8_scalar)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1)
+    ->Repetitions(1);
 
 }  // namespace
 }  // namespace volpaint
