@@ -57,6 +57,8 @@ struct Sample {
 struct Run {
     std::string spec, strokes;
     std::vector<Sample> curve;
+    std::int64_t steps = 0;
+    std::size_t samples = 0;
     double best_dice() const {
         double b = 0;
         for (const auto& s : curve) b = std::max(b, s.dice);
@@ -113,6 +115,8 @@ Run train_and_measure(const Volume& volume, const LabelVolume& truth, const Name
         run.curve.push_back({std::chrono::duration<double>(trained).count(), on_samples.loss,
                              on_samples.error, seg.dice, seg.balanced_error, std::sqrt(norm)});
     }
+    run.steps = trainer.steps();
+    run.samples = samples.size();
     return run;
 }
 
@@ -120,10 +124,12 @@ void print_curve(const Run& r) {
     std::printf("  %-10s %-28s", r.spec.c_str(), r.strokes.c_str());
     for (double t : {0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0})
         if (t <= r.curve.back().seconds + 1e-6) std::printf(" %6.3f", r.dice_at(t));
-    std::printf("  best %.3f @%.1fs  loss %.3f  sample_err %.3f  bal_err %.3f  |w| %.1f\n",
-                r.best_dice(), r.seconds_to_best(), r.curve.back().loss,
-                r.curve.back().sample_error, r.curve.back().balanced_error,
-                r.curve.back().weight_norm);
+    std::printf(
+        "  best %.3f @%.1fs  loss %.3f  sample_err %.3f  bal_err %.3f  |w| %.1f  %zu samples, "
+        "%.0f us/step\n",
+        r.best_dice(), r.seconds_to_best(), r.curve.back().loss, r.curve.back().sample_error,
+        r.curve.back().balanced_error, r.curve.back().weight_norm, r.samples,
+        1e6 * r.curve.back().seconds / std::max<std::int64_t>(r.steps, 1));
 }
 
 void write_csv(const std::string& path, const std::vector<Run>& runs) {
