@@ -365,9 +365,11 @@ struct RowSink {
             return buffer.data();
     }
     void finish(std::size_t at, const std::vector<float>& buffer) const {
-        if constexpr (!std::is_same_v<T, float>)
-            for (std::size_t x = 0; x < buffer.size(); ++x)
-                out[at + x] = probability_to_byte(buffer[x]);
+        if constexpr (!std::is_same_v<T, float>) {
+            const float* __restrict in = buffer.data();
+            std::uint8_t* __restrict bytes = out.data() + at;
+            for (std::size_t x = 0; x < buffer.size(); ++x) bytes[x] = probability_to_byte(in[x]);
+        }
     }
 };
 

@@ -46,9 +46,11 @@ void classify_slice(const Volume& volume, const FeatureSpec& spec, const WeightS
 void classify_volume_reference(const Volume& volume, const FeatureSpec& spec,
                                const WeightSet& weights, std::span<float> out);
 
+// Written as two selects (NaN -> 0) so a loop over a row vectorises to max, min and converts.
 inline std::uint8_t probability_to_byte(float p) {
-    const float c = p > 0 ? (p < 1 ? p : 1.0f) : 0.0f;  // NaN -> 0
-    return static_cast<std::uint8_t>(c * 255.0f + 0.5f);
+    float c = p > 0.0f ? p : 0.0f;
+    c = c < 1.0f ? c : 1.0f;
+    return static_cast<std::uint8_t>(static_cast<int>(c * 255.0f + 0.5f));
 }
 
 }  // namespace volpaint
