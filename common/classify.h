@@ -23,7 +23,9 @@ struct ClassifyOptions {
 // The kernel `Best` resolves to on this CPU: "avx512" or "avx2".
 std::string best_kernel_name();
 
-// out[i] = probability of material at voxel i (Volume index order, one value per voxel).
+// out[i] = probability of material at voxel i (Volume index order, one value per voxel), within
+// 1e-4 of classify_volume_reference for finite voxels. load_volume replaces NaN and Inf; a NaN
+// voxel left in a Volume gives its neighbourhood an unspecified value (NaN, or 0 as a byte).
 // Throws std::invalid_argument naming the mismatch when the spec, weights, volume and output
 // disagree.
 void classify_volume(const Volume& volume, const FeatureSpec& spec, const WeightSet& weights,
