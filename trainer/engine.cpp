@@ -8,8 +8,8 @@
 namespace volpaint {
 
 namespace {
-Material untrained_material(std::uint32_t id, MaterialStyle style, Dims dims) {
-    Material m;
+PaintedMaterial untrained_material(std::uint32_t id, MaterialStyle style, Dims dims) {
+    PaintedMaterial m;
     m.id = id;
     m.style = std::move(style);
     m.paint = PaintLayer(dims);
@@ -36,8 +36,9 @@ Engine::~Engine() = default;
 void Engine::restart_loop() {
     loop_.reset();  // joins the old worker before a new one starts
     seen_snapshot_.reset();
-    loop_ =
-        std::make_unique<TrainingLoop>(spec_.input_count(), normalisation_, options_, live().id);
+    loop_ = std::make_unique<TrainingLoop>(
+        spec_.input_count(), normalisation_, options_, live().id,
+        std::chrono::milliseconds(20));  // a stroke reaches renderers in ~a frame
     update_samples();
     if (training_) loop_->resume();
 }
@@ -49,7 +50,7 @@ void Engine::update_samples() {
 void Engine::add_material(MaterialStyle style) {
     loop_->pause();
     refresh_weights();
-    Material& old = materials_.back();
+    PaintedMaterial& old = materials_.back();
     old.frozen = true;
     old.redo.clear();
     const std::uint32_t id = old.id + 1;
@@ -61,33 +62,53 @@ void Engine::set_style(std::size_t material, MaterialStyle style) {
     materials_.at(material).style = std::move(style);
 }
 
-void Engine::paint(const Stroke& stroke) {
-    Material& m = materials_.back();
-    m.strokes.push_back(stroke);
+void Engine::paint(std::span<const Stroke> strokes, bool continue_action) {
+    if (strokes.empty()) return;
+    PaintedMaterial& m = materials_.back();
+    if (!continue_action || m.action_ends.empty()) m.action_ends.push_back(m.strokes.size());
+    const auto action = static_cast<std::int32_t>(m.action_ends.size() - 1);
+    for (const Stroke& s : strokes) {
+        m.strokes.push_back(s);
+        m.paint.apply(s, action);
+    }
+    m.action_ends.back() = m.strokes.size();
     m.redo.clear();
-    m.paint.apply(stroke, static_cast<std::int32_t>(m.strokes.size() - 1));
     update_samples();
 }
 
-bool Engine::undo() {
-    Material& m = materials_.back();
-    if (m.strokes.empty()) return false;
-    m.redo.push_back(m.strokes.back());
-    m.strokes.pop_back();
+namespace {
+void replay(PaintedMaterial& m) {
     m.paint.clear();
-    m.paint.apply_all(m.strokes);
+    std::size_t begin = 0;
+    for (std::size_t a = 0; a < m.action_ends.size(); ++a) {
+        for (std::size_t i = begin; i < m.action_ends[a]; ++i)
+            m.paint.apply(m.strokes[i], static_cast<std::int32_t>(a));
+        begin = m.action_ends[a];
+    }
+}
+}  // namespace
+
+bool Engine::undo() {
+    PaintedMaterial& m = materials_.back();
+    if (m.action_ends.empty()) return false;
+    const std::size_t begin =
+        m.action_ends.size() > 1 ? m.action_ends[m.action_ends.size() - 2] : 0;
+    m.redo.emplace_back(m.strokes.begin() + static_cast<std::ptrdiff_t>(begin), m.strokes.end());
+    m.strokes.resize(begin);
+    m.action_ends.pop_back();
+    replay(m);
     update_samples();
     return true;
 }
 
 bool Engine::redo() {
-    Material& m = materials_.back();
+    PaintedMaterial& m = materials_.back();
     if (m.redo.empty()) return false;
-    const Stroke s = m.redo.back();
+    std::vector<Stroke> action = std::move(m.redo.back());
     m.redo.pop_back();
-    m.strokes.push_back(s);
-    m.paint.apply(s, static_cast<std::int32_t>(m.strokes.size() - 1));
-    update_samples();
+    auto redo_rest = std::move(m.redo);
+    paint(action, false);
+    m.redo = std::move(redo_rest);
     return true;
 }
 
@@ -138,7 +159,7 @@ bool Engine::refresh_weights() {
 
 std::vector<WeightSet> Engine::weights() const {
     std::vector<WeightSet> out;
-    for (const Material& m : materials_)
+    for (const PaintedMaterial& m : materials_)
         if (m.weights) out.push_back(*m.weights);
     return out;
 }
@@ -162,11 +183,12 @@ Session Engine::to_session(const std::string& volume_path, const std::string& vo
     s.spec = spec_;
     s.training = options_;
     s.version = version_;
-    for (const Material& m : materials_) {
+    for (const PaintedMaterial& m : materials_) {
         SessionMaterial sm{.id = m.id,
                            .style = m.style,
                            .frozen = m.frozen,
                            .strokes = m.strokes,
+                           .action_ends = m.action_ends,
                            .weights = std::nullopt,
                            .network_parameters = {}};
         if (m.weights) sm.weights = *m.weights;
@@ -183,10 +205,15 @@ std::unique_ptr<Engine> Engine::restore(std::shared_ptr<const Volume> volume,
     engine->loop_.reset();
     engine->materials_.clear();
     for (const SessionMaterial& sm : session.materials) {
-        Material m = untrained_material(sm.id, sm.style, engine->volume_->dims());
+        PaintedMaterial m = untrained_material(sm.id, sm.style, engine->volume_->dims());
         m.frozen = sm.frozen;
         m.strokes = sm.strokes;
-        m.paint.apply_all(m.strokes);
+        m.action_ends = sm.action_ends;
+        if (m.action_ends.empty() || m.action_ends.back() != m.strokes.size()) {
+            m.action_ends.clear();  // an older or foreign session: one action per stroke
+            for (std::size_t i = 1; i <= m.strokes.size(); ++i) m.action_ends.push_back(i);
+        }
+        replay(m);
         if (sm.weights) {
             if (sm.weights->inputs != session.spec.input_count() || !sm.weights->shape_ok())
                 throw SessionError("session weights of material '" + sm.style.name +

@@ -23,12 +23,13 @@
 
 namespace volpaint {
 
-struct Material {
+struct PaintedMaterial {
     std::uint32_t id = 0;
     MaterialStyle style;
     bool frozen = false;
-    std::vector<Stroke> strokes;  // applied in order; undo pops, redo pushes back
-    std::vector<Stroke> redo;
+    std::vector<Stroke> strokes;            // applied in order
+    std::vector<std::size_t> action_ends;   // strokes[action_ends[k-1], action_ends[k]) = action k
+    std::vector<std::vector<Stroke>> redo;  // undone actions, newest last
     PaintLayer paint;
     std::shared_ptr<const WeightSet> weights;  // frozen: final; live: refreshed from training
 };
@@ -46,8 +47,8 @@ class Engine {
     // The grey window of slice views: the volume's value range, computed once.
     std::pair<float, float> display_range() const { return display_range_; }
     const TrainingOptions& options() const { return options_; }
-    const std::vector<Material>& materials() const { return materials_; }
-    const Material& live() const { return materials_.back(); }
+    const std::vector<PaintedMaterial>& materials() const { return materials_; }
+    const PaintedMaterial& live() const { return materials_.back(); }
 
     // Freezes the live material at its newest weights and starts a new, untrained one.
     void add_material(MaterialStyle style);
@@ -55,7 +56,11 @@ class Engine {
 
     // Paint on the live material. Paint::None erases. Samples update at once; training resumes
     // from the current weights.
-    void paint(const Stroke& stroke);
+    // A user action (a click, or one drag) is undone as a whole; its strokes share one sample
+    // group, so validation holds out actions, not neighbouring dabs of one drag.
+    void paint(const Stroke& stroke) { paint(std::span(&stroke, 1), false); }
+    // Paints dabs; with continue_action they join the last action (the next frames of a drag).
+    void paint(std::span<const Stroke> strokes, bool continue_action);
     bool undo();
     bool redo();
 
@@ -97,7 +102,7 @@ class Engine {
     FeatureSpec spec_;
     TrainingOptions options_;
     Normalisation normalisation_;
-    std::vector<Material> materials_;
+    std::vector<PaintedMaterial> materials_;
     std::shared_ptr<const WeightSet> seen_snapshot_;
     std::uint64_t version_ = 0;
     bool training_ = false;
