@@ -7,6 +7,7 @@ namespace volpaint {
 
 FeatureSpec parse_feature_spec(const std::string& text) {
     if (text == "paper") return FeatureSpec::paper_scalar();
+    if (text == "recommended") return FeatureSpec::recommended_scalar();
     if (text == "rgb6") return FeatureSpec::paper_rgb(6);
     if (text == "rgb12") return FeatureSpec::paper_rgb(12);
     if (text == "tf2d") return parse_feature_spec("value,gradient");
@@ -33,7 +34,7 @@ FeatureSpec parse_feature_spec(const std::string& text) {
             throw std::invalid_argument(
                 "feature spec '" + text + "': unknown feature '" + token +
                 "' (use paper, value, tf2d, rgb6, rgb12, or a list of value, "
-                "gradient, n0, n6, n12, position, rgb)");
+                "gradient, n0, n6, n12, position, position2, rgb)");
     }
     spec.validate();
     return spec;
@@ -49,6 +50,7 @@ std::string format_feature_spec(const FeatureSpec& spec) {
     if (spec.gradient) add("gradient");
     if (spec.neighbours) add(spec.neighbours == 6 ? "n6" : "n12");
     if (spec.position) add("position");
+    if (spec.position_squared) add("position2");
     return out;
 }
 

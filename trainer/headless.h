@@ -17,7 +17,7 @@ class Engine;
 struct HeadlessOptions {
     std::string volume;
     std::vector<std::string> strokes;
-    FeatureSpec spec = FeatureSpec::paper_scalar();
+    FeatureSpec spec = FeatureSpec::recommended_scalar();
     TrainingOptions training;
     double train_seconds = 3.0;    // per material
     double sample_interval = 0.1;  // seconds of training between rows of the error table

@@ -29,10 +29,12 @@ void declare_flags(volpaint::CommandLine& cli) {
     cli.option("strokes", "FILE.json",
                "volpaint-strokes/1 file; files in order, a new material name starts a material",
                std::nullopt, true);
-    cli.option("hidden", "N", "hidden units of each material's network", "8");
+    cli.option("hidden", "N", "hidden units of each material's network", "16");
     cli.option("features", "SPEC",
-               "paper | value | tf2d | rgb6 | rgb12 | list of value,gradient,n6,n12,position,rgb",
-               "paper");
+               "recommended | paper | value | tf2d | rgb6 | rgb12 | or a list of value, gradient, "
+               "n6, n12, "
+               "position, position2, rgb",
+               "recommended");
     cli.option("optimiser", "NAME", "adam or sgd (with momentum, the paper's)", "adam");
     cli.option("learning-rate", "R", "step size (0: the optimiser's default)", "0");
     cli.option("seed", "N", "seed of the network's initial weights and sample order", "1");
