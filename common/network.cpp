@@ -86,4 +86,23 @@ WeightSet Network::export_folded(const Normalisation& norm, std::uint32_t materi
     return ws;
 }
 
+void Network::import_folded(const WeightSet& ws, const Normalisation& norm) {
+    if (ws.inputs != inputs_ || ws.hidden != hidden_ || !ws.shape_ok() || norm.size() != inputs_)
+        throw std::invalid_argument("network: weights of shape " + std::to_string(ws.inputs) + "-" +
+                                    std::to_string(ws.hidden) + "-1 do not fit a " +
+                                    std::to_string(inputs_) + "-" + std::to_string(hidden_) +
+                                    "-1 network");
+    for (int h = 0; h < hidden_; ++h) {
+        double bias = ws.b1[h];
+        for (int i = 0; i < inputs_; ++i) {
+            const double w = ws.w1[w1_at(h, i)];
+            bias += w * norm.offset[i];
+            params_[w1_at(h, i)] = static_cast<float>(w / norm.scale[i]);
+        }
+        params_[b1_at(h)] = static_cast<float>(bias);
+        params_[w2_at(h)] = ws.w2[h];
+    }
+    params_[b2_at()] = ws.b2;
+}
+
 }  // namespace volpaint

@@ -39,6 +39,9 @@ class Network {
     // Raw-unit weights: normalisation folded into layer 1 (in double, then rounded once).
     WeightSet export_folded(const Normalisation& norm, std::uint32_t material_id = 0,
                             std::uint64_t version = 0) const;
+    // The inverse: takes exported weights back to normalised units, so training resumes from a
+    // saved session. Throws std::invalid_argument when the shapes differ.
+    void import_folded(const WeightSet& weights, const Normalisation& norm);
 
   private:
     std::size_t w1_at(int h, int i) const { return std::size_t(h) * inputs_ + i; }

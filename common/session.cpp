@@ -109,8 +109,6 @@ nlohmann::json document(const Session& s, std::vector<float>& blob) {
             {"frozen", m.frozen},
             {"strokes", strokes},
             {"weights", m.weights ? weights_json(*m.weights, blob) : nlohmann::json()}};
-        jm["network"] = {{"offset", blob.size()}, {"count", m.network_parameters.size()}};
-        append_floats(blob, m.network_parameters);
         materials.push_back(std::move(jm));
     }
     const TrainingOptions& t = s.training;
@@ -170,9 +168,6 @@ Session session_from(const nlohmann::json& j, const std::vector<float>& blob) {
                 (k && m.action_ends[k] < m.action_ends[k - 1]))
                 throw std::invalid_argument("action_ends out of order or past the strokes");
         if (!jm.at("weights").is_null()) m.weights = weights_from_json(jm.at("weights"), blob);
-        std::size_t at = jm.at("network").at("offset").get<std::size_t>();
-        m.network_parameters =
-            take_floats(blob, at, jm.at("network").at("count").get<std::size_t>());
         s.materials.push_back(std::move(m));
     }
     if (s.materials.empty()) throw std::invalid_argument("a session has at least one material");

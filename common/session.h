@@ -33,8 +33,7 @@ struct SessionMaterial {
     bool frozen = false;
     std::vector<Stroke> strokes;           // Paint::None = erase
     std::vector<std::size_t> action_ends;  // undo groups: strokes[ends[k-1], ends[k])
-    std::optional<WeightSet> weights;
-    std::vector<float> network_parameters;  // the unfolded live network, to resume training
+    std::optional<WeightSet> weights;      // the live material's training resumes from these
     bool operator==(const SessionMaterial&) const = default;
 };
 

@@ -126,6 +126,13 @@ double Trainer::step() {
     return loss;
 }
 
+void Trainer::start_from(const WeightSet& weights) {
+    network_.import_folded(weights, normalisation_);
+    const auto p = network_.parameters();
+    std::copy(p.begin(), p.end(), good_params_.begin());
+    restart_average();
+}
+
 void Trainer::restart_average() {
     const auto p = network_.parameters();
     average_.assign(p.begin(), p.end());

@@ -49,6 +49,9 @@ class Trainer {
     std::string cannot_train_reason() const;
     bool ready() const { return cannot_train_reason().empty(); }
 
+    // Continues from exported weights (a saved session) instead of the seeded initial ones.
+    void start_from(const WeightSet& weights);
+
     // One mini-batch step; returns its (class-weighted) loss. Throws std::logic_error carrying
     // cannot_train_reason() when not ready.
     double step();

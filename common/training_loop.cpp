@@ -2,11 +2,21 @@
 
 namespace volpaint {
 
+namespace {
+Trainer starting_trainer(int inputs, Normalisation normalisation, TrainingOptions options,
+                         const WeightSet* start_from) {
+    Trainer trainer(inputs, normalisation, options);
+    if (start_from) trainer.start_from(*start_from);
+    return trainer;
+}
+}  // namespace
+
 TrainingLoop::TrainingLoop(int inputs, Normalisation normalisation, TrainingOptions options,
-                           std::uint32_t material_id, Clock::duration publish_interval)
+                           std::uint32_t material_id, Clock::duration publish_interval,
+                           const WeightSet* start_from)
     : material_id_(material_id),
       publish_interval_(publish_interval),
-      trainer_(inputs, std::move(normalisation), options),
+      trainer_(starting_trainer(inputs, std::move(normalisation), options, start_from)),
       worker_([this](std::stop_token stop) { run(stop); }) {}
 
 TrainingLoop::~TrainingLoop() {

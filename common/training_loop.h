@@ -36,8 +36,9 @@ class TrainingLoop {
 
     TrainingLoop(int inputs, Normalisation normalisation, TrainingOptions options,
                  std::uint32_t material_id = 0,
-                 Clock::duration publish_interval = std::chrono::milliseconds(50));
-    ~TrainingLoop();  // stops and joins the worker
+                 Clock::duration publish_interval = std::chrono::milliseconds(50),
+                 const WeightSet* start_from = nullptr);  // resume from saved weights
+    ~TrainingLoop();                                      // stops and joins the worker
     TrainingLoop(const TrainingLoop&) = delete;
     TrainingLoop& operator=(const TrainingLoop&) = delete;
 

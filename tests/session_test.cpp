@@ -30,7 +30,6 @@ Session sample_session() {
     brain.frozen = true;
     brain.strokes = {{2, {4, 5, 6}, 3, Paint::Material}, {0, {1, 2, 3}, 2.5, Paint::None}};
     brain.weights = w;
-    brain.network_parameters = {1, 2, 3};
     SessionMaterial scalp;
     scalp.id = 1;
     scalp.style.name = "scalp";

@@ -124,6 +124,17 @@ TEST(Engine, SessionRestoresTheSameClassification) {
     EXPECT_EQ(restored->live().paint.count(Paint::Material),
               engine.live().paint.count(Paint::Material));
     EXPECT_EQ(restored->version(), engine.version());
+
+    // Training resumes from the saved weights: a little more training barely moves the slice.
+    restored->start_training();
+    ASSERT_TRUE(restored->wait_for_new_weights(restored->version(), 5s));
+    restored->pause_training();
+    restored->refresh_weights();
+    std::vector<float> c(32 * 32);
+    ASSERT_TRUE(restored->classify_slice(0, 2, 16, c));
+    int flipped = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) flipped += (a[i] >= 0.5f) != (c[i] >= 0.5f);
+    EXPECT_LT(flipped, 20) << "voxels that changed class after resuming";
 }
 
 TEST(SliceImage, ColourBarRunsFromBlueToPinkAndLayoutFollowsTheAxis) {

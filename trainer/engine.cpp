@@ -33,12 +33,13 @@ Engine::Engine(std::shared_ptr<const Volume> volume, FeatureSpec spec, TrainingO
 
 Engine::~Engine() = default;
 
-void Engine::restart_loop() {
+void Engine::restart_loop(const WeightSet* start_from) {
     loop_.reset();  // joins the old worker before a new one starts
     seen_snapshot_.reset();
     loop_ = std::make_unique<TrainingLoop>(
         spec_.input_count(), normalisation_, options_, live().id,
-        std::chrono::milliseconds(20));  // a stroke reaches renderers in ~a frame
+        std::chrono::milliseconds(20),  // a stroke reaches renderers in ~a frame
+        start_from);
     update_samples();
     if (training_) loop_->resume();
 }
@@ -189,8 +190,7 @@ Session Engine::to_session(const std::string& volume_path, const std::string& vo
                            .frozen = m.frozen,
                            .strokes = m.strokes,
                            .action_ends = m.action_ends,
-                           .weights = std::nullopt,
-                           .network_parameters = {}};
+                           .weights = std::nullopt};
         if (m.weights) sm.weights = *m.weights;
         s.materials.push_back(std::move(sm));
     }
@@ -223,9 +223,9 @@ std::unique_ptr<Engine> Engine::restore(std::shared_ptr<const Volume> volume,
         engine->materials_.push_back(std::move(m));
     }
     engine->version_ = session.version;
+    // Training resumes from the saved weights; until it runs, they stand unchanged.
     auto kept = engine->materials_.back().weights;
-    engine->restart_loop();
-    // Until the user paints again the saved weights stand, so the classification is the saved one.
+    engine->restart_loop(kept.get());
     engine->materials_.back().weights = kept;
     return engine;
 }

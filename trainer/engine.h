@@ -94,7 +94,7 @@ class Engine {
                         std::span<float> out) const;
 
   private:
-    void restart_loop();
+    void restart_loop(const WeightSet* start_from = nullptr);
     void update_samples();
 
     std::shared_ptr<const Volume> volume_;
