@@ -1,3 +1,7 @@
+#include <cmath>
+#include <span>
+#include <utility>
+
 #include <gtest/gtest.h>
 
 #include "common/network.h"
@@ -16,10 +20,10 @@ TEST(NetworkImport, ImportInvertsTheFoldedExport) {
     const WeightSet exported = trained.export_folded(norm);
     Network resumed(11, 8, 99);  // another seed: every parameter must come from the import
     resumed.import_folded(exported, norm);
-    const auto a = trained.parameters(), b = resumed.parameters();
+    const std::span<const float> a = trained.parameters(), b = std::as_const(resumed).parameters();
     ASSERT_EQ(a.size(), b.size());
     for (std::size_t i = 0; i < a.size(); ++i)
-        EXPECT_NEAR(a[i], b[i], 1e-4f * (1 + std::abs(a[i]))) << "parameter " << i;
+        EXPECT_NEAR(a[i], b[i], 1e-4f * (1 + std::fabs(a[i]))) << "parameter " << i;
     EXPECT_THROW(Network(11, 4, 1).import_folded(exported, norm), std::invalid_argument);
 }
 
