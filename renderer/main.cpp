@@ -1,1 +1,97 @@
-int main() { return 0; }
+// volpaint-renderer: ray casts a volume with the newest classification network in the fragment
+// shader, in a window (GLFW) or off-screen (OSMesa).
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+
+#include "common/phantom.h"
+#include "common/volume_io.h"
+#include "common/weight_set_io.h"
+#include "renderer/band_network.h"
+#include "renderer/cli_options.h"
+#include "renderer/frame_loop.h"
+#include "renderer/glfw_context.h"
+#include "renderer/osmesa_context.h"
+#include "renderer/scene_builder.h"
+#include "renderer/shader_generator.h"
+
+namespace {
+using namespace volpaint;
+
+// The weights a run renders from, served once per frame like a trainer would.
+class FixedWeightSource final : public WeightSource {
+  public:
+    FixedWeightSource(std::vector<WeightSet> w, std::string state)
+        : weights_(std::move(w)), state_(std::move(state)) {}
+    std::vector<WeightSet> poll() override { return weights_; }
+    std::string state() const override { return state_; }
+
+  private:
+    std::vector<WeightSet> weights_;
+    std::string state_;
+};
+
+std::shared_ptr<const Volume> load_input_volume(const CliOptions& o) {
+    if (!o.volume_path.empty()) return std::make_shared<Volume>(load_volume(o.volume_path));
+    return std::make_shared<Volume>(make_head_phantom(o.phantom_size, 7).volume);
+}
+
+std::unique_ptr<GlContext> make_context(const CliOptions& o) {
+    const char* display = std::getenv("DISPLAY");
+    if (o.offscreen || !display || !*display)
+        return std::make_unique<OsMesaContext>(o.width, o.height);
+    return std::make_unique<GlfwContext>(o.width, o.height, "volpaint");
+}
+
+int run(const CliOptions& o) {
+    auto volume = load_input_volume(o);
+    FeatureSpec spec =
+        volume->channels() == 1 ? FeatureSpec::paper_scalar() : FeatureSpec::paper_rgb(6);
+    std::vector<WeightSet> weights;
+    std::string state = "no weights (1-D transfer function)";
+    if (!o.weights_path.empty()) {
+        WeightFile file = load_weights_json(o.weights_path);
+        if (file.spec) spec = *file.spec;
+        weights = std::move(file.weight_sets);
+        state = "file " + o.weights_path;
+    } else if (o.band_network) {
+        weights.push_back(make_band_network(spec, o.band_lo, o.band_hi, o.band_hidden));
+        state = "band network";
+    }
+    RenderScene scene = weights.empty() ? make_transfer_function_scene(volume)
+                                        : make_weight_scene(volume, spec, weights,
+                                                            o.freeze_all ? LiveChoice::AllFrozen
+                                                                         : LiveChoice::LastLive);
+    scene.shading = o.shading;
+    if (o.print_shader) {
+        std::cout << generate_fragment_shader(ShaderLayout::of(scene), ShaderMode::RayCast);
+        return 0;
+    }
+    auto context = make_context(o);
+    std::cerr << "volpaint-renderer: " << context->describe() << "\n";
+    VolumeRenderer renderer(*context);
+    renderer.set_scene(scene);
+    FixedWeightSource source(weights, state);
+    FrameLoopOptions loop{.frames = o.frames < 0 && o.offscreen ? 1 : o.frames,
+                          .out_prefix = o.out_prefix,
+                          .camera = o.camera,
+                          .settings = o.settings};
+    if (loop.frames < 0 && dynamic_cast<OsMesaContext*>(context.get())) loop.frames = 1;
+    run_frame_loop(*context, renderer, source, loop, std::cout);
+    return 0;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+    try {
+        const CliOptions o = parse_cli(std::vector<std::string>(argv + 1, argv + argc));
+        if (o.help) {
+            std::cout << cli_usage();
+            return 0;
+        }
+        return run(o);
+    } catch (const std::exception& e) {
+        std::cerr << "volpaint-renderer: " << e.what() << "\n";
+        return 1;
+    }
+}

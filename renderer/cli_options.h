@@ -1,0 +1,35 @@
+#pragma once
+// volpaint-renderer's command line.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "renderer/orbit_camera.h"
+#include "renderer/volume_renderer.h"
+
+namespace volpaint {
+
+struct CliOptions {
+    bool offscreen = false;
+    int frames = -1;  // -1: until the window closes (off-screen: 1)
+    std::string out_prefix;
+    std::string volume_path;  // empty: the head phantom
+    int phantom_size = 128;
+    std::string weights_path;  // empty: a plain 1-D transfer function
+    bool freeze_all = false;
+    bool band_network = false;  // --band LO HI: a known network instead of a weight file
+    float band_lo = 0, band_hi = 0;
+    int band_hidden = 8;
+    int width = 512, height = 512;
+    OrbitCamera camera;
+    RenderSettings settings;
+    bool shading = true;
+    bool print_shader = false;
+    bool help = false;
+};
+
+// Throws std::invalid_argument naming the option and the reason.
+CliOptions parse_cli(const std::vector<std::string>& args);
+std::string cli_usage();
+
+}  // namespace volpaint

@@ -1,0 +1,82 @@
+#include "renderer/frame_loop.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <sstream>
+
+#include "renderer/png_writer.h"
+
+namespace volpaint {
+
+namespace {
+bool take_news(VolumeRenderer& renderer, WeightSource& source) {
+    if (auto scene = source.poll_scene()) renderer.set_scene(*scene);
+    bool uploaded = false;
+    for (const WeightSet& w : source.poll()) uploaded |= renderer.update_weights(w);
+    return uploaded;
+}
+
+std::string frame_name(const std::string& prefix, int frame) {
+    char number[16];
+    std::snprintf(number, sizeof number, "_%04d.png", frame);
+    return prefix + number;
+}
+
+// Coarser steps while moving, so that a frame fits the budget; full quality once still.
+float next_step(float step, bool moving, double last_ms, double budget_ms) {
+    if (!moving) return 1.0f;
+    const float wanted = step * float(last_ms / budget_ms);
+    return std::clamp(wanted, 1.0f, 4.0f);
+}
+
+std::string overlay_line(double ms, const VolumeRenderer& r, const WeightSource& s) {
+    std::ostringstream line;
+    line.precision(3);
+    line << "volpaint  " << 1000.0 / std::max(ms, 1e-3) << " fps  weights v";
+    if (r.weight_version())
+        line << *r.weight_version();
+    else
+        line << "-";
+    line << "  " << s.state();
+    return line.str();
+}
+}  // namespace
+
+std::vector<FrameRecord> run_frame_loop(GlContext& context, VolumeRenderer& renderer,
+                                        WeightSource& source, FrameLoopOptions o,
+                                        std::ostream& log) {
+    std::vector<FrameRecord> records;
+    double last_ms = 0;
+    for (int frame = 0; o.frames < 0 || frame < o.frames; ++frame) {
+        if (!context.poll_events()) break;
+        const InputDelta input = context.take_input();
+        o.camera.apply(input);
+        o.settings.step_voxels =
+            next_step(o.settings.step_voxels, input.any(), last_ms, o.budget_ms);
+        FrameRecord record;
+        record.uploaded = take_news(renderer, source);
+        const auto start = std::chrono::steady_clock::now();
+        renderer.render(o.camera, o.settings);
+        context.gl().Finish();
+        record.ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                .count();
+        record.weight_version = renderer.weight_version().value_or(0);
+        last_ms = record.ms;
+        if (!o.out_prefix.empty())
+            write_png_rgb(frame_name(o.out_prefix, frame), context.width(), context.height(),
+                          renderer.read_rgb());
+        context.present();
+        const std::string line = overlay_line(record.ms, renderer, source);
+        if (o.frames < 0) {
+            context.set_title(line);
+        } else {
+            log << "frame " << frame << " " << record.ms << " ms  " << line << "\n";
+        }
+        records.push_back(record);
+    }
+    return records;
+}
+
+}  // namespace volpaint

@@ -1,0 +1,35 @@
+#pragma once
+// The per-frame loop shared by the window and off-screen runs: ask the weight source for news
+// (never blocking), upload only what changed, draw, show or save, report timing.
+#include <functional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "renderer/gl_context.h"
+#include "renderer/orbit_camera.h"
+#include "renderer/volume_renderer.h"
+#include "renderer/weight_source.h"
+
+namespace volpaint {
+
+struct FrameLoopOptions {
+    int frames = -1;         // -1: until the window closes
+    std::string out_prefix;  // non-empty: write PREFIX_0000.png ...
+    OrbitCamera camera;
+    RenderSettings settings;
+    double budget_ms = 66;  // while the camera moves, coarser steps keep frames under this
+};
+
+struct FrameRecord {
+    double ms = 0;  // draw + finish (excluding PNG writing)
+    std::uint64_t weight_version = 0;
+    bool uploaded = false;
+};
+
+// Runs the loop; logs one line per frame to `log` (off-screen) or the window title (windowed).
+std::vector<FrameRecord> run_frame_loop(GlContext& context, VolumeRenderer& renderer,
+                                        WeightSource& source, FrameLoopOptions options,
+                                        std::ostream& log);
+
+}  // namespace volpaint

@@ -1,0 +1,33 @@
+#pragma once
+// A window with an OpenGL 3.3+ core context from GLFW; mouse drag orbits, the wheel zooms.
+#include <memory>
+#include <string>
+
+#include "renderer/gl_context.h"
+
+namespace volpaint {
+
+class GlfwContext final : public GlContext {
+  public:
+    // Throws std::runtime_error when GLFW has no display or cannot create the context.
+    GlfwContext(int width, int height, const std::string& title);
+    ~GlfwContext() override;
+    GlfwContext(const GlfwContext&) = delete;
+    GlfwContext& operator=(const GlfwContext&) = delete;
+
+    const GlFunctions& gl() const override { return gl_; }
+    int width() const override;
+    int height() const override;
+    void present() override;
+    bool poll_events() override;
+    InputDelta take_input() override;
+    void set_title(const std::string& title) override;
+
+    struct Window;  // GLFW state and its callbacks' accumulated input
+
+  private:
+    std::unique_ptr<Window> window_;
+    GlFunctions gl_;
+};
+
+}  // namespace volpaint

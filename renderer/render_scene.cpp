@@ -1,0 +1,51 @@
+#include "renderer/render_scene.h"
+
+#include <stdexcept>
+
+namespace volpaint {
+
+namespace {
+void validate_material(const Material& m, const Volume& volume, const FeatureSpec& spec) {
+    const std::string who = "material '" + m.name + "' (id " + std::to_string(m.id) + ")";
+    switch (m.kind) {
+        case MaterialKind::Live:
+            if (m.hidden <= 0)
+                throw std::invalid_argument(who + ": live network has no hidden units");
+            break;
+        case MaterialKind::Baked:
+            if (!m.probability || m.probability->size() != std::size_t(volume.dims().count()))
+                throw std::invalid_argument(who + ": baked probability does not match the volume");
+            break;
+        case MaterialKind::TransferFunction:
+            if (m.transfer_function.empty())
+                throw std::invalid_argument(who + ": empty transfer function");
+            if (spec.channels != 1)
+                throw std::invalid_argument(who + ": 1-D transfer functions need a scalar volume");
+            break;
+    }
+}
+}  // namespace
+
+void RenderScene::validate() const {
+    if (!volume || volume->dims().count() == 0)
+        throw std::invalid_argument("render scene: no volume");
+    spec.validate();
+    if (spec.channels != volume->channels())
+        throw std::invalid_argument("render scene: feature spec has " +
+                                    std::to_string(spec.channels) + " channels, volume has " +
+                                    std::to_string(volume->channels()));
+    int live = 0;
+    for (const auto& m : materials) {
+        validate_material(m, *volume, spec);
+        live += m.kind == MaterialKind::Live;
+    }
+    if (live > 1) throw std::invalid_argument("render scene: more than one live material");
+}
+
+const Material* RenderScene::live_material() const {
+    for (const auto& m : materials)
+        if (m.kind == MaterialKind::Live) return &m;
+    return nullptr;
+}
+
+}  // namespace volpaint

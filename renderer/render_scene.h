@@ -1,0 +1,42 @@
+#pragma once
+// What the renderer draws: one volume, its feature spec and a list of materials. At most one
+// material is live (its newest network runs per sample in the shader); frozen materials carry a
+// baked probability per voxel; a 1-D transfer-function material maps value to colour directly.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "common/feature_spec.h"
+#include "common/volume.h"
+
+namespace volpaint {
+
+enum class MaterialKind { Live, Baked, TransferFunction };
+
+struct Material {
+    std::uint32_t id = 0;  // the WeightSet::material_id a live material listens to
+    std::string name;
+    glm::vec3 colour{1.0f, 0.8f, 0.6f};
+    float opacity = 0.5f;  // opacity of probability 1 over one voxel of travel
+    MaterialKind kind = MaterialKind::Live;
+    int hidden = 0;  // Live: the network's hidden-unit count (its shape is part of the scene)
+    std::shared_ptr<const std::vector<float>> probability;  // Baked: one value per voxel
+    std::vector<glm::vec4> transfer_function;  // TransferFunction: RGBA over the value range
+};
+
+struct RenderScene {
+    std::shared_ptr<const Volume> volume;
+    FeatureSpec spec;
+    std::vector<Material> materials;
+    bool shading = true;
+
+    // Throws std::invalid_argument naming the material or field that cannot be rendered.
+    void validate() const;
+    const Material* live_material() const;
+};
+
+}  // namespace volpaint

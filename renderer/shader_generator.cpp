@@ -1,0 +1,406 @@
+#include "renderer/shader_generator.h"
+
+#include <sstream>
+#include <stdexcept>
+
+namespace volpaint {
+
+namespace {
+
+constexpr const char* kSwizzle = "xyzw";
+
+// Streams are used for every concatenation: GCC 12 at -O3 warns falsely (-Wrestrict) on
+// `"literal" + std::string`.
+template <class... Parts>
+std::string cat(const Parts&... parts) {
+    std::ostringstream s;
+    (s << ... << parts);
+    return s.str();
+}
+
+std::string vec_type(int n) {
+    return n == 1 ? std::string("float") : cat("vec", n);
+}
+
+std::string swizzle(int n) {
+    return n == 4 ? std::string() : cat(".", std::string(kSwizzle, n));
+}
+
+// The GLSL expression of one raw scalar tap (packed textures) or RGB tap (offset fetch).
+std::string scalar_tap(int tap) {
+    return cat("t", tap / kTapsPerTexture, ".", kSwizzle[tap % kTapsPerTexture]);
+}
+
+std::string rgb_tap_name(Offset o) {
+    const auto part = [](int d) { return d < 0 ? cat("m", -d) : cat(d); };
+    return cat("c_", part(o.dx), "_", part(o.dy), "_", part(o.dz));
+}
+
+// Collects the shader body that defines the network inputs f0, f1, ... in FeatureSpec order.
+class FeatureWriter {
+  public:
+    explicit FeatureWriter(const FeatureSpec& spec) : spec_(spec), names_(spec.input_names()) {}
+
+    std::string write() {
+        if (spec_.value) write_value();
+        if (spec_.gradient && spec_.channels == 1) write_gradient();
+        if (spec_.neighbours > 0) write_neighbours();
+        if (spec_.position) write_position();
+        return out_.str();
+    }
+
+  private:
+    void input(const std::string& expr) {
+        out_ << "    float f" << next_ << " = " << expr << ";  // " << names_[next_] << "\n";
+        ++next_;
+    }
+    std::string tap(Offset o, int channel) const {
+        if (spec_.channels == 1) return scalar_tap(tap_of(o));
+        return cat(rgb_tap_name(o), ".", kSwizzle[channel]);
+    }
+    void write_value() {
+        for (int c = 0; c < spec_.channels; ++c) input(tap({0, 0, 0}, c));
+    }
+    void write_gradient() {
+        input(cat("length(vec3(", tap({1, 0, 0}, 0), " - ", tap({-1, 0, 0}, 0), ", ",
+                  tap({0, 1, 0}, 0), " - ", tap({0, -1, 0}, 0), ", ", tap({0, 0, 1}, 0), " - ",
+                  tap({0, 0, -1}, 0), ") * uHalfInvSpacing)"));
+    }
+    void write_neighbours() {
+        for (int k = 0; k < spec_.neighbours; ++k)
+            for (int c = 0; c < spec_.channels; ++c) input(tap(neighbour_offset(k), c));
+    }
+    void write_position() {
+        input("p.x * uPosScale.x + uPosOffset.x");
+        input("p.y * uPosScale.y + uPosOffset.y");
+        input("p.z * uPosScale.z + uPosOffset.z");
+    }
+
+    const FeatureSpec& spec_;
+    std::vector<std::string> names_;
+    std::ostringstream out_;
+    int next_ = 0;
+};
+
+std::string sigmoid_functions(int hidden) {
+    std::ostringstream s;
+    // The exponent is clamped: exp(88) is finite in float, beyond it the result is 0 or 1 anyway.
+    s << "float sig(float a) { return 1.0 / (1.0 + exp(-clamp(a, -88.0, 88.0))); }\n";
+    const int remainder = hidden % 4;
+    for (int n = 2; n <= 4; ++n)
+        if ((n == 4 && hidden >= 4) || n == remainder)
+            s << "vec" << n << " sig(vec" << n << " a) { return vec" << n << "(1.0) / (vec" << n
+              << "(1.0) + exp(-clamp(a, -88.0, 88.0))); }\n";
+    return s.str();
+}
+
+std::string network_uniforms(const FeatureSpec& spec, int hidden) {
+    const int inputs = spec.input_count();
+    const int groups = hidden_groups(hidden);
+    std::ostringstream s;
+    s << "// Live network: " << inputs << " inputs, " << hidden << " hidden units, 1 output.\n";
+    s << "uniform vec4 uW1[" << inputs * groups << "];  // [input * " << groups
+      << " + group]: hidden unit 4 * group + i in component i\n";
+    s << "uniform vec4 uB1[" << groups << "];\nuniform vec4 uW2[" << groups << "];\n";
+    s << "uniform float uB2;\n" << sigmoid_functions(hidden);
+    return s.str();
+}
+
+// The network over inputs f0..fN: hidden units in groups of four, each input one vec4
+// multiply-add per group; the last group is as wide as the hidden units left.
+std::string network_body(const FeatureSpec& spec, int hidden) {
+    const int inputs = spec.input_count();
+    const int groups = hidden_groups(hidden);
+    std::ostringstream s;
+    s << "    float o = uB2;\n";
+    for (int g = 0; g < groups; ++g) {
+        const int n = std::min(4, hidden - 4 * g);
+        const std::string sw = swizzle(n), a = cat("a", g), gs = cat(g);
+        s << "    " << vec_type(n) << " " << a << " = uB1[" << g << "]" << sw << ";\n";
+        for (int i = 0; i < inputs; ++i)
+            s << "    " << a << " += f" << i << " * uW1[" << i * groups + g << "]" << sw << ";\n";
+        if (n == 1)
+            s << "    o += uW2[" << gs << "].x * sig(" << a << ");\n";
+        else
+            s << "    o += dot(uW2[" << gs << "]" << sw << ", sig(" << a << "));\n";
+    }
+    s << "    float live = sig(o);\n";
+    return s.str();
+}
+
+bool has_central(const ShaderLayout& l) {
+    return l.spec.channels == 1 ? l.tap_needs().central : l.spec.neighbours > 0;
+}
+
+// Uniforms and the fetch block shared by both modes: every packed texture or RGB offset that the
+// layout needs, fetched once per sample and converted to raw volume units.
+std::string fetch_declarations(const ShaderLayout& l) {
+    std::ostringstream s;
+    if (l.spec.channels == 1) {
+        for (int t = 0; t < l.tap_needs().texture_count(); ++t)
+            s << "uniform sampler3D uTaps" << t << ";\n";
+    } else if (l.live_hidden > 0) {
+        s << "uniform sampler3D uColour;\n";
+    }
+    s << "uniform vec4 uTapLo;\nuniform vec4 uTapRange;\n";
+    return s.str();
+}
+
+std::string fetch_block(const ShaderLayout& l) {
+    std::ostringstream s;
+    if (l.spec.channels == 1) {
+        for (int t = 0; t < l.tap_needs().texture_count(); ++t)
+            s << "    vec4 t" << t << " = uTapLo + uTapRange * texture(uTaps" << t << ", p);\n";
+        return s.str();
+    }
+    if (l.live_hidden == 0) return "";
+    std::vector<Offset> offsets;
+    if (l.spec.value) offsets.push_back({0, 0, 0});
+    for (int k = 0; k < l.spec.neighbours; ++k) offsets.push_back(neighbour_offset(k));
+    for (const Offset o : offsets)
+        s << "    vec3 " << rgb_tap_name(o)
+          << " = uTapLo.rgb + uTapRange.rgb * texture(uColour, p + uVoxel * vec3(" << o.dx << ", "
+          << o.dy << ", " << o.dz << ")).rgb;\n";
+    return s.str();
+}
+
+std::string live_probability_call(const ShaderLayout& l) {
+    return FeatureWriter(l.spec).write() + network_body(l.spec, l.live_hidden);
+}
+
+std::string common_uniforms() {
+    return "uniform vec3 uVoxel;           // one voxel in texture coordinates\n"
+           "uniform vec3 uHalfInvSpacing;  // 1 / (2 * spacing), for central differences\n"
+           "uniform vec3 uPosScale;\nuniform vec3 uPosOffset;\n";
+}
+
+std::string header() {
+    return "#version 330 core\nprecision highp float;\n";
+}
+
+std::string slice_shader(const ShaderLayout& l) {
+    std::ostringstream s;
+    s << header() << common_uniforms() << fetch_declarations(l);
+    s << network_uniforms(l.spec, l.live_hidden);
+    s << "uniform float uSlice;\nout vec4 outColour;\nvoid main() {\n";
+    s << "    vec3 p = vec3(gl_FragCoord.xy * uVoxel.xy, (uSlice + 0.5) * uVoxel.z);\n";
+    s << fetch_block(l) << live_probability_call(l);
+    s << "    outColour = vec4(live, 0.0, 0.0, 1.0);\n}\n";
+    return s.str();
+}
+
+// The shading gradient comes from the same taps the network reads: central differences when
+// the -x/-y/-z taps are fetched anyway, forward differences from texture 0 otherwise.
+std::string gradient_block(const ShaderLayout& l) {
+    if (!l.shading || (l.live_hidden == 0 && !l.transfer_function)) return "";
+    std::ostringstream s;
+    if (l.spec.channels == 1) {
+        if (has_central(l))
+            s << "    vec3 grad = vec3(t0.y - t1.x, t0.z - t1.y, t0.w - t1.z) * uHalfInvSpacing;\n";
+        else
+            s << "    vec3 grad = (t0.yzw - vec3(t0.x)) * (2.0 * uHalfInvSpacing);\n";
+    } else if (l.spec.neighbours > 0 && l.live_hidden > 0) {
+        const auto lum = [](Offset o) {
+            return cat("dot(", rgb_tap_name(o), ", vec3(0.299, 0.587, 0.114))");
+        };
+        s << "    vec3 grad = vec3(" << lum({1, 0, 0}) << " - " << lum({-1, 0, 0}) << ", "
+          << lum({0, 1, 0}) << " - " << lum({0, -1, 0}) << ", " << lum({0, 0, 1}) << " - "
+          << lum({0, 0, -1}) << ") * uHalfInvSpacing;\n";
+    } else {
+        s << "    vec3 grad = vec3(0.0);\n";
+    }
+    return s.str();
+}
+
+std::string material_uniforms(const ShaderLayout& l) {
+    std::ostringstream s;
+    if (l.live_hidden > 0) s << "uniform vec4 uLiveColour;  // rgb, opacity\n";
+    for (int b = 0; b < l.baked_count; ++b)
+        s << "uniform sampler3D uBaked" << b << ";  // rgb: normal * 0.5 + 0.5, a: probability\n"
+          << "uniform vec4 uBakedColour" << b << ";\n";
+    if (l.transfer_function)
+        s << "uniform sampler2D uTransfer;\nuniform vec4 uTransferRange;  // lo, 1 / (hi - lo), "
+             "opacity\n";
+    return s.str();
+}
+
+std::string lighting_function() {
+    return "uniform vec3 uLight;  // ambient, diffuse, specular\n"
+           "uniform float uShininess;\nuniform vec2 uGradientRamp;  // no shading below x, full "
+           "above y\n"
+           "// Blinn-Phong with a headlight (half vector = light = view), two-sided.\n"
+           "vec3 shade(vec3 colour, vec3 g, float strength, vec3 view) {\n"
+           "    float m = length(g);\n"
+           "    vec3 n = g / max(m, 1e-20);\n"
+           "    float d = abs(dot(n, view));\n"
+           "    vec3 lit = colour * (uLight.x + uLight.y * d) + vec3(uLight.z * pow(d, "
+           "uShininess));\n"
+           "    return mix(colour, lit, strength);\n}\n";
+}
+
+// One sample's contributions, premultiplied; the materials at a point add their opacities.
+std::string sample_block(const ShaderLayout& l) {
+    std::ostringstream s;
+    s << fetch_block(l) << gradient_block(l);
+    if (l.shading && (l.live_hidden > 0 || l.transfer_function))
+        s << "    float lit = smoothstep(uGradientRamp.x, uGradientRamp.y, length(grad));\n";
+    s << "    vec4 sum = vec4(0.0);\n";
+    if (l.live_hidden > 0) {
+        s << live_probability_call(l);
+        s << "    float aL = live * uLiveColour.a;\n";
+        s << "    sum += aL * vec4("
+          << (l.shading ? "shade(uLiveColour.rgb, grad, lit, rd)" : "uLiveColour.rgb")
+          << ", 1.0);\n";
+    }
+    for (int b = 0; b < l.baked_count; ++b) {
+        s << "    vec4 b" << b << " = texture(uBaked" << b << ", p);\n";
+        s << "    float a" << b << " = b" << b << ".a * uBakedColour" << b << ".a;\n";
+        if (l.shading) {
+            s << "    vec3 n" << b << " = b" << b << ".rgb * 2.0 - 1.0;\n";
+            s << "    sum += a" << b << " * vec4(shade(uBakedColour" << b << ".rgb, n" << b
+              << ", smoothstep(0.1, 0.3, length(n" << b << ")), rd), 1.0);\n";
+        } else {
+            s << "    sum += a" << b << " * vec4(uBakedColour" << b << ".rgb, 1.0);\n";
+        }
+    }
+    if (l.transfer_function) {
+        s << "    vec4 tf = texture(uTransfer, vec2((t0.x - uTransferRange.x) * uTransferRange.y, "
+             "0.5));\n";
+        s << "    float aT = tf.a * uTransferRange.z;\n";
+        s << "    sum += aT * vec4(" << (l.shading ? "shade(tf.rgb, grad, lit, rd)" : "tf.rgb")
+          << ", 1.0);\n";
+    }
+    // Opacities of coincident materials combine as independent absorbers; colours by weight.
+    s << "    float alpha = min(sum.a, 1.0);\n";
+    s << "    return vec4(sum.rgb / max(sum.a, 1e-6) * alpha, alpha);\n";
+    return s.str();
+}
+
+std::string ray_cast_shader(const ShaderLayout& l) {
+    std::ostringstream s;
+    s << header() << common_uniforms() << fetch_declarations(l) << material_uniforms(l);
+    if (l.live_hidden > 0) s << network_uniforms(l.spec, l.live_hidden);
+    if (l.shading) s << lighting_function();
+    s << R"(uniform mat4 uInvViewProj;
+uniform vec2 uViewport;
+uniform vec3 uBoxMin;       // world box of the volume (or of its non-empty part)
+uniform vec3 uBoxMax;
+uniform vec3 uTexScale;     // world -> texture: p = x * uTexScale + uTexOffset
+uniform vec3 uTexOffset;
+uniform float uStep;        // world step, at most one voxel along every axis
+uniform float uStepRatio;   // step / one voxel, for opacity correction
+uniform float uJitter;      // 1: per-pixel jittered start, 0: none
+uniform int uMaxSteps;
+uniform vec4 uCut0;         // cut away where dot(n, x) > d for both planes (n, d)
+uniform vec4 uCut1;
+uniform vec3 uBackground;
+out vec4 outColour;
+
+// Samples at texture coordinate p, looking along rd: premultiplied colour and opacity.
+vec4 sample_at(vec3 p, vec3 rd) {
+)";
+    s << sample_block(l) << "}\n";
+    s << R"(
+vec2 box_interval(vec3 ro, vec3 rd) {
+    vec3 inv = 1.0 / rd;
+    vec3 a = (uBoxMin - ro) * inv, b = (uBoxMax - ro) * inv;
+    vec3 lo = min(a, b), hi = max(a, b);
+    return vec2(max(max(lo.x, lo.y), max(lo.z, 0.0)), min(min(hi.x, hi.y), hi.z));
+}
+
+// The ray interval inside the cut-away region (the intersection of both half-spaces).
+vec2 cut_interval(vec3 ro, vec3 rd) {
+    vec2 c = vec2(-1e30, 1e30);
+    for (int i = 0; i < 2; ++i) {
+        vec4 plane = i == 0 ? uCut0 : uCut1;
+        float s = dot(plane.xyz, ro) - plane.w, v = dot(plane.xyz, rd);
+        float t = -s / v;
+        if (abs(v) < 1e-12) c = s > 0.0 ? c : vec2(1e30, -1e30);
+        else if (v > 0.0) c.x = max(c.x, t);
+        else c.y = min(c.y, t);
+    }
+    return c;
+}
+
+// Integer hash of the pixel: the same jitter on the CPU reference and in every frame.
+float jitter_of(uvec2 q) {
+    uint h = q.x * 1973u + q.y * 9277u;
+    h = (h ^ (h >> 13u)) * 1274126177u;
+    h = h ^ (h >> 16u);
+    return float(h & 65535u) / 65536.0;
+}
+
+void main() {
+    vec2 ndc = gl_FragCoord.xy / uViewport * 2.0 - 1.0;
+    vec4 near = uInvViewProj * vec4(ndc, -1.0, 1.0);
+    vec4 far = uInvViewProj * vec4(ndc, 1.0, 1.0);
+    vec3 ro = near.xyz / near.w;
+    vec3 rd = normalize(far.xyz / far.w - ro);
+    vec2 span = box_interval(ro, rd);
+    vec2 cut = cut_interval(ro, rd);
+    float t = span.x + uStep * uJitter * jitter_of(uvec2(gl_FragCoord.xy));
+    vec4 acc = vec4(0.0);
+    for (int i = 0; i < uMaxSteps; ++i) {
+        // Breaking (not branching) is what saves work on a SIMD rasteriser.
+        if (t > span.y || acc.a > 0.99) break;
+        t = (t >= cut.x && t < cut.y) ? cut.y : t;
+        vec3 x = ro + rd * t;
+        vec4 c = sample_at(x * uTexScale + uTexOffset, rd) * float(t <= span.y);
+        float a = 1.0 - pow(1.0 - min(c.a, 0.9999), uStepRatio);
+        acc += (1.0 - acc.a) * vec4(c.rgb * (a / max(c.a, 1e-6)), a);
+        t += uStep;
+    }
+    outColour = vec4(acc.rgb + (1.0 - acc.a) * uBackground, 1.0);
+}
+)";
+    return s.str();
+}
+
+}  // namespace
+
+int hidden_groups(int hidden) {
+    return (hidden + 3) / 4;
+}
+
+ShaderLayout ShaderLayout::of(const RenderScene& scene) {
+    ShaderLayout l;
+    l.spec = scene.spec;
+    l.shading = scene.shading;
+    for (const auto& m : scene.materials) {
+        if (m.kind == MaterialKind::Live) l.live_hidden = m.hidden;
+        if (m.kind == MaterialKind::Baked) ++l.baked_count;
+        if (m.kind == MaterialKind::TransferFunction) l.transfer_function = true;
+    }
+    return l;
+}
+
+TapNeeds ShaderLayout::tap_needs() const {
+    TapNeeds n;
+    if (spec.channels != 1) return n;
+    const bool live = live_hidden > 0;
+    const bool lit_volume = shading && (live || transfer_function);
+    n.value = (live && spec.value) || transfer_function || lit_volume;
+    n.central = live && (spec.gradient || spec.neighbours >= 6);
+    n.forward = n.central || lit_volume;
+    n.second = live && spec.neighbours == 12;
+    return n;
+}
+
+std::string generate_vertex_shader() {
+    // One triangle covering the viewport; no vertex buffer (a VAO must still be bound).
+    return "#version 330 core\nvoid main() {\n"
+           "    vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));\n"
+           "    gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);\n}\n";
+}
+
+std::string generate_fragment_shader(const ShaderLayout& layout, ShaderMode mode) {
+    layout.spec.validate();
+    if (mode == ShaderMode::ProbabilitySlice) {
+        if (layout.live_hidden <= 0)
+            throw std::invalid_argument("probability slice shader needs a live network");
+        return slice_shader(layout);
+    }
+    return ray_cast_shader(layout);
+}
+
+}  // namespace volpaint

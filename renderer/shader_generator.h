@@ -1,0 +1,37 @@
+#pragma once
+// GLSL generated per scene: exactly the features the spec enables, the live network with its
+// exact hidden count as vec4 multiply-adds, one fetch per packed tap texture, and the ray caster
+// (or, for tests, a probability slice through the same network code).
+#include <string>
+
+#include "common/feature_spec.h"
+#include "renderer/render_scene.h"
+#include "renderer/tap_layout.h"
+
+namespace volpaint {
+
+// Everything that changes the generated source; a scene with the same layout reuses its program.
+struct ShaderLayout {
+    FeatureSpec spec;
+    int live_hidden = 0;  // 0: no live material
+    int baked_count = 0;
+    bool transfer_function = false;
+    bool shading = true;
+
+    static ShaderLayout of(const RenderScene& scene);
+    TapNeeds tap_needs() const;  // scalar scenes only; RGB fetches one texel per offset
+    bool operator==(const ShaderLayout&) const = default;
+};
+
+enum class ShaderMode {
+    RayCast,           // the renderer's single pass
+    ProbabilitySlice,  // live probability at voxel centres of slice uSlice, into a float target
+};
+
+std::string generate_vertex_shader();
+std::string generate_fragment_shader(const ShaderLayout& layout, ShaderMode mode);
+
+// Uniform-array sizes of the live network: four hidden units per vec4.
+int hidden_groups(int hidden);
+
+}  // namespace volpaint

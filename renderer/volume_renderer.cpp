@@ -1,0 +1,374 @@
+#include "renderer/volume_renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/mat4x4.hpp>
+
+namespace volpaint {
+
+namespace {
+constexpr int kBakedUnit = 4;  // texture units: taps 0-3 (or the colour volume at 0), baked 4-11
+constexpr int kMaxBaked = 8;
+constexpr int kTransferUnit = 12;
+// Steps above one voxel only while the camera moves in a window (the frame budget asks for them).
+constexpr float kMaxInteractiveStep = 4.0f;
+// A voxel whose probability * opacity stays below this never shows (under 1/255 per voxel).
+constexpr float kInvisible = 1.0f / 512.0f;
+
+void set_volume_parameters(const GlFunctions& gl, GLenum target) {
+    gl.TexParameteri(target, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    gl.TexParameteri(target, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    gl.TexParameteri(target, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    gl.TexParameteri(target, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    gl.TexParameteri(target, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
+}
+
+GlHandle upload_3d(const GlFunctions& gl, const Dims& d, GLint internal, GLenum type,
+                   const void* data) {
+    GlHandle t = make_texture(gl);
+    gl.BindTexture(GL_TEXTURE_3D, t.id());
+    set_volume_parameters(gl, GL_TEXTURE_3D);
+    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    gl.TexImage3D(GL_TEXTURE_3D, 0, internal, GLsizei(d.x), GLsizei(d.y), GLsizei(d.z), 0, GL_RGBA,
+                  type, data);
+    return t;
+}
+
+glm::vec3 position_scale(const Dims& d) {
+    const auto s = [](std::int64_t n) { return n > 1 ? float(n) / float(n - 1) : 0.0f; };
+    return {s(d.x), s(d.y), s(d.z)};
+}
+
+glm::vec3 position_offset(const Dims& d) {
+    const auto o = [](std::int64_t n) { return n > 1 ? -0.5f / float(n - 1) : 0.0f; };
+    return {o(d.x), o(d.y), o(d.z)};
+}
+}  // namespace
+
+VolumeRenderer::VolumeRenderer(GlContext& context)
+    : context_(context), gl_(context.gl()), vertex_array_(make_vertex_array(context.gl())) {}
+
+GLint VolumeRenderer::uniform(GLuint program, const char* name) const {
+    return gl_.GetUniformLocation(program, name);
+}
+
+void VolumeRenderer::set_scene(const RenderScene& scene) {
+    scene.validate();
+    int baked = 0;
+    for (const auto& m : scene.materials) baked += m.kind == MaterialKind::Baked;
+    if (baked > kMaxBaked)
+        throw std::invalid_argument("render scene: more than " + std::to_string(kMaxBaked) +
+                                    " frozen materials");
+    const ShaderLayout layout = ShaderLayout::of(scene);
+    const bool new_layout = !has_layout_ || !(layout == layout_);
+    const bool new_taps =
+        new_layout && layout.tap_needs().texture_count() != layout_.tap_needs().texture_count();
+    const bool new_volume =
+        scene.volume != uploaded_volume_ || new_taps ||
+        (new_layout && layout.live_hidden > 0 && !colour_texture_ && scene.spec.channels == 3);
+    scene_ = scene;
+    layout_ = layout;
+    has_layout_ = true;
+    if (new_volume) upload_volume_textures();
+    upload_baked_textures();
+    for (const auto& m : scene_.materials)
+        if (m.kind == MaterialKind::TransferFunction) upload_transfer_function(m);
+    if (new_layout) build_program();
+    gl_.UseProgram(program_.id());
+    set_static_uniforms(program_.id());
+    const Material* live = scene_.live_material();
+    if (weights_ && live && weights_->material_id == live->id && weights_->hidden == live->hidden &&
+        weights_->inputs == scene_.spec.input_count()) {
+        if (new_layout) {
+            upload_network(program_.id(), *weights_);
+            ++counters_.weight_uploads;
+        }
+    } else {
+        weights_.reset();
+        weight_version_.reset();
+    }
+}
+
+void VolumeRenderer::upload_volume_textures() {
+    const Volume& v = *scene_.volume;
+    const auto [lo, hi] = v.value_range();
+    range_ = {lo, hi};
+    tap_textures_.clear();
+    colour_texture_.reset();
+    if (v.channels() == 1) {
+        for (int t = 0; t < layout_.tap_needs().texture_count(); ++t) {
+            const auto texels = pack_scalar_taps(v, t, range_);
+            tap_textures_.push_back(
+                upload_3d(gl_, v.dims(), GL_RGBA16, GL_UNSIGNED_SHORT, texels.data()));
+            ++counters_.texture_uploads;
+        }
+    } else {
+        const auto texels = pack_colour(v, range_);
+        colour_texture_ = upload_3d(gl_, v.dims(), GL_RGBA16, GL_UNSIGNED_SHORT, texels.data());
+        ++counters_.texture_uploads;
+    }
+    uploaded_volume_ = scene_.volume;
+    const Dims d = v.dims();
+    const Spacing s = v.spacing();
+    const glm::vec3 mm(float(d.x) * s.x, float(d.y) * s.y, float(d.z) * s.z);
+    extent_ = mm / std::max({mm.x, mm.y, mm.z});
+}
+
+void VolumeRenderer::upload_baked_textures() {
+    std::vector<std::shared_ptr<const std::vector<float>>> wanted;
+    std::vector<float> visible;
+    const bool only_baked = !layout_.live_hidden && !layout_.transfer_function;
+    for (const auto& m : scene_.materials) {
+        if (m.kind != MaterialKind::Baked) continue;
+        wanted.push_back(m.probability);
+        if (!only_baked) continue;
+        visible.resize(m.probability->size(), 0.0f);
+        for (std::size_t i = 0; i < visible.size(); ++i)
+            visible[i] = std::max(visible[i], (*m.probability)[i] * m.opacity);
+    }
+    // Marching only the box where a frozen material shows skips the empty space around it.
+    box_min_ = -0.5f * extent_;
+    box_max_ = 0.5f * extent_;
+    if (only_baked && !visible.empty()) {
+        const Dims d = scene_.volume->dims();
+        const VoxelBox box = occupied_box(d, visible, kInvisible);
+        const glm::vec3 n(float(d.x), float(d.y), float(d.z));
+        if (box.empty()) {
+            box_max_ = box_min_;
+        } else {
+            box_min_ = (glm::vec3(box.lo) / n - 0.5f) * extent_;
+            box_max_ = (glm::vec3(box.hi + 1) / n - 0.5f) * extent_;
+        }
+    }
+    if (wanted == uploaded_baked_) return;
+    baked_textures_.clear();
+    for (const auto& p : wanted) {
+        const auto texels = pack_baked(*scene_.volume, *p);
+        baked_textures_.push_back(
+            upload_3d(gl_, scene_.volume->dims(), GL_RGBA8, GL_UNSIGNED_BYTE, texels.data()));
+        ++counters_.texture_uploads;
+    }
+    uploaded_baked_ = wanted;
+}
+
+void VolumeRenderer::upload_transfer_function(const Material& m) {
+    std::vector<std::uint8_t> texels;
+    for (const glm::vec4& c : m.transfer_function)
+        for (int i = 0; i < 4; ++i)
+            texels.push_back(std::uint8_t(std::lround(255.0f * std::clamp(c[i], 0.0f, 1.0f))));
+    transfer_texture_ = make_texture(gl_);
+    gl_.BindTexture(GL_TEXTURE_2D, transfer_texture_.id());
+    set_volume_parameters(gl_, GL_TEXTURE_2D);
+    gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, GLsizei(m.transfer_function.size()), 1, 0, GL_RGBA,
+                   GL_UNSIGNED_BYTE, texels.data());
+    ++counters_.texture_uploads;
+}
+
+void VolumeRenderer::build_program() {
+    fragment_source_ = generate_fragment_shader(layout_, ShaderMode::RayCast);
+    program_ = make_program(gl_, generate_vertex_shader(), fragment_source_);
+    slice_program_.reset();
+    ++counters_.program_builds;
+}
+
+void VolumeRenderer::set_static_uniforms(GLuint p) const {
+    const Volume& v = *scene_.volume;
+    const Dims d = v.dims();
+    const Spacing s = v.spacing();
+    gl_.Uniform3f(uniform(p, "uVoxel"), 1.0f / float(d.x), 1.0f / float(d.y), 1.0f / float(d.z));
+    gl_.Uniform3f(uniform(p, "uHalfInvSpacing"), 0.5f / s.x, 0.5f / s.y, 0.5f / s.z);
+    const glm::vec3 ps = position_scale(d), po = position_offset(d);
+    gl_.Uniform3f(uniform(p, "uPosScale"), ps.x, ps.y, ps.z);
+    gl_.Uniform3f(uniform(p, "uPosOffset"), po.x, po.y, po.z);
+    gl_.Uniform4f(uniform(p, "uTapLo"), range_.lo, range_.lo, range_.lo, range_.lo);
+    const float w = range_.width();
+    gl_.Uniform4f(uniform(p, "uTapRange"), w, w, w, w);
+    for (int t = 0; t < 4; ++t) gl_.Uniform1i(uniform(p, ("uTaps" + std::to_string(t)).c_str()), t);
+    gl_.Uniform1i(uniform(p, "uColour"), 0);
+    int b = 0;
+    for (const auto& m : scene_.materials) {
+        const glm::vec4 c(m.colour, m.opacity);
+        if (m.kind == MaterialKind::Live)
+            gl_.Uniform4fv(uniform(p, "uLiveColour"), 1, glm::value_ptr(c));
+        if (m.kind == MaterialKind::Baked) {
+            const std::string i = std::to_string(b);
+            gl_.Uniform1i(uniform(p, ("uBaked" + i).c_str()), kBakedUnit + b);
+            gl_.Uniform4fv(uniform(p, ("uBakedColour" + i).c_str()), 1, glm::value_ptr(c));
+            ++b;
+        }
+        if (m.kind == MaterialKind::TransferFunction) {
+            gl_.Uniform1i(uniform(p, "uTransfer"), kTransferUnit);
+            gl_.Uniform4f(uniform(p, "uTransferRange"), range_.lo, 1.0f / range_.width(), m.opacity,
+                          0);
+        }
+    }
+}
+
+// Layer-1 weights regrouped so that each input multiplies four hidden units at once.
+void VolumeRenderer::upload_network(GLuint p, const WeightSet& w) const {
+    const int groups = hidden_groups(w.hidden);
+    std::vector<float> w1(std::size_t(w.inputs) * groups * 4, 0.0f), b1(groups * 4, 0.0f),
+        w2(groups * 4, 0.0f);
+    for (int h = 0; h < w.hidden; ++h) {
+        for (int i = 0; i < w.inputs; ++i)
+            w1[(std::size_t(i) * groups + h / 4) * 4 + h % 4] = w.w1[std::size_t(h) * w.inputs + i];
+        b1[h] = w.b1[h];
+        w2[h] = w.w2[h];
+    }
+    gl_.UseProgram(p);
+    gl_.Uniform4fv(uniform(p, "uW1"), GLsizei(w.inputs * groups), w1.data());
+    gl_.Uniform4fv(uniform(p, "uB1"), groups, b1.data());
+    gl_.Uniform4fv(uniform(p, "uW2"), groups, w2.data());
+    gl_.Uniform1f(uniform(p, "uB2"), w.b2);
+}
+
+bool VolumeRenderer::update_weights(const WeightSet& w) {
+    const Material* live = scene_.live_material();
+    if (!has_layout_ || !live || w.material_id != live->id) return false;
+    if (weight_version_ == w.version && weights_) return false;
+    if (!w.shape_ok() || w.inputs != scene_.spec.input_count())
+        throw std::invalid_argument("weights of material " + std::to_string(w.material_id) +
+                                    " version " + std::to_string(w.version) + " have " +
+                                    std::to_string(w.inputs) + " inputs, the scene's spec has " +
+                                    std::to_string(scene_.spec.input_count()));
+    weights_ = w;
+    weight_version_ = w.version;
+    if (w.hidden != live->hidden) {
+        // A new network shape is a new layout: regenerate the shader (set_scene uploads).
+        RenderScene scene = scene_;
+        for (auto& m : scene.materials)
+            if (m.kind == MaterialKind::Live) m.hidden = w.hidden;
+        set_scene(scene);
+        return true;
+    }
+    upload_network(program_.id(), w);
+    slice_program_.reset();
+    ++counters_.weight_uploads;
+    return true;
+}
+
+void VolumeRenderer::bind_textures(GLuint) const {
+    for (std::size_t t = 0; t < tap_textures_.size(); ++t) {
+        gl_.ActiveTexture(GL_TEXTURE0 + GLenum(t));
+        gl_.BindTexture(GL_TEXTURE_3D, tap_textures_[t].id());
+    }
+    if (colour_texture_) {
+        gl_.ActiveTexture(GL_TEXTURE0);
+        gl_.BindTexture(GL_TEXTURE_3D, colour_texture_.id());
+    }
+    for (std::size_t b = 0; b < baked_textures_.size(); ++b) {
+        gl_.ActiveTexture(GL_TEXTURE0 + kBakedUnit + GLenum(b));
+        gl_.BindTexture(GL_TEXTURE_3D, baked_textures_[b].id());
+    }
+    if (transfer_texture_) {
+        gl_.ActiveTexture(GL_TEXTURE0 + kTransferUnit);
+        gl_.BindTexture(GL_TEXTURE_2D, transfer_texture_.id());
+    }
+    gl_.ActiveTexture(GL_TEXTURE0);
+}
+
+void VolumeRenderer::set_frame_uniforms(const OrbitCamera& camera, const RenderSettings& rs) const {
+    const GLuint p = program_.id();
+    const int w = context_.width(), h = context_.height();
+    const glm::mat4 inverse = glm::inverse(camera.view_projection(float(w) / float(h)));
+    gl_.UniformMatrix4fv(uniform(p, "uInvViewProj"), 1, GL_FALSE, glm::value_ptr(inverse));
+    gl_.Uniform2f(uniform(p, "uViewport"), float(w), float(h));
+    gl_.Uniform3fv(uniform(p, "uBoxMin"), 1, glm::value_ptr(box_min_));
+    gl_.Uniform3fv(uniform(p, "uBoxMax"), 1, glm::value_ptr(box_max_));
+    const glm::vec3 tex_scale = 1.0f / extent_;
+    gl_.Uniform3fv(uniform(p, "uTexScale"), 1, glm::value_ptr(tex_scale));
+    gl_.Uniform3f(uniform(p, "uTexOffset"), 0.5f, 0.5f, 0.5f);
+    // One voxel along the axis with the finest spacing, in world units.
+    const Dims d = scene_.volume->dims();
+    const glm::vec3 voxel = extent_ / glm::vec3(float(d.x), float(d.y), float(d.z));
+    const float ratio = std::clamp(rs.step_voxels, 0.05f, kMaxInteractiveStep);
+    const float step = ratio * std::min({voxel.x, voxel.y, voxel.z});
+    gl_.Uniform1f(uniform(p, "uStep"), step);
+    gl_.Uniform1f(uniform(p, "uStepRatio"), ratio);
+    gl_.Uniform1f(uniform(p, "uJitter"), rs.jitter ? 1.0f : 0.0f);
+    gl_.Uniform1i(uniform(p, "uMaxSteps"), int(std::ceil(glm::length(extent_) / step)) + 2);
+    if (rs.cuts.size() > 2) throw std::invalid_argument("render settings: at most two cut planes");
+    // A missing plane: with no plane at all nothing is cut; with one, the other cuts everywhere.
+    const glm::vec4 never(0, 0, 0, 1), always(0, 0, 0, -1);
+    const auto plane = [&](std::size_t i) {
+        if (i < rs.cuts.size()) return glm::vec4(rs.cuts[i].normal, rs.cuts[i].offset);
+        return rs.cuts.empty() ? never : always;
+    };
+    gl_.Uniform4fv(uniform(p, "uCut0"), 1, glm::value_ptr(plane(0)));
+    gl_.Uniform4fv(uniform(p, "uCut1"), 1, glm::value_ptr(plane(1)));
+    gl_.Uniform3fv(uniform(p, "uBackground"), 1, glm::value_ptr(rs.background));
+    gl_.Uniform3fv(uniform(p, "uLight"), 1, glm::value_ptr(rs.light));
+    gl_.Uniform1f(uniform(p, "uShininess"), rs.shininess);
+    // Gradients below 1% of the value range per voxel are noise: leave those samples unlit.
+    const float per_mm =
+        range_.width() / std::min({scene_.volume->spacing().x, scene_.volume->spacing().y,
+                                   scene_.volume->spacing().z});
+    gl_.Uniform2f(uniform(p, "uGradientRamp"), 0.01f * per_mm, 0.04f * per_mm);
+}
+
+void VolumeRenderer::render(const OrbitCamera& camera, const RenderSettings& settings) {
+    if (!has_layout_) throw std::logic_error("VolumeRenderer::render before set_scene");
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    gl_.Viewport(0, 0, context_.width(), context_.height());
+    gl_.UseProgram(program_.id());
+    gl_.BindVertexArray(vertex_array_.id());
+    bind_textures(program_.id());
+    set_frame_uniforms(camera, settings);
+    gl_.DrawArrays(GL_TRIANGLES, 0, 3);
+    ++counters_.frames;
+}
+
+std::vector<std::uint8_t> VolumeRenderer::read_rgb() const {
+    const int w = context_.width(), h = context_.height();
+    std::vector<std::uint8_t> rgba(std::size_t(w) * h * 4), rgb(std::size_t(w) * h * 3);
+    gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
+    gl_.ReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    for (int y = 0; y < h; ++y)  // GL rows are bottom-up
+        for (int x = 0; x < w; ++x)
+            for (int c = 0; c < 3; ++c)
+                rgb[(std::size_t(h - 1 - y) * w + x) * 3 + c] =
+                    rgba[(std::size_t(y) * w + x) * 4 + c];
+    return rgb;
+}
+
+std::vector<float> VolumeRenderer::render_probability_slice(int z) {
+    if (!weights_) throw std::logic_error("probability slice before any live weights");
+    const Dims d = scene_.volume->dims();
+    if (z < 0 || z >= d.z) throw std::out_of_range("probability slice z out of range");
+    if (!slice_program_) {
+        slice_program_ =
+            make_program(gl_, generate_vertex_shader(),
+                         generate_fragment_shader(layout_, ShaderMode::ProbabilitySlice));
+        gl_.UseProgram(slice_program_.id());
+        set_static_uniforms(slice_program_.id());
+        upload_network(slice_program_.id(), *weights_);
+    }
+    GlHandle target = make_texture(gl_);
+    gl_.BindTexture(GL_TEXTURE_2D, target.id());
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_R32F, GLsizei(d.x), GLsizei(d.y), 0, GL_RED, GL_FLOAT,
+                   nullptr);
+    GlHandle fbo = make_framebuffer(gl_);
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, fbo.id());
+    gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target.id(), 0);
+    if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        throw std::runtime_error("probability slice: float framebuffer incomplete");
+    gl_.Viewport(0, 0, GLsizei(d.x), GLsizei(d.y));
+    gl_.UseProgram(slice_program_.id());
+    gl_.BindVertexArray(vertex_array_.id());
+    bind_textures(slice_program_.id());
+    gl_.Uniform1f(uniform(slice_program_.id(), "uSlice"), float(z));
+    gl_.DrawArrays(GL_TRIANGLES, 0, 3);
+    std::vector<float> out(std::size_t(d.x) * d.y);
+    gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
+    gl_.ReadPixels(0, 0, GLsizei(d.x), GLsizei(d.y), GL_RED, GL_FLOAT, out.data());
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    return out;
+}
+
+}  // namespace volpaint

@@ -1,0 +1,99 @@
+#pragma once
+// The single-pass ray caster. set_scene uploads textures and builds the program for the scene's
+// layout; update_weights uploads the live network's uniforms when (and only when) the version
+// is new; render draws one frame into the context's framebuffer.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "common/weight_set.h"
+#include "renderer/gl_context.h"
+#include "renderer/gl_handle.h"
+#include "renderer/orbit_camera.h"
+#include "renderer/render_scene.h"
+#include "renderer/shader_generator.h"
+#include "renderer/volume_textures.h"
+
+namespace volpaint {
+
+// A cutting plane in world coordinates: where dot(normal, x) > offset for every enabled plane,
+// the volume is cut away (one plane: a half-space; two: a wedge, as in the paper's figure 11).
+struct CutPlane {
+    glm::vec3 normal{1, 0, 0};
+    float offset = 0;
+};
+
+struct RenderSettings {
+    float step_voxels = 1.0f;  // 1 or less at rest; up to 4 only while the camera moves
+    bool jitter = true;
+    glm::vec3 background{0.0f};
+    std::vector<CutPlane> cuts;            // at most two
+    glm::vec3 light{0.35f, 0.65f, 0.25f};  // ambient, diffuse, specular
+    float shininess = 24;
+};
+
+// What the renderer did to GL, so tests can assert that an unchanged frame did nothing more.
+struct RenderCounters {
+    int program_builds = 0;
+    int texture_uploads = 0;
+    int weight_uploads = 0;
+    int frames = 0;
+};
+
+class VolumeRenderer {
+  public:
+    explicit VolumeRenderer(GlContext& context);
+
+    // Throws std::invalid_argument (scene) or std::runtime_error (GLSL) naming the reason.
+    void set_scene(const RenderScene& scene);
+    // Uploads the live material's network if this is its newest version; true when it did.
+    // Weights for other materials are ignored. Throws when the shape does not fit the scene.
+    bool update_weights(const WeightSet& weights);
+    void render(const OrbitCamera& camera, const RenderSettings& settings);
+    // The framebuffer as RGB8, rows top-down.
+    std::vector<std::uint8_t> read_rgb() const;
+    // Live probability at the voxel centres of slice z through the same generated network code.
+    std::vector<float> render_probability_slice(int z);
+
+    const RenderCounters& counters() const { return counters_; }
+    const std::string& fragment_source() const { return fragment_source_; }
+    std::optional<std::uint64_t> weight_version() const { return weight_version_; }
+
+  private:
+    void upload_volume_textures();
+    void upload_baked_textures();
+    void upload_transfer_function(const Material& m);
+    void build_program();
+    void set_static_uniforms(GLuint program) const;
+    void upload_network(GLuint program, const WeightSet& w) const;
+    void set_frame_uniforms(const OrbitCamera& camera, const RenderSettings& settings) const;
+    void bind_textures(GLuint program) const;
+    GLint uniform(GLuint program, const char* name) const;
+
+    GlContext& context_;
+    const GlFunctions& gl_;
+    GlHandle vertex_array_;
+    RenderScene scene_;
+    ShaderLayout layout_;
+    bool has_layout_ = false;
+    std::string fragment_source_;
+    GlHandle program_;
+    GlHandle slice_program_;
+    std::shared_ptr<const Volume> uploaded_volume_;
+    std::vector<GlHandle> tap_textures_;
+    GlHandle colour_texture_;
+    std::vector<std::shared_ptr<const std::vector<float>>> uploaded_baked_;
+    std::vector<GlHandle> baked_textures_;
+    GlHandle transfer_texture_;
+    ValueRange range_;
+    glm::vec3 box_min_{-0.5f}, box_max_{0.5f};  // world box marched (the non-empty part if known)
+    glm::vec3 extent_{1.0f};                    // world size of the whole volume
+    std::optional<WeightSet> weights_;
+    std::optional<std::uint64_t> weight_version_;
+    RenderCounters counters_;
+};
+
+}  // namespace volpaint

@@ -1,0 +1,98 @@
+#include "renderer/volume_textures.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/common.hpp>
+
+#include "renderer/tap_layout.h"
+
+namespace volpaint {
+
+namespace {
+std::uint16_t to_unorm16(float v, ValueRange r) {
+    const float t = std::clamp((v - r.lo) / r.width(), 0.0f, 1.0f);
+    return static_cast<std::uint16_t>(std::lround(t * 65535.0f));
+}
+
+std::int64_t clamp_to(std::int64_t i, std::int64_t n) {
+    return std::clamp<std::int64_t>(i, 0, n - 1);
+}
+}  // namespace
+
+std::vector<std::uint16_t> pack_scalar_taps(const Volume& volume, int texture, ValueRange range) {
+    const Dims d = volume.dims();
+    std::vector<std::uint16_t> out(std::size_t(d.count()) * 4, 0);
+    for (int c = 0; c < kTapsPerTexture; ++c) {
+        const int tap = texture * kTapsPerTexture + c;
+        if (tap >= kTapCount) break;
+        const Offset o = tap_offset(tap);
+        std::size_t i = std::size_t(c);
+        for (std::int64_t z = 0; z < d.z; ++z)
+            for (std::int64_t y = 0; y < d.y; ++y)
+                for (std::int64_t x = 0; x < d.x; ++x, i += 4)
+                    out[i] = to_unorm16(volume.at(clamp_to(x + o.dx, d.x), clamp_to(y + o.dy, d.y),
+                                                  clamp_to(z + o.dz, d.z)),
+                                        range);
+    }
+    return out;
+}
+
+std::vector<std::uint16_t> pack_colour(const Volume& volume, ValueRange range) {
+    const auto& data = volume.data();
+    const std::size_t n = std::size_t(volume.dims().count());
+    std::vector<std::uint16_t> out(n * 4, 65535);
+    for (std::size_t i = 0; i < n; ++i)
+        for (int c = 0; c < 3; ++c) out[i * 4 + c] = to_unorm16(data[i * 3 + c], range);
+    return out;
+}
+
+std::vector<std::uint8_t> pack_baked(const Volume& volume, const std::vector<float>& p) {
+    const Dims d = volume.dims();
+    const Spacing s = volume.spacing();
+    std::vector<std::uint8_t> out(std::size_t(d.count()) * 4);
+    const auto at = [&](std::int64_t x, std::int64_t y, std::int64_t z) {
+        return p[std::size_t((clamp_to(z, d.z) * d.y + clamp_to(y, d.y)) * d.x + clamp_to(x, d.x))];
+    };
+    // Below a probability change of ~0.1 per voxel the direction is noise: fade it out.
+    constexpr float kFullStrength = 0.1f;
+    std::size_t i = 0;
+    for (std::int64_t z = 0; z < d.z; ++z)
+        for (std::int64_t y = 0; y < d.y; ++y)
+            for (std::int64_t x = 0; x < d.x; ++x, i += 4) {
+                const glm::vec3 per_voxel(at(x + 1, y, z) - at(x - 1, y, z),
+                                          at(x, y + 1, z) - at(x, y - 1, z),
+                                          at(x, y, z + 1) - at(x, y, z - 1));
+                const glm::vec3 g = 0.5f * per_voxel / glm::vec3(s.x, s.y, s.z);
+                const float m = std::sqrt(g.x * g.x + g.y * g.y + g.z * g.z);
+                const float strength = std::min(
+                    1.0f, 0.5f *
+                              std::sqrt(per_voxel.x * per_voxel.x + per_voxel.y * per_voxel.y +
+                                        per_voxel.z * per_voxel.z) /
+                              kFullStrength);
+                const glm::vec3 n = m > 0 ? g / m * strength : glm::vec3(0.0f);
+                for (int c = 0; c < 3; ++c)
+                    out[i + c] = static_cast<std::uint8_t>(std::lround(127.5f + 127.5f * n[c]));
+                out[i + 3] = static_cast<std::uint8_t>(
+                    std::lround(255.0f * std::clamp(p[i / 4], 0.0f, 1.0f)));
+            }
+    return out;
+}
+
+VoxelBox occupied_box(const Dims& d, const std::vector<float>& visible, float threshold) {
+    VoxelBox box{{int(d.x), int(d.y), int(d.z)}, {-1, -1, -1}};
+    std::size_t i = 0;
+    for (int z = 0; z < d.z; ++z)
+        for (int y = 0; y < d.y; ++y)
+            for (int x = 0; x < d.x; ++x, ++i)
+                if (visible[i] > threshold) {
+                    box.lo = glm::min(box.lo, glm::ivec3(x, y, z));
+                    box.hi = glm::max(box.hi, glm::ivec3(x, y, z));
+                }
+    if (box.empty()) return box;
+    box.lo = glm::max(box.lo - 1, glm::ivec3(0));
+    box.hi = glm::min(box.hi + 1, glm::ivec3(int(d.x) - 1, int(d.y) - 1, int(d.z) - 1));
+    return box;
+}
+
+}  // namespace volpaint

@@ -1,0 +1,35 @@
+#pragma once
+// Texel data for the renderer's 3-D textures, built on the CPU once per scene: packed scalar taps
+// (RGBA16, see tap_layout.h), colour volumes (RGBA16) and baked materials (RGBA8: probability in
+// alpha, its gradient direction in rgb, so one fetch gives both opacity and shading normal).
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "common/volume.h"
+
+namespace volpaint {
+
+struct ValueRange {
+    float lo = 0, hi = 1;
+    float width() const { return hi > lo ? hi - lo : 1.0f; }
+};
+
+// Texture `texture` of the packed scalar taps: four unorm16 values per voxel over `range`.
+std::vector<std::uint16_t> pack_scalar_taps(const Volume& volume, int texture, ValueRange range);
+// The colour volume as RGBA16 (alpha unused) over `range`.
+std::vector<std::uint16_t> pack_colour(const Volume& volume, ValueRange range);
+// A baked material: rgb = 0.5 + 0.5 * n, n the probability gradient's direction scaled down to
+// zero where the probability is flat; a = probability.
+std::vector<std::uint8_t> pack_baked(const Volume& volume, const std::vector<float>& probability);
+
+// The voxel box [lo, hi] (inclusive, grown by one voxel) where visible > threshold; an empty
+// box (lo > hi) when nothing is.
+struct VoxelBox {
+    glm::ivec3 lo{0}, hi{-1};
+    bool empty() const { return lo.x > hi.x; }
+};
+VoxelBox occupied_box(const Dims& dims, const std::vector<float>& visible, float threshold);
+
+}  // namespace volpaint
