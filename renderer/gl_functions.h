@@ -58,6 +58,8 @@ namespace volpaint {
     X(PFNGLUSEPROGRAMPROC, UseProgram)                           \
     X(PFNGLGETUNIFORMLOCATIONPROC, GetUniformLocation)           \
     X(PFNGLUNIFORM1IPROC, Uniform1i)                             \
+    X(PFNGLUNIFORM3IPROC, Uniform3i)                             \
+    X(PFNGLUNIFORM1UIVPROC, Uniform1uiv)                         \
     X(PFNGLUNIFORM1FPROC, Uniform1f)                             \
     X(PFNGLUNIFORM2FPROC, Uniform2f)                             \
     X(PFNGLUNIFORM3FPROC, Uniform3f)                             \

@@ -136,13 +136,13 @@ bool has_central(const ShaderLayout& l) {
 // layout needs, fetched once per sample and converted to raw volume units.
 std::string fetch_declarations(const ShaderLayout& l) {
     std::ostringstream s;
-    if (l.spec.channels == 1) {
-        for (int t = 0; t < l.tap_needs().texture_count(); ++t)
-            s << "uniform sampler3D uTaps" << t << ";\n";
-    } else if (l.live_hidden > 0) {
-        s << "uniform sampler3D uColour;\n";
-    }
-    s << "uniform vec4 uTapLo;\nuniform vec4 uTapRange;\n";
+    const int textures = l.spec.channels == 1 ? l.tap_needs().texture_count() : 0;
+    for (int t = 0; t < textures; ++t) s << "uniform sampler3D uTaps" << t << ";\n";
+    const bool colour = l.spec.channels == 3 && l.live_hidden > 0;
+    if (colour) s << "uniform sampler3D uColour;\n";
+    if (textures > 0 || colour)
+        s << "uniform vec4 uTapLo;     // raw value = uTapLo + uTapRange * unorm16 texel\n"
+             "uniform vec4 uTapRange;\n";
     return s.str();
 }
 
@@ -168,10 +168,17 @@ std::string live_probability_call(const ShaderLayout& l) {
     return FeatureWriter(l.spec).write() + network_body(l.spec, l.live_hidden);
 }
 
-std::string common_uniforms() {
-    return "uniform vec3 uVoxel;           // one voxel in texture coordinates\n"
-           "uniform vec3 uHalfInvSpacing;  // 1 / (2 * spacing), for central differences\n"
-           "uniform vec3 uPosScale;\nuniform vec3 uPosOffset;\n";
+// Only what the layout reads: a disabled feature leaves no trace in the source.
+std::string common_uniforms(const ShaderLayout& l, ShaderMode mode) {
+    const bool live = l.live_hidden > 0;
+    const bool lit = mode == ShaderMode::RayCast && l.shading && (live || l.transfer_function);
+    std::string s = "uniform vec3 uVoxel;  // one voxel in texture coordinates\n";
+    if ((live && l.spec.gradient && l.spec.channels == 1) || lit)
+        s += "uniform vec3 uHalfInvSpacing;  // 1 / (2 * spacing), for central differences\n";
+    if (live && l.spec.position)
+        s += "uniform vec3 uPosScale;  // texture coordinate -> i / (n - 1)\nuniform vec3 "
+             "uPosOffset;\n";
+    return s;
 }
 
 std::string header() {
@@ -180,7 +187,7 @@ std::string header() {
 
 std::string slice_shader(const ShaderLayout& l) {
     std::ostringstream s;
-    s << header() << common_uniforms() << fetch_declarations(l);
+    s << header() << common_uniforms(l, ShaderMode::ProbabilitySlice) << fetch_declarations(l);
     s << network_uniforms(l.spec, l.live_hidden);
     s << "uniform float uSlice;\nout vec4 outColour;\nvoid main() {\n";
     s << "    vec3 p = vec3(gl_FragCoord.xy * uVoxel.xy, (uSlice + 0.5) * uVoxel.z);\n";
@@ -254,13 +261,13 @@ std::string sample_block(const ShaderLayout& l) {
     }
     for (int b = 0; b < l.baked_count; ++b) {
         s << "    vec4 b" << b << " = texture(uBaked" << b << ", p);\n";
-        s << "    float a" << b << " = b" << b << ".a * uBakedColour" << b << ".a;\n";
+        s << "    float aB" << b << " = b" << b << ".a * uBakedColour" << b << ".a;\n";
         if (l.shading) {
             s << "    vec3 n" << b << " = b" << b << ".rgb * 2.0 - 1.0;\n";
-            s << "    sum += a" << b << " * vec4(shade(uBakedColour" << b << ".rgb, n" << b
+            s << "    sum += aB" << b << " * vec4(shade(uBakedColour" << b << ".rgb, n" << b
               << ", smoothstep(0.1, 0.3, length(n" << b << ")), rd), 1.0);\n";
         } else {
-            s << "    sum += a" << b << " * vec4(uBakedColour" << b << ".rgb, 1.0);\n";
+            s << "    sum += aB" << b << " * vec4(uBakedColour" << b << ".rgb, 1.0);\n";
         }
     }
     if (l.transfer_function) {
@@ -278,7 +285,8 @@ std::string sample_block(const ShaderLayout& l) {
 
 std::string ray_cast_shader(const ShaderLayout& l) {
     std::ostringstream s;
-    s << header() << common_uniforms() << fetch_declarations(l) << material_uniforms(l);
+    s << header() << common_uniforms(l, ShaderMode::RayCast) << fetch_declarations(l)
+      << material_uniforms(l);
     if (l.live_hidden > 0) s << network_uniforms(l.spec, l.live_hidden);
     if (l.shading) s << lighting_function();
     s << R"(uniform mat4 uInvViewProj;
@@ -294,7 +302,17 @@ uniform int uMaxSteps;
 uniform vec4 uCut0;         // cut away where dot(n, x) > d for both planes (n, d)
 uniform vec4 uCut1;
 uniform vec3 uBackground;
+uniform uint uOccupancy[512];  // one bit per brick: may anything show there?
+uniform ivec3 uBrickCount;
+uniform vec3 uBrickScale;       // texture coordinate -> brick coordinate
+uniform bool uSkipEmpty;
 out vec4 outColour;
+
+bool brick_occupied(ivec3 b) {
+    int i = (b.z * uBrickCount.y + b.y) * uBrickCount.x + b.x;
+    uint word = uOccupancy[i >> 5];
+    return ((word >> uint(i & 31)) & 1u) != 0u || !uSkipEmpty;
+}
 
 // Samples at texture coordinate p, looking along rd: premultiplied colour and opacity.
 vec4 sample_at(vec3 p, vec3 rd) {
@@ -338,17 +356,26 @@ void main() {
     vec3 rd = normalize(far.xyz / far.w - ro);
     vec2 span = box_interval(ro, rd);
     vec2 cut = cut_interval(ro, rd);
-    float t = span.x + uStep * uJitter * jitter_of(uvec2(gl_FragCoord.xy));
+    float jitter = uStep * uJitter * jitter_of(uvec2(gl_FragCoord.xy));
+    float t = span.x + jitter;
+    vec3 dp = rd * uTexScale * uBrickScale;  // brick coordinates per unit of t
+    vec3 exit_side = step(0.0, dp);
     vec4 acc = vec4(0.0);
     for (int i = 0; i < uMaxSteps; ++i) {
-        // Breaking (not branching) is what saves work on a SIMD rasteriser.
+        // Breaking (not branching) is what saves work on a SIMD rasteriser: every iteration
+        // costs a full sample, so empty bricks are crossed in one iteration.
         if (t > span.y || acc.a > 0.99) break;
         t = (t >= cut.x && t < cut.y) ? cut.y : t;
-        vec3 x = ro + rd * t;
-        vec4 c = sample_at(x * uTexScale + uTexOffset, rd) * float(t <= span.y);
+        vec3 p = (ro + rd * t) * uTexScale + uTexOffset;
+        vec3 q = clamp(p, 0.0, 1.0) * uBrickScale;
+        ivec3 b = min(ivec3(q), uBrickCount - 1);
+        bool occupied = brick_occupied(b);
+        vec4 c = sample_at(p, rd) * float(t <= span.y && occupied);
         float a = 1.0 - pow(1.0 - min(c.a, 0.9999), uStepRatio);
         acc += (1.0 - acc.a) * vec4(c.rgb * (a / max(c.a, 1e-6)), a);
-        t += uStep;
+        vec3 to_exit = (vec3(b) + exit_side - q) / dp;
+        float brick_exit = t + min(min(to_exit.x, to_exit.y), to_exit.z);
+        t = occupied ? t + uStep : max(t + uStep, brick_exit + jitter);
     }
     outColour = vec4(acc.rgb + (1.0 - acc.a) * uBackground, 1.0);
 }
@@ -398,7 +425,9 @@ std::string generate_fragment_shader(const ShaderLayout& layout, ShaderMode mode
     if (mode == ShaderMode::ProbabilitySlice) {
         if (layout.live_hidden <= 0)
             throw std::invalid_argument("probability slice shader needs a live network");
-        return slice_shader(layout);
+        ShaderLayout unlit = layout;  // a slice is never shaded: no taps for lighting
+        unlit.shading = false;
+        return slice_shader(unlit);
     }
     return ray_cast_shader(layout);
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <glm/common.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat4x4.hpp>
 
@@ -15,8 +16,6 @@ constexpr int kMaxBaked = 8;
 constexpr int kTransferUnit = 12;
 // Steps above one voxel only while the camera moves in a window (the frame budget asks for them).
 constexpr float kMaxInteractiveStep = 4.0f;
-// A voxel whose probability * opacity stays below this never shows (under 1/255 per voxel).
-constexpr float kInvisible = 1.0f / 512.0f;
 
 void set_volume_parameters(const GlFunctions& gl, GLenum target) {
     gl.TexParameteri(target, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
@@ -72,7 +71,10 @@ void VolumeRenderer::set_scene(const RenderScene& scene) {
     scene_ = scene;
     layout_ = layout;
     has_layout_ = true;
-    if (new_volume) upload_volume_textures();
+    if (new_volume) {
+        upload_volume_textures();
+        bounds_ = brick_bounds(*scene_.volume);
+    }
     upload_baked_textures();
     for (const auto& m : scene_.materials)
         if (m.kind == MaterialKind::TransferFunction) upload_transfer_function(m);
@@ -90,6 +92,8 @@ void VolumeRenderer::set_scene(const RenderScene& scene) {
         weights_.reset();
         weight_version_.reset();
     }
+    update_static_occupancy();
+    upload_occupancy(program_.id());
 }
 
 void VolumeRenderer::upload_volume_textures() {
@@ -119,30 +123,8 @@ void VolumeRenderer::upload_volume_textures() {
 
 void VolumeRenderer::upload_baked_textures() {
     std::vector<std::shared_ptr<const std::vector<float>>> wanted;
-    std::vector<float> visible;
-    const bool only_baked = !layout_.live_hidden && !layout_.transfer_function;
-    for (const auto& m : scene_.materials) {
-        if (m.kind != MaterialKind::Baked) continue;
-        wanted.push_back(m.probability);
-        if (!only_baked) continue;
-        visible.resize(m.probability->size(), 0.0f);
-        for (std::size_t i = 0; i < visible.size(); ++i)
-            visible[i] = std::max(visible[i], (*m.probability)[i] * m.opacity);
-    }
-    // Marching only the box where a frozen material shows skips the empty space around it.
-    box_min_ = -0.5f * extent_;
-    box_max_ = 0.5f * extent_;
-    if (only_baked && !visible.empty()) {
-        const Dims d = scene_.volume->dims();
-        const VoxelBox box = occupied_box(d, visible, kInvisible);
-        const glm::vec3 n(float(d.x), float(d.y), float(d.z));
-        if (box.empty()) {
-            box_max_ = box_min_;
-        } else {
-            box_min_ = (glm::vec3(box.lo) / n - 0.5f) * extent_;
-            box_max_ = (glm::vec3(box.hi + 1) / n - 0.5f) * extent_;
-        }
-    }
+    for (const auto& m : scene_.materials)
+        if (m.kind == MaterialKind::Baked) wanted.push_back(m.probability);
     if (wanted == uploaded_baked_) return;
     baked_textures_.clear();
     for (const auto& p : wanted) {
@@ -152,6 +134,48 @@ void VolumeRenderer::upload_baked_textures() {
         ++counters_.texture_uploads;
     }
     uploaded_baked_ = wanted;
+}
+
+void VolumeRenderer::update_static_occupancy() {
+    static_mask_ = empty_mask();
+    for (const auto& m : scene_.materials) {
+        if (m.kind == MaterialKind::Baked)
+            mark_baked(bounds_.grid, scene_.volume->dims(), *m.probability, m.opacity,
+                       static_mask_);
+        if (m.kind == MaterialKind::TransferFunction)
+            mark_transfer(bounds_, m.transfer_function, range_.lo, range_.width(), m.opacity,
+                          static_mask_);
+    }
+}
+
+// The occupied bricks as a bit mask and as the box the march is clipped to.
+void VolumeRenderer::upload_occupancy(GLuint p) {
+    mask_ = static_mask_;
+    const Material* live = scene_.live_material();
+    if (live && weights_) mark_live(bounds_, scene_.spec, *weights_, live->opacity, mask_);
+    const BrickGrid& g = bounds_.grid;
+    glm::ivec3 lo(g.count), hi(-1);
+    for (int z = 0; z < g.count.z; ++z)
+        for (int y = 0; y < g.count.y; ++y)
+            for (int x = 0; x < g.count.x; ++x) {
+                const int i = g.index(x, y, z);
+                if (!(mask_[std::size_t(i) / 32] >> (i % 32) & 1u)) continue;
+                lo = glm::min(lo, glm::ivec3(x, y, z));
+                hi = glm::max(hi, glm::ivec3(x, y, z));
+            }
+    const Dims d = scene_.volume->dims();
+    const glm::vec3 n(float(d.x), float(d.y), float(d.z));
+    if (hi.x < 0) {
+        occupied_min_ = occupied_max_ = glm::vec3(0.0f);
+    } else {
+        occupied_min_ = (glm::vec3(lo * g.size) / n - 0.5f) * extent_;
+        occupied_max_ = (glm::min(glm::vec3((hi + 1) * g.size), n) / n - 0.5f) * extent_;
+    }
+    gl_.UseProgram(p);
+    gl_.Uniform1uiv(uniform(p, "uOccupancy"), kOccupancyWords, mask_.data());
+    gl_.Uniform3i(uniform(p, "uBrickCount"), g.count.x, g.count.y, g.count.z);
+    gl_.Uniform3f(uniform(p, "uBrickScale"), n.x / float(g.size.x), n.y / float(g.size.y),
+                  n.z / float(g.size.z));
 }
 
 void VolumeRenderer::upload_transfer_function(const Material& m) {
@@ -224,6 +248,9 @@ void VolumeRenderer::upload_network(GLuint p, const WeightSet& w) const {
     gl_.Uniform4fv(uniform(p, "uB1"), groups, b1.data());
     gl_.Uniform4fv(uniform(p, "uW2"), groups, w2.data());
     gl_.Uniform1f(uniform(p, "uB2"), w.b2);
+    if (const Material* live = scene_.live_material())
+        gl_.Uniform4f(uniform(p, "uLiveColour"), live->colour.r, live->colour.g, live->colour.b,
+                      live->opacity);
 }
 
 bool VolumeRenderer::update_weights(const WeightSet& w) {
@@ -246,6 +273,7 @@ bool VolumeRenderer::update_weights(const WeightSet& w) {
         return true;
     }
     upload_network(program_.id(), w);
+    upload_occupancy(program_.id());
     slice_program_.reset();
     ++counters_.weight_uploads;
     return true;
@@ -277,8 +305,11 @@ void VolumeRenderer::set_frame_uniforms(const OrbitCamera& camera, const RenderS
     const glm::mat4 inverse = glm::inverse(camera.view_projection(float(w) / float(h)));
     gl_.UniformMatrix4fv(uniform(p, "uInvViewProj"), 1, GL_FALSE, glm::value_ptr(inverse));
     gl_.Uniform2f(uniform(p, "uViewport"), float(w), float(h));
-    gl_.Uniform3fv(uniform(p, "uBoxMin"), 1, glm::value_ptr(box_min_));
-    gl_.Uniform3fv(uniform(p, "uBoxMax"), 1, glm::value_ptr(box_max_));
+    const glm::vec3 box_min = rs.skip_empty ? occupied_min_ : -0.5f * extent_;
+    const glm::vec3 box_max = rs.skip_empty ? occupied_max_ : 0.5f * extent_;
+    gl_.Uniform3fv(uniform(p, "uBoxMin"), 1, glm::value_ptr(box_min));
+    gl_.Uniform3fv(uniform(p, "uBoxMax"), 1, glm::value_ptr(box_max));
+    gl_.Uniform1i(uniform(p, "uSkipEmpty"), rs.skip_empty ? 1 : 0);
     const glm::vec3 tex_scale = 1.0f / extent_;
     gl_.Uniform3fv(uniform(p, "uTexScale"), 1, glm::value_ptr(tex_scale));
     gl_.Uniform3f(uniform(p, "uTexOffset"), 0.5f, 0.5f, 0.5f);

@@ -12,6 +12,7 @@
 #include "common/weight_set.h"
 #include "renderer/gl_context.h"
 #include "renderer/gl_handle.h"
+#include "renderer/occupancy.h"
 #include "renderer/orbit_camera.h"
 #include "renderer/render_scene.h"
 #include "renderer/shader_generator.h"
@@ -33,6 +34,7 @@ struct RenderSettings {
     std::vector<CutPlane> cuts;            // at most two
     glm::vec3 light{0.35f, 0.65f, 0.25f};  // ambient, diffuse, specular
     float shininess = 24;
+    bool skip_empty = true;  // jump over bricks where nothing can show (see occupancy.h)
 };
 
 // What the renderer did to GL, so tests can assert that an unchanged frame did nothing more.
@@ -71,6 +73,8 @@ class VolumeRenderer {
     void upload_network(GLuint program, const WeightSet& w) const;
     void set_frame_uniforms(const OrbitCamera& camera, const RenderSettings& settings) const;
     void bind_textures(GLuint program) const;
+    void update_static_occupancy();
+    void upload_occupancy(GLuint program);
     GLint uniform(GLuint program, const char* name) const;
 
     GlContext& context_;
@@ -89,8 +93,11 @@ class VolumeRenderer {
     std::vector<GlHandle> baked_textures_;
     GlHandle transfer_texture_;
     ValueRange range_;
-    glm::vec3 box_min_{-0.5f}, box_max_{0.5f};  // world box marched (the non-empty part if known)
-    glm::vec3 extent_{1.0f};                    // world size of the whole volume
+    glm::vec3 occupied_min_{-0.5f}, occupied_max_{0.5f};  // world box of the occupied bricks
+    glm::vec3 extent_{1.0f};                              // world size of the whole volume
+    BrickBounds bounds_;
+    OccupancyMask static_mask_;  // frozen and transfer-function materials
+    OccupancyMask mask_;         // static_mask_ | the live network's bricks
     std::optional<WeightSet> weights_;
     std::optional<std::uint64_t> weight_version_;
     RenderCounters counters_;

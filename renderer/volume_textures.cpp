@@ -79,20 +79,4 @@ std::vector<std::uint8_t> pack_baked(const Volume& volume, const std::vector<flo
     return out;
 }
 
-VoxelBox occupied_box(const Dims& d, const std::vector<float>& visible, float threshold) {
-    VoxelBox box{{int(d.x), int(d.y), int(d.z)}, {-1, -1, -1}};
-    std::size_t i = 0;
-    for (int z = 0; z < d.z; ++z)
-        for (int y = 0; y < d.y; ++y)
-            for (int x = 0; x < d.x; ++x, ++i)
-                if (visible[i] > threshold) {
-                    box.lo = glm::min(box.lo, glm::ivec3(x, y, z));
-                    box.hi = glm::max(box.hi, glm::ivec3(x, y, z));
-                }
-    if (box.empty()) return box;
-    box.lo = glm::max(box.lo - 1, glm::ivec3(0));
-    box.hi = glm::min(box.hi + 1, glm::ivec3(int(d.x) - 1, int(d.y) - 1, int(d.z) - 1));
-    return box;
-}
-
 }  // namespace volpaint

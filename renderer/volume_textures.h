@@ -24,12 +24,4 @@ std::vector<std::uint16_t> pack_colour(const Volume& volume, ValueRange range);
 // zero where the probability is flat; a = probability.
 std::vector<std::uint8_t> pack_baked(const Volume& volume, const std::vector<float>& probability);
 
-// The voxel box [lo, hi] (inclusive, grown by one voxel) where visible > threshold; an empty
-// box (lo > hi) when nothing is.
-struct VoxelBox {
-    glm::ivec3 lo{0}, hi{-1};
-    bool empty() const { return lo.x > hi.x; }
-};
-VoxelBox occupied_box(const Dims& dims, const std::vector<float>& visible, float threshold);
-
 }  // namespace volpaint

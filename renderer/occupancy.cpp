@@ -1,0 +1,200 @@
+#include "renderer/occupancy.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace volpaint {
+
+namespace {
+int ceil_div(std::int64_t a, std::int64_t b) {
+    return int((a + b - 1) / b);
+}
+
+std::int64_t clamp_to(std::int64_t i, std::int64_t n) {
+    return std::clamp<std::int64_t>(i, 0, n - 1);
+}
+
+glm::ivec3 brick_of(const BrickGrid& g, std::int64_t x, std::int64_t y, std::int64_t z) {
+    return {int(x / g.size.x), int(y / g.size.y), int(z / g.size.z)};
+}
+
+// Every sample in a brick reads voxels at most 3 away (trilinear footprint plus taps at distance
+// 2) and bricks are at least 4 voxels wide, so the brick and its 26 neighbours bound it.
+template <class Combine>
+std::vector<float> dilate(const BrickGrid& g, const std::vector<float>& v, int channels,
+                          Combine combine) {
+    std::vector<float> out(v);
+    for (int z = 0; z < g.count.z; ++z)
+        for (int y = 0; y < g.count.y; ++y)
+            for (int x = 0; x < g.count.x; ++x)
+                for (int dz = -1; dz <= 1; ++dz)
+                    for (int dy = -1; dy <= 1; ++dy)
+                        for (int dx = -1; dx <= 1; ++dx) {
+                            const int nx = x + dx, ny = y + dy, nz = z + dz;
+                            if (nx < 0 || ny < 0 || nz < 0 || nx >= g.count.x || ny >= g.count.y ||
+                                nz >= g.count.z)
+                                continue;
+                            for (int c = 0; c < channels; ++c) {
+                                float& o = out[std::size_t(g.index(x, y, z)) * channels + c];
+                                o = combine(o, v[std::size_t(g.index(nx, ny, nz)) * channels + c]);
+                            }
+                        }
+    return out;
+}
+
+float gradient_magnitude(const Volume& v, std::int64_t x, std::int64_t y, std::int64_t z) {
+    const Dims d = v.dims();
+    const Spacing s = v.spacing();
+    const auto at = [&](std::int64_t i, std::int64_t j, std::int64_t k) {
+        return v.at(clamp_to(i, d.x), clamp_to(j, d.y), clamp_to(k, d.z));
+    };
+    const float gx = (at(x + 1, y, z) - at(x - 1, y, z)) / (2 * s.x);
+    const float gy = (at(x, y + 1, z) - at(x, y - 1, z)) / (2 * s.y);
+    const float gz = (at(x, y, z + 1) - at(x, y, z - 1)) / (2 * s.z);
+    return std::sqrt(gx * gx + gy * gy + gz * gz);
+}
+
+float position_at(float voxel_coordinate, std::int64_t n) {
+    return n > 1 ? (voxel_coordinate - 0.5f) / float(n - 1) : 0.0f;
+}
+
+void set_bit(OccupancyMask& mask, int brick) {
+    mask[std::size_t(brick) / 32] |= 1u << (brick % 32);
+}
+
+float sigmoid_bound(float a) {
+    return stable_sigmoid(a);
+}
+}  // namespace
+
+BrickGrid brick_grid_for(const Dims& d) {
+    BrickGrid g;
+    const std::int64_t n[3] = {d.x, d.y, d.z};
+    for (int a = 0; a < 3; ++a) {
+        g.size[a] = std::max(4, ceil_div(n[a], kMaxBricksPerAxis));
+        g.count[a] = ceil_div(n[a], g.size[a]);
+    }
+    return g;
+}
+
+BrickBounds brick_bounds(const Volume& volume) {
+    BrickBounds b;
+    b.grid = brick_grid_for(volume.dims());
+    b.channels = volume.channels();
+    const std::size_t bricks = std::size_t(b.grid.bricks());
+    constexpr float kInf = std::numeric_limits<float>::infinity();
+    std::vector<float> lo(bricks * b.channels, kInf), hi(bricks * b.channels, -kInf),
+        grad(bricks, 0.0f);
+    const Dims d = volume.dims();
+    for (std::int64_t z = 0; z < d.z; ++z)
+        for (std::int64_t y = 0; y < d.y; ++y)
+            for (std::int64_t x = 0; x < d.x; ++x) {
+                const glm::ivec3 br = brick_of(b.grid, x, y, z);
+                const std::size_t i = std::size_t(b.grid.index(br.x, br.y, br.z));
+                for (int c = 0; c < b.channels; ++c) {
+                    const float v = volume.at(x, y, z, c);
+                    lo[i * b.channels + c] = std::min(lo[i * b.channels + c], v);
+                    hi[i * b.channels + c] = std::max(hi[i * b.channels + c], v);
+                }
+                if (b.channels == 1)
+                    grad[i] = std::max(grad[i], gradient_magnitude(volume, x, y, z));
+            }
+    b.lo = dilate(b.grid, lo, b.channels, [](float a, float c) { return std::min(a, c); });
+    b.hi = dilate(b.grid, hi, b.channels, [](float a, float c) { return std::max(a, c); });
+    b.grad_hi = dilate(b.grid, grad, 1, [](float a, float c) { return std::max(a, c); });
+    for (int z = 0; z < b.grid.count.z; ++z)
+        for (int y = 0; y < b.grid.count.y; ++y)
+            for (int x = 0; x < b.grid.count.x; ++x) {
+                const glm::ivec3 br(x, y, z);
+                const glm::vec3 first = glm::vec3(br * b.grid.size);
+                const glm::vec3 last = glm::vec3((br + 1) * b.grid.size);
+                b.pos_lo.push_back({position_at(first.x, d.x), position_at(first.y, d.y),
+                                    position_at(first.z, d.z)});
+                b.pos_hi.push_back(
+                    {position_at(last.x, d.x), position_at(last.y, d.y), position_at(last.z, d.z)});
+            }
+    return b;
+}
+
+OccupancyMask empty_mask() {
+    return OccupancyMask(kOccupancyWords, 0u);
+}
+
+float network_upper_bound(const WeightSet& w, const std::vector<float>& lo,
+                          const std::vector<float>& hi) {
+    float out = w.b2;
+    for (int h = 0; h < w.hidden; ++h) {
+        float a_lo = w.b1[h], a_hi = w.b1[h];
+        for (int i = 0; i < w.inputs; ++i) {
+            const float k = w.w1[std::size_t(h) * w.inputs + i];
+            a_lo += std::min(k * lo[i], k * hi[i]);
+            a_hi += std::max(k * lo[i], k * hi[i]);
+        }
+        const float k2 = w.w2[h];
+        out += k2 >= 0 ? k2 * sigmoid_bound(a_hi) : k2 * sigmoid_bound(a_lo);
+    }
+    return stable_sigmoid(out);
+}
+
+void mark_live(const BrickBounds& b, const FeatureSpec& spec, const WeightSet& w, float opacity,
+               OccupancyMask& mask) {
+    std::vector<float> lo(std::size_t(spec.input_count())), hi(lo.size());
+    for (int brick = 0; brick < b.grid.bricks(); ++brick) {
+        std::size_t n = 0;
+        const auto value = [&](int c) {
+            lo[n] = b.lo[std::size_t(brick) * b.channels + c];
+            hi[n++] = b.hi[std::size_t(brick) * b.channels + c];
+        };
+        if (spec.value)
+            for (int c = 0; c < spec.channels; ++c) value(c);
+        if (spec.gradient && spec.channels == 1) {
+            lo[n] = 0;
+            hi[n++] = b.grad_hi[brick];
+        }
+        for (int k = 0; k < spec.neighbours; ++k)
+            for (int c = 0; c < spec.channels; ++c) value(c);
+        if (spec.position)
+            for (int a = 0; a < 3; ++a) {
+                lo[n] = b.pos_lo[brick][a];
+                hi[n++] = b.pos_hi[brick][a];
+            }
+        if (network_upper_bound(w, lo, hi) * opacity > kInvisibleAlpha) set_bit(mask, brick);
+    }
+}
+
+void mark_baked(const BrickGrid& g, const Dims& d, const std::vector<float>& p, float opacity,
+                OccupancyMask& mask) {
+    std::vector<float> own(std::size_t(g.bricks()), 0.0f);
+    std::size_t i = 0;
+    for (std::int64_t z = 0; z < d.z; ++z)
+        for (std::int64_t y = 0; y < d.y; ++y)
+            for (std::int64_t x = 0; x < d.x; ++x, ++i) {
+                const glm::ivec3 br = brick_of(g, x, y, z);
+                float& o = own[std::size_t(g.index(br.x, br.y, br.z))];
+                o = std::max(o, p[i]);
+            }
+    const auto near = dilate(g, own, 1, [](float a, float c) { return std::max(a, c); });
+    for (int brick = 0; brick < g.bricks(); ++brick)
+        // Baked probabilities are stored in 8 bits: below half a step they read as 0.
+        if (near[brick] >= 0.5f / 255.0f && near[brick] * opacity > kInvisibleAlpha)
+            set_bit(mask, brick);
+}
+
+void mark_transfer(const BrickBounds& b, const std::vector<glm::vec4>& table, float range_lo,
+                   float range_width, float opacity, OccupancyMask& mask) {
+    const int n = int(table.size());
+    for (int brick = 0; brick < b.grid.bricks(); ++brick) {
+        const auto entry = [&](float v) {
+            return std::clamp(int((v - range_lo) / range_width * float(n)), 0, n - 1);
+        };
+        float alpha = 0;
+        // Linear filtering between entries: include one more on each side.
+        for (int e = std::max(0, entry(b.lo[brick]) - 1);
+             e <= std::min(n - 1, entry(b.hi[brick]) + 1); ++e)
+            alpha = std::max(alpha, table[e].a);
+        if (alpha * opacity > kInvisibleAlpha) set_bit(mask, brick);
+    }
+}
+
+}  // namespace volpaint

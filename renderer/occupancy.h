@@ -1,0 +1,60 @@
+#pragma once
+// Empty-space skipping: the volume split into at most 16^3 bricks, one bit each saying whether
+// anything could show there. The mask is 128 uvec4 uniforms, so a new weight version still
+// uploads uniforms only. On llvmpipe a branch skips no work, but a shorter loop does: the march
+// crosses an empty brick in one iteration.
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "common/feature_spec.h"
+#include "common/volume.h"
+#include "common/weight_set.h"
+
+namespace volpaint {
+
+constexpr int kMaxBricksPerAxis = 16;
+constexpr int kOccupancyWords = kMaxBricksPerAxis * kMaxBricksPerAxis * kMaxBricksPerAxis / 32;
+// A sample whose opacity stays below this is treated as empty (400 of them stay under 0.08).
+constexpr float kInvisibleAlpha = 2e-4f;
+
+struct BrickGrid {
+    glm::ivec3 count{1};  // bricks per axis
+    glm::ivec3 size{1};   // voxels per brick (the last one may be partial)
+    int bricks() const { return count.x * count.y * count.z; }
+    int index(int x, int y, int z) const { return (z * count.y + y) * count.x + x; }
+};
+
+BrickGrid brick_grid_for(const Dims& dims);
+
+// What every sample inside a brick can read, over the trilinear and neighbour footprint: value
+// range per channel, largest gradient magnitude, position range.
+struct BrickBounds {
+    BrickGrid grid;
+    int channels = 1;
+    std::vector<float> lo, hi;   // [brick * channels + c]
+    std::vector<float> grad_hi;  // [brick]
+    std::vector<glm::vec3> pos_lo, pos_hi;
+};
+
+BrickBounds brick_bounds(const Volume& volume);
+
+using OccupancyMask = std::vector<std::uint32_t>;  // kOccupancyWords words, bit = brick index
+
+OccupancyMask empty_mask();
+// Interval arithmetic through the network: marks bricks where probability * opacity may exceed
+// kInvisibleAlpha anywhere.
+void mark_live(const BrickBounds& bounds, const FeatureSpec& spec, const WeightSet& weights,
+               float opacity, OccupancyMask& mask);
+void mark_baked(const BrickGrid& grid, const Dims& dims, const std::vector<float>& probability,
+                float opacity, OccupancyMask& mask);
+void mark_transfer(const BrickBounds& bounds, const std::vector<glm::vec4>& table, float range_lo,
+                   float range_width, float opacity, OccupancyMask& mask);
+
+// Upper bound of the network's output for inputs in [lo[i], hi[i]].
+float network_upper_bound(const WeightSet& weights, const std::vector<float>& lo,
+                          const std::vector<float>& hi);
+
+}  // namespace volpaint

@@ -1,0 +1,53 @@
+#pragma once
+// Shared pieces of the renderer tests: small deterministic volumes and weights.
+#include <cstdint>
+#include <memory>
+#include <random>
+
+#include "common/feature_spec.h"
+#include "common/phantom.h"
+#include "common/weight_set.h"
+#include "renderer/render_scene.h"
+
+namespace volpaint::test {
+
+inline std::shared_ptr<const Volume> small_head(int size = 32) {
+    return std::make_shared<Volume>(make_head_phantom(size, 3).volume);
+}
+
+// Weights whose hidden activations span the sigmoid's useful range on 0..255 data.
+inline WeightSet random_weights(const FeatureSpec& spec, int hidden, std::uint64_t seed,
+                                std::uint64_t version = 1, std::uint32_t material = 1) {
+    std::mt19937_64 rng(seed);
+    std::normal_distribution<float> g(0.0f, 1.0f);
+    WeightSet w;
+    w.material_id = material;
+    w.version = version;
+    w.inputs = spec.input_count();
+    w.hidden = hidden;
+    for (int i = 0; i < w.inputs * hidden; ++i) w.w1.push_back(0.03f * g(rng));
+    for (int h = 0; h < hidden; ++h) {
+        w.b1.push_back(g(rng));
+        w.w2.push_back(3.0f * g(rng));
+    }
+    w.b2 = 0.5f * g(rng);
+    return w;
+}
+
+inline RenderScene live_scene(std::shared_ptr<const Volume> volume, const FeatureSpec& spec,
+                              int hidden, float opacity = 0.3f) {
+    RenderScene s;
+    s.volume = std::move(volume);
+    s.spec = spec;
+    Material m;
+    m.id = 1;
+    m.name = "live";
+    m.kind = MaterialKind::Live;
+    m.hidden = hidden;
+    m.opacity = opacity;
+    m.colour = {1.0f, 0.8f, 0.6f};
+    s.materials.push_back(m);
+    return s;
+}
+
+}  // namespace volpaint::test
