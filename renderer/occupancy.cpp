@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include <glm/common.hpp>
+
 namespace volpaint {
 
 namespace {
@@ -15,32 +17,39 @@ std::int64_t clamp_to(std::int64_t i, std::int64_t n) {
     return std::clamp<std::int64_t>(i, 0, n - 1);
 }
 
-glm::ivec3 brick_of(const BrickGrid& g, std::int64_t x, std::int64_t y, std::int64_t z) {
-    return {int(x / g.size.x), int(y / g.size.y), int(z / g.size.z)};
-}
-
 // Every sample in a brick reads voxels at most 3 away (trilinear footprint plus taps at distance
-// 2) and bricks are at least 4 voxels wide, so the brick and its 26 neighbours bound it.
+// 2): a brick's bounds gather the cells it covers and one more cell on every side.
 template <class Combine>
-std::vector<float> dilate(const BrickGrid& g, const std::vector<float>& v, int channels,
-                          Combine combine) {
-    std::vector<float> out(v);
+std::vector<float> gather_cells(const BrickGrid& g, glm::ivec3 cells, const std::vector<float>& v,
+                                int channels, float start, Combine combine) {
+    const glm::ivec3 k = g.size / kCellSize;
+    std::vector<float> out(std::size_t(g.bricks()) * channels, start);
     for (int z = 0; z < g.count.z; ++z)
         for (int y = 0; y < g.count.y; ++y)
-            for (int x = 0; x < g.count.x; ++x)
-                for (int dz = -1; dz <= 1; ++dz)
-                    for (int dy = -1; dy <= 1; ++dy)
-                        for (int dx = -1; dx <= 1; ++dx) {
-                            const int nx = x + dx, ny = y + dy, nz = z + dz;
-                            if (nx < 0 || ny < 0 || nz < 0 || nx >= g.count.x || ny >= g.count.y ||
-                                nz >= g.count.z)
-                                continue;
+            for (int x = 0; x < g.count.x; ++x) {
+                const glm::ivec3 b(x, y, z);
+                const glm::ivec3 lo = glm::max(b * k - 1, glm::ivec3(0));
+                const glm::ivec3 hi = glm::min((b + 1) * k, cells - 1);
+                const std::size_t o = std::size_t(g.index(x, y, z)) * channels;
+                for (int cz = lo.z; cz <= hi.z; ++cz)
+                    for (int cy = lo.y; cy <= hi.y; ++cy)
+                        for (int cx = lo.x; cx <= hi.x; ++cx)
                             for (int c = 0; c < channels; ++c) {
-                                float& o = out[std::size_t(g.index(x, y, z)) * channels + c];
-                                o = combine(o, v[std::size_t(g.index(nx, ny, nz)) * channels + c]);
+                                const std::size_t i =
+                                    (std::size_t(cz * cells.y + cy) * cells.x + cx) * channels + c;
+                                out[o + c] = combine(out[o + c], v[i]);
                             }
-                        }
+            }
     return out;
+}
+
+glm::ivec3 cell_count(const Dims& d) {
+    return {ceil_div(d.x, kCellSize), ceil_div(d.y, kCellSize), ceil_div(d.z, kCellSize)};
+}
+
+std::size_t cell_of(glm::ivec3 cells, std::int64_t x, std::int64_t y, std::int64_t z) {
+    return (std::size_t(z / kCellSize) * cells.y + std::size_t(y / kCellSize)) * cells.x +
+           std::size_t(x / kCellSize);
 }
 
 float gradient_magnitude(const Volume& v, std::int64_t x, std::int64_t y, std::int64_t z) {
@@ -72,7 +81,8 @@ BrickGrid brick_grid_for(const Dims& d) {
     BrickGrid g;
     const std::int64_t n[3] = {d.x, d.y, d.z};
     for (int a = 0; a < 3; ++a) {
-        g.size[a] = std::max(4, ceil_div(n[a], kMaxBricksPerAxis));
+        const int cells_per_brick = std::max(1, ceil_div(n[a], kMaxBricksPerAxis * kCellSize));
+        g.size[a] = cells_per_brick * kCellSize;
         g.count[a] = ceil_div(n[a], g.size[a]);
     }
     return g;
@@ -82,16 +92,16 @@ BrickBounds brick_bounds(const Volume& volume) {
     BrickBounds b;
     b.grid = brick_grid_for(volume.dims());
     b.channels = volume.channels();
-    const std::size_t bricks = std::size_t(b.grid.bricks());
-    constexpr float kInf = std::numeric_limits<float>::infinity();
-    std::vector<float> lo(bricks * b.channels, kInf), hi(bricks * b.channels, -kInf),
-        grad(bricks, 0.0f);
     const Dims d = volume.dims();
+    const glm::ivec3 cells = cell_count(d);
+    const std::size_t n_cells = std::size_t(cells.x) * cells.y * cells.z;
+    constexpr float kInf = std::numeric_limits<float>::infinity();
+    std::vector<float> lo(n_cells * b.channels, kInf), hi(n_cells * b.channels, -kInf),
+        grad(n_cells, 0.0f);
     for (std::int64_t z = 0; z < d.z; ++z)
         for (std::int64_t y = 0; y < d.y; ++y)
             for (std::int64_t x = 0; x < d.x; ++x) {
-                const glm::ivec3 br = brick_of(b.grid, x, y, z);
-                const std::size_t i = std::size_t(b.grid.index(br.x, br.y, br.z));
+                const std::size_t i = cell_of(cells, x, y, z);
                 for (int c = 0; c < b.channels; ++c) {
                     const float v = volume.at(x, y, z, c);
                     lo[i * b.channels + c] = std::min(lo[i * b.channels + c], v);
@@ -100,9 +110,11 @@ BrickBounds brick_bounds(const Volume& volume) {
                 if (b.channels == 1)
                     grad[i] = std::max(grad[i], gradient_magnitude(volume, x, y, z));
             }
-    b.lo = dilate(b.grid, lo, b.channels, [](float a, float c) { return std::min(a, c); });
-    b.hi = dilate(b.grid, hi, b.channels, [](float a, float c) { return std::max(a, c); });
-    b.grad_hi = dilate(b.grid, grad, 1, [](float a, float c) { return std::max(a, c); });
+    const auto min = [](float a, float c) { return std::min(a, c); };
+    const auto max = [](float a, float c) { return std::max(a, c); };
+    b.lo = gather_cells(b.grid, cells, lo, b.channels, kInf, min);
+    b.hi = gather_cells(b.grid, cells, hi, b.channels, -kInf, max);
+    b.grad_hi = gather_cells(b.grid, cells, grad, 1, 0.0f, max);
     for (int z = 0; z < b.grid.count.z; ++z)
         for (int y = 0; y < b.grid.count.y; ++y)
             for (int x = 0; x < b.grid.count.x; ++x) {
@@ -165,20 +177,20 @@ void mark_live(const BrickBounds& b, const FeatureSpec& spec, const WeightSet& w
 
 void mark_baked(const BrickGrid& g, const Dims& d, const std::vector<float>& p, float opacity,
                 OccupancyMask& mask) {
-    std::vector<float> own(std::size_t(g.bricks()), 0.0f);
+    const glm::ivec3 cells = cell_count(d);
+    std::vector<float> own(std::size_t(cells.x) * cells.y * cells.z, 0.0f);
     std::size_t i = 0;
     for (std::int64_t z = 0; z < d.z; ++z)
         for (std::int64_t y = 0; y < d.y; ++y)
             for (std::int64_t x = 0; x < d.x; ++x, ++i) {
-                const glm::ivec3 br = brick_of(g, x, y, z);
-                float& o = own[std::size_t(g.index(br.x, br.y, br.z))];
+                float& o = own[cell_of(cells, x, y, z)];
                 o = std::max(o, p[i]);
             }
-    const auto near = dilate(g, own, 1, [](float a, float c) { return std::max(a, c); });
+    const auto near =
+        gather_cells(g, cells, own, 1, 0.0f, [](float a, float c) { return std::max(a, c); });
     for (int brick = 0; brick < g.bricks(); ++brick)
-        // Baked probabilities are stored in 8 bits: below half a step they read as 0.
-        if (near[brick] >= 0.5f / 255.0f && near[brick] * opacity > kInvisibleAlpha)
-            set_bit(mask, brick);
+        // Baked probabilities are stored in 16 bits: below half a step they read as 0.
+        if (near[brick] * opacity > kInvisibleAlpha) set_bit(mask, brick);
 }
 
 void mark_transfer(const BrickBounds& b, const std::vector<glm::vec4>& table, float range_lo,

@@ -1,8 +1,8 @@
 #pragma once
-// Empty-space skipping: the volume split into at most 16^3 bricks, one bit each saying whether
-// anything could show there. The mask is 128 uvec4 uniforms, so a new weight version still
-// uploads uniforms only. On llvmpipe a branch skips no work, but a shorter loop does: the march
-// crosses an empty brick in one iteration.
+// Empty-space skipping: the volume split into at most 32^3 bricks (4 to 8 voxels wide for up to
+// 256^3), one bit each saying whether anything could show there. The mask is 1024 uint uniforms,
+// so a new weight version still uploads uniforms only. On llvmpipe a branch skips no work, but a
+// shorter loop does: the march crosses an empty brick in one iteration.
 #include <cstdint>
 #include <vector>
 
@@ -15,7 +15,8 @@
 
 namespace volpaint {
 
-constexpr int kMaxBricksPerAxis = 16;
+constexpr int kMaxBricksPerAxis = 32;
+constexpr int kCellSize = 4;  // bounds are gathered per 4^3 cell, bricks are whole cells
 constexpr int kOccupancyWords = kMaxBricksPerAxis * kMaxBricksPerAxis * kMaxBricksPerAxis / 32;
 // A sample whose opacity stays below this is treated as empty (400 of them stay under 0.08).
 constexpr float kInvisibleAlpha = 2e-4f;

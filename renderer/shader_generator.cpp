@@ -232,17 +232,22 @@ std::string material_uniforms(const ShaderLayout& l) {
 }
 
 std::string lighting_function() {
-    return "uniform vec3 uLight;  // ambient, diffuse, specular\n"
-           "uniform float uShininess;\nuniform vec2 uGradientRamp;  // no shading below x, full "
-           "above y\n"
-           "// Blinn-Phong with a headlight (half vector = light = view), two-sided.\n"
-           "vec3 shade(vec3 colour, vec3 g, float strength, vec3 view) {\n"
-           "    float m = length(g);\n"
-           "    vec3 n = g / max(m, 1e-20);\n"
-           "    float d = abs(dot(n, view));\n"
-           "    vec3 lit = colour * (uLight.x + uLight.y * d) + vec3(uLight.z * pow(d, "
-           "uShininess));\n"
-           "    return mix(colour, lit, strength);\n}\n";
+    return R"(uniform vec3 uLight;  // ambient, diffuse, specular
+uniform vec2 uGradientRamp;  // no shading below x, full above y
+// Blinn-Phong with a headlight (half vector = light = view), two-sided.
+vec3 shade(vec3 colour, vec3 g, float strength, vec3 view) {
+    float m = length(g);
+    vec3 n = g / max(m, 1e-20);
+    float d = abs(dot(n, view));
+    float s = d * d;  // specular exponent 32 by squaring: pow costs a log and an exp
+    s *= s;
+    s *= s;
+    s *= s;
+    s *= s;
+    vec3 lit = colour * (uLight.x + uLight.y * d) + vec3(uLight.z * s);
+    return mix(colour, lit, strength);
+}
+)";
 }
 
 // One sample's contributions, premultiplied; the materials at a point add their opacities.
@@ -296,13 +301,12 @@ uniform vec3 uBoxMax;
 uniform vec3 uTexScale;     // world -> texture: p = x * uTexScale + uTexOffset
 uniform vec3 uTexOffset;
 uniform float uStep;        // world step, at most one voxel along every axis
-uniform float uStepRatio;   // step / one voxel, for opacity correction
 uniform float uJitter;      // 1: per-pixel jittered start, 0: none
 uniform int uMaxSteps;
 uniform vec4 uCut0;         // cut away where dot(n, x) > d for both planes (n, d)
 uniform vec4 uCut1;
 uniform vec3 uBackground;
-uniform uint uOccupancy[512];  // one bit per brick: may anything show there?
+uniform uint uOccupancy[1024];  // one bit per brick: may anything show there?
 uniform ivec3 uBrickCount;
 uniform vec3 uBrickScale;       // texture coordinate -> brick coordinate
 uniform bool uSkipEmpty;
@@ -371,8 +375,8 @@ void main() {
         ivec3 b = min(ivec3(q), uBrickCount - 1);
         bool occupied = brick_occupied(b);
         vec4 c = sample_at(p, rd) * float(t <= span.y && occupied);
-        float a = 1.0 - pow(1.0 - min(c.a, 0.9999), uStepRatio);
-        acc += (1.0 - acc.a) * vec4(c.rgb * (a / max(c.a, 1e-6)), a);
+        // Material opacities arrive corrected for the step (exact at probability 0 and 1).
+        acc += (1.0 - acc.a) * c;
         vec3 to_exit = (vec3(b) + exit_side - q) / dp;
         float brick_exit = t + min(min(to_exit.x, to_exit.y), to_exit.z);
         t = occupied ? t + uStep : max(t + uStep, brick_exit + jitter);

@@ -130,7 +130,7 @@ void VolumeRenderer::upload_baked_textures() {
     for (const auto& p : wanted) {
         const auto texels = pack_baked(*scene_.volume, *p);
         baked_textures_.push_back(
-            upload_3d(gl_, scene_.volume->dims(), GL_RGBA8, GL_UNSIGNED_BYTE, texels.data()));
+            upload_3d(gl_, scene_.volume->dims(), GL_RGBA16, GL_UNSIGNED_SHORT, texels.data()));
         ++counters_.texture_uploads;
     }
     uploaded_baked_ = wanted;
@@ -215,20 +215,30 @@ void VolumeRenderer::set_static_uniforms(GLuint p) const {
     gl_.Uniform1i(uniform(p, "uColour"), 0);
     int b = 0;
     for (const auto& m : scene_.materials) {
-        const glm::vec4 c(m.colour, m.opacity);
-        if (m.kind == MaterialKind::Live)
-            gl_.Uniform4fv(uniform(p, "uLiveColour"), 1, glm::value_ptr(c));
         if (m.kind == MaterialKind::Baked) {
-            const std::string i = std::to_string(b);
-            gl_.Uniform1i(uniform(p, ("uBaked" + i).c_str()), kBakedUnit + b);
-            gl_.Uniform4fv(uniform(p, ("uBakedColour" + i).c_str()), 1, glm::value_ptr(c));
+            gl_.Uniform1i(uniform(p, ("uBaked" + std::to_string(b)).c_str()), kBakedUnit + b);
             ++b;
         }
-        if (m.kind == MaterialKind::TransferFunction) {
+        if (m.kind == MaterialKind::TransferFunction)
             gl_.Uniform1i(uniform(p, "uTransfer"), kTransferUnit);
-            gl_.Uniform4f(uniform(p, "uTransferRange"), range_.lo, 1.0f / range_.width(), m.opacity,
+    }
+}
+
+// Colour and opacity per material, the opacity corrected for a step of `ratio` voxels:
+// 1 - (1 - opacity)^ratio, exact where the probability is 0 or 1.
+void VolumeRenderer::set_material_uniforms(GLuint p, float ratio) const {
+    int b = 0;
+    for (const auto& m : scene_.materials) {
+        const float opacity = 1.0f - std::pow(1.0f - std::min(m.opacity, 0.9999f), ratio);
+        if (m.kind == MaterialKind::Live)  // shows nothing until its first weights arrive
+            gl_.Uniform4f(uniform(p, "uLiveColour"), m.colour.r, m.colour.g, m.colour.b,
+                          weights_ ? opacity : 0.0f);
+        if (m.kind == MaterialKind::Baked)
+            gl_.Uniform4f(uniform(p, ("uBakedColour" + std::to_string(b++)).c_str()), m.colour.r,
+                          m.colour.g, m.colour.b, opacity);
+        if (m.kind == MaterialKind::TransferFunction)
+            gl_.Uniform4f(uniform(p, "uTransferRange"), range_.lo, 1.0f / range_.width(), opacity,
                           0);
-        }
     }
 }
 
@@ -248,9 +258,6 @@ void VolumeRenderer::upload_network(GLuint p, const WeightSet& w) const {
     gl_.Uniform4fv(uniform(p, "uB1"), groups, b1.data());
     gl_.Uniform4fv(uniform(p, "uW2"), groups, w2.data());
     gl_.Uniform1f(uniform(p, "uB2"), w.b2);
-    if (const Material* live = scene_.live_material())
-        gl_.Uniform4f(uniform(p, "uLiveColour"), live->colour.r, live->colour.g, live->colour.b,
-                      live->opacity);
 }
 
 bool VolumeRenderer::update_weights(const WeightSet& w) {
@@ -319,7 +326,7 @@ void VolumeRenderer::set_frame_uniforms(const OrbitCamera& camera, const RenderS
     const float ratio = std::clamp(rs.step_voxels, 0.05f, kMaxInteractiveStep);
     const float step = ratio * std::min({voxel.x, voxel.y, voxel.z});
     gl_.Uniform1f(uniform(p, "uStep"), step);
-    gl_.Uniform1f(uniform(p, "uStepRatio"), ratio);
+    set_material_uniforms(p, ratio);
     gl_.Uniform1f(uniform(p, "uJitter"), rs.jitter ? 1.0f : 0.0f);
     gl_.Uniform1i(uniform(p, "uMaxSteps"), int(std::ceil(glm::length(extent_) / step)) + 2);
     if (rs.cuts.size() > 2) throw std::invalid_argument("render settings: at most two cut planes");
@@ -333,7 +340,6 @@ void VolumeRenderer::set_frame_uniforms(const OrbitCamera& camera, const RenderS
     gl_.Uniform4fv(uniform(p, "uCut1"), 1, glm::value_ptr(plane(1)));
     gl_.Uniform3fv(uniform(p, "uBackground"), 1, glm::value_ptr(rs.background));
     gl_.Uniform3fv(uniform(p, "uLight"), 1, glm::value_ptr(rs.light));
-    gl_.Uniform1f(uniform(p, "uShininess"), rs.shininess);
     // Gradients below 1% of the value range per voxel are noise: leave those samples unlit.
     const float per_mm =
         range_.width() / std::min({scene_.volume->spacing().x, scene_.volume->spacing().y,

@@ -33,7 +33,6 @@ struct RenderSettings {
     glm::vec3 background{0.0f};
     std::vector<CutPlane> cuts;            // at most two
     glm::vec3 light{0.35f, 0.65f, 0.25f};  // ambient, diffuse, specular
-    float shininess = 24;
     bool skip_empty = true;  // jump over bricks where nothing can show (see occupancy.h)
 };
 
@@ -70,6 +69,7 @@ class VolumeRenderer {
     void upload_transfer_function(const Material& m);
     void build_program();
     void set_static_uniforms(GLuint program) const;
+    void set_material_uniforms(GLuint program, float step_ratio) const;
     void upload_network(GLuint program, const WeightSet& w) const;
     void set_frame_uniforms(const OrbitCamera& camera, const RenderSettings& settings) const;
     void bind_textures(GLuint program) const;

@@ -47,10 +47,11 @@ std::vector<std::uint16_t> pack_colour(const Volume& volume, ValueRange range) {
     return out;
 }
 
-std::vector<std::uint8_t> pack_baked(const Volume& volume, const std::vector<float>& p) {
+std::vector<std::uint16_t> pack_baked(const Volume& volume, const std::vector<float>& p) {
     const Dims d = volume.dims();
     const Spacing s = volume.spacing();
-    std::vector<std::uint8_t> out(std::size_t(d.count()) * 4);
+    // 16 bits: on llvmpipe an RGBA16 fetch is cheaper than an RGBA8 one.
+    std::vector<std::uint16_t> out(std::size_t(d.count()) * 4);
     const auto at = [&](std::int64_t x, std::int64_t y, std::int64_t z) {
         return p[std::size_t((clamp_to(z, d.z) * d.y + clamp_to(y, d.y)) * d.x + clamp_to(x, d.x))];
     };
@@ -72,9 +73,10 @@ std::vector<std::uint8_t> pack_baked(const Volume& volume, const std::vector<flo
                               kFullStrength);
                 const glm::vec3 n = m > 0 ? g / m * strength : glm::vec3(0.0f);
                 for (int c = 0; c < 3; ++c)
-                    out[i + c] = static_cast<std::uint8_t>(std::lround(127.5f + 127.5f * n[c]));
-                out[i + 3] = static_cast<std::uint8_t>(
-                    std::lround(255.0f * std::clamp(p[i / 4], 0.0f, 1.0f)));
+                    out[i + c] =
+                        static_cast<std::uint16_t>(std::lround(32767.5f + 32767.5f * n[c]));
+                out[i + 3] = static_cast<std::uint16_t>(
+                    std::lround(65535.0f * std::clamp(p[i / 4], 0.0f, 1.0f)));
             }
     return out;
 }

@@ -1,6 +1,6 @@
 #pragma once
 // Texel data for the renderer's 3-D textures, built on the CPU once per scene: packed scalar taps
-// (RGBA16, see tap_layout.h), colour volumes (RGBA16) and baked materials (RGBA8: probability in
+// (RGBA16, see tap_layout.h), colour volumes (RGBA16) and baked materials (RGBA16: probability in
 // alpha, its gradient direction in rgb, so one fetch gives both opacity and shading normal).
 #include <cstdint>
 #include <vector>
@@ -22,6 +22,6 @@ std::vector<std::uint16_t> pack_scalar_taps(const Volume& volume, int texture, V
 std::vector<std::uint16_t> pack_colour(const Volume& volume, ValueRange range);
 // A baked material: rgb = 0.5 + 0.5 * n, n the probability gradient's direction scaled down to
 // zero where the probability is flat; a = probability.
-std::vector<std::uint8_t> pack_baked(const Volume& volume, const std::vector<float>& probability);
+std::vector<std::uint16_t> pack_baked(const Volume& volume, const std::vector<float>& probability);
 
 }  // namespace volpaint

@@ -93,11 +93,12 @@ class ReferenceRayCaster {
         for (int k = 0; k < spec_.neighbours; ++k) f.push_back(tap(p, neighbour_offset(k)));
         if (spec_.position)
             for (int a = 0; a < 3; ++a) f.push_back((p[a] * n_[a] - 0.5f) / (n_[a] - 1));
-        const float alpha = w_.evaluate(f) * opacity_;
+        const float corrected = 1.0f - std::pow(1.0f - opacity_, rs.step_voxels);
+        const float alpha = w_.evaluate(f) * corrected;
         const float m = glm::length(grad);
         const float d = std::abs(glm::dot(grad / std::max(m, 1e-20f), rd));
-        const glm::vec3 lit = colour_ * (rs.light.x + rs.light.y * d) +
-                              glm::vec3(rs.light.z * std::pow(d, rs.shininess));
+        const glm::vec3 lit =
+            colour_ * (rs.light.x + rs.light.y * d) + glm::vec3(rs.light.z * std::pow(d, 32.0f));
         const float e = std::clamp((m - ramp_.x) / (ramp_.y - ramp_.x), 0.0f, 1.0f);
         const glm::vec3 shaded = glm::mix(colour_, lit, e * e * (3 - 2 * e));
         const float a = std::min(alpha, 1.0f);
@@ -120,8 +121,7 @@ class ReferenceRayCaster {
             if (t > t1 || acc.a > 0.99f) break;
             const glm::vec3 p = (ro + rd * t) / extent_ + 0.5f;
             const glm::vec4 c = sample(p, rd, rs);
-            const float alpha = 1.0f - std::pow(1.0f - std::min(c.a, 0.9999f), rs.step_voxels);
-            acc += (1.0f - acc.a) * glm::vec4(glm::vec3(c) * (alpha / std::max(c.a, 1e-6f)), alpha);
+            acc += (1.0f - acc.a) * c;
             t += step;
         }
         return glm::vec3(acc) + (1.0f - acc.a) * rs.background;
