@@ -71,7 +71,9 @@ CliOptions parse_cli(const std::vector<std::string>& args) {
             o.band_network = true;
             o.band_lo = a.number(opt);
             o.band_hi = a.number(opt);
-        } else if (opt == "--hidden")
+        } else if (opt == "--save-weights")
+            o.save_weights_path = a.value(opt);
+        else if (opt == "--hidden")
             o.band_hidden = a.integer(opt, 2);
         else if (opt == "--width")
             o.width = a.integer(opt, 1);
@@ -116,6 +118,7 @@ std::string cli_usage() {
            "  --phantom SIZE           head phantom size when no --volume (default 128)\n"
            "  --weights FILE           volpaint-weights/1 JSON: last set live, others frozen\n"
            "  --band LO HI [--hidden H] a known band-pass network instead of a weight file\n"
+           "  --save-weights FILE      write the weights used (e.g. the --band network) and go on\n"
            "  --freeze-all             bake every weight set (no live network)\n"
            "  --width W --height H     image size (default 512 x 512)\n"
            "  --azimuth A --elevation E --distance D   orbit camera (degrees, box = 1)\n"

@@ -20,6 +20,7 @@ struct CliOptions {
     bool band_network = false;  // --band LO HI: a known network instead of a weight file
     float band_lo = 0, band_hi = 0;
     int band_hidden = 8;
+    std::string save_weights_path;  // write the weights rendered from (e.g. a --band network)
     int width = 512, height = 512;
     OrbitCamera camera;
     RenderSettings settings;

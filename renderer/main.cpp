@@ -58,6 +58,7 @@ int run(const CliOptions& o) {
         weights.push_back(make_band_network(spec, o.band_lo, o.band_hi, o.band_hidden));
         state = "band network";
     }
+    if (!o.save_weights_path.empty()) save_weights_json(o.save_weights_path, weights, spec);
     RenderScene scene = weights.empty() ? make_transfer_function_scene(volume)
                                         : make_weight_scene(volume, spec, weights,
                                                             o.freeze_all ? LiveChoice::AllFrozen
