@@ -18,6 +18,8 @@ class GlContext {
   public:
     virtual ~GlContext() = default;
     virtual const GlFunctions& gl() const = 0;
+    // GL calls go to the current context; a renderer makes its own current when it is made.
+    virtual void make_current() = 0;
     virtual int width() const = 0;
     virtual int height() const = 0;
     // Shows the finished frame (swaps buffers in a window; finishes rendering off-screen).

@@ -97,4 +97,8 @@ void GlfwContext::set_title(const std::string& title) {
     glfwSetWindowTitle(window_->window, title.c_str());
 }
 
+void GlfwContext::make_current() {
+    glfwMakeContextCurrent(window_->window);
+}
+
 }  // namespace volpaint

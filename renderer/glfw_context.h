@@ -16,6 +16,7 @@ class GlfwContext final : public GlContext {
     GlfwContext& operator=(const GlfwContext&) = delete;
 
     const GlFunctions& gl() const override { return gl_; }
+    void make_current() override;
     int width() const override;
     int height() const override;
     void present() override;

@@ -51,4 +51,9 @@ void OsMesaContext::present() {
     gl_.Finish();
 }
 
+void OsMesaContext::make_current() {
+    if (!OSMesaMakeCurrent(handle_->context, colour_.data(), GL_UNSIGNED_BYTE, width_, height_))
+        throw std::runtime_error("OSMesa: cannot make the context current");
+}
+
 }  // namespace volpaint

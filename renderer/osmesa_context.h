@@ -18,6 +18,7 @@ class OsMesaContext final : public GlContext {
     OsMesaContext& operator=(const OsMesaContext&) = delete;
 
     const GlFunctions& gl() const override { return gl_; }
+    void make_current() override;
     int width() const override { return width_; }
     int height() const override { return height_; }
     void present() override;

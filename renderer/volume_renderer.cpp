@@ -48,7 +48,9 @@ glm::vec3 position_offset(const Dims& d) {
 }  // namespace
 
 VolumeRenderer::VolumeRenderer(GlContext& context)
-    : context_(context), gl_(context.gl()), vertex_array_(make_vertex_array(context.gl())) {}
+    : context_(context),
+      gl_(context.gl()),
+      vertex_array_((context.make_current(), make_vertex_array(context.gl()))) {}
 
 GLint VolumeRenderer::uniform(GLuint program, const char* name) const {
     return gl_.GetUniformLocation(program, name);
