@@ -5,6 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake --build build -j2 --target volpaint-bench-render >/dev/null
 colin27=/usr/share/mricron/templates/ch2.nii.gz  # Debian package mricron-data (scripts/setup.sh)
+echo "# load average before: $(cut -d' ' -f1-3 /proc/loadavg), $(nproc) cores; LP_NUM_THREADS=${LP_NUM_THREADS:-default}"
 json=$(mktemp)
 trap 'rm -f "$json"' EXIT
 ./build/bin/volpaint-bench-render --colin27 "$colin27" --benchmark_format=json "$@" >"$json"
@@ -15,7 +16,8 @@ for r in runs:
     if "median_ms" not in r:
         print(f"# {r['name']}: {r.get('error_message', 'no result')}")
         continue
-    print(f"# {r['name']}: median {r['median_ms']:.1f} ms (min {r['min_ms']:.1f}, max {r['max_ms']:.1f}) on {r.get('label', '?')}")
+    print(f"# {r['name']}: median {r['median_ms']:.1f} ms (min {r['min_ms']:.1f}, max {r['max_ms']:.1f}),"
+          f" CPU {r['median_cpu_ms']:.1f} ms/frame over all threads, on {r.get('label', '?')}")
 for r in runs:
     if "median_ms" in r:
         _, mode, volume, size = r["name"].split("/")[:4]

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <ctime>
 #include <map>
 #include <memory>
 #include <string>
@@ -70,20 +71,27 @@ void render_case(benchmark::State& state, std::string mode, std::string name,
     renderer.update_weights(bench_network(name));
     const OrbitCamera camera;
     const RenderSettings settings;
-    std::vector<double> ms;
+    std::vector<double> ms, cpu_ms;
     for (auto _ : state) {
         ms.clear();
+        cpu_ms.clear();
         for (int i = 0; i < kWarmUp + kFrames; ++i) {
+            const std::clock_t cpu_start = std::clock();
             const auto start = std::chrono::steady_clock::now();
             renderer.render(camera, settings);
             context.gl().Finish();
             const auto end = std::chrono::steady_clock::now();
-            if (i >= kWarmUp)
-                ms.push_back(std::chrono::duration<double, std::milli>(end - start).count());
+            if (i < kWarmUp) continue;
+            ms.push_back(std::chrono::duration<double, std::milli>(end - start).count());
+            cpu_ms.push_back(1000.0 * double(std::clock() - cpu_start) / CLOCKS_PER_SEC);
         }
     }
     std::sort(ms.begin(), ms.end());
+    std::sort(cpu_ms.begin(), cpu_ms.end());
     state.counters["median_ms"] = ms[ms.size() / 2];
+    // CPU time of all llvmpipe threads: on a machine shared with other jobs wall time rises but
+    // this does not; divided by the rasteriser's thread count it estimates an idle frame.
+    state.counters["median_cpu_ms"] = cpu_ms[cpu_ms.size() / 2];
     state.counters["min_ms"] = ms.front();
     state.counters["max_ms"] = ms.back();
     state.SetLabel(context.describe());
