@@ -18,19 +18,6 @@
 namespace {
 using namespace volpaint;
 
-// The weights a run renders from, served once per frame like a trainer would.
-class FixedWeightSource final : public WeightSource {
-  public:
-    FixedWeightSource(std::vector<WeightSet> w, std::string state)
-        : weights_(std::move(w)), state_(std::move(state)) {}
-    std::vector<WeightSet> poll() override { return weights_; }
-    std::string state() const override { return state_; }
-
-  private:
-    std::vector<WeightSet> weights_;
-    std::string state_;
-};
-
 std::shared_ptr<const Volume> load_input_volume(const CliOptions& o) {
     if (!o.volume_path.empty()) return std::make_shared<Volume>(load_volume(o.volume_path));
     return std::make_shared<Volume>(make_head_phantom(o.phantom_size, 7).volume);

@@ -21,6 +21,19 @@ class WeightSource {
     virtual std::string state() const = 0;
 };
 
+// Weight sets given in code (e.g. a --band network), served every frame.
+class FixedWeightSource final : public WeightSource {
+  public:
+    FixedWeightSource(std::vector<WeightSet> weight_sets, std::string state)
+        : weight_sets_(std::move(weight_sets)), state_(std::move(state)) {}
+    std::vector<WeightSet> poll() override { return weight_sets_; }
+    std::string state() const override { return state_; }
+
+  private:
+    std::vector<WeightSet> weight_sets_;
+    std::string state_;
+};
+
 // The weight sets of a volpaint-weights/1 file, loaded once (load errors name the file).
 class FileWeightSource final : public WeightSource {
   public:

@@ -57,10 +57,7 @@ struct Fixture {
     }
 };
 
-// Per pixel: the GL path reads unorm16 texels, the reference float voxels. Allowed: no channel
-// off by more than 3 steps of 255, mean under 0.1 step (measured: worst 1, mean 0.0002).
-TEST(RenderImage, HeadPhantomMatchesCpuReferenceRayCaster) {
-    Fixture f;
+void expect_matches_reference(Fixture& f) {
     f.renderer.set_scene(test::live_scene(f.volume, f.spec, f.weights.hidden, 0.3f));
     f.renderer.update_weights(f.weights);
     RenderSettings rs;
@@ -75,6 +72,25 @@ TEST(RenderImage, HeadPhantomMatchesCpuReferenceRayCaster) {
     // The head covers the middle and the corners show the background.
     EXPECT_GT(mean_brightness(gl), 20.0);
     EXPECT_EQ(gl[0], std::uint8_t(std::lround(0.1f * 255)));
+}
+
+// Per pixel: the GL path reads unorm16 texels, the reference float voxels. Allowed: no channel
+// off by more than 3 steps of 255, mean under 0.1 step (measured: worst 1, mean 0.0002).
+TEST(RenderImage, HeadPhantomMatchesCpuReferenceRayCaster) {
+    Fixture f;
+    expect_matches_reference(f);
+}
+
+// Anisotropic voxels change the box, the step and the gradient; twelve neighbours use all four
+// packed tap textures.
+TEST(RenderImage, AnisotropicTwelveNeighbourPhantomMatchesCpuReference) {
+    Fixture f;
+    auto v = std::make_shared<Volume>(make_head_phantom(24, 5).volume);
+    v->set_spacing({0.8f, 1.0f, 1.7f});
+    f.volume = v;
+    f.spec.neighbours = 12;
+    f.weights = make_band_network(f.spec, 70, 135, 5);
+    expect_matches_reference(f);
 }
 
 // Skipping bricks whose interval bound is below kInvisibleAlpha changes almost nothing: samples
