@@ -84,13 +84,15 @@ class FeatureWriter {
 
 std::string sigmoid_functions(int hidden) {
     std::ostringstream s;
-    // The exponent is clamped: exp(88) is finite in float, beyond it the result is 0 or 1 anyway.
-    s << "float sig(float a) { return 1.0 / (1.0 + exp(-clamp(a, -88.0, 88.0))); }\n";
+    // Pre-activations arrive in base-2 units (log2(e) is folded into the weights on upload), so
+    // exp2 serves without a multiply. The exponent is clamped: 2^126 is finite in float, and
+    // beyond it the result is 0 or 1 anyway.
+    s << "float sig(float a) { return 1.0 / (1.0 + exp2(-clamp(a, -126.0, 126.0))); }\n";
     const int remainder = hidden % 4;
     for (int n = 2; n <= 4; ++n)
         if ((n == 4 && hidden >= 4) || n == remainder)
             s << "vec" << n << " sig(vec" << n << " a) { return vec" << n << "(1.0) / (vec" << n
-              << "(1.0) + exp(-clamp(a, -88.0, 88.0))); }\n";
+              << "(1.0) + exp2(-clamp(a, -126.0, 126.0))); }\n";
     return s.str();
 }
 
@@ -368,7 +370,7 @@ void main() {
     for (int i = 0; i < uMaxSteps; ++i) {
         // Breaking (not branching) is what saves work on a SIMD rasteriser: every iteration
         // costs a full sample, so empty bricks are crossed in one iteration.
-        if (t > span.y || acc.a > 0.99) break;
+        if (t > span.y || acc.a > 0.98) break;  // early termination
         t = (t >= cut.x && t < cut.y) ? cut.y : t;
         vec3 p = (ro + rd * t) * uTexScale + uTexOffset;
         vec3 q = clamp(p, 0.0, 1.0) * uBrickScale;

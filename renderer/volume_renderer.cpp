@@ -244,22 +244,25 @@ void VolumeRenderer::set_material_uniforms(GLuint p, float ratio) const {
     }
 }
 
-// Layer-1 weights regrouped so that each input multiplies four hidden units at once.
+// Layer-1 weights regrouped so that each input multiplies four hidden units at once, and every
+// weight scaled by log2(e) so that the shader's sigmoid is 1 / (1 + 2^-a).
 void VolumeRenderer::upload_network(GLuint p, const WeightSet& w) const {
+    constexpr float kLog2e = 1.44269504f;
     const int groups = hidden_groups(w.hidden);
     std::vector<float> w1(std::size_t(w.inputs) * groups * 4, 0.0f), b1(groups * 4, 0.0f),
         w2(groups * 4, 0.0f);
     for (int h = 0; h < w.hidden; ++h) {
         for (int i = 0; i < w.inputs; ++i)
-            w1[(std::size_t(i) * groups + h / 4) * 4 + h % 4] = w.w1[std::size_t(h) * w.inputs + i];
-        b1[h] = w.b1[h];
-        w2[h] = w.w2[h];
+            w1[(std::size_t(i) * groups + h / 4) * 4 + h % 4] =
+                kLog2e * w.w1[std::size_t(h) * w.inputs + i];
+        b1[h] = kLog2e * w.b1[h];
+        w2[h] = kLog2e * w.w2[h];
     }
     gl_.UseProgram(p);
     gl_.Uniform4fv(uniform(p, "uW1"), GLsizei(w.inputs * groups), w1.data());
     gl_.Uniform4fv(uniform(p, "uB1"), groups, b1.data());
     gl_.Uniform4fv(uniform(p, "uW2"), groups, w2.data());
-    gl_.Uniform1f(uniform(p, "uB2"), w.b2);
+    gl_.Uniform1f(uniform(p, "uB2"), kLog2e * w.b2);
 }
 
 bool VolumeRenderer::update_weights(const WeightSet& w) {

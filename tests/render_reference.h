@@ -118,7 +118,7 @@ class ReferenceRayCaster {
         float t = t0 + step * (rs.jitter ? jitter_of(px, py) : 0.0f);
         glm::vec4 acc(0.0f);
         for (int i = 0; i < max_steps; ++i) {
-            if (t > t1 || acc.a > 0.99f) break;
+            if (t > t1 || acc.a > 0.98f) break;
             const glm::vec3 p = (ro + rd * t) / extent_ + 0.5f;
             const glm::vec4 c = sample(p, rd, rs);
             acc += (1.0f - acc.a) * c;
