@@ -1,1 +1,193 @@
-int main() { return 0; }
+// volpaint-trainer: paint material / not material on slices; a network trains and is served.
+#include <pthread.h>
+#include <signal.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+
+#include "common/command_line.h"
+#include "common/feature_spec_text.h"
+#include "common/optimiser.h"
+#include "common/session.h"
+#include "common/volume_io.h"
+#include "common/volume_summary.h"
+#include "trainer/engine.h"
+#include "trainer/headless.h"
+#include "trainer/stroke_script.h"
+#include "trainer/trainer_window.h"
+#include "trainer/weight_server.h"
+
+namespace {
+
+void declare_flags(volpaint::CommandLine& cli) {
+    cli.flag("headless", "no window: apply --strokes files, train, export, optionally serve");
+    cli.option("volume", "PATH", "volume (.nii, .nii.gz, .hdr/.img, raw + .json sidecar)",
+               "/usr/share/mricron/templates/ch2.nii.gz");
+    cli.option("strokes", "FILE.json",
+               "volpaint-strokes/1 file; files in order, a new material name starts a material",
+               std::nullopt, true);
+    cli.option("hidden", "N", "hidden units of each material's network", "8");
+    cli.option("features", "SPEC",
+               "paper | value | tf2d | rgb6 | rgb12 | list of value,gradient,n6,n12,position,rgb",
+               "paper");
+    cli.option("optimiser", "NAME", "adam or sgd (with momentum, the paper's)", "adam");
+    cli.option("learning-rate", "R", "step size (0: the optimiser's default)", "0");
+    cli.option("seed", "N", "seed of the network's initial weights and sample order", "1");
+    cli.option("train-seconds", "S", "training time per material", "3");
+    cli.option("ground-truth", "MASK",
+               "mask (voxels > 0) of the first material: prints error against time");
+    cli.option("error-csv", "OUT.csv", "write the error-against-time table");
+    cli.option("export-probability", "OUT.nii.gz",
+               "float32 probability (more materials: OUT-<name>.nii.gz)");
+    cli.option("export-labels", "OUT.nii.gz", "uint8 label map: 0 none, k = material k");
+    cli.option("export-slices", "DIR", "classified x, y, z slices as PNG with the colour bar");
+    cli.flag("serve",
+             "serve the newest weights to renderers (headless: until stopped or --serve-seconds)");
+    cli.option("listen", "ADDR:PORT",
+               "where to serve (another address than loopback exposes the trainer)",
+               "127.0.0.1:47800");
+    cli.option("token", "T", "renderers must present this token");
+    cli.option("serve-seconds", "S",
+               "headless --serve: stop after S seconds (0: until SIGINT/SIGTERM)", "0");
+    cli.option("session", "PATH", "window: session file, loaded if it exists, autosaved",
+               "volpaint-session.vps");
+    cli.option("autosave-seconds", "S", "window: autosave interval (0: off)", "5");
+    cli.option("size", "WxH", "window: size", "1280x800");
+    cli.option("exit-after", "S", "window (tests): quit after S seconds", "0");
+    cli.option("screenshot", "PNG", "window (tests): screenshot written when quitting");
+    cli.option("frame-log", "FILE", "window (tests): one line per frame with its milliseconds");
+    cli.flag("print-layout", "window (tests): print where each slicer draws its slice");
+}
+
+volpaint::HeadlessOptions headless_options(const volpaint::CommandLine& cli) {
+    using namespace volpaint;
+    HeadlessOptions o;
+    o.volume = cli.get("volume");
+    o.strokes = cli.get_all("strokes");
+    o.spec = parse_feature_spec(cli.get("features"));
+    o.training.hidden = cli.get_int("hidden");
+    o.training.optimiser = optimiser_from_string(cli.get("optimiser"));
+    if (cli.get_double("learning-rate") > 0)
+        o.training.learning_rate = static_cast<float>(cli.get_double("learning-rate"));
+    else if (o.training.optimiser == OptimiserKind::SgdMomentum)
+        o.training.learning_rate = 0.1f;
+    o.training.seed = static_cast<std::uint64_t>(cli.get_int("seed"));
+    o.train_seconds = cli.get_double("train-seconds");
+    if (cli.has("ground-truth")) o.ground_truth = cli.get("ground-truth");
+    if (cli.has("error-csv")) o.error_csv = cli.get("error-csv");
+    if (cli.has("export-probability")) o.export_probability = cli.get("export-probability");
+    if (cli.has("export-labels")) o.export_labels = cli.get("export-labels");
+    if (cli.has("export-slices")) o.export_slices = cli.get("export-slices");
+    return o;
+}
+
+std::unique_ptr<volpaint::WeightServer> start_server(const volpaint::CommandLine& cli,
+                                                     const volpaint::Engine& engine) {
+    volpaint::protocol::ServerOptions options;
+    options.listen = volpaint::protocol::parse_host_port(cli.get("listen"));
+    if (cli.has("token")) options.token = cli.get("token");
+    return std::make_unique<volpaint::WeightServer>(engine, std::move(options));
+}
+
+// Blocks SIGINT and SIGTERM in every thread (call before any thread starts) so that the main
+// thread can wait for them with sigwait: no handler, no global flag.
+sigset_t block_stop_signals() {
+    sigset_t set;
+    sigemptyset(&set);
+    sigaddset(&set, SIGINT);
+    sigaddset(&set, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &set, nullptr);
+    return set;
+}
+
+void serve_until_stopped(const sigset_t& signals, double seconds) {
+    if (seconds > 0) {
+        const timespec limit{static_cast<time_t>(seconds),
+                             static_cast<long>((seconds - std::floor(seconds)) * 1e9)};
+        sigtimedwait(&signals, nullptr, &limit);
+    } else {
+        int received = 0;
+        sigwait(&signals, &received);
+    }
+}
+
+bool display_available() {
+    return std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY");
+}
+
+void run_window_mode(const volpaint::CommandLine& cli) {
+    using namespace volpaint;
+    const HeadlessOptions o = headless_options(cli);
+    auto volume = std::make_shared<const Volume>(load_volume(o.volume));
+    std::printf("%s\n", describe(*volume).c_str());
+    WindowOptions w;
+    w.session_path = cli.get("session");
+    w.autosave_seconds = cli.get_double("autosave-seconds");
+    w.exit_after_seconds = cli.get_double("exit-after");
+    w.volume_path = o.volume;
+    if (cli.has("screenshot")) w.screenshot_path = cli.get("screenshot");
+    if (cli.has("frame-log")) w.frame_log_path = cli.get("frame-log");
+    w.print_layout = cli.has("print-layout");
+    if (std::sscanf(cli.get("size").c_str(), "%dx%d", &w.width, &w.height) != 2)
+        throw std::invalid_argument("--size expects WxH, e.g. 1280x800");
+    std::unique_ptr<Engine> engine;
+    if (std::filesystem::exists(w.session_path)) {
+        engine = Engine::restore(volume, load_session(w.session_path));
+        std::printf("restored session %s\n", w.session_path.c_str());
+    } else {
+        engine = std::make_unique<Engine>(volume, o.spec, o.training);
+    }
+    for (const auto& path : o.strokes)
+        for (const Stroke& s : read_stroke_script(path, 0).file.strokes) engine->paint(s);
+    std::unique_ptr<WeightServer> server;
+    if (cli.has("serve")) server = start_server(cli, *engine);
+    WindowHooks hooks;
+    if (server) {
+        hooks.weights_changed = [&server](const Engine& e) { server->publish(e); };
+        hooks.scene_changed = [&server](const Engine& e) { server->update_scene(e); };
+        hooks.server_status = [&server] { return server->status(); };
+    }
+    run_trainer_window(engine, w, hooks);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    using namespace volpaint;
+    CommandLine cli("volpaint-trainer",
+                    "Paint material / not material on slices; a network trains and is served.");
+    declare_flags(cli);
+    try {
+        if (!cli.parse(argc, argv)) return 0;
+        if (!cli.has("headless") && display_available()) {
+            run_window_mode(cli);
+            return 0;
+        }
+        if (!cli.has("headless")) std::printf("no display: running headless\n");
+        const sigset_t stop = block_stop_signals();
+        std::unique_ptr<WeightServer> server;
+        WeightsListener listener;
+        if (cli.has("serve"))
+            listener = [&](const Engine& e) {
+                if (!server) server = start_server(cli, e);
+                server->publish(e);
+            };
+        auto engine = run_headless(headless_options(cli), listener);
+        if (cli.has("serve")) {
+            if (!server) server = start_server(cli, *engine);
+            server->publish(*engine);
+            std::printf("serving the final weights (version %llu)%s\n",
+                        static_cast<unsigned long long>(engine->version()),
+                        cli.get_double("serve-seconds") > 0 ? "" : " until SIGINT/SIGTERM");
+            std::fflush(stdout);
+            serve_until_stopped(stop, cli.get_double("serve-seconds"));
+        }
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "volpaint-trainer: %s\n", e.what());
+        return 1;
+    }
+    return 0;
+}
