@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "renderer/png_writer.h"
+#include "common/png_writer.h"
 
 namespace volpaint {
 
