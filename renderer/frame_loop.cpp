@@ -57,7 +57,14 @@ std::vector<FrameRecord> run_frame_loop(GlContext& context, VolumeRenderer& rend
         FrameRecord record;
         record.uploaded = take_news(renderer, source);
         const auto start = std::chrono::steady_clock::now();
-        renderer.render(o.camera, o.settings);
+        if (renderer.has_scene()) {
+            renderer.render(o.camera, o.settings);
+        } else {  // nothing from the trainer yet: show the background
+            const auto& gl = context.gl();
+            gl.ClearColor(o.settings.background.r, o.settings.background.g, o.settings.background.b,
+                          1);
+            gl.Clear(GL_COLOR_BUFFER_BIT);
+        }
         context.gl().Finish();
         record.ms =
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)

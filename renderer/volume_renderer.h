@@ -59,6 +59,7 @@ class VolumeRenderer {
     // Live probability at the voxel centres of slice z through the same generated network code.
     std::vector<float> render_probability_slice(int z);
 
+    bool has_scene() const { return has_layout_; }
     const RenderCounters& counters() const { return counters_; }
     const std::string& fragment_source() const { return fragment_source_; }
     std::optional<std::uint64_t> weight_version() const { return weight_version_; }

@@ -1,0 +1,89 @@
+#include "renderer/trainer_weight_source.h"
+
+#include "common/volume_hash.h"
+#include "renderer/bake.h"
+
+namespace volpaint {
+
+TrainerWeightSource::TrainerWeightSource(protocol::ClientOptions options,
+                                         std::shared_ptr<const Volume> local)
+    : client_(options), server_(options.server.to_string()), local_(std::move(local)) {
+    if (local_) local_hash_ = volume_hash(*local_);
+}
+
+std::vector<WeightSet> TrainerWeightSource::poll() {
+    client_.poll();
+    if (client_.take_scene_change()) scene_pending_ = true;
+    if (client_.take_weights_changed() && frozen_weights_changed()) scene_pending_ = true;
+    return client_.weights();
+}
+
+bool TrainerWeightSource::frozen_weights_changed() const {
+    for (const auto& [id, version] : baked_versions_) {
+        const WeightSet* w = client_.weights_for(id);
+        if (w && w->version != version) return true;
+    }
+    return false;
+}
+
+std::shared_ptr<const Volume> TrainerWeightSource::volume_for(const protocol::Scene& scene) {
+    if (local_ && local_hash_ == scene.volume.hash) return local_;
+    client_.fetch_volume();
+    auto fetched = client_.fetched_volume();
+    if (!fetched) return nullptr;
+    if (fetched != checked_fetch_) {
+        if (volume_hash(*fetched) != scene.volume.hash) return nullptr;  // still the old one
+        checked_fetch_ = fetched;
+    }
+    return fetched;
+}
+
+RenderScene TrainerWeightSource::build_scene(const protocol::Scene& scene,
+                                             std::shared_ptr<const Volume> volume) {
+    RenderScene out;
+    out.volume = std::move(volume);
+    out.spec = scene.spec;
+    const protocol::MaterialInfo* live = nullptr;
+    for (const auto& m : scene.materials)
+        if (!m.frozen) live = &m;
+    baked_versions_.clear();
+    for (const auto& info : scene.materials) {
+        Material m;
+        m.id = info.id;
+        m.name = info.name;
+        m.colour = {info.colour[0], info.colour[1], info.colour[2]};
+        m.opacity = info.opacity;
+        m.hidden = info.hidden;
+        if (&info == live) {
+            m.kind = MaterialKind::Live;
+        } else {
+            const WeightSet* w = client_.weights_for(info.id);
+            if (!w || w->inputs != scene.spec.input_count()) continue;  // nothing to bake yet
+            m.kind = MaterialKind::Baked;
+            m.probability = bake_probability(*out.volume, scene.spec, *w);
+            baked_versions_[info.id] = w->version;
+        }
+        out.materials.push_back(std::move(m));
+    }
+    return out;
+}
+
+std::shared_ptr<const RenderScene> TrainerWeightSource::poll_scene() {
+    if (!scene_pending_ || !client_.scene()) return nullptr;
+    auto volume = volume_for(*client_.scene());
+    if (!volume) return nullptr;  // fetching: keep showing the last scene
+    scene_pending_ = false;
+    return std::make_shared<RenderScene>(build_scene(*client_.scene(), std::move(volume)));
+}
+
+std::string TrainerWeightSource::state() const {
+    std::string s = protocol::to_string(client_.state()) + " " + server_;
+    const auto& fetch = client_.volume_progress();
+    if (fetch.total && fetch.received < fetch.total)
+        s += ", volume " + std::to_string(int(100 * fetch.fraction())) + "%";
+    if (client_.state() == protocol::ClientState::Reconnecting && !client_.last_error().empty())
+        s += " (" + client_.last_error() + ")";
+    return s;
+}
+
+}  // namespace volpaint

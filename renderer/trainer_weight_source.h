@@ -1,0 +1,38 @@
+#pragma once
+// The trainer as a WeightSource: the protocol client polled once per frame (never blocking).
+// Scenes become RenderScenes: the volume is the local one (--volume) when its hash matches the
+// scene's, else it is fetched from the trainer; the last non-frozen material is live, every
+// other one is baked from its newest weights (and baked again when those change). While the
+// trainer is away the last scene and weights stay, and state() says so.
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "protocol/client.h"
+#include "renderer/weight_source.h"
+
+namespace volpaint {
+
+class TrainerWeightSource final : public WeightSource {
+  public:
+    TrainerWeightSource(protocol::ClientOptions options, std::shared_ptr<const Volume> local);
+    std::vector<WeightSet> poll() override;
+    std::shared_ptr<const RenderScene> poll_scene() override;
+    std::string state() const override;
+
+  private:
+    std::shared_ptr<const Volume> volume_for(const protocol::Scene& scene);
+    bool frozen_weights_changed() const;
+    RenderScene build_scene(const protocol::Scene& scene, std::shared_ptr<const Volume> volume);
+
+    protocol::Client client_;
+    std::string server_;
+    std::shared_ptr<const Volume> local_;
+    std::uint64_t local_hash_ = 0;
+    std::shared_ptr<const Volume> checked_fetch_;  // the fetched volume whose hash was checked
+    bool scene_pending_ = false;
+    std::map<std::uint32_t, std::uint64_t> baked_versions_;  // material id -> version baked
+};
+
+}  // namespace volpaint
