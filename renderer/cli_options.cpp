@@ -63,6 +63,12 @@ CliOptions parse_cli(const std::vector<std::string>& args) {
             o.volume_path = a.value(opt);
         else if (opt == "--phantom")
             o.phantom_size = a.integer(opt, 8);
+        else if (opt == "--connect")
+            o.connect = a.value(opt);
+        else if (opt == "--token")
+            o.token = a.value(opt);
+        else if (opt == "--wait")
+            o.wait_s = a.number(opt);
         else if (opt == "--weights")
             o.weights_path = a.value(opt);
         else if (opt == "--freeze-all")
@@ -105,6 +111,8 @@ CliOptions parse_cli(const std::vector<std::string>& args) {
     if (o.settings.step_voxels <= 0 || o.settings.step_voxels > 1)
         throw std::invalid_argument("--step: must be in (0, 1] voxels");
     if (o.camera.distance <= 0) throw std::invalid_argument("--distance: must be positive");
+    if (!o.connect.empty() && (!o.weights_path.empty() || o.band_network))
+        throw std::invalid_argument("--connect excludes --weights and --band");
     if (!o.weights_path.empty() && o.band_network)
         throw std::invalid_argument("--band and --weights exclude each other");
     return o;
@@ -116,6 +124,9 @@ std::string cli_usage() {
            "  --frames N --out PREFIX  render N frames, write PREFIX_0000.png ...\n"
            "  --volume PATH            NIfTI / raw+JSON volume (default: head phantom)\n"
            "  --phantom SIZE           head phantom size when no --volume (default 128)\n"
+           "  --connect HOST:PORT [--token T] [--wait S]  render what a trainer serves "
+           "(off-screen:\n"
+           "                           wait up to S seconds, default 10, for its scene)\n"
            "  --weights FILE           volpaint-weights/1 JSON: last set live, others frozen\n"
            "  --band LO HI [--hidden H] a known band-pass network instead of a weight file\n"
            "  --save-weights FILE      write the weights used (e.g. the --band network) and go on\n"

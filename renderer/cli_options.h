@@ -16,6 +16,9 @@ struct CliOptions {
     std::string volume_path;  // empty: the head phantom
     int phantom_size = 128;
     std::string weights_path;  // empty: a plain 1-D transfer function
+    std::string connect;       // HOST:PORT of a trainer (volpaint-trainer --serve)
+    std::string token;
+    double wait_s = 10;  // off-screen with --connect: how long to wait for the scene
     bool freeze_all = false;
     bool band_network = false;  // --band LO HI: a known network instead of a weight file
     float band_lo = 0, band_hi = 0;

@@ -1,8 +1,10 @@
 // volpaint-renderer: ray casts a volume with the newest classification network in the fragment
 // shader, in a window (GLFW) or off-screen (OSMesa).
+#include <chrono>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
+#include <thread>
 
 #include "common/phantom.h"
 #include "common/volume_io.h"
@@ -14,6 +16,7 @@
 #include "renderer/osmesa_context.h"
 #include "renderer/scene_builder.h"
 #include "renderer/shader_generator.h"
+#include "renderer/trainer_weight_source.h"
 
 namespace {
 using namespace volpaint;
@@ -30,7 +33,46 @@ std::unique_ptr<GlContext> make_context(const CliOptions& o) {
     return std::make_unique<GlfwContext>(o.width, o.height, "volpaint");
 }
 
+FrameLoopOptions loop_options(const CliOptions& o, const GlContext& context) {
+    FrameLoopOptions loop;
+    loop.frames = o.frames;
+    // Off-screen there is no window to close: one frame unless told otherwise.
+    if (loop.frames < 0 && dynamic_cast<const OsMesaContext*>(&context)) loop.frames = 1;
+    loop.out_prefix = o.out_prefix;
+    loop.camera = o.camera;
+    loop.settings = o.settings;
+    return loop;
+}
+
+// Off-screen runs against a trainer wait (polling, never blocking) for its first scene.
+void wait_for_scene(WeightSource& source, VolumeRenderer& renderer, double seconds) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (!renderer.has_scene() && std::chrono::steady_clock::now() < until) {
+        if (auto scene = source.poll_scene()) renderer.set_scene(*scene);
+        for (const WeightSet& w : source.poll()) renderer.update_weights(w);
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    if (!renderer.has_scene())
+        std::cerr << "volpaint-renderer: no scene yet: " << source.state() << "\n";
+}
+
+int run_connected(const CliOptions& o) {
+    protocol::ClientOptions client;
+    client.server = protocol::parse_host_port(o.connect);
+    client.token = o.token;
+    std::shared_ptr<const Volume> local;
+    if (!o.volume_path.empty()) local = std::make_shared<Volume>(load_volume(o.volume_path));
+    TrainerWeightSource source(client, local);
+    auto context = make_context(o);
+    std::cerr << "volpaint-renderer: " << context->describe() << "\n";
+    VolumeRenderer renderer(*context);
+    if (dynamic_cast<OsMesaContext*>(context.get())) wait_for_scene(source, renderer, o.wait_s);
+    run_frame_loop(*context, renderer, source, loop_options(o, *context), std::cout);
+    return 0;
+}
+
 int run(const CliOptions& o) {
+    if (!o.connect.empty()) return run_connected(o);
     auto volume = load_input_volume(o);
     FeatureSpec spec =
         volume->channels() == 1 ? FeatureSpec::paper_scalar() : FeatureSpec::paper_rgb(6);
@@ -60,12 +102,7 @@ int run(const CliOptions& o) {
     VolumeRenderer renderer(*context);
     renderer.set_scene(scene);
     FixedWeightSource source(weights, state);
-    FrameLoopOptions loop{.frames = o.frames < 0 && o.offscreen ? 1 : o.frames,
-                          .out_prefix = o.out_prefix,
-                          .camera = o.camera,
-                          .settings = o.settings};
-    if (loop.frames < 0 && dynamic_cast<OsMesaContext*>(context.get())) loop.frames = 1;
-    run_frame_loop(*context, renderer, source, loop, std::cout);
+    run_frame_loop(*context, renderer, source, loop_options(o, *context), std::cout);
     return 0;
 }
 }  // namespace

@@ -346,11 +346,15 @@ vec2 cut_interval(vec3 ro, vec3 rd) {
     return c;
 }
 
-// Integer hash of the pixel: the same jitter on the CPU reference and in every frame.
+// Integer hash of the pixel (lowbias32, C. Wellons): the same jitter on the CPU reference and in
+// every frame, with no visible structure between neighbouring pixels.
 float jitter_of(uvec2 q) {
-    uint h = q.x * 1973u + q.y * 9277u;
-    h = (h ^ (h >> 13u)) * 1274126177u;
-    h = h ^ (h >> 16u);
+    uint h = q.x + q.y * 65536u;
+    h ^= h >> 16u;
+    h *= 0x7feb352du;
+    h ^= h >> 15u;
+    h *= 0x846ca68bu;
+    h ^= h >> 16u;
     return float(h & 65535u) / 65536.0;
 }
 

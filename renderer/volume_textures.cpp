@@ -47,13 +47,36 @@ std::vector<std::uint16_t> pack_colour(const Volume& volume, ValueRange range) {
     return out;
 }
 
+namespace {
+// p filtered by [1 2 1] / 4 along one axis (borders clamp).
+std::vector<float> smooth_along(const Dims& d, const std::vector<float>& p, int axis) {
+    std::vector<float> out(p.size());
+    const std::int64_t n[3] = {d.x, d.y, d.z};
+    const std::int64_t stride[3] = {1, d.x, d.x * d.y};
+    std::size_t i = 0;
+    for (std::int64_t z = 0; z < d.z; ++z)
+        for (std::int64_t y = 0; y < d.y; ++y)
+            for (std::int64_t x = 0; x < d.x; ++x, ++i) {
+                const std::int64_t c[3] = {x, y, z};
+                const std::int64_t lo = c[axis] > 0 ? stride[axis] : 0;
+                const std::int64_t hi = c[axis] + 1 < n[axis] ? stride[axis] : 0;
+                out[i] = 0.25f * p[i - lo] + 0.5f * p[i] + 0.25f * p[i + hi];
+            }
+    return out;
+}
+}  // namespace
+
 std::vector<std::uint16_t> pack_baked(const Volume& volume, const std::vector<float>& p) {
     const Dims d = volume.dims();
     const Spacing s = volume.spacing();
     // 16 bits: on llvmpipe an RGBA16 fetch is cheaper than an RGBA8 one.
     std::vector<std::uint16_t> out(std::size_t(d.count()) * 4);
+    // The normal comes from a smoothed probability (central differences of [1 2 1]^3): a baked
+    // probability is nearly binary, and its raw gradient shades the voxel staircase.
+    const std::vector<float> smooth = smooth_along(d, smooth_along(d, smooth_along(d, p, 0), 1), 2);
     const auto at = [&](std::int64_t x, std::int64_t y, std::int64_t z) {
-        return p[std::size_t((clamp_to(z, d.z) * d.y + clamp_to(y, d.y)) * d.x + clamp_to(x, d.x))];
+        return smooth[std::size_t((clamp_to(z, d.z) * d.y + clamp_to(y, d.y)) * d.x +
+                                  clamp_to(x, d.x))];
     };
     // Below a probability change of ~0.1 per voxel the direction is noise: fade it out.
     constexpr float kFullStrength = 0.1f;

@@ -53,10 +53,13 @@ class ReferenceRayCaster {
 
   private:
     static float jitter_of(std::uint32_t x, std::uint32_t y) {
-        std::uint32_t hsh = x * 1973u + y * 9277u;
-        hsh = (hsh ^ (hsh >> 13u)) * 1274126177u;
-        hsh = hsh ^ (hsh >> 16u);
-        return float(hsh & 65535u) / 65536.0f;
+        std::uint32_t h = x + y * 65536u;
+        h ^= h >> 16u;
+        h *= 0x7feb352du;
+        h ^= h >> 15u;
+        h *= 0x846ca68bu;
+        h ^= h >> 16u;
+        return float(h & 65535u) / 65536.0f;
     }
 
     // The packed tap texture at p: trilinear over clamped texels of the shifted volume.
