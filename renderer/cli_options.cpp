@@ -101,6 +101,8 @@ CliOptions parse_cli(const std::vector<std::string>& args) {
             o.shading = false;
         else if (opt == "--no-jitter")
             o.settings.jitter = false;
+        else if (opt == "--overlay")
+            o.overlay = true;
         else if (opt == "--print-shader")
             o.print_shader = true;
         else if (opt == "--help" || opt == "-h")
@@ -135,6 +137,8 @@ std::string cli_usage() {
            "  --azimuth A --elevation E --distance D   orbit camera (degrees, box = 1)\n"
            "  --cut NX,NY,NZ,D         cut away dot(n, x) > D (twice: a wedge)\n"
            "  --step S                 step in voxels, <= 1 (default 1)\n"
+           "  --overlay                status line (fps, weight version, connection) in the PNGs\n"
+           "                           (always shown in a window)\n"
            "  --no-shading --no-jitter --print-shader\n";
 }
 

@@ -29,6 +29,7 @@ struct CliOptions {
     RenderSettings settings;
     bool shading = true;
     bool print_shader = false;
+    bool overlay = false;  // off-screen: draw the status line into the PNGs too
     bool help = false;
 };
 

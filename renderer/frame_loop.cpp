@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
 #include "common/png_writer.h"
+#include "renderer/text_overlay.h"
 
 namespace volpaint {
 
@@ -47,6 +49,8 @@ std::vector<FrameRecord> run_frame_loop(GlContext& context, VolumeRenderer& rend
                                         WeightSource& source, FrameLoopOptions o,
                                         std::ostream& log) {
     std::vector<FrameRecord> records;
+    std::optional<TextOverlay> overlay;
+    if (o.overlay) overlay.emplace(context.gl());
     double last_ms = 0;
     for (int frame = 0; o.frames < 0 || frame < o.frames; ++frame) {
         if (!context.poll_events()) break;
@@ -71,11 +75,12 @@ std::vector<FrameRecord> run_frame_loop(GlContext& context, VolumeRenderer& rend
                 .count();
         record.weight_version = renderer.weight_version().value_or(0);
         last_ms = record.ms;
+        const std::string line = overlay_line(record.ms, renderer, source);
+        if (overlay) overlay->draw(line, context.width(), context.height());
         if (!o.out_prefix.empty())
             write_png_rgb(frame_name(o.out_prefix, frame), context.width(), context.height(),
                           renderer.read_rgb());
         context.present();
-        const std::string line = overlay_line(record.ms, renderer, source);
         if (o.frames < 0) {
             context.set_title(line);
         } else {

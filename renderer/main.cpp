@@ -41,6 +41,7 @@ FrameLoopOptions loop_options(const CliOptions& o, const GlContext& context) {
     loop.out_prefix = o.out_prefix;
     loop.camera = o.camera;
     loop.settings = o.settings;
+    loop.overlay = o.overlay || !dynamic_cast<const OsMesaContext*>(&context);
     return loop;
 }
 

@@ -8,6 +8,7 @@
 #include "renderer/band_network.h"
 #include "renderer/glfw_context.h"
 #include "renderer/osmesa_context.h"
+#include "renderer/text_overlay.h"
 #include "renderer/volume_renderer.h"
 
 namespace volpaint {
@@ -31,6 +32,26 @@ TEST(RenderContext, OsMesaIsCoreProfileAndRendersBottomUpCorrectly) {
     // The phantom sits in the middle: the centre pixel is lit, the corners are background.
     EXPECT_GT(img[(20 * 40 + 20) * 3], 40);
     EXPECT_EQ(img[0], 0);
+}
+
+// The status line lands in the top band: white glyph pixels there, nothing below.
+TEST(RenderContext, OverlayDrawsItsLineAtTheTop) {
+    OsMesaContext context(200, 60);
+    VolumeRenderer r(context);
+    r.set_scene(test::live_scene(test::small_head(16), FeatureSpec::paper_scalar(), 4));
+    r.render(OrbitCamera{.distance = 20}, RenderSettings{});  // tiny volume: the rest is black
+    TextOverlay overlay(context.gl());
+    overlay.draw("volpaint 12 fps v3", 200, 60);
+    context.gl().Finish();
+    const auto img = r.read_rgb();
+    const auto white_in_rows = [&](int y0, int y1) {
+        int n = 0;
+        for (int y = y0; y < y1; ++y)
+            for (int x = 0; x < 200; ++x) n += img[(std::size_t(y) * 200 + x) * 3] == 255;
+        return n;
+    };
+    EXPECT_GT(white_in_rows(0, 28), 50);
+    EXPECT_EQ(white_in_rows(30, 60), 0);
 }
 
 TEST(RenderContext, OsMesaRejectsAnEmptyImage) {
