@@ -171,6 +171,12 @@ void mark_live(const BrickBounds& b, const FeatureSpec& spec, const WeightSet& w
                 lo[n] = b.pos_lo[brick][a];
                 hi[n++] = b.pos_hi[brick][a];
             }
+        if (spec.position_squared)
+            for (int a = 0; a < 3; ++a) {  // (2x - 1)^2 over [lo, hi]: 0 inside when 1/2 is
+                const float c0 = 2 * b.pos_lo[brick][a] - 1, c1 = 2 * b.pos_hi[brick][a] - 1;
+                lo[n] = c0 <= 0 && c1 >= 0 ? 0.0f : std::min(c0 * c0, c1 * c1);
+                hi[n++] = std::max(c0 * c0, c1 * c1);
+            }
         if (network_upper_bound(w, lo, hi) * opacity > kInvisibleAlpha) set_bit(mask, brick);
     }
 }

@@ -46,6 +46,7 @@ class FeatureWriter {
         if (spec_.gradient && spec_.channels == 1) write_gradient();
         if (spec_.neighbours > 0) write_neighbours();
         if (spec_.position) write_position();
+        if (spec_.position_squared) write_position_squared();
         return out_.str();
     }
 
@@ -74,6 +75,13 @@ class FeatureWriter {
         input("p.x * uPosScale.x + uPosOffset.x");
         input("p.y * uPosScale.y + uPosOffset.y");
         input("p.z * uPosScale.z + uPosOffset.z");
+    }
+    void write_position_squared() {
+        for (const char axis : {'x', 'y', 'z'}) {
+            const std::string c =
+                cat("(2.0 * (p.", axis, " * uPosScale.", axis, " + uPosOffset.", axis, ") - 1.0)");
+            input(cat(c, " * ", c));
+        }
     }
 
     const FeatureSpec& spec_;
@@ -177,7 +185,7 @@ std::string common_uniforms(const ShaderLayout& l, ShaderMode mode) {
     std::string s = "uniform vec3 uVoxel;  // one voxel in texture coordinates\n";
     if ((live && l.spec.gradient && l.spec.channels == 1) || lit)
         s += "uniform vec3 uHalfInvSpacing;  // 1 / (2 * spacing), for central differences\n";
-    if (live && l.spec.position)
+    if (live && (l.spec.position || l.spec.position_squared))
         s += "uniform vec3 uPosScale;  // texture coordinate -> i / (n - 1)\nuniform vec3 "
              "uPosOffset;\n";
     return s;

@@ -82,13 +82,14 @@ TEST(RenderImage, HeadPhantomMatchesCpuReferenceRayCaster) {
 }
 
 // Anisotropic voxels change the box, the step and the gradient; twelve neighbours use all four
-// packed tap textures.
+// packed tap textures; squared positions are the trainer's recommended extra inputs.
 TEST(RenderImage, AnisotropicTwelveNeighbourPhantomMatchesCpuReference) {
     Fixture f;
     auto v = std::make_shared<Volume>(make_head_phantom(24, 5).volume);
     v->set_spacing({0.8f, 1.0f, 1.7f});
     f.volume = v;
     f.spec.neighbours = 12;
+    f.spec.position_squared = true;
     f.weights = make_band_network(f.spec, 70, 135, 5);
     expect_matches_reference(f);
 }

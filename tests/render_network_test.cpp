@@ -54,6 +54,10 @@ TEST(RenderNetwork, ScalarTwelveNeighboursMatchesCpuPerVoxel) {
     expect_matches_cpu(test::small_head(20), spec, 8);
 }
 
+TEST(RenderNetwork, RecommendedSpecWithSquaredPositionMatchesCpuPerVoxel) {
+    expect_matches_cpu(test::small_head(20), FeatureSpec::recommended_scalar(), 16);
+}
+
 TEST(RenderNetwork, ColourSpecMatchesCpuPerVoxel) {
     auto volume = std::make_shared<Volume>(make_rgb_phantom(16, 5).volume);
     expect_matches_cpu(volume, FeatureSpec::paper_rgb(12), 3);

@@ -96,6 +96,11 @@ class ReferenceRayCaster {
         for (int k = 0; k < spec_.neighbours; ++k) f.push_back(tap(p, neighbour_offset(k)));
         if (spec_.position)
             for (int a = 0; a < 3; ++a) f.push_back((p[a] * n_[a] - 0.5f) / (n_[a] - 1));
+        if (spec_.position_squared)
+            for (int a = 0; a < 3; ++a) {
+                const float c = 2.0f * (p[a] * n_[a] - 0.5f) / (n_[a] - 1) - 1.0f;
+                f.push_back(c * c);
+            }
         const float corrected = 1.0f - std::pow(1.0f - opacity_, rs.step_voxels);
         const float alpha = w_.evaluate(f) * corrected;
         const float m = glm::length(grad);

@@ -18,14 +18,15 @@ std::vector<FeatureSpec> every_valid_spec() {
         for (bool value : {false, true})
             for (bool gradient : {false, true})
                 for (int neighbours : {0, 6, 12})
-                    for (bool position : {false, true}) {
-                        FeatureSpec s{channels, value, gradient, neighbours, position};
-                        try {
-                            s.validate();
-                            specs.push_back(s);
-                        } catch (const std::invalid_argument&) {
+                    for (bool position : {false, true})
+                        for (bool squared : {false, true}) {
+                            FeatureSpec s{channels, value, gradient, neighbours, position, squared};
+                            try {
+                                s.validate();
+                                specs.push_back(s);
+                            } catch (const std::invalid_argument&) {
+                            }
                         }
-                    }
     return specs;
 }
 
@@ -43,7 +44,9 @@ void expect_only_enabled_features(const std::string& src, const FeatureSpec& spe
     EXPECT_EQ(src.find("// grad\n") != std::string::npos, scalar_gradient);
     EXPECT_EQ(src.find("n+x1") != std::string::npos, spec.neighbours >= 6);
     EXPECT_EQ(src.find("n+x2") != std::string::npos, spec.neighbours == 12);
-    EXPECT_EQ(src.find("uPosScale") != std::string::npos, spec.position);
+    EXPECT_EQ(src.find("uPosScale") != std::string::npos, spec.position || spec.position_squared);
+    EXPECT_EQ(src.find("// pos_x\n") != std::string::npos, spec.position);
+    EXPECT_EQ(src.find("// pos_x2\n") != std::string::npos, spec.position_squared);
     EXPECT_EQ(src.find("uColour") != std::string::npos, spec.channels == 3);
     if (spec.channels == 1) {
         // Packed tap textures: only as many as the taps used need.
@@ -67,7 +70,7 @@ void expect_only_enabled_features(const std::string& src, const FeatureSpec& spe
 TEST(RenderShader, EveryFeatureSpecCompilesLinksAndHasNoDisabledFeature) {
     OsMesaContext context(4, 4);
     const auto specs = every_valid_spec();
-    EXPECT_EQ(specs.size(), 34u);  // 23 scalar + 11 colour
+    EXPECT_EQ(specs.size(), 70u);  // 47 scalar + 23 colour
     int n = 0;
     for (const FeatureSpec& spec : specs) {
         const int hidden = 1 + n % 7;  // 1..7: every width of the last group
