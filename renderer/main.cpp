@@ -1,1 +1,123 @@
-int main() { return 0; }
+// volpaint-renderer: ray casts a volume with the newest classification network in the fragment
+// shader, in a window (GLFW) or off-screen (OSMesa).
+#include <chrono>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include "common/phantom.h"
+#include "common/volume_io.h"
+#include "common/weight_set_io.h"
+#include "renderer/band_network.h"
+#include "renderer/cli_options.h"
+#include "renderer/frame_loop.h"
+#include "renderer/glfw_context.h"
+#include "renderer/osmesa_context.h"
+#include "renderer/scene_builder.h"
+#include "renderer/shader_generator.h"
+#include "renderer/trainer_weight_source.h"
+
+namespace {
+using namespace volpaint;
+
+std::shared_ptr<const Volume> load_input_volume(const CliOptions& o) {
+    if (!o.volume_path.empty()) return std::make_shared<Volume>(load_volume(o.volume_path));
+    return std::make_shared<Volume>(make_head_phantom(o.phantom_size, 7).volume);
+}
+
+std::unique_ptr<GlContext> make_context(const CliOptions& o) {
+    const char* display = std::getenv("DISPLAY");
+    if (o.offscreen || !display || !*display)
+        return std::make_unique<OsMesaContext>(o.width, o.height);
+    return std::make_unique<GlfwContext>(o.width, o.height, "volpaint");
+}
+
+FrameLoopOptions loop_options(const CliOptions& o, const GlContext& context) {
+    FrameLoopOptions loop;
+    loop.frames = o.frames;
+    // Off-screen there is no window to close: one frame unless told otherwise.
+    if (loop.frames < 0 && dynamic_cast<const OsMesaContext*>(&context)) loop.frames = 1;
+    loop.out_prefix = o.out_prefix;
+    loop.camera = o.camera;
+    loop.settings = o.settings;
+    loop.overlay = o.overlay || !dynamic_cast<const OsMesaContext*>(&context);
+    return loop;
+}
+
+// Off-screen runs against a trainer wait (polling, never blocking) for its first scene.
+void wait_for_scene(WeightSource& source, VolumeRenderer& renderer, double seconds) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (!renderer.has_scene() && std::chrono::steady_clock::now() < until) {
+        if (auto scene = source.poll_scene()) renderer.set_scene(*scene);
+        for (const WeightSet& w : source.poll()) renderer.update_weights(w);
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    if (!renderer.has_scene())
+        std::cerr << "volpaint-renderer: no scene yet: " << source.state() << "\n";
+}
+
+int run_connected(const CliOptions& o) {
+    protocol::ClientOptions client;
+    client.server = protocol::parse_host_port(o.connect);
+    client.token = o.token;
+    std::shared_ptr<const Volume> local;
+    if (!o.volume_path.empty()) local = std::make_shared<Volume>(load_volume(o.volume_path));
+    TrainerWeightSource source(client, local);
+    auto context = make_context(o);
+    std::cerr << "volpaint-renderer: " << context->describe() << "\n";
+    VolumeRenderer renderer(*context);
+    if (dynamic_cast<OsMesaContext*>(context.get())) wait_for_scene(source, renderer, o.wait_s);
+    run_frame_loop(*context, renderer, source, loop_options(o, *context), std::cout);
+    return 0;
+}
+
+int run(const CliOptions& o) {
+    if (!o.connect.empty()) return run_connected(o);
+    auto volume = load_input_volume(o);
+    FeatureSpec spec =
+        volume->channels() == 1 ? FeatureSpec::paper_scalar() : FeatureSpec::paper_rgb(6);
+    std::vector<WeightSet> weights;
+    std::string state = "no weights (1-D transfer function)";
+    if (!o.weights_path.empty()) {
+        WeightFile file = load_weights_json(o.weights_path);
+        if (file.spec) spec = *file.spec;
+        weights = std::move(file.weight_sets);
+        state = "file " + o.weights_path;
+    } else if (o.band_network) {
+        weights.push_back(make_band_network(spec, o.band_lo, o.band_hi, o.band_hidden));
+        state = "band network";
+    }
+    if (!o.save_weights_path.empty()) save_weights_json(o.save_weights_path, weights, spec);
+    RenderScene scene = weights.empty() ? make_transfer_function_scene(volume)
+                                        : make_weight_scene(volume, spec, weights,
+                                                            o.freeze_all ? LiveChoice::AllFrozen
+                                                                         : LiveChoice::LastLive);
+    scene.shading = o.shading;
+    if (o.print_shader) {
+        std::cout << generate_fragment_shader(ShaderLayout::of(scene), ShaderMode::RayCast);
+        return 0;
+    }
+    auto context = make_context(o);
+    std::cerr << "volpaint-renderer: " << context->describe() << "\n";
+    VolumeRenderer renderer(*context);
+    renderer.set_scene(scene);
+    FixedWeightSource source(weights, state);
+    run_frame_loop(*context, renderer, source, loop_options(o, *context), std::cout);
+    return 0;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+    try {
+        const CliOptions o = parse_cli(std::vector<std::string>(argv + 1, argv + argc));
+        if (o.help) {
+            std::cout << cli_usage();
+            return 0;
+        }
+        return run(o);
+    } catch (const std::exception& e) {
+        std::cerr << "volpaint-renderer: " << e.what() << "\n";
+        return 1;
+    }
+}
