@@ -51,7 +51,7 @@ done
 "$renderer" --offscreen --connect "127.0.0.1:$port" --frames 1 --out "$out/render/final_front" \
   --azimuth 30 --elevation 15 >/dev/null
 "$renderer" --offscreen --connect "127.0.0.1:$port" --frames 1 --out "$out/render/final_cut" \
-  --azimuth 210 --elevation 25 --cut 1,0,0,0 --cut 0,1,0,0.1 >/dev/null
+  --azimuth 60 --elevation 25 --cut 1,0,0,0 --cut 0,1,0,0 >/dev/null
 kill "$trainer_pid" 2>/dev/null || true
 echo
 echo "error against training time (brain, Dice against ch2bet > 0):"

@@ -102,8 +102,8 @@ brain_doc = {"format": "volpaint-strokes/1", "volume": "ch2.nii.gz", "task": "br
              "material": {"name": "brain", "colour": [1.0, 0.55, 0.75], "opacity": 1.0},
              "strokes": strokes(rng, is_brain, [(not_brain, 14), (is_scalp, 6)], 14)}
 scalp_doc = {"format": "volpaint-strokes/1", "volume": "ch2.nii.gz", "task": "scalp",
-             "material": {"name": "scalp", "colour": [0.95, 0.85, 0.6], "opacity": 0.2},
-             "strokes": strokes(rng, is_scalp, [(is_brain, 8), (is_air, 8)], 16, radius=2)}
+             "material": {"name": "scalp", "colour": [0.95, 0.85, 0.6], "opacity": 0.06},
+             "strokes": strokes(rng, is_scalp, [(is_brain, 10), (is_air, 24)], 16, radius=2)}
 for name, doc in (("colin27_brain.json", brain_doc), ("colin27_scalp.json", scalp_doc)):
     with open(f"{sys.path[0]}/{name}", "w") as f:
         json.dump(doc, f, indent=1)
