@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "common/feature_spec.h"
+#include "common/material.h"
 #include "common/weight_set.h"
 
 namespace volpaint {
@@ -13,11 +14,15 @@ namespace volpaint {
 struct WeightFile {
     std::optional<FeatureSpec> spec;
     std::vector<WeightSet> weight_sets;
+    // Optional look of each weight set's material (same order), so that a saved result renders
+    // exactly as it did when it was served.
+    std::vector<MaterialStyle> styles;
 };
 
 // Throws std::runtime_error naming the file when it cannot be written.
 void save_weights_json(const std::string& path, const std::vector<WeightSet>& weight_sets,
-                       const std::optional<FeatureSpec>& spec = std::nullopt);
+                       const std::optional<FeatureSpec>& spec = std::nullopt,
+                       const std::vector<MaterialStyle>& styles = {});
 // Throws std::runtime_error naming the file and the reason: unreadable, not JSON, wrong format,
 // a missing field, a weight set whose array sizes do not fit its shape, or one whose inputs do
 // not match the spec.

@@ -19,7 +19,7 @@ struct FrameLoopOptions {
     OrbitCamera camera;
     RenderSettings settings;
     double budget_ms = 66;  // while the camera moves, coarser steps keep frames under this
-    bool overlay = false;  // the status line drawn over the image (and into the PNGs)
+    bool overlay = false;   // the status line drawn over the image (and into the PNGs)
 };
 
 struct FrameRecord {

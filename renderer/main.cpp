@@ -45,8 +45,9 @@ FrameLoopOptions loop_options(const CliOptions& o, const GlContext& context) {
     return loop;
 }
 
-// Off-screen runs against a trainer wait (polling, never blocking) for its first scene.
-void wait_for_scene(WeightSource& source, VolumeRenderer& renderer, double seconds) {
+// Off-screen runs against a trainer wait (polling, never blocking) for its first scene; false when
+// none came (unreachable, or refused: the state says why).
+bool wait_for_scene(WeightSource& source, VolumeRenderer& renderer, double seconds) {
     const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
     while (!renderer.has_scene() && std::chrono::steady_clock::now() < until) {
         if (auto scene = source.poll_scene()) renderer.set_scene(*scene);
@@ -54,7 +55,20 @@ void wait_for_scene(WeightSource& source, VolumeRenderer& renderer, double secon
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     if (!renderer.has_scene())
-        std::cerr << "volpaint-renderer: no scene yet: " << source.state() << "\n";
+        std::cerr << "volpaint-renderer: no scene from the trainer after " << seconds
+                  << " s: " << source.state() << "\n";
+    return renderer.has_scene();
+}
+
+// The weights and looks the trainer served last, as a file `--weights` renders identically.
+void save_served_weights(const std::string& path, const TrainerWeightSource& source) {
+    const auto& client = source.client();
+    if (!client.scene()) throw std::runtime_error(path + ": no scene was served, nothing to save");
+    std::vector<MaterialStyle> styles;
+    for (const WeightSet& w : client.weights())
+        for (const auto& m : client.scene()->materials)
+            if (m.id == w.material_id) styles.push_back({m.name, m.colour, m.opacity});
+    save_weights_json(path, client.weights(), client.scene()->spec, styles);
 }
 
 int run_connected(const CliOptions& o) {
@@ -67,8 +81,10 @@ int run_connected(const CliOptions& o) {
     auto context = make_context(o);
     std::cerr << "volpaint-renderer: " << context->describe() << "\n";
     VolumeRenderer renderer(*context);
-    if (dynamic_cast<OsMesaContext*>(context.get())) wait_for_scene(source, renderer, o.wait_s);
+    if (dynamic_cast<OsMesaContext*>(context.get()) && !wait_for_scene(source, renderer, o.wait_s))
+        return 1;
     run_frame_loop(*context, renderer, source, loop_options(o, *context), std::cout);
+    if (!o.save_weights_path.empty()) save_served_weights(o.save_weights_path, source);
     return 0;
 }
 
@@ -78,21 +94,24 @@ int run(const CliOptions& o) {
     FeatureSpec spec =
         volume->channels() == 1 ? FeatureSpec::paper_scalar() : FeatureSpec::paper_rgb(6);
     std::vector<WeightSet> weights;
+    std::vector<MaterialStyle> styles;
     std::string state = "no weights (1-D transfer function)";
     if (!o.weights_path.empty()) {
         WeightFile file = load_weights_json(o.weights_path);
         if (file.spec) spec = *file.spec;
         weights = std::move(file.weight_sets);
+        styles = std::move(file.styles);
         state = "file " + o.weights_path;
     } else if (o.band_network) {
         weights.push_back(make_band_network(spec, o.band_lo, o.band_hi, o.band_hidden));
         state = "band network";
     }
-    if (!o.save_weights_path.empty()) save_weights_json(o.save_weights_path, weights, spec);
-    RenderScene scene = weights.empty() ? make_transfer_function_scene(volume)
-                                        : make_weight_scene(volume, spec, weights,
-                                                            o.freeze_all ? LiveChoice::AllFrozen
-                                                                         : LiveChoice::LastLive);
+    if (!o.save_weights_path.empty()) save_weights_json(o.save_weights_path, weights, spec, styles);
+    RenderScene scene =
+        weights.empty() ? make_transfer_function_scene(volume)
+                        : make_weight_scene(
+                              volume, spec, weights,
+                              o.freeze_all ? LiveChoice::AllFrozen : LiveChoice::LastLive, styles);
     scene.shading = o.shading;
     if (o.print_shader) {
         std::cout << generate_fragment_shader(ShaderLayout::of(scene), ShaderMode::RayCast);

@@ -15,7 +15,8 @@ glm::vec3 material_colour(std::size_t i) {
 }
 
 RenderScene make_weight_scene(std::shared_ptr<const Volume> volume, const FeatureSpec& spec,
-                              const std::vector<WeightSet>& weight_sets, LiveChoice choice) {
+                              const std::vector<WeightSet>& weight_sets, LiveChoice choice,
+                              const std::vector<MaterialStyle>& styles) {
     if (weight_sets.empty()) throw std::invalid_argument("weight scene: no weight sets");
     RenderScene scene;
     scene.volume = std::move(volume);
@@ -27,6 +28,11 @@ RenderScene make_weight_scene(std::shared_ptr<const Volume> volume, const Featur
         m.name = "material " + std::to_string(w.material_id);
         m.colour = material_colour(i);
         m.opacity = 0.35f;
+        if (i < styles.size()) {
+            m.name = styles[i].name;
+            m.colour = {styles[i].colour[0], styles[i].colour[1], styles[i].colour[2]};
+            m.opacity = styles[i].opacity;
+        }
         const bool live = choice == LiveChoice::LastLive && i + 1 == weight_sets.size();
         if (live) {
             m.kind = MaterialKind::Live;

@@ -4,6 +4,7 @@
 #include <memory>
 #include <vector>
 
+#include "common/material.h"
 #include "common/weight_set.h"
 #include "renderer/render_scene.h"
 
@@ -11,8 +12,10 @@ namespace volpaint {
 
 enum class LiveChoice { LastLive, AllFrozen };
 
+// `styles`, when given (one per weight set), name and colour the materials as the trainer did.
 RenderScene make_weight_scene(std::shared_ptr<const Volume> volume, const FeatureSpec& spec,
-                              const std::vector<WeightSet>& weight_sets, LiveChoice choice);
+                              const std::vector<WeightSet>& weight_sets, LiveChoice choice,
+                              const std::vector<MaterialStyle>& styles = {});
 
 // A ramp over the upper part of the value range, for a scene without networks.
 RenderScene make_transfer_function_scene(std::shared_ptr<const Volume> volume);

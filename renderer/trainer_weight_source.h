@@ -20,6 +20,7 @@ class TrainerWeightSource final : public WeightSource {
     std::vector<WeightSet> poll() override;
     std::shared_ptr<const RenderScene> poll_scene() override;
     std::string state() const override;
+    const protocol::Client& client() const { return client_; }
 
   private:
     std::shared_ptr<const Volume> volume_for(const protocol::Scene& scene);
