@@ -93,6 +93,8 @@ CliOptions parse_cli(const std::vector<std::string>& args) {
             o.camera.distance = a.number(opt);
         else if (opt == "--step")
             o.settings.step_voxels = a.number(opt);
+        else if (opt == "--frame-interval")
+            o.frame_interval_ms = a.number(opt);
         else if (opt == "--cut") {
             if (o.settings.cuts.size() == 2)
                 throw std::invalid_argument("--cut: at most two planes");
@@ -136,6 +138,8 @@ std::string cli_usage() {
            "  --width W --height H     image size (default 512 x 512)\n"
            "  --azimuth A --elevation E --distance D   orbit camera (degrees, box = 1)\n"
            "  --cut NX,NY,NZ,D         cut away dot(n, x) > D (twice: a wedge)\n"
+           "  --frame-interval MS      off-screen: start frames at least MS apart (follow "
+           "training)\n"
            "  --step S                 step in voxels, <= 1 (default 1)\n"
            "  --overlay                status line (fps, weight version, connection) in the PNGs\n"
            "                           (always shown in a window)\n"

@@ -29,7 +29,8 @@ struct CliOptions {
     RenderSettings settings;
     bool shading = true;
     bool print_shader = false;
-    bool overlay = false;  // off-screen: draw the status line into the PNGs too
+    bool overlay = false;          // off-screen: draw the status line into the PNGs too
+    double frame_interval_ms = 0;  // off-screen: start frames at least this far apart
     bool help = false;
 };
 

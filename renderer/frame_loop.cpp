@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <optional>
 #include <sstream>
+#include <thread>
 
 #include "common/png_writer.h"
 #include "renderer/text_overlay.h"
@@ -12,8 +13,15 @@
 namespace volpaint {
 
 namespace {
-bool take_news(VolumeRenderer& renderer, WeightSource& source) {
-    if (auto scene = source.poll_scene()) renderer.set_scene(*scene);
+// Applies what the source has new; a new scene is logged, so runs show every scene change.
+bool take_news(VolumeRenderer& renderer, WeightSource& source, std::ostream& log) {
+    if (auto scene = source.poll_scene()) {
+        renderer.set_scene(*scene);
+        log << "scene: " << scene->materials.size() << " material(s):";
+        for (const auto& m : scene->materials)
+            log << ' ' << m.name << (m.kind == MaterialKind::Live ? " (live)" : " (baked)");
+        log << '\n';
+    }
     bool uploaded = false;
     for (const WeightSet& w : source.poll()) uploaded |= renderer.update_weights(w);
     return uploaded;
@@ -52,14 +60,18 @@ std::vector<FrameRecord> run_frame_loop(GlContext& context, VolumeRenderer& rend
     std::optional<TextOverlay> overlay;
     if (o.overlay) overlay.emplace(context.gl());
     double last_ms = 0;
+    auto next_frame = std::chrono::steady_clock::now();
     for (int frame = 0; o.frames < 0 || frame < o.frames; ++frame) {
+        std::this_thread::sleep_until(next_frame);
+        next_frame +=
+            std::chrono::microseconds(static_cast<std::int64_t>(o.frame_interval_ms * 1000));
         if (!context.poll_events()) break;
         const InputDelta input = context.take_input();
         o.camera.apply(input);
         o.settings.step_voxels =
             next_step(o.settings.step_voxels, input.any(), last_ms, o.budget_ms);
         FrameRecord record;
-        record.uploaded = take_news(renderer, source);
+        record.uploaded = take_news(renderer, source, log);
         const auto start = std::chrono::steady_clock::now();
         if (renderer.has_scene()) {
             renderer.render(o.camera, o.settings);

@@ -39,6 +39,7 @@ FrameLoopOptions loop_options(const CliOptions& o, const GlContext& context) {
     // Off-screen there is no window to close: one frame unless told otherwise.
     if (loop.frames < 0 && dynamic_cast<const OsMesaContext*>(&context)) loop.frames = 1;
     loop.out_prefix = o.out_prefix;
+    loop.frame_interval_ms = o.frame_interval_ms;
     loop.camera = o.camera;
     loop.settings = o.settings;
     loop.overlay = o.overlay || !dynamic_cast<const OsMesaContext*>(&context);

@@ -42,7 +42,7 @@ trainer_pid=$!
 pids+=($trainer_pid)
 # Frames while the brain trains (its weights change every frame), then while the scalp trains.
 "$renderer" --offscreen --connect "127.0.0.1:$port" --wait 60 --frames 14 --out "$out/render/frame" \
-  --overlay --azimuth 30 --elevation 15 | tee "$out/renderer.log"
+  --frame-interval 500 --overlay --azimuth 30 --elevation 15 | tee "$out/renderer.log"
 # The finished classification, once training is over, from two sides and with a wedge cut away.
 until grep -q "serving the final weights" "$out/trainer.log"; do
   kill -0 "$trainer_pid" 2>/dev/null || { echo "volpaint: the trainer stopped:"; tail "$out/trainer.log"; exit 1; }
