@@ -25,6 +25,7 @@ build/bin/volpaint-trainer --volume "$volume" --session "$out/session.vps" --exi
   >"$out/trainer.log" 2>&1 &
 trainer=$!
 for _ in $(seq 100); do grep -q "layout slicer 2" "$out/trainer.log" && break; sleep 0.1; done
+sleep 1  # let the first frames (texture uploads) pass
 layout=$(grep "layout slicer 2" "$out/trainer.log" | tail -1)
 [ -n "$layout" ] || { echo "FAIL $name: the window never drew its slicers"; cat "$out/trainer.log"; exit 1; }
 read -r _ _ _ _ slice _ x0 y0 x1 y1 _ w h <<<"$layout"
@@ -33,11 +34,12 @@ read -r _ _ _ _ _ _ cx0 cy0 cx1 cy1 _ _ _ <<<"$layout"
 screen() { python3 -c "import sys; u,v=map(float,sys.argv[1:3]); x0,y0,x1,y1,w,h=map(float,sys.argv[3:]); print(int(x0+(u+0.5)/w*(x1-x0)), int(y1-(v+0.5)/h*(y1-y0)))" "$@" "$x0" "$y0" "$x1" "$y1" "$w" "$h"; }
 drag() {  # drag from voxel ($1,$2) to ($3,$4) with mouse button $5
   read -r sx sy <<<"$(screen "$1" "$2")"; read -r ex ey <<<"$(screen "$3" "$4")"
-  xdotool mousemove "$sx" "$sy" sleep 0.2 mousedown "$5"
+  # Dear ImGui 1.86 samples the mouse once per frame: hold each state for several frames.
+  xdotool mousemove "$sx" "$sy" sleep 0.3 mousedown "$5" sleep 0.3
   for t in 1 2 3 4 5 6 7 8; do
-    xdotool mousemove $((sx + (ex - sx) * t / 8)) $((sy + (ey - sy) * t / 8)) sleep 0.05
+    xdotool mousemove $((sx + (ex - sx) * t / 8)) $((sy + (ey - sy) * t / 8)) sleep 0.15
   done
-  xdotool mouseup "$5" sleep 0.3
+  xdotool sleep 0.3 mouseup "$5" sleep 0.4
 }
 drag 80 100 100 120 1                  # material: inside the brain
 xdotool key bracketright bracketright  # bigger brush
