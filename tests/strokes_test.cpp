@@ -18,6 +18,17 @@ std::string scratch_file(const std::string& name, const std::string& text) {
     return path;
 }
 
+TEST(Strokes, ReadsTheBundledColin27Scripts) {
+    for (const char* name : {"colin27_brain.json", "colin27_scalp.json"}) {
+        const auto f = read_strokes(std::string(VOLPAINT_SOURCE_DIR) + "/scripts/strokes/" + name);
+        EXPECT_GT(f.strokes.size(), 50u) << name;
+        int material = 0;
+        for (const auto& s : f.strokes) material += s.paint == Paint::Material;
+        EXPECT_GT(material, 10) << name;
+        EXPECT_LT(material, static_cast<int>(f.strokes.size())) << name;
+    }
+}
+
 std::string error_of(const std::string& text) {
     const std::string path = scratch_file("bad_strokes.json", text);
     try {
@@ -35,8 +46,12 @@ const std::string kHead = R"({"format": "volpaint-strokes/1", "strokes": [)";
 }  // namespace
 
 TEST(Strokes, ReadsTheBenchFiles) {
-    const auto f =
-        read_strokes(std::string(VOLPAINT_SOURCE_DIR) + "/../shared/bench/brain_K20_seed0.json");
+    // The benchmark strokes live beside the repository (../shared), as on CI; a plain clone
+    // without them skips this check, and the bundled scripts below are read instead.
+    const std::string path =
+        std::string(VOLPAINT_SOURCE_DIR) + "/../shared/bench/brain_K20_seed0.json";
+    if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is not beside this clone";
+    const auto f = read_strokes(path);
     EXPECT_EQ(f.volume, "ch2.nii.gz");
     EXPECT_EQ(f.task, "brain");
     EXPECT_EQ(f.ground_truth, "ch2bet.nii.gz > 0");
