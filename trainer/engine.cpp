@@ -238,4 +238,14 @@ bool Engine::classify_slice(std::size_t material, int axis, std::int64_t index,
     return true;
 }
 
+std::vector<float> Engine::classify_volume(std::size_t material) const {
+    const auto& w = materials_.at(material).weights;
+    if (!w)
+        throw std::logic_error("engine: material '" + materials_.at(material).style.name +
+                               "' has no weights yet");
+    std::vector<float> p(static_cast<std::size_t>(volume_->dims().count()));
+    volpaint::classify_volume(*volume_, spec_, *w, p);
+    return p;
+}
+
 }  // namespace volpaint

@@ -92,6 +92,8 @@ class Engine {
     // or nothing when that material has no weights yet.
     bool classify_slice(std::size_t material, int axis, std::int64_t index,
                         std::span<float> out) const;
+    // Probability of material `index` over the whole volume (it must have weights).
+    std::vector<float> classify_volume(std::size_t material) const;
 
   private:
     void restart_loop(const WeightSet* start_from = nullptr);

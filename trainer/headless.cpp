@@ -13,6 +13,7 @@
 #include "common/volume_io.h"
 #include "common/volume_summary.h"
 #include "trainer/engine.h"
+#include "trainer/exports.h"
 #include "trainer/slice_image.h"
 #include "trainer/stroke_script.h"
 
@@ -29,12 +30,6 @@ struct ErrorRow {
     double loss = 0, sample_error = 0, dice = -1, balanced_error = -1;
 };
 
-std::vector<float> classify_whole(const Engine& engine, std::size_t material) {
-    std::vector<float> p(static_cast<std::size_t>(engine.volume().dims().count()));
-    classify_volume(engine.volume(), engine.spec(), *engine.materials().at(material).weights, p);
-    return p;
-}
-
 ErrorRow evaluate(Engine& engine, const LabelVolume* truth, double seconds) {
     const TrainingStatus status = engine.status();
     ErrorRow row{.material = engine.live().style.name,
@@ -42,7 +37,7 @@ ErrorRow evaluate(Engine& engine, const LabelVolume* truth, double seconds) {
                  .steps = status.steps,
                  .loss = status.batch_loss};
     if (!engine.live().weights) return row;
-    const std::vector<float> p = classify_whole(engine, engine.materials().size() - 1);
+    const std::vector<float> p = engine.classify_volume(engine.materials().size() - 1);
     const auto& paint = engine.live().paint;
     std::int64_t wrong = 0, painted = 0;
     for (const std::int64_t i : paint.painted()) {
@@ -115,77 +110,6 @@ void write_csv(const std::string& path, const std::vector<ErrorRow>& table) {
         out << r.material << ',' << r.seconds << ',' << r.steps << ',' << r.loss << ','
             << r.sample_error << ',' << (r.dice >= 0 ? std::to_string(r.dice) : "") << ','
             << (r.balanced_error >= 0 ? std::to_string(r.balanced_error) : "") << '\n';
-}
-
-std::string with_suffix(const std::string& path, const std::string& suffix) {
-    for (const char* ext : {".nii.gz", ".nii"})
-        if (path.ends_with(ext))
-            return path.substr(0, path.size() - std::strlen(ext)) + suffix + ext;
-    return path + suffix;
-}
-
-Volume probability_volume(const Engine& engine, std::size_t material) {
-    Volume v(engine.volume().dims(), 1, engine.volume().spacing());
-    v.orientation = engine.volume().orientation;
-    v.data() = classify_whole(engine, material);
-    return v;
-}
-
-void export_probabilities(const Engine& engine, const std::string& path) {
-    const auto& ms = engine.materials();
-    for (std::size_t m = 0; m < ms.size(); ++m) {
-        if (!ms[m].weights) continue;
-        const std::string out = m == 0 ? path : with_suffix(path, "-" + ms[m].style.name);
-        write_nifti(out, probability_volume(engine, m));
-        std::printf("wrote %s (probability of %s)\n", out.c_str(), ms[m].style.name.c_str());
-    }
-}
-
-void export_labels(const Engine& engine, const std::string& path) {
-    LabelVolume labels(engine.volume().dims(), engine.volume().spacing());
-    labels.orientation = engine.volume().orientation;
-    std::vector<float> best(labels.data().size(), 0.5f);
-    for (std::size_t m = 0; m < engine.materials().size(); ++m) {
-        if (!engine.materials()[m].weights) continue;
-        const auto p = classify_whole(engine, m);
-        for (std::size_t i = 0; i < p.size(); ++i)
-            if (p[i] >= best[i]) {
-                best[i] = p[i];
-                labels.data()[i] = static_cast<std::uint8_t>(m + 1);
-            }
-    }
-    write_nifti(path, labels);
-    std::printf("wrote %s (labels: 0 none, k = material k)\n", path.c_str());
-}
-
-// The slice each axis was painted on first, or the middle one.
-std::int64_t slice_to_show(const PaintedMaterial& m, const Dims& d, int axis) {
-    for (const Stroke& s : m.strokes)
-        if (s.axis == axis) return s.center[axis];
-    const std::int64_t n[3] = {d.x, d.y, d.z};
-    return n[axis] / 2;
-}
-
-void export_slices(const Engine& engine, const std::string& folder) {
-    std::filesystem::create_directories(folder);
-    const Dims d = engine.volume().dims();
-    for (std::size_t m = 0; m < engine.materials().size(); ++m) {
-        const PaintedMaterial& mat = engine.materials()[m];
-        if (!mat.weights) continue;
-        for (int axis = 0; axis < 3; ++axis) {
-            const std::int64_t index = slice_to_show(mat, d, axis);
-            const auto [w, h] = slice_size(d, axis);
-            std::vector<float> p(static_cast<std::size_t>(w * h));
-            engine.classify_slice(m, axis, index, p);
-            const RgbImage image = side_by_side(
-                {grey_slice(engine.volume(), &mat.paint, axis, index, engine.display_range()),
-                 with_colour_bar(probability_slice(p, d, axis))});
-            const std::string path = folder + "/" + mat.style.name + "_axis" +
-                                     std::to_string(axis) + "_" + std::to_string(index) + ".png";
-            write_png_rgb(path, image.width, image.height, image.rgb);
-            std::printf("wrote %s\n", path.c_str());
-        }
-    }
 }
 
 // Output files may name folders that do not exist yet.

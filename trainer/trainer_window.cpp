@@ -18,6 +18,7 @@
 #include "common/png_writer.h"
 #include "common/session.h"
 #include "trainer/engine.h"
+#include "trainer/exports.h"
 #include "trainer/slicer_view.h"
 
 namespace volpaint {
@@ -321,8 +322,38 @@ void file_panel(std::unique_ptr<Engine>& engine, UiState& ui, const WindowOption
             ui.message = e.what();
         }
     }
+    ImGui::SameLine();
+    if (ImGui::Button("export")) {
+        // Beside the session: probability and labels as NIfTI on the volume's grid, slice PNGs.
+        const std::string stem =
+            std::filesystem::path(options.session_path).replace_extension().string();
+        try {
+            export_probabilities(*engine, stem + "-probability.nii.gz");
+            export_labels(*engine, stem + "-labels.nii.gz");
+            export_slices(*engine, stem + "-slices");
+            ui.message = "exported " + stem + "-probability.nii.gz, -labels.nii.gz, -slices/";
+        } catch (const std::exception& e) {
+            ui.message = e.what();
+        }
+    }
     ImGui::TextWrapped("%s%s", options.session_path.c_str(), ui.unsaved ? " (unsaved)" : "");
     if (!ui.message.empty()) ImGui::TextWrapped("%s", ui.message.c_str());
+}
+
+// A slider per slicer, beside the wheel, for jumping through the volume.
+void slice_sliders(const Engine& engine, UiState& ui) {
+    section("Slices");
+    static constexpr const char* kLabels[] = {"x (sagittal)", "y (coronal)", "z (axial)"};
+    const Dims d = engine.volume().dims();
+    const std::int64_t n[3] = {d.x, d.y, d.z};
+    for (int a = 0; a < 3; ++a) {
+        int index = static_cast<int>(ui.cursor[a]);
+        if (ImGui::SliderInt(kLabels[a], &index, 0, static_cast<int>(n[a] - 1))) {
+            auto c = ui.cursor;
+            c[a] = index;
+            set_cursor(ui, c);
+        }
+    }
 }
 
 // For GUI tests driving the mouse: where each slicer drew its slice, in window pixels.
@@ -392,6 +423,7 @@ void run_trainer_window(std::unique_ptr<Engine>& engine, const WindowOptions& op
         ImGui::Text("volpaint trainer  %.0f fps", ImGui::GetIO().Framerate);
         materials_panel(engine, ui, hooks);
         paint_panel(*engine, ui);
+        slice_sliders(*engine, ui);
         network_panel(*engine, ui);
         training_panel(*engine, hooks, steps_per_second);
         file_panel(engine, ui, options);

@@ -1,0 +1,89 @@
+#include "trainer/exports.h"
+
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+
+#include "common/png_writer.h"
+#include "common/volume_io.h"
+#include "trainer/engine.h"
+#include "trainer/slice_image.h"
+
+namespace volpaint {
+
+namespace {
+
+std::string with_suffix(const std::string& path, const std::string& suffix) {
+    for (const char* ext : {".nii.gz", ".nii"})
+        if (path.ends_with(ext))
+            return path.substr(0, path.size() - std::strlen(ext)) + suffix + ext;
+    return path + suffix;
+}
+
+Volume probability_volume(const Engine& engine, std::size_t material) {
+    Volume v(engine.volume().dims(), 1, engine.volume().spacing());
+    v.orientation = engine.volume().orientation;
+    v.data() = engine.classify_volume(material);
+    return v;
+}
+
+// The slice each axis was painted on first, or the middle one.
+std::int64_t slice_to_show(const PaintedMaterial& m, const Dims& d, int axis) {
+    for (const Stroke& s : m.strokes)
+        if (s.axis == axis) return s.center[axis];
+    const std::int64_t n[3] = {d.x, d.y, d.z};
+    return n[axis] / 2;
+}
+
+}  // namespace
+
+void export_probabilities(const Engine& engine, const std::string& path) {
+    const auto& ms = engine.materials();
+    for (std::size_t m = 0; m < ms.size(); ++m) {
+        if (!ms[m].weights) continue;
+        const std::string out = m == 0 ? path : with_suffix(path, "-" + ms[m].style.name);
+        write_nifti(out, probability_volume(engine, m));
+        std::printf("wrote %s (probability of %s)\n", out.c_str(), ms[m].style.name.c_str());
+    }
+}
+
+void export_labels(const Engine& engine, const std::string& path) {
+    LabelVolume labels(engine.volume().dims(), engine.volume().spacing());
+    labels.orientation = engine.volume().orientation;
+    std::vector<float> best(labels.data().size(), 0.5f);
+    for (std::size_t m = 0; m < engine.materials().size(); ++m) {
+        if (!engine.materials()[m].weights) continue;
+        const auto p = engine.classify_volume(m);
+        for (std::size_t i = 0; i < p.size(); ++i)
+            if (p[i] >= best[i]) {
+                best[i] = p[i];
+                labels.data()[i] = static_cast<std::uint8_t>(m + 1);
+            }
+    }
+    write_nifti(path, labels);
+    std::printf("wrote %s (labels: 0 none, k = material k)\n", path.c_str());
+}
+
+void export_slices(const Engine& engine, const std::string& folder) {
+    std::filesystem::create_directories(folder);
+    const Dims d = engine.volume().dims();
+    for (std::size_t m = 0; m < engine.materials().size(); ++m) {
+        const PaintedMaterial& mat = engine.materials()[m];
+        if (!mat.weights) continue;
+        for (int axis = 0; axis < 3; ++axis) {
+            const std::int64_t index = slice_to_show(mat, d, axis);
+            const auto [w, h] = slice_size(d, axis);
+            std::vector<float> p(static_cast<std::size_t>(w * h));
+            engine.classify_slice(m, axis, index, p);
+            const RgbImage image = side_by_side(
+                {grey_slice(engine.volume(), &mat.paint, axis, index, engine.display_range()),
+                 with_colour_bar(probability_slice(p, d, axis))});
+            const std::string path = folder + "/" + mat.style.name + "_axis" +
+                                     std::to_string(axis) + "_" + std::to_string(index) + ".png";
+            write_png_rgb(path, image.width, image.height, image.rgb);
+            std::printf("wrote %s\n", path.c_str());
+        }
+    }
+}
+
+}  // namespace volpaint

@@ -1,0 +1,18 @@
+#pragma once
+// What a painting session produces, written the same way from the window and from headless runs.
+#include <string>
+
+namespace volpaint {
+
+class Engine;
+
+// Float32 probability NIfTI of every material with weights, on the volume's grid and geometry:
+// the first at `path`, the others at `path` with "-<name>" before the extension.
+void export_probabilities(const Engine& engine, const std::string& path);
+// A uint8 label NIfTI: 0 none, k = material k (the most probable of those at p >= 0.5).
+void export_labels(const Engine& engine, const std::string& path);
+// Each material's x, y, z slices (where it was painted, else the middle) as PNG: the grey slice
+// with paint beside the classified slice and its colour bar.
+void export_slices(const Engine& engine, const std::string& folder);
+
+}  // namespace volpaint
