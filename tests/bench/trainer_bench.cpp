@@ -39,6 +39,15 @@ int main(int argc, char** argv) {
     Engine engine(volume, FeatureSpec::paper_scalar(), TrainingOptions{});
     const StrokeFile strokes = read_strokes(strokes_path);
     for (const Stroke& s : strokes.strokes) engine.paint(s);
+    // The load: about 5 000 samples. Repeat the strokes on neighbouring slices until then.
+    const auto painted = [&engine] {
+        return engine.live().paint.count(Paint::Material) + engine.live().paint.count(Paint::Background);
+    };
+    for (std::int64_t shift = 2; painted() < 5000 && shift < 40; shift += 2)
+        for (Stroke s : strokes.strokes) {
+            s.center[s.axis] += shift;
+            engine.paint(s);
+        }
     protocol::ServerOptions server_options;
     server_options.listen.port = 0;
     server_options.log = [](const std::string&) {};
