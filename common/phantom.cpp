@@ -4,15 +4,15 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/random.h"
+
 namespace volpaint {
 
 namespace {
 
+// One SplitMix64 output for state x: a stateless hash of integer coordinates.
 std::uint64_t splitmix64(std::uint64_t x) {
-    x += 0x9e3779b97f4a7c15ull;
-    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-    x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-    return x ^ (x >> 31);
+    return SplitMix64(x).next();
 }
 
 // Uniform in [0, 1) from integer coordinates: order-free and thread-free, hence reproducible.

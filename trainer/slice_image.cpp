@@ -7,18 +7,6 @@ namespace volpaint {
 
 namespace {
 
-// In-slice coordinates (u, v) to a voxel.
-std::array<std::int64_t, 3> voxel_of(int axis, std::int64_t index, std::int64_t u, std::int64_t v) {
-    switch (axis) {
-        case 0:
-            return {index, u, v};
-        case 1:
-            return {u, index, v};
-        default:
-            return {u, v, index};
-    }
-}
-
 std::uint8_t to_byte(float v) {
     return static_cast<std::uint8_t>(std::clamp(v, 0.0f, 255.0f) + 0.5f);
 }
@@ -49,6 +37,18 @@ void draw_text(RgbImage& img, int x, int y, const std::string& text, int scale) 
 }
 
 }  // namespace
+
+std::array<std::int64_t, 3> slice_voxel(int axis, std::int64_t index, std::int64_t u,
+                                        std::int64_t v) {
+    switch (axis) {
+        case 0:
+            return {index, u, v};
+        case 1:
+            return {u, index, v};
+        default:
+            return {u, v, index};
+    }
+}
 
 std::array<std::int64_t, 2> slice_size(Dims d, int axis) {
     switch (axis) {
@@ -88,7 +88,7 @@ RgbImage grey_slice(const Volume& volume, const PaintLayer* paint, int axis, std
     const float scale = hi > lo ? 255.0f / (hi - lo) : 0.0f;
     for (std::int64_t v = 0; v < h; ++v)
         for (std::int64_t u = 0; u < w; ++u) {
-            const auto [x, y, z] = voxel_of(axis, index, u, v);
+            const auto [x, y, z] = slice_voxel(axis, index, u, v);
             std::uint8_t* px = img.pixel(static_cast<int>(u), static_cast<int>(h - 1 - v));
             for (int c = 0; c < 3; ++c)
                 px[c] = to_byte((volume.at(x, y, z, c % volume.channels()) - lo) * scale);

@@ -24,14 +24,7 @@ ImVec2 SlicerView::plane_at(const Engine& engine, ImVec2 screen) const {
 std::array<std::int64_t, 3> SlicerView::voxel_of(ImVec2 p) const {
     const auto u = static_cast<std::int64_t>(std::floor(p.x));
     const auto v = static_cast<std::int64_t>(std::floor(p.y));
-    switch (axis) {
-        case 0:
-            return {index, u, v};
-        case 1:
-            return {u, index, v};
-        default:
-            return {u, v, index};
-    }
+    return slice_voxel(axis, index, u, v);
 }
 
 std::optional<std::array<std::int64_t, 3>> SlicerView::voxel_at(const Engine& engine,
