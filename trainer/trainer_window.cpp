@@ -397,6 +397,8 @@ void run_trainer_window(std::unique_ptr<Engine>& engine, const WindowOptions& op
 
     std::vector<double> frame_ms;
     const auto start = Clock::now();
+    bool classified_stale = false;
+    auto last_classified = start;
     auto last = start;
     std::int64_t last_steps = 0;
     double steps_per_second = 0;
@@ -404,9 +406,16 @@ void run_trainer_window(std::unique_ptr<Engine>& engine, const WindowOptions& op
     while (!glfwWindowShouldClose(window.handle)) {
         glfwPollEvents();
         if (engine->refresh_weights()) {
-            mark_all(ui, false, true);
-            if (ui.view == ClassifiedView::Overlay) mark_all(ui, true, true);
-            if (hooks.weights_changed) hooks.weights_changed(*engine);
+            classified_stale = true;
+            if (hooks.weights_changed)
+                hooks.weights_changed(*engine);  // renderers get every version
+        }
+        // Redrawing the classified slices ten times a second looks live and leaves the frame
+        // budget to painting; weights arrive up to fifty times a second.
+        if (classified_stale && Clock::now() - last_classified >= std::chrono::milliseconds(100)) {
+            mark_all(ui, ui.view == ClassifiedView::Overlay, true);
+            classified_stale = false;
+            last_classified = Clock::now();
         }
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
