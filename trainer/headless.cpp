@@ -125,11 +125,11 @@ std::unique_ptr<Engine> run_headless(const HeadlessOptions& options,
     for (const std::string* out :
          {&options.error_csv, &options.export_probability, &options.export_labels})
         if (!out->empty()) make_parent_folder(*out);
-    auto volume = std::make_shared<Volume>(load_volume(options.volume));
+    auto volume = std::make_shared<Volume>(load_volume(options.volume, options.load));
     std::printf("%s\n", describe(*volume).c_str());
     std::optional<LabelVolume> truth;
     if (!options.ground_truth.empty()) {
-        truth = load_mask(options.ground_truth);
+        truth = load_mask(options.ground_truth, options.load);
         if (truth->dims() != volume->dims())
             throw std::runtime_error(options.ground_truth +
                                      ": ground truth grid differs from the volume's");

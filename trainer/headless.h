@@ -9,6 +9,7 @@
 
 #include "common/feature_spec.h"
 #include "common/trainer.h"
+#include "common/volume_io.h"
 
 namespace volpaint {
 
@@ -16,6 +17,7 @@ class Engine;
 
 struct HeadlessOptions {
     std::string volume;
+    LoadOptions load;  // memory limit and NaN/Inf policy
     std::vector<std::string> strokes;
     FeatureSpec spec = FeatureSpec::recommended_scalar();
     TrainingOptions training;

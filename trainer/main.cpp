@@ -26,6 +26,10 @@ void declare_flags(volpaint::CommandLine& cli) {
     cli.flag("headless", "no window: apply --strokes files, train, export, optionally serve");
     cli.option("volume", "PATH", "volume (.nii, .nii.gz, .hdr/.img, raw + .json sidecar)",
                "/usr/share/mricron/templates/ch2.nii.gz");
+    cli.option("max-memory-mb", "MB", "refuse volumes larger than this in memory (0: half the RAM)",
+               "0");
+    cli.flag("reject-nonfinite",
+             "refuse volumes with NaN/Inf voxels (default: count, report, read as the minimum)");
     cli.option("strokes", "FILE.json",
                "volpaint-strokes/1 file; files in order, a new material name starts a material",
                std::nullopt, true);
@@ -69,6 +73,8 @@ volpaint::HeadlessOptions headless_options(const volpaint::CommandLine& cli) {
     HeadlessOptions o;
     o.volume = cli.get("volume");
     o.strokes = cli.get_all("strokes");
+    o.load.max_bytes = static_cast<std::uint64_t>(cli.get_double("max-memory-mb") * 1024 * 1024);
+    if (cli.has("reject-nonfinite")) o.load.nonfinite = NonFinitePolicy::Reject;
     o.spec = parse_feature_spec(cli.get("features"));
     o.training.hidden = cli.get_int("hidden");
     o.training.optimiser = optimiser_from_string(cli.get("optimiser"));
@@ -123,7 +129,7 @@ bool display_available() {
 void run_window_mode(const volpaint::CommandLine& cli) {
     using namespace volpaint;
     const HeadlessOptions o = headless_options(cli);
-    auto volume = std::make_shared<const Volume>(load_volume(o.volume));
+    auto volume = std::make_shared<const Volume>(load_volume(o.volume, o.load));
     std::printf("%s\n", describe(*volume).c_str());
     WindowOptions w;
     w.session_path = cli.get("session");
