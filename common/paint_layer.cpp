@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 #include "common/features.h"
@@ -54,8 +55,18 @@ std::int64_t PaintLayer::count(Paint paint) const {
 }
 
 std::vector<std::int64_t> PaintLayer::painted() const {
+    // Paint is sparse: skip unpainted runs eight voxels at a time (this scan runs on every stroke).
     std::vector<std::int64_t> out;
-    for (std::size_t i = 0; i < paint_.size(); ++i)
+    const std::size_t n = paint_.size();
+    std::size_t i = 0;
+    for (; i + 8 <= n; i += 8) {
+        std::uint64_t word;
+        std::memcpy(&word, paint_.data() + i, 8);
+        if (word == 0) continue;
+        for (std::size_t k = i; k < i + 8; ++k)
+            if (paint_[k] != 0) out.push_back(static_cast<std::int64_t>(k));
+    }
+    for (; i < n; ++i)
         if (paint_[i] != 0) out.push_back(static_cast<std::int64_t>(i));
     return out;
 }
