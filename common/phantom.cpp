@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <tuple>
 
 #include "common/random.h"
 
@@ -63,6 +64,13 @@ void check_size(int size) {
     if (size < 8 || size > 256) throw std::invalid_argument("phantom size must be 8..256");
 }
 
+// What a loader would have recorded, so phantoms print and travel like loaded volumes.
+void describe_source(Volume& v, const char* name, DataType type) {
+    v.source.path = name;
+    v.source.datatype = type;
+    std::tie(v.source.original_min, v.source.original_max) = v.value_range();
+}
+
 enum class HeadTissue { Background, Scalp, Skull, Shell, Brain };
 
 HeadTissue head_tissue(float x, float y, float z) {
@@ -108,11 +116,7 @@ Phantom make_head_phantom(int size, std::uint64_t seed) {
                 p.volume.at(x, y, z) = std::round(clamp_byte(head_value(t, seed, x, y, z, size)));
                 p.truth.at(x, y, z) = t == HeadTissue::Brain;
             }
-    p.volume.source.path = "phantom:head";
-    p.volume.source.datatype = DataType::UInt8;
-    const auto [lo, hi] = p.volume.value_range();
-    p.volume.source.original_min = lo;
-    p.volume.source.original_max = hi;
+    describe_source(p.volume, "phantom:head", DataType::UInt8);
     return p;
 }
 
@@ -139,11 +143,7 @@ Phantom make_rgb_phantom(int size, std::uint64_t seed) {
                 }
                 p.truth.at(x, y, z) = target;
             }
-    p.volume.source.path = "phantom:rgb";
-    p.volume.source.datatype = DataType::RGB24;
-    const auto [lo, hi] = p.volume.value_range();
-    p.volume.source.original_min = lo;
-    p.volume.source.original_max = hi;
+    describe_source(p.volume, "phantom:rgb", DataType::RGB24);
     return p;
 }
 
