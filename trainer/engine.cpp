@@ -17,15 +17,19 @@ PaintedMaterial untrained_material(std::uint32_t id, MaterialStyle style, Dims d
 }
 }  // namespace
 
+void Engine::check_fits_volume(const FeatureSpec& spec) const {
+    spec.validate();
+    if (spec.channels != volume_->channels())
+        throw std::invalid_argument("engine: feature spec has " + std::to_string(spec.channels) +
+                                    " channel(s), the volume " +
+                                    std::to_string(volume_->channels()));
+}
+
 Engine::Engine(std::shared_ptr<const Volume> volume, FeatureSpec spec, TrainingOptions options)
     : volume_(std::move(volume)), spec_(spec), options_(options) {
     if (!volume_) throw std::invalid_argument("engine: no volume");
     display_range_ = volume_->value_range();
-    spec_.validate();
-    if (spec_.channels != volume_->channels())
-        throw std::invalid_argument("engine: feature spec has " + std::to_string(spec_.channels) +
-                                    " channel(s), the volume " +
-                                    std::to_string(volume_->channels()));
+    check_fits_volume(spec_);
     normalisation_ = normalisation_from_volume(*volume_, spec_);
     materials_.push_back(untrained_material(0, MaterialStyle{}, volume_->dims()));
     restart_loop();
@@ -114,9 +118,7 @@ bool Engine::redo() {
 }
 
 void Engine::set_spec(FeatureSpec spec) {
-    spec.validate();
-    if (spec.channels != volume_->channels())
-        throw std::invalid_argument("engine: feature spec channels differ from the volume's");
+    check_fits_volume(spec);
     if (spec == spec_) return;
     if (materials_.size() > 1)
         throw std::invalid_argument(

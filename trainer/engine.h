@@ -96,6 +96,7 @@ class Engine {
     std::vector<float> classify_volume(std::size_t material) const;
 
   private:
+    void check_fits_volume(const FeatureSpec& spec) const;  // throws naming the mismatch
     void restart_loop(const WeightSet* start_from = nullptr);
     void update_samples();
 

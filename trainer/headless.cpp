@@ -137,33 +137,28 @@ std::unique_ptr<Engine> run_headless(const HeadlessOptions& options,
     if (options.strokes.empty())
         throw std::runtime_error("headless mode needs at least one --strokes file");
     std::vector<StrokeScript> scripts;
-    for (const auto& path : options.strokes) scripts.push_back(read_stroke_script(path, 0));
+    for (const auto& path : options.strokes) scripts.push_back(read_stroke_script(path));
 
     auto engine = std::make_unique<Engine>(volume, options.spec, options.training);
+    // The ground truth belongs to the first material; later ones train without a score.
+    const auto truth_of_live = [&]() -> const LabelVolume* {
+        return engine->materials().size() == 1 && truth ? &*truth : nullptr;
+    };
     std::vector<ErrorRow> table;
-    for (std::size_t i = 0; i < scripts.size(); ++i) {
-        StrokeScript& script = scripts[i];
-        const bool first = i == 0;
-        if (!first && script.style.name != engine->live().style.name) {
-            train_live(*engine, options,
-                       engine->materials().size() == 1 && truth ? &*truth : nullptr, table,
-                       listener);
-            if (!script.style_given)
-                script.style = default_style(engine->materials().size(), script.style.name);
-            engine->add_material(script.style);
+    engine->set_style(0, scripts.front().style_for(0));
+    for (const StrokeScript& script : scripts) {
+        if (script.material != engine->live().style.name) {
+            train_live(*engine, options, truth_of_live(), table, listener);
+            engine->add_material(script.style_for(engine->materials().size()));
             if (listener) listener(*engine);
-        } else if (first) {
-            if (!script.style_given) script.style = default_style(0, script.style.name);
-            engine->set_style(0, script.style);
         }
         for (const Stroke& s : script.file.strokes) engine->paint(s);
         std::printf("%s: %zu strokes for material '%s'\n", script.path.c_str(),
-                    script.file.strokes.size(), script.style.name.c_str());
+                    script.file.strokes.size(), script.material.c_str());
     }
     std::printf("training: %d inputs, %d hidden, %.1f s per material\n",
                 engine->spec().input_count(), options.training.hidden, options.train_seconds);
-    train_live(*engine, options, engine->materials().size() == 1 && truth ? &*truth : nullptr,
-               table, listener);
+    train_live(*engine, options, truth_of_live(), table, listener);
 
     if (!options.error_csv.empty()) {
         write_csv(options.error_csv, table);

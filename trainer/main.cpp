@@ -149,7 +149,7 @@ void run_window_mode(const volpaint::CommandLine& cli) {
         engine = std::make_unique<Engine>(volume, o.spec, o.training);
     }
     for (const auto& path : o.strokes)
-        for (const Stroke& s : read_stroke_script(path, 0).file.strokes) engine->paint(s);
+        for (const Stroke& s : read_stroke_script(path).file.strokes) engine->paint(s);
     std::unique_ptr<WeightServer> server;
     if (cli.has("serve")) server = start_server(cli, *engine);
     WindowHooks hooks;

@@ -4,8 +4,9 @@
 // (ignored by other readers of the format); without it the material is named by the file's "task".
 // Files are applied in order: a file naming the live material adds to it, a file naming another
 // material freezes the live one and starts that material.
+#include <array>
+#include <optional>
 #include <string>
-#include <vector>
 
 #include "common/material.h"
 #include "common/strokes.h"
@@ -14,13 +15,17 @@ namespace volpaint {
 
 struct StrokeScript {
     std::string path;
-    MaterialStyle style;
-    bool style_given = false;  // colour/opacity came from the file rather than defaults
+    std::string material;                        // the material's name
+    std::optional<std::array<float, 3>> colour;  // as the file gives them, if it does
+    std::optional<float> opacity;
     StrokeFile file;
+
+    // The look of this script's material when it is the n-th: the file's choices over the defaults.
+    MaterialStyle style_for(std::size_t material_index) const;
 };
 
 // Throws StrokeError naming the file for unreadable or malformed files.
-StrokeScript read_stroke_script(const std::string& path, std::size_t material_index);
+StrokeScript read_stroke_script(const std::string& path);
 
 // Default look of the n-th material: the first opaque pink, later ones faint context colours.
 MaterialStyle default_style(std::size_t material_index, const std::string& name);
