@@ -43,7 +43,7 @@ struct ClientOptions {
     std::chrono::milliseconds stale_after{3000};  // the server speaks at least every keepalive
     std::chrono::milliseconds dead_after{10000};  // then drop the connection and reconnect
     std::chrono::milliseconds backoff_initial{100};
-    std::chrono::milliseconds backoff_max{5000};
+    std::chrono::milliseconds backoff_max{2000};
     std::chrono::microseconds poll_budget{2000};  // most time one poll() spends on handlers
 };
 

@@ -1,6 +1,7 @@
 // volpaint-renderer: ray casts a volume with the newest classification network in the fragment
 // shader, in a window (GLFW) or off-screen (OSMesa).
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
@@ -129,6 +130,8 @@ int run(const CliOptions& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    // Scripts read stdout and stderr from one file: line buffering keeps them in order.
+    std::setvbuf(stdout, nullptr, _IOLBF, 0);
     try {
         const CliOptions o = parse_cli(std::vector<std::string>(argv + 1, argv + argc));
         if (o.help) {

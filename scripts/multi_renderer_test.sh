@@ -9,30 +9,44 @@ volume=/usr/share/mricron/templates/ch2.nii.gz
 [ -f "$volume" ] || { echo "SKIP $name: $volume missing (scripts/setup.sh installs mricron-data)"; exit 0; }
 out=${VOLPAINT_MULTI_OUT:-build/multi-renderer}
 rm -rf "$out"; mkdir -p "$out"
-port=$((41000 + RANDOM % 4000))
 pids=()
 cleanup() { for p in "${pids[@]}"; do kill "$p" 2>/dev/null; done; wait 2>/dev/null; }
 trap cleanup EXIT
 fail() { echo "FAIL $name: $*"; exit 1; }
+# A log's last lines, its error lines first: what a failure report needs.
+excerpt() { { grep -E "volpaint-[a-z]+:|error|cannot" "$1"; tail -3 "$1"; } | head -8; }
 TIMEFORMAT=%U+%S
 
+# Port 0: the kernel picks a free one and the trainer logs it, so no test collides with a port
+# another process already holds.
 run_trainer() {  # $1: log; prints "user+sys" CPU seconds of the trainer into $1.cpu
   { time build/bin/volpaint-trainer --headless --volume "$volume" --train-seconds 3 \
       --strokes scripts/strokes/colin27_brain.json --strokes scripts/strokes/colin27_scalp.json \
-      --serve --listen "127.0.0.1:$port" --serve-seconds 4 >"$1" 2>&1; } 2>"$1.cpu"
+      --serve --listen 127.0.0.1:0 --serve-seconds 4 >"$1" 2>&1; } 2>"$1.cpu"
 }
 
-run_trainer "$out/alone.log" || fail "trainer failed alone: $(tail -2 "$out/alone.log")"
-port=$((port + 1))
+bound_port() {  # $1: log of a running trainer; waits for its "listening on HOST:PORT" line
+  for _ in $(seq 300); do
+    port=$(grep -oE "listening on 127\.0\.0\.1:[0-9]+" "$1" | grep -oE "[0-9]+$")
+    [ -n "$port" ] && { echo "$port"; return 0; }
+    kill -0 "$2" 2>/dev/null || return 1
+    sleep 0.1
+  done
+  return 1
+}
+
+run_trainer "$out/alone.log" || fail "trainer failed alone: $(excerpt "$out/alone.log")"
 run_trainer "$out/trainer.log" &
 trainer=$!; pids+=($trainer)
+port=$(bound_port "$out/trainer.log" "$trainer") ||
+  fail "the trainer never listened: $(excerpt "$out/trainer.log")"
 for i in $(seq 8); do
   build/bin/volpaint-renderer --offscreen --connect "127.0.0.1:$port" --wait 30 --width 64 --height 64 \
     --frames 24 --frame-interval 400 >"$out/renderer$i.log" 2>&1 &
   pids+=($!)
 done
-for p in "${pids[@]:1}"; do wait "$p" || fail "a renderer failed: $(tail -2 "$out"/renderer*.log | head -4)"; done
-wait "$trainer" || fail "trainer failed: $(tail -2 "$out/trainer.log")"
+for p in "${pids[@]:1}"; do wait "$p" || fail "a renderer failed: $(for l in "$out"/renderer*.log; do excerpt "$l"; done | head -8)"; done
+wait "$trainer" || fail "trainer failed: $(excerpt "$out/trainer.log")"
 pids=()
 final=$(grep -oE "serving the final weights \(version [0-9]+\)" "$out/trainer.log" | grep -oE "[0-9]+")
 [ -n "$final" ] || fail "the trainer never served final weights"

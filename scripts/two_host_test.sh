@@ -77,16 +77,23 @@ fi
 grep -qi "token" "$out/no_token.log" || fail "the refusal does not name the token: $(tail -2 "$out/no_token.log")"
 
 # 4. Kill the trainer mid-run and restart it: the renderer keeps going and takes the new weights.
-render --frames 40 --out "$out/restart" >"$out/restart.log" 2>&1 &
+# The renderer runs until it shows them (or 60 s pass), however long the restart takes here.
+render --frames 100000 --out "$out/restart" >"$out/restart.log" 2>&1 &
 renderer=$!; pids+=($renderer)
 sleep 4
 kill "$trainer"; wait "$trainer" 2>/dev/null
 sleep 3
 start_trainer "$out/trainer2.log" 4 2
-wait "$renderer" || fail "the renderer died when the trainer went away: $(tail -3 "$out/restart.log")"
+last_before="" last_after=""
+for _ in $(seq 600); do
+  kill -0 "$renderer" 2>/dev/null || fail "the renderer died when the trainer went away: $(tail -3 "$out/restart.log")"
+  last_before=$(grep -m1 -iE "reconnecting" "$out/restart.log" | grep -oE "weights v[0-9]+" | head -1)
+  last_after=$(grep -E "connected" "$out/restart.log" | tail -1 | grep -oE "weights v[0-9]+")
+  [ -n "$last_before" ] && [ -n "$last_after" ] && [ "$last_after" != "$last_before" ] && break
+  sleep 0.1
+done
+kill "$renderer"; wait "$renderer" 2>/dev/null
 grep -qiE "reconnecting|stale|connecting" "$out/restart.log" || fail "the renderer never reported the lost trainer"
-last_before=$(grep -m1 -iE "reconnecting" "$out/restart.log" | grep -oE "weights v[0-9]+" | head -1)
-last_after=$(grep -E "connected" "$out/restart.log" | tail -1 | grep -oE "weights v[0-9]+")
 [ -n "$last_after" ] && [ "$last_after" != "$last_before" ] ||
-  fail "no new weights after the restart (before: $last_before, after: $last_after)"
-echo "PASS $name (images in $out; weights ${last_before:-?} before the restart, $last_after after)"
+  fail "no new weights within 60 s of the restart (before: $last_before, after: $last_after)"
+echo "PASS $name (images in $out; ${last_before:-?} before the restart, $last_after after)"

@@ -140,6 +140,8 @@ std::unique_ptr<Engine> run_headless(const HeadlessOptions& options,
     for (const auto& path : options.strokes) scripts.push_back(read_stroke_script(path));
 
     auto engine = std::make_unique<Engine>(volume, options.spec, options.training);
+    // Tell the listener at once, so a server it starts listens (or fails to) before training.
+    if (listener) listener(*engine);
     // The ground truth belongs to the first material; later ones train without a score.
     const auto truth_of_live = [&]() -> const LabelVolume* {
         return engine->materials().size() == 1 && truth ? &*truth : nullptr;

@@ -168,6 +168,8 @@ int main(int argc, char** argv) {
     CommandLine cli("volpaint-trainer",
                     "Paint material / not material on slices; a network trains and is served.");
     declare_flags(cli);
+    // Scripts read stdout and stderr from one file: line buffering keeps them in order.
+    std::setvbuf(stdout, nullptr, _IOLBF, 0);
     try {
         if (!cli.parse(argc, argv)) return 0;
         if (!cli.has("headless") && display_available()) {
