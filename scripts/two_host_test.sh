@@ -78,7 +78,10 @@ grep -qi "token" "$out/no_token.log" || fail "the refusal does not name the toke
 
 # 4. Kill the trainer mid-run and restart it: the renderer keeps going and takes the new weights.
 # The renderer runs until it shows them (or 60 s pass), however long the restart takes here.
-render --frames 100000 --out "$out/restart" >"$out/restart.log" 2>&1 &
+# Started directly, not through render(): a backgrounded function is a subshell, and killing it
+# would leave the renderer running. ip netns exec replaces itself with the program.
+ip netns exec "$ns_r" build/bin/volpaint-renderer --offscreen --connect "$listen" --token "$token" \
+  --wait 60 --width 256 --height 256 --frames 600 --out "$out/restart" >"$out/restart.log" 2>&1 &
 renderer=$!; pids+=($renderer)
 sleep 4
 kill "$trainer"; wait "$trainer" 2>/dev/null
