@@ -22,12 +22,14 @@ constexpr int kPad = 2;  // x neighbours reach two voxels either side
 struct Source {
     enum Kind { Shifted, Gradient, PositionX, PositionX2 } kind;
     int channel = 0, dx = 0, dy = 0, dz = 0;  // Shifted: value at (x + dx, y + dy, z + dz)
+    int row = 0;                              // Shifted: the Plan::rows slot of (dy, dz)
 };
 
 // Everything about a (spec, weights, volume) triple that does not change from row to row.
 struct Plan {
     std::vector<Source> sources;
     std::vector<std::pair<int, int>> rows;  // distinct (dy, dz) the sources read
+    int reach_y = 0, reach_z = 0;           // the largest |dy| and |dz| among them
     bool gradient = false;
     int hidden_padded = 0;
     std::vector<float> w1t, b1, w2, w_pos_y, w_pos_z;
@@ -85,11 +87,15 @@ Plan make_plan(const Volume& volume, const FeatureSpec& spec, const WeightSet& w
     }
     for (int k = 0; k < spec.neighbours; ++k) {
         const Offset o = neighbour_offset(k);
-        row_slot(p, o.dy, o.dz);
+        const int slot = row_slot(p, o.dy, o.dz);
         for (int c = 0; c < channels; ++c, ++input) {
-            p.sources.push_back({Source::Shifted, c, o.dx, o.dy, o.dz});
+            p.sources.push_back({Source::Shifted, c, o.dx, o.dy, o.dz, slot});
             varying.push_back(input);
         }
+    }
+    for (const auto& [dy, dz] : p.rows) {
+        p.reach_y = std::max(p.reach_y, std::abs(dy));
+        p.reach_z = std::max(p.reach_z, std::abs(dz));
     }
     int pos = -1;
     if (spec.position) {
@@ -149,14 +155,12 @@ float position(std::int64_t i, std::int64_t n) {
 // Per-thread buffers: planar, x-padded copies of the rows a segment reads.
 class RowWorkspace {
   public:
-    // With plane_cache, colour planes are de-interleaved once each into a ring of 5 (the z reach
-    // of 12 neighbours), for callers that walk z in order; otherwise rows are de-interleaved as
-    // they are read.
+    // With plane_cache, the colour rows of one block of y (set_block) are de-interleaved once per
+    // plane into a ring of 5 planes (the z reach of 12 neighbours), for callers that walk z in
+    // order within a block; otherwise rows are de-interleaved as they are read.
     RowWorkspace(const Plan& plan, const Volume& volume, bool plane_cache)
         : plan_(plan), volume_(volume), channels_(volume.channels()) {
-        if (plane_cache && channels_ > 1)
-            planes_.assign(kRing, std::vector<float>(static_cast<std::size_t>(
-                                      volume.dims().x * volume.dims().y * channels_)));
+        if (plane_cache && channels_ > 1) planes_.resize(kRing);
         const std::size_t width = volume.dims().x + 2 * kPad;
         rows_.assign(plan.rows.size() * channels_, std::vector<float>(width));
         views_.resize(rows_.size());
@@ -165,10 +169,20 @@ class RowWorkspace {
         b1_.resize(plan.hidden_padded);
     }
 
+    // The rows [y0, y1) the next classify calls read, widened by the plan's y reach.
+    void set_block(std::int64_t y0, std::int64_t y1) {
+        block_y0_ = y0;
+        block_rows_ = y1 - y0;
+        block_lo_ = std::max<std::int64_t>(y0 - plan_.reach_y, 0);
+        block_hi_ = std::min<std::int64_t>(y1 + plan_.reach_y, volume_.dims().y);
+        std::fill(std::begin(held_), std::end(held_), -1);
+    }
+
     // Classifies voxels [x0, x1) of row (y, z) into out.
     void classify(std::int64_t y, std::int64_t z, std::int64_t x0, std::int64_t x1, float* out,
                   Kernel kernel) {
         const Dims& d = volume_.dims();
+        if (!planes_.empty()) prefetch_next_plane(y, z);
         for (std::size_t r = 0; r < plan_.rows.size(); ++r)
             load_row(r, std::clamp<std::int64_t>(y + plan_.rows[r].first, 0, d.y - 1),
                      std::clamp<std::int64_t>(z + plan_.rows[r].second, 0, d.z - 1), x0, x1);
@@ -210,7 +224,7 @@ class RowWorkspace {
             return;
         }
         for (int c = 0; c < channels_; ++c) {
-            const float* planar = channels_ == 1 ? src : plane(z, c) + y * nx;
+            const float* planar = channels_ == 1 ? src : planar_row(y, z, c);
             if (slot != 0) {  // only the centre row is read shifted along x
                 views_[slot * channels_ + c] = planar + x0;
                 continue;
@@ -225,13 +239,29 @@ class RowWorkspace {
         }
     }
 
-    // Plane z, channel c, de-interleaved: from the ring, filling its slot on first use.
-    const float* plane(std::int64_t z, int c) {
+    // The plane the ring takes in after this one is read from memory while the rows of this one
+    // keep the FMA units busy: each row of the block prefetches its share of that plane's block.
+    void prefetch_next_plane(std::int64_t y, std::int64_t z) const {
+        const std::int64_t next = z + plan_.reach_z + 1;
+        if (next >= volume_.dims().z) return;
+        const auto* begin =
+            reinterpret_cast<const char*>(volume_.data().data() + volume_.index(0, block_lo_, next));
+        const std::int64_t bytes = (block_hi_ - block_lo_) * volume_.dims().x * channels_ * 4;
+        const std::int64_t share = (bytes + block_rows_ - 1) / block_rows_;
+        const std::int64_t from = (y - block_y0_) * share, to = std::min(bytes, from + share);
+        for (std::int64_t at = from; at < to; at += 64) __builtin_prefetch(begin + at, 0, 2);
+    }
+
+    // Row y of plane z, channel c, de-interleaved: from the ring, whose slot for z holds the
+    // block's rows, filled on first use.
+    const float* planar_row(std::int64_t y, std::int64_t z, int c) {
         const std::size_t slot = static_cast<std::size_t>(z % kRing);
-        const std::size_t area = static_cast<std::size_t>(volume_.dims().x * volume_.dims().y);
+        const auto nx = static_cast<std::size_t>(volume_.dims().x);
+        const std::size_t area = nx * static_cast<std::size_t>(block_hi_ - block_lo_);
         std::vector<float>& p = planes_[slot];
         if (held_[slot] != z) {
-            const float* src = volume_.data().data() + volume_.index(0, 0, z);
+            p.resize(3 * area);
+            const float* src = volume_.data().data() + volume_.index(0, block_lo_, z);
             float* __restrict r = p.data();
             float* __restrict g = r + area;
             float* __restrict b = g + area;
@@ -242,7 +272,7 @@ class RowWorkspace {
             }
             held_[slot] = z;
         }
-        return p.data() + c * area;
+        return p.data() + c * area + static_cast<std::size_t>(y - block_lo_) * nx;
     }
 
     // One loop over all three channels with a constant stride, which the compiler turns into
@@ -295,9 +325,7 @@ class RowWorkspace {
             default:
                 break;
         }
-        for (std::size_t r = 0; r < plan_.rows.size(); ++r)
-            if (plan_.rows[r] == std::pair{src.dy, src.dz}) return view(r, src.channel) + src.dx;
-        return nullptr;  // unreachable: make_plan registered every row
+        return view(static_cast<std::size_t>(src.row), src.channel) + src.dx;
     }
 
     const Plan& plan_;
@@ -308,6 +336,7 @@ class RowWorkspace {
     static constexpr std::size_t kRing = 5;
     std::vector<std::vector<float>> planes_;
     std::int64_t held_[kRing] = {-1, -1, -1, -1, -1};
+    std::int64_t block_y0_ = 0, block_rows_ = 1, block_lo_ = 0, block_hi_ = 0;
     std::vector<float> gradient_;
     std::vector<const float*> inputs_;
     std::vector<float> b1_;
@@ -329,7 +358,20 @@ int thread_count(const ClassifyOptions& o, std::int64_t work) {
     return static_cast<int>(std::clamp<std::int64_t>(work, 1, n));
 }
 
-// Classifies every row of the volume into the sink, one contiguous z slab per thread.
+// Rows of y per block, so that the rows one block reads from the 2 * reach_z + 1 planes around z
+// (widened by the y reach) stay in a core's L2 cache while the block walks z. 384 KiB measured
+// best among 192 KiB..1.5 MiB on 42-8-1 (Zen 5, 1 MiB L2).
+std::int64_t rows_per_block(const Volume& volume, const Plan& plan) {
+    constexpr std::int64_t kBudgetBytes = 384 * 1024;
+    const std::int64_t row_bytes = volume.dims().x * volume.channels() * 4;
+    const std::int64_t planes = 2 * plan.reach_z + 1;
+    const std::int64_t rows = kBudgetBytes / (planes * row_bytes) - 2 * plan.reach_y;
+    return std::clamp<std::int64_t>(rows, 8, std::max<std::int64_t>(volume.dims().y, 8));
+}
+
+// Classifies every row of the volume into the sink. Each thread takes a contiguous z slab and
+// walks it block of y by block, z in order within a block: every row the neighbours read is then
+// loaded from memory about once per block instead of once per plane it serves.
 template <class Sink>
 void for_each_row_parallel(const Volume& volume, const Plan& plan, const ClassifyOptions& o,
                            const Sink& emit) {
@@ -337,16 +379,20 @@ void for_each_row_parallel(const Volume& volume, const Plan& plan, const Classif
     const Kernel kernel = resolve(o.kernel);
     const int threads = thread_count(o, d.z);
     const std::int64_t slab = (d.z + threads - 1) / threads;
-    // Contiguous z slabs, walked in order, so each thread's plane ring fills each plane once.
+    const std::int64_t block = rows_per_block(volume, plan);
     auto worker = [&](int t) {
         RowWorkspace ws(plan, volume, true);
         std::vector<float> probabilities(d.x);
-        for (std::int64_t z = t * slab; z < std::min(d.z, (t + 1) * slab); ++z)
-            for (std::int64_t y = 0; y < d.y; ++y) {
-                const auto at = static_cast<std::size_t>((z * d.y + y) * d.x);
-                ws.classify(y, z, 0, d.x, emit.row_buffer(at, probabilities), kernel);
-                emit.finish(at, probabilities);
-            }
+        for (std::int64_t y0 = 0; y0 < d.y; y0 += block) {
+            const std::int64_t y1 = std::min(d.y, y0 + block);
+            ws.set_block(y0, y1);
+            for (std::int64_t z = t * slab; z < std::min(d.z, (t + 1) * slab); ++z)
+                for (std::int64_t y = y0; y < y1; ++y) {
+                    const auto at = static_cast<std::size_t>((z * d.y + y) * d.x);
+                    ws.classify(y, z, 0, d.x, emit.row_buffer(at, probabilities), kernel);
+                    emit.finish(at, probabilities);
+                }
+        }
     };
     std::vector<std::jthread> pool;
     for (int t = 1; t < threads; ++t) pool.emplace_back(worker, t);

@@ -108,6 +108,25 @@ TEST(Classify, VolumeMatchesTheScalarReferenceWithin1Over255) {
     }
 }
 
+// Wide rows make the whole-volume walk split y into several blocks (the last one short), and
+// colour planes enter the ring block by block: both must still match the reference.
+TEST(Classify, BlocksOfRowsMatchTheReference) {
+    const Dims dims{1500, 29, 6};
+    for (const Case& c : {kCases[0], kCases[8]}) {
+        const Volume v = random_volume(dims, c.spec.channels, 5);
+        const WeightSet w = random_weights(v, c.spec, c.hidden, 11);
+        std::vector<float> ref(dims.count()), fast(dims.count());
+        classify_volume_reference(v, c.spec, w, ref);
+        for (int threads : {1, 2}) {
+            classify_volume(v, c.spec, w, fast, {threads});
+            float worst = 0;
+            for (std::size_t i = 0; i < ref.size(); ++i)
+                worst = std::max(worst, std::abs(fast[i] - ref[i]));
+            EXPECT_LE(worst, 1e-4f) << c.name << " with " << threads << " thread(s)";
+        }
+    }
+}
+
 TEST(Classify, SlicesOnEveryAxisMatchTheVolume) {
     const Dims dims{11, 9, 6};
     for (const Case& c : {kCases[0], kCases[6]}) {
