@@ -360,11 +360,13 @@ int thread_count(const ClassifyOptions& o, std::int64_t work) {
 
 // Rows of y per block, so that the rows one block reads from the 2 * reach_z + 1 planes around z
 // (widened by the y reach) stay in a core's L2 cache while the block walks z. 384 KiB measured
-// best among 192 KiB..1.5 MiB on 42-8-1 (Zen 5, 1 MiB L2).
+// best among 192 KiB..1.5 MiB on 42-8-1 (Zen 5, 1 MiB L2). Where the whole planes fit in
+// 768 KiB (scalar 256^2 with 6 neighbours) one block is faster: 24-26 ms against 27-35 ms.
 std::int64_t rows_per_block(const Volume& volume, const Plan& plan) {
-    constexpr std::int64_t kBudgetBytes = 384 * 1024;
+    constexpr std::int64_t kBudgetBytes = 384 * 1024, kWholePlanesBytes = 768 * 1024;
     const std::int64_t row_bytes = volume.dims().x * volume.channels() * 4;
     const std::int64_t planes = 2 * plan.reach_z + 1;
+    if (planes * row_bytes * volume.dims().y <= kWholePlanesBytes) return volume.dims().y;
     const std::int64_t rows = kBudgetBytes / (planes * row_bytes) - 2 * plan.reach_y;
     return std::clamp<std::int64_t>(rows, 8, std::max<std::int64_t>(volume.dims().y, 8));
 }
