@@ -244,8 +244,8 @@ class RowWorkspace {
     void prefetch_next_plane(std::int64_t y, std::int64_t z) const {
         const std::int64_t next = z + plan_.reach_z + 1;
         if (next >= volume_.dims().z) return;
-        const auto* begin =
-            reinterpret_cast<const char*>(volume_.data().data() + volume_.index(0, block_lo_, next));
+        const auto* begin = reinterpret_cast<const char*>(volume_.data().data() +
+                                                          volume_.index(0, block_lo_, next));
         const std::int64_t bytes = (block_hi_ - block_lo_) * volume_.dims().x * channels_ * 4;
         const std::int64_t share = (bytes + block_rows_ - 1) / block_rows_;
         const std::int64_t from = (y - block_y0_) * share, to = std::min(bytes, from + share);

@@ -1,7 +1,10 @@
 #include "common/volume_hash.h"
 
+#include <xxhash.h>
+
 #include <bit>
 #include <cstring>
+#include <new>
 #include <stdexcept>
 
 namespace volpaint {
@@ -10,38 +13,6 @@ static_assert(std::endian::native == std::endian::little,
               "the volume hash reads floats as little-endian bytes");
 
 namespace {
-
-constexpr std::uint64_t kPrime1 = 0x9E3779B185EBCA87ULL;
-constexpr std::uint64_t kPrime2 = 0xC2B2AE3D27D4EB4FULL;
-constexpr std::uint64_t kPrime3 = 0x165667B19E3779F9ULL;
-constexpr std::uint64_t kPrime4 = 0x85EBCA77C2B2AE63ULL;
-constexpr std::uint64_t kPrime5 = 0x27D4EB2F165667C5ULL;
-
-std::uint64_t read64(const std::uint8_t* p) {
-    std::uint64_t v;
-    std::memcpy(&v, p, 8);
-    return v;
-}
-std::uint32_t read32(const std::uint8_t* p) {
-    std::uint32_t v;
-    std::memcpy(&v, p, 4);
-    return v;
-}
-std::uint64_t round_step(std::uint64_t acc, std::uint64_t input) {
-    acc += input * kPrime2;
-    acc = std::rotl(acc, 31);
-    return acc * kPrime1;
-}
-std::uint64_t merge_round(std::uint64_t h, std::uint64_t acc) {
-    h ^= round_step(0, acc);
-    return h * kPrime1 + kPrime4;
-}
-void consume_stripe(std::uint64_t (&acc)[4], const std::uint8_t* p) {
-    acc[0] = round_step(acc[0], read64(p));
-    acc[1] = round_step(acc[1], read64(p + 8));
-    acc[2] = round_step(acc[2], read64(p + 16));
-    acc[3] = round_step(acc[3], read64(p + 24));
-}
 
 template <typename T>
 void append_le(Xxh64& h, T value) {
@@ -52,66 +23,32 @@ void append_le(Xxh64& h, T value) {
 
 }  // namespace
 
-Xxh64::Xxh64(std::uint64_t seed)
-    : acc_{seed + kPrime1 + kPrime2, seed + kPrime2, seed, seed - kPrime1}, seed_(seed) {}
+// The library's state lives in the library's allocation; this owns it.
+struct Xxh64::State {
+    XXH64_state_t* xxh = XXH64_createState();
+    State() = default;
+    State(const State&) = delete;
+    State& operator=(const State&) = delete;
+    ~State() { XXH64_freeState(xxh); }
+};
+
+Xxh64::Xxh64(std::uint64_t seed) : state_(std::make_unique<State>()) {
+    if (!state_->xxh) throw std::bad_alloc();
+    XXH64_reset(state_->xxh, seed);
+}
+
+Xxh64::~Xxh64() = default;
 
 void Xxh64::update(std::span<const std::uint8_t> bytes) {
-    const std::uint8_t* p = bytes.data();
-    std::size_t n = bytes.size();
-    total_ += n;
-    if (buffered_ > 0) {
-        const std::size_t take = std::min(n, sizeof(buffer_) - buffered_);
-        std::memcpy(buffer_ + buffered_, p, take);
-        buffered_ += take;
-        p += take;
-        n -= take;
-        if (buffered_ < sizeof(buffer_)) return;
-        consume_stripe(acc_, buffer_);
-        buffered_ = 0;
-    }
-    for (; n >= 32; p += 32, n -= 32) consume_stripe(acc_, p);
-    std::memcpy(buffer_, p, n);
-    buffered_ = n;
+    XXH64_update(state_->xxh, bytes.data(), bytes.size());
 }
 
 std::uint64_t Xxh64::digest() const {
-    std::uint64_t h;
-    if (total_ >= 32) {
-        h = std::rotl(acc_[0], 1) + std::rotl(acc_[1], 7) + std::rotl(acc_[2], 12) +
-            std::rotl(acc_[3], 18);
-        for (std::uint64_t a : acc_) h = merge_round(h, a);
-    } else {
-        h = seed_ + kPrime5;
-    }
-    h += total_;
-    const std::uint8_t* p = buffer_;
-    std::size_t n = buffered_;
-    for (; n >= 8; p += 8, n -= 8) {
-        h ^= round_step(0, read64(p));
-        h = std::rotl(h, 27) * kPrime1 + kPrime4;
-    }
-    if (n >= 4) {
-        h ^= std::uint64_t(read32(p)) * kPrime1;
-        h = std::rotl(h, 23) * kPrime2 + kPrime3;
-        p += 4;
-        n -= 4;
-    }
-    for (; n > 0; ++p, --n) {
-        h ^= *p * kPrime5;
-        h = std::rotl(h, 11) * kPrime1;
-    }
-    h ^= h >> 33;
-    h *= kPrime2;
-    h ^= h >> 29;
-    h *= kPrime3;
-    h ^= h >> 32;
-    return h;
+    return XXH64_digest(state_->xxh);
 }
 
 std::uint64_t xxh64(std::span<const std::uint8_t> bytes, std::uint64_t seed) {
-    Xxh64 h(seed);
-    h.update(bytes);
-    return h.digest();
+    return XXH64(bytes.data(), bytes.size(), seed);
 }
 
 std::uint64_t volume_hash(const Volume& volume) {

@@ -13,6 +13,7 @@
 // XXH64 runs at several GB/s, so a 256^3 volume (64 MiB of floats) hashes in tens of milliseconds.
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 
@@ -20,19 +21,19 @@
 
 namespace volpaint {
 
-// Streaming XXH64 (Yann Collet's xxHash, 64-bit variant), so header and voxels hash as one string.
+// Streaming XXH64 from Debian's libxxhash, so header and voxels hash as one string.
 class Xxh64 {
   public:
     explicit Xxh64(std::uint64_t seed = 0);
+    ~Xxh64();
+    Xxh64(const Xxh64&) = delete;
+    Xxh64& operator=(const Xxh64&) = delete;
     void update(std::span<const std::uint8_t> bytes);
     std::uint64_t digest() const;
 
   private:
-    std::uint64_t acc_[4];
-    std::uint64_t seed_;
-    std::uint64_t total_ = 0;
-    std::uint8_t buffer_[32];
-    std::size_t buffered_ = 0;
+    struct State;
+    std::unique_ptr<State> state_;
 };
 
 std::uint64_t xxh64(std::span<const std::uint8_t> bytes, std::uint64_t seed = 0);
