@@ -1,6 +1,7 @@
 #include "common/classify.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <stdexcept>
@@ -20,7 +21,9 @@ constexpr int kPad = 2;  // x neighbours reach two voxels either side
 
 // Where a varying input's values come from, relative to the row (y, z).
 struct Source {
-    enum Kind { Shifted, Gradient, PositionX, PositionX2 } kind;
+    // PositionRun(2): the position (squared) along the run axis; the other two are constant
+    // along a run and folded into the bias.
+    enum Kind { Shifted, Gradient, PositionRun, PositionRun2 } kind;
     int channel = 0, dx = 0, dy = 0, dz = 0;  // Shifted: value at (x + dx, y + dy, z + dz)
     int row = 0;                              // Shifted: the Plan::rows slot of (dy, dz)
 };
@@ -32,10 +35,12 @@ struct Plan {
     int reach_y = 0, reach_z = 0;           // the largest |dy| and |dz| among them
     bool gradient = false;
     int hidden_padded = 0;
-    std::vector<float> w1t, b1, w2, w_pos_y, w_pos_z;
+    int run_axis = 0;                 // 0: runs along x (rows), 1: along y (columns)
+    std::array<int, 2> fixed_axes{};  // the two axes constant along a run
+    std::vector<float> w1t, b1, w2;
+    std::vector<float> w_pos[2], w_pos2[2];  // weights of the fixed axes' position (squared)
     float b2 = 0;
-    std::vector<float> pos_x, pos_x2;
-    std::vector<float> w_pos_y2, w_pos_z2;
+    std::vector<float> pos_run, pos_run2;  // position (squared) at each index along the run
 };
 
 int row_slot(Plan& p, int dy, int dz) {
@@ -67,8 +72,11 @@ float squared_centred(float p) {
     return c * c;
 }
 
-Plan make_plan(const Volume& volume, const FeatureSpec& spec, const WeightSet& w) {
+Plan make_plan(const Volume& volume, const FeatureSpec& spec, const WeightSet& w,
+               int run_axis = 0) {
     Plan p;
+    p.run_axis = run_axis;
+    p.fixed_axes = run_axis == 0 ? std::array{1, 2} : std::array{0, 2};
     row_slot(p, 0, 0);
     std::vector<int> varying;  // weight-set input index of each source
     int input = 0;
@@ -100,14 +108,14 @@ Plan make_plan(const Volume& volume, const FeatureSpec& spec, const WeightSet& w
     int pos = -1;
     if (spec.position) {
         pos = input;
-        p.sources.push_back({Source::PositionX});
-        varying.push_back(input);
+        p.sources.push_back({Source::PositionRun});
+        varying.push_back(pos + run_axis);
     }
     int pos2 = -1;
     if (spec.position_squared) {
         pos2 = spec.position ? input + 3 : input;
-        p.sources.push_back({Source::PositionX2});
-        varying.push_back(pos2);
+        p.sources.push_back({Source::PositionRun2});
+        varying.push_back(pos2 + run_axis);
     }
     p.hidden_padded = (w.hidden + 3) / 4 * 4;
     const int hp = p.hidden_padded;
@@ -117,39 +125,61 @@ Plan make_plan(const Volume& volume, const FeatureSpec& spec, const WeightSet& w
             p.w1t[s * hp + h] = w.w1[std::size_t(h) * w.inputs + varying[s]];
     p.b1.assign(hp, 0.0f);
     p.w2.assign(hp, 0.0f);
-    p.w_pos_y.assign(hp, 0.0f);
-    p.w_pos_z.assign(hp, 0.0f);
-    p.w_pos_y2.assign(hp, 0.0f);
-    p.w_pos_z2.assign(hp, 0.0f);
+    for (int f = 0; f < 2; ++f) {
+        p.w_pos[f].assign(hp, 0.0f);
+        p.w_pos2[f].assign(hp, 0.0f);
+    }
+    const auto weight = [&](int h, int input) { return w.w1[std::size_t(h) * w.inputs + input]; };
     for (int h = 0; h < w.hidden; ++h) {
-        if (pos2 >= 0) {
-            p.w_pos_y2[h] = w.w1[std::size_t(h) * w.inputs + pos2 + 1];
-            p.w_pos_z2[h] = w.w1[std::size_t(h) * w.inputs + pos2 + 2];
-        }
         p.b1[h] = w.b1[h];
         p.w2[h] = w.w2[h];
-        if (pos >= 0) {
-            p.w_pos_y[h] = w.w1[std::size_t(h) * w.inputs + pos + 1];
-            p.w_pos_z[h] = w.w1[std::size_t(h) * w.inputs + pos + 2];
+        for (int f = 0; f < 2; ++f) {
+            if (pos >= 0) p.w_pos[f][h] = weight(h, pos + p.fixed_axes[f]);
+            if (pos2 >= 0) p.w_pos2[f][h] = weight(h, pos2 + p.fixed_axes[f]);
         }
     }
     p.b2 = w.b2;
     // The kernels take weights pre-multiplied by -log2(e) (see classify_kernel.h).
     constexpr float kMinusLog2e = -1.44269504088896341f;
-    for (auto* v : {&p.w1t, &p.b1, &p.w2, &p.w_pos_y, &p.w_pos_z, &p.w_pos_y2, &p.w_pos_z2})
+    for (auto* v : {&p.w1t, &p.b1, &p.w2, &p.w_pos[0], &p.w_pos[1], &p.w_pos2[0], &p.w_pos2[1]})
         for (float& x : *v) x *= kMinusLog2e;
     p.b2 *= kMinusLog2e;
-    const auto nx = volume.dims().x;
-    p.pos_x.resize(nx);
-    for (std::int64_t x = 0; x < nx; ++x)
-        p.pos_x[x] = nx > 1 ? static_cast<float>(x) / static_cast<float>(nx - 1) : 0.0f;
-    p.pos_x2.resize(nx);
-    for (std::int64_t x = 0; x < nx; ++x) p.pos_x2[x] = squared_centred(p.pos_x[x]);
+    const Dims& d = volume.dims();
+    const std::int64_t n = run_axis == 0 ? d.x : d.y;
+    for (std::int64_t i = 0; i < n; ++i) {
+        p.pos_run.push_back(n > 1 ? static_cast<float>(i) / static_cast<float>(n - 1) : 0.0f);
+        p.pos_run2.push_back(squared_centred(p.pos_run.back()));
+    }
     return p;
 }
 
 float position(std::int64_t i, std::int64_t n) {
     return n > 1 ? static_cast<float>(i) / static_cast<float>(n - 1) : 0.0f;
+}
+
+// The first-layer biases of a run whose fixed axes sit at positions a and b.
+void fold_fixed_positions(const Plan& plan, float a, float b, std::vector<float>& b1) {
+    const float qa = squared_centred(a), qb = squared_centred(b);
+    for (int h = 0; h < plan.hidden_padded; ++h)
+        b1[h] = plan.b1[h] + plan.w_pos[0][h] * a + plan.w_pos[1][h] * b + plan.w_pos2[0][h] * qa +
+                plan.w_pos2[1][h] * qb;
+}
+
+void evaluate(const Plan& plan, std::span<const float* const> inputs, const std::vector<float>& b1,
+              std::int64_t count, float* out, Kernel kernel) {
+    const RowKernelArgs args{inputs.data(),
+                             static_cast<int>(inputs.size()),
+                             plan.hidden_padded,
+                             plan.w1t.data(),
+                             b1.data(),
+                             plan.w2.data(),
+                             plan.b2,
+                             static_cast<int>(count),
+                             out};
+    if (kernel == Kernel::Avx512)
+        detail::evaluate_row_avx512(args);
+    else
+        detail::evaluate_row_avx2(args);
 }
 
 // Per-thread buffers: planar, x-padded copies of the rows a segment reads.
@@ -188,24 +218,8 @@ class RowWorkspace {
                      std::clamp<std::int64_t>(z + plan_.rows[r].second, 0, d.z - 1), x0, x1);
         if (plan_.gradient) compute_gradient(x1 - x0, kernel);
         for (std::size_t s = 0; s < plan_.sources.size(); ++s) inputs_[s] = source(s, x0);
-        const float py = position(y, d.y), pz = position(z, d.z);
-        for (int h = 0; h < plan_.hidden_padded; ++h)
-            b1_[h] = plan_.b1[h] + plan_.w_pos_y[h] * py + plan_.w_pos_z[h] * pz +
-                     plan_.w_pos_y2[h] * squared_centred(py) +
-                     plan_.w_pos_z2[h] * squared_centred(pz);
-        const RowKernelArgs args{inputs_.data(),
-                                 static_cast<int>(inputs_.size()),
-                                 plan_.hidden_padded,
-                                 plan_.w1t.data(),
-                                 b1_.data(),
-                                 plan_.w2.data(),
-                                 plan_.b2,
-                                 static_cast<int>(x1 - x0),
-                                 out};
-        if (kernel == Kernel::Avx512)
-            detail::evaluate_row_avx512(args);
-        else
-            detail::evaluate_row_avx2(args);
+        fold_fixed_positions(plan_, position(y, d.y), position(z, d.z), b1_);
+        evaluate(plan_, inputs_, b1_, x1 - x0, out, kernel);
     }
 
   private:
@@ -317,10 +331,10 @@ class RowWorkspace {
         switch (src.kind) {
             case Source::Gradient:
                 return gradient_.data();
-            case Source::PositionX:
-                return plan_.pos_x.data() + x0;
-            case Source::PositionX2:
-                return plan_.pos_x2.data() + x0;
+            case Source::PositionRun:
+                return plan_.pos_run.data() + x0;
+            case Source::PositionRun2:
+                return plan_.pos_run2.data() + x0;
             case Source::Shifted:
             default:
                 break;
@@ -338,6 +352,69 @@ class RowWorkspace {
     std::int64_t held_[kRing] = {-1, -1, -1, -1, -1};
     std::int64_t block_y0_ = 0, block_rows_ = 1, block_lo_ = 0, block_hi_ = 0;
     std::vector<float> gradient_;
+    std::vector<const float*> inputs_;
+    std::vector<float> b1_;
+};
+
+// Runs along y at a fixed (x, z), for slices normal to x: each source is gathered from its
+// strided voxels into a column buffer, then the same kernel evaluates the column.
+class ColumnWorkspace {
+  public:
+    ColumnWorkspace(const Plan& plan, const Volume& volume)
+        : plan_(plan), volume_(volume), columns_(plan.sources.size()), inputs_(columns_.size()) {
+        for (auto& c : columns_) c.resize(volume.dims().y);
+        b1_.resize(plan.hidden_padded);
+    }
+
+    void classify(std::int64_t x, std::int64_t z, float* out, Kernel kernel) {
+        const Dims& d = volume_.dims();
+        for (std::size_t s = 0; s < plan_.sources.size(); ++s) inputs_[s] = gather(s, x, z);
+        fold_fixed_positions(plan_, position(x, d.x), position(z, d.z), b1_);
+        evaluate(plan_, inputs_, b1_, d.y, out, kernel);
+    }
+
+  private:
+    float at(std::int64_t x, std::int64_t y, std::int64_t z, int c) const {
+        const Dims& d = volume_.dims();
+        return volume_.at(std::clamp<std::int64_t>(x, 0, d.x - 1),
+                          std::clamp<std::int64_t>(y, 0, d.y - 1),
+                          std::clamp<std::int64_t>(z, 0, d.z - 1), c);
+    }
+
+    const float* gather(std::size_t s, std::int64_t x, std::int64_t z) {
+        const Source& src = plan_.sources[s];
+        float* col = columns_[s].data();
+        const std::int64_t ny = volume_.dims().y;
+        switch (src.kind) {
+            case Source::PositionRun:
+                return plan_.pos_run.data();
+            case Source::PositionRun2:
+                return plan_.pos_run2.data();
+            case Source::Gradient: {
+                // In double, as the reference computes it: a column is short.
+                const Spacing& sp = volume_.spacing();
+                for (std::int64_t y = 0; y < ny; ++y) {
+                    const double gx =
+                        (double(at(x + 1, y, z, 0)) - at(x - 1, y, z, 0)) / (2 * sp.x);
+                    const double gy =
+                        (double(at(x, y + 1, z, 0)) - at(x, y - 1, z, 0)) / (2 * sp.y);
+                    const double gz =
+                        (double(at(x, y, z + 1, 0)) - at(x, y, z - 1, 0)) / (2 * sp.z);
+                    col[y] = static_cast<float>(std::sqrt(gx * gx + gy * gy + gz * gz));
+                }
+                return col;
+            }
+            case Source::Shifted:
+            default:
+                for (std::int64_t y = 0; y < ny; ++y)
+                    col[y] = at(x + src.dx, y + src.dy, z + src.dz, src.channel);
+                return col;
+        }
+    }
+
+    const Plan& plan_;
+    const Volume& volume_;
+    std::vector<std::vector<float>> columns_;
     std::vector<const float*> inputs_;
     std::vector<float> b1_;
 };
@@ -443,10 +520,12 @@ void classify_slice_as(const Volume& volume, const FeatureSpec& spec, const Weig
                                     " outside the volume's " + std::to_string(extent[axis]));
     const std::int64_t u = axis == 0 ? d.y : d.x, v = axis == 2 ? d.y : d.z;
     check_inputs(volume, spec, weights, out.size(), static_cast<std::size_t>(u * v));
-    const Plan plan = make_plan(volume, spec, weights);
+    // A slice normal to x has no voxels in common with an x row but one: it runs along y.
+    const Plan plan = make_plan(volume, spec, weights, axis == 0 ? 1 : 0);
     const Kernel kernel = resolve(options.kernel);
     RowWorkspace ws(plan, volume, false);
-    std::vector<float> p(d.x);
+    ColumnWorkspace columns(plan, volume);
+    std::vector<float> p(std::max(d.x, d.y));
     auto put = [&](std::size_t at, std::int64_t n) {
         for (std::int64_t i = 0; i < n; ++i) {
             if constexpr (std::is_same_v<T, float>)
@@ -457,11 +536,8 @@ void classify_slice_as(const Volume& volume, const FeatureSpec& spec, const Weig
     };
     for (std::int64_t b = 0; b < v; ++b) {
         if (axis == 0) {
-            // The slice's rows run along y: one voxel per volume row.
-            for (std::int64_t a = 0; a < u; ++a) {
-                ws.classify(a, b, index, index + 1, p.data(), kernel);
-                put(static_cast<std::size_t>(b * u + a), 1);
-            }
+            columns.classify(index, b, p.data(), kernel);
+            put(static_cast<std::size_t>(b * u), d.y);
             continue;
         }
         const std::int64_t y = axis == 2 ? b : index, z = axis == 2 ? index : b;

@@ -129,7 +129,7 @@ TEST(Classify, BlocksOfRowsMatchTheReference) {
 
 TEST(Classify, SlicesOnEveryAxisMatchTheVolume) {
     const Dims dims{11, 9, 6};
-    for (const Case& c : {kCases[0], kCases[6]}) {
+    for (const Case& c : kCases) {
         const Volume v = random_volume(dims, c.spec.channels, 5);
         const WeightSet w = random_weights(v, c.spec, c.hidden, 3);
         std::vector<float> ref(dims.count());
@@ -141,17 +141,22 @@ TEST(Classify, SlicesOnEveryAxisMatchTheVolume) {
         std::vector<std::uint8_t> b0(dims.y * dims.z);
         classify_slice(v, c.spec, w, 2, 4, s2);
         classify_slice(v, c.spec, w, 1, 8, s1);
-        classify_slice(v, c.spec, w, 0, 0, s0);
-        classify_slice(v, c.spec, w, 0, 0, std::span<std::uint8_t>(b0));
         for (int y = 0; y < dims.y; ++y)
-            for (int x = 0; x < dims.x; ++x) EXPECT_NEAR(s2[y * dims.x + x], at(x, y, 4), 1e-4);
+            for (int x = 0; x < dims.x; ++x)
+                EXPECT_NEAR(s2[y * dims.x + x], at(x, y, 4), 1e-4) << c.name;
         for (int z = 0; z < dims.z; ++z)
-            for (int x = 0; x < dims.x; ++x) EXPECT_NEAR(s1[z * dims.x + x], at(x, 8, z), 1e-4);
-        for (int z = 0; z < dims.z; ++z)
-            for (int y = 0; y < dims.y; ++y) {
-                EXPECT_NEAR(s0[z * dims.y + y], at(0, y, z), 1e-4);
-                EXPECT_LE(std::abs(b0[z * dims.y + y] - at(0, y, z) * 255), 1.0f);
-            }
+            for (int x = 0; x < dims.x; ++x)
+                EXPECT_NEAR(s1[z * dims.x + x], at(x, 8, z), 1e-4) << c.name;
+        // Slices normal to x run along y (a path of their own): the border and an inner one.
+        for (const int x : {0, 7}) {
+            classify_slice(v, c.spec, w, 0, x, s0);
+            classify_slice(v, c.spec, w, 0, x, std::span<std::uint8_t>(b0));
+            for (int z = 0; z < dims.z; ++z)
+                for (int y = 0; y < dims.y; ++y) {
+                    EXPECT_NEAR(s0[z * dims.y + y], at(x, y, z), 1e-4) << c.name << " x " << x;
+                    EXPECT_LE(std::abs(b0[z * dims.y + y] - at(x, y, z) * 255), 1.0f);
+                }
+        }
     }
 }
 

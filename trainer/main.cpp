@@ -64,7 +64,8 @@ void declare_flags(volpaint::CommandLine& cli) {
     cli.option("size", "WxH", "window: size", "1280x800");
     cli.option("exit-after", "S", "window (tests): quit after S seconds", "0");
     cli.option("screenshot", "PNG", "window (tests): screenshot written when quitting");
-    cli.option("frame-log", "FILE", "window (tests): one line per frame with its milliseconds");
+    cli.option("frame-log", "FILE",
+               "window (tests): per frame, milliseconds of the frame, the slicers, the draw");
     cli.flag("print-layout", "window (tests): print where each slicer draws its slice");
 }
 

@@ -380,6 +380,16 @@ void write_screenshot(const std::string& path, int w, int h) {
     write_png_rgb(path, w, h, flipped);
 }
 
+// What the frame log records per frame: the whole frame, the three slicers (texture refresh,
+// painting), and ImGui's draw with the buffer swap.
+struct FrameTimes {
+    double total, slicers, draw;
+};
+
+double milliseconds(Clock::duration d) {
+    return std::chrono::duration<double, std::milli>(d).count();
+}
+
 }  // namespace
 
 void run_trainer_window(std::unique_ptr<Engine>& engine, const WindowOptions& options,
@@ -395,7 +405,7 @@ void run_trainer_window(std::unique_ptr<Engine>& engine, const WindowOptions& op
     ui.pending_hidden = engine->options().hidden;
     engine->start_training();
 
-    std::vector<double> frame_ms;
+    std::vector<FrameTimes> frames;
     const auto start = Clock::now();
     bool classified_stale = false;
     auto last_classified = start;
@@ -446,6 +456,7 @@ void run_trainer_window(std::unique_ptr<Engine>& engine, const WindowOptions& op
                          ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoScrollbar |
                          ImGuiWindowFlags_NoScrollWithMouse);
         const ImVec2 box{screen.x - kPanel - 8, (screen.y - 12) / 3};
+        const auto slicers_start = Clock::now();
         for (auto& s : ui.slicers) {
             ImGui::PushID(s.axis);
             s.refresh_textures(*engine, ui.shown_material, ui.view);
@@ -457,6 +468,7 @@ void run_trainer_window(std::unique_ptr<Engine>& engine, const WindowOptions& op
         ImGui::PopStyleVar();
         if (options.print_layout) print_layout(ui, *engine);
 
+        const auto draw_start = Clock::now();
         ImGui::Render();
         int fw, fh;
         glfwGetFramebufferSize(window.handle, &fw, &fh);
@@ -472,7 +484,8 @@ void run_trainer_window(std::unique_ptr<Engine>& engine, const WindowOptions& op
         if (exiting && !options.screenshot_path.empty())
             write_screenshot(options.screenshot_path, fw, fh);
         glfwSwapBuffers(window.handle);
-        frame_ms.push_back(std::chrono::duration<double, std::milli>(now - last).count());
+        frames.push_back({milliseconds(now - last), milliseconds(draw_start - slicers_start),
+                          milliseconds(Clock::now() - draw_start)});
         last = now;
         if (std::chrono::duration<double>(now - rate_clock).count() >= 1.0) {
             const std::int64_t steps = engine->status().steps;
@@ -491,7 +504,8 @@ void run_trainer_window(std::unique_ptr<Engine>& engine, const WindowOptions& op
     if (ui.unsaved || !std::filesystem::exists(options.session_path)) save(*engine, ui, options);
     if (!options.frame_log_path.empty()) {
         std::ofstream log(options.frame_log_path);
-        for (double ms : frame_ms) log << ms << '\n';
+        for (const FrameTimes& f : frames)
+            log << f.total << ' ' << f.slicers << ' ' << f.draw << '\n';
     }
 }
 

@@ -87,12 +87,27 @@ void classify_256_11x8_u8(benchmark::State& state) {
     }
 }
 
+// One slice of the trainer's live view, one thread as the trainer runs it: the recommended
+// 14-input spec with 16 hidden units on the 256^3 volume, slice normal to axis state.range(0).
+void classify_slice_256_14x16(benchmark::State& state) {
+    const Volume& v = volume(1);
+    const FeatureSpec spec = FeatureSpec::recommended_scalar();
+    const WeightSet w = weights(v, spec, 16);
+    const int axis = static_cast<int>(state.range(0));
+    std::vector<float> out(kSize * kSize);
+    for (auto _ : state) {
+        classify_slice(v, spec, w, axis, kSize / 2, out, {.threads = 1});
+        benchmark::DoNotOptimize(out.data());
+    }
+}
+
 BENCHMARK(classify_256_11x8)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
 BENCHMARK(classify_256_42x8)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
 BENCHMARK(classify_256_11x20)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
 BENCHMARK(classify_256_11x8_1thread)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(classify_256_42x8_1thread)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(classify_256_11x8_u8)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+BENCHMARK(classify_slice_256_14x16)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(classify_256_11x8_scalar)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
