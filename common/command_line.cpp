@@ -1,5 +1,6 @@
 #include "common/command_line.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
@@ -18,6 +19,20 @@ void CommandLine::option(const std::string& name, const std::string& value_name,
     specs_[name] = Spec{value_name, help, std::move(default_value), true, repeatable};
 }
 
+void CommandLine::option_with_values(const std::string& name, int count,
+                                     const std::string& value_names, const std::string& help,
+                                     bool repeatable) {
+    order_.push_back(name);
+    specs_[name] = Spec{value_names, help, std::nullopt, true, repeatable, count};
+}
+
+void CommandLine::positional(const std::string& name, const std::string& help) {
+    positional_ = name;
+    Spec spec{name, help, std::nullopt};
+    spec.positional = true;
+    specs_[name] = spec;
+}
+
 void CommandLine::flag(const std::string& name, const std::string& help) {
     order_.push_back(name);
     specs_[name] = Spec{"", help, std::nullopt, false, false};
@@ -31,10 +46,19 @@ const CommandLine::Spec& CommandLine::spec_of(const std::string& name) const {
 }
 
 bool CommandLine::parse(int argc, const char* const* argv) {
-    for (int i = 1; i < argc; ++i) {
-        std::string arg = argv[i];
-        if (arg.rfind("--", 0) != 0)
-            throw std::invalid_argument("unexpected argument '" + arg + "' (see --help)");
+    return parse(std::vector<std::string>(argv + std::min(argc, 1), argv + argc));
+}
+
+bool CommandLine::parse(const std::vector<std::string>& args) {
+    const std::size_t n = args.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        std::string arg = args[i] == "-h" ? "--help" : args[i];
+        if (arg.rfind("--", 0) != 0) {
+            if (positional_.empty() || values_.contains(positional_))
+                throw std::invalid_argument("unexpected argument '" + arg + "' (see --help)");
+            values_[positional_] = {arg};
+            continue;
+        }
         arg = arg.substr(2);
         std::optional<std::string> inline_value;
         if (const auto eq = arg.find('='); eq != std::string::npos) {
@@ -42,17 +66,26 @@ bool CommandLine::parse(int argc, const char* const* argv) {
             arg = arg.substr(0, eq);
         }
         const Spec& spec = spec_of(arg);
+        if (spec.positional)
+            throw std::invalid_argument("unknown option --" + arg + " (see --help)");
         if (!spec.takes_value) {
             if (inline_value) throw std::invalid_argument("--" + arg + " takes no value");
             values_[arg] = {"1"};
             continue;
         }
-        if (!inline_value) {
-            if (i + 1 >= argc) throw std::invalid_argument("--" + arg + " needs a value");
-            inline_value = argv[++i];
-        }
         auto& slot = values_[arg];
         if (!spec.repeatable) slot.clear();
+        if (spec.count > 1) {
+            if (inline_value || i + spec.count >= n)
+                throw std::invalid_argument("--" + arg + " needs " + std::to_string(spec.count) +
+                                            " values: " + spec.value_name);
+            for (int k = 0; k < spec.count; ++k) slot.push_back(args[++i]);
+            continue;
+        }
+        if (!inline_value) {
+            if (i + 1 >= n) throw std::invalid_argument("--" + arg + " needs a value");
+            inline_value = args[++i];
+        }
         slot.push_back(*inline_value);
     }
     if (has("help")) {
@@ -100,7 +133,11 @@ int CommandLine::get_int(const std::string& name) const {
 
 std::string CommandLine::help() const {
     std::ostringstream out;
-    out << "usage: " << program_ << " [options]\n" << summary_ << "\n\noptions:\n";
+    out << "usage: " << program_ << (positional_.empty() ? "" : " " + positional_) << " [options]\n"
+        << summary_ << "\n\n";
+    if (!positional_.empty())
+        out << "  " << positional_ << ": " << specs_.at(positional_).help << "\n\n";
+    out << "options:\n";
     for (const auto& name : order_) {
         const Spec& s = specs_.at(name);
         std::string left = "--" + name + (s.takes_value ? " " + s.value_name : "");

@@ -15,12 +15,18 @@ class CommandLine {
     // Declares a flag taking a value (`--name VALUE` or `--name=VALUE`); `repeatable` keeps all.
     void option(const std::string& name, const std::string& value_name, const std::string& help,
                 std::optional<std::string> default_value = std::nullopt, bool repeatable = false);
+    // Declares a flag taking `count` values in a row (`--band LO HI`); get_all returns them.
+    void option_with_values(const std::string& name, int count, const std::string& value_names,
+                            const std::string& help, bool repeatable = false);
+    // Declares the one argument given without a flag (`program HOST:PORT`); get(name) reads it.
+    void positional(const std::string& name, const std::string& help);
     // Declares a boolean switch (`--name`).
     void flag(const std::string& name, const std::string& help);
 
-    // Parses argv. Returns false when --help was given (help already printed to stdout). Throws
-    // std::invalid_argument naming the flag for an unknown flag or a missing value.
+    // Parses argv. Returns false when --help (or -h) was given (help already printed to stdout).
+    // Throws std::invalid_argument naming the flag for an unknown flag or a missing value.
     bool parse(int argc, const char* const* argv);
+    bool parse(const std::vector<std::string>& args);  // the arguments after the program name
 
     bool has(const std::string& name) const;
     std::string get(const std::string& name) const;  // the value, or the default; throws if neither
@@ -35,10 +41,12 @@ class CommandLine {
         std::string value_name, help;
         std::optional<std::string> default_value;
         bool takes_value = true, repeatable = false;
+        int count = 1;  // values per occurrence
+        bool positional = false;
     };
     const Spec& spec_of(const std::string& name) const;
 
-    std::string program_, summary_;
+    std::string program_, summary_, positional_;
     std::vector<std::string> order_;
     std::map<std::string, Spec> specs_;
     std::map<std::string, std::vector<std::string>> values_;

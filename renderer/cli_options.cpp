@@ -3,115 +3,76 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/command_line.h"
+
 namespace volpaint {
 
 namespace {
-class Args {
-  public:
-    explicit Args(const std::vector<std::string>& a) : a_(a) {}
-    bool more() const { return i_ < a_.size(); }
-    std::string next() { return a_[i_++]; }
-    std::string value(const std::string& option) {
-        if (!more()) throw std::invalid_argument(option + ": missing value");
-        return next();
-    }
-    float number(const std::string& option) {
-        const std::string v = value(option);
-        try {
-            std::size_t used = 0;
-            const float f = std::stof(v, &used);
-            if (used != v.size()) throw std::invalid_argument(v);
-            return f;
-        } catch (const std::exception&) {
-            throw std::invalid_argument(option + ": not a number: '" + v + "'");
-        }
-    }
-    int integer(const std::string& option, int min) {
-        const float f = number(option);
-        if (f != float(int(f)) || int(f) < min)
-            throw std::invalid_argument(option + ": needs an integer >= " + std::to_string(min));
-        return int(f);
-    }
 
-  private:
-    const std::vector<std::string>& a_;
-    std::size_t i_ = 0;
-};
+// Camera and step defaults live in their structs; the help names them without repeating them.
+CommandLine renderer_command_line() {
+    CommandLine cli("volpaint-renderer",
+                    "Ray-casts a volume classified by networks evaluated in the fragment shader.");
+    cli.flag("offscreen", "OSMesa, no window (also when DISPLAY is unset)");
+    cli.option("frames", "N", "render N frames (window: until closed; off-screen: 1)");
+    cli.option("out", "PREFIX", "off-screen: write PREFIX_0000.png ...");
+    cli.option("volume", "PATH", "NIfTI / raw+JSON volume (default: head phantom)");
+    cli.option("phantom", "SIZE", "head phantom size when no --volume", "128");
+    cli.option("connect", "HOST:PORT", "render what a trainer serves (volpaint-trainer --serve)");
+    cli.option("token", "T", "the trainer's access token");
+    cli.option("wait", "S", "off-screen with --connect: seconds to wait for the scene", "10");
+    cli.option("weights", "FILE", "volpaint-weights/1 JSON: last set live, others frozen");
+    cli.option_with_values("band", 2, "LO HI", "a known band-pass network instead of weights");
+    cli.option("hidden", "H", "hidden units of the --band network", "8");
+    cli.option("save-weights", "FILE", "write the weights used (e.g. --band's) and go on");
+    cli.flag("freeze-all", "bake every weight set (no live network)");
+    cli.option("width", "W", "image width", "512");
+    cli.option("height", "H", "image height", "512");
+    cli.option("azimuth", "DEG", "orbit camera azimuth (0: from +x, 90: from +y; default 90)");
+    cli.option("elevation", "DEG", "orbit camera elevation (default 20)");
+    cli.option("distance", "D", "camera distance, box = 1 (default 2.5)");
+    cli.option("cut", "NX,NY,NZ,D", "cut away dot(n, x) > D (twice: a wedge)", std::nullopt, true);
+    cli.option("frame-interval", "MS", "off-screen: start frames at least MS apart", "0");
+    cli.option("step", "S", "ray step in voxels, in (0, 1] (default 1)");
+    cli.flag("overlay", "status line (fps, weights, connection) in the PNGs too");
+    cli.flag("no-shading", "no lighting");
+    cli.flag("no-jitter", "no per-pixel ray offset");
+    cli.flag("print-shader", "print the generated fragment shader");
+    return cli;
+}
 
-CutPlane parse_cut(const std::string& option, const std::string& text) {
+int integer_at_least(const CommandLine& cli, const std::string& name, int min) {
+    const int v = cli.get_int(name);
+    if (v < min)
+        throw std::invalid_argument("--" + name + ": needs an integer >= " + std::to_string(min));
+    return v;
+}
+
+float number(const std::string& option, const std::string& text) {
+    try {
+        std::size_t used = 0;
+        const float f = std::stof(text, &used);
+        if (used == text.size()) return f;
+    } catch (const std::exception&) {
+    }
+    throw std::invalid_argument(option + ": not a number: '" + text + "'");
+}
+
+CutPlane parse_cut(const std::string& text) {
     std::istringstream in(text);
     CutPlane c;
     char sep = 0;
     if (!(in >> c.normal.x >> sep >> c.normal.y >> sep >> c.normal.z >> sep >> c.offset))
-        throw std::invalid_argument(option + ": expected NX,NY,NZ,D, got '" + text + "'");
+        throw std::invalid_argument("--cut: expected NX,NY,NZ,D, got '" + text + "'");
     return c;
 }
-}  // namespace
 
-CliOptions parse_cli(const std::vector<std::string>& args) {
-    CliOptions o;
-    Args a(args);
-    while (a.more()) {
-        const std::string opt = a.next();
-        if (opt == "--offscreen")
-            o.offscreen = true;
-        else if (opt == "--frames")
-            o.frames = a.integer(opt, 1);
-        else if (opt == "--out")
-            o.out_prefix = a.value(opt);
-        else if (opt == "--volume")
-            o.volume_path = a.value(opt);
-        else if (opt == "--phantom")
-            o.phantom_size = a.integer(opt, 8);
-        else if (opt == "--connect")
-            o.connect = a.value(opt);
-        else if (opt == "--token")
-            o.token = a.value(opt);
-        else if (opt == "--wait")
-            o.wait_s = a.number(opt);
-        else if (opt == "--weights")
-            o.weights_path = a.value(opt);
-        else if (opt == "--freeze-all")
-            o.freeze_all = true;
-        else if (opt == "--band") {
-            o.band_network = true;
-            o.band_lo = a.number(opt);
-            o.band_hi = a.number(opt);
-        } else if (opt == "--save-weights")
-            o.save_weights_path = a.value(opt);
-        else if (opt == "--hidden")
-            o.band_hidden = a.integer(opt, 2);
-        else if (opt == "--width")
-            o.width = a.integer(opt, 1);
-        else if (opt == "--height")
-            o.height = a.integer(opt, 1);
-        else if (opt == "--azimuth")
-            o.camera.azimuth_deg = a.number(opt);
-        else if (opt == "--elevation")
-            o.camera.elevation_deg = a.number(opt);
-        else if (opt == "--distance")
-            o.camera.distance = a.number(opt);
-        else if (opt == "--step")
-            o.settings.step_voxels = a.number(opt);
-        else if (opt == "--frame-interval")
-            o.frame_interval_ms = a.number(opt);
-        else if (opt == "--cut") {
-            if (o.settings.cuts.size() == 2)
-                throw std::invalid_argument("--cut: at most two planes");
-            o.settings.cuts.push_back(parse_cut(opt, a.value(opt)));
-        } else if (opt == "--no-shading")
-            o.shading = false;
-        else if (opt == "--no-jitter")
-            o.settings.jitter = false;
-        else if (opt == "--overlay")
-            o.overlay = true;
-        else if (opt == "--print-shader")
-            o.print_shader = true;
-        else if (opt == "--help" || opt == "-h")
-            o.help = true;
-        else
-            throw std::invalid_argument(opt + ": unknown option (see --help)");
-    }
+// Sets `target` from --name when given; otherwise the struct's default stays.
+void maybe(const CommandLine& cli, const std::string& name, float& target) {
+    if (cli.has(name)) target = static_cast<float>(cli.get_double(name));
+}
+
+void check(const CliOptions& o) {
     if (o.settings.step_voxels <= 0 || o.settings.step_voxels > 1)
         throw std::invalid_argument("--step: must be in (0, 1] voxels");
     if (o.camera.distance <= 0) throw std::invalid_argument("--distance: must be positive");
@@ -119,31 +80,52 @@ CliOptions parse_cli(const std::vector<std::string>& args) {
         throw std::invalid_argument("--connect excludes --weights and --band");
     if (!o.weights_path.empty() && o.band_network)
         throw std::invalid_argument("--band and --weights exclude each other");
-    return o;
 }
 
-std::string cli_usage() {
-    return "volpaint-renderer [options]\n"
-           "  --offscreen              OSMesa, no window (also when DISPLAY is unset)\n"
-           "  --frames N --out PREFIX  render N frames, write PREFIX_0000.png ...\n"
-           "  --volume PATH            NIfTI / raw+JSON volume (default: head phantom)\n"
-           "  --phantom SIZE           head phantom size when no --volume (default 128)\n"
-           "  --connect HOST:PORT [--token T] [--wait S]  render what a trainer serves "
-           "(off-screen:\n"
-           "                           wait up to S seconds, default 10, for its scene)\n"
-           "  --weights FILE           volpaint-weights/1 JSON: last set live, others frozen\n"
-           "  --band LO HI [--hidden H] a known band-pass network instead of a weight file\n"
-           "  --save-weights FILE      write the weights used (e.g. the --band network) and go on\n"
-           "  --freeze-all             bake every weight set (no live network)\n"
-           "  --width W --height H     image size (default 512 x 512)\n"
-           "  --azimuth A --elevation E --distance D   orbit camera (degrees, box = 1)\n"
-           "  --cut NX,NY,NZ,D         cut away dot(n, x) > D (twice: a wedge)\n"
-           "  --frame-interval MS      off-screen: start frames at least MS apart (follow "
-           "training)\n"
-           "  --step S                 step in voxels, <= 1 (default 1)\n"
-           "  --overlay                status line (fps, weight version, connection) in the PNGs\n"
-           "                           (always shown in a window)\n"
-           "  --no-shading --no-jitter --print-shader\n";
+}  // namespace
+
+CliOptions parse_cli(const std::vector<std::string>& args) {
+    CommandLine cli = renderer_command_line();
+    CliOptions o;
+    if (!cli.parse(args)) {
+        o.help = true;
+        return o;
+    }
+    const auto text = [&](const char* name) { return cli.has(name) ? cli.get(name) : ""; };
+    o.offscreen = cli.has("offscreen");
+    if (cli.has("frames")) o.frames = integer_at_least(cli, "frames", 1);
+    o.out_prefix = text("out");
+    o.volume_path = text("volume");
+    o.phantom_size = integer_at_least(cli, "phantom", 8);
+    o.connect = text("connect");
+    o.token = text("token");
+    o.wait_s = cli.get_double("wait");
+    o.weights_path = text("weights");
+    o.freeze_all = cli.has("freeze-all");
+    if (cli.has("band")) {
+        const auto band = cli.get_all("band");
+        o.band_network = true;
+        o.band_lo = number("--band", band[0]);
+        o.band_hi = number("--band", band[1]);
+    }
+    o.band_hidden = integer_at_least(cli, "hidden", 2);
+    o.save_weights_path = text("save-weights");
+    o.width = integer_at_least(cli, "width", 1);
+    o.height = integer_at_least(cli, "height", 1);
+    maybe(cli, "azimuth", o.camera.azimuth_deg);
+    maybe(cli, "elevation", o.camera.elevation_deg);
+    maybe(cli, "distance", o.camera.distance);
+    maybe(cli, "step", o.settings.step_voxels);
+    o.frame_interval_ms = cli.get_double("frame-interval");
+    const auto cuts = cli.get_all("cut");
+    if (cuts.size() > 2) throw std::invalid_argument("--cut: at most two planes");
+    for (const auto& c : cuts) o.settings.cuts.push_back(parse_cut(c));
+    o.shading = !cli.has("no-shading");
+    o.settings.jitter = !cli.has("no-jitter");
+    o.overlay = cli.has("overlay");
+    o.print_shader = cli.has("print-shader");
+    check(o);
+    return o;
 }
 
 }  // namespace volpaint

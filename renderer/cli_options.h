@@ -31,11 +31,11 @@ struct CliOptions {
     bool print_shader = false;
     bool overlay = false;          // off-screen: draw the status line into the PNGs too
     double frame_interval_ms = 0;  // off-screen: start frames at least this far apart
-    bool help = false;
+    bool help = false;             // --help was given and printed
 };
 
-// Throws std::invalid_argument naming the option and the reason.
+// Parses the arguments after the program name with the shared CommandLine. With --help the help
+// is printed and `help` is set. Throws std::invalid_argument naming the option and the reason.
 CliOptions parse_cli(const std::vector<std::string>& args);
-std::string cli_usage();
 
 }  // namespace volpaint

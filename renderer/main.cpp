@@ -134,10 +134,7 @@ int main(int argc, char** argv) {
     std::setvbuf(stdout, nullptr, _IOLBF, 0);
     try {
         const CliOptions o = parse_cli(std::vector<std::string>(argv + 1, argv + argc));
-        if (o.help) {
-            std::cout << cli_usage();
-            return 0;
-        }
+        if (o.help) return 0;
         return run(o);
     } catch (const std::exception& e) {
         std::cerr << "volpaint-renderer: " << e.what() << "\n";

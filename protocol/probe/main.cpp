@@ -5,11 +5,13 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <thread>
 
 #include <nlohmann/json.hpp>
 
+#include "common/command_line.h"
 #include "common/volume_hash.h"
 #include "protocol/client.h"
 
@@ -24,44 +26,23 @@ struct ProbeArgs {
     bool fetch_volume = false;
 };
 
-[[noreturn]] void usage(const std::string& why) {
-    std::cerr << "volpaint-probe: " << why << "\n"
-              << "usage: volpaint-probe HOST:PORT [--token T] [--timeout SECONDS] "
-                 "[--fetch-volume] [--name NAME]\n";
-    std::exit(2);
-}
-
-ProbeArgs parse(int argc, char** argv) {
+// Returns nothing when --help was printed.
+std::optional<ProbeArgs> parse(int argc, char** argv) {
+    CommandLine cli("volpaint-probe",
+                    "Connects like a renderer and prints the scene JSON and the newest weights.");
+    cli.positional("HOST:PORT", "the trainer (volpaint-trainer --serve --listen HOST:PORT)");
+    cli.option("token", "T", "the trainer's access token");
+    cli.option("timeout", "SECONDS", "give up after this long", "5");
+    cli.option("name", "NAME", "the name the trainer logs for this client", "volpaint-probe");
+    cli.flag("fetch-volume", "also fetch the volume and check its hash");
+    if (!cli.parse(argc, argv)) return std::nullopt;
+    if (!cli.has("HOST:PORT")) throw std::invalid_argument("no HOST:PORT (see --help)");
     ProbeArgs a;
-    a.client.name = "volpaint-probe";
-    bool have_address = false;
-    for (int i = 1; i < argc; ++i) {
-        const std::string arg = argv[i];
-        const auto value = [&]() -> std::string {
-            if (i + 1 >= argc) usage(arg + " needs a value");
-            return argv[++i];
-        };
-        if (arg == "--token")
-            a.client.token = value();
-        else if (arg == "--timeout")
-            a.timeout_s = std::stod(value());
-        else if (arg == "--name")
-            a.client.name = value();
-        else if (arg == "--fetch-volume")
-            a.fetch_volume = true;
-        else if (arg == "-h" || arg == "--help")
-            usage("help");
-        else if (!have_address) {
-            try {
-                a.client.server = parse_host_port(arg);
-            } catch (const std::invalid_argument& e) {
-                usage(e.what());
-            }
-            have_address = true;
-        } else
-            usage("unexpected argument '" + arg + "'");
-    }
-    if (!have_address) usage("no HOST:PORT");
+    a.client.server = parse_host_port(cli.get("HOST:PORT"));
+    if (cli.has("token")) a.client.token = cli.get("token");
+    a.client.name = cli.get("name");
+    a.timeout_s = cli.get_double("timeout");
+    a.fetch_volume = cli.has("fetch-volume");
     return a;
 }
 
@@ -78,7 +59,15 @@ nlohmann::json weights_json(const WeightSet& w) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    const ProbeArgs args = parse(argc, argv);
+    std::optional<ProbeArgs> parsed;
+    try {
+        parsed = parse(argc, argv);
+    } catch (const std::invalid_argument& e) {
+        std::cerr << "volpaint-probe: " << e.what() << "\n";
+        return 2;
+    }
+    if (!parsed) return 0;
+    const ProbeArgs& args = *parsed;
     Client client(args.client);
     const auto deadline =
         std::chrono::steady_clock::now() + std::chrono::duration<double>(args.timeout_s);
