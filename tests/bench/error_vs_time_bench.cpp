@@ -82,6 +82,7 @@ struct Run {
 
 struct Options {
     TrainingOptions training;
+    bool normalise_from_samples = false;  // else from the volume, as the trainer does
     double seconds = 10, interval = 0.1;
     int eval_threads = 0;
 };
@@ -90,7 +91,10 @@ Run train_and_measure(const Volume& volume, const LabelVolume& truth, const Name
                       const PaintLayer& paint, const std::string& strokes_name, const Options& o) {
     using Clock = std::chrono::steady_clock;
     const SampleSet samples = extract_samples(volume, spec.spec, paint);
-    Trainer trainer(spec.spec.input_count(), normalisation_from_volume(volume, spec.spec),
+    Trainer trainer(spec.spec.input_count(),
+                    o.normalise_from_samples
+                        ? normalisation_from_samples(samples.features, samples.inputs)
+                        : normalisation_from_volume(volume, spec.spec),
                     o.training);
     trainer.set_samples(samples);
     if (!trainer.ready())
@@ -257,6 +261,8 @@ int run_main(int argc, char** argv) {
     cl.option("average", "STEPS", "export the moving average of the weights over STEPS",
               std::to_string(defaults.average_steps));
     cl.option("compare-seconds", "S", "training seconds for specs other than the headline", "");
+    cl.option("normalisation", "FROM", "volume or samples: the statistics inputs are scaled by",
+              "volume");
     cl.option("csv", "PATH", "write every evaluation here", "error_vs_time.csv");
     if (!cl.parse(argc, argv)) return 0;
 
@@ -271,6 +277,9 @@ int run_main(int argc, char** argv) {
     o.training.input_noise = static_cast<float>(cl.get_double("input-noise"));
     o.training.seed = static_cast<std::uint64_t>(cl.get_int("seed"));
     o.training.average_steps = cl.get_int("average");
+    if (cl.get("normalisation") != "volume" && cl.get("normalisation") != "samples")
+        throw std::invalid_argument("--normalisation: volume or samples");
+    o.normalise_from_samples = cl.get("normalisation") == "samples";
     std::vector<NamedSpec> specs;
     std::vector<std::string> spec_names = cl.get_all("spec");
     if (spec_names.empty()) spec_names = {"value", "value_grad", "paper11"};
