@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "common/png_writer.h"
+#include "renderer/interactive_step.h"
 #include "renderer/text_overlay.h"
 
 namespace volpaint {
@@ -33,13 +34,6 @@ std::string frame_name(const std::string& prefix, int frame) {
     return prefix + number;
 }
 
-// Coarser steps while moving, so that a frame fits the budget; full quality once still.
-float next_step(float step, bool moving, double last_ms, double budget_ms) {
-    if (!moving) return 1.0f;
-    const float wanted = step * float(last_ms / budget_ms);
-    return std::clamp(wanted, 1.0f, 4.0f);
-}
-
 std::string overlay_line(double ms, const VolumeRenderer& r, const WeightSource& s) {
     std::ostringstream line;
     line.precision(3);
@@ -60,6 +54,7 @@ std::vector<FrameRecord> run_frame_loop(GlContext& context, VolumeRenderer& rend
     std::optional<TextOverlay> overlay;
     if (o.overlay) overlay.emplace(context.gl());
     double last_ms = 0;
+    const float rest_step = o.settings.step_voxels;
     auto next_frame = std::chrono::steady_clock::now();
     for (int frame = 0; o.frames < 0 || frame < o.frames; ++frame) {
         std::this_thread::sleep_until(next_frame);
@@ -69,7 +64,7 @@ std::vector<FrameRecord> run_frame_loop(GlContext& context, VolumeRenderer& rend
         const InputDelta input = context.take_input();
         o.camera.apply(input);
         o.settings.step_voxels =
-            next_step(o.settings.step_voxels, input.any(), last_ms, o.budget_ms);
+            interactive_step(rest_step, o.settings.step_voxels, input.any(), last_ms, o.budget_ms);
         FrameRecord record;
         record.uploaded = take_news(renderer, source, log);
         const auto start = std::chrono::steady_clock::now();

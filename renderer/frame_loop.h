@@ -18,9 +18,8 @@ struct FrameLoopOptions {
     std::string out_prefix;  // non-empty: write PREFIX_0000.png ...
     OrbitCamera camera;
     RenderSettings settings;
-    double budget_ms = 66;
-    double frame_interval_ms = 0;  // start frames at least this far apart (off-screen runs)  //
-                                   // while the camera moves, coarser steps keep frames under this
+    double budget_ms = 66;         // while the camera moves, coarser steps keep frames under this
+    double frame_interval_ms = 0;  // start frames at least this far apart (off-screen runs)
     bool overlay = false;          // the status line drawn over the image (and into the PNGs)
 };
 

@@ -8,6 +8,8 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat4x4.hpp>
 
+#include "renderer/interactive_step.h"
+
 namespace volpaint {
 
 namespace {
@@ -15,7 +17,6 @@ constexpr int kBakedUnit = 4;  // texture units: taps 0-3 (or the colour volume 
 constexpr int kMaxBaked = 8;
 constexpr int kTransferUnit = 12;
 // Steps above one voxel only while the camera moves in a window (the frame budget asks for them).
-constexpr float kMaxInteractiveStep = 4.0f;
 
 void set_volume_parameters(const GlFunctions& gl, GLenum target) {
     gl.TexParameteri(target, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
