@@ -5,16 +5,15 @@ cd "$(dirname "$0")/.."
 build/bin/volpaint-bench-trainer
 if command -v Xvfb >/dev/null && command -v xdotool >/dev/null; then
   out=build/bench-trainer; rm -rf "$out"; mkdir -p "$out"
-  display=:$((500 + RANDOM % 400))
-  Xvfb "$display" -screen 0 1280x800x24 -nolisten tcp >/dev/null 2>&1 & xvfb=$!
+  source scripts/xvfb.sh
+  start_xvfb "$out/xvfb.log" || { echo "Xvfb did not start: $(tail -2 "$out/xvfb.log")" >&2; exit 1; }
   trap 'kill $xvfb 2>/dev/null' EXIT
-  sleep 1
   # Training runs for the whole window life (the brain strokes are pre-painted); the mouse paints too.
-  DISPLAY=$display build/bin/volpaint-trainer --strokes scripts/strokes/colin27_brain.json \
+  build/bin/volpaint-trainer --strokes scripts/strokes/colin27_brain.json \
     --session "$out/s.vps" --exit-after 15 --frame-log "$out/frames.txt" --autosave-seconds 5 >/dev/null 2>&1 &
   trainer=$!
   sleep 4
-  for i in $(seq 20); do DISPLAY=$display xdotool mousemove $((480 + i * 4)) 660 mousedown 1 mousemove $((490 + i * 4)) 680 mouseup 1 sleep 0.2; done
+  for i in $(seq 20); do xdotool mousemove $((480 + i * 4)) 660 mousedown 1 mousemove $((490 + i * 4)) 680 mouseup 1 sleep 0.2; done
   wait $trainer
   # Skip the first second (start-up: shader compile, first textures).
   awk 'BEGIN{t=0} {t+=$1; if (t > 1000) print $1}' "$out/frames.txt" | sort -n |

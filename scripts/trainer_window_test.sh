@@ -12,14 +12,11 @@ volume=/usr/share/mricron/templates/ch2.nii.gz
 [ -f "$volume" ] || { echo "SKIP $name: $volume missing (scripts/setup.sh installs mricron-data)"; exit 0; }
 out=${VOLPAINT_GUI_OUT:-build/gui-test}
 rm -rf "$out"; mkdir -p "$out"
-display=:$((90 + RANDOM % 400))
-Xvfb "$display" -screen 0 1280x800x24 -nolisten tcp >"$out/xvfb.log" 2>&1 &
-xvfb=$!
-trainer=
-cleanup() { [ -n "$trainer" ] && kill "$trainer" 2>/dev/null; kill "$xvfb" 2>/dev/null; wait 2>/dev/null; }
+source scripts/xvfb.sh
+trainer= xvfb=
+cleanup() { [ -n "$trainer" ] && kill "$trainer" 2>/dev/null; [ -n "$xvfb" ] && kill "$xvfb" 2>/dev/null; wait 2>/dev/null; }
 trap cleanup EXIT
-sleep 1
-export DISPLAY=$display
+start_xvfb "$out/xvfb.log" || { echo "FAIL $name: Xvfb did not start: $(tail -2 "$out/xvfb.log")"; exit 1; }
 build/bin/volpaint-trainer --volume "$volume" --session "$out/session.vps" --exit-after 25 \
   --screenshot "$out/trainer.png" --frame-log "$out/frames.txt" --print-layout --autosave-seconds 2 \
   >"$out/trainer.log" 2>&1 &
