@@ -1,8 +1,10 @@
 // AVX-512 row kernel; this file alone is compiled with AVX-512 flags (see CMakeLists.txt).
 // GCC 12 warns falsely inside its own avx512fintrin.h (_mm512_undefined_ps as the pass-through
 // operand of unmasked intrinsics, GCC bug 105593).
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #pragma GCC diagnostic ignored "-Wuninitialized"
+#endif
 #include <immintrin.h>
 
 #include "common/classify_kernel_impl.h"
