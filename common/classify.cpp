@@ -35,8 +35,7 @@ struct Plan {
     int reach_y = 0, reach_z = 0;           // the largest |dy| and |dz| among them
     bool gradient = false;
     int hidden_padded = 0;
-    int run_axis = 0;                 // 0: runs along x (rows), 1: along y (columns)
-    std::array<int, 2> fixed_axes{};  // the two axes constant along a run
+    std::array<int, 2> fixed_axes{};  // the two axes constant along a run (x or y runs)
     std::vector<float> w1t, b1, w2;
     std::vector<float> w_pos[2], w_pos2[2];  // weights of the fixed axes' position (squared)
     float b2 = 0;
@@ -73,9 +72,8 @@ float squared_centred(float p) {
 }
 
 Plan make_plan(const Volume& volume, const FeatureSpec& spec, const WeightSet& w,
-               int run_axis = 0) {
+               int run_axis = 0) {  // 0: runs along x (rows), 1: along y (columns)
     Plan p;
-    p.run_axis = run_axis;
     p.fixed_axes = run_axis == 0 ? std::array{1, 2} : std::array{0, 2};
     row_slot(p, 0, 0);
     std::vector<int> varying;  // weight-set input index of each source
@@ -147,14 +145,10 @@ Plan make_plan(const Volume& volume, const FeatureSpec& spec, const WeightSet& w
     const Dims& d = volume.dims();
     const std::int64_t n = run_axis == 0 ? d.x : d.y;
     for (std::int64_t i = 0; i < n; ++i) {
-        p.pos_run.push_back(n > 1 ? static_cast<float>(i) / static_cast<float>(n - 1) : 0.0f);
+        p.pos_run.push_back(normalised_position(i, n));
         p.pos_run2.push_back(squared_centred(p.pos_run.back()));
     }
     return p;
-}
-
-float position(std::int64_t i, std::int64_t n) {
-    return n > 1 ? static_cast<float>(i) / static_cast<float>(n - 1) : 0.0f;
 }
 
 // The first-layer biases of a run whose fixed axes sit at positions a and b.
@@ -218,7 +212,7 @@ class RowWorkspace {
                      std::clamp<std::int64_t>(z + plan_.rows[r].second, 0, d.z - 1), x0, x1);
         if (plan_.gradient) compute_gradient(x1 - x0, kernel);
         for (std::size_t s = 0; s < plan_.sources.size(); ++s) inputs_[s] = source(s, x0);
-        fold_fixed_positions(plan_, position(y, d.y), position(z, d.z), b1_);
+        fold_fixed_positions(plan_, normalised_position(y, d.y), normalised_position(z, d.z), b1_);
         evaluate(plan_, inputs_, b1_, x1 - x0, out, kernel);
     }
 
@@ -369,18 +363,11 @@ class ColumnWorkspace {
     void classify(std::int64_t x, std::int64_t z, float* out, Kernel kernel) {
         const Dims& d = volume_.dims();
         for (std::size_t s = 0; s < plan_.sources.size(); ++s) inputs_[s] = gather(s, x, z);
-        fold_fixed_positions(plan_, position(x, d.x), position(z, d.z), b1_);
+        fold_fixed_positions(plan_, normalised_position(x, d.x), normalised_position(z, d.z), b1_);
         evaluate(plan_, inputs_, b1_, d.y, out, kernel);
     }
 
   private:
-    float at(std::int64_t x, std::int64_t y, std::int64_t z, int c) const {
-        const Dims& d = volume_.dims();
-        return volume_.at(std::clamp<std::int64_t>(x, 0, d.x - 1),
-                          std::clamp<std::int64_t>(y, 0, d.y - 1),
-                          std::clamp<std::int64_t>(z, 0, d.z - 1), c);
-    }
-
     const float* gather(std::size_t s, std::int64_t x, std::int64_t z) {
         const Source& src = plan_.sources[s];
         float* col = columns_[s].data();
@@ -390,24 +377,14 @@ class ColumnWorkspace {
                 return plan_.pos_run.data();
             case Source::PositionRun2:
                 return plan_.pos_run2.data();
-            case Source::Gradient: {
-                // In double, as the reference computes it: a column is short.
-                const Spacing& sp = volume_.spacing();
-                for (std::int64_t y = 0; y < ny; ++y) {
-                    const double gx =
-                        (double(at(x + 1, y, z, 0)) - at(x - 1, y, z, 0)) / (2 * sp.x);
-                    const double gy =
-                        (double(at(x, y + 1, z, 0)) - at(x, y - 1, z, 0)) / (2 * sp.y);
-                    const double gz =
-                        (double(at(x, y, z + 1, 0)) - at(x, y, z - 1, 0)) / (2 * sp.z);
-                    col[y] = static_cast<float>(std::sqrt(gx * gx + gy * gy + gz * gz));
-                }
+            case Source::Gradient:  // in double, as the reference: a column is short
+                for (std::int64_t y = 0; y < ny; ++y) col[y] = gradient_magnitude(volume_, x, y, z);
                 return col;
-            }
             case Source::Shifted:
             default:
                 for (std::int64_t y = 0; y < ny; ++y)
-                    col[y] = at(x + src.dx, y + src.dy, z + src.dz, src.channel);
+                    col[y] =
+                        clamped_value(volume_, x + src.dx, y + src.dy, z + src.dz, src.channel);
                 return col;
         }
     }

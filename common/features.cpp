@@ -14,20 +14,26 @@ Offset neighbour_offset(int k) {
     return {u.dx * scale, u.dy * scale, u.dz * scale};
 }
 
-namespace {
-std::int64_t clamp_index(std::int64_t i, std::int64_t n) {
-    return std::clamp<std::int64_t>(i, 0, n - 1);
+float clamped_value(const Volume& v, std::int64_t x, std::int64_t y, std::int64_t z, int c) {
+    const Dims& d = v.dims();
+    return v.at(std::clamp<std::int64_t>(x, 0, d.x - 1), std::clamp<std::int64_t>(y, 0, d.y - 1),
+                std::clamp<std::int64_t>(z, 0, d.z - 1), c);
 }
 
-float clamped_at(const Volume& v, std::int64_t x, std::int64_t y, std::int64_t z, int c) {
-    const Dims& d = v.dims();
-    return v.at(clamp_index(x, d.x), clamp_index(y, d.y), clamp_index(z, d.z), c);
+float gradient_magnitude(const Volume& v, std::int64_t x, std::int64_t y, std::int64_t z) {
+    const Spacing& s = v.spacing();
+    auto diff = [&](std::int64_t ax, std::int64_t ay, std::int64_t az, float h) {
+        return (double(clamped_value(v, x + ax, y + ay, z + az, 0)) -
+                double(clamped_value(v, x - ax, y - ay, z - az, 0))) /
+               (2.0 * h);
+    };
+    const double gx = diff(1, 0, 0, s.x), gy = diff(0, 1, 0, s.y), gz = diff(0, 0, 1, s.z);
+    return static_cast<float>(std::sqrt(gx * gx + gy * gy + gz * gz));
 }
 
 float normalised_position(std::int64_t i, std::int64_t n) {
     return n > 1 ? static_cast<float>(i) / static_cast<float>(n - 1) : 0.0f;
 }
-}  // namespace
 
 void extract_features(const Volume& volume, const FeatureSpec& spec, std::int64_t x, std::int64_t y,
                       std::int64_t z, std::span<float> out) {
@@ -37,21 +43,11 @@ void extract_features(const Volume& volume, const FeatureSpec& spec, std::int64_
     std::size_t n = 0;
     if (spec.value)
         for (int c = 0; c < channels; ++c) out[n++] = volume.at(x, y, z, c);
-    if (spec.gradient && channels == 1) {
-        const Spacing& s = volume.spacing();
-        // Double: differences and squares of values near +-1e30 would overflow float.
-        auto diff = [&](std::int64_t ax, std::int64_t ay, std::int64_t az, float h) {
-            return (double(clamped_at(volume, x + ax, y + ay, z + az, 0)) -
-                    double(clamped_at(volume, x - ax, y - ay, z - az, 0))) /
-                   (2.0 * h);
-        };
-        const double gx = diff(1, 0, 0, s.x), gy = diff(0, 1, 0, s.y), gz = diff(0, 0, 1, s.z);
-        out[n++] = static_cast<float>(std::sqrt(gx * gx + gy * gy + gz * gz));
-    }
+    if (spec.gradient && channels == 1) out[n++] = gradient_magnitude(volume, x, y, z);
     for (int k = 0; k < spec.neighbours; ++k) {
         const Offset o = neighbour_offset(k);
         for (int c = 0; c < channels; ++c)
-            out[n++] = clamped_at(volume, x + o.dx, y + o.dy, z + o.dz, c);
+            out[n++] = clamped_value(volume, x + o.dx, y + o.dy, z + o.dz, c);
     }
     if (spec.position) {
         const Dims& d = volume.dims();

@@ -15,6 +15,15 @@ namespace volpaint {
 void extract_features(const Volume& volume, const FeatureSpec& spec, std::int64_t x, std::int64_t y,
                       std::int64_t z, std::span<float> out);
 
+// The pieces extract_features is made of, for fast paths that gather features their own way.
+// The value at (x, y, z) with each coordinate clamped into the volume.
+float clamped_value(const Volume& volume, std::int64_t x, std::int64_t y, std::int64_t z, int c);
+// Central-difference gradient magnitude of channel 0, in double (values near +-1e30 would
+// overflow float).
+float gradient_magnitude(const Volume& volume, std::int64_t x, std::int64_t y, std::int64_t z);
+// Index i of n along an axis, scaled to [0, 1] (0 when n is 1).
+float normalised_position(std::int64_t i, std::int64_t n);
+
 // The axis offsets of neighbour k (0 <= k < 12), in FeatureSpec order.
 struct Offset {
     int dx, dy, dz;

@@ -187,13 +187,11 @@ int main(int argc, char** argv) {
                 server->publish(e);
             };
         auto engine = run_headless(headless_options(cli), listener);
-        if (cli.has("serve")) {
-            if (!server) server = start_server(cli, *engine);
+        if (server) {  // started by the listener when the engine was made
             server->publish(*engine);
             std::printf("serving the final weights (version %llu)%s\n",
                         static_cast<unsigned long long>(engine->version()),
                         cli.get_double("serve-seconds") > 0 ? "" : " until SIGINT/SIGTERM");
-            std::fflush(stdout);
             serve_until_stopped(stop, cli.get_double("serve-seconds"));
         }
     } catch (const std::exception& e) {
