@@ -14,27 +14,6 @@ Offset neighbour_offset(int k) {
     return {u.dx * scale, u.dy * scale, u.dz * scale};
 }
 
-float clamped_value(const Volume& v, std::int64_t x, std::int64_t y, std::int64_t z, int c) {
-    const Dims& d = v.dims();
-    return v.at(std::clamp<std::int64_t>(x, 0, d.x - 1), std::clamp<std::int64_t>(y, 0, d.y - 1),
-                std::clamp<std::int64_t>(z, 0, d.z - 1), c);
-}
-
-float gradient_magnitude(const Volume& v, std::int64_t x, std::int64_t y, std::int64_t z) {
-    const Spacing& s = v.spacing();
-    auto diff = [&](std::int64_t ax, std::int64_t ay, std::int64_t az, float h) {
-        return (double(clamped_value(v, x + ax, y + ay, z + az, 0)) -
-                double(clamped_value(v, x - ax, y - ay, z - az, 0))) /
-               (2.0 * h);
-    };
-    const double gx = diff(1, 0, 0, s.x), gy = diff(0, 1, 0, s.y), gz = diff(0, 0, 1, s.z);
-    return static_cast<float>(std::sqrt(gx * gx + gy * gy + gz * gz));
-}
-
-float normalised_position(std::int64_t i, std::int64_t n) {
-    return n > 1 ? static_cast<float>(i) / static_cast<float>(n - 1) : 0.0f;
-}
-
 void extract_features(const Volume& volume, const FeatureSpec& spec, std::int64_t x, std::int64_t y,
                       std::int64_t z, std::span<float> out) {
     if (out.size() < static_cast<std::size_t>(spec.input_count()))
