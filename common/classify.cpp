@@ -19,27 +19,34 @@ using detail::RowKernelArgs;
 
 constexpr int kPad = 2;  // x neighbours reach two voxels either side
 
-// Where a varying input's values come from, relative to the row (y, z).
+// Where a varying input's values come from, relative to the run (a row along x or a column
+// along y).
 struct Source {
-    // PositionRun(2): the position (squared) along the run axis; the other two are constant
-    // along a run and folded into the bias.
-    enum Kind { Shifted, Gradient, PositionRun, PositionRun2 } kind;
+    enum Kind { Shifted, Gradient, AlongRun } kind;
     int channel = 0, dx = 0, dy = 0, dz = 0;  // Shifted: value at (x + dx, y + dy, z + dz)
     int row = 0;                              // Shifted: the Plan::rows slot of (dy, dz)
+    int table = 0;                            // AlongRun: the Plan::run_tables entry
 };
 
-// Everything about a (spec, weights, volume) triple that does not change from row to row.
+// An axis-only input whose axis is constant along a run: folded into the first-layer biases.
+struct FixedInput {
+    InputKind kind;
+    int axis;
+    std::vector<float> weights;  // [hidden_padded], pre-scaled like w1t
+};
+
+// Everything about a (spec, weights, volume) triple that does not change from run to run.
 struct Plan {
     std::vector<Source> sources;
     std::vector<std::pair<int, int>> rows;  // distinct (dy, dz) the sources read
     int reach_y = 0, reach_z = 0;           // the largest |dy| and |dz| among them
     bool gradient = false;
+    std::array<int, 4> gradient_rows{};  // the rows slots of +y, -y, +z, -z
     int hidden_padded = 0;
-    std::array<int, 2> fixed_axes{};  // the two axes constant along a run (x or y runs)
     std::vector<float> w1t, b1, w2;
-    std::vector<float> w_pos[2], w_pos2[2];  // weights of the fixed axes' position (squared)
     float b2 = 0;
-    std::vector<float> pos_run, pos_run2;  // position (squared) at each index along the run
+    std::vector<FixedInput> fixed;
+    std::vector<std::vector<float>> run_tables;  // an axis-only input at each index along the run
 };
 
 int row_slot(Plan& p, int dy, int dz) {
@@ -65,98 +72,81 @@ void check_inputs(const Volume& volume, const FeatureSpec& spec, const WeightSet
                                     " values, expected " + std::to_string(expected));
 }
 
-// (2p - 1)^2, as extract_features computes it.
-float squared_centred(float p) {
-    const float c = 2.0f * p - 1.0f;
-    return c * c;
+// The kernels take weights pre-multiplied by -log2(e) (see classify_kernel.h).
+constexpr float kMinusLog2e = -1.44269504088896341f;
+
+// Input `input`'s first-layer weights, one per padded hidden unit, pre-scaled.
+std::vector<float> weight_column(const WeightSet& w, int input, int hidden_padded) {
+    std::vector<float> column(hidden_padded, 0.0f);
+    for (int h = 0; h < w.hidden; ++h)
+        column[h] = kMinusLog2e * w.w1[std::size_t(h) * w.inputs + input];
+    return column;
+}
+
+// The source of one varying input, registering the rows it reads.
+Source source_of(Plan& p, const FeatureInput& in, std::int64_t run_length) {
+    switch (in.kind) {
+        case InputKind::Tap: {
+            const Offset o = in.offset;
+            return {Source::Shifted, in.channel, o.dx, o.dy, o.dz, row_slot(p, o.dy, o.dz)};
+        }
+        case InputKind::GradientMagnitude:
+            p.gradient = true;
+            p.gradient_rows = {row_slot(p, 1, 0), row_slot(p, -1, 0), row_slot(p, 0, 1),
+                               row_slot(p, 0, -1)};
+            return {Source::Gradient};
+        case InputKind::Position:
+        case InputKind::PositionSquared:
+            break;
+    }
+    std::vector<float> table(run_length);
+    for (std::int64_t i = 0; i < run_length; ++i)
+        table[i] = axis_input(in.kind, normalised_position(static_cast<float>(i), run_length));
+    p.run_tables.push_back(std::move(table));
+    return {.kind = Source::AlongRun, .table = static_cast<int>(p.run_tables.size()) - 1};
 }
 
 Plan make_plan(const Volume& volume, const FeatureSpec& spec, const WeightSet& w,
                int run_axis = 0) {  // 0: runs along x (rows), 1: along y (columns)
     Plan p;
-    p.fixed_axes = run_axis == 0 ? std::array{1, 2} : std::array{0, 2};
-    row_slot(p, 0, 0);
-    std::vector<int> varying;  // weight-set input index of each source
-    int input = 0;
-    const int channels = spec.channels;
-    if (spec.value)
-        for (int c = 0; c < channels; ++c, ++input) {
-            p.sources.push_back({Source::Shifted, c});
-            varying.push_back(input);
+    p.hidden_padded = (w.hidden + 3) / 4 * 4;
+    const int hp = p.hidden_padded;
+    row_slot(p, 0, 0);  // slot 0 is the centre row, the only one read shifted along x
+    const Dims& d = volume.dims();
+    const std::int64_t run_length = run_axis == 0 ? d.x : d.y;
+    const std::vector<FeatureInput> inputs = spec.inputs();
+    for (int i = 0; i < static_cast<int>(inputs.size()); ++i) {
+        const FeatureInput& in = inputs[i];
+        if (in.axis_only() && in.axis != run_axis) {
+            p.fixed.push_back({in.kind, in.axis, weight_column(w, i, hp)});
+            continue;
         }
-    if (spec.gradient && channels == 1) {
-        p.gradient = true;
-        for (const auto& [dy, dz] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}})
-            row_slot(p, dy, dz);
-        p.sources.push_back({Source::Gradient});
-        varying.push_back(input++);
-    }
-    for (int k = 0; k < spec.neighbours; ++k) {
-        const Offset o = neighbour_offset(k);
-        const int slot = row_slot(p, o.dy, o.dz);
-        for (int c = 0; c < channels; ++c, ++input) {
-            p.sources.push_back({Source::Shifted, c, o.dx, o.dy, o.dz, slot});
-            varying.push_back(input);
-        }
+        p.sources.push_back(source_of(p, in, run_length));
+        const std::vector<float> column = weight_column(w, i, hp);
+        p.w1t.insert(p.w1t.end(), column.begin(), column.end());
     }
     for (const auto& [dy, dz] : p.rows) {
         p.reach_y = std::max(p.reach_y, std::abs(dy));
         p.reach_z = std::max(p.reach_z, std::abs(dz));
     }
-    int pos = -1;
-    if (spec.position) {
-        pos = input;
-        p.sources.push_back({Source::PositionRun});
-        varying.push_back(pos + run_axis);
-    }
-    int pos2 = -1;
-    if (spec.position_squared) {
-        pos2 = spec.position ? input + 3 : input;
-        p.sources.push_back({Source::PositionRun2});
-        varying.push_back(pos2 + run_axis);
-    }
-    p.hidden_padded = (w.hidden + 3) / 4 * 4;
-    const int hp = p.hidden_padded;
-    p.w1t.assign(varying.size() * hp, 0.0f);
-    for (std::size_t s = 0; s < varying.size(); ++s)
-        for (int h = 0; h < w.hidden; ++h)
-            p.w1t[s * hp + h] = w.w1[std::size_t(h) * w.inputs + varying[s]];
     p.b1.assign(hp, 0.0f);
     p.w2.assign(hp, 0.0f);
-    for (int f = 0; f < 2; ++f) {
-        p.w_pos[f].assign(hp, 0.0f);
-        p.w_pos2[f].assign(hp, 0.0f);
-    }
-    const auto weight = [&](int h, int input) { return w.w1[std::size_t(h) * w.inputs + input]; };
     for (int h = 0; h < w.hidden; ++h) {
-        p.b1[h] = w.b1[h];
-        p.w2[h] = w.w2[h];
-        for (int f = 0; f < 2; ++f) {
-            if (pos >= 0) p.w_pos[f][h] = weight(h, pos + p.fixed_axes[f]);
-            if (pos2 >= 0) p.w_pos2[f][h] = weight(h, pos2 + p.fixed_axes[f]);
-        }
+        p.b1[h] = kMinusLog2e * w.b1[h];
+        p.w2[h] = kMinusLog2e * w.w2[h];
     }
-    p.b2 = w.b2;
-    // The kernels take weights pre-multiplied by -log2(e) (see classify_kernel.h).
-    constexpr float kMinusLog2e = -1.44269504088896341f;
-    for (auto* v : {&p.w1t, &p.b1, &p.w2, &p.w_pos[0], &p.w_pos[1], &p.w_pos2[0], &p.w_pos2[1]})
-        for (float& x : *v) x *= kMinusLog2e;
-    p.b2 *= kMinusLog2e;
-    const Dims& d = volume.dims();
-    const std::int64_t n = run_axis == 0 ? d.x : d.y;
-    for (std::int64_t i = 0; i < n; ++i) {
-        p.pos_run.push_back(normalised_position(i, n));
-        p.pos_run2.push_back(squared_centred(p.pos_run.back()));
-    }
+    p.b2 = kMinusLog2e * w.b2;
     return p;
 }
 
-// The first-layer biases of a run whose fixed axes sit at positions a and b.
-void fold_fixed_positions(const Plan& plan, float a, float b, std::vector<float>& b1) {
-    const float qa = squared_centred(a), qb = squared_centred(b);
-    for (int h = 0; h < plan.hidden_padded; ++h)
-        b1[h] = plan.b1[h] + plan.w_pos[0][h] * a + plan.w_pos[1][h] * b + plan.w_pos2[0][h] * qa +
-                plan.w_pos2[1][h] * qb;
+// The first-layer biases of a run whose voxel sits at normalised positions `at` along the axes
+// constant along it (the run axis's entry is not read).
+void fold_fixed_inputs(const Plan& plan, const std::array<float, 3>& at, std::vector<float>& b1) {
+    std::copy(plan.b1.begin(), plan.b1.end(), b1.begin());
+    for (const FixedInput& f : plan.fixed) {
+        const float v = axis_input(f.kind, at[f.axis]);
+        for (int h = 0; h < plan.hidden_padded; ++h) b1[h] += f.weights[h] * v;
+    }
 }
 
 void evaluate(const Plan& plan, std::span<const float* const> inputs, const std::vector<float>& b1,
@@ -212,7 +202,8 @@ class RowWorkspace {
                      std::clamp<std::int64_t>(z + plan_.rows[r].second, 0, d.z - 1), x0, x1);
         if (plan_.gradient) compute_gradient(x1 - x0, kernel);
         for (std::size_t s = 0; s < plan_.sources.size(); ++s) inputs_[s] = source(s, x0);
-        fold_fixed_positions(plan_, normalised_position(y, d.y), normalised_position(z, d.z), b1_);
+        fold_fixed_inputs(plan_, {0.0f, normalised_position(y, d.y), normalised_position(z, d.z)},
+                          b1_);
         evaluate(plan_, inputs_, b1_, x1 - x0, out, kernel);
     }
 
@@ -300,12 +291,12 @@ class RowWorkspace {
     }
 
     void compute_gradient(std::int64_t count, Kernel kernel) {
-        // Row slots 1..4 are (+y, -y, +z, -z), in make_plan's order. Float, vectorised; a row
-        // whose squares overflow float (values beyond ~1e18) is redone in double, as the
-        // reference computes it.
+        // Float, vectorised; a row whose squares overflow float (values beyond ~1e18) is redone
+        // in double, as the reference computes it.
         const Spacing& s = volume_.spacing();
-        const float *c = view(0, 0), *yp = view(1, 0), *ym = view(2, 0), *zp = view(3, 0),
-                    *zm = view(4, 0);
+        const auto& r = plan_.gradient_rows;
+        const float *c = view(0, 0), *yp = view(r[0], 0), *ym = view(r[1], 0), *zp = view(r[2], 0),
+                    *zm = view(r[3], 0);
         float* g = gradient_.data();
         const detail::GradientArgs args{
             c, yp, ym, zp, zm, 0.5f / s.x, 0.5f / s.y, 0.5f / s.z, static_cast<int>(count), g};
@@ -325,10 +316,8 @@ class RowWorkspace {
         switch (src.kind) {
             case Source::Gradient:
                 return gradient_.data();
-            case Source::PositionRun:
-                return plan_.pos_run.data() + x0;
-            case Source::PositionRun2:
-                return plan_.pos_run2.data() + x0;
+            case Source::AlongRun:
+                return plan_.run_tables[src.table].data() + x0;
             case Source::Shifted:
             default:
                 break;
@@ -363,7 +352,8 @@ class ColumnWorkspace {
     void classify(std::int64_t x, std::int64_t z, float* out, Kernel kernel) {
         const Dims& d = volume_.dims();
         for (std::size_t s = 0; s < plan_.sources.size(); ++s) inputs_[s] = gather(s, x, z);
-        fold_fixed_positions(plan_, normalised_position(x, d.x), normalised_position(z, d.z), b1_);
+        fold_fixed_inputs(plan_, {normalised_position(x, d.x), 0.0f, normalised_position(z, d.z)},
+                          b1_);
         evaluate(plan_, inputs_, b1_, d.y, out, kernel);
     }
 
@@ -373,10 +363,8 @@ class ColumnWorkspace {
         float* col = columns_[s].data();
         const std::int64_t ny = volume_.dims().y;
         switch (src.kind) {
-            case Source::PositionRun:
-                return plan_.pos_run.data();
-            case Source::PositionRun2:
-                return plan_.pos_run2.data();
+            case Source::AlongRun:
+                return plan_.run_tables[src.table].data();
             case Source::Gradient:  // in double, as the reference: a column is short
                 for (std::int64_t y = 0; y < ny; ++y) col[y] = gradient_magnitude(volume_, x, y, z);
                 return col;
@@ -556,12 +544,13 @@ void classify_volume_reference(const Volume& volume, const FeatureSpec& spec,
     check_inputs(volume, spec, weights, out.size(),
                  static_cast<std::size_t>(volume.dims().count()));
     const Dims& d = volume.dims();
-    std::vector<float> raw(spec.input_count());
+    const std::vector<FeatureInput> inputs = spec.inputs();
+    std::vector<float> raw(inputs.size());
     std::size_t i = 0;
     for (std::int64_t z = 0; z < d.z; ++z)
         for (std::int64_t y = 0; y < d.y; ++y)
             for (std::int64_t x = 0; x < d.x; ++x, ++i) {
-                extract_features(volume, spec, x, y, z, raw);
+                extract_features(volume, inputs, x, y, z, raw);
                 out[i] = weights.evaluate(raw);
             }
 }

@@ -6,42 +6,43 @@
 
 namespace volpaint {
 
+namespace {
+// Neighbour k (0 <= k < 12): +x, -x, +y, -y, +z, -z at distance 1, then at distance 2.
+Offset neighbour_offset(int k) {
+    static constexpr Offset kUnit[] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                       {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
+    const int scale = 1 + k / 6;
+    const Offset u = kUnit[k % 6];
+    return {u.dx * scale, u.dy * scale, u.dz * scale};
+}
+
+void add_taps(std::vector<FeatureInput>& list, Offset offset, int channels) {
+    for (int c = 0; c < channels; ++c)
+        list.push_back({.kind = InputKind::Tap, .channel = c, .offset = offset});
+}
+
+void add_axes(std::vector<FeatureInput>& list, InputKind kind) {
+    for (int a = 0; a < 3; ++a) list.push_back({.kind = kind, .axis = a});
+}
+}  // namespace
+
+std::vector<FeatureInput> FeatureSpec::inputs() const {
+    std::vector<FeatureInput> list;
+    if (value) add_taps(list, {}, channels);
+    if (gradient && channels == 1) list.push_back({.kind = InputKind::GradientMagnitude});
+    for (int k = 0; k < neighbours; ++k) add_taps(list, neighbour_offset(k), channels);
+    if (position) add_axes(list, InputKind::Position);
+    if (position_squared) add_axes(list, InputKind::PositionSquared);
+    return list;
+}
+
 int FeatureSpec::input_count() const {
-    int n = 0;
-    if (value) n += channels;
-    if (gradient && channels == 1) n += 1;
-    n += neighbours * channels;
-    if (position) n += 3;
-    if (position_squared) n += 3;
-    return n;
+    return static_cast<int>(inputs().size());
 }
 
 std::vector<std::string> FeatureSpec::input_names() const {
-    static constexpr const char* kOffsets[] = {"+x", "-x", "+y", "-y", "+z", "-z"};
-    const std::vector<std::string> suffix =
-        channels == 1 ? std::vector<std::string>{""} : std::vector<std::string>{"_r", "_g", "_b"};
     std::vector<std::string> names;
-    if (value)
-        for (const auto& s : suffix) names.push_back("value" + s);
-    if (gradient && channels == 1) names.push_back("grad");
-    for (int i = 0; i < neighbours; ++i)
-        for (const auto& s : suffix) {
-            std::string name = "n";
-            name += kOffsets[i % 6];
-            name += std::to_string(1 + i / 6);
-            name += s;
-            names.push_back(std::move(name));
-        }
-    if (position) {
-        names.push_back("pos_x");
-        names.push_back("pos_y");
-        names.push_back("pos_z");
-    }
-    if (position_squared) {
-        names.push_back("pos_x2");
-        names.push_back("pos_y2");
-        names.push_back("pos_z2");
-    }
+    for (const FeatureInput& in : inputs()) names.push_back(in.name(channels));
     return names;
 }
 

@@ -7,6 +7,8 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "common/feature_input.h"
+
 namespace volpaint {
 
 // Input order, fixed everywhere (CPU, GLSL, wire):
@@ -26,6 +28,8 @@ struct FeatureSpec {
     bool position = true;
     bool position_squared = false;  // added after the paper's inputs; default off
 
+    // The enabled inputs in the order above: the one list every consumer walks.
+    std::vector<FeatureInput> inputs() const;
     int input_count() const;
     std::vector<std::string> input_names() const;  // e.g. "value", "grad", "n+x1", "pos_x"
     // Throws std::invalid_argument naming the field when the spec cannot be built.

@@ -76,14 +76,14 @@ Normalisation normalisation_from_volume(const Volume& volume, const FeatureSpec&
     const double per_axis = std::cbrt(static_cast<double>(std::max<std::int64_t>(max_voxels, 1)));
     const std::int64_t sx = lattice_step(d.x, per_axis), sy = lattice_step(d.y, per_axis),
                        sz = lattice_step(d.z, per_axis);
-    const int inputs = spec.input_count();
-    std::vector<RunningMoments> moments(inputs);
-    std::vector<float> row(inputs);
+    const std::vector<FeatureInput> inputs = spec.inputs();
+    std::vector<RunningMoments> moments(inputs.size());
+    std::vector<float> row(inputs.size());
     // Offsetting the lattice by half a step keeps it symmetric inside the volume.
     for (std::int64_t z = sz / 2; z < d.z; z += sz)
         for (std::int64_t y = sy / 2; y < d.y; y += sy)
             for (std::int64_t x = sx / 2; x < d.x; x += sx) {
-                extract_features(volume, spec, x, y, z, row);
+                extract_features(volume, inputs, x, y, z, row);
                 accumulate(moments, row);
             }
     return from_moments(moments);

@@ -74,12 +74,13 @@ std::vector<std::int64_t> PaintLayer::painted() const {
 SampleSet extract_samples(const Volume& volume, const FeatureSpec& spec, const PaintLayer& paint) {
     if (!(volume.dims() == paint.dims()))
         throw std::invalid_argument("extract_samples: paint layer and volume differ in size");
-    SampleSet samples(spec.input_count());
-    std::vector<float> row(spec.input_count());
+    const std::vector<FeatureInput> inputs = spec.inputs();
+    SampleSet samples(static_cast<int>(inputs.size()));
+    std::vector<float> row(inputs.size());
     const Dims& d = volume.dims();
     for (const std::int64_t i : paint.painted()) {
         const std::int64_t x = i % d.x, y = (i / d.x) % d.y, z = i / (d.x * d.y);
-        extract_features(volume, spec, x, y, z, row);
+        extract_features(volume, inputs, x, y, z, row);
         samples.add(row, paint.at(x, y, z) == Paint::Material, paint.stroke_at(x, y, z));
     }
     return samples;

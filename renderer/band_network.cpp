@@ -17,12 +17,8 @@ WeightSet make_band_network(const FeatureSpec& spec, float lo, float hi, int hid
     w.b1.assign(hidden, 0.0f);
     w.w2.assign(hidden, 0.0f);
     // Which inputs are values (the voxel's own and its neighbours', all channels).
-    std::vector<bool> is_value(std::size_t(w.inputs), false);
-    int n = 0;
-    if (spec.value)
-        for (int c = 0; c < spec.channels; ++c) is_value[n++] = true;
-    if (spec.gradient && spec.channels == 1) ++n;
-    for (int k = 0; k < spec.neighbours * spec.channels; ++k) is_value[n++] = true;
+    std::vector<bool> is_value;
+    for (const FeatureInput& in : spec.inputs()) is_value.push_back(in.kind == InputKind::Tap);
     int values = 0;
     for (bool v : is_value) values += v;
     if (values == 0) throw std::invalid_argument("band network needs value or neighbour inputs");

@@ -6,15 +6,13 @@
 
 #include <glm/common.hpp>
 
+#include "common/features.h"
+
 namespace volpaint {
 
 namespace {
 int ceil_div(std::int64_t a, std::int64_t b) {
     return int((a + b - 1) / b);
-}
-
-std::int64_t clamp_to(std::int64_t i, std::int64_t n) {
-    return std::clamp<std::int64_t>(i, 0, n - 1);
 }
 
 // Every sample in a brick reads voxels at most 3 away (trilinear footprint plus taps at distance
@@ -52,20 +50,10 @@ std::size_t cell_of(glm::ivec3 cells, std::int64_t x, std::int64_t y, std::int64
            std::size_t(x / kCellSize);
 }
 
-float gradient_magnitude(const Volume& v, std::int64_t x, std::int64_t y, std::int64_t z) {
-    const Dims d = v.dims();
-    const Spacing s = v.spacing();
-    const auto at = [&](std::int64_t i, std::int64_t j, std::int64_t k) {
-        return v.at(clamp_to(i, d.x), clamp_to(j, d.y), clamp_to(k, d.z));
-    };
-    const float gx = (at(x + 1, y, z) - at(x - 1, y, z)) / (2 * s.x);
-    const float gy = (at(x, y + 1, z) - at(x, y - 1, z)) / (2 * s.y);
-    const float gz = (at(x, y, z + 1) - at(x, y, z - 1)) / (2 * s.z);
-    return std::sqrt(gx * gx + gy * gy + gz * gz);
-}
-
-float position_at(float voxel_coordinate, std::int64_t n) {
-    return n > 1 ? (voxel_coordinate - 0.5f) / float(n - 1) : 0.0f;
+// The normalised position of a texel-space coordinate (texel edges at integers, centres at
+// i + 0.5), as the shader's uPosScale and uPosOffset map it.
+float position_at(float texel_coordinate, std::int64_t n) {
+    return normalised_position(texel_coordinate - 0.5f, n);
 }
 
 void set_bit(OccupancyMask& mask, int brick) {
@@ -149,34 +137,34 @@ float network_upper_bound(const WeightSet& w, const std::vector<float>& lo,
     return stable_sigmoid(out);
 }
 
+namespace {
+// The range input `in` takes over a brick.
+Interval input_range(const BrickBounds& b, const FeatureInput& in, int brick) {
+    switch (in.kind) {
+        case InputKind::Tap: {
+            const std::size_t i = std::size_t(brick) * b.channels + in.channel;
+            return {b.lo[i], b.hi[i]};
+        }
+        case InputKind::GradientMagnitude:
+            return {0.0f, b.grad_hi[brick]};
+        case InputKind::Position:
+        case InputKind::PositionSquared:
+            break;
+    }
+    return axis_input_range(in.kind, b.pos_lo[brick][in.axis], b.pos_hi[brick][in.axis]);
+}
+}  // namespace
+
 void mark_live(const BrickBounds& b, const FeatureSpec& spec, const WeightSet& w, float opacity,
                OccupancyMask& mask) {
-    std::vector<float> lo(std::size_t(spec.input_count())), hi(lo.size());
+    const std::vector<FeatureInput> inputs = spec.inputs();
+    std::vector<float> lo(inputs.size()), hi(inputs.size());
     for (int brick = 0; brick < b.grid.bricks(); ++brick) {
-        std::size_t n = 0;
-        const auto value = [&](int c) {
-            lo[n] = b.lo[std::size_t(brick) * b.channels + c];
-            hi[n++] = b.hi[std::size_t(brick) * b.channels + c];
-        };
-        if (spec.value)
-            for (int c = 0; c < spec.channels; ++c) value(c);
-        if (spec.gradient && spec.channels == 1) {
-            lo[n] = 0;
-            hi[n++] = b.grad_hi[brick];
+        for (std::size_t i = 0; i < inputs.size(); ++i) {
+            const Interval r = input_range(b, inputs[i], brick);
+            lo[i] = r.lo;
+            hi[i] = r.hi;
         }
-        for (int k = 0; k < spec.neighbours; ++k)
-            for (int c = 0; c < spec.channels; ++c) value(c);
-        if (spec.position)
-            for (int a = 0; a < 3; ++a) {
-                lo[n] = b.pos_lo[brick][a];
-                hi[n++] = b.pos_hi[brick][a];
-            }
-        if (spec.position_squared)
-            for (int a = 0; a < 3; ++a) {  // (2x - 1)^2 over [lo, hi]: 0 inside when 1/2 is
-                const float c0 = 2 * b.pos_lo[brick][a] - 1, c1 = 2 * b.pos_hi[brick][a] - 1;
-                lo[n] = c0 <= 0 && c1 >= 0 ? 0.0f : std::min(c0 * c0, c1 * c1);
-                hi[n++] = std::max(c0 * c0, c1 * c1);
-            }
         if (network_upper_bound(w, lo, hi) * opacity > kInvisibleAlpha) set_bit(mask, brick);
     }
 }

@@ -1,5 +1,6 @@
 #include "renderer/shader_generator.h"
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
@@ -36,56 +37,51 @@ std::string rgb_tap_name(Offset o) {
     return cat("c_", part(o.dx), "_", part(o.dy), "_", part(o.dz));
 }
 
-// Collects the shader body that defines the network inputs f0, f1, ... in FeatureSpec order.
+// The GLSL expression of an axis-only input (FeatureInput::axis_only): the twin of axis_input in
+// common/features.h, over the sample's normalised position along the axis.
+std::string axis_input_glsl(InputKind kind, char axis) {
+    const std::string pos = cat("(p.", axis, " * uPosScale.", axis, " + uPosOffset.", axis, ")");
+    if (kind == InputKind::PositionSquared) {
+        const std::string c = cat("(2.0 * ", pos, " - 1.0)");
+        return cat(c, " * ", c);
+    }
+    return pos;
+}
+
+// The shader body that defines the network inputs f0, f1, ... in FeatureSpec order: the GLSL
+// twin of input_value in common/features.h.
 class FeatureWriter {
   public:
-    explicit FeatureWriter(const FeatureSpec& spec) : spec_(spec), names_(spec.input_names()) {}
+    explicit FeatureWriter(const FeatureSpec& spec) : spec_(spec) {}
 
     std::string write() {
-        if (spec_.value) write_value();
-        if (spec_.gradient && spec_.channels == 1) write_gradient();
-        if (spec_.neighbours > 0) write_neighbours();
-        if (spec_.position) write_position();
-        if (spec_.position_squared) write_position_squared();
+        for (const FeatureInput& in : spec_.inputs())
+            out_ << "    float f" << next_++ << " = " << expression(in) << ";  // "
+                 << in.name(spec_.channels) << "\n";
         return out_.str();
     }
 
   private:
-    void input(const std::string& expr) {
-        out_ << "    float f" << next_ << " = " << expr << ";  // " << names_[next_] << "\n";
-        ++next_;
+    std::string expression(const FeatureInput& in) const {
+        switch (in.kind) {
+            case InputKind::Tap:
+                return tap(in.offset, in.channel);
+            case InputKind::GradientMagnitude:
+                return cat("length(vec3(", tap({1, 0, 0}, 0), " - ", tap({-1, 0, 0}, 0), ", ",
+                           tap({0, 1, 0}, 0), " - ", tap({0, -1, 0}, 0), ", ", tap({0, 0, 1}, 0),
+                           " - ", tap({0, 0, -1}, 0), ") * uHalfInvSpacing)");
+            case InputKind::Position:
+            case InputKind::PositionSquared:
+                return axis_input_glsl(in.kind, kSwizzle[in.axis]);
+        }
+        return "";
     }
     std::string tap(Offset o, int channel) const {
         if (spec_.channels == 1) return scalar_tap(tap_of(o));
         return cat(rgb_tap_name(o), ".", kSwizzle[channel]);
     }
-    void write_value() {
-        for (int c = 0; c < spec_.channels; ++c) input(tap({0, 0, 0}, c));
-    }
-    void write_gradient() {
-        input(cat("length(vec3(", tap({1, 0, 0}, 0), " - ", tap({-1, 0, 0}, 0), ", ",
-                  tap({0, 1, 0}, 0), " - ", tap({0, -1, 0}, 0), ", ", tap({0, 0, 1}, 0), " - ",
-                  tap({0, 0, -1}, 0), ") * uHalfInvSpacing)"));
-    }
-    void write_neighbours() {
-        for (int k = 0; k < spec_.neighbours; ++k)
-            for (int c = 0; c < spec_.channels; ++c) input(tap(neighbour_offset(k), c));
-    }
-    void write_position() {
-        input("p.x * uPosScale.x + uPosOffset.x");
-        input("p.y * uPosScale.y + uPosOffset.y");
-        input("p.z * uPosScale.z + uPosOffset.z");
-    }
-    void write_position_squared() {
-        for (const char axis : {'x', 'y', 'z'}) {
-            const std::string c =
-                cat("(2.0 * (p.", axis, " * uPosScale.", axis, " + uPosOffset.", axis, ") - 1.0)");
-            input(cat(c, " * ", c));
-        }
-    }
 
     const FeatureSpec& spec_;
-    std::vector<std::string> names_;
     std::ostringstream out_;
     int next_ = 0;
 };
@@ -164,9 +160,11 @@ std::string fetch_block(const ShaderLayout& l) {
         return s.str();
     }
     if (l.live_hidden == 0) return "";
-    std::vector<Offset> offsets;
-    if (l.spec.value) offsets.push_back({0, 0, 0});
-    for (int k = 0; k < l.spec.neighbours; ++k) offsets.push_back(neighbour_offset(k));
+    std::vector<Offset> offsets;  // each tapped voxel once, for all its channels
+    for (const FeatureInput& in : l.spec.inputs())
+        if (in.kind == InputKind::Tap &&
+            std::find(offsets.begin(), offsets.end(), in.offset) == offsets.end())
+            offsets.push_back(in.offset);
     for (const Offset o : offsets)
         s << "    vec3 " << rgb_tap_name(o)
           << " = uTapLo.rgb + uTapRange.rgb * texture(uColour, p + uVoxel * vec3(" << o.dx << ", "
@@ -179,13 +177,21 @@ std::string live_probability_call(const ShaderLayout& l) {
 }
 
 // Only what the layout reads: a disabled feature leaves no trace in the source.
+bool reads_kind(const FeatureSpec& spec, bool (*match)(const FeatureInput&)) {
+    const std::vector<FeatureInput> inputs = spec.inputs();
+    return std::any_of(inputs.begin(), inputs.end(), match);
+}
+
 std::string common_uniforms(const ShaderLayout& l, ShaderMode mode) {
     const bool live = l.live_hidden > 0;
     const bool lit = mode == ShaderMode::RayCast && l.shading && (live || l.transfer_function);
+    const bool gradient = reads_kind(
+        l.spec, [](const FeatureInput& in) { return in.kind == InputKind::GradientMagnitude; });
+    const bool position = reads_kind(l.spec, [](const FeatureInput& in) { return in.axis_only(); });
     std::string s = "uniform vec3 uVoxel;  // one voxel in texture coordinates\n";
-    if ((live && l.spec.gradient && l.spec.channels == 1) || lit)
+    if ((live && gradient) || lit)
         s += "uniform vec3 uHalfInvSpacing;  // 1 / (2 * spacing), for central differences\n";
-    if (live && (l.spec.position || l.spec.position_squared))
+    if (live && position)
         s += "uniform vec3 uPosScale;  // texture coordinate -> i / (n - 1)\nuniform vec3 "
              "uPosOffset;\n";
     return s;
@@ -424,10 +430,22 @@ TapNeeds ShaderLayout::tap_needs() const {
     if (spec.channels != 1) return n;
     const bool live = live_hidden > 0;
     const bool lit_volume = shading && (live || transfer_function);
-    n.value = (live && spec.value) || transfer_function || lit_volume;
-    n.central = live && (spec.gradient || spec.neighbours >= 6);
-    n.forward = n.central || lit_volume;
-    n.second = live && spec.neighbours == 12;
+    bool tapped[kTapCount] = {};
+    const auto tap = [&](Offset o) { tapped[tap_of(o)] = true; };
+    for (const FeatureInput& in : live ? spec.inputs() : std::vector<FeatureInput>{}) {
+        if (in.kind == InputKind::Tap) tap(in.offset);
+        if (in.kind == InputKind::GradientMagnitude)
+            for (const Offset o : {Offset{1, 0, 0}, Offset{-1, 0, 0}, Offset{0, 1, 0},
+                                   Offset{0, -1, 0}, Offset{0, 0, 1}, Offset{0, 0, -1}})
+                tap(o);
+    }
+    const auto any = [&](int from, int to) {
+        return std::find(tapped + from, tapped + to, true) != tapped + to;
+    };
+    n.value = tapped[0] || transfer_function || lit_volume;
+    n.central = any(4, 7);
+    n.forward = n.central || any(1, 4) || lit_volume;
+    n.second = any(7, kTapCount);
     return n;
 }
 

@@ -5,6 +5,7 @@
 
 #include <glm/common.hpp>
 
+#include "common/features.h"
 #include "renderer/tap_layout.h"
 
 namespace volpaint {
@@ -13,10 +14,6 @@ namespace {
 std::uint16_t to_unorm16(float v, ValueRange r) {
     const float t = std::clamp((v - r.lo) / r.width(), 0.0f, 1.0f);
     return static_cast<std::uint16_t>(std::lround(t * 65535.0f));
-}
-
-std::int64_t clamp_to(std::int64_t i, std::int64_t n) {
-    return std::clamp<std::int64_t>(i, 0, n - 1);
 }
 }  // namespace
 
@@ -31,9 +28,8 @@ std::vector<std::uint16_t> pack_scalar_taps(const Volume& volume, int texture, V
         for (std::int64_t z = 0; z < d.z; ++z)
             for (std::int64_t y = 0; y < d.y; ++y)
                 for (std::int64_t x = 0; x < d.x; ++x, i += 4)
-                    out[i] = to_unorm16(volume.at(clamp_to(x + o.dx, d.x), clamp_to(y + o.dy, d.y),
-                                                  clamp_to(z + o.dz, d.z)),
-                                        range);
+                    out[i] =
+                        to_unorm16(clamped_value(volume, x + o.dx, y + o.dy, z + o.dz, 0), range);
     }
     return out;
 }
@@ -75,6 +71,9 @@ std::vector<std::uint16_t> pack_baked(const Volume& volume, const std::vector<fl
     // probability is nearly binary, and its raw gradient shades the voxel staircase.
     const std::vector<float> smooth = smooth_along(d, smooth_along(d, smooth_along(d, p, 0), 1), 2);
     const auto at = [&](std::int64_t x, std::int64_t y, std::int64_t z) {
+        const auto clamp_to = [](std::int64_t i, std::int64_t n) {
+            return std::clamp<std::int64_t>(i, 0, n - 1);
+        };
         return smooth[std::size_t((clamp_to(z, d.z) * d.y + clamp_to(y, d.y)) * d.x +
                                   clamp_to(x, d.x))];
     };

@@ -83,6 +83,21 @@ class ReferenceRayCaster {
         return sum;
     }
 
+    // One network input at texture coordinate p, from the packed taps as the shader reads them.
+    float input_at(const FeatureInput& in, glm::vec3 p, glm::vec3 grad) const {
+        switch (in.kind) {
+            case InputKind::Tap:
+                return tap(p, in.offset);
+            case InputKind::GradientMagnitude:
+                return glm::length(grad);
+            case InputKind::Position:
+            case InputKind::PositionSquared:
+                break;
+        }
+        const int a = in.axis;
+        return axis_input(in.kind, (p[a] * n_[a] - 0.5f) / (n_[a] - 1));
+    }
+
     glm::vec4 sample(glm::vec3 p, glm::vec3 rd, const RenderSettings& rs) const {
         const Spacing s = v_.spacing();
         const glm::vec3 half_inv(0.5f / s.x, 0.5f / s.y, 0.5f / s.z);
@@ -91,16 +106,7 @@ class ReferenceRayCaster {
                                          tap(p, {0, 0, 1}) - tap(p, {0, 0, -1})) *
                                half_inv;
         std::vector<float> f;
-        if (spec_.value) f.push_back(tap(p, {0, 0, 0}));
-        if (spec_.gradient) f.push_back(glm::length(grad));
-        for (int k = 0; k < spec_.neighbours; ++k) f.push_back(tap(p, neighbour_offset(k)));
-        if (spec_.position)
-            for (int a = 0; a < 3; ++a) f.push_back((p[a] * n_[a] - 0.5f) / (n_[a] - 1));
-        if (spec_.position_squared)
-            for (int a = 0; a < 3; ++a) {
-                const float c = 2.0f * (p[a] * n_[a] - 0.5f) / (n_[a] - 1) - 1.0f;
-                f.push_back(c * c);
-            }
+        for (const FeatureInput& in : spec_.inputs()) f.push_back(input_at(in, p, grad));
         const float corrected = 1.0f - std::pow(1.0f - opacity_, rs.step_voxels);
         const float alpha = w_.evaluate(f) * corrected;
         const float m = glm::length(grad);
