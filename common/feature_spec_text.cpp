@@ -22,6 +22,8 @@ FeatureSpec parse_feature_spec(const std::string& text) {
             spec.gradient = true;
         else if (token == "position")
             spec.position = true;
+        else if (token == "position2")
+            spec.position_squared = true;
         else if (token == "rgb")
             spec.channels = 3;
         else if (token == "n0")
@@ -33,7 +35,7 @@ FeatureSpec parse_feature_spec(const std::string& text) {
         else
             throw std::invalid_argument(
                 "feature spec '" + text + "': unknown feature '" + token +
-                "' (use paper, value, tf2d, rgb6, rgb12, or a list of value, "
+                "' (use paper, recommended, value, tf2d, rgb6, rgb12, or a list of value, "
                 "gradient, n0, n6, n12, position, position2, rgb)");
     }
     spec.validate();

@@ -1,4 +1,5 @@
 #include "common/feature_spec.h"
+#include "common/feature_spec_text.h"
 #include "common/features.h"
 
 #include <gtest/gtest.h>
@@ -112,6 +113,19 @@ TEST(FeatureSpec, AxisInputRangeHoldsEveryValue) {
                     EXPECT_GE(r.hi, v - 1e-6f);
                 }
             }
+}
+
+}  // namespace volpaint
+
+namespace volpaint {
+
+TEST(FeatureSpecText, FormattedSpecsParseBack) {
+    for (const char* name : {"paper", "recommended", "rgb6", "rgb12", "tf2d", "value,position2"}) {
+        const FeatureSpec spec = parse_feature_spec(name);
+        EXPECT_EQ(parse_feature_spec(format_feature_spec(spec)), spec) << name;
+    }
+    EXPECT_TRUE(parse_feature_spec("recommended").position_squared);
+    EXPECT_THROW(parse_feature_spec("value,colour"), std::invalid_argument);
 }
 
 }  // namespace volpaint
