@@ -1,5 +1,14 @@
 volpaint_folder_library(volpaint_renderer renderer)
-target_link_libraries(volpaint_renderer PUBLIC volpaint_protocol volpaint_common glm::glm
-                      OpenGL::GL glfw PkgConfig::OSMESA)
+# The GLFW start-up the trainer's window shares, as a library of its own: linking the whole
+# renderer would bring OSMesa into the trainer, whose gl* entry points would shadow libOpenGL's.
+get_target_property(renderer_sources volpaint_renderer SOURCES)
+list(FILTER renderer_sources EXCLUDE REGEX "/glfw_window\\.cpp$")
+set_target_properties(volpaint_renderer PROPERTIES SOURCES "${renderer_sources}")
+add_library(volpaint_glfw STATIC glfw_window.cpp)
+target_include_directories(volpaint_glfw PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(volpaint_glfw PUBLIC glfw)
+
+target_link_libraries(volpaint_renderer PUBLIC volpaint_glfw volpaint_protocol volpaint_common
+                      glm::glm OpenGL::GL glfw PkgConfig::OSMESA)
 add_executable(volpaint-renderer main.cpp)
 target_link_libraries(volpaint-renderer PRIVATE volpaint_renderer)

@@ -2,20 +2,17 @@
 
 #include <GLFW/glfw3.h>
 
-#include <stdexcept>
+#include "renderer/glfw_window.h"
 
 namespace volpaint {
 
 struct GlfwContext::Window {
-    GLFWwindow* window = nullptr;
-    bool initialised = false;
+    explicit Window(const GlfwWindowOptions& options) : glfw(options) {}
+    GlfwWindow glfw;
+    GLFWwindow* window = glfw.handle();
     InputDelta input;
     bool dragging = false;
     double last_x = 0, last_y = 0;
-    ~Window() {
-        if (window) glfwDestroyWindow(window);
-        if (initialised) glfwTerminate();
-    }
 };
 
 namespace {
@@ -45,17 +42,9 @@ void on_scroll(GLFWwindow* w, double, double dy) {
 }  // namespace
 
 GlfwContext::GlfwContext(int width, int height, const std::string& title)
-    : window_(std::make_unique<Window>()) {
-    if (!glfwInit()) throw std::runtime_error("GLFW: cannot initialise (no display?)");
-    window_->initialised = true;
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-    window_->window = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
-    if (!window_->window) throw std::runtime_error("GLFW: cannot create a 3.3 core window");
-    glfwMakeContextCurrent(window_->window);
-    glfwSwapInterval(0);
+    // No vertical sync: the frame loop paces itself (--frame-interval) and times its frames.
+    : window_(std::make_unique<Window>(GlfwWindowOptions{
+          .width = width, .height = height, .title = title, .swap_interval = 0})) {
     glfwSetWindowUserPointer(window_->window, window_.get());
     glfwSetMouseButtonCallback(window_->window, on_button);
     glfwSetCursorPosCallback(window_->window, on_cursor);
