@@ -17,7 +17,7 @@
 #include "trainer/engine.h"
 #include "trainer/headless.h"
 #include "trainer/stroke_script.h"
-#include "trainer/trainer_window.h"
+#include "trainer/trainer_app.h"
 #include "trainer/weight_server.h"
 
 namespace {
@@ -135,11 +135,11 @@ void run_window_mode(const volpaint::CommandLine& cli) {
     WindowOptions w;
     w.session_path = cli.get("session");
     w.autosave_seconds = cli.get_double("autosave-seconds");
-    w.exit_after_seconds = cli.get_double("exit-after");
     w.volume_path = o.volume;
-    if (cli.has("screenshot")) w.screenshot_path = cli.get("screenshot");
-    if (cli.has("frame-log")) w.frame_log_path = cli.get("frame-log");
-    w.print_layout = cli.has("print-layout");
+    w.probes.exit_after_seconds = cli.get_double("exit-after");
+    if (cli.has("screenshot")) w.probes.screenshot_path = cli.get("screenshot");
+    if (cli.has("frame-log")) w.probes.frame_log_path = cli.get("frame-log");
+    w.probes.print_layout = cli.has("print-layout");
     if (std::sscanf(cli.get("size").c_str(), "%dx%d", &w.width, &w.height) != 2)
         throw std::invalid_argument("--size expects WxH, e.g. 1280x800");
     std::unique_ptr<Engine> engine;
@@ -159,7 +159,8 @@ void run_window_mode(const volpaint::CommandLine& cli) {
         hooks.scene_changed = [&server](const Engine& e) { server->update_scene(e); };
         hooks.server_status = [&server] { return server->status(); };
     }
-    run_trainer_window(engine, w, hooks);
+    TrainerApp app(std::move(engine), std::move(w), std::move(hooks));  // after server: uses it
+    app.run();
 }
 
 }  // namespace

@@ -1,36 +1,31 @@
 #pragma once
-// The trainer's window (GLFW + Dear ImGui + OpenGL 3.3 core): three linked slicers to paint on,
-// their classified slices, and a panel for materials, brush, features, training and the server.
-#include <functional>
-#include <memory>
-#include <string>
+// The trainer's window: GLFW (renderer/glfw_window.h) with vertical sync, and Dear ImGui on it
+// through its GLFW and OpenGL 3 backends. Each frame the app calls poll_events(), new_frame(),
+// builds its UI, then render() and present(); trainer/trainer_app.h is that app.
+#include "renderer/glfw_window.h"
 
 namespace volpaint {
 
-class Engine;
-
-struct WindowOptions {
-    int width = 1280, height = 800;
-    std::string session_path = "volpaint-session.vps";  // saved here, and autosaved
-    double autosave_seconds = 5;
-    std::string volume_path, volume_hash;  // recorded in saved sessions
-    // Test hooks: quit after this many seconds (0: never), then save a screenshot (PNG) and write
-    // one line per frame with its milliseconds.
-    double exit_after_seconds = 0;
-    std::string screenshot_path;
-    std::string frame_log_path;
-    bool print_layout = false;  // print each slicer's image rectangle once it is known
+struct FramebufferSize {
+    int width = 0, height = 0;
 };
 
-struct WindowHooks {
-    std::function<void(const Engine&)> weights_changed;  // e.g. publish to the server
-    std::function<std::string()> server_status;          // one line for the panel
-    std::function<void(const Engine&)> scene_changed;    // materials or spec changed
-};
+class TrainerWindow {
+  public:
+    // Throws std::runtime_error with GLFW's reason when no window can be opened.
+    TrainerWindow(int width, int height);
+    ~TrainerWindow();
+    TrainerWindow(const TrainerWindow&) = delete;
+    TrainerWindow& operator=(const TrainerWindow&) = delete;
 
-// Runs until the window closes (or the exit hook fires). Throws std::runtime_error when no window
-// can be opened (no display).
-void run_trainer_window(std::unique_ptr<Engine>& engine, const WindowOptions& options,
-                        const WindowHooks& hooks);
+    bool poll_events();  // false once the user closed the window
+    void new_frame();
+    // Draws the frame's Dear ImGui draw data over the background, not yet shown.
+    FramebufferSize render();
+    void present();
+
+  private:
+    GlfwWindow glfw_;  // outlives Dear ImGui, whose backends hold its window
+};
 
 }  // namespace volpaint

@@ -1,0 +1,441 @@
+#include "trainer/trainer_app.h"
+
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+#include "common/feature_spec_text.h"
+#include "common/session.h"
+#include "trainer/engine.h"
+#include "trainer/exports.h"
+
+namespace volpaint {
+
+namespace {
+
+constexpr float kPanelWidth = 330;
+
+// Dear ImGui 1.86 (Debian's) has no SeparatorText; its keys are GLFW key codes.
+void section(const char* title) {
+    ImGui::Spacing();
+    ImGui::Separator();
+    ImGui::TextColored({0.95f, 0.7f, 0.85f, 1}, "%s", title);
+}
+
+double milliseconds(std::chrono::steady_clock::duration d) {
+    return std::chrono::duration<double, std::milli>(d).count();
+}
+
+}  // namespace
+
+TrainerApp::TrainerApp(std::unique_ptr<Engine> engine, WindowOptions options, WindowHooks hooks)
+    : options_(std::move(options)),
+      hooks_(std::move(hooks)),
+      engine_(std::move(engine)),
+      window_(options_.width, options_.height),
+      probes_(options_.probes) {
+    for (int a = 0; a < 3; ++a) slicers_[a].axis = a;
+    const Dims d = engine_->volume().dims();
+    set_cursor({d.x / 2, d.y / 2, d.z / 2});
+    pending_spec_ = engine_->spec();
+    pending_hidden_ = engine_->options().hidden;
+}
+
+TrainerApp::~TrainerApp() = default;
+
+void TrainerApp::run() {
+    engine_->start_training();
+    const auto start = Clock::now();
+    probes_.start(start);
+    last_frame_ = last_classified_ = rate_clock_ = start;
+    while (window_.poll_events())
+        if (frame()) break;
+    finish();
+}
+
+bool TrainerApp::frame() {
+    take_new_weights();
+    window_.new_frame();
+    handle_keys();
+    const ImVec2 screen = ImGui::GetIO().DisplaySize;
+    controls_window(screen);
+    const auto slicers_start = Clock::now();
+    slicers_window(screen);
+    probes_.print_layout(slicers_, *engine_);
+
+    const auto draw_start = Clock::now();
+    const FramebufferSize size = window_.render();
+    const auto now = Clock::now();
+    const bool last = probes_.exit_due(now);
+    if (last) probes_.write_screenshot(size.width, size.height);
+    window_.present();
+    probes_.record_frame({milliseconds(now - last_frame_), milliseconds(draw_start - slicers_start),
+                          milliseconds(Clock::now() - draw_start)});
+    last_frame_ = now;
+    update_steps_per_second(now);
+    autosave_if_due(now);
+    return last;
+}
+
+void TrainerApp::take_new_weights() {
+    if (engine_->refresh_weights()) {
+        classified_stale_ = true;
+        if (hooks_.weights_changed)
+            hooks_.weights_changed(*engine_);  // renderers get every version
+    }
+    // Redrawing the classified slices ten times a second looks live and leaves the frame budget
+    // to painting; weights arrive up to fifty times a second.
+    if (classified_stale_ && Clock::now() - last_classified_ >= std::chrono::milliseconds(100)) {
+        mark_all(view_ == ClassifiedView::Overlay, true);
+        classified_stale_ = false;
+        last_classified_ = Clock::now();
+    }
+}
+
+void TrainerApp::update_steps_per_second(Clock::time_point now) {
+    const double seconds = std::chrono::duration<double>(now - rate_clock_).count();
+    if (seconds < 1.0) return;
+    const std::int64_t steps = engine_->status().steps;
+    steps_per_second_ = double(steps - last_steps_) / seconds;
+    last_steps_ = steps;
+    rate_clock_ = now;
+}
+
+void TrainerApp::autosave_if_due(Clock::time_point now) {
+    if (unsaved_ && options_.autosave_seconds > 0 &&
+        std::chrono::duration<double>(now - last_save_).count() >= options_.autosave_seconds)
+        save();
+}
+
+void TrainerApp::finish() {
+    engine_->pause_training();
+    engine_->refresh_weights();
+    if (unsaved_ || !std::filesystem::exists(options_.session_path)) save();
+    probes_.write_frame_log();
+}
+
+// The panel on the left, top to bottom.
+void TrainerApp::controls_window(ImVec2 screen) {
+    ImGui::SetNextWindowPos({0, 0});
+    ImGui::SetNextWindowSize({kPanelWidth, screen.y});
+    ImGui::Begin("controls", nullptr,
+                 ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove);
+    ImGui::Text("volpaint trainer  %.0f fps", ImGui::GetIO().Framerate);
+    materials_panel();
+    paint_panel();
+    slice_sliders();
+    network_panel();
+    training_panel();
+    session_panel();
+    ImGui::End();
+}
+
+void TrainerApp::materials_panel() {
+    section("Materials");
+    const auto& mats = engine_->materials();
+    for (std::size_t i = 0; i < mats.size(); ++i) {
+        ImGui::PushID(static_cast<int>(i));
+        MaterialStyle style = mats[i].style;
+        bool changed =
+            ImGui::ColorEdit3("##colour", style.colour.data(), ImGuiColorEditFlags_NoInputs);
+        ImGui::SameLine();
+        if (ImGui::RadioButton(style.name.c_str(), shown_material_ == i)) {
+            shown_material_ = i;
+            mark_all(true, true);
+        }
+        ImGui::SameLine();
+        ImGui::TextDisabled(mats[i].frozen ? "frozen" : "live");
+        ImGui::SetNextItemWidth(120);
+        changed |= ImGui::SliderFloat("opacity", &style.opacity, 0, 1);
+        if (changed) {
+            engine_->set_style(i, style);
+            scene_changed();
+        }
+        ImGui::PopID();
+    }
+    ImGui::SetNextItemWidth(140);
+    ImGui::InputText("##name", name_edit_, sizeof name_edit_);
+    ImGui::SameLine();
+    if (ImGui::Button("rename live")) {
+        MaterialStyle s = engine_->live().style;
+        s.name = name_edit_[0] ? name_edit_ : s.name;
+        engine_->set_style(mats.size() - 1, s);
+        scene_changed();
+    }
+    if (ImGui::Button("freeze live, add material")) {
+        MaterialStyle s{
+            .name = name_edit_[0] ? name_edit_ : "material " + std::to_string(mats.size() + 1),
+            .colour = {0.95f, 0.85f, 0.6f},
+            .opacity = 0.3f};
+        engine_->add_material(s);
+        shown_material_ = engine_->materials().size() - 1;
+        mark_all(true, true);
+        scene_changed();
+    }
+}
+
+void TrainerApp::paint_panel() {
+    section("Paint");
+    int paint = paint_ == Paint::Material ? 0 : 1;
+    ImGui::RadioButton("material", &paint, 0);
+    ImGui::SameLine();
+    ImGui::RadioButton("not material", &paint, 1);
+    paint_ = paint == 0 ? Paint::Material : Paint::Background;
+    int tool = tool_ == Tool::Brush ? 0 : 1;
+    ImGui::RadioButton("brush", &tool, 0);
+    ImGui::SameLine();
+    ImGui::RadioButton("eraser", &tool, 1);
+    tool_ = tool == 0 ? Tool::Brush : Tool::Eraser;
+    ImGui::SliderFloat("size [ ]", &brush_radius_, 0.5f, 40.0f, "%.1f voxels");
+    if (ImGui::Button("undo (ctrl+z)") && engine_->undo()) mark_all(true, false);
+    ImGui::SameLine();
+    if (ImGui::Button("redo (ctrl+y)") && engine_->redo()) mark_all(true, false);
+    ImGui::Text("painted: %lld material, %lld not",
+                static_cast<long long>(engine_->live().paint.count(Paint::Material)),
+                static_cast<long long>(engine_->live().paint.count(Paint::Background)));
+    int view = static_cast<int>(view_);
+    ImGui::RadioButton("side by side", &view, 0);
+    ImGui::SameLine();
+    ImGui::RadioButton("overlay", &view, 1);
+    ImGui::SameLine();
+    ImGui::RadioButton("uncertainty", &view, 2);
+    if (view != static_cast<int>(view_)) {
+        view_ = static_cast<ClassifiedView>(view);
+        mark_all(true, true);
+    }
+}
+
+// A slider per slicer, beside the wheel, for jumping through the volume.
+void TrainerApp::slice_sliders() {
+    section("Slices");
+    static constexpr const char* kLabels[] = {"x (sagittal)", "y (coronal)", "z (axial)"};
+    const Dims d = engine_->volume().dims();
+    const std::int64_t n[3] = {d.x, d.y, d.z};
+    for (int a = 0; a < 3; ++a) {
+        int index = static_cast<int>(cursor_[a]);
+        if (ImGui::SliderInt(kLabels[a], &index, 0, static_cast<int>(n[a] - 1))) {
+            auto c = cursor_;
+            c[a] = index;
+            set_cursor(c);
+        }
+    }
+}
+
+void TrainerApp::network_panel() {
+    section("Network");
+    FeatureSpec& s = pending_spec_;
+    if (s.channels == 1) {
+        ImGui::Checkbox("gradient", &s.gradient);
+        ImGui::SameLine();
+    }
+    ImGui::Checkbox("position", &s.position);
+    int n = s.neighbours == 0 ? 0 : s.neighbours == 6 ? 1 : 2;
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(90);
+    ImGui::Combo("neighbours", &n, "none\0six\0twelve\0");
+    s.neighbours = n == 0 ? 0 : n == 1 ? 6 : 12;
+    ImGui::SliderInt("hidden", &pending_hidden_, 1, 32);
+    const bool differs = !(s == engine_->spec()) || pending_hidden_ != engine_->options().hidden;
+    ImGui::BeginDisabled(!differs);
+    if (ImGui::Button("apply (retrains live material)")) {
+        try {
+            engine_->set_spec(s);
+            engine_->set_hidden(pending_hidden_);
+            mark_all(false, true);
+        } catch (const std::exception& e) {
+            message_ = e.what();
+            pending_spec_ = engine_->spec();
+        }
+    }
+    ImGui::EndDisabled();
+    ImGui::Text("%d inputs: %s", engine_->spec().input_count(),
+                format_feature_spec(engine_->spec()).c_str());
+}
+
+void TrainerApp::training_panel() {
+    section("Training");
+    bool on = engine_->training();
+    if (ImGui::Checkbox("train continuously", &on))
+        on ? engine_->start_training() : engine_->pause_training();
+    const TrainingStatus st = engine_->status();
+    ImGui::Text("samples %zu   steps %lld", st.samples, static_cast<long long>(st.steps));
+    ImGui::Text("loss %.4f   %.0f steps/s", st.batch_loss, steps_per_second_);
+    ImGui::Text("weight version %llu", static_cast<unsigned long long>(engine_->version()));
+    if (!st.cannot_train_reason.empty())
+        ImGui::TextWrapped("waiting: %s", st.cannot_train_reason.c_str());
+    section("Server");
+    ImGui::TextWrapped("%s", hooks_.server_status ? hooks_.server_status().c_str() : "not serving");
+}
+
+void TrainerApp::session_panel() {
+    section("Session");
+    if (ImGui::Button("save")) save();
+    ImGui::SameLine();
+    if (ImGui::Button("load")) load();
+    ImGui::SameLine();
+    if (ImGui::Button("export")) export_results();
+    ImGui::TextWrapped("%s%s", options_.session_path.c_str(), unsaved_ ? " (unsaved)" : "");
+    if (!message_.empty()) ImGui::TextWrapped("%s", message_.c_str());
+}
+
+// The three slicers, stacked, right of the panel.
+void TrainerApp::slicers_window(ImVec2 screen) {
+    ImGui::SetNextWindowPos({kPanelWidth, 0});
+    ImGui::SetNextWindowSize({screen.x - kPanelWidth, screen.y});
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, {2, 2});
+    ImGui::Begin("slicers", nullptr,
+                 ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
+                     ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
+    const ImVec2 box{screen.x - kPanelWidth - 8, (screen.y - 12) / 3};
+    for (SlicerView& s : slicers_) {
+        ImGui::PushID(s.axis);
+        s.refresh_textures(*engine_, shown_material_, view_);
+        const bool hovered = s.draw(*engine_, box, view_, cursor_);
+        handle_slicer_input(s, hovered);
+        ImGui::PopID();
+    }
+    ImGui::End();
+    ImGui::PopStyleVar();
+}
+
+void TrainerApp::handle_keys() {
+    ImGuiIO& io = ImGui::GetIO();
+    if (io.WantTextInput) return;
+    if (ImGui::IsKeyPressed(GLFW_KEY_LEFT_BRACKET))
+        brush_radius_ = std::max(0.5f, brush_radius_ - 1);
+    if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT_BRACKET))
+        brush_radius_ = std::min(40.0f, brush_radius_ + 1);
+    if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Z) && engine_->undo()) mark_all(true, false);
+    if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Y) && engine_->redo()) mark_all(true, false);
+}
+
+void TrainerApp::handle_slicer_input(SlicerView& s, bool hovered) {
+    ImGuiIO& io = ImGui::GetIO();
+    const bool left = ImGui::IsMouseDown(ImGuiMouseButton_Left),
+               right = ImGui::IsMouseDown(ImGuiMouseButton_Right);
+    if (!left && !right) s.last_dab.reset();
+    if (!hovered && !s.last_dab) return;
+    if (hovered && io.MouseWheel != 0) {
+        if (io.KeyCtrl) {
+            s.zoom = std::clamp(s.zoom * (io.MouseWheel > 0 ? 1.15f : 1 / 1.15f), 0.5f, 12.0f);
+        } else {
+            const Dims d = engine_->volume().dims();
+            const std::int64_t n[3] = {d.x, d.y, d.z};
+            auto c = cursor_;
+            c[s.axis] = std::clamp<std::int64_t>(c[s.axis] + (io.MouseWheel > 0 ? 1 : -1), 0,
+                                                 n[s.axis] - 1);
+            set_cursor(c);
+        }
+    }
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Middle) && hovered) {
+        s.pan.x += io.MouseDelta.x;
+        s.pan.y += io.MouseDelta.y;
+    }
+    if (left || right)
+        paint_drag(s, io.MousePos, right || tool_ == Tool::Eraser ? Paint::None : paint_);
+    if (io.KeyShift && hovered)
+        if (auto v = s.voxel_at(*engine_, io.MousePos)) set_cursor(*v);
+}
+
+// Paints dabs from the last drag position to this one, so a fast stroke leaves no gaps; a drag is
+// one action for undo.
+void TrainerApp::paint_drag(SlicerView& s, ImVec2 screen, Paint paint) {
+    const ImVec2 p = s.plane_at(*engine_, screen);
+    const bool continuing = s.last_dab.has_value();
+    const ImVec2 from = s.last_dab.value_or(p);
+    const float dx = p.x - from.x, dy = p.y - from.y;
+    const float step = std::max(0.5f, brush_radius_ * 0.5f);
+    const float distance = std::sqrt(dx * dx + dy * dy);
+    if (continuing && distance < step) return;  // a held, resting mouse adds nothing
+    const int dabs = std::max(1, static_cast<int>(std::ceil(distance / step)));
+    std::vector<Stroke> strokes;
+    for (int i = continuing ? 1 : 0; i <= dabs; ++i) {
+        const float t = float(i) / float(dabs);
+        strokes.push_back({.axis = s.axis,
+                           .center = s.voxel_of({from.x + t * dx, from.y + t * dy}),
+                           .radius = brush_radius_,
+                           .paint = paint});
+    }
+    engine_->paint(strokes, continuing);
+    s.last_dab = p;
+    unsaved_ = true;
+    mark_all(true, false);
+}
+
+void TrainerApp::mark_all(bool paint, bool classified) {
+    for (SlicerView& s : slicers_) {
+        s.paint_dirty |= paint;
+        s.classified_dirty |= classified;
+    }
+}
+
+void TrainerApp::set_cursor(const std::array<std::int64_t, 3>& voxel) {
+    cursor_ = voxel;
+    for (SlicerView& s : slicers_) {
+        if (s.index != voxel[s.axis]) {
+            s.index = voxel[s.axis];
+            s.paint_dirty = s.classified_dirty = true;
+        }
+    }
+}
+
+void TrainerApp::scene_changed() {
+    if (hooks_.scene_changed) hooks_.scene_changed(*engine_);
+}
+
+void TrainerApp::save() {
+    try {
+        save_session(options_.session_path,
+                     engine_->to_session(options_.volume_path, options_.volume_hash));
+        message_ = "saved " + options_.session_path;
+        unsaved_ = false;
+    } catch (const std::exception& e) {
+        message_ = e.what();
+    }
+    last_save_ = Clock::now();
+}
+
+void TrainerApp::load() {
+    try {
+        adopt(Engine::restore(engine_->shared_volume(), load_session(options_.session_path)));
+        message_ = "loaded " + options_.session_path;
+    } catch (const std::exception& e) {
+        message_ = e.what();  // the engine in use stays
+    }
+}
+
+// Beside the session: probability and labels as NIfTI on the volume's grid, slice PNGs.
+void TrainerApp::export_results() {
+    const std::string stem =
+        std::filesystem::path(options_.session_path).replace_extension().string();
+    try {
+        export_probabilities(*engine_, stem + "-probability.nii.gz");
+        export_labels(*engine_, stem + "-labels.nii.gz");
+        export_slices(*engine_, stem + "-slices");
+        message_ = "exported " + stem + "-probability.nii.gz, -labels.nii.gz, -slices/";
+    } catch (const std::exception& e) {
+        message_ = e.what();
+    }
+}
+
+// Puts a restored engine in the old one's place as start-up would have set it up: training as
+// before, the panel's pending spec and shown material valid for it, renderers told at once.
+void TrainerApp::adopt(std::unique_ptr<Engine> engine) {
+    const bool was_training = engine_->training();
+    engine_ = std::move(engine);
+    if (was_training) engine_->start_training();
+    pending_spec_ = engine_->spec();
+    pending_hidden_ = engine_->options().hidden;
+    shown_material_ = std::min(shown_material_, engine_->materials().size() - 1);
+    unsaved_ = false;
+    mark_all(true, true);
+    scene_changed();
+    if (hooks_.weights_changed) hooks_.weights_changed(*engine_);
+}
+
+}  // namespace volpaint

@@ -1,0 +1,112 @@
+#pragma once
+// The trainer's window as one object, in the shape of Dear ImGui's examples: it owns the engine,
+// the window, what the UI remembers between frames and the test probes; run() is the frame loop
+// and each panel is a short member function. Loading a session rebuilds the engine in here, so
+// nobody outside holds one that went away: hooks are handed the current engine on every call.
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include <imgui.h>
+
+#include "common/feature_spec.h"
+#include "common/strokes.h"
+#include "trainer/slicer_view.h"
+#include "trainer/trainer_probes.h"
+#include "trainer/trainer_window.h"
+
+namespace volpaint {
+
+class Engine;
+
+struct WindowOptions {
+    int width = 1280, height = 800;
+    std::string session_path = "volpaint-session.vps";  // saved here, and autosaved
+    double autosave_seconds = 5;
+    std::string volume_path, volume_hash;  // recorded in saved sessions
+    ProbeOptions probes;                   // test hooks
+};
+
+struct WindowHooks {
+    std::function<void(const Engine&)> weights_changed;  // e.g. publish to the server
+    std::function<std::string()> server_status;          // one line for the panel
+    std::function<void(const Engine&)> scene_changed;    // materials or spec changed
+};
+
+class TrainerApp {
+  public:
+    // Opens the window; throws std::runtime_error with GLFW's reason when it cannot.
+    TrainerApp(std::unique_ptr<Engine> engine, WindowOptions options, WindowHooks hooks);
+    ~TrainerApp();
+    TrainerApp(const TrainerApp&) = delete;
+    TrainerApp& operator=(const TrainerApp&) = delete;
+
+    // Trains and shows frames until the window closes (or the probes' quit time); then stops
+    // training, saves what is unsaved and writes the frame log.
+    void run();
+    const Engine& engine() const { return *engine_; }
+
+  private:
+    using Clock = std::chrono::steady_clock;
+    enum class Tool { Brush, Eraser };
+
+    bool frame();  // true when it was the last
+    void take_new_weights();
+    void update_steps_per_second(Clock::time_point now);
+    void autosave_if_due(Clock::time_point now);
+    void finish();
+
+    void controls_window(ImVec2 screen);
+    void materials_panel();
+    void paint_panel();
+    void slice_sliders();
+    void network_panel();
+    void training_panel();
+    void session_panel();
+    void slicers_window(ImVec2 screen);
+
+    void handle_keys();
+    void handle_slicer_input(SlicerView& slicer, bool hovered);
+    void paint_drag(SlicerView& slicer, ImVec2 screen, Paint paint);
+
+    void mark_all(bool paint, bool classified);
+    void set_cursor(const std::array<std::int64_t, 3>& voxel);
+    void scene_changed();
+    void save();
+    void load();
+    void export_results();
+    void adopt(std::unique_ptr<Engine> engine);
+
+    WindowOptions options_;
+    WindowHooks hooks_;
+    std::unique_ptr<Engine> engine_;
+    TrainerWindow window_;  // before the slicers: their textures need its GL context
+    TrainerProbes probes_;
+
+    // What the UI remembers between frames.
+    std::array<SlicerView, 3> slicers_;
+    std::array<std::int64_t, 3> cursor_{};  // the voxel where the three planes meet
+    Paint paint_ = Paint::Material;
+    Tool tool_ = Tool::Brush;
+    float brush_radius_ = 3;
+    ClassifiedView view_ = ClassifiedView::SideBySide;
+    std::size_t shown_material_ = 0;  // whose classification the slicers show
+    FeatureSpec pending_spec_;
+    int pending_hidden_ = 8;
+    std::string message_;
+    char name_edit_[64] = {};
+
+    bool unsaved_ = false;
+    Clock::time_point last_save_ = Clock::now();
+    bool classified_stale_ = false;
+    Clock::time_point last_classified_ = Clock::now();
+    Clock::time_point last_frame_ = Clock::now();
+    std::int64_t last_steps_ = 0;
+    double steps_per_second_ = 0;
+    Clock::time_point rate_clock_ = Clock::now();
+};
+
+}  // namespace volpaint

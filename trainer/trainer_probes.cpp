@@ -1,0 +1,57 @@
+#include "trainer/trainer_probes.h"
+
+#include <GL/gl.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+
+#include "common/png_writer.h"
+#include "trainer/slicer_view.h"
+
+namespace volpaint {
+
+bool TrainerProbes::exit_due(Clock::time_point now) const {
+    return options_.exit_after_seconds > 0 &&
+           std::chrono::duration<double>(now - start_).count() >= options_.exit_after_seconds;
+}
+
+void TrainerProbes::write_screenshot(int width, int height) const {
+    if (options_.screenshot_path.empty()) return;
+    const std::size_t row = std::size_t(width) * 3;
+    std::vector<std::uint8_t> rgb(row * height), flipped(rgb.size());
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
+    for (int y = 0; y < height; ++y)  // GL's rows run bottom-up, PNG's top-down
+        std::copy_n(&rgb[std::size_t(height - 1 - y) * row], row, &flipped[std::size_t(y) * row]);
+    write_png_rgb(options_.screenshot_path, width, height, flipped);
+}
+
+void TrainerProbes::print_layout(const std::array<SlicerView, 3>& slicers, const Engine& engine) {
+    if (!options_.print_layout) return;
+    for (const SlicerView& s : slicers) {
+        ImVec2& printed = printed_layout_[s.axis];
+        if (printed.x == s.image_min.x && printed.y == s.image_min.y) continue;
+        printed = s.image_min;
+        const auto [w, h] = s.extent(engine);
+        std::printf("layout slicer %d slice %lld image %.1f %.1f %.1f %.1f voxels %lld %lld\n",
+                    s.axis, static_cast<long long>(s.index), s.image_min.x, s.image_min.y,
+                    s.image_max.x, s.image_max.y, static_cast<long long>(w),
+                    static_cast<long long>(h));
+        std::fflush(stdout);
+    }
+}
+
+void TrainerProbes::record_frame(const FrameTimes& times) {
+    if (!options_.frame_log_path.empty()) frames_.push_back(times);
+}
+
+void TrainerProbes::write_frame_log() const {
+    if (options_.frame_log_path.empty()) return;
+    std::ofstream log(options_.frame_log_path);
+    for (const FrameTimes& f : frames_)
+        log << f.total_ms << ' ' << f.slicers_ms << ' ' << f.draw_ms << '\n';
+}
+
+}  // namespace volpaint

@@ -1,0 +1,52 @@
+#pragma once
+// What scripts/trainer_window_test.sh and the trainer benchmark read from a windowed run: a quit
+// time, a screenshot of the last frame, one line per frame with its milliseconds, and where each
+// slicer drew its slice (so xdotool can aim at voxels). Each is off unless its option is set.
+#include <array>
+#include <chrono>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <imgui.h>
+
+namespace volpaint {
+
+class Engine;
+struct SlicerView;
+
+struct ProbeOptions {
+    double exit_after_seconds = 0;  // quit after this many seconds (0: never)
+    std::string screenshot_path;    // PNG of the last frame, written when quitting
+    std::string frame_log_path;     // per frame: milliseconds of the frame, the slicers, the draw
+    bool print_layout = false;      // print each slicer's image rectangle whenever it moves
+};
+
+// The frame log's columns: the whole frame, the three slicers (texture refresh, painting), and
+// Dear ImGui's draw with the buffer swap.
+struct FrameTimes {
+    double total_ms, slicers_ms, draw_ms;
+};
+
+class TrainerProbes {
+  public:
+    using Clock = std::chrono::steady_clock;
+
+    explicit TrainerProbes(ProbeOptions options) : options_(std::move(options)) {}
+
+    void start(Clock::time_point now) { start_ = now; }
+    bool exit_due(Clock::time_point now) const;
+    // Reads back the current framebuffer (call before the buffer swap).
+    void write_screenshot(int width, int height) const;
+    void print_layout(const std::array<SlicerView, 3>& slicers, const Engine& engine);
+    void record_frame(const FrameTimes& times);
+    void write_frame_log() const;
+
+  private:
+    ProbeOptions options_;
+    Clock::time_point start_ = Clock::now();
+    std::vector<FrameTimes> frames_;
+    std::array<ImVec2, 3> printed_layout_{};
+};
+
+}  // namespace volpaint
