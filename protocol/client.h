@@ -27,6 +27,8 @@ class io_context;
 
 namespace volpaint::protocol {
 
+class ClientConnection;
+
 enum class ClientState {
     Connecting,    // first connection not yet accepted
     Connected,     // accepted and hearing from the server
@@ -91,9 +93,8 @@ class Client {
     std::shared_ptr<const Volume> fetched_volume() const;  // once Done and hash-checked
 
   private:
-    class Impl;
-    std::unique_ptr<asio::io_context> owned_io_;  // declared first: outlives impl_
-    std::shared_ptr<Impl> impl_;
+    std::unique_ptr<asio::io_context> owned_io_;    // declared first: outlives connection_
+    std::shared_ptr<ClientConnection> connection_;  // protocol/client_connection.h
 };
 
 }  // namespace volpaint::protocol

@@ -1,0 +1,264 @@
+#include "protocol/client_connection.h"
+
+#include <algorithm>
+
+namespace volpaint::protocol {
+
+ClientConnection::ClientConnection(asio::io_context& io, ClientOptions options)
+    : io_(io),
+      options_(std::move(options)),
+      socket_(io),
+      resolver_(io),
+      connect_timer_(io),
+      backoff_timer_(io),
+      backoff_(options_.backoff_initial),
+      jitter_(std::random_device{}()) {}
+
+ClientConnection::~ClientConnection() {
+    drop_socket();
+}
+
+void ClientConnection::start() {
+    begin_connect();
+}
+
+void ClientConnection::poll() {
+    if (io_.stopped()) io_.restart();  // poll() stops an io_context that ran out of work
+    const auto until = Clock::now() + options_.poll_budget;
+    while (io_.poll_one() > 0 && Clock::now() < until) {
+    }
+    update_liveness();
+}
+
+void ClientConnection::fetch_volume() {
+    if (!scene_ || scene_->volume.dims.count() <= 0) return;
+    const bool held =
+        fetch_.progress().state == FetchState::Done && fetch_.identity() == scene_->volume;
+    want_volume_ = true;  // from now on, follow the scene's volume
+    if (held || (fetch_.active() && fetch_.identity() == scene_->volume)) return;
+    fetch_.start(scene_->volume);
+    if (welcomed_) request_volume();
+}
+
+// Handlers hold a weak pointer and the connection's epoch: after the Client is gone, or once its
+// connection was replaced, they do nothing.
+template <typename F>
+auto ClientConnection::guarded(F f) {
+    return [weak = weak_from_this(), epoch = epoch_, f](auto&&... args) {
+        auto self = weak.lock();
+        if (!self || self->epoch_ != epoch) return;
+        f(*self, std::forward<decltype(args)>(args)...);
+    };
+}
+
+std::string ClientConnection::server_text() const {
+    return "server " + options_.server.to_string();
+}
+
+void ClientConnection::begin_connect() {
+    ++epoch_;
+    welcomed_ = false;
+    decoder_ = FrameDecoder(kMaxPayloadBytes);
+    outgoing_.clear();
+    writing_ = false;
+    socket_ = asio::ip::tcp::socket(io_);
+    connect_timer_.expires_after(options_.connect_timeout);
+    connect_timer_.async_wait(guarded([](ClientConnection& self, const asio::error_code& ec) {
+        if (!ec && !self.welcomed_)
+            self.lose("connection not accepted within " +
+                      std::to_string(self.options_.connect_timeout.count()) + " ms");
+    }));
+    asio::error_code ec;
+    const auto address = asio::ip::make_address(options_.server.host, ec);
+    if (!ec) return connect_to({asio::ip::tcp::endpoint(address, options_.server.port)});
+    // A host name: resolved off the render thread by Asio's resolver.
+    resolver_.async_resolve(options_.server.host, std::to_string(options_.server.port),
+                            guarded([](ClientConnection& self, const asio::error_code& e,
+                                       const asio::ip::tcp::resolver::results_type& results) {
+                                if (e) return self.lose("cannot resolve host: " + e.message());
+                                self.connect_to({results.begin(), results.end()});
+                            }));
+}
+
+void ClientConnection::connect_to(std::vector<asio::ip::tcp::endpoint> endpoints) {
+    asio::async_connect(socket_, endpoints,
+                        guarded([](ClientConnection& self, const asio::error_code& ec,
+                                   const asio::ip::tcp::endpoint&) {
+                            if (ec) return self.lose("cannot connect: " + ec.message());
+                            self.on_connected();
+                        }));
+}
+
+void ClientConnection::on_connected() {
+    asio::error_code ignored;
+    socket_.set_option(asio::ip::tcp::no_delay(true), ignored);
+    last_heard_ = Clock::now();
+    send(encode(Hello{options_.name, options_.token}));
+    // A new connection holds nothing: the server restarted, or its generations differ.
+    send(encode_get_weights(0));
+    read_more();
+}
+
+void ClientConnection::read_more() {
+    socket_.async_read_some(asio::buffer(read_buffer_),
+                            guarded([](ClientConnection& self, const asio::error_code& ec,
+                                       std::size_t n) { self.on_read(ec, n); }));
+}
+
+void ClientConnection::on_read(const asio::error_code& ec, std::size_t n) {
+    if (ec) {
+        const std::string where = decoder_.mid_frame() ? " in the middle of a frame" : "";
+        return lose(ec == asio::error::eof ? "connection closed by the server" + where
+                                           : "connection lost" + where + ": " + ec.message());
+    }
+    counters_.bytes_received += n;
+    const auto epoch = epoch_;
+    try {
+        decoder_.feed(std::span(read_buffer_.data(), n));
+        // Weights frames are small; grow only for a stream that fills the buffer (volume).
+        if (n == read_buffer_.size() && n < kLargeReadBytes) read_buffer_.resize(kLargeReadBytes);
+        while (epoch == epoch_) {
+            auto frame = decoder_.next();
+            if (!frame) break;
+            last_heard_ = Clock::now();
+            handle(*frame);
+        }
+    } catch (const ProtocolError& e) {
+        return lose(std::string("protocol error: ") + to_string(e.code()) + ": " + e.what());
+    } catch (const std::exception& e) {  // e.g. no memory for a volume: never out of poll()
+        return lose(std::string("cannot take the server's data: ") + e.what());
+    }
+    if (epoch == epoch_) read_more();
+}
+
+void ClientConnection::handle(const Frame& frame) {
+    if (frame.version != kProtocolVersion && frame.type != MessageType::Error)
+        throw ProtocolError(ErrorCode::VersionMismatch,
+                            "server speaks protocol version " + std::to_string(frame.version) +
+                                ", this client speaks " + std::to_string(kProtocolVersion));
+    switch (frame.type) {
+        case MessageType::Hello:
+            return on_welcome(decode_welcome(frame));
+        case MessageType::Scene:
+            return on_scene(decode_scene(frame));
+        case MessageType::Weights:
+            return on_weights(decode_weights(frame));
+        case MessageType::NotModified:
+            decode_not_modified(frame);
+            counters_.not_modified++;
+            return send(encode_get_weights(generation_));
+        case MessageType::Error:
+            return on_error(decode_error(frame));
+        case MessageType::VolumeChunk:
+            return fetch_.accept(decode_volume_chunk(frame));
+        default:
+            throw ProtocolError(ErrorCode::UnknownType,
+                                "unexpected " + to_string(frame.type) + " from the server");
+    }
+}
+
+void ClientConnection::on_welcome(const Welcome& welcome) {
+    welcomed_ = true;
+    connect_timer_.cancel();
+    server_name_ = welcome.server;
+    state_ = ClientState::Connected;
+    backoff_ = options_.backoff_initial;
+    counters_.connects++;
+    volume_requested_ = false;
+}
+
+void ClientConnection::on_scene(Scene scene) {
+    const SceneChange change =
+        scene_ ? compare_scenes(*scene_, scene) : SceneChange{true, true, true};
+    if (change.any() || !scene_ || scene_->version != scene.version) {
+        if (change.any()) counters_.scene_changes++;
+        SceneChange& pending = scene_change_ ? *scene_change_ : scene_change_.emplace();
+        pending.volume |= change.volume;
+        pending.spec |= change.spec;
+        pending.materials |= change.materials;
+    }
+    scene_ = std::move(scene);
+    if (!want_volume_ || scene_->volume.dims.count() <= 0) return;
+    if (!(fetch_.identity() == scene_->volume)) {
+        fetch_.start(scene_->volume);  // another volume now: what we hold is not it
+        volume_requested_ = false;
+    }
+    if (fetch_.active() && !volume_requested_) request_volume();
+}
+
+void ClientConnection::on_weights(WeightsMessage message) {
+    weights_ = std::move(message.sets);
+    generation_ = message.generation;
+    weights_changed_ = true;
+    counters_.weight_updates++;
+    send(encode_get_weights(generation_));
+}
+
+void ClientConnection::on_error(const ErrorMessage& error) {
+    counters_.errors++;
+    const std::string text = server_text() + ": " + error.code + ": " + error.reason;
+    if (error.code == to_string(ErrorCode::VolumeUnavailable)) {
+        // Only a failure when the server's own scene names the volume we ask for; else a SCENE
+        // naming another volume is on its way and restarts the fetch.
+        if (fetch_.active() && scene_ && fetch_.identity() == scene_->volume) fetch_.fail(text);
+    }
+    if (error.fatal) return lose(text, /*already_reported=*/true);
+    last_error_ = text;
+}
+
+void ClientConnection::request_volume() {
+    volume_requested_ = true;
+    send(encode(fetch_.next_request()));
+}
+
+void ClientConnection::send(std::vector<std::uint8_t> frame) {
+    outgoing_.push_back(std::move(frame));
+    if (!writing_) write_next();
+}
+
+void ClientConnection::write_next() {
+    if (outgoing_.empty()) return;
+    writing_ = true;
+    asio::async_write(socket_, asio::buffer(outgoing_.front()),
+                      guarded([](ClientConnection& self, const asio::error_code& ec, std::size_t) {
+                          self.writing_ = false;
+                          if (ec) return self.lose("cannot send: " + ec.message());
+                          self.outgoing_.pop_front();
+                          self.write_next();
+                      }));
+}
+
+void ClientConnection::update_liveness() {
+    if (state_ != ClientState::Connected && state_ != ClientState::Stale) return;
+    const auto silent = Clock::now() - last_heard_;
+    if (silent > options_.dead_after)
+        return lose("nothing heard for " + std::to_string(options_.dead_after.count()) + " ms");
+    state_ = silent > options_.stale_after ? ClientState::Stale : ClientState::Connected;
+}
+
+void ClientConnection::drop_socket() {
+    asio::error_code ignored;
+    socket_.close(ignored);
+    resolver_.cancel();
+    connect_timer_.cancel();
+}
+
+// Gives up this connection and schedules the next attempt; weights and scene stay.
+void ClientConnection::lose(const std::string& reason, bool already_reported) {
+    last_error_ = already_reported ? reason : server_text() + ": " + reason;
+    counters_.disconnects++;
+    drop_socket();
+    ++epoch_;  // every handler of this connection is now void
+    state_ = ClientState::Reconnecting;
+    welcomed_ = false;
+    std::uniform_real_distribution<double> spread(0.8, 1.2);  // 256 renderers do not stampede
+    const auto delay =
+        std::chrono::duration_cast<std::chrono::milliseconds>(backoff_ * spread(jitter_));
+    backoff_ = std::min(backoff_ * 2, options_.backoff_max);
+    backoff_timer_.expires_after(delay);
+    backoff_timer_.async_wait(guarded([](ClientConnection& self, const asio::error_code& ec) {
+        if (!ec) self.begin_connect();
+    }));
+}
+
+}  // namespace volpaint::protocol

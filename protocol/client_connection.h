@@ -1,0 +1,124 @@
+#pragma once
+// The renderer's connection to one trainer, across reconnects, driven by Client::poll() on the
+// render thread (Client is its public face). Internal to the protocol library; the server's side
+// of the same conversation is protocol/server_session.h.
+//
+//            Client()                                  state(): CONNECTING the first time,
+//               |                                               RECONNECTING after a loss
+//               v
+//   +---> begin_connect ---> resolve ---> connect ---> send HELLO, GET_WEIGHTS(0)
+//   |                     (names only)                         |
+//   |                                                  the server's HELLO
+//   |                                                          v
+//   |                         +----------------------> CONNECTED <-- SCENE, WEIGHTS and
+//   |                         | heard again                |         NOT_MODIFIED: each
+//   |                         |                silent for  |         answer asks again
+//   |                         |                stale_after v         with GET_WEIGHTS(g)
+//   |                         +------------------------- STALE
+//   |
+//   |   back-off timer, 100 ms doubling
+//   +-- to backoff_max, +-20 % jitter <--- RECONNECTING <--- lose(reason): from any state
+//                                                            above, on any failure below
+//
+// Failures: resolve or connect failed, no HELLO within connect_timeout, a read or write error,
+// a broken frame, a fatal ERROR, nothing heard for dead_after. lose() bumps the epoch, so every
+// handler still queued for the old socket returns at once. Weights, scene and a volume fetch are
+// kept across connections; a fetch resumes from the bytes held.
+#include <chrono>
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <asio.hpp>
+
+#include "common/weight_set.h"
+#include "protocol/client.h"
+#include "protocol/frame_decoder.h"
+#include "protocol/messages.h"
+#include "protocol/scene.h"
+#include "protocol/volume_fetch.h"
+
+namespace volpaint::protocol {
+
+class ClientConnection : public std::enable_shared_from_this<ClientConnection> {
+  public:
+    ClientConnection(asio::io_context& io, ClientOptions options);
+    ~ClientConnection();
+
+    void start();  // begins the first connection (needs a shared_ptr owner: handlers hold weak)
+    void poll();   // runs ready handlers for at most poll_budget, then updates state()
+    void fetch_volume();
+
+    ClientState state() const { return state_; }
+    const std::string& last_error() const { return last_error_; }
+    const std::string& server_name() const { return server_name_; }
+    const ClientCounters& counters() const { return counters_; }
+    const std::vector<WeightSet>& weights() const { return weights_; }
+    std::uint64_t generation() const { return generation_; }
+    bool take_weights_changed() { return std::exchange(weights_changed_, false); }
+    const std::optional<Scene>& scene() const { return scene_; }
+    std::optional<SceneChange> take_scene_change() { return std::exchange(scene_change_, {}); }
+    const VolumeFetch& volume_fetch() const { return fetch_; }
+
+  private:
+    using Clock = std::chrono::steady_clock;
+
+    template <typename F>
+    auto guarded(F f);
+    std::string server_text() const;
+
+    void begin_connect();
+    void connect_to(std::vector<asio::ip::tcp::endpoint> endpoints);
+    void on_connected();
+    void read_more();
+    void on_read(const asio::error_code& ec, std::size_t n);
+    void handle(const Frame& frame);
+    void on_welcome(const Welcome& welcome);
+    void on_scene(Scene scene);
+    void on_weights(WeightsMessage message);
+    void on_error(const ErrorMessage& error);
+    void request_volume();
+    void send(std::vector<std::uint8_t> frame);
+    void write_next();
+    void update_liveness();
+    void drop_socket();
+    void lose(const std::string& reason, bool already_reported = false);
+
+    asio::io_context& io_;
+    ClientOptions options_;
+    asio::ip::tcp::socket socket_;
+    asio::ip::tcp::resolver resolver_;
+    asio::steady_timer connect_timer_, backoff_timer_;
+    std::chrono::milliseconds backoff_;
+    std::mt19937 jitter_;
+    std::uint64_t epoch_ = 0;  // one per connection attempt; stale handlers compare it
+    bool welcomed_ = false;
+
+    // What the renderer reads; kept across connections.
+    ClientState state_ = ClientState::Connecting;
+    std::string last_error_, server_name_;
+    ClientCounters counters_;
+    std::vector<WeightSet> weights_;
+    std::uint64_t generation_ = 0;
+    bool weights_changed_ = false;
+    std::optional<Scene> scene_;
+    std::optional<SceneChange> scene_change_;
+    VolumeFetch fetch_;
+    bool want_volume_ = false;  // fetch_volume() was called: follow the scene's volume
+    bool volume_requested_ = false;
+
+    // This connection's bytes.
+    FrameDecoder decoder_{kMaxPayloadBytes};
+    static constexpr std::size_t kLargeReadBytes = 256u << 10;
+    std::vector<std::uint8_t> read_buffer_ = std::vector<std::uint8_t>(4096);
+    std::deque<std::vector<std::uint8_t>> outgoing_;  // HELLO, GET_WEIGHTS, VOLUME_REQUEST only
+    bool writing_ = false;
+    Clock::time_point last_heard_ = Clock::now();
+};
+
+}  // namespace volpaint::protocol
