@@ -1,5 +1,20 @@
 volpaint_folder_library(volpaint_renderer renderer)
 target_link_libraries(volpaint_renderer PUBLIC volpaint_protocol volpaint_common glm::glm
                       OpenGL::GL glfw PkgConfig::OSMESA)
+
+# The static GLSL (shaders/*.glsl) becomes one generated header of string constants,
+# generated/embedded_shaders.h in the build tree; editing a .glsl file regenerates it.
+file(GLOB shader_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.glsl)
+set(shader_header ${CMAKE_BINARY_DIR}/generated/embedded_shaders.h)
+add_custom_command(
+  OUTPUT ${shader_header}
+  COMMAND ${CMAKE_COMMAND} -DSHADER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/shaders
+          -DOUTPUT=${shader_header} -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+  DEPENDS ${shader_files} ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+  COMMENT "Embedding renderer/shaders/*.glsl"
+  VERBATIM)
+target_sources(volpaint_renderer PRIVATE ${shader_header})
+target_include_directories(volpaint_renderer PUBLIC ${CMAKE_BINARY_DIR}/generated)
+
 add_executable(volpaint-renderer main.cpp)
 target_link_libraries(volpaint-renderer PRIVATE volpaint_renderer)

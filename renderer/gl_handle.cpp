@@ -6,50 +6,54 @@
 
 namespace volpaint {
 
-void GlHandle::reset() {
-    if (!id_ || !gl_) return;
-    switch (kind_) {
+void delete_gl_object(const GlFunctions& gl, GlKind kind, GLuint id) {
+    switch (kind) {
         case GlKind::Texture:
-            gl_->DeleteTextures(1, &id_);
+            gl.DeleteTextures(1, &id);
             break;
-        case GlKind::Program:
-            gl_->DeleteProgram(id_);
-            break;
-        case GlKind::Framebuffer:
-            gl_->DeleteFramebuffers(1, &id_);
+        case GlKind::Buffer:
+            gl.DeleteBuffers(1, &id);
             break;
         case GlKind::VertexArray:
-            gl_->DeleteVertexArrays(1, &id_);
+            gl.DeleteVertexArrays(1, &id);
+            break;
+        case GlKind::Framebuffer:
+            gl.DeleteFramebuffers(1, &id);
+            break;
+        case GlKind::Shader:
+            gl.DeleteShader(id);
+            break;
+        case GlKind::Program:
+            gl.DeleteProgram(id);
             break;
     }
-    id_ = 0;
 }
 
-GlHandle make_texture(const GlFunctions& gl) {
+GlTexture make_texture(const GlFunctions& gl) {
     GLuint id = 0;
     gl.GenTextures(1, &id);
-    return {gl, GlKind::Texture, id};
+    return {gl, id};
 }
 
-GlHandle make_framebuffer(const GlFunctions& gl) {
+GlBuffer make_buffer(const GlFunctions& gl) {
     GLuint id = 0;
-    gl.GenFramebuffers(1, &id);
-    return {gl, GlKind::Framebuffer, id};
+    gl.GenBuffers(1, &id);
+    return {gl, id};
 }
 
-GlHandle make_vertex_array(const GlFunctions& gl) {
+GlVertexArray make_vertex_array(const GlFunctions& gl) {
     GLuint id = 0;
     gl.GenVertexArrays(1, &id);
-    return {gl, GlKind::VertexArray, id};
+    return {gl, id};
+}
+
+GlFramebuffer make_framebuffer(const GlFunctions& gl) {
+    GLuint id = 0;
+    gl.GenFramebuffers(1, &id);
+    return {gl, id};
 }
 
 namespace {
-struct Shader {
-    const GlFunctions& gl;
-    GLuint id;
-    ~Shader() { gl.DeleteShader(id); }
-};
-
 std::string shader_log(const GlFunctions& gl, GLuint id) {
     GLint length = 0;
     gl.GetShaderiv(id, GL_INFO_LOG_LENGTH, &length);
@@ -58,31 +62,29 @@ std::string shader_log(const GlFunctions& gl, GLuint id) {
     return log.data();
 }
 
-GLuint compile(const GlFunctions& gl, GLenum stage, const std::string& source) {
-    const GLuint id = gl.CreateShader(stage);
+GlShader compile(const GlFunctions& gl, GLenum stage, const std::string& source) {
+    GlShader shader(gl, gl.CreateShader(stage));
     const char* text = source.c_str();
-    gl.ShaderSource(id, 1, &text, nullptr);
-    gl.CompileShader(id);
+    gl.ShaderSource(shader.id(), 1, &text, nullptr);
+    gl.CompileShader(shader.id());
     GLint ok = 0;
-    gl.GetShaderiv(id, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-        const std::string log = shader_log(gl, id);
-        gl.DeleteShader(id);
+    gl.GetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
+    if (!ok)
         throw std::runtime_error(std::string("GLSL ") +
                                  (stage == GL_VERTEX_SHADER ? "vertex" : "fragment") +
-                                 " shader does not compile: " + log);
-    }
-    return id;
+                                 " shader does not compile: " + shader_log(gl, shader.id()));
+    return shader;
 }
 }  // namespace
 
-GlHandle make_program(const GlFunctions& gl, const std::string& vertex,
-                      const std::string& fragment) {
-    const Shader vs{gl, compile(gl, GL_VERTEX_SHADER, vertex)};
-    const Shader fs{gl, compile(gl, GL_FRAGMENT_SHADER, fragment)};
-    GlHandle program(gl, GlKind::Program, gl.CreateProgram());
-    gl.AttachShader(program.id(), vs.id);
-    gl.AttachShader(program.id(), fs.id);
+GlProgram make_program(const GlFunctions& gl, const std::string& vertex,
+                       const std::string& fragment) {
+    // The shaders are flagged for deletion when they go out of scope; the program keeps them.
+    const GlShader vs = compile(gl, GL_VERTEX_SHADER, vertex);
+    const GlShader fs = compile(gl, GL_FRAGMENT_SHADER, fragment);
+    GlProgram program(gl, gl.CreateProgram());
+    gl.AttachShader(program.id(), vs.id());
+    gl.AttachShader(program.id(), fs.id());
     gl.LinkProgram(program.id());
     GLint ok = 0;
     gl.GetProgramiv(program.id(), GL_LINK_STATUS, &ok);

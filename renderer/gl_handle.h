@@ -1,6 +1,6 @@
 #pragma once
-// Owns one GL object name (texture, program, framebuffer, vertex array) and deletes it with the
-// function table of the context that made it.
+// Typed owners of GL object names: each deletes its object with the function table of the context
+// that made it, and a texture cannot be passed where a buffer or a program is wanted.
 #include <string>
 #include <utility>
 
@@ -8,41 +8,53 @@
 
 namespace volpaint {
 
-enum class GlKind { Texture, Program, Framebuffer, VertexArray };
+enum class GlKind { Texture, Buffer, VertexArray, Framebuffer, Shader, Program };
 
-class GlHandle {
+void delete_gl_object(const GlFunctions& gl, GlKind kind, GLuint id);
+
+template <GlKind Kind>
+class GlObject {
   public:
-    GlHandle() = default;
-    GlHandle(const GlFunctions& gl, GlKind kind, GLuint id) : gl_(&gl), kind_(kind), id_(id) {}
-    ~GlHandle() { reset(); }
-    GlHandle(GlHandle&& o) noexcept : gl_(o.gl_), kind_(o.kind_), id_(std::exchange(o.id_, 0)) {}
-    GlHandle& operator=(GlHandle&& o) noexcept {
+    GlObject() = default;
+    GlObject(const GlFunctions& gl, GLuint id) : gl_(&gl), id_(id) {}
+    ~GlObject() { reset(); }
+    GlObject(GlObject&& o) noexcept : gl_(o.gl_), id_(std::exchange(o.id_, 0)) {}
+    GlObject& operator=(GlObject&& o) noexcept {
         if (this != &o) {
             reset();
             gl_ = o.gl_;
-            kind_ = o.kind_;
             id_ = std::exchange(o.id_, 0);
         }
         return *this;
     }
-    GlHandle(const GlHandle&) = delete;
-    GlHandle& operator=(const GlHandle&) = delete;
+    GlObject(const GlObject&) = delete;
+    GlObject& operator=(const GlObject&) = delete;
 
     GLuint id() const { return id_; }
     explicit operator bool() const { return id_ != 0; }
-    void reset();
+    void reset() {
+        if (id_ && gl_) delete_gl_object(*gl_, Kind, id_);
+        id_ = 0;
+    }
 
   private:
     const GlFunctions* gl_ = nullptr;
-    GlKind kind_ = GlKind::Texture;
     GLuint id_ = 0;
 };
 
-GlHandle make_texture(const GlFunctions& gl);
-GlHandle make_framebuffer(const GlFunctions& gl);
-GlHandle make_vertex_array(const GlFunctions& gl);
+using GlTexture = GlObject<GlKind::Texture>;
+using GlBuffer = GlObject<GlKind::Buffer>;
+using GlVertexArray = GlObject<GlKind::VertexArray>;
+using GlFramebuffer = GlObject<GlKind::Framebuffer>;
+using GlShader = GlObject<GlKind::Shader>;
+using GlProgram = GlObject<GlKind::Program>;
+
+GlTexture make_texture(const GlFunctions& gl);
+GlBuffer make_buffer(const GlFunctions& gl);
+GlVertexArray make_vertex_array(const GlFunctions& gl);
+GlFramebuffer make_framebuffer(const GlFunctions& gl);
 // Compiles and links; throws std::runtime_error with the compiler's log and the stage.
-GlHandle make_program(const GlFunctions& gl, const std::string& vertex,
-                      const std::string& fragment);
+GlProgram make_program(const GlFunctions& gl, const std::string& vertex,
+                       const std::string& fragment);
 
 }  // namespace volpaint

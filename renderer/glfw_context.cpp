@@ -4,6 +4,8 @@
 
 #include <stdexcept>
 
+#include "renderer/gl_version.h"
+
 namespace volpaint {
 
 struct GlfwContext::Window {
@@ -48,8 +50,8 @@ GlfwContext::GlfwContext(int width, int height, const std::string& title)
     : window_(std::make_unique<Window>()) {
     if (!glfwInit()) throw std::runtime_error("GLFW: cannot initialise (no display?)");
     window_->initialised = true;
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, kGlVersion.major);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, kGlVersion.minor);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
     window_->window = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "renderer/gl_version.h"
+
 namespace volpaint {
 
 struct OsMesaContext::Handle {
@@ -22,13 +24,14 @@ OsMesaContext::OsMesaContext(int width, int height) : handle_(std::make_unique<H
                            OSMESA_PROFILE,
                            OSMESA_CORE_PROFILE,
                            OSMESA_CONTEXT_MAJOR_VERSION,
-                           4,
+                           kGlVersion.major,
                            OSMESA_CONTEXT_MINOR_VERSION,
-                           5,
+                           kGlVersion.minor,
                            0};
     handle_->context = OSMesaCreateContextAttribs(attribs, nullptr);
     if (!handle_->context)
-        throw std::runtime_error("OSMesa: cannot create an OpenGL 4.5 core-profile context");
+        throw std::runtime_error(std::string("OSMesa: cannot create an OpenGL ") +
+                                 gl_version_text() + " core-profile context");
     resize(width, height);
     gl_ = load_gl_functions(
         [](const char* name) { return reinterpret_cast<void*>(OSMesaGetProcAddress(name)); });

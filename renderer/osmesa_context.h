@@ -1,6 +1,7 @@
 #pragma once
-// An off-screen OpenGL 4.5 core context from OSMesa (llvmpipe): for tests, benchmarks and
-// machines without a display. Its colour buffer is host memory, rows bottom-up.
+// An off-screen OpenGL core context from OSMesa (llvmpipe) of at least the renderer's version
+// (gl_version.h): for tests, benchmarks and machines without a display. Its colour buffer is host
+// memory, rows bottom-up.
 #include <cstdint>
 #include <memory>
 #include <vector>

@@ -3,6 +3,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "embedded_shaders.h"  // generated from renderer/shaders/*.glsl
+#include "renderer/occupancy.h"
+#include "renderer/shader_composer.h"
+#include "renderer/shader_uniforms.h"
+
 namespace volpaint {
 
 namespace {
@@ -109,10 +114,11 @@ std::string network_uniforms(const FeatureSpec& spec, int hidden) {
     const int groups = hidden_groups(hidden);
     std::ostringstream s;
     s << "// Live network: " << inputs << " inputs, " << hidden << " hidden units, 1 output.\n";
-    s << "uniform vec4 uW1[" << inputs * groups << "];  // [input * " << groups
+    s << "uniform vec4 " << uniform::kW1 << "[" << inputs * groups << "];  // [input * " << groups
       << " + group]: hidden unit 4 * group + i in component i\n";
-    s << "uniform vec4 uB1[" << groups << "];\nuniform vec4 uW2[" << groups << "];\n";
-    s << "uniform float uB2;\n" << sigmoid_functions(hidden);
+    s << "uniform vec4 " << uniform::kB1 << "[" << groups << "];\n";
+    s << "uniform vec4 " << uniform::kW2 << "[" << groups << "];\n";
+    s << "uniform float " << uniform::kB2 << ";\n" << sigmoid_functions(hidden);
     return s.str();
 }
 
@@ -191,19 +197,12 @@ std::string common_uniforms(const ShaderLayout& l, ShaderMode mode) {
     return s;
 }
 
-std::string header() {
-    return "#version 330 core\nprecision highp float;\n";
-}
-
 std::string slice_shader(const ShaderLayout& l) {
-    std::ostringstream s;
-    s << header() << common_uniforms(l, ShaderMode::ProbabilitySlice) << fetch_declarations(l);
-    s << network_uniforms(l.spec, l.live_hidden);
-    s << "uniform float uSlice;\nout vec4 outColour;\nvoid main() {\n";
-    s << "    vec3 p = vec3(gl_FragCoord.xy * uVoxel.xy, (uSlice + 0.5) * uVoxel.z);\n";
-    s << fetch_block(l) << live_probability_call(l);
-    s << "    outColour = vec4(live, 0.0, 0.0, 1.0);\n}\n";
-    return s.str();
+    return compose_shader(
+        shaders::kSliceFrag,
+        {{"Declarations", cat(common_uniforms(l, ShaderMode::ProbabilitySlice),
+                              fetch_declarations(l), network_uniforms(l.spec, l.live_hidden))},
+         {"LiveProbability", cat(fetch_block(l), live_probability_call(l))}});
 }
 
 // The shading gradient comes from the same taps the network reads: central differences when
@@ -230,34 +229,17 @@ std::string gradient_block(const ShaderLayout& l) {
 }
 
 std::string material_uniforms(const ShaderLayout& l) {
+    using namespace uniform;
     std::ostringstream s;
-    if (l.live_hidden > 0) s << "uniform vec4 uLiveColour;  // rgb, opacity\n";
+    if (l.live_hidden > 0) s << "uniform vec4 " << kLiveColour << ";  // rgb, opacity\n";
     for (int b = 0; b < l.baked_count; ++b)
-        s << "uniform sampler3D uBaked" << b << ";  // rgb: normal * 0.5 + 0.5, a: probability\n"
-          << "uniform vec4 uBakedColour" << b << ";\n";
+        s << "uniform sampler3D " << kBaked << b
+          << ";  // rgb: normal * 0.5 + 0.5, a: probability\n"
+          << "uniform vec4 " << kBakedColour << b << ";\n";
     if (l.transfer_function)
-        s << "uniform sampler2D uTransfer;\nuniform vec4 uTransferRange;  // lo, 1 / (hi - lo), "
-             "opacity\n";
+        s << "uniform sampler2D " << kTransfer << ";\nuniform vec4 " << kTransferRange
+          << ";  // lo, 1 / (hi - lo), opacity\n";
     return s.str();
-}
-
-std::string lighting_function() {
-    return R"(uniform vec3 uLight;  // ambient, diffuse, specular
-uniform vec2 uGradientRamp;  // no shading below x, full above y
-// Blinn-Phong with a headlight (half vector = light = view), two-sided.
-vec3 shade(vec3 colour, vec3 g, float strength, vec3 view) {
-    float m = length(g);
-    vec3 n = g / max(m, 1e-20);
-    float d = abs(dot(n, view));
-    float s = d * d;  // specular exponent 32 by squaring: pow costs a log and an exp
-    s *= s;
-    s *= s;
-    s *= s;
-    s *= s;
-    vec3 lit = colour * (uLight.x + uLight.y * d) + vec3(uLight.z * s);
-    return mix(colour, lit, strength);
-}
-)";
 }
 
 // One sample's contributions, premultiplied; the materials at a point add their opacities.
@@ -298,107 +280,25 @@ std::string sample_block(const ShaderLayout& l) {
     return s.str();
 }
 
+std::string ray_cast_declarations(const ShaderLayout& l) {
+    std::string s =
+        cat(common_uniforms(l, ShaderMode::RayCast), fetch_declarations(l), material_uniforms(l));
+    if (l.live_hidden > 0) s += network_uniforms(l.spec, l.live_hidden);
+    return s;
+}
+
+// The mask's size comes from the C++ constant, so the shader and the CPU side cannot disagree.
+std::string occupancy_constants() {
+    return cat("const int kOccupancyWords = ", kOccupancyWords, ";  // renderer/occupancy.h\n");
+}
+
 std::string ray_cast_shader(const ShaderLayout& l) {
-    std::ostringstream s;
-    s << header() << common_uniforms(l, ShaderMode::RayCast) << fetch_declarations(l)
-      << material_uniforms(l);
-    if (l.live_hidden > 0) s << network_uniforms(l.spec, l.live_hidden);
-    if (l.shading) s << lighting_function();
-    s << R"(uniform mat4 uInvViewProj;
-uniform vec2 uViewport;
-uniform vec3 uBoxMin;       // world box of the volume (or of its non-empty part)
-uniform vec3 uBoxMax;
-uniform vec3 uTexScale;     // world -> texture: p = x * uTexScale + uTexOffset
-uniform vec3 uTexOffset;
-uniform float uStep;        // world step, at most one voxel along every axis
-uniform float uJitter;      // 1: per-pixel jittered start, 0: none
-uniform int uMaxSteps;
-uniform vec4 uCut0;         // cut away where dot(n, x) > d for both planes (n, d)
-uniform vec4 uCut1;
-uniform vec3 uBackground;
-uniform uint uOccupancy[1024];  // one bit per brick: may anything show there?
-uniform ivec3 uBrickCount;
-uniform vec3 uBrickScale;       // texture coordinate -> brick coordinate
-uniform bool uSkipEmpty;
-out vec4 outColour;
-
-bool brick_occupied(ivec3 b) {
-    int i = (b.z * uBrickCount.y + b.y) * uBrickCount.x + b.x;
-    uint word = uOccupancy[i >> 5];
-    return ((word >> uint(i & 31)) & 1u) != 0u || !uSkipEmpty;
-}
-
-// Samples at texture coordinate p, looking along rd: premultiplied colour and opacity.
-vec4 sample_at(vec3 p, vec3 rd) {
-)";
-    s << sample_block(l) << "}\n";
-    s << R"(
-vec2 box_interval(vec3 ro, vec3 rd) {
-    vec3 inv = 1.0 / rd;
-    vec3 a = (uBoxMin - ro) * inv, b = (uBoxMax - ro) * inv;
-    vec3 lo = min(a, b), hi = max(a, b);
-    return vec2(max(max(lo.x, lo.y), max(lo.z, 0.0)), min(min(hi.x, hi.y), hi.z));
-}
-
-// The ray interval inside the cut-away region (the intersection of both half-spaces).
-vec2 cut_interval(vec3 ro, vec3 rd) {
-    vec2 c = vec2(-1e30, 1e30);
-    for (int i = 0; i < 2; ++i) {
-        vec4 plane = i == 0 ? uCut0 : uCut1;
-        float s = dot(plane.xyz, ro) - plane.w, v = dot(plane.xyz, rd);
-        float t = -s / v;
-        if (abs(v) < 1e-12) c = s > 0.0 ? c : vec2(1e30, -1e30);
-        else if (v > 0.0) c.x = max(c.x, t);
-        else c.y = min(c.y, t);
-    }
-    return c;
-}
-
-// Integer hash of the pixel (lowbias32, C. Wellons): the same jitter on the CPU reference and in
-// every frame, with no visible structure between neighbouring pixels.
-float jitter_of(uvec2 q) {
-    uint h = q.x + q.y * 65536u;
-    h ^= h >> 16u;
-    h *= 0x7feb352du;
-    h ^= h >> 15u;
-    h *= 0x846ca68bu;
-    h ^= h >> 16u;
-    return float(h & 65535u) / 65536.0;
-}
-
-void main() {
-    vec2 ndc = gl_FragCoord.xy / uViewport * 2.0 - 1.0;
-    vec4 near = uInvViewProj * vec4(ndc, -1.0, 1.0);
-    vec4 far = uInvViewProj * vec4(ndc, 1.0, 1.0);
-    vec3 ro = near.xyz / near.w;
-    vec3 rd = normalize(far.xyz / far.w - ro);
-    vec2 span = box_interval(ro, rd);
-    vec2 cut = cut_interval(ro, rd);
-    float jitter = uStep * uJitter * jitter_of(uvec2(gl_FragCoord.xy));
-    float t = span.x + jitter;
-    vec3 dp = rd * uTexScale * uBrickScale;  // brick coordinates per unit of t
-    vec3 exit_side = step(0.0, dp);
-    vec4 acc = vec4(0.0);
-    for (int i = 0; i < uMaxSteps; ++i) {
-        // Breaking (not branching) is what saves work on a SIMD rasteriser: every iteration
-        // costs a full sample, so empty bricks are crossed in one iteration.
-        if (t > span.y || acc.a > 0.98) break;  // early termination
-        t = (t >= cut.x && t < cut.y) ? cut.y : t;
-        vec3 p = (ro + rd * t) * uTexScale + uTexOffset;
-        vec3 q = clamp(p, 0.0, 1.0) * uBrickScale;
-        ivec3 b = min(ivec3(q), uBrickCount - 1);
-        bool occupied = brick_occupied(b);
-        vec4 c = sample_at(p, rd) * float(t <= span.y && occupied);
-        // Material opacities arrive corrected for the step (exact at probability 0 and 1).
-        acc += (1.0 - acc.a) * c;
-        vec3 to_exit = (vec3(b) + exit_side - q) / dp;
-        float brick_exit = t + min(min(to_exit.x, to_exit.y), to_exit.z);
-        t = occupied ? t + uStep : max(t + uStep, brick_exit + jitter);
-    }
-    outColour = vec4(acc.rgb + (1.0 - acc.a) * uBackground, 1.0);
-}
-)";
-    return s.str();
+    return compose_shader(
+        shaders::kRaycastFrag,
+        {{"Constants", occupancy_constants()},
+         {"Declarations", ray_cast_declarations(l)},
+         {"Lighting", l.shading ? std::string(shaders::kLighting.text) : std::string()},
+         {"SampleBody", sample_block(l)}});
 }
 
 }  // namespace
@@ -432,10 +332,7 @@ TapNeeds ShaderLayout::tap_needs() const {
 }
 
 std::string generate_vertex_shader() {
-    // One triangle covering the viewport; no vertex buffer (a VAO must still be bound).
-    return "#version 330 core\nvoid main() {\n"
-           "    vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));\n"
-           "    gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);\n}\n";
+    return compose_shader(shaders::kFullscreenVert, {});
 }
 
 std::string generate_fragment_shader(const ShaderLayout& layout, ShaderMode mode) {

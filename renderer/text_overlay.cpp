@@ -4,25 +4,15 @@
 
 #include <stb/stb_easy_font.h>
 
+#include "embedded_shaders.h"  // generated from renderer/shaders/*.glsl
+#include "renderer/gl_check.h"
+#include "renderer/shader_composer.h"
+#include "renderer/shader_uniforms.h"
+
 namespace volpaint {
 
 namespace {
 constexpr float kScale = 2.0f;  // stb_easy_font draws ~7 px tall glyphs
-
-const char* kVertex = R"(#version 330 core
-layout(location = 0) in vec2 pixel;
-uniform vec2 uViewport;
-void main() {
-    vec2 ndc = pixel / uViewport * 2.0 - 1.0;
-    gl_Position = vec4(ndc.x, -ndc.y, 0.0, 1.0);  // text coordinates grow downwards
-}
-)";
-
-const char* kFragment = R"(#version 330 core
-uniform vec4 uColour;
-out vec4 outColour;
-void main() { outColour = uColour; }
-)";
 
 // stb_easy_font quads (x, y, z, rgba per vertex) as two triangles each, scaled and offset.
 std::vector<float> text_triangles(const std::string& line, float x0, float y0) {
@@ -48,35 +38,34 @@ std::vector<float> band(float width, float height) {
 
 TextOverlay::TextOverlay(const GlFunctions& gl)
     : gl_(gl),
-      program_(make_program(gl, kVertex, kFragment)),
-      vertex_array_(make_vertex_array(gl)) {
-    gl_.GenBuffers(1, &buffer_);
-}
+      program_(make_program(gl, compose_shader(shaders::kOverlayVert, {}),
+                            compose_shader(shaders::kOverlayFrag, {}))),
+      viewport_(gl.GetUniformLocation(program_.id(), uniform::kViewport)),
+      colour_(gl.GetUniformLocation(program_.id(), uniform::kTextColour)),
+      vertex_array_(make_vertex_array(gl)),
+      buffer_(make_buffer(gl)) {}
 
-TextOverlay::~TextOverlay() {
-    gl_.DeleteBuffers(1, &buffer_);
+void TextOverlay::draw_triangles(const std::vector<float>& xy, float r, float g, float b,
+                                 float a) const {
+    gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(xy.size() * sizeof(float)), xy.data(),
+                   GL_STREAM_DRAW);
+    gl_.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+    gl_.Uniform4f(colour_, r, g, b, a);
+    gl_.DrawArrays(GL_TRIANGLES, 0, GLsizei(xy.size() / 2));
 }
 
 void TextOverlay::draw(const std::string& line, int width, int height) {
-    const GLuint p = program_.id();
-    gl_.UseProgram(p);
-    gl_.Uniform2f(gl_.GetUniformLocation(p, "uViewport"), float(width), float(height));
+    gl_.UseProgram(program_.id());
+    gl_.Uniform2f(viewport_, float(width), float(height));
     gl_.BindVertexArray(vertex_array_.id());
-    gl_.BindBuffer(GL_ARRAY_BUFFER, buffer_);
+    gl_.BindBuffer(GL_ARRAY_BUFFER, buffer_.id());
     gl_.EnableVertexAttribArray(0);
-    const auto draw_triangles = [&](const std::vector<float>& xy, float r, float g, float b,
-                                    float a) {
-        gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(xy.size() * sizeof(float)), xy.data(),
-                       GL_STREAM_DRAW);
-        gl_.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
-        gl_.Uniform4f(gl_.GetUniformLocation(p, "uColour"), r, g, b, a);
-        gl_.DrawArrays(GL_TRIANGLES, 0, GLsizei(xy.size() / 2));
-    };
     gl_.Enable(GL_BLEND);
     gl_.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     draw_triangles(band(float(width), 8 + 10 * kScale), 0, 0, 0, 0.6f);
     draw_triangles(text_triangles(line, 6, 6), 1, 1, 1, 1);
     gl_.Disable(GL_BLEND);
+    debug_check_gl(gl_, "TextOverlay::draw");
 }
 
 }  // namespace volpaint

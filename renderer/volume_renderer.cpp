@@ -8,14 +8,15 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat4x4.hpp>
 
+#include "renderer/gl_check.h"
 #include "renderer/interactive_step.h"
 
 namespace volpaint {
 
 namespace {
 constexpr int kBakedUnit = 4;  // texture units: taps 0-3 (or the colour volume at 0), baked 4-11
-constexpr int kMaxBaked = 8;
 constexpr int kTransferUnit = 12;
+static_assert(kBakedUnit >= kMaxTapTextures && kBakedUnit + kMaxBaked <= kTransferUnit);
 // Steps above one voxel only while the camera moves in a window (the frame budget asks for them).
 
 void set_volume_parameters(const GlFunctions& gl, GLenum target) {
@@ -26,9 +27,9 @@ void set_volume_parameters(const GlFunctions& gl, GLenum target) {
     gl.TexParameteri(target, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
 }
 
-GlHandle upload_3d(const GlFunctions& gl, const Dims& d, GLint internal, GLenum type,
-                   const void* data) {
-    GlHandle t = make_texture(gl);
+GlTexture upload_3d(const GlFunctions& gl, const Dims& d, GLint internal, GLenum type,
+                    const void* data) {
+    GlTexture t = make_texture(gl);
     gl.BindTexture(GL_TEXTURE_3D, t.id());
     set_volume_parameters(gl, GL_TEXTURE_3D);
     gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
@@ -52,10 +53,6 @@ VolumeRenderer::VolumeRenderer(GlContext& context)
     : context_(context),
       gl_(context.gl()),
       vertex_array_((context.make_current(), make_vertex_array(context.gl()))) {}
-
-GLint VolumeRenderer::uniform(GLuint program, const char* name) const {
-    return gl_.GetUniformLocation(program, name);
-}
 
 void VolumeRenderer::set_scene(const RenderScene& scene) {
     scene.validate();
@@ -82,13 +79,13 @@ void VolumeRenderer::set_scene(const RenderScene& scene) {
     for (const auto& m : scene_.materials)
         if (m.kind == MaterialKind::TransferFunction) upload_transfer_function(m);
     if (new_layout) build_program();
-    gl_.UseProgram(program_.id());
-    set_static_uniforms(program_.id());
+    gl_.UseProgram(program_.program.id());
+    set_static_uniforms(program_);
     const Material* live = scene_.live_material();
     if (weights_ && live && weights_->material_id == live->id && weights_->hidden == live->hidden &&
         weights_->inputs == scene_.spec.input_count()) {
         if (new_layout) {
-            upload_network(program_.id(), *weights_);
+            upload_network(program_, *weights_);
             ++counters_.weight_uploads;
         }
     } else {
@@ -96,7 +93,8 @@ void VolumeRenderer::set_scene(const RenderScene& scene) {
         weight_version_.reset();
     }
     update_static_occupancy();
-    upload_occupancy(program_.id());
+    upload_occupancy(program_);
+    debug_check_gl(gl_, "VolumeRenderer::set_scene");
 }
 
 void VolumeRenderer::upload_volume_textures() {
@@ -152,7 +150,7 @@ void VolumeRenderer::update_static_occupancy() {
 }
 
 // The occupied bricks as a bit mask and as the box the march is clipped to.
-void VolumeRenderer::upload_occupancy(GLuint p) {
+void VolumeRenderer::upload_occupancy(const VolumeProgram& p) {
     mask_ = static_mask_;
     const Material* live = scene_.live_material();
     if (live && weights_) mark_live(bounds_, scene_.spec, *weights_, live->opacity, mask_);
@@ -174,10 +172,11 @@ void VolumeRenderer::upload_occupancy(GLuint p) {
         occupied_min_ = (glm::vec3(lo * g.size) / n - 0.5f) * extent_;
         occupied_max_ = (glm::min(glm::vec3((hi + 1) * g.size), n) / n - 0.5f) * extent_;
     }
-    gl_.UseProgram(p);
-    gl_.Uniform1uiv(uniform(p, "uOccupancy"), kOccupancyWords, mask_.data());
-    gl_.Uniform3i(uniform(p, "uBrickCount"), g.count.x, g.count.y, g.count.z);
-    gl_.Uniform3f(uniform(p, "uBrickScale"), n.x / float(g.size.x), n.y / float(g.size.y),
+    const VolumeUniforms& u = p.uniforms;
+    gl_.UseProgram(p.program.id());
+    gl_.Uniform1uiv(u.occupancy, kOccupancyWords, mask_.data());
+    gl_.Uniform3i(u.brick_count, g.count.x, g.count.y, g.count.z);
+    gl_.Uniform3f(u.brick_scale, n.x / float(g.size.x), n.y / float(g.size.y),
                   n.z / float(g.size.z));
 }
 
@@ -197,57 +196,56 @@ void VolumeRenderer::upload_transfer_function(const Material& m) {
 
 void VolumeRenderer::build_program() {
     fragment_source_ = generate_fragment_shader(layout_, ShaderMode::RayCast);
-    program_ = make_program(gl_, generate_vertex_shader(), fragment_source_);
+    program_ = link_volume_program(gl_, generate_vertex_shader(), fragment_source_);
     slice_program_.reset();
     ++counters_.program_builds;
 }
 
-void VolumeRenderer::set_static_uniforms(GLuint p) const {
+void VolumeRenderer::set_static_uniforms(const VolumeProgram& p) const {
+    const VolumeUniforms& u = p.uniforms;
     const Volume& v = *scene_.volume;
     const Dims d = v.dims();
     const Spacing s = v.spacing();
-    gl_.Uniform3f(uniform(p, "uVoxel"), 1.0f / float(d.x), 1.0f / float(d.y), 1.0f / float(d.z));
-    gl_.Uniform3f(uniform(p, "uHalfInvSpacing"), 0.5f / s.x, 0.5f / s.y, 0.5f / s.z);
+    gl_.Uniform3f(u.voxel, 1.0f / float(d.x), 1.0f / float(d.y), 1.0f / float(d.z));
+    gl_.Uniform3f(u.half_inv_spacing, 0.5f / s.x, 0.5f / s.y, 0.5f / s.z);
     const glm::vec3 ps = position_scale(d), po = position_offset(d);
-    gl_.Uniform3f(uniform(p, "uPosScale"), ps.x, ps.y, ps.z);
-    gl_.Uniform3f(uniform(p, "uPosOffset"), po.x, po.y, po.z);
-    gl_.Uniform4f(uniform(p, "uTapLo"), range_.lo, range_.lo, range_.lo, range_.lo);
+    gl_.Uniform3f(u.pos_scale, ps.x, ps.y, ps.z);
+    gl_.Uniform3f(u.pos_offset, po.x, po.y, po.z);
+    gl_.Uniform4f(u.tap_lo, range_.lo, range_.lo, range_.lo, range_.lo);
     const float w = range_.width();
-    gl_.Uniform4f(uniform(p, "uTapRange"), w, w, w, w);
-    for (int t = 0; t < 4; ++t) gl_.Uniform1i(uniform(p, ("uTaps" + std::to_string(t)).c_str()), t);
-    gl_.Uniform1i(uniform(p, "uColour"), 0);
+    gl_.Uniform4f(u.tap_range, w, w, w, w);
+    for (int t = 0; t < kMaxTapTextures; ++t) gl_.Uniform1i(u.taps[t], t);
+    gl_.Uniform1i(u.colour, 0);
     int b = 0;
     for (const auto& m : scene_.materials) {
         if (m.kind == MaterialKind::Baked) {
-            gl_.Uniform1i(uniform(p, ("uBaked" + std::to_string(b)).c_str()), kBakedUnit + b);
+            gl_.Uniform1i(u.baked[b], kBakedUnit + b);
             ++b;
         }
-        if (m.kind == MaterialKind::TransferFunction)
-            gl_.Uniform1i(uniform(p, "uTransfer"), kTransferUnit);
+        if (m.kind == MaterialKind::TransferFunction) gl_.Uniform1i(u.transfer, kTransferUnit);
     }
 }
 
 // Colour and opacity per material, the opacity corrected for a step of `ratio` voxels:
 // 1 - (1 - opacity)^ratio, exact where the probability is 0 or 1.
-void VolumeRenderer::set_material_uniforms(GLuint p, float ratio) const {
+void VolumeRenderer::set_material_uniforms(const VolumeProgram& p, float ratio) const {
+    const VolumeUniforms& u = p.uniforms;
     int b = 0;
     for (const auto& m : scene_.materials) {
         const float opacity = 1.0f - std::pow(1.0f - std::min(m.opacity, 0.9999f), ratio);
         if (m.kind == MaterialKind::Live)  // shows nothing until its first weights arrive
-            gl_.Uniform4f(uniform(p, "uLiveColour"), m.colour.r, m.colour.g, m.colour.b,
+            gl_.Uniform4f(u.live_colour, m.colour.r, m.colour.g, m.colour.b,
                           weights_ ? opacity : 0.0f);
         if (m.kind == MaterialKind::Baked)
-            gl_.Uniform4f(uniform(p, ("uBakedColour" + std::to_string(b++)).c_str()), m.colour.r,
-                          m.colour.g, m.colour.b, opacity);
+            gl_.Uniform4f(u.baked_colour[b++], m.colour.r, m.colour.g, m.colour.b, opacity);
         if (m.kind == MaterialKind::TransferFunction)
-            gl_.Uniform4f(uniform(p, "uTransferRange"), range_.lo, 1.0f / range_.width(), opacity,
-                          0);
+            gl_.Uniform4f(u.transfer_range, range_.lo, 1.0f / range_.width(), opacity, 0);
     }
 }
 
 // Layer-1 weights regrouped so that each input multiplies four hidden units at once, and every
 // weight scaled by log2(e) so that the shader's sigmoid is 1 / (1 + 2^-a).
-void VolumeRenderer::upload_network(GLuint p, const WeightSet& w) const {
+void VolumeRenderer::upload_network(const VolumeProgram& p, const WeightSet& w) const {
     constexpr float kLog2e = 1.44269504f;
     const int groups = hidden_groups(w.hidden);
     std::vector<float> w1(std::size_t(w.inputs) * groups * 4, 0.0f), b1(groups * 4, 0.0f),
@@ -259,11 +257,12 @@ void VolumeRenderer::upload_network(GLuint p, const WeightSet& w) const {
         b1[h] = kLog2e * w.b1[h];
         w2[h] = kLog2e * w.w2[h];
     }
-    gl_.UseProgram(p);
-    gl_.Uniform4fv(uniform(p, "uW1"), GLsizei(w.inputs * groups), w1.data());
-    gl_.Uniform4fv(uniform(p, "uB1"), groups, b1.data());
-    gl_.Uniform4fv(uniform(p, "uW2"), groups, w2.data());
-    gl_.Uniform1f(uniform(p, "uB2"), kLog2e * w.b2);
+    const VolumeUniforms& u = p.uniforms;
+    gl_.UseProgram(p.program.id());
+    gl_.Uniform4fv(u.w1, GLsizei(w.inputs * groups), w1.data());
+    gl_.Uniform4fv(u.b1, groups, b1.data());
+    gl_.Uniform4fv(u.w2, groups, w2.data());
+    gl_.Uniform1f(u.b2, kLog2e * w.b2);
 }
 
 bool VolumeRenderer::update_weights(const WeightSet& w) {
@@ -285,14 +284,15 @@ bool VolumeRenderer::update_weights(const WeightSet& w) {
         set_scene(scene);
         return true;
     }
-    upload_network(program_.id(), w);
-    upload_occupancy(program_.id());
+    upload_network(program_, w);
+    upload_occupancy(program_);
     slice_program_.reset();
     ++counters_.weight_uploads;
+    debug_check_gl(gl_, "VolumeRenderer::update_weights");
     return true;
 }
 
-void VolumeRenderer::bind_textures(GLuint) const {
+void VolumeRenderer::bind_textures() const {
     for (std::size_t t = 0; t < tap_textures_.size(); ++t) {
         gl_.ActiveTexture(GL_TEXTURE0 + GLenum(t));
         gl_.BindTexture(GL_TEXTURE_3D, tap_textures_[t].id());
@@ -313,28 +313,28 @@ void VolumeRenderer::bind_textures(GLuint) const {
 }
 
 void VolumeRenderer::set_frame_uniforms(const OrbitCamera& camera, const RenderSettings& rs) const {
-    const GLuint p = program_.id();
+    const VolumeUniforms& u = program_.uniforms;
     const int w = context_.width(), h = context_.height();
     const glm::mat4 inverse = glm::inverse(camera.view_projection(float(w) / float(h)));
-    gl_.UniformMatrix4fv(uniform(p, "uInvViewProj"), 1, GL_FALSE, glm::value_ptr(inverse));
-    gl_.Uniform2f(uniform(p, "uViewport"), float(w), float(h));
+    gl_.UniformMatrix4fv(u.inv_view_proj, 1, GL_FALSE, glm::value_ptr(inverse));
+    gl_.Uniform2f(u.viewport, float(w), float(h));
     const glm::vec3 box_min = rs.skip_empty ? occupied_min_ : -0.5f * extent_;
     const glm::vec3 box_max = rs.skip_empty ? occupied_max_ : 0.5f * extent_;
-    gl_.Uniform3fv(uniform(p, "uBoxMin"), 1, glm::value_ptr(box_min));
-    gl_.Uniform3fv(uniform(p, "uBoxMax"), 1, glm::value_ptr(box_max));
-    gl_.Uniform1i(uniform(p, "uSkipEmpty"), rs.skip_empty ? 1 : 0);
+    gl_.Uniform3fv(u.box_min, 1, glm::value_ptr(box_min));
+    gl_.Uniform3fv(u.box_max, 1, glm::value_ptr(box_max));
+    gl_.Uniform1i(u.skip_empty, rs.skip_empty ? 1 : 0);
     const glm::vec3 tex_scale = 1.0f / extent_;
-    gl_.Uniform3fv(uniform(p, "uTexScale"), 1, glm::value_ptr(tex_scale));
-    gl_.Uniform3f(uniform(p, "uTexOffset"), 0.5f, 0.5f, 0.5f);
+    gl_.Uniform3fv(u.tex_scale, 1, glm::value_ptr(tex_scale));
+    gl_.Uniform3f(u.tex_offset, 0.5f, 0.5f, 0.5f);
     // One voxel along the axis with the finest spacing, in world units.
     const Dims d = scene_.volume->dims();
     const glm::vec3 voxel = extent_ / glm::vec3(float(d.x), float(d.y), float(d.z));
     const float ratio = std::clamp(rs.step_voxels, 0.05f, kMaxInteractiveStep);
     const float step = ratio * std::min({voxel.x, voxel.y, voxel.z});
-    gl_.Uniform1f(uniform(p, "uStep"), step);
-    set_material_uniforms(p, ratio);
-    gl_.Uniform1f(uniform(p, "uJitter"), rs.jitter ? 1.0f : 0.0f);
-    gl_.Uniform1i(uniform(p, "uMaxSteps"), int(std::ceil(glm::length(extent_) / step)) + 2);
+    gl_.Uniform1f(u.step, step);
+    set_material_uniforms(program_, ratio);
+    gl_.Uniform1f(u.jitter, rs.jitter ? 1.0f : 0.0f);
+    gl_.Uniform1i(u.max_steps, int(std::ceil(glm::length(extent_) / step)) + 2);
     if (rs.cuts.size() > 2) throw std::invalid_argument("render settings: at most two cut planes");
     // A missing plane: with no plane at all nothing is cut; with one, the other cuts everywhere.
     const glm::vec4 never(0, 0, 0, 1), always(0, 0, 0, -1);
@@ -342,27 +342,28 @@ void VolumeRenderer::set_frame_uniforms(const OrbitCamera& camera, const RenderS
         if (i < rs.cuts.size()) return glm::vec4(rs.cuts[i].normal, rs.cuts[i].offset);
         return rs.cuts.empty() ? never : always;
     };
-    gl_.Uniform4fv(uniform(p, "uCut0"), 1, glm::value_ptr(plane(0)));
-    gl_.Uniform4fv(uniform(p, "uCut1"), 1, glm::value_ptr(plane(1)));
-    gl_.Uniform3fv(uniform(p, "uBackground"), 1, glm::value_ptr(rs.background));
-    gl_.Uniform3fv(uniform(p, "uLight"), 1, glm::value_ptr(rs.light));
+    gl_.Uniform4fv(u.cut0, 1, glm::value_ptr(plane(0)));
+    gl_.Uniform4fv(u.cut1, 1, glm::value_ptr(plane(1)));
+    gl_.Uniform3fv(u.background, 1, glm::value_ptr(rs.background));
+    gl_.Uniform3fv(u.light, 1, glm::value_ptr(rs.light));
     // Gradients below 1% of the value range per voxel are noise: leave those samples unlit.
     const float per_mm =
         range_.width() / std::min({scene_.volume->spacing().x, scene_.volume->spacing().y,
                                    scene_.volume->spacing().z});
-    gl_.Uniform2f(uniform(p, "uGradientRamp"), 0.01f * per_mm, 0.04f * per_mm);
+    gl_.Uniform2f(u.gradient_ramp, 0.01f * per_mm, 0.04f * per_mm);
 }
 
 void VolumeRenderer::render(const OrbitCamera& camera, const RenderSettings& settings) {
     if (!has_layout_) throw std::logic_error("VolumeRenderer::render before set_scene");
     gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
     gl_.Viewport(0, 0, context_.width(), context_.height());
-    gl_.UseProgram(program_.id());
+    gl_.UseProgram(program_.program.id());
     gl_.BindVertexArray(vertex_array_.id());
-    bind_textures(program_.id());
+    bind_textures();
     set_frame_uniforms(camera, settings);
     gl_.DrawArrays(GL_TRIANGLES, 0, 3);
     ++counters_.frames;
+    debug_check_gl(gl_, "VolumeRenderer::render");
 }
 
 std::vector<std::uint8_t> VolumeRenderer::read_rgb() const {
@@ -382,36 +383,39 @@ std::vector<float> VolumeRenderer::render_probability_slice(int z) {
     if (!weights_) throw std::logic_error("probability slice before any live weights");
     const Dims d = scene_.volume->dims();
     if (z < 0 || z >= d.z) throw std::out_of_range("probability slice z out of range");
-    if (!slice_program_) {
-        slice_program_ =
-            make_program(gl_, generate_vertex_shader(),
-                         generate_fragment_shader(layout_, ShaderMode::ProbabilitySlice));
-        gl_.UseProgram(slice_program_.id());
-        set_static_uniforms(slice_program_.id());
-        upload_network(slice_program_.id(), *weights_);
-    }
-    GlHandle target = make_texture(gl_);
+    if (!slice_program_) build_slice_program();
+    GlTexture target = make_texture(gl_);
     gl_.BindTexture(GL_TEXTURE_2D, target.id());
     gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_R32F, GLsizei(d.x), GLsizei(d.y), 0, GL_RED, GL_FLOAT,
                    nullptr);
-    GlHandle fbo = make_framebuffer(gl_);
+    GlFramebuffer fbo = make_framebuffer(gl_);
     gl_.BindFramebuffer(GL_FRAMEBUFFER, fbo.id());
     gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target.id(), 0);
     if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
         throw std::runtime_error("probability slice: float framebuffer incomplete");
     gl_.Viewport(0, 0, GLsizei(d.x), GLsizei(d.y));
-    gl_.UseProgram(slice_program_.id());
+    gl_.UseProgram(slice_program_->program.id());
     gl_.BindVertexArray(vertex_array_.id());
-    bind_textures(slice_program_.id());
-    gl_.Uniform1f(uniform(slice_program_.id(), "uSlice"), float(z));
+    bind_textures();
+    gl_.Uniform1f(slice_program_->uniforms.slice, float(z));
     gl_.DrawArrays(GL_TRIANGLES, 0, 3);
     std::vector<float> out(std::size_t(d.x) * d.y);
     gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
     gl_.ReadPixels(0, 0, GLsizei(d.x), GLsizei(d.y), GL_RED, GL_FLOAT, out.data());
     gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    debug_check_gl(gl_, "VolumeRenderer::render_probability_slice");
     return out;
+}
+
+void VolumeRenderer::build_slice_program() {
+    slice_program_ =
+        link_volume_program(gl_, generate_vertex_shader(),
+                            generate_fragment_shader(layout_, ShaderMode::ProbabilitySlice));
+    gl_.UseProgram(slice_program_->program.id());
+    set_static_uniforms(*slice_program_);
+    upload_network(*slice_program_, *weights_);
 }
 
 }  // namespace volpaint

@@ -16,6 +16,7 @@
 #include "renderer/orbit_camera.h"
 #include "renderer/render_scene.h"
 #include "renderer/shader_generator.h"
+#include "renderer/uniform_locations.h"
 #include "renderer/volume_textures.h"
 
 namespace volpaint {
@@ -69,30 +70,30 @@ class VolumeRenderer {
     void upload_baked_textures();
     void upload_transfer_function(const Material& m);
     void build_program();
-    void set_static_uniforms(GLuint program) const;
-    void set_material_uniforms(GLuint program, float step_ratio) const;
-    void upload_network(GLuint program, const WeightSet& w) const;
+    void build_slice_program();
+    void set_static_uniforms(const VolumeProgram& program) const;
+    void set_material_uniforms(const VolumeProgram& program, float step_ratio) const;
+    void upload_network(const VolumeProgram& program, const WeightSet& w) const;
     void set_frame_uniforms(const OrbitCamera& camera, const RenderSettings& settings) const;
-    void bind_textures(GLuint program) const;
+    void bind_textures() const;
     void update_static_occupancy();
-    void upload_occupancy(GLuint program);
-    GLint uniform(GLuint program, const char* name) const;
+    void upload_occupancy(const VolumeProgram& program);
 
     GlContext& context_;
     const GlFunctions& gl_;
-    GlHandle vertex_array_;
+    GlVertexArray vertex_array_;
     RenderScene scene_;
     ShaderLayout layout_;
     bool has_layout_ = false;
     std::string fragment_source_;
-    GlHandle program_;
-    GlHandle slice_program_;
+    VolumeProgram program_;
+    std::optional<VolumeProgram> slice_program_;  // made on first use, dropped on any change
     std::shared_ptr<const Volume> uploaded_volume_;
-    std::vector<GlHandle> tap_textures_;
-    GlHandle colour_texture_;
+    std::vector<GlTexture> tap_textures_;
+    GlTexture colour_texture_;
     std::vector<std::shared_ptr<const std::vector<float>>> uploaded_baked_;
-    std::vector<GlHandle> baked_textures_;
-    GlHandle transfer_texture_;
+    std::vector<GlTexture> baked_textures_;
+    GlTexture transfer_texture_;
     ValueRange range_;
     glm::vec3 occupied_min_{-0.5f}, occupied_max_{0.5f};  // world box of the occupied bricks
     glm::vec3 extent_{1.0f};                              // world size of the whole volume

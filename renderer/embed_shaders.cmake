@@ -1,0 +1,37 @@
+# Embeds every SHADER_DIR/*.glsl into OUTPUT, a header of ShaderTemplate constants named after
+# the file (raycast.frag.glsl: shaders::kRaycastFrag). Run as `cmake -P` by the build, which
+# reruns it whenever a .glsl file changes.
+if(NOT SHADER_DIR OR NOT OUTPUT)
+  message(FATAL_ERROR "embed_shaders.cmake: pass -DSHADER_DIR=... -DOUTPUT=...")
+endif()
+
+# raycast.frag.glsl -> kRaycastFrag
+function(shader_constant_name file out)
+  string(REGEX REPLACE "\\.glsl$" "" stem "${file}")
+  string(REGEX REPLACE "[._-]" ";" parts "${stem}")
+  set(name k)
+  foreach(part IN LISTS parts)
+    string(SUBSTRING "${part}" 0 1 first)
+    string(TOUPPER "${first}" first)
+    string(SUBSTRING "${part}" 1 -1 rest)
+    string(APPEND name "${first}${rest}")
+  endforeach()
+  set(${out} "${name}" PARENT_SCOPE)
+endfunction()
+
+set(delimiter glsl)
+file(GLOB shaders "${SHADER_DIR}/*.glsl")
+set(text "// Generated from renderer/shaders/*.glsl by renderer/embed_shaders.cmake; edit those.\n")
+string(APPEND text "#pragma once\n#include \"renderer/shader_composer.h\"\n\nnamespace volpaint::shaders {\n")
+foreach(path IN LISTS shaders)
+  get_filename_component(file "${path}" NAME)
+  shader_constant_name("${file}" name)
+  file(READ "${path}" glsl)
+  string(FIND "${glsl}" ")${delimiter}\"" clash)
+  if(NOT clash EQUAL -1)
+    message(FATAL_ERROR "${path} contains )${delimiter}\", which ends the raw string embedding it")
+  endif()
+  string(APPEND text "\ninline constexpr ShaderTemplate ${name}{\"${file}\", R\"${delimiter}(${glsl})${delimiter}\"};\n")
+endforeach()
+string(APPEND text "\n}  // namespace volpaint::shaders\n")
+file(WRITE "${OUTPUT}" "${text}")

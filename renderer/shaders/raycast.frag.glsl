@@ -1,0 +1,102 @@
+//VP::Version
+precision highp float;
+// The ray caster: one full-screen pass that marches each pixel's ray front to back through the
+// volume's box. What depends on the scene fills the VP:: slots, generated per layout by
+// renderer/shader_generator.cpp: the uniforms of exactly the enabled inputs and materials, the
+// live network, and sample_at's body (one sample's fetches, network and material colours).
+//VP::Constants
+//VP::Declarations
+//VP::Lighting
+uniform mat4 uInvViewProj;
+uniform vec2 uViewport;
+uniform vec3 uBoxMin;       // world box of the volume (or of its non-empty part)
+uniform vec3 uBoxMax;
+uniform vec3 uTexScale;     // world -> texture: p = x * uTexScale + uTexOffset
+uniform vec3 uTexOffset;
+uniform float uStep;        // world step, at most one voxel along every axis
+uniform float uJitter;      // 1: per-pixel jittered start, 0: none
+uniform int uMaxSteps;
+uniform vec4 uCut0;         // cut away where dot(n, x) > d for both planes (n, d)
+uniform vec4 uCut1;
+uniform vec3 uBackground;
+uniform uint uOccupancy[kOccupancyWords];  // one bit per brick: may anything show there?
+uniform ivec3 uBrickCount;
+uniform vec3 uBrickScale;       // texture coordinate -> brick coordinate
+uniform bool uSkipEmpty;
+out vec4 outColour;
+
+bool brick_occupied(ivec3 b) {
+    int i = (b.z * uBrickCount.y + b.y) * uBrickCount.x + b.x;
+    uint word = uOccupancy[i >> 5];
+    return ((word >> uint(i & 31)) & 1u) != 0u || !uSkipEmpty;
+}
+
+// Samples at texture coordinate p, looking along rd: premultiplied colour and opacity.
+vec4 sample_at(vec3 p, vec3 rd) {
+//VP::SampleBody
+}
+
+vec2 box_interval(vec3 ro, vec3 rd) {
+    vec3 inv = 1.0 / rd;
+    vec3 a = (uBoxMin - ro) * inv, b = (uBoxMax - ro) * inv;
+    vec3 lo = min(a, b), hi = max(a, b);
+    return vec2(max(max(lo.x, lo.y), max(lo.z, 0.0)), min(min(hi.x, hi.y), hi.z));
+}
+
+// The ray interval inside the cut-away region (the intersection of both half-spaces).
+vec2 cut_interval(vec3 ro, vec3 rd) {
+    vec2 c = vec2(-1e30, 1e30);
+    for (int i = 0; i < 2; ++i) {
+        vec4 plane = i == 0 ? uCut0 : uCut1;
+        float s = dot(plane.xyz, ro) - plane.w, v = dot(plane.xyz, rd);
+        float t = -s / v;
+        if (abs(v) < 1e-12) c = s > 0.0 ? c : vec2(1e30, -1e30);
+        else if (v > 0.0) c.x = max(c.x, t);
+        else c.y = min(c.y, t);
+    }
+    return c;
+}
+
+// Integer hash of the pixel (lowbias32, C. Wellons): the same jitter on the CPU reference and in
+// every frame, with no visible structure between neighbouring pixels.
+float jitter_of(uvec2 q) {
+    uint h = q.x + q.y * 65536u;
+    h ^= h >> 16u;
+    h *= 0x7feb352du;
+    h ^= h >> 15u;
+    h *= 0x846ca68bu;
+    h ^= h >> 16u;
+    return float(h & 65535u) / 65536.0;
+}
+
+void main() {
+    vec2 ndc = gl_FragCoord.xy / uViewport * 2.0 - 1.0;
+    vec4 near = uInvViewProj * vec4(ndc, -1.0, 1.0);
+    vec4 far = uInvViewProj * vec4(ndc, 1.0, 1.0);
+    vec3 ro = near.xyz / near.w;
+    vec3 rd = normalize(far.xyz / far.w - ro);
+    vec2 span = box_interval(ro, rd);
+    vec2 cut = cut_interval(ro, rd);
+    float jitter = uStep * uJitter * jitter_of(uvec2(gl_FragCoord.xy));
+    float t = span.x + jitter;
+    vec3 dp = rd * uTexScale * uBrickScale;  // brick coordinates per unit of t
+    vec3 exit_side = step(0.0, dp);
+    vec4 acc = vec4(0.0);
+    for (int i = 0; i < uMaxSteps; ++i) {
+        // Breaking (not branching) is what saves work on a SIMD rasteriser: every iteration
+        // costs a full sample, so empty bricks are crossed in one iteration.
+        if (t > span.y || acc.a > 0.98) break;  // early termination
+        t = (t >= cut.x && t < cut.y) ? cut.y : t;
+        vec3 p = (ro + rd * t) * uTexScale + uTexOffset;
+        vec3 q = clamp(p, 0.0, 1.0) * uBrickScale;
+        ivec3 b = min(ivec3(q), uBrickCount - 1);
+        bool occupied = brick_occupied(b);
+        vec4 c = sample_at(p, rd) * float(t <= span.y && occupied);
+        // Material opacities arrive corrected for the step (exact at probability 0 and 1).
+        acc += (1.0 - acc.a) * c;
+        vec3 to_exit = (vec3(b) + exit_side - q) / dp;
+        float brick_exit = t + min(min(to_exit.x, to_exit.y), to_exit.z);
+        t = occupied ? t + uStep : max(t + uStep, brick_exit + jitter);
+    }
+    outColour = vec4(acc.rgb + (1.0 - acc.a) * uBackground, 1.0);
+}
