@@ -1,7 +1,8 @@
 #pragma once
-// GLSL generated per scene: exactly the features the spec enables, the live network with its
-// exact hidden count as vec4 multiply-adds, one fetch per packed tap texture, and the ray caster
-// (or, for tests, a probability slice through the same network code).
+// The per-scene parts of the shaders, composed into the static GLSL of renderer/shaders/ at its
+// //VP:: slots: exactly the features the spec enables, the live network with its exact hidden
+// count as vec4 multiply-adds, one fetch per packed tap texture, for the ray caster (or, for
+// tests, a probability slice through the same network code).
 #include <string>
 
 #include "common/feature_spec.h"

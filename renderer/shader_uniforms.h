@@ -1,9 +1,10 @@
 #pragma once
 // Uniform names, in one place for the GLSL generator and the renderer that sets them. The
-// generator's own declarations (materials, network, slice) are written with these constants;
+// generator's own declarations (materials, network) are written with these constants;
 // renderer/shaders/*.glsl and the feature code of shader_generator.cpp spell the names out, and
-// tests/shader_composer_test.cpp checks that every uniform any generated shader declares is one
-// that VolumeUniforms looks up, and the other way round.
+// tests/shader_composer_test.cpp checks that the uniforms the generated shaders declare are
+// exactly the ones VolumeUniforms looks up. GLSL that reads a uniform names it as declared: the
+// compiler checks those uses.
 #include <string>
 
 namespace volpaint::uniform {
