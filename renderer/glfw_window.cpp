@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "renderer/gl_version.h"
+
 namespace volpaint {
 
 namespace {
@@ -51,14 +53,17 @@ void GlfwWindow::DestroyWindow::operator()(GLFWwindow* window) const {
 }
 
 GlfwWindow::GlfwWindow(const GlfwWindowOptions& options) {
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, kGlVersion.major);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, kGlVersion.minor);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
     clear_error();
     window_.reset(
         glfwCreateWindow(options.width, options.height, options.title.c_str(), nullptr, nullptr));
-    if (!window_) throw failure("cannot open a window with an OpenGL 3.3 core context");
+    if (!window_)
+        throw failure(std::string("cannot open a window with an OpenGL ")
+                          .append(gl_version_text())
+                          .append(" core context"));
     glfwMakeContextCurrent(window_.get());
     glfwSwapInterval(options.swap_interval);
 }

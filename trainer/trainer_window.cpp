@@ -5,6 +5,8 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
+#include "renderer/gl_version.h"
+
 namespace volpaint {
 
 TrainerWindow::TrainerWindow(int width, int height)
@@ -14,7 +16,7 @@ TrainerWindow::TrainerWindow(int width, int height)
     ImGui::GetIO().IniFilename = nullptr;  // the layout is fixed; no imgui.ini beside the data
     ImGui::StyleColorsDark();
     ImGui_ImplGlfw_InitForOpenGL(glfw_.handle(), true);
-    ImGui_ImplOpenGL3_Init("#version 330 core");
+    ImGui_ImplOpenGL3_Init(glsl_version_line().c_str());
 }
 
 TrainerWindow::~TrainerWindow() {
