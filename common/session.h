@@ -15,8 +15,8 @@
 
 #include "common/feature_spec.h"
 #include "common/material.h"
+#include "common/network_trainer.h"
 #include "common/strokes.h"
-#include "common/trainer.h"
 #include "common/volume.h"
 #include "common/weight_set.h"
 

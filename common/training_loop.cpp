@@ -3,9 +3,9 @@
 namespace volpaint {
 
 namespace {
-Trainer starting_trainer(int inputs, Normalisation normalisation, TrainingOptions options,
-                         const WeightSet* start_from) {
-    Trainer trainer(inputs, normalisation, options);
+NetworkTrainer starting_trainer(int inputs, Normalisation normalisation, TrainingOptions options,
+                                const WeightSet* start_from) {
+    NetworkTrainer trainer(inputs, normalisation, options);
     if (start_from) trainer.start_from(*start_from);
     return trainer;
 }
@@ -57,7 +57,7 @@ bool TrainingLoop::wait_for_version(std::uint64_t v, Clock::duration timeout) co
     return changed_.wait_for(lock, timeout, [&] { return status_.version >= v; });
 }
 
-void TrainingLoop::publish(Trainer& trainer) {
+void TrainingLoop::publish(NetworkTrainer& trainer) {
     auto snapshot =
         std::make_shared<const WeightSet>(trainer.export_weights(material_id_, next_version_));
     latest_.store(std::move(snapshot));
@@ -65,7 +65,7 @@ void TrainingLoop::publish(Trainer& trainer) {
     status_.version = next_version_++;
 }
 
-void TrainingLoop::update_status(const Trainer& trainer, double loss) {
+void TrainingLoop::update_status(const NetworkTrainer& trainer, double loss) {
     status_.steps = trainer.steps();
     status_.batch_loss = loss;
     status_.divergences = trainer.divergences();
@@ -75,7 +75,7 @@ void TrainingLoop::update_status(const Trainer& trainer, double loss) {
 }
 
 void TrainingLoop::run(std::stop_token stop) {
-    Trainer& trainer = trainer_;
+    NetworkTrainer& trainer = trainer_;
     auto last_publish = Clock::now();
     bool unpublished = false;
     double loss = 0;

@@ -13,8 +13,8 @@
 #include <string>
 #include <thread>
 
+#include "common/network_trainer.h"
 #include "common/sample_set.h"
-#include "common/trainer.h"
 #include "common/weight_set.h"
 
 namespace volpaint {
@@ -56,8 +56,8 @@ class TrainingLoop {
 
   private:
     void run(std::stop_token stop);
-    void publish(Trainer& trainer);
-    void update_status(const Trainer& trainer, double loss);
+    void publish(NetworkTrainer& trainer);
+    void update_status(const NetworkTrainer& trainer, double loss);
 
     const std::uint32_t material_id_;
     const Clock::duration publish_interval_;
@@ -71,7 +71,7 @@ class TrainingLoop {
 
     std::atomic<std::shared_ptr<const WeightSet>> latest_;
     std::uint64_t next_version_ = 1;  // worker thread only
-    Trainer trainer_;                 // worker thread only once started
+    NetworkTrainer trainer_;          // worker thread only once started
     std::jthread worker_;             // last: starts after everything it uses exists
 };
 

@@ -4,9 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include "common/network_trainer.h"
 #include "common/normalisation.h"
 #include "common/random.h"
-#include "common/trainer.h"
 #include "synthetic_samples.h"
 
 namespace volpaint {
@@ -71,7 +71,7 @@ TEST(Network, SameSeedSameTraining) {
     auto run = [&](std::uint64_t seed) {
         TrainingOptions o;
         o.seed = seed;
-        Trainer t(spec.input_count(), normalisation_from_volume(v, spec), o);
+        NetworkTrainer t(spec.input_count(), normalisation_from_volume(v, spec), o);
         t.set_samples(samples);
         testing::train_steps(t, 50);
         return t.export_weights();
@@ -93,7 +93,7 @@ TEST_P(BothOptimisers, LearnASphere) {
     TrainingOptions o;
     o.optimiser = GetParam();
     o.learning_rate = GetParam() == OptimiserKind::Adam ? 0.01f : 0.1f;
-    Trainer t(spec.input_count(), normalisation_from_volume(v, spec), o);
+    NetworkTrainer t(spec.input_count(), normalisation_from_volume(v, spec), o);
     t.set_samples(samples);
     testing::train_steps(t, 400);
     EXPECT_LT(t.score().balanced_error, 0.02);
@@ -104,13 +104,13 @@ TEST_P(BothOptimisers, LearnASphere) {
 INSTANTIATE_TEST_SUITE_P(Network, BothOptimisers,
                          ::testing::Values(OptimiserKind::SgdMomentum, OptimiserKind::Adam));
 
-TEST(Trainer, ClassBalanceKeepsTheRareClass) {
+TEST(NetworkTrainer, ClassBalanceKeepsTheRareClass) {
     // 1 material sample in 50: an unweighted loss would call everything background.
     SampleSet s(1);
     for (int i = 0; i < 490; ++i) s.add(std::vector<float>{float(i % 49) / 49.0f}, false);
     for (int i = 0; i < 10; ++i) s.add(std::vector<float>{1.5f + 0.01f * i}, true);
     TrainingOptions o;
-    Trainer t(1, normalisation_from_samples(s.features, 1), o);
+    NetworkTrainer t(1, normalisation_from_samples(s.features, 1), o);
     t.set_samples(s);
     testing::train_steps(t, 300);
     EXPECT_LT(t.score().balanced_error, 0.05);

@@ -3,10 +3,10 @@
 #include <gtest/gtest.h>
 
 #include "common/classify.h"
+#include "common/network_trainer.h"
 #include "common/normalisation.h"
 #include "common/phantom.h"
 #include "common/segmentation_score.h"
-#include "common/trainer.h"
 #include "synthetic_samples.h"
 
 namespace volpaint {
@@ -29,7 +29,7 @@ SampleSet paint_central_slices(const Phantom& p, const FeatureSpec& spec) {
 }
 
 double phantom_dice(const Phantom& p, const FeatureSpec& spec) {
-    Trainer t(spec.input_count(), normalisation_from_volume(p.volume, spec), {});
+    NetworkTrainer t(spec.input_count(), normalisation_from_volume(p.volume, spec), {});
     t.set_samples(paint_central_slices(p, spec));
     testing::train_steps(t, 3000);
     std::vector<float> prob(p.volume.dims().count());

@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "common/network_trainer.h"
 #include "common/normalisation.h"
-#include "common/trainer.h"
 #include "synthetic_samples.h"
 
 namespace volpaint {
@@ -14,8 +14,8 @@ namespace volpaint {
 namespace {
 const FeatureSpec kPaper = FeatureSpec::paper_scalar();
 
-Trainer trained(const Volume& v, const SampleSet& s, int steps, TrainingOptions o = {}) {
-    Trainer t(kPaper.input_count(), normalisation_from_volume(v, kPaper), o);
+NetworkTrainer trained(const Volume& v, const SampleSet& s, int steps, TrainingOptions o = {}) {
+    NetworkTrainer t(kPaper.input_count(), normalisation_from_volume(v, kPaper), o);
     t.set_samples(s);
     testing::train_steps(t, steps);
     return t;
@@ -80,7 +80,7 @@ TEST(Stability, LearningRateThousandTimesTooLargeRecovers) {
         TrainingOptions o;
         o.optimiser = kind;
         o.learning_rate = kind == OptimiserKind::Adam ? 10.0f : 100.0f;
-        const Trainer t = trained(v, s, 600, o);
+        const NetworkTrainer t = trained(v, s, 600, o);
         EXPECT_GT(t.divergences(), 0) << to_string(kind);
         EXPECT_LT(t.learning_rate(), o.learning_rate);
         EXPECT_TRUE(finite_weights(t.export_weights()));
@@ -95,7 +95,7 @@ TEST(Stability, ConstantVolumeTrainsToTheClassPrior) {
         .channels = 1, .value = true, .gradient = true, .neighbours = 6, .position = false};
     const auto s = testing::sample_lattice(
         v, spec, [](int x, int, int) { return x >= 4; }, 1);
-    Trainer t(spec.input_count(), normalisation_from_volume(v, spec), {});
+    NetworkTrainer t(spec.input_count(), normalisation_from_volume(v, spec), {});
     t.set_samples(s);
     testing::train_steps(t, 200);
     EXPECT_TRUE(finite_weights(t.export_weights()));
@@ -107,7 +107,7 @@ TEST(Stability, ConstantVolumeTrainsToTheClassPrior) {
 
 TEST(Stability, OnePaintedVoxelOrOneClassCannotTrain) {
     const auto v = testing::make_volume(6, [](int x, int, int) { return float(x); });
-    Trainer t(kPaper.input_count(), normalisation_from_volume(v, kPaper), {});
+    NetworkTrainer t(kPaper.input_count(), normalisation_from_volume(v, kPaper), {});
     EXPECT_NE(t.cannot_train_reason().find("no painted samples"), std::string::npos);
     SampleSet one(kPaper.input_count());
     std::vector<float> raw(kPaper.input_count());
@@ -140,7 +140,7 @@ TEST(Stability, OneVoxelThickVolume) {
     const auto v = testing::make_volume(
         0, [](int, int y, int) { return y < 8 ? 5.0f : 9.0f; }, d);
     auto truth = [](int, int y, int) { return y >= 8; };
-    const Trainer t = trained(v, testing::sample_lattice(v, kPaper, truth, 1), 300);
+    const NetworkTrainer t = trained(v, testing::sample_lattice(v, kPaper, truth, 1), 300);
     EXPECT_LT(volume_error(v, t.export_weights(), truth), 0.02);
 }
 
@@ -149,7 +149,7 @@ TEST(Stability, ValuesOfPlusMinus1e30) {
     const auto v = testing::make_volume(
         12, [&](int x, int, int) { return (x < 6 ? -1e30f : 1e30f) * (1.0f + 0.1f * rng.unit()); });
     auto truth = [](int x, int, int) { return x >= 6; };
-    const Trainer t = trained(v, testing::sample_lattice(v, kPaper, truth), 300);
+    const NetworkTrainer t = trained(v, testing::sample_lattice(v, kPaper, truth), 300);
     ASSERT_TRUE(finite_weights(t.export_weights()));
     EXPECT_LT(volume_error(v, t.export_weights(), truth), 0.02);
 }
@@ -158,7 +158,7 @@ TEST(Stability, Int16Extremes) {
     const auto v = testing::make_volume(
         12, [](int x, int y, int) { return x < 6 ? -32768.0f : (y % 2 ? 32767.0f : 32000.0f); });
     auto truth = [](int x, int, int) { return x >= 6; };
-    const Trainer t = trained(v, testing::sample_lattice(v, kPaper, truth), 300);
+    const NetworkTrainer t = trained(v, testing::sample_lattice(v, kPaper, truth), 300);
     EXPECT_LT(volume_error(v, t.export_weights(), truth), 0.02);
 }
 
@@ -166,7 +166,7 @@ TEST(Stability, NanVoxelsTrainAndClassifyFinite) {
     auto v = testing::make_volume(12, [](int x, int, int) { return x < 6 ? 10.0f : 30.0f; });
     for (int i = 0; i < 12; ++i) v.at(i, i, (i * 5) % 12) = std::nanf("");
     auto truth = [](int x, int, int) { return x >= 6; };
-    const Trainer t = trained(v, testing::sample_lattice(v, kPaper, truth), 300);
+    const NetworkTrainer t = trained(v, testing::sample_lattice(v, kPaper, truth), 300);
     ASSERT_TRUE(finite_weights(t.export_weights()));
     EXPECT_LT(t.score().balanced_error, 0.1);
     std::vector<float> raw(kPaper.input_count());
@@ -180,7 +180,7 @@ TEST(Stability, WildlyDifferentScales) {
     const auto v =
         testing::make_volume(14, [&](int, int, int) { return 1000.0f + 2000.0f * rng.unit(); });
     auto truth = [](int, int, int z) { return z >= 7; };
-    const Trainer t = trained(v, testing::sample_lattice(v, kPaper, truth, 1), 800);
+    const NetworkTrainer t = trained(v, testing::sample_lattice(v, kPaper, truth, 1), 800);
     EXPECT_LT(volume_error(v, t.export_weights(), truth), 0.03);
 }
 

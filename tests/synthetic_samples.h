@@ -3,9 +3,9 @@
 #include <functional>
 
 #include "common/features.h"
+#include "common/network_trainer.h"
 #include "common/random.h"
 #include "common/sample_set.h"
-#include "common/trainer.h"
 #include "common/volume.h"
 
 namespace volpaint::testing {
@@ -36,7 +36,7 @@ inline SampleSet sample_lattice(const Volume& v, const FeatureSpec& spec,
     return s;
 }
 
-inline void train_steps(Trainer& t, int steps) {
+inline void train_steps(NetworkTrainer& t, int steps) {
     for (int i = 0; i < steps; ++i) t.step();
 }
 

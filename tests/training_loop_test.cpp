@@ -32,9 +32,9 @@ double loss_on(const WeightSet& w, const SampleSet& s) {
 }
 }  // namespace
 
-TEST(Trainer, NewSamplesKeepTheWeights) {
+TEST(NetworkTrainer, NewSamplesKeepTheWeights) {
     TwoHalves d;
-    Trainer t(kPaper.input_count(), normalisation_from_volume(d.volume, kPaper), {});
+    NetworkTrainer t(kPaper.input_count(), normalisation_from_volume(d.volume, kPaper), {});
     t.set_samples(d.a);
     testing::train_steps(t, 200);
     const WeightSet before = t.export_weights();

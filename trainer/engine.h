@@ -12,11 +12,11 @@
 
 #include "common/feature_spec.h"
 #include "common/material.h"
+#include "common/network_trainer.h"
 #include "common/normalisation.h"
 #include "common/paint_layer.h"
 #include "common/session.h"
 #include "common/strokes.h"
-#include "common/trainer.h"
 #include "common/training_loop.h"
 #include "common/volume.h"
 #include "common/weight_set.h"

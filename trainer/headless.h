@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "common/feature_spec.h"
-#include "common/trainer.h"
+#include "common/network_trainer.h"
 #include "common/volume_io.h"
 
 namespace volpaint {

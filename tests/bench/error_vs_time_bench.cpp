@@ -17,13 +17,13 @@
 
 #include "common/classify.h"
 #include "common/command_line.h"
+#include "common/network_trainer.h"
 #include "common/normalisation.h"
 #include "common/paint_layer.h"
 #include "common/phantom.h"
 #include "common/random.h"
 #include "common/segmentation_score.h"
 #include "common/strokes.h"
-#include "common/trainer.h"
 #include "common/volume_io.h"
 
 namespace volpaint {
@@ -91,11 +91,11 @@ Run train_and_measure(const Volume& volume, const LabelVolume& truth, const Name
                       const PaintLayer& paint, const std::string& strokes_name, const Options& o) {
     using Clock = std::chrono::steady_clock;
     const SampleSet samples = extract_samples(volume, spec.spec, paint);
-    Trainer trainer(spec.spec.input_count(),
-                    o.normalise_from_samples
-                        ? normalisation_from_samples(samples.features, samples.inputs)
-                        : normalisation_from_volume(volume, spec.spec),
-                    o.training);
+    NetworkTrainer trainer(spec.spec.input_count(),
+                           o.normalise_from_samples
+                               ? normalisation_from_samples(samples.features, samples.inputs)
+                               : normalisation_from_volume(volume, spec.spec),
+                           o.training);
     trainer.set_samples(samples);
     if (!trainer.ready())
         throw std::runtime_error(strokes_name + ": " + trainer.cannot_train_reason());

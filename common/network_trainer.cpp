@@ -1,4 +1,4 @@
-#include "common/trainer.h"
+#include "common/network_trainer.h"
 
 #include <algorithm>
 #include <cmath>
@@ -20,7 +20,7 @@ bool all_finite(std::span<const float> v) {
 }
 }  // namespace
 
-Trainer::Trainer(int inputs, Normalisation normalisation, TrainingOptions options)
+NetworkTrainer::NetworkTrainer(int inputs, Normalisation normalisation, TrainingOptions options)
     : inputs_(inputs),
       normalisation_(std::move(normalisation)),
       options_(options),
@@ -39,7 +39,7 @@ Trainer::Trainer(int inputs, Normalisation normalisation, TrainingOptions option
     if (options.batch_size <= 0) throw std::invalid_argument("trainer: batch size must be > 0");
 }
 
-void Trainer::set_samples(const SampleSet& samples) {
+void NetworkTrainer::set_samples(const SampleSet& samples) {
     if (samples.inputs != inputs_ && samples.size() > 0)
         throw std::invalid_argument("trainer: samples have " + std::to_string(samples.inputs) +
                                     " features, the network " + std::to_string(inputs_));
@@ -66,7 +66,7 @@ void Trainer::set_samples(const SampleSet& samples) {
     window_steps_ = 0;
 }
 
-std::string Trainer::cannot_train_reason() const {
+std::string NetworkTrainer::cannot_train_reason() const {
     if (labels_.empty()) return "no painted samples: paint some material and some background";
     const auto n1 = std::count(labels_.begin(), labels_.end(), 1);
     if (n1 == 0) return "no material samples: paint some material as well as background";
@@ -78,13 +78,13 @@ std::string Trainer::cannot_train_reason() const {
     return "";
 }
 
-void Trainer::next_batch() {
+void NetworkTrainer::next_batch() {
     if (cursor_ < order_.size() && cursor_ + options_.batch_size <= order_.size()) return;
     for (std::size_t i = order_.size(); i > 1; --i) std::swap(order_[i - 1], order_[rng_.below(i)]);
     cursor_ = 0;
 }
 
-double Trainer::step() {
+double NetworkTrainer::step() {
     if (const std::string reason = cannot_train_reason(); !reason.empty())
         throw std::logic_error("trainer: " + reason);
     next_batch();
@@ -126,20 +126,20 @@ double Trainer::step() {
     return loss;
 }
 
-void Trainer::start_from(const WeightSet& weights) {
+void NetworkTrainer::start_from(const WeightSet& weights) {
     network_.import_folded(weights, normalisation_);
     const auto p = network_.parameters();
     std::copy(p.begin(), p.end(), good_params_.begin());
     restart_average();
 }
 
-void Trainer::restart_average() {
+void NetworkTrainer::restart_average() {
     const auto p = network_.parameters();
     average_.assign(p.begin(), p.end());
     averaged_steps_ = 0;
 }
 
-void Trainer::update_average() {
+void NetworkTrainer::update_average() {
     if (options_.average_steps <= 0) return;
     if (average_.size() != network_.parameter_count()) restart_average();
     // Warm-up: a plain mean of the steps so far until there are average_steps of them.
@@ -151,18 +151,18 @@ void Trainer::update_average() {
         average_[i] = static_cast<float>(keep * average_[i] + (1.0 - keep) * p[i]);
 }
 
-Network Trainer::evaluated() const {
+Network NetworkTrainer::evaluated() const {
     Network n = network_;
     if (options_.average_steps > 0 && average_.size() == n.parameter_count())
         std::copy(average_.begin(), average_.end(), n.parameters().begin());
     return n;
 }
 
-bool Trainer::diverged(double batch_loss) const {
+bool NetworkTrainer::diverged(double batch_loss) const {
     return batch_loss > good_loss_ + kExplosionMargin;
 }
 
-void Trainer::recover_from_divergence() {
+void NetworkTrainer::recover_from_divergence() {
     ++divergences_;
     std::copy(good_params_.begin(), good_params_.end(), network_.parameters().begin());
     optimiser_.reset();
@@ -172,7 +172,7 @@ void Trainer::recover_from_divergence() {
     window_steps_ = 0;
 }
 
-void Trainer::maybe_checkpoint(double batch_loss) {
+void NetworkTrainer::maybe_checkpoint(double batch_loss) {
     window_loss_ += batch_loss;
     if (++window_steps_ < kCheckpointSteps) return;
     const double mean = window_loss_ / window_steps_;
@@ -184,15 +184,15 @@ void Trainer::maybe_checkpoint(double batch_loss) {
     good_loss_ = mean;
 }
 
-SampleScore Trainer::score(const SampleSet& samples) const {
+SampleScore NetworkTrainer::score(const SampleSet& samples) const {
     std::vector<float> x(samples.size() * inputs_);
     for (std::size_t i = 0; i < samples.size(); ++i)
         normalisation_.apply(samples.row(i), std::span<float>(x.data() + i * inputs_, inputs_));
     return score(x, samples.labels);
 }
 
-SampleScore Trainer::score(const std::vector<float>& x,
-                           const std::vector<std::uint8_t>& labels) const {
+SampleScore NetworkTrainer::score(const std::vector<float>& x,
+                                  const std::vector<std::uint8_t>& labels) const {
     const Network net = evaluated();
     double loss[2] = {0, 0}, wrong[2] = {0, 0};
     std::size_t count[2] = {0, 0};

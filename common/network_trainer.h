@@ -39,9 +39,9 @@ struct SampleScore {
     double balanced_error = 0;  // mean of the per-class error rates
 };
 
-class Trainer {
+class NetworkTrainer {
   public:
-    Trainer(int inputs, Normalisation normalisation, TrainingOptions options);
+    NetworkTrainer(int inputs, Normalisation normalisation, TrainingOptions options);
 
     // Replaces the samples; the weights stay, so training continues from where it was.
     void set_samples(const SampleSet& samples);
