@@ -1,9 +1,13 @@
 #pragma once
 // How a classified material looks: the part of a material that the trainer, the wire and the
-// renderer all share.
+// renderer all share. Every other material type (the engine's, the session's, the SCENE
+// message's, the renderer's) holds one of these as `style`, so converting between them copies one
+// member.
 #include <array>
 #include <cstdint>
 #include <string>
+
+#include <nlohmann/json_fwd.hpp>
 
 namespace volpaint {
 
@@ -13,5 +17,12 @@ struct MaterialStyle {
     float opacity = 1.0f;                           // scales the network's probability
     bool operator==(const MaterialStyle&) const = default;
 };
+
+// {"name": s, "colour": [r, g, b], "opacity": a}: the same three keys in a session's materials, a
+// volpaint-weights/1 file's "materials" and a SCENE message's materials, which add their own keys
+// beside them (from_json ignores keys it does not know).
+void to_json(nlohmann::json& j, const MaterialStyle& style);
+// Throws std::invalid_argument naming the missing or mistyped field.
+void from_json(const nlohmann::json& j, MaterialStyle& style);
 
 }  // namespace volpaint

@@ -56,12 +56,7 @@ void save_weights_json(const std::string& path, const std::vector<WeightSet>& we
                        const std::vector<MaterialStyle>& styles) {
     nlohmann::json j{{"format", kFormat}, {"weight_sets", nlohmann::json::array()}};
     if (spec) j["spec"] = *spec;
-    if (!styles.empty()) {
-        j["materials"] = nlohmann::json::array();
-        for (const auto& st : styles)
-            j["materials"].push_back(
-                {{"name", st.name}, {"colour", st.colour}, {"opacity", st.opacity}});
-    }
+    if (!styles.empty()) j["materials"] = styles;
     for (const auto& w : weight_sets) j["weight_sets"].push_back(to_json_value(w));
     std::ofstream out(path);
     if (!out) throw std::runtime_error(path + ": cannot open for writing");
@@ -83,11 +78,7 @@ WeightFile load_weights_json(const std::string& path) {
             throw std::runtime_error(std::string("not a ") + kFormat + " file");
         WeightFile file;
         if (j.contains("spec")) file.spec = j["spec"].get<FeatureSpec>();
-        if (j.contains("materials"))
-            for (const auto& m : j.at("materials"))
-                file.styles.push_back({m.at("name").get<std::string>(),
-                                       m.at("colour").get<std::array<float, 3>>(),
-                                       m.at("opacity").get<float>()});
+        if (j.contains("materials")) file.styles = j["materials"].get<std::vector<MaterialStyle>>();
         const auto& sets = j.at("weight_sets");
         if (!sets.is_array()) throw std::runtime_error("weight_sets is not a list");
         for (std::size_t i = 0; i < sets.size(); ++i) {

@@ -51,15 +51,15 @@ void from_json(const nlohmann::json& j, VolumeIdentity& v) {
 }
 
 void to_json(nlohmann::json& j, const MaterialInfo& m) {
-    j = nlohmann::json{{"id", m.id},           {"name", m.name},     {"colour", m.colour},
-                       {"opacity", m.opacity}, {"frozen", m.frozen}, {"hidden", m.hidden}};
+    j = m.style;
+    j["id"] = m.id;
+    j["frozen"] = m.frozen;
+    j["hidden"] = m.hidden;
 }
 
 void from_json(const nlohmann::json& j, MaterialInfo& m) {
     m.id = j.at("id").get<std::uint32_t>();
-    m.name = j.at("name").get<std::string>();
-    m.colour = j.at("colour").get<std::array<float, 3>>();
-    m.opacity = j.at("opacity").get<float>();
+    m.style = j.get<MaterialStyle>();
     m.frozen = j.at("frozen").get<bool>();
     m.hidden = j.at("hidden").get<int>();
     if (m.hidden < 1 || m.hidden > 1024)

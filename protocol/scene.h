@@ -9,6 +9,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "common/feature_spec.h"
+#include "common/material.h"
 #include "common/volume.h"
 
 namespace volpaint::protocol {
@@ -31,9 +32,7 @@ VolumeIdentity identify_volume(const Volume& volume);
 
 struct MaterialInfo {
     std::uint32_t id = 0;
-    std::string name;
-    std::array<float, 3> colour{1, 1, 1};  // linear RGB in [0, 1]
-    float opacity = 1;
+    MaterialStyle style;  // JSON: its keys sit beside the others, {"id", "name", "colour", ...}
     bool frozen = false;  // frozen: baked into a classified texture; live: evaluated in the shader
     int hidden = 8;       // hidden units of its m-n-1 network (m comes from the spec)
     bool operator==(const MaterialInfo&) const = default;

@@ -20,7 +20,7 @@ bool take_news(VolumeRenderer& renderer, WeightSource& source, std::ostream& log
         renderer.set_scene(*scene);
         log << "scene: " << scene->materials.size() << " material(s):";
         for (const auto& m : scene->materials)
-            log << ' ' << m.name << (m.kind == MaterialKind::Live ? " (live)" : " (baked)");
+            log << ' ' << m.style.name << (m.kind == MaterialKind::Live ? " (live)" : " (baked)");
         log << '\n';
     }
     bool uploaded = false;

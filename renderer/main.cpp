@@ -69,7 +69,7 @@ void save_served_weights(const std::string& path, const TrainerWeightSource& sou
     std::vector<MaterialStyle> styles;
     for (const WeightSet& w : client.weights())
         for (const auto& m : client.scene()->materials)
-            if (m.id == w.material_id) styles.push_back({m.name, m.colour, m.opacity});
+            if (m.id == w.material_id) styles.push_back(m.style);
     save_weights_json(path, client.weights(), client.scene()->spec, styles);
 }
 

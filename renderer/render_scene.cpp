@@ -6,7 +6,7 @@ namespace volpaint {
 
 namespace {
 void validate_material(const Material& m, const Volume& volume, const FeatureSpec& spec) {
-    const std::string who = "material '" + m.name + "' (id " + std::to_string(m.id) + ")";
+    const std::string who = "material '" + m.style.name + "' (id " + std::to_string(m.id) + ")";
     switch (m.kind) {
         case MaterialKind::Live:
             if (m.hidden <= 0)

@@ -11,6 +11,7 @@
 #include <glm/vec4.hpp>
 
 #include "common/feature_spec.h"
+#include "common/material.h"
 #include "common/volume.h"
 
 namespace volpaint {
@@ -19,9 +20,7 @@ enum class MaterialKind { Live, Baked, TransferFunction };
 
 struct Material {
     std::uint32_t id = 0;  // the WeightSet::material_id a live material listens to
-    std::string name;
-    glm::vec3 colour{1.0f, 0.8f, 0.6f};
-    float opacity = 0.5f;  // opacity of probability 1 over one voxel of travel
+    MaterialStyle style;   // its opacity is that of probability 1 over one voxel of travel
     MaterialKind kind = MaterialKind::Live;
     int hidden = 0;  // Live: the network's hidden-unit count (its shape is part of the scene)
     std::shared_ptr<const std::vector<float>> probability;  // Baked: one value per voxel

@@ -1,7 +1,7 @@
 #include "renderer/trainer_weight_source.h"
 
 #include "common/volume_hash.h"
-#include "renderer/bake.h"
+#include "renderer/scene_builder.h"
 
 namespace volpaint {
 
@@ -40,31 +40,11 @@ std::shared_ptr<const Volume> TrainerWeightSource::volume_for(const protocol::Sc
 
 RenderScene TrainerWeightSource::build_scene(const protocol::Scene& scene,
                                              std::shared_ptr<const Volume> volume) {
-    RenderScene out;
-    out.volume = std::move(volume);
-    out.spec = scene.spec;
-    const protocol::MaterialInfo* live = nullptr;
-    for (const auto& m : scene.materials)
-        if (!m.frozen) live = &m;
+    RenderScene out = build_render_scene(scene, std::move(volume), client_.weights());
     baked_versions_.clear();
-    for (const auto& info : scene.materials) {
-        Material m;
-        m.id = info.id;
-        m.name = info.name;
-        m.colour = {info.colour[0], info.colour[1], info.colour[2]};
-        m.opacity = info.opacity;
-        m.hidden = info.hidden;
-        if (&info == live) {
-            m.kind = MaterialKind::Live;
-        } else {
-            const WeightSet* w = client_.weights_for(info.id);
-            if (!w || w->inputs != scene.spec.input_count()) continue;  // nothing to bake yet
-            m.kind = MaterialKind::Baked;
-            m.probability = bake_probability(*out.volume, scene.spec, *w);
-            baked_versions_[info.id] = w->version;
-        }
-        out.materials.push_back(std::move(m));
-    }
+    for (const Material& m : out.materials)
+        if (m.kind == MaterialKind::Baked)
+            baked_versions_[m.id] = client_.weights_for(m.id)->version;
     return out;
 }
 

@@ -143,10 +143,10 @@ void VolumeRenderer::update_static_occupancy() {
     static_mask_ = empty_mask();
     for (const auto& m : scene_.materials) {
         if (m.kind == MaterialKind::Baked)
-            mark_baked(bounds_.grid, scene_.volume->dims(), *m.probability, m.opacity,
+            mark_baked(bounds_.grid, scene_.volume->dims(), *m.probability, m.style.opacity,
                        static_mask_);
         if (m.kind == MaterialKind::TransferFunction)
-            mark_transfer(bounds_, m.transfer_function, range_.lo, range_.width(), m.opacity,
+            mark_transfer(bounds_, m.transfer_function, range_.lo, range_.width(), m.style.opacity,
                           static_mask_);
     }
 }
@@ -155,7 +155,7 @@ void VolumeRenderer::update_static_occupancy() {
 void VolumeRenderer::upload_occupancy(GLuint p) {
     mask_ = static_mask_;
     const Material* live = scene_.live_material();
-    if (live && weights_) mark_live(bounds_, scene_.spec, *weights_, live->opacity, mask_);
+    if (live && weights_) mark_live(bounds_, scene_.spec, *weights_, live->style.opacity, mask_);
     const BrickGrid& g = bounds_.grid;
     glm::ivec3 lo(g.count), hi(-1);
     for (int z = 0; z < g.count.z; ++z)
@@ -232,13 +232,13 @@ void VolumeRenderer::set_static_uniforms(GLuint p) const {
 void VolumeRenderer::set_material_uniforms(GLuint p, float ratio) const {
     int b = 0;
     for (const auto& m : scene_.materials) {
-        const float opacity = 1.0f - std::pow(1.0f - std::min(m.opacity, 0.9999f), ratio);
+        const float opacity = 1.0f - std::pow(1.0f - std::min(m.style.opacity, 0.9999f), ratio);
         if (m.kind == MaterialKind::Live)  // shows nothing until its first weights arrive
-            gl_.Uniform4f(uniform(p, "uLiveColour"), m.colour.r, m.colour.g, m.colour.b,
-                          weights_ ? opacity : 0.0f);
+            gl_.Uniform4f(uniform(p, "uLiveColour"), m.style.colour[0], m.style.colour[1],
+                          m.style.colour[2], weights_ ? opacity : 0.0f);
         if (m.kind == MaterialKind::Baked)
-            gl_.Uniform4f(uniform(p, ("uBakedColour" + std::to_string(b++)).c_str()), m.colour.r,
-                          m.colour.g, m.colour.b, opacity);
+            gl_.Uniform4f(uniform(p, ("uBakedColour" + std::to_string(b++)).c_str()),
+                          m.style.colour[0], m.style.colour[1], m.style.colour[2], opacity);
         if (m.kind == MaterialKind::TransferFunction)
             gl_.Uniform4f(uniform(p, "uTransferRange"), range_.lo, 1.0f / range_.width(), opacity,
                           0);

@@ -41,11 +41,9 @@ inline RenderScene live_scene(std::shared_ptr<const Volume> volume, const Featur
     s.spec = spec;
     Material m;
     m.id = 1;
-    m.name = "live";
+    m.style = {.name = "live", .colour = {1.0f, 0.8f, 0.6f}, .opacity = opacity};
     m.kind = MaterialKind::Live;
     m.hidden = hidden;
-    m.opacity = opacity;
-    m.colour = {1.0f, 0.8f, 0.6f};
     s.materials.push_back(m);
     return s;
 }

@@ -21,9 +21,7 @@ protocol::Scene WeightServer::scene_of(const Engine& engine) const {
     for (const PaintedMaterial& m : engine.materials())
         scene.materials.push_back(
             {.id = m.id,
-             .name = m.style.name,
-             .colour = m.style.colour,
-             .opacity = m.style.opacity,
+             .style = m.style,
              .frozen = m.frozen,
              .hidden = m.weights ? m.weights->hidden : engine.options().hidden});
     return scene;
