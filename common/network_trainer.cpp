@@ -4,6 +4,11 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <nlohmann/json.hpp>
+
+#include "common/json_field.h"
+#include "common/weight_set.h"
+
 namespace volpaint {
 
 namespace {
@@ -217,6 +222,43 @@ SampleScore NetworkTrainer::score(const std::vector<float>& x,
     s.loss /= classes;
     s.balanced_error /= classes;
     return s;
+}
+
+void to_json(nlohmann::json& j, const TrainingOptions& o) {
+    j = nlohmann::json{{"hidden", o.hidden},
+                       {"optimiser", to_string(o.optimiser)},
+                       {"learning_rate", o.learning_rate},
+                       {"momentum", o.momentum},
+                       {"batch_size", o.batch_size},
+                       {"class_balance", o.class_balance},
+                       {"weight_decay", o.weight_decay},
+                       {"input_noise", o.input_noise},
+                       {"average_steps", o.average_steps},
+                       {"seed", o.seed}};
+}
+
+void from_json(const nlohmann::json& j, TrainingOptions& options) {
+    TrainingOptions o;
+    o.hidden = json_field<int>(j, "hidden");
+    o.optimiser = json_section("field 'optimiser'", [&] {
+        return optimiser_from_string(json_field<std::string>(j, "optimiser"));
+    });
+    o.learning_rate = json_field<float>(j, "learning_rate");
+    o.momentum = json_field<float>(j, "momentum");
+    o.batch_size = json_field<int>(j, "batch_size");
+    o.class_balance = json_field<bool>(j, "class_balance");
+    o.weight_decay = json_field<float>(j, "weight_decay");
+    o.input_noise = json_field<float>(j, "input_noise");
+    // Sessions written before average_steps was saved lack it; they trained with the default.
+    o.average_steps = json_field_or<int>(j, "average_steps", TrainingOptions{}.average_steps);
+    o.seed = json_field<std::uint64_t>(j, "seed");
+    if (o.hidden < 1 || o.hidden > kMaxWeightSetHidden)
+        throw std::invalid_argument("field 'hidden': " + std::to_string(o.hidden) +
+                                    " hidden units");
+    if (o.batch_size < 1)
+        throw std::invalid_argument("field 'batch_size': must be > 0, got " +
+                                    std::to_string(o.batch_size));
+    options = o;
 }
 
 }  // namespace volpaint

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "common/network.h"
 #include "common/normalisation.h"
 #include "common/optimiser.h"
@@ -30,7 +32,13 @@ struct TrainingOptions {
     // averaging) over about this many steps; 0 exports the raw iterate.
     int average_steps = 300;
     std::uint64_t seed = 1;
+    bool operator==(const TrainingOptions&) const = default;
 };
+
+// Every field by name; the optimiser as "sgd" or "adam".
+void to_json(nlohmann::json& j, const TrainingOptions& options);
+// Throws std::invalid_argument naming the missing or bad field.
+void from_json(const nlohmann::json& j, TrainingOptions& options);
 
 // Scores on a sample set: balanced = mean over the two classes of the per-class mean.
 struct SampleScore {

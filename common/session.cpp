@@ -7,7 +7,7 @@
 
 #include "common/byte_order.h"
 #include "common/file_bytes.h"
-#include "common/optimiser.h"
+#include "common/json_field.h"
 #include "common/volume_error.h"
 
 namespace volpaint {
@@ -17,159 +17,144 @@ namespace {
 constexpr char kMagic[8] = {'V', 'P', 'S', 'E', 'S', 'S', '0', '1'};
 constexpr std::size_t kHeaderBytes = 8 + 8 + 8 + 4;
 constexpr std::uint64_t kMaxSessionBytes = 1ull << 30;
+// Version 1 kept each weight set's shape in the JSON and its floats in the weight block; version
+// 2 keeps whole binary records (common/weight_set.h) there. Both are read.
+constexpr const char* kFormatPrefix = "volpaint-session/";
+constexpr int kFormatVersion = 2;
 
-std::string paint_name(Paint p) {
-    switch (p) {
-        case Paint::Material:
-            return "material";
-        case Paint::Background:
-            return "background";
-        case Paint::None:
-            return "erase";
+int format_version(const std::string& format) {
+    if (format == kFormatPrefix + std::string("1")) return 1;
+    if (format == kFormatPrefix + std::to_string(kFormatVersion)) return kFormatVersion;
+    throw std::invalid_argument("field 'format': '" + format +
+                                "' is not a session format this build reads (" + kFormatPrefix +
+                                "1 or " + kFormatPrefix + std::to_string(kFormatVersion) + ")");
+}
+
+nlohmann::json volume_json(const Session& s) {
+    return {{"path", s.volume_path},
+            {"hash", s.volume_hash},
+            {"dims", {s.dims.x, s.dims.y, s.dims.z}},
+            {"channels", s.channels}};
+}
+
+void read_volume(const nlohmann::json& v, Session& s) {
+    s.volume_path = json_field<std::string>(v, "path");
+    s.volume_hash = json_field<std::string>(v, "hash");
+    const auto dims = json_field<std::array<std::int64_t, 3>>(v, "dims");
+    s.dims = {dims[0], dims[1], dims[2]};
+    s.channels = json_field<int>(v, "channels");
+}
+
+// Undo groups: action k is strokes[action_ends[k-1], action_ends[k]).
+void check_undo_groups(const SessionMaterial& m) {
+    for (std::size_t k = 0; k < m.action_ends.size(); ++k)
+        if (m.action_ends[k] > m.strokes.size() || (k && m.action_ends[k] < m.action_ends[k - 1]))
+            throw std::invalid_argument("field 'action_ends': out of order or past the strokes");
+}
+
+nlohmann::json material_json(const SessionMaterial& m, std::vector<std::uint8_t>& block) {
+    check_undo_groups(m);
+    nlohmann::json j = m.style;  // its keys beside the material's own, as in SCENE
+    j["id"] = m.id;
+    j["frozen"] = m.frozen;
+    j["strokes"] = m.strokes;
+    j["action_ends"] = m.action_ends;
+    j["weights"] = nullptr;
+    if (m.weights) {
+        j["weights"] = {{"offset", block.size()}};
+        encode_weight_set(*m.weights, block);
     }
-    return "erase";
+    return j;
 }
 
-Paint paint_from_name(const std::string& name) {
-    if (name == "material") return Paint::Material;
-    if (name == "background") return Paint::Background;
-    if (name == "erase") return Paint::None;
-    throw std::invalid_argument("unknown paint '" + name + "'");
-}
-
-nlohmann::json stroke_json(const Stroke& s) {
-    return {{"axis", s.axis},
-            {"center", s.center},
-            {"radius", s.radius},
-            {"paint", paint_name(s.paint)}};
-}
-
-Stroke stroke_from_json(const nlohmann::json& j) {
-    Stroke s;
-    s.axis = j.at("axis").get<int>();
-    s.center = j.at("center").get<std::array<std::int64_t, 3>>();
-    s.radius = j.at("radius").get<double>();
-    s.paint = paint_from_name(j.at("paint").get<std::string>());
-    if (s.axis < 0 || s.axis > 2) throw std::invalid_argument("stroke axis must be 0, 1 or 2");
-    return s;
-}
-
-void append_floats(std::vector<float>& blob, const std::vector<float>& v) {
-    blob.insert(blob.end(), v.begin(), v.end());
-}
-
-nlohmann::json weights_json(const WeightSet& w, std::vector<float>& blob) {
-    const std::size_t offset = blob.size();
-    append_floats(blob, w.w1);
-    append_floats(blob, w.b1);
-    append_floats(blob, w.w2);
-    blob.push_back(w.b2);
-    return {{"material_id", w.material_id},
-            {"version", w.version},
-            {"inputs", w.inputs},
-            {"hidden", w.hidden},
-            {"offset", offset}};
-}
-
-std::vector<float> take_floats(const std::vector<float>& blob, std::size_t& at, std::size_t n) {
-    if (at > blob.size() || blob.size() - at < n)
-        throw std::invalid_argument("weights run past the weight block");
-    std::vector<float> out(blob.begin() + static_cast<std::ptrdiff_t>(at),
-                           blob.begin() + static_cast<std::ptrdiff_t>(at + n));
-    at += n;
-    return out;
-}
-
-WeightSet weights_from_json(const nlohmann::json& j, const std::vector<float>& blob) {
+// A version 1 weight set: shape in the JSON, float32 w1, b1, w2, b2 from a float offset.
+WeightSet version1_weights(const nlohmann::json& j, std::span<const std::uint8_t> block) {
     WeightSet w;
-    w.material_id = j.at("material_id").get<std::uint32_t>();
-    w.version = j.at("version").get<std::uint64_t>();
-    w.inputs = j.at("inputs").get<int>();
-    w.hidden = j.at("hidden").get<int>();
-    if (w.inputs < 1 || w.inputs > 4096 || w.hidden < 1 || w.hidden > 4096)
+    w.material_id = json_field<std::uint32_t>(j, "material_id");
+    w.version = json_field<std::uint64_t>(j, "version");
+    w.inputs = json_field<int>(j, "inputs");
+    w.hidden = json_field<int>(j, "hidden");
+    if (w.inputs < 1 || w.inputs > kMaxWeightSetInputs || w.hidden < 1 ||
+        w.hidden > kMaxWeightSetHidden)
         throw std::invalid_argument("implausible network shape");
-    std::size_t at = j.at("offset").get<std::size_t>();
-    w.w1 = take_floats(blob, at, std::size_t(w.inputs) * w.hidden);
-    w.b1 = take_floats(blob, at, std::size_t(w.hidden));
-    w.w2 = take_floats(blob, at, std::size_t(w.hidden));
-    w.b2 = take_floats(blob, at, 1)[0];
+    const std::size_t at = json_field<std::size_t>(j, "offset");
+    const std::size_t floats = std::size_t(w.hidden) * (w.inputs + 2) + 1;
+    if (at > block.size() / 4 || block.size() / 4 - at < floats)
+        throw std::invalid_argument("weights run past the weight block");
+    std::vector<float> all(floats);
+    for (std::size_t i = 0; i < floats; ++i)
+        all[i] = load_value<float>(block.data() + 4 * (at + i), host_is_big_endian());
+    const auto w1_end = all.begin() + std::ptrdiff_t(w.inputs) * w.hidden;
+    w.w1.assign(all.begin(), w1_end);
+    w.b1.assign(w1_end, w1_end + w.hidden);
+    w.w2.assign(w1_end + w.hidden, w1_end + 2 * w.hidden);
+    w.b2 = all.back();
+    w.validate();
     return w;
 }
 
-nlohmann::json document(const Session& s, std::vector<float>& blob) {
+std::optional<WeightSet> weights_from(const nlohmann::json& j, int format,
+                                      std::span<const std::uint8_t> block) {
+    if (j.is_null()) return std::nullopt;
+    if (format == 1) return version1_weights(j, block);
+    const std::size_t at = json_field<std::size_t>(j, "offset");
+    if (at > block.size()) throw std::invalid_argument("offset past the weight block");
+    auto record = block.subspan(at);
+    return decode_weight_set(record);
+}
+
+std::vector<Stroke> strokes_from(const nlohmann::json& j) {
+    if (!j.is_array()) throw std::invalid_argument("must be a list");
+    std::vector<Stroke> strokes;
+    for (std::size_t i = 0; i < j.size(); ++i)
+        strokes.push_back(
+            json_section("stroke " + std::to_string(i), [&] { return j[i].get<Stroke>(); }));
+    return strokes;
+}
+
+SessionMaterial material_from(const nlohmann::json& j, int format,
+                              std::span<const std::uint8_t> block) {
+    SessionMaterial m;
+    m.id = json_field<std::uint32_t>(j, "id");
+    m.style = j.get<MaterialStyle>();
+    m.frozen = json_field<bool>(j, "frozen");
+    m.strokes = json_section("field 'strokes'", [&] { return strokes_from(j.at("strokes")); });
+    // Sessions written before undo groups were saved lack them; Engine::restore then makes each
+    // stroke its own action.
+    m.action_ends = json_field_or<std::vector<std::size_t>>(j, "action_ends", {});
+    check_undo_groups(m);
+    m.weights = json_section("field 'weights'",
+                             [&] { return weights_from(j.at("weights"), format, block); });
+    return m;
+}
+
+nlohmann::json document(const Session& s, std::vector<std::uint8_t>& block) {
+    if (s.materials.empty()) throw std::invalid_argument("a session has at least one material");
     nlohmann::json materials = nlohmann::json::array();
-    for (const auto& m : s.materials) {
-        nlohmann::json strokes = nlohmann::json::array();
-        for (const auto& st : m.strokes) strokes.push_back(stroke_json(st));
-        nlohmann::json jm = {
-            {"id", m.id},
-            {"name", m.style.name},
-            {"colour", m.style.colour},
-            {"opacity", m.style.opacity},
-            {"frozen", m.frozen},
-            {"strokes", strokes},
-            {"weights", m.weights ? weights_json(*m.weights, blob) : nlohmann::json()}};
-        materials.push_back(std::move(jm));
-    }
-    const TrainingOptions& t = s.training;
-    return {{"format", "volpaint-session/1"},
-            {"volume",
-             {{"path", s.volume_path},
-              {"hash", s.volume_hash},
-              {"dims", {s.dims.x, s.dims.y, s.dims.z}},
-              {"channels", s.channels}}},
+    for (std::size_t i = 0; i < s.materials.size(); ++i)
+        materials.push_back(json_section("materials[" + std::to_string(i) + "]",
+                                         [&] { return material_json(s.materials[i], block); }));
+    return {{"format", kFormatPrefix + std::to_string(kFormatVersion)},
+            {"volume", volume_json(s)},
             {"features", s.spec},
-            {"training",
-             {{"hidden", t.hidden},
-              {"optimiser", to_string(t.optimiser)},
-              {"learning_rate", t.learning_rate},
-              {"momentum", t.momentum},
-              {"batch_size", t.batch_size},
-              {"class_balance", t.class_balance},
-              {"weight_decay", t.weight_decay},
-              {"input_noise", t.input_noise},
-              {"seed", t.seed}}},
+            {"training", s.training},
             {"version", s.version},
             {"materials", materials}};
 }
 
-Session session_from(const nlohmann::json& j, const std::vector<float>& blob) {
-    if (j.at("format").get<std::string>() != "volpaint-session/1")
-        throw std::invalid_argument("unknown session format");
+Session session_from(const nlohmann::json& j, std::span<const std::uint8_t> block) {
+    const int format = format_version(json_field<std::string>(j, "format"));
     Session s;
-    const auto& v = j.at("volume");
-    s.volume_path = v.at("path").get<std::string>();
-    s.volume_hash = v.at("hash").get<std::string>();
-    const auto dims = v.at("dims").get<std::array<std::int64_t, 3>>();
-    s.dims = {dims[0], dims[1], dims[2]};
-    s.channels = v.at("channels").get<int>();
-    s.spec = j.at("features").get<FeatureSpec>();
-    const auto& t = j.at("training");
-    s.training.hidden = t.at("hidden").get<int>();
-    s.training.optimiser = optimiser_from_string(t.at("optimiser").get<std::string>());
-    s.training.learning_rate = t.at("learning_rate").get<float>();
-    s.training.momentum = t.at("momentum").get<float>();
-    s.training.batch_size = t.at("batch_size").get<int>();
-    s.training.class_balance = t.at("class_balance").get<bool>();
-    s.training.weight_decay = t.at("weight_decay").get<float>();
-    s.training.input_noise = t.at("input_noise").get<float>();
-    s.training.seed = t.at("seed").get<std::uint64_t>();
-    s.version = j.at("version").get<std::uint64_t>();
-    for (const auto& jm : j.at("materials")) {
-        SessionMaterial m;
-        m.id = jm.at("id").get<std::uint32_t>();
-        m.style = {jm.at("name").get<std::string>(), jm.at("colour").get<std::array<float, 3>>(),
-                   jm.at("opacity").get<float>()};
-        m.frozen = jm.at("frozen").get<bool>();
-        for (const auto& st : jm.at("strokes")) m.strokes.push_back(stroke_from_json(st));
-        m.action_ends = jm.value("action_ends", std::vector<std::size_t>{});
-        for (std::size_t k = 0; k < m.action_ends.size(); ++k)
-            if (m.action_ends[k] > m.strokes.size() ||
-                (k && m.action_ends[k] < m.action_ends[k - 1]))
-                throw std::invalid_argument("action_ends out of order or past the strokes");
-        if (!jm.at("weights").is_null()) m.weights = weights_from_json(jm.at("weights"), blob);
-        s.materials.push_back(std::move(m));
-    }
+    json_section("volume", [&] { read_volume(json_field<nlohmann::json>(j, "volume"), s); });
+    s.spec = json_field<FeatureSpec>(j, "features");
+    s.training = json_field<TrainingOptions>(j, "training");
+    s.version = json_field<std::uint64_t>(j, "version");
+    const auto materials = json_field<nlohmann::json>(j, "materials");
+    if (!materials.is_array()) throw std::invalid_argument("field 'materials': must be a list");
+    for (std::size_t i = 0; i < materials.size(); ++i)
+        s.materials.push_back(json_section("materials[" + std::to_string(i) + "]", [&] {
+            return material_from(materials[i], format, block);
+        }));
     if (s.materials.empty()) throw std::invalid_argument("a session has at least one material");
     return s;
 }
@@ -177,16 +162,19 @@ Session session_from(const nlohmann::json& j, const std::vector<float>& blob) {
 }  // namespace
 
 void save_session(const std::string& path, const Session& session) {
-    std::vector<float> blob;
-    const std::string json = document(session, blob).dump();
-    std::vector<std::uint8_t> bytes(kHeaderBytes + json.size() + blob.size() * 4);
+    std::vector<std::uint8_t> block;
+    std::string json;
+    try {
+        json = document(session, block).dump();
+    } catch (const std::invalid_argument& e) {  // refused before the previous file is touched
+        throw SessionError(path + ": cannot save: " + e.what());
+    }
+    std::vector<std::uint8_t> bytes(kHeaderBytes);
     std::memcpy(bytes.data(), kMagic, 8);
     store_value<std::uint64_t>(bytes.data() + 8, json.size(), host_is_big_endian());
-    store_value<std::uint64_t>(bytes.data() + 16, blob.size() * 4, host_is_big_endian());
-    std::memcpy(bytes.data() + kHeaderBytes, json.data(), json.size());
-    std::uint8_t* w = bytes.data() + kHeaderBytes + json.size();
-    for (std::size_t i = 0; i < blob.size(); ++i)
-        store_value<float>(w + 4 * i, blob[i], host_is_big_endian());
+    store_value<std::uint64_t>(bytes.data() + 16, block.size(), host_is_big_endian());
+    bytes.insert(bytes.end(), json.begin(), json.end());
+    bytes.insert(bytes.end(), block.begin(), block.end());
     const auto crc =
         crc32(0, bytes.data() + kHeaderBytes, static_cast<uInt>(bytes.size() - kHeaderBytes));
     store_value<std::uint32_t>(bytes.data() + 24, static_cast<std::uint32_t>(crc),
@@ -219,14 +207,12 @@ Session load_session(const std::string& path) {
     if (json_bytes + weight_bytes != body) throw fail("trailing bytes after the weights");
     if (crc32(0, bytes.data() + kHeaderBytes, static_cast<uInt>(body)) != crc)
         throw fail("CRC mismatch (corrupt file)");
-    std::vector<float> blob(weight_bytes / 4);
-    const std::uint8_t* w = bytes.data() + kHeaderBytes + json_bytes;
-    for (std::size_t i = 0; i < blob.size(); ++i) blob[i] = load_value<float>(w + 4 * i, swap);
+    const auto block = std::span(bytes).subspan(kHeaderBytes + json_bytes);
     try {
         const auto j = nlohmann::json::parse(
             bytes.begin() + kHeaderBytes,
             bytes.begin() + static_cast<std::ptrdiff_t>(kHeaderBytes + json_bytes));
-        return session_from(j, blob);
+        return session_from(j, block);
     } catch (const nlohmann::json::exception& e) {
         throw fail(std::string("bad session document: ") + e.what());
     } catch (const std::invalid_argument& e) {

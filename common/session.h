@@ -6,7 +6,11 @@
 // with a message naming the file.
 //
 // Layout (little-endian): "VPSESS01" | u64 json bytes | u64 weight bytes | u32 CRC-32 of both |
-// JSON (UTF-8) | weights (float32). Each material's JSON names the float offset of its weights.
+// JSON (UTF-8) | weights. The JSON ("format": "volpaint-session/2") is written by each type's own
+// to_json (FeatureSpec, TrainingOptions, MaterialStyle, Stroke); the weights are WeightSet binary
+// records (common/weight_set.h), each material's JSON naming the byte offset of its own.
+// volpaint-session/1 files (floats only, shapes in the JSON, no undo groups, no average_steps)
+// still load.
 #include <cstdint>
 #include <optional>
 #include <stdexcept>
@@ -46,9 +50,13 @@ struct Session {
     TrainingOptions training;
     std::uint64_t version = 0;  // newest weight version handed out
     std::vector<SessionMaterial> materials;
+    bool operator==(const Session&) const = default;
 };
 
+// Throws SessionError naming the file: a session that load_session would refuse (no material,
+// undo groups past the strokes, invalid weights) is not written, and the previous file stays.
 void save_session(const std::string& path, const Session& session);
+// Throws SessionError naming the file and, for a bad document, the field.
 Session load_session(const std::string& path);
 
 }  // namespace volpaint

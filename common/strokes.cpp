@@ -22,45 +22,80 @@ std::string optional_string(const nlohmann::json& j, const char* key, const std:
     return j[key].get<std::string>();
 }
 
-std::int64_t integral(const nlohmann::json& v, const std::string& name, const std::string& what) {
+std::int64_t integral(const nlohmann::json& v, const std::string& what) {
     if (v.is_number_integer()) return v.get<std::int64_t>();
     if (v.is_number_float()) {
         const double d = v.get<double>();
         if (std::isfinite(d) && d == std::floor(d) && std::abs(d) < 9e15)
             return static_cast<std::int64_t>(d);
     }
-    fail(name, what + " must be an integer, got " + v.dump());
+    throw std::invalid_argument(what + " must be an integer, got " + v.dump());
+}
+
+std::string paint_name(Paint p) {
+    switch (p) {
+        case Paint::Material:
+            return "material";
+        case Paint::Background:
+            return "background";
+        case Paint::None:
+            return "erase";
+    }
+    return "erase";
+}
+
+Paint paint_from(const nlohmann::json& paint) {
+    if (paint == "material") return Paint::Material;
+    if (paint == "background") return Paint::Background;
+    if (paint == "erase") return Paint::None;
+    throw std::invalid_argument("'paint' must be \"material\", \"background\" or \"erase\", got " +
+                                paint.dump());
 }
 
 Stroke parse_stroke(const nlohmann::json& j, const std::string& name, std::size_t index) {
     const std::string where = "stroke " + std::to_string(index) + ": ";
-    if (!j.is_object()) fail(name, where + "must be an object");
-    for (const char* key : {"axis", "center", "radius", "paint"})
-        if (!j.contains(key)) fail(name, where + "missing '" + key + "'");
-    Stroke s;
-    const std::int64_t axis = integral(j["axis"], name, where + "'axis'");
-    if (axis < 0 || axis > 2)
-        fail(name, where + "'axis' must be 0, 1 or 2, got " + j["axis"].dump());
-    s.axis = static_cast<int>(axis);
-    const auto& c = j["center"];
-    if (!c.is_array() || c.size() != 3)
-        fail(name, where + "'center' must be an array of 3 voxel indices, got " + c.dump());
-    for (int k = 0; k < 3; ++k) s.center[k] = integral(c[k], name, where + "'center'");
-    if (!j["radius"].is_number() || !std::isfinite(j["radius"].get<double>()) ||
-        j["radius"].get<double>() < 0)
-        fail(name, where + "'radius' must be a non-negative number, got " + j["radius"].dump());
-    s.radius = j["radius"].get<double>();
-    const auto& paint = j["paint"];
-    if (paint == "material")
-        s.paint = Paint::Material;
-    else if (paint == "background")
-        s.paint = Paint::Background;
-    else
-        fail(name, where + "'paint' must be \"material\" or \"background\", got " + paint.dump());
-    return s;
+    try {
+        const Stroke s = j.get<Stroke>();
+        // Erasing is an edit a session records; a script only paints.
+        if (s.paint == Paint::None)
+            throw std::invalid_argument("'paint' must be \"material\" or \"background\", got " +
+                                        j["paint"].dump());
+        return s;
+    } catch (const std::invalid_argument& e) {
+        fail(name, where + e.what());
+    }
 }
 
 }  // namespace
+
+void to_json(nlohmann::json& j, const Stroke& stroke) {
+    j = nlohmann::json{{"axis", stroke.axis},
+                       {"center", stroke.center},
+                       {"radius", stroke.radius},
+                       {"paint", paint_name(stroke.paint)}};
+}
+
+void from_json(const nlohmann::json& j, Stroke& stroke) {
+    if (!j.is_object()) throw std::invalid_argument("must be an object");
+    for (const char* key : {"axis", "center", "radius", "paint"})
+        if (!j.contains(key)) throw std::invalid_argument(std::string("missing '") + key + "'");
+    Stroke s;
+    const std::int64_t axis = integral(j["axis"], "'axis'");
+    if (axis < 0 || axis > 2)
+        throw std::invalid_argument("'axis' must be 0, 1 or 2, got " + j["axis"].dump());
+    s.axis = static_cast<int>(axis);
+    const auto& c = j["center"];
+    if (!c.is_array() || c.size() != 3)
+        throw std::invalid_argument("'center' must be an array of 3 voxel indices, got " +
+                                    c.dump());
+    for (int k = 0; k < 3; ++k) s.center[k] = integral(c[k], "'center'");
+    const auto& r = j["radius"];
+    if (!r.is_number() || !std::isfinite(r.get<double>()) || r.get<double>() < 0)
+        throw std::invalid_argument("'radius' must be a non-negative number, got " + r.dump());
+    s.radius = r.get<double>();
+    s.paint = paint_from(j["paint"]);
+    stroke = s;
+}
 
 StrokeFile parse_strokes(const std::string& text, const std::string& name) {
     nlohmann::json j;

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 namespace volpaint {
 
 enum class Paint : std::uint8_t { None = 0, Material = 1, Background = 2 };
@@ -18,6 +20,12 @@ struct Stroke {
     Paint paint = Paint::Material;
     bool operator==(const Stroke&) const = default;
 };
+
+// {"axis": 0..2, "center": [i, j, k], "radius": r >= 0, "paint": "material" | "background" |
+// "erase"}: one stroke in a stroke file (which refuses "erase") and in a session.
+void to_json(nlohmann::json& j, const Stroke& stroke);
+// Throws std::invalid_argument naming the missing or bad field.
+void from_json(const nlohmann::json& j, Stroke& stroke);
 
 struct StrokeFile {
     std::string volume;        // e.g. "ch2.nii.gz" (informative)

@@ -2,12 +2,24 @@
 // The newest weights of one material's network: a value, published by the trainer, carried by the
 // wire, uploaded by the renderer. Normalisation is folded into layer 1, so inputs are raw feature
 // values in the volume's own units (see FeatureSpec for their order).
+//
+// Two encodings, each written and read here only: JSON (to_json / from_json, for the
+// volpaint-weights/1 file) and a binary record (encode_weight_set / decode_weight_set, for the
+// WEIGHTS message and the session file). Every reader checks with WeightSet::validate.
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 namespace volpaint {
+
+// The largest network any reader accepts, checked before allocating. The binary record carries
+// the shape as two u16; real networks are far smaller (at most 45 inputs, 64 hidden units).
+inline constexpr int kMaxWeightSetInputs = 1024;
+inline constexpr int kMaxWeightSetHidden = 1024;
 
 // 1 / (1 + e^-x) without overflow for any finite x (and +-inf): the exponent is clamped, since
 // beyond |x| = 88 the float result is 0 or 1 to the last bit anyway.
@@ -31,6 +43,9 @@ struct WeightSet {
         return inputs > 0 && hidden > 0 && w1.size() == std::size_t(inputs) * hidden &&
                b1.size() == std::size_t(hidden) && w2.size() == std::size_t(hidden);
     }
+    // Throws std::invalid_argument naming the material and the fault: a shape outside
+    // 1..kMaxWeightSet*, arrays that do not fit the shape, or a NaN or infinite weight.
+    void validate() const;
     // Plain scalar reference evaluation: the probability of "material" for one input vector.
     float evaluate(std::span<const float> input) const {
         float out = b2;
@@ -43,5 +58,23 @@ struct WeightSet {
     }
     bool operator==(const WeightSet&) const = default;
 };
+
+// {"material_id", "version", "inputs", "hidden", "w1", "b1", "w2", "b2"}.
+void to_json(nlohmann::json& j, const WeightSet& w);
+// Validates; throws std::invalid_argument naming the field or the fault.
+void from_json(const nlohmann::json& j, WeightSet& w);
+
+// The binary record, little-endian: u32 material id, u64 version, u16 inputs, u16 hidden, then
+// float32 w1[hidden * inputs], b1[hidden], w2[hidden], b2. protocol/README.md documents it as
+// part of the WEIGHTS message, whose bytes must not change.
+inline constexpr std::size_t kWeightSetRecordHeaderBytes = 16;
+std::size_t weight_set_record_bytes(const WeightSet& w);
+// Appends w's record to out; validates first (throws std::invalid_argument), so no record is
+// written that decode_weight_set would refuse.
+void encode_weight_set(const WeightSet& w, std::vector<std::uint8_t>& out);
+// Reads the record at the front of `bytes` and advances `bytes` past it. Throws
+// std::invalid_argument naming the material when the record is cut short (checked before
+// allocating) or does not validate.
+WeightSet decode_weight_set(std::span<const std::uint8_t>& bytes);
 
 }  // namespace volpaint

@@ -23,10 +23,6 @@ class ByteWriter {
         const auto* p = reinterpret_cast<const std::uint8_t*>(&value);
         bytes_.insert(bytes_.end(), p, p + sizeof(T));
     }
-    void put_floats(std::span<const float> values) {
-        const auto* p = reinterpret_cast<const std::uint8_t*>(values.data());
-        bytes_.insert(bytes_.end(), p, p + values.size_bytes());
-    }
     void reserve(std::size_t n) { bytes_.reserve(n); }
     std::vector<std::uint8_t>& bytes() { return bytes_; }
 
@@ -45,10 +41,6 @@ class ByteReader {
         T value;
         std::memcpy(&value, take(sizeof(T)).data(), sizeof(T));
         return value;
-    }
-    void get_floats(std::span<float> out) {
-        const auto bytes = take(out.size_bytes());
-        if (!bytes.empty()) std::memcpy(out.data(), bytes.data(), bytes.size());
     }
     std::span<const std::uint8_t> take(std::size_t n) {
         if (n > remaining())

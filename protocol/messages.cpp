@@ -1,6 +1,5 @@
 #include "protocol/messages.h"
 
-#include <cmath>
 #include <cstring>
 
 #include <nlohmann/json.hpp>
@@ -55,53 +54,16 @@ std::uint64_t u64_payload(const Frame& f, MessageType type) {
     return value;
 }
 
-bool all_finite(const WeightSet& s) {
-    const auto finite = [](const std::vector<float>& v) {
-        for (float x : v)
-            if (!std::isfinite(x)) return false;
-        return true;
-    };
-    return finite(s.w1) && finite(s.b1) && finite(s.w2) && std::isfinite(s.b2);
-}
-
-WeightSet read_weight_set(ByteReader& r) {
-    WeightSet s;
-    s.material_id = r.get<std::uint32_t>();
-    s.version = r.get<std::uint64_t>();
-    s.inputs = r.get<std::uint16_t>();
-    s.hidden = r.get<std::uint16_t>();
-    if (s.inputs < 1 || s.inputs > kMaxNetworkInputs || s.hidden < 1 || s.hidden > kMaxHiddenUnits)
-        throw ProtocolError(ErrorCode::BadPayload,
-                            "WEIGHTS: material " + std::to_string(s.material_id) + " has shape " +
-                                std::to_string(s.inputs) + "-" + std::to_string(s.hidden) + "-1");
-    const std::size_t floats = std::size_t(s.hidden) * (s.inputs + 2) + 1;
-    if (floats * sizeof(float) > r.remaining())  // before allocating
-        throw ProtocolError(ErrorCode::BadPayload, "WEIGHTS: material " +
-                                                       std::to_string(s.material_id) +
-                                                       " claims more weights than the frame holds");
-    s.w1.resize(std::size_t(s.inputs) * s.hidden);
-    s.b1.resize(s.hidden);
-    s.w2.resize(s.hidden);
-    r.get_floats(s.w1);
-    r.get_floats(s.b1);
-    r.get_floats(s.w2);
-    s.b2 = r.get<float>();
-    if (!all_finite(s))
-        throw ProtocolError(
-            ErrorCode::BadPayload,
-            "WEIGHTS: material " + std::to_string(s.material_id) + " has a non-finite weight");
-    return s;
+// One record of common/weight_set.h's codec; its faults become bad_payload.
+WeightSet read_weight_set(std::span<const std::uint8_t>& bytes) {
+    try {
+        return decode_weight_set(bytes);
+    } catch (const std::invalid_argument& e) {
+        throw ProtocolError(ErrorCode::BadPayload, std::string("WEIGHTS: ") + e.what());
+    }
 }
 
 }  // namespace
-
-void validate_for_wire(const WeightSet& s) {
-    const std::string name = "weight set of material " + std::to_string(s.material_id);
-    if (!s.shape_ok()) throw std::invalid_argument(name + ": sizes do not match its shape");
-    if (s.inputs > kMaxNetworkInputs || s.hidden > kMaxHiddenUnits)
-        throw std::invalid_argument(name + ": network too large for the wire");
-    if (!all_finite(s)) throw std::invalid_argument(name + ": a weight is NaN or infinite");
-}
 
 std::vector<std::uint8_t> encode(const Hello& m) {
     nlohmann::json j{{"client", m.client}};
@@ -124,19 +86,13 @@ std::vector<std::uint8_t> encode_get_weights(std::uint64_t generation_held) {
 }
 
 std::vector<std::uint8_t> encode(const WeightsMessage& m) {
+    std::size_t bytes = sizeof(m.generation) + sizeof(std::uint32_t);
+    for (const auto& s : m.sets) bytes += weight_set_record_bytes(s);
     ByteWriter w;
+    w.reserve(bytes);  // one allocation per publish
     w.put(m.generation);
     w.put(static_cast<std::uint32_t>(m.sets.size()));
-    for (const auto& s : m.sets) {
-        w.put(s.material_id);
-        w.put(s.version);
-        w.put(static_cast<std::uint16_t>(s.inputs));
-        w.put(static_cast<std::uint16_t>(s.hidden));
-        w.put_floats(s.w1);
-        w.put_floats(s.b1);
-        w.put_floats(s.w2);
-        w.put(s.b2);
-    }
+    for (const auto& s : m.sets) encode_weight_set(s, w.bytes());
     return encode_frame(MessageType::Weights, w.bytes());
 }
 
@@ -215,8 +171,12 @@ WeightsMessage decode_weights(const Frame& f) {
     if (count > kMaxMaterials)
         throw ProtocolError(ErrorCode::BadPayload,
                             "WEIGHTS: " + std::to_string(count) + " materials exceed the maximum");
-    for (std::uint32_t i = 0; i < count; ++i) m.sets.push_back(read_weight_set(r));
-    r.expect_end();
+    auto records = r.take(r.remaining());
+    for (std::uint32_t i = 0; i < count; ++i) m.sets.push_back(read_weight_set(records));
+    if (!records.empty())
+        throw ProtocolError(
+            ErrorCode::BadPayload,
+            "WEIGHTS payload has " + std::to_string(records.size()) + " bytes left over");
     return m;
 }
 

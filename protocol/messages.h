@@ -13,9 +13,8 @@
 namespace volpaint::protocol {
 
 // Limits a decoder enforces before allocating anything.
+// (Network shapes: kMaxWeightSetInputs and kMaxWeightSetHidden, common/weight_set.h.)
 inline constexpr std::uint32_t kMaxMaterials = 255;
-inline constexpr int kMaxNetworkInputs = 1024;
-inline constexpr int kMaxHiddenUnits = 1024;
 inline constexpr std::size_t kMaxChunkBytes = 4u << 20;
 
 struct Hello {  // client -> server, JSON
@@ -71,8 +70,5 @@ std::uint64_t decode_not_modified(const Frame& f);
 ErrorMessage decode_error(const Frame& f);
 VolumeRequest decode_volume_request(const Frame& f);
 VolumeChunk decode_volume_chunk(const Frame& f);  // bytes view f.payload
-
-// Throws std::invalid_argument naming the material when a set cannot go on the wire.
-void validate_for_wire(const WeightSet& set);
 
 }  // namespace volpaint::protocol

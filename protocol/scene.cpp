@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/volume_hash.h"
+#include "common/weight_set.h"
 
 namespace volpaint::protocol {
 
@@ -62,7 +63,7 @@ void from_json(const nlohmann::json& j, MaterialInfo& m) {
     m.style = j.get<MaterialStyle>();
     m.frozen = j.at("frozen").get<bool>();
     m.hidden = j.at("hidden").get<int>();
-    if (m.hidden < 1 || m.hidden > 1024)
+    if (m.hidden < 1 || m.hidden > kMaxWeightSetHidden)
         throw std::invalid_argument("scene: material " + std::to_string(m.id) +
                                     " has hidden unit count " + std::to_string(m.hidden));
 }

@@ -51,7 +51,7 @@ class Server::Impl {
     std::uint64_t publish(std::vector<WeightSet> sets) {
         std::set<std::uint32_t> ids;
         for (const auto& s : sets) {
-            validate_for_wire(s);
+            s.validate();
             if (!ids.insert(s.material_id).second)
                 throw std::invalid_argument("publish: material " + std::to_string(s.material_id) +
                                             " appears twice");

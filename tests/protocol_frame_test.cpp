@@ -139,7 +139,7 @@ TEST(ProtocolFrame, DecodersRejectLiesInsteadOfTrustingCounts) {
     EXPECT_THROW(decode_weights(many), ProtocolError);
     auto nan = make_weights(1, 1);
     nan.w2[3] = std::nanf("");
-    EXPECT_THROW(validate_for_wire(nan), std::invalid_argument);
+    EXPECT_THROW(nan.validate(), std::invalid_argument);
     Frame junk{kProtocolVersion, MessageType::Scene, {'{', '"'}};
     EXPECT_THROW(decode_scene(junk), ProtocolError);
     Frame not_object{kProtocolVersion, MessageType::Hello, {'4', '2'}};
