@@ -5,6 +5,7 @@
 #include "common/classify.h"
 #include "common/phantom.h"
 #include "common/segmentation_score.h"
+#include "tests/scratch_dir.h"
 #include "trainer/engine.h"
 #include "trainer/slice_image.h"
 
@@ -87,6 +88,25 @@ TEST(Engine, ADragIsOneActionForUndo) {
     ASSERT_TRUE(engine.redo());
     EXPECT_EQ(engine.live().strokes.size(), 5u);
     EXPECT_EQ(engine.live().paint.at(18, 16, 16), Paint::Material);
+}
+
+// Through the session file, as a restart does: saved sessions used to lose their undo groups, so
+// after a restart Ctrl+Z undid one dab of a drag instead of the drag.
+TEST(Engine, ASavedDragIsStillOneActionAfterARestart) {
+    auto volume = phantom_volume();
+    Engine engine(volume, FeatureSpec::paper_scalar(), TrainingOptions{.average_steps = 17});
+    engine.paint({2, {5, 5, 16}, 2, Paint::Background});
+    const std::vector<Stroke> drag = {{2, {14, 16, 16}, 2, Paint::Material},
+                                      {2, {15, 16, 16}, 2, Paint::Material},
+                                      {2, {16, 16, 16}, 2, Paint::Material}};
+    engine.paint(drag, false);
+    const auto path = (testing::scratch_dir() / "restart.volpaint").string();
+    save_session(path, engine.to_session("phantom", "hash"));
+    const auto restored = Engine::restore(volume, load_session(path));
+    EXPECT_EQ(restored->options().average_steps, 17);
+    ASSERT_TRUE(restored->undo());
+    EXPECT_EQ(restored->live().strokes.size(), 1u);
+    EXPECT_EQ(restored->live().paint.count(Paint::Material), 0);
 }
 
 TEST(Engine, AddingAMaterialFreezesTheLiveOne) {
