@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "common/weight_set.h"
+#include "common/learning/weight_set.h"
 #include "protocol/endpoint.h"
 #include "protocol/scene.h"
 #include "protocol/volume_fetch.h"

@@ -36,7 +36,7 @@
 
 #include <asio.hpp>
 
-#include "common/weight_set.h"
+#include "common/learning/weight_set.h"
 #include "protocol/client.h"
 #include "protocol/frame_decoder.h"
 #include "protocol/messages.h"

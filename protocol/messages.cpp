@@ -54,7 +54,7 @@ std::uint64_t u64_payload(const Frame& f, MessageType type) {
     return value;
 }
 
-// One record of common/weight_set.h's codec; its faults become bad_payload.
+// One record of common/learning/weight_set.h's codec; its faults become bad_payload.
 WeightSet read_weight_set(std::span<const std::uint8_t>& bytes) {
     try {
         return decode_weight_set(bytes);

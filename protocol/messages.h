@@ -6,14 +6,14 @@
 #include <string>
 #include <vector>
 
-#include "common/weight_set.h"
+#include "common/learning/weight_set.h"
 #include "protocol/frame.h"
 #include "protocol/scene.h"
 
 namespace volpaint::protocol {
 
 // Limits a decoder enforces before allocating anything.
-// (Network shapes: kMaxWeightSetInputs and kMaxWeightSetHidden, common/weight_set.h.)
+// (Network shapes: kMaxWeightSetInputs and kMaxWeightSetHidden, common/learning/weight_set.h.)
 inline constexpr std::uint32_t kMaxMaterials = 255;
 inline constexpr std::size_t kMaxChunkBytes = 4u << 20;
 

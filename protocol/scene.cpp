@@ -4,8 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/volume_hash.h"
-#include "common/weight_set.h"
+#include "common/learning/weight_set.h"
+#include "common/volume/volume_hash.h"
 
 namespace volpaint::protocol {
 

@@ -8,9 +8,9 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "common/feature_spec.h"
-#include "common/material.h"
-#include "common/volume.h"
+#include "common/features/feature_spec.h"
+#include "common/paint/material.h"
+#include "common/volume/volume.h"
 
 namespace volpaint::protocol {
 
@@ -18,8 +18,8 @@ struct VolumeIdentity {
     Dims dims;
     Spacing spacing;
     int channels = 1;
-    std::string datatype = "float32";  // on disk, as common/volume.h names it
-    std::uint64_t hash = 0;            // common/volume_hash.h; JSON "xxh64:<16 hex>"
+    std::string datatype = "float32";  // on disk, as common/volume/volume.h names it
+    std::uint64_t hash = 0;            // common/volume/volume_hash.h; JSON "xxh64:<16 hex>"
 
     std::size_t voxel_bytes() const {  // float32 voxels as they travel in VOLUME_CHUNK
         return std::size_t(dims.count()) * std::size_t(channels) * sizeof(float);

@@ -9,7 +9,7 @@
 
 #include <asio.hpp>
 
-#include "common/volume_hash.h"
+#include "common/volume/volume_hash.h"
 #include "protocol/messages.h"
 #include "protocol/server_session.h"
 #include "protocol/server_state.h"

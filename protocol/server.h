@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "common/volume.h"
-#include "common/weight_set.h"
+#include "common/learning/weight_set.h"
+#include "common/volume/volume.h"
 #include "protocol/endpoint.h"
 #include "protocol/scene.h"
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
-#include "common/volume_hash.h"
+#include "common/volume/volume_hash.h"
 #include "protocol/token.h"
 
 namespace volpaint::protocol {

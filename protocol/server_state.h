@@ -6,7 +6,7 @@
 #include <memory>
 #include <vector>
 
-#include "common/volume.h"
+#include "common/volume/volume.h"
 #include "protocol/server.h"
 #include "protocol/snapshot_slot.h"
 

@@ -3,7 +3,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "common/volume_hash.h"
+#include "common/volume/volume_hash.h"
 
 namespace volpaint::protocol {
 

@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "common/volume.h"
+#include "common/volume/volume.h"
 #include "protocol/messages.h"
 #include "protocol/scene.h"
 

@@ -1,6 +1,6 @@
 #include "renderer/bake.h"
 
-#include "common/classify.h"
+#include "common/classify/classify.h"
 
 namespace volpaint {
 

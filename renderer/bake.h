@@ -5,9 +5,9 @@
 #include <memory>
 #include <vector>
 
-#include "common/feature_spec.h"
-#include "common/volume.h"
-#include "common/weight_set.h"
+#include "common/features/feature_spec.h"
+#include "common/learning/weight_set.h"
+#include "common/volume/volume.h"
 
 namespace volpaint {
 

@@ -5,8 +5,8 @@
 // network of that size is real.
 #include <cstdint>
 
-#include "common/feature_spec.h"
-#include "common/weight_set.h"
+#include "common/features/feature_spec.h"
+#include "common/learning/weight_set.h"
 
 namespace volpaint {
 

@@ -3,7 +3,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "common/command_line.h"
+#include "common/base/command_line.h"
 
 namespace volpaint {
 

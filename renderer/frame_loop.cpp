@@ -7,7 +7,7 @@
 #include <sstream>
 #include <thread>
 
-#include "common/png_writer.h"
+#include "common/base/png_writer.h"
 #include "renderer/interactive_step.h"
 #include "renderer/text_overlay.h"
 

@@ -7,9 +7,9 @@
 #include <memory>
 #include <thread>
 
-#include "common/phantom.h"
-#include "common/volume_io.h"
-#include "common/weight_set_io.h"
+#include "common/session/weight_set_io.h"
+#include "common/volume/phantom.h"
+#include "common/volume/volume_io.h"
 #include "renderer/band_network.h"
 #include "renderer/cli_options.h"
 #include "renderer/frame_loop.h"

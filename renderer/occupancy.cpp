@@ -6,7 +6,7 @@
 
 #include <glm/common.hpp>
 
-#include "common/features.h"
+#include "common/features/features.h"
 
 namespace volpaint {
 

@@ -9,9 +9,9 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
-#include "common/feature_spec.h"
-#include "common/volume.h"
-#include "common/weight_set.h"
+#include "common/features/feature_spec.h"
+#include "common/learning/weight_set.h"
+#include "common/volume/volume.h"
 
 namespace volpaint {
 

@@ -10,9 +10,9 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
-#include "common/feature_spec.h"
-#include "common/material.h"
-#include "common/volume.h"
+#include "common/features/feature_spec.h"
+#include "common/paint/material.h"
+#include "common/volume/volume.h"
 
 namespace volpaint {
 

@@ -6,8 +6,8 @@
 #include <span>
 #include <vector>
 
-#include "common/material.h"
-#include "common/weight_set.h"
+#include "common/learning/weight_set.h"
+#include "common/paint/material.h"
 #include "protocol/scene.h"
 #include "renderer/render_scene.h"
 

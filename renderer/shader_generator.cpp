@@ -43,7 +43,7 @@ std::string rgb_tap_name(Offset o) {
 }
 
 // The GLSL expression of an axis-only input (FeatureInput::axis_only): the twin of axis_input in
-// common/features.h, over the sample's normalised position along the axis.
+// common/features/features.h, over the sample's normalised position along the axis.
 std::string axis_input_glsl(InputKind kind, char axis) {
     const std::string pos = cat("(p.", axis, " * uPosScale.", axis, " + uPosOffset.", axis, ")");
     if (kind == InputKind::PositionSquared) {
@@ -54,7 +54,7 @@ std::string axis_input_glsl(InputKind kind, char axis) {
 }
 
 // The shader body that defines the network inputs f0, f1, ... in FeatureSpec order: the GLSL
-// twin of input_value in common/features.h.
+// twin of input_value in common/features/features.h.
 class FeatureWriter {
   public:
     explicit FeatureWriter(const FeatureSpec& spec) : spec_(spec) {}

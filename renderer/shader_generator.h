@@ -5,7 +5,7 @@
 // tests, a probability slice through the same network code).
 #include <string>
 
-#include "common/feature_spec.h"
+#include "common/features/feature_spec.h"
 #include "renderer/render_scene.h"
 #include "renderer/tap_layout.h"
 

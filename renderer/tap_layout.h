@@ -4,7 +4,7 @@
 // (+y2, +z2, -x2, -y2), texture 3 (-z2). A packed texel trilinearly filtered at p equals the
 // shifted fetches at p, so one RGBA fetch replaces four single-channel ones (on llvmpipe every
 // 3-D fetch costs about the same whatever its channel count).
-#include "common/features.h"
+#include "common/features/features.h"
 
 namespace volpaint {
 

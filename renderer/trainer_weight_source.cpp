@@ -1,6 +1,6 @@
 #include "renderer/trainer_weight_source.h"
 
-#include "common/volume_hash.h"
+#include "common/volume/volume_hash.h"
 #include "renderer/scene_builder.h"
 
 namespace volpaint {

@@ -9,7 +9,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "common/weight_set.h"
+#include "common/learning/weight_set.h"
 #include "renderer/gl_context.h"
 #include "renderer/gl_handle.h"
 #include "renderer/occupancy.h"

@@ -5,7 +5,7 @@
 
 #include <glm/common.hpp>
 
-#include "common/features.h"
+#include "common/features/features.h"
 #include "renderer/tap_layout.h"
 
 namespace volpaint {

@@ -7,7 +7,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "common/volume.h"
+#include "common/volume/volume.h"
 
 namespace volpaint {
 

@@ -1,6 +1,6 @@
 #include "renderer/weight_source.h"
 
-#include "common/weight_set_io.h"
+#include "common/session/weight_set_io.h"
 
 namespace volpaint {
 

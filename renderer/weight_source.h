@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "common/weight_set.h"
+#include "common/learning/weight_set.h"
 #include "renderer/render_scene.h"
 
 namespace volpaint {

@@ -1,11 +1,11 @@
-#include "common/classify.h"
+#include "common/classify/classify.h"
 
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-#include "common/network.h"
-#include "common/normalisation.h"
+#include "common/features/normalisation.h"
+#include "common/learning/network.h"
 #include "synthetic_samples.h"
 
 namespace volpaint {

@@ -1,5 +1,5 @@
 // The flag parser both programs use, and the renderer's options built on it.
-#include "common/command_line.h"
+#include "common/base/command_line.h"
 
 #include <gtest/gtest.h>
 

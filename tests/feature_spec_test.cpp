@@ -1,6 +1,6 @@
-#include "common/feature_spec.h"
-#include "common/feature_spec_text.h"
-#include "common/features.h"
+#include "common/features/feature_spec.h"
+#include "common/features/feature_spec_text.h"
+#include "common/features/features.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "common/network.h"
-#include "common/normalisation.h"
+#include "common/features/normalisation.h"
+#include "common/learning/network.h"
 
 namespace volpaint {
 namespace {

@@ -1,12 +1,12 @@
-#include "common/network.h"
+#include "common/learning/network.h"
 
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-#include "common/network_trainer.h"
-#include "common/normalisation.h"
-#include "common/random.h"
+#include "common/base/random.h"
+#include "common/features/normalisation.h"
+#include "common/learning/network_trainer.h"
 #include "synthetic_samples.h"
 
 namespace volpaint {

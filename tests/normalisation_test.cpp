@@ -1,4 +1,4 @@
-#include "common/normalisation.h"
+#include "common/features/normalisation.h"
 
 #include <cmath>
 

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "common/phantom.h"
+#include "common/volume/phantom.h"
 
 namespace volpaint {
 namespace {

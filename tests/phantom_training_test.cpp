@@ -2,11 +2,11 @@
 // (the phantom is built so that their value histograms overlap).
 #include <gtest/gtest.h>
 
-#include "common/classify.h"
-#include "common/network_trainer.h"
-#include "common/normalisation.h"
-#include "common/phantom.h"
-#include "common/segmentation_score.h"
+#include "common/classify/classify.h"
+#include "common/features/normalisation.h"
+#include "common/learning/network_trainer.h"
+#include "common/volume/phantom.h"
+#include "common/volume/segmentation_score.h"
 #include "synthetic_samples.h"
 
 namespace volpaint {

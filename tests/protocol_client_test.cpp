@@ -2,7 +2,7 @@
 // die mid-frame or go quiet, scene changes apart from weight updates, and volume fetches.
 #include <gtest/gtest.h>
 
-#include "common/volume_hash.h"
+#include "common/volume/volume_hash.h"
 #include "protocol_test_support.h"
 
 namespace volpaint::protocol {

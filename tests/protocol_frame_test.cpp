@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "common/volume_hash.h"
+#include "common/volume/volume_hash.h"
 #include "protocol/endpoint.h"
 #include "protocol/frame_decoder.h"
 #include "protocol/messages.h"

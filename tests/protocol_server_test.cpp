@@ -2,7 +2,7 @@
 // kind of bad peer answered with ERROR and dropped while a well-behaved client carries on.
 #include <gtest/gtest.h>
 
-#include "common/volume_hash.h"
+#include "common/volume/volume_hash.h"
 #include "protocol_test_support.h"
 
 namespace volpaint::protocol {

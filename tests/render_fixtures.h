@@ -4,9 +4,9 @@
 #include <memory>
 #include <random>
 
-#include "common/feature_spec.h"
-#include "common/phantom.h"
-#include "common/weight_set.h"
+#include "common/features/feature_spec.h"
+#include "common/learning/weight_set.h"
+#include "common/volume/phantom.h"
 #include "renderer/render_scene.h"
 
 namespace volpaint::test {

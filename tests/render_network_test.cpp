@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "common/features.h"
+#include "common/features/features.h"
 #include "render_fixtures.h"
 #include "renderer/osmesa_context.h"
 #include "renderer/volume_renderer.h"

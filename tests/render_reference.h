@@ -9,10 +9,10 @@
 
 #include <glm/glm.hpp>
 
-#include "common/feature_spec.h"
-#include "common/features.h"
-#include "common/volume.h"
-#include "common/weight_set.h"
+#include "common/features/feature_spec.h"
+#include "common/features/features.h"
+#include "common/learning/weight_set.h"
+#include "common/volume/volume.h"
 #include "renderer/orbit_camera.h"
 #include "renderer/volume_renderer.h"
 

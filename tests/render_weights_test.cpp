@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "common/weight_set_io.h"
+#include "common/session/weight_set_io.h"
 #include "render_fixtures.h"
 #include "renderer/band_network.h"
 #include "renderer/frame_loop.h"

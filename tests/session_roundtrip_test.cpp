@@ -13,7 +13,7 @@
 #include <zlib.h>
 #include <nlohmann/json.hpp>
 
-#include "common/session.h"
+#include "common/session/session.h"
 #include "tests/scratch_dir.h"
 
 namespace volpaint {

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "common/session.h"
+#include "common/session/session.h"
 #include "tests/scratch_dir.h"
 
 namespace volpaint {

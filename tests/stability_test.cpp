@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "common/network_trainer.h"
-#include "common/normalisation.h"
+#include "common/features/normalisation.h"
+#include "common/learning/network_trainer.h"
 #include "synthetic_samples.h"
 
 namespace volpaint {

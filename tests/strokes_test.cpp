@@ -1,11 +1,11 @@
-#include "common/strokes.h"
+#include "common/paint/strokes.h"
 
 #include <filesystem>
 #include <fstream>
 
 #include <gtest/gtest.h>
 
-#include "common/paint_layer.h"
+#include "common/paint/paint_layer.h"
 #include "synthetic_samples.h"
 
 namespace volpaint {

@@ -2,11 +2,11 @@
 // Small synthetic volumes and the samples painted on them, shared by the training tests.
 #include <functional>
 
-#include "common/features.h"
-#include "common/network_trainer.h"
-#include "common/random.h"
-#include "common/sample_set.h"
-#include "common/volume.h"
+#include "common/base/random.h"
+#include "common/features/features.h"
+#include "common/learning/network_trainer.h"
+#include "common/learning/sample_set.h"
+#include "common/volume/volume.h"
 
 namespace volpaint::testing {
 

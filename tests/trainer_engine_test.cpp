@@ -2,9 +2,9 @@
 
 #include <gtest/gtest.h>
 
-#include "common/classify.h"
-#include "common/phantom.h"
-#include "common/segmentation_score.h"
+#include "common/classify/classify.h"
+#include "common/volume/phantom.h"
+#include "common/volume/segmentation_score.h"
 #include "tests/scratch_dir.h"
 #include "trainer/engine.h"
 #include "trainer/slice_image.h"

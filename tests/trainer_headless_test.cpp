@@ -3,9 +3,9 @@
 
 #include <gtest/gtest.h>
 
-#include "common/phantom.h"
-#include "common/segmentation_score.h"
-#include "common/volume_io.h"
+#include "common/volume/phantom.h"
+#include "common/volume/segmentation_score.h"
+#include "common/volume/volume_io.h"
 #include "tests/scratch_dir.h"
 #include "trainer/engine.h"
 #include "trainer/headless.h"

@@ -1,8 +1,8 @@
-#include "common/training_loop.h"
+#include "common/learning/training_loop.h"
 
 #include <gtest/gtest.h>
 
-#include "common/normalisation.h"
+#include "common/features/normalisation.h"
 #include "synthetic_samples.h"
 
 namespace volpaint {

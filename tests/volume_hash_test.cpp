@@ -1,4 +1,4 @@
-#include "common/volume_hash.h"
+#include "common/volume/volume_hash.h"
 
 #include <string>
 

@@ -5,12 +5,12 @@
 
 #include <gtest/gtest.h>
 
-#include "common/byte_order.h"
-#include "common/file_bytes.h"
-#include "common/nifti_header.h"
-#include "common/phantom.h"
-#include "common/volume_error.h"
-#include "common/volume_io.h"
+#include "common/base/byte_order.h"
+#include "common/base/file_bytes.h"
+#include "common/base/volume_error.h"
+#include "common/volume/nifti_header.h"
+#include "common/volume/phantom.h"
+#include "common/volume/volume_io.h"
 #include "tests/scratch_dir.h"
 
 namespace volpaint {

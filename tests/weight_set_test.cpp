@@ -1,4 +1,4 @@
-// WeightSet's two encodings and its one validator (common/weight_set.h).
+// WeightSet's two encodings and its one validator (common/learning/weight_set.h).
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "common/weight_set.h"
+#include "common/learning/weight_set.h"
 
 namespace volpaint {
 namespace {

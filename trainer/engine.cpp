@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "common/classify.h"
+#include "common/classify/classify.h"
 
 namespace volpaint {
 

@@ -10,16 +10,16 @@
 #include <span>
 #include <vector>
 
-#include "common/feature_spec.h"
-#include "common/material.h"
-#include "common/network_trainer.h"
-#include "common/normalisation.h"
-#include "common/paint_layer.h"
-#include "common/session.h"
-#include "common/strokes.h"
-#include "common/training_loop.h"
-#include "common/volume.h"
-#include "common/weight_set.h"
+#include "common/features/feature_spec.h"
+#include "common/features/normalisation.h"
+#include "common/learning/network_trainer.h"
+#include "common/learning/training_loop.h"
+#include "common/learning/weight_set.h"
+#include "common/paint/material.h"
+#include "common/paint/paint_layer.h"
+#include "common/paint/strokes.h"
+#include "common/session/session.h"
+#include "common/volume/volume.h"
 
 namespace volpaint {
 

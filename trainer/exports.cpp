@@ -4,8 +4,8 @@
 #include <cstring>
 #include <filesystem>
 
-#include "common/png_writer.h"
-#include "common/volume_io.h"
+#include "common/base/png_writer.h"
+#include "common/volume/volume_io.h"
 #include "trainer/engine.h"
 #include "trainer/slice_image.h"
 

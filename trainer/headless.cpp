@@ -7,11 +7,11 @@
 #include <fstream>
 #include <thread>
 
-#include "common/classify.h"
-#include "common/png_writer.h"
-#include "common/segmentation_score.h"
-#include "common/volume_io.h"
-#include "common/volume_summary.h"
+#include "common/base/png_writer.h"
+#include "common/classify/classify.h"
+#include "common/volume/segmentation_score.h"
+#include "common/volume/volume_io.h"
+#include "common/volume/volume_summary.h"
 #include "trainer/engine.h"
 #include "trainer/exports.h"
 #include "trainer/slice_image.h"

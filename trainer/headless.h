@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "common/feature_spec.h"
-#include "common/network_trainer.h"
-#include "common/volume_io.h"
+#include "common/features/feature_spec.h"
+#include "common/learning/network_trainer.h"
+#include "common/volume/volume_io.h"
 
 namespace volpaint {
 

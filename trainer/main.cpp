@@ -8,12 +8,12 @@
 #include <exception>
 #include <filesystem>
 
-#include "common/command_line.h"
-#include "common/feature_spec_text.h"
-#include "common/optimiser.h"
-#include "common/session.h"
-#include "common/volume_io.h"
-#include "common/volume_summary.h"
+#include "common/base/command_line.h"
+#include "common/features/feature_spec_text.h"
+#include "common/learning/optimiser.h"
+#include "common/session/session.h"
+#include "common/volume/volume_io.h"
+#include "common/volume/volume_summary.h"
 #include "trainer/engine.h"
 #include "trainer/headless.h"
 #include "trainer/stroke_script.h"

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "common/paint_layer.h"
-#include "common/volume.h"
+#include "common/paint/paint_layer.h"
+#include "common/volume/volume.h"
 
 namespace volpaint {
 

@@ -8,8 +8,8 @@
 #include <optional>
 #include <string>
 
-#include "common/material.h"
-#include "common/strokes.h"
+#include "common/paint/material.h"
+#include "common/paint/strokes.h"
 
 namespace volpaint {
 

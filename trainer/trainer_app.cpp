@@ -9,8 +9,8 @@
 #include <utility>
 #include <vector>
 
-#include "common/feature_spec_text.h"
-#include "common/session.h"
+#include "common/features/feature_spec_text.h"
+#include "common/session/session.h"
 #include "trainer/engine.h"
 #include "trainer/exports.h"
 

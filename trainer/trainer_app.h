@@ -12,8 +12,8 @@
 
 #include <imgui.h>
 
-#include "common/feature_spec.h"
-#include "common/strokes.h"
+#include "common/features/feature_spec.h"
+#include "common/paint/strokes.h"
 #include "trainer/slicer_view.h"
 #include "trainer/trainer_probes.h"
 #include "trainer/trainer_window.h"

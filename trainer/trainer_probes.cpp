@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <fstream>
 
-#include "common/png_writer.h"
+#include "common/base/png_writer.h"
 #include "trainer/slicer_view.h"
 
 namespace volpaint {

@@ -11,8 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/command_line.h"
-#include "common/volume_hash.h"
+#include "common/base/command_line.h"
+#include "common/volume/volume_hash.h"
 #include "protocol/client.h"
 
 namespace {

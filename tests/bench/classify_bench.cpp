@@ -5,10 +5,10 @@
 #include <cmath>
 #include <memory>
 
-#include "common/classify.h"
-#include "common/network.h"
-#include "common/normalisation.h"
-#include "common/random.h"
+#include "common/base/random.h"
+#include "common/classify/classify.h"
+#include "common/features/normalisation.h"
+#include "common/learning/network.h"
 
 namespace volpaint {
 namespace {

@@ -15,16 +15,16 @@
 #include <string>
 #include <vector>
 
-#include "common/classify.h"
-#include "common/command_line.h"
-#include "common/network_trainer.h"
-#include "common/normalisation.h"
-#include "common/paint_layer.h"
-#include "common/phantom.h"
-#include "common/random.h"
-#include "common/segmentation_score.h"
-#include "common/strokes.h"
-#include "common/volume_io.h"
+#include "common/base/command_line.h"
+#include "common/base/random.h"
+#include "common/classify/classify.h"
+#include "common/features/normalisation.h"
+#include "common/learning/network_trainer.h"
+#include "common/paint/paint_layer.h"
+#include "common/paint/strokes.h"
+#include "common/volume/phantom.h"
+#include "common/volume/segmentation_score.h"
+#include "common/volume/volume_io.h"
 
 namespace volpaint {
 namespace {

@@ -14,8 +14,8 @@
 
 #include <benchmark/benchmark.h>
 
-#include "common/phantom.h"
-#include "common/volume_io.h"
+#include "common/volume/phantom.h"
+#include "common/volume/volume_io.h"
 #include "renderer/band_network.h"
 #include "renderer/osmesa_context.h"
 #include "renderer/scene_builder.h"

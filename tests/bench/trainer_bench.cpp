@@ -8,9 +8,9 @@
 #include <thread>
 #include <vector>
 
-#include "common/session.h"
-#include "common/strokes.h"
-#include "common/volume_io.h"
+#include "common/paint/strokes.h"
+#include "common/session/session.h"
+#include "common/volume/volume_io.h"
 #include "trainer/engine.h"
 #include "trainer/weight_server.h"
 
@@ -41,7 +41,8 @@ int main(int argc, char** argv) {
     for (const Stroke& s : strokes.strokes) engine.paint(s);
     // The load: about 5 000 samples. Repeat the strokes on neighbouring slices until then.
     const auto painted = [&engine] {
-        return engine.live().paint.count(Paint::Material) + engine.live().paint.count(Paint::Background);
+        return engine.live().paint.count(Paint::Material) +
+               engine.live().paint.count(Paint::Background);
     };
     for (std::int64_t shift = 2; painted() < 5000 && shift < 40; shift += 2)
         for (Stroke s : strokes.strokes) {

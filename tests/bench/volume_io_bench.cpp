@@ -3,8 +3,8 @@
 
 #include <benchmark/benchmark.h>
 
-#include "common/phantom.h"
-#include "common/volume_io.h"
+#include "common/volume/phantom.h"
+#include "common/volume/volume_io.h"
 
 namespace {
 

@@ -1,0 +1,156 @@
+#include "common/base/file_bytes.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <memory>
+
+#include <zlib.h>
+
+#include "common/base/volume_error.h"
+
+namespace volpaint {
+
+namespace {
+
+std::string errno_text() {
+    return std::strerror(errno);
+}
+
+struct InflateStream {
+    z_stream zs{};
+    bool open = false;
+    ~InflateStream() {
+        if (open) inflateEnd(&zs);
+    }
+};
+
+}  // namespace
+
+bool is_gzip(std::span<const std::uint8_t> bytes) {
+    return bytes.size() >= 2 && bytes[0] == 0x1f && bytes[1] == 0x8b;
+}
+
+std::vector<std::uint8_t> gunzip(std::span<const std::uint8_t> compressed, const std::string& name,
+                                 std::uint64_t max_bytes) {
+    InflateStream s;
+    // 15 + 32: accept gzip or zlib headers; concatenated gzip members are handled by the loop.
+    if (inflateInit2(&s.zs, 15 + 32) != Z_OK) throw VolumeError(name, "cannot start gzip inflate");
+    s.open = true;
+    std::vector<std::uint8_t> out;
+    out.resize(std::min<std::uint64_t>(max_bytes,
+                                       std::max<std::uint64_t>(compressed.size() * 4, 1 << 16)));
+    s.zs.next_in = const_cast<Bytef*>(compressed.data());
+    s.zs.avail_in = static_cast<uInt>(compressed.size());
+    std::size_t produced = 0;
+    for (;;) {
+        if (produced == out.size()) {
+            if (out.size() >= max_bytes)
+                throw VolumeError(name, "inflated data exceeds the memory limit of " +
+                                            std::to_string(max_bytes) + " bytes");
+            out.resize(std::min<std::uint64_t>(max_bytes, out.size() * 2));
+        }
+        s.zs.next_out = out.data() + produced;
+        s.zs.avail_out = static_cast<uInt>(std::min<std::size_t>(out.size() - produced, 1u << 30));
+        const int rc = inflate(&s.zs, Z_NO_FLUSH);
+        produced = static_cast<std::size_t>(s.zs.next_out - out.data());
+        if (rc == Z_STREAM_END) {
+            if (s.zs.avail_in == 0) break;
+            if (inflateReset(&s.zs) != Z_OK) throw VolumeError(name, "corrupt gzip stream");
+            continue;  // another gzip member follows
+        }
+        if (rc == Z_BUF_ERROR && s.zs.avail_in == 0)
+            throw VolumeError(name, "truncated gzip stream (ended after " +
+                                        std::to_string(produced) + " inflated bytes)");
+        if (rc != Z_OK && rc != Z_BUF_ERROR)
+            throw VolumeError(name,
+                              std::string("corrupt gzip stream: ") +
+                                  (s.zs.msg ? s.zs.msg : "inflate error " + std::to_string(rc)));
+    }
+    out.resize(produced);
+    return out;
+}
+
+std::vector<std::uint8_t> read_file_bytes(const std::string& path, std::uint64_t max_bytes) {
+    std::ifstream in(path, std::ios::binary | std::ios::ate);
+    if (!in) throw VolumeError(path, "cannot open: " + errno_text());
+    const auto size = static_cast<std::uint64_t>(in.tellg());
+    if (size > max_bytes)
+        throw VolumeError(path, "file of " + std::to_string(size) +
+                                    " bytes exceeds the memory limit of " +
+                                    std::to_string(max_bytes) + " bytes");
+    std::vector<std::uint8_t> bytes(size);
+    in.seekg(0);
+    if (!in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(size)))
+        throw VolumeError(path, "read failed: " + errno_text());
+    if (is_gzip(bytes)) return gunzip(bytes, path, max_bytes);
+    return bytes;
+}
+
+namespace {
+
+std::vector<std::uint8_t> gzip_bytes(std::span<const std::uint8_t> bytes, const std::string& path) {
+    z_stream zs{};
+    if (deflateInit2(&zs, 6, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY) != Z_OK)
+        throw VolumeError(path, "cannot start gzip deflate");
+    std::vector<std::uint8_t> out(deflateBound(&zs, bytes.size()) + 64);
+    zs.next_in = const_cast<Bytef*>(bytes.data());
+    zs.avail_in = static_cast<uInt>(bytes.size());
+    zs.next_out = out.data();
+    zs.avail_out = static_cast<uInt>(out.size());
+    const int rc = deflate(&zs, Z_FINISH);
+    out.resize(zs.total_out);
+    deflateEnd(&zs);
+    if (rc != Z_STREAM_END) throw VolumeError(path, "gzip compression failed");
+    return out;
+}
+
+struct FileDescriptor {
+    int fd = -1;
+    ~FileDescriptor() {
+        if (fd >= 0) ::close(fd);
+    }
+};
+
+}  // namespace
+
+void write_file_atomically(const std::string& path, std::span<const std::uint8_t> bytes,
+                           bool compress) {
+    std::vector<std::uint8_t> packed;
+    if (compress) {
+        packed = gzip_bytes(bytes, path);
+        bytes = packed;
+    }
+    const std::string temporary = path + ".tmp-" + std::to_string(::getpid());
+    {
+        FileDescriptor f{::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644)};
+        if (f.fd < 0) throw VolumeError(path, "cannot create " + temporary + ": " + errno_text());
+        std::size_t written = 0;
+        while (written < bytes.size()) {
+            const ssize_t n = ::write(f.fd, bytes.data() + written, bytes.size() - written);
+            if (n < 0 && errno == EINTR) continue;
+            if (n <= 0) {
+                const std::string why = errno_text();
+                ::unlink(temporary.c_str());
+                throw VolumeError(path, "write failed: " + why);
+            }
+            written += static_cast<std::size_t>(n);
+        }
+        if (::fsync(f.fd) != 0) {
+            const std::string why = errno_text();
+            ::unlink(temporary.c_str());
+            throw VolumeError(path, "fsync failed: " + why);
+        }
+    }
+    if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+        const std::string why = errno_text();
+        ::unlink(temporary.c_str());
+        throw VolumeError(path, "rename failed: " + why);
+    }
+}
+
+}  // namespace volpaint

@@ -1,0 +1,56 @@
+// AVX-512 row kernel; this file alone is compiled with AVX-512 flags (see CMakeLists.txt).
+// GCC 12 warns falsely inside its own avx512fintrin.h (_mm512_undefined_ps as the pass-through
+// operand of unmasked intrinsics, GCC bug 105593).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#endif
+#include <immintrin.h>
+
+#include "common/classify/kernel_impl.h"
+
+namespace volpaint::detail {
+namespace {
+
+struct Avx512 {
+    using V = __m512;
+    static constexpr int kWidth = 16;
+    static __mmask16 mask(int n) { return static_cast<__mmask16>((1u << n) - 1u); }  // n < 16
+    static V load(const float* p, int n) {
+        return n >= kWidth ? _mm512_loadu_ps(p) : _mm512_maskz_loadu_ps(mask(n), p);
+    }
+    static void store(float* p, V v, int n) {
+        if (n >= kWidth)
+            _mm512_storeu_ps(p, v);
+        else
+            _mm512_mask_storeu_ps(p, mask(n), v);
+    }
+    static V max(V a, V b) { return _mm512_max_ps(a, b); }
+    static V sqrt(V a) { return _mm512_sqrt_ps(a); }
+    static float horizontal_max(V a) { return _mm512_reduce_max_ps(a); }
+    static V set1(float v) { return _mm512_set1_ps(v); }
+    static V add(V a, V b) { return _mm512_add_ps(a, b); }
+    static V sub(V a, V b) { return _mm512_sub_ps(a, b); }
+    static V mul(V a, V b) { return _mm512_mul_ps(a, b); }
+    static V fmadd(V a, V b, V c) { return _mm512_fmadd_ps(a, b, c); }
+    static V round(V a) { return _mm512_roundscale_ps(a, _MM_FROUND_TO_NEAREST_INT); }
+    // scalef takes any exponent, so no clamp is needed; a NaN t stays NaN and the output too.
+    static V clamp_exponent(V t) { return t; }
+    static V scale(V p, V n) { return _mm512_scalef_ps(p, n); }
+    static V reciprocal(V d) {  // rcp14 and one Newton step: about 1e-7 relative error
+        const V r = _mm512_rcp14_ps(d);
+        return _mm512_mul_ps(r, _mm512_fnmadd_ps(d, r, _mm512_set1_ps(2.0f)));
+    }
+};
+
+}  // namespace
+
+void evaluate_row_avx512(const RowKernelArgs& args) {
+    evaluate_row<Avx512>(args);
+}
+
+bool gradient_row_avx512(const GradientArgs& args) {
+    return gradient_row<Avx512>(args);
+}
+
+}  // namespace volpaint::detail

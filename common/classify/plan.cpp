@@ -1,0 +1,113 @@
+#include "common/classify/plan.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+
+#include "common/features/features.h"
+
+namespace volpaint::detail {
+
+void check_classify_inputs(const Volume& volume, const FeatureSpec& spec, const WeightSet& weights,
+                           std::size_t out_size, std::size_t expected) {
+    spec.validate();
+    if (volume.channels() != spec.channels)
+        throw std::invalid_argument("classify: the volume has " +
+                                    std::to_string(volume.channels()) +
+                                    " channels, the feature spec " + std::to_string(spec.channels));
+    if (!weights.shape_ok() || weights.inputs != spec.input_count())
+        throw std::invalid_argument("classify: weights for " + std::to_string(weights.inputs) +
+                                    " inputs do not fit a spec with " +
+                                    std::to_string(spec.input_count()));
+    if (out_size != expected)
+        throw std::invalid_argument("classify: output holds " + std::to_string(out_size) +
+                                    " values, expected " + std::to_string(expected));
+}
+
+namespace {
+
+int row_slot(Plan& p, int dy, int dz) {
+    for (std::size_t i = 0; i < p.rows.size(); ++i)
+        if (p.rows[i] == std::pair{dy, dz}) return static_cast<int>(i);
+    p.rows.emplace_back(dy, dz);
+    return static_cast<int>(p.rows.size()) - 1;
+}
+
+// The kernels take weights pre-multiplied by -log2(e) (see classify_kernel.h).
+constexpr float kMinusLog2e = -1.44269504088896341f;
+
+// Input `input`'s first-layer weights, one per padded hidden unit, pre-scaled.
+std::vector<float> weight_column(const WeightSet& w, int input, int hidden_padded) {
+    std::vector<float> column(hidden_padded, 0.0f);
+    for (int h = 0; h < w.hidden; ++h)
+        column[h] = kMinusLog2e * w.w1[std::size_t(h) * w.inputs + input];
+    return column;
+}
+
+// The source of one varying input, registering the rows it reads.
+Source source_of(Plan& p, const FeatureInput& in, std::int64_t run_length) {
+    switch (in.kind) {
+        case InputKind::Tap: {
+            const Offset o = in.offset;
+            return {Source::Shifted, in.channel, o.dx, o.dy, o.dz, row_slot(p, o.dy, o.dz)};
+        }
+        case InputKind::GradientMagnitude:
+            p.gradient = true;
+            p.gradient_rows = {row_slot(p, 1, 0), row_slot(p, -1, 0), row_slot(p, 0, 1),
+                               row_slot(p, 0, -1)};
+            return {Source::Gradient};
+        case InputKind::Position:
+        case InputKind::PositionSquared:
+            break;
+    }
+    std::vector<float> table(run_length);
+    for (std::int64_t i = 0; i < run_length; ++i)
+        table[i] = axis_input(in.kind, normalised_position(static_cast<float>(i), run_length));
+    p.run_tables.push_back(std::move(table));
+    return {.kind = Source::AlongRun, .table = static_cast<int>(p.run_tables.size()) - 1};
+}
+
+}  // namespace
+
+Plan make_plan(const Volume& volume, const FeatureSpec& spec, const WeightSet& w, int run_axis) {
+    Plan p;
+    p.hidden_padded = (w.hidden + 3) / 4 * 4;
+    const int hp = p.hidden_padded;
+    row_slot(p, 0, 0);  // slot 0 is the centre row, the only one read shifted along x
+    const Dims& d = volume.dims();
+    const std::int64_t run_length = run_axis == 0 ? d.x : d.y;
+    const std::vector<FeatureInput> inputs = spec.inputs();
+    for (int i = 0; i < static_cast<int>(inputs.size()); ++i) {
+        const FeatureInput& in = inputs[i];
+        if (in.axis_only() && in.axis != run_axis) {
+            p.fixed.push_back({in.kind, in.axis, weight_column(w, i, hp)});
+            continue;
+        }
+        p.sources.push_back(source_of(p, in, run_length));
+        const std::vector<float> column = weight_column(w, i, hp);
+        p.w1t.insert(p.w1t.end(), column.begin(), column.end());
+    }
+    for (const auto& [dy, dz] : p.rows) {
+        p.reach_y = std::max(p.reach_y, std::abs(dy));
+        p.reach_z = std::max(p.reach_z, std::abs(dz));
+    }
+    p.b1.assign(hp, 0.0f);
+    p.w2.assign(hp, 0.0f);
+    for (int h = 0; h < w.hidden; ++h) {
+        p.b1[h] = kMinusLog2e * w.b1[h];
+        p.w2[h] = kMinusLog2e * w.w2[h];
+    }
+    p.b2 = kMinusLog2e * w.b2;
+    return p;
+}
+
+void fold_fixed_inputs(const Plan& plan, const std::array<float, 3>& at, std::vector<float>& b1) {
+    std::copy(plan.b1.begin(), plan.b1.end(), b1.begin());
+    for (const FixedInput& f : plan.fixed) {
+        const float v = axis_input(f.kind, at[f.axis]);
+        for (int h = 0; h < plan.hidden_padded; ++h) b1[h] += f.weights[h] * v;
+    }
+}
+
+}  // namespace volpaint::detail

@@ -1,0 +1,107 @@
+#include <algorithm>
+#include <thread>
+#include <vector>
+
+#include "common/classify/classify.h"
+#include "common/classify/plan.h"
+#include "common/classify/row_workspace.h"
+
+namespace volpaint {
+
+namespace {
+
+using namespace detail;
+
+int thread_count(const ClassifyOptions& o, std::int64_t work) {
+    const int n = o.threads > 0
+                      ? o.threads
+                      : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    return static_cast<int>(std::clamp<std::int64_t>(work, 1, n));
+}
+
+// Rows of y per block, so that the rows one block reads from the 2 * reach_z + 1 planes around z
+// (widened by the y reach) stay in a core's L2 cache while the block walks z. 384 KiB measured
+// best among 192 KiB..1.5 MiB on 42-8-1 (Zen 5, 1 MiB L2). Where the whole planes fit in
+// 768 KiB (scalar 256^2 with 6 neighbours) one block is faster: 24-26 ms against 27-35 ms.
+std::int64_t rows_per_block(const Volume& volume, const Plan& plan) {
+    constexpr std::int64_t kBudgetBytes = 384 * 1024, kWholePlanesBytes = 768 * 1024;
+    const std::int64_t row_bytes = volume.dims().x * volume.channels() * 4;
+    const std::int64_t planes = 2 * plan.reach_z + 1;
+    if (planes * row_bytes * volume.dims().y <= kWholePlanesBytes) return volume.dims().y;
+    const std::int64_t rows = kBudgetBytes / (planes * row_bytes) - 2 * plan.reach_y;
+    return std::clamp<std::int64_t>(rows, 8, std::max<std::int64_t>(volume.dims().y, 8));
+}
+
+// Classifies every row of the volume into the sink. Each thread takes a contiguous z slab and
+// walks it block of y by block, z in order within a block: every row the neighbours read is then
+// loaded from memory about once per block instead of once per plane it serves.
+template <class Sink>
+void for_each_row_parallel(const Volume& volume, const Plan& plan, const ClassifyOptions& o,
+                           const Sink& emit) {
+    const Dims& d = volume.dims();
+    const Kernel kernel = resolve_kernel(o.kernel);
+    const int threads = thread_count(o, d.z);
+    const std::int64_t slab = (d.z + threads - 1) / threads;
+    const std::int64_t block = rows_per_block(volume, plan);
+    auto worker = [&](int t) {
+        RowWorkspace ws(plan, volume, true);
+        std::vector<float> probabilities(d.x);
+        for (std::int64_t y0 = 0; y0 < d.y; y0 += block) {
+            const std::int64_t y1 = std::min(d.y, y0 + block);
+            ws.set_block(y0, y1);
+            for (std::int64_t z = t * slab; z < std::min(d.z, (t + 1) * slab); ++z)
+                for (std::int64_t y = y0; y < y1; ++y) {
+                    const auto at = static_cast<std::size_t>((z * d.y + y) * d.x);
+                    ws.classify(y, z, 0, d.x, emit.row_buffer(at, probabilities), kernel);
+                    emit.finish(at, probabilities);
+                }
+        }
+    };
+    std::vector<std::jthread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(worker, t);
+    worker(0);
+}
+
+// Where a row's probabilities go: float rows straight into the output, byte rows through a
+// per-thread float buffer.
+template <class T>
+struct RowSink {
+    std::span<T> out;
+    float* row_buffer(std::size_t at, std::vector<float>& buffer) const {
+        if constexpr (std::is_same_v<T, float>)
+            return out.data() + at;
+        else
+            return buffer.data();
+    }
+    void finish(std::size_t at, const std::vector<float>& buffer) const {
+        if constexpr (!std::is_same_v<T, float>) {
+            const float* __restrict in = buffer.data();
+            std::uint8_t* __restrict bytes = out.data() + at;
+            for (std::size_t x = 0; x < buffer.size(); ++x) bytes[x] = probability_to_byte(in[x]);
+        }
+    }
+};
+
+template <class T>
+void classify_volume_as(const Volume& volume, const FeatureSpec& spec, const WeightSet& weights,
+                        std::span<T> out, const ClassifyOptions& options) {
+    check_classify_inputs(volume, spec, weights, out.size(),
+                          static_cast<std::size_t>(volume.dims().count()));
+    if (out.empty()) return;
+    const Plan plan = make_plan(volume, spec, weights);
+    for_each_row_parallel(volume, plan, options, RowSink<T>{out});
+}
+
+}  // namespace
+
+void classify_volume(const Volume& volume, const FeatureSpec& spec, const WeightSet& weights,
+                     std::span<float> out, const ClassifyOptions& options) {
+    classify_volume_as(volume, spec, weights, out, options);
+}
+
+void classify_volume(const Volume& volume, const FeatureSpec& spec, const WeightSet& weights,
+                     std::span<std::uint8_t> out, const ClassifyOptions& options) {
+    classify_volume_as(volume, spec, weights, out, options);
+}
+
+}  // namespace volpaint

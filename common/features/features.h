@@ -1,0 +1,89 @@
+#pragma once
+// The CPU expression of every input kind (see common/features/feature_input.h), and raw feature
+// vectors of single voxels in FeatureSpec order: the plain reference that training samples come
+// from and that every fast path (CPU classifier, shader, occupancy bounds) is tested against.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <span>
+
+#include "common/features/feature_spec.h"
+#include "common/volume/volume.h"
+
+namespace volpaint {
+
+// The value at (x, y, z) with each coordinate clamped into the volume, as a GL texture with
+// CLAMP_TO_EDGE sampled at voxel centres reads it.
+inline float clamped_value(const Volume& v, std::int64_t x, std::int64_t y, std::int64_t z, int c) {
+    const Dims& d = v.dims();
+    return v.at(std::clamp<std::int64_t>(x, 0, d.x - 1), std::clamp<std::int64_t>(y, 0, d.y - 1),
+                std::clamp<std::int64_t>(z, 0, d.z - 1), c);
+}
+
+// Central-difference gradient magnitude of channel 0 (divided by 2 * spacing along each axis),
+// in double: values near +-1e30 would overflow float.
+inline float gradient_magnitude(const Volume& v, std::int64_t x, std::int64_t y, std::int64_t z) {
+    const Spacing& s = v.spacing();
+    auto diff = [&](std::int64_t ax, std::int64_t ay, std::int64_t az, float h) {
+        return (double(clamped_value(v, x + ax, y + ay, z + az, 0)) -
+                double(clamped_value(v, x - ax, y - ay, z - az, 0))) /
+               (2.0 * h);
+    };
+    const double gx = diff(1, 0, 0, s.x), gy = diff(0, 1, 0, s.y), gz = diff(0, 0, 1, s.z);
+    return static_cast<float>(std::sqrt(gx * gx + gy * gy + gz * gz));
+}
+
+// Index i of n along an axis (a voxel centre; fractional between centres), scaled so that the
+// first centre is 0 and the last 1 (0 when n is 1).
+inline float normalised_position(float i, std::int64_t n) {
+    return n > 1 ? i / static_cast<float>(n - 1) : 0.0f;
+}
+
+// An axis-only input (FeatureInput::axis_only) at normalised position p along its axis.
+inline float axis_input(InputKind kind, float p) {
+    if (kind == InputKind::PositionSquared) {
+        const float c = 2.0f * p - 1.0f;
+        return c * c;
+    }
+    return p;  // InputKind::Position
+}
+
+struct Interval {
+    float lo, hi;
+};
+
+// The range of axis_input over positions [lo, hi] (lo <= hi), for bounds per brick.
+inline Interval axis_input_range(InputKind kind, float lo, float hi) {
+    if (kind != InputKind::PositionSquared) return {lo, hi};
+    const float a = 2.0f * lo - 1.0f, b = 2.0f * hi - 1.0f;
+    const float top = std::max(a * a, b * b);
+    return {a <= 0.0f && b >= 0.0f ? 0.0f : std::min(a * a, b * b), top};
+}
+
+// The raw value of one input at voxel (x, y, z), which lies inside the volume.
+inline float input_value(const Volume& v, const FeatureInput& in, std::int64_t x, std::int64_t y,
+                         std::int64_t z) {
+    switch (in.kind) {
+        case InputKind::Tap:
+            return clamped_value(v, x + in.offset.dx, y + in.offset.dy, z + in.offset.dz,
+                                 in.channel);
+        case InputKind::GradientMagnitude:
+            return gradient_magnitude(v, x, y, z);
+        case InputKind::Position:
+        case InputKind::PositionSquared: {
+            const std::int64_t at[3] = {x, y, z}, n[3] = {v.dims().x, v.dims().y, v.dims().z};
+            return axis_input(in.kind,
+                              normalised_position(static_cast<float>(at[in.axis]), n[in.axis]));
+        }
+    }
+    return 0.0f;
+}
+
+// Writes one raw value per input for voxel (x, y, z) into out (at least inputs.size() long).
+void extract_features(const Volume& volume, std::span<const FeatureInput> inputs, std::int64_t x,
+                      std::int64_t y, std::int64_t z, std::span<float> out);
+// The same for spec.inputs(); loops over many voxels should take the list once and call the above.
+void extract_features(const Volume& volume, const FeatureSpec& spec, std::int64_t x, std::int64_t y,
+                      std::int64_t z, std::span<float> out);
+
+}  // namespace volpaint

@@ -1,0 +1,118 @@
+#pragma once
+// Training one material's network on painted samples, one short mini-batch step at a time, so a
+// caller (TrainingLoop, a benchmark, a test) decides when to stop. Samples can be replaced at any
+// time: training resumes from the current weights. Divergence (a non-finite or exploding loss)
+// restores the last good weights and shrinks the step.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "common/base/random.h"
+#include "common/features/normalisation.h"
+#include "common/learning/network.h"
+#include "common/learning/optimiser.h"
+#include "common/learning/sample_set.h"
+#include "common/learning/weight_set.h"
+
+namespace volpaint {
+
+struct TrainingOptions {
+    // Defaults measured on the Colin27 brain strokes (tests/bench/error_vs_time_bench.cpp).
+    int hidden = 16;
+    OptimiserKind optimiser = OptimiserKind::Adam;
+    float learning_rate = 0.01f;  // a sound default for Adam; SGD wants about 0.1
+    float momentum = 0.9f;        // SGD only
+    int batch_size = 128;
+    bool class_balance = true;   // weight classes equally whatever their paint counts
+    float weight_decay = 1e-3f;  // L2 on weights (not biases), per step
+    float input_noise = 0.3f;    // Gaussian noise (in normalised units) added to training inputs
+    // Exported and scored weights are an exponential moving average of the iterates (Polyak
+    // averaging) over about this many steps; 0 exports the raw iterate.
+    int average_steps = 300;
+    std::uint64_t seed = 1;
+    bool operator==(const TrainingOptions&) const = default;
+};
+
+// Every field by name; the optimiser as "sgd" or "adam".
+void to_json(nlohmann::json& j, const TrainingOptions& options);
+// Throws std::invalid_argument naming the missing or bad field.
+void from_json(const nlohmann::json& j, TrainingOptions& options);
+
+// Scores on a sample set: balanced = mean over the two classes of the per-class mean.
+struct SampleScore {
+    double loss = 0;            // balanced cross-entropy
+    double error = 0;           // fraction of samples misclassified (p >= 0.5 is material)
+    double balanced_error = 0;  // mean of the per-class error rates
+};
+
+class NetworkTrainer {
+  public:
+    NetworkTrainer(int inputs, Normalisation normalisation, TrainingOptions options);
+
+    // Replaces the samples; the weights stay, so training continues from where it was.
+    void set_samples(const SampleSet& samples);
+    // Why training cannot proceed on the current samples, or "" when it can.
+    std::string cannot_train_reason() const;
+    bool ready() const { return cannot_train_reason().empty(); }
+
+    // Continues from exported weights (a saved session) instead of the seeded initial ones.
+    void start_from(const WeightSet& weights);
+
+    // One mini-batch step; returns its (class-weighted) loss. Throws std::logic_error carrying
+    // cannot_train_reason() when not ready.
+    double step();
+
+    SampleScore score() const { return score(samples_x_, labels_); }
+    SampleScore score(const SampleSet& samples) const;
+
+    WeightSet export_weights(std::uint32_t material_id = 0, std::uint64_t version = 0) const {
+        return evaluated().export_folded(normalisation_, material_id, version);
+    }
+    // The network that scores and exports use: the averaged weights when averaging is on.
+    Network evaluated() const;
+    // The raw iterate the optimiser moves.
+    const Network& network() const { return network_; }
+    Network& network() { return network_; }
+    const Normalisation& normalisation() const { return normalisation_; }
+    const TrainingOptions& options() const { return options_; }
+    float learning_rate() const { return optimiser_.learning_rate(); }
+    std::int64_t steps() const { return steps_; }
+    int divergences() const { return divergences_; }
+    std::size_t sample_count() const { return labels_.size(); }
+
+  private:
+    SampleScore score(const std::vector<float>& x, const std::vector<std::uint8_t>& labels) const;
+    void next_batch();
+    bool diverged(double batch_loss) const;
+    void recover_from_divergence();
+    void maybe_checkpoint(double batch_loss);
+    void update_average();
+    void restart_average();
+
+    int inputs_;
+    Normalisation normalisation_;
+    TrainingOptions options_;
+    Network network_;
+    Optimiser optimiser_;
+    SplitMix64 rng_;
+
+    std::vector<float> samples_x_;  // normalised, row-major
+    std::vector<std::uint8_t> labels_;
+    float class_weight_[2] = {1, 1};
+    std::vector<std::uint32_t> order_;  // shuffled sample order, consumed a batch at a time
+    std::size_t cursor_ = 0;
+
+    std::vector<float> grad_, noisy_row_;
+    std::vector<float> good_params_;
+    std::vector<float> average_;
+    std::int64_t averaged_steps_ = 0;
+    double good_loss_ = 0;
+    double window_loss_ = 0;
+    int window_steps_ = 0;
+    std::int64_t steps_ = 0;
+    int divergences_ = 0;
+};
+
+}  // namespace volpaint

@@ -1,0 +1,121 @@
+#include "common/learning/training_loop.h"
+
+namespace volpaint {
+
+namespace {
+NetworkTrainer starting_trainer(int inputs, Normalisation normalisation, TrainingOptions options,
+                                const WeightSet* start_from) {
+    NetworkTrainer trainer(inputs, normalisation, options);
+    if (start_from) trainer.start_from(*start_from);
+    return trainer;
+}
+}  // namespace
+
+TrainingLoop::TrainingLoop(int inputs, Normalisation normalisation, TrainingOptions options,
+                           std::uint32_t material_id, Clock::duration publish_interval,
+                           const WeightSet* start_from)
+    : material_id_(material_id),
+      publish_interval_(publish_interval),
+      trainer_(starting_trainer(inputs, std::move(normalisation), options, start_from)),
+      worker_([this](std::stop_token stop) { run(stop); }) {}
+
+TrainingLoop::~TrainingLoop() {
+    worker_.request_stop();
+    changed_.notify_all();
+}
+
+void TrainingLoop::set_samples(SampleSet samples) {
+    {
+        std::lock_guard lock(mutex_);
+        pending_ = std::move(samples);
+    }
+    changed_.notify_all();
+}
+
+void TrainingLoop::resume() {
+    {
+        std::lock_guard lock(mutex_);
+        want_running_ = true;
+    }
+    changed_.notify_all();
+}
+
+void TrainingLoop::pause() {
+    std::unique_lock lock(mutex_);
+    want_running_ = false;
+    changed_.notify_all();
+    changed_.wait(lock, [&] { return worker_idle_ && !pending_; });
+}
+
+TrainingStatus TrainingLoop::status() const {
+    std::lock_guard lock(mutex_);
+    return status_;
+}
+
+bool TrainingLoop::wait_for_version(std::uint64_t v, Clock::duration timeout) const {
+    std::unique_lock lock(mutex_);
+    return changed_.wait_for(lock, timeout, [&] { return status_.version >= v; });
+}
+
+void TrainingLoop::publish(NetworkTrainer& trainer) {
+    auto snapshot =
+        std::make_shared<const WeightSet>(trainer.export_weights(material_id_, next_version_));
+    latest_.store(std::move(snapshot));
+    std::lock_guard lock(mutex_);
+    status_.version = next_version_++;
+}
+
+void TrainingLoop::update_status(const NetworkTrainer& trainer, double loss) {
+    status_.steps = trainer.steps();
+    status_.batch_loss = loss;
+    status_.divergences = trainer.divergences();
+    status_.learning_rate = trainer.learning_rate();
+    status_.samples = trainer.sample_count();
+    status_.cannot_train_reason = trainer.cannot_train_reason();
+}
+
+void TrainingLoop::run(std::stop_token stop) {
+    NetworkTrainer& trainer = trainer_;
+    auto last_publish = Clock::now();
+    bool unpublished = false;
+    double loss = 0;
+    while (!stop.stop_requested()) {
+        {
+            std::unique_lock lock(mutex_);
+            if (pending_) {
+                trainer.set_samples(*pending_);
+                pending_.reset();
+                update_status(trainer, loss);
+            }
+            const bool can_run = want_running_ && trainer.ready();
+            status_.running = can_run;
+            if (!can_run) {
+                lock.unlock();
+                if (unpublished) publish(trainer), unpublished = false;
+                lock.lock();
+                if (pending_ || (want_running_ && trainer.ready())) continue;  // changed meanwhile
+                update_status(trainer, loss);
+                worker_idle_ = true;
+                changed_.notify_all();
+                changed_.wait(lock, stop, [&] {
+                    return pending_.has_value() || (want_running_ && trainer.ready());
+                });
+                worker_idle_ = false;
+                continue;
+            }
+            worker_idle_ = false;
+        }
+        loss = trainer.step();
+        unpublished = true;
+        if (Clock::now() - last_publish >= publish_interval_) {
+            publish(trainer);
+            unpublished = false;
+            last_publish = Clock::now();
+            std::lock_guard lock(mutex_);
+            update_status(trainer, loss);
+            changed_.notify_all();
+        }
+    }
+}
+
+}  // namespace volpaint

@@ -1,0 +1,19 @@
+#include "common/paint/material.h"
+
+#include <nlohmann/json.hpp>
+
+#include "common/base/json_field.h"
+
+namespace volpaint {
+
+void to_json(nlohmann::json& j, const MaterialStyle& style) {
+    j = nlohmann::json{{"name", style.name}, {"colour", style.colour}, {"opacity", style.opacity}};
+}
+
+void from_json(const nlohmann::json& j, MaterialStyle& style) {
+    style.name = json_field<std::string>(j, "name");
+    style.colour = json_field<std::array<float, 3>>(j, "colour");
+    style.opacity = json_field<float>(j, "opacity");
+}
+
+}  // namespace volpaint

@@ -1,0 +1,131 @@
+#include "common/paint/strokes.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+namespace volpaint {
+
+namespace {
+
+constexpr const char* kFormat = "volpaint-strokes/1";
+
+[[noreturn]] void fail(const std::string& name, const std::string& reason) {
+    throw StrokeError("strokes file '" + name + "': " + reason);
+}
+
+std::string optional_string(const nlohmann::json& j, const char* key, const std::string& name) {
+    if (!j.contains(key)) return "";
+    if (!j[key].is_string()) fail(name, std::string("'") + key + "' must be a string");
+    return j[key].get<std::string>();
+}
+
+std::int64_t integral(const nlohmann::json& v, const std::string& what) {
+    if (v.is_number_integer()) return v.get<std::int64_t>();
+    if (v.is_number_float()) {
+        const double d = v.get<double>();
+        if (std::isfinite(d) && d == std::floor(d) && std::abs(d) < 9e15)
+            return static_cast<std::int64_t>(d);
+    }
+    throw std::invalid_argument(what + " must be an integer, got " + v.dump());
+}
+
+std::string paint_name(Paint p) {
+    switch (p) {
+        case Paint::Material:
+            return "material";
+        case Paint::Background:
+            return "background";
+        case Paint::None:
+            return "erase";
+    }
+    return "erase";
+}
+
+Paint paint_from(const nlohmann::json& paint) {
+    if (paint == "material") return Paint::Material;
+    if (paint == "background") return Paint::Background;
+    if (paint == "erase") return Paint::None;
+    throw std::invalid_argument("'paint' must be \"material\", \"background\" or \"erase\", got " +
+                                paint.dump());
+}
+
+Stroke parse_stroke(const nlohmann::json& j, const std::string& name, std::size_t index) {
+    const std::string where = "stroke " + std::to_string(index) + ": ";
+    try {
+        const Stroke s = j.get<Stroke>();
+        // Erasing is an edit a session records; a script only paints.
+        if (s.paint == Paint::None)
+            throw std::invalid_argument("'paint' must be \"material\" or \"background\", got " +
+                                        j["paint"].dump());
+        return s;
+    } catch (const std::invalid_argument& e) {
+        fail(name, where + e.what());
+    }
+}
+
+}  // namespace
+
+void to_json(nlohmann::json& j, const Stroke& stroke) {
+    j = nlohmann::json{{"axis", stroke.axis},
+                       {"center", stroke.center},
+                       {"radius", stroke.radius},
+                       {"paint", paint_name(stroke.paint)}};
+}
+
+void from_json(const nlohmann::json& j, Stroke& stroke) {
+    if (!j.is_object()) throw std::invalid_argument("must be an object");
+    for (const char* key : {"axis", "center", "radius", "paint"})
+        if (!j.contains(key)) throw std::invalid_argument(std::string("missing '") + key + "'");
+    Stroke s;
+    const std::int64_t axis = integral(j["axis"], "'axis'");
+    if (axis < 0 || axis > 2)
+        throw std::invalid_argument("'axis' must be 0, 1 or 2, got " + j["axis"].dump());
+    s.axis = static_cast<int>(axis);
+    const auto& c = j["center"];
+    if (!c.is_array() || c.size() != 3)
+        throw std::invalid_argument("'center' must be an array of 3 voxel indices, got " +
+                                    c.dump());
+    for (int k = 0; k < 3; ++k) s.center[k] = integral(c[k], "'center'");
+    const auto& r = j["radius"];
+    if (!r.is_number() || !std::isfinite(r.get<double>()) || r.get<double>() < 0)
+        throw std::invalid_argument("'radius' must be a non-negative number, got " + r.dump());
+    s.radius = r.get<double>();
+    s.paint = paint_from(j["paint"]);
+    stroke = s;
+}
+
+StrokeFile parse_strokes(const std::string& text, const std::string& name) {
+    nlohmann::json j;
+    try {
+        j = nlohmann::json::parse(text);
+    } catch (const nlohmann::json::parse_error& e) {
+        fail(name, std::string("not valid JSON: ") + e.what());
+    }
+    if (!j.is_object()) fail(name, "top level must be a JSON object");
+    if (!j.contains("format"))
+        fail(name, std::string("missing 'format' (expected \"") + kFormat + "\")");
+    if (j["format"] != kFormat)
+        fail(name, "unsupported format " + j["format"].dump() + " (expected \"" + kFormat + "\")");
+    if (!j.contains("strokes") || !j["strokes"].is_array()) fail(name, "missing 'strokes' array");
+    StrokeFile f;
+    f.volume = optional_string(j, "volume", name);
+    f.task = optional_string(j, "task", name);
+    f.ground_truth = optional_string(j, "ground_truth", name);
+    for (std::size_t i = 0; i < j["strokes"].size(); ++i)
+        f.strokes.push_back(parse_stroke(j["strokes"][i], name, i));
+    return f;
+}
+
+StrokeFile read_strokes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) fail(path, "cannot open for reading");
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad()) fail(path, "read error");
+    return parse_strokes(text.str(), path);
+}
+
+}  // namespace volpaint

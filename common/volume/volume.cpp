@@ -1,0 +1,78 @@
+#include "common/volume/volume.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace volpaint {
+
+namespace {
+struct TypeName {
+    DataType type;
+    const char* name;
+    std::size_t bytes;
+};
+constexpr TypeName kTypes[] = {
+    {DataType::UInt8, "uint8", 1},     {DataType::Int8, "int8", 1},
+    {DataType::Int16, "int16", 2},     {DataType::UInt16, "uint16", 2},
+    {DataType::Int32, "int32", 4},     {DataType::UInt32, "uint32", 4},
+    {DataType::Float32, "float32", 4}, {DataType::Float64, "float64", 8},
+    {DataType::RGB24, "rgb24", 3},
+};
+}  // namespace
+
+std::string to_string(DataType type) {
+    for (const auto& t : kTypes)
+        if (t.type == type) return t.name;
+    return "unknown";
+}
+
+DataType data_type_from_string(const std::string& name) {
+    for (const auto& t : kTypes)
+        if (name == t.name) return t.type;
+    throw std::invalid_argument("unknown datatype '" + name + "'");
+}
+
+std::size_t bytes_per_voxel(DataType type) {
+    for (const auto& t : kTypes)
+        if (t.type == type) return t.bytes;
+    return 0;
+}
+
+Volume::Volume(Dims dims, int channels, Spacing spacing)
+    : dims_(dims),
+      channels_(channels),
+      spacing_(spacing),
+      data_(static_cast<std::size_t>(dims.count()) * channels, 0.0f) {}
+
+std::pair<float, float> Volume::value_range() const {
+    float lo = std::numeric_limits<float>::infinity();
+    float hi = -lo;
+    for (float v : data_) {
+        if (!std::isfinite(v)) continue;
+        lo = std::fmin(lo, v);
+        hi = std::fmax(hi, v);
+    }
+    if (lo > hi) return {0.0f, 0.0f};
+    return {lo, hi};
+}
+
+LabelVolume::LabelVolume(Dims dims, Spacing spacing)
+    : dims_(dims), spacing_(spacing), data_(static_cast<std::size_t>(dims.count()), 0) {}
+
+std::int64_t LabelVolume::count_nonzero() const {
+    std::int64_t n = 0;
+    for (auto v : data_) n += v != 0;
+    return n;
+}
+
+LabelVolume threshold_mask(const Volume& volume, float threshold) {
+    LabelVolume mask(volume.dims(), volume.spacing());
+    mask.orientation = volume.orientation;
+    const auto& src = volume.data();
+    const int c = volume.channels();
+    for (std::size_t i = 0; i < mask.data().size(); ++i) mask.data()[i] = src[i * c] > threshold;
+    return mask;
+}
+
+}  // namespace volpaint

@@ -1,0 +1,200 @@
+#include "common/volume/volume_io.h"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "common/base/byte_order.h"
+#include "common/base/file_bytes.h"
+#include "common/base/volume_error.h"
+#include "common/volume/nifti_header.h"
+#include "common/volume/voxel_codec.h"
+
+namespace volpaint {
+
+namespace {
+
+std::uint64_t limit_of(const LoadOptions& options) {
+    return options.max_bytes ? options.max_bytes : default_memory_limit();
+}
+
+// Voxel count of dims, refusing overflow and volumes whose float copy passes the memory limit.
+std::uint64_t checked_float_bytes(Dims d, int channels, std::uint64_t limit,
+                                  const std::string& path) {
+    std::uint64_t n = 1;
+    for (std::int64_t v : {d.x, d.y, d.z, std::int64_t{channels}, std::int64_t{4}}) {
+        if (v <= 0) throw VolumeError(path, "dimensions must be positive");
+        if (__builtin_mul_overflow(n, static_cast<std::uint64_t>(v), &n))
+            throw VolumeError(path, "dimensions " + std::to_string(d.x) + " x " +
+                                        std::to_string(d.y) + " x " + std::to_string(d.z) +
+                                        " overflow 64 bits");
+    }
+    if (n > limit)
+        throw VolumeError(path, "volume needs " + std::to_string(n) +
+                                    " bytes as float32, over the "
+                                    "memory limit of " +
+                                    std::to_string(limit) + " bytes");
+    return n;
+}
+
+Spacing spacing_from_pixdim(const NiftiHeader& h) {
+    auto fix = [](float v) { return std::isfinite(v) && v > 0 ? v : 1.0f; };
+    return {fix(h.pixdim[1]), fix(h.pixdim[2]), fix(h.pixdim[3])};
+}
+
+Volume decode_nifti(const NiftiHeader& h, std::span<const std::uint8_t> voxels,
+                    std::uint64_t offset, const std::string& data_path,
+                    const std::string& header_path, const LoadOptions& options) {
+    const DataType type = data_type_from_nifti(h.datatype, header_path);
+    const int channels = type == DataType::RGB24 ? 3 : 1;
+    checked_float_bytes(h.dims(), channels, limit_of(options), header_path);
+    const std::uint64_t needed =
+        static_cast<std::uint64_t>(h.dims().count()) * bytes_per_voxel(type);
+    if (offset > voxels.size() || voxels.size() - offset < needed)
+        throw VolumeError(data_path,
+                          "truncated: header says " + std::to_string(needed) +
+                              " bytes of voxel data at offset " + std::to_string(offset) +
+                              ", the file holds " +
+                              std::to_string(voxels.size() > offset ? voxels.size() - offset : 0));
+    Volume volume(h.dims(), channels, spacing_from_pixdim(h));
+    decode_voxels(voxels.subspan(offset, needed), type, h.swapped, h.scl_slope, h.scl_inter,
+                  volume.data());
+    volume.orientation = h.orientation;
+    volume.source.path = header_path;
+    volume.source.datatype = type;
+    apply_nonfinite_policy(volume, options.nonfinite == NonFinitePolicy::Reject, data_path);
+    return volume;
+}
+
+std::string pair_partner(const std::string& path, const std::string& from, const std::string& to) {
+    std::string base = path;
+    std::string gz;
+    if (base.ends_with(".gz")) {
+        base.resize(base.size() - 3);
+        gz = ".gz";
+    }
+    base.resize(base.size() - from.size());
+    const std::string plain = base + to;
+    if (std::filesystem::exists(plain + gz)) return plain + gz;
+    if (std::filesystem::exists(plain)) return plain;
+    if (std::filesystem::exists(plain + ".gz")) return plain + ".gz";
+    throw VolumeError(path, "the other half of the .hdr/.img pair (" + plain + ") is missing");
+}
+
+Volume load_nifti(const std::string& path, const LoadOptions& options) {
+    const std::uint64_t limit = limit_of(options);
+    const bool is_img = path.ends_with(".img") || path.ends_with(".img.gz");
+    const std::string header_path = is_img ? pair_partner(path, ".img", ".hdr") : path;
+    const auto header_bytes = read_file_bytes(header_path, limit + 1024 * 1024);
+    const NiftiHeader h = parse_nifti_header(header_bytes, header_path);
+    if (h.single_file) {
+        if (is_img)
+            throw VolumeError(header_path,
+                              "header says single-file .nii but was paired with " + path);
+        return decode_nifti(h, header_bytes, static_cast<std::uint64_t>(h.vox_offset), header_path,
+                            header_path, options);
+    }
+    const std::string image_path = is_img ? path : pair_partner(header_path, ".hdr", ".img");
+    const auto image_bytes = read_file_bytes(image_path, limit + 1024 * 1024);
+    return decode_nifti(h, image_bytes, static_cast<std::uint64_t>(h.vox_offset), image_path,
+                        header_path, options);
+}
+
+std::string sidecar_for(const std::string& path) {
+    if (path.ends_with(".json")) return path;
+    if (std::filesystem::exists(path + ".json")) return path + ".json";
+    throw VolumeError(path,
+                      "unknown volume format (expected .nii, .nii.gz, .hdr/.img, or a raw file "
+                      "with a JSON sidecar named <file>.json)");
+}
+
+Volume load_raw(const std::string& sidecar_path, const LoadOptions& options) {
+    const auto text = read_file_bytes(sidecar_path, 1 << 20);
+    nlohmann::json j;
+    try {
+        j = nlohmann::json::parse(text.begin(), text.end());
+    } catch (const nlohmann::json::exception& e) {
+        throw VolumeError(sidecar_path, std::string("sidecar is not valid JSON: ") + e.what());
+    }
+    try {
+        if (j.value("format", "") != "volpaint-raw/1")
+            throw VolumeError(sidecar_path, "sidecar format must be \"volpaint-raw/1\"");
+        const auto dims = j.at("dims").get<std::vector<std::int64_t>>();
+        if (dims.size() != 3) throw VolumeError(sidecar_path, "dims must have 3 entries");
+        const DataType type = data_type_from_string(j.at("datatype").get<std::string>());
+        const std::string endian = j.value("endianness", "little");
+        if (endian != "little" && endian != "big")
+            throw VolumeError(sidecar_path, "endianness must be \"little\" or \"big\"");
+        const int channels = j.value("channels", type == DataType::RGB24 ? 3 : 1);
+        if (channels != 1 && channels != 3)
+            throw VolumeError(sidecar_path, "channels must be 1 or 3");
+        if (type == DataType::RGB24 && channels != 3)
+            throw VolumeError(sidecar_path, "rgb24 data has 3 channels");
+        const auto spacing = j.value("spacing", std::vector<float>{1, 1, 1});
+        if (spacing.size() != 3 || !(spacing[0] > 0 && spacing[1] > 0 && spacing[2] > 0))
+            throw VolumeError(sidecar_path, "spacing must be 3 positive numbers");
+        const std::uint64_t offset = j.value("offset", std::uint64_t{0});
+        std::filesystem::path raw = j.at("file").get<std::string>();
+        if (raw.is_relative()) raw = std::filesystem::path(sidecar_path).parent_path() / raw;
+
+        const Dims d{dims[0], dims[1], dims[2]};
+        checked_float_bytes(d, channels, limit_of(options), sidecar_path);
+        const auto bytes = read_file_bytes(raw.string(), limit_of(options) + offset);
+        const std::size_t scalar_bytes = type == DataType::RGB24 ? 1 : bytes_per_voxel(type);
+        const DataType scalar_type = type == DataType::RGB24 ? DataType::UInt8 : type;
+        const std::uint64_t needed =
+            static_cast<std::uint64_t>(d.count()) * channels * scalar_bytes;
+        if (offset > bytes.size() || bytes.size() - offset < needed)
+            throw VolumeError(raw.string(), "truncated: sidecar says " + std::to_string(needed) +
+                                                " bytes at offset " + std::to_string(offset) +
+                                                ", the file holds " + std::to_string(bytes.size()));
+        Volume volume(d, channels, {spacing[0], spacing[1], spacing[2]});
+        const bool swapped = (endian == "big") != host_is_big_endian();
+        decode_voxels(std::span(bytes).subspan(offset, needed), scalar_type, swapped, 0, 0,
+                      volume.data());
+        volume.source.path = sidecar_path;
+        volume.source.datatype = type;
+        apply_nonfinite_policy(volume, options.nonfinite == NonFinitePolicy::Reject, raw.string());
+        return volume;
+    } catch (const nlohmann::json::exception& e) {
+        throw VolumeError(sidecar_path, std::string("bad sidecar field: ") + e.what());
+    } catch (const std::invalid_argument& e) {
+        throw VolumeError(sidecar_path, e.what());
+    }
+}
+
+}  // namespace
+
+Volume load_nifti_from_memory(std::span<const std::uint8_t> bytes, const std::string& name,
+                              const LoadOptions& options) {
+    if (is_gzip(bytes))
+        return load_nifti_from_memory(gunzip(bytes, name, limit_of(options) + (1 << 20)), name,
+                                      options);
+    const NiftiHeader h = parse_nifti_header(bytes, name);
+    if (!h.single_file)
+        throw VolumeError(name, "header of a .hdr/.img pair; its voxels are in the .img file");
+    return decode_nifti(h, bytes, static_cast<std::uint64_t>(h.vox_offset), name, name, options);
+}
+
+std::uint64_t default_memory_limit() {
+    const long pages = ::sysconf(_SC_PHYS_PAGES);
+    const long page_size = ::sysconf(_SC_PAGE_SIZE);
+    if (pages <= 0 || page_size <= 0) return std::uint64_t{4} << 30;
+    return static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page_size) / 2;
+}
+
+Volume load_volume(const std::string& path, const LoadOptions& options) {
+    if (!std::filesystem::exists(path)) throw VolumeError(path, "no such file");
+    for (const char* ext : {".nii", ".nii.gz", ".hdr", ".hdr.gz", ".img", ".img.gz"})
+        if (path.ends_with(ext)) return load_nifti(path, options);
+    return load_raw(sidecar_for(path), options);
+}
+
+LabelVolume load_mask(const std::string& path, const LoadOptions& options) {
+    return threshold_mask(load_volume(path, options), 0.0f);
+}
+
+}  // namespace volpaint

@@ -1,0 +1,56 @@
+#pragma once
+// Loading and saving volumes: NIfTI-1 (.nii, .nii.gz, .hdr/.img pairs, either byte order) and raw
+// voxels described by a JSON sidecar. Every failure throws VolumeError naming the file and reason.
+#include <cstdint>
+#include <span>
+#include <string>
+
+#include "common/volume/volume.h"
+
+namespace volpaint {
+
+// What to do with NaN or Inf voxels. They are always counted (Volume::source.nonfinite_count).
+enum class NonFinitePolicy {
+    ReplaceWithMinimum,  // default: a NaN reads as the lowest finite value, i.e. as background
+    Reject,              // throw VolumeError with the count
+};
+
+struct LoadOptions {
+    // Refuse volumes whose float32 copy would exceed this many bytes; 0 = half the physical RAM.
+    std::uint64_t max_bytes = 0;
+    NonFinitePolicy nonfinite = NonFinitePolicy::ReplaceWithMinimum;
+};
+
+// Half of physical memory: the default limit above.
+std::uint64_t default_memory_limit();
+
+// Chooses the reader by name: *.nii, *.nii.gz, *.hdr / *.img (pair), *.json (raw sidecar), or a
+// raw file whose sidecar is "<file>.json".
+Volume load_volume(const std::string& path, const LoadOptions& options = {});
+
+// A single-file NIfTI (.nii, or its gzip) already in memory; `name` is used in errors.
+Volume load_nifti_from_memory(std::span<const std::uint8_t> bytes, const std::string& name,
+                              const LoadOptions& options = {});
+
+// The same for a mask: voxels > 0 become 1.
+LabelVolume load_mask(const std::string& path, const LoadOptions& options = {});
+
+struct NiftiWriteOptions {
+    DataType datatype = DataType::Float32;  // values are rounded and clamped for integer types
+    bool big_endian = false;
+    bool pair = false;  // write path (.hdr) + .img instead of one .nii
+};
+
+// Writes a volume, gzip-compressed when the name ends in .gz; spacing and orientation come from the
+// volume (copy them from the source to overlay it in ITK-SNAP, FSLeyes or nibabel). A 3-channel
+// volume is written as RGB24.
+void write_nifti(const std::string& path, const Volume& volume,
+                 const NiftiWriteOptions& options = {});
+// A label map as uint8.
+void write_nifti(const std::string& path, const LabelVolume& labels);
+
+// Raw voxels plus sidecar (format "volpaint-raw/1"): writes `raw_path` and `raw_path + ".json"`.
+void write_raw_with_sidecar(const std::string& raw_path, const Volume& volume, DataType datatype,
+                            bool big_endian);
+
+}  // namespace volpaint

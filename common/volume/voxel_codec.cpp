@@ -1,0 +1,121 @@
+#include "common/volume/voxel_codec.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "common/base/byte_order.h"
+#include "common/base/volume_error.h"
+
+namespace volpaint {
+
+namespace {
+
+template <typename T>
+void decode_as(std::span<const std::uint8_t> bytes, bool swapped, float slope, float inter,
+               std::span<float> out) {
+    const std::uint8_t* p = bytes.data();
+    const bool scale = slope != 0.0f && !(slope == 1.0f && inter == 0.0f);
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        const double v = static_cast<double>(load_value<T>(p + i * sizeof(T), swapped));
+        out[i] = static_cast<float>(scale ? v * slope + inter : v);
+    }
+}
+
+template <typename T>
+void encode_as(std::span<const float> values, bool swapped, std::vector<std::uint8_t>& out) {
+    out.resize(values.size() * sizeof(T));
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        T v;
+        if constexpr (std::is_floating_point_v<T>) {
+            v = static_cast<T>(values[i]);
+        } else {
+            const double lo = static_cast<double>(std::numeric_limits<T>::lowest());
+            const double hi = static_cast<double>(std::numeric_limits<T>::max());
+            const double x =
+                std::isnan(values[i]) ? 0.0 : std::round(static_cast<double>(values[i]));
+            v = static_cast<T>(std::clamp(x, lo, hi));
+        }
+        store_value<T>(out.data() + i * sizeof(T), v, swapped);
+    }
+}
+
+}  // namespace
+
+void decode_voxels(std::span<const std::uint8_t> bytes, DataType type, bool swapped, float slope,
+                   float inter, std::span<float> out) {
+    switch (type) {
+        case DataType::UInt8:
+            return decode_as<std::uint8_t>(bytes, swapped, slope, inter, out);
+        case DataType::Int8:
+            return decode_as<std::int8_t>(bytes, swapped, slope, inter, out);
+        case DataType::Int16:
+            return decode_as<std::int16_t>(bytes, swapped, slope, inter, out);
+        case DataType::UInt16:
+            return decode_as<std::uint16_t>(bytes, swapped, slope, inter, out);
+        case DataType::Int32:
+            return decode_as<std::int32_t>(bytes, swapped, slope, inter, out);
+        case DataType::UInt32:
+            return decode_as<std::uint32_t>(bytes, swapped, slope, inter, out);
+        case DataType::Float32:
+            return decode_as<float>(bytes, swapped, slope, inter, out);
+        case DataType::Float64:
+            return decode_as<double>(bytes, swapped, slope, inter, out);
+        case DataType::RGB24:
+            return decode_as<std::uint8_t>(bytes, false, 0.0f, 0.0f, out);
+    }
+}
+
+std::vector<std::uint8_t> encode_voxels(std::span<const float> values, DataType type,
+                                        bool swapped) {
+    std::vector<std::uint8_t> out;
+    switch (type) {
+        case DataType::UInt8:
+            encode_as<std::uint8_t>(values, swapped, out);
+            break;
+        case DataType::Int8:
+            encode_as<std::int8_t>(values, swapped, out);
+            break;
+        case DataType::Int16:
+            encode_as<std::int16_t>(values, swapped, out);
+            break;
+        case DataType::UInt16:
+            encode_as<std::uint16_t>(values, swapped, out);
+            break;
+        case DataType::Int32:
+            encode_as<std::int32_t>(values, swapped, out);
+            break;
+        case DataType::UInt32:
+            encode_as<std::uint32_t>(values, swapped, out);
+            break;
+        case DataType::Float32:
+            encode_as<float>(values, swapped, out);
+            break;
+        case DataType::Float64:
+            encode_as<double>(values, swapped, out);
+            break;
+        case DataType::RGB24:
+            encode_as<std::uint8_t>(values, false, out);
+            break;
+    }
+    return out;
+}
+
+void apply_nonfinite_policy(Volume& volume, bool reject, const std::string& path) {
+    std::int64_t bad = 0;
+    for (float v : volume.data()) bad += !std::isfinite(v);
+    volume.source.nonfinite_count = bad;
+    const auto [lo, hi] = volume.value_range();
+    if (bad > 0) {
+        if (bad == static_cast<std::int64_t>(volume.data().size()))
+            throw VolumeError(path, "every voxel is NaN or Inf");
+        if (reject)
+            throw VolumeError(path, std::to_string(bad) + " NaN/Inf voxels (policy: reject)");
+        for (float& v : volume.data())
+            if (!std::isfinite(v)) v = lo;
+    }
+    volume.source.original_min = lo;
+    volume.source.original_max = hi;
+}
+
+}  // namespace volpaint
