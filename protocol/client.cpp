@@ -1,21 +1,21 @@
 #include "protocol/client.h"
 
+#include "common/base/enum_names.h"
 #include "protocol/client_connection.h"
 
 namespace volpaint::protocol {
 
+namespace {
+constexpr EnumName<ClientState> kClientStateNames[] = {
+    {ClientState::Connecting, "connecting"},
+    {ClientState::Connected, "connected"},
+    {ClientState::Stale, "stale"},
+    {ClientState::Reconnecting, "reconnecting"},
+};
+}  // namespace
+
 std::string to_string(ClientState state) {
-    switch (state) {
-        case ClientState::Connecting:
-            return "connecting";
-        case ClientState::Connected:
-            return "connected";
-        case ClientState::Stale:
-            return "stale";
-        case ClientState::Reconnecting:
-            return "reconnecting";
-    }
-    return "unknown";
+    return name_of(kClientStateNames, state);
 }
 
 Client::Client(ClientOptions options) : owned_io_(std::make_unique<asio::io_context>(1)) {

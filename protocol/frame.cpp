@@ -4,28 +4,25 @@
 
 #include <zlib.h>
 
+#include "common/base/enum_names.h"
+
 namespace volpaint::protocol {
 
+namespace {
+constexpr EnumName<MessageType> kMessageNames[] = {
+    {MessageType::Hello, "HELLO"},
+    {MessageType::Scene, "SCENE"},
+    {MessageType::GetWeights, "GET_WEIGHTS"},
+    {MessageType::Weights, "WEIGHTS"},
+    {MessageType::NotModified, "NOT_MODIFIED"},
+    {MessageType::Error, "ERROR"},
+    {MessageType::VolumeRequest, "VOLUME_REQUEST"},
+    {MessageType::VolumeChunk, "VOLUME_CHUNK"},
+};
+}  // namespace
+
 std::string to_string(MessageType type) {
-    switch (type) {
-        case MessageType::Hello:
-            return "HELLO";
-        case MessageType::Scene:
-            return "SCENE";
-        case MessageType::GetWeights:
-            return "GET_WEIGHTS";
-        case MessageType::Weights:
-            return "WEIGHTS";
-        case MessageType::NotModified:
-            return "NOT_MODIFIED";
-        case MessageType::Error:
-            return "ERROR";
-        case MessageType::VolumeRequest:
-            return "VOLUME_REQUEST";
-        case MessageType::VolumeChunk:
-            return "VOLUME_CHUNK";
-    }
-    return "type " + std::to_string(static_cast<unsigned>(type));
+    return name_of(kMessageNames, type);
 }
 
 bool is_known(std::uint16_t type) {
@@ -33,40 +30,28 @@ bool is_known(std::uint16_t type) {
            type <= static_cast<std::uint16_t>(MessageType::VolumeChunk);
 }
 
+namespace {
+constexpr EnumName<ErrorCode> kErrorCodeNames[] = {
+    {ErrorCode::BadMagic, "bad_magic"},
+    {ErrorCode::BadCrc, "bad_crc"},
+    {ErrorCode::FrameTooLarge, "frame_too_large"},
+    {ErrorCode::TruncatedFrame, "truncated_frame"},
+    {ErrorCode::UnknownType, "unknown_type"},
+    {ErrorCode::VersionMismatch, "version_mismatch"},
+    {ErrorCode::BadPayload, "bad_payload"},
+    {ErrorCode::ExpectedHello, "expected_hello"},
+    {ErrorCode::Unauthorized, "unauthorized"},
+    {ErrorCode::HandshakeTimeout, "handshake_timeout"},
+    {ErrorCode::IdleTimeout, "idle_timeout"},
+    {ErrorCode::ServerFull, "server_full"},
+    {ErrorCode::VolumeUnavailable, "volume_unavailable"},
+    {ErrorCode::BadRequest, "bad_request"},
+    {ErrorCode::Remote, "remote"},
+};
+}  // namespace
+
 std::string to_string(ErrorCode code) {
-    switch (code) {
-        case ErrorCode::BadMagic:
-            return "bad_magic";
-        case ErrorCode::BadCrc:
-            return "bad_crc";
-        case ErrorCode::FrameTooLarge:
-            return "frame_too_large";
-        case ErrorCode::TruncatedFrame:
-            return "truncated_frame";
-        case ErrorCode::UnknownType:
-            return "unknown_type";
-        case ErrorCode::VersionMismatch:
-            return "version_mismatch";
-        case ErrorCode::BadPayload:
-            return "bad_payload";
-        case ErrorCode::ExpectedHello:
-            return "expected_hello";
-        case ErrorCode::Unauthorized:
-            return "unauthorized";
-        case ErrorCode::HandshakeTimeout:
-            return "handshake_timeout";
-        case ErrorCode::IdleTimeout:
-            return "idle_timeout";
-        case ErrorCode::ServerFull:
-            return "server_full";
-        case ErrorCode::VolumeUnavailable:
-            return "volume_unavailable";
-        case ErrorCode::BadRequest:
-            return "bad_request";
-        case ErrorCode::Remote:
-            return "remote";
-    }
-    return "unknown";
+    return name_of(kErrorCodeNames, code);
 }
 
 std::uint32_t crc32(std::span<const std::uint8_t> bytes) {

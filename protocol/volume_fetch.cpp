@@ -3,22 +3,22 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "common/base/enum_names.h"
 #include "common/volume/volume_hash.h"
 
 namespace volpaint::protocol {
 
+namespace {
+constexpr EnumName<FetchState> kFetchStateNames[] = {
+    {FetchState::Idle, "idle"},
+    {FetchState::Fetching, "fetching"},
+    {FetchState::Done, "done"},
+    {FetchState::Failed, "failed"},
+};
+}  // namespace
+
 std::string to_string(FetchState state) {
-    switch (state) {
-        case FetchState::Idle:
-            return "idle";
-        case FetchState::Fetching:
-            return "fetching";
-        case FetchState::Done:
-            return "done";
-        case FetchState::Failed:
-            return "failed";
-    }
-    return "unknown";
+    return name_of(kFetchStateNames, state);
 }
 
 void VolumeFetch::start(const VolumeIdentity& identity) {

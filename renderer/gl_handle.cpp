@@ -29,28 +29,31 @@ void delete_gl_object(const GlFunctions& gl, GlKind kind, GLuint id) {
     }
 }
 
-GlTexture make_texture(const GlFunctions& gl) {
+namespace {
+// One object from a glGen* entry point of the context's table (they share one signature),
+// owned by its typed handle.
+template <class Handle>
+Handle generate(const GlFunctions& gl, PFNGLGENTEXTURESPROC GlFunctions::*gen) {
     GLuint id = 0;
-    gl.GenTextures(1, &id);
+    (gl.*gen)(1, &id);
     return {gl, id};
+}
+}  // namespace
+
+GlTexture make_texture(const GlFunctions& gl) {
+    return generate<GlTexture>(gl, &GlFunctions::GenTextures);
 }
 
 GlBuffer make_buffer(const GlFunctions& gl) {
-    GLuint id = 0;
-    gl.GenBuffers(1, &id);
-    return {gl, id};
+    return generate<GlBuffer>(gl, &GlFunctions::GenBuffers);
 }
 
 GlVertexArray make_vertex_array(const GlFunctions& gl) {
-    GLuint id = 0;
-    gl.GenVertexArrays(1, &id);
-    return {gl, id};
+    return generate<GlVertexArray>(gl, &GlFunctions::GenVertexArrays);
 }
 
 GlFramebuffer make_framebuffer(const GlFunctions& gl) {
-    GLuint id = 0;
-    gl.GenFramebuffers(1, &id);
-    return {gl, id};
+    return generate<GlFramebuffer>(gl, &GlFunctions::GenFramebuffers);
 }
 
 namespace {

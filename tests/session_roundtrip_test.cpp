@@ -15,6 +15,7 @@
 
 #include "common/session/session.h"
 #include "tests/scratch_dir.h"
+#include "tests/session_load_error.h"
 
 namespace volpaint {
 namespace {
@@ -240,13 +241,8 @@ std::pair<nlohmann::json, std::string> saved_parts() {
 }
 
 std::string load_error(const nlohmann::json& document, const std::string& block) {
-    const auto path = write_file("edited.volpaint", session_file(document.dump(), block));
-    try {
-        load_session(path);
-    } catch (const SessionError& e) {
-        return e.what();
-    }
-    return "";
+    return testing::session_load_error(
+        write_file("edited.volpaint", session_file(document.dump(), block)));
 }
 
 TEST(SessionRoundTrip, BadDocumentsAreRefusedNamingTheField) {

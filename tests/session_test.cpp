@@ -5,6 +5,7 @@
 
 #include "common/session/session.h"
 #include "tests/scratch_dir.h"
+#include "tests/session_load_error.h"
 
 namespace volpaint {
 namespace {
@@ -40,15 +41,6 @@ Session sample_session() {
     return s;
 }
 
-std::string load_error(const std::string& path) {
-    try {
-        load_session(path);
-    } catch (const SessionError& e) {
-        return e.what();
-    }
-    return "";
-}
-
 TEST(Session, RoundTripsEverything) {
     const auto path = (testing::scratch_dir() / "s.volpaint").string();
     const Session s = sample_session();
@@ -73,18 +65,20 @@ TEST(Session, TruncatedCorruptOrForeignFilesAreRefusedAndThePreviousFileStays) {
 
     const auto cut = (dir / "cut.volpaint").string();
     std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() - 9);
-    EXPECT_NE(load_error(cut).find("truncated"), std::string::npos) << load_error(cut);
+    EXPECT_NE(testing::session_load_error(cut).find("truncated"), std::string::npos)
+        << testing::session_load_error(cut);
 
     std::string flipped = bytes;
     flipped[flipped.size() / 2] ^= 0x20;
     const auto bad = (dir / "bad.volpaint").string();
     std::ofstream(bad, std::ios::binary) << flipped;
-    EXPECT_NE(load_error(bad).find("CRC mismatch"), std::string::npos);
+    EXPECT_NE(testing::session_load_error(bad).find("CRC mismatch"), std::string::npos);
 
     const auto foreign = (dir / "foreign.volpaint").string();
     std::ofstream(foreign) << R"({"format": "something else"})";
-    EXPECT_NE(load_error(foreign).find("not a volpaint session file"), std::string::npos);
-    EXPECT_NE(load_error(foreign).find(foreign), std::string::npos);
+    EXPECT_NE(testing::session_load_error(foreign).find("not a volpaint session file"),
+              std::string::npos);
+    EXPECT_NE(testing::session_load_error(foreign).find(foreign), std::string::npos);
 
     // A failed save (here: into a missing folder) leaves the previous session untouched.
     EXPECT_THROW(save_session((dir / "missing" / "s.volpaint").string(), sample_session()),

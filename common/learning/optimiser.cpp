@@ -4,20 +4,25 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/base/enum_names.h"
+
 namespace volpaint {
 
 namespace {
 constexpr float kBeta1 = 0.9f, kBeta2 = 0.999f, kEpsilon = 1e-8f;
-}
+
+constexpr EnumName<OptimiserKind> kOptimiserNames[] = {{OptimiserKind::SgdMomentum, "sgd"},
+                                                       {OptimiserKind::Adam, "adam"}};
+}  // namespace
 
 std::string to_string(OptimiserKind kind) {
-    return kind == OptimiserKind::Adam ? "adam" : "sgd";
+    return name_of(kOptimiserNames, kind);
 }
 
 OptimiserKind optimiser_from_string(const std::string& name) {
-    if (name == "adam") return OptimiserKind::Adam;
-    if (name == "sgd") return OptimiserKind::SgdMomentum;
-    throw std::invalid_argument("unknown optimiser '" + name + "' (expected sgd or adam)");
+    if (const auto kind = value_named(kOptimiserNames, name)) return *kind;
+    throw std::invalid_argument("unknown optimiser '" + name + "' (expected " +
+                                names_listed(kOptimiserNames) + ")");
 }
 
 Optimiser::Optimiser(OptimiserKind kind, std::size_t parameters, float learning_rate,

@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/base/enum_names.h"
+
 namespace volpaint {
 
 namespace {
@@ -32,24 +34,25 @@ std::int64_t integral(const nlohmann::json& v, const std::string& what) {
     throw std::invalid_argument(what + " must be an integer, got " + v.dump());
 }
 
+namespace {
+constexpr EnumName<Paint> kPaintNames[] = {
+    {Paint::Material, "material"},
+    {Paint::Background, "background"},
+    {Paint::None, "erase"},
+};
+}  // namespace
+
 std::string paint_name(Paint p) {
-    switch (p) {
-        case Paint::Material:
-            return "material";
-        case Paint::Background:
-            return "background";
-        case Paint::None:
-            return "erase";
-    }
-    return "erase";
+    return name_of(kPaintNames, p, "erase");
 }
 
 Paint paint_from(const nlohmann::json& paint) {
-    if (paint == "material") return Paint::Material;
-    if (paint == "background") return Paint::Background;
-    if (paint == "erase") return Paint::None;
-    throw std::invalid_argument("'paint' must be \"material\", \"background\" or \"erase\", got " +
-                                paint.dump());
+    const auto named =
+        paint.is_string() ? value_named(kPaintNames, paint.get<std::string>()) : std::nullopt;
+    if (!named)
+        throw std::invalid_argument("'paint' must be " + names_listed(kPaintNames) + ", got " +
+                                    paint.dump());
+    return *named;
 }
 
 Stroke parse_stroke(const nlohmann::json& j, const std::string& name, std::size_t index) {
