@@ -1,6 +1,7 @@
 #include "protocol/server.h"
 
 #include <iostream>
+#include <list>
 #include <mutex>
 #include <set>
 #include <stdexcept>
@@ -23,12 +24,20 @@ void ServerState::log(const std::string& line) const {
         std::clog << line << '\n';
 }
 
-class Server::Impl {
+void ServerState::peer_log(const std::string& address, const std::string& line) {
+    if (!peers.log(address, line, std::chrono::steady_clock::now(),
+                   [this](const std::string& l) { log(l); }))
+        counters.log_lines_suppressed++;
+}
+
+class Server::Impl final : private SessionEvents {
   public:
     explicit Impl(ServerOptions options) : acceptor_(io_) {
         state_.options = std::move(options);
+        state_.peers = PeerTable(state_.options.peer_limits);
         listen();
         accept_next();
+        sweep_next();
         thread_ = std::thread([this] { run(); });
     }
 
@@ -37,8 +46,9 @@ class Server::Impl {
             asio::error_code ignored;
             acceptor_.close(ignored);
             retry_timer_.cancel();
+            sweep_timer_.cancel();
             const auto sessions = sessions_;  // stop() erases from sessions_
-            for (const auto& [raw, s] : sessions) s->stop();
+            for (const auto& [raw, e] : sessions) e.session->stop();
             io_.stop();
         });
         thread_.join();
@@ -90,9 +100,11 @@ class Server::Impl {
 
     ServerStats stats() const {
         const auto& c = state_.counters;
-        return {c.accepted.load(),         c.handshakes.load(),     c.clients.load(),
-                c.refused.load(),          c.write_timeouts.load(), c.weights_sent.load(),
-                c.volume_bytes_sent.load()};
+        return {
+            c.accepted.load(),          c.handshakes.load(),          c.clients.load(),
+            c.refused.load(),           c.write_timeouts.load(),      c.weights_sent.load(),
+            c.volume_bytes_sent.load(), c.handshaking.load(),         c.handshakes_evicted.load(),
+            c.token_failures.load(),    c.log_lines_suppressed.load()};
     }
 
   private:
@@ -149,19 +161,93 @@ class Server::Impl {
     void start_session(asio::ip::tcp::socket socket) {
         state_.counters.accepted++;
         state_.counters.clients++;
-        const bool full = sessions_.size() >= state_.options.max_clients;
-        auto session = std::make_shared<ServerSession>(std::move(socket), state_,
-                                                       [this](ServerSession* closed) {
-                                                           state_.counters.clients--;
-                                                           sessions_.erase(closed);
-                                                       });
-        sessions_.emplace(session.get(), session);
-        if (full)
-            session->refuse(
-                ErrorCode::ServerFull,
-                "server already serves " + std::to_string(state_.options.max_clients) + " clients");
-        else
-            session->start();
+        auto session = std::make_shared<ServerSession>(std::move(socket), state_, events());
+        sessions_.emplace(session.get(), Entry{session, false, false, {}});
+        // No room past HELLO either way: say so now rather than after a handshake.
+        if (authenticated_ >= state_.options.max_clients) return refuse_full(*session);
+        make_handshake_room(session->address());
+        enter_handshake(*session);
+        session->start();
+    }
+
+    SessionEvents& events() { return *this; }  // the base is private: only sessions see it
+
+    void refuse_full(ServerSession& session) {
+        session.refuse(
+            ErrorCode::ServerFull,
+            "server already serves " + std::to_string(state_.options.max_clients) + " clients");
+    }
+
+    // Drops the oldest handshaking connection of this address, else of all, while either
+    // budget is full, so that a flood of silent connections only ever displaces itself.
+    void make_handshake_room(const std::string& address) {
+        const std::size_t per_address =
+            std::max<std::size_t>(1, state_.options.max_handshakes_per_address);
+        const std::size_t total = std::max<std::size_t>(1, state_.options.max_handshakes);
+        while (handshakes_per_address_[address] >= per_address) evict(oldest_handshake(&address));
+        while (handshaking_.size() >= total) evict(oldest_handshake(nullptr));
+    }
+
+    ServerSession* oldest_handshake(const std::string* address) const {
+        for (ServerSession* s : handshaking_)
+            if (!address || s->address() == *address) return s;
+        return nullptr;  // unreachable while the counts agree with the queue
+    }
+
+    void evict(ServerSession* oldest) {
+        if (!oldest) return;
+        leave_handshake(*oldest);
+        state_.counters.handshakes_evicted++;
+        oldest->refuse(ErrorCode::HandshakeTimeout,
+                       "dropped for a newer connection: the server's budget for connections "
+                       "that have not sent HELLO is full and this one waited longest");
+    }
+
+    void enter_handshake(ServerSession& session) {
+        Entry& e = sessions_.at(&session);
+        e.handshaking = true;
+        e.queue_pos = handshaking_.insert(handshaking_.end(), &session);
+        handshakes_per_address_[session.address()]++;
+        state_.counters.handshaking++;
+    }
+
+    void leave_handshake(ServerSession& session) {
+        const auto it = sessions_.find(&session);
+        if (it == sessions_.end() || !it->second.handshaking) return;
+        it->second.handshaking = false;
+        handshaking_.erase(it->second.queue_pos);
+        const auto count = handshakes_per_address_.find(session.address());
+        if (--count->second == 0) handshakes_per_address_.erase(count);
+        state_.counters.handshaking--;
+    }
+
+    // SessionEvents
+    bool admit(ServerSession& session) override {
+        leave_handshake(session);
+        if (authenticated_ >= state_.options.max_clients) return false;
+        sessions_.at(&session).authenticated = true;
+        authenticated_++;
+        return true;
+    }
+    void left_handshake(ServerSession& session) override { leave_handshake(session); }
+    void closed(ServerSession& session) override {
+        leave_handshake(session);
+        const auto it = sessions_.find(&session);
+        if (it == sessions_.end()) return;
+        if (it->second.authenticated) authenticated_--;
+        state_.counters.clients--;
+        sessions_.erase(it);  // may destroy the session: nothing after this touches it
+    }
+
+    // Once a second: suppressed-line summaries, forgetting old token failures.
+    void sweep_next() {
+        sweep_timer_.expires_after(std::chrono::seconds(1));
+        sweep_timer_.async_wait([this](const asio::error_code& ec) {
+            if (ec) return;
+            state_.peers.sweep(std::chrono::steady_clock::now(),
+                               [this](const std::string& l) { state_.log(l); });
+            sweep_next();
+        });
     }
 
     // Coalesced: a burst of publishes wakes the server thread once.
@@ -169,16 +255,27 @@ class Server::Impl {
         if (wake_pending_.exchange(true)) return;
         asio::post(io_, [this] {
             wake_pending_ = false;
-            for (const auto& [raw, s] : sessions_) s->pump();
+            for (const auto& [raw, e] : sessions_) e.session->pump();
         });
     }
 
     asio::io_context io_{1};  // one thread runs it (others only post)
     asio::ip::tcp::acceptor acceptor_;
     asio::steady_timer retry_timer_{io_};
+    asio::steady_timer sweep_timer_{io_};
     ServerState state_;
     HostPort bound_;
-    std::unordered_map<ServerSession*, std::shared_ptr<ServerSession>> sessions_;  // server thread
+
+    // Server thread only. Every open session, and which budget it counts against.
+    struct Entry {
+        std::shared_ptr<ServerSession> session;
+        bool handshaking = false, authenticated = false;
+        std::list<ServerSession*>::iterator queue_pos;
+    };
+    std::unordered_map<ServerSession*, Entry> sessions_;
+    std::list<ServerSession*> handshaking_;  // oldest first
+    std::unordered_map<std::string, std::size_t> handshakes_per_address_;
+    std::size_t authenticated_ = 0;
     std::mutex publish_mutex_;
     std::uint64_t generation_ = 0, scene_sequence_ = 0;
     std::atomic<bool> wake_pending_{false};

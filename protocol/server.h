@@ -14,6 +14,7 @@
 #include "common/learning/weight_set.h"
 #include "common/volume/volume.h"
 #include "protocol/endpoint.h"
+#include "protocol/peer_table.h"
 #include "protocol/scene.h"
 
 namespace volpaint::protocol {
@@ -27,7 +28,14 @@ struct ServerOptions {
     std::chrono::milliseconds write_timeout{5000};      // one frame not taken by the peer
     std::chrono::milliseconds keepalive{1000};  // a held GET_WEIGHTS is answered NOT_MODIFIED
     std::chrono::milliseconds linger{500};      // after a fatal ERROR: time for the peer to read it
+    // Two budgets, so that connections which never finish HELLO cannot lock out renderers that
+    // do: max_clients counts connections past HELLO; max_handshakes (all addresses) and
+    // max_handshakes_per_address count those still before it. A new connection over a handshake
+    // budget drops the oldest handshaking one (of its address, else of all) to make room.
     std::size_t max_clients = 4096;
+    std::size_t max_handshakes = 256;
+    std::size_t max_handshakes_per_address = 64;
+    PeerLimits peer_limits;  // per address: back-off after wrong tokens, log lines
     std::size_t volume_chunk_bytes = 1u << 20;  // capped at kMaxChunkBytes
     // One line per event worth a log (start-up, refusals, drops); default: std::clog.
     std::function<void(const std::string&)> log;
@@ -41,6 +49,10 @@ struct ServerStats {
     std::uint64_t write_timeouts = 0;  // dropped because they stopped reading
     std::uint64_t weights_sent = 0;    // WEIGHTS frames
     std::uint64_t volume_bytes_sent = 0;
+    std::uint64_t handshaking = 0;           // connections open now and not past HELLO
+    std::uint64_t handshakes_evicted = 0;    // dropped to make room in a handshake budget
+    std::uint64_t token_failures = 0;        // HELLOs with a missing or wrong token
+    std::uint64_t log_lines_suppressed = 0;  // over a peer address's log rate
 };
 
 class Server {

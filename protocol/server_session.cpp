@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "common/volume/volume_hash.h"
+#include "protocol/log_text.h"
 #include "protocol/token.h"
 
 namespace volpaint::protocol {
@@ -17,17 +18,28 @@ std::string describe_peer(const asio::ip::tcp::socket& socket) {
     return HostPort{ep.address().to_string(), ep.port()}.to_string();
 }
 
+std::string peer_address(const asio::ip::tcp::socket& socket) {
+    asio::error_code ec;
+    const auto ep = socket.remote_endpoint(ec);
+    return ec ? std::string("unknown") : ep.address().to_string();
+}
+
+constexpr std::size_t kMaxClientNameInLog = 64;
+
 std::string ms(std::chrono::milliseconds d) {
     return std::to_string(d.count()) + " ms";
 }
 
 }  // namespace
 
-ServerSession::ServerSession(asio::ip::tcp::socket socket, ServerState& state, OnClosed on_closed)
+ServerSession::ServerSession(asio::ip::tcp::socket socket, ServerState& state,
+                             SessionEvents& events)
     : socket_(std::move(socket)),
       state_(state),
-      on_closed_(std::move(on_closed)),
+      events_(events),
+      address_(peer_address(socket_)),
       peer_(describe_peer(socket_)),
+      hello_timer_(socket_.get_executor()),
       deadline_(socket_.get_executor()),
       write_timer_(socket_.get_executor()),
       keepalive_timer_(socket_.get_executor()) {
@@ -60,10 +72,16 @@ void ServerSession::arm_deadline(std::chrono::milliseconds after, ErrorCode code
     });
 }
 
+void ServerSession::log(const std::string& line) {
+    state_.peer_log(address_, line);
+}
+
 void ServerSession::read_more() {
-    if (phase_ == Phase::Closed) return;
+    if (phase_ == Phase::Closed || reading_) return;
+    reading_ = true;
     socket_.async_read_some(asio::buffer(read_buffer_),
                             [self = shared_from_this()](const asio::error_code& ec, std::size_t n) {
+                                self->reading_ = false;
                                 self->on_read(ec, n);
                             });
 }
@@ -82,7 +100,15 @@ void ServerSession::on_read(const asio::error_code& ec, std::size_t n) {
     if (ec) return close();
     try {
         decoder_.feed(std::span(read_buffer_.data(), n));
-        while (phase_ != Phase::Closing && phase_ != Phase::Closed) {
+    } catch (const ProtocolError& e) {
+        fail(e.code(), e.what());
+    }
+    consume();
+}
+
+void ServerSession::consume() {
+    try {
+        while (phase_ != Phase::Closing && phase_ != Phase::Closed && !held_hello_) {
             auto frame = decoder_.next();
             if (!frame) break;
             handle(*frame);
@@ -90,7 +116,9 @@ void ServerSession::on_read(const asio::error_code& ec, std::size_t n) {
     } catch (const ProtocolError& e) {
         fail(e.code(), e.what());
     }
-    read_more();  // in Closing, drains: closing with unread input would reset the ERROR away
+    // A held HELLO pauses reading, so a peer in back-off cannot pile frames up in the decoder.
+    // In Closing, reads drain: closing with unread input would reset the ERROR away.
+    if (!held_hello_) read_more();
 }
 
 void ServerSession::handle(const Frame& frame) {
@@ -116,7 +144,8 @@ void ServerSession::handle(const Frame& frame) {
             return handle_volume_request(decode_volume_request(frame));
         case MessageType::Error: {
             const auto e = decode_error(frame);
-            state_.log("protocol server: " + peer_ + " reported " + e.code + ": " + e.reason);
+            log("protocol server: " + peer_ + " reported " + log_safe(e.code, 40) + ": " +
+                log_safe(e.reason));
             if (e.fatal) close();
             return;
         }
@@ -128,16 +157,45 @@ void ServerSession::handle(const Frame& frame) {
 }
 
 void ServerSession::handle_hello(const Frame& frame) {
-    const Hello hello = decode_hello(frame);
-    const std::string& expected = state_.options.token;
-    if (!expected.empty() && hello.token.empty())
-        return fail(ErrorCode::Unauthorized, "this server requires a token (--token)");
-    if (!expected.empty() && !tokens_equal(expected, hello.token))
-        return fail(ErrorCode::Unauthorized, "wrong token");
+    Hello hello = decode_hello(frame);
+    if (state_.options.token.empty()) return accept_hello(hello);
+    held_hello_ = std::move(hello);
+    check_token();
+}
+
+void ServerSession::check_token() {
+    const auto now = std::chrono::steady_clock::now();
+    const auto at = state_.peers.token_check_at(address_);
+    if (now < at) {  // this address failed recently: compare later, so guesses cannot be fast
+        hello_timer_.expires_at(at);
+        hello_timer_.async_wait([self = shared_from_this()](const asio::error_code& ec) {
+            if (ec || self->phase_ != Phase::Handshake || !self->held_hello_) return;
+            self->check_token();  // again: another connection may have failed meanwhile
+            self->consume();
+        });
+        return;
+    }
+    const Hello hello = std::move(*held_hello_);
+    held_hello_.reset();
+    if (hello.token.empty() || !tokens_equal(state_.options.token, hello.token)) {
+        state_.peers.token_failed(address_, now);
+        state_.counters.token_failures++;
+        return fail(ErrorCode::Unauthorized,
+                    hello.token.empty() ? "this server requires a token (--token)" : "wrong token");
+    }
+    state_.peers.token_accepted(address_);
+    accept_hello(hello);
+}
+
+void ServerSession::accept_hello(const Hello& hello) {
+    if (!events_.admit(*this))
+        return fail(
+            ErrorCode::ServerFull,
+            "server already serves " + std::to_string(state_.options.max_clients) + " clients");
     phase_ = Phase::Ready;
-    peer_ += " (" + hello.client + ")";
+    peer_ += " (" + log_safe(hello.client, kMaxClientNameInLog) + ")";
     state_.counters.handshakes++;
-    welcome_or_notice_ = encode(Welcome{state_.options.name, !expected.empty()});
+    welcome_or_notice_ = encode(Welcome{state_.options.name, !state_.options.token.empty()});
     arm_deadline(state_.options.idle_timeout, ErrorCode::IdleTimeout,
                  "no request within " + ms(state_.options.idle_timeout));
     pump();
@@ -176,9 +234,14 @@ void ServerSession::handle_volume_request(const VolumeRequest& request) {
 
 void ServerSession::fail(ErrorCode code, const std::string& reason) {
     if (phase_ == Phase::Closing || phase_ == Phase::Closed) return;
-    state_.log("protocol server: refusing " + peer_ + ": " + to_string(code) + ": " + reason);
+    // Parsers quote the peer's bytes in their reasons, so the reason is peer text too.
+    log("protocol server: refusing " + peer_ + ": " + to_string(code) + ": " +
+        log_safe(reason, 2 * kMaxPeerTextInLog));
     state_.counters.refused++;
+    if (phase_ == Phase::Handshake) events_.left_handshake(*this);
     phase_ = Phase::Closing;
+    held_hello_.reset();
+    hello_timer_.cancel();
     error_frame_ = encode(ErrorMessage{to_string(code), reason, true});
     cursor_.reset();
     held_generation_.reset();
@@ -281,8 +344,8 @@ void ServerSession::start_write(const Buffers& buffers) {
     write_timer_.async_wait([self = shared_from_this()](const asio::error_code& ec) {
         if (ec || !self->writing_ || self->phase_ == Phase::Closed) return;
         self->state_.counters.write_timeouts++;
-        self->state_.log("protocol server: dropping " + self->peer_ + ": it took no data for " +
-                         ms(self->state_.options.write_timeout));
+        self->log("protocol server: dropping " + self->peer_ + ": it took no data for " +
+                  ms(self->state_.options.write_timeout));
         self->close();
     });
     asio::async_write(socket_, buffers,
@@ -312,11 +375,13 @@ void ServerSession::close() {
     if (phase_ == Phase::Closed) return;
     phase_ = Phase::Closed;
     asio::error_code ignored;
+    held_hello_.reset();
+    hello_timer_.cancel();
     deadline_.cancel();
     write_timer_.cancel();
     keepalive_timer_.cancel();
     socket_.close(ignored);
-    if (on_closed_) on_closed_(this);
+    events_.closed(*this);
 }
 
 }  // namespace volpaint::protocol

@@ -3,6 +3,19 @@
 // picks the most urgent thing still true (error, welcome, scene, newest weights, keep-alive,
 // next volume chunk), so its backlog is bounded by construction and is always the newest state.
 // Internal to the protocol library; every member runs on the server's io_context thread.
+//
+// States:
+//   Handshake  accepted, waiting for HELLO (handshake_timeout). Counts against the server's
+//              handshake budgets (max_handshakes, max_handshakes_per_address); the server may
+//              drop it, oldest first, to make room for a newer connection.
+//              A HELLO whose token must wait out its address's back-off is held: no further
+//              bytes are read until the token has been compared (timer, never a blocking wait).
+//   Ready      HELLO accepted; counts against max_clients. Requests re-arm idle_timeout.
+//   Closing    a fatal ERROR is queued or written; input is drained for linger, then Closed.
+//   Closed     socket closed; the server forgets the session.
+// Limits: one read buffer (4 KiB), the decoder's kMaxClientPayloadBytes, one pending item of
+// each kind to write (see below), one write in flight (write_timeout). What a peer sends reaches
+// the log only through log_safe() and its address's line budget (ServerState::peer_log).
 #include <array>
 #include <chrono>
 #include <cstdint>
@@ -20,16 +33,29 @@
 
 namespace volpaint::protocol {
 
+class ServerSession;
+
+// What a session tells the server that owns the budgets.
+class SessionEvents {
+  public:
+    virtual bool admit(ServerSession& s) = 0;           // HELLO accepted; false: max_clients full
+    virtual void left_handshake(ServerSession& s) = 0;  // refused before its HELLO was accepted
+    virtual void closed(ServerSession& s) = 0;
+
+  protected:
+    ~SessionEvents() = default;
+};
+
 class ServerSession : public std::enable_shared_from_this<ServerSession> {
   public:
-    using OnClosed = std::function<void(ServerSession*)>;
-    ServerSession(asio::ip::tcp::socket socket, ServerState& state, OnClosed on_closed);
+    ServerSession(asio::ip::tcp::socket socket, ServerState& state, SessionEvents& events);
 
     void start();
     void refuse(ErrorCode code, const std::string& reason);  // ERROR, then close
     void pump();                                             // something new may be due
     void stop();                                             // close now
     bool closed() const { return phase_ == Phase::Closed; }
+    const std::string& address() const { return address_; }  // source IP, the budgets' key
 
   private:
     enum class Phase { Handshake, Ready, Closing, Closed };
@@ -40,8 +66,12 @@ class ServerSession : public std::enable_shared_from_this<ServerSession> {
 
     void read_more();
     void on_read(const asio::error_code& ec, std::size_t n);
+    void consume();  // handles decoded frames, then reads on unless a HELLO is held
     void handle(const Frame& frame);
     void handle_hello(const Frame& frame);
+    void check_token();  // of held_hello_, once its address's back-off allows
+    void accept_hello(const Hello& hello);
+    void log(const std::string& line);
     void handle_get_weights(std::uint64_t held);
     void handle_volume_request(const VolumeRequest& request);
     void fail(ErrorCode code, const std::string& reason);
@@ -60,11 +90,15 @@ class ServerSession : public std::enable_shared_from_this<ServerSession> {
 
     asio::ip::tcp::socket socket_;
     ServerState& state_;
-    OnClosed on_closed_;
-    std::string peer_;
+    SessionEvents& events_;
+    std::string address_;
+    std::string peer_;  // for the log: address:port, then " (name)" after HELLO
     Phase phase_ = Phase::Handshake;
     FrameDecoder decoder_{kMaxClientPayloadBytes};
     std::array<std::uint8_t, 4096> read_buffer_;
+    bool reading_ = false;
+    std::optional<Hello> held_hello_;  // waits for its address's token back-off
+    asio::steady_timer hello_timer_;
     asio::steady_timer deadline_;
     asio::steady_timer write_timer_;
     asio::steady_timer keepalive_timer_;

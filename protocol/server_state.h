@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "common/volume/volume.h"
+#include "protocol/peer_table.h"
 #include "protocol/server.h"
 #include "protocol/snapshot_slot.h"
 
@@ -33,7 +34,8 @@ struct VolumeSnapshot {
 
 struct ServerCounters {
     std::atomic<std::uint64_t> accepted{0}, handshakes{0}, clients{0}, refused{0},
-        write_timeouts{0}, weights_sent{0}, volume_bytes_sent{0};
+        write_timeouts{0}, weights_sent{0}, volume_bytes_sent{0}, handshaking{0},
+        handshakes_evicted{0}, token_failures{0}, log_lines_suppressed{0};
 };
 
 struct ServerState {
@@ -42,7 +44,10 @@ struct ServerState {
     SnapshotSlot<SceneSnapshot> scene;
     SnapshotSlot<VolumeSnapshot> volume;
     ServerCounters counters;
+    PeerTable peers;  // server thread only
     void log(const std::string& line) const;
+    // A line about a peer: subject to its address's rate limit (peer text already log_safe).
+    void peer_log(const std::string& address, const std::string& line);
 };
 
 }  // namespace volpaint::protocol

@@ -49,6 +49,10 @@ inline ServerOptions fast_server_options(LogSink& log, std::uint16_t port = 0) {
     o.write_timeout = 300ms;
     o.keepalive = 200ms;
     o.linger = 200ms;
+    // Some tests connect 256 clients at once, all from 127.0.0.1: more than a real host would.
+    o.max_handshakes_per_address = o.max_handshakes;
+    o.peer_limits.backoff_initial = 20ms;  // token back-off short enough for tests
+    o.peer_limits.backoff_max = 100ms;
     o.log = log.callback();
     return o;
 }
