@@ -107,6 +107,14 @@ bool poll_until(std::vector<Client*> clients, Done done, std::chrono::millisecon
     return done();
 }
 
+// Waits (sleeping) until done() holds or the time is up; returns done().
+template <typename Done>
+bool wait_until(Done done, std::chrono::milliseconds timeout = 3s) {
+    const auto until = std::chrono::steady_clock::now() + timeout;
+    while (!done() && std::chrono::steady_clock::now() < until) std::this_thread::sleep_for(1ms);
+    return done();
+}
+
 template <typename Done>
 bool poll_until(Client& client, Done done, std::chrono::milliseconds timeout = 3s) {
     return poll_until(std::vector<Client*>{&client}, done, timeout);
@@ -115,15 +123,22 @@ bool poll_until(Client& client, Done done, std::chrono::milliseconds timeout = 3
 // A hand-driven TCP peer: sends any bytes, reads frames with a deadline.
 class RawPeer {
   public:
-    explicit RawPeer(std::uint16_t port) : socket_(io_) {
-        socket_.connect({asio::ip::make_address("127.0.0.1"), port});
+    // from: the source address; any of 127.0.0.0/8 works on Linux, so a test can play several
+    // hosts (the server keeps its budgets and back-off per source address).
+    explicit RawPeer(std::uint16_t port, const std::string& from = "127.0.0.1") : socket_(io_) {
+        const auto loopback = asio::ip::make_address("127.0.0.1");
+        socket_.open(asio::ip::tcp::v4());
+        socket_.bind({asio::ip::make_address(from), 0});
+        socket_.connect({loopback, port});
         socket_.set_option(asio::ip::tcp::no_delay(true));
     }
     void send(const std::vector<std::uint8_t>& bytes) { asio::write(socket_, asio::buffer(bytes)); }
     void send_text(const std::string& text) { asio::write(socket_, asio::buffer(text)); }
     void shutdown_send() { socket_.shutdown(asio::ip::tcp::socket::shutdown_send); }
     void close() { socket_.close(); }
-    void hello(const std::string& token = {}) { send(encode(Hello{"raw-peer", token})); }
+    void hello(const std::string& token = {}, const std::string& name = "raw-peer") {
+        send(encode(Hello{name, token}));
+    }
 
     // The next frame, or nothing at end of stream or deadline.
     std::optional<Frame> read_frame(std::chrono::milliseconds timeout = 2s) {
