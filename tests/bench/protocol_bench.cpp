@@ -1,8 +1,9 @@
 // Protocol figures on loopback: publish-to-poll latency (1 and 64 clients), WEIGHTS frame size,
-// how many clients one server takes, and volume fetch throughput.
+// how many clients one server takes, volume fetch throughput, and how long a renderer with the
+// right token takes to connect while thousands of connections that never send HELLO are held.
 // Prints `figure NAME VALUE UNIT` lines (scripts/bench_protocol.sh passes them on).
 //
-// Usage: volpaint-bench-protocol [--publishes N] [--max-clients N] [--fetches N]
+// Usage: volpaint-bench-protocol [--publishes N] [--max-clients N] [--fetches N] [--unauth N]
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -31,6 +32,7 @@ struct Args {
     int publishes = 10000;
     int max_clients = 16384;
     int fetches = 5;
+    int unauth = 4000;
 };
 
 Args parse_args(int argc, char** argv) {
@@ -44,6 +46,8 @@ Args parse_args(int argc, char** argv) {
             a.max_clients = v;
         else if (k == "--fetches")
             a.fetches = v;
+        else if (k == "--unauth")
+            a.unauth = v;
     }
     return a;
 }
@@ -65,6 +69,8 @@ ServerOptions quiet_server() {
     ServerOptions o;
     o.listen = {"127.0.0.1", 0};
     o.max_clients = 1u << 20;
+    o.max_handshakes = 1u << 20;  // thousands of clients connect at once from 127.0.0.1
+    o.max_handshakes_per_address = 1u << 20;
     o.log = [](const std::string&) {};
     return o;
 }
@@ -145,17 +151,23 @@ void bench_latency(int client_count, int publishes, bool shared_io, const char* 
     if (figure) std::printf("figure %s %.3f ms\n", figure, percentile(samples, 0.99));
 }
 
-// Raises the descriptor limit as far as allowed; each in-process client costs two descriptors
-// (its socket and the server's), all clients sharing one io_context.
-int client_capacity(int wanted) {
+// Raises the descriptor limit as far as allowed and returns it.
+rlim_t raise_descriptor_limit() {
     rlimit limit{};
     getrlimit(RLIMIT_NOFILE, &limit);
     limit.rlim_cur = limit.rlim_max;
     setrlimit(RLIMIT_NOFILE, &limit);
     getrlimit(RLIMIT_NOFILE, &limit);
-    const int by_fds = int(std::min<rlim_t>(limit.rlim_cur, 1 << 22) - 64) / 2;
+    return limit.rlim_cur;
+}
+
+// Raises the descriptor limit as far as allowed; each in-process client costs two descriptors
+// (its socket and the server's), all clients sharing one io_context.
+int client_capacity(int wanted) {
+    const rlim_t fds = raise_descriptor_limit();
+    const int by_fds = int(std::min<rlim_t>(fds, 1 << 22) - 64) / 2;
     std::printf("descriptor limit %llu: room for %d in-process clients\n",
-                static_cast<unsigned long long>(limit.rlim_cur), by_fds);
+                static_cast<unsigned long long>(fds), by_fds);
     return std::min(wanted, by_fds);
 }
 
@@ -249,6 +261,67 @@ void bench_volume_fetch(int fetches) {
     std::printf("figure volume_fetch_mb_per_s %.0f MB/s\n", percentile(rates, 0.5));
 }
 
+// Connect to SCENE, in ms, of each of `runs` clients with the right token, one after another.
+std::vector<double> auth_connect_ms(const Server& server, int runs) {
+    std::vector<double> ms;
+    for (int i = 0; i < runs; ++i) {
+        auto options = client_for(server);
+        options.token = "bench-token";
+        const auto t0 = Clock::now();
+        Client client(options);
+        std::vector<Client*> one{&client};
+        if (spin_until(
+                one, [&] { return client.scene().has_value(); }, 10s))
+            ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+        else
+            std::printf("authenticated client failed: %s\n", client.last_error().c_str());
+    }
+    return ms;
+}
+
+// Issue 15.1: `unauth` connections that never send HELLO, from 16 per source address
+// (127.1.x.y, as a botnet would), held open by this process; then a renderer with the right
+// token connects. The server keeps only its handshake budget of them, dropping the oldest.
+void bench_auth_connect_with_unauth(int unauth) {
+    const rlim_t fds = raise_descriptor_limit();
+    const int cap = int(std::min<rlim_t>(fds, 1 << 22) - 512) / 2;  // ours and the server's
+    unauth = std::min(unauth, cap);
+    ServerOptions options;  // the default budgets, unlike quiet_server()
+    options.listen = {"127.0.0.1", 0};
+    options.log = [](const std::string&) {};
+    options.token = "bench-token";
+    Server server(options);
+    server.set_scene(Scene{});
+    server.publish({network(11, 8, 1)});
+    const auto quiet = auth_connect_ms(server, 20);
+
+    asio::io_context io(1);
+    std::vector<asio::ip::tcp::socket> held;
+    held.reserve(std::size_t(unauth));
+    const asio::ip::tcp::endpoint to(asio::ip::make_address("127.0.0.1"), server.port());
+    const auto t0 = Clock::now();
+    for (int i = 0; i < unauth; ++i) {
+        const int a = i / 16;
+        const auto from = "127.1." + std::to_string(a / 250) + "." + std::to_string(1 + a % 250);
+        asio::ip::tcp::socket& s = held.emplace_back(io);
+        s.open(asio::ip::tcp::v4());
+        s.bind({asio::ip::make_address(from), 0});
+        s.connect(to);
+    }
+    const double open_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    const auto flooded = auth_connect_ms(server, 20);
+    const auto st = server.stats();
+    std::printf(
+        "auth connect to SCENE, 20 runs: median %.2f ms (max %.2f) with nothing else; median "
+        "%.2f ms (max %.2f) with %d connections that never send HELLO held (opened in %.1f s, "
+        "16 per address); the server holds %llu in its handshake budget (%zu), dropped %llu\n",
+        percentile(quiet, 0.5), percentile(quiet, 1.0), percentile(flooded, 0.5),
+        percentile(flooded, 1.0), unauth, open_s, static_cast<unsigned long long>(st.handshaking),
+        options.max_handshakes, static_cast<unsigned long long>(st.handshakes_evicted));
+    std::printf("figure auth_connect_ms_with_%d_unauth %.2f ms\n", unauth,
+                percentile(flooded, 0.5));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -262,6 +335,7 @@ int main(int argc, char** argv) {
     bench_latency(64, args.publishes, false, "publish_to_poll_p99_ms_64_clients");
     bench_latency(64, args.publishes / 4, true, nullptr);
     bench_volume_fetch(args.fetches);
+    bench_auth_connect_with_unauth(args.unauth);
     bench_max_clients(args.max_clients);
     return 0;
 }
