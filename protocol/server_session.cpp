@@ -167,6 +167,12 @@ void ServerSession::check_token() {
     const auto now = std::chrono::steady_clock::now();
     const auto at = state_.peers.token_check_at(address_);
     if (now < at) {  // this address failed recently: compare later, so guesses cannot be fast
+        if (!hello_deadline_rearmed_) {  // bounds the wait behind other held HELLOs, too
+            hello_deadline_rearmed_ = true;
+            arm_deadline(state_.options.handshake_timeout, ErrorCode::Unauthorized,
+                         "token not checked within " + ms(state_.options.handshake_timeout) +
+                             ": too many wrong tokens from this address, try again later");
+        }
         hello_timer_.expires_at(at);
         hello_timer_.async_wait([self = shared_from_this()](const asio::error_code& ec) {
             if (ec || self->phase_ != Phase::Handshake || !self->held_hello_) return;

@@ -98,6 +98,7 @@ class ServerSession : public std::enable_shared_from_this<ServerSession> {
     std::array<std::uint8_t, 4096> read_buffer_;
     bool reading_ = false;
     std::optional<Hello> held_hello_;  // waits for its address's token back-off
+    bool hello_deadline_rearmed_ = false;
     asio::steady_timer hello_timer_;
     asio::steady_timer deadline_;
     asio::steady_timer write_timer_;

@@ -146,6 +146,30 @@ TEST_F(ProtocolTokenBackoff, ParallelGuessesAreComparedOneAtATimeWithoutStalling
     EXPECT_EQ(good.counters().disconnects, 0u);
 }
 
+TEST(ProtocolTokenBackoffLimit, AHelloHeldPastTheHandshakeTimeoutIsRefused) {
+    LogSink log;
+    auto options = fast_server_options(log);
+    options.token = "secret";
+    options.handshake_timeout = 300ms;
+    options.peer_limits.backoff_initial = 5s;
+    options.peer_limits.backoff_max = 5s;
+    Server server(options);
+    RawPeer first(server.port(), host(3, 9));
+    first.hello("guess");
+    ASSERT_TRUE(first.read_frame_of(MessageType::Error));
+    RawPeer second(server.port(), host(3, 9));
+    const auto t0 = Clock::now();
+    second.hello("secret");
+    auto error = second.read_frame_of(MessageType::Error);
+    ASSERT_TRUE(error) << log.text();
+    const auto e = decode_error(*error);
+    EXPECT_EQ(e.code, "unauthorized");
+    EXPECT_NE(e.reason.find("too many wrong tokens"), std::string::npos) << e.reason;
+    EXPECT_GE(Clock::now() - t0, 250ms);
+    EXPECT_LT(Clock::now() - t0, 2s);
+    EXPECT_TRUE(second.closed_by_server());
+}
+
 // Issue 15.3: peer text in the log.
 TEST(ProtocolLogText, EscapesControlCharactersAndCapsLength) {
     EXPECT_EQ(log_safe("renderer-1"), "renderer-1");
