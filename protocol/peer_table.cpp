@@ -1,12 +1,47 @@
 #include "protocol/peer_table.h"
 
 #include <algorithm>
+#include <utility>
 
 namespace volpaint::protocol {
 
-PeerTable::Peer& PeerTable::peer(const std::string& address) {
-    return peers_[address];
+void LogBucket::refill(double burst, double rate, Clock::time_point now) {
+    if (!started_) {
+        started_ = true;
+        tokens_ = burst;
+    } else {
+        const double seconds = std::chrono::duration<double>(now - refilled_).count();
+        tokens_ = std::min(burst, tokens_ + seconds * rate);
+    }
+    refilled_ = now;
 }
+
+bool LogBucket::take(double burst, double rate, Clock::time_point now) {
+    refill(burst, rate, now);
+    if (tokens_ < 1) {
+        ++suppressed_;
+        return false;
+    }
+    tokens_ -= 1;
+    return true;
+}
+
+std::uint64_t LogBucket::take_summary(double burst, double rate, Clock::time_point now) {
+    refill(burst, rate, now);
+    if (suppressed_ == 0 || tokens_ < 1) return 0;
+    tokens_ -= 1;
+    return std::exchange(suppressed_, 0);
+}
+
+namespace {
+
+void report(std::uint64_t suppressed, const std::string& about, const PeerTable::Log& sink) {
+    if (suppressed == 0) return;
+    sink("protocol server: " + std::to_string(suppressed) + " log lines about " + about +
+         " suppressed (over the rate limit)");
+}
+
+}  // namespace
 
 PeerTable::Clock::time_point PeerTable::token_check_at(const std::string& address) const {
     const auto it = peers_.find(address);
@@ -14,7 +49,7 @@ PeerTable::Clock::time_point PeerTable::token_check_at(const std::string& addres
 }
 
 void PeerTable::token_failed(const std::string& address, Clock::time_point now) {
-    Peer& p = peer(address);
+    Peer& p = peers_[address];
     p.failures = std::min(p.failures + 1, 30u);  // 2^30 * anything is past any cap
     auto delay = limits_.backoff_initial * (std::int64_t{1} << (p.failures - 1));
     delay = std::min(delay, limits_.backoff_max);
@@ -29,50 +64,28 @@ void PeerTable::token_accepted(const std::string& address) {
     it->second.next_token_check = {};
 }
 
-void PeerTable::refill(Peer& p, Clock::time_point now) const {
-    if (!p.log_started) {
-        p.log_started = true;
-        p.log_tokens = limits_.log_burst;
-    } else {
-        const double seconds = std::chrono::duration<double>(now - p.log_refilled).count();
-        p.log_tokens = std::min(limits_.log_burst, p.log_tokens + seconds * limits_.log_per_second);
-    }
-    p.log_refilled = now;
-}
-
-void PeerTable::report_suppressed(const std::string& address, Peer& p, const Log& sink) {
-    sink("protocol server: " + std::to_string(p.suppressed) + " log lines about " + address +
-         " suppressed (over its rate limit)");
-    p.suppressed = 0;
-}
-
 bool PeerTable::log(const std::string& address, const std::string& line, Clock::time_point now,
                     const Log& sink) {
-    Peer& p = peer(address);
-    refill(p, now);
-    if (p.log_tokens < 1) {
-        ++p.suppressed;
-        return false;
-    }
-    p.log_tokens -= 1;
-    if (p.suppressed > 0) report_suppressed(address, p, sink);
+    const PeerLimits& l = limits_;
+    Peer& p = peers_[address];
+    if (!p.lines.take(l.log_burst, l.log_per_second, now)) return false;
+    if (!all_lines_.take(l.log_burst_all, l.log_per_second_all, now)) return false;
+    report(p.lines.take_summary(l.log_burst, l.log_per_second, now), address, sink);
     sink(line);
     return true;
 }
 
 void PeerTable::sweep(Clock::time_point now, const Log& sink) {
+    const PeerLimits& l = limits_;
+    report(all_lines_.take_summary(l.log_burst_all, l.log_per_second_all, now), "all peers", sink);
     for (auto it = peers_.begin(); it != peers_.end();) {
         Peer& p = it->second;
-        refill(p, now);
-        if (p.suppressed > 0 && p.log_tokens >= 1) {
-            p.log_tokens -= 1;
-            report_suppressed(it->first, p, sink);
-        }
-        if (p.failures > 0 && now - p.last_failure > limits_.backoff_forget) {
+        report(p.lines.take_summary(l.log_burst, l.log_per_second, now), it->first, sink);
+        if (p.failures > 0 && now - p.last_failure > l.backoff_forget) {
             p.failures = 0;
             p.next_token_check = {};
         }
-        const bool idle = p.failures == 0 && p.suppressed == 0 && p.log_tokens >= limits_.log_burst;
+        const bool idle = p.failures == 0 && p.lines.idle(l.log_burst);
         it = idle ? peers_.erase(it) : std::next(it);
     }
 }

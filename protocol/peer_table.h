@@ -17,9 +17,30 @@ struct PeerLimits {
     std::chrono::milliseconds backoff_initial{100};
     std::chrono::milliseconds backoff_max{2000};
     std::chrono::milliseconds backoff_forget{60000};
-    // Token bucket of log lines per address: log_burst at once, then log_per_second.
+    // Token buckets of log lines about peers: per address log_burst at once, then
+    // log_per_second; and, since an attacker may have many addresses, for all addresses together.
     double log_burst = 20;
     double log_per_second = 5;
+    double log_burst_all = 200;
+    double log_per_second_all = 50;
+};
+
+// Lines allowed at most: burst at once, refilled at rate per second.
+class LogBucket {
+  public:
+    using Clock = std::chrono::steady_clock;
+    bool take(double burst, double rate, Clock::time_point now);  // false: over; counted
+    // Nothing to remember: never used, or full again with nothing left to report.
+    bool idle(double burst) const { return !started_ || (tokens_ >= burst && suppressed_ == 0); }
+    // The lines refused since the last call, once a summary line fits again; else 0.
+    std::uint64_t take_summary(double burst, double rate, Clock::time_point now);
+
+  private:
+    void refill(double burst, double rate, Clock::time_point now);
+    double tokens_ = 0;
+    Clock::time_point refilled_{};
+    bool started_ = false;
+    std::uint64_t suppressed_ = 0;
 };
 
 class PeerTable {
@@ -35,11 +56,11 @@ class PeerTable {
     void token_failed(const std::string& address, Clock::time_point now);
     void token_accepted(const std::string& address);
 
-    // Logs line if the address still has budget; before it, how many of its lines were dropped.
-    // Returns false when the line itself was dropped.
+    // Logs line if its address and all addresses together still have budget; returns false
+    // when it was dropped. Before a line, a summary of what its address had dropped.
     bool log(const std::string& address, const std::string& line, Clock::time_point now,
              const Log& sink);
-    // Summaries of suppressed lines whose address has budget again; forgets idle addresses.
+    // Summaries of dropped lines where the budget has room again; forgets idle addresses.
     void sweep(Clock::time_point now, const Log& sink);
 
     std::size_t size() const { return peers_.size(); }
@@ -49,17 +70,12 @@ class PeerTable {
         unsigned failures = 0;
         Clock::time_point next_token_check{};
         Clock::time_point last_failure{};
-        double log_tokens = 0;
-        Clock::time_point log_refilled{};
-        std::uint64_t suppressed = 0;
-        bool log_started = false;
+        LogBucket lines;
     };
-    Peer& peer(const std::string& address);
-    void refill(Peer& p, Clock::time_point now) const;
-    static void report_suppressed(const std::string& address, Peer& p, const Log& sink);
 
     PeerLimits limits_;
     std::unordered_map<std::string, Peer> peers_;
+    LogBucket all_lines_;
 };
 
 }  // namespace volpaint::protocol

@@ -236,5 +236,22 @@ TEST(ProtocolServerLog, OneNoisyHostDoesNotSilenceAnother) {
     EXPECT_GE(server.stats().log_lines_suppressed, 50u);
 }
 
+TEST(ProtocolServerLog, ManyHostsShareOneBudgetForAll) {
+    LogSink log;
+    auto options = fast_server_options(log);
+    options.peer_limits.log_burst_all = 30;
+    options.peer_limits.log_per_second_all = 1;
+    Server server(options);
+    for (int i = 0; i < 100; ++i) {  // one line each, from 100 hosts
+        RawPeer bad(server.port(), host(5, 1 + i));
+        bad.send_text("garbage");
+        bad.closed_by_server();
+    }
+    EXPECT_GE(server.stats().log_lines_suppressed, 50u);
+    EXPECT_TRUE(wait_until([&] {
+        return log.text().find("about all peers suppressed") != std::string::npos;
+    })) << log.text();
+}
+
 }  // namespace
 }  // namespace volpaint::protocol
