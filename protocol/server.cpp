@@ -184,8 +184,10 @@ class Server::Impl final : private SessionEvents {
         const std::size_t per_address =
             std::max<std::size_t>(1, state_.options.max_handshakes_per_address);
         const std::size_t total = std::max<std::size_t>(1, state_.options.max_handshakes);
-        while (handshakes_per_address_[address] >= per_address) evict(oldest_handshake(&address));
-        while (handshaking_.size() >= total) evict(oldest_handshake(nullptr));
+        const auto count = handshakes_per_address_.find(address);
+        if (count != handshakes_per_address_.end() && count->second >= per_address)
+            evict(oldest_handshake(&address));  // one in, one out: the count was <= the budget
+        if (handshaking_.size() >= total) evict(oldest_handshake(nullptr));
     }
 
     ServerSession* oldest_handshake(const std::string* address) const {
@@ -195,7 +197,7 @@ class Server::Impl final : private SessionEvents {
     }
 
     void evict(ServerSession* oldest) {
-        if (!oldest) return;
+        if (!oldest) return;  // only if the counts disagreed with the queue: a bug, not a loop
         leave_handshake(*oldest);
         state_.counters.handshakes_evicted++;
         oldest->refuse(ErrorCode::HandshakeTimeout,
