@@ -318,6 +318,9 @@ void bench_auth_connect_with_unauth(int unauth) {
         percentile(quiet, 0.5), percentile(quiet, 1.0), percentile(flooded, 0.5),
         percentile(flooded, 1.0), unauth, open_s, static_cast<unsigned long long>(st.handshaking),
         options.max_handshakes, static_cast<unsigned long long>(st.handshakes_evicted));
+    std::printf("auth connect with them held, run by run (ms):");
+    for (const double v : flooded) std::printf(" %.2f", v);
+    std::printf("\n");
     std::printf("figure auth_connect_ms_with_%d_unauth %.2f ms\n", unauth,
                 percentile(flooded, 0.5));
 }
