@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "common/base/command_line.h"
+#include "protocol/token_source.h"
 
 namespace volpaint {
 
@@ -19,7 +20,7 @@ CommandLine renderer_command_line() {
     cli.option("volume", "PATH", "NIfTI / raw+JSON volume (default: head phantom)");
     cli.option("phantom", "SIZE", "head phantom size when no --volume", "128");
     cli.option("connect", "HOST:PORT", "render what a trainer serves (volpaint-trainer --serve)");
-    cli.option("token", "T", "the trainer's access token");
+    protocol::declare_token_options(cli, "the trainer's access");
     cli.option("wait", "S", "off-screen with --connect: seconds to wait for the scene", "10");
     cli.option("weights", "FILE", "volpaint-weights/1 JSON: last set live, others frozen");
     cli.option_with_values("band", 2, "LO HI", "a known band-pass network instead of weights");
@@ -98,7 +99,7 @@ CliOptions parse_cli(const std::vector<std::string>& args) {
     o.volume_path = text("volume");
     o.phantom_size = integer_at_least(cli, "phantom", 8);
     o.connect = text("connect");
-    o.token = text("token");
+    o.token = protocol::resolve_token(cli).value_or("");
     o.wait_s = cli.get_double("wait");
     o.weights_path = text("weights");
     o.freeze_all = cli.has("freeze-all");

@@ -14,6 +14,7 @@
 #include "common/session/session.h"
 #include "common/volume/volume_io.h"
 #include "common/volume/volume_summary.h"
+#include "protocol/token_source.h"
 #include "trainer/engine.h"
 #include "trainer/headless.h"
 #include "trainer/stroke_script.h"
@@ -55,7 +56,7 @@ void declare_flags(volpaint::CommandLine& cli) {
     cli.option("listen", "ADDR:PORT",
                "where to serve (another address than loopback exposes the trainer)",
                "127.0.0.1:47800");
-    cli.option("token", "T", "renderers must present this token");
+    volpaint::protocol::declare_token_options(cli, "renderers must present this");
     cli.option("serve-seconds", "S",
                "headless --serve: stop after S seconds (0: until SIGINT/SIGTERM)", "0");
     cli.option("session", "PATH", "window: session file, loaded if it exists, autosaved",
@@ -97,7 +98,7 @@ std::unique_ptr<volpaint::WeightServer> start_server(const volpaint::CommandLine
                                                      const volpaint::Engine& engine) {
     volpaint::protocol::ServerOptions options;
     options.listen = volpaint::protocol::parse_host_port(cli.get("listen"));
-    if (cli.has("token")) options.token = cli.get("token");
+    options.token = volpaint::protocol::resolve_token(cli).value_or("");
     return std::make_unique<volpaint::WeightServer>(engine, std::move(options));
 }
 

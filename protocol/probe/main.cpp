@@ -1,7 +1,7 @@
-// volpaint-probe HOST:PORT [--token T] [--timeout SECONDS] [--fetch-volume] [--name NAME]
-// Connects like a renderer and prints the scene JSON and the newest weights; for checking that a
-// trainer is reachable from another machine. Exit status: 0 with scene and weights, 1 when it
-// gave up (the reason is printed), 2 for bad arguments.
+// volpaint-probe HOST:PORT [--token T | --token-file PATH] [--timeout SECONDS] [--fetch-volume]
+// [--name NAME] Connects like a renderer and prints the scene JSON and the newest weights; for
+// checking that a trainer is reachable from another machine. Exit status: 0 with scene and weights,
+// 1 when it gave up (the reason is printed), 2 for bad arguments.
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -14,6 +14,7 @@
 #include "common/base/command_line.h"
 #include "common/volume/volume_hash.h"
 #include "protocol/client.h"
+#include "protocol/token_source.h"
 
 namespace {
 
@@ -31,7 +32,7 @@ std::optional<ProbeArgs> parse(int argc, char** argv) {
     CommandLine cli("volpaint-probe",
                     "Connects like a renderer and prints the scene JSON and the newest weights.");
     cli.positional("HOST:PORT", "the trainer (volpaint-trainer --serve --listen HOST:PORT)");
-    cli.option("token", "T", "the trainer's access token");
+    declare_token_options(cli, "the trainer's access");
     cli.option("timeout", "SECONDS", "give up after this long", "5");
     cli.option("name", "NAME", "the name the trainer logs for this client", "volpaint-probe");
     cli.flag("fetch-volume", "also fetch the volume and check its hash");
@@ -39,7 +40,7 @@ std::optional<ProbeArgs> parse(int argc, char** argv) {
     if (!cli.has("HOST:PORT")) throw std::invalid_argument("no HOST:PORT (see --help)");
     ProbeArgs a;
     a.client.server = parse_host_port(cli.get("HOST:PORT"));
-    if (cli.has("token")) a.client.token = cli.get("token");
+    a.client.token = resolve_token(cli).value_or("");
     a.client.name = cli.get("name");
     a.timeout_s = cli.get_double("timeout");
     a.fetch_volume = cli.has("fetch-volume");

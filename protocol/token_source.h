@@ -1,0 +1,28 @@
+#pragma once
+// Where a program's access token comes from. `--token T` is visible to every user in `ps`, so a
+// token can also be read from a file (`--token-file PATH`: its first line) or from the environment
+// (VOLPAINT_TOKEN). One place declares the flags and resolves them for the trainer, the renderer
+// and the probe.
+#include <optional>
+#include <string>
+
+#include "common/base/command_line.h"
+
+namespace volpaint::protocol {
+
+inline constexpr const char* kTokenEnvironment = "VOLPAINT_TOKEN";
+
+// Declares --token and --token-file; `role` completes their help ("renderers must present",
+// "the trainer's").
+void declare_token_options(CommandLine& cli, const std::string& role);
+
+// --token-file, else --token, else $VOLPAINT_TOKEN, else none. Throws std::invalid_argument naming
+// the file when it cannot be read, is empty, or when both flags are given.
+std::optional<std::string> resolve_token(const CommandLine& cli);
+
+// The same from its parts, for tests: `environment` is the variable's value, if set.
+std::optional<std::string> resolve_token(const std::optional<std::string>& flag,
+                                         const std::optional<std::string>& file,
+                                         const std::optional<std::string>& environment);
+
+}  // namespace volpaint::protocol
