@@ -37,15 +37,18 @@ ip -n "$ns_t" link set lo up && ip -n "$ns_r" link set lo up ||
 
 fail() { echo "FAIL $name: $*"; exit 1; }
 token=two-host-secret
+# The trainer reads its token from a file, the renderer from the environment, the restart renderer
+# from the flag: every way a token arrives is used.
+token_file="$out/token"; echo "$token" >"$token_file"; chmod 600 "$token_file"
 listen=10.77.0.1:47800
 start_trainer() {  # $1: log file, $2: training seconds
   ip netns exec "$ns_t" build/bin/volpaint-trainer --headless --volume "$volume" \
     --strokes scripts/strokes/colin27_brain.json --train-seconds "$2" --seed "$3" \
-    --serve --listen "$listen" --token "$token" --serve-seconds 300 >"$1" 2>&1 &
+    --serve --listen "$listen" --token-file "$token_file" --serve-seconds 300 >"$1" 2>&1 &
   trainer=$!; pids+=($trainer)
 }
 render() {  # render in the renderer's namespace: no --volume, so the volume comes over the wire
-  ip netns exec "$ns_r" build/bin/volpaint-renderer --offscreen --connect "$listen" --token "$token" --wait 60 \
+  VOLPAINT_TOKEN="$token" ip netns exec "$ns_r" build/bin/volpaint-renderer --offscreen --connect "$listen" --wait 60 \
     --width 256 --height 256 --azimuth 40 --elevation 20 "$@"
 }
 wait_for_final() {
@@ -70,7 +73,7 @@ cmp -s "$out/final_remote_0000.png" "$out/final_local_0000.png" ||
   fail "the remote image differs from the loopback one rendered from the same weights"
 
 # 3. A renderer without the token is refused, with a reason.
-if ip netns exec "$ns_r" build/bin/volpaint-renderer --offscreen --connect "$listen" --wait 5 --frames 1 \
+if env -u VOLPAINT_TOKEN ip netns exec "$ns_r" build/bin/volpaint-renderer --offscreen --connect "$listen" --wait 5 --frames 1 \
     --out "$out/no_token" >"$out/no_token.log" 2>&1; then
   fail "a renderer without the token was served"
 fi
