@@ -1,10 +1,13 @@
 // Trainer figures on Colin27: stroke-to-publish latency (a stroke painted while training runs,
 // until the protocol server holds weights trained on it), training steps per second with about
-// 5 000 samples, and the cost of an autosave.
+// 5 000 samples, the cost of an autosave, and the cost of painting many strokes: 10 000 random
+// disks on Colin27, and the 102 brain strokes on Colin27 resampled to 512^3 (issue 15, item 13).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
+#include <random>
 #include <thread>
 #include <vector>
 
@@ -28,6 +31,78 @@ double ms_since(Clock::time_point t) {
     return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
 }
 
+double seconds_since(Clock::time_point t) {
+    return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+// Seconds to paint `strokes` one by one (each its own undo action, as a stroke file applies) until
+// the training loop holds their samples; infinity when it takes longer than `limit_s` (the code
+// before issue 15 needed minutes for 10 000).
+double paint_seconds(Engine& engine, const std::vector<Stroke>& strokes, double limit_s) {
+    const auto start = Clock::now();
+    for (std::size_t i = 0; i < strokes.size(); ++i) {
+        engine.paint(strokes[i]);
+        if (seconds_since(start) > limit_s) {
+            std::printf("stopped after %.0f s at stroke %zu of %zu\n", limit_s, i + 1,
+                        strokes.size());
+            return std::numeric_limits<double>::infinity();
+        }
+    }
+    const std::size_t samples = engine.status().samples;  // the samples reach the loop by now
+    const double s = seconds_since(start);
+    std::printf("%zu strokes, %zu samples: %.3f s\n", strokes.size(), samples, s);
+    return s;
+}
+
+// 10 000 disks of radius 1..4 at seeded random places inside Colin27, material and background
+// alternating, on all three axes.
+std::vector<Stroke> random_strokes(Dims d, int count) {
+    std::mt19937_64 rng(15);
+    const std::int64_t extent[3] = {d.x, d.y, d.z};
+    std::vector<Stroke> out;
+    for (int i = 0; i < count; ++i) {
+        Stroke s{.axis = i % 3,
+                 .radius = double(1 + rng() % 4),
+                 .paint = i % 2 ? Paint::Background : Paint::Material};
+        for (int k = 0; k < 3; ++k) s.center[k] = static_cast<std::int64_t>(rng() % extent[k]);
+        out.push_back(s);
+    }
+    return out;
+}
+
+// Colin27 resampled (nearest neighbour) to 512^3, and its brain strokes scaled with it.
+std::shared_ptr<const Volume> resampled(const Volume& v, std::int64_t n) {
+    auto out = std::make_shared<Volume>(Dims{n, n, n}, 1);
+    const Dims d = v.dims();
+    for (std::int64_t z = 0; z < n; ++z)
+        for (std::int64_t y = 0; y < n; ++y)
+            for (std::int64_t x = 0; x < n; ++x)
+                out->at(x, y, z) = v.at(x * d.x / n, y * d.y / n, z * d.z / n);
+    return out;
+}
+
+std::vector<Stroke> scaled(std::vector<Stroke> strokes, Dims from, std::int64_t n) {
+    const std::int64_t extent[3] = {from.x, from.y, from.z};
+    for (Stroke& s : strokes) {
+        for (int k = 0; k < 3; ++k) s.center[k] = s.center[k] * n / extent[k];
+        s.radius *= double(n) / double(extent[(s.axis + 1) % 3]);
+    }
+    return strokes;
+}
+
+void paint_figures(const std::shared_ptr<const Volume>& colin, const StrokeFile& brain) {
+    {
+        Engine engine(colin, FeatureSpec::paper_scalar(), TrainingOptions{});
+        const double s = paint_seconds(engine, random_strokes(colin->dims(), 10000), 60);
+        std::printf("figure paint_10000_strokes_colin27_s %.3f s\n", s);
+    }
+    constexpr std::int64_t n = 512;
+    auto big = resampled(*colin, n);
+    Engine engine(big, FeatureSpec::paper_scalar(), TrainingOptions{});
+    const double s = paint_seconds(engine, scaled(brain.strokes, colin->dims(), n), 60);
+    std::printf("figure paint_102_strokes_512cubed_s %.3f s\n", s);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -36,8 +111,10 @@ int main(int argc, char** argv) {
         argc > 2 ? argv[2]
                  : std::string(VOLPAINT_SOURCE_DIR) + "/scripts/strokes/colin27_brain.json";
     auto volume = std::make_shared<const Volume>(load_volume(volume_path));
-    Engine engine(volume, FeatureSpec::paper_scalar(), TrainingOptions{});
     const StrokeFile strokes = read_strokes(strokes_path);
+    paint_figures(volume, strokes);
+    if (argc > 3 && std::string(argv[3]) == "paint-only") return 0;
+    Engine engine(volume, FeatureSpec::paper_scalar(), TrainingOptions{});
     for (const Stroke& s : strokes.strokes) engine.paint(s);
     // The issue's load: about 5 000 samples. Repeat the strokes on neighbouring slices until then.
     const auto painted = [&engine] {
