@@ -142,4 +142,65 @@ TEST(PaintLayer, SamplesCarryFeaturesLabelsAndStrokes) {
     EXPECT_EQ(s.groups[1], 7);
 }
 
+namespace {
+void expect_same_samples(const SampleSet& a, const SampleSet& b, const std::string& when) {
+    EXPECT_EQ(a.inputs, b.inputs) << when;
+    EXPECT_EQ(a.features, b.features) << when;
+    EXPECT_EQ(a.labels, b.labels) << when;
+    EXPECT_EQ(a.groups, b.groups) << when;
+}
+}  // namespace
+
+// Issue 15 item 13: samples follow the paint stroke by stroke, as a full extraction would give
+// them, through overwriting, erasing and reverting.
+TEST(PaintSamples, IncrementalSamplesEqualAFullExtraction) {
+    const auto v = testing::make_volume(
+        16, [](int x, int y, int z) { return float((x * 7 + y * 13 + z * 29) % 31); });
+    const FeatureSpec spec = FeatureSpec::paper_scalar();
+    PaintLayer paint(v.dims());
+    PaintSamples samples(v, spec);
+    std::vector<std::vector<VoxelChange>> history;
+    std::uint64_t r = 15;
+    const auto next = [&r](std::uint64_t n) {
+        r = r * 6364136223846793005ull + 1442695040888963407ull;
+        return static_cast<std::int64_t>((r >> 33) % n);
+    };
+    for (int i = 0; i < 60; ++i) {
+        const Paint p = i % 5 == 4 ? Paint::None : (i % 2 ? Paint::Material : Paint::Background);
+        const Stroke s{
+            static_cast<int>(next(3)), {next(16), next(16), next(16)}, double(next(5)), p};
+        history.emplace_back();
+        paint.apply(s, i, history.back());
+        samples.update(paint, history.back());
+        expect_same_samples(samples.samples(), extract_samples(v, spec, paint),
+                            "after stroke " + std::to_string(i));
+    }
+    EXPECT_GT(samples.size(), 0u);
+    for (int i = 59; i >= 30; --i) {  // undo half of them
+        paint.revert(history[i]);
+        samples.update(paint, history[i]);
+        expect_same_samples(samples.samples(), extract_samples(v, spec, paint),
+                            "after reverting stroke " + std::to_string(i));
+    }
+    PaintSamples fresh(v, spec);
+    fresh.rebuild(paint);
+    expect_same_samples(fresh.samples(), samples.samples(), "rebuilt");
+}
+
+TEST(PaintLayer, ApplyListsOnlyVoxelsThatChanged) {
+    PaintLayer paint({10, 10, 10});
+    std::vector<VoxelChange> changes;
+    EXPECT_EQ(paint.apply({2, {5, 5, 5}, 1.0, Paint::Material}, 0, changes), 5);
+    EXPECT_EQ(changes.size(), 5u);
+    changes.clear();
+    paint.apply({2, {5, 5, 5}, 1.0, Paint::Material}, 0, changes);  // the same again
+    EXPECT_TRUE(changes.empty());
+    paint.apply({2, {5, 5, 5}, 0.0, Paint::None}, 1, changes);
+    ASSERT_EQ(changes.size(), 1u);
+    EXPECT_EQ(changes[0].paint, Paint::Material);
+    paint.revert(changes);
+    EXPECT_EQ(paint.at(5, 5, 5), Paint::Material);
+    EXPECT_EQ(paint.stroke_at(5, 5, 5), 0);
+}
+
 }  // namespace volpaint

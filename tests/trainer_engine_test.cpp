@@ -70,6 +70,53 @@ TEST(Engine, UndoRedoRestoreThePaint) {
     EXPECT_EQ(engine.live().paint.count(Paint::Material), 0);
 }
 
+// Issue 15 item 13: the samples the loop trains on follow painting, erasing, undo and redo, and
+// are those a full extraction of the paint would give.
+TEST(Engine, SamplesFollowPaintEraseUndoAndRedo) {
+    auto volume = phantom_volume();
+    Engine engine(volume, FeatureSpec::paper_scalar(), TrainingOptions{});
+    const auto full = [&] { return extract_samples(*volume, engine.spec(), engine.live().paint); };
+    const auto expect_full = [&](const char* when) {
+        const SampleSet a = engine.live_samples(), b = full();
+        EXPECT_EQ(a.features, b.features) << when;
+        EXPECT_EQ(a.labels, b.labels) << when;
+        EXPECT_EQ(a.groups, b.groups) << when;
+        engine.pause_training();  // returns once the loop holds the samples
+        EXPECT_EQ(engine.status().samples, b.size()) << when;
+    };
+    for (const Stroke& s : phantom_strokes()) engine.paint(s);
+    expect_full("painted");
+    const std::size_t painted = engine.live_samples().size();
+    engine.paint({2, {16, 16, 16}, 3, Paint::None});
+    expect_full("erased");
+    EXPECT_LT(engine.live_samples().size(), painted);
+    engine.paint({2, {16, 16, 16}, 2, Paint::Background});
+    expect_full("repainted");
+    ASSERT_TRUE(engine.undo());
+    ASSERT_TRUE(engine.undo());
+    expect_full("undone");
+    EXPECT_EQ(engine.live_samples().size(), painted);
+    ASSERT_TRUE(engine.redo());
+    expect_full("redone");
+}
+
+// Issue 15 item 13: a stroke costs its voxels, not the volume. Each of 2 000 small strokes on
+// 256^3 used to rescan the 16.8 M voxels (minutes in all); now they take milliseconds.
+TEST(Engine, ThousandsOfStrokesOnALargeVolumeAreQuick) {
+    auto volume = std::make_shared<const Volume>(Volume({256, 256, 256}, 1));
+    Engine engine(volume, FeatureSpec::paper_scalar(), TrainingOptions{});
+    const auto start = std::chrono::steady_clock::now();
+    for (int i = 0; i < 2000; ++i) {
+        const std::int64_t x = 8 + (i * 37) % 240, y = 8 + (i * 91) % 240, z = 8 + (i * 13) % 240;
+        engine.paint({i % 3, {x, y, z}, 3, i % 2 ? Paint::Material : Paint::Background});
+    }
+    engine.pause_training();  // returns once the loop holds the samples
+    EXPECT_GT(engine.status().samples, 5000u);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_LT(seconds, 5.0) << "2 000 strokes on 256^3";
+}
+
 TEST(Engine, ADragIsOneActionForUndo) {
     Engine engine(phantom_volume(), FeatureSpec::paper_scalar(), TrainingOptions{});
     engine.paint({2, {5, 5, 16}, 2, Paint::Background});

@@ -44,12 +44,22 @@ void Engine::restart_loop(const WeightSet* start_from) {
         spec_.input_count(), normalisation_, options_, live().id,
         std::chrono::milliseconds(20),  // a stroke reaches renderers in ~a frame
         start_from);
-    update_samples();
+    samples_ = PaintSamples(*volume_, spec_);
+    samples_.rebuild(live().paint);
+    samples_changed_ = true;
+    hand_over_samples();
     if (training_) loop_->resume();
 }
 
-void Engine::update_samples() {
-    loop_->set_samples(extract_samples(*volume_, spec_, live().paint));
+void Engine::hand_over_samples() {
+    if (!samples_changed_) return;
+    loop_->set_samples(samples_.samples());
+    samples_changed_ = false;
+}
+
+TrainingStatus Engine::status() {
+    hand_over_samples();
+    return loop_->status();
 }
 
 void Engine::add_material(MaterialStyle style) {
@@ -58,6 +68,7 @@ void Engine::add_material(MaterialStyle style) {
     PaintedMaterial& old = materials_.back();
     old.frozen = true;
     old.redo.clear();
+    old.changes.clear();  // frozen: never undone
     const std::uint32_t id = old.id + 1;
     materials_.push_back(untrained_material(id, std::move(style), volume_->dims()));
     restart_loop();
@@ -70,24 +81,31 @@ void Engine::set_style(std::size_t material, MaterialStyle style) {
 void Engine::paint(std::span<const Stroke> strokes, bool continue_action) {
     if (strokes.empty()) return;
     PaintedMaterial& m = materials_.back();
-    if (!continue_action || m.action_ends.empty()) m.action_ends.push_back(m.strokes.size());
+    if (!continue_action || m.action_ends.empty()) {
+        m.action_ends.push_back(m.strokes.size());
+        m.changes.emplace_back();
+    }
     const auto action = static_cast<std::int32_t>(m.action_ends.size() - 1);
+    std::vector<VoxelChange>& changes = m.changes.back();
+    const std::size_t first_new = changes.size();
     for (const Stroke& s : strokes) {
         m.strokes.push_back(s);
-        m.paint.apply(s, action);
+        m.paint.apply(s, action, changes);
     }
     m.action_ends.back() = m.strokes.size();
     m.redo.clear();
-    update_samples();
+    samples_.update(m.paint, std::span(changes).subspan(first_new));
+    samples_changed_ = true;
 }
 
 namespace {
+// Paints a restored material's strokes onto its empty layer, recording each action's changes.
 void replay(PaintedMaterial& m) {
-    m.paint.clear();
+    m.changes.assign(m.action_ends.size(), {});
     std::size_t begin = 0;
     for (std::size_t a = 0; a < m.action_ends.size(); ++a) {
         for (std::size_t i = begin; i < m.action_ends[a]; ++i)
-            m.paint.apply(m.strokes[i], static_cast<std::int32_t>(a));
+            m.paint.apply(m.strokes[i], static_cast<std::int32_t>(a), m.changes[a]);
         begin = m.action_ends[a];
     }
 }
@@ -101,8 +119,11 @@ bool Engine::undo() {
     m.redo.emplace_back(m.strokes.begin() + static_cast<std::ptrdiff_t>(begin), m.strokes.end());
     m.strokes.resize(begin);
     m.action_ends.pop_back();
-    replay(m);
-    update_samples();
+    const std::vector<VoxelChange> changes = std::move(m.changes.back());
+    m.changes.pop_back();
+    m.paint.revert(changes);
+    samples_.update(m.paint, changes);
+    samples_changed_ = true;
     return true;
 }
 
@@ -140,16 +161,19 @@ void Engine::set_hidden(int hidden) {
 }
 
 void Engine::start_training() {
+    hand_over_samples();
     training_ = true;
     loop_->resume();
 }
 
 void Engine::pause_training() {
+    hand_over_samples();  // so that the paused loop holds every stroke painted
     training_ = false;
     loop_->pause();
 }
 
 bool Engine::refresh_weights() {
+    hand_over_samples();
     auto snapshot = loop_->latest();
     if (!snapshot || snapshot == seen_snapshot_) return false;
     seen_snapshot_ = snapshot;

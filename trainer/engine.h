@@ -30,6 +30,8 @@ struct PaintedMaterial {
     std::vector<Stroke> strokes;            // applied in order
     std::vector<std::size_t> action_ends;   // strokes[action_ends[k-1], action_ends[k]) = action k
     std::vector<std::vector<Stroke>> redo;  // undone actions, newest last
+    // Per action, the voxels it changed and what they held before: undo reverts only those.
+    std::vector<std::vector<VoxelChange>> changes;
     PaintLayer paint;
     std::shared_ptr<const WeightSet> weights;  // frozen: final; live: refreshed from training
 };
@@ -54,8 +56,10 @@ class Engine {
     void add_material(MaterialStyle style);
     void set_style(std::size_t material, MaterialStyle style);
 
-    // Paint on the live material. Paint::None erases. Samples update at once; training resumes
-    // from the current weights.
+    // Paint on the live material. Paint::None erases. A stroke costs its own voxels: samples
+    // update for the voxels it changed and reach the training loop when the loop is next asked
+    // (start_training, refresh_weights, status), so a stroke file of thousands of strokes is
+    // handed over once. Training resumes from the current weights.
     // A user action (a click, or one drag) is undone as a whole; its strokes share one sample
     // group, so validation holds out actions, not neighbouring dabs of one drag.
     void paint(const Stroke& stroke) { paint(std::span(&stroke, 1), false); }
@@ -63,6 +67,8 @@ class Engine {
     void paint(std::span<const Stroke> strokes, bool continue_action);
     bool undo();
     bool redo();
+    // The live material's samples as the loop gets them: extract_samples of its paint layer.
+    SampleSet live_samples() const { return samples_.samples(); }
 
     // Changing what the network sees or its size retrains the live material from scratch.
     void set_spec(FeatureSpec spec);
@@ -71,7 +77,8 @@ class Engine {
     void start_training();
     void pause_training();
     bool training() const { return training_; }
-    TrainingStatus status() const { return loop_->status(); }
+    // Hands pending samples to the loop first, so the status counts every stroke painted.
+    TrainingStatus status();
 
     // Picks up the newest live snapshot; returns true when it changed. Each change gets a new,
     // engine-wide increasing version, so renderers see versions rise across retrains.
@@ -98,7 +105,7 @@ class Engine {
   private:
     void check_fits_volume(const FeatureSpec& spec) const;  // throws naming the mismatch
     void restart_loop(const WeightSet* start_from = nullptr);
-    void update_samples();
+    void hand_over_samples();  // the live material's samples to the loop, if they changed
 
     std::shared_ptr<const Volume> volume_;
     std::pair<float, float> display_range_;
@@ -109,6 +116,8 @@ class Engine {
     std::shared_ptr<const WeightSet> seen_snapshot_;
     std::uint64_t version_ = 0;
     bool training_ = false;
+    PaintSamples samples_;  // of the live material
+    bool samples_changed_ = false;
     std::unique_ptr<TrainingLoop> loop_;
 };
 

@@ -14,12 +14,16 @@ PaintLayer::PaintLayer(Dims dims)
       paint_(static_cast<std::size_t>(dims.count()), 0),
       stroke_(static_cast<std::size_t>(dims.count()), -1) {}
 
-std::int64_t PaintLayer::apply(const Stroke& s, std::int32_t stroke_id) {
+// Calls on_voxel(linear index) for each voxel of the stroke's disk inside the volume.
+template <class OnVoxel>
+std::int64_t PaintLayer::for_each_voxel(const Stroke& s, OnVoxel on_voxel) const {
     if (s.axis < 0 || s.axis > 2) throw std::invalid_argument("paint: stroke axis must be 0..2");
     const std::int64_t extent[3] = {dims_.x, dims_.y, dims_.z};
     const int u = (s.axis + 1) % 3, v = (s.axis + 2) % 3;  // the in-plane axes
     if (s.center[s.axis] < 0 || s.center[s.axis] >= extent[s.axis]) return 0;
-    const auto r = static_cast<std::int64_t>(std::floor(s.radius));
+    // Clamped so that the integer radius cannot overflow; the loops clamp to the plane anyway.
+    const double r_plane = double(std::max(extent[u], extent[v]));
+    const auto r = static_cast<std::int64_t>(std::floor(std::min(s.radius, 2 * r_plane)));
     const double r2 = s.radius * s.radius;
     std::int64_t touched = 0;
     std::int64_t p[3];
@@ -32,12 +36,38 @@ std::int64_t PaintLayer::apply(const Stroke& s, std::int32_t stroke_id) {
             if (du * du + dv * dv > r2) continue;
             p[u] = a;
             p[v] = b;
-            const std::size_t i = index(p[0], p[1], p[2]);
-            paint_[i] = static_cast<std::uint8_t>(s.paint);
-            stroke_[i] = s.paint == Paint::None ? -1 : stroke_id;
+            on_voxel(index(p[0], p[1], p[2]));
             ++touched;
         }
     return touched;
+}
+
+std::int64_t PaintLayer::apply(const Stroke& s, std::int32_t stroke_id) {
+    const std::int32_t id = s.paint == Paint::None ? -1 : stroke_id;
+    return for_each_voxel(s, [&](std::size_t i) {
+        paint_[i] = static_cast<std::uint8_t>(s.paint);
+        stroke_[i] = id;
+    });
+}
+
+std::int64_t PaintLayer::apply(const Stroke& s, std::int32_t stroke_id,
+                               std::vector<VoxelChange>& changes) {
+    const std::int32_t id = s.paint == Paint::None ? -1 : stroke_id;
+    const auto paint = static_cast<std::uint8_t>(s.paint);
+    return for_each_voxel(s, [&](std::size_t i) {
+        if (paint_[i] == paint && stroke_[i] == id) return;
+        changes.push_back(
+            {static_cast<std::int64_t>(i), static_cast<Paint>(paint_[i]), stroke_[i]});
+        paint_[i] = paint;
+        stroke_[i] = id;
+    });
+}
+
+void PaintLayer::revert(std::span<const VoxelChange> changes) {
+    for (auto c = changes.rbegin(); c != changes.rend(); ++c) {
+        paint_[static_cast<std::size_t>(c->index)] = static_cast<std::uint8_t>(c->paint);
+        stroke_[static_cast<std::size_t>(c->index)] = c->stroke;
+    }
 }
 
 void PaintLayer::apply_all(const std::vector<Stroke>& strokes) {
@@ -84,6 +114,75 @@ SampleSet extract_samples(const Volume& volume, const FeatureSpec& spec, const P
         samples.add(row, paint.at(x, y, z) == Paint::Material, paint.stroke_at(x, y, z));
     }
     return samples;
+}
+
+PaintSamples::PaintSamples(const Volume& volume, const FeatureSpec& spec)
+    : volume_(&volume), inputs_(spec.inputs()) {}
+
+void PaintSamples::set(std::int64_t voxel, Paint paint, std::int32_t stroke) {
+    const auto [it, added] = slot_of_.try_emplace(voxel, 0);
+    if (added) {
+        const std::size_t n = inputs_.size();
+        if (free_slots_.empty()) {
+            it->second = static_cast<std::uint32_t>(labels_.size());
+            rows_.resize(rows_.size() + n);
+            labels_.push_back(0);
+            groups_.push_back(0);
+        } else {
+            it->second = free_slots_.back();
+            free_slots_.pop_back();
+        }
+        // A voxel's features never change; only a newly painted one needs them.
+        const Dims& d = volume_->dims();
+        extract_features(*volume_, inputs_, voxel % d.x, (voxel / d.x) % d.y, voxel / (d.x * d.y),
+                         std::span<float>(rows_.data() + std::size_t(it->second) * n, n));
+    }
+    labels_[it->second] = paint == Paint::Material;
+    groups_[it->second] = stroke;
+}
+
+void PaintSamples::remove(std::int64_t voxel) {
+    const auto it = slot_of_.find(voxel);
+    if (it == slot_of_.end()) return;
+    free_slots_.push_back(it->second);
+    slot_of_.erase(it);
+}
+
+void PaintSamples::update(const PaintLayer& paint, std::span<const VoxelChange> changes) {
+    if (!volume_) throw std::logic_error("PaintSamples: no volume");
+    for (const VoxelChange& c : changes) {
+        const Paint now = paint.at(c.index);
+        if (now == Paint::None)
+            remove(c.index);
+        else
+            set(c.index, now, paint.stroke_at(c.index));
+    }
+}
+
+void PaintSamples::rebuild(const PaintLayer& paint) {
+    if (!volume_) throw std::logic_error("PaintSamples: no volume");
+    if (!(volume_->dims() == paint.dims()))
+        throw std::invalid_argument("PaintSamples: paint layer and volume differ in size");
+    slot_of_.clear();
+    rows_.clear();
+    labels_.clear();
+    groups_.clear();
+    free_slots_.clear();
+    for (const std::int64_t i : paint.painted()) set(i, paint.at(i), paint.stroke_at(i));
+}
+
+SampleSet PaintSamples::samples() const {
+    const std::size_t n = inputs_.size();
+    std::vector<std::pair<std::int64_t, std::uint32_t>> order(slot_of_.begin(), slot_of_.end());
+    std::sort(order.begin(), order.end());
+    SampleSet out(static_cast<int>(n));
+    out.features.reserve(order.size() * n);
+    out.labels.reserve(order.size());
+    out.groups.reserve(order.size());
+    for (const auto& [voxel, slot] : order)
+        out.add(std::span<const float>(rows_.data() + std::size_t(slot) * n, n), labels_[slot] != 0,
+                groups_[slot]);
+    return out;
 }
 
 }  // namespace volpaint

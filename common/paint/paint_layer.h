@@ -2,6 +2,8 @@
 // What the user (or a stroke file) has painted: per voxel none, material or background, and the
 // stroke that painted it last. Painted voxels become training samples.
 #include <cstdint>
+#include <span>
+#include <unordered_map>
 #include <vector>
 
 #include "common/features/feature_spec.h"
@@ -10,6 +12,14 @@
 #include "common/volume/volume.h"
 
 namespace volpaint {
+
+// One voxel a stroke changed, and what it held before: enough to undo the stroke and to update
+// the samples of only the voxels it touched.
+struct VoxelChange {
+    std::int64_t index = 0;  // linear, x fastest
+    Paint paint = Paint::None;
+    std::int32_t stroke = -1;
+};
 
 class PaintLayer {
   public:
@@ -20,12 +30,20 @@ class PaintLayer {
     // Paints (or, with Paint::None, erases) the stroke's disk; voxels outside are skipped.
     // Returns how many voxels it touched.
     std::int64_t apply(const Stroke& stroke, std::int32_t stroke_id);
+    // The same, appending each voxel whose paint or stroke changed (with its old state) to
+    // `changes`; voxels that already held this paint and stroke are not listed.
+    std::int64_t apply(const Stroke& stroke, std::int32_t stroke_id,
+                       std::vector<VoxelChange>& changes);
+    // Puts back what `changes` recorded, newest first: undoes the strokes that made them.
+    void revert(std::span<const VoxelChange> changes);
     void apply_all(const std::vector<Stroke>& strokes);  // stroke ids are the indices
     void clear();
 
     Paint at(std::int64_t x, std::int64_t y, std::int64_t z) const {
         return static_cast<Paint>(paint_[index(x, y, z)]);
     }
+    Paint at(std::int64_t linear) const { return static_cast<Paint>(paint_[std::size_t(linear)]); }
+    std::int32_t stroke_at(std::int64_t linear) const { return stroke_[std::size_t(linear)]; }
     std::int32_t stroke_at(std::int64_t x, std::int64_t y, std::int64_t z) const {
         return stroke_[index(x, y, z)];
     }
@@ -34,6 +52,8 @@ class PaintLayer {
     std::vector<std::int64_t> painted() const;
 
   private:
+    template <class OnVoxel>
+    std::int64_t for_each_voxel(const Stroke& stroke, OnVoxel on_voxel) const;
     std::size_t index(std::int64_t x, std::int64_t y, std::int64_t z) const {
         return static_cast<std::size_t>((z * dims_.y + y) * dims_.x + x);
     }
@@ -44,5 +64,38 @@ class PaintLayer {
 
 // Raw features (FeatureSpec order) of every painted voxel; group = the stroke that painted it.
 SampleSet extract_samples(const Volume& volume, const FeatureSpec& spec, const PaintLayer& paint);
+
+// extract_samples kept up to date stroke by stroke: update() costs what the changed voxels cost
+// (features are computed once per newly painted voxel), so painting stays proportional to the
+// paint, not to the volume times the strokes. samples() equals extract_samples() of the layer:
+// the same rows in the same (ascending voxel) order, so training does not depend on how the
+// paint came about (painted, undone, restored).
+class PaintSamples {
+  public:
+    PaintSamples() = default;
+    // Holds `volume` by reference: it must outlive this object.
+    PaintSamples(const Volume& volume, const FeatureSpec& spec);
+
+    // Brings the samples of the voxels in `changes` in line with `paint` (what it holds now).
+    void update(const PaintLayer& paint, std::span<const VoxelChange> changes);
+    // Every painted voxel of `paint` from scratch.
+    void rebuild(const PaintLayer& paint);
+    std::size_t size() const { return slot_of_.size(); }
+    SampleSet samples() const;
+
+  private:
+    void set(std::int64_t voxel, Paint paint, std::int32_t stroke);
+    void remove(std::int64_t voxel);
+
+    const Volume* volume_ = nullptr;
+    std::vector<FeatureInput> inputs_;
+    // voxel -> row; hashed, not ordered: a tree's cache misses per stroke cost more than one
+    // sort per hand-over.
+    std::unordered_map<std::int64_t, std::uint32_t> slot_of_;
+    std::vector<float> rows_;                // slot x inputs, raw features
+    std::vector<std::uint8_t> labels_;       // per slot
+    std::vector<std::int32_t> groups_;       // per slot
+    std::vector<std::uint32_t> free_slots_;  // rows of erased voxels, reused first
+};
 
 }  // namespace volpaint

@@ -48,9 +48,12 @@ double paint_seconds(Engine& engine, const std::vector<Stroke>& strokes, double 
             return std::numeric_limits<double>::infinity();
         }
     }
-    const std::size_t samples = engine.status().samples;  // the samples reach the loop by now
+    const double painted_s = seconds_since(start);
+    engine.pause_training();  // returns once the loop has taken the samples
+    const std::size_t samples = engine.status().samples;
     const double s = seconds_since(start);
-    std::printf("%zu strokes, %zu samples: %.3f s\n", strokes.size(), samples, s);
+    std::printf("%zu strokes, %zu samples: %.3f s (%.3f s painting, the rest handing over)\n",
+                strokes.size(), samples, s, painted_s);
     return s;
 }
 
