@@ -1,4 +1,5 @@
 #include <chrono>
+#include <ctime>
 
 #include <gtest/gtest.h>
 
@@ -105,16 +106,16 @@ TEST(Engine, SamplesFollowPaintEraseUndoAndRedo) {
 TEST(Engine, ThousandsOfStrokesOnALargeVolumeAreQuick) {
     auto volume = std::make_shared<const Volume>(Volume({256, 256, 256}, 1));
     Engine engine(volume, FeatureSpec::paper_scalar(), TrainingOptions{});
-    const auto start = std::chrono::steady_clock::now();
+    // Processor time, not wall time: the test machine's other jobs must not make it fail.
+    const std::clock_t start = std::clock();
     for (int i = 0; i < 2000; ++i) {
         const std::int64_t x = 8 + (i * 37) % 240, y = 8 + (i * 91) % 240, z = 8 + (i * 13) % 240;
         engine.paint({i % 3, {x, y, z}, 3, i % 2 ? Paint::Material : Paint::Background});
     }
     engine.pause_training();  // returns once the loop holds the samples
     EXPECT_GT(engine.status().samples, 5000u);
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    EXPECT_LT(seconds, 5.0) << "2 000 strokes on 256^3";
+    const double seconds = double(std::clock() - start) / CLOCKS_PER_SEC;
+    EXPECT_LT(seconds, 3.0) << "processor seconds for 2 000 strokes on 256^3";
 }
 
 TEST(Engine, ADragIsOneActionForUndo) {
