@@ -7,7 +7,10 @@ target_include_directories(volpaint_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(volpaint_tests PRIVATE volpaint_renderer volpaint_trainer volpaint_protocol
                       volpaint_common GTest::gtest_main)
 # Tests find shared data (the bench stroke files) and write scratch files relative to these.
+# Headless tests run the real trainer binary to see its exit status.
 target_compile_definitions(volpaint_tests PRIVATE
-  VOLPAINT_SOURCE_DIR="${CMAKE_SOURCE_DIR}" VOLPAINT_SCRATCH_DIR="${CMAKE_BINARY_DIR}/scratch")
+  VOLPAINT_SOURCE_DIR="${CMAKE_SOURCE_DIR}" VOLPAINT_SCRATCH_DIR="${CMAKE_BINARY_DIR}/scratch"
+  VOLPAINT_TRAINER_BIN="$<TARGET_FILE:volpaint-trainer>")
+add_dependencies(volpaint_tests volpaint-trainer)
 gtest_discover_tests(volpaint_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 add_subdirectory(bench)

@@ -1,8 +1,12 @@
+#include <sys/wait.h>
+
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
 #include <gtest/gtest.h>
 
+#include "common/session/session.h"
 #include "common/volume/phantom.h"
 #include "common/volume/segmentation_score.h"
 #include "common/volume/volume_io.h"
@@ -95,6 +99,99 @@ TEST(Headless, BadInputsNameTheFile) {
     } catch (const std::exception& e) {
         EXPECT_NE(std::string(e.what()).find("bad.json"), std::string::npos) << e.what();
     }
+}
+
+// Runs the real volpaint-trainer with `args`; returns its exit status and, in `output`, its
+// stdout and stderr together.
+int run_trainer(const std::string& args, std::string& output) {
+    const std::string command = std::string(VOLPAINT_TRAINER_BIN) + " --headless " + args + " 2>&1";
+    FILE* pipe = popen(command.c_str(), "r");
+    if (!pipe) return -1;
+    char buffer[4096];
+    while (const std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe))
+        output.append(buffer, n);
+    const int status = pclose(pipe);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string one_stroke_file(const std::string& task, const std::string& strokes) {
+    return R"({"format": "volpaint-strokes/1", "task": ")" + task + R"(", "strokes": [)" + strokes +
+           "]}";
+}
+
+// Issue 15 item 4: painting only material used to print "cannot train" and exit 0.
+TEST(Headless, AMaterialThatCannotTrainFailsTheRunNamingIt) {
+    const auto dir = testing::scratch_dir();
+    write_nifti((dir / "head.nii.gz").string(), make_head_phantom(24, 2).volume);
+    std::ofstream(dir / "only.json") << one_stroke_file(
+        "tumour", R"({"axis": 2, "center": [12, 12, 12], "radius": 3, "paint": "material"})");
+    std::string out;
+    const int rc = run_trainer("--volume " + (dir / "head.nii.gz").string() + " --strokes " +
+                                   (dir / "only.json").string() + " --train-seconds 0.3",
+                               out);
+    EXPECT_NE(rc, 0) << out;
+    EXPECT_NE(out.find("material 'tumour' could not be trained: no background samples"),
+              std::string::npos)
+        << out;
+}
+
+// Issue 15 item 4: a radius of 10 000 painted whole slices and training diverged; it is refused
+// when the file is read, naming the file, the stroke and the limit.
+TEST(Headless, AnAbsurdRadiusIsRefusedNamingTheLimit) {
+    const auto dir = testing::scratch_dir();
+    write_nifti((dir / "head.nii.gz").string(), make_head_phantom(24, 2).volume);
+    std::ofstream(dir / "huge.json") << one_stroke_file(
+        "brain", R"({"axis": 2, "center": [12, 12, 12], "radius": 3, "paint": "background"},
+                    {"axis": 2, "center": [12, 12, 13], "radius": 10000, "paint": "material"})");
+    std::string out;
+    const int rc = run_trainer("--volume " + (dir / "head.nii.gz").string() + " --strokes " +
+                                   (dir / "huge.json").string() + " --train-seconds 0.3",
+                               out);
+    EXPECT_NE(rc, 0) << out;
+    EXPECT_NE(out.find("huge.json': stroke 1: radius 10000 exceeds the limit 24"),
+              std::string::npos)
+        << out;
+    EXPECT_EQ(out.find("training:"), std::string::npos) << "trained anyway: " << out;
+}
+
+TEST(Engine, PaintRefusesAnAbsurdRadiusAndChangesNothing) {
+    auto volume = std::make_shared<const Volume>(make_head_phantom(16, 1).volume);
+    Engine engine(volume, FeatureSpec::paper_scalar(), TrainingOptions{});
+    EXPECT_EQ(max_stroke_radius(volume->dims()), 16);
+    engine.paint({2, {8, 8, 8}, 16, Paint::Material});  // the limit itself is allowed
+    const std::vector<Stroke> drag = {{2, {8, 8, 9}, 2, Paint::Background},
+                                      {2, {8, 8, 9}, 1e4, Paint::Background}};
+    try {
+        engine.paint(drag, false);
+        FAIL() << "a radius of 10 000 was painted";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("exceeds the limit 16"), std::string::npos)
+            << e.what();
+    }
+    EXPECT_EQ(engine.live().strokes.size(), 1u);
+    EXPECT_EQ(engine.live().paint.count(Paint::Background), 0);
+    EXPECT_THROW(engine.paint({2, {8, 8, 8}, -1, Paint::Material}), std::invalid_argument);
+}
+
+// Issue 15 item 4: a session restored and the same --strokes file given again painted every
+// stroke twice; strokes the live material holds already are skipped.
+TEST(Engine, RestoredSessionDoesNotPaintTheSameStrokesTwice) {
+    auto volume = std::make_shared<const Volume>(make_head_phantom(16, 1).volume);
+    const std::vector<Stroke> file = {{2, {8, 8, 8}, 3, Paint::Material},
+                                      {2, {2, 2, 8}, 1, Paint::Background}};
+    Engine engine(volume, FeatureSpec::paper_scalar(), TrainingOptions{});
+    EXPECT_EQ(engine.paint_new(file), 0u);
+    const auto path = (testing::scratch_dir() / "s.vps").string();
+    save_session(path, engine.to_session("phantom", "hash"));
+    const auto restored = Engine::restore(volume, load_session(path));
+    EXPECT_EQ(restored->paint_new(file), 2u);
+    EXPECT_EQ(restored->live().strokes.size(), 2u);
+    std::vector<Stroke> more = file;
+    more.push_back({2, {12, 12, 8}, 1, Paint::Background});  // an edited file: only the new one
+    EXPECT_EQ(restored->paint_new(more), 2u);
+    EXPECT_EQ(restored->live().strokes.size(), 3u);
+    ASSERT_TRUE(restored->undo());  // each painted stroke is its own action, as before
+    EXPECT_EQ(restored->live().strokes.size(), 2u);
 }
 
 }  // namespace

@@ -1,7 +1,9 @@
 #include "trainer/engine.h"
 
+#include <set>
 #include <stdexcept>
 #include <thread>
+#include <tuple>
 
 #include "common/classify/classify.h"
 
@@ -80,6 +82,9 @@ void Engine::set_style(std::size_t material, MaterialStyle style) {
 
 void Engine::paint(std::span<const Stroke> strokes, bool continue_action) {
     if (strokes.empty()) return;
+    for (const Stroke& s : strokes)  // before any change: a refused action leaves no trace
+        if (const std::string why = stroke_problem(s, volume_->dims()); !why.empty())
+            throw std::invalid_argument("engine: stroke refused: " + why);
     PaintedMaterial& m = materials_.back();
     if (!continue_action || m.action_ends.empty()) {
         m.action_ends.push_back(m.strokes.size());
@@ -96,6 +101,22 @@ void Engine::paint(std::span<const Stroke> strokes, bool continue_action) {
     m.redo.clear();
     samples_.update(m.paint, std::span(changes).subspan(first_new));
     samples_changed_ = true;
+}
+
+std::size_t Engine::paint_new(std::span<const Stroke> strokes) {
+    using Key = std::tuple<int, std::array<std::int64_t, 3>, double, Paint>;
+    const auto key = [](const Stroke& s) { return Key{s.axis, s.center, s.radius, s.paint}; };
+    std::set<Key> held;
+    for (const Stroke& s : live().strokes) held.insert(key(s));
+    std::size_t skipped = 0;
+    for (const Stroke& s : strokes) {
+        if (!held.insert(key(s)).second) {
+            ++skipped;
+            continue;
+        }
+        paint(s);
+    }
+    return skipped;
 }
 
 namespace {
@@ -235,6 +256,10 @@ std::unique_ptr<Engine> Engine::restore(std::shared_ptr<const Volume> volume,
         m.frozen = sm.frozen;
         m.strokes = sm.strokes;
         m.action_ends = sm.action_ends;
+        for (const Stroke& s : m.strokes)
+            if (const std::string why = stroke_problem(s, session.dims); !why.empty())
+                throw SessionError("session stroke of material '" + sm.style.name +
+                                   "' refused: " + why);
         if (m.action_ends.empty() || m.action_ends.back() != m.strokes.size()) {
             m.action_ends.clear();  // an older or foreign session: one action per stroke
             for (std::size_t i = 1; i <= m.strokes.size(); ++i) m.action_ends.push_back(i);

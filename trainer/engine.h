@@ -65,6 +65,10 @@ class Engine {
     void paint(const Stroke& stroke) { paint(std::span(&stroke, 1), false); }
     // Paints dabs; with continue_action they join the last action (the next frames of a drag).
     void paint(std::span<const Stroke> strokes, bool continue_action);
+    // Paints, one action each, only the strokes the live material does not hold yet (the same
+    // axis, centre, radius and paint): a stroke file given again after a session restore adds
+    // nothing twice. Returns how many it skipped.
+    std::size_t paint_new(std::span<const Stroke> strokes);
     bool undo();
     bool redo();
     // The live material's samples as the loop gets them: extract_samples of its paint layer.
@@ -77,7 +81,8 @@ class Engine {
     void start_training();
     void pause_training();
     bool training() const { return training_; }
-    // Hands pending samples to the loop first, so the status counts every stroke painted.
+    // Hands pending samples to the loop first; the loop takes them between steps, so after
+    // pause_training() (which waits for that) the status counts every stroke painted.
     TrainingStatus status();
 
     // Picks up the newest live snapshot; returns true when it changed. Each change gets a new,

@@ -69,10 +69,20 @@ void print_row(const ErrorRow& r) {
                     r.sample_error);
 }
 
+// A run that could not train a material has failed: its exports and served weights would be
+// missing or meaningless, so the caller must not see success (the process exits non-zero).
+void fail_if_untrainable(Engine& engine) {
+    const std::string reason = engine.status().cannot_train_reason;
+    if (!reason.empty())
+        throw std::runtime_error("material '" + engine.live().style.name +
+                                 "' could not be trained: " + reason);
+}
+
 // Trains the live material for `seconds` of training time; evaluation pauses the clock.
 void train_live(Engine& engine, const HeadlessOptions& options, const LabelVolume* truth,
                 std::vector<ErrorRow>& table, const WeightsListener& listener) {
-    if (!engine.status().cannot_train_reason.empty() && engine.live().strokes.empty()) return;
+    engine.pause_training();      // returns once the loop holds every stroke's samples
+    fail_if_untrainable(engine);  // no material or no background samples: nothing to train
     double trained = 0;
     double next_sample = options.sample_interval;
     engine.start_training();
@@ -86,12 +96,7 @@ void train_live(Engine& engine, const HeadlessOptions& options, const LabelVolum
         trained = now;
         engine.refresh_weights();
         if (listener) listener(engine);
-        const std::string reason = engine.status().cannot_train_reason;
-        if (!reason.empty()) {
-            std::printf("  %s: cannot train: %s\n", engine.live().style.name.c_str(),
-                        reason.c_str());
-            return;
-        }
+        fail_if_untrainable(engine);  // e.g. training diverged repeatedly
         table.push_back(evaluate(engine, truth, trained));
         print_row(table.back());
         next_sample = trained + options.sample_interval;
@@ -137,7 +142,10 @@ std::unique_ptr<Engine> run_headless(const HeadlessOptions& options,
     if (options.strokes.empty())
         throw std::runtime_error("headless mode needs at least one --strokes file");
     std::vector<StrokeScript> scripts;
-    for (const auto& path : options.strokes) scripts.push_back(read_stroke_script(path));
+    for (const auto& path : options.strokes) {
+        scripts.push_back(read_stroke_script(path));
+        check_strokes(scripts.back().file, volume->dims(), path);
+    }
 
     auto engine = std::make_unique<Engine>(volume, options.spec, options.training);
     // Tell the listener at once, so a server it starts listens (or fails to) before training.

@@ -149,8 +149,15 @@ void run_window_mode(const volpaint::CommandLine& cli) {
     } else {
         engine = std::make_unique<Engine>(volume, o.spec, o.training);
     }
-    for (const auto& path : o.strokes)
-        for (const Stroke& s : read_stroke_script(path).file.strokes) engine->paint(s);
+    for (const auto& path : o.strokes) {
+        const StrokeScript script = read_stroke_script(path);
+        check_strokes(script.file, volume->dims(), path);
+        // A restored session may hold this file's strokes already (the same command run again).
+        const std::size_t skipped = engine->paint_new(script.file.strokes);
+        if (skipped > 0)
+            std::printf("%s: %zu of %zu strokes already in the session, not painted again\n",
+                        path.c_str(), skipped, script.file.strokes.size());
+    }
     std::unique_ptr<WeightServer> server;
     if (cli.has("serve")) server = start_server(cli, *engine);
     WindowHooks hooks;

@@ -1,5 +1,6 @@
 #include "common/paint/strokes.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -120,6 +121,32 @@ StrokeFile parse_strokes(const std::string& text, const std::string& name) {
     for (std::size_t i = 0; i < j["strokes"].size(); ++i)
         f.strokes.push_back(parse_stroke(j["strokes"][i], name, i));
     return f;
+}
+
+std::int64_t max_stroke_radius(const Dims& dims) {
+    return std::max({dims.x, dims.y, dims.z});
+}
+
+std::string stroke_problem(const Stroke& stroke, const Dims& dims) {
+    if (stroke.axis < 0 || stroke.axis > 2)
+        return "axis " + std::to_string(stroke.axis) + " is not 0, 1 or 2";
+    if (!std::isfinite(stroke.radius) || stroke.radius < 0)
+        return "radius " + std::to_string(stroke.radius) + " is not a non-negative number";
+    const std::int64_t limit = max_stroke_radius(dims);
+    if (stroke.radius > double(limit)) {
+        std::ostringstream why;
+        why << "radius " << stroke.radius << " exceeds the limit " << limit
+            << " (the volume's largest extent, " << dims.x << " x " << dims.y << " x " << dims.z
+            << " voxels)";
+        return why.str();
+    }
+    return "";
+}
+
+void check_strokes(const StrokeFile& file, const Dims& dims, const std::string& name) {
+    for (std::size_t i = 0; i < file.strokes.size(); ++i)
+        if (const std::string why = stroke_problem(file.strokes[i], dims); !why.empty())
+            fail(name, "stroke " + std::to_string(i) + ": " + why);
 }
 
 StrokeFile read_strokes(const std::string& path) {

@@ -9,6 +9,8 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "common/volume/volume.h"
+
 namespace volpaint {
 
 enum class Paint : std::uint8_t { None = 0, Material = 1, Background = 2 };
@@ -16,7 +18,7 @@ enum class Paint : std::uint8_t { None = 0, Material = 1, Background = 2 };
 struct Stroke {
     int axis = 2;                          // the axis normal to the painted slice
     std::array<std::int64_t, 3> center{};  // voxel index [i, j, k], i fastest
-    double radius = 0;                     // voxels with in-plane distance^2 <= radius^2
+    double radius = 0;  // voxels with in-plane distance^2 <= radius^2; at most max_stroke_radius
     Paint paint = Paint::Material;
     bool operator==(const Stroke&) const = default;
 };
@@ -41,6 +43,16 @@ class StrokeError : public std::runtime_error {
 };
 
 StrokeFile read_strokes(const std::string& path);
+
+// The largest radius a stroke may have on a volume of `dims`: the volume's largest extent in
+// voxels. A disk of that radius already covers most of its slice; a larger one is a typing error
+// (a radius of 10 000 painted whole slices of both paints and training diverged).
+std::int64_t max_stroke_radius(const Dims& dims);
+// Empty when `stroke` makes sense on a volume of `dims`; else why not, naming the limit.
+std::string stroke_problem(const Stroke& stroke, const Dims& dims);
+// Throws StrokeError naming `name`, the stroke's index and the reason for the first stroke of
+// `file` that does not make sense on the volume.
+void check_strokes(const StrokeFile& file, const Dims& dims, const std::string& name);
 // Parses text; `name` is what messages call the source.
 StrokeFile parse_strokes(const std::string& text, const std::string& name);
 
