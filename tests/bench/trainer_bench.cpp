@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <limits>
 #include <random>
@@ -40,6 +41,7 @@ double seconds_since(Clock::time_point t) {
 // before issue 15 needed minutes for 10 000).
 double paint_seconds(Engine& engine, const std::vector<Stroke>& strokes, double limit_s) {
     const auto start = Clock::now();
+    const std::clock_t cpu_start = std::clock();  // the VM's load inflates wall time
     for (std::size_t i = 0; i < strokes.size(); ++i) {
         engine.paint(strokes[i]);
         if (seconds_since(start) > limit_s) {
@@ -52,8 +54,10 @@ double paint_seconds(Engine& engine, const std::vector<Stroke>& strokes, double 
     engine.pause_training();  // returns once the loop has taken the samples
     const std::size_t samples = engine.status().samples;
     const double s = seconds_since(start);
-    std::printf("%zu strokes, %zu samples: %.3f s (%.3f s painting, the rest handing over)\n",
-                strokes.size(), samples, s, painted_s);
+    std::printf(
+        "%zu strokes, %zu samples: %.3f s (%.3f s painting, the rest handing over; %.3f s of "
+        "processor time)\n",
+        strokes.size(), samples, s, painted_s, double(std::clock() - cpu_start) / CLOCKS_PER_SEC);
     return s;
 }
 
