@@ -154,6 +154,24 @@ TEST(Headless, AnAbsurdRadiusIsRefusedNamingTheLimit) {
     EXPECT_EQ(out.find("training:"), std::string::npos) << "trained anyway: " << out;
 }
 
+// Issue 15 item 4: a run whose training diverged repeatedly printed the reason and exited 0. The
+// trainer calls it that once the step has shrunk below 1e-7; a learning rate below that floor
+// reaches the same state from the first step, without waiting for real explosions.
+TEST(Headless, RepeatedDivergenceFailsTheRun) {
+    const auto dir = testing::scratch_dir();
+    write_nifti((dir / "head.nii.gz").string(), make_head_phantom(48, 11).volume);
+    std::ofstream(dir / "brain.json") << phantom_strokes("brain", true);
+    std::string out;
+    const int rc =
+        run_trainer("--volume " + (dir / "head.nii.gz").string() + " --strokes " +
+                        (dir / "brain.json").string() + " --train-seconds 0.3 --learning-rate 1e-9",
+                    out);
+    EXPECT_NE(rc, 0) << out;
+    EXPECT_NE(out.find("material 'brain' could not be trained: training diverged repeatedly"),
+              std::string::npos)
+        << out;
+}
+
 TEST(Engine, PaintRefusesAnAbsurdRadiusAndChangesNothing) {
     auto volume = std::make_shared<const Volume>(make_head_phantom(16, 1).volume);
     Engine engine(volume, FeatureSpec::paper_scalar(), TrainingOptions{});
