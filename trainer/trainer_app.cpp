@@ -191,7 +191,7 @@ void TrainerApp::paint_panel() {
     ImGui::SameLine();
     ImGui::RadioButton("eraser", &tool, 1);
     tool_ = tool == 0 ? Tool::Brush : Tool::Eraser;
-    ImGui::SliderFloat("size [ ]", &brush_radius_, 0.5f, 40.0f, "%.1f voxels");
+    ImGui::SliderFloat("size [ ]", &brush_radius_, 0.5f, max_brush(), "%.1f voxels");
     if (ImGui::Button("undo (ctrl+z)") && engine_->undo()) mark_all(true, false);
     ImGui::SameLine();
     if (ImGui::Button("redo (ctrl+y)") && engine_->redo()) mark_all(true, false);
@@ -303,13 +303,19 @@ void TrainerApp::slicers_window(ImVec2 screen) {
     ImGui::PopStyleVar();
 }
 
+// The brush never exceeds what the engine accepts (max_stroke_radius, strokes.h): on a small
+// volume the slider stops at its largest extent.
+float TrainerApp::max_brush() const {
+    return std::min(40.0f, static_cast<float>(max_stroke_radius(engine_->volume().dims())));
+}
+
 void TrainerApp::handle_keys() {
     ImGuiIO& io = ImGui::GetIO();
     if (io.WantTextInput) return;
     if (ImGui::IsKeyPressed(GLFW_KEY_LEFT_BRACKET))
         brush_radius_ = std::max(0.5f, brush_radius_ - 1);
     if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT_BRACKET))
-        brush_radius_ = std::min(40.0f, brush_radius_ + 1);
+        brush_radius_ = std::min(max_brush(), brush_radius_ + 1);
     if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Z) && engine_->undo()) mark_all(true, false);
     if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Y) && engine_->redo()) mark_all(true, false);
 }
@@ -361,7 +367,12 @@ void TrainerApp::paint_drag(SlicerView& s, ImVec2 screen, Paint paint) {
                            .radius = brush_radius_,
                            .paint = paint});
     }
-    engine_->paint(strokes, continuing);
+    try {
+        engine_->paint(strokes, continuing);
+    } catch (const std::invalid_argument& e) {  // a stroke the engine refuses: say why, paint none
+        message_ = e.what();
+        return;
+    }
     s.last_dab = p;
     unsaved_ = true;
     mark_all(true, false);

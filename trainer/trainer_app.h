@@ -68,6 +68,7 @@ class TrainerApp {
     void session_panel();
     void slicers_window(ImVec2 screen);
 
+    float max_brush() const;
     void handle_keys();
     void handle_slicer_input(SlicerView& slicer, bool hovered);
     void paint_drag(SlicerView& slicer, ImVec2 screen, Paint paint);
