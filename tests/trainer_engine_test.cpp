@@ -1,5 +1,4 @@
 #include <chrono>
-#include <ctime>
 
 #include <gtest/gtest.h>
 
@@ -103,19 +102,20 @@ TEST(Engine, SamplesFollowPaintEraseUndoAndRedo) {
 
 // Issue 15 item 13: a stroke costs its voxels, not the volume. Each of 2 000 small strokes on
 // 256^3 used to rescan the 16.8 M voxels (minutes in all); now they take milliseconds.
-TEST(Engine, ThousandsOfStrokesOnALargeVolumeAreQuick) {
+// Speed is the trainer bench's (paint_10000_strokes_colin27_s); this checks that the incremental
+// samples of thousands of overlapping strokes still hold one row per painted voxel.
+TEST(Engine, ThousandsOfStrokesKeepOneSamplePerPaintedVoxel) {
     auto volume = std::make_shared<const Volume>(Volume({256, 256, 256}, 1));
     Engine engine(volume, FeatureSpec::paper_scalar(), TrainingOptions{});
-    // Processor time, not wall time: the test machine's other jobs must not make it fail.
-    const std::clock_t start = std::clock();
     for (int i = 0; i < 2000; ++i) {
         const std::int64_t x = 8 + (i * 37) % 240, y = 8 + (i * 91) % 240, z = 8 + (i * 13) % 240;
         engine.paint({i % 3, {x, y, z}, 3, i % 2 ? Paint::Material : Paint::Background});
     }
     engine.pause_training();  // returns once the loop holds the samples
-    EXPECT_GT(engine.status().samples, 5000u);
-    const double seconds = double(std::clock() - start) / CLOCKS_PER_SEC;
-    EXPECT_LT(seconds, 3.0) << "processor seconds for 2 000 strokes on 256^3";
+    const PaintLayer& paint = engine.live().paint;
+    const auto painted = std::size_t(paint.count(Paint::Material) + paint.count(Paint::Background));
+    EXPECT_GT(painted, 5000u);
+    EXPECT_EQ(engine.status().samples, painted);
 }
 
 TEST(Engine, ADragIsOneActionForUndo) {
