@@ -47,6 +47,9 @@ struct ClientOptions {
     std::chrono::milliseconds backoff_initial{100};
     std::chrono::milliseconds backoff_max{2000};
     std::chrono::microseconds poll_budget{2000};  // most time one poll() spends on handlers
+    // What this renderer can take: a SCENE over them is refused on arrival (the connection is
+    // dropped, the last good scene kept), a volume over max_volume_bytes is never allocated.
+    SceneLimits limits;
 };
 
 struct ClientCounters {

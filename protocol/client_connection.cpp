@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "protocol/peer_text.h"
+
 namespace volpaint::protocol {
 
 ClientConnection::ClientConnection(asio::io_context& io, ClientOptions options)
@@ -35,9 +37,17 @@ void ClientConnection::fetch_volume() {
     const bool held =
         fetch_.progress().state == FetchState::Done && fetch_.identity() == scene_->volume;
     want_volume_ = true;  // from now on, follow the scene's volume
-    if (held || (fetch_.active() && fetch_.identity() == scene_->volume)) return;
-    fetch_.start(scene_->volume);
-    if (welcomed_) request_volume();
+    // A fetch of this volume that failed (hash mismatch, over the memory limit) stays failed, so
+    // its reason stays visible; a SCENE naming another volume starts a new one.
+    const bool this_volume = fetch_.identity() == scene_->volume;
+    if (held || (this_volume && (fetch_.active() || fetch_.failed()))) return;
+    start_fetch();
+    if (welcomed_ && fetch_.active()) request_volume();
+}
+
+void ClientConnection::start_fetch() {
+    fetch_.start(scene_->volume, options_.limits.max_volume_bytes);
+    if (fetch_.failed()) last_error_ = server_text() + ": volume fetch: " + fetch_.progress().error;
 }
 
 // Handlers hold a weak pointer and the connection's epoch: after the Client is gone, or once its
@@ -150,7 +160,7 @@ void ClientConnection::handle(const Frame& frame) {
         case MessageType::Error:
             return on_error(decode_error(frame));
         case MessageType::VolumeChunk:
-            return fetch_.accept(decode_volume_chunk(frame));
+            return on_volume_chunk(decode_volume_chunk(frame));
         default:
             throw ProtocolError(ErrorCode::UnknownType,
                                 "unexpected " + to_string(frame.type) + " from the server");
@@ -168,6 +178,9 @@ void ClientConnection::on_welcome(const Welcome& welcome) {
 }
 
 void ClientConnection::on_scene(Scene scene) {
+    // Refused before anything is built for it; the last good scene stays on screen.
+    if (const std::string why = scene_limit_violation(scene, options_.limits); !why.empty())
+        return lose(why + "; dropped the connection, keeping the last good scene");
     const SceneChange change =
         scene_ ? compare_scenes(*scene_, scene) : SceneChange{true, true, true};
     if (change.any() || !scene_ || scene_->version != scene.version) {
@@ -180,13 +193,29 @@ void ClientConnection::on_scene(Scene scene) {
     scene_ = std::move(scene);
     if (!want_volume_ || scene_->volume.dims.count() <= 0) return;
     if (!(fetch_.identity() == scene_->volume)) {
-        fetch_.start(scene_->volume);  // another volume now: what we hold is not it
+        start_fetch();  // another volume now: what we hold is not it
         volume_requested_ = false;
     }
     if (fetch_.active() && !volume_requested_) request_volume();
 }
 
+// Why these weights cannot run with the scene held ("" when they can): a network built for
+// another input count would not fit the shader.
+std::string ClientConnection::weights_misfit(const WeightsMessage& message) const {
+    if (!scene_) return {};
+    const int inputs = scene_->spec.input_count();
+    for (const WeightSet& w : message.sets)
+        if (w.inputs != inputs)
+            return "WEIGHTS for " + std::to_string(w.inputs) + " inputs (material " +
+                   std::to_string(w.material_id) + "), the scene's spec has " +
+                   std::to_string(inputs);
+    return {};
+}
+
 void ClientConnection::on_weights(WeightsMessage message) {
+    // The spec's answer to weights that contradict the scene: drop and reconnect.
+    if (const std::string why = weights_misfit(message); !why.empty())
+        return lose(why + "; dropped the connection, keeping the last good weights");
     weights_ = std::move(message.sets);
     generation_ = message.generation;
     weights_changed_ = true;
@@ -196,7 +225,9 @@ void ClientConnection::on_weights(WeightsMessage message) {
 
 void ClientConnection::on_error(const ErrorMessage& error) {
     counters_.errors++;
-    const std::string text = server_text() + ": " + error.code + ": " + error.reason;
+    // The peer's words reach a terminal: escaped and cut to a line.
+    const std::string text = server_text() + ": " + escape_peer_text(error.code, 64) + ": " +
+                             escape_peer_text(error.reason);
     if (error.code == to_string(ErrorCode::VolumeUnavailable)) {
         // Only a failure when the server's own scene names the volume we ask for; else a SCENE
         // naming another volume is on its way and restarts the fetch.
@@ -204,6 +235,13 @@ void ClientConnection::on_error(const ErrorMessage& error) {
     }
     if (error.fatal) return lose(text, /*already_reported=*/true);
     last_error_ = text;
+}
+
+void ClientConnection::on_volume_chunk(const VolumeChunk& chunk) {
+    const bool was_active = fetch_.active();
+    fetch_.accept(chunk);
+    if (was_active && fetch_.failed())  // the last chunk's hash check failed: say so
+        last_error_ = server_text() + ": volume fetch: " + fetch_.progress().error;
 }
 
 void ClientConnection::request_volume() {

@@ -83,6 +83,9 @@ class ClientConnection : public std::enable_shared_from_this<ClientConnection> {
     void on_weights(WeightsMessage message);
     void on_error(const ErrorMessage& error);
     void request_volume();
+    void start_fetch();
+    void on_volume_chunk(const VolumeChunk& chunk);
+    std::string weights_misfit(const WeightsMessage& message) const;
     void send(std::vector<std::uint8_t> frame);
     void write_next();
     void update_liveness();

@@ -1,5 +1,6 @@
 #include "protocol/messages.h"
 
+#include <algorithm>
 #include <cstring>
 
 #include <nlohmann/json.hpp>
@@ -23,10 +24,39 @@ std::vector<std::uint8_t> json_frame(MessageType type, const nlohmann::json& j) 
                         std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
 }
 
+// The deepest nesting of JSON text, counted without parsing (strings skipped), so a payload
+// nested deeper than kMaxJsonDepth is refused before the parser builds anything.
+int json_nesting_depth(std::span<const std::uint8_t> text) {
+    int depth = 0, deepest = 0;
+    bool in_string = false, escaped = false;
+    for (const std::uint8_t c : text) {
+        if (in_string) {
+            if (escaped)
+                escaped = false;
+            else if (c == '\\')
+                escaped = true;
+            else if (c == '"')
+                in_string = false;
+        } else if (c == '"') {
+            in_string = true;
+        } else if (c == '[' || c == '{') {
+            deepest = std::max(deepest, ++depth);
+            if (deepest > kMaxJsonDepth) break;  // enough to refuse it
+        } else if (c == ']' || c == '}') {
+            --depth;
+        }
+    }
+    return deepest;
+}
+
 // Parses the payload as a JSON object and hands it to read; any fault becomes bad_payload.
 template <typename Read>
 auto from_json_payload(const Frame& f, MessageType type, Read read) {
     expect_type(f, type);
+    if (json_nesting_depth(f.payload) > kMaxJsonDepth)
+        throw ProtocolError(ErrorCode::BadPayload, to_string(type) +
+                                                       " payload nests JSON deeper than " +
+                                                       std::to_string(kMaxJsonDepth) + " levels");
     try {
         const auto j = nlohmann::json::parse(f.payload.begin(), f.payload.end());
         if (!j.is_object()) throw std::invalid_argument("not a JSON object");
@@ -154,6 +184,10 @@ Welcome decode_welcome(const Frame& f) {
 }
 
 Scene decode_scene(const Frame& f) {
+    if (f.payload.size() > kMaxSceneBytes)
+        throw ProtocolError(ErrorCode::BadPayload,
+                            "SCENE payload of " + std::to_string(f.payload.size()) +
+                                " bytes exceeds the maximum of " + std::to_string(kMaxSceneBytes));
     return from_json_payload(f, MessageType::Scene,
                              [](const nlohmann::json& j) { return j.get<Scene>(); });
 }

@@ -16,6 +16,10 @@ namespace volpaint::protocol {
 // (Network shapes: kMaxWeightSetInputs and kMaxWeightSetHidden, common/learning/weight_set.h.)
 inline constexpr std::uint32_t kMaxMaterials = 255;
 inline constexpr std::size_t kMaxChunkBytes = 4u << 20;
+// A real scene is a few KiB (255 materials: about 50 KiB); a hostile one must cost little.
+inline constexpr std::size_t kMaxSceneBytes = 1u << 20;
+// JSON nesting of any message: a scene needs 4 levels; 16 MiB of "[" must not build 16 M arrays.
+inline constexpr int kMaxJsonDepth = 32;
 
 struct Hello {  // client -> server, JSON
     std::string client = "volpaint";

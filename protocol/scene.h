@@ -55,6 +55,18 @@ struct SceneChange {
 };
 SceneChange compare_scenes(const Scene& before, const Scene& after);
 
+// What one renderer can take, checked when a SCENE arrives and before any work is done for it
+// (baking, allocating), so a scene it cannot show costs nothing. 0 = no limit.
+struct SceneLimits {
+    int max_baked = 0;                   // materials baked on the CPU: every one but the live one
+    std::uint64_t max_volume_bytes = 0;  // float32 voxels of a volume fetched over the wire
+};
+// Materials a renderer bakes for this scene: all but the last non-frozen one (which is live).
+int baked_material_count(const Scene& scene);
+// Why the scene's materials exceed the limits, or "" when they fit (the volume is checked when
+// a fetch starts: a local copy with the scene's hash needs no new memory).
+std::string scene_limit_violation(const Scene& scene, const SceneLimits& limits);
+
 void to_json(nlohmann::json& j, const VolumeIdentity& v);
 void from_json(const nlohmann::json& j, VolumeIdentity& v);
 void to_json(nlohmann::json& j, const MaterialInfo& m);

@@ -21,22 +21,29 @@ std::string to_string(FetchState state) {
     return name_of(kFetchStateNames, state);
 }
 
-void VolumeFetch::start(const VolumeIdentity& identity) {
+void VolumeFetch::start(const VolumeIdentity& identity, std::uint64_t max_bytes) {
     if (identity.dims.count() <= 0)
         throw std::invalid_argument("volume fetch: the scene names no volume");
     identity_ = identity;
     progress_ = FetchProgress{FetchState::Fetching, 0, identity.voxel_bytes(), 0, 0, {}};
     done_.reset();
+    building_ = {};
+    if (max_bytes && identity.voxel_bytes() > max_bytes) {
+        // Checked before any allocation: the scene alone must not cost gigabytes.
+        fail("the scene's volume needs " + std::to_string(identity.voxel_bytes()) +
+             " bytes, more than the limit of " + std::to_string(max_bytes));
+        return;
+    }
     try {
-        building_ = std::make_unique<Volume>(identity.dims, identity.channels, identity.spacing);
-    } catch (const std::bad_alloc&) {
+        building_.reserve(identity.voxel_bytes() / sizeof(float));  // address space only
+    } catch (const std::exception&) {
         fail("cannot allocate " + std::to_string(identity.voxel_bytes()) + " bytes for the volume");
         return;
     }
     try {
-        building_->source.datatype = data_type_from_string(identity.datatype);
+        datatype_ = data_type_from_string(identity.datatype);
     } catch (const std::invalid_argument&) {
-        building_->source.datatype = DataType::Float32;  // the voxels are float32 regardless
+        datatype_ = DataType::Float32;  // the voxels are float32 regardless
     }
 }
 
@@ -60,27 +67,32 @@ void VolumeFetch::accept(const VolumeChunk& chunk) {
     progress_.chunk_bytes += chunk.bytes.size();
     const std::uint64_t end = chunk.offset + chunk.bytes.size();
     if (end <= progress_.received) return;  // already held (a replaced request's tail)
-    auto* dst = reinterpret_cast<std::uint8_t*>(building_->data().data());
+    // Whole floats covering the bytes held so far; only this new tail is zero-filled.
+    building_.resize(std::size_t((end + sizeof(float) - 1) / sizeof(float)));
+    auto* dst = reinterpret_cast<std::uint8_t*>(building_.data());
     std::memcpy(dst + chunk.offset, chunk.bytes.data(), chunk.bytes.size());
     progress_.received = end;
     if (progress_.received == progress_.total) finish();
 }
 
 void VolumeFetch::finish() {
-    const std::uint64_t got = volume_hash(*building_);
+    auto volume = std::make_unique<Volume>(identity_.dims, identity_.channels, identity_.spacing,
+                                           std::move(building_));
+    volume->source.datatype = datatype_;
+    const std::uint64_t got = volume_hash(*volume);
     if (got != identity_.hash) {
         fail("hash mismatch: the scene says " + format_volume_hash(identity_.hash) +
              ", the bytes received hash to " + format_volume_hash(got));
         return;
     }
     progress_.state = FetchState::Done;
-    done_ = std::move(building_);
+    done_ = std::move(volume);
 }
 
 void VolumeFetch::fail(const std::string& reason) {
     progress_.state = FetchState::Failed;
     progress_.error = reason;
-    building_.reset();
+    building_ = {};
 }
 
 }  // namespace volpaint::protocol

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "common/volume/volume.h"
 #include "protocol/messages.h"
@@ -27,9 +28,11 @@ struct FetchProgress {
 
 class VolumeFetch {
   public:
-    // Starts over for this volume (allocates it). Throws std::invalid_argument for an identity
-    // with no voxels.
-    void start(const VolumeIdentity& identity);
+    // Starts over for this volume (allocates it), or fails at once, naming the sizes, when its
+    // float32 voxels exceed max_bytes (0: no limit). Throws std::invalid_argument for an
+    // identity with no voxels.
+    void start(const VolumeIdentity& identity, std::uint64_t max_bytes = 0);
+    bool failed() const { return progress_.state == FetchState::Failed; }
     // The request that continues the fetch; counts a resume when the offset is nonzero.
     VolumeRequest next_request();
     // Takes one chunk; throws ProtocolError when it does not fit the volume being fetched.
@@ -46,7 +49,10 @@ class VolumeFetch {
     void finish();
     VolumeIdentity identity_;
     FetchProgress progress_;
-    std::unique_ptr<Volume> building_;
+    // Grows as chunks arrive (reserved, not touched, up front): a scene naming a large volume
+    // costs no memory or time before its bytes come.
+    std::vector<float> building_;
+    DataType datatype_ = DataType::Float32;
     std::shared_ptr<const Volume> done_;
 };
 

@@ -25,6 +25,7 @@ bool take_news(VolumeRenderer& renderer, WeightSource& source, std::ostream& log
     }
     bool uploaded = false;
     for (const WeightSet& w : source.poll()) uploaded |= renderer.update_weights(w);
+    if (const std::string event = source.take_event(); !event.empty()) log << event << '\n';
     return uploaded;
 }
 

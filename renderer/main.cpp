@@ -48,10 +48,17 @@ FrameLoopOptions loop_options(const CliOptions& o, const GlContext& context) {
 }
 
 // Off-screen runs against a trainer wait (polling, never blocking) for its first scene; false when
-// none came (unreachable, or refused: the state says why).
-bool wait_for_scene(WeightSource& source, VolumeRenderer& renderer, double seconds) {
+// none came (unreachable, or refused: the state and the last error say why). A failed volume
+// fetch ends the wait at once: no scene can follow it.
+bool wait_for_scene(TrainerWeightSource& source, VolumeRenderer& renderer, double seconds) {
     const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
     while (!renderer.has_scene() && std::chrono::steady_clock::now() < until) {
+        if (const std::string event = source.take_event(); !event.empty())
+            std::cerr << "volpaint-renderer: " << event << "\n";
+        if (const std::string why = source.failure(); !why.empty()) {
+            std::cerr << "volpaint-renderer: no scene: " << why << "\n";
+            return false;
+        }
         if (auto scene = source.poll_scene()) renderer.set_scene(*scene);
         for (const WeightSet& w : source.poll()) renderer.update_weights(w);
         std::this_thread::sleep_for(std::chrono::milliseconds(20));

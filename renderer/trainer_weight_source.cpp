@@ -1,13 +1,27 @@
 #include "renderer/trainer_weight_source.h"
 
+#include <algorithm>
+
 #include "common/volume/volume_hash.h"
+#include "common/volume/volume_io.h"
 #include "renderer/scene_builder.h"
+#include "renderer/uniform_locations.h"
 
 namespace volpaint {
 
+namespace {
+protocol::ClientOptions with_renderer_limits(protocol::ClientOptions o) {
+    if (o.limits.max_baked == 0) o.limits.max_baked = kMaxBaked;
+    if (o.limits.max_volume_bytes == 0) o.limits.max_volume_bytes = default_memory_limit();
+    return o;
+}
+}  // namespace
+
 TrainerWeightSource::TrainerWeightSource(protocol::ClientOptions options,
                                          std::shared_ptr<const Volume> local)
-    : client_(options), server_(options.server.to_string()), local_(std::move(local)) {
+    : client_(with_renderer_limits(options)),
+      server_(options.server.to_string()),
+      local_(std::move(local)) {
     if (local_) local_hash_ = volume_hash(*local_);
 }
 
@@ -15,7 +29,14 @@ std::vector<WeightSet> TrainerWeightSource::poll() {
     client_.poll();
     if (client_.take_scene_change()) scene_pending_ = true;
     if (client_.take_weights_changed() && frozen_weights_changed()) scene_pending_ = true;
-    return client_.weights();
+    // Between a SCENE with a new spec and the WEIGHTS for it, the old weights do not fit the
+    // new shader: hand out only those that do.
+    std::vector<WeightSet> fitting = client_.weights();
+    if (client_.scene()) {
+        const int inputs = client_.scene()->spec.input_count();
+        std::erase_if(fitting, [inputs](const WeightSet& w) { return w.inputs != inputs; });
+    }
+    return fitting;
 }
 
 bool TrainerWeightSource::frozen_weights_changed() const {
@@ -56,10 +77,28 @@ std::shared_ptr<const RenderScene> TrainerWeightSource::poll_scene() {
     return std::make_shared<RenderScene>(build_scene(*client_.scene(), std::move(volume)));
 }
 
+std::string TrainerWeightSource::take_event() {
+    const auto& c = client_.counters();
+    const std::uint64_t errors = c.disconnects + c.errors;
+    if (errors == errors_seen_ || client_.last_error().empty()) return {};
+    errors_seen_ = errors;
+    return client_.last_error();
+}
+
+std::string TrainerWeightSource::failure() const {
+    const auto& scene = client_.scene();
+    if (!scene || (local_ && local_hash_ == scene->volume.hash)) return {};
+    const auto& fetch = client_.volume_progress();
+    if (fetch.state != protocol::FetchState::Failed) return {};
+    return "trainer " + server_ + ": volume fetch failed: " + fetch.error;
+}
+
 std::string TrainerWeightSource::state() const {
     std::string s = protocol::to_string(client_.state()) + " " + server_;
     const auto& fetch = client_.volume_progress();
-    if (fetch.total && fetch.received < fetch.total)
+    if (fetch.state == protocol::FetchState::Failed)
+        s += ", volume fetch failed: " + fetch.error;
+    else if (fetch.total && fetch.received < fetch.total)
         s += ", volume " + std::to_string(int(100 * fetch.fraction())) + "%";
     if (client_.state() == protocol::ClientState::Reconnecting && !client_.last_error().empty())
         s += " (" + client_.last_error() + ")";

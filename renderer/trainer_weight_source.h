@@ -16,10 +16,15 @@ namespace volpaint {
 
 class TrainerWeightSource final : public WeightSource {
   public:
+    // Unset limits become this renderer's: kMaxBaked baked materials, half the RAM per volume.
     TrainerWeightSource(protocol::ClientOptions options, std::shared_ptr<const Volume> local);
     std::vector<WeightSet> poll() override;
     std::shared_ptr<const RenderScene> poll_scene() override;
     std::string state() const override;
+    std::string take_event() override;  // each new connection error, once
+    // Why no scene can come from this trainer as things stand ("" while one still may): the
+    // volume fetch failed (hash mismatch, over the memory limit) and no local copy fits.
+    std::string failure() const;
     const protocol::Client& client() const { return client_; }
 
   private:
@@ -33,6 +38,7 @@ class TrainerWeightSource final : public WeightSource {
     std::uint64_t local_hash_ = 0;
     std::shared_ptr<const Volume> checked_fetch_;  // the fetched volume whose hash was checked
     bool scene_pending_ = false;
+    std::uint64_t errors_seen_ = 0;  // disconnects + ERROR frames already reported
     std::map<std::uint32_t, std::uint64_t> baked_versions_;  // material id -> version baked
 };
 

@@ -19,6 +19,8 @@ class WeightSource {
     virtual std::shared_ptr<const RenderScene> poll_scene() { return nullptr; }
     // One short line for the overlay: "file w.json", "connected 127.0.0.1:7000", "unreachable".
     virtual std::string state() const = 0;
+    // Something the log should say once, e.g. why the trainer's connection was dropped; "" if none.
+    virtual std::string take_event() { return {}; }
 };
 
 // Weight sets given in code (e.g. a --band network), served every frame.

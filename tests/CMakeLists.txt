@@ -8,6 +8,9 @@ target_link_libraries(volpaint_tests PRIVATE volpaint_renderer volpaint_trainer 
                       volpaint_common GTest::gtest_main)
 # Tests find shared data (the bench stroke files) and write scratch files relative to these.
 target_compile_definitions(volpaint_tests PRIVATE
-  VOLPAINT_SOURCE_DIR="${CMAKE_SOURCE_DIR}" VOLPAINT_SCRATCH_DIR="${CMAKE_BINARY_DIR}/scratch")
+  VOLPAINT_SOURCE_DIR="${CMAKE_SOURCE_DIR}" VOLPAINT_SCRATCH_DIR="${CMAKE_BINARY_DIR}/scratch"
+  VOLPAINT_BIN_DIR="$<TARGET_FILE_DIR:volpaint-renderer>")
+# The lying-server tests run these binaries for their exit codes.
+add_dependencies(volpaint_tests volpaint-renderer volpaint-probe)
 gtest_discover_tests(volpaint_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 add_subdirectory(bench)

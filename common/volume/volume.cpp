@@ -45,6 +45,14 @@ Volume::Volume(Dims dims, int channels, Spacing spacing)
       spacing_(spacing),
       data_(static_cast<std::size_t>(dims.count()) * channels, 0.0f) {}
 
+Volume::Volume(Dims dims, int channels, Spacing spacing, std::vector<float> data)
+    : dims_(dims), channels_(channels), spacing_(spacing), data_(std::move(data)) {
+    if (data_.size() != static_cast<std::size_t>(dims.count()) * std::size_t(channels))
+        throw std::invalid_argument("volume: " + std::to_string(data_.size()) +
+                                    " voxels given for dims of " +
+                                    std::to_string(dims.count() * channels));
+}
+
 std::pair<float, float> Volume::value_range() const {
     float lo = std::numeric_limits<float>::infinity();
     float hi = -lo;

@@ -48,6 +48,9 @@ class Volume {
   public:
     Volume() = default;
     Volume(Dims dims, int channels, Spacing spacing = {});
+    // Takes voxels already filled (e.g. as they arrived over the wire), without zero-filling
+    // first; throws std::invalid_argument when their count does not match dims x channels.
+    Volume(Dims dims, int channels, Spacing spacing, std::vector<float> data);
 
     const Dims& dims() const { return dims_; }
     int channels() const { return channels_; }

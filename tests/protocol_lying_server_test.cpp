@@ -1,0 +1,198 @@
+// The client against a trainer that lies (tests/lying_server.h, real sockets on 127.0.0.1): each
+// lie ends in a clear error naming the server, no crash, and little time and memory.
+#include <chrono>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include "lying_server.h"
+
+#include "protocol/peer_text.h"
+#include "protocol_test_support.h"
+
+namespace volpaint::protocol {
+namespace {
+
+using namespace testing;
+using Clock = std::chrono::steady_clock;
+
+std::vector<std::uint8_t> scene_frame(const std::string& json) {
+    return encode_frame(MessageType::Scene,
+                        std::span(reinterpret_cast<const std::uint8_t*>(json.data()), json.size()));
+}
+
+// A valid scene's JSON with the volume's dims replaced by `dims` (JSON text).
+std::string scene_json_with_dims(const std::string& dims) {
+    std::string json = nlohmann::json(make_scene(1)).dump();
+    const auto at = json.find("\"dims\":[0,0,0]");
+    return json.replace(at, 14, "\"dims\":" + dims);
+}
+
+std::string decode_error_of(const std::vector<std::uint8_t>& frame) {
+    FrameDecoder decoder;
+    decoder.feed(frame);
+    try {
+        decode_scene(*decoder.next());
+    } catch (const ProtocolError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+ClientOptions lying_client_options(const LyingServer& server) {
+    return fast_client_options(server.port());
+}
+
+bool error_says(const Client& client, const std::string& what) {
+    return client.last_error().find(what) != std::string::npos;
+}
+
+// Item 6: WEIGHTS for 7 inputs when the scene's spec has 11.
+TEST(ProtocolLyingServer, WeightsForAnotherInputCountAreDroppedAndTheGoodOnesKept) {
+    LyingServer server(LyingServer::after_welcome(
+        {encode(make_scene(1)), encode(WeightsMessage{1, {make_weights(1, 1)}}),
+         encode(WeightsMessage{2, {make_weights(1, 2, /*inputs=*/7)}})}));
+    Client client(lying_client_options(server));
+    ASSERT_TRUE(poll_until(client, [&] { return error_says(client, "WEIGHTS for 7 inputs"); }))
+        << client.last_error();
+    const std::string& e = client.last_error();
+    EXPECT_NE(e.find("127.0.0.1:" + std::to_string(server.port())), std::string::npos) << e;
+    EXPECT_NE(e.find("the scene's spec has 11"), std::string::npos) << e;
+    EXPECT_NE(e.find("keeping the last good weights"), std::string::npos) << e;
+    EXPECT_EQ(client.weights_generation(), 1u);
+    ASSERT_EQ(client.weights().size(), 1u);
+    EXPECT_EQ(client.weights()[0].inputs, 11);
+    EXPECT_GE(client.counters().disconnects, 1u);
+}
+
+// Item 8: 40 frozen materials for a renderer that bakes 8: refused on arrival, nothing built.
+TEST(ProtocolLyingServer, SceneOverTheBakedLimitIsRefusedOnArrival) {
+    Scene scene = make_scene(1);
+    scene.materials.clear();
+    for (std::uint32_t id = 1; id <= 40; ++id)
+        scene.materials.push_back({id, {std::to_string(id), {1, 1, 1}, 0.3f}, true, 8});
+    LyingServer server(LyingServer::after_welcome({encode(scene)}));
+    ClientOptions o = lying_client_options(server);
+    o.limits.max_baked = 8;
+    Client client(o);
+    const auto start = Clock::now();
+    ASSERT_TRUE(poll_until(client, [&] { return error_says(client, "40 materials to bake"); }))
+        << client.last_error();
+    EXPECT_LT(Clock::now() - start, 1s);
+    EXPECT_TRUE(error_says(client, "at most 8")) << client.last_error();
+    EXPECT_FALSE(client.scene().has_value());
+}
+
+// Item 12: dims must be exact integers; ids must differ.
+TEST(ProtocolLyingServer, SceneDimsMustBeWholeNumbersAndIdsUnique) {
+    EXPECT_NE(decode_error_of(scene_frame(scene_json_with_dims("[1.5,4,4]")))
+                  .find("dimension 1.5 is not a whole number"),
+              std::string::npos);
+    const std::string huge = decode_error_of(scene_frame(scene_json_with_dims("[1e300,4,4]")));
+    EXPECT_NE(huge.find("1e+300"), std::string::npos) << huge;
+    EXPECT_NE(
+        decode_error_of(scene_frame(scene_json_with_dims("[70000,4,4]"))).find("out of range"),
+        std::string::npos);
+    EXPECT_EQ(decode_error_of(scene_frame(scene_json_with_dims("[4,4,4]"))), "(no error)");
+    Scene twice = make_scene(1);
+    twice.materials.push_back(twice.materials[0]);
+    EXPECT_NE(decode_error_of(encode(twice)).find("material id 1 appears twice"),
+              std::string::npos);
+}
+
+TEST(ProtocolLyingServer, DuplicateMaterialIdsOverTheWireAreNamed) {
+    Scene twice = make_scene(1);
+    twice.materials.push_back(twice.materials[0]);
+    LyingServer server(LyingServer::after_welcome({encode(twice)}));
+    Client client(lying_client_options(server));
+    ASSERT_TRUE(poll_until(client, [&] { return error_says(client, "appears twice"); }))
+        << client.last_error();
+    EXPECT_FALSE(client.scene().has_value());
+}
+
+// Item 10: the volume's bytes do not hash to what the scene promised: the client says so and
+// does not start the fetch over (which would hide the reason).
+TEST(ProtocolLyingServer, VolumeWithTheWrongHashIsNamed) {
+    auto volume = std::make_shared<Volume>(Dims{8, 8, 8}, 1, Spacing{1, 1, 1});
+    for (std::size_t i = 0; i < volume->data().size(); ++i) volume->data()[i] = float(i % 7);
+    VolumeIdentity claimed = identify_volume(*volume);
+    claimed.hash ^= 0x10;
+    const auto* bytes = reinterpret_cast<const std::uint8_t*>(volume->data().data());
+    const VolumeChunk chunk{claimed.hash, 0, claimed.voxel_bytes(),
+                            std::span(bytes, claimed.voxel_bytes())};
+    LyingServer server(LyingServer::after_welcome({encode(make_scene(1, claimed))}),
+                       {{MessageType::VolumeRequest, {encode(chunk)}}});
+    Client client(lying_client_options(server));
+    ASSERT_TRUE(poll_until(client, [&] { return client.scene().has_value(); }));
+    client.fetch_volume();
+    ASSERT_TRUE(poll_until(client, [&] { return error_says(client, "hash mismatch"); }))
+        << client.last_error();
+    for (int i = 0; i < 10; ++i) client.fetch_volume();  // a renderer asks every frame
+    EXPECT_EQ(client.volume_progress().state, FetchState::Failed);
+    EXPECT_NE(client.volume_progress().error.find("hash mismatch"), std::string::npos);
+    EXPECT_EQ(client.fetched_volume(), nullptr);
+}
+
+// Item 9: a volume over the memory limit is refused before anything is allocated.
+TEST(ProtocolLyingServer, VolumeOverTheMemoryLimitIsNeverAllocated) {
+    for (const std::int64_t n : {1024, 65536}) {
+        VolumeIdentity huge;
+        huge.dims = {n, n, n};
+        huge.hash = 0x1234;
+        LyingServer server(LyingServer::after_welcome({encode(make_scene(1, huge))}));
+        ClientOptions o = lying_client_options(server);
+        o.limits.max_volume_bytes = 1u << 30;
+        Client client(o);
+        ASSERT_TRUE(poll_until(client, [&] { return client.scene().has_value(); }));
+        const auto start = Clock::now();
+        client.fetch_volume();
+        EXPECT_LT(Clock::now() - start, 100ms);
+        EXPECT_EQ(client.volume_progress().state, FetchState::Failed);
+        EXPECT_TRUE(error_says(client, "more than the limit of 1073741824")) << client.last_error();
+        EXPECT_TRUE(error_says(client, std::to_string(std::uint64_t(n) * n * n * 4)));
+    }
+}
+
+// Item 11: 16 MiB of "[" costs a size check, not a parse; deep nesting is refused unparsed.
+TEST(ProtocolLyingServer, HostileSceneJsonCostsLittle) {
+    LyingServer big(LyingServer::after_welcome({scene_frame(std::string(16u << 20, '['))}));
+    Client client(lying_client_options(big));
+    auto start = Clock::now();
+    ASSERT_TRUE(poll_until(client, [&] { return error_says(client, "exceeds the maximum"); }))
+        << client.last_error();
+    EXPECT_LT(Clock::now() - start, 2s);
+
+    LyingServer deep(LyingServer::after_welcome({scene_frame(std::string(100000, '['))}));
+    Client deep_client(lying_client_options(deep));
+    start = Clock::now();
+    ASSERT_TRUE(poll_until(deep_client, [&] { return error_says(deep_client, "deeper than 32"); }))
+        << deep_client.last_error();
+    EXPECT_LT(Clock::now() - start, 1s);
+    // Brackets inside strings are text, not nesting.
+    Scene named = make_scene(1);
+    named.materials[0].style.name = std::string(1000, '[');
+    FrameDecoder decoder;
+    decoder.feed(encode(named));
+    EXPECT_EQ(decode_scene(*decoder.next()).materials[0].style.name, named.materials[0].style.name);
+}
+
+// Item 12: a peer's text reaches the terminal escaped and cut to a line.
+TEST(ProtocolLyingServer, PeerTextIsEscapedAndCapped) {
+    EXPECT_EQ(escape_peer_text("ok \x1b[2J\n\\ caf\xc3\xa9"), "ok \\x1b[2J\\x0a\\\\ caf\xc3\xa9");
+    const std::string flood(8u << 20, 'A');
+    const std::string cut = escape_peer_text(flood, 10);
+    EXPECT_EQ(cut, "AAAAAAAAAA... (8388608 bytes)");
+
+    LyingServer server(
+        LyingServer::after_welcome({encode(ErrorMessage{"bad_payload", "\x1b[2J" + flood, true})}));
+    Client client(lying_client_options(server));
+    ASSERT_TRUE(poll_until(client, [&] { return error_says(client, "(8388612 bytes)"); }))
+        << client.last_error().substr(0, 200);
+    EXPECT_LT(client.last_error().size(), 400u);
+    EXPECT_TRUE(error_says(client, "\\x1b[2J"));
+    EXPECT_EQ(client.last_error().find('\x1b'), std::string::npos);
+}
+
+}  // namespace
+}  // namespace volpaint::protocol

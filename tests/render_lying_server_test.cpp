@@ -1,0 +1,212 @@
+// The renderer (its TrainerWeightSource and VolumeRenderer, and the volpaint-renderer and
+// volpaint-probe binaries off-screen) against a trainer that lies (tests/lying_server.h): a clear
+// error naming the trainer, no crash, the last good picture kept, bounded time.
+#include <sys/wait.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "lying_server.h"
+#include "protocol_test_support.h"
+#include "render_fixtures.h"
+#include "renderer/band_network.h"
+#include "renderer/frame_loop.h"
+#include "renderer/osmesa_context.h"
+#include "renderer/trainer_weight_source.h"
+#include "scratch_dir.h"
+
+namespace volpaint {
+namespace {
+
+using namespace std::chrono_literals;
+using protocol::testing::LyingServer;
+using Clock = std::chrono::steady_clock;
+
+struct BinaryRun {
+    int exit_code = -1;
+    std::string output;  // stdout and stderr
+    double seconds = 0;
+};
+
+// Runs a binary of the build with a hard time limit; its output is read back from a file.
+BinaryRun run_binary(const std::string& name, const std::string& args) {
+    const auto out = testing::scratch_dir() / "output.txt";
+    const std::string command = "timeout 60 " + std::string(VOLPAINT_BIN_DIR) + "/" + name + " " +
+                                args + " >" + out.string() + " 2>&1";
+    const auto start = Clock::now();
+    const int status = std::system(command.c_str());
+    BinaryRun run;
+    run.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    std::ifstream in(out);
+    std::stringstream text;
+    text << in.rdbuf();
+    run.output = text.str();
+    return run;
+}
+
+std::string connect_args(const LyingServer& server) {
+    return "--offscreen --width 32 --height 32 --connect 127.0.0.1:" +
+           std::to_string(server.port());
+}
+
+// A small real volume and a scene for it: one live material (8 hidden units, the paper's spec).
+struct LyingScene {
+    std::shared_ptr<const Volume> volume = test::small_head(16);
+    FeatureSpec spec = FeatureSpec::paper_scalar();
+    protocol::Scene scene;
+    LyingScene() {
+        scene = protocol::testing::make_scene(1, protocol::identify_volume(*volume));
+        scene.spec = spec;
+    }
+    std::vector<std::uint8_t> good_weights() const {
+        return protocol::encode(
+            protocol::WeightsMessage{1, {make_band_network(spec, 70, 135, 8, 1, 1)}});
+    }
+    std::vector<std::uint8_t> seven_input_weights() const {
+        return protocol::encode(
+            protocol::WeightsMessage{2, {protocol::testing::make_weights(1, 2, 7, 8)}});
+    }
+    // Answers VOLUME_REQUEST with the whole volume in one chunk, then `then`.
+    LyingServer::Replies volume_replies(LyingServer::Script then = {}) const {
+        const auto* bytes = reinterpret_cast<const std::uint8_t*>(volume->data().data());
+        const std::size_t n = volume->data().size() * sizeof(float);
+        then.insert(then.begin(), protocol::encode(protocol::VolumeChunk{scene.volume.hash, 0, n,
+                                                                         std::span(bytes, n)}));
+        return {{protocol::MessageType::VolumeRequest, std::move(then)}};
+    }
+};
+
+// Item 6, in the frame loop: the bad weights are dropped, the last good ones keep rendering.
+TEST(RenderLyingServer, WeightsForAnotherInputCountKeepTheLastGoodPicture) {
+    LyingScene s;
+    LyingServer server(LyingServer::after_welcome(
+        {protocol::encode(s.scene), s.good_weights(), s.seven_input_weights()}));
+    OsMesaContext context(32, 32);
+    VolumeRenderer renderer(context);
+    TrainerWeightSource source(protocol::testing::fast_client_options(server.port()), s.volume);
+    std::ostringstream log;
+    FrameLoopOptions one;
+    one.frames = 1;
+    const auto told = [&] { return log.str().find("WEIGHTS for 7 inputs") != std::string::npos; };
+    for (int i = 0; i < 300 && !(told() && renderer.has_scene()); ++i) {
+        ASSERT_NO_THROW(run_frame_loop(context, renderer, source, one, log));
+        std::this_thread::sleep_for(10ms);
+    }
+    EXPECT_NE(log.str().find("127.0.0.1:" + std::to_string(server.port()) +
+                             ": WEIGHTS for 7 inputs (material 1), the scene's spec has 11; "
+                             "dropped the connection, keeping the last good weights"),
+              std::string::npos)
+        << log.str();
+    ASSERT_TRUE(renderer.has_scene());
+    EXPECT_EQ(renderer.weight_version(), 1u);
+    EXPECT_NO_THROW(run_frame_loop(context, renderer, source, one, log));
+}
+
+// Item 6, the binary: it used to exit 1; now it renders its frames and says why it dropped.
+TEST(RenderLyingServer, RendererBinaryKeepsRenderingAfterBadWeights) {
+    LyingScene s;
+    // The lie comes once the renderer holds the volume (it asks for it only once).
+    LyingServer server(LyingServer::after_welcome({protocol::encode(s.scene), s.good_weights()}),
+                       s.volume_replies({s.seven_input_weights()}));
+    const BinaryRun run = run_binary(
+        "volpaint-renderer", connect_args(server) + " --wait 10 --frames 20 --frame-interval 20");
+    EXPECT_EQ(run.exit_code, 0) << run.output;
+    EXPECT_NE(run.output.find("WEIGHTS for 7 inputs"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("keeping the last good weights"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("weights v1"), std::string::npos) << run.output;
+}
+
+// Item 8: 40 frozen materials are refused on arrival: nothing is baked, the reason is printed.
+TEST(RenderLyingServer, SceneWithTooManyFrozenMaterialsIsRefusedBeforeBaking) {
+    LyingScene s;
+    s.scene.materials.clear();
+    for (std::uint32_t id = 1; id <= 40; ++id)
+        s.scene.materials.push_back({id, {std::to_string(id), {1, 1, 1}, 0.3f}, true, 8});
+    std::vector<WeightSet> all;
+    for (std::uint32_t id = 1; id <= 40; ++id)
+        all.push_back(make_band_network(s.spec, 70, 135, 8, id, 1));
+    LyingServer server(LyingServer::after_welcome(
+        {protocol::encode(s.scene), protocol::encode(protocol::WeightsMessage{1, all})}));
+    TrainerWeightSource source(protocol::testing::fast_client_options(server.port()), s.volume);
+    const auto start = Clock::now();
+    std::string event;
+    while (event.empty() && Clock::now() - start < 3s) {
+        source.poll();
+        EXPECT_EQ(source.poll_scene(), nullptr);
+        event = source.take_event();
+    }
+    EXPECT_NE(event.find("SCENE has 40 materials to bake, this renderer bakes at most 8"),
+              std::string::npos)
+        << event;
+    EXPECT_LT(Clock::now() - start, 1s);
+
+    const BinaryRun run = run_binary("volpaint-renderer", connect_args(server) + " --wait 2");
+    EXPECT_EQ(run.exit_code, 1) << run.output;
+    EXPECT_NE(run.output.find("at most 8"), std::string::npos) << run.output;
+    EXPECT_LT(run.seconds, 10);
+}
+
+// Item 9: a scene naming a huge volume, no --volume: refused at once, before any allocation.
+TEST(RenderLyingServer, HugeVolumeIsRefusedAtOnceWithTheReason) {
+    protocol::VolumeIdentity huge;
+    huge.dims = {65536, 65536, 65536};
+    huge.hash = 0x1234;
+    LyingServer server(
+        LyingServer::after_welcome({protocol::encode(protocol::testing::make_scene(1, huge))}));
+    const BinaryRun run = run_binary("volpaint-renderer", connect_args(server) + " --wait 10");
+    EXPECT_EQ(run.exit_code, 1) << run.output;
+    EXPECT_NE(run.output.find("more than the limit of"), std::string::npos) << run.output;
+    EXPECT_LT(run.seconds, 8) << run.output;  // the refusal ends the wait
+}
+
+// Item 10: bytes that do not hash to the scene's hash: the renderer says so and stops waiting.
+TEST(RenderLyingServer, VolumeHashMismatchIsShown) {
+    LyingScene s;
+    s.scene.volume.hash ^= 0x10;  // the true bytes come under a hash they do not have
+    const auto* bytes = reinterpret_cast<const std::uint8_t*>(s.volume->data().data());
+    const std::size_t n = s.volume->data().size() * sizeof(float);
+    LyingServer server(LyingServer::after_welcome({protocol::encode(s.scene), s.good_weights()}),
+                       {{protocol::MessageType::VolumeRequest,
+                         {protocol::encode(protocol::VolumeChunk{s.scene.volume.hash, 0, n,
+                                                                 std::span(bytes, n)})}}});
+    const BinaryRun run = run_binary("volpaint-renderer", connect_args(server) + " --wait 10");
+    EXPECT_EQ(run.exit_code, 1) << run.output;
+    EXPECT_NE(run.output.find("hash mismatch"), std::string::npos) << run.output;
+    EXPECT_LT(run.seconds, 8) << run.output;
+}
+
+// Item 11: 16 MiB of "[" as the SCENE: refused by size, quickly, with the reason.
+TEST(RenderLyingServer, HostileSceneIsCheapAndNamed) {
+    const std::string brackets(16u << 20, '[');
+    LyingServer server(LyingServer::after_welcome({protocol::encode_frame(
+        protocol::MessageType::Scene,
+        std::span(reinterpret_cast<const std::uint8_t*>(brackets.data()), brackets.size()))}));
+    const BinaryRun run = run_binary("volpaint-renderer", connect_args(server) + " --wait 2");
+    EXPECT_EQ(run.exit_code, 1) << run.output;
+    EXPECT_NE(run.output.find("exceeds the maximum"), std::string::npos) << run.output;
+    EXPECT_LT(run.seconds, 6) << run.output;
+}
+
+// Item 12: the probe prints an 8 MiB ERROR reason as one short, escaped line.
+TEST(RenderLyingServer, ProbePrintsAHostileReasonEscapedAndCut) {
+    const std::string reason = "\x1b[2J" + std::string(8u << 20, 'A');
+    LyingServer server(LyingServer::after_welcome(
+        {protocol::encode(protocol::ErrorMessage{"bad_payload", reason, true})}));
+    const BinaryRun run =
+        run_binary("volpaint-probe", "127.0.0.1:" + std::to_string(server.port()) + " --timeout 2");
+    EXPECT_EQ(run.exit_code, 1) << run.output.substr(0, 400);
+    EXPECT_LT(run.output.size(), 4096u) << run.output.substr(0, 400);
+    EXPECT_EQ(run.output.find('\x1b'), std::string::npos);
+    EXPECT_NE(run.output.find("\\x1b[2J"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("(8388612 bytes)"), std::string::npos) << run.output;
+}
+
+}  // namespace
+}  // namespace volpaint
