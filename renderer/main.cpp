@@ -90,6 +90,7 @@ int run_connected(const CliOptions& o) {
     auto context = make_context(o);
     std::cerr << "volpaint-renderer: " << context->describe() << "\n";
     VolumeRenderer renderer(*context);
+    source.set_uniform_vectors(renderer.fragment_uniform_vectors());
     if (dynamic_cast<OsMesaContext*>(context.get()) && !wait_for_scene(source, renderer, o.wait_s))
         return 1;
     run_frame_loop(*context, renderer, source, loop_options(o, *context), std::cout);

@@ -28,14 +28,22 @@ std::array<float, 3> material_colour(std::size_t i) {
     return kPalette[i % std::size(kPalette)];
 }
 
+bool too_big_for_the_shader(const protocol::MaterialInfo& m, std::span<const WeightSet> weights,
+                            int max_live_hidden) {
+    if (max_live_hidden <= 0) return false;
+    const WeightSet* w = find_weights(weights, m.id);
+    return m.hidden > max_live_hidden || (w && w->hidden > max_live_hidden);
+}
+
 RenderScene build_render_scene(const protocol::Scene& scene, std::shared_ptr<const Volume> volume,
-                               std::span<const WeightSet> weights) {
+                               std::span<const WeightSet> weights, int max_live_hidden) {
     RenderScene out;
     out.volume = std::move(volume);
     out.spec = scene.spec;
     const protocol::MaterialInfo* live = nullptr;
     for (const auto& m : scene.materials)
         if (!m.frozen) live = &m;
+    if (live && too_big_for_the_shader(*live, weights, max_live_hidden)) live = nullptr;
     for (const auto& info : scene.materials) {
         Material m;
         m.id = info.id;

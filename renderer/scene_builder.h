@@ -16,8 +16,10 @@ namespace volpaint {
 // The one place a scene's materials become render materials. The last material that is not
 // frozen is live (its network runs in the shader); every other one is baked on the CPU from its
 // entry in `weights` (found by material id), or left out while it has none that fit the spec.
+// A live network over max_live_hidden units (0: no limit), by the scene or by its weights, would
+// not link: that material is baked too.
 RenderScene build_render_scene(const protocol::Scene& scene, std::shared_ptr<const Volume> volume,
-                               std::span<const WeightSet> weights);
+                               std::span<const WeightSet> weights, int max_live_hidden = 0);
 
 enum class LiveChoice { LastLive, AllFrozen };
 

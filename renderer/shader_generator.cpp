@@ -313,6 +313,12 @@ int hidden_groups(int hidden) {
     return (hidden + 3) / 4;
 }
 
+int max_live_hidden(int uniform_vectors, int inputs) {
+    constexpr int kFixedVectors = 64;  // camera, box, cuts, bricks, baked and material colours
+    const int available = uniform_vectors - kOccupancyWords - kFixedVectors - 1;  // - uB2
+    return std::max(0, 4 * (available / (inputs + 2)));  // per group: inputs x uW1, uB1, uW2
+}
+
 ShaderLayout ShaderLayout::of(const RenderScene& scene) {
     ShaderLayout l;
     l.spec = scene.spec;

@@ -35,4 +35,10 @@ std::string generate_fragment_shader(const ShaderLayout& layout, ShaderMode mode
 // Uniform-array sizes of the live network: four hidden units per vec4.
 int hidden_groups(int hidden);
 
+// The most hidden units (a multiple of 4) a live network of `inputs` inputs may have in a
+// fragment shader with `uniform_vectors` (GL_MAX_FRAGMENT_UNIFORM_VECTORS): its uW1, uB1, uW2
+// and uB2 beside the ray march's own uniforms, the occupancy mask counted at one vector per
+// word (the worst packing a driver may choose). A bigger network does not link: bake it.
+int max_live_hidden(int uniform_vectors, int inputs);
+
 }  // namespace volpaint

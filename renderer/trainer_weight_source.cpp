@@ -1,10 +1,12 @@
 #include "renderer/trainer_weight_source.h"
 
 #include <algorithm>
+#include <utility>
 
 #include "common/volume/volume_hash.h"
 #include "common/volume/volume_io.h"
 #include "renderer/scene_builder.h"
+#include "renderer/shader_generator.h"
 #include "renderer/uniform_locations.h"
 
 namespace volpaint {
@@ -31,10 +33,16 @@ std::vector<WeightSet> TrainerWeightSource::poll() {
     if (client_.take_weights_changed() && frozen_weights_changed()) scene_pending_ = true;
     // Between a SCENE with a new spec and the WEIGHTS for it, the old weights do not fit the
     // new shader: hand out only those that do.
+    // A live network grown past what the shader holds is baked instead: rebuild the scene.
     std::vector<WeightSet> fitting = client_.weights();
     if (client_.scene()) {
         const int inputs = client_.scene()->spec.input_count();
-        std::erase_if(fitting, [inputs](const WeightSet& w) { return w.inputs != inputs; });
+        const int limit = live_hidden_limit();
+        std::erase_if(fitting, [&](const WeightSet& w) {
+            const bool too_big = limit > 0 && w.hidden > limit;
+            if (too_big && !baked_versions_.contains(w.material_id)) scene_pending_ = true;
+            return w.inputs != inputs || too_big;
+        });
     }
     return fitting;
 }
@@ -59,9 +67,28 @@ std::shared_ptr<const Volume> TrainerWeightSource::volume_for(const protocol::Sc
     return fetched;
 }
 
+int TrainerWeightSource::live_hidden_limit() const {
+    if (uniform_vectors_ <= 0 || !client_.scene()) return 0;
+    return max_live_hidden(uniform_vectors_, client_.scene()->spec.input_count());
+}
+
+void TrainerWeightSource::note_degraded_live(const protocol::Scene& scene) {
+    const int limit = live_hidden_limit();
+    for (const auto& m : scene.materials) {
+        const WeightSet* w = client_.weights_for(m.id);
+        const int hidden = std::max(m.hidden, w ? w->hidden : 0);
+        if (!m.frozen && limit > 0 && hidden > limit)
+            note_ = "trainer " + server_ + ": material " + std::to_string(m.id) + " has " +
+                    std::to_string(hidden) + " hidden units, this GPU's fragment shader holds " +
+                    std::to_string(limit) + "; baked on the CPU instead of live";
+    }
+}
+
 RenderScene TrainerWeightSource::build_scene(const protocol::Scene& scene,
                                              std::shared_ptr<const Volume> volume) {
-    RenderScene out = build_render_scene(scene, std::move(volume), client_.weights());
+    note_degraded_live(scene);
+    RenderScene out =
+        build_render_scene(scene, std::move(volume), client_.weights(), live_hidden_limit());
     baked_versions_.clear();
     for (const Material& m : out.materials)
         if (m.kind == MaterialKind::Baked)
@@ -78,6 +105,7 @@ std::shared_ptr<const RenderScene> TrainerWeightSource::poll_scene() {
 }
 
 std::string TrainerWeightSource::take_event() {
+    if (!note_.empty()) return std::exchange(note_, {});
     const auto& c = client_.counters();
     const std::uint64_t errors = c.disconnects + c.errors;
     if (errors == errors_seen_ || client_.last_error().empty()) return {};

@@ -26,10 +26,15 @@ class TrainerWeightSource final : public WeightSource {
     // volume fetch failed (hash mismatch, over the memory limit) and no local copy fits.
     std::string failure() const;
     const protocol::Client& client() const { return client_; }
+    // The renderer's GL_MAX_FRAGMENT_UNIFORM_VECTORS: a live network too big for it is baked.
+    // 0 (the default): no limit.
+    void set_uniform_vectors(int vectors) { uniform_vectors_ = vectors; }
 
   private:
     std::shared_ptr<const Volume> volume_for(const protocol::Scene& scene);
     bool frozen_weights_changed() const;
+    int live_hidden_limit() const;
+    void note_degraded_live(const protocol::Scene& scene);
     RenderScene build_scene(const protocol::Scene& scene, std::shared_ptr<const Volume> volume);
 
     protocol::Client client_;
@@ -39,6 +44,8 @@ class TrainerWeightSource final : public WeightSource {
     std::shared_ptr<const Volume> checked_fetch_;  // the fetched volume whose hash was checked
     bool scene_pending_ = false;
     std::uint64_t errors_seen_ = 0;  // disconnects + ERROR frames already reported
+    int uniform_vectors_ = 0;
+    std::string note_;  // for take_event: a degradation the log should mention once
     std::map<std::uint32_t, std::uint64_t> baked_versions_;  // material id -> version baked
 };
 

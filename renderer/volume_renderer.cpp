@@ -52,7 +52,9 @@ glm::vec3 position_offset(const Dims& d) {
 VolumeRenderer::VolumeRenderer(GlContext& context)
     : context_(context),
       gl_(context.gl()),
-      vertex_array_((context.make_current(), make_vertex_array(context.gl()))) {}
+      vertex_array_((context.make_current(), make_vertex_array(context.gl()))) {
+    gl_.GetIntegerv(GL_MAX_FRAGMENT_UNIFORM_VECTORS, &fragment_uniform_vectors_);
+}
 
 void VolumeRenderer::set_scene(const RenderScene& scene) {
     scene.validate();

@@ -61,11 +61,14 @@ class VolumeRenderer {
     std::vector<float> render_probability_slice(int z);
 
     bool has_scene() const { return has_layout_; }
+    // GL_MAX_FRAGMENT_UNIFORM_VECTORS of this context: what bounds a live network's size.
+    int fragment_uniform_vectors() const { return fragment_uniform_vectors_; }
     const RenderCounters& counters() const { return counters_; }
     const std::string& fragment_source() const { return fragment_source_; }
     std::optional<std::uint64_t> weight_version() const { return weight_version_; }
 
   private:
+    int fragment_uniform_vectors_ = 0;
     void upload_volume_textures();
     void upload_baked_textures();
     void upload_transfer_function(const Material& m);

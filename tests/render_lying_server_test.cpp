@@ -18,6 +18,7 @@
 #include "renderer/band_network.h"
 #include "renderer/frame_loop.h"
 #include "renderer/osmesa_context.h"
+#include "renderer/shader_generator.h"
 #include "renderer/trainer_weight_source.h"
 #include "scratch_dir.h"
 
@@ -107,6 +108,41 @@ TEST(RenderLyingServer, WeightsForAnotherInputCountKeepTheLastGoodPicture) {
     ASSERT_TRUE(renderer.has_scene());
     EXPECT_EQ(renderer.weight_version(), 1u);
     EXPECT_NO_THROW(run_frame_loop(context, renderer, source, one, log));
+}
+
+// Item 7: 1024 hidden units (legal on the wire) do not fit a fragment shader's uniforms: that
+// material is baked instead of live, whether the scene or only its weights say 1024.
+TEST(RenderLyingServer, NetworkTooBigForTheShaderIsBakedInstead) {
+    for (const int scene_hidden : {1024, 8}) {
+        LyingScene s;
+        s.scene.materials[0].hidden = scene_hidden;
+        LyingServer server(LyingServer::after_welcome(
+            {protocol::encode(s.scene),
+             protocol::encode(
+                 protocol::WeightsMessage{1, {protocol::testing::make_weights(1, 1, 11, 1024)}})}));
+        OsMesaContext context(32, 32);
+        VolumeRenderer renderer(context);
+        ASSERT_GT(renderer.fragment_uniform_vectors(), 0);
+        EXPECT_LT(max_live_hidden(renderer.fragment_uniform_vectors(), 11), 1024);
+        TrainerWeightSource source(protocol::testing::fast_client_options(server.port()), s.volume);
+        source.set_uniform_vectors(renderer.fragment_uniform_vectors());
+        std::ostringstream log;
+        FrameLoopOptions one;
+        one.frames = 1;
+        const auto baked = [&] {
+            return renderer.fragment_source().find("uBaked0") != std::string::npos;
+        };
+        for (int i = 0; i < 300 && !baked(); ++i) {
+            ASSERT_NO_THROW(run_frame_loop(context, renderer, source, one, log)) << log.str();
+            std::this_thread::sleep_for(10ms);
+        }
+        EXPECT_TRUE(baked()) << log.str();
+        EXPECT_NE(log.str().find("1024 hidden units, this GPU's fragment shader holds"),
+                  std::string::npos)
+            << log.str();
+        EXPECT_NE(log.str().find("baked on the CPU instead of live"), std::string::npos);
+        EXPECT_NO_THROW(run_frame_loop(context, renderer, source, one, log));
+    }
 }
 
 // Item 6, the binary: it used to exit 1; now it renders its frames and says why it dropped.
