@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -38,8 +39,9 @@ struct BinaryRun {
 // Runs a binary of the build with a hard time limit; its output is read back from a file.
 BinaryRun run_binary(const std::string& name, const std::string& args) {
     const auto out = testing::scratch_dir() / "output.txt";
-    const std::string command = "timeout 60 " + std::string(VOLPAINT_BIN_DIR) + "/" + name + " " +
-                                args + " >" + out.string() + " 2>&1";
+    const std::string path =
+        name.starts_with("/") ? name : std::string(VOLPAINT_BIN_DIR) + "/" + name;
+    const std::string command = "timeout 60 " + path + " " + args + " >" + out.string() + " 2>&1";
     const auto start = Clock::now();
     const int status = std::system(command.c_str());
     BinaryRun run;
@@ -200,6 +202,32 @@ TEST(RenderLyingServer, HugeVolumeIsRefusedAtOnceWithTheReason) {
     EXPECT_EQ(run.exit_code, 1) << run.output;
     EXPECT_NE(run.output.find("more than the limit of"), std::string::npos) << run.output;
     EXPECT_LT(run.seconds, 8) << run.output;  // the refusal ends the wait
+}
+
+// Item 9: 1024^3 within the memory limit: nothing is allocated before bytes arrive, so --wait
+// is kept and the state says how far the volume got.
+TEST(RenderLyingServer, LargeVolumeCostsNothingBeforeItsBytesCome) {
+    protocol::VolumeIdentity large;
+    large.dims = {1024, 1024, 1024};
+    large.hash = 0x1234;
+    LyingServer server(
+        LyingServer::after_welcome({protocol::encode(protocol::testing::make_scene(1, large))}));
+    // GNU time, where installed, measures the peak memory.
+    const bool timed = std::filesystem::exists("/usr/bin/time");
+    const std::string renderer = std::string(VOLPAINT_BIN_DIR) + "/volpaint-renderer";
+    const BinaryRun run =
+        run_binary(timed ? "/usr/bin/time" : renderer,
+                   (timed ? "-f 'max_rss_kb %M' " + renderer + " " : std::string()) +
+                       connect_args(server) + " --wait 2");
+    EXPECT_EQ(run.exit_code, 1) << run.output;
+    EXPECT_NE(run.output.find("no scene from the trainer after 2 s"), std::string::npos)
+        << run.output;
+    EXPECT_NE(run.output.find("volume 0%"), std::string::npos) << run.output;
+    EXPECT_LT(run.seconds, 6) << run.output;
+    if (!timed) return;
+    const auto rss = run.output.find("max_rss_kb ");
+    ASSERT_NE(rss, std::string::npos) << run.output;
+    EXPECT_LT(std::stol(run.output.substr(rss + 11)), 1024 * 1024) << run.output;  // < 1 GiB
 }
 
 // Item 10: bytes that do not hash to the scene's hash: the renderer says so and stops waiting.
