@@ -195,6 +195,8 @@ void ClientConnection::on_scene(Scene scene) {
     if (!(fetch_.identity() == scene_->volume)) {
         start_fetch();  // another volume now: what we hold is not it
         volume_requested_ = false;
+    } else if (fetch_.failed() && !volume_requested_) {
+        start_fetch();  // once per connection: a restarted trainer may have it right now
     }
     if (fetch_.active() && !volume_requested_) request_volume();
 }
