@@ -34,6 +34,7 @@ struct BinaryRun {
     int exit_code = -1;
     std::string output;  // stdout and stderr
     double seconds = 0;
+    long max_rss_kb = -1;  // peak memory, where GNU time measured it
 };
 
 // Runs a binary of the build with a hard time limit; its output is read back from a file.
@@ -51,6 +52,16 @@ BinaryRun run_binary(const std::string& name, const std::string& args) {
     std::stringstream text;
     text << in.rdbuf();
     run.output = text.str();
+    return run;
+}
+
+// The renderer under GNU time where it is installed, for its peak memory.
+BinaryRun run_renderer_measured(const std::string& args) {
+    const std::string renderer = std::string(VOLPAINT_BIN_DIR) + "/volpaint-renderer";
+    if (!std::filesystem::exists("/usr/bin/time")) return run_binary(renderer, args);
+    BinaryRun run = run_binary("/usr/bin/time", "-f 'max_rss_kb %M' " + renderer + " " + args);
+    if (const auto at = run.output.rfind("max_rss_kb "); at != std::string::npos)
+        run.max_rss_kb = std::stol(run.output.substr(at + 11));
     return run;
 }
 
@@ -185,10 +196,13 @@ TEST(RenderLyingServer, SceneWithTooManyFrozenMaterialsIsRefusedBeforeBaking) {
         << event;
     EXPECT_LT(Clock::now() - start, 1s);
 
-    const BinaryRun run = run_binary("volpaint-renderer", connect_args(server) + " --wait 2");
+    const BinaryRun run = run_renderer_measured(connect_args(server) + " --wait 2");
     EXPECT_EQ(run.exit_code, 1) << run.output;
     EXPECT_NE(run.output.find("at most 8"), std::string::npos) << run.output;
     EXPECT_LT(run.seconds, 10);
+    if (run.max_rss_kb >= 0) {
+        EXPECT_LT(run.max_rss_kb, 256 * 1024) << run.output;
+    }
 }
 
 // Item 9: a scene naming a huge volume, no --volume: refused at once, before any allocation.
@@ -212,22 +226,15 @@ TEST(RenderLyingServer, LargeVolumeCostsNothingBeforeItsBytesCome) {
     large.hash = 0x1234;
     LyingServer server(
         LyingServer::after_welcome({protocol::encode(protocol::testing::make_scene(1, large))}));
-    // GNU time, where installed, measures the peak memory.
-    const bool timed = std::filesystem::exists("/usr/bin/time");
-    const std::string renderer = std::string(VOLPAINT_BIN_DIR) + "/volpaint-renderer";
-    const BinaryRun run =
-        run_binary(timed ? "/usr/bin/time" : renderer,
-                   (timed ? "-f 'max_rss_kb %M' " + renderer + " " : std::string()) +
-                       connect_args(server) + " --wait 2");
+    const BinaryRun run = run_renderer_measured(connect_args(server) + " --wait 2");
     EXPECT_EQ(run.exit_code, 1) << run.output;
     EXPECT_NE(run.output.find("no scene from the trainer after 2 s"), std::string::npos)
         << run.output;
     EXPECT_NE(run.output.find("volume 0%"), std::string::npos) << run.output;
     EXPECT_LT(run.seconds, 6) << run.output;
-    if (!timed) return;
-    const auto rss = run.output.find("max_rss_kb ");
-    ASSERT_NE(rss, std::string::npos) << run.output;
-    EXPECT_LT(std::stol(run.output.substr(rss + 11)), 1024 * 1024) << run.output;  // < 1 GiB
+    if (run.max_rss_kb >= 0) {  // < 1 GiB
+        EXPECT_LT(run.max_rss_kb, 1024 * 1024) << run.output;
+    }
 }
 
 // Item 10: bytes that do not hash to the scene's hash: the renderer says so and stops waiting.
@@ -252,10 +259,13 @@ TEST(RenderLyingServer, HostileSceneIsCheapAndNamed) {
     LyingServer server(LyingServer::after_welcome({protocol::encode_frame(
         protocol::MessageType::Scene,
         std::span(reinterpret_cast<const std::uint8_t*>(brackets.data()), brackets.size()))}));
-    const BinaryRun run = run_binary("volpaint-renderer", connect_args(server) + " --wait 2");
+    const BinaryRun run = run_renderer_measured(connect_args(server) + " --wait 2");
     EXPECT_EQ(run.exit_code, 1) << run.output;
     EXPECT_NE(run.output.find("exceeds the maximum"), std::string::npos) << run.output;
     EXPECT_LT(run.seconds, 6) << run.output;
+    if (run.max_rss_kb >= 0) {  // < 256 MiB
+        EXPECT_LT(run.max_rss_kb, 256 * 1024) << run.output;
+    }
 }
 
 // Item 12: the probe prints an 8 MiB ERROR reason as one short, escaped line.
