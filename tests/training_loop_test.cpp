@@ -30,6 +30,16 @@ double loss_on(const WeightSet& w, const SampleSet& s) {
     }
     return loss / s.size();
 }
+// Waits for published versions until the loop has taken at least `steps` more steps: a loaded
+// machine publishes its versions after fewer steps, so a version count alone says little.
+bool train_at_least(const TrainingLoop& loop, std::int64_t steps) {
+    const std::int64_t target = loop.status().steps + steps;
+    for (int i = 0; i < 10000 && loop.status().steps < target; ++i) {
+        const auto latest = loop.latest();
+        if (!loop.wait_for_version(latest ? latest->version + 1 : 1, 10s)) return false;
+    }
+    return loop.status().steps >= target;
+}
 }  // namespace
 
 TEST(NetworkTrainer, NewSamplesKeepTheWeights) {
@@ -51,6 +61,7 @@ TEST(TrainingLoop, PublishesSnapshotsAndResumesAfterNewPaint) {
     loop.set_samples(d.a);
     loop.resume();
     ASSERT_TRUE(loop.wait_for_version(5, 10s));
+    ASSERT_TRUE(train_at_least(loop, 2000));
     loop.pause();
     const auto first = loop.latest();
     ASSERT_NE(first, nullptr);
@@ -69,6 +80,7 @@ TEST(TrainingLoop, PublishesSnapshotsAndResumesAfterNewPaint) {
     // The first snapshot after new paint still knows set A: training resumed from the weights.
     EXPECT_LT(loss_on(*next, d.a), 0.4);
     ASSERT_TRUE(loop.wait_for_version(next->version + 20, 10s));
+    ASSERT_TRUE(train_at_least(loop, 2000));
     loop.pause();
     EXPECT_LT(loss_on(*loop.latest(), d.all), 0.2);
     EXPECT_TRUE(loop.status().cannot_train_reason.empty());
