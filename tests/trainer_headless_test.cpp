@@ -119,16 +119,27 @@ std::string one_stroke_file(const std::string& task, const std::string& strokes)
            "]}";
 }
 
+// Runs the real trainer for 0.3 s on a head phantom of `size`^3 with one stroke file, both
+// written to this test's scratch folder; returns the exit status, the output in `out`.
+int run_trainer_on_phantom(int size, std::uint64_t seed, const std::string& strokes_name,
+                           const std::string& strokes_json, const std::string& extra_args,
+                           std::string& out) {
+    const auto dir = testing::scratch_dir();
+    write_nifti((dir / "head.nii.gz").string(), make_head_phantom(size, seed).volume);
+    std::ofstream(dir / strokes_name) << strokes_json;
+    return run_trainer("--volume " + (dir / "head.nii.gz").string() + " --strokes " +
+                           (dir / strokes_name).string() + " --train-seconds 0.3" + extra_args,
+                       out);
+}
+
 // Issue 15 item 4: painting only material used to print "cannot train" and exit 0.
 TEST(Headless, AMaterialThatCannotTrainFailsTheRunNamingIt) {
-    const auto dir = testing::scratch_dir();
-    write_nifti((dir / "head.nii.gz").string(), make_head_phantom(24, 2).volume);
-    std::ofstream(dir / "only.json") << one_stroke_file(
-        "tumour", R"({"axis": 2, "center": [12, 12, 12], "radius": 3, "paint": "material"})");
     std::string out;
-    const int rc = run_trainer("--volume " + (dir / "head.nii.gz").string() + " --strokes " +
-                                   (dir / "only.json").string() + " --train-seconds 0.3",
-                               out);
+    const int rc = run_trainer_on_phantom(
+        24, 2, "only.json",
+        one_stroke_file("tumour",
+                        R"({"axis": 2, "center": [12, 12, 12], "radius": 3, "paint": "material"})"),
+        "", out);
     EXPECT_NE(rc, 0) << out;
     EXPECT_NE(out.find("material 'tumour' could not be trained: no background samples"),
               std::string::npos)
@@ -138,15 +149,13 @@ TEST(Headless, AMaterialThatCannotTrainFailsTheRunNamingIt) {
 // Issue 15 item 4: a radius of 10 000 painted whole slices and training diverged; it is refused
 // when the file is read, naming the file, the stroke and the limit.
 TEST(Headless, AnAbsurdRadiusIsRefusedNamingTheLimit) {
-    const auto dir = testing::scratch_dir();
-    write_nifti((dir / "head.nii.gz").string(), make_head_phantom(24, 2).volume);
-    std::ofstream(dir / "huge.json") << one_stroke_file(
-        "brain", R"({"axis": 2, "center": [12, 12, 12], "radius": 3, "paint": "background"},
-                    {"axis": 2, "center": [12, 12, 13], "radius": 10000, "paint": "material"})");
     std::string out;
-    const int rc = run_trainer("--volume " + (dir / "head.nii.gz").string() + " --strokes " +
-                                   (dir / "huge.json").string() + " --train-seconds 0.3",
-                               out);
+    const int rc = run_trainer_on_phantom(
+        24, 2, "huge.json",
+        one_stroke_file("brain",
+                        R"({"axis": 2, "center": [12, 12, 12], "radius": 3, "paint": "background"},
+                    {"axis": 2, "center": [12, 12, 13], "radius": 10000, "paint": "material"})"),
+        "", out);
     EXPECT_NE(rc, 0) << out;
     EXPECT_NE(out.find("huge.json': stroke 1: radius 10000 exceeds the limit 24"),
               std::string::npos)
@@ -158,14 +167,9 @@ TEST(Headless, AnAbsurdRadiusIsRefusedNamingTheLimit) {
 // trainer calls it that once the step has shrunk below 1e-7; a learning rate below that floor
 // reaches the same state from the first step, without waiting for real explosions.
 TEST(Headless, RepeatedDivergenceFailsTheRun) {
-    const auto dir = testing::scratch_dir();
-    write_nifti((dir / "head.nii.gz").string(), make_head_phantom(48, 11).volume);
-    std::ofstream(dir / "brain.json") << phantom_strokes("brain", true);
     std::string out;
-    const int rc =
-        run_trainer("--volume " + (dir / "head.nii.gz").string() + " --strokes " +
-                        (dir / "brain.json").string() + " --train-seconds 0.3 --learning-rate 1e-9",
-                    out);
+    const int rc = run_trainer_on_phantom(48, 11, "brain.json", phantom_strokes("brain", true),
+                                          " --learning-rate 1e-9", out);
     EXPECT_NE(rc, 0) << out;
     EXPECT_NE(out.find("material 'brain' could not be trained: training diverged repeatedly"),
               std::string::npos)
