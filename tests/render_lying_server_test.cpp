@@ -205,13 +205,17 @@ TEST(RenderLyingServer, SceneWithTooManyFrozenMaterialsIsRefusedBeforeBaking) {
     }
 }
 
+// What a lying trainer sends for a scene naming a volume of `dims` whose bytes never come.
+LyingServer::Script scene_of_volume(Dims dims) {
+    protocol::VolumeIdentity volume;
+    volume.dims = dims;
+    volume.hash = 0x1234;
+    return LyingServer::after_welcome({protocol::encode(protocol::testing::make_scene(1, volume))});
+}
+
 // Item 9: a scene naming a huge volume, no --volume: refused at once, before any allocation.
 TEST(RenderLyingServer, HugeVolumeIsRefusedAtOnceWithTheReason) {
-    protocol::VolumeIdentity huge;
-    huge.dims = {65536, 65536, 65536};
-    huge.hash = 0x1234;
-    LyingServer server(
-        LyingServer::after_welcome({protocol::encode(protocol::testing::make_scene(1, huge))}));
+    LyingServer server(scene_of_volume({65536, 65536, 65536}));
     const BinaryRun run = run_binary("volpaint-renderer", connect_args(server) + " --wait 10");
     EXPECT_EQ(run.exit_code, 1) << run.output;
     EXPECT_NE(run.output.find("more than the limit of"), std::string::npos) << run.output;
@@ -221,11 +225,7 @@ TEST(RenderLyingServer, HugeVolumeIsRefusedAtOnceWithTheReason) {
 // Item 9: 1024^3 within the memory limit: nothing is allocated before bytes arrive, so --wait
 // is kept and the state says how far the volume got.
 TEST(RenderLyingServer, LargeVolumeCostsNothingBeforeItsBytesCome) {
-    protocol::VolumeIdentity large;
-    large.dims = {1024, 1024, 1024};
-    large.hash = 0x1234;
-    LyingServer server(
-        LyingServer::after_welcome({protocol::encode(protocol::testing::make_scene(1, large))}));
+    LyingServer server(scene_of_volume({1024, 1024, 1024}));
     const BinaryRun run = run_renderer_measured(connect_args(server) + " --wait 2");
     EXPECT_EQ(run.exit_code, 1) << run.output;
     EXPECT_NE(run.output.find("no scene from the trainer after 2 s"), std::string::npos)
