@@ -1,5 +1,5 @@
 volpaint_folder_library(volpaint_protocol protocol)
 target_include_directories(volpaint_protocol PUBLIC ${ASIO_INCLUDE_DIR})
 target_compile_definitions(volpaint_protocol PUBLIC ASIO_STANDALONE ASIO_NO_DEPRECATED)
-target_link_libraries(volpaint_protocol PUBLIC volpaint_common)
+target_link_libraries(volpaint_protocol PUBLIC volpaint_common OpenSSL::SSL OpenSSL::Crypto)
 add_subdirectory(probe)

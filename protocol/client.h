@@ -11,6 +11,7 @@
 // exponential back-off, and resumes a volume fetch where it stopped.
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -19,6 +20,7 @@
 #include "common/learning/weight_set.h"
 #include "protocol/endpoint.h"
 #include "protocol/scene.h"
+#include "protocol/trainer_trust.h"
 #include "protocol/volume_fetch.h"
 
 namespace asio {
@@ -40,6 +42,9 @@ std::string to_string(ClientState state);
 struct ClientOptions {
     HostPort server{"127.0.0.1", kDefaultPort};
     std::string token;
+    // Enabled: TLS first, and the trainer's certificate judged (protocol/trainer_trust.h)
+    // before HELLO carries the token.
+    ClientTls tls;
     std::string name = "volpaint-renderer";
     std::chrono::milliseconds connect_timeout{3000};
     std::chrono::milliseconds stale_after{3000};  // the server speaks at least every keepalive
@@ -50,6 +55,8 @@ struct ClientOptions {
     // What this renderer can take: a SCENE over them is refused on arrival (the connection is
     // dropped, the last good scene kept), a volume over max_volume_bytes is never allocated.
     SceneLimits limits;
+    // Notes worth a line that are not errors (a trainer trusted on first use); default std::clog.
+    std::function<void(const std::string&)> log;
 };
 
 struct ClientCounters {

@@ -1,15 +1,17 @@
 #include "protocol/client_connection.h"
 
 #include <algorithm>
+#include <iostream>
 
 #include "protocol/log_text.h"
+#include "protocol/tls.h"
 
 namespace volpaint::protocol {
 
 ClientConnection::ClientConnection(asio::io_context& io, ClientOptions options)
     : io_(io),
       options_(std::move(options)),
-      socket_(io),
+      tls_context_(options_.tls.enabled ? make_client_tls_context() : nullptr),
       resolver_(io),
       connect_timer_(io),
       backoff_timer_(io),
@@ -54,7 +56,7 @@ void ClientConnection::start_fetch() {
 // connection was replaced, they do nothing.
 template <typename F>
 auto ClientConnection::guarded(F f) {
-    return [weak = weak_from_this(), epoch = epoch_, f](auto&&... args) {
+    return [weak = weak_from_this(), epoch = epoch_, stream = stream_, f](auto&&... args) {
         auto self = weak.lock();
         if (!self || self->epoch_ != epoch) return;
         f(*self, std::forward<decltype(args)>(args)...);
@@ -71,7 +73,10 @@ void ClientConnection::begin_connect() {
     decoder_ = FrameDecoder(kMaxPayloadBytes);
     outgoing_.clear();
     writing_ = false;
-    socket_ = asio::ip::tcp::socket(io_);
+    bytes_this_connection_ = 0;
+    asio::ip::tcp::socket socket(io_);
+    stream_ = tls_context_ ? std::make_shared<ByteStream>(std::move(socket), *tls_context_)
+                           : std::make_shared<ByteStream>(std::move(socket));
     connect_timer_.expires_after(options_.connect_timeout);
     connect_timer_.async_wait(guarded([](ClientConnection& self, const asio::error_code& ec) {
         if (!ec && !self.welcomed_)
@@ -91,7 +96,7 @@ void ClientConnection::begin_connect() {
 }
 
 void ClientConnection::connect_to(std::vector<asio::ip::tcp::endpoint> endpoints) {
-    asio::async_connect(socket_, endpoints,
+    asio::async_connect(stream_->tcp(), endpoints,
                         guarded([](ClientConnection& self, const asio::error_code& ec,
                                    const asio::ip::tcp::endpoint&) {
                             if (ec) return self.lose("cannot connect: " + ec.message());
@@ -101,7 +106,31 @@ void ClientConnection::connect_to(std::vector<asio::ip::tcp::endpoint> endpoints
 
 void ClientConnection::on_connected() {
     asio::error_code ignored;
-    socket_.set_option(asio::ip::tcp::no_delay(true), ignored);
+    stream_->tcp().set_option(asio::ip::tcp::no_delay(true), ignored);
+    if (!stream_->tls()) return on_secured();
+    stream_->tls()->async_handshake(asio::ssl::stream_base::client,
+                                    guarded([](ClientConnection& self, const asio::error_code& ec) {
+                                        self.on_tls_handshake(ec);
+                                    }));
+}
+
+void ClientConnection::on_tls_handshake(const asio::error_code& ec) {
+    if (ec)
+        return lose("TLS handshake failed: " + log_safe(ec.message()) +
+                    " (does the trainer speak TLS? one without it needs --tls off here)");
+    const auto verdict = judge_trainer(options_.tls, options_.server.to_string(),
+                                       peer_fingerprint(stream_->tls()->native_handle()));
+    if (!verdict.trusted) return lose(verdict.message);
+    if (!verdict.message.empty()) {
+        if (options_.log)
+            options_.log(verdict.message);
+        else
+            std::clog << verdict.message << '\n';
+    }
+    on_secured();
+}
+
+void ClientConnection::on_secured() {
     last_heard_ = Clock::now();
     send(encode(Hello{options_.name, options_.token}));
     // A new connection holds nothing: the server restarted, or its generations differ.
@@ -110,18 +139,26 @@ void ClientConnection::on_connected() {
 }
 
 void ClientConnection::read_more() {
-    socket_.async_read_some(asio::buffer(read_buffer_),
-                            guarded([](ClientConnection& self, const asio::error_code& ec,
-                                       std::size_t n) { self.on_read(ec, n); }));
+    stream_->async_read_some(asio::buffer(read_buffer_),
+                             guarded([](ClientConnection& self, const asio::error_code& ec,
+                                        std::size_t n) { self.on_read(ec, n); }));
 }
 
 void ClientConnection::on_read(const asio::error_code& ec, std::size_t n) {
     if (ec) {
         const std::string where = decoder_.mid_frame() ? " in the middle of a frame" : "";
-        return lose(ec == asio::error::eof ? "connection closed by the server" + where
-                                           : "connection lost" + where + ": " + ec.message());
+        // Over TLS a close without close_notify (how a trainer ends after its ERROR) is
+        // "stream truncated": the same event as a TCP FIN.
+        const bool closed = ec == asio::error::eof || ec == asio::ssl::error::stream_truncated;
+        // A TLS trainer ends a plain connection at its first bytes, without a word.
+        const std::string hint = bytes_this_connection_ == 0 && !stream_->tls()
+                                     ? " before answering (does it require TLS? then --tls on)"
+                                     : "";
+        return lose(closed ? "connection closed by the server" + where + hint
+                           : "connection lost" + where + ": " + log_safe(ec.message()));
     }
     counters_.bytes_received += n;
+    bytes_this_connection_ += n;
     const auto epoch = epoch_;
     try {
         decoder_.feed(std::span(read_buffer_.data(), n));
@@ -259,13 +296,14 @@ void ClientConnection::send(std::vector<std::uint8_t> frame) {
 void ClientConnection::write_next() {
     if (outgoing_.empty()) return;
     writing_ = true;
-    asio::async_write(socket_, asio::buffer(outgoing_.front()),
-                      guarded([](ClientConnection& self, const asio::error_code& ec, std::size_t) {
-                          self.writing_ = false;
-                          if (ec) return self.lose("cannot send: " + ec.message());
-                          self.outgoing_.pop_front();
-                          self.write_next();
-                      }));
+    stream_->async_write(
+        asio::buffer(outgoing_.front()),
+        guarded([](ClientConnection& self, const asio::error_code& ec, std::size_t) {
+            self.writing_ = false;
+            if (ec) return self.lose("cannot send: " + ec.message());
+            self.outgoing_.pop_front();
+            self.write_next();
+        }));
 }
 
 void ClientConnection::update_liveness() {
@@ -278,7 +316,7 @@ void ClientConnection::update_liveness() {
 
 void ClientConnection::drop_socket() {
     asio::error_code ignored;
-    socket_.close(ignored);
+    if (stream_) stream_->tcp().close(ignored);
     resolver_.cancel();
     connect_timer_.cancel();
 }

@@ -6,8 +6,9 @@
 //            Client()                                  state(): CONNECTING the first time,
 //               |                                               RECONNECTING after a loss
 //               v
-//   +---> begin_connect ---> resolve ---> connect ---> send HELLO, GET_WEIGHTS(0)
-//   |                     (names only)                         |
+//   +---> begin_connect ---> resolve ---> connect ---> [TLS handshake, ---> send HELLO,
+//   |                     (names only)                  certificate judged]  GET_WEIGHTS(0)
+//   |                                                          |
 //   |                                                  the server's HELLO
 //   |                                                          v
 //   |                         +----------------------> CONNECTED <-- SCENE, WEIGHTS and
@@ -20,7 +21,8 @@
 //   +-- to backoff_max, +-20 % jitter <--- RECONNECTING <--- lose(reason): from any state
 //                                                            above, on any failure below
 //
-// Failures: resolve or connect failed, no HELLO within connect_timeout, a read or write error,
+// Failures: resolve or connect failed, a TLS handshake failed or the certificate was not the
+// trainer's (then the token is never sent), no HELLO within connect_timeout, a read or write error,
 // a broken frame, a fatal ERROR, nothing heard for dead_after. lose() bumps the epoch, so every
 // handler still queued for the old socket returns at once. Weights, scene and a volume fetch are
 // kept across connections; a fetch resumes from the bytes held.
@@ -37,6 +39,7 @@
 #include <asio.hpp>
 
 #include "common/learning/weight_set.h"
+#include "protocol/byte_stream.h"
 #include "protocol/client.h"
 #include "protocol/frame_decoder.h"
 #include "protocol/messages.h"
@@ -75,6 +78,8 @@ class ClientConnection : public std::enable_shared_from_this<ClientConnection> {
     void begin_connect();
     void connect_to(std::vector<asio::ip::tcp::endpoint> endpoints);
     void on_connected();
+    void on_tls_handshake(const asio::error_code& ec);
+    void on_secured();  // TLS done and trusted, or plain TCP: the conversation starts
     void read_more();
     void on_read(const asio::error_code& ec, std::size_t n);
     void handle(const Frame& frame);
@@ -94,7 +99,10 @@ class ClientConnection : public std::enable_shared_from_this<ClientConnection> {
 
     asio::io_context& io_;
     ClientOptions options_;
-    asio::ip::tcp::socket socket_;
+    std::unique_ptr<asio::ssl::context> tls_context_;  // with options_.tls.enabled
+    // One per connection attempt; every handler of that attempt holds it (guarded()), since an
+    // SSL stream must outlive the operations in flight on it.
+    std::shared_ptr<ByteStream> stream_;
     asio::ip::tcp::resolver resolver_;
     asio::steady_timer connect_timer_, backoff_timer_;
     std::chrono::milliseconds backoff_;
@@ -121,6 +129,7 @@ class ClientConnection : public std::enable_shared_from_this<ClientConnection> {
     std::vector<std::uint8_t> read_buffer_ = std::vector<std::uint8_t>(4096);
     std::deque<std::vector<std::uint8_t>> outgoing_;  // HELLO, GET_WEIGHTS, VOLUME_REQUEST only
     bool writing_ = false;
+    std::uint64_t bytes_this_connection_ = 0;
     Clock::time_point last_heard_ = Clock::now();
 };
 

@@ -9,6 +9,7 @@
 #include <unordered_map>
 
 #include <asio.hpp>
+#include <asio/ssl.hpp>
 
 #include "common/volume/volume_hash.h"
 #include "protocol/messages.h"
@@ -35,6 +36,7 @@ class Server::Impl final : private SessionEvents {
     explicit Impl(ServerOptions options) : acceptor_(io_) {
         state_.options = std::move(options);
         state_.peers = PeerTable(state_.options.peer_limits);
+        if (state_.options.tls) tls_context_ = make_server_tls_context(*state_.options.tls);
         listen();
         accept_next();
         sweep_next();
@@ -57,6 +59,9 @@ class Server::Impl final : private SessionEvents {
     std::uint16_t port() const { return bound_.port; }
     std::string listen_address() const { return bound_.to_string(); }
     bool token_required() const { return !state_.options.token.empty(); }
+    std::string tls_fingerprint() const {
+        return state_.options.tls ? state_.options.tls->fingerprint : std::string();
+    }
 
     std::uint64_t publish(std::vector<WeightSet> sets) {
         std::set<std::uint32_t> ids;
@@ -101,10 +106,10 @@ class Server::Impl final : private SessionEvents {
     ServerStats stats() const {
         const auto& c = state_.counters;
         return {
-            c.accepted.load(),          c.handshakes.load(),          c.clients.load(),
-            c.refused.load(),           c.write_timeouts.load(),      c.weights_sent.load(),
-            c.volume_bytes_sent.load(), c.handshaking.load(),         c.handshakes_evicted.load(),
-            c.token_failures.load(),    c.log_lines_suppressed.load()};
+            c.accepted.load(),          c.handshakes.load(),           c.clients.load(),
+            c.refused.load(),           c.write_timeouts.load(),       c.weights_sent.load(),
+            c.volume_bytes_sent.load(), c.handshaking.load(),          c.handshakes_evicted.load(),
+            c.token_failures.load(),    c.log_lines_suppressed.load(), c.tls_failures.load()};
     }
 
   private:
@@ -135,11 +140,20 @@ class Server::Impl final : private SessionEvents {
             throw std::runtime_error("protocol server: cannot listen on " + want.to_string() +
                                      ": " + e.what());
         }
-        if (!acceptor_.local_endpoint().address().is_loopback() && !token_required())
+        const bool exposed = !acceptor_.local_endpoint().address().is_loopback();
+        if (exposed && !token_required())
             state_.log("protocol server: warning: reachable from other machines without a token");
+        if (exposed && !tls_context_)
+            state_.log(
+                "protocol server: warning: reachable from other machines without TLS: the "
+                "token, weights and volume cross the network in clear");
         state_.log("protocol server: listening on " + bound_.to_string() +
                    (token_required() ? ", token required"
                                      : ", no token required (anyone who reaches it may connect)"));
+        if (tls_context_)
+            state_.log("protocol server: TLS on; certificate fingerprint " + tls_fingerprint() +
+                       " (" + state_.options.tls->certificate_file.string() +
+                       "); renderers pin it with --tls-fingerprint");
     }
 
     void accept_next() {
@@ -161,7 +175,9 @@ class Server::Impl final : private SessionEvents {
     void start_session(asio::ip::tcp::socket socket) {
         state_.counters.accepted++;
         state_.counters.clients++;
-        auto session = std::make_shared<ServerSession>(std::move(socket), state_, events());
+        auto stream = tls_context_ ? ByteStream(std::move(socket), *tls_context_)
+                                   : ByteStream(std::move(socket));
+        auto session = std::make_shared<ServerSession>(std::move(stream), state_, events());
         sessions_.emplace(session.get(), Entry{session, false, false, {}});
         // No room past HELLO either way: say so now rather than after a handshake.
         if (authenticated_ >= state_.options.max_clients) return refuse_full(*session);
@@ -261,7 +277,9 @@ class Server::Impl final : private SessionEvents {
         });
     }
 
-    asio::io_context io_{1};  // one thread runs it (others only post)
+    // Before io_: sessions in handlers io_ still holds when it is destroyed refer to it.
+    std::unique_ptr<asio::ssl::context> tls_context_;  // set: every session speaks TLS
+    asio::io_context io_{1};                           // one thread runs it (others only post)
     asio::ip::tcp::acceptor acceptor_;
     asio::steady_timer retry_timer_{io_};
     asio::steady_timer sweep_timer_{io_};
@@ -294,6 +312,9 @@ std::string Server::listen_address() const {
 }
 bool Server::token_required() const {
     return impl_->token_required();
+}
+std::string Server::tls_fingerprint() const {
+    return impl_->tls_fingerprint();
 }
 std::uint64_t Server::publish(std::vector<WeightSet> sets) {
     return impl_->publish(std::move(sets));

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,12 +17,15 @@
 #include "protocol/endpoint.h"
 #include "protocol/peer_table.h"
 #include "protocol/scene.h"
+#include "protocol/tls.h"
 
 namespace volpaint::protocol {
 
 struct ServerOptions {
     HostPort listen{"127.0.0.1", kDefaultPort};  // port 0: any free port (see Server::port())
     std::string token;                           // empty: no token required
+    // Set: every connection speaks TLS with this identity (protocol/tls.h) before any frame.
+    std::optional<TlsIdentity> tls;
     std::string name = "volpaint-trainer";
     std::chrono::milliseconds handshake_timeout{5000};  // connect to HELLO
     std::chrono::milliseconds idle_timeout{30000};      // silence from a client after HELLO
@@ -53,6 +57,7 @@ struct ServerStats {
     std::uint64_t handshakes_evicted = 0;    // dropped to make room in a handshake budget
     std::uint64_t token_failures = 0;        // HELLOs with a missing or wrong token
     std::uint64_t log_lines_suppressed = 0;  // over a peer address's log rate
+    std::uint64_t tls_failures = 0;          // TLS handshakes that failed (e.g. a plain peer)
 };
 
 class Server {
@@ -67,6 +72,7 @@ class Server {
     std::uint16_t port() const;          // the bound port (useful with port 0)
     std::string listen_address() const;  // "127.0.0.1:47800"
     bool token_required() const;
+    std::string tls_fingerprint() const;  // the certificate's; "" over plain TCP
 
     // Thread-safe, non-blocking. Each call is one generation (1, 2, ...) carrying every
     // material's newest WeightSet. Throws std::invalid_argument for a set the wire cannot carry

@@ -32,30 +32,59 @@ std::string ms(std::chrono::milliseconds d) {
 
 }  // namespace
 
-ServerSession::ServerSession(asio::ip::tcp::socket socket, ServerState& state,
-                             SessionEvents& events)
-    : socket_(std::move(socket)),
+ServerSession::ServerSession(ByteStream stream, ServerState& state, SessionEvents& events)
+    : stream_(std::move(stream)),
       state_(state),
       events_(events),
-      address_(peer_address(socket_)),
-      peer_(describe_peer(socket_)),
-      hello_timer_(socket_.get_executor()),
-      deadline_(socket_.get_executor()),
-      write_timer_(socket_.get_executor()),
-      keepalive_timer_(socket_.get_executor()) {
+      address_(peer_address(stream_.tcp())),
+      peer_(describe_peer(stream_.tcp())),
+      secured_(stream_.tls() == nullptr),
+      hello_timer_(stream_.tcp().get_executor()),
+      deadline_(stream_.tcp().get_executor()),
+      write_timer_(stream_.tcp().get_executor()),
+      keepalive_timer_(stream_.tcp().get_executor()) {
     asio::error_code ignored;
-    socket_.set_option(asio::ip::tcp::no_delay(true), ignored);  // small frames, low latency
+    stream_.tcp().set_option(asio::ip::tcp::no_delay(true), ignored);  // small frames, low latency
 }
 
 void ServerSession::start() {
     arm_deadline(state_.options.handshake_timeout, ErrorCode::HandshakeTimeout,
                  "no HELLO within " + ms(state_.options.handshake_timeout));
+    secure();
     read_more();
 }
 
 void ServerSession::refuse(ErrorCode code, const std::string& reason) {
+    if (securing_) {  // mid TLS handshake there is no channel to say why on: just close
+        log("protocol server: dropping " + peer_ + " during its TLS handshake: " + reason);
+        state_.counters.refused++;
+        return close();
+    }
+    secure();     // a refusal is written once the peer can read it
     read_more();  // drains whatever the peer sends while it reads the refusal
     fail(code, reason);
+}
+
+void ServerSession::secure() {
+    if (secured_ || securing_) return;
+    securing_ = true;
+    stream_.tls()->async_handshake(
+        asio::ssl::stream_base::server,
+        [self = shared_from_this()](const asio::error_code& ec) { self->on_secured(ec); });
+}
+
+void ServerSession::on_secured(const asio::error_code& ec) {
+    securing_ = false;
+    if (phase_ == Phase::Closed) return;
+    if (ec) {
+        state_.counters.tls_failures++;
+        log("protocol server: TLS handshake with " + peer_ + " failed: " + log_safe(ec.message()) +
+            " (a renderer without TLS? it needs --tls on)");
+        return close();
+    }
+    secured_ = true;
+    read_more();
+    pump();
 }
 
 void ServerSession::stop() {
@@ -68,6 +97,12 @@ void ServerSession::arm_deadline(std::chrono::milliseconds after, ErrorCode code
     deadline_.async_wait([self = shared_from_this(), code, reason](const asio::error_code& ec) {
         if (ec || self->phase_ == Phase::Closed) return;
         if (self->phase_ == Phase::Closing) return self->close();  // linger over
+        if (!self->secured_) {
+            self->log("protocol server: dropping " + self->peer_ + ": no TLS handshake within " +
+                      ms(self->state_.options.handshake_timeout));
+            self->state_.counters.refused++;
+            return self->close();
+        }
         self->fail(code, reason);
     });
 }
@@ -77,9 +112,9 @@ void ServerSession::log(const std::string& line) {
 }
 
 void ServerSession::read_more() {
-    if (phase_ == Phase::Closed || reading_) return;
+    if (phase_ == Phase::Closed || reading_ || !secured_) return;
     reading_ = true;
-    socket_.async_read_some(asio::buffer(read_buffer_),
+    stream_.async_read_some(asio::buffer(read_buffer_),
                             [self = shared_from_this()](const asio::error_code& ec, std::size_t n) {
                                 self->reading_ = false;
                                 self->on_read(ec, n);
@@ -253,6 +288,8 @@ void ServerSession::fail(ErrorCode code, const std::string& reason) {
     held_generation_.reset();
     keepalive_timer_.cancel();
     deadline_.cancel();
+    // Before its TLS handshake the peer cannot read the ERROR yet: bound how long it may take.
+    if (!secured_) arm_deadline(state_.options.handshake_timeout, code, reason);
     pump();
 }
 
@@ -262,7 +299,7 @@ void ServerSession::notice(ErrorCode code, const std::string& reason) {
 }
 
 void ServerSession::pump() {
-    if (writing_ || phase_ == Phase::Closed) return;
+    if (writing_ || phase_ == Phase::Closed || !secured_) return;
     write_next();
 }
 
@@ -354,10 +391,10 @@ void ServerSession::start_write(const Buffers& buffers) {
                   ms(self->state_.options.write_timeout));
         self->close();
     });
-    asio::async_write(socket_, buffers,
-                      [self = shared_from_this()](const asio::error_code& ec, std::size_t) {
-                          self->on_written(ec);
-                      });
+    stream_.async_write(buffers,
+                        [self = shared_from_this()](const asio::error_code& ec, std::size_t) {
+                            self->on_written(ec);
+                        });
 }
 
 void ServerSession::on_written(const asio::error_code& ec) {
@@ -369,8 +406,9 @@ void ServerSession::on_written(const asio::error_code& ec) {
     if (ec) return close();
     if (close_after_write_) {
         // FIN after the ERROR, then wait (draining reads) so the peer can read it before a reset.
+        // Over TLS too: the ERROR is the goodbye, so no close_notify round trip is waited for.
         asio::error_code ignored;
-        socket_.shutdown(asio::ip::tcp::socket::shutdown_send, ignored);
+        stream_.tcp().shutdown(asio::ip::tcp::socket::shutdown_send, ignored);
         arm_deadline(state_.options.linger, ErrorCode::Remote, "");
         return;
     }
@@ -386,7 +424,7 @@ void ServerSession::close() {
     deadline_.cancel();
     write_timer_.cancel();
     keepalive_timer_.cancel();
-    socket_.close(ignored);
+    stream_.tcp().close(ignored);
     events_.closed(*this);
 }
 

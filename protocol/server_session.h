@@ -5,11 +5,13 @@
 // Internal to the protocol library; every member runs on the server's io_context thread.
 //
 // States:
-//   Handshake  accepted, waiting for HELLO (handshake_timeout). Counts against the server's
-//              handshake budgets (max_handshakes, max_handshakes_per_address); the server may
-//              drop it, oldest first, to make room for a newer connection.
-//              A HELLO whose token must wait out its address's back-off is held: no further
-//              bytes are read until the token has been compared (timer, never a blocking wait).
+//   Handshake  accepted, waiting for HELLO (handshake_timeout). Over TLS the TLS handshake comes
+//              first, within the same deadline; until it is done nothing is read or written
+//              (a peer that fails it is closed with a log line: it cannot be told anything). Counts
+//              against the server's handshake budgets (max_handshakes, max_handshakes_per_address);
+//              the server may drop it, oldest first, to make room for a newer connection. A HELLO
+//              whose token must wait out its address's back-off is held: no further bytes are read
+//              until the token has been compared (timer, never a blocking wait).
 //   Ready      HELLO accepted; counts against max_clients. Requests re-arm idle_timeout.
 //   Closing    a fatal ERROR is queued or written; input is drained for linger, then Closed.
 //   Closed     socket closed; the server forgets the session.
@@ -27,6 +29,7 @@
 
 #include <asio.hpp>
 
+#include "protocol/byte_stream.h"
 #include "protocol/frame_decoder.h"
 #include "protocol/messages.h"
 #include "protocol/server_state.h"
@@ -48,7 +51,7 @@ class SessionEvents {
 
 class ServerSession : public std::enable_shared_from_this<ServerSession> {
   public:
-    ServerSession(asio::ip::tcp::socket socket, ServerState& state, SessionEvents& events);
+    ServerSession(ByteStream stream, ServerState& state, SessionEvents& events);
 
     void start();
     void refuse(ErrorCode code, const std::string& reason);  // ERROR, then close
@@ -64,6 +67,8 @@ class ServerSession : public std::enable_shared_from_this<ServerSession> {
         std::uint64_t offset = 0, end = 0;
     };
 
+    void secure();  // the TLS handshake, once; plain TCP is secured from the start
+    void on_secured(const asio::error_code& ec);
     void read_more();
     void on_read(const asio::error_code& ec, std::size_t n);
     void consume();  // handles decoded frames, then reads on unless a HELLO is held
@@ -88,12 +93,13 @@ class ServerSession : public std::enable_shared_from_this<ServerSession> {
     void on_written(const asio::error_code& ec);
     void close();
 
-    asio::ip::tcp::socket socket_;
+    ByteStream stream_;
     ServerState& state_;
     SessionEvents& events_;
     std::string address_;
     std::string peer_;  // for the log: address:port, then " (name)" after HELLO
     Phase phase_ = Phase::Handshake;
+    bool secured_ = false, securing_ = false;
     FrameDecoder decoder_{kMaxClientPayloadBytes};
     std::array<std::uint8_t, 4096> read_buffer_;
     bool reading_ = false;

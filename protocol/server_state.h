@@ -35,7 +35,7 @@ struct VolumeSnapshot {
 struct ServerCounters {
     std::atomic<std::uint64_t> accepted{0}, handshakes{0}, clients{0}, refused{0},
         write_timeouts{0}, weights_sent{0}, volume_bytes_sent{0}, handshaking{0},
-        handshakes_evicted{0}, token_failures{0}, log_lines_suppressed{0};
+        handshakes_evicted{0}, token_failures{0}, log_lines_suppressed{0}, tls_failures{0};
 };
 
 struct ServerState {

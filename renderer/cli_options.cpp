@@ -4,6 +4,8 @@
 #include <stdexcept>
 
 #include "common/base/command_line.h"
+#include "protocol/endpoint.h"
+#include "protocol/tls_options.h"
 #include "protocol/token_source.h"
 
 namespace volpaint {
@@ -21,6 +23,7 @@ CommandLine renderer_command_line() {
     cli.option("phantom", "SIZE", "head phantom size when no --volume", "128");
     cli.option("connect", "HOST:PORT", "render what a trainer serves (volpaint-trainer --serve)");
     protocol::declare_token_options(cli, "the trainer's access");
+    protocol::declare_client_tls_options(cli);
     cli.option("wait", "S", "off-screen with --connect: seconds to wait for the scene", "10");
     cli.option("weights", "FILE", "volpaint-weights/1 JSON: last set live, others frozen");
     cli.option_with_values("band", 2, "LO HI", "a known band-pass network instead of weights");
@@ -100,6 +103,8 @@ CliOptions parse_cli(const std::vector<std::string>& args) {
     o.phantom_size = integer_at_least(cli, "phantom", 8);
     o.connect = text("connect");
     o.token = protocol::resolve_token(cli).value_or("");
+    if (!o.connect.empty())
+        o.tls = protocol::resolve_client_tls(cli, protocol::parse_host_port(o.connect));
     o.wait_s = cli.get_double("wait");
     o.weights_path = text("weights");
     o.freeze_all = cli.has("freeze-all");

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "protocol/trainer_trust.h"
 #include "renderer/orbit_camera.h"
 #include "renderer/volume_renderer.h"
 
@@ -18,7 +19,8 @@ struct CliOptions {
     std::string weights_path;  // empty: a plain 1-D transfer function
     std::string connect;       // HOST:PORT of a trainer (volpaint-trainer --serve)
     std::string token;
-    double wait_s = 10;  // off-screen with --connect: how long to wait for the scene
+    protocol::ClientTls tls;  // from --tls and its pins, for --connect's address
+    double wait_s = 10;       // off-screen with --connect: how long to wait for the scene
     bool freeze_all = false;
     bool band_network = false;  // --band LO HI: a known network instead of a weight file
     float band_lo = 0, band_hi = 0;

@@ -84,6 +84,7 @@ int run_connected(const CliOptions& o) {
     protocol::ClientOptions client;
     client.server = protocol::parse_host_port(o.connect);
     client.token = o.token;
+    client.tls = o.tls;
     std::shared_ptr<const Volume> local;
     if (!o.volume_path.empty()) local = std::make_shared<Volume>(load_volume(o.volume_path));
     TrainerWeightSource source(client, local);

@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # Painting on one machine, rendering on another: two network namespaces joined by a veth pair.
-# The headless trainer serves on its veth address with a token; the off-screen renderer in the
-# other namespace has no copy of the data set and fetches the volume over the protocol. Checks:
-# images change while training proceeds; the final image equals one rendered locally from the
-# same weights; a renderer without the token is refused; the trainer killed and restarted
-# mid-run leaves the renderer running, and it picks up the new weights.
+# The headless trainer serves on its veth address with a token, over TLS (the default for an
+# address other machines reach); the off-screen renderer in the other namespace has no copy of the
+# data set and fetches the volume over the protocol. Checks: images change while training
+# proceeds (the renderer pins the fingerprint the trainer printed); the final image equals one
+# rendered locally from the same weights; a renderer without the token is refused; one pinning
+# another fingerprint, and one without TLS, are refused with the reason; the trainer killed and
+# restarted mid-run keeps its certificate, the renderer (trusting it on first use) keeps running
+# and picks up the new weights.
 # Prints PASS, or SKIP where namespaces cannot be created (not root, no iproute2).
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -41,11 +44,23 @@ token=two-host-secret
 # from the flag: every way a token arrives is used.
 token_file="$out/token"; echo "$token" >"$token_file"; chmod 600 "$token_file"
 listen=10.77.0.1:47800
+# Each side's own config folder, as on two machines: the trainer's identity, the renderer's
+# trusted trainers. Nothing is written to this user's own.
+export XDG_CONFIG_HOME="$out/config"
+tls_dir="$out/trainer-tls"
 start_trainer() {  # $1: log file, $2: training seconds
   ip netns exec "$ns_t" build/bin/volpaint-trainer --headless --volume "$volume" \
     --strokes scripts/strokes/colin27_brain.json --train-seconds "$2" --seed "$3" \
-    --serve --listen "$listen" --token-file "$token_file" --serve-seconds 300 >"$1" 2>&1 &
+    --serve --listen "$listen" --token-file "$token_file" --tls-dir "$tls_dir" --serve-seconds 300 >"$1" 2>&1 &
   trainer=$!; pids+=($trainer)
+}
+fingerprint_in() {  # the fingerprint the trainer printed in log $1
+  for _ in $(seq 300); do
+    fp=$(grep -oE "certificate fingerprint SHA256(:[0-9A-F]{2}){32}" "$1" | grep -oE "SHA256.*")
+    [ -n "$fp" ] && { echo "$fp"; return 0; }
+    sleep 0.1
+  done
+  fail "the trainer printed no TLS fingerprint ($(tail -2 "$1"))"
 }
 render() {  # render in the renderer's namespace: no --volume, so the volume comes over the wire
   VOLPAINT_TOKEN="$token" ip netns exec "$ns_r" build/bin/volpaint-renderer --offscreen --connect "$listen" --wait 60 \
@@ -58,7 +73,9 @@ wait_for_final() {
 
 # 1. Images change as training proceeds.
 start_trainer "$out/trainer1.log" 6 1
-render --frames 6 --out "$out/during" >"$out/during.log" 2>&1 || fail "renderer failed: $(tail -3 "$out/during.log")"
+fingerprint=$(fingerprint_in "$out/trainer1.log")
+render --frames 6 --out "$out/during" --tls-fingerprint "$fingerprint" >"$out/during.log" 2>&1 ||
+  fail "renderer failed: $(tail -3 "$out/during.log")"
 distinct=$(md5sum "$out"/during_*.png | awk '{print $1}' | sort -u | wc -l)
 [ "$distinct" -ge 2 ] || fail "the renderer's images did not change while training ($distinct distinct of 6)"
 
@@ -79,6 +96,21 @@ if env -u VOLPAINT_TOKEN ip netns exec "$ns_r" build/bin/volpaint-renderer --off
 fi
 grep -qi "token" "$out/no_token.log" || fail "the refusal does not name the token: $(tail -2 "$out/no_token.log")"
 
+# 3b. A renderer pinning another fingerprint is refused, and says which it was shown.
+wrong=$(echo "$fingerprint" | sed 's/.$/0/')
+[ "$wrong" = "$fingerprint" ] && wrong=$(echo "$fingerprint" | sed 's/.$/1/')
+if render --frames 1 --wait 5 --out "$out/wrong_fp" --tls-fingerprint "$wrong" >"$out/wrong_fp.log" 2>&1; then
+  fail "a renderer pinning another fingerprint was served"
+fi
+grep -q "not the pinned $wrong" "$out/wrong_fp.log" && grep -q "the token was not sent" "$out/wrong_fp.log" ||
+  fail "the wrong-fingerprint refusal does not say why: $(tail -2 "$out/wrong_fp.log")"
+# 3c. And one without TLS is refused, with a hint, while the trainer logs the failed handshake.
+if render --frames 1 --wait 5 --out "$out/plain" --tls off >"$out/plain.log" 2>&1; then
+  fail "a renderer without TLS was served"
+fi
+grep -q "tls on" "$out/plain.log" || fail "the plain renderer was not told about TLS: $(tail -2 "$out/plain.log")"
+grep -q "TLS handshake with 10.77.0.2" "$out/trainer1.log" || fail "the trainer did not log the plain peer"
+
 # 4. Kill the trainer mid-run and restart it: the renderer keeps going and takes the new weights.
 # The renderer runs until it shows them (or 60 s pass), however long the restart takes here.
 # Started directly, not through render(): a backgrounded function is a subshell, and killing it
@@ -90,6 +122,7 @@ sleep 4
 kill "$trainer"; wait "$trainer" 2>/dev/null
 sleep 3
 start_trainer "$out/trainer2.log" 4 2
+[ "$(fingerprint_in "$out/trainer2.log")" = "$fingerprint" ] || fail "the restarted trainer changed its certificate"
 last_before="" last_after=""
 for _ in $(seq 600); do
   kill -0 "$renderer" 2>/dev/null || fail "the renderer died when the trainer went away: $(tail -3 "$out/restart.log")"
@@ -102,4 +135,5 @@ kill "$renderer"; wait "$renderer" 2>/dev/null
 grep -qiE "reconnecting|stale|connecting" "$out/restart.log" || fail "the renderer never reported the lost trainer"
 [ -n "$last_after" ] && [ "$last_after" != "$last_before" ] ||
   fail "no new weights within 60 s of the restart (before: $last_before, after: $last_after)"
-echo "PASS $name (images in $out; ${last_before:-?} before the restart, $last_after after)"
+grep -q "on first use" "$out/final_remote.log" || fail "the unpinned renderer did not trust on first use: $(head -3 "$out/final_remote.log")"
+echo "PASS $name (TLS; images in $out; ${last_before:-?} before the restart, $last_after after)"

@@ -14,6 +14,7 @@
 #include "common/session/session.h"
 #include "common/volume/volume_io.h"
 #include "common/volume/volume_summary.h"
+#include "protocol/tls_options.h"
 #include "protocol/token_source.h"
 #include "trainer/engine.h"
 #include "trainer/headless.h"
@@ -57,6 +58,7 @@ void declare_flags(volpaint::CommandLine& cli) {
                "where to serve (another address than loopback exposes the trainer)",
                "127.0.0.1:47800");
     volpaint::protocol::declare_token_options(cli, "renderers must present this");
+    volpaint::protocol::declare_server_tls_options(cli);
     cli.option("serve-seconds", "S",
                "headless --serve: stop after S seconds (0: until SIGINT/SIGTERM)", "0");
     cli.option("session", "PATH", "window: session file, loaded if it exists, autosaved",
@@ -99,6 +101,7 @@ std::unique_ptr<volpaint::WeightServer> start_server(const volpaint::CommandLine
     volpaint::protocol::ServerOptions options;
     options.listen = volpaint::protocol::parse_host_port(cli.get("listen"));
     options.token = volpaint::protocol::resolve_token(cli).value_or("");
+    options.tls = volpaint::protocol::resolve_server_tls(cli, options.listen);
     return std::make_unique<volpaint::WeightServer>(engine, std::move(options));
 }
 

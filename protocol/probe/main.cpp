@@ -14,6 +14,7 @@
 #include "common/base/command_line.h"
 #include "common/volume/volume_hash.h"
 #include "protocol/client.h"
+#include "protocol/tls_options.h"
 #include "protocol/token_source.h"
 
 namespace {
@@ -33,6 +34,7 @@ std::optional<ProbeArgs> parse(int argc, char** argv) {
                     "Connects like a renderer and prints the scene JSON and the newest weights.");
     cli.positional("HOST:PORT", "the trainer (volpaint-trainer --serve --listen HOST:PORT)");
     declare_token_options(cli, "the trainer's access");
+    declare_client_tls_options(cli);
     cli.option("timeout", "SECONDS", "give up after this long", "5");
     cli.option("name", "NAME", "the name the trainer logs for this client", "volpaint-probe");
     cli.flag("fetch-volume", "also fetch the volume and check its hash");
@@ -41,6 +43,7 @@ std::optional<ProbeArgs> parse(int argc, char** argv) {
     ProbeArgs a;
     a.client.server = parse_host_port(cli.get("HOST:PORT"));
     a.client.token = resolve_token(cli).value_or("");
+    a.client.tls = resolve_client_tls(cli, a.client.server);
     a.client.name = cli.get("name");
     a.timeout_s = cli.get_double("timeout");
     a.fetch_volume = cli.has("fetch-volume");

@@ -1,16 +1,20 @@
 // Protocol figures on loopback: publish-to-poll latency (1 and 64 clients), WEIGHTS frame size,
 // how many clients one server takes, volume fetch throughput, and how long a renderer with the
 // right token takes to connect while thousands of connections that never send HELLO are held.
+// The same over TLS beside the plain figures: connect time, latency, fetch throughput.
 // Prints `figure NAME VALUE UNIT` lines (scripts/bench_protocol.sh passes them on).
 //
 // Usage: volpaint-bench-protocol [--publishes N] [--max-clients N] [--fetches N] [--unauth N]
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -20,6 +24,7 @@
 #include "protocol/client.h"
 #include "protocol/messages.h"
 #include "protocol/server.h"
+#include "protocol/tls.h"
 
 namespace {
 
@@ -65,8 +70,17 @@ WeightSet network(int inputs, int hidden, std::uint64_t version) {
     return w;
 }
 
-ServerOptions quiet_server() {
+// One identity per run, made in a temporary folder (as a trainer's first start would).
+struct BenchTls {
+    std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                ("volpaint-bench-tls-" + std::to_string(::getpid()));
+    TlsIdentity identity = load_or_create_tls_identity(dir);
+    ~BenchTls() { std::filesystem::remove_all(dir); }
+};
+
+ServerOptions quiet_server(const BenchTls* tls = nullptr) {
     ServerOptions o;
+    if (tls) o.tls = tls->identity;
     o.listen = {"127.0.0.1", 0};
     o.max_clients = 1u << 20;
     o.max_handshakes = 1u << 20;  // thousands of clients connect at once from 127.0.0.1
@@ -78,7 +92,13 @@ ServerOptions quiet_server() {
 ClientOptions client_for(const Server& server) {
     ClientOptions o;
     o.server = {"127.0.0.1", server.port()};
+    o.tls.enabled = !server.tls_fingerprint().empty();
+    o.tls.fingerprint = server.tls_fingerprint();
     return o;
+}
+
+const char* transport_of(const Server& server) {
+    return server.tls_fingerprint().empty() ? "plain TCP" : "TLS";
 }
 
 template <typename Done>
@@ -102,8 +122,9 @@ double percentile(std::vector<double> v, double p) {
 // until all hold it; a client's sample is the time from publish() to the poll that saw it.
 // With shared_io the clients share one io_context, so one poll reads every socket that is ready
 // (as 64 renderers on 64 machines would, in parallel); without it each polls its own in turn.
-void bench_latency(int client_count, int publishes, bool shared_io, const char* figure) {
-    Server server(quiet_server());
+void bench_latency(int client_count, int publishes, bool shared_io, const char* figure,
+                   const BenchTls* tls = nullptr) {
+    Server server(quiet_server(tls));
     asio::io_context io(1);
     std::vector<std::unique_ptr<Client>> owned;
     std::vector<Client*> clients;
@@ -143,11 +164,11 @@ void bench_latency(int client_count, int publishes, bool shared_io, const char* 
         timeouts += int(left);
     }
     std::printf(
-        "latency %d client(s) %s, %d publishes: median %.3f ms, p99 %.3f ms, "
+        "latency %s, %d client(s) %s, %d publishes: median %.3f ms, p99 %.3f ms, "
         "max %.3f ms, %d missed (1 s)\n",
-        client_count, shared_io ? "sharing one io_context" : "each with its own io_context",
-        publishes, percentile(samples, 0.5), percentile(samples, 0.99), percentile(samples, 1.0),
-        timeouts);
+        transport_of(server), client_count,
+        shared_io ? "sharing one io_context" : "each with its own io_context", publishes,
+        percentile(samples, 0.5), percentile(samples, 0.99), percentile(samples, 1.0), timeouts);
     if (figure) std::printf("figure %s %.3f ms\n", figure, percentile(samples, 0.99));
 }
 
@@ -228,10 +249,10 @@ void bench_max_clients(int wanted) {
     std::printf("figure max_clients %d clients\n", std::min(connected, reached));
 }
 
-void bench_volume_fetch(int fetches) {
+void bench_volume_fetch(int fetches, const char* figure, const BenchTls* tls = nullptr) {
     auto volume = std::make_shared<Volume>(Dims{181, 217, 181}, 1);
     for (std::size_t i = 0; i < volume->data().size(); ++i) volume->data()[i] = float(i % 251);
-    Server server(quiet_server());
+    Server server(quiet_server(tls));
     Scene scene;
     scene.volume = identify_volume(*volume);
     scene.materials = {{1, "brain", {1, 1, 1}, 1, false, 8}};
@@ -255,10 +276,11 @@ void bench_volume_fetch(int fetches) {
         rates.push_back(double(scene.volume.voxel_bytes()) / 1e6 / s);
     }
     std::printf(
-        "volume fetch 181x217x181 float32 (%.1f MB), hash-checked, %d runs: median "
+        "volume fetch %s, 181x217x181 float32 (%.1f MB), hash-checked, %d runs: median "
         "%.0f MB/s\n",
-        double(scene.volume.voxel_bytes()) / 1e6, fetches, percentile(rates, 0.5));
-    std::printf("figure volume_fetch_mb_per_s %.0f MB/s\n", percentile(rates, 0.5));
+        transport_of(server), double(scene.volume.voxel_bytes()) / 1e6, fetches,
+        percentile(rates, 0.5));
+    std::printf("figure %s %.0f MB/s\n", figure, percentile(rates, 0.5));
 }
 
 // Connect to SCENE, in ms, of each of `runs` clients with the right token, one after another.
@@ -277,6 +299,27 @@ std::vector<double> auth_connect_ms(const Server& server, int runs) {
             std::printf("authenticated client failed: %s\n", client.last_error().c_str());
     }
     return ms;
+}
+
+// Connect to SCENE with nothing else going on, plain and TLS (pinned fingerprint), alternating
+// so both see the same machine load.
+void bench_connect(const BenchTls& tls, int runs) {
+    auto plain_options = quiet_server(), tls_options = quiet_server(&tls);
+    plain_options.token = tls_options.token = "bench-token";
+    Server plain(plain_options), secure(tls_options);
+    for (Server* s : {&plain, &secure}) {
+        s->set_scene(Scene{});
+        s->publish({network(11, 8, 1)});
+    }
+    std::vector<double> plain_ms, tls_ms;
+    for (int i = 0; i < runs; ++i) {
+        for (double v : auth_connect_ms(plain, 1)) plain_ms.push_back(v);
+        for (double v : auth_connect_ms(secure, 1)) tls_ms.push_back(v);
+    }
+    std::printf("connect to SCENE, %d runs each: plain median %.2f ms, TLS 1.3 median %.2f ms\n",
+                runs, percentile(plain_ms, 0.5), percentile(tls_ms, 0.5));
+    std::printf("figure connect_ms_plain %.2f ms\n", percentile(plain_ms, 0.5));
+    std::printf("figure connect_ms_tls %.2f ms\n", percentile(tls_ms, 0.5));
 }
 
 // Issue 15.1: `unauth` connections that never send HELLO, from 16 per source address
@@ -337,7 +380,11 @@ int main(int argc, char** argv) {
     bench_latency(1, args.publishes, false, "publish_to_poll_p99_ms");
     bench_latency(64, args.publishes, false, "publish_to_poll_p99_ms_64_clients");
     bench_latency(64, args.publishes / 4, true, nullptr);
-    bench_volume_fetch(args.fetches);
+    bench_volume_fetch(args.fetches, "volume_fetch_mb_per_s");
+    const BenchTls tls;
+    bench_connect(tls, 40);
+    bench_latency(1, args.publishes / 4, false, "publish_to_poll_p99_ms_tls", &tls);
+    bench_volume_fetch(args.fetches, "volume_fetch_mb_per_s_tls", &tls);
     bench_auth_connect_with_unauth(args.unauth);
     bench_max_clients(args.max_clients);
     return 0;

@@ -1,0 +1,32 @@
+#include "common/base/user_dirs.h"
+
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+
+namespace volpaint {
+
+std::filesystem::path user_config_dir() {
+    if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg)
+        return std::filesystem::path(xdg) / "volpaint";
+    if (const char* home = std::getenv("HOME"); home && *home)
+        return std::filesystem::path(home) / ".config" / "volpaint";
+    throw std::runtime_error(
+        "neither XDG_CONFIG_HOME nor HOME is set: no folder for volpaint's "
+        "own files (give the path by flag)");
+}
+
+void make_private_dir(const std::filesystem::path& dir) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(dir, ec)) return;
+    std::filesystem::create_directories(dir, ec);
+    if (ec)
+        throw std::runtime_error("cannot create folder '" + dir.string() + "': " + ec.message());
+    std::filesystem::permissions(dir, std::filesystem::perms::owner_all,
+                                 std::filesystem::perm_options::replace, ec);
+    if (ec)
+        throw std::runtime_error("cannot make folder '" + dir.string() +
+                                 "' private: " + ec.message());
+}
+
+}  // namespace volpaint

@@ -1,0 +1,244 @@
+#include "protocol/tls.h"
+
+#include <array>
+#include <cctype>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include <openssl/err.h>
+#include <openssl/evp.h>
+#include <openssl/pem.h>
+#include <openssl/rand.h>
+#include <openssl/x509.h>
+#include <asio/ssl.hpp>
+
+#include "common/base/user_dirs.h"
+
+namespace volpaint::protocol {
+
+namespace {
+
+struct Free {
+    void operator()(X509* p) const { X509_free(p); }
+    void operator()(EVP_PKEY* p) const { EVP_PKEY_free(p); }
+    void operator()(BIO* p) const { BIO_free(p); }
+};
+using X509Ptr = std::unique_ptr<X509, Free>;
+using KeyPtr = std::unique_ptr<EVP_PKEY, Free>;
+using BioPtr = std::unique_ptr<BIO, Free>;
+
+constexpr const char* kCertificateName = "trainer.crt";
+constexpr const char* kKeyName = "trainer.key";
+constexpr long kValiditySeconds = 10L * 365 * 24 * 3600;
+
+std::string openssl_reason() {
+    const unsigned long e = ERR_get_error();
+    ERR_clear_error();
+    if (e == 0) return "unknown OpenSSL error";
+    std::array<char, 256> text{};
+    ERR_error_string_n(e, text.data(), text.size());
+    return text.data();
+}
+
+[[noreturn]] void fail(const std::string& what) {
+    throw std::runtime_error(what + ": " + openssl_reason());
+}
+
+BioPtr memory_bio(const std::string& bytes) {
+    BioPtr bio(BIO_new_mem_buf(bytes.data(), static_cast<int>(bytes.size())));
+    if (!bio) fail("TLS: out of memory");
+    return bio;
+}
+
+std::string bio_text(BIO* bio) {
+    char* data = nullptr;
+    const long n = BIO_get_mem_data(bio, &data);
+    return std::string(data, static_cast<std::size_t>(n));
+}
+
+X509Ptr parse_certificate(const std::string& pem, const std::string& where) {
+    auto bio = memory_bio(pem);
+    X509Ptr cert(PEM_read_bio_X509(bio.get(), nullptr, nullptr, nullptr));
+    if (!cert) fail(where + ": not a PEM certificate");
+    return cert;
+}
+
+KeyPtr parse_key(const std::string& pem, const std::string& where) {
+    auto bio = memory_bio(pem);
+    KeyPtr key(PEM_read_bio_PrivateKey(bio.get(), nullptr, nullptr, nullptr));
+    if (!key) fail(where + ": not a PEM private key");
+    return key;
+}
+
+std::string fingerprint_of(X509* cert) {
+    std::array<unsigned char, EVP_MAX_MD_SIZE> md{};
+    unsigned int n = 0;
+    if (!X509_digest(cert, EVP_sha256(), md.data(), &n)) fail("TLS: cannot hash a certificate");
+    static constexpr char kHex[] = "0123456789ABCDEF";
+    std::string text = "SHA256";
+    for (unsigned int i = 0; i < n; ++i) {
+        text += ':';
+        text += kHex[md[i] >> 4];
+        text += kHex[md[i] & 15];
+    }
+    return text;
+}
+
+KeyPtr make_key() {
+    KeyPtr key(EVP_EC_gen("P-256"));
+    if (!key) fail("TLS: cannot make a P-256 key");
+    return key;
+}
+
+X509Ptr make_self_signed(EVP_PKEY* key) {
+    X509Ptr cert(X509_new());
+    if (!cert) fail("TLS: out of memory");
+    std::uint64_t serial = 0;
+    RAND_bytes(reinterpret_cast<unsigned char*>(&serial), sizeof serial);
+    X509_NAME* name = X509_get_subject_name(cert.get());
+    const auto* cn = reinterpret_cast<const unsigned char*>("volpaint-trainer");
+    const bool ok = X509_set_version(cert.get(), 2) &&
+                    ASN1_INTEGER_set_uint64(X509_get_serialNumber(cert.get()), serial >> 1) &&
+                    X509_gmtime_adj(X509_getm_notBefore(cert.get()), 0) &&
+                    X509_gmtime_adj(X509_getm_notAfter(cert.get()), kValiditySeconds) &&
+                    X509_set_pubkey(cert.get(), key) &&
+                    X509_NAME_add_entry_by_txt(name, "CN", MBSTRING_ASC, cn, -1, -1, 0) &&
+                    X509_set_issuer_name(cert.get(), name) &&
+                    X509_sign(cert.get(), key, EVP_sha256()) > 0;
+    if (!ok) fail("TLS: cannot make a self-signed certificate");
+    return cert;
+}
+
+std::string certificate_pem_of(X509* cert) {
+    BioPtr bio(BIO_new(BIO_s_mem()));
+    if (!bio || !PEM_write_bio_X509(bio.get(), cert)) fail("TLS: cannot write a certificate");
+    return bio_text(bio.get());
+}
+
+std::string key_pem_of(EVP_PKEY* key) {
+    BioPtr bio(BIO_new(BIO_s_mem()));
+    if (!bio || !PEM_write_bio_PrivateKey(bio.get(), key, nullptr, nullptr, 0, nullptr, nullptr))
+        fail("TLS: cannot write a private key");
+    return bio_text(bio.get());
+}
+
+std::string read_file(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw std::runtime_error("TLS identity '" + path.string() + "': cannot open");
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    return bytes.str();
+}
+
+// Written beside, then renamed: a crash leaves the old file or the new one, never half of one.
+void write_private_file(const std::filesystem::path& path, const std::string& bytes) {
+    const auto partial = std::filesystem::path(path.string() + ".partial");
+    {
+        std::ofstream out(partial, std::ios::binary | std::ios::trunc);
+        std::filesystem::permissions(
+            partial, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
+        out << bytes;
+        if (!out.flush())
+            throw std::runtime_error("TLS identity '" + path.string() + "': cannot write");
+    }
+    std::filesystem::rename(partial, path);
+}
+
+TlsIdentity load_identity(const std::filesystem::path& cert_file,
+                          const std::filesystem::path& key_file) {
+    TlsIdentity id;
+    id.certificate_pem = read_file(cert_file);
+    id.private_key_pem = read_file(key_file);
+    const auto cert =
+        parse_certificate(id.certificate_pem, "TLS identity '" + cert_file.string() + "'");
+    const auto key = parse_key(id.private_key_pem, "TLS identity '" + key_file.string() + "'");
+    if (X509_check_private_key(cert.get(), key.get()) != 1)
+        throw std::runtime_error("TLS identity: '" + key_file.string() + "' is not the key of '" +
+                                 cert_file.string() + "'");
+    id.fingerprint = fingerprint_of(cert.get());
+    id.certificate_file = cert_file;
+    return id;
+}
+
+// With `key` given (a key kept without its certificate: a crash between the two writes), the
+// certificate is made for it; that certificate was never served, so nobody pinned it.
+TlsIdentity create_identity(const std::filesystem::path& dir,
+                            const std::filesystem::path& cert_file,
+                            const std::filesystem::path& key_file, KeyPtr key) {
+    make_private_dir(dir);
+    const bool new_key = !key;
+    if (new_key) key = make_key();
+    const auto cert = make_self_signed(key.get());
+    TlsIdentity id{certificate_pem_of(cert.get()), key_pem_of(key.get()),
+                   fingerprint_of(cert.get()), cert_file, true};
+    if (new_key) write_private_file(key_file, id.private_key_pem);  // the key first: then a
+    write_private_file(cert_file, id.certificate_pem);  // crash leaves the recoverable half
+    return id;
+}
+
+}  // namespace
+
+TlsIdentity load_or_create_tls_identity(const std::filesystem::path& dir) {
+    const auto cert_file = dir / kCertificateName, key_file = dir / kKeyName;
+    const bool has_cert = std::filesystem::exists(cert_file);
+    const bool has_key = std::filesystem::exists(key_file);
+    if (has_cert && has_key) return load_identity(cert_file, key_file);
+    if (!has_cert && !has_key) return create_identity(dir, cert_file, key_file, nullptr);
+    if (has_key) {
+        const std::string where = "TLS identity '" + key_file.string() + "'";
+        return create_identity(dir, cert_file, key_file, parse_key(read_file(key_file), where));
+    }
+    throw std::runtime_error("TLS identity: '" + key_file.string() +
+                             "' is missing beside its certificate; restore it, or delete '" +
+                             cert_file.string() +
+                             "' to make a new identity (renderers must then trust it anew)");
+}
+
+std::string certificate_fingerprint(const std::string& certificate_pem) {
+    return fingerprint_of(parse_certificate(certificate_pem, "TLS certificate").get());
+}
+
+std::string canonical_fingerprint(const std::string& text) {
+    std::string body = text;
+    if (body.size() > 7 &&
+        (body.compare(0, 7, "SHA256:") == 0 || body.compare(0, 7, "sha256:") == 0))
+        body = body.substr(7);
+    std::string hex;
+    for (char c : body) {
+        if (c == ':') continue;
+        if (!std::isxdigit(static_cast<unsigned char>(c)))
+            throw std::invalid_argument("fingerprint '" + text + "': '" + std::string(1, c) +
+                                        "' is not a hex digit");
+        hex += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    }
+    if (hex.size() != 64)
+        throw std::invalid_argument("fingerprint '" + text +
+                                    "': " + std::to_string(hex.size() / 2) +
+                                    " bytes, a SHA-256 fingerprint has 32");
+    std::string canonical = "SHA256";
+    for (std::size_t i = 0; i < hex.size(); i += 2) canonical.append(":").append(hex, i, 2);
+    return canonical;
+}
+
+std::unique_ptr<asio::ssl::context> make_server_tls_context(const TlsIdentity& identity) {
+    auto context = std::make_unique<asio::ssl::context>(asio::ssl::context::tls_server);
+    SSL_CTX_set_min_proto_version(context->native_handle(), TLS1_3_VERSION);
+    context->use_certificate_chain(asio::buffer(identity.certificate_pem));
+    context->use_private_key(asio::buffer(identity.private_key_pem), asio::ssl::context::pem);
+    return context;
+}
+
+std::unique_ptr<asio::ssl::context> make_client_tls_context() {
+    auto context = std::make_unique<asio::ssl::context>(asio::ssl::context::tls_client);
+    SSL_CTX_set_min_proto_version(context->native_handle(), TLS1_3_VERSION);
+    context->set_verify_mode(asio::ssl::verify_none);
+    return context;
+}
+
+std::string peer_fingerprint(ssl_st* ssl) {
+    X509Ptr cert(SSL_get1_peer_certificate(ssl));
+    return cert ? fingerprint_of(cert.get()) : std::string();
+}
+
+}  // namespace volpaint::protocol
