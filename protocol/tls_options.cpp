@@ -18,6 +18,15 @@ bool tls_wanted(const CommandLine& cli, const std::string& host) {
     throw std::invalid_argument("--tls: '" + mode + "' is not one of on, off, auto");
 }
 
+// The user's config folder, or an error that names the flag that replaces it.
+std::filesystem::path config_file(const std::string& name, const char* flag) {
+    try {
+        return user_config_dir() / name;
+    } catch (const std::runtime_error& e) {
+        throw std::runtime_error(std::string(e.what()) + ": " + flag);
+    }
+}
+
 const char* kTlsHelp = "TLS: on, off, or auto (on unless the address is loopback)";
 
 }  // namespace
@@ -38,8 +47,8 @@ void declare_server_tls_options(CommandLine& cli) {
 
 std::optional<TlsIdentity> resolve_server_tls(const CommandLine& cli, const HostPort& listen) {
     if (!tls_wanted(cli, listen.host)) return std::nullopt;
-    const auto dir =
-        cli.has("tls-dir") ? std::filesystem::path(cli.get("tls-dir")) : user_config_dir() / "tls";
+    const auto dir = cli.has("tls-dir") ? std::filesystem::path(cli.get("tls-dir"))
+                                        : config_file("tls", "--tls-dir");
     return load_or_create_tls_identity(dir);
 }
 
@@ -68,7 +77,7 @@ ClientTls resolve_client_tls(const CommandLine& cli, const HostPort& server) {
     if (tls.enabled && tls.fingerprint.empty())
         tls.known_trainers = cli.has("tls-known-trainers")
                                  ? std::filesystem::path(cli.get("tls-known-trainers"))
-                                 : user_config_dir() / "known_trainers";
+                                 : config_file("known_trainers", "--tls-known-trainers");
     return tls;
 }
 

@@ -13,7 +13,7 @@ std::filesystem::path user_config_dir() {
         return std::filesystem::path(home) / ".config" / "volpaint";
     throw std::runtime_error(
         "neither XDG_CONFIG_HOME nor HOME is set: no folder for volpaint's "
-        "own files (give the path by flag)");
+        "own files; give the path by flag");
 }
 
 void make_private_dir(const std::filesystem::path& dir) {
