@@ -237,7 +237,10 @@ TEST_F(ProtocolBadPeer, PeerThatStopsReadingIsDropped) {
     // ...and the server gives up on the peer after the write timeout.
     EXPECT_TRUE(poll_until(*good_, [&] { return server_->stats().write_timeouts == 1; }))
         << log_.text();
-    EXPECT_NE(log_.text().find("took no data"), std::string::npos);
+    // The server thread counts the drop just before it logs it: wait for the line, too.
+    EXPECT_TRUE(poll_until(*good_, [&] {
+        return log_.text().find("took no data") != std::string::npos;
+    })) << log_.text();
     expect_good_client_unaffected();
 }
 
