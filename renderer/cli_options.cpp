@@ -39,6 +39,9 @@ CommandLine renderer_command_line() {
     cli.option("frame-interval", "MS", "off-screen: start frames at least MS apart", "0");
     cli.option("step", "S", "ray step in voxels, in (0, 1] (default 1)");
     cli.flag("overlay", "status line (fps, weights, connection) in the PNGs too");
+    cli.option("ramp", "T,W|linear",
+               "every material's probability -> opacity: threshold T, width W (e.g. 0.5,0.2), or "
+               "the paper's linear mapping (default: each material's own, from the trainer)");
     cli.flag("no-shading", "no lighting");
     cli.flag("no-jitter", "no per-pixel ray offset");
     cli.flag("print-shader", "print the generated fragment shader");
@@ -126,6 +129,7 @@ CliOptions parse_cli(const std::vector<std::string>& args) {
     const auto cuts = cli.get_all("cut");
     if (cuts.size() > 2) throw std::invalid_argument("--cut: at most two planes");
     for (const auto& c : cuts) o.settings.cuts.push_back(parse_cut(c));
+    if (cli.has("ramp")) o.ramp = parse_opacity_ramp(cli.get("ramp"));
     o.shading = !cli.has("no-shading");
     o.settings.jitter = !cli.has("no-jitter");
     o.overlay = cli.has("overlay");

@@ -91,6 +91,7 @@ int run_connected(const CliOptions& o) {
     auto context = make_context(o);
     std::cerr << "volpaint-renderer: " << context->describe() << "\n";
     VolumeRenderer renderer(*context);
+    renderer.set_ramp_override(o.ramp);
     source.set_uniform_vectors(renderer.fragment_uniform_vectors());
     if (dynamic_cast<OsMesaContext*>(context.get()) && !wait_for_scene(source, renderer, o.wait_s))
         return 1;
@@ -131,6 +132,7 @@ int run(const CliOptions& o) {
     auto context = make_context(o);
     std::cerr << "volpaint-renderer: " << context->describe() << "\n";
     VolumeRenderer renderer(*context);
+    renderer.set_ramp_override(o.ramp);
     renderer.set_scene(scene);
     FixedWeightSource source(weights, state);
     run_frame_loop(*context, renderer, source, loop_options(o, *context), std::cout);

@@ -155,8 +155,8 @@ Interval input_range(const BrickBounds& b, const FeatureInput& in, int brick) {
 }
 }  // namespace
 
-void mark_live(const BrickBounds& b, const FeatureSpec& spec, const WeightSet& w, float opacity,
-               OccupancyMask& mask) {
+void mark_live(const BrickBounds& b, const FeatureSpec& spec, const WeightSet& w,
+               const MaterialStyle& style, OccupancyMask& mask) {
     const std::vector<FeatureInput> inputs = spec.inputs();
     std::vector<float> lo(inputs.size()), hi(inputs.size());
     for (int brick = 0; brick < b.grid.bricks(); ++brick) {
@@ -165,12 +165,13 @@ void mark_live(const BrickBounds& b, const FeatureSpec& spec, const WeightSet& w
             lo[i] = r.lo;
             hi[i] = r.hi;
         }
-        if (network_upper_bound(w, lo, hi) * opacity > kInvisibleAlpha) set_bit(mask, brick);
+        if (style.ramp(network_upper_bound(w, lo, hi)) * style.opacity > kInvisibleAlpha)
+            set_bit(mask, brick);
     }
 }
 
-void mark_baked(const BrickGrid& g, const Dims& d, const std::vector<float>& p, float opacity,
-                OccupancyMask& mask) {
+void mark_baked(const BrickGrid& g, const Dims& d, const std::vector<float>& p,
+                const MaterialStyle& style, OccupancyMask& mask) {
     const glm::ivec3 cells = cell_count(d);
     std::vector<float> own(std::size_t(cells.x) * cells.y * cells.z, 0.0f);
     std::size_t i = 0;
@@ -184,7 +185,7 @@ void mark_baked(const BrickGrid& g, const Dims& d, const std::vector<float>& p, 
         gather_cells(g, cells, own, 1, 0.0f, [](float a, float c) { return std::max(a, c); });
     for (int brick = 0; brick < g.bricks(); ++brick)
         // Baked probabilities are stored in 16 bits: below half a step they read as 0.
-        if (near[brick] * opacity > kInvisibleAlpha) set_bit(mask, brick);
+        if (style.ramp(near[brick]) * style.opacity > kInvisibleAlpha) set_bit(mask, brick);
 }
 
 void mark_transfer(const BrickBounds& b, const std::vector<glm::vec4>& table, float range_lo,

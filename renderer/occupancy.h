@@ -11,6 +11,7 @@
 
 #include "common/features/feature_spec.h"
 #include "common/learning/weight_set.h"
+#include "common/paint/material.h"
 #include "common/volume/volume.h"
 
 namespace volpaint {
@@ -45,12 +46,13 @@ BrickBounds brick_bounds(const Volume& volume);
 using OccupancyMask = std::vector<std::uint32_t>;  // kOccupancyWords words, bit = brick index
 
 OccupancyMask empty_mask();
-// Interval arithmetic through the network: marks bricks where probability * opacity may exceed
-// kInvisibleAlpha anywhere.
+// Interval arithmetic through the network: marks bricks where ramp(probability) * opacity may
+// exceed kInvisibleAlpha anywhere. The ramp is monotonic, so the ramp of a bound is a bound: a
+// crisp ramp skips every brick whose probability stays below its lower end.
 void mark_live(const BrickBounds& bounds, const FeatureSpec& spec, const WeightSet& weights,
-               float opacity, OccupancyMask& mask);
+               const MaterialStyle& style, OccupancyMask& mask);
 void mark_baked(const BrickGrid& grid, const Dims& dims, const std::vector<float>& probability,
-                float opacity, OccupancyMask& mask);
+                const MaterialStyle& style, OccupancyMask& mask);
 void mark_transfer(const BrickBounds& bounds, const std::vector<glm::vec4>& table, float range_lo,
                    float range_width, float opacity, OccupancyMask& mask);
 

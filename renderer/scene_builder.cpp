@@ -16,8 +16,10 @@ const WeightSet* find_weights(std::span<const WeightSet> weights, std::uint32_t 
 }
 
 MaterialStyle default_weight_style(std::size_t i, std::uint32_t id) {
-    return {
-        .name = "material " + std::to_string(id), .colour = material_colour(i), .opacity = 0.35f};
+    return {.name = "material " + std::to_string(id),
+            .colour = material_colour(i),
+            .opacity = 0.35f,
+            .ramp = {}};
 }
 }  // namespace
 

@@ -45,7 +45,10 @@ std::string rgb_tap_name(Offset o) {
 // The GLSL expression of an axis-only input (FeatureInput::axis_only): the twin of axis_input in
 // common/features/features.h, over the sample's normalised position along the axis.
 std::string axis_input_glsl(InputKind kind, char axis) {
-    const std::string pos = cat("(p.", axis, " * uPosScale.", axis, " + uPosOffset.", axis, ")");
+    // Clamped to the voxel centres, like the taps (CLAMP_TO_EDGE): within the outer half voxel
+    // the network sees the face voxel's inputs, never a position past any painted voxel's.
+    const std::string pos =
+        cat("clamp(p.", axis, " * uPosScale.", axis, " + uPosOffset.", axis, ", 0.0, 1.0)");
     if (kind == InputKind::PositionSquared) {
         const std::string c = cat("(2.0 * ", pos, " - 1.0)");
         return cat(c, " * ", c);
@@ -237,11 +240,14 @@ std::string gradient_block(const ShaderLayout& l) {
 std::string material_uniforms(const ShaderLayout& l) {
     using namespace uniform;
     std::ostringstream s;
-    if (l.live_hidden > 0) s << "uniform vec4 " << kLiveColour << ";  // rgb, opacity\n";
+    if (l.live_hidden > 0)
+        s << "uniform vec4 " << kLiveColour << ";  // rgb, opacity\n"
+          << "uniform vec2 " << kLiveRamp << ";  // probability -> opacity: lo, 1 / (hi - lo)\n";
     for (int b = 0; b < l.baked_count; ++b)
         s << "uniform sampler3D " << kBaked << b
           << ";  // rgb: normal * 0.5 + 0.5, a: probability\n"
-          << "uniform vec4 " << kBakedColour << b << ";\n";
+          << "uniform vec4 " << kBakedColour << b << ";\n"
+          << "uniform vec2 " << kBakedRamp << b << ";\n";
     if (l.transfer_function)
         s << "uniform sampler2D " << kTransfer << ";\nuniform vec4 " << kTransferRange
           << ";  // lo, 1 / (hi - lo), opacity\n";
@@ -257,14 +263,15 @@ std::string sample_block(const ShaderLayout& l) {
     s << "    vec4 sum = vec4(0.0);\n";
     if (l.live_hidden > 0) {
         s << live_probability_call(l);
-        s << "    float aL = live * uLiveColour.a;\n";
+        s << "    float aL = ramp(live, uLiveRamp) * uLiveColour.a;\n";
         s << "    sum += aL * vec4("
           << (l.shading ? "shade(uLiveColour.rgb, grad, lit, rd)" : "uLiveColour.rgb")
           << ", 1.0);\n";
     }
     for (int b = 0; b < l.baked_count; ++b) {
         s << "    vec4 b" << b << " = texture(uBaked" << b << ", p);\n";
-        s << "    float aB" << b << " = b" << b << ".a * uBakedColour" << b << ".a;\n";
+        s << "    float aB" << b << " = ramp(b" << b << ".a, uBakedRamp" << b << ") * uBakedColour"
+          << b << ".a;\n";
         if (l.shading) {
             s << "    vec3 n" << b << " = b" << b << ".rgb * 2.0 - 1.0;\n";
             s << "    sum += aB" << b << " * vec4(shade(uBakedColour" << b << ".rgb, n" << b
@@ -286,9 +293,14 @@ std::string sample_block(const ShaderLayout& l) {
     return s.str();
 }
 
+// The GLSL twin of OpacityRamp::operator() (common/paint/opacity_ramp.h).
+constexpr const char* kRampFunction =
+    "float ramp(float p, vec2 r) { return clamp((p - r.x) * r.y, 0.0, 1.0); }\n";
+
 std::string ray_cast_declarations(const ShaderLayout& l) {
     std::string s =
         cat(common_uniforms(l, ShaderMode::RayCast), fetch_declarations(l), material_uniforms(l));
+    if (l.live_hidden > 0 || l.baked_count > 0) s += kRampFunction;
     if (l.live_hidden > 0) s += network_uniforms(l.spec, l.live_hidden);
     return s;
 }

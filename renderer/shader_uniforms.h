@@ -23,6 +23,8 @@ inline constexpr const char* kTapRange = "uTapRange";
 inline constexpr const char* kLiveColour = "uLiveColour";
 inline constexpr const char* kBaked = "uBaked";              // + material index
 inline constexpr const char* kBakedColour = "uBakedColour";  // + material index
+inline constexpr const char* kLiveRamp = "uLiveRamp";        // lo, 1 / (hi - lo)
+inline constexpr const char* kBakedRamp = "uBakedRamp";      // + material index
 inline constexpr const char* kTransfer = "uTransfer";
 inline constexpr const char* kTransferRange = "uTransferRange";
 

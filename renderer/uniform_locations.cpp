@@ -20,11 +20,13 @@ void locate_inputs(const VolumeUniforms::Lookup& at, VolumeUniforms& u) {
 void locate_materials(const VolumeUniforms::Lookup& at, VolumeUniforms& u) {
     using namespace uniform;
     u.live_colour = at(kLiveColour);
+    u.live_ramp = at(kLiveRamp);
     u.transfer = at(kTransfer);
     u.transfer_range = at(kTransferRange);
     for (int b = 0; b < kMaxBaked; ++b) {
         u.baked[b] = at(indexed(kBaked, b));
         u.baked_colour[b] = at(indexed(kBakedColour, b));
+        u.baked_ramp[b] = at(indexed(kBakedRamp, b));
     }
 }
 

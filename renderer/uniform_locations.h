@@ -28,9 +28,10 @@ struct VolumeUniforms {
     GLint tap_lo = -1, tap_range = -1, colour = -1;
     std::array<GLint, kMaxTapTextures> taps = no_locations<kMaxTapTextures>();
     // Materials.
-    GLint live_colour = -1, transfer = -1, transfer_range = -1;
+    GLint live_colour = -1, live_ramp = -1, transfer = -1, transfer_range = -1;
     std::array<GLint, kMaxBaked> baked = no_locations<kMaxBaked>();
     std::array<GLint, kMaxBaked> baked_colour = no_locations<kMaxBaked>();
+    std::array<GLint, kMaxBaked> baked_ramp = no_locations<kMaxBaked>();
     // The live network (set per weight version).
     GLint w1 = -1, b1 = -1, w2 = -1, b2 = -1;
     // The ray march (set per frame) and empty-space skipping (per weight version).

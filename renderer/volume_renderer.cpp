@@ -56,6 +56,11 @@ VolumeRenderer::VolumeRenderer(GlContext& context)
     gl_.GetIntegerv(GL_MAX_FRAGMENT_UNIFORM_VECTORS, &fragment_uniform_vectors_);
 }
 
+void VolumeRenderer::set_ramp_override(std::optional<OpacityRamp> ramp) {
+    ramp_override_ = ramp;
+    if (has_layout_) set_scene(scene_);
+}
+
 void VolumeRenderer::set_scene(const RenderScene& scene) {
     scene.validate();
     int baked = 0;
@@ -71,6 +76,8 @@ void VolumeRenderer::set_scene(const RenderScene& scene) {
         scene.volume != uploaded_volume_ || new_taps ||
         (new_layout && layout.live_hidden > 0 && !colour_texture_ && scene.spec.channels == 3);
     scene_ = scene;
+    if (ramp_override_)
+        for (auto& m : scene_.materials) m.style.ramp = *ramp_override_;
     layout_ = layout;
     has_layout_ = true;
     if (new_volume) {
@@ -143,8 +150,7 @@ void VolumeRenderer::update_static_occupancy() {
     static_mask_ = empty_mask();
     for (const auto& m : scene_.materials) {
         if (m.kind == MaterialKind::Baked)
-            mark_baked(bounds_.grid, scene_.volume->dims(), *m.probability, m.style.opacity,
-                       static_mask_);
+            mark_baked(bounds_.grid, scene_.volume->dims(), *m.probability, m.style, static_mask_);
         if (m.kind == MaterialKind::TransferFunction)
             mark_transfer(bounds_, m.transfer_function, range_.lo, range_.width(), m.style.opacity,
                           static_mask_);
@@ -155,7 +161,7 @@ void VolumeRenderer::update_static_occupancy() {
 void VolumeRenderer::upload_occupancy(const VolumeProgram& p) {
     mask_ = static_mask_;
     const Material* live = scene_.live_material();
-    if (live && weights_) mark_live(bounds_, scene_.spec, *weights_, live->style.opacity, mask_);
+    if (live && weights_) mark_live(bounds_, scene_.spec, *weights_, live->style, mask_);
     const BrickGrid& g = bounds_.grid;
     glm::ivec3 lo(g.count), hi(-1);
     for (int z = 0; z < g.count.z; ++z)
@@ -235,12 +241,17 @@ void VolumeRenderer::set_material_uniforms(const VolumeProgram& p, float ratio) 
     int b = 0;
     for (const auto& m : scene_.materials) {
         const float opacity = 1.0f - std::pow(1.0f - std::min(m.style.opacity, 0.9999f), ratio);
-        if (m.kind == MaterialKind::Live)  // shows nothing until its first weights arrive
+        const OpacityRamp& r = m.style.ramp;
+        if (m.kind == MaterialKind::Live) {  // shows nothing until its first weights arrive
             gl_.Uniform4f(u.live_colour, m.style.colour[0], m.style.colour[1], m.style.colour[2],
                           weights_ ? opacity : 0.0f);
-        if (m.kind == MaterialKind::Baked)
+            gl_.Uniform2f(u.live_ramp, r.lo, 1.0f / (r.hi - r.lo));
+        }
+        if (m.kind == MaterialKind::Baked) {
+            gl_.Uniform2f(u.baked_ramp[b], r.lo, 1.0f / (r.hi - r.lo));
             gl_.Uniform4f(u.baked_colour[b++], m.style.colour[0], m.style.colour[1],
                           m.style.colour[2], opacity);
+        }
         if (m.kind == MaterialKind::TransferFunction)
             gl_.Uniform4f(u.transfer_range, range_.lo, 1.0f / range_.width(), opacity, 0);
     }

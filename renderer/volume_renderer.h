@@ -51,6 +51,8 @@ class VolumeRenderer {
 
     // Throws std::invalid_argument (scene) or std::runtime_error (GLSL) naming the reason.
     void set_scene(const RenderScene& scene);
+    // Set: every material of every scene uses this opacity ramp instead of its own (--ramp).
+    void set_ramp_override(std::optional<OpacityRamp> ramp);
     // Uploads the live material's network if this is its newest version; true when it did.
     // Weights for other materials are ignored. Throws when the shape does not fit the scene.
     bool update_weights(const WeightSet& weights);
@@ -69,6 +71,7 @@ class VolumeRenderer {
 
   private:
     int fragment_uniform_vectors_ = 0;
+    std::optional<OpacityRamp> ramp_override_;
     void upload_volume_textures();
     void upload_baked_textures();
     void upload_transfer_function(const Material& m);

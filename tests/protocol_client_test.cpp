@@ -94,7 +94,7 @@ TEST(ProtocolClient, SceneChangesAreReportedApartFromWeightUpdates) {
     EXPECT_EQ(client.weights_for(2), nullptr);
 
     Scene more = make_scene(2);
-    more.materials.push_back({2, {"skull", {1, 1, 1}, 0.8f}, true, 8});
+    more.materials.push_back({2, {"skull", {1, 1, 1}, 0.8f, {}}, true, 8});
     server.set_scene(more);
     ASSERT_TRUE(poll_until(client, [&] { return client.scene()->version == 2; }));
     auto added = client.take_scene_change();

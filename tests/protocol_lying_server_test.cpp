@@ -71,7 +71,7 @@ TEST(ProtocolLyingServer, SceneOverTheBakedLimitIsRefusedOnArrival) {
     Scene scene = make_scene(1);
     scene.materials.clear();
     for (std::uint32_t id = 1; id <= 40; ++id)
-        scene.materials.push_back({id, {std::to_string(id), {1, 1, 1}, 0.3f}, true, 8});
+        scene.materials.push_back({id, {std::to_string(id), {1, 1, 1}, 0.3f, {}}, true, 8});
     LyingServer server(LyingServer::after_welcome({encode(scene)}));
     ClientOptions o = lying_client_options(server);
     o.limits.max_baked = 8;

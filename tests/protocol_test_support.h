@@ -91,7 +91,7 @@ inline Scene make_scene(std::uint64_t version, const VolumeIdentity& volume = {}
     s.version = version;
     s.volume = volume;
     s.spec = FeatureSpec::paper_scalar();
-    s.materials = {{1, {"brain", {0.9f, 0.7f, 0.6f}, 0.4f}, false, 8}};
+    s.materials = {{1, {"brain", {0.9f, 0.7f, 0.6f}, 0.4f, {}}, false, 8}};
     return s;
 }
 

@@ -41,7 +41,7 @@ inline RenderScene live_scene(std::shared_ptr<const Volume> volume, const Featur
     s.spec = spec;
     Material m;
     m.id = 1;
-    m.style = {.name = "live", .colour = {1.0f, 0.8f, 0.6f}, .opacity = opacity};
+    m.style = {.name = "live", .colour = {1.0f, 0.8f, 0.6f}, .opacity = opacity, .ramp = {}};
     m.kind = MaterialKind::Live;
     m.hidden = hidden;
     s.materials.push_back(m);

@@ -177,7 +177,7 @@ TEST(RenderLyingServer, SceneWithTooManyFrozenMaterialsIsRefusedBeforeBaking) {
     LyingScene s;
     s.scene.materials.clear();
     for (std::uint32_t id = 1; id <= 40; ++id)
-        s.scene.materials.push_back({id, {std::to_string(id), {1, 1, 1}, 0.3f}, true, 8});
+        s.scene.materials.push_back({id, {std::to_string(id), {1, 1, 1}, 0.3f, {}}, true, 8});
     std::vector<WeightSet> all;
     for (std::uint32_t id = 1; id <= 40; ++id)
         all.push_back(make_band_network(s.spec, 70, 135, 8, id, 1));

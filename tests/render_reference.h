@@ -12,6 +12,7 @@
 #include "common/features/feature_spec.h"
 #include "common/features/features.h"
 #include "common/learning/weight_set.h"
+#include "common/paint/opacity_ramp.h"
 #include "common/volume/volume.h"
 #include "renderer/orbit_camera.h"
 #include "renderer/volume_renderer.h"
@@ -21,8 +22,8 @@ namespace volpaint::test {
 class ReferenceRayCaster {
   public:
     ReferenceRayCaster(const Volume& v, const FeatureSpec& spec, const WeightSet& w,
-                       glm::vec3 colour, float opacity)
-        : v_(v), spec_(spec), w_(w), colour_(colour), opacity_(opacity) {
+                       glm::vec3 colour, float opacity, OpacityRamp ramp = {})
+        : v_(v), spec_(spec), w_(w), colour_(colour), opacity_(opacity), opacity_ramp_(ramp) {
         const Dims d = v.dims();
         const Spacing s = v.spacing();
         n_ = glm::vec3(float(d.x), float(d.y), float(d.z));
@@ -94,8 +95,9 @@ class ReferenceRayCaster {
             case InputKind::PositionSquared:
                 break;
         }
-        const int a = in.axis;
-        return axis_input(in.kind, (p[a] * n_[a] - 0.5f) / (n_[a] - 1));
+        const int a = in.axis;  // clamped to the voxel centres, as the taps are
+        return axis_input(in.kind,
+                          std::clamp((p[a] * n_[a] - 0.5f) / (n_[a] - 1), 0.0f, 1.0f));
     }
 
     glm::vec4 sample(glm::vec3 p, glm::vec3 rd, const RenderSettings& rs) const {
@@ -108,7 +110,7 @@ class ReferenceRayCaster {
         std::vector<float> f;
         for (const FeatureInput& in : spec_.inputs()) f.push_back(input_at(in, p, grad));
         const float corrected = 1.0f - std::pow(1.0f - opacity_, rs.step_voxels);
-        const float alpha = w_.evaluate(f) * corrected;
+        const float alpha = opacity_ramp_(w_.evaluate(f)) * corrected;
         const float m = glm::length(grad);
         const float d = std::abs(glm::dot(grad / std::max(m, 1e-20f), rd));
         const glm::vec3 lit =
@@ -146,6 +148,7 @@ class ReferenceRayCaster {
     WeightSet w_;
     glm::vec3 colour_;
     float opacity_;
+    OpacityRamp opacity_ramp_;
     glm::vec3 n_, extent_;
     glm::vec2 ramp_;
 };

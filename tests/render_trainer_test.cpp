@@ -38,8 +38,8 @@ struct TrainerFixture {
         scene.volume = protocol::identify_volume(*volume);
         scene.spec = spec;
         scene.materials = {
-            {.id = 1, .style = {"skull", {0.9f, 0.9f, 0.8f}, 0.2f}, .frozen = true, .hidden = 4},
-            {.id = 2, .style = {"scalp", {1.0f, 0.6f, 0.4f}, 0.3f}, .frozen = false, .hidden = 4}};
+            {.id = 1, .style = {"skull", {0.9f, 0.9f, 0.8f}, 0.2f, {}}, .frozen = true, .hidden = 4},
+            {.id = 2, .style = {"scalp", {1.0f, 0.6f, 0.4f}, 0.3f, {}}, .frozen = false, .hidden = 4}};
         server.set_volume(volume);
         server.set_scene(scene);
         server.publish({make_band_network(spec, 190, 250, 4, 1, 1),

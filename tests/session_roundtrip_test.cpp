@@ -25,8 +25,8 @@ namespace {
 // expect_every_field_set checks that the session below gives it a non-default value (which the
 // round trip then proves is saved).
 auto fields(const MaterialStyle& s) {
-    const auto& [name, colour, opacity] = s;
-    return std::tie(name, colour, opacity);
+    const auto& [name, colour, opacity, ramp] = s;
+    return std::tie(name, colour, opacity, ramp);
 }
 auto fields(const Stroke& s) {
     const auto& [axis, center, radius, paint] = s;
@@ -113,7 +113,7 @@ Session non_default_session() {
     s.version = 42;
     SessionMaterial frozen;
     frozen.id = 7;
-    frozen.style = {"tumour", {0.25f, 0.5f, 0.75f}, 0.375f};
+    frozen.style = {"tumour", {0.25f, 0.5f, 0.75f}, 0.375f, {0.25f, 0.75f}};
     frozen.frozen = true;
     frozen.strokes = {{0, {4, 5, 6}, 3, Paint::Background},
                       {1, {1, 2, 3}, 2.5, Paint::None},
@@ -122,7 +122,7 @@ Session non_default_session() {
     frozen.weights = non_default_weights(s.spec);
     SessionMaterial live;  // no weights yet: the other case of the optional
     live.id = 8;
-    live.style = {"skin", {0.9f, 0.8f, 0.6f}, 0.25f};
+    live.style = {"skin", {0.9f, 0.8f, 0.6f}, 0.25f, OpacityRamp::linear()};
     live.strokes = {{1, {7, 8, 9}, 4, Paint::Material}};
     live.action_ends = {1};
     s.materials = {frozen, live};
@@ -218,7 +218,8 @@ TEST(SessionRoundTrip, Version1FilesLoadWithTheDefaultsOfFieldsTheyLack) {
     EXPECT_EQ(s.training.average_steps, TrainingOptions{}.average_steps);
     ASSERT_EQ(s.materials.size(), 1u);
     const SessionMaterial& m = s.materials[0];
-    EXPECT_EQ(m.style, (MaterialStyle{"brain", {0.25f, 0.5f, 0.75f}, 0.5f}));
+    // A file from before the ramp gets the default one.
+    EXPECT_EQ(m.style, (MaterialStyle{"brain", {0.25f, 0.5f, 0.75f}, 0.5f, OpacityRamp{}}));
     EXPECT_EQ(m.strokes.size(), 2u);
     EXPECT_TRUE(m.action_ends.empty());  // Engine::restore makes each stroke its own action
     ASSERT_TRUE(m.weights.has_value());

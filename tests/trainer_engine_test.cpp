@@ -162,7 +162,7 @@ TEST(Engine, AddingAMaterialFreezesTheLiveOne) {
     for (const Stroke& s : phantom_strokes()) engine.paint(s);
     engine.start_training();
     ASSERT_TRUE(engine.wait_for_new_weights(0, 5s));
-    engine.add_material({"shell", {0.9f, 0.8f, 0.6f}, 0.3f});
+    engine.add_material({"shell", {0.9f, 0.8f, 0.6f}, 0.3f, {}});
     ASSERT_EQ(engine.materials().size(), 2u);
     EXPECT_TRUE(engine.materials()[0].frozen);
     const WeightSet frozen = *engine.materials()[0].weights;

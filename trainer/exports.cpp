@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "common/base/png_writer.h"
+#include "common/session/weight_set_io.h"
 #include "common/volume/volume_io.h"
 #include "trainer/engine.h"
 #include "trainer/slice_image.h"
@@ -62,6 +63,18 @@ void export_labels(const Engine& engine, const std::string& path) {
     }
     write_nifti(path, labels);
     std::printf("wrote %s (labels: 0 none, k = material k)\n", path.c_str());
+}
+
+void export_weights(const Engine& engine, const std::string& path) {
+    std::vector<WeightSet> sets;
+    std::vector<MaterialStyle> styles;
+    for (const PaintedMaterial& m : engine.materials()) {
+        if (!m.weights) continue;
+        sets.push_back(*m.weights);
+        styles.push_back(m.style);
+    }
+    save_weights_json(path, sets, engine.spec(), styles);
+    std::printf("wrote %s (weights of %zu materials)\n", path.c_str(), sets.size());
 }
 
 void export_slices(const Engine& engine, const std::string& folder) {

@@ -11,6 +11,9 @@ class Engine;
 void export_probabilities(const Engine& engine, const std::string& path);
 // A uint8 label NIfTI: 0 none, k = material k (the most probable of those at p >= 0.5).
 void export_labels(const Engine& engine, const std::string& path);
+// Every material's newest weights with the feature spec and each material's style, as the
+// volpaint-weights/1 JSON the renderer reads with --weights (renders the same as served).
+void export_weights(const Engine& engine, const std::string& path);
 // Each material's x, y, z slices (where it was painted, else the middle) as PNG: the grey slice
 // with paint beside the classified slice and its colour bar.
 void export_slices(const Engine& engine, const std::string& folder);

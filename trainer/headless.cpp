@@ -128,7 +128,8 @@ void make_parent_folder(const std::string& path) {
 std::unique_ptr<Engine> run_headless(const HeadlessOptions& options,
                                      const WeightsListener& listener) {
     for (const std::string* out :
-         {&options.error_csv, &options.export_probability, &options.export_labels})
+         {&options.error_csv, &options.export_probability, &options.export_labels,
+          &options.export_weights})
         if (!out->empty()) make_parent_folder(*out);
     auto volume = std::make_shared<Volume>(load_volume(options.volume, options.load));
     std::printf("%s\n", describe(*volume).c_str());
@@ -178,6 +179,7 @@ std::unique_ptr<Engine> run_headless(const HeadlessOptions& options,
         export_probabilities(*engine, options.export_probability);
     if (!options.export_labels.empty()) export_labels(*engine, options.export_labels);
     if (!options.export_slices.empty()) export_slices(*engine, options.export_slices);
+    if (!options.export_weights.empty()) export_weights(*engine, options.export_weights);
     return engine;
 }
 

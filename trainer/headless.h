@@ -28,6 +28,7 @@ struct HeadlessOptions {
     std::string export_probability;  // NIfTI; more materials add "-<name>" before the extension
     std::string export_labels;       // uint8 NIfTI: 0 none, k = material k (highest p >= 0.5)
     std::string export_slices;       // folder for PNGs
+    std::string export_weights;      // volpaint-weights/1 JSON (the renderer's --weights)
 };
 
 // Called each time the live material's weights change (the server publishes from it) and once a

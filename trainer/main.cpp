@@ -52,6 +52,8 @@ void declare_flags(volpaint::CommandLine& cli) {
                "float32 probability (more materials: OUT-<name>.nii.gz)");
     cli.option("export-labels", "OUT.nii.gz", "uint8 label map: 0 none, k = material k");
     cli.option("export-slices", "DIR", "classified x, y, z slices as PNG with the colour bar");
+    cli.option("export-weights", "OUT.json",
+               "every material's weights, spec and style (volpaint-renderer --weights)");
     cli.flag("serve",
              "serve the newest weights to renderers (headless: until stopped or --serve-seconds)");
     cli.option("listen", "ADDR:PORT",
@@ -93,6 +95,7 @@ volpaint::HeadlessOptions headless_options(const volpaint::CommandLine& cli) {
     if (cli.has("export-probability")) o.export_probability = cli.get("export-probability");
     if (cli.has("export-labels")) o.export_labels = cli.get("export-labels");
     if (cli.has("export-slices")) o.export_slices = cli.get("export-slices");
+    if (cli.has("export-weights")) o.export_weights = cli.get("export-weights");
     return o;
 }
 

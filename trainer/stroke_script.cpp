@@ -13,7 +13,8 @@ MaterialStyle default_style(std::size_t material_index, const std::string& name)
         {{1.0f, 0.55f, 0.75f}, {0.95f, 0.85f, 0.6f}, {0.5f, 0.8f, 1.0f}, {0.6f, 1.0f, 0.6f}}};
     return MaterialStyle{.name = name,
                          .colour = kPalette[material_index % kPalette.size()],
-                         .opacity = material_index == 0 ? 1.0f : 0.25f};
+                         .opacity = material_index == 0 ? 1.0f : 0.25f,
+                         .ramp = {}};
 }
 
 MaterialStyle StrokeScript::style_for(std::size_t material_index) const {

@@ -27,6 +27,27 @@ void section(const char* title) {
     ImGui::TextColored({0.95f, 0.7f, 0.85f, 1}, "%s", title);
 }
 
+// Where the probability becomes opaque: a surface at `threshold` (the network's 0.5 by default)
+// sharpened to `width`, or the paper's linear mapping. True when the user changed it.
+bool ramp_controls(OpacityRamp& ramp) {
+    bool linear = ramp.is_linear();
+    bool changed = ImGui::Checkbox("linear", &linear);
+    if (changed) ramp = linear ? OpacityRamp::linear() : OpacityRamp{};
+    if (linear) return changed;
+    float threshold = 0.5f * (ramp.lo + ramp.hi), width = ramp.hi - ramp.lo;
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(80);
+    bool moved = ImGui::SliderFloat("surface", &threshold, 0.05f, 0.95f, "%.2f");
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(70);
+    moved |= ImGui::SliderFloat("width", &width, OpacityRamp::kMinWidth, 0.5f, "%.2f");
+    if (moved) {  // kept inside [0, 1]: a wide ramp near an end is narrowed, not refused
+        width = std::min(width, 2.0f * std::min(threshold, 1.0f - threshold));
+        ramp = OpacityRamp::around(threshold, std::max(width, OpacityRamp::kMinWidth));
+    }
+    return changed || moved;
+}
+
 double milliseconds(std::chrono::steady_clock::duration d) {
     return std::chrono::duration<double, std::milli>(d).count();
 }
@@ -152,6 +173,7 @@ void TrainerApp::materials_panel() {
         ImGui::TextDisabled(mats[i].frozen ? "frozen" : "live");
         ImGui::SetNextItemWidth(120);
         changed |= ImGui::SliderFloat("opacity", &style.opacity, 0, 1);
+        changed |= ramp_controls(style.ramp);
         if (changed) {
             engine_->set_style(i, style);
             scene_changed();
@@ -171,7 +193,8 @@ void TrainerApp::materials_panel() {
         MaterialStyle s{
             .name = name_edit_[0] ? name_edit_ : "material " + std::to_string(mats.size() + 1),
             .colour = {0.95f, 0.85f, 0.6f},
-            .opacity = 0.3f};
+            .opacity = 0.3f,
+            .ramp = {}};
         engine_->add_material(s);
         shown_material_ = engine_->materials().size() - 1;
         mark_all(true, true);
