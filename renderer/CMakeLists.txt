@@ -8,8 +8,11 @@ add_library(volpaint_glfw STATIC glfw_window.cpp)
 target_include_directories(volpaint_glfw PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(volpaint_glfw PUBLIC glfw)
 
+# EGL (glvnd's libEGL, Mesa or NVIDIA behind it) for off-screen contexts without an X server;
+# only egl_context.cpp includes it.
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 target_link_libraries(volpaint_renderer PUBLIC volpaint_glfw volpaint_protocol volpaint_common
-                      glm::glm OpenGL::GL glfw PkgConfig::OSMESA)
+                      glm::glm OpenGL::GL glfw PkgConfig::OSMESA PkgConfig::EGL)
 
 # The static GLSL (shaders/*.glsl) becomes one generated header of string constants,
 # generated/embedded_shaders.h in the build tree; editing a .glsl file regenerates it.

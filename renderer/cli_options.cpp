@@ -16,7 +16,9 @@ namespace {
 CommandLine renderer_command_line() {
     CommandLine cli("volpaint-renderer",
                     "Ray-casts a volume classified by networks evaluated in the fragment shader.");
-    cli.flag("offscreen", "OSMesa, no window (also when DISPLAY is unset)");
+    cli.flag("offscreen", "no window (OSMesa unless --context egl; also when DISPLAY is unset)");
+    cli.option("context", "egl|osmesa|glfw|auto",
+               "who makes the GL context (auto: glfw with a DISPLAY, else osmesa)", "auto");
     cli.option("frames", "N", "render N frames (window: until closed; off-screen: 1)");
     cli.option("out", "PREFIX", "off-screen: write PREFIX_0000.png ...");
     cli.option("volume", "PATH", "NIfTI / raw+JSON volume (default: head phantom)");
@@ -71,6 +73,15 @@ CutPlane parse_cut(const std::string& text) {
     return c;
 }
 
+ContextKind parse_context(const std::string& text) {
+    if (text == "auto") return ContextKind::Auto;
+    if (text == "egl") return ContextKind::Egl;
+    if (text == "osmesa") return ContextKind::OsMesa;
+    if (text == "glfw") return ContextKind::Glfw;
+    throw std::invalid_argument("--context: expected egl, osmesa, glfw or auto, got '" + text +
+                                "'");
+}
+
 // Sets `target` from --name when given; otherwise the struct's default stays.
 void maybe(const CommandLine& cli, const std::string& name, float& target) {
     if (cli.has(name)) target = static_cast<float>(cli.get_double(name));
@@ -84,6 +95,8 @@ void check(const CliOptions& o) {
         throw std::invalid_argument("--connect excludes --weights and --band");
     if (!o.weights_path.empty() && o.band_network)
         throw std::invalid_argument("--band and --weights exclude each other");
+    if (o.offscreen && o.context == ContextKind::Glfw)
+        throw std::invalid_argument("--context glfw opens a window: it excludes --offscreen");
 }
 
 }  // namespace
@@ -97,6 +110,7 @@ CliOptions parse_cli(const std::vector<std::string>& args) {
     }
     const auto text = [&](const char* name) { return cli.has(name) ? cli.get(name) : ""; };
     o.offscreen = cli.has("offscreen");
+    o.context = parse_context(cli.get("context"));
     if (cli.has("frames")) o.frames = integer_at_least(cli, "frames", 1);
     o.out_prefix = text("out");
     o.volume_path = text("volume");
@@ -132,6 +146,11 @@ CliOptions parse_cli(const std::vector<std::string>& args) {
     o.print_shader = cli.has("print-shader");
     check(o);
     return o;
+}
+
+ContextKind resolve_context(ContextKind requested, bool offscreen, const char* display) {
+    if (requested != ContextKind::Auto) return requested;
+    return offscreen || !display || !*display ? ContextKind::OsMesa : ContextKind::Glfw;
 }
 
 }  // namespace volpaint

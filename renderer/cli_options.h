@@ -10,8 +10,13 @@
 
 namespace volpaint {
 
+// Which GlContext draws. Auto: a GLFW window when DISPLAY is set and --offscreen is not given,
+// else OSMesa (EGL renders the same images at the same speed on llvmpipe; see README).
+enum class ContextKind { Auto, Egl, OsMesa, Glfw };
+
 struct CliOptions {
     bool offscreen = false;
+    ContextKind context = ContextKind::Auto;
     int frames = -1;  // -1: until the window closes (off-screen: 1)
     std::string out_prefix;
     std::string volume_path;  // empty: the head phantom
@@ -39,5 +44,8 @@ struct CliOptions {
 // Parses the arguments after the program name with the shared CommandLine. With --help the help
 // is printed and `help` is set. Throws std::invalid_argument naming the option and the reason.
 CliOptions parse_cli(const std::vector<std::string>& args);
+
+// The context Auto stands for, given --offscreen and the DISPLAY variable (null when unset).
+ContextKind resolve_context(ContextKind requested, bool offscreen, const char* display);
 
 }  // namespace volpaint

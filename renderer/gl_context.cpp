@@ -7,7 +7,8 @@ std::string GlContext::describe() const {
         const auto* s = reinterpret_cast<const char*>(gl().GetString(name));
         return std::string(s ? s : "?");
     };
-    return text(GL_VERSION) + " | " + text(GL_RENDERER);
+    const std::string where = platform();
+    return text(GL_VERSION) + " | " + text(GL_RENDERER) + (where.empty() ? "" : " | " + where);
 }
 
 }  // namespace volpaint

@@ -1,6 +1,6 @@
 #pragma once
 // Where the renderer draws: one rendering path, and only the creation of the context differs
-// (OSMesa off-screen, GLFW in a window). Every GL call goes through gl().
+// (OSMesa or EGL off-screen, GLFW in a window). Every GL call goes through gl().
 #include <string>
 
 #include "renderer/gl_functions.h"
@@ -28,7 +28,11 @@ class GlContext {
     virtual bool poll_events() { return true; }
     virtual InputDelta take_input() { return {}; }
     virtual void set_title(const std::string&) {}
-    // GL_VERSION and GL_RENDERER of the context, for logs.
+    // No window: nobody closes it, so runs end after their frames and wait for a first scene.
+    virtual bool offscreen() const { return true; }
+    // Which window system or EGL platform made the context, for logs ("" when nothing to add).
+    virtual std::string platform() const { return {}; }
+    // GL_VERSION and GL_RENDERER of the context (and its platform), for logs.
     std::string describe() const;
 };
 

@@ -23,6 +23,7 @@ class GlfwContext final : public GlContext {
     bool poll_events() override;
     InputDelta take_input() override;
     void set_title(const std::string& title) override;
+    bool offscreen() const override { return false; }
 
     struct Window;  // GLFW state and its callbacks' accumulated input
 

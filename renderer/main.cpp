@@ -1,5 +1,5 @@
 // volpaint-renderer: ray casts a volume with the newest classification network in the fragment
-// shader, in a window (GLFW) or off-screen (OSMesa).
+// shader, in a window (GLFW) or off-screen (OSMesa or EGL).
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -12,6 +12,7 @@
 #include "common/volume/volume_io.h"
 #include "renderer/band_network.h"
 #include "renderer/cli_options.h"
+#include "renderer/egl_context.h"
 #include "renderer/frame_loop.h"
 #include "renderer/glfw_context.h"
 #include "renderer/osmesa_context.h"
@@ -28,22 +29,26 @@ std::shared_ptr<const Volume> load_input_volume(const CliOptions& o) {
 }
 
 std::unique_ptr<GlContext> make_context(const CliOptions& o) {
-    const char* display = std::getenv("DISPLAY");
-    if (o.offscreen || !display || !*display)
-        return std::make_unique<OsMesaContext>(o.width, o.height);
-    return std::make_unique<GlfwContext>(o.width, o.height, "volpaint");
+    switch (resolve_context(o.context, o.offscreen, std::getenv("DISPLAY"))) {
+        case ContextKind::Egl:
+            return std::make_unique<EglContext>(o.width, o.height);
+        case ContextKind::Glfw:
+            return std::make_unique<GlfwContext>(o.width, o.height, "volpaint");
+        default:
+            return std::make_unique<OsMesaContext>(o.width, o.height);
+    }
 }
 
 FrameLoopOptions loop_options(const CliOptions& o, const GlContext& context) {
     FrameLoopOptions loop;
     loop.frames = o.frames;
     // Off-screen there is no window to close: one frame unless told otherwise.
-    if (loop.frames < 0 && dynamic_cast<const OsMesaContext*>(&context)) loop.frames = 1;
+    if (loop.frames < 0 && context.offscreen()) loop.frames = 1;
     loop.out_prefix = o.out_prefix;
     loop.frame_interval_ms = o.frame_interval_ms;
     loop.camera = o.camera;
     loop.settings = o.settings;
-    loop.overlay = o.overlay || !dynamic_cast<const OsMesaContext*>(&context);
+    loop.overlay = o.overlay || !context.offscreen();
     return loop;
 }
 
@@ -92,8 +97,7 @@ int run_connected(const CliOptions& o) {
     std::cerr << "volpaint-renderer: " << context->describe() << "\n";
     VolumeRenderer renderer(*context);
     source.set_uniform_vectors(renderer.fragment_uniform_vectors());
-    if (dynamic_cast<OsMesaContext*>(context.get()) && !wait_for_scene(source, renderer, o.wait_s))
-        return 1;
+    if (context->offscreen() && !wait_for_scene(source, renderer, o.wait_s)) return 1;
     run_frame_loop(*context, renderer, source, loop_options(o, *context), std::cout);
     if (!o.save_weights_path.empty()) save_served_weights(o.save_weights_path, source);
     return 0;

@@ -23,6 +23,7 @@ class OsMesaContext final : public GlContext {
     int width() const override { return width_; }
     int height() const override { return height_; }
     void present() override;
+    bool offscreen() const override { return true; }
     void resize(int width, int height);
 
   private:

@@ -11,11 +11,12 @@ cd "$(dirname "$0")/.."
 # so the trainer window is tested as a person uses it (scripts/trainer_window_test.sh), iproute2
 # for the two-host test in network namespaces (scripts/two_host_test.sh), libxxhash for the
 # volume hash (XXH64, part of the protocol) instead of a hand-kept copy of the algorithm, OpenSSL
-# under Asio's SSL layer for trainers reachable from other machines (TLS, certificate fingerprints).
+# under Asio's SSL layer for trainers reachable from other machines (TLS, certificate fingerprints),
+# libegl-dev for the EGL context (--context egl): GPU render nodes and machines without an X server.
 packages=(
   build-essential cmake pkg-config
   libglfw3-dev libglm-dev libasio-dev nlohmann-json3-dev
-  libgl-dev libosmesa6-dev libimgui-dev
+  libgl-dev libosmesa6-dev libegl-dev libimgui-dev
   zlib1g-dev libxxhash-dev libssl-dev libgtest-dev libbenchmark-dev
   mricron-data clang
   xvfb xdotool python3 iproute2

@@ -111,5 +111,26 @@ TEST(RendererOptions, ConflictsAndRangesAreRefused) {
     EXPECT_THROW(parse_cli({"--band", "a", "2"}), std::invalid_argument);
 }
 
+TEST(RendererOptions, ContextIsChosenOrResolvedFromTheDisplay) {
+    EXPECT_EQ(parse_cli({}).context, ContextKind::Auto);
+    EXPECT_EQ(parse_cli({"--context", "egl"}).context, ContextKind::Egl);
+    EXPECT_EQ(parse_cli({"--context=osmesa"}).context, ContextKind::OsMesa);
+    EXPECT_EQ(parse_cli({"--context", "glfw"}).context, ContextKind::Glfw);
+    try {
+        parse_cli({"--context", "wayland"});
+        ADD_FAILURE() << "--context wayland accepted";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("--context"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("'wayland'"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(parse_cli({"--offscreen", "--context", "glfw"}), std::invalid_argument);
+    // auto is what the renderer always did: a window when there is a display to open it on.
+    EXPECT_EQ(resolve_context(ContextKind::Auto, false, ":1"), ContextKind::Glfw);
+    EXPECT_EQ(resolve_context(ContextKind::Auto, true, ":1"), ContextKind::OsMesa);
+    EXPECT_EQ(resolve_context(ContextKind::Auto, false, nullptr), ContextKind::OsMesa);
+    EXPECT_EQ(resolve_context(ContextKind::Auto, false, ""), ContextKind::OsMesa);
+    EXPECT_EQ(resolve_context(ContextKind::Egl, false, ":1"), ContextKind::Egl);
+}
+
 }  // namespace
 }  // namespace volpaint

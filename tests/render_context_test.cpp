@@ -1,11 +1,14 @@
-// Both contexts run the one rendering path: a GLFW window (when a display exists, e.g. under
-// xvfb-run) renders the same image as OSMesa; a bad OSMesa size is refused with the reason.
+// Every context runs the one rendering path: a GLFW window (when a display exists, e.g. under
+// xvfb-run) and EGL (device and surfaceless platforms) render the same image as OSMesa; a bad
+// size is refused with the reason.
 #include <cstdlib>
+#include <optional>
 
 #include <gtest/gtest.h>
 
 #include "render_fixtures.h"
 #include "renderer/band_network.h"
+#include "renderer/egl_context.h"
 #include "renderer/glfw_context.h"
 #include "renderer/osmesa_context.h"
 #include "renderer/text_overlay.h"
@@ -22,6 +25,14 @@ std::vector<std::uint8_t> render_with(GlContext& context) {
     r.render(OrbitCamera{}, RenderSettings{});
     context.gl().Finish();
     return r.read_rgb();
+}
+
+int worst_difference(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
+    EXPECT_EQ(a.size(), b.size());
+    int worst = 0;
+    for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i)
+        worst = std::max(worst, std::abs(int(a[i]) - int(b[i])));
+    return worst;
 }
 
 TEST(RenderContext, OsMesaIsCoreProfileAndRendersBottomUpCorrectly) {
@@ -65,11 +76,35 @@ TEST(RenderContext, GlfwWindowRendersLikeOsMesa) {
     if (window.width() != 40 || window.height() != 40) GTEST_SKIP() << "window manager resized";
     const auto a = render_with(window);
     OsMesaContext offscreen(40, 40);  // current from here on
-    const auto b = render_with(offscreen);
-    int worst = 0;
-    for (std::size_t i = 0; i < a.size(); ++i)
-        worst = std::max(worst, std::abs(int(a[i]) - int(b[i])));
-    EXPECT_LE(worst, 2);
+    EXPECT_LE(worst_difference(a, render_with(offscreen)), 2);
+}
+
+// EGL on one platform against OSMesa; skipped, with EGL's reason, where the platform is missing.
+void expect_egl_renders_like_osmesa(EglPlatform platform) {
+    std::optional<EglContext> egl;
+    try {
+        egl.emplace(40, 40, platform);
+    } catch (const std::runtime_error& e) {
+        GTEST_SKIP() << e.what();
+    }
+    EXPECT_NE(egl->describe().find("Core Profile"), std::string::npos) << egl->describe();
+    EXPECT_NE(egl->describe().find("EGL"), std::string::npos) << egl->describe();
+    const auto a = render_with(*egl);
+    EXPECT_GT(a[(20 * 40 + 20) * 3], 40);  // something was drawn: not a blank surface
+    OsMesaContext offscreen(40, 40);       // current from here on
+    EXPECT_LE(worst_difference(a, render_with(offscreen)), 2);
+}
+
+TEST(RenderContext, EglDevicePlatformRendersLikeOsMesa) {
+    expect_egl_renders_like_osmesa(EglPlatform::Device);
+}
+
+TEST(RenderContext, EglSurfacelessPlatformRendersLikeOsMesa) {
+    expect_egl_renders_like_osmesa(EglPlatform::Surfaceless);
+}
+
+TEST(RenderContext, EglRejectsAnEmptyImage) {
+    EXPECT_THROW(EglContext(10, 0), std::invalid_argument);
 }
 
 }  // namespace
