@@ -10,6 +10,7 @@
 #include "common/base/png_writer.h"
 #include "renderer/interactive_step.h"
 #include "renderer/text_overlay.h"
+#include "renderer/view_controls.h"
 
 namespace volpaint {
 
@@ -35,18 +36,59 @@ std::string frame_name(const std::string& prefix, int frame) {
     return prefix + number;
 }
 
-std::string overlay_line(double ms, const VolumeRenderer& r, const WeightSource& s) {
+std::string overlay_line(double ms, const VolumeRenderer& r, const WeightSource& s, bool hint) {
     std::ostringstream line;
     line.precision(3);
-    line << "volpaint  " << 1000.0 / std::max(ms, 1e-3) << " fps  weights v";
+    line << "volpaint  ";
+    if (r.has_scene()) line << 1000.0 / std::max(ms, 1e-3) << " fps  ";  // clearing is no frame
+    line << "weights v";
     if (r.weight_version())
         line << *r.weight_version();
     else
         line << "-";
     line << "  " << s.state();
+    if (hint) line << "  h: help";
     return line.str();
 }
+
+void draw_frame(GlContext& context, VolumeRenderer& renderer, const FrameLoopOptions& o) {
+    if (renderer.has_scene()) {
+        renderer.render(o.camera, o.settings);
+        return;
+    }
+    const auto& gl = context.gl();  // nothing from the trainer yet: the background
+    gl.ClearColor(o.settings.background.r, o.settings.background.g, o.settings.background.b, 1);
+    gl.Clear(GL_COLOR_BUFFER_BIT);
+}
+
+void draw_overlay(TextOverlay& overlay, const std::string& line, const GlContext& context,
+                  const VolumeRenderer& renderer, const WeightSource& source,
+                  const ViewState& view) {
+    const int w = context.width(), h = context.height();
+    overlay.draw(line, w, h);
+    if (!renderer.has_scene())
+        overlay.draw_panel(waiting_lines(source.state()), w, h, PanelPlace::Centre);
+    if (view.help) overlay.draw_panel(help_lines(), w, h, PanelPlace::BelowStatus);
+}
 }  // namespace
+
+std::vector<std::string> waiting_lines(const std::string& state) {
+    std::vector<std::string> lines{"waiting for the first scene"};
+    const auto paren = state.find(" (");
+    const std::string head = state.substr(0, paren);
+    for (std::size_t from = 0;;) {
+        const auto comma = head.find(", ", from);
+        lines.push_back(head.substr(from, comma - from));
+        if (comma == std::string::npos) break;
+        from = comma + 2;
+    }
+    if (paren != std::string::npos) {
+        std::string reason = state.substr(paren + 2);
+        if (reason.ends_with(')')) reason.pop_back();
+        lines.push_back(reason);
+    }
+    return lines;
+}
 
 std::vector<FrameRecord> run_frame_loop(GlContext& context, VolumeRenderer& renderer,
                                         WeightSource& source, FrameLoopOptions o,
@@ -56,6 +98,8 @@ std::vector<FrameRecord> run_frame_loop(GlContext& context, VolumeRenderer& rend
     if (o.overlay) overlay.emplace(context.gl());
     double last_ms = 0;
     const float rest_step = o.settings.step_voxels;
+    const OrbitCamera home = o.camera;
+    ViewState view{.camera = o.camera, .cuts = o.settings.cuts};
     auto next_frame = std::chrono::steady_clock::now();
     for (int frame = 0; o.frames < 0 || frame < o.frames; ++frame) {
         std::this_thread::sleep_until(next_frame);
@@ -63,28 +107,24 @@ std::vector<FrameRecord> run_frame_loop(GlContext& context, VolumeRenderer& rend
             std::chrono::microseconds(static_cast<std::int64_t>(o.frame_interval_ms * 1000));
         if (!context.poll_events()) break;
         const InputDelta input = context.take_input();
-        o.camera.apply(input);
-        o.settings.step_voxels =
-            interactive_step(rest_step, o.settings.step_voxels, input.any(), last_ms, o.budget_ms);
+        apply_input(input, home, view);
+        if (view.quit) break;
+        o.camera = view.camera;
+        o.settings.cuts = active_cuts(view);
+        o.settings.step_voxels = interactive_step(rest_step, o.settings.step_voxels,
+                                                  moves_view(input), last_ms, o.budget_ms);
         FrameRecord record;
         record.uploaded = take_news(renderer, source, log);
         const auto start = std::chrono::steady_clock::now();
-        if (renderer.has_scene()) {
-            renderer.render(o.camera, o.settings);
-        } else {  // nothing from the trainer yet: show the background
-            const auto& gl = context.gl();
-            gl.ClearColor(o.settings.background.r, o.settings.background.g, o.settings.background.b,
-                          1);
-            gl.Clear(GL_COLOR_BUFFER_BIT);
-        }
+        draw_frame(context, renderer, o);
         context.gl().Finish();
         record.ms =
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                 .count();
         record.weight_version = renderer.weight_version().value_or(0);
         last_ms = record.ms;
-        const std::string line = overlay_line(record.ms, renderer, source);
-        if (overlay) overlay->draw(line, context.width(), context.height());
+        const std::string line = overlay_line(record.ms, renderer, source, o.help_hint);
+        if (overlay) draw_overlay(*overlay, line, context, renderer, source, view);
         if (!o.out_prefix.empty())
             write_png_rgb(frame_name(o.out_prefix, frame), context.width(), context.height(),
                           renderer.read_rgb());

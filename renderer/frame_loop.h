@@ -21,6 +21,7 @@ struct FrameLoopOptions {
     double budget_ms = 66;         // while the camera moves, coarser steps keep frames under this
     double frame_interval_ms = 0;  // start frames at least this far apart (off-screen runs)
     bool overlay = false;          // the status line drawn over the image (and into the PNGs)
+    bool help_hint = false;        // the status line ends "h: help" (windows, where keys work)
 };
 
 struct FrameRecord {
@@ -29,7 +30,12 @@ struct FrameRecord {
     bool uploaded = false;
 };
 
+// The panel shown in the middle until a first scene arrives, from the source's state(): one
+// clause per line, so a long reason is not cut off at the window's edge.
+std::vector<std::string> waiting_lines(const std::string& state);
+
 // Runs the loop; logs one line per frame to `log` (off-screen) or the window title (windowed).
+// The context's input drives the view (view_controls.h); Esc ends the loop.
 std::vector<FrameRecord> run_frame_loop(GlContext& context, VolumeRenderer& renderer,
                                         WeightSource& source, FrameLoopOptions options,
                                         std::ostream& log);

@@ -4,15 +4,9 @@
 #include <string>
 
 #include "renderer/gl_functions.h"
+#include "renderer/view_input.h"
 
 namespace volpaint {
-
-// Mouse input gathered since the last frame (windowed contexts only; off-screen gives zeros).
-struct InputDelta {
-    double drag_x = 0, drag_y = 0;  // pixels dragged with the left button held
-    double scroll = 0;              // wheel clicks
-    bool any() const { return drag_x != 0 || drag_y != 0 || scroll != 0; }
-};
 
 class GlContext {
   public:
@@ -26,6 +20,7 @@ class GlContext {
     virtual void present() = 0;
     // Processes window events; false once the user closed the window.
     virtual bool poll_events() { return true; }
+    // Mouse and keys since the last call (windowed contexts only; off-screen gives nothing).
     virtual InputDelta take_input() { return {}; }
     virtual void set_title(const std::string&) {}
     // No window: nobody closes it, so runs end after their frames and wait for a first scene.

@@ -2,6 +2,8 @@
 
 #include <GLFW/glfw3.h>
 
+#include <utility>
+
 #include "renderer/glfw_window.h"
 
 namespace volpaint {
@@ -11,29 +13,49 @@ struct GlfwContext::Window {
     GlfwWindow glfw;
     GLFWwindow* window = glfw.handle();
     InputDelta input;
-    bool dragging = false;
-    double last_x = 0, last_y = 0;
+    PointerTracker pointer;
 };
+
+std::optional<ViewKey> view_key_for_glfw_key(int key) {
+    switch (key) {
+        case GLFW_KEY_ESCAPE:
+            return ViewKey::Quit;
+        case GLFW_KEY_F1:
+            return ViewKey::ToggleHelp;
+        default:
+            return std::nullopt;  // printable keys come through the character callback
+    }
+}
 
 namespace {
 GlfwContext::Window& state_of(GLFWwindow* w) {
     return *static_cast<GlfwContext::Window*>(glfwGetWindowUserPointer(w));
 }
 
+// No glfwGetCursorPos here: it reports where the cursor is now, not where it was pressed.
 void on_button(GLFWwindow* w, int button, int action, int) {
-    if (button != GLFW_MOUSE_BUTTON_LEFT) return;
+    if (button != GLFW_MOUSE_BUTTON_LEFT && button != GLFW_MOUSE_BUTTON_RIGHT) return;
+    const PointerButton which =
+        button == GLFW_MOUSE_BUTTON_LEFT ? PointerButton::Orbit : PointerButton::Cut;
     auto& s = state_of(w);
-    s.dragging = action == GLFW_PRESS;
-    glfwGetCursorPos(w, &s.last_x, &s.last_y);
+    if (action == GLFW_PRESS)
+        s.pointer.press(which);
+    else
+        s.pointer.release(which);
 }
 
 void on_cursor(GLFWwindow* w, double x, double y) {
     auto& s = state_of(w);
-    if (!s.dragging) return;
-    s.input.drag_x += x - s.last_x;
-    s.input.drag_y += y - s.last_y;
-    s.last_x = x;
-    s.last_y = y;
+    s.pointer.move(x, y, s.input);
+}
+
+void on_char(GLFWwindow* w, unsigned codepoint) {
+    if (const auto key = view_key_for_char(codepoint)) state_of(w).input.keys.push_back(*key);
+}
+
+void on_key(GLFWwindow* w, int key, int /*scancode*/, int action, int /*mods*/) {
+    if (action == GLFW_RELEASE) return;
+    if (const auto k = view_key_for_glfw_key(key)) state_of(w).input.keys.push_back(*k);
 }
 
 void on_scroll(GLFWwindow* w, double, double dy) {
@@ -49,6 +71,11 @@ GlfwContext::GlfwContext(int width, int height, const std::string& title)
     glfwSetMouseButtonCallback(window_->window, on_button);
     glfwSetCursorPosCallback(window_->window, on_cursor);
     glfwSetScrollCallback(window_->window, on_scroll);
+    glfwSetCharCallback(window_->window, on_char);
+    glfwSetKeyCallback(window_->window, on_key);
+    double x = 0, y = 0;  // where a drag starts if the first press comes before any motion
+    glfwGetCursorPos(window_->window, &x, &y);
+    window_->pointer.move(x, y, window_->input);
     gl_ = load_gl_functions(
         [](const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); });
 }
@@ -77,9 +104,7 @@ bool GlfwContext::poll_events() {
 }
 
 InputDelta GlfwContext::take_input() {
-    InputDelta d = window_->input;
-    window_->input = {};
-    return d;
+    return std::exchange(window_->input, {});
 }
 
 void GlfwContext::set_title(const std::string& title) {

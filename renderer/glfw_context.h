@@ -1,11 +1,16 @@
 #pragma once
-// A window with an OpenGL 3.3+ core context from GLFW; mouse drag orbits, the wheel zooms.
+// A window with an OpenGL 3.3+ core context from GLFW. Its mouse and key events become
+// InputDelta (view_input.h); what they do to the view is view_controls.h's.
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "renderer/gl_context.h"
 
 namespace volpaint {
+
+// The keys that type no character (Esc, F1), by GLFW key code.
+std::optional<ViewKey> view_key_for_glfw_key(int key);
 
 class GlfwContext final : public GlContext {
   public:

@@ -49,6 +49,7 @@ FrameLoopOptions loop_options(const CliOptions& o, const GlContext& context) {
     loop.camera = o.camera;
     loop.settings = o.settings;
     loop.overlay = o.overlay || !context.offscreen();
+    loop.help_hint = !context.offscreen();
     return loop;
 }
 

@@ -4,7 +4,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
-#include "renderer/gl_context.h"
+#include "renderer/view_input.h"
 
 namespace volpaint {
 

@@ -1,5 +1,6 @@
 #include "renderer/text_overlay.h"
 
+#include <algorithm>
 #include <vector>
 
 #include <stb/stb_easy_font.h>
@@ -31,8 +32,18 @@ std::vector<float> text_triangles(const std::string& line, float x0, float y0) {
     return out;
 }
 
-std::vector<float> band(float width, float height) {
-    return {0, 0, width, 0, width, height, 0, 0, width, height, 0, height};
+constexpr float kLineHeight = 12 * kScale;  // stb_easy_font's own line advance
+constexpr float kStatusBand = 8 + 10 * kScale;
+constexpr float kPadding = 10;
+
+std::vector<float> rectangle(float x, float y, float width, float height) {
+    return {x, y, x + width, y, x + width, y + height, x, y, x + width, y + height, x, y + height};
+}
+
+float text_width(const std::string& line) {
+    std::vector<char> text(line.begin(), line.end());
+    text.push_back('\0');
+    return kScale * float(stb_easy_font_width(text.data()));
 }
 }  // namespace
 
@@ -54,7 +65,7 @@ void TextOverlay::draw_triangles(const std::vector<float>& xy, float r, float g,
     gl_.DrawArrays(GL_TRIANGLES, 0, GLsizei(xy.size() / 2));
 }
 
-void TextOverlay::draw(const std::string& line, int width, int height) {
+void TextOverlay::begin(int width, int height) const {
     gl_.UseProgram(program_.id());
     gl_.Uniform2f(viewport_, float(width), float(height));
     gl_.BindVertexArray(vertex_array_.id());
@@ -62,10 +73,36 @@ void TextOverlay::draw(const std::string& line, int width, int height) {
     gl_.EnableVertexAttribArray(0);
     gl_.Enable(GL_BLEND);
     gl_.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    draw_triangles(band(float(width), 8 + 10 * kScale), 0, 0, 0, 0.6f);
-    draw_triangles(text_triangles(line, 6, 6), 1, 1, 1, 1);
+}
+
+void TextOverlay::end(const char* where) const {
     gl_.Disable(GL_BLEND);
-    debug_check_gl(gl_, "TextOverlay::draw");
+    debug_check_gl(gl_, where);
+}
+
+void TextOverlay::draw(const std::string& line, int width, int height) {
+    begin(width, height);
+    draw_triangles(rectangle(0, 0, float(width), kStatusBand), 0, 0, 0, 0.6f);
+    draw_triangles(text_triangles(line, 6, 6), 1, 1, 1, 1);
+    end("TextOverlay::draw");
+}
+
+void TextOverlay::draw_panel(const std::vector<std::string>& lines, int width, int height,
+                             PanelPlace place) {
+    float text_w = 0;
+    for (const auto& line : lines) text_w = std::max(text_w, text_width(line));
+    const float box_w = text_w + 2 * kPadding;
+    const float box_h = float(lines.size()) * kLineHeight + 2 * kPadding - 4 * kScale;
+    const bool centre = place == PanelPlace::Centre;
+    const float x = centre ? std::max(0.0f, (float(width) - box_w) / 2) : 8;
+    const float y = centre ? std::max(0.0f, (float(height) - box_h) / 2) : kStatusBand + 8;
+    begin(width, height);
+    draw_triangles(rectangle(x, y, box_w, box_h), 0.05f, 0.05f, 0.1f, 0.8f);
+    for (std::size_t i = 0; i < lines.size(); ++i)
+        draw_triangles(
+            text_triangles(lines[i], x + kPadding, y + kPadding + float(i) * kLineHeight), 1, 1, 1,
+            1);
+    end("TextOverlay::draw_panel");
 }
 
 }  // namespace volpaint

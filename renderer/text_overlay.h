@@ -1,6 +1,6 @@
 #pragma once
-// One line of text over the image (fps, weight version, connection state), drawn with
-// stb_easy_font's quads through a tiny shader of its own.
+// Text over the image, drawn with stb_easy_font's quads through a tiny shader of its own: the
+// status line (fps, weight version, connection state) and panels of lines (help, waiting).
 #include <string>
 #include <vector>
 
@@ -8,14 +8,20 @@
 
 namespace volpaint {
 
+enum class PanelPlace { Centre, BelowStatus };
+
 class TextOverlay {
   public:
     explicit TextOverlay(const GlFunctions& gl);
 
     // Draws `line` at the top left of a width x height framebuffer, on a dark band.
     void draw(const std::string& line, int width, int height);
+    // Draws `lines` on a dark box, centred or at the left under the status line.
+    void draw_panel(const std::vector<std::string>& lines, int width, int height, PanelPlace place);
 
   private:
+    void begin(int width, int height) const;
+    void end(const char* where) const;
     void draw_triangles(const std::vector<float>& xy, float r, float g, float b, float a) const;
 
     const GlFunctions& gl_;

@@ -121,6 +121,19 @@ std::string TrainerWeightSource::failure() const {
     return "trainer " + server_ + ": volume fetch failed: " + fetch.error;
 }
 
+// What the next poll_scene() will block on, said one frame ahead so the window shows it while
+// the work runs ("" when no scene is about to be built).
+std::string TrainerWeightSource::preparing() const {
+    if (!scene_pending_ || !client_.scene()) return {};
+    const protocol::Scene& scene = *client_.scene();
+    const bool have_volume =
+        (local_ && local_hash_ == scene.volume.hash) || client_.fetched_volume() != nullptr;
+    if (!have_volume) return {};
+    const int baked = protocol::baked_material_count(scene);
+    if (baked == 0) return "building the scene";
+    return "baking " + std::to_string(baked) + (baked == 1 ? " material" : " materials");
+}
+
 std::string TrainerWeightSource::state() const {
     std::string s = protocol::to_string(client_.state()) + " " + server_;
     const auto& fetch = client_.volume_progress();
@@ -128,6 +141,7 @@ std::string TrainerWeightSource::state() const {
         s += ", volume fetch failed: " + fetch.error;
     else if (fetch.total && fetch.received < fetch.total)
         s += ", volume " + std::to_string(int(100 * fetch.fraction())) + "%";
+    if (const std::string next = preparing(); !next.empty()) s += ", " + next;
     if (client_.state() == protocol::ClientState::Reconnecting && !client_.last_error().empty())
         s += " (" + client_.last_error() + ")";
     return s;

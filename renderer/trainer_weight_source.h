@@ -32,6 +32,7 @@ class TrainerWeightSource final : public WeightSource {
 
   private:
     std::shared_ptr<const Volume> volume_for(const protocol::Scene& scene);
+    std::string preparing() const;
     bool frozen_weights_changed() const;
     int live_hidden_limit() const;
     void note_degraded_live(const protocol::Scene& scene);
