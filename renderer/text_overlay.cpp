@@ -1,6 +1,7 @@
 #include "renderer/text_overlay.h"
 
 #include <algorithm>
+#include <sstream>
 #include <vector>
 
 #include <stb/stb_easy_font.h>
@@ -45,6 +46,55 @@ float text_width(const std::string& line) {
     text.push_back('\0');
     return kScale * float(stb_easy_font_width(text.data()));
 }
+// Splits a line between words until each piece fits `max_width` pixels (a word longer than that
+// stays whole); continuation lines are indented.
+std::vector<std::string> wrap(const std::string& line, float max_width) {
+    std::vector<std::string> out{""};
+    std::istringstream words(line);
+    for (std::string word; words >> word;) {
+        const std::string longer = out.back().empty() ? word : out.back() + " " + word;
+        if (text_width(longer) <= max_width ||
+            out.back().find_first_not_of(' ') == std::string::npos)
+            out.back() = longer;
+        else
+            out.push_back("  " + word);
+    }
+    return out;
+}
+
+// Lines without columns are wrapped to the window; a status reason can be long.
+std::vector<std::string> wrap_all(const std::vector<std::string>& lines, float max_width) {
+    std::vector<std::string> out;
+    for (const auto& line : lines) {
+        if (line.find('\t') != std::string::npos) {
+            out.push_back(line);
+            continue;
+        }
+        for (auto& piece : wrap(line, max_width)) out.push_back(std::move(piece));
+    }
+    return out;
+}
+
+struct PanelColumns {
+    std::vector<std::string> first, second;
+    float second_x = 0;  // where the second column starts, from the text's left edge
+    float width = 0;     // of the widest line
+};
+
+PanelColumns split_columns(const std::vector<std::string>& lines) {
+    PanelColumns c;
+    for (const auto& line : lines) {
+        const auto tab = line.find('\t');
+        c.first.push_back(line.substr(0, tab));
+        c.second.push_back(tab == std::string::npos ? "" : line.substr(tab + 1));
+        if (tab != std::string::npos)
+            c.second_x = std::max(c.second_x, text_width(c.first.back()) + 4 * kScale);
+    }
+    for (std::size_t i = 0; i < lines.size(); ++i)
+        c.width = std::max(c.width, c.second[i].empty() ? text_width(c.first[i])
+                                                        : c.second_x + text_width(c.second[i]));
+    return c;
+}
 }  // namespace
 
 TextOverlay::TextOverlay(const GlFunctions& gl)
@@ -87,21 +137,25 @@ void TextOverlay::draw(const std::string& line, int width, int height) {
     end("TextOverlay::draw");
 }
 
-void TextOverlay::draw_panel(const std::vector<std::string>& lines, int width, int height,
+void TextOverlay::draw_panel(const std::vector<std::string>& unwrapped, int width, int height,
                              PanelPlace place) {
-    float text_w = 0;
-    for (const auto& line : lines) text_w = std::max(text_w, text_width(line));
-    const float box_w = text_w + 2 * kPadding;
+    const auto lines = wrap_all(unwrapped, float(width) - 2 * kPadding - 16);
+    const PanelColumns columns = split_columns(lines);
+    const float box_w = columns.width + 2 * kPadding;
     const float box_h = float(lines.size()) * kLineHeight + 2 * kPadding - 4 * kScale;
     const bool centre = place == PanelPlace::Centre;
     const float x = centre ? std::max(0.0f, (float(width) - box_w) / 2) : 8;
     const float y = centre ? std::max(0.0f, (float(height) - box_h) / 2) : kStatusBand + 8;
     begin(width, height);
     draw_triangles(rectangle(x, y, box_w, box_h), 0.05f, 0.05f, 0.1f, 0.8f);
-    for (std::size_t i = 0; i < lines.size(); ++i)
-        draw_triangles(
-            text_triangles(lines[i], x + kPadding, y + kPadding + float(i) * kLineHeight), 1, 1, 1,
-            1);
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        const float line_y = y + kPadding + float(i) * kLineHeight;
+        draw_triangles(text_triangles(columns.first[i], x + kPadding, line_y), 1, 1, 1, 1);
+        if (!columns.second[i].empty())
+            draw_triangles(
+                text_triangles(columns.second[i], x + kPadding + columns.second_x, line_y), 1, 1, 1,
+                1);
+    }
     end("TextOverlay::draw_panel");
 }
 

@@ -16,7 +16,8 @@ class TextOverlay {
 
     // Draws `line` at the top left of a width x height framebuffer, on a dark band.
     void draw(const std::string& line, int width, int height);
-    // Draws `lines` on a dark box, centred or at the left under the status line.
+    // Draws `lines` on a dark box, centred or at the left under the status line. A tab in a line
+    // starts a second column, aligned across the lines (stb_easy_font's glyphs are proportional).
     void draw_panel(const std::vector<std::string>& lines, int width, int height, PanelPlace place);
 
   private:

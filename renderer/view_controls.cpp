@@ -89,14 +89,16 @@ std::vector<CutPlane> active_cuts(const ViewState& view) {
 }
 
 std::vector<std::string> help_lines() {
-    return {"left-drag   orbit",
-            "wheel + -   zoom",
-            "r           reset the view",
-            "c           cut planes on / off (none given: one facing you)",
-            "[ ]         move the first cut plane (or right-drag up / down)",
-            "{ }         move the second cut plane",
-            "h  F1       this help",
-            "Esc         quit"};
+    return {"left-drag\torbit",
+            "wheel  + -\tzoom",
+            "r\treset the view",
+            "c\tcut planes on / off",
+            "\t(none given: one facing you)",
+            "[ ]\tmove the first cut plane",
+            "right-drag\tmove it with the mouse",
+            "{ }\tmove the second cut plane",
+            "h  F1\tthis help",
+            "Esc\tquit"};
 }
 
 }  // namespace volpaint

@@ -30,7 +30,8 @@ bool moves_view(const InputDelta& input);
 // The planes the renderer should cut with this frame.
 std::vector<CutPlane> active_cuts(const ViewState& view);
 
-// The help overlay's text: every key and mouse action, one per line.
+// The help overlay's text: every key and mouse action, one per line, a tab between the keys and
+// what they do (TextOverlay::draw_panel aligns the columns).
 std::vector<std::string> help_lines();
 
 }  // namespace volpaint

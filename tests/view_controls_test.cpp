@@ -6,6 +6,7 @@
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
+#include <sstream>
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
@@ -178,12 +179,16 @@ TEST(ViewControls, HelpTogglesQuitSticksAndNeitherMovesTheView) {
     EXPECT_FALSE(moves_view({}));
 }
 
+// Each key in the key column (before the tab), so a description mentioning it does not count.
 TEST(ViewControls, HelpNamesEveryKey) {
-    std::string help;
-    for (const auto& line : help_lines()) help += line + "\n";
-    for (const char* key : {"left-drag", "wheel", "+", "-", "r ", "c ", "[ ]", "{ }", "right-drag",
-                            "h ", "F1", "Esc"})
-        EXPECT_NE(help.find(key), std::string::npos) << key << " missing from\n" << help;
+    std::vector<std::string> key_words;
+    for (const auto& line : help_lines()) {
+        std::istringstream words(line.substr(0, line.find('\t')));
+        for (std::string w; words >> w;) key_words.push_back(w);
+    }
+    for (const char* key : {"left-drag", "wheel", "+", "-", "r", "c", "[", "]", "{", "}",
+                            "right-drag", "h", "F1", "Esc"})
+        EXPECT_NE(std::find(key_words.begin(), key_words.end(), key), key_words.end()) << key;
 }
 
 TEST(WaitingPanel, OneClausePerLine) {
