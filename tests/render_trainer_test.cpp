@@ -91,6 +91,22 @@ TEST(RenderTrainer, LocalVolumeWithTheScenesHashIsUsed) {
     EXPECT_EQ(f.server.stats().volume_bytes_sent, 0u);
 }
 
+// The window shows what the next frame will block on: state() says "baking" once the scene and
+// its volume are here, before poll_scene() bakes, and stops saying it when the scene is built.
+TEST(RenderTrainer, BakingIsAnnouncedBeforeTheSceneIsBuilt) {
+    TrainerFixture f;
+    TrainerWeightSource source(f.client_options(), f.volume);
+    for (int i = 0; i < 1000 && source.state().find("baking") == std::string::npos; ++i) {
+        source.poll();
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    EXPECT_NE(source.state().find(", baking 1 material"), std::string::npos) << source.state();
+    const auto scene = source.poll_scene();
+    ASSERT_NE(scene, nullptr);
+    EXPECT_EQ(scene->materials.front().kind, MaterialKind::Baked);
+    EXPECT_EQ(source.state().find("baking"), std::string::npos) << source.state();
+}
+
 TEST(RenderTrainer, UnreachableTrainerRendersBackgroundAndSaysSo) {
     OsMesaContext context(16, 16);
     VolumeRenderer renderer(context);
