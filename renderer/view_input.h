@@ -24,9 +24,6 @@ struct InputDelta {
     double cut_drag = 0;            // pixels dragged upwards with the right button: first cut
     double scroll = 0;              // wheel clicks
     std::vector<ViewKey> keys{};    // in the order typed, repeats included
-    bool any() const {
-        return drag_x != 0 || drag_y != 0 || cut_drag != 0 || scroll != 0 || !keys.empty();
-    }
 };
 
 // The key a typed character stands for (layout-independent: the character, not the key cap).

@@ -40,7 +40,7 @@ TEST(PointerTracker, HoveringDoesNothingAndTheRightButtonMovesTheCut) {
     InputDelta input;
     pointer.move(10, 10, input);
     pointer.move(50, 70, input);
-    EXPECT_FALSE(input.any());
+    EXPECT_FALSE(moves_view(input));
     pointer.press(PointerButton::Cut);
     pointer.move(50, 40, input);  // 30 px up
     pointer.release(PointerButton::Cut);
