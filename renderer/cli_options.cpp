@@ -15,7 +15,8 @@ namespace {
 // Camera and step defaults live in their structs; the help names them without repeating them.
 CommandLine renderer_command_line() {
     CommandLine cli("volpaint-renderer",
-                    "Ray-casts a volume classified by networks evaluated in the fragment shader.");
+                    "Ray-casts a volume classified by networks evaluated in the fragment shader. "
+                    "In the window, h or F1 lists the keys.");
     cli.flag("offscreen", "no window (OSMesa unless --context egl; also when DISPLAY is unset)");
     cli.option("context", "egl|osmesa|glfw|auto",
                "who makes the GL context (auto: glfw with a DISPLAY, else osmesa)", "auto");
