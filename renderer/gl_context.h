@@ -1,18 +1,12 @@
 #pragma once
 // Where the renderer draws: one rendering path, and only the creation of the context differs
-// (OSMesa off-screen, GLFW in a window). Every GL call goes through gl().
+// (OSMesa or EGL off-screen, GLFW in a window). Every GL call goes through gl().
 #include <string>
 
 #include "renderer/gl_functions.h"
+#include "renderer/view_input.h"
 
 namespace volpaint {
-
-// Mouse input gathered since the last frame (windowed contexts only; off-screen gives zeros).
-struct InputDelta {
-    double drag_x = 0, drag_y = 0;  // pixels dragged with the left button held
-    double scroll = 0;              // wheel clicks
-    bool any() const { return drag_x != 0 || drag_y != 0 || scroll != 0; }
-};
 
 class GlContext {
   public:
@@ -26,9 +20,14 @@ class GlContext {
     virtual void present() = 0;
     // Processes window events; false once the user closed the window.
     virtual bool poll_events() { return true; }
+    // Mouse and keys since the last call (windowed contexts only; off-screen gives nothing).
     virtual InputDelta take_input() { return {}; }
     virtual void set_title(const std::string&) {}
-    // GL_VERSION and GL_RENDERER of the context, for logs.
+    // No window: nobody closes it, so runs end after their frames and wait for a first scene.
+    virtual bool offscreen() const { return true; }
+    // Which window system or EGL platform made the context, for logs ("" when nothing to add).
+    virtual std::string platform() const { return {}; }
+    // GL_VERSION and GL_RENDERER of the context (and its platform), for logs.
     std::string describe() const;
 };
 
