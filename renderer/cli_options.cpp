@@ -40,6 +40,10 @@ CommandLine renderer_command_line() {
     cli.option("distance", "D", "camera distance, box = 1 (default 2.5)");
     cli.option("cut", "NX,NY,NZ,D", "cut away dot(n, x) > D (twice: a wedge)", std::nullopt, true);
     cli.option("frame-interval", "MS", "off-screen: start frames at least MS apart", "0");
+    cli.option("live-path", "shader|bake|auto",
+               "the live network in the fragment shader, or re-baked on the CPU at each weight "
+               "version; auto measures both on the first frames and keeps the faster",
+               "auto");
     cli.option("step", "S", "ray step in voxels, in (0, 1] (default 1)");
     cli.flag("overlay", "status line (fps, weights, connection) in the PNGs too");
     cli.option("ramp", "T,W|linear",
@@ -141,6 +145,7 @@ CliOptions parse_cli(const std::vector<std::string>& args) {
     maybe(cli, "distance", o.camera.distance);
     maybe(cli, "step", o.settings.step_voxels);
     o.frame_interval_ms = cli.get_double("frame-interval");
+    o.live_path = parse_live_path(cli.get("live-path"));
     const auto cuts = cli.get_all("cut");
     if (cuts.size() > 2) throw std::invalid_argument("--cut: at most two planes");
     for (const auto& c : cuts) o.settings.cuts.push_back(parse_cut(c));

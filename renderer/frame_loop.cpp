@@ -46,6 +46,7 @@ std::string overlay_line(double ms, const VolumeRenderer& r, const WeightSource&
         line << *r.weight_version();
     else
         line << "-";
+    if (r.has_scene() && r.weight_version()) line << "  live: " << to_string(r.live_path());
     line << "  " << s.state();
     if (hint) line << "  h: help";
     return line.str();
@@ -101,6 +102,7 @@ std::vector<FrameRecord> run_frame_loop(GlContext& context, VolumeRenderer& rend
     const OrbitCamera home = o.camera;
     ViewState view{.camera = o.camera, .cuts = o.settings.cuts};
     auto next_frame = std::chrono::steady_clock::now();
+    bool decided = false;  // the live path's choice is logged once
     for (int frame = 0; o.frames < 0 || frame < o.frames; ++frame) {
         std::this_thread::sleep_until(next_frame);
         next_frame +=
@@ -122,6 +124,10 @@ std::vector<FrameRecord> run_frame_loop(GlContext& context, VolumeRenderer& rend
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                 .count();
         record.weight_version = renderer.weight_version().value_or(0);
+        if (const auto decision = renderer.live_path_decision(); !decision.empty() && !decided) {
+            log << "live path: " << decision << "\n";
+            decided = true;
+        }
         last_ms = record.ms;
         const std::string line = overlay_line(record.ms, renderer, source, o.help_hint);
         if (overlay) draw_overlay(*overlay, line, context, renderer, source, view);

@@ -98,6 +98,7 @@ int run_connected(const CliOptions& o) {
     std::cerr << "volpaint-renderer: " << context->describe() << "\n";
     VolumeRenderer renderer(*context);
     renderer.set_ramp_override(o.ramp);
+    renderer.set_live_path(o.live_path);
     source.set_uniform_vectors(renderer.fragment_uniform_vectors());
     if (context->offscreen() && !wait_for_scene(source, renderer, o.wait_s)) return 1;
     run_frame_loop(*context, renderer, source, loop_options(o, *context), std::cout);
@@ -138,6 +139,7 @@ int run(const CliOptions& o) {
     std::cerr << "volpaint-renderer: " << context->describe() << "\n";
     VolumeRenderer renderer(*context);
     renderer.set_ramp_override(o.ramp);
+    renderer.set_live_path(o.live_path);
     renderer.set_scene(scene);
     FixedWeightSource source(weights, state);
     run_frame_loop(*context, renderer, source, loop_options(o, *context), std::cout);

@@ -8,6 +8,7 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat4x4.hpp>
 
+#include "renderer/bake.h"
 #include "renderer/gl_check.h"
 #include "renderer/interactive_step.h"
 
@@ -58,10 +59,62 @@ VolumeRenderer::VolumeRenderer(GlContext& context)
 
 void VolumeRenderer::set_ramp_override(std::optional<OpacityRamp> ramp) {
     ramp_override_ = ramp;
-    if (has_layout_) set_scene(scene_);
+    if (has_layout_) apply_scene();
+}
+
+void VolumeRenderer::set_live_path(LivePath path) {
+    live_path_ = path;
+    trial_.reset();
+    if (path == LivePath::Auto) trial_.emplace();
+    if (has_layout_) apply_scene();
+}
+
+LivePath VolumeRenderer::live_path() const {
+    return trial_ ? trial_->current() : live_path_;
+}
+
+std::string VolumeRenderer::live_path_decision() const {
+    return trial_ && trial_->decided() ? trial_->summary() : std::string();
+}
+
+// Baked only while there is room for one more baked material beside the frozen ones.
+bool VolumeRenderer::baking_live() const {
+    if (live_path() != LivePath::Bake || !given_scene_.live_material()) return false;
+    int baked = 0;
+    for (const auto& m : given_scene_.materials) baked += m.kind == MaterialKind::Baked;
+    return baked < kMaxBaked;
 }
 
 void VolumeRenderer::set_scene(const RenderScene& scene) {
+    scene.validate();
+    given_scene_ = scene;
+    apply_scene();
+}
+
+void VolumeRenderer::apply_scene() {
+    if (!baking_live()) return build_scene(given_scene_);
+    const Material* live = given_scene_.live_material();
+    if (!weights_ || weights_->material_id != live->id ||
+        weights_->inputs != given_scene_.spec.input_count()) {
+        live_bake_.reset();
+        live_bake_version_.reset();
+    } else if (live_bake_version_ != weights_->version) {
+        bake_live();
+    }
+    build_scene(with_live_baked(given_scene_, live_bake_));
+}
+
+void VolumeRenderer::bake_live() {
+    const auto start = std::chrono::steady_clock::now();
+    live_bake_ = bake_probability(*given_scene_.volume, given_scene_.spec, *weights_);
+    live_bake_version_ = weights_->version;
+    if (trial_)
+        trial_->bake(
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                .count());
+}
+
+void VolumeRenderer::build_scene(const RenderScene& scene) {
     scene.validate();
     int baked = 0;
     for (const auto& m : scene.materials) baked += m.kind == MaterialKind::Baked;
@@ -97,7 +150,7 @@ void VolumeRenderer::set_scene(const RenderScene& scene) {
             upload_network(program_, *weights_);
             ++counters_.weight_uploads;
         }
-    } else {
+    } else if (!baking_live()) {
         weights_.reset();
         weight_version_.reset();
     }
@@ -136,13 +189,22 @@ void VolumeRenderer::upload_baked_textures() {
     for (const auto& m : scene_.materials)
         if (m.kind == MaterialKind::Baked) wanted.push_back(m.probability);
     if (wanted == uploaded_baked_) return;
-    baked_textures_.clear();
+    // A texture whose probabilities are unchanged is kept: re-baking the live material each
+    // weight version must not re-upload every frozen one.
+    std::vector<GlTexture> textures;
     for (const auto& p : wanted) {
+        const auto held = std::find(uploaded_baked_.begin(), uploaded_baked_.end(), p);
+        if (held != uploaded_baked_.end()) {
+            textures.push_back(std::move(baked_textures_[held - uploaded_baked_.begin()]));
+            *held = nullptr;  // a texture moves once, even if two materials share probabilities
+            continue;
+        }
         const auto texels = pack_baked(*scene_.volume, *p);
-        baked_textures_.push_back(
+        textures.push_back(
             upload_3d(gl_, scene_.volume->dims(), GL_RGBA16, GL_UNSIGNED_SHORT, texels.data()));
         ++counters_.texture_uploads;
     }
+    baked_textures_ = std::move(textures);
     uploaded_baked_ = wanted;
 }
 
@@ -280,7 +342,7 @@ void VolumeRenderer::upload_network(const VolumeProgram& p, const WeightSet& w) 
 }
 
 bool VolumeRenderer::update_weights(const WeightSet& w) {
-    const Material* live = scene_.live_material();
+    const Material* live = given_scene_.live_material();
     if (!has_layout_ || !live || w.material_id != live->id) return false;
     if (weight_version_ == w.version && weights_) return false;
     if (!w.shape_ok() || w.inputs != scene_.spec.input_count())
@@ -290,12 +352,16 @@ bool VolumeRenderer::update_weights(const WeightSet& w) {
                                     std::to_string(scene_.spec.input_count()));
     weights_ = w;
     weight_version_ = w.version;
+    if (baking_live()) {
+        apply_scene();  // bakes this version: the network never reaches the shader
+        ++counters_.weight_uploads;
+        return true;
+    }
     if (w.hidden != live->hidden) {
         // A new network shape is a new layout: regenerate the shader (set_scene uploads).
-        RenderScene scene = scene_;
-        for (auto& m : scene.materials)
+        for (auto& m : given_scene_.materials)
             if (m.kind == MaterialKind::Live) m.hidden = w.hidden;
-        set_scene(scene);
+        apply_scene();
         return true;
     }
     upload_network(program_, w);
@@ -369,6 +435,7 @@ void VolumeRenderer::set_frame_uniforms(const OrbitCamera& camera, const RenderS
 
 void VolumeRenderer::render(const OrbitCamera& camera, const RenderSettings& settings) {
     if (!has_layout_) throw std::logic_error("VolumeRenderer::render before set_scene");
+    frame_start_ = std::chrono::steady_clock::now();
     gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
     gl_.Viewport(0, 0, context_.width(), context_.height());
     gl_.UseProgram(program_.program.id());
@@ -378,6 +445,18 @@ void VolumeRenderer::render(const OrbitCamera& camera, const RenderSettings& set
     gl_.DrawArrays(GL_TRIANGLES, 0, 3);
     ++counters_.frames;
     debug_check_gl(gl_, "VolumeRenderer::render");
+    if (trial_ && !trial_->decided() && weights_) time_frame_for_trial();
+}
+
+// Auto's trial times whole frames (glFinish): only while it measures, a few frames at start.
+void VolumeRenderer::time_frame_for_trial() {
+    gl_.Finish();
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start_)
+            .count();
+    const LivePath before = trial_->current();
+    trial_->frame(ms);
+    if (trial_->current() != before) apply_scene();
 }
 
 std::vector<std::uint8_t> VolumeRenderer::read_rgb() const {

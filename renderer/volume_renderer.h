@@ -2,6 +2,7 @@
 // The single-pass ray caster. set_scene uploads textures and builds the program for the scene's
 // layout; update_weights uploads the live network's uniforms when (and only when) the version
 // is new; render draws one frame into the context's framebuffer.
+#include <chrono>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -12,6 +13,7 @@
 #include "common/learning/weight_set.h"
 #include "renderer/gl_context.h"
 #include "renderer/gl_handle.h"
+#include "renderer/live_path.h"
 #include "renderer/occupancy.h"
 #include "renderer/orbit_camera.h"
 #include "renderer/render_scene.h"
@@ -53,6 +55,12 @@ class VolumeRenderer {
     void set_scene(const RenderScene& scene);
     // Set: every material of every scene uses this opacity ramp instead of its own (--ramp).
     void set_ramp_override(std::optional<OpacityRamp> ramp);
+    // Where the live network runs (renderer/live_path.h); Auto measures both on the first
+    // frames that show it. Default: Shader.
+    void set_live_path(LivePath path);
+    LivePath live_path() const;  // Shader or Bake: what frames use now
+    // Once Auto has decided: its choice and the figures behind it; otherwise "".
+    std::string live_path_decision() const;
     // Uploads the live material's network if this is its newest version; true when it did.
     // Weights for other materials are ignored. Throws when the shape does not fit the scene.
     bool update_weights(const WeightSet& weights);
@@ -72,6 +80,18 @@ class VolumeRenderer {
   private:
     int fragment_uniform_vectors_ = 0;
     std::optional<OpacityRamp> ramp_override_;
+    // The live path: the scene as given, and the bake of the live network on the bake path.
+    LivePath live_path_ = LivePath::Shader;
+    std::optional<LivePathTrial> trial_;
+    RenderScene given_scene_;
+    std::shared_ptr<const std::vector<float>> live_bake_;
+    std::optional<std::uint64_t> live_bake_version_;
+    std::chrono::steady_clock::time_point frame_start_;
+    bool baking_live() const;
+    void apply_scene();
+    void build_scene(const RenderScene& scene);
+    void bake_live();
+    void time_frame_for_trial();
     void upload_volume_textures();
     void upload_baked_textures();
     void upload_transfer_function(const Material& m);

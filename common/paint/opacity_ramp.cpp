@@ -37,7 +37,7 @@ OpacityRamp parse_opacity_ramp(const std::string& text) {
         const float w = std::stof(text.substr(comma + 1), &used_w);
         if (used_t != comma || used_w != text.size() - comma - 1)
             throw std::invalid_argument("trailing text");
-        const auto ramp = OpacityRamp::around(t, w);
+        const OpacityRamp ramp{t - 0.5f * w, t + 0.5f * w};  // not clipped: refused if outside
         ramp.validate();
         return ramp;
     } catch (const std::exception& e) {

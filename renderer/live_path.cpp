@@ -1,0 +1,84 @@
+#include "renderer/live_path.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <stdexcept>
+
+namespace volpaint {
+
+namespace {
+double median(std::vector<double> v) {
+    if (v.empty()) return 0;
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+}
+}  // namespace
+
+std::string to_string(LivePath path) {
+    switch (path) {
+        case LivePath::Shader:
+            return "shader";
+        case LivePath::Bake:
+            return "bake";
+        case LivePath::Auto:
+            return "auto";
+    }
+    return "?";
+}
+
+LivePath parse_live_path(const std::string& text) {
+    for (LivePath p : {LivePath::Shader, LivePath::Bake, LivePath::Auto})
+        if (text == to_string(p)) return p;
+    throw std::invalid_argument("live path '" + text + "': expected shader, bake or auto");
+}
+
+RenderScene with_live_baked(const RenderScene& scene,
+                            std::shared_ptr<const std::vector<float>> probability) {
+    RenderScene baked = scene;
+    for (Material& m : baked.materials) {
+        if (m.kind != MaterialKind::Live) continue;
+        m.kind = MaterialKind::Baked;
+        m.probability = probability ? std::move(probability)
+                                    : std::make_shared<const std::vector<float>>(
+                                          scene.volume->dims().count(), 0.0f);
+    }
+    return baked;
+}
+
+void LivePathTrial::frame(double ms) {
+    if (decided_) return;
+    if (skipped_ < kSkip) {
+        ++skipped_;
+        return;
+    }
+    auto& times = current_ == LivePath::Shader ? shader_ms_ : baked_ms_;
+    times.push_back(ms);
+    if (int(times.size()) < kFrames) return;
+    if (current_ == LivePath::Shader) {
+        current_ = LivePath::Bake;
+        skipped_ = 0;
+    } else {
+        decide();
+    }
+}
+
+void LivePathTrial::bake(double ms) {
+    if (!decided_) bake_ms_.push_back(ms);
+}
+
+void LivePathTrial::decide() {
+    const double bake_cost = median(baked_ms_) + median(bake_ms_);
+    current_ = bake_cost < median(shader_ms_) ? LivePath::Bake : LivePath::Shader;
+    decided_ = true;
+}
+
+std::string LivePathTrial::summary() const {
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "%s (measured: shader %.0f ms per frame; bake %.0f ms + baked render %.0f ms)",
+                  to_string(current_).c_str(), median(shader_ms_), median(bake_ms_),
+                  median(baked_ms_));
+    return text;
+}
+
+}  // namespace volpaint

@@ -1,0 +1,46 @@
+#pragma once
+// Where the live material's network runs. The paper evaluates it in the fragment shader because
+// its GPU was the fast path; on a render PC without one (llvmpipe) the CPU classifier re-baking
+// the material at each new weight version, then a baked render, is several times faster. Which
+// is faster is measured on the first frames, not assumed (LivePath::Auto).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "renderer/render_scene.h"
+
+namespace volpaint {
+
+enum class LivePath { Shader, Bake, Auto };
+std::string to_string(LivePath path);
+// "shader", "bake" or "auto"; throws std::invalid_argument naming the text.
+LivePath parse_live_path(const std::string& text);
+
+// The scene with its live material turned into a baked one of `probability` (null: nothing
+// yet, an all-zero one). The material keeps its id and style.
+RenderScene with_live_baked(const RenderScene& scene,
+                            std::shared_ptr<const std::vector<float>> probability);
+
+// Auto's measurement: a few frames on the shader path, then a few on the bake path with the bake
+// of each new weight version timed, then the cheaper per frame while weights change every frame
+// (the bake path's worst case: training). Frames count only while a live network is shown.
+class LivePathTrial {
+  public:
+    LivePath current() const { return current_; }  // Shader or Bake: what the next frame uses
+    bool decided() const { return decided_; }
+    void frame(double ms);        // a finished frame on current()
+    void bake(double ms);         // one bake on the bake path
+    std::string summary() const;  // "bake: 31 ms bake + 93 ms render, shader 703 ms"
+
+  private:
+    static constexpr int kSkip = 1;    // the first frame on a path builds its program
+    static constexpr int kFrames = 3;  // then the median of these
+    void decide();
+
+    LivePath current_ = LivePath::Shader;
+    bool decided_ = false;
+    int skipped_ = 0;
+    std::vector<double> shader_ms_, baked_ms_, bake_ms_;
+};
+
+}  // namespace volpaint

@@ -1,0 +1,118 @@
+// The live material's two paths (renderer/live_path.h): re-baked on the CPU at each weight
+// version it renders like the shader network does; auto measures both and keeps one.
+#include <gtest/gtest.h>
+
+#include "render_fixtures.h"
+#include "renderer/band_network.h"
+#include "renderer/live_path.h"
+#include "renderer/osmesa_context.h"
+#include "renderer/volume_renderer.h"
+
+namespace volpaint {
+namespace {
+
+constexpr int kSize = 64;
+
+struct Fixture {
+    std::shared_ptr<const Volume> volume = test::small_head(32);
+    FeatureSpec spec = FeatureSpec::paper_scalar();
+    OsMesaContext context{kSize, kSize};
+    VolumeRenderer renderer{context};
+    OrbitCamera camera{.azimuth_deg = 60, .elevation_deg = 25, .distance = 2.2f};
+
+    std::vector<std::uint8_t> render() {
+        RenderSettings rs;
+        rs.jitter = false;
+        renderer.render(camera, rs);
+        return renderer.read_rgb();
+    }
+};
+
+double coverage(const std::vector<std::uint8_t>& img) {
+    int n = 0;
+    for (std::size_t i = 0; i < img.size(); i += 3) n += img[i] > 40;
+    return double(n) / double(img.size() / 3);
+}
+
+double mean(const std::vector<std::uint8_t>& img) {
+    double s = 0;
+    for (auto v : img) s += v;
+    return s / double(img.size());
+}
+
+TEST(LivePath, BakedOnTheCpuItRendersLikeTheShaderNetwork) {
+    Fixture f;
+    WeightSet w = make_band_network(f.spec, 70, 135, 6);
+    f.renderer.set_scene(test::live_scene(f.volume, f.spec, w.hidden, 0.3f));
+    f.renderer.update_weights(w);
+    const auto shader = f.render();
+    f.renderer.set_live_path(LivePath::Bake);
+    EXPECT_EQ(f.renderer.live_path(), LivePath::Bake);
+    const auto baked = f.render();
+    EXPECT_GT(coverage(shader), 0.2);
+    // Baked classifies voxel centres and interpolates probability; the shader classifies
+    // interpolated inputs: silhouettes move by up to a voxel, so compare coverage and brightness.
+    EXPECT_NEAR(coverage(baked), coverage(shader), 0.1 * coverage(shader));
+    EXPECT_NEAR(mean(baked), mean(shader), 0.1 * mean(shader));
+    EXPECT_EQ(f.renderer.weight_version(), w.version);
+}
+
+TEST(LivePath, EachNewVersionIsBakedWithoutANewProgram) {
+    Fixture f;
+    f.renderer.set_live_path(LivePath::Bake);
+    WeightSet w = make_band_network(f.spec, 70, 135, 6);
+    f.renderer.set_scene(test::live_scene(f.volume, f.spec, w.hidden, 0.3f));
+    const auto empty = f.render();  // no weights yet: nothing shows
+    EXPECT_LT(coverage(empty), 0.01);
+    ASSERT_TRUE(f.renderer.update_weights(w));
+    const auto first = f.render();
+    const int programs = f.renderer.counters().program_builds;
+    const int uploads = f.renderer.counters().texture_uploads;
+    WeightSet wider = make_band_network(f.spec, 40, 200, 6);
+    wider.version = w.version + 1;
+    ASSERT_TRUE(f.renderer.update_weights(wider));
+    EXPECT_FALSE(f.renderer.update_weights(wider));  // the same version again: nothing to do
+    const auto second = f.render();
+    EXPECT_EQ(f.renderer.counters().program_builds, programs);
+    EXPECT_EQ(f.renderer.counters().texture_uploads, uploads + 1);  // the live bake only
+    EXPECT_GT(coverage(second), coverage(first));                   // the wider band shows more
+    EXPECT_EQ(f.renderer.weight_version(), wider.version);
+}
+
+TEST(LivePath, AutoMeasuresBothPathsThenKeepsOne) {
+    Fixture f;
+    f.renderer.set_live_path(LivePath::Auto);
+    WeightSet w = make_band_network(f.spec, 70, 135, 6);
+    f.renderer.set_scene(test::live_scene(f.volume, f.spec, w.hidden, 0.3f));
+    for (int i = 0; i < 3; ++i) f.render();  // no weights: nothing to measure
+    EXPECT_EQ(f.renderer.live_path(), LivePath::Shader);
+    EXPECT_EQ(f.renderer.live_path_decision(), "");
+    f.renderer.update_weights(w);
+    bool saw_bake = false;
+    for (int i = 0; i < 12 && f.renderer.live_path_decision().empty(); ++i) {
+        saw_bake |= f.renderer.live_path() == LivePath::Bake;
+        if (i % 2) {  // new versions arrive meanwhile, as while training
+            ++w.version;
+            f.renderer.update_weights(w);
+        }
+        f.render();
+    }
+    EXPECT_TRUE(saw_bake);
+    const std::string decision = f.renderer.live_path_decision();
+    ASSERT_FALSE(decision.empty());
+    EXPECT_EQ(decision.rfind(to_string(f.renderer.live_path()), 0), 0u) << decision;
+    EXPECT_NE(decision.find("measured: shader"), std::string::npos) << decision;
+    const LivePath kept = f.renderer.live_path();
+    for (int i = 0; i < 3; ++i) f.render();
+    EXPECT_EQ(f.renderer.live_path(), kept);
+}
+
+TEST(LivePath, ParsesItsNames) {
+    EXPECT_EQ(parse_live_path("shader"), LivePath::Shader);
+    EXPECT_EQ(parse_live_path("bake"), LivePath::Bake);
+    EXPECT_EQ(parse_live_path("auto"), LivePath::Auto);
+    EXPECT_THROW(parse_live_path("gpu"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace volpaint
