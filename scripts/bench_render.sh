@@ -1,25 +1,59 @@
 #!/usr/bin/env bash
-# Renderer: ms per 512x512 frame (median of 20 after warm-up) on OSMesa/llvmpipe, live/baked/1-D TF.
-# Prints figure render_{live,baked,tf1d}_{128,256}_512_ms and render_{live,baked,tf1d}_colin27_512_ms.
+# Renderer ms per frame on OSMesa/llvmpipe: the real Colin27 scenes first, then band-network cases.
+# Real scenes: the networks the headless trainer trains from the bundled strokes (brain; brain +
+# scalp), 512^2 unless named, idle and while training (a new weight version every frame, and a
+# trainer training on this machine meanwhile). Figures: render_real_{brain,two}_ms (the live path
+# auto picks), render_real_brain_training_ms, render_real_brain_1024_ms, per path
+# render_real_{brain,two}_{shader,bake,frozen}[_training]_ms; the easy case, a hand-made band
+# network: render_band_{live,baked,tf1d}_{128,256,colin27}_512_ms.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cmake --build build -j2 --target volpaint-bench-render >/dev/null
+cmake --build build -j2 --target volpaint-bench-render volpaint-trainer >/dev/null
 colin27=/usr/share/mricron/templates/ch2.nii.gz  # Debian package mricron-data (scripts/setup.sh)
+out=build/bench-render
+mkdir -p "$out"
 echo "# load average before: $(cut -d' ' -f1-3 /proc/loadavg), $(nproc) cores; LP_NUM_THREADS=${LP_NUM_THREADS:-default}"
-json=$(mktemp)
-trap 'rm -f "$json"' EXIT
-./build/bin/volpaint-bench-render --colin27 "$colin27" --benchmark_format=json "$@" >"$json"
-python3 - "$json" <<'PY'
+# The real networks, trained here from the strokes scripts/run.sh paints (4 s per material, seed 1).
+train() {  # $1: output weights, then the stroke files
+  local weights=$1; shift
+  local strokes=()
+  for s in "$@"; do strokes+=(--strokes "$s"); done
+  build/bin/volpaint-trainer --headless --volume "$colin27" "${strokes[@]}" --train-seconds 4 \
+    --seed 1 --export-weights "$weights" >"$weights.log" 2>&1 || { cat "$weights.log"; exit 1; }
+}
+train "$out/brain.json" scripts/strokes/colin27_brain.json
+train "$out/two.json" scripts/strokes/colin27_brain.json scripts/strokes/colin27_scalp.json
+bench=(./build/bin/volpaint-bench-render --colin27 "$colin27" --real-brain "$out/brain.json"
+       --real-two "$out/two.json" --benchmark_format=json)
+"${bench[@]}" --benchmark_filter='-_training' "$@" >"$out/idle.json"
+# While training: a headless trainer trains on the same 2 cores for the whole run.
+build/bin/volpaint-trainer --headless --volume "$colin27" --strokes scripts/strokes/colin27_brain.json \
+  --train-seconds 600 >/dev/null 2>&1 &
+trainer=$!
+trap 'kill $trainer 2>/dev/null || true' EXIT
+sleep 2  # past loading: training has begun
+"${bench[@]}" --benchmark_filter='_training' "$@" >"$out/training.json"
+kill $trainer 2>/dev/null || true
+python3 - "$out/idle.json" "$out/training.json" <<'PY'
 import json, sys
-runs = json.load(open(sys.argv[1]))["benchmarks"]
+runs = [r for path in sys.argv[1:] for r in json.load(open(path))["benchmarks"]]
 for r in runs:
     if "median_ms" not in r:
         print(f"# {r['name']}: {r.get('error_message', 'no result')}")
         continue
-    print(f"# {r['name']}: median {r['median_ms']:.1f} ms (min {r['min_ms']:.1f}, max {r['max_ms']:.1f}),"
-          f" CPU {r['median_cpu_ms']:.1f} ms/frame over all threads, on {r.get('label', '?')}")
+    print(f"# {r['name']}: median {r['median_ms']:.1f} ms (min {r['min_ms']:.1f}, max {r['max_ms']:.1f})"
+          f" on {r.get('label', '?')}")
+def figure(name, r):
+    print(f"figure {name} {r['median_ms']:.1f} ms")
 for r in runs:
-    if "median_ms" in r:
-        _, mode, volume, size = r["name"].split("/")[:4]
-        print(f"figure render_{mode}_{volume}_{size}_ms {r['median_ms']:.1f} ms")
+    if "median_ms" not in r:
+        continue
+    kind, scene, mode, size = r["name"].split("/")[:4]
+    if kind == "real":
+        path = "" if mode.startswith("auto") else "_" + mode.replace("_training", "")
+        training = "_training" if mode.endswith("_training") else ""
+        sized = "" if size == "512" else "_" + size
+        figure(f"render_real_{scene}{path}{training}{sized}_ms", r)
+    else:
+        figure(f"render_band_{scene}_{mode}_{size}_ms", r)
 PY

@@ -1,8 +1,14 @@
-// Milliseconds per 512 x 512 frame, off-screen on whatever GL OSMesa gives (llvmpipe here):
-// live network in the shader, a baked frozen material, and a plain 1-D transfer function, for a
-// 128^3 and a 256^3 head phantom and Colin27 (181 x 217 x 181). Each case renders 3 warm-up
-// frames, then 20 timed ones, and reports their median as the counter median_ms.
-// Usage: volpaint-bench-render [--colin27 PATH] [--size N] [google benchmark flags]
+// Milliseconds per frame, off-screen on whatever GL OSMesa gives (llvmpipe here).
+// Real scenes first: the networks the project trains from its bundled Colin27 strokes (brain;
+// brain frozen + scalp live, scripts/run.sh's scene), loaded from the weight files
+// scripts/bench_render.sh trains, with their own styles (the default opacity ramp): the live
+// path auto chooses, each path forced, all baked; idle (one weight version) and while training
+// (a new version every frame, as a trainer sends them); 512^2 and 1024^2.
+// Then the band-network cases (a hand-made band over the tissue values: an easy case, named as
+// such): live in the shader, baked, and a 1-D transfer function, on 128^3 and 256^3 phantoms and
+// Colin27. Each case renders warm-up frames, then 20 timed ones, and reports their median.
+// Usage: volpaint-bench-render [--colin27 PATH] [--real-brain W.json] [--real-two W.json]
+//                              [--size N] [google benchmark flags]
 #include <algorithm>
 #include <chrono>
 #include <cstring>
@@ -14,9 +20,11 @@
 
 #include <benchmark/benchmark.h>
 
+#include "common/session/weight_set_io.h"
 #include "common/volume/phantom.h"
 #include "common/volume/volume_io.h"
 #include "renderer/band_network.h"
+#include "renderer/live_path.h"
 #include "renderer/osmesa_context.h"
 #include "renderer/scene_builder.h"
 #include "renderer/volume_renderer.h"
@@ -29,6 +37,7 @@ constexpr int kFrames = 20;
 
 struct BenchConfig {
     std::string colin27;
+    std::string real_brain, real_two;  // volpaint-weights/1 files trained from the strokes
     int size = 512;
 };
 
@@ -97,12 +106,94 @@ void render_case(benchmark::State& state, std::string mode, std::string name,
     state.SetLabel(context.describe());
 }
 
+// A real scene: Colin27 and a weight file's networks, the last live, its styles kept.
+RenderScene real_scene(const std::string& weights_path, const BenchConfig& config,
+                       LiveChoice choice, std::vector<WeightSet>& weights) {
+    WeightFile file = load_weights_json(weights_path);
+    weights = file.weight_sets;
+    return make_weight_scene(volume_for("colin27", config),
+                             file.spec.value_or(FeatureSpec::recommended_scalar()), weights, choice,
+                             file.styles);
+}
+
+// mode: auto | shader | bake (the live path) or frozen (every material baked). training: each
+// frame gets a new version of the live weights first (the bake path re-bakes it), and that
+// time is part of the frame.
+void render_real(benchmark::State& state, std::string scene_name, std::string mode, int size,
+                 bool training, const BenchConfig* config) {
+    const std::string& path = scene_name == "brain" ? config->real_brain : config->real_two;
+    if (path.empty() || config->colin27.empty()) {
+        state.SkipWithError(
+            "no --real-brain/--real-two weights or no --colin27 (scripts/bench_render.sh trains "
+            "them)");
+        return;
+    }
+    std::vector<WeightSet> weights;
+    const RenderScene scene = real_scene(
+        path, *config, mode == "frozen" ? LiveChoice::AllFrozen : LiveChoice::LastLive, weights);
+    OsMesaContext context(size, size);
+    VolumeRenderer renderer(context);
+    if (mode != "frozen") renderer.set_live_path(parse_live_path(mode));
+    renderer.set_scene(scene);
+    for (const WeightSet& w : weights) renderer.update_weights(w);
+    const OrbitCamera camera{.azimuth_deg = 30, .elevation_deg = 15};
+    const RenderSettings settings;
+    WeightSet live = weights.back();
+    constexpr int kRealWarmUp = 10;  // auto decides within its first 8 frames
+    std::vector<double> ms;
+    for (auto _ : state) {
+        for (int i = 0; i < kRealWarmUp + kFrames; ++i) {
+            const auto start = std::chrono::steady_clock::now();
+            if (training) {
+                ++live.version;
+                renderer.update_weights(live);
+            }
+            renderer.render(camera, settings);
+            context.gl().Finish();
+            const auto end = std::chrono::steady_clock::now();
+            if (i >= kRealWarmUp)
+                ms.push_back(std::chrono::duration<double, std::milli>(end - start).count());
+        }
+    }
+    std::sort(ms.begin(), ms.end());
+    state.counters["median_ms"] = ms[ms.size() / 2];
+    state.counters["median_cpu_ms"] = 0;
+    state.counters["min_ms"] = ms.front();
+    state.counters["max_ms"] = ms.back();
+    state.SetLabel(context.describe() + "; live path " + to_string(renderer.live_path()) +
+                   (renderer.live_path_decision().empty() ? std::string()
+                                                          : ": " + renderer.live_path_decision()));
+}
+
+void register_real_cases(const BenchConfig& config) {
+    const auto add = [&](const std::string& scene, const std::string& mode, int size,
+                         bool training) {
+        const std::string name = "real/" + scene + "/" + mode + (training ? "_training" : "") +
+                                 "/" + std::to_string(size);
+        benchmark::RegisterBenchmark(name.c_str(), render_real, scene, mode, size, training,
+                                     &config)
+            ->Iterations(1)
+            ->Unit(benchmark::kMillisecond);
+    };
+    for (const std::string scene : {"brain", "two"}) {
+        for (const std::string mode : {"auto", "shader", "bake", "frozen"})
+            add(scene, mode, config.size, false);
+        for (const std::string mode : {"auto", "shader", "bake"})
+            add(scene, mode, config.size, true);
+    }
+    add("brain", "auto", 1024, false);
+}
+
 BenchConfig take_config(int& argc, char** argv) {
     BenchConfig c;
     int out = 1;
     for (int i = 1; i < argc; ++i) {
         if (!std::strcmp(argv[i], "--colin27") && i + 1 < argc)
             c.colin27 = argv[++i];
+        else if (!std::strcmp(argv[i], "--real-brain") && i + 1 < argc)
+            c.real_brain = argv[++i];
+        else if (!std::strcmp(argv[i], "--real-two") && i + 1 < argc)
+            c.real_two = argv[++i];
         else if (!std::strcmp(argv[i], "--size") && i + 1 < argc)
             c.size = std::stoi(argv[++i]);
         else
@@ -115,10 +206,11 @@ BenchConfig take_config(int& argc, char** argv) {
 
 int main(int argc, char** argv) {
     static const BenchConfig config = take_config(argc, argv);
+    register_real_cases(config);
     for (const std::string name : {"128", "colin27", "256"})
         for (const std::string mode : {"live", "baked", "tf1d"})
             benchmark::RegisterBenchmark(
-                ("render/" + mode + "/" + name + "/" + std::to_string(config.size)).c_str(),
+                ("band/" + mode + "/" + name + "/" + std::to_string(config.size)).c_str(),
                 render_case, mode, name, &config)
                 ->Iterations(1)
                 ->Unit(benchmark::kMillisecond);
