@@ -10,7 +10,9 @@ cd "$(dirname "$0")/.."
 # Colin27 MRI head (the bundled real data set), clang for the libFuzzer targets, Xvfb and xdotool
 # so the trainer window is tested as a person uses it (scripts/trainer_window_test.sh), iproute2
 # for the two-host test in network namespaces (scripts/two_host_test.sh), libxxhash for the
-# volume hash (XXH64, part of the protocol) instead of a hand-kept copy of the algorithm.
+# volume hash (XXH64, part of the protocol) instead of a hand-kept copy of the algorithm; numpy,
+# scipy, nibabel and scikit-learn for the corpus's stroke generator and its random-forest reference
+# (scripts/bench_corpus.sh; Debian's python3, never the product).
 packages=(
   build-essential cmake pkg-config
   libglfw3-dev libglm-dev libasio-dev nlohmann-json3-dev
@@ -18,6 +20,7 @@ packages=(
   zlib1g-dev libxxhash-dev libgtest-dev libbenchmark-dev
   mricron-data clang
   xvfb xdotool python3 iproute2
+  python3-numpy python3-scipy python3-nibabel python3-sklearn
 )
 
 missing=()

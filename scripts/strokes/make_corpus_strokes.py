@@ -1,0 +1,150 @@
+"""Writes the development corpus's stroke files (issue 11): simulated users painting structures of
+the Colin27 head the way ../shared/bench was painted, volpaint-strokes/1, into scripts/strokes/corpus/.
+Run once; the output is committed, so the benchmark never depends on this script's libraries.
+
+Tasks: the brain (ch2bet > 0) and AAL parcels, left and right together, chosen by name prefix
+from aal.nii.txt (the voxel value is its first column). Painting, per task, K and seed: on each
+of 3 slices (one per axis, through the structure's centroid), K disks of radius 4 wholly inside
+the structure and K wholly outside it, half of those with their centre within 10 voxels of it.
+A bilateral structure's centroid can fall between its halves (hippocampus, insula), so each
+slice is the one nearest the centroid on which K inside disks fit.
+
+The ground_truth field names the mask exactly, in one of two forms the corpus benchmark reads:
+"ch2bet.nii.gz > 0" or "aal.nii.gz in 3,4,5" (voxel values of the atlas).
+
+Usage: /usr/bin/python3 scripts/strokes/make_corpus_strokes.py [TEMPLATES_DIR]
+Needs Debian's python3-numpy, python3-scipy, python3-nibabel."""
+import json
+import os
+import sys
+
+import nibabel
+import numpy as np
+from scipy import ndimage
+
+RADIUS = 4
+NEAR = 10  # voxels: an outside disk whose centre is this close to the structure is "near"
+KS = (10, 20)
+SEEDS = (0, 1, 2)
+# Task name -> AAL name prefixes (None: the brain mask).
+TASKS = {
+    "brain": None,
+    "frontal": ("Frontal_",),
+    "temporal": ("Temporal_",),
+    "occipital": ("Occipital_",),
+    "thalamus": ("Thalamus_",),
+    "caudate_putamen": ("Caudate_", "Putamen_"),
+    "hippocampus": ("Hippocampus_",),
+    "insula": ("Insula_",),
+}
+
+templates = sys.argv[1] if len(sys.argv) > 1 else "/usr/share/mricron/templates"
+out_dir = os.path.join(sys.path[0], "corpus")
+
+
+def load(name):
+    return np.asarray(nibabel.load(os.path.join(templates, name)).dataobj)
+
+
+def atlas_labels(prefixes):
+    labels = []
+    with open(os.path.join(templates, "aal.nii.txt")) as f:
+        for line in f:
+            fields = line.split()
+            if len(fields) >= 2 and fields[1].startswith(prefixes):
+                labels.append(int(fields[0]))
+    return sorted(labels)
+
+
+def task_mask(name):
+    prefixes = TASKS[name]
+    if prefixes is None:
+        return load("ch2bet.nii.gz") > 0, "ch2bet.nii.gz > 0"
+    labels = atlas_labels(prefixes)
+    truth = f"aal.nii.gz in {','.join(map(str, labels))}"
+    return np.isin(load("aal.nii.gz"), labels), truth
+
+
+def disk():
+    r = np.arange(-RADIUS, RADIUS + 1)
+    return (r[:, None] ** 2 + r[None, :] ** 2) <= RADIUS * RADIUS
+
+
+def fits(plane):
+    """Centres where a whole disk lies in `plane` (and in the volume: the border counts as not)."""
+    return ndimage.binary_erosion(plane, structure=disk(), border_value=0)
+
+
+def take(volume, axis, index):
+    return np.take(volume, index, axis=axis)
+
+
+def choose_slice(mask, axis, k):
+    centroid = int(round(np.argwhere(mask)[:, axis].mean()))
+    order = sorted(range(mask.shape[axis]), key=lambda i: (abs(i - centroid), i))
+    for i in order:
+        if fits(take(mask, axis, i)).sum() >= k:
+            return i
+    raise RuntimeError(f"no slice along axis {axis} fits {k} disks")
+
+
+def pick(rng, candidates, count):
+    """`count` distinct centres drawn from the True pixels of a 2-D array, in draw order."""
+    coords = np.argwhere(candidates)
+    if len(coords) < count:
+        raise RuntimeError(f"only {len(coords)} candidate centres for {count} disks")
+    return coords[rng.choice(len(coords), size=count, replace=False)]
+
+
+def centre(axis, index, uv):
+    c = [0, 0, 0]
+    c[axis] = int(index)
+    free = [a for a in range(3) if a != axis]
+    c[free[0]], c[free[1]] = int(uv[0]), int(uv[1])
+    return c
+
+
+def paint(mask, distance, k, seed, task_index):
+    rng = np.random.default_rng([seed, task_index, k])
+    strokes = []
+    for axis in (2, 1, 0):  # the order of ../shared/bench's files
+        index = choose_slice(mask, axis, k)
+        inside = fits(take(mask, axis, index))
+        outside = fits(~take(mask, axis, index))
+        near = outside & (take(distance, axis, index) <= NEAR)
+        far = outside & ~near
+        groups = ((inside, k, "material"), (near, k // 2, "background"),
+                  (far, k - k // 2, "background"))
+        for candidates, count, label in groups:
+            for uv in pick(rng, candidates, count):
+                strokes.append({"axis": axis, "center": centre(axis, index, uv),
+                                "radius": RADIUS, "paint": label})
+    return strokes
+
+
+def dumps(doc):
+    """JSON with one stroke a line, so a diff of two paintings reads stroke by stroke."""
+    head = {key: value for key, value in doc.items() if key != "strokes"}
+    lines = [json.dumps(stroke) for stroke in doc["strokes"]]
+    return json.dumps(head)[:-1] + ', "strokes": [\n ' + ",\n ".join(lines) + "\n]}\n"
+
+
+def main():
+    os.makedirs(out_dir, exist_ok=True)
+    for task_index, name in enumerate(TASKS):
+        mask, truth = task_mask(name)
+        distance = ndimage.distance_transform_edt(~mask)  # voxels to the structure (0 inside)
+        for k in KS:
+            for seed in SEEDS:
+                doc = {"format": "volpaint-strokes/1", "volume": "ch2.nii.gz", "task": name,
+                       "ground_truth": truth,
+                       "brush": "disk in the slice plane: voxels whose in-plane squared "
+                                "distance to center <= radius^2",
+                       "strokes": paint(mask, distance, k, seed, task_index)}
+                path = os.path.join(out_dir, f"{name}_K{k}_seed{seed}.json")
+                with open(path, "w") as f:
+                    f.write(dumps(doc))
+        print(f"{name}: {int(mask.sum())} voxels, {truth[:60]}")
+
+
+main()
