@@ -71,7 +71,7 @@ TEST(Network, SameSeedSameTraining) {
     auto run = [&](std::uint64_t seed) {
         TrainingOptions o;
         o.seed = seed;
-        NetworkTrainer t(spec.input_count(), normalisation_from_volume(v, spec), o);
+        NetworkTrainer t(spec, normalisation_from_volume(v, spec), o);
         t.set_samples(samples);
         testing::train_steps(t, 50);
         return t.export_weights();
@@ -93,7 +93,7 @@ TEST_P(BothOptimisers, LearnASphere) {
     TrainingOptions o;
     o.optimiser = GetParam();
     o.learning_rate = GetParam() == OptimiserKind::Adam ? 0.01f : 0.1f;
-    NetworkTrainer t(spec.input_count(), normalisation_from_volume(v, spec), o);
+    NetworkTrainer t(spec, normalisation_from_volume(v, spec), o);
     t.set_samples(samples);
     testing::train_steps(t, 400);
     EXPECT_LT(t.score().balanced_error, 0.02);

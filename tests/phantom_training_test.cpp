@@ -29,7 +29,7 @@ SampleSet paint_central_slices(const Phantom& p, const FeatureSpec& spec) {
 }
 
 double phantom_dice(const Phantom& p, const FeatureSpec& spec) {
-    NetworkTrainer t(spec.input_count(), normalisation_from_volume(p.volume, spec), {});
+    NetworkTrainer t(spec, normalisation_from_volume(p.volume, spec), {});
     t.set_samples(paint_central_slices(p, spec));
     testing::train_steps(t, 3000);
     std::vector<float> prob(p.volume.dims().count());

@@ -38,9 +38,9 @@ auto fields(const FeatureSpec& s) {
 }
 auto fields(const TrainingOptions& o) {
     const auto& [hidden, optimiser, learning_rate, momentum, batch_size, class_balance,
-                 weight_decay, input_noise, average_steps, seed] = o;
+                 weight_decay, input_noise, position_noise, average_steps, seed] = o;
     return std::tie(hidden, optimiser, learning_rate, momentum, batch_size, class_balance,
-                    weight_decay, input_noise, average_steps, seed);
+                    weight_decay, input_noise, position_noise, average_steps, seed);
 }
 auto fields(const WeightSet& w) {
     const auto& [material_id, version, inputs, hidden, w1, b1, w2, b2] = w;
@@ -108,6 +108,7 @@ Session non_default_session() {
                   .class_balance = false,
                   .weight_decay = 0.25f,
                   .input_noise = 0.0625f,
+                  .position_noise = 0.03125f,
                   .average_steps = 17,
                   .seed = 0xfeedfacecafeULL};
     s.version = 42;
@@ -216,6 +217,8 @@ TEST(SessionRoundTrip, Version1FilesLoadWithTheDefaultsOfFieldsTheyLack) {
     EXPECT_EQ(s.training.optimiser, OptimiserKind::SgdMomentum);
     EXPECT_EQ(s.training.seed, 9u);
     EXPECT_EQ(s.training.average_steps, TrainingOptions{}.average_steps);
+    // Before the noise was split one level applied to every input, position included.
+    EXPECT_EQ(s.training.position_noise, s.training.input_noise);
     ASSERT_EQ(s.materials.size(), 1u);
     const SessionMaterial& m = s.materials[0];
     EXPECT_EQ(m.style, (MaterialStyle{"brain", {0.25f, 0.5f, 0.75f}, 0.5f}));

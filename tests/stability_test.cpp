@@ -15,7 +15,7 @@ namespace {
 const FeatureSpec kPaper = FeatureSpec::paper_scalar();
 
 NetworkTrainer trained(const Volume& v, const SampleSet& s, int steps, TrainingOptions o = {}) {
-    NetworkTrainer t(kPaper.input_count(), normalisation_from_volume(v, kPaper), o);
+    NetworkTrainer t(kPaper, normalisation_from_volume(v, kPaper), o);
     t.set_samples(s);
     testing::train_steps(t, steps);
     return t;
@@ -95,7 +95,7 @@ TEST(Stability, ConstantVolumeTrainsToTheClassPrior) {
         .channels = 1, .value = true, .gradient = true, .neighbours = 6, .position = false};
     const auto s = testing::sample_lattice(
         v, spec, [](int x, int, int) { return x >= 4; }, 1);
-    NetworkTrainer t(spec.input_count(), normalisation_from_volume(v, spec), {});
+    NetworkTrainer t(spec, normalisation_from_volume(v, spec), {});
     t.set_samples(s);
     testing::train_steps(t, 200);
     EXPECT_TRUE(finite_weights(t.export_weights()));
@@ -107,7 +107,7 @@ TEST(Stability, ConstantVolumeTrainsToTheClassPrior) {
 
 TEST(Stability, OnePaintedVoxelOrOneClassCannotTrain) {
     const auto v = testing::make_volume(6, [](int x, int, int) { return float(x); });
-    NetworkTrainer t(kPaper.input_count(), normalisation_from_volume(v, kPaper), {});
+    NetworkTrainer t(kPaper, normalisation_from_volume(v, kPaper), {});
     EXPECT_NE(t.cannot_train_reason().find("no painted samples"), std::string::npos);
     SampleSet one(kPaper.input_count());
     std::vector<float> raw(kPaper.input_count());

@@ -44,7 +44,7 @@ bool train_at_least(const TrainingLoop& loop, std::int64_t steps) {
 
 TEST(NetworkTrainer, NewSamplesKeepTheWeights) {
     TwoHalves d;
-    NetworkTrainer t(kPaper.input_count(), normalisation_from_volume(d.volume, kPaper), {});
+    NetworkTrainer t(kPaper, normalisation_from_volume(d.volume, kPaper), {});
     t.set_samples(d.a);
     testing::train_steps(t, 200);
     const WeightSet before = t.export_weights();
@@ -55,8 +55,7 @@ TEST(NetworkTrainer, NewSamplesKeepTheWeights) {
 
 TEST(TrainingLoop, PublishesSnapshotsAndResumesAfterNewPaint) {
     TwoHalves d;
-    TrainingLoop loop(kPaper.input_count(), normalisation_from_volume(d.volume, kPaper), {}, 3,
-                      1ms);
+    TrainingLoop loop(kPaper, normalisation_from_volume(d.volume, kPaper), {}, 3, 1ms);
     EXPECT_EQ(loop.latest(), nullptr);
     loop.set_samples(d.a);
     loop.resume();
@@ -88,7 +87,7 @@ TEST(TrainingLoop, PublishesSnapshotsAndResumesAfterNewPaint) {
 
 TEST(TrainingLoop, ReportsWhyItCannotTrain) {
     TwoHalves d;
-    TrainingLoop loop(kPaper.input_count(), normalisation_from_volume(d.volume, kPaper), {});
+    TrainingLoop loop(kPaper, normalisation_from_volume(d.volume, kPaper), {});
     loop.set_samples(d.all.filtered([](std::int32_t) { return false; }));
     loop.resume();
     loop.pause();
@@ -98,8 +97,7 @@ TEST(TrainingLoop, ReportsWhyItCannotTrain) {
 
 TEST(TrainingLoop, ReadersNeverSeeATornSnapshot) {
     TwoHalves d;
-    TrainingLoop loop(kPaper.input_count(), normalisation_from_volume(d.volume, kPaper), {}, 0,
-                      0ms);
+    TrainingLoop loop(kPaper, normalisation_from_volume(d.volume, kPaper), {}, 0, 0ms);
     loop.set_samples(d.all);
     loop.resume();
     std::uint64_t last = 0;

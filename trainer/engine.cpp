@@ -43,7 +43,7 @@ void Engine::restart_loop(const WeightSet* start_from) {
     loop_.reset();  // joins the old worker before a new one starts
     seen_snapshot_.reset();
     loop_ = std::make_unique<TrainingLoop>(
-        spec_.input_count(), normalisation_, options_, live().id,
+        spec_, normalisation_, options_, live().id,
         std::chrono::milliseconds(20),  // a stroke reaches renderers in ~a frame
         start_from);
     samples_ = PaintSamples(*volume_, spec_);

@@ -23,24 +23,47 @@ constexpr float kSmallestLearningRate = 1e-7f;
 bool all_finite(std::span<const float> v) {
     return std::all_of(v.begin(), v.end(), [](float x) { return std::isfinite(x); });
 }
+
+std::vector<bool> position_inputs(const FeatureSpec& spec) {
+    std::vector<bool> out;
+    for (const FeatureInput& in : spec.inputs()) out.push_back(in.axis_only());
+    return out;
+}
+
+std::vector<float> noise_per_input(const std::vector<bool>& is_position, const TrainingOptions& o) {
+    std::vector<float> out;
+    for (bool p : is_position) out.push_back(p ? o.position_noise : o.input_noise);
+    return out;
+}
 }  // namespace
 
+NetworkTrainer::NetworkTrainer(const FeatureSpec& spec, Normalisation normalisation,
+                               TrainingOptions options)
+    : NetworkTrainer(position_inputs(spec), std::move(normalisation), options) {}
+
 NetworkTrainer::NetworkTrainer(int inputs, Normalisation normalisation, TrainingOptions options)
-    : inputs_(inputs),
+    : NetworkTrainer(std::vector<bool>(std::max(inputs, 0), false), std::move(normalisation),
+                     options) {}
+
+NetworkTrainer::NetworkTrainer(std::vector<bool> is_position, Normalisation normalisation,
+                               TrainingOptions options)
+    : inputs_(static_cast<int>(is_position.size())),
+      noise_(noise_per_input(is_position, options)),
+      noisy_(std::any_of(noise_.begin(), noise_.end(), [](float n) { return n > 0; })),
       normalisation_(std::move(normalisation)),
       options_(options),
-      network_(inputs, options.hidden, options.seed),
+      network_(inputs_, options.hidden, options.seed),
       optimiser_(options.optimiser, network_.parameter_count(), options.learning_rate,
                  options.momentum),
       rng_(options.seed ^ 0x5eedULL),
       grad_(network_.parameter_count()),
-      noisy_row_(inputs),
+      noisy_row_(is_position.size()),
       good_params_(network_.parameters().begin(), network_.parameters().end()),
       good_loss_(std::log(2.0)) {
-    if (normalisation_.size() != inputs)
+    if (normalisation_.size() != inputs_)
         throw std::invalid_argument("trainer: normalisation has " +
                                     std::to_string(normalisation_.size()) + " features, expected " +
-                                    std::to_string(inputs));
+                                    std::to_string(inputs_));
     if (options.batch_size <= 0) throw std::invalid_argument("trainer: batch size must be > 0");
 }
 
@@ -100,9 +123,9 @@ double NetworkTrainer::step() {
     for (std::size_t k = cursor_; k < end; ++k) {
         const std::uint32_t i = order_[k];
         std::span<const float> x(samples_x_.data() + std::size_t(i) * inputs_, inputs_);
-        if (options_.input_noise > 0) {
+        if (noisy_) {
             for (int f = 0; f < inputs_; ++f)
-                noisy_row_[f] = x[f] + options_.input_noise * rng_.normal();
+                noisy_row_[f] = noise_[f] > 0 ? x[f] + noise_[f] * rng_.normal() : x[f];
             x = noisy_row_;
         }
         const int y = labels_[i];
@@ -233,6 +256,7 @@ void to_json(nlohmann::json& j, const TrainingOptions& o) {
                        {"class_balance", o.class_balance},
                        {"weight_decay", o.weight_decay},
                        {"input_noise", o.input_noise},
+                       {"position_noise", o.position_noise},
                        {"average_steps", o.average_steps},
                        {"seed", o.seed}};
 }
@@ -249,6 +273,8 @@ void from_json(const nlohmann::json& j, TrainingOptions& options) {
     o.class_balance = json_field<bool>(j, "class_balance");
     o.weight_decay = json_field<float>(j, "weight_decay");
     o.input_noise = json_field<float>(j, "input_noise");
+    // Sessions written before the noise was split had one level for every input.
+    o.position_noise = json_field_or<float>(j, "position_noise", o.input_noise);
     // Sessions written before average_steps was saved lack it; they trained with the default.
     o.average_steps = json_field_or<int>(j, "average_steps", TrainingOptions{}.average_steps);
     o.seed = json_field<std::uint64_t>(j, "seed");

@@ -10,6 +10,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "common/base/random.h"
+#include "common/features/feature_spec.h"
 #include "common/features/normalisation.h"
 #include "common/learning/network.h"
 #include "common/learning/optimiser.h"
@@ -27,7 +28,11 @@ struct TrainingOptions {
     int batch_size = 128;
     bool class_balance = true;   // weight classes equally whatever their paint counts
     float weight_decay = 1e-3f;  // L2 on weights (not biases), per step
-    float input_noise = 0.3f;    // Gaussian noise (in normalised units) added to training inputs
+    // Gaussian noise (in normalised units) added to training inputs, per input group: intensity
+    // inputs (taps, gradient) and position inputs (position, position squared). Noise on
+    // position blurs every position-defined boundary by centimetres (issue 11).
+    float input_noise = 0.3f;
+    float position_noise = 0.3f;
     // Exported and scored weights are an exponential moving average of the iterates (Polyak
     // averaging) over about this many steps; 0 exports the raw iterate.
     int average_steps = 300;
@@ -49,6 +54,9 @@ struct SampleScore {
 
 class NetworkTrainer {
   public:
+    // Inputs in spec.inputs() order; the spec says which get position_noise.
+    NetworkTrainer(const FeatureSpec& spec, Normalisation normalisation, TrainingOptions options);
+    // Raw inputs of no spec: every input is an intensity input (input_noise).
     NetworkTrainer(int inputs, Normalisation normalisation, TrainingOptions options);
 
     // Replaces the samples; the weights stay, so training continues from where it was.
@@ -91,7 +99,12 @@ class NetworkTrainer {
     void update_average();
     void restart_average();
 
+    NetworkTrainer(std::vector<bool> is_position, Normalisation normalisation,
+                   TrainingOptions options);
+
     int inputs_;
+    std::vector<float> noise_;  // per input: input_noise or position_noise
+    bool noisy_ = false;        // any of noise_ > 0
     Normalisation normalisation_;
     TrainingOptions options_;
     Network network_;

@@ -3,20 +3,20 @@
 namespace volpaint {
 
 namespace {
-NetworkTrainer starting_trainer(int inputs, Normalisation normalisation, TrainingOptions options,
-                                const WeightSet* start_from) {
-    NetworkTrainer trainer(inputs, normalisation, options);
+NetworkTrainer starting_trainer(const FeatureSpec& spec, Normalisation normalisation,
+                                TrainingOptions options, const WeightSet* start_from) {
+    NetworkTrainer trainer(spec, normalisation, options);
     if (start_from) trainer.start_from(*start_from);
     return trainer;
 }
 }  // namespace
 
-TrainingLoop::TrainingLoop(int inputs, Normalisation normalisation, TrainingOptions options,
-                           std::uint32_t material_id, Clock::duration publish_interval,
-                           const WeightSet* start_from)
+TrainingLoop::TrainingLoop(const FeatureSpec& spec, Normalisation normalisation,
+                           TrainingOptions options, std::uint32_t material_id,
+                           Clock::duration publish_interval, const WeightSet* start_from)
     : material_id_(material_id),
       publish_interval_(publish_interval),
-      trainer_(starting_trainer(inputs, std::move(normalisation), options, start_from)),
+      trainer_(starting_trainer(spec, std::move(normalisation), options, start_from)),
       worker_([this](std::stop_token stop) { run(stop); }) {}
 
 TrainingLoop::~TrainingLoop() {

@@ -34,7 +34,7 @@ class TrainingLoop {
   public:
     using Clock = std::chrono::steady_clock;
 
-    TrainingLoop(int inputs, Normalisation normalisation, TrainingOptions options,
+    TrainingLoop(const FeatureSpec& spec, Normalisation normalisation, TrainingOptions options,
                  std::uint32_t material_id = 0,
                  Clock::duration publish_interval = std::chrono::milliseconds(50),
                  const WeightSet* start_from = nullptr);  // resume from saved weights

@@ -91,7 +91,7 @@ Run train_and_measure(const Volume& volume, const LabelVolume& truth, const Name
                       const PaintLayer& paint, const std::string& strokes_name, const Options& o) {
     using Clock = std::chrono::steady_clock;
     const SampleSet samples = extract_samples(volume, spec.spec, paint);
-    NetworkTrainer trainer(spec.spec.input_count(),
+    NetworkTrainer trainer(spec.spec,
                            o.normalise_from_samples
                                ? normalisation_from_samples(samples.features, samples.inputs)
                                : normalisation_from_volume(volume, spec.spec),
@@ -255,8 +255,10 @@ int run_main(int argc, char** argv) {
     cl.option("learning-rate", "LR", "step size", std::to_string(defaults.learning_rate));
     cl.option("batch", "N", "mini-batch size", std::to_string(defaults.batch_size));
     cl.option("weight-decay", "L2", "L2 on weights", std::to_string(defaults.weight_decay));
-    cl.option("input-noise", "SIGMA", "Gaussian input noise (normalised units)",
+    cl.option("input-noise", "SIGMA", "Gaussian noise on intensity inputs (normalised units)",
               std::to_string(defaults.input_noise));
+    cl.option("position-noise", "SIGMA", "Gaussian noise on position inputs (normalised units)",
+              std::to_string(defaults.position_noise));
     cl.option("seed", "N", "network seed", "1");
     cl.option("average", "STEPS", "export the moving average of the weights over STEPS",
               std::to_string(defaults.average_steps));
@@ -275,6 +277,7 @@ int run_main(int argc, char** argv) {
     o.training.batch_size = cl.get_int("batch");
     o.training.weight_decay = static_cast<float>(cl.get_double("weight-decay"));
     o.training.input_noise = static_cast<float>(cl.get_double("input-noise"));
+    o.training.position_noise = static_cast<float>(cl.get_double("position-noise"));
     o.training.seed = static_cast<std::uint64_t>(cl.get_int("seed"));
     o.training.average_steps = cl.get_int("average");
     if (cl.get("normalisation") != "volume" && cl.get("normalisation") != "samples")
@@ -306,11 +309,13 @@ int run_main(int argc, char** argv) {
         datasets.push_back(std::move(ph));
     }
     std::printf(
-        "training %s, %d hidden, lr %g, batch %d, weight decay %g, input noise %g, weight "
-        "average over %d steps; %.1f s per run, evaluated every %.2f s; classify kernel %s\n",
+        "training %s, %d hidden, lr %g, batch %d, weight decay %g, input noise %g (position %g), "
+        "weight average over %d steps; %.1f s per run, evaluated every %.2f s; classify kernel "
+        "%s\n",
         to_string(o.training.optimiser).c_str(), o.training.hidden, o.training.learning_rate,
         o.training.batch_size, o.training.weight_decay, o.training.input_noise,
-        o.training.average_steps, o.seconds, o.interval, best_kernel_name().c_str());
+        o.training.position_noise, o.training.average_steps, o.seconds, o.interval,
+        best_kernel_name().c_str());
     std::vector<Run> all;
     for (const auto& ds : datasets) {
         std::printf("\n%s: Dice at 0.1 0.2 0.5 1 2 5 10 s of training\n", ds.name.c_str());
