@@ -1,0 +1,323 @@
+// The development corpus (issue 11): structures of the Colin27 head painted by a simulated user
+// (scripts/strokes/corpus/, made by scripts/strokes/make_corpus_strokes.py). For every stroke
+// file: trains one network, scores Dice at p >= 0.5 over the whole volume at a few checkpoints of
+// training time (evaluation off the clock) against the mask its "ground_truth" field names, and
+// optionally exports the painted samples' and the whole volume's raw feature vectors so a
+// reference model (tests/bench/corpus_forest.py) sees exactly the same inputs. A plain main.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "common/base/command_line.h"
+#include "common/classify/classify.h"
+#include "common/features/features.h"
+#include "common/features/normalisation.h"
+#include "common/learning/network_trainer.h"
+#include "common/paint/paint_layer.h"
+#include "common/paint/strokes.h"
+#include "common/volume/segmentation_score.h"
+#include "common/volume/volume_io.h"
+
+namespace volpaint {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A ground_truth field: "FILE > 0" (voxels above 0) or "FILE in 3,4,5" (atlas voxel values).
+LabelVolume load_truth(const std::string& text, const fs::path& templates) {
+    const auto above = text.find(" > 0");
+    if (above != std::string::npos && above + 4 == text.size())
+        return load_mask((templates / text.substr(0, above)).string());
+    const auto in = text.find(" in ");
+    if (in == std::string::npos)
+        throw std::invalid_argument("ground_truth '" + text +
+                                    "': want 'FILE > 0' or 'FILE in A,B'");
+    std::vector<bool> wanted(256, false);
+    std::stringstream list(text.substr(in + 4));
+    for (std::string item; std::getline(list, item, ',');) {
+        const int label = std::stoi(item);
+        if (label < 0 || label > 255) throw std::invalid_argument("label out of range: " + item);
+        wanted[label] = true;
+    }
+    const Volume atlas = load_volume((templates / text.substr(0, in)).string());
+    LabelVolume truth(atlas.dims(), atlas.spacing());
+    for (std::size_t i = 0; i < truth.data().size(); ++i) {
+        const long v = std::lround(atlas.data()[i]);
+        truth.data()[i] = v >= 0 && v < 256 && wanted[v];
+    }
+    return truth;
+}
+
+struct Checkpoint {
+    double seconds, dice, balanced_error, loss, sample_error;
+};
+
+struct Run {
+    std::string name, task;
+    int k = 0, seed = 0;
+    std::size_t samples = 0;
+    std::vector<Checkpoint> curve;
+    double dice() const { return curve.back().dice; }
+    double best() const {
+        double b = 0;
+        for (const auto& c : curve) b = std::max(b, c.dice);
+        return b;
+    }
+    // The first checkpoint whose Dice is within 0.005 of the best: when training has arrived.
+    double seconds_to_best() const {
+        for (const auto& c : curve)
+            if (c.dice >= best() - 0.005) return c.seconds;
+        return curve.back().seconds;
+    }
+};
+
+// "hippocampus_K20_seed1.json" -> K 20, seed 1; the task comes from the file's own field.
+void parse_run_name(Run& run) {
+    const auto k = run.name.rfind("_K"), s = run.name.rfind("_seed");
+    if (k == std::string::npos || s == std::string::npos || s < k)
+        throw std::invalid_argument(run.name + ": want TASK_K<k>_seed<s>.json");
+    run.k = std::stoi(run.name.substr(k + 2, s - k - 2));
+    run.seed = std::stoi(run.name.substr(s + 5));
+}
+
+struct Options {
+    FeatureSpec spec;
+    TrainingOptions training;
+    std::vector<double> checkpoints;
+    fs::path export_dir;
+};
+
+template <class T>
+void write_binary(const fs::path& path, const std::vector<T>& v) {
+    std::ofstream out(path, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(v.data()), std::streamsize(v.size() * sizeof(T)));
+    if (!out) throw std::runtime_error("cannot write " + path.string());
+}
+
+// Every voxel's raw feature row, Volume index order: what the reference model predicts over.
+void export_volume(const Volume& volume, const FeatureSpec& spec, const fs::path& dir) {
+    const auto inputs = spec.inputs();
+    const Dims& d = volume.dims();
+    std::vector<float> rows(std::size_t(d.count()) * inputs.size());
+    std::size_t at = 0;
+    for (std::int64_t z = 0; z < d.z; ++z)
+        for (std::int64_t y = 0; y < d.y; ++y)
+            for (std::int64_t x = 0; x < d.x; ++x, at += inputs.size())
+                extract_features(volume, inputs, x, y, z,
+                                 std::span<float>(rows.data() + at, inputs.size()));
+    write_binary(dir / "volume.f32", rows);
+    const nlohmann::json meta{
+        {"dims", {d.x, d.y, d.z}}, {"inputs", inputs.size()}, {"names", spec.input_names()}};
+    std::ofstream(dir / "volume.json") << meta.dump() << '\n';
+}
+
+void export_samples(const SampleSet& samples, const std::string& run, const fs::path& dir) {
+    write_binary(dir / (run + ".samples.f32"), samples.features);
+    write_binary(dir / (run + ".labels.u8"), samples.labels);
+}
+
+Checkpoint evaluate(const Volume& volume, const LabelVolume& truth, const Options& o,
+                    const NetworkTrainer& trainer, std::vector<float>& probabilities,
+                    double seconds) {
+    classify_volume(volume, o.spec, trainer.export_weights(), probabilities);
+    const SegmentationScore seg = score_segmentation(probabilities, truth);
+    const SampleScore on_samples = trainer.score();
+    return {seconds, seg.dice, seg.balanced_error, on_samples.loss, on_samples.error};
+}
+
+Run train_and_measure(const Volume& volume, const LabelVolume& truth, const SampleSet& samples,
+                      Run run, const Options& o) {
+    using Clock = std::chrono::steady_clock;
+    NetworkTrainer trainer(o.spec, normalisation_from_volume(volume, o.spec), o.training);
+    trainer.set_samples(samples);
+    if (!trainer.ready()) throw std::runtime_error(run.name + ": " + trainer.cannot_train_reason());
+    std::vector<float> probabilities(volume.dims().count());
+    Clock::duration trained{};
+    for (double target : o.checkpoints) {
+        const auto start = Clock::now();
+        while (trained + (Clock::now() - start) < std::chrono::duration<double>(target))
+            for (int i = 0; i < 16; ++i) trainer.step();  // read the clock less often
+        trained += Clock::now() - start;
+        run.curve.push_back(evaluate(volume, truth, o, trainer, probabilities,
+                                     std::chrono::duration<double>(trained).count()));
+    }
+    run.samples = samples.size();
+    return run;
+}
+
+void write_csvs(const std::string& curve_path, const std::string& summary_path,
+                const std::vector<Run>& runs) {
+    std::ofstream curve(curve_path), summary(summary_path);
+    if (!curve || !summary) throw std::runtime_error("cannot write " + curve_path);
+    curve << "run,task,k,seed,seconds,dice,balanced_error,loss,sample_error\n";
+    summary << "run,task,k,seed,samples,dice,best_dice,seconds_to_best\n";
+    for (const auto& r : runs) {
+        for (const auto& c : r.curve)
+            curve << r.name << ',' << r.task << ',' << r.k << ',' << r.seed << ',' << c.seconds
+                  << ',' << c.dice << ',' << c.balanced_error << ',' << c.loss << ','
+                  << c.sample_error << '\n';
+        summary << r.name << ',' << r.task << ',' << r.k << ',' << r.seed << ',' << r.samples << ','
+                << r.dice() << ',' << r.best() << ',' << r.seconds_to_best() << '\n';
+    }
+}
+
+// Per task, the mean over seeds of the final Dice; tasks in first-seen order.
+std::vector<std::pair<std::string, double>> task_means(const std::vector<Run>& runs, int k) {
+    std::vector<std::pair<std::string, double>> out;
+    std::map<std::string, std::pair<double, int>> sums;
+    for (const auto& r : runs) {
+        if (r.k != k) continue;
+        if (!sums.count(r.task)) out.emplace_back(r.task, 0.0);
+        sums[r.task].first += r.dice();
+        ++sums[r.task].second;
+    }
+    for (auto& [task, mean] : out) mean = sums[task].first / sums[task].second;
+    return out;
+}
+
+void print_figures(const std::vector<Run>& runs) {
+    for (int k : {10, 20}) {
+        const auto means = task_means(runs, k);
+        if (means.empty()) continue;
+        double mean = 0, slowest = 0;
+        for (const auto& [task, dice] : means) {
+            mean += dice / means.size();
+            if (k == 20) std::printf("figure corpus_k20_dice_%s %.4f dice\n", task.c_str(), dice);
+        }
+        for (const auto& r : runs)
+            if (r.k == k) slowest = std::max(slowest, r.seconds_to_best());
+        std::printf("figure corpus_k%d_dice_mean %.4f dice\n", k, mean);
+        std::printf("figure corpus_k%d_seconds_to_best_max %.2f s\n", k, slowest);
+    }
+}
+
+std::vector<std::string> stroke_files(const CommandLine& cl) {
+    std::vector<std::string> files = cl.get_all("strokes");
+    if (const std::string dir = cl.get("corpus"); !dir.empty())
+        for (const auto& e : fs::directory_iterator(dir))
+            if (e.path().extension() == ".json") files.push_back(e.path().string());
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+std::vector<double> parse_checkpoints(const std::string& text) {
+    std::vector<double> out;
+    std::stringstream list(text);
+    for (std::string item; std::getline(list, item, ',');) out.push_back(std::stod(item));
+    if (out.empty() || !std::is_sorted(out.begin(), out.end()) || out.front() <= 0)
+        throw std::invalid_argument("--checkpoints: increasing positive seconds, e.g. 1,3");
+    return out;
+}
+
+FeatureSpec spec_by_name(const std::string& name) {
+    if (name == "paper11") return FeatureSpec::paper_scalar();
+    if (name == "paper11_sq") return FeatureSpec::recommended_scalar();
+    throw std::invalid_argument("--spec: paper11 or paper11_sq, got '" + name + "'");
+}
+
+void add_training_options(CommandLine& cl) {
+    const TrainingOptions d;
+    cl.option("hidden", "N", "hidden units", std::to_string(d.hidden));
+    cl.option("learning-rate", "LR", "step size", std::to_string(d.learning_rate));
+    cl.option("weight-decay", "L2", "L2 on weights", std::to_string(d.weight_decay));
+    cl.option("input-noise", "SIGMA", "noise on intensity inputs", std::to_string(d.input_noise));
+    cl.option("position-noise", "SIGMA", "noise on position inputs",
+              std::to_string(d.position_noise));
+    cl.option("seed", "N", "network seed", std::to_string(d.seed));
+}
+
+TrainingOptions training_options(const CommandLine& cl) {
+    TrainingOptions t;
+    t.hidden = cl.get_int("hidden");
+    t.learning_rate = static_cast<float>(cl.get_double("learning-rate"));
+    t.weight_decay = static_cast<float>(cl.get_double("weight-decay"));
+    t.input_noise = static_cast<float>(cl.get_double("input-noise"));
+    t.position_noise = static_cast<float>(cl.get_double("position-noise"));
+    t.seed = static_cast<std::uint64_t>(cl.get_int("seed"));
+    return t;
+}
+
+int run_main(int argc, char** argv) {
+    CommandLine cl("volpaint-bench-corpus", "Dice on the Colin27 corpus of painted structures.");
+    cl.option("volume", "PATH", "the volume (ch2.nii.gz)", "");
+    cl.option("templates", "DIR", "where ground_truth files (ch2bet, aal) are", "");
+    cl.option("corpus", "DIR", "every *.json stroke file in DIR", "");
+    cl.option("strokes", "PATH", "one more stroke file (repeatable)", std::nullopt, true);
+    cl.option("spec", "NAME", "feature spec: paper11 or paper11_sq", "paper11_sq");
+    cl.option("checkpoints", "S,S", "training seconds at which Dice is measured; the last is final",
+              "1,3");
+    cl.option("export", "DIR", "write raw feature rows for the reference model here", "");
+    cl.option("csv", "PATH", "every checkpoint of every run", "corpus_curve.csv");
+    cl.option("summary", "PATH", "one line per run", "corpus_network.csv");
+    add_training_options(cl);
+    if (!cl.parse(argc, argv)) return 0;
+
+    Options o{spec_by_name(cl.get("spec")), training_options(cl),
+              parse_checkpoints(cl.get("checkpoints")), cl.get("export")};
+    const Volume volume = load_volume(cl.get("volume"));
+    const fs::path templates = cl.get("templates").empty()
+                                   ? fs::path(cl.get("volume")).parent_path()
+                                   : fs::path(cl.get("templates"));
+    const TrainingOptions& t = o.training;
+    std::printf(
+        "spec %s (%d inputs), %d hidden, lr %g, weight decay %g, noise %g on intensity, "
+        "%g on position; checkpoints %s s; classify kernel %s\n",
+        cl.get("spec").c_str(), o.spec.input_count(), t.hidden, t.learning_rate, t.weight_decay,
+        t.input_noise, t.position_noise, cl.get("checkpoints").c_str(), best_kernel_name().c_str());
+    if (!o.export_dir.empty()) {
+        fs::create_directories(o.export_dir);
+        export_volume(volume, o.spec, o.export_dir);
+    }
+    std::map<std::string, LabelVolume> truths;  // by ground_truth text
+    std::vector<Run> runs;
+    for (const auto& path : stroke_files(cl)) {
+        const StrokeFile file = read_strokes(path);
+        check_strokes(file, volume.dims(), path);
+        if (!truths.count(file.ground_truth)) {
+            truths[file.ground_truth] = load_truth(file.ground_truth, templates);
+            if (!o.export_dir.empty())
+                write_binary(o.export_dir / (file.task + ".truth.u8"),
+                             truths[file.ground_truth].data());
+        }
+        Run run;
+        run.name = fs::path(path).stem().string();
+        run.task = file.task;
+        parse_run_name(run);
+        PaintLayer paint(volume.dims());
+        paint.apply_all(file.strokes);
+        const SampleSet samples = extract_samples(volume, o.spec, paint);
+        if (!o.export_dir.empty()) export_samples(samples, run.name, o.export_dir);
+        runs.push_back(train_and_measure(volume, truths[file.ground_truth], samples, run, o));
+        const Run& r = runs.back();
+        std::printf("  %-28s %6zu samples  dice", r.name.c_str(), r.samples);
+        for (const auto& c : r.curve) std::printf(" %.3f@%.1fs", c.dice, c.seconds);
+        std::printf("  bal_err %.3f  sample_err %.3f\n", r.curve.back().balanced_error,
+                    r.curve.back().sample_error);
+        std::fflush(stdout);
+    }
+    write_csvs(cl.get("csv"), cl.get("summary"), runs);
+    print_figures(runs);
+    return 0;
+}
+
+}  // namespace
+}  // namespace volpaint
+
+int main(int argc, char** argv) {
+    try {
+        return volpaint::run_main(argc, argv);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "volpaint-bench-corpus: %s\n", e.what());
+        return 1;
+    }
+}
