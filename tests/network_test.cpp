@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "common/base/random.h"
+#include "common/features/features.h"
 #include "common/features/normalisation.h"
 #include "common/learning/network_trainer.h"
 #include "synthetic_samples.h"
@@ -114,6 +115,41 @@ TEST(NetworkTrainer, ClassBalanceKeepsTheRareClass) {
     t.set_samples(s);
     testing::train_steps(t, 300);
     EXPECT_LT(t.score().balanced_error, 0.05);
+}
+
+// A band defined by position alone beside an uninformative value: heavy noise on the intensity
+// inputs must leave it sharp, and the same noise on position must blur it.
+// (Issue 11: noise on position blurred every position-defined structure by centimetres.)
+TEST(NetworkTrainer, PositionNoiseIsItsOwnGroup) {
+    const auto v = testing::make_volume(
+        32, [](int x, int y, int z) { return float((x * 7 + y * 3 + z) % 5); });
+    const FeatureSpec spec{
+        .channels = 1, .value = true, .gradient = false, .neighbours = 0, .position = true};
+    // Material: x in [18, 24); background: the rest of x in [4, 28). Off centre: a band centred
+    // on the volume starts training at a saddle point.
+    SampleSet s(spec.input_count());
+    std::vector<float> row(spec.input_count());
+    for (int x = 4; x < 28; ++x)
+        for (int y = 0; y < 32; y += 3)
+            for (int z = 0; z < 32; z += 3) {
+                extract_features(v, spec, x, y, z, row);
+                s.add(row, x >= 18 && x < 24);
+            }
+    auto score_with = [&](float position_noise) {
+        TrainingOptions o;
+        o.input_noise = 2.0f;
+        o.position_noise = position_noise;
+        NetworkTrainer t(spec, normalisation_from_volume(v, spec), o);
+        t.set_samples(s);
+        testing::train_steps(t, 1500);
+        return t.score();
+    };
+    // Sharp: at most one column of voxels beside the band on the wrong side, and confident.
+    const SampleScore sharp = score_with(0.0f), blurred = score_with(2.0f);
+    EXPECT_LT(sharp.balanced_error, 0.08);
+    EXPECT_LT(sharp.loss, 0.25);
+    EXPECT_GT(blurred.balanced_error, 0.12);
+    EXPECT_GT(blurred.loss, 0.5);
 }
 
 }  // namespace volpaint

@@ -58,6 +58,9 @@ class NetworkTrainer {
     NetworkTrainer(const FeatureSpec& spec, Normalisation normalisation, TrainingOptions options);
     // Raw inputs of no spec: every input is an intensity input (input_noise).
     NetworkTrainer(int inputs, Normalisation normalisation, TrainingOptions options);
+    // One flag per input: true for position inputs (position_noise), false for intensity ones.
+    NetworkTrainer(std::vector<bool> is_position, Normalisation normalisation,
+                   TrainingOptions options);
 
     // Replaces the samples; the weights stay, so training continues from where it was.
     void set_samples(const SampleSet& samples);
@@ -98,9 +101,6 @@ class NetworkTrainer {
     void maybe_checkpoint(double batch_loss);
     void update_average();
     void restart_average();
-
-    NetworkTrainer(std::vector<bool> is_position, Normalisation normalisation,
-                   TrainingOptions options);
 
     int inputs_;
     std::vector<float> noise_;  // per input: input_noise or position_noise

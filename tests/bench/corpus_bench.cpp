@@ -95,7 +95,86 @@ struct Options {
     TrainingOptions training;
     std::vector<double> checkpoints;
     fs::path export_dir;
+    int frequencies = 0;  // bench-only experiment: sin/cos encodings of position appended
 };
+
+// A bench-only experiment (issue 11 section 2), not an input kind yet: after the spec's inputs,
+// sin(2^f pi p) and cos(2^f pi p) of each normalised position p, f = 0 .. frequencies - 1. The
+// spec must have position inputs; they supply p.
+class PositionEncoding {
+  public:
+    PositionEncoding(const FeatureSpec& spec, int frequencies) : frequencies_(frequencies) {
+        const auto inputs = spec.inputs();
+        for (std::size_t i = 0; i < inputs.size(); ++i)
+            if (inputs[i].kind == InputKind::Position) position_.push_back(int(i));
+        if (frequencies > 0 && position_.size() != 3)
+            throw std::invalid_argument("--position-frequencies needs a spec with position");
+        base_ = int(inputs.size());
+    }
+    int extra() const { return frequencies_ > 0 ? 6 * frequencies_ : 0; }
+    int inputs() const { return base_ + extra(); }
+    // raw holds the spec's inputs; writes all inputs() into out.
+    void encode(std::span<const float> raw, std::span<float> out) const {
+        std::copy(raw.begin(), raw.begin() + base_, out.begin());
+        int at = base_;
+        for (int a : position_)
+            for (int f = 0; f < frequencies_; ++f) {
+                const double angle = std::ldexp(M_PI, f) * raw[a];
+                out[at++] = static_cast<float>(std::sin(angle));
+                out[at++] = static_cast<float>(std::cos(angle));
+            }
+    }
+    SampleSet encode(const SampleSet& samples) const {
+        SampleSet out(inputs());
+        std::vector<float> row(inputs());
+        for (std::size_t i = 0; i < samples.size(); ++i) {
+            encode(samples.row(i), row);
+            out.add(row, samples.labels[i] != 0, samples.groups[i]);
+        }
+        return out;
+    }
+    // Sines and cosines over whole periods have mean 0 and spread 1/sqrt(2).
+    Normalisation normalisation(Normalisation base) const {
+        base.offset.resize(inputs(), 0.0f);
+        base.scale.resize(inputs(), static_cast<float>(std::sqrt(2.0)));
+        return base;
+    }
+    std::vector<bool> is_position(const FeatureSpec& spec) const {
+        std::vector<bool> out;
+        for (const FeatureInput& in : spec.inputs()) out.push_back(in.axis_only());
+        out.resize(inputs(), true);
+        return out;
+    }
+    std::vector<std::string> names(const FeatureSpec& spec) const {
+        std::vector<std::string> out = spec.input_names();
+        for (char axis : {'x', 'y', 'z'})
+            for (int f = 0; f < frequencies_; ++f)
+                for (const char* fn : {"sin", "cos"})
+                    out.push_back(std::string(fn) + std::to_string(f) + "_" + axis);
+        return out;
+    }
+
+  private:
+    int frequencies_, base_ = 0;
+    std::vector<int> position_;
+};
+
+// Every voxel's encoded raw row through fn(voxel index, row).
+template <class Fn>
+void for_each_row(const Volume& volume, const FeatureSpec& spec, const PositionEncoding& enc,
+                  Fn fn) {
+    const auto inputs = spec.inputs();
+    const Dims& d = volume.dims();
+    std::vector<float> raw(inputs.size()), row(enc.inputs());
+    std::size_t i = 0;
+    for (std::int64_t z = 0; z < d.z; ++z)
+        for (std::int64_t y = 0; y < d.y; ++y)
+            for (std::int64_t x = 0; x < d.x; ++x, ++i) {
+                extract_features(volume, inputs, x, y, z, raw);
+                enc.encode(raw, row);
+                fn(i, std::span<const float>(row));
+            }
+}
 
 template <class T>
 void write_binary(const fs::path& path, const std::vector<T>& v) {
@@ -105,19 +184,16 @@ void write_binary(const fs::path& path, const std::vector<T>& v) {
 }
 
 // Every voxel's raw feature row, Volume index order: what the reference model predicts over.
-void export_volume(const Volume& volume, const FeatureSpec& spec, const fs::path& dir) {
-    const auto inputs = spec.inputs();
-    const Dims& d = volume.dims();
-    std::vector<float> rows(std::size_t(d.count()) * inputs.size());
-    std::size_t at = 0;
-    for (std::int64_t z = 0; z < d.z; ++z)
-        for (std::int64_t y = 0; y < d.y; ++y)
-            for (std::int64_t x = 0; x < d.x; ++x, at += inputs.size())
-                extract_features(volume, inputs, x, y, z,
-                                 std::span<float>(rows.data() + at, inputs.size()));
+void export_volume(const Volume& volume, const FeatureSpec& spec, const PositionEncoding& enc,
+                   const fs::path& dir) {
+    const std::size_t n = enc.inputs();
+    std::vector<float> rows(std::size_t(volume.dims().count()) * n);
+    for_each_row(volume, spec, enc, [&](std::size_t i, std::span<const float> row) {
+        std::copy(row.begin(), row.end(), rows.begin() + i * n);
+    });
     write_binary(dir / "volume.f32", rows);
-    const nlohmann::json meta{
-        {"dims", {d.x, d.y, d.z}}, {"inputs", inputs.size()}, {"names", spec.input_names()}};
+    const Dims& d = volume.dims();
+    const nlohmann::json meta{{"dims", {d.x, d.y, d.z}}, {"inputs", n}, {"names", enc.names(spec)}};
     std::ofstream(dir / "volume.json") << meta.dump() << '\n';
 }
 
@@ -126,10 +202,25 @@ void export_samples(const SampleSet& samples, const std::string& run, const fs::
     write_binary(dir / (run + ".labels.u8"), samples.labels);
 }
 
+// The plain per-voxel path for inputs the classifier does not know (the encoding experiment).
+void classify_encoded(const Volume& volume, const FeatureSpec& spec, const PositionEncoding& enc,
+                      const NetworkTrainer& trainer, std::vector<float>& probabilities) {
+    const Network net = trainer.evaluated();
+    std::vector<float> normalised(enc.inputs());
+    for_each_row(volume, spec, enc, [&](std::size_t i, std::span<const float> row) {
+        trainer.normalisation().apply(row, normalised);
+        probabilities[i] = net.probability(normalised);
+    });
+}
+
 Checkpoint evaluate(const Volume& volume, const LabelVolume& truth, const Options& o,
                     const NetworkTrainer& trainer, std::vector<float>& probabilities,
                     double seconds) {
-    classify_volume(volume, o.spec, trainer.export_weights(), probabilities);
+    if (o.frequencies > 0)
+        classify_encoded(volume, o.spec, PositionEncoding(o.spec, o.frequencies), trainer,
+                         probabilities);
+    else
+        classify_volume(volume, o.spec, trainer.export_weights(), probabilities);
     const SegmentationScore seg = score_segmentation(probabilities, truth);
     const SampleScore on_samples = trainer.score();
     return {seconds, seg.dice, seg.balanced_error, on_samples.loss, on_samples.error};
@@ -138,7 +229,10 @@ Checkpoint evaluate(const Volume& volume, const LabelVolume& truth, const Option
 Run train_and_measure(const Volume& volume, const LabelVolume& truth, const SampleSet& samples,
                       Run run, const Options& o) {
     using Clock = std::chrono::steady_clock;
-    NetworkTrainer trainer(o.spec, normalisation_from_volume(volume, o.spec), o.training);
+    const PositionEncoding enc(o.spec, o.frequencies);
+    NetworkTrainer trainer(enc.is_position(o.spec),
+                           enc.normalisation(normalisation_from_volume(volume, o.spec)),
+                           o.training);
     trainer.set_samples(samples);
     if (!trainer.ready()) throw std::runtime_error(run.name + ": " + trainer.cannot_train_reason());
     std::vector<float> probabilities(volume.dims().count());
@@ -257,13 +351,17 @@ int run_main(int argc, char** argv) {
     cl.option("checkpoints", "S,S", "training seconds at which Dice is measured; the last is final",
               "1,3");
     cl.option("export", "DIR", "write raw feature rows for the reference model here", "");
+    cl.option("position-frequencies", "N",
+              "experiment: append sin/cos of position at N octaves (plain, slow classifier)", "0");
     cl.option("csv", "PATH", "every checkpoint of every run", "corpus_curve.csv");
     cl.option("summary", "PATH", "one line per run", "corpus_network.csv");
     add_training_options(cl);
     if (!cl.parse(argc, argv)) return 0;
 
     Options o{spec_by_name(cl.get("spec")), training_options(cl),
-              parse_checkpoints(cl.get("checkpoints")), cl.get("export")};
+              parse_checkpoints(cl.get("checkpoints")), cl.get("export"),
+              cl.get_int("position-frequencies")};
+    const PositionEncoding enc(o.spec, o.frequencies);
     const Volume volume = load_volume(cl.get("volume"));
     const fs::path templates = cl.get("templates").empty()
                                    ? fs::path(cl.get("volume")).parent_path()
@@ -276,7 +374,7 @@ int run_main(int argc, char** argv) {
         t.input_noise, t.position_noise, cl.get("checkpoints").c_str(), best_kernel_name().c_str());
     if (!o.export_dir.empty()) {
         fs::create_directories(o.export_dir);
-        export_volume(volume, o.spec, o.export_dir);
+        export_volume(volume, o.spec, enc, o.export_dir);
     }
     std::map<std::string, LabelVolume> truths;  // by ground_truth text
     std::vector<Run> runs;
@@ -295,7 +393,7 @@ int run_main(int argc, char** argv) {
         parse_run_name(run);
         PaintLayer paint(volume.dims());
         paint.apply_all(file.strokes);
-        const SampleSet samples = extract_samples(volume, o.spec, paint);
+        const SampleSet samples = enc.encode(extract_samples(volume, o.spec, paint));
         if (!o.export_dir.empty()) export_samples(samples, run.name, o.export_dir);
         runs.push_back(train_and_measure(volume, truths[file.ground_truth], samples, run, o));
         const Run& r = runs.back();
