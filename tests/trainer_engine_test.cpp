@@ -177,7 +177,14 @@ TEST(Engine, AddingAMaterialFreezesTheLiveOne) {
 
 TEST(Engine, SessionRestoresTheSameClassification) {
     auto volume = phantom_volume();
-    Engine engine(volume, FeatureSpec::paper_scalar(), TrainingOptions{.hidden = 8});
+    // Strong regularisation (the defaults before issue 11) so that the network settles within the
+    // few versions this test trains: then a resumed net that did not start from the saved weights
+    // stands out. With the lighter defaults the boundary is still moving (12 to 22 of 1 024
+    // voxels flip in the short resumed run), which says nothing about the session.
+    Engine engine(
+        volume, FeatureSpec::paper_scalar(),
+        TrainingOptions{
+            .hidden = 8, .weight_decay = 1e-3f, .input_noise = 0.3f, .position_noise = 0.3f});
     for (const Stroke& s : phantom_strokes()) engine.paint(s);
     engine.start_training();
     ASSERT_TRUE(engine.wait_for_new_weights(3, 5s));

@@ -20,19 +20,24 @@
 namespace volpaint {
 
 struct TrainingOptions {
-    // Defaults measured on the Colin27 brain strokes (tests/bench/error_vs_time_bench.cpp).
+    // Defaults measured on the Colin27 brain strokes (tests/bench/error_vs_time_bench.cpp); noise
+    // and weight decay on the whole corpus of structures (scripts/bench.sh corpus, issue 11).
     int hidden = 16;
     OptimiserKind optimiser = OptimiserKind::Adam;
     float learning_rate = 0.01f;  // a sound default for Adam; SGD wants about 0.1
     float momentum = 0.9f;        // SGD only
     int batch_size = 128;
-    bool class_balance = true;   // weight classes equally whatever their paint counts
-    float weight_decay = 1e-3f;  // L2 on weights (not biases), per step
+    bool class_balance = true;  // weight classes equally whatever their paint counts
+    // L2 on weights (not biases), per step. 1e-3 underfit the corpus's structures (mean Dice
+    // 0.36 against 0.38 at 1e-4 with the old noise, 0.49 against 0.55 without position noise).
+    float weight_decay = 1e-4f;
     // Gaussian noise (in normalised units) added to training inputs, per input group: intensity
     // inputs (taps, gradient) and position inputs (position, position squared). Noise on
-    // position blurs every position-defined boundary by centimetres (issue 11).
+    // position blurs every position-defined boundary (at 0.3: corpus mean Dice 0.38); without
+    // it the brain, painted on three slices, overfits position (0.92 against 0.94). 0.15 is the
+    // least position noise that keeps the brain at 0.94 (corpus mean 0.49).
     float input_noise = 0.3f;
-    float position_noise = 0.3f;
+    float position_noise = 0.15f;
     // Exported and scored weights are an exponential moving average of the iterates (Polyak
     // averaging) over about this many steps; 0 exports the raw iterate.
     int average_steps = 300;

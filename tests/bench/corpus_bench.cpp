@@ -96,6 +96,8 @@ struct Options {
     std::vector<double> checkpoints;
     fs::path export_dir;
     int frequencies = 0;  // bench-only experiment: sin/cos encodings of position appended
+    std::vector<double> noise_candidates;  // bench-only experiment: position noise chosen by CV
+    double cv_seconds = 0.5;
 };
 
 // A bench-only experiment (issue 11 section 2), not an input kind yet: after the spec's inputs,
@@ -226,6 +228,42 @@ Checkpoint evaluate(const Volume& volume, const LabelVolume& truth, const Option
     return {seconds, seg.dice, seg.balanced_error, on_samples.loss, on_samples.error};
 }
 
+// Bench-only experiment: the held-out balanced error of training on two painted slices and
+// scoring the third, summed over the three, for one position noise. A whole slice held out is
+// what the network must do everywhere off the painted slices.
+double slice_out_error(const Volume& volume, const SampleSet& samples,
+                       const std::vector<int>& axis_of_group, const Options& o, float noise) {
+    using Clock = std::chrono::steady_clock;
+    TrainingOptions t = o.training;
+    t.position_noise = noise;
+    const PositionEncoding enc(o.spec, o.frequencies);
+    double error = 0;
+    for (int axis = 0; axis < 3; ++axis) {
+        auto on = [&](std::int32_t g) { return axis_of_group[g] == axis; };
+        const SampleSet held = samples.filtered(on);
+        NetworkTrainer trainer(enc.is_position(o.spec),
+                               enc.normalisation(normalisation_from_volume(volume, o.spec)), t);
+        trainer.set_samples(samples.filtered([&](std::int32_t g) { return !on(g); }));
+        if (!trainer.ready() || held.size() == 0) continue;
+        const auto end = Clock::now() + std::chrono::duration<double>(o.cv_seconds);
+        while (Clock::now() < end)
+            for (int i = 0; i < 16; ++i) trainer.step();
+        error += trainer.score(held).balanced_error;
+    }
+    return error;
+}
+
+float chosen_position_noise(const Volume& volume, const SampleSet& samples,
+                            const std::vector<int>& axis_of_group, const Options& o) {
+    float best = o.training.position_noise;
+    double lowest = 1e9;
+    for (double c : o.noise_candidates) {
+        const double e = slice_out_error(volume, samples, axis_of_group, o, float(c));
+        if (e < lowest) lowest = e, best = float(c);
+    }
+    return best;
+}
+
 Run train_and_measure(const Volume& volume, const LabelVolume& truth, const SampleSet& samples,
                       Run run, const Options& o) {
     using Clock = std::chrono::steady_clock;
@@ -351,6 +389,9 @@ int run_main(int argc, char** argv) {
     cl.option("checkpoints", "S,S", "training seconds at which Dice is measured; the last is final",
               "1,3");
     cl.option("export", "DIR", "write raw feature rows for the reference model here", "");
+    cl.option("choose-position-noise", "S,S",
+              "experiment: per run, the position noise of least slice-out error", "");
+    cl.option("cv-seconds", "S", "training seconds per slice-out fit", "0.5");
     cl.option("position-frequencies", "N",
               "experiment: append sin/cos of position at N octaves (plain, slow classifier)", "0");
     cl.option("csv", "PATH", "every checkpoint of every run", "corpus_curve.csv");
@@ -358,9 +399,15 @@ int run_main(int argc, char** argv) {
     add_training_options(cl);
     if (!cl.parse(argc, argv)) return 0;
 
-    Options o{spec_by_name(cl.get("spec")), training_options(cl),
-              parse_checkpoints(cl.get("checkpoints")), cl.get("export"),
-              cl.get_int("position-frequencies")};
+    Options o;
+    o.spec = spec_by_name(cl.get("spec"));
+    o.training = training_options(cl);
+    o.checkpoints = parse_checkpoints(cl.get("checkpoints"));
+    o.export_dir = cl.get("export");
+    o.frequencies = cl.get_int("position-frequencies");
+    if (!cl.get("choose-position-noise").empty())
+        o.noise_candidates = parse_checkpoints(cl.get("choose-position-noise"));
+    o.cv_seconds = cl.get_double("cv-seconds");
     const PositionEncoding enc(o.spec, o.frequencies);
     const Volume volume = load_volume(cl.get("volume"));
     const fs::path templates = cl.get("templates").empty()
@@ -395,7 +442,17 @@ int run_main(int argc, char** argv) {
         paint.apply_all(file.strokes);
         const SampleSet samples = enc.encode(extract_samples(volume, o.spec, paint));
         if (!o.export_dir.empty()) export_samples(samples, run.name, o.export_dir);
-        runs.push_back(train_and_measure(volume, truths[file.ground_truth], samples, run, o));
+        Options run_options = o;
+        if (!o.noise_candidates.empty()) {
+            std::vector<int> axis_of_group;
+            for (const Stroke& st : file.strokes) axis_of_group.push_back(st.axis);
+            run_options.training.position_noise =
+                chosen_position_noise(volume, samples, axis_of_group, o);
+            std::printf("  %-28s position noise %g chosen\n", run.name.c_str(),
+                        run_options.training.position_noise);
+        }
+        runs.push_back(
+            train_and_measure(volume, truths[file.ground_truth], samples, run, run_options));
         const Run& r = runs.back();
         std::printf("  %-28s %6zu samples  dice", r.name.c_str(), r.samples);
         for (const auto& c : r.curve) std::printf(" %.3f@%.1fs", c.dice, c.seconds);
