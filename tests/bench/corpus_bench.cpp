@@ -3,7 +3,10 @@
 // file: trains one network, scores Dice at p >= 0.5 over the whole volume at a few checkpoints of
 // training time (evaluation off the clock) against the mask its "ground_truth" field names, and
 // optionally exports the painted samples' and the whole volume's raw feature vectors so a
-// reference model (tests/bench/corpus_forest.py) sees exactly the same inputs. A plain main.
+// reference model (tests/bench/corpus_forest.py) sees exactly the same inputs. Two bench-only
+// experiments of issue 11 ride along: sin/cos position encodings (--position-frequencies) and a
+// per-run position noise chosen by slice-out cross-validation (--choose-position-noise). A plain
+// main.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
