@@ -12,7 +12,9 @@ cd "$(dirname "$0")/.."
 # for the two-host test in network namespaces (scripts/two_host_test.sh), libxxhash for the
 # volume hash (XXH64, part of the protocol) instead of a hand-kept copy of the algorithm, OpenSSL
 # under Asio's SSL layer for trainers reachable from other machines (TLS, certificate fingerprints),
-# libegl-dev for the EGL context (--context egl): GPU render nodes and machines without an X server.
+# libegl-dev for the EGL context (--context egl): GPU render nodes and machines without an X server;
+# numpy, scipy, nibabel and scikit-learn for the corpus's stroke generator and its random-forest
+# reference (scripts/bench_corpus.sh; Debian's python3, never the product).
 packages=(
   build-essential cmake pkg-config
   libglfw3-dev libglm-dev libasio-dev nlohmann-json3-dev
@@ -20,6 +22,7 @@ packages=(
   zlib1g-dev libxxhash-dev libssl-dev libgtest-dev libbenchmark-dev
   mricron-data clang
   xvfb xdotool python3 iproute2
+  python3-numpy python3-scipy python3-nibabel python3-sklearn
 )
 
 missing=()
