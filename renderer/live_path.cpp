@@ -62,8 +62,9 @@ void LivePathTrial::frame(double ms) {
     }
 }
 
+// The bake that switches to the bake path also builds its program: that one is not counted.
 void LivePathTrial::bake(double ms) {
-    if (!decided_) bake_ms_.push_back(ms);
+    if (!decided_ && current_ == LivePath::Bake && skipped_ >= kSkip) bake_ms_.push_back(ms);
 }
 
 void LivePathTrial::decide() {

@@ -30,7 +30,7 @@ class LivePathTrial {
     bool decided() const { return decided_; }
     void frame(double ms);        // a finished frame on current()
     void bake(double ms);         // one bake on the bake path
-    std::string summary() const;  // "bake: 31 ms bake + 93 ms render, shader 703 ms"
+    std::string summary() const;  // "bake (measured: shader 703 ms per frame; bake ...)"
 
   private:
     static constexpr int kSkip = 1;    // the first frame on a path builds its program

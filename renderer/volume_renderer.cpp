@@ -99,19 +99,22 @@ void VolumeRenderer::apply_scene() {
         live_bake_.reset();
         live_bake_version_.reset();
     } else if (live_bake_version_ != weights_->version) {
+        // Auto counts all a new version costs: classifying, packing the texels, uploading.
+        const auto start = std::chrono::steady_clock::now();
         bake_live();
+        build_scene(with_live_baked(given_scene_, live_bake_));
+        if (trial_)
+            trial_->bake(
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                    .count());
+        return;
     }
     build_scene(with_live_baked(given_scene_, live_bake_));
 }
 
 void VolumeRenderer::bake_live() {
-    const auto start = std::chrono::steady_clock::now();
     live_bake_ = bake_probability(*given_scene_.volume, given_scene_.spec, *weights_);
     live_bake_version_ = weights_->version;
-    if (trial_)
-        trial_->bake(
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                .count());
 }
 
 void VolumeRenderer::build_scene(const RenderScene& scene) {
@@ -199,7 +202,7 @@ void VolumeRenderer::upload_baked_textures() {
             *held = nullptr;  // a texture moves once, even if two materials share probabilities
             continue;
         }
-        const auto texels = pack_baked(*scene_.volume, *p);
+        const auto& texels = baked_texels_.pack(*scene_.volume, *p);
         textures.push_back(
             upload_3d(gl_, scene_.volume->dims(), GL_RGBA16, GL_UNSIGNED_SHORT, texels.data()));
         ++counters_.texture_uploads;

@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
+#include <vector>
 
 #include <glm/common.hpp>
+#include <glm/geometric.hpp>
 
 #include "common/features/features.h"
 #include "renderer/tap_layout.h"
@@ -44,62 +47,101 @@ std::vector<std::uint16_t> pack_colour(const Volume& volume, ValueRange range) {
 }
 
 namespace {
-// p filtered by [1 2 1] / 4 along one axis (borders clamp).
-std::vector<float> smooth_along(const Dims& d, const std::vector<float>& p, int axis) {
-    std::vector<float> out(p.size());
-    const std::int64_t n[3] = {d.x, d.y, d.z};
-    const std::int64_t stride[3] = {1, d.x, d.x * d.y};
-    std::size_t i = 0;
-    for (std::int64_t z = 0; z < d.z; ++z)
-        for (std::int64_t y = 0; y < d.y; ++y)
-            for (std::int64_t x = 0; x < d.x; ++x, ++i) {
-                const std::int64_t c[3] = {x, y, z};
-                const std::int64_t lo = c[axis] > 0 ? stride[axis] : 0;
-                const std::int64_t hi = c[axis] + 1 < n[axis] ? stride[axis] : 0;
-                out[i] = 0.25f * p[i - lo] + 0.5f * p[i] + 0.25f * p[i + hi];
+// Runs f(z_begin, z_end) over slabs of [0, nz) on every core: re-baking the live material runs
+// once per weight version, and this packing was most of its cost.
+template <typename F>
+void for_slabs(std::int64_t nz, F f) {
+    const int threads = int(std::clamp<std::int64_t>(std::thread::hardware_concurrency(), 1, nz));
+    const std::int64_t slab = (nz + threads - 1) / threads;
+    std::vector<std::jthread> pool;
+    for (std::int64_t z0 = slab; z0 < nz; z0 += slab)
+        pool.emplace_back([=] { f(z0, std::min(nz, z0 + slab)); });
+    f(0, std::min(nz, slab));
+}
+
+// Row (y, z) of a volume of dims d, with y and z clamped into it.
+const float* row_at(const std::vector<float>& v, const Dims& d, std::int64_t y, std::int64_t z) {
+    y = std::clamp<std::int64_t>(y, 0, d.y - 1);
+    z = std::clamp<std::int64_t>(z, 0, d.z - 1);
+    return v.data() + std::size_t((z * d.y + y) * d.x);
+}
+
+// p filtered by [1 2 1] / 4 along x, y and z in turn (borders clamp), into a (b: scratch).
+void smooth_121(const Dims& d, const std::vector<float>& p, std::vector<float>& a,
+                std::vector<float>& b) {
+    a.resize(p.size());
+    b.resize(p.size());
+    const std::int64_t nx = d.x;
+    for_slabs(d.z, [&](std::int64_t z0, std::int64_t z1) {  // x: within rows
+        for (std::int64_t z = z0; z < z1; ++z)
+            for (std::int64_t y = 0; y < d.y; ++y) {
+                const float* in = row_at(p, d, y, z);
+                float* out = a.data() + (in - p.data());
+                for (std::int64_t x = 0; x < nx; ++x)
+                    out[x] = 0.25f * in[std::max<std::int64_t>(x - 1, 0)] + 0.5f * in[x] +
+                             0.25f * in[std::min(x + 1, nx - 1)];
             }
-    return out;
+    });
+    const auto across_rows = [&](const std::vector<float>& in, std::vector<float>& out, int dy,
+                                 int dz) {
+        for_slabs(d.z, [&](std::int64_t z0, std::int64_t z1) {
+            for (std::int64_t z = z0; z < z1; ++z)
+                for (std::int64_t y = 0; y < d.y; ++y) {
+                    const float* lo = row_at(in, d, y - dy, z - dz);
+                    const float* mid = row_at(in, d, y, z);
+                    const float* hi = row_at(in, d, y + dy, z + dz);
+                    float* o = out.data() + (mid - in.data());
+                    for (std::int64_t x = 0; x < nx; ++x)
+                        o[x] = 0.25f * lo[x] + 0.5f * mid[x] + 0.25f * hi[x];
+                }
+        });
+    };
+    across_rows(a, b, 1, 0);
+    across_rows(b, a, 0, 1);
+}
+
+std::uint16_t unorm16(float t) {  // t in [0, 1]
+    return static_cast<std::uint16_t>(t * 65535.0f + 0.5f);
 }
 }  // namespace
 
-std::vector<std::uint16_t> pack_baked(const Volume& volume, const std::vector<float>& p) {
+const std::vector<std::uint16_t>& BakedTexels::pack(const Volume& volume,
+                                                    const std::vector<float>& p) {
     const Dims d = volume.dims();
     const Spacing s = volume.spacing();
-    // 16 bits: on llvmpipe an RGBA16 fetch is cheaper than an RGBA8 one.
-    std::vector<std::uint16_t> out(std::size_t(d.count()) * 4);
+    // 16 bits: on llvmpipe an RGBA16 fetch is cheaper than an RGBA8 one. Every texel is written.
+    texels_.resize(std::size_t(d.count()) * 4);
+    std::vector<std::uint16_t>& out = texels_;
     // The normal comes from a smoothed probability (central differences of [1 2 1]^3): a baked
     // probability is nearly binary, and its raw gradient shades the voxel staircase.
-    const std::vector<float> smooth = smooth_along(d, smooth_along(d, smooth_along(d, p, 0), 1), 2);
-    const auto at = [&](std::int64_t x, std::int64_t y, std::int64_t z) {
-        const auto clamp_to = [](std::int64_t i, std::int64_t n) {
-            return std::clamp<std::int64_t>(i, 0, n - 1);
-        };
-        return smooth[std::size_t((clamp_to(z, d.z) * d.y + clamp_to(y, d.y)) * d.x +
-                                  clamp_to(x, d.x))];
-    };
+    smooth_121(d, p, smooth_, scratch_);
+    const std::vector<float>& smooth = smooth_;
+    const glm::vec3 half_inv_spacing(0.5f / s.x, 0.5f / s.y, 0.5f / s.z);
     // Below a probability change of ~0.1 per voxel the direction is noise: fade it out.
     constexpr float kFullStrength = 0.1f;
-    std::size_t i = 0;
-    for (std::int64_t z = 0; z < d.z; ++z)
-        for (std::int64_t y = 0; y < d.y; ++y)
-            for (std::int64_t x = 0; x < d.x; ++x, i += 4) {
-                const glm::vec3 per_voxel(at(x + 1, y, z) - at(x - 1, y, z),
-                                          at(x, y + 1, z) - at(x, y - 1, z),
-                                          at(x, y, z + 1) - at(x, y, z - 1));
-                const glm::vec3 g = 0.5f * per_voxel / glm::vec3(s.x, s.y, s.z);
-                const float m = std::sqrt(g.x * g.x + g.y * g.y + g.z * g.z);
-                const float strength = std::min(
-                    1.0f, 0.5f *
-                              std::sqrt(per_voxel.x * per_voxel.x + per_voxel.y * per_voxel.y +
-                                        per_voxel.z * per_voxel.z) /
-                              kFullStrength);
-                const glm::vec3 n = m > 0 ? g / m * strength : glm::vec3(0.0f);
-                for (int c = 0; c < 3; ++c)
-                    out[i + c] =
-                        static_cast<std::uint16_t>(std::lround(32767.5f + 32767.5f * n[c]));
-                out[i + 3] = static_cast<std::uint16_t>(
-                    std::lround(65535.0f * std::clamp(p[i / 4], 0.0f, 1.0f)));
+    const std::int64_t nx = d.x;
+    for_slabs(d.z, [&](std::int64_t z0, std::int64_t z1) {
+        for (std::int64_t z = z0; z < z1; ++z)
+            for (std::int64_t y = 0; y < d.y; ++y) {
+                const float* row = row_at(smooth, d, y, z);
+                const float *ym = row_at(smooth, d, y - 1, z), *yp = row_at(smooth, d, y + 1, z);
+                const float *zm = row_at(smooth, d, y, z - 1), *zp = row_at(smooth, d, y, z + 1);
+                const std::size_t first = std::size_t(row - smooth.data());
+                for (std::int64_t x = 0; x < nx; ++x) {
+                    const glm::vec3 per_voxel(
+                        row[std::min(x + 1, nx - 1)] - row[std::max<std::int64_t>(x - 1, 0)],
+                        yp[x] - ym[x], zp[x] - zm[x]);
+                    const glm::vec3 g = per_voxel * half_inv_spacing;
+                    const float m = glm::length(g);
+                    const float strength =
+                        std::min(1.0f, 0.5f * glm::length(per_voxel) / kFullStrength);
+                    const glm::vec3 n = m > 0 ? g * (strength / m) : glm::vec3(0.0f);
+                    std::uint16_t* texel = &out[(first + std::size_t(x)) * 4];
+                    for (int c = 0; c < 3; ++c) texel[c] = unorm16(0.5f + 0.5f * n[c]);
+                    texel[3] = unorm16(std::clamp(p[first + std::size_t(x)], 0.0f, 1.0f));
+                }
             }
+    });
     return out;
 }
 

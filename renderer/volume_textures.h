@@ -21,7 +21,17 @@ std::vector<std::uint16_t> pack_scalar_taps(const Volume& volume, int texture, V
 // The colour volume as RGBA16 (alpha unused) over `range`.
 std::vector<std::uint16_t> pack_colour(const Volume& volume, ValueRange range);
 // A baked material: rgb = 0.5 + 0.5 * n, n the probability gradient's direction scaled down to
-// zero where the probability is flat; a = probability.
-std::vector<std::uint16_t> pack_baked(const Volume& volume, const std::vector<float>& probability);
+// zero where the probability is flat; a = probability. Holds its buffers between calls: the live
+// material is re-packed at every weight version, and fresh 100 MB allocations (zeroed, then
+// page-faulted in) cost this VM more than the packing itself.
+class BakedTexels {
+  public:
+    const std::vector<std::uint16_t>& pack(const Volume& volume,
+                                           const std::vector<float>& probability);
+
+  private:
+    std::vector<float> smooth_, scratch_;
+    std::vector<std::uint16_t> texels_;
+};
 
 }  // namespace volpaint
