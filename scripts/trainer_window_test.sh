@@ -40,8 +40,11 @@ drag() {  # drag from voxel ($1,$2) to ($3,$4) with mouse button $5
 }
 drag 80 100 100 120 1                  # material: inside the brain
 xdotool key bracketright bracketright  # bigger brush
-# "not material" is the second paint: pick it in the panel, then paint outside the head.
-xdotool mousemove 110 176 click 1 sleep 0.3
+# "not material" is the second paint: pick it in the panel (where the trainer says it drew the
+# radio button), then paint outside the head.
+read -r _ _ _ bx by <<<"$(grep "layout widget not_material" "$out/trainer.log" | tail -1)"
+[ -n "${bx:-}" ] || { echo "FAIL $name: the trainer printed no layout for the 'not material' button"; exit 1; }
+xdotool mousemove "$bx" "$by" click 1 sleep 0.3
 drag 10 10 10 60 1
 drag 170 10 170 60 1
 wait "$trainer"; status=$?; trainer=

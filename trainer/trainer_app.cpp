@@ -31,15 +31,15 @@ void section(const char* title) {
 // sharpened to `width`, or the paper's linear mapping. True when the user changed it.
 bool ramp_controls(OpacityRamp& ramp) {
     bool linear = ramp.is_linear();
+    ImGui::SameLine();  // beside the opacity slider; the ramp's own row below
     bool changed = ImGui::Checkbox("linear", &linear);
     if (changed) ramp = linear ? OpacityRamp::linear() : OpacityRamp{};
     if (linear) return changed;
     float threshold = 0.5f * (ramp.lo + ramp.hi), width = ramp.hi - ramp.lo;
-    ImGui::SameLine();
-    ImGui::SetNextItemWidth(80);
+    ImGui::SetNextItemWidth(100);
     bool moved = ImGui::SliderFloat("surface", &threshold, 0.05f, 0.95f, "%.2f");
     ImGui::SameLine();
-    ImGui::SetNextItemWidth(70);
+    ImGui::SetNextItemWidth(80);
     moved |= ImGui::SliderFloat("width", &width, OpacityRamp::kMinWidth, 0.5f, "%.2f");
     if (moved) {  // kept inside [0, 1]: a wide ramp near an end is narrowed, not refused
         width = std::min(width, 2.0f * std::min(threshold, 1.0f - threshold));
@@ -208,6 +208,8 @@ void TrainerApp::paint_panel() {
     ImGui::RadioButton("material", &paint, 0);
     ImGui::SameLine();
     ImGui::RadioButton("not material", &paint, 1);
+    const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+    probes_.print_widget("not_material", {0.5f * (lo.x + hi.x), 0.5f * (lo.y + hi.y)});
     paint_ = paint == 0 ? Paint::Material : Paint::Background;
     int tool = tool_ == Tool::Brush ? 0 : 1;
     ImGui::RadioButton("brush", &tool, 0);

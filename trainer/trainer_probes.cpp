@@ -28,6 +28,15 @@ void TrainerProbes::write_screenshot(int width, int height) const {
     write_png_rgb(options_.screenshot_path, width, height, flipped);
 }
 
+void TrainerProbes::print_widget(const char* name, ImVec2 centre) {
+    if (!options_.print_layout) return;
+    ImVec2& printed = printed_widgets_[name];
+    if (printed.x == centre.x && printed.y == centre.y) return;
+    printed = centre;
+    std::printf("layout widget %s %.0f %.0f\n", name, centre.x, centre.y);
+    std::fflush(stdout);
+}
+
 void TrainerProbes::print_layout(const std::array<SlicerView, 3>& slicers, const Engine& engine) {
     if (!options_.print_layout) return;
     for (const SlicerView& s : slicers) {

@@ -4,6 +4,7 @@
 // slicer drew its slice (so xdotool can aim at voxels). Each is off unless its option is set.
 #include <array>
 #include <chrono>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -39,6 +40,9 @@ class TrainerProbes {
     // Reads back the current framebuffer (call before the buffer swap).
     void write_screenshot(int width, int height) const;
     void print_layout(const std::array<SlicerView, 3>& slicers, const Engine& engine);
+    // The centre of a panel widget a scripted test clicks, printed whenever it moves (the panel
+    // grows as features are added; a fixed coordinate in the test would break).
+    void print_widget(const char* name, ImVec2 centre);
     void record_frame(const FrameTimes& times);
     void write_frame_log() const;
 
@@ -47,6 +51,7 @@ class TrainerProbes {
     Clock::time_point start_ = Clock::now();
     std::vector<FrameTimes> frames_;
     std::array<ImVec2, 3> printed_layout_{};
+    std::map<std::string, ImVec2> printed_widgets_;
 };
 
 }  // namespace volpaint
