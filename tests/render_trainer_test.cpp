@@ -37,9 +37,14 @@ struct TrainerFixture {
         scene.version = 1;
         scene.volume = protocol::identify_volume(*volume);
         scene.spec = spec;
-        scene.materials = {
-            {.id = 1, .style = {"skull", {0.9f, 0.9f, 0.8f}, 0.2f, {}}, .frozen = true, .hidden = 4},
-            {.id = 2, .style = {"scalp", {1.0f, 0.6f, 0.4f}, 0.3f, {}}, .frozen = false, .hidden = 4}};
+        scene.materials = {{.id = 1,
+                            .style = {"skull", {0.9f, 0.9f, 0.8f}, 0.2f, {}},
+                            .frozen = true,
+                            .hidden = 4},
+                           {.id = 2,
+                            .style = {"scalp", {1.0f, 0.6f, 0.4f}, 0.3f, {}},
+                            .frozen = false,
+                            .hidden = 4}};
         server.set_volume(volume);
         server.set_scene(scene);
         server.publish({make_band_network(spec, 190, 250, 4, 1, 1),
@@ -96,10 +101,15 @@ TEST(RenderTrainer, LocalVolumeWithTheScenesHashIsUsed) {
 TEST(RenderTrainer, BakingIsAnnouncedBeforeTheSceneIsBuilt) {
     TrainerFixture f;
     TrainerWeightSource source(f.client_options(), f.volume);
-    for (int i = 0; i < 1000 && source.state().find("baking") == std::string::npos; ++i) {
-        source.poll();
+    // SCENE comes before WEIGHTS: a frozen material is baked only once its weights are here, so
+    // wait for both (under load the scene can be built a moment before the weights arrive).
+    bool weights = false;
+    for (int i = 0; i < 1000 && (!weights || source.state().find("baking") == std::string::npos);
+         ++i) {
+        weights |= !source.poll().empty();
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
+    ASSERT_TRUE(weights);
     EXPECT_NE(source.state().find(", baking 1 material"), std::string::npos) << source.state();
     const auto scene = source.poll_scene();
     ASSERT_NE(scene, nullptr);
