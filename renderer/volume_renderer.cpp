@@ -39,6 +39,14 @@ GlTexture upload_3d(const GlFunctions& gl, const Dims& d, GLint internal, GLenum
     return t;
 }
 
+void refill_3d(const GlFunctions& gl, const GlTexture& t, const Dims& d, GLenum type,
+               const void* data) {
+    gl.BindTexture(GL_TEXTURE_3D, t.id());
+    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    gl.TexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, GLsizei(d.x), GLsizei(d.y), GLsizei(d.z), GL_RGBA,
+                     type, data);
+}
+
 glm::vec3 position_scale(const Dims& d) {
     const auto s = [](std::int64_t n) { return n > 1 ? float(n) / float(n - 1) : 0.0f; };
     return {s(d.x), s(d.y), s(d.z)};
@@ -194,21 +202,37 @@ void VolumeRenderer::upload_baked_textures() {
     if (wanted == uploaded_baked_) return;
     // A texture whose probabilities are unchanged is kept: re-baking the live material each
     // weight version must not re-upload every frozen one.
-    std::vector<GlTexture> textures;
-    for (const auto& p : wanted) {
-        const auto held = std::find(uploaded_baked_.begin(), uploaded_baked_.end(), p);
-        if (held != uploaded_baked_.end()) {
-            textures.push_back(std::move(baked_textures_[held - uploaded_baked_.begin()]));
-            *held = nullptr;  // a texture moves once, even if two materials share probabilities
-            continue;
+    std::vector<GlTexture> textures(wanted.size());
+    std::vector<bool> placed(wanted.size(), false);
+    for (std::size_t i = 0; i < wanted.size(); ++i) {
+        const auto held = std::find(uploaded_baked_.begin(), uploaded_baked_.end(), wanted[i]);
+        if (held == uploaded_baked_.end()) continue;
+        textures[i] = std::move(baked_textures_[std::size_t(held - uploaded_baked_.begin())]);
+        *held = nullptr;  // a texture moves once, even if two materials share probabilities
+        placed[i] = true;
+    }
+    // The textures of probabilities no longer shown are refilled in place on the same grid: a
+    // new GL texture per version is a fresh allocation the driver then faults in page by page.
+    std::vector<GlTexture> spare;
+    for (std::size_t j = 0; j < uploaded_baked_.size(); ++j)
+        if (uploaded_baked_[j] && baked_dims_ == scene_.volume->dims())
+            spare.push_back(std::move(baked_textures_[j]));
+    for (std::size_t i = 0; i < wanted.size(); ++i) {
+        if (placed[i]) continue;
+        const auto& texels = baked_texels_.pack(*scene_.volume, *wanted[i]);
+        if (spare.empty()) {
+            textures[i] =
+                upload_3d(gl_, scene_.volume->dims(), GL_RGBA16, GL_UNSIGNED_SHORT, texels.data());
+        } else {
+            refill_3d(gl_, spare.back(), scene_.volume->dims(), GL_UNSIGNED_SHORT, texels.data());
+            textures[i] = std::move(spare.back());
+            spare.pop_back();
         }
-        const auto& texels = baked_texels_.pack(*scene_.volume, *p);
-        textures.push_back(
-            upload_3d(gl_, scene_.volume->dims(), GL_RGBA16, GL_UNSIGNED_SHORT, texels.data()));
         ++counters_.texture_uploads;
     }
     baked_textures_ = std::move(textures);
     uploaded_baked_ = wanted;
+    baked_dims_ = scene_.volume->dims();
 }
 
 void VolumeRenderer::update_static_occupancy() {

@@ -120,6 +120,7 @@ class VolumeRenderer {
     std::vector<std::shared_ptr<const std::vector<float>>> uploaded_baked_;
     std::vector<GlTexture> baked_textures_;
     BakedTexels baked_texels_;  // buffers kept: the live bake re-packs at each version
+    Dims baked_dims_{};         // the grid baked_textures_ were made for
     GlTexture transfer_texture_;
     ValueRange range_;
     glm::vec3 occupied_min_{-0.5f}, occupied_max_{0.5f};  // world box of the occupied bricks
