@@ -2,9 +2,9 @@
 
 #include <array>
 #include <cctype>
-#include <fstream>
-#include <sstream>
+#include <cstdint>
 #include <stdexcept>
+#include <vector>
 
 #include <openssl/err.h>
 #include <openssl/evp.h>
@@ -13,6 +13,7 @@
 #include <openssl/x509.h>
 #include <asio/ssl.hpp>
 
+#include "common/base/file_bytes.h"
 #include "common/base/user_dirs.h"
 
 namespace volpaint::protocol {
@@ -123,33 +124,25 @@ std::string key_pem_of(EVP_PKEY* key) {
     return bio_text(bio.get());
 }
 
-std::string read_file(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw std::runtime_error("TLS identity '" + path.string() + "': cannot open");
-    std::ostringstream bytes;
-    bytes << in.rdbuf();
-    return bytes.str();
+// A PEM certificate or key is a few hundred bytes; anything near this is not one.
+constexpr std::uint64_t kMaxPemBytes = 1 << 20;
+
+std::string read_pem(const std::filesystem::path& path) {
+    const std::vector<std::uint8_t> bytes = read_file_bytes(path.string(), kMaxPemBytes);
+    return {bytes.begin(), bytes.end()};
 }
 
-// Written beside, then renamed: a crash leaves the old file or the new one, never half of one.
-void write_private_file(const std::filesystem::path& path, const std::string& bytes) {
-    const auto partial = std::filesystem::path(path.string() + ".partial");
-    {
-        std::ofstream out(partial, std::ios::binary | std::ios::trunc);
-        std::filesystem::permissions(
-            partial, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
-        out << bytes;
-        if (!out.flush())
-            throw std::runtime_error("TLS identity '" + path.string() + "': cannot write");
-    }
-    std::filesystem::rename(partial, path);
+// Readable by its owner only; written beside and renamed, as every file the project writes.
+void write_private_file(const std::filesystem::path& path, const std::string& text) {
+    const auto* bytes = reinterpret_cast<const std::uint8_t*>(text.data());
+    write_file_atomically(path.string(), {bytes, text.size()}, false, 0600);
 }
 
 TlsIdentity load_identity(const std::filesystem::path& cert_file,
                           const std::filesystem::path& key_file) {
     TlsIdentity id;
-    id.certificate_pem = read_file(cert_file);
-    id.private_key_pem = read_file(key_file);
+    id.certificate_pem = read_pem(cert_file);
+    id.private_key_pem = read_pem(key_file);
     const auto cert =
         parse_certificate(id.certificate_pem, "TLS identity '" + cert_file.string() + "'");
     const auto key = parse_key(id.private_key_pem, "TLS identity '" + key_file.string() + "'");
@@ -187,7 +180,7 @@ TlsIdentity load_or_create_tls_identity(const std::filesystem::path& dir) {
     if (!has_cert && !has_key) return create_identity(dir, cert_file, key_file, nullptr);
     if (has_key) {
         const std::string where = "TLS identity '" + key_file.string() + "'";
-        return create_identity(dir, cert_file, key_file, parse_key(read_file(key_file), where));
+        return create_identity(dir, cert_file, key_file, parse_key(read_pem(key_file), where));
     }
     throw std::runtime_error("TLS identity: '" + key_file.string() +
                              "' is missing beside its certificate; restore it, or delete '" +

@@ -124,9 +124,9 @@ std::vector<FrameRecord> run_frame_loop(GlContext& context, VolumeRenderer& rend
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                 .count();
         record.weight_version = renderer.weight_version().value_or(0);
-        if (const auto decision = renderer.live_path_decision(); !decision.empty() && !decided) {
-            log << "live path: " << decision << "\n";
-            decided = true;
+        if (!decided) {
+            decided = !renderer.live_path_decision().empty();
+            if (decided) log << "live path: " << renderer.live_path_decision() << "\n";
         }
         last_ms = record.ms;
         const std::string line = overlay_line(record.ms, renderer, source, o.help_hint);

@@ -47,6 +47,11 @@ void refill_3d(const GlFunctions& gl, const GlTexture& t, const Dims& d, GLenum 
                      type, data);
 }
 
+double milliseconds_since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+        .count();
+}
+
 glm::vec3 position_scale(const Dims& d) {
     const auto s = [](std::int64_t n) { return n > 1 ? float(n) / float(n - 1) : 0.0f; };
     return {s(d.x), s(d.y), s(d.z)};
@@ -106,27 +111,20 @@ void VolumeRenderer::apply_scene() {
         weights_->inputs != given_scene_.spec.input_count()) {
         live_bake_.reset();
         live_bake_version_.reset();
-    } else if (live_bake_version_ != weights_->version) {
-        // Auto counts all a new version costs: classifying, packing the texels, uploading.
-        const auto start = std::chrono::steady_clock::now();
-        bake_live();
-        build_scene(with_live_baked(given_scene_, live_bake_));
-        if (trial_)
-            trial_->bake(
-                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                    .count());
-        return;
+        return build_scene(with_live_baked(given_scene_, nullptr));
     }
-    build_scene(with_live_baked(given_scene_, live_bake_));
-}
-
-void VolumeRenderer::bake_live() {
+    if (live_bake_version_ == weights_->version)
+        return build_scene(with_live_baked(given_scene_, live_bake_));
+    // Auto counts all a new version costs: classifying, packing the texels, uploading.
+    const auto start = std::chrono::steady_clock::now();
     live_bake_ = bake_probability(*given_scene_.volume, given_scene_.spec, *weights_);
     live_bake_version_ = weights_->version;
+    build_scene(with_live_baked(given_scene_, live_bake_));
+    if (trial_) trial_->bake(milliseconds_since(start));
 }
 
+// The scene as the GPU gets it: given_scene_, validated in set_scene, or derived from it.
 void VolumeRenderer::build_scene(const RenderScene& scene) {
-    scene.validate();
     int baked = 0;
     for (const auto& m : scene.materials) baked += m.kind == MaterialKind::Baked;
     if (baked > kMaxBaked)
@@ -214,9 +212,9 @@ void VolumeRenderer::upload_baked_textures() {
     // The textures of probabilities no longer shown are refilled in place on the same grid: a
     // new GL texture per version is a fresh allocation the driver then faults in page by page.
     std::vector<GlTexture> spare;
-    for (std::size_t j = 0; j < uploaded_baked_.size(); ++j)
-        if (uploaded_baked_[j] && baked_dims_ == scene_.volume->dims())
-            spare.push_back(std::move(baked_textures_[j]));
+    if (baked_dims_ == scene_.volume->dims())
+        for (std::size_t j = 0; j < uploaded_baked_.size(); ++j)
+            if (uploaded_baked_[j]) spare.push_back(std::move(baked_textures_[j]));
     for (std::size_t i = 0; i < wanted.size(); ++i) {
         if (placed[i]) continue;
         const auto& texels = baked_texels_.pack(*scene_.volume, *wanted[i]);
@@ -478,11 +476,8 @@ void VolumeRenderer::render(const OrbitCamera& camera, const RenderSettings& set
 // Auto's trial times whole frames (glFinish): only while it measures, a few frames at start.
 void VolumeRenderer::time_frame_for_trial() {
     gl_.Finish();
-    const double ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start_)
-            .count();
     const LivePath before = trial_->current();
-    trial_->frame(ms);
+    trial_->frame(milliseconds_since(frame_start_));
     if (trial_->current() != before) apply_scene();
 }
 

@@ -90,7 +90,6 @@ class VolumeRenderer {
     bool baking_live() const;
     void apply_scene();
     void build_scene(const RenderScene& scene);
-    void bake_live();
     void time_frame_for_trial();
     void upload_volume_textures();
     void upload_baked_textures();

@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <thread>
 #include <vector>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
+#include "common/base/parallel_slabs.h"
 #include "common/features/features.h"
 #include "renderer/tap_layout.h"
 
@@ -47,18 +47,6 @@ std::vector<std::uint16_t> pack_colour(const Volume& volume, ValueRange range) {
 }
 
 namespace {
-// Runs f(z_begin, z_end) over slabs of [0, nz) on every core: re-baking the live material runs
-// once per weight version, and this packing was most of its cost.
-template <typename F>
-void for_slabs(std::int64_t nz, F f) {
-    const int threads = int(std::clamp<std::int64_t>(std::thread::hardware_concurrency(), 1, nz));
-    const std::int64_t slab = (nz + threads - 1) / threads;
-    std::vector<std::jthread> pool;
-    for (std::int64_t z0 = slab; z0 < nz; z0 += slab)
-        pool.emplace_back([=] { f(z0, std::min(nz, z0 + slab)); });
-    f(0, std::min(nz, slab));
-}
-
 // Row (y, z) of a volume of dims d, with y and z clamped into it.
 const float* row_at(const std::vector<float>& v, const Dims& d, std::int64_t y, std::int64_t z) {
     y = std::clamp<std::int64_t>(y, 0, d.y - 1);
@@ -72,7 +60,7 @@ void smooth_121(const Dims& d, const std::vector<float>& p, std::vector<float>& 
     a.resize(p.size());
     b.resize(p.size());
     const std::int64_t nx = d.x;
-    for_slabs(d.z, [&](std::int64_t z0, std::int64_t z1) {  // x: within rows
+    for_each_slab(d.z, 0, [&](std::int64_t z0, std::int64_t z1) {  // x: within rows
         for (std::int64_t z = z0; z < z1; ++z)
             for (std::int64_t y = 0; y < d.y; ++y) {
                 const float* in = row_at(p, d, y, z);
@@ -84,7 +72,7 @@ void smooth_121(const Dims& d, const std::vector<float>& p, std::vector<float>& 
     });
     const auto across_rows = [&](const std::vector<float>& in, std::vector<float>& out, int dy,
                                  int dz) {
-        for_slabs(d.z, [&](std::int64_t z0, std::int64_t z1) {
+        for_each_slab(d.z, 0, [&](std::int64_t z0, std::int64_t z1) {
             for (std::int64_t z = z0; z < z1; ++z)
                 for (std::int64_t y = 0; y < d.y; ++y) {
                     const float* lo = row_at(in, d, y - dy, z - dz);
@@ -120,7 +108,7 @@ const std::vector<std::uint16_t>& BakedTexels::pack(const Volume& volume,
     // Below a probability change of ~0.1 per voxel the direction is noise: fade it out.
     constexpr float kFullStrength = 0.1f;
     const std::int64_t nx = d.x;
-    for_slabs(d.z, [&](std::int64_t z0, std::int64_t z1) {
+    for_each_slab(d.z, 0, [&](std::int64_t z0, std::int64_t z1) {
         for (std::int64_t z = z0; z < z1; ++z)
             for (std::int64_t y = 0; y < d.y; ++y) {
                 const float* row = row_at(smooth, d, y, z);

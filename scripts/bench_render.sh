@@ -41,8 +41,9 @@ for r in runs:
     if "median_ms" not in r:
         print(f"# {r['name']}: {r.get('error_message', 'no result')}")
         continue
+    cpu = f", CPU {r['median_cpu_ms']:.1f} ms/frame over all threads" if "median_cpu_ms" in r else ""
     print(f"# {r['name']}: median {r['median_ms']:.1f} ms (min {r['min_ms']:.1f}, max {r['max_ms']:.1f})"
-          f" on {r.get('label', '?')}")
+          f"{cpu} on {r.get('label', '?')}")
 def figure(name, r):
     print(f"figure {name} {r['median_ms']:.1f} ms")
 for r in runs:

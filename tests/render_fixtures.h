@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <memory>
 #include <random>
+#include <vector>
 
 #include "common/features/feature_spec.h"
 #include "common/learning/weight_set.h"
@@ -32,6 +33,21 @@ inline WeightSet random_weights(const FeatureSpec& spec, int hidden, std::uint64
     }
     w.b2 = 0.5f * g(rng);
     return w;
+}
+
+// Mean of every channel of an RGB8 image, in 8-bit steps.
+inline double mean_brightness(const std::vector<std::uint8_t>& img) {
+    double s = 0;
+    for (auto v : img) s += v;
+    return s / double(img.size());
+}
+
+// The fraction of pixels whose red channel exceeds `threshold`: how much of the image a material
+// covers (the backgrounds the tests use have little red).
+inline double coverage(const std::vector<std::uint8_t>& img, int threshold) {
+    int n = 0;
+    for (std::size_t i = 0; i < img.size(); i += 3) n += img[i] > threshold;
+    return double(n) / double(img.size() / 3);
 }
 
 inline RenderScene live_scene(std::shared_ptr<const Volume> volume, const FeatureSpec& spec,

@@ -39,11 +39,7 @@ ImageDiff compare(const std::vector<std::uint8_t>& a, const std::vector<std::uin
     return d;
 }
 
-double mean_brightness(const std::vector<std::uint8_t>& img) {
-    double s = 0;
-    for (auto v : img) s += v;
-    return s / double(img.size());
-}
+using test::mean_brightness;
 
 struct Fixture {
     std::shared_ptr<const Volume> volume = test::small_head(32);
@@ -153,9 +149,7 @@ TEST(RenderImage, BakedMaterialMatchesLiveNetworkUnshaded) {
     f.renderer.set_scene(frozen);
     const auto baked_image = f.render({});
     const auto coverage = [](const std::vector<std::uint8_t>& img) {
-        int n = 0;
-        for (std::size_t i = 0; i < img.size(); i += 3) n += img[i] > 64;
-        return double(n) / double(img.size() / 3);
+        return test::coverage(img, 64);
     };
     EXPECT_GT(coverage(live_image), 0.2);
     EXPECT_NEAR(coverage(baked_image), coverage(live_image), 0.1 * coverage(live_image));

@@ -29,15 +29,7 @@ struct Fixture {
 };
 
 double coverage(const std::vector<std::uint8_t>& img) {
-    int n = 0;
-    for (std::size_t i = 0; i < img.size(); i += 3) n += img[i] > 40;
-    return double(n) / double(img.size() / 3);
-}
-
-double mean(const std::vector<std::uint8_t>& img) {
-    double s = 0;
-    for (auto v : img) s += v;
-    return s / double(img.size());
+    return test::coverage(img, 40);
 }
 
 TEST(LivePath, BakedOnTheCpuItRendersLikeTheShaderNetwork) {
@@ -53,7 +45,8 @@ TEST(LivePath, BakedOnTheCpuItRendersLikeTheShaderNetwork) {
     // Baked classifies voxel centres and interpolates probability; the shader classifies
     // interpolated inputs: silhouettes move by up to a voxel, so compare coverage and brightness.
     EXPECT_NEAR(coverage(baked), coverage(shader), 0.1 * coverage(shader));
-    EXPECT_NEAR(mean(baked), mean(shader), 0.1 * mean(shader));
+    EXPECT_NEAR(test::mean_brightness(baked), test::mean_brightness(shader),
+                0.1 * test::mean_brightness(shader));
     EXPECT_EQ(f.renderer.weight_version(), w.version);
 }
 

@@ -63,12 +63,8 @@ bool is_background(const std::uint8_t* c) {
 }
 
 int background_pixels(const std::vector<std::uint8_t>& img) {
-    const std::uint8_t bg[3] = {std::uint8_t(std::lround(kBackground.x * 255)),
-                                std::uint8_t(std::lround(kBackground.y * 255)),
-                                std::uint8_t(std::lround(kBackground.z * 255))};
     int n = 0;
-    for (std::size_t i = 0; i < img.size(); i += 3)
-        n += img[i] == bg[0] && img[i + 1] == bg[1] && img[i + 2] == bg[2];
+    for (std::size_t i = 0; i < img.size(); i += 3) n += is_background(&img[i]);
     return n;
 }
 

@@ -119,7 +119,7 @@ struct FileDescriptor {
 }  // namespace
 
 void write_file_atomically(const std::string& path, std::span<const std::uint8_t> bytes,
-                           bool compress) {
+                           bool compress, unsigned mode) {
     std::vector<std::uint8_t> packed;
     if (compress) {
         packed = gzip_bytes(bytes, path);
@@ -127,7 +127,8 @@ void write_file_atomically(const std::string& path, std::span<const std::uint8_t
     }
     const std::string temporary = path + ".tmp-" + std::to_string(::getpid());
     {
-        FileDescriptor f{::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644)};
+        FileDescriptor f{
+            ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC, static_cast<mode_t>(mode))};
         if (f.fd < 0) throw VolumeError(path, "cannot create " + temporary + ": " + errno_text());
         std::size_t written = 0;
         while (written < bytes.size()) {

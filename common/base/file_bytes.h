@@ -17,9 +17,10 @@ std::vector<std::uint8_t> gunzip(std::span<const std::uint8_t> compressed, const
                                  std::uint64_t max_bytes);
 
 // Writes `bytes` to `path` (gzip-compressed when `compress`) through a temporary file, fsync and
-// rename, so a crash never leaves a half-written file under the final name.
+// rename, so a crash never leaves a half-written file under the final name. `mode` is the new
+// file's permission bits (before the umask): 0600 for a private key.
 void write_file_atomically(const std::string& path, std::span<const std::uint8_t> bytes,
-                           bool compress);
+                           bool compress, unsigned mode = 0644);
 
 bool is_gzip(std::span<const std::uint8_t> bytes);
 

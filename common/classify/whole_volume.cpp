@@ -1,7 +1,7 @@
 #include <algorithm>
-#include <thread>
 #include <vector>
 
+#include "common/base/parallel_slabs.h"
 #include "common/classify/classify.h"
 #include "common/classify/plan.h"
 #include "common/classify/row_workspace.h"
@@ -11,13 +11,6 @@ namespace volpaint {
 namespace {
 
 using namespace detail;
-
-int thread_count(const ClassifyOptions& o, std::int64_t work) {
-    const int n = o.threads > 0
-                      ? o.threads
-                      : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-    return static_cast<int>(std::clamp<std::int64_t>(work, 1, n));
-}
 
 // Rows of y per block, so that the rows one block reads from the 2 * reach_z + 1 planes around z
 // (widened by the y reach) stay in a core's L2 cache while the block walks z. 384 KiB measured
@@ -40,26 +33,21 @@ void for_each_row_parallel(const Volume& volume, const Plan& plan, const Classif
                            const Sink& emit) {
     const Dims& d = volume.dims();
     const Kernel kernel = resolve_kernel(o.kernel);
-    const int threads = thread_count(o, d.z);
-    const std::int64_t slab = (d.z + threads - 1) / threads;
     const std::int64_t block = rows_per_block(volume, plan);
-    auto worker = [&](int t) {
+    for_each_slab(d.z, o.threads, [&](std::int64_t z0, std::int64_t z1) {
         RowWorkspace ws(plan, volume, true);
         std::vector<float> probabilities(d.x);
         for (std::int64_t y0 = 0; y0 < d.y; y0 += block) {
             const std::int64_t y1 = std::min(d.y, y0 + block);
             ws.set_block(y0, y1);
-            for (std::int64_t z = t * slab; z < std::min(d.z, (t + 1) * slab); ++z)
+            for (std::int64_t z = z0; z < z1; ++z)
                 for (std::int64_t y = y0; y < y1; ++y) {
                     const auto at = static_cast<std::size_t>((z * d.y + y) * d.x);
                     ws.classify(y, z, 0, d.x, emit.row_buffer(at, probabilities), kernel);
                     emit.finish(at, probabilities);
                 }
         }
-    };
-    std::vector<std::jthread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(worker, t);
-    worker(0);
+    });
 }
 
 // Where a row's probabilities go: float rows straight into the output, byte rows through a

@@ -157,7 +157,6 @@ void render_real(benchmark::State& state, std::string scene_name, std::string mo
     }
     std::sort(ms.begin(), ms.end());
     state.counters["median_ms"] = ms[ms.size() / 2];
-    state.counters["median_cpu_ms"] = 0;
     state.counters["min_ms"] = ms.front();
     state.counters["max_ms"] = ms.back();
     state.SetLabel(context.describe() + "; live path " + to_string(renderer.live_path()) +
