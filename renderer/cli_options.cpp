@@ -44,6 +44,9 @@ CommandLine renderer_command_line() {
                "the live network in the fragment shader, or re-baked on the CPU at each weight "
                "version; auto measures both on the first frames and keeps the faster",
                "auto");
+    cli.option("texture-budget", "MIB",
+               "texture memory scenes may take; beyond it baked materials use 8 bits and auto "
+               "does not offer the shader path (default: 3/4 of what the GPU reports, else 768)");
     cli.option("step", "S", "ray step in voxels, in (0, 1] (default 1)");
     cli.flag("overlay", "status line (fps, weights, connection) in the PNGs too");
     cli.option("ramp", "T,W|linear",
@@ -146,6 +149,11 @@ CliOptions parse_cli(const std::vector<std::string>& args) {
     maybe(cli, "step", o.settings.step_voxels);
     o.frame_interval_ms = cli.get_double("frame-interval");
     o.live_path = parse_live_path(cli.get("live-path"));
+    if (cli.has("texture-budget")) {
+        o.texture_budget_mib = cli.get_double("texture-budget");
+        if (!(*o.texture_budget_mib > 0))
+            throw std::invalid_argument("--texture-budget: must be a positive number of MiB");
+    }
     const auto cuts = cli.get_all("cut");
     if (cuts.size() > 2) throw std::invalid_argument("--cut: at most two planes");
     for (const auto& c : cuts) o.settings.cuts.push_back(parse_cut(c));

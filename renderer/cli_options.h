@@ -36,12 +36,12 @@ struct CliOptions {
     RenderSettings settings;
     bool shading = true;
     bool print_shader = false;
-    bool overlay = false;  // off-screen: draw the status line into the PNGs too
-    std::optional<OpacityRamp> ramp;
-    LivePath live_path =
-        LivePath::Auto;  // --live-path  // --ramp: every material's probability -> opacity
-    double frame_interval_ms = 0;  // off-screen: start frames at least this far apart
-    bool help = false;             // --help was given and printed
+    bool overlay = false;             // off-screen: draw the status line into the PNGs too
+    std::optional<OpacityRamp> ramp;  // --ramp: every material's probability -> opacity
+    LivePath live_path = LivePath::Auto;
+    std::optional<double> texture_budget_mib;  // --texture-budget
+    double frame_interval_ms = 0;              // off-screen: start frames at least this far apart
+    bool help = false;                         // --help was given and printed
 };
 
 // Parses the arguments after the program name with the shared CommandLine. With --help the help

@@ -15,19 +15,32 @@
 namespace volpaint {
 
 namespace {
+using Clock = std::chrono::steady_clock;
+
+struct News {
+    bool uploaded = false;                   // new weights reached the renderer
+    std::optional<Clock::time_point> scene;  // a new scene, asked for at this time
+};
+
 // Applies what the source has new; a new scene is logged, so runs show every scene change.
-bool take_news(VolumeRenderer& renderer, WeightSource& source, std::ostream& log) {
+News take_news(VolumeRenderer& renderer, WeightSource& source, std::ostream& log) {
+    News news;
+    const auto asked = Clock::now();
     if (auto scene = source.poll_scene()) {
+        news.scene = asked;
         renderer.set_scene(*scene);
         log << "scene: " << scene->materials.size() << " material(s):";
         for (const auto& m : scene->materials)
             log << ' ' << m.style.name << (m.kind == MaterialKind::Live ? " (live)" : " (baked)");
         log << '\n';
     }
-    bool uploaded = false;
-    for (const WeightSet& w : source.poll()) uploaded |= renderer.update_weights(w);
+    for (const WeightSet& w : source.poll()) news.uploaded |= renderer.update_weights(w);
     if (const std::string event = source.take_event(); !event.empty()) log << event << '\n';
-    return uploaded;
+    return news;
+}
+
+double seconds_since(Clock::time_point t) {
+    return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
 std::string frame_name(const std::string& prefix, int frame) {
@@ -103,6 +116,9 @@ std::vector<FrameRecord> run_frame_loop(GlContext& context, VolumeRenderer& rend
     ViewState view{.camera = o.camera, .cuts = o.settings.cuts};
     auto next_frame = std::chrono::steady_clock::now();
     bool decided = false;  // the live path's choice is logged once
+    // A time point and a flag, not an optional: GCC 12 warns of an optional time_point here.
+    bool timing_first_frame = o.volume_arrived.has_value();
+    Clock::time_point scene_since = o.volume_arrived.value_or(Clock::time_point{});
     for (int frame = 0; o.frames < 0 || frame < o.frames; ++frame) {
         std::this_thread::sleep_until(next_frame);
         next_frame +=
@@ -113,10 +129,19 @@ std::vector<FrameRecord> run_frame_loop(GlContext& context, VolumeRenderer& rend
         if (view.quit) break;
         o.camera = view.camera;
         o.settings.cuts = active_cuts(view);
-        o.settings.step_voxels = interactive_step(rest_step, o.settings.step_voxels,
-                                                  moves_view(input), last_ms, o.budget_ms);
         FrameRecord record;
-        record.uploaded = take_news(renderer, source, log);
+        const News news = take_news(renderer, source, log);
+        record.uploaded = news.uploaded;
+        if (news.scene) {
+            scene_since = *news.scene;
+            timing_first_frame = true;
+        }
+        // Progressive refinement in a window: coarser steps while the view moves or weights
+        // keep arriving (training), full quality on the first frame at rest. Off-screen runs
+        // write every frame at the quality asked for.
+        const bool refining = moves_view(input) || (record.uploaded && o.frames < 0);
+        o.settings.step_voxels =
+            interactive_step(rest_step, o.settings.step_voxels, refining, last_ms, o.budget_ms);
         const auto start = std::chrono::steady_clock::now();
         draw_frame(context, renderer, o);
         context.gl().Finish();
@@ -124,6 +149,10 @@ std::vector<FrameRecord> run_frame_loop(GlContext& context, VolumeRenderer& rend
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                 .count();
         record.weight_version = renderer.weight_version().value_or(0);
+        if (timing_first_frame && renderer.has_scene()) {
+            log << "first frame " << seconds_since(scene_since) << " s after the volume arrived\n";
+            timing_first_frame = false;
+        }
         if (!decided) {
             decided = !renderer.live_path_decision().empty();
             if (decided) log << "live path: " << renderer.live_path_decision() << "\n";

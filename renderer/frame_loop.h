@@ -1,7 +1,9 @@
 #pragma once
 // The per-frame loop shared by the window and off-screen runs: ask the weight source for news
 // (never blocking), upload only what changed, draw, show or save, report timing.
+#include <chrono>
 #include <functional>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -22,6 +24,10 @@ struct FrameLoopOptions {
     double frame_interval_ms = 0;  // start frames at least this far apart (off-screen runs)
     bool overlay = false;          // the status line drawn over the image (and into the PNGs)
     bool help_hint = false;        // the status line ends "h: help" (windows, where keys work)
+    // When the volume of a scene set before the loop arrived: the first frame logs how long
+    // after it ("first frame 2.1 s after the volume arrived"). A scene the source hands over
+    // in the loop is timed from then.
+    std::optional<std::chrono::steady_clock::time_point> volume_arrived;
 };
 
 struct FrameRecord {

@@ -32,15 +32,12 @@ LivePath parse_live_path(const std::string& text) {
     throw std::invalid_argument("live path '" + text + "': expected shader, bake or auto");
 }
 
-RenderScene with_live_baked(const RenderScene& scene,
-                            std::shared_ptr<const std::vector<float>> probability) {
+RenderScene with_live_baked(const RenderScene& scene, std::shared_ptr<const WeightSet> weights) {
     RenderScene baked = scene;
     for (Material& m : baked.materials) {
         if (m.kind != MaterialKind::Live) continue;
         m.kind = MaterialKind::Baked;
-        m.probability = probability ? std::move(probability)
-                                    : std::make_shared<const std::vector<float>>(
-                                          scene.volume->dims().count(), 0.0f);
+        m.weights = std::move(weights);
     }
     return baked;
 }
@@ -73,7 +70,14 @@ void LivePathTrial::decide() {
     decided_ = true;
 }
 
+void LivePathTrial::settle(LivePath path, std::string reason) {
+    current_ = path;
+    decided_ = true;
+    reason_ = std::move(reason);
+}
+
 std::string LivePathTrial::summary() const {
+    if (!reason_.empty()) return to_string(current_) + " (" + reason_ + ")";
     char text[160];
     std::snprintf(text, sizeof text,
                   "%s (measured: shader %.0f ms per frame; bake %.0f ms + baked render %.0f ms)",

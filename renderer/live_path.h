@@ -16,10 +16,9 @@ std::string to_string(LivePath path);
 // "shader", "bake" or "auto"; throws std::invalid_argument naming the text.
 LivePath parse_live_path(const std::string& text);
 
-// The scene with its live material turned into a baked one of `probability` (null: nothing
-// yet, an all-zero one). The material keeps its id and style.
-RenderScene with_live_baked(const RenderScene& scene,
-                            std::shared_ptr<const std::vector<float>> probability);
+// The scene with its live material turned into one baked from `weights` (null: nothing yet).
+// The material keeps its id and style.
+RenderScene with_live_baked(const RenderScene& scene, std::shared_ptr<const WeightSet> weights);
 
 // Auto's measurement: a few frames on the shader path, then a few on the bake path with the bake
 // of each new weight version timed, then the cheaper per frame while weights change every frame
@@ -28,8 +27,10 @@ class LivePathTrial {
   public:
     LivePath current() const { return current_; }  // Shader or Bake: what the next frame uses
     bool decided() const { return decided_; }
-    void frame(double ms);        // a finished frame on current()
-    void bake(double ms);         // one bake on the bake path
+    void frame(double ms);  // a finished frame on current()
+    void bake(double ms);   // one bake on the bake path
+    // Decided without measuring, for `reason` (e.g. one path does not fit in memory).
+    void settle(LivePath path, std::string reason);
     std::string summary() const;  // "bake (measured: shader 703 ms per frame; bake ...)"
 
   private:
@@ -41,6 +42,7 @@ class LivePathTrial {
     bool decided_ = false;
     int skipped_ = 0;
     std::vector<double> shader_ms_, baked_ms_, bake_ms_;
+    std::string reason_;  // settled: why
 };
 
 }  // namespace volpaint

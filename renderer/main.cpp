@@ -39,6 +39,15 @@ std::unique_ptr<GlContext> make_context(const CliOptions& o) {
     }
 }
 
+// The renderer's settings from the command line, and the texture budget in the log.
+void set_up(VolumeRenderer& renderer, const CliOptions& o) {
+    renderer.set_texture_budget(o.texture_budget_mib);
+    std::cerr << "volpaint-renderer: texture budget " << mebibytes(renderer.texture_budget().bytes)
+              << " (" << renderer.texture_budget().source << ")\n";
+    renderer.set_ramp_override(o.ramp);
+    renderer.set_live_path(o.live_path);
+}
+
 FrameLoopOptions loop_options(const CliOptions& o, const GlContext& context) {
     FrameLoopOptions loop;
     loop.frames = o.frames;
@@ -55,8 +64,9 @@ FrameLoopOptions loop_options(const CliOptions& o, const GlContext& context) {
 
 // Off-screen runs against a trainer wait (polling, never blocking) for its first scene; false when
 // none came (unreachable, or refused: the state and the last error say why). A failed volume
-// fetch ends the wait at once: no scene can follow it.
-bool wait_for_scene(TrainerWeightSource& source, VolumeRenderer& renderer, double seconds) {
+// fetch ends the wait at once: no scene can follow it. Sets `arrived` to when the scene came.
+bool wait_for_scene(TrainerWeightSource& source, VolumeRenderer& renderer, double seconds,
+                    std::optional<std::chrono::steady_clock::time_point>& arrived) {
     const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
     while (!renderer.has_scene() && std::chrono::steady_clock::now() < until) {
         if (const std::string event = source.take_event(); !event.empty())
@@ -65,7 +75,11 @@ bool wait_for_scene(TrainerWeightSource& source, VolumeRenderer& renderer, doubl
             std::cerr << "volpaint-renderer: no scene: " << why << "\n";
             return false;
         }
-        if (auto scene = source.poll_scene()) renderer.set_scene(*scene);
+        const auto asked = std::chrono::steady_clock::now();
+        if (auto scene = source.poll_scene()) {
+            arrived = asked;
+            renderer.set_scene(*scene);
+        }
         for (const WeightSet& w : source.poll()) renderer.update_weights(w);
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
@@ -97,11 +111,12 @@ int run_connected(const CliOptions& o) {
     auto context = make_context(o);
     std::cerr << "volpaint-renderer: " << context->describe() << "\n";
     VolumeRenderer renderer(*context);
-    renderer.set_ramp_override(o.ramp);
-    renderer.set_live_path(o.live_path);
+    set_up(renderer, o);
     source.set_uniform_vectors(renderer.fragment_uniform_vectors());
-    if (context->offscreen() && !wait_for_scene(source, renderer, o.wait_s)) return 1;
-    run_frame_loop(*context, renderer, source, loop_options(o, *context), std::cout);
+    FrameLoopOptions loop = loop_options(o, *context);
+    if (context->offscreen() && !wait_for_scene(source, renderer, o.wait_s, loop.volume_arrived))
+        return 1;
+    run_frame_loop(*context, renderer, source, loop, std::cout);
     if (!o.save_weights_path.empty()) save_served_weights(o.save_weights_path, source);
     return 0;
 }
@@ -109,6 +124,7 @@ int run_connected(const CliOptions& o) {
 int run(const CliOptions& o) {
     if (!o.connect.empty()) return run_connected(o);
     auto volume = load_input_volume(o);
+    const auto volume_arrived = std::chrono::steady_clock::now();
     FeatureSpec spec =
         volume->channels() == 1 ? FeatureSpec::paper_scalar() : FeatureSpec::paper_rgb(6);
     std::vector<WeightSet> weights;
@@ -138,11 +154,12 @@ int run(const CliOptions& o) {
     auto context = make_context(o);
     std::cerr << "volpaint-renderer: " << context->describe() << "\n";
     VolumeRenderer renderer(*context);
-    renderer.set_ramp_override(o.ramp);
-    renderer.set_live_path(o.live_path);
+    set_up(renderer, o);
     renderer.set_scene(scene);
     FixedWeightSource source(weights, state);
-    run_frame_loop(*context, renderer, source, loop_options(o, *context), std::cout);
+    FrameLoopOptions loop = loop_options(o, *context);
+    loop.volume_arrived = volume_arrived;
+    run_frame_loop(*context, renderer, source, loop, std::cout);
     return 0;
 }
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include <glm/common.hpp>
 
+#include "common/base/parallel_slabs.h"
 #include "common/features/features.h"
 
 namespace volpaint {
@@ -76,6 +77,27 @@ BrickGrid brick_grid_for(const Dims& d) {
     return g;
 }
 
+// gradient_magnitude along row (y, z) of a scalar volume, a row at a time so that it vectorises.
+void gradient_row(const Volume& v, std::int64_t y, std::int64_t z, std::vector<float>& out) {
+    const Dims& d = v.dims();
+    const Spacing& s = v.spacing();
+    const auto row = [&](std::int64_t ry, std::int64_t rz) {
+        return v.data().data() + v.index(0, std::clamp<std::int64_t>(ry, 0, d.y - 1),
+                                         std::clamp<std::int64_t>(rz, 0, d.z - 1));
+    };
+    const float *mid = row(y, z), *ym = row(y - 1, z), *yp = row(y + 1, z), *zm = row(y, z - 1),
+                *zp = row(y, z + 1);
+    const double kx = 0.5 / s.x, ky = 0.5 / s.y, kz = 0.5 / s.z;
+    const std::int64_t n = d.x;
+    for (std::int64_t x = 0; x < n; ++x) {
+        const std::int64_t xm = x > 0 ? x - 1 : 0, xp = x + 1 < n ? x + 1 : n - 1;
+        const double gx = (double(mid[xp]) - double(mid[xm])) * kx;
+        const double gy = (double(yp[x]) - double(ym[x])) * ky;
+        const double gz = (double(zp[x]) - double(zm[x])) * kz;
+        out[std::size_t(x)] = float(std::sqrt(gx * gx + gy * gy + gz * gz));
+    }
+}
+
 BrickBounds brick_bounds(const Volume& volume) {
     BrickBounds b;
     b.grid = brick_grid_for(volume.dims());
@@ -86,18 +108,31 @@ BrickBounds brick_bounds(const Volume& volume) {
     constexpr float kInf = std::numeric_limits<float>::infinity();
     std::vector<float> lo(n_cells * b.channels, kInf), hi(n_cells * b.channels, -kInf),
         grad(n_cells, 0.0f);
-    for (std::int64_t z = 0; z < d.z; ++z)
-        for (std::int64_t y = 0; y < d.y; ++y)
-            for (std::int64_t x = 0; x < d.x; ++x) {
-                const std::size_t i = cell_of(cells, x, y, z);
-                for (int c = 0; c < b.channels; ++c) {
-                    const float v = volume.at(x, y, z, c);
-                    lo[i * b.channels + c] = std::min(lo[i * b.channels + c], v);
-                    hi[i * b.channels + c] = std::max(hi[i * b.channels + c], v);
+    // Each thread owns whole planes of cells: no two write the same cell.
+    for_each_slab(cells.z, 0, [&](std::int64_t cz0, std::int64_t cz1) {
+        for (std::int64_t z = cz0 * kCellSize; z < std::min(d.z, cz1 * kCellSize); ++z)
+            for (std::int64_t y = 0; y < d.y; ++y)
+                for (std::int64_t x = 0; x < d.x; ++x) {
+                    const std::size_t i = cell_of(cells, x, y, z);
+                    for (int c = 0; c < b.channels; ++c) {
+                        const float v = volume.at(x, y, z, c);
+                        lo[i * b.channels + c] = std::min(lo[i * b.channels + c], v);
+                        hi[i * b.channels + c] = std::max(hi[i * b.channels + c], v);
+                    }
                 }
-                if (b.channels == 1)
-                    grad[i] = std::max(grad[i], gradient_magnitude(volume, x, y, z));
-            }
+    });
+    if (b.channels == 1)
+        for_each_slab(cells.z, 0, [&](std::int64_t cz0, std::int64_t cz1) {
+            std::vector<float> row(std::size_t(d.x));
+            for (std::int64_t z = cz0 * kCellSize; z < std::min(d.z, cz1 * kCellSize); ++z)
+                for (std::int64_t y = 0; y < d.y; ++y) {
+                    gradient_row(volume, y, z, row);
+                    for (std::int64_t x = 0; x < d.x; ++x) {
+                        float& g = grad[cell_of(cells, x, y, z)];
+                        g = std::max(g, row[std::size_t(x)]);
+                    }
+                }
+        });
     const auto min = [](float a, float c) { return std::min(a, c); };
     const auto max = [](float a, float c) { return std::max(a, c); };
     b.lo = gather_cells(b.grid, cells, lo, b.channels, kInf, min);
@@ -170,21 +205,26 @@ void mark_live(const BrickBounds& b, const FeatureSpec& spec, const WeightSet& w
     }
 }
 
-void mark_baked(const BrickGrid& g, const Dims& d, const std::vector<float>& p,
-                const MaterialStyle& style, OccupancyMask& mask) {
-    const glm::ivec3 cells = cell_count(d);
-    std::vector<float> own(std::size_t(cells.x) * cells.y * cells.z, 0.0f);
-    std::size_t i = 0;
-    for (std::int64_t z = 0; z < d.z; ++z)
-        for (std::int64_t y = 0; y < d.y; ++y)
-            for (std::int64_t x = 0; x < d.x; ++x, ++i) {
-                float& o = own[cell_of(cells, x, y, z)];
-                o = std::max(o, p[i]);
+CellMaxima::CellMaxima(const Dims& dims)
+    : dims_(dims),
+      cells_(cell_count(dims)),
+      max_(std::size_t(cells_.x) * cells_.y * cells_.z, 0.0f) {}
+
+void CellMaxima::add_planes(std::int64_t z0, std::int64_t z1, const float* p) {
+    for (std::int64_t z = z0; z < z1; ++z)
+        for (std::int64_t y = 0; y < dims_.y; ++y)
+            for (std::int64_t x = 0; x < dims_.x; ++x, ++p) {
+                float& o = max_[cell_of(cells_, x, y, z)];
+                o = std::max(o, *p);
             }
-    const auto near =
-        gather_cells(g, cells, own, 1, 0.0f, [](float a, float c) { return std::max(a, c); });
+}
+
+void mark_baked(const BrickGrid& g, const CellMaxima& maxima, const MaterialStyle& style,
+                OccupancyMask& mask) {
+    const auto near = gather_cells(g, maxima.cells(), maxima.values(), 1, 0.0f,
+                                   [](float a, float c) { return std::max(a, c); });
     for (int brick = 0; brick < g.bricks(); ++brick)
-        // Baked probabilities are stored in 16 bits: below half a step they read as 0.
+        // Baked probabilities are stored in 8 or 16 bits: below half a step they read as 0.
         if (style.ramp(near[brick]) * style.opacity > kInvisibleAlpha) set_bit(mask, brick);
 }
 

@@ -51,8 +51,25 @@ OccupancyMask empty_mask();
 // crisp ramp skips every brick whose probability stays below its lower end.
 void mark_live(const BrickBounds& bounds, const FeatureSpec& spec, const WeightSet& weights,
                const MaterialStyle& style, OccupancyMask& mask);
-void mark_baked(const BrickGrid& grid, const Dims& dims, const std::vector<float>& probability,
-                const MaterialStyle& style, OccupancyMask& mask);
+// The largest probability in each 4^3 cell: all that mark_baked needs of a baked material,
+// gathered slab by slab while it is baked, so no full-size copy of the probabilities is kept.
+class CellMaxima {
+  public:
+    CellMaxima() = default;
+    explicit CellMaxima(const Dims& dims);
+    // Planes [z0, z1) of probabilities, x fastest.
+    void add_planes(std::int64_t z0, std::int64_t z1, const float* probability);
+    const glm::ivec3& cells() const { return cells_; }
+    const std::vector<float>& values() const { return max_; }
+
+  private:
+    Dims dims_{};
+    glm::ivec3 cells_{0};
+    std::vector<float> max_;
+};
+
+void mark_baked(const BrickGrid& grid, const CellMaxima& maxima, const MaterialStyle& style,
+                OccupancyMask& mask);
 void mark_transfer(const BrickBounds& bounds, const std::vector<glm::vec4>& table, float range_lo,
                    float range_width, float opacity, OccupancyMask& mask);
 

@@ -13,8 +13,14 @@ void validate_material(const Material& m, const Volume& volume, const FeatureSpe
                 throw std::invalid_argument(who + ": live network has no hidden units");
             break;
         case MaterialKind::Baked:
-            if (!m.probability || m.probability->size() != std::size_t(volume.dims().count()))
+            if (m.probability && m.weights)
+                throw std::invalid_argument(who + ": baked from both probabilities and weights");
+            if (m.probability && m.probability->size() != std::size_t(volume.dims().count()))
                 throw std::invalid_argument(who + ": baked probability does not match the volume");
+            if (m.weights && (!m.weights->shape_ok() || m.weights->inputs != spec.input_count()))
+                throw std::invalid_argument(
+                    who + ": baked weights have " + std::to_string(m.weights->inputs) +
+                    " inputs, the feature spec " + std::to_string(spec.input_count()));
             break;
         case MaterialKind::TransferFunction:
             if (m.transfer_function.empty())

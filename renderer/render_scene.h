@@ -1,7 +1,9 @@
 #pragma once
 // What the renderer draws: one volume, its feature spec and a list of materials. At most one
-// material is live (its newest network runs per sample in the shader); frozen materials carry a
-// baked probability per voxel; a 1-D transfer-function material maps value to colour directly.
+// material is live (its newest network runs per sample in the shader); frozen materials are baked
+// into a texture, from a probability per voxel or from their network (then the renderer
+// classifies slab by slab and never holds the probabilities whole); a 1-D transfer-function
+// material maps value to colour directly.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -11,6 +13,7 @@
 #include <glm/vec4.hpp>
 
 #include "common/features/feature_spec.h"
+#include "common/learning/weight_set.h"
 #include "common/paint/material.h"
 #include "common/volume/volume.h"
 
@@ -23,7 +26,10 @@ struct Material {
     MaterialStyle style;   // its opacity is that of probability 1 over one voxel of travel
     MaterialKind kind = MaterialKind::Live;
     int hidden = 0;  // Live: the network's hidden-unit count (its shape is part of the scene)
-    std::shared_ptr<const std::vector<float>> probability;  // Baked: one value per voxel
+    // Baked: one value per voxel, or the network to classify the volume with; with neither,
+    // nothing yet (the live material on the bake path before its first weights).
+    std::shared_ptr<const std::vector<float>> probability;
+    std::shared_ptr<const WeightSet> weights;
     std::vector<glm::vec4> transfer_function;  // TransferFunction: RGBA over the value range
 };
 

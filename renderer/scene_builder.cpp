@@ -4,8 +4,6 @@
 #include <set>
 #include <stdexcept>
 
-#include "renderer/bake.h"
-
 namespace volpaint {
 
 namespace {
@@ -57,7 +55,7 @@ RenderScene build_render_scene(const protocol::Scene& scene, std::shared_ptr<con
             const WeightSet* w = find_weights(weights, info.id);
             if (!w || w->inputs != scene.spec.input_count()) continue;  // nothing to bake yet
             m.kind = MaterialKind::Baked;
-            m.probability = bake_probability(*out.volume, scene.spec, *w);
+            m.weights = std::make_shared<const WeightSet>(*w);  // the renderer bakes it
         }
         out.materials.push_back(std::move(m));
     }

@@ -2,13 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 #include <glm/common.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat4x4.hpp>
 
-#include "renderer/bake.h"
+#include "common/classify/classify.h"
 #include "renderer/gl_check.h"
 #include "renderer/interactive_step.h"
 
@@ -28,23 +29,60 @@ void set_volume_parameters(const GlFunctions& gl, GLenum target) {
     gl.TexParameteri(target, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
 }
 
-GlTexture upload_3d(const GlFunctions& gl, const Dims& d, GLint internal, GLenum type,
-                    const void* data) {
+GLenum texel_type(TexelFormat f) {
+    return f == TexelFormat::Rgba16 ? GL_UNSIGNED_SHORT : GL_UNSIGNED_BYTE;
+}
+
+// A texture of the volume's grid, its texels to come slab by slab (slab_upload).
+GlTexture allocate_3d(const GlFunctions& gl, const Dims& d, TexelFormat f) {
     GlTexture t = make_texture(gl);
     gl.BindTexture(GL_TEXTURE_3D, t.id());
     set_volume_parameters(gl, GL_TEXTURE_3D);
-    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    gl.TexImage3D(GL_TEXTURE_3D, 0, internal, GLsizei(d.x), GLsizei(d.y), GLsizei(d.z), 0, GL_RGBA,
-                  type, data);
+    gl.TexImage3D(GL_TEXTURE_3D, 0, f == TexelFormat::Rgba16 ? GL_RGBA16 : GL_RGBA8, GLsizei(d.x),
+                  GLsizei(d.y), GLsizei(d.z), 0, GL_RGBA, texel_type(f), nullptr);
     return t;
 }
 
-void refill_3d(const GlFunctions& gl, const GlTexture& t, const Dims& d, GLenum type,
-               const void* data) {
-    gl.BindTexture(GL_TEXTURE_3D, t.id());
-    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    gl.TexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, GLsizei(d.x), GLsizei(d.y), GLsizei(d.z), GL_RGBA,
-                     type, data);
+SlabSink slab_upload(const GlFunctions& gl, const GlTexture& t, const Dims& d, TexelFormat f) {
+    return [&gl, id = t.id(), d, type = texel_type(f)](std::int64_t z0, std::int64_t z1,
+                                                       const void* texels) {
+        gl.BindTexture(GL_TEXTURE_3D, id);
+        gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        gl.TexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, GLint(z0), GLsizei(d.x), GLsizei(d.y),
+                         GLsizei(z1 - z0), GL_RGBA, type, texels);
+    };
+}
+
+// Where a baked material's probabilities come from, plane range by plane range.
+ProbabilityPlanes probability_planes(const Material& m, const RenderScene& scene) {
+    if (m.probability)
+        return [&p = *m.probability,
+                plane = std::size_t(scene.volume->dims().x * scene.volume->dims().y)](
+                   std::int64_t z0, std::int64_t z1, std::span<float> out) {
+            std::memcpy(out.data(), p.data() + std::size_t(z0) * plane,
+                        std::size_t(z1 - z0) * plane * sizeof(float));
+        };
+    if (m.weights)
+        return [&m, &scene](std::int64_t z0, std::int64_t z1, std::span<float> out) {
+            classify_planes(*scene.volume, scene.spec, *m.weights, z0, z1, out);
+        };
+    return [](std::int64_t, std::int64_t, std::span<float> out) {
+        std::fill(out.begin(), out.end(), 0.0f);
+    };
+}
+
+// Bytes of the textures a scene's layout samples the volume through (taps or colour).
+std::size_t volume_texture_bytes(const ShaderLayout& layout, const Dims& d) {
+    const std::size_t textures = layout.spec.channels == 1
+                                     ? std::size_t(layout.tap_needs().texture_count())
+                                     : std::size_t(layout.live_hidden > 0);
+    return textures * std::size_t(d.count()) * 8;
+}
+
+int baked_count(const RenderScene& scene) {
+    int baked = 0;
+    for (const auto& m : scene.materials) baked += m.kind == MaterialKind::Baked;
+    return baked;
 }
 
 double milliseconds_since(std::chrono::steady_clock::time_point start) {
@@ -66,8 +104,22 @@ glm::vec3 position_offset(const Dims& d) {
 VolumeRenderer::VolumeRenderer(GlContext& context)
     : context_(context),
       gl_(context.gl()),
-      vertex_array_((context.make_current(), make_vertex_array(context.gl()))) {
+      vertex_array_((context.make_current(), make_vertex_array(context.gl()))),
+      budget_(texture_budget_of(gl_, std::nullopt)) {
     gl_.GetIntegerv(GL_MAX_FRAGMENT_UNIFORM_VECTORS, &fragment_uniform_vectors_);
+    gl_.GetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max_3d_texture_size_);
+}
+
+void VolumeRenderer::set_texture_budget(std::optional<double> mebibytes) {
+    budget_ = texture_budget_of(gl_, mebibytes);
+    if (has_layout_) apply_scene();
+}
+
+// The live shader path's textures (taps, and every frozen material in 16 bits) within budget.
+bool VolumeRenderer::shader_path_fits() const {
+    const Dims d = given_scene_.volume->dims();
+    const std::size_t baked = std::size_t(baked_count(given_scene_)) * std::size_t(d.count()) * 8;
+    return volume_texture_bytes(ShaderLayout::of(given_scene_), d) + baked <= budget_.bytes;
 }
 
 void VolumeRenderer::set_ramp_override(std::optional<OpacityRamp> ramp) {
@@ -93,40 +145,44 @@ std::string VolumeRenderer::live_path_decision() const {
 // Baked only while there is room for one more baked material beside the frozen ones.
 bool VolumeRenderer::baking_live() const {
     if (live_path() != LivePath::Bake || !given_scene_.live_material()) return false;
-    int baked = 0;
-    for (const auto& m : given_scene_.materials) baked += m.kind == MaterialKind::Baked;
-    return baked < kMaxBaked;
+    return baked_count(given_scene_) < kMaxBaked;
 }
 
 void VolumeRenderer::set_scene(const RenderScene& scene) {
     scene.validate();
+    const Dims d = scene.volume->dims();
+    if (std::max({d.x, d.y, d.z}) > max_3d_texture_size_)
+        throw std::invalid_argument("render scene: the volume is " + std::to_string(d.x) + "x" +
+                                    std::to_string(d.y) + "x" + std::to_string(d.z) +
+                                    ", this GL's 3-D textures hold at most " +
+                                    std::to_string(max_3d_texture_size_) + " voxels per axis");
     given_scene_ = scene;
     apply_scene();
 }
 
 void VolumeRenderer::apply_scene() {
+    // Auto does not try a path whose textures would not fit: it is no choice there.
+    if (trial_ && !trial_->decided() && given_scene_.live_material() && !shader_path_fits())
+        trial_->settle(LivePath::Bake, "the shader path's textures exceed the texture budget (" +
+                                           mebibytes(budget_.bytes) + ", " + budget_.source + ")");
     if (!baking_live()) return build_scene(given_scene_);
     const Material* live = given_scene_.live_material();
     if (!weights_ || weights_->material_id != live->id ||
         weights_->inputs != given_scene_.spec.input_count()) {
-        live_bake_.reset();
         live_bake_version_.reset();
         return build_scene(with_live_baked(given_scene_, nullptr));
     }
-    if (live_bake_version_ == weights_->version)
-        return build_scene(with_live_baked(given_scene_, live_bake_));
     // Auto counts all a new version costs: classifying, packing the texels, uploading.
+    const bool new_version = live_bake_version_ != weights_->version;
     const auto start = std::chrono::steady_clock::now();
-    live_bake_ = bake_probability(*given_scene_.volume, given_scene_.spec, *weights_);
+    build_scene(with_live_baked(given_scene_, std::make_shared<const WeightSet>(*weights_)));
     live_bake_version_ = weights_->version;
-    build_scene(with_live_baked(given_scene_, live_bake_));
-    if (trial_) trial_->bake(milliseconds_since(start));
+    if (trial_ && new_version) trial_->bake(milliseconds_since(start));
 }
 
 // The scene as the GPU gets it: given_scene_, validated in set_scene, or derived from it.
 void VolumeRenderer::build_scene(const RenderScene& scene) {
-    int baked = 0;
-    for (const auto& m : scene.materials) baked += m.kind == MaterialKind::Baked;
+    const int baked = baked_count(scene);
     if (baked > kMaxBaked)
         throw std::invalid_argument("render scene: more than " + std::to_string(kMaxBaked) +
                                     " frozen materials");
@@ -142,6 +198,10 @@ void VolumeRenderer::build_scene(const RenderScene& scene) {
         for (auto& m : scene_.materials) m.style.ramp = *ramp_override_;
     layout_ = layout;
     has_layout_ = true;
+    const Dims d = scene.volume->dims();
+    const std::size_t baked16 = std::size_t(baked) * std::size_t(d.count()) * 8;
+    baked_format_ = volume_texture_bytes(layout, d) + baked16 <= budget_.bytes ? TexelFormat::Rgba16
+                                                                               : TexelFormat::Rgba8;
     if (new_volume) {
         upload_volume_textures();
         bounds_ = brick_bounds(*scene_.volume);
@@ -172,18 +232,18 @@ void VolumeRenderer::upload_volume_textures() {
     const Volume& v = *scene_.volume;
     const auto [lo, hi] = v.value_range();
     range_ = {lo, hi};
-    tap_textures_.clear();
+    tap_textures_.clear();  // before the new ones are made: never two sets at once
     colour_texture_.reset();
     if (v.channels() == 1) {
         for (int t = 0; t < layout_.tap_needs().texture_count(); ++t) {
-            const auto texels = pack_scalar_taps(v, t, range_);
-            tap_textures_.push_back(
-                upload_3d(gl_, v.dims(), GL_RGBA16, GL_UNSIGNED_SHORT, texels.data()));
+            tap_textures_.push_back(allocate_3d(gl_, v.dims(), TexelFormat::Rgba16));
+            pack_scalar_taps(v, t, range_,
+                             slab_upload(gl_, tap_textures_.back(), v.dims(), TexelFormat::Rgba16));
             ++counters_.texture_uploads;
         }
-    } else {
-        const auto texels = pack_colour(v, range_);
-        colour_texture_ = upload_3d(gl_, v.dims(), GL_RGBA16, GL_UNSIGNED_SHORT, texels.data());
+    } else if (layout_.live_hidden > 0) {
+        colour_texture_ = allocate_3d(gl_, v.dims(), TexelFormat::Rgba16);
+        pack_colour(v, range_, slab_upload(gl_, colour_texture_, v.dims(), TexelFormat::Rgba16));
         ++counters_.texture_uploads;
     }
     uploaded_volume_ = scene_.volume;
@@ -193,51 +253,72 @@ void VolumeRenderer::upload_volume_textures() {
     extent_ = mm / std::max({mm.x, mm.y, mm.z});
 }
 
+bool VolumeRenderer::BakedTexture::made_from(const Material& m,
+                                             const std::shared_ptr<const Volume>& v,
+                                             TexelFormat f) const {
+    const bool same_weights =
+        weights == m.weights || (weights && m.weights && *weights == *m.weights);
+    return volume == v && format == f && probability == m.probability && same_weights;
+}
+
 void VolumeRenderer::upload_baked_textures() {
-    std::vector<std::shared_ptr<const std::vector<float>>> wanted;
-    for (const auto& m : scene_.materials)
-        if (m.kind == MaterialKind::Baked) wanted.push_back(m.probability);
-    if (wanted == uploaded_baked_) return;
-    // A texture whose probabilities are unchanged is kept: re-baking the live material each
-    // weight version must not re-upload every frozen one.
-    std::vector<GlTexture> textures(wanted.size());
-    std::vector<bool> placed(wanted.size(), false);
-    for (std::size_t i = 0; i < wanted.size(); ++i) {
-        const auto held = std::find(uploaded_baked_.begin(), uploaded_baked_.end(), wanted[i]);
-        if (held == uploaded_baked_.end()) continue;
-        textures[i] = std::move(baked_textures_[std::size_t(held - uploaded_baked_.begin())]);
-        *held = nullptr;  // a texture moves once, even if two materials share probabilities
-        placed[i] = true;
-    }
-    // The textures of probabilities no longer shown are refilled in place on the same grid: a
-    // new GL texture per version is a fresh allocation the driver then faults in page by page.
-    std::vector<GlTexture> spare;
-    if (baked_dims_ == scene_.volume->dims())
-        for (std::size_t j = 0; j < uploaded_baked_.size(); ++j)
-            if (uploaded_baked_[j]) spare.push_back(std::move(baked_textures_[j]));
-    for (std::size_t i = 0; i < wanted.size(); ++i) {
-        if (placed[i]) continue;
-        const auto& texels = baked_texels_.pack(*scene_.volume, *wanted[i]);
-        if (spare.empty()) {
-            textures[i] =
-                upload_3d(gl_, scene_.volume->dims(), GL_RGBA16, GL_UNSIGNED_SHORT, texels.data());
+    // A texture whose source is unchanged is kept: re-baking the live material each weight
+    // version must not re-upload every frozen one.
+    std::vector<BakedTexture> held = std::move(baked_);
+    baked_.clear();
+    std::vector<const Material*> to_bake;
+    for (const auto& m : scene_.materials) {
+        if (m.kind != MaterialKind::Baked) continue;
+        const auto it = std::find_if(held.begin(), held.end(), [&](const BakedTexture& t) {
+            return t.texture && t.made_from(m, scene_.volume, baked_format_);
+        });
+        baked_.emplace_back();
+        if (it != held.end()) {
+            baked_.back() = std::move(*it);  // a texture moves once, even if two share a source
+            held.erase(it);
         } else {
-            refill_3d(gl_, spare.back(), scene_.volume->dims(), GL_UNSIGNED_SHORT, texels.data());
-            textures[i] = std::move(spare.back());
-            spare.pop_back();
+            to_bake.push_back(&m);
         }
+    }
+    // Textures no longer shown are refilled in place on the same grid: a new GL texture per
+    // version is a fresh allocation the driver then faults in page by page. The rest go first,
+    // so that no more than the scene's textures exist at once.
+    std::erase_if(held, [&](const BakedTexture& t) {
+        return t.volume != scene_.volume || t.format != baked_format_;
+    });
+    std::size_t next = 0;
+    for (const Material* m : to_bake) {
+        while (baked_[next].texture) ++next;
+        GlTexture reuse;
+        if (!held.empty()) {
+            reuse = std::move(held.back().texture);
+            held.pop_back();
+        }
+        BakedTexture& b = baked_[next];
+        b.texture = bake_texture(*m, std::move(reuse), b.maxima);
+        b.probability = m->probability;
+        b.weights = m->weights;
+        b.volume = scene_.volume;
+        b.format = baked_format_;
         ++counters_.texture_uploads;
     }
-    baked_textures_ = std::move(textures);
-    uploaded_baked_ = wanted;
-    baked_dims_ = scene_.volume->dims();
+}
+
+// Bakes m slab by slab into `reuse` (or a new texture of the scene's grid).
+GlTexture VolumeRenderer::bake_texture(const Material& m, GlTexture reuse, CellMaxima& maxima) {
+    const Dims d = scene_.volume->dims();
+    GlTexture t = reuse ? std::move(reuse) : allocate_3d(gl_, d, baked_format_);
+    maxima = baked_texels_.pack(*scene_.volume, probability_planes(m, scene_), baked_format_,
+                                slab_upload(gl_, t, d, baked_format_));
+    return t;
 }
 
 void VolumeRenderer::update_static_occupancy() {
     static_mask_ = empty_mask();
+    std::size_t b = 0;
     for (const auto& m : scene_.materials) {
         if (m.kind == MaterialKind::Baked)
-            mark_baked(bounds_.grid, scene_.volume->dims(), *m.probability, m.style, static_mask_);
+            mark_baked(bounds_.grid, baked_[b++].maxima, m.style, static_mask_);
         if (m.kind == MaterialKind::TransferFunction)
             mark_transfer(bounds_, m.transfer_function, range_.lo, range_.width(), m.style.opacity,
                           static_mask_);
@@ -406,9 +487,9 @@ void VolumeRenderer::bind_textures() const {
         gl_.ActiveTexture(GL_TEXTURE0);
         gl_.BindTexture(GL_TEXTURE_3D, colour_texture_.id());
     }
-    for (std::size_t b = 0; b < baked_textures_.size(); ++b) {
+    for (std::size_t b = 0; b < baked_.size(); ++b) {
         gl_.ActiveTexture(GL_TEXTURE0 + kBakedUnit + GLenum(b));
-        gl_.BindTexture(GL_TEXTURE_3D, baked_textures_[b].id());
+        gl_.BindTexture(GL_TEXTURE_3D, baked_[b].texture.id());
     }
     if (transfer_texture_) {
         gl_.ActiveTexture(GL_TEXTURE0 + kTransferUnit);

@@ -18,6 +18,7 @@
 #include "renderer/orbit_camera.h"
 #include "renderer/render_scene.h"
 #include "renderer/shader_generator.h"
+#include "renderer/texture_budget.h"
 #include "renderer/uniform_locations.h"
 #include "renderer/volume_textures.h"
 
@@ -53,6 +54,9 @@ class VolumeRenderer {
 
     // Throws std::invalid_argument (scene) or std::runtime_error (GLSL) naming the reason.
     void set_scene(const RenderScene& scene);
+    // Texture memory scenes may take (renderer/texture_budget.h); null: what the driver says.
+    void set_texture_budget(std::optional<double> mebibytes);
+    const TextureBudget& texture_budget() const { return budget_; }
     // Set: every material of every scene uses this opacity ramp instead of its own (--ramp).
     void set_ramp_override(std::optional<OpacityRamp> ramp);
     // Where the live network runs (renderer/live_path.h); Auto measures both on the first
@@ -79,20 +83,22 @@ class VolumeRenderer {
 
   private:
     int fragment_uniform_vectors_ = 0;
+    int max_3d_texture_size_ = 0;
     std::optional<OpacityRamp> ramp_override_;
     // The live path: the scene as given, and the bake of the live network on the bake path.
     LivePath live_path_ = LivePath::Shader;
     std::optional<LivePathTrial> trial_;
     RenderScene given_scene_;
-    std::shared_ptr<const std::vector<float>> live_bake_;
     std::optional<std::uint64_t> live_bake_version_;
     std::chrono::steady_clock::time_point frame_start_;
     bool baking_live() const;
     void apply_scene();
     void build_scene(const RenderScene& scene);
     void time_frame_for_trial();
+    bool shader_path_fits() const;
     void upload_volume_textures();
     void upload_baked_textures();
+    GlTexture bake_texture(const Material& m, GlTexture reuse, CellMaxima& maxima);
     void upload_transfer_function(const Material& m);
     void build_program();
     void build_slice_program();
@@ -116,10 +122,22 @@ class VolumeRenderer {
     std::shared_ptr<const Volume> uploaded_volume_;
     std::vector<GlTexture> tap_textures_;
     GlTexture colour_texture_;
-    std::vector<std::shared_ptr<const std::vector<float>>> uploaded_baked_;
-    std::vector<GlTexture> baked_textures_;
+    // A baked material's texture, with what it was made from: a frozen material's texture is
+    // kept while its source is unchanged, and the live bake's is refilled in place.
+    struct BakedTexture {
+        std::shared_ptr<const std::vector<float>> probability;
+        std::shared_ptr<const WeightSet> weights;
+        std::shared_ptr<const Volume> volume;
+        TexelFormat format = TexelFormat::Rgba16;
+        GlTexture texture;
+        CellMaxima maxima;
+        bool made_from(const Material& m, const std::shared_ptr<const Volume>& v,
+                       TexelFormat f) const;
+    };
+    std::vector<BakedTexture> baked_;
+    TexelFormat baked_format_ = TexelFormat::Rgba16;
     BakedTexels baked_texels_;  // buffers kept: the live bake re-packs at each version
-    Dims baked_dims_{};         // the grid baked_textures_ were made for
+    TextureBudget budget_;
     GlTexture transfer_texture_;
     ValueRange range_;
     glm::vec3 occupied_min_{-0.5f}, occupied_max_{0.5f};  // world box of the occupied bricks

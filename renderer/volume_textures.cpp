@@ -18,32 +18,63 @@ std::uint16_t to_unorm16(float v, ValueRange r) {
     const float t = std::clamp((v - r.lo) / r.width(), 0.0f, 1.0f);
     return static_cast<std::uint16_t>(std::lround(t * 65535.0f));
 }
+
+// A slab's working buffers stay under this: at 512^3 that is 30 planes of baking at a time.
+constexpr std::size_t kSlabBytes = std::size_t(160) << 20;
+
+// Calls f(z0, z1) for consecutive slabs of `planes` planes covering [0, n).
+template <class F>
+void for_each_plane_slab(std::int64_t n, std::int64_t planes, const F& f) {
+    for (std::int64_t z0 = 0; z0 < n; z0 += planes) f(z0, std::min(n, z0 + planes));
+}
 }  // namespace
 
-std::vector<std::uint16_t> pack_scalar_taps(const Volume& volume, int texture, ValueRange range) {
-    const Dims d = volume.dims();
-    std::vector<std::uint16_t> out(std::size_t(d.count()) * 4, 0);
-    for (int c = 0; c < kTapsPerTexture; ++c) {
-        const int tap = texture * kTapsPerTexture + c;
-        if (tap >= kTapCount) break;
-        const Offset o = tap_offset(tap);
-        std::size_t i = std::size_t(c);
-        for (std::int64_t z = 0; z < d.z; ++z)
-            for (std::int64_t y = 0; y < d.y; ++y)
-                for (std::int64_t x = 0; x < d.x; ++x, i += 4)
-                    out[i] =
-                        to_unorm16(clamped_value(volume, x + o.dx, y + o.dy, z + o.dz, 0), range);
-    }
-    return out;
+std::size_t texel_bytes(TexelFormat format) {
+    return format == TexelFormat::Rgba16 ? 8 : 4;
 }
 
-std::vector<std::uint16_t> pack_colour(const Volume& volume, ValueRange range) {
+std::int64_t planes_per_slab(std::int64_t plane_voxels, std::size_t bytes_per_voxel) {
+    const std::size_t plane_bytes = std::size_t(std::max<std::int64_t>(plane_voxels, 1)) *
+                                    std::max<std::size_t>(bytes_per_voxel, 1);
+    return std::max<std::int64_t>(1, std::int64_t(kSlabBytes / plane_bytes));
+}
+
+void pack_scalar_taps(const Volume& volume, int texture, ValueRange range, const SlabSink& sink) {
+    const Dims d = volume.dims();
+    std::vector<std::uint16_t> out;
+    const std::int64_t planes = planes_per_slab(d.x * d.y, 8);
+    for_each_plane_slab(d.z, planes, [&](std::int64_t z0, std::int64_t z1) {
+        out.assign(std::size_t((z1 - z0) * d.x * d.y) * 4, 0);
+        for (int c = 0; c < kTapsPerTexture; ++c) {
+            const int tap = texture * kTapsPerTexture + c;
+            if (tap >= kTapCount) break;
+            const Offset o = tap_offset(tap);
+            for_each_slab(z1 - z0, 0, [&](std::int64_t s0, std::int64_t s1) {
+                std::size_t i = std::size_t(s0 * d.x * d.y) * 4 + std::size_t(c);
+                for (std::int64_t z = z0 + s0; z < z0 + s1; ++z)
+                    for (std::int64_t y = 0; y < d.y; ++y)
+                        for (std::int64_t x = 0; x < d.x; ++x, i += 4)
+                            out[i] = to_unorm16(
+                                clamped_value(volume, x + o.dx, y + o.dy, z + o.dz, 0), range);
+            });
+        }
+        sink(z0, z1, out.data());
+    });
+}
+
+void pack_colour(const Volume& volume, ValueRange range, const SlabSink& sink) {
+    const Dims d = volume.dims();
     const auto& data = volume.data();
-    const std::size_t n = std::size_t(volume.dims().count());
-    std::vector<std::uint16_t> out(n * 4, 65535);
-    for (std::size_t i = 0; i < n; ++i)
-        for (int c = 0; c < 3; ++c) out[i * 4 + c] = to_unorm16(data[i * 3 + c], range);
-    return out;
+    const std::size_t plane = std::size_t(d.x * d.y);
+    std::vector<std::uint16_t> out;
+    for_each_plane_slab(d.z, planes_per_slab(d.x * d.y, 8), [&](std::int64_t z0, std::int64_t z1) {
+        const std::size_t first = std::size_t(z0) * plane, n = std::size_t(z1 - z0) * plane;
+        out.assign(n * 4, 65535);
+        for (std::size_t i = 0; i < n; ++i)
+            for (int c = 0; c < 3; ++c)
+                out[i * 4 + c] = to_unorm16(data[(first + i) * 3 + c], range);
+        sink(z0, z1, out.data());
+    });
 }
 
 namespace {
@@ -93,29 +124,45 @@ std::uint16_t unorm16(float t) {  // t in [0, 1]
 }
 }  // namespace
 
-const std::vector<std::uint16_t>& BakedTexels::pack(const Volume& volume,
-                                                    const std::vector<float>& p) {
-    const Dims d = volume.dims();
-    const Spacing s = volume.spacing();
-    // 16 bits: on llvmpipe an RGBA16 fetch is cheaper than an RGBA8 one. Every texel is written.
-    texels_.resize(std::size_t(d.count()) * 4);
-    std::vector<std::uint16_t>& out = texels_;
-    // The normal comes from a smoothed probability (central differences of [1 2 1]^3): a baked
-    // probability is nearly binary, and its raw gradient shades the voxel staircase.
-    smooth_121(d, p, smooth_, scratch_);
-    const std::vector<float>& smooth = smooth_;
+namespace {
+std::uint8_t unorm8(float t) {  // t in [0, 1]
+    return static_cast<std::uint8_t>(t * 255.0f + 0.5f);
+}
+
+// Writes one texel (normal n, probability p) in the format of T.
+template <class T>
+void write_texel(T* texel, const glm::vec3& n, float p) {
+    const auto to = [](float t) {
+        if constexpr (sizeof(T) == 2)
+            return unorm16(t);
+        else
+            return unorm8(t);
+    };
+    for (int c = 0; c < 3; ++c) texel[c] = to(0.5f + 0.5f * n[c]);
+    texel[3] = to(std::clamp(p, 0.0f, 1.0f));
+}
+
+// The texels of planes [z0, z1) from `smooth` and `p`, both holding planes [a, a + planes).
+template <class T>
+void pack_baked_planes(const Dims& d, const Spacing& s, std::int64_t a, std::int64_t planes,
+                       std::int64_t z0, std::int64_t z1, const std::vector<float>& smooth,
+                       const std::vector<float>& p, T* out) {
+    const Dims buffer{d.x, d.y, planes};
     const glm::vec3 half_inv_spacing(0.5f / s.x, 0.5f / s.y, 0.5f / s.z);
     // Below a probability change of ~0.1 per voxel the direction is noise: fade it out.
     constexpr float kFullStrength = 0.1f;
     const std::int64_t nx = d.x;
-    for_each_slab(d.z, 0, [&](std::int64_t z0, std::int64_t z1) {
-        for (std::int64_t z = z0; z < z1; ++z)
+    for_each_slab(z1 - z0, 0, [&](std::int64_t s0, std::int64_t s1) {
+        for (std::int64_t z = z0 + s0 - a; z < z0 + s1 - a; ++z)
             for (std::int64_t y = 0; y < d.y; ++y) {
-                const float* row = row_at(smooth, d, y, z);
-                const float *ym = row_at(smooth, d, y - 1, z), *yp = row_at(smooth, d, y + 1, z);
-                const float *zm = row_at(smooth, d, y, z - 1), *zp = row_at(smooth, d, y, z + 1);
-                const std::size_t first = std::size_t(row - smooth.data());
-                for (std::int64_t x = 0; x < nx; ++x) {
+                const float* row = row_at(smooth, buffer, y, z);
+                const float *ym = row_at(smooth, buffer, y - 1, z),
+                            *yp = row_at(smooth, buffer, y + 1, z);
+                const float *zm = row_at(smooth, buffer, y, z - 1),
+                            *zp = row_at(smooth, buffer, y, z + 1);
+                const std::size_t at = std::size_t(row - smooth.data());
+                T* texel = out + (at - std::size_t((z0 - a) * d.x * d.y)) * 4;
+                for (std::int64_t x = 0; x < nx; ++x, texel += 4) {
                     const glm::vec3 per_voxel(
                         row[std::min(x + 1, nx - 1)] - row[std::max<std::int64_t>(x - 1, 0)],
                         yp[x] - ym[x], zp[x] - zm[x]);
@@ -123,14 +170,45 @@ const std::vector<std::uint16_t>& BakedTexels::pack(const Volume& volume,
                     const float m = glm::length(g);
                     const float strength =
                         std::min(1.0f, 0.5f * glm::length(per_voxel) / kFullStrength);
-                    const glm::vec3 n = m > 0 ? g * (strength / m) : glm::vec3(0.0f);
-                    std::uint16_t* texel = &out[(first + std::size_t(x)) * 4];
-                    for (int c = 0; c < 3; ++c) texel[c] = unorm16(0.5f + 0.5f * n[c]);
-                    texel[3] = unorm16(std::clamp(p[first + std::size_t(x)], 0.0f, 1.0f));
+                    write_texel(texel, m > 0 ? g * (strength / m) : glm::vec3(0.0f),
+                                p[at + std::size_t(x)]);
                 }
             }
     });
-    return out;
+}
+}  // namespace
+
+CellMaxima BakedTexels::pack(const Volume& volume, const ProbabilityPlanes& probability,
+                             TexelFormat format, const SlabSink& sink, std::int64_t slab_planes) {
+    const Dims d = volume.dims();
+    const std::int64_t plane = d.x * d.y;
+    CellMaxima maxima(d);
+    // Two planes of halo on each side: the normal is a central difference of the smoothed
+    // probability, which is itself [1 2 1] along z. Only the volume's own faces clamp.
+    constexpr std::int64_t kHalo = 2;
+    const std::int64_t planes =
+        slab_planes > 0 ? slab_planes : planes_per_slab(plane, 12 + texel_bytes(format));
+    for_each_plane_slab(d.z, planes, [&](std::int64_t z0, std::int64_t z1) {
+        const std::int64_t a = std::max<std::int64_t>(0, z0 - kHalo);
+        const std::int64_t b = std::min(d.z, z1 + kHalo);
+        p_.resize(std::size_t((b - a) * plane));
+        probability(a, b, p_);
+        maxima.add_planes(z0, z1, p_.data() + std::size_t((z0 - a) * plane));
+        // The normal comes from a smoothed probability (central differences of [1 2 1]^3): a
+        // baked probability is nearly binary, and its raw gradient shades the voxel staircase.
+        smooth_121(Dims{d.x, d.y, b - a}, p_, smooth_, scratch_);
+        const std::size_t texels = std::size_t((z1 - z0) * plane) * 4;
+        if (format == TexelFormat::Rgba16) {
+            texels16_.resize(texels);
+            pack_baked_planes(d, volume.spacing(), a, b - a, z0, z1, smooth_, p_, texels16_.data());
+            sink(z0, z1, texels16_.data());
+        } else {
+            texels8_.resize(texels);
+            pack_baked_planes(d, volume.spacing(), a, b - a, z0, z1, smooth_, p_, texels8_.data());
+            sink(z0, z1, texels8_.data());
+        }
+    });
+    return maxima;
 }
 
 }  // namespace volpaint

@@ -1,13 +1,18 @@
 #pragma once
 // Texel data for the renderer's 3-D textures, built on the CPU once per scene: packed scalar taps
-// (RGBA16, see tap_layout.h), colour volumes (RGBA16) and baked materials (RGBA16: probability in
-// alpha, its gradient direction in rgb, so one fetch gives both opacity and shading normal).
+// (RGBA16, see tap_layout.h), colour volumes (RGBA16) and baked materials (probability in alpha,
+// its gradient direction in rgb, so one fetch gives both opacity and shading normal). Everything
+// is packed slab by slab of z planes and handed on as it is made: a 512^3 volume's textures are
+// gigabytes, and holding them twice (here and in the driver) is what the memory budget forbids.
 #include <cstdint>
+#include <functional>
+#include <span>
 #include <vector>
 
 #include <glm/vec3.hpp>
 
 #include "common/volume/volume.h"
+#include "renderer/occupancy.h"
 
 namespace volpaint {
 
@@ -16,22 +21,42 @@ struct ValueRange {
     float width() const { return hi > lo ? hi - lo : 1.0f; }
 };
 
+// RGBA texels of 16 or 8 bits per channel. On llvmpipe an RGBA16 fetch is cheaper than an RGBA8
+// one; RGBA8 halves the memory where a scene does not fit the texture budget otherwise.
+enum class TexelFormat { Rgba16, Rgba8 };
+std::size_t texel_bytes(TexelFormat format);
+
+// Receives planes [z0, z1) of a texture, RGBA, x fastest, in the format asked for.
+using SlabSink = std::function<void(std::int64_t z0, std::int64_t z1, const void* texels)>;
+
+// Planes per slab for a plane of `plane_voxels`, so that a slab's working buffers
+// (`bytes_per_voxel` of them per voxel) stay within a fixed budget; at least one plane.
+std::int64_t planes_per_slab(std::int64_t plane_voxels, std::size_t bytes_per_voxel);
+
 // Texture `texture` of the packed scalar taps: four unorm16 values per voxel over `range`.
-std::vector<std::uint16_t> pack_scalar_taps(const Volume& volume, int texture, ValueRange range);
+void pack_scalar_taps(const Volume& volume, int texture, ValueRange range, const SlabSink& sink);
 // The colour volume as RGBA16 (alpha unused) over `range`.
-std::vector<std::uint16_t> pack_colour(const Volume& volume, ValueRange range);
+void pack_colour(const Volume& volume, ValueRange range, const SlabSink& sink);
+
+// Fills `out` with the probabilities of planes [z0, z1), x fastest.
+using ProbabilityPlanes =
+    std::function<void(std::int64_t z0, std::int64_t z1, std::span<float> out)>;
+
 // A baked material: rgb = 0.5 + 0.5 * n, n the probability gradient's direction scaled down to
-// zero where the probability is flat; a = probability. Holds its buffers between calls: the live
-// material is re-packed at every weight version, and fresh 100 MB allocations (zeroed, then
+// zero where the probability is flat; a = probability. Holds its slab buffers between calls: the
+// live material is re-packed at every weight version, and fresh allocations (zeroed, then
 // page-faulted in) cost this VM more than the packing itself.
 class BakedTexels {
   public:
-    const std::vector<std::uint16_t>& pack(const Volume& volume,
-                                           const std::vector<float>& probability);
+    // Packs every plane into `sink`, slab by slab (`slab_planes` planes each; 0: as many as
+    // the working-buffer budget allows); returns the probability's cell maxima.
+    CellMaxima pack(const Volume& volume, const ProbabilityPlanes& probability, TexelFormat format,
+                    const SlabSink& sink, std::int64_t slab_planes = 0);
 
   private:
-    std::vector<float> smooth_, scratch_;
-    std::vector<std::uint16_t> texels_;
+    std::vector<float> p_, smooth_, scratch_;
+    std::vector<std::uint16_t> texels16_;
+    std::vector<std::uint8_t> texels8_;
 };
 
 }  // namespace volpaint

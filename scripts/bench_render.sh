@@ -5,10 +5,15 @@
 # trainer training on this machine meanwhile). Figures: render_real_{brain,two}_ms (the live path
 # auto picks), render_real_brain_training_ms, render_real_brain_1024_ms, per path
 # render_real_{brain,two}_{shader,bake,frozen}[_training]_ms; the easy case, a hand-made band
-# network: render_band_{live,baked,tf1d}_{128,256,colin27}_512_ms.
+# network: render_band_{live,baked,tf1d}_{128,256,colin27}_512_ms. Large volumes: Colin27
+# resampled (trilinear) to 512^3 with its brain strokes scaled, trained there, rendered by the
+# renderer program itself: render_real_512cubed_ms (median of frames 1-8),
+# render_real_512cubed_first_frame_s (after the volume arrived), render_real_512cubed_rss_mb.
+# Stroke to screen (tests/bench/stroke_to_screen_bench.cpp): stroke_to_screen_{ms,frames}.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cmake --build build -j2 --target volpaint-bench-render volpaint-trainer >/dev/null
+cmake --build build -j2 --target volpaint-bench-render volpaint-bench-stroke-to-screen \
+  volpaint-trainer volpaint-renderer >/dev/null
 colin27=/usr/share/mricron/templates/ch2.nii.gz  # Debian package mricron-data (scripts/setup.sh)
 out=build/bench-render
 mkdir -p "$out"
@@ -34,6 +39,34 @@ trap 'kill $trainer 2>/dev/null || true' EXIT
 sleep 2  # past loading: training has begun
 "${bench[@]}" --benchmark_filter='_training' "$@" >"$out/training.json"
 kill $trainer 2>/dev/null || true
+# A stroke on the trainer to new pixels on the renderer, both on this machine.
+build/bin/volpaint-bench-stroke-to-screen --volume "$colin27" --strokes scripts/strokes/colin27_brain.json
+# 512^3: made once and kept in build/ (the resampling takes ~30 s, training there ~3 min).
+big=$out/colin27_512.nii.gz
+if [ ! -f "$big" ] || [ ! -f "$out/brain_512_strokes.json" ]; then
+  /usr/bin/python3 scripts/volumes/resample.py "$colin27" 512 "$big" \
+    scripts/strokes/colin27_brain.json "$out/brain_512_strokes.json"
+fi
+if [ ! -f "$out/brain_512.json" ]; then
+  build/bin/volpaint-trainer --headless --volume "$big" --strokes "$out/brain_512_strokes.json" \
+    --train-seconds 4 --seed 1 --export-weights "$out/brain_512.json" >"$out/brain_512.log" 2>&1 ||
+    { cat "$out/brain_512.log"; exit 1; }
+fi
+/usr/bin/time -f 'max_rss_kb %M' build/bin/volpaint-renderer --offscreen --volume "$big" \
+  --weights "$out/brain_512.json" --frames 9 --out "$out/real_512cubed" >"$out/512cubed.log" 2>&1 ||
+  { cat "$out/512cubed.log"; exit 1; }
+grep -E '^(live path|volpaint-renderer: texture)' "$out/512cubed.log" | sed 's/^/# 512^3: /' || true
+python3 - "$out/512cubed.log" <<'PY'
+import re, statistics, sys
+log = open(sys.argv[1]).read()
+frames = [float(ms) for _, ms in re.findall(r"^frame (\d+) ([0-9.]+) ms", log, re.M)][1:]
+first = float(re.search(r"^first frame ([0-9.]+) s", log, re.M).group(1))
+rss = int(re.search(r"max_rss_kb (\d+)", log).group(1))
+print(f"# 512^3 frames 1-8: {', '.join(f'{f:.0f}' for f in frames)} ms")
+print(f"figure render_real_512cubed_ms {statistics.median(frames):.1f} ms")
+print(f"figure render_real_512cubed_first_frame_s {first:.2f} s")
+print(f"figure render_real_512cubed_rss_mb {rss / 1024:.0f} MB")
+PY
 python3 - "$out/idle.json" "$out/training.json" <<'PY'
 import json, sys
 runs = [r for path in sys.argv[1:] for r in json.load(open(path))["benchmarks"]]

@@ -3,29 +3,17 @@
 #include <gtest/gtest.h>
 
 #include "render_fixtures.h"
+#include "render_view.h"
 #include "renderer/band_network.h"
 #include "renderer/live_path.h"
-#include "renderer/osmesa_context.h"
 #include "renderer/volume_renderer.h"
 
 namespace volpaint {
 namespace {
 
-constexpr int kSize = 64;
-
-struct Fixture {
+struct Fixture : test::RenderView {
     std::shared_ptr<const Volume> volume = test::small_head(32);
     FeatureSpec spec = FeatureSpec::paper_scalar();
-    OsMesaContext context{kSize, kSize};
-    VolumeRenderer renderer{context};
-    OrbitCamera camera{.azimuth_deg = 60, .elevation_deg = 25, .distance = 2.2f};
-
-    std::vector<std::uint8_t> render() {
-        RenderSettings rs;
-        rs.jitter = false;
-        renderer.render(camera, rs);
-        return renderer.read_rgb();
-    }
 };
 
 double coverage(const std::vector<std::uint8_t>& img) {

@@ -9,6 +9,7 @@
 
 #include "common/base/png_writer.h"
 #include "common/classify/classify.h"
+#include "common/features/features.h"
 #include "common/volume/segmentation_score.h"
 #include "common/volume/volume_io.h"
 #include "common/volume/volume_summary.h"
@@ -37,14 +38,27 @@ ErrorRow evaluate(Engine& engine, const LabelVolume* truth, double seconds) {
                  .steps = status.steps,
                  .loss = status.batch_loss};
     if (!engine.live().weights) return row;
-    const std::vector<float> p = engine.classify_volume(engine.materials().size() - 1);
+    const WeightSet& w = *engine.live().weights;
     const auto& paint = engine.live().paint;
+    // The painted voxels alone, through the reference network: classifying a whole 512^3 volume
+    // at each row of the table cost 3 minutes of a 4 s training run. Dice needs it all.
+    std::vector<float> p;
+    if (truth) p = engine.classify_volume(engine.materials().size() - 1);
+    const auto inputs = engine.spec().inputs();
+    std::vector<float> features(inputs.size());
     std::int64_t wrong = 0, painted = 0;
     for (const std::int64_t i : paint.painted()) {
         const std::int64_t x = i % paint.dims().x, y = (i / paint.dims().x) % paint.dims().y,
                            z = i / (paint.dims().x * paint.dims().y);
         const bool material = paint.at(x, y, z) == Paint::Material;
-        wrong += (p[static_cast<std::size_t>(i)] >= 0.5f) != material;
+        float probability = 0;
+        if (truth) {
+            probability = p[static_cast<std::size_t>(i)];
+        } else {
+            extract_features(engine.volume(), inputs, x, y, z, features);
+            probability = w.evaluate(features);
+        }
+        wrong += (probability >= 0.5f) != material;
         ++painted;
     }
     row.sample_error = painted ? double(wrong) / double(painted) : 0;
@@ -127,9 +141,8 @@ void make_parent_folder(const std::string& path) {
 
 std::unique_ptr<Engine> run_headless(const HeadlessOptions& options,
                                      const WeightsListener& listener) {
-    for (const std::string* out :
-         {&options.error_csv, &options.export_probability, &options.export_labels,
-          &options.export_weights})
+    for (const std::string* out : {&options.error_csv, &options.export_probability,
+                                   &options.export_labels, &options.export_weights})
         if (!out->empty()) make_parent_folder(*out);
     auto volume = std::make_shared<Volume>(load_volume(options.volume, options.load));
     std::printf("%s\n", describe(*volume).c_str());

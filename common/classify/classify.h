@@ -34,6 +34,12 @@ void classify_volume(const Volume& volume, const FeatureSpec& spec, const Weight
 void classify_volume(const Volume& volume, const FeatureSpec& spec, const WeightSet& weights,
                      std::span<std::uint8_t> out, const ClassifyOptions& options = {});
 
+// Planes z in [first, last) only, out[((z - first) * Y + y) * X + x]: how the renderer bakes a
+// large volume slab by slab without a full-size copy of its probabilities.
+void classify_planes(const Volume& volume, const FeatureSpec& spec, const WeightSet& weights,
+                     std::int64_t first, std::int64_t last, std::span<float> out,
+                     const ClassifyOptions& options = {});
+
 // The slice normal to `axis` at `index`. out holds the slice's two in-plane axes in increasing
 // axis order, the lower axis fastest: axis 2 gives x + X*y, axis 1 x + X*z, axis 0 y + Y*z.
 void classify_slice(const Volume& volume, const FeatureSpec& spec, const WeightSet& weights,

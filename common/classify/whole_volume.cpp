@@ -1,4 +1,6 @@
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "common/base/parallel_slabs.h"
@@ -28,13 +30,15 @@ std::int64_t rows_per_block(const Volume& volume, const Plan& plan) {
 // Classifies every row of the volume into the sink. Each thread takes a contiguous z slab and
 // walks it block of y by block, z in order within a block: every row the neighbours read is then
 // loaded from memory about once per block instead of once per plane it serves.
+// Planes [first, last) only: row (y, z) goes to the sink at ((z - first) * Y + y) * X.
 template <class Sink>
 void for_each_row_parallel(const Volume& volume, const Plan& plan, const ClassifyOptions& o,
-                           const Sink& emit) {
+                           std::int64_t first, std::int64_t last, const Sink& emit) {
     const Dims& d = volume.dims();
     const Kernel kernel = resolve_kernel(o.kernel);
     const std::int64_t block = rows_per_block(volume, plan);
-    for_each_slab(d.z, o.threads, [&](std::int64_t z0, std::int64_t z1) {
+    for_each_slab(last - first, o.threads, [&](std::int64_t s0, std::int64_t s1) {
+        const std::int64_t z0 = first + s0, z1 = first + s1;
         RowWorkspace ws(plan, volume, true);
         std::vector<float> probabilities(d.x);
         for (std::int64_t y0 = 0; y0 < d.y; y0 += block) {
@@ -42,7 +46,7 @@ void for_each_row_parallel(const Volume& volume, const Plan& plan, const Classif
             ws.set_block(y0, y1);
             for (std::int64_t z = z0; z < z1; ++z)
                 for (std::int64_t y = y0; y < y1; ++y) {
-                    const auto at = static_cast<std::size_t>((z * d.y + y) * d.x);
+                    const auto at = static_cast<std::size_t>(((z - first) * d.y + y) * d.x);
                     ws.classify(y, z, 0, d.x, emit.row_buffer(at, probabilities), kernel);
                     emit.finish(at, probabilities);
                 }
@@ -77,10 +81,25 @@ void classify_volume_as(const Volume& volume, const FeatureSpec& spec, const Wei
                           static_cast<std::size_t>(volume.dims().count()));
     if (out.empty()) return;
     const Plan plan = make_plan(volume, spec, weights);
-    for_each_row_parallel(volume, plan, options, RowSink<T>{out});
+    for_each_row_parallel(volume, plan, options, 0, volume.dims().z, RowSink<T>{out});
 }
 
 }  // namespace
+
+void classify_planes(const Volume& volume, const FeatureSpec& spec, const WeightSet& weights,
+                     std::int64_t first, std::int64_t last, std::span<float> out,
+                     const ClassifyOptions& options) {
+    const Dims& d = volume.dims();
+    if (first < 0 || last > d.z || first > last)
+        throw std::invalid_argument("classify planes [" + std::to_string(first) + ", " +
+                                    std::to_string(last) + ") outside the volume's " +
+                                    std::to_string(d.z) + " planes");
+    check_classify_inputs(volume, spec, weights, out.size(),
+                          static_cast<std::size_t>((last - first) * d.x * d.y));
+    if (out.empty()) return;
+    const Plan plan = make_plan(volume, spec, weights);
+    for_each_row_parallel(volume, plan, options, first, last, RowSink<float>{out});
+}
 
 void classify_volume(const Volume& volume, const FeatureSpec& spec, const WeightSet& weights,
                      std::span<float> out, const ClassifyOptions& options) {
