@@ -1,4 +1,8 @@
 volpaint_folder_library(volpaint_renderer renderer)
+# Nothing here reads errno or floating-point traps: without them GCC may if-convert float selects
+# and sqrt, so the texel-packing rows vectorise (baking a 512^3 material: the pack ran 2x faster).
+# Results are unchanged (no reassociation; this is not -ffast-math).
+target_compile_options(volpaint_renderer PRIVATE -fno-trapping-math -fno-math-errno)
 # The GLFW start-up the trainer's window shares, as a library of its own: linking the whole
 # renderer would bring OSMesa into the trainer, whose gl* entry points would shadow libOpenGL's.
 get_target_property(renderer_sources volpaint_renderer SOURCES)

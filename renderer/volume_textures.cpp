@@ -119,27 +119,52 @@ void smooth_121(const Dims& d, const std::vector<float>& p, std::vector<float>& 
     across_rows(b, a, 0, 1);
 }
 
-std::uint16_t unorm16(float t) {  // t in [0, 1]
-    return static_cast<std::uint16_t>(t * 65535.0f + 0.5f);
-}
 }  // namespace
 
 namespace {
-std::uint8_t unorm8(float t) {  // t in [0, 1]
-    return static_cast<std::uint8_t>(t * 255.0f + 0.5f);
+// Converts t in [0, 1] to the unorm channel type T (uint16 or uint8).
+template <class T>
+T to_unorm(float t) {
+    constexpr float kMax = sizeof(T) == 2 ? 65535.0f : 255.0f;
+    return static_cast<T>(static_cast<int>(t * kMax + 0.5f));
 }
 
-// Writes one texel (normal n, probability p) in the format of T.
+// The differences of the smoothed probability around voxel x, per voxel along each axis.
+struct RowNeighbours {
+    const float *row, *ym, *yp, *zm, *zp;
+};
+
+// One texel: the normal is the gradient's direction, scaled down to zero where the probability
+// is flat (below a change of ~0.1 per voxel the direction is noise); alpha the probability.
 template <class T>
-void write_texel(T* texel, const glm::vec3& n, float p) {
-    const auto to = [](float t) {
-        if constexpr (sizeof(T) == 2)
-            return unorm16(t);
-        else
-            return unorm8(t);
+inline void write_texel(float dx, float dy, float dz, float p, const glm::vec3& h, T* texel) {
+    const float gx = dx * h.x, gy = dy * h.y, gz = dz * h.z;
+    const float m2 = gx * gx + gy * gy + gz * gz;
+    constexpr float kFullStrength = 0.1f;
+    const float strength =
+        std::min(1.0f, (0.5f / kFullStrength) * std::sqrt(dx * dx + dy * dy + dz * dz));
+    // No branch, so the row loop vectorises: where m2 is 0 so is strength, and k with it; below
+    // the floor |g k| < strength still.
+    const float k = strength / std::sqrt(std::max(m2, 1e-30f));
+    texel[0] = to_unorm<T>(0.5f + 0.5f * gx * k);
+    texel[1] = to_unorm<T>(0.5f + 0.5f * gy * k);
+    texel[2] = to_unorm<T>(0.5f + 0.5f * gz * k);
+    texel[3] = to_unorm<T>(std::clamp(p, 0.0f, 1.0f));
+}
+
+// A row of texels. The faces clamp (x - 1 and x + 1 read the row's ends); between them the
+// loop has no clamps, so it vectorises.
+template <class T>
+void pack_row(const RowNeighbours& r, const float* p, std::int64_t nx, const glm::vec3& h, T* out) {
+    const auto at = [&](std::int64_t x, std::int64_t xm, std::int64_t xp) {
+        write_texel(r.row[xp] - r.row[xm], r.yp[x] - r.ym[x], r.zp[x] - r.zm[x], p[x], h,
+                    out + 4 * x);
     };
-    for (int c = 0; c < 3; ++c) texel[c] = to(0.5f + 0.5f * n[c]);
-    texel[3] = to(std::clamp(p, 0.0f, 1.0f));
+    at(0, 0, std::min<std::int64_t>(1, nx - 1));
+    for (std::int64_t x = 1; x + 1 < nx; ++x)
+        write_texel(r.row[x + 1] - r.row[x - 1], r.yp[x] - r.ym[x], r.zp[x] - r.zm[x], p[x], h,
+                    out + 4 * x);
+    if (nx > 1) at(nx - 1, nx - 2, nx - 1);
 }
 
 // The texels of planes [z0, z1) from `smooth` and `p`, both holding planes [a, a + planes).
@@ -149,30 +174,16 @@ void pack_baked_planes(const Dims& d, const Spacing& s, std::int64_t a, std::int
                        const std::vector<float>& p, T* out) {
     const Dims buffer{d.x, d.y, planes};
     const glm::vec3 half_inv_spacing(0.5f / s.x, 0.5f / s.y, 0.5f / s.z);
-    // Below a probability change of ~0.1 per voxel the direction is noise: fade it out.
-    constexpr float kFullStrength = 0.1f;
-    const std::int64_t nx = d.x;
     for_each_slab(z1 - z0, 0, [&](std::int64_t s0, std::int64_t s1) {
         for (std::int64_t z = z0 + s0 - a; z < z0 + s1 - a; ++z)
             for (std::int64_t y = 0; y < d.y; ++y) {
-                const float* row = row_at(smooth, buffer, y, z);
-                const float *ym = row_at(smooth, buffer, y - 1, z),
-                            *yp = row_at(smooth, buffer, y + 1, z);
-                const float *zm = row_at(smooth, buffer, y, z - 1),
-                            *zp = row_at(smooth, buffer, y, z + 1);
-                const std::size_t at = std::size_t(row - smooth.data());
-                T* texel = out + (at - std::size_t((z0 - a) * d.x * d.y)) * 4;
-                for (std::int64_t x = 0; x < nx; ++x, texel += 4) {
-                    const glm::vec3 per_voxel(
-                        row[std::min(x + 1, nx - 1)] - row[std::max<std::int64_t>(x - 1, 0)],
-                        yp[x] - ym[x], zp[x] - zm[x]);
-                    const glm::vec3 g = per_voxel * half_inv_spacing;
-                    const float m = glm::length(g);
-                    const float strength =
-                        std::min(1.0f, 0.5f * glm::length(per_voxel) / kFullStrength);
-                    write_texel(texel, m > 0 ? g * (strength / m) : glm::vec3(0.0f),
-                                p[at + std::size_t(x)]);
-                }
+                const RowNeighbours r{
+                    row_at(smooth, buffer, y, z), row_at(smooth, buffer, y - 1, z),
+                    row_at(smooth, buffer, y + 1, z), row_at(smooth, buffer, y, z - 1),
+                    row_at(smooth, buffer, y, z + 1)};
+                const std::size_t at = std::size_t(r.row - smooth.data());
+                T* texels = out + (at - std::size_t((z0 - a) * d.x * d.y)) * 4;
+                pack_row(r, p.data() + at, d.x, half_inv_spacing, texels);
             }
     });
 }
