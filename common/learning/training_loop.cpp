@@ -1,5 +1,7 @@
 #include "common/learning/training_loop.h"
 
+#include <algorithm>
+
 namespace volpaint {
 
 namespace {
@@ -76,7 +78,7 @@ void TrainingLoop::update_status(const NetworkTrainer& trainer, double loss) {
 
 void TrainingLoop::run(std::stop_token stop) {
     NetworkTrainer& trainer = trainer_;
-    auto last_publish = Clock::now();
+    auto publish_due = Clock::now() + publish_interval_;
     bool unpublished = false;
     double loss = 0;
     while (!stop.stop_requested()) {
@@ -86,6 +88,9 @@ void TrainingLoop::run(std::stop_token stop) {
                 trainer.set_samples(*pending_);
                 pending_.reset();
                 update_status(trainer, loss);
+                // A new stroke should reach the screen soon: publish after a few ms of steps
+                // with it instead of waiting out the interval (stroke to screen, issue 12).
+                publish_due = std::min(publish_due, Clock::now() + kFreshSamplesPublish);
             }
             const bool can_run = want_running_ && trainer.ready();
             status_.running = can_run;
@@ -107,10 +112,10 @@ void TrainingLoop::run(std::stop_token stop) {
         }
         loss = trainer.step();
         unpublished = true;
-        if (Clock::now() - last_publish >= publish_interval_) {
+        if (Clock::now() >= publish_due) {
             publish(trainer);
             unpublished = false;
-            last_publish = Clock::now();
+            publish_due = Clock::now() + publish_interval_;
             std::lock_guard lock(mutex_);
             update_status(trainer, loss);
             changed_.notify_all();

@@ -59,6 +59,8 @@ class TrainingLoop {
     void publish(NetworkTrainer& trainer);
     void update_status(const NetworkTrainer& trainer, double loss);
 
+    // After new samples: a few hundred steps with them, then a snapshot.
+    static constexpr Clock::duration kFreshSamplesPublish = std::chrono::milliseconds(5);
     const std::uint32_t material_id_;
     const Clock::duration publish_interval_;
 

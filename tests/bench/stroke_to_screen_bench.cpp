@@ -152,7 +152,7 @@ Options parse(int argc, char** argv) {
 }
 
 void report(const std::vector<PaintedAt>& painted, const std::vector<Frame>& frames) {
-    std::vector<double> latencies, frame_ms;
+    std::vector<double> latencies, frame_ms, waits;
     const Clock::time_point first_paint = painted.empty() ? Clock::now() : painted.front().when;
     for (const Frame& f : frames)
         if (f.end > first_paint) frame_ms.push_back(f.ms);
@@ -160,7 +160,9 @@ void report(const std::vector<PaintedAt>& painted, const std::vector<Frame>& fra
         const auto shown = std::find_if(frames.begin(), frames.end(), [&](const Frame& f) {
             return f.end > p.when && f.version > p.version;
         });
-        if (shown != frames.end()) latencies.push_back(ms_between(p.when, shown->end));
+        if (shown == frames.end()) continue;
+        latencies.push_back(ms_between(p.when, shown->end));
+        waits.push_back(latencies.back() - shown->ms);  // until that frame began
     }
     if (latencies.empty()) throw std::runtime_error("no stroke reached the screen");
     const double frame = median(frame_ms);
@@ -168,6 +170,8 @@ void report(const std::vector<PaintedAt>& painted, const std::vector<Frame>& fra
                 frame_ms.size(), frame);
     std::printf("# latencies:");
     for (double l : latencies) std::printf(" %.0f", l);
+    std::printf(" ms\n# of which before the frame that showed it began:");
+    for (double w : waits) std::printf(" %.0f", w);
     std::printf(" ms\n");
     std::printf("figure stroke_to_screen_ms %.1f ms\n", median(latencies));
     std::printf("figure stroke_to_screen_frames %.2f frames\n", median(latencies) / frame);
