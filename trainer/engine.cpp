@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "common/classify/classify.h"
+#include "common/volume/display_window.h"
 
 namespace volpaint {
 
@@ -30,7 +31,8 @@ void Engine::check_fits_volume(const FeatureSpec& spec) const {
 Engine::Engine(std::shared_ptr<const Volume> volume, FeatureSpec spec, TrainingOptions options)
     : volume_(std::move(volume)), spec_(spec), options_(options) {
     if (!volume_) throw std::invalid_argument("engine: no volume");
-    display_range_ = volume_->value_range();
+    const DisplayWindow window = auto_window(*volume_);
+    display_range_ = {window.lo, window.hi};
     check_fits_volume(spec_);
     normalisation_ = normalisation_from_volume(*volume_, spec_);
     materials_.push_back(untrained_material(0, MaterialStyle{}, volume_->dims()));
