@@ -35,7 +35,8 @@ std::optional<std::array<std::int64_t, 3>> SlicerView::voxel_at(const Engine& en
     return voxel_of(p);
 }
 
-void SlicerView::refresh_textures(const Engine& engine, std::size_t material, ClassifiedView view) {
+void SlicerView::refresh_textures(const Engine& engine, std::size_t material, ClassifiedView view,
+                                  std::pair<float, float> grey_window) {
     const bool overlay = view == ClassifiedView::Overlay;
     if (!paint_dirty && !classified_dirty) return;
     const std::size_t shown = std::min(material, engine.materials().size() - 1);
@@ -43,8 +44,7 @@ void SlicerView::refresh_textures(const Engine& engine, std::size_t material, Cl
     std::vector<float> p(static_cast<std::size_t>(w * h), 0.0f);
     const bool classified = engine.classify_slice(shown, axis, index, p);
     if (paint_dirty || (classified_dirty && overlay)) {
-        RgbImage grey =
-            grey_slice(engine.volume(), &engine.live().paint, axis, index, engine.display_range());
+        RgbImage grey = grey_slice(engine.volume(), &engine.live().paint, axis, index, grey_window);
         if (overlay && classified) {
             const RgbImage cls = probability_slice(p, engine.volume().dims(), axis);
             for (std::size_t i = 0; i < grey.rgb.size(); ++i)

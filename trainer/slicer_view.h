@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <utility>
 
 #include <imgui.h>
 
@@ -34,7 +35,9 @@ struct SlicerView {
     ImVec2 plane_at(const Engine& engine, ImVec2 screen) const;
     std::array<std::int64_t, 3> voxel_of(ImVec2 plane) const;
 
-    void refresh_textures(const Engine& engine, std::size_t material, ClassifiedView view);
+    // `grey_window`: the values shown black and white (the window and level).
+    void refresh_textures(const Engine& engine, std::size_t material, ClassifiedView view,
+                          std::pair<float, float> grey_window);
     // Draws the slice (and, side by side, its classification) into a box; returns true if hovered.
     bool draw(const Engine& engine, ImVec2 box, ClassifiedView view,
               const std::array<std::int64_t, 3>& cursor);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "common/session/session.h"
 #include "trainer/engine.h"
 #include "trainer/exports.h"
+#include "trainer/voxel_readout.h"
 
 namespace volpaint {
 
@@ -65,9 +67,16 @@ TrainerApp::TrainerApp(std::unique_ptr<Engine> engine, WindowOptions options, Wi
     set_cursor({d.x / 2, d.y / 2, d.z / 2});
     pending_spec_ = engine_->spec();
     pending_hidden_ = engine_->options().hidden;
+    reset_grey_window();
 }
 
 TrainerApp::~TrainerApp() = default;
+
+void TrainerApp::reset_grey_window() {
+    const auto [lo, hi] = engine_->display_range();
+    grey_window_ = {lo, hi};
+    mark_all(true, false);
+}
 
 void TrainerApp::run() {
     engine_->start_training();
@@ -249,6 +258,25 @@ void TrainerApp::slice_sliders() {
             set_cursor(c);
         }
     }
+    grey_window_controls();
+}
+
+// Window and level of the grey slices (display only), also Alt + drag on a slicer.
+void TrainerApp::grey_window_controls() {
+    const auto [min, max] = engine_->volume().value_range();
+    float level = grey_window_.level(), width = grey_window_.width();
+    const float range = std::max(max - min, 1e-6f);
+    ImGui::SetNextItemWidth(80);
+    bool moved = ImGui::SliderFloat("level", &level, min, max, "%.4g");
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(80);
+    moved |= ImGui::SliderFloat("window", &width, range / 1000, 2 * range, "%.4g");
+    ImGui::SameLine();
+    if (ImGui::Button("auto")) reset_grey_window();
+    if (moved) {
+        grey_window_ = DisplayWindow::from_level_width(level, std::max(width, range / 1000));
+        mark_all(true, false);
+    }
 }
 
 void TrainerApp::network_panel() {
@@ -317,12 +345,19 @@ void TrainerApp::slicers_window(ImVec2 screen) {
                  ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
                      ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
     const ImVec2 box{screen.x - kPanelWidth - 8, (screen.y - 12) / 3};
+    std::optional<std::array<std::int64_t, 3>> under_cursor;
     for (SlicerView& s : slicers_) {
         ImGui::PushID(s.axis);
-        s.refresh_textures(*engine_, shown_material_, view_);
+        s.refresh_textures(*engine_, shown_material_, view_, {grey_window_.lo, grey_window_.hi});
         const bool hovered = s.draw(*engine_, box, view_, cursor_);
+        if (hovered) under_cursor = s.voxel_at(*engine_, ImGui::GetIO().MousePos);
         handle_slicer_input(s, hovered);
         ImGui::PopID();
+    }
+    if (under_cursor) {  // what is under the cursor, along the window's foot
+        const std::string line = voxel_readout(*engine_, *under_cursor);
+        ImGui::GetWindowDrawList()->AddText({kPanelWidth + 6, screen.y - 18},
+                                            IM_COL32(240, 240, 200, 255), line.c_str());
     }
     ImGui::End();
     ImGui::PopStyleVar();
@@ -366,6 +401,12 @@ void TrainerApp::handle_slicer_input(SlicerView& s, bool hovered) {
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Middle) && hovered) {
         s.pan.x += io.MouseDelta.x;
         s.pan.y += io.MouseDelta.y;
+    }
+    if (io.KeyAlt && left) {  // window and level, as the radiology viewers' drag: no paint
+        const auto [min, max] = engine_->volume().value_range();
+        grey_window_ = dragged(grey_window_, io.MouseDelta.x, io.MouseDelta.y, max - min);
+        mark_all(true, false);
+        return;
     }
     if (left || right)
         paint_drag(s, io.MousePos, right || tool_ == Tool::Eraser ? Paint::None : paint_);
@@ -468,6 +509,7 @@ void TrainerApp::adopt(std::unique_ptr<Engine> engine) {
     pending_spec_ = engine_->spec();
     pending_hidden_ = engine_->options().hidden;
     shown_material_ = std::min(shown_material_, engine_->materials().size() - 1);
+    reset_grey_window();
     unsaved_ = false;
     mark_all(true, true);
     scene_changed();

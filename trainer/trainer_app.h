@@ -14,6 +14,7 @@
 
 #include "common/features/feature_spec.h"
 #include "common/paint/strokes.h"
+#include "common/volume/display_window.h"
 #include "trainer/slicer_view.h"
 #include "trainer/trainer_probes.h"
 #include "trainer/trainer_window.h"
@@ -80,6 +81,8 @@ class TrainerApp {
     void load();
     void export_results();
     void adopt(std::unique_ptr<Engine> engine);
+    void reset_grey_window();
+    void grey_window_controls();
 
     WindowOptions options_;
     WindowHooks hooks_;
@@ -90,6 +93,7 @@ class TrainerApp {
     // What the UI remembers between frames.
     std::array<SlicerView, 3> slicers_;
     std::array<std::int64_t, 3> cursor_{};  // the voxel where the three planes meet
+    DisplayWindow grey_window_;             // of the grey slices: display only
     Paint paint_ = Paint::Material;
     Tool tool_ = Tool::Brush;
     float brush_radius_ = 3;
