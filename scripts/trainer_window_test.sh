@@ -25,10 +25,17 @@ for _ in $(seq 100); do grep -q "layout slicer 2" "$out/trainer.log" && break; s
 sleep 1  # let the first frames (texture uploads) pass
 layout=$(grep "layout slicer 2" "$out/trainer.log" | tail -1)
 [ -n "$layout" ] || { echo "FAIL $name: the window never drew its slicers"; cat "$out/trainer.log"; exit 1; }
-read -r _ _ _ _ slice _ x0 y0 x1 y1 _ w h <<<"$layout"
-read -r _ _ _ _ _ _ cx0 cy0 cx1 cy1 _ _ _ <<<"$layout"
-# Screen point of in-plane voxel (u, v): rows are drawn with the highest v on top.
-screen() { python3 -c "import sys; u,v=map(float,sys.argv[1:3]); x0,y0,x1,y1,w,h=map(float,sys.argv[3:]); print(int(x0+(u+0.5)/w*(x1-x0)), int(y1-(v+0.5)/h*(y1-y0)))" "$@" "$x0" "$y0" "$x1" "$y1" "$w" "$h"; }
+read -r _ _ _ _ slice _ x0 y0 x1 y1 _ w h _ turned _ flip_right flip_up <<<"$layout"
+# Screen point of in-plane voxel (u, v), through the slicer's orientation (radiological by
+# default: the axial slice is shown mirrored, the patient's right on the screen's left).
+screen() { python3 -c "
+import sys
+u, v = map(float, sys.argv[1:3]); x0, y0, x1, y1, w, h, turned, fr, fu = map(float, sys.argv[3:])
+fa, fb = (u + 0.5) / w, (v + 0.5) / h
+right, up = (fb, fa) if turned else (fa, fb)
+fx = 1 - right if fr else right
+fy = up if fu else 1 - up
+print(int(x0 + fx * (x1 - x0)), int(y0 + fy * (y1 - y0)))" "$@" "$x0" "$y0" "$x1" "$y1" "$w" "$h" "$turned" "$flip_right" "$flip_up"; }
 drag() {  # drag from voxel ($1,$2) to ($3,$4) with mouse button $5
   read -r sx sy <<<"$(screen "$1" "$2")"; read -r ex ey <<<"$(screen "$3" "$4")"
   # Dear ImGui 1.86 samples the mouse once per frame: hold each state for several frames.

@@ -66,6 +66,10 @@ void declare_flags(volpaint::CommandLine& cli) {
     cli.option("session", "PATH", "window: session file, loaded if it exists, autosaved",
                "volpaint-session.vps");
     cli.option("autosave-seconds", "S", "window: autosave interval (0: off)", "5");
+    cli.option("convention", "radiological|neurological",
+               "window: coronal and axial slices with the patient's right on the screen's left "
+               "(radiological) or right (neurological); from the volume's sform/qform",
+               "radiological");
     cli.option("size", "WxH", "window: size", "1280x800");
     cli.option("exit-after", "S", "window (tests): quit after S seconds", "0");
     cli.option("screenshot", "PNG", "window (tests): screenshot written when quitting");
@@ -142,6 +146,7 @@ void run_window_mode(const volpaint::CommandLine& cli) {
     WindowOptions w;
     w.session_path = cli.get("session");
     w.autosave_seconds = cli.get_double("autosave-seconds");
+    w.convention = parse_convention(cli.get("convention"));
     w.volume_path = o.volume;
     w.probes.exit_after_seconds = cli.get_double("exit-after");
     if (cli.has("screenshot")) w.probes.screenshot_path = cli.get("screenshot");

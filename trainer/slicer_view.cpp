@@ -17,8 +17,15 @@ ImVec2 SlicerView::plane_at(const Engine& engine, ImVec2 screen) const {
     const auto [w, h] = extent(engine);
     const float fx = (screen.x - image_min.x) / std::max(1.0f, image_max.x - image_min.x);
     const float fy = (screen.y - image_min.y) / std::max(1.0f, image_max.y - image_min.y);
-    // Rows are drawn top-down with the highest index on top.
-    return {fx * float(w), (1.0f - fy) * float(h)};
+    const auto [fa, fb] = slice_fractions(frame, fx, fy);
+    return {fa * float(w), fb * float(h)};
+}
+
+ImVec2 SlicerView::screen_at(const Engine& engine, ImVec2 plane) const {
+    const auto [w, h] = extent(engine);
+    const auto [fx, fy] = screen_fractions(frame, plane.x / float(w), plane.y / float(h));
+    return {image_min.x + fx * (image_max.x - image_min.x),
+            image_min.y + fy * (image_max.y - image_min.y)};
 }
 
 std::array<std::int64_t, 3> SlicerView::voxel_of(ImVec2 p) const {
@@ -56,18 +63,53 @@ void SlicerView::refresh_textures(const Engine& engine, std::size_t material, Cl
     if (classified_dirty) {
         const RgbImage cls =
             probability_slice(p, engine.volume().dims(), axis, view == ClassifiedView::Uncertainty);
-        classified_texture.upload(with_colour_bar(cls));
+        const RgbImage barred = with_colour_bar(cls);
+        classified_size = {barred.width, barred.height};
+        classified_texture.upload(barred);
         classified_dirty = false;
     }
 }
 
+namespace {
+ImTextureID texture_id(const GlTexture& t) {
+    return reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(t.id()));
+}
+
+// The slice texture (its image in UV [0, u_max] x [0, v_max]) turned by the frame into the
+// screen rectangle [lo, hi]: each corner gets the texel the frame puts there.
+void add_turned_image(ImDrawList* dl, ImTextureID texture, const SliceFrame& f, ImVec2 lo,
+                      ImVec2 hi, float u_max = 1, float v_max = 1) {
+    const auto uv = [&](float sx, float sy) {
+        const auto [fa, fb] = slice_fractions(f, sx, sy);
+        return ImVec2(fa * u_max, (1 - fb) * v_max);  // texture rows: the highest index on top
+    };
+    dl->AddImageQuad(texture, lo, {hi.x, lo.y}, hi, {lo.x, hi.y}, uv(0, 0), uv(1, 0), uv(1, 1),
+                     uv(0, 1));
+}
+
+void add_edge_labels(ImDrawList* dl, const SliceFrame& f, ImVec2 lo, ImVec2 hi) {
+    const ImU32 colour = IM_COL32(255, 230, 120, 230);
+    const float mx = 0.5f * (lo.x + hi.x), my = 0.5f * (lo.y + hi.y);
+    const char left[2] = {f.horizontal[0], 0}, right[2] = {f.horizontal[1], 0};
+    const char top[2] = {f.vertical[0], 0}, bottom[2] = {f.vertical[1], 0};
+    dl->AddText({lo.x + 3, my - 7}, colour, left);
+    dl->AddText({hi.x - 11, my - 7}, colour, right);
+    dl->AddText({mx - 4, lo.y + 2}, colour, top);
+    dl->AddText({mx - 4, hi.y - 16}, colour, bottom);
+}
+}  // namespace
+
 bool SlicerView::draw(const Engine& engine, ImVec2 box, ClassifiedView view,
                       const std::array<std::int64_t, 3>& cursor) {
     const auto [w, h] = extent(engine);
+    const int lower = axis == 0 ? 1 : 0, higher = axis == 2 ? 1 : 2;  // the texture's u, v axes
+    // On screen the frame's right and up axes run across and up.
+    const float across = float(frame.right == lower ? w : h),
+                tall = float(frame.right == lower ? h : w);
     const bool side = view != ClassifiedView::Overlay;
     const float panes = side ? 2.0f : 1.0f;
-    const float fit = std::min((box.x / panes - 8) / float(w), (box.y - 8) / float(h));
-    const ImVec2 size{float(w) * fit * zoom, float(h) * fit * zoom};
+    const float fit = std::min((box.x / panes - 8) / across, (box.y - 8) / tall);
+    const ImVec2 size{across * fit * zoom, tall * fit * zoom};
     const ImVec2 origin = ImGui::GetCursorScreenPos();
     ImGui::InvisibleButton("slice", ImVec2(box.x / panes, box.y),
                            ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
@@ -79,31 +121,34 @@ bool SlicerView::draw(const Engine& engine, ImVec2 box, ClassifiedView view,
     image_min = {origin.x + (box.x / panes - size.x) / 2 + pan.x,
                  origin.y + (box.y - size.y) / 2 + pan.y};
     image_max = {image_min.x + size.x, image_min.y + size.y};
-    dl->AddImage(reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(slice_texture.id())),
-                 image_min, image_max);
+    add_turned_image(dl, texture_id(slice_texture), frame, image_min, image_max);
     // Crosshairs: where the other two slicers' planes cut this one.
-    const int u_axis = axis == 0 ? 1 : 0, v_axis = axis == 2 ? 1 : 2;
-    const float cx = image_min.x + (float(cursor[u_axis]) + 0.5f) / float(w) * size.x;
-    const float cy = image_max.y - (float(cursor[v_axis]) + 0.5f) / float(h) * size.y;
+    const ImVec2 c = screen_at(engine, {float(cursor[lower]) + 0.5f, float(cursor[higher]) + 0.5f});
     const ImU32 cross = IM_COL32(255, 220, 60, 140);
-    dl->AddLine({cx, image_min.y}, {cx, image_max.y}, cross);
-    dl->AddLine({image_min.x, cy}, {image_max.x, cy}, cross);
-    static constexpr const char* kNames[] = {"sagittal (x)", "coronal (y)", "axial (z)"};
+    dl->AddLine({c.x, image_min.y}, {c.x, image_max.y}, cross);
+    dl->AddLine({image_min.x, c.y}, {image_max.x, c.y}, cross);
+    add_edge_labels(dl, frame, image_min, image_max);
+    static constexpr const char* kPlanes[] = {"sagittal", "coronal", "axial"};
+    static constexpr char kAxes[] = {'x', 'y', 'z'};
     char label[64];
-    std::snprintf(label, sizeof label, "%s  %lld", kNames[axis], static_cast<long long>(index));
+    std::snprintf(label, sizeof label, "%s (%c)  %lld", kPlanes[static_cast<int>(plane)],
+                  kAxes[axis], static_cast<long long>(index));
     dl->AddText({origin.x + 4, origin.y + 2}, IM_COL32(230, 230, 230, 255), label);
     dl->PopClipRect();
     if (side) {
         ImGui::SameLine(0, 0);
         const ImVec2 o2 = ImGui::GetCursorScreenPos();
         ImGui::Dummy(ImVec2(box.x / 2, box.y));
-        const float bar_scale = float(std::max<std::int64_t>(1, h / 120));
-        const float bar_extra = (6 * bar_scale + 4 + 13 * bar_scale + 4) / float(w);
-        const ImVec2 csize{size.x / zoom * (1 + bar_extra) * 0.9f, size.y / zoom * 0.9f};
-        const ImVec2 cmin{o2.x + (box.x / 2 - csize.x) / 2, o2.y + (box.y - csize.y) / 2};
-        dl->AddImage(
-            reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(classified_texture.id())),
-            cmin, {cmin.x + csize.x, cmin.y + csize.y});
+        // The classified texture is the slice with a colour bar to its right (with_colour_bar).
+        const float u_max = float(w) / float(classified_size[0]);
+        const float v_max = float(h) / float(classified_size[1]);
+        const ImVec2 csize{size.x / zoom * 0.9f, size.y / zoom * 0.9f};
+        const float bar = float(classified_size[0] - w) * csize.y / tall;
+        const ImVec2 cmin{o2.x + (box.x / 2 - csize.x - bar) / 2, o2.y + (box.y - csize.y) / 2};
+        const ImVec2 cmax{cmin.x + csize.x, cmin.y + csize.y};
+        add_turned_image(dl, texture_id(classified_texture), frame, cmin, cmax, u_max, v_max);
+        dl->AddImage(texture_id(classified_texture), {cmax.x, cmin.y}, {cmax.x + bar, cmax.y},
+                     {u_max, 0}, {1, v_max});
     }
     return hovered;
 }

@@ -9,6 +9,7 @@
 #include <imgui.h>
 
 #include "trainer/gl_texture.h"
+#include "trainer/slice_orientation.h"
 
 namespace volpaint {
 
@@ -17,7 +18,10 @@ class Engine;
 enum class ClassifiedView { SideBySide, Overlay, Uncertainty };
 
 struct SlicerView {
-    int axis = 2;
+    Plane plane = Plane::Axial;                // the anatomical plane it shows
+    int axis = 2;                              // the voxel axis normal to it (frame.normal)
+    SliceFrame frame;                          // how the slice is turned to show the plane
+    std::array<int, 2> classified_size{1, 1};  // the classified texture's, colour bar included
     std::int64_t index = 0;
     float zoom = 1.0f;
     ImVec2 pan{0, 0};
@@ -33,6 +37,8 @@ struct SlicerView {
     std::optional<std::array<std::int64_t, 3>> voxel_at(const Engine& engine, ImVec2 screen) const;
     // In-plane (u, v) of a screen point in voxel units (may lie outside).
     ImVec2 plane_at(const Engine& engine, ImVec2 screen) const;
+    // The screen point of in-plane (u, v) in voxel units: plane_at's inverse.
+    ImVec2 screen_at(const Engine& engine, ImVec2 plane) const;
     std::array<std::int64_t, 3> voxel_of(ImVec2 plane) const;
 
     // `grey_window`: the values shown black and white (the window and level).

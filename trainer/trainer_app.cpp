@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
@@ -12,6 +13,7 @@
 
 #include "common/features/feature_spec_text.h"
 #include "common/session/session.h"
+#include "common/volume/world_geometry.h"
 #include "trainer/engine.h"
 #include "trainer/exports.h"
 #include "trainer/voxel_readout.h"
@@ -62,7 +64,7 @@ TrainerApp::TrainerApp(std::unique_ptr<Engine> engine, WindowOptions options, Wi
       engine_(std::move(engine)),
       window_(options_.width, options_.height),
       probes_(options_.probes) {
-    for (int a = 0; a < 3; ++a) slicers_[a].axis = a;
+    orient_slicers();
     const Dims d = engine_->volume().dims();
     set_cursor({d.x / 2, d.y / 2, d.z / 2});
     pending_spec_ = engine_->spec();
@@ -71,6 +73,17 @@ TrainerApp::TrainerApp(std::unique_ptr<Engine> engine, WindowOptions options, Wi
 }
 
 TrainerApp::~TrainerApp() = default;
+
+// Each slicer shows one anatomical plane, turned by the volume's voxel-to-world matrix.
+void TrainerApp::orient_slicers() {
+    const AxisCodes codes = axis_codes(voxel_to_world(engine_->volume()));
+    for (int p = 0; p < 3; ++p) {
+        SlicerView& s = slicers_[std::size_t(p)];
+        s.plane = static_cast<Plane>(p);
+        s.frame = slice_frame(codes, s.plane, options_.convention);
+        s.axis = s.frame.normal;
+    }
+}
 
 void TrainerApp::reset_grey_window() {
     const auto [lo, hi] = engine_->display_range();
@@ -247,12 +260,17 @@ void TrainerApp::paint_panel() {
 // A slider per slicer, beside the wheel, for jumping through the volume.
 void TrainerApp::slice_sliders() {
     section("Slices");
-    static constexpr const char* kLabels[] = {"x (sagittal)", "y (coronal)", "z (axial)"};
+    static constexpr const char* kPlanes[] = {"sagittal", "coronal", "axial"};
     const Dims d = engine_->volume().dims();
     const std::int64_t n[3] = {d.x, d.y, d.z};
     for (int a = 0; a < 3; ++a) {
         int index = static_cast<int>(cursor_[a]);
-        if (ImGui::SliderInt(kLabels[a], &index, 0, static_cast<int>(n[a] - 1))) {
+        int plane = 0;  // the plane of the slicer that slices along voxel axis a
+        for (const SlicerView& s : slicers_)
+            if (s.axis == a) plane = static_cast<int>(s.plane);
+        char label[32];
+        std::snprintf(label, sizeof label, "%c (%s)", "xyz"[a], kPlanes[plane]);
+        if (ImGui::SliderInt(label, &index, 0, static_cast<int>(n[a] - 1))) {
             auto c = cursor_;
             c[a] = index;
             set_cursor(c);

@@ -27,8 +27,9 @@ struct WindowOptions {
     int width = 1280, height = 800;
     std::string session_path = "volpaint-session.vps";  // saved here, and autosaved
     double autosave_seconds = 5;
-    std::string volume_path, volume_hash;  // recorded in saved sessions
-    ProbeOptions probes;                   // test hooks
+    Convention convention = Convention::Radiological;  // how coronal and axial slices face
+    std::string volume_path, volume_hash;              // recorded in saved sessions
+    ProbeOptions probes;                               // test hooks
 };
 
 struct WindowHooks {
@@ -82,6 +83,7 @@ class TrainerApp {
     void export_results();
     void adopt(std::unique_ptr<Engine> engine);
     void reset_grey_window();
+    void orient_slicers();
     void grey_window_controls();
 
     WindowOptions options_;

@@ -44,10 +44,15 @@ void TrainerProbes::print_layout(const std::array<SlicerView, 3>& slicers, const
         if (printed.x == s.image_min.x && printed.y == s.image_min.y) continue;
         printed = s.image_min;
         const auto [w, h] = s.extent(engine);
-        std::printf("layout slicer %d slice %lld image %.1f %.1f %.1f %.1f voxels %lld %lld\n",
-                    s.axis, static_cast<long long>(s.index), s.image_min.x, s.image_min.y,
-                    s.image_max.x, s.image_max.y, static_cast<long long>(w),
-                    static_cast<long long>(h));
+        // turned: the slice's (u, v) run along (screen up, screen right) instead; flips: the
+        // index falls to the right / upwards (trainer/slice_orientation.h).
+        std::printf(
+            "layout slicer %d slice %lld image %.1f %.1f %.1f %.1f voxels %lld %lld turned %d "
+            "flips %d %d\n",
+            s.axis, static_cast<long long>(s.index), s.image_min.x, s.image_min.y, s.image_max.x,
+            s.image_max.y, static_cast<long long>(w), static_cast<long long>(h),
+            s.frame.right > s.frame.up ? 1 : 0, s.frame.right_flipped ? 1 : 0,
+            s.frame.up_flipped ? 1 : 0);
         std::fflush(stdout);
     }
 }
