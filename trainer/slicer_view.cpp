@@ -103,9 +103,12 @@ bool SlicerView::draw(const Engine& engine, ImVec2 box, ClassifiedView view,
                       const std::array<std::int64_t, 3>& cursor) {
     const auto [w, h] = extent(engine);
     const int lower = axis == 0 ? 1 : 0, higher = axis == 2 ? 1 : 2;  // the texture's u, v axes
-    // On screen the frame's right and up axes run across and up.
-    const float across = float(frame.right == lower ? w : h),
-                tall = float(frame.right == lower ? h : w);
+    // On screen the frame's right and up axes run across and up, in millimetres: a volume of
+    // 0.5 x 0.5 x 3 mm voxels is not shown squashed.
+    const Spacing& sp = engine.volume().spacing();
+    const float mm[3] = {sp.x, sp.y, sp.z};
+    const float across = float(frame.right == lower ? w : h) * mm[frame.right],
+                tall = float(frame.right == lower ? h : w) * mm[frame.up];
     const bool side = view != ClassifiedView::Overlay;
     const float panes = side ? 2.0f : 1.0f;
     const float fit = std::min((box.x / panes - 8) / across, (box.y - 8) / tall);
@@ -143,7 +146,8 @@ bool SlicerView::draw(const Engine& engine, ImVec2 box, ClassifiedView view,
         const float u_max = float(w) / float(classified_size[0]);
         const float v_max = float(h) / float(classified_size[1]);
         const ImVec2 csize{size.x / zoom * 0.9f, size.y / zoom * 0.9f};
-        const float bar = float(classified_size[0] - w) * csize.y / tall;
+        // The bar keeps its texels square: (W - w) of them across, h rows down its height.
+        const float bar = float(classified_size[0] - w) * csize.y / float(h);
         const ImVec2 cmin{o2.x + (box.x / 2 - csize.x - bar) / 2, o2.y + (box.y - csize.y) / 2};
         const ImVec2 cmax{cmin.x + csize.x, cmin.y + csize.y};
         add_turned_image(dl, texture_id(classified_texture), frame, cmin, cmax, u_max, v_max);
