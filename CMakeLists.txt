@@ -38,6 +38,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
+# Parallel gzip members for exported volumes (common/volume/deflate_writer.cpp, its only user).
+pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 find_path(ASIO_INCLUDE_DIR asio.hpp REQUIRED)
 
 # Adds a library from every .cpp in a folder except its main.cpp, so adding a file never needs an
@@ -58,6 +60,7 @@ add_subdirectory(common)
 add_subdirectory(protocol)
 add_subdirectory(renderer)
 add_subdirectory(trainer)
+include(cmake/install.cmake)
 
 if(VOLPAINT_FUZZ)
   add_subdirectory(tests/fuzz)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Trainer: UI frame time while training (Xvfb, 1280x800), stroke-to-publish latency, steps/s, autosave,
-# painting 10 000 strokes on Colin27 and 102 on Colin27 resampled to 512^3.
+# painting 10 000 strokes on Colin27 and 102 on Colin27 resampled to 512^3, exporting the
+# probability (.nii.gz and .nii) of Colin27 and of Colin27 resampled to 512^3.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build/bin/volpaint-bench-trainer

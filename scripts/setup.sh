@@ -14,7 +14,9 @@ cd "$(dirname "$0")/.."
 # under Asio's SSL layer for trainers reachable from other machines (TLS, certificate fingerprints),
 # libegl-dev for the EGL context (--context egl): GPU render nodes and machines without an X server;
 # numpy, scipy, nibabel and scikit-learn for the corpus's stroke generator and its random-forest
-# reference (scripts/bench_corpus.sh; Debian's python3, never the product).
+# reference (scripts/bench_corpus.sh; Debian's python3, never the product); libdeflate for fast
+# parallel gzip of exported volumes (a 512^3 probability in seconds, not a minute and a half);
+# help2man for the man pages made from each program's --help at build time.
 packages=(
   build-essential cmake pkg-config
   libglfw3-dev libglm-dev libasio-dev nlohmann-json3-dev
@@ -23,6 +25,7 @@ packages=(
   mricron-data clang
   xvfb xdotool python3 iproute2
   python3-numpy python3-scipy python3-nibabel python3-sklearn
+  libdeflate-dev help2man
 )
 
 missing=()

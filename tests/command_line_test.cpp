@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/base/version.h"
 #include "renderer/cli_options.h"
 
 namespace volpaint {
@@ -71,6 +72,15 @@ TEST(CommandLine, HelpStopsParsing) {
     const std::string help = testing::internal::GetCapturedStdout();
     EXPECT_NE(help.find("--range LO HI"), std::string::npos) << help;
     EXPECT_NE(help.find("(default: 3)"), std::string::npos) << help;
+}
+
+TEST(CommandLine, VersionStopsParsingAndNamesTheRevision) {
+    CommandLine cli = example();
+    testing::internal::CaptureStdout();
+    EXPECT_FALSE(cli.parse({"--version"}));
+    const std::string text = testing::internal::GetCapturedStdout();
+    EXPECT_EQ(text.rfind("example " + version_text() + "\n", 0), 0u) << text;
+    EXPECT_NE(text.find(" (git "), std::string::npos) << text;
 }
 
 TEST(RendererOptions, DefaultsComeFromTheStructs) {

@@ -38,17 +38,22 @@ std::int64_t slice_to_show(const PaintedMaterial& m, const Dims& d, int axis) {
 
 }  // namespace
 
-void export_probabilities(const Engine& engine, const std::string& path) {
+void export_probabilities(const Engine& engine, const std::string& path,
+                          const ExportProgress& progress) {
     const auto& ms = engine.materials();
     for (std::size_t m = 0; m < ms.size(); ++m) {
         if (!ms[m].weights) continue;
         const std::string out = m == 0 ? path : with_suffix(path, "-" + ms[m].style.name);
-        write_nifti(out, probability_volume(engine, m));
+        if (progress) progress(out, 0.0);
+        NiftiWriteOptions options;
+        if (progress) options.progress = [&](double f) { progress(out, f); };
+        write_nifti(out, probability_volume(engine, m), options);
         std::printf("wrote %s (probability of %s)\n", out.c_str(), ms[m].style.name.c_str());
     }
 }
 
-void export_labels(const Engine& engine, const std::string& path) {
+void export_labels(const Engine& engine, const std::string& path, const ExportProgress& progress) {
+    if (progress) progress(path, 0.0);
     LabelVolume labels(engine.volume().dims(), engine.volume().spacing());
     labels.orientation = engine.volume().orientation;
     std::vector<float> best(labels.data().size(), 0.5f);
@@ -61,7 +66,9 @@ void export_labels(const Engine& engine, const std::string& path) {
                 labels.data()[i] = static_cast<std::uint8_t>(m + 1);
             }
     }
-    write_nifti(path, labels);
+    write_nifti(path, labels, [&](double f) {
+        if (progress) progress(path, f);
+    });
     std::printf("wrote %s (labels: 0 none, k = material k)\n", path.c_str());
 }
 

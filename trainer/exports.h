@@ -1,16 +1,24 @@
 #pragma once
 // What a painting session produces, written the same way from the window and from headless runs.
+#include <functional>
 #include <string>
 
 namespace volpaint {
 
 class Engine;
 
+// Called on the exporting thread for each file an export writes: with 0 when it starts on the
+// file, then with the fraction of it written, 1 once the file is complete.
+using ExportProgress = std::function<void(const std::string& file, double fraction)>;
+
 // Float32 probability NIfTI of every material with weights, on the volume's grid and geometry:
-// the first at `path`, the others at `path` with "-<name>" before the extension.
-void export_probabilities(const Engine& engine, const std::string& path);
+// the first at `path`, the others at `path` with "-<name>" before the extension. A name ending
+// in .nii.gz is compressed (on every core), one ending in .nii is not (faster, larger).
+void export_probabilities(const Engine& engine, const std::string& path,
+                          const ExportProgress& progress = {});
 // A uint8 label NIfTI: 0 none, k = material k (the most probable of those at p >= 0.5).
-void export_labels(const Engine& engine, const std::string& path);
+void export_labels(const Engine& engine, const std::string& path,
+                   const ExportProgress& progress = {});
 // Every material's newest weights with the feature spec and each material's style, as the
 // volpaint-weights/1 JSON the renderer reads with --weights (renders the same as served).
 void export_weights(const Engine& engine, const std::string& path);

@@ -14,6 +14,7 @@
 #include "common/volume/volume_summary.h"
 #include "trainer/engine.h"
 #include "trainer/exports.h"
+#include "trainer/progress_reporter.h"
 #include "trainer/slice_image.h"
 #include "trainer/stroke_script.h"
 
@@ -81,8 +82,12 @@ void fail_if_untrainable(Engine& engine) {
 // Trains the live material for `seconds` of training time; evaluation pauses the clock.
 void train_live(Engine& engine, const HeadlessOptions& options, const LabelVolume* truth,
                 std::vector<ErrorRow>& table, const WeightsListener& listener) {
-    engine.pause_training();      // returns once the loop holds every stroke's samples
+    {
+        ProgressStep handing_over("handing samples to training");
+        engine.pause_training();  // returns once the loop holds every stroke's samples
+    }
     fail_if_untrainable(engine);  // no material or no background samples: nothing to train
+    ProgressStep progress("training " + engine.live().style.name);
     double trained = 0;
     double next_sample = options.sample_interval;
     engine.start_training();
@@ -91,6 +96,7 @@ void train_live(Engine& engine, const HeadlessOptions& options, const LabelVolum
         std::this_thread::sleep_for(std::chrono::milliseconds(2));
         if (engine.refresh_weights() && listener) listener(engine);
         const double now = trained + std::chrono::duration<double>(Clock::now() - started).count();
+        progress.update(now / options.train_seconds);
         if (now < next_sample && now < options.train_seconds) continue;
         engine.pause_training();
         trained = now;
@@ -98,6 +104,7 @@ void train_live(Engine& engine, const HeadlessOptions& options, const LabelVolum
         if (listener) listener(engine);
         fail_if_untrainable(engine);  // e.g. training diverged repeatedly
         table.push_back(evaluate(engine, truth, trained));
+        progress.make_room();
         print_row(table.back());
         next_sample = trained + options.sample_interval;
         if (trained >= options.train_seconds) break;
@@ -117,6 +124,15 @@ void write_csv(const std::string& path, const std::vector<ErrorRow>& table) {
             << (r.balanced_error >= 0 ? std::to_string(r.balanced_error) : "") << '\n';
 }
 
+void paint_script(Engine& engine, const StrokeScript& script) {
+    ProgressStep progress("painting " + script.path);
+    const auto& strokes = script.file.strokes;
+    for (std::size_t i = 0; i < strokes.size(); ++i) {
+        engine.paint(strokes[i]);
+        progress.update(double(i + 1) / double(strokes.size()));
+    }
+}
+
 // Output files may name folders that do not exist yet.
 void make_parent_folder(const std::string& path) {
     const auto parent = std::filesystem::path(path).parent_path();
@@ -127,9 +143,8 @@ void make_parent_folder(const std::string& path) {
 
 std::unique_ptr<Engine> run_headless(const HeadlessOptions& options,
                                      const WeightsListener& listener) {
-    for (const std::string* out :
-         {&options.error_csv, &options.export_probability, &options.export_labels,
-          &options.export_weights})
+    for (const std::string* out : {&options.error_csv, &options.export_probability,
+                                   &options.export_labels, &options.export_weights})
         if (!out->empty()) make_parent_folder(*out);
     auto volume = std::make_shared<Volume>(load_volume(options.volume, options.load));
     std::printf("%s\n", describe(*volume).c_str());
@@ -163,7 +178,7 @@ std::unique_ptr<Engine> run_headless(const HeadlessOptions& options,
             engine->add_material(script.style_for(engine->materials().size()));
             if (listener) listener(*engine);
         }
-        for (const Stroke& s : script.file.strokes) engine->paint(s);
+        paint_script(*engine, script);
         std::printf("%s: %zu strokes for material '%s'\n", script.path.c_str(),
                     script.file.strokes.size(), script.material.c_str());
     }
@@ -175,9 +190,11 @@ std::unique_ptr<Engine> run_headless(const HeadlessOptions& options,
         write_csv(options.error_csv, table);
         std::printf("wrote %s\n", options.error_csv.c_str());
     }
+    NamedProgress exporting("exporting");
     if (!options.export_probability.empty())
-        export_probabilities(*engine, options.export_probability);
-    if (!options.export_labels.empty()) export_labels(*engine, options.export_labels);
+        export_probabilities(*engine, options.export_probability, std::ref(exporting));
+    if (!options.export_labels.empty())
+        export_labels(*engine, options.export_labels, std::ref(exporting));
     if (!options.export_slices.empty()) export_slices(*engine, options.export_slices);
     if (!options.export_weights.empty()) export_weights(*engine, options.export_weights);
     return engine;

@@ -5,11 +5,14 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/base/version.h"
+
 namespace volpaint {
 
 CommandLine::CommandLine(std::string program, std::string summary)
     : program_(std::move(program)), summary_(std::move(summary)) {
     flag("help", "show this help and exit");
+    flag("version", "print the version and exit");
 }
 
 void CommandLine::option(const std::string& name, const std::string& value_name,
@@ -90,6 +93,10 @@ bool CommandLine::parse(const std::vector<std::string>& args) {
     }
     if (has("help")) {
         std::fputs(help().c_str(), stdout);
+        return false;
+    }
+    if (has("version")) {
+        std::printf("%s %s\n", program_.c_str(), version_text().c_str());
         return false;
     }
     return true;

@@ -23,7 +23,8 @@ class CommandLine {
     // Declares a boolean switch (`--name`).
     void flag(const std::string& name, const std::string& help);
 
-    // Parses argv. Returns false when --help (or -h) was given (help already printed to stdout).
+    // Parses argv. Returns false when --help (or -h) or --version was given (the help, or the
+    // program's name and version_text(), already printed to stdout).
     // Throws std::invalid_argument naming the flag for an unknown flag or a missing value.
     bool parse(int argc, const char* const* argv);
     bool parse(const std::vector<std::string>& args);  // the arguments after the program name

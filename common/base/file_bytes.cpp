@@ -116,6 +116,22 @@ struct FileDescriptor {
     }
 };
 
+// Writes every byte, or removes the temporary file and throws.
+void write_all_or_unlink(int fd, std::span<const std::uint8_t> bytes, const std::string& path,
+                         const std::string& temporary) {
+    std::size_t written = 0;
+    while (written < bytes.size()) {
+        const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) {
+            const std::string why = errno_text();
+            ::unlink(temporary.c_str());
+            throw VolumeError(path, "write failed: " + why);
+        }
+        written += static_cast<std::size_t>(n);
+    }
+}
+
 }  // namespace
 
 void write_file_atomically(const std::string& path, std::span<const std::uint8_t> bytes,
@@ -125,22 +141,18 @@ void write_file_atomically(const std::string& path, std::span<const std::uint8_t
         packed = gzip_bytes(bytes, path);
         bytes = packed;
     }
+    const std::span<const std::uint8_t> parts[] = {bytes};
+    write_file_atomically(path, parts, mode);
+}
+
+void write_file_atomically(const std::string& path,
+                           std::span<const std::span<const std::uint8_t>> parts, unsigned mode) {
     const std::string temporary = path + ".tmp-" + std::to_string(::getpid());
     {
         FileDescriptor f{
             ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC, static_cast<mode_t>(mode))};
         if (f.fd < 0) throw VolumeError(path, "cannot create " + temporary + ": " + errno_text());
-        std::size_t written = 0;
-        while (written < bytes.size()) {
-            const ssize_t n = ::write(f.fd, bytes.data() + written, bytes.size() - written);
-            if (n < 0 && errno == EINTR) continue;
-            if (n <= 0) {
-                const std::string why = errno_text();
-                ::unlink(temporary.c_str());
-                throw VolumeError(path, "write failed: " + why);
-            }
-            written += static_cast<std::size_t>(n);
-        }
+        for (const auto part : parts) write_all_or_unlink(f.fd, part, path, temporary);
         if (::fsync(f.fd) != 0) {
             const std::string why = errno_text();
             ::unlink(temporary.c_str());

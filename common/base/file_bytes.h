@@ -21,6 +21,11 @@ std::vector<std::uint8_t> gunzip(std::span<const std::uint8_t> compressed, const
 // file's permission bits (before the umask): 0600 for a private key.
 void write_file_atomically(const std::string& path, std::span<const std::uint8_t> bytes,
                            bool compress, unsigned mode = 0644);
+// The same for a file made of `parts` written one after another (a header and its voxels, or
+// gzip members), so the parts are never copied into one buffer; no compression of its own.
+void write_file_atomically(const std::string& path,
+                           std::span<const std::span<const std::uint8_t>> parts,
+                           unsigned mode = 0644);
 
 bool is_gzip(std::span<const std::uint8_t> bytes);
 

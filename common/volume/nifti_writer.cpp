@@ -1,11 +1,13 @@
 #include <cstring>
 #include <filesystem>
+#include <iterator>
 
 #include <nlohmann/json.hpp>
 
 #include "common/base/byte_order.h"
 #include "common/base/file_bytes.h"
 #include "common/base/volume_error.h"
+#include "common/volume/deflate_writer.h"
 #include "common/volume/nifti_header.h"
 #include "common/volume/volume_io.h"
 #include "common/volume/voxel_codec.h"
@@ -41,22 +43,58 @@ void check_writable_dims(Dims d, const std::string& path) {
         if (v < 1 || v > 32767) throw VolumeError(path, "NIfTI-1 dimensions must be 1..32767");
 }
 
+// The voxels as the file stores them. Float32 in the host's byte order is the volume's own
+// memory (a 512^3 export would otherwise copy 512 MiB first); other types are encoded into
+// `encoded`.
+std::span<const std::uint8_t> stored_voxels(const Volume& volume, DataType type, bool swapped,
+                                            std::vector<std::uint8_t>& encoded) {
+    if (type == DataType::Float32 && !swapped)
+        return {reinterpret_cast<const std::uint8_t*>(volume.data().data()),
+                volume.data().size() * sizeof(float)};
+    encoded = encode_voxels(volume.data(), type, swapped);
+    return encoded;
+}
+
+// Writes `pieces` one after another as `path`, as gzip members when the name ends in .gz: each
+// piece compressed on its own, so the voxels are never copied behind the header. `progress`
+// follows the last piece, the voxels.
+void write_pieces(const std::string& path,
+                  std::initializer_list<std::span<const std::uint8_t>> pieces,
+                  const CompressionProgress& progress) {
+    std::vector<std::span<const std::uint8_t>> parts(pieces);
+    std::vector<std::vector<std::uint8_t>> members;
+    if (path.ends_with(".gz")) {
+        // Compression is most of the time; the write and fsync are the last tenth, and only
+        // their end reports 1.
+        CompressionProgress compressing;
+        if (progress) compressing = [&progress](double f) { progress(0.9 * f); };
+        for (std::size_t i = 0; i < parts.size(); ++i) {
+            auto compressed =
+                gzip_members(parts[i], path, {}, i + 1 == parts.size() ? compressing : nullptr);
+            std::move(compressed.begin(), compressed.end(), std::back_inserter(members));
+        }
+        parts.assign(members.begin(), members.end());
+    }
+    write_file_atomically(path, parts);
+    if (progress) progress(1.0);
+}
+
 void write_header_and_voxels(const std::string& path, const NiftiHeader& h,
-                             const std::vector<std::uint8_t>& voxels, bool big_endian) {
+                             std::span<const std::uint8_t> voxels, bool big_endian,
+                             const CompressionProgress& progress) {
     const bool gz = path.ends_with(".gz");
     auto header = encode_nifti_header(h, big_endian);
     if (h.single_file) {
         header.resize(kNiftiSingleFileOffset, 0);  // 4 zero bytes: no extensions
-        header.insert(header.end(), voxels.begin(), voxels.end());
-        write_file_atomically(path, header, gz);
+        write_pieces(path, {header, voxels}, progress);
         return;
     }
     std::string base = gz ? path.substr(0, path.size() - 3) : path;
     if (!base.ends_with(".hdr"))
         throw VolumeError(path, "a .hdr/.img pair is written through its .hdr name");
     const std::string image = base.substr(0, base.size() - 4) + ".img" + (gz ? ".gz" : "");
-    write_file_atomically(image, voxels, gz);
-    write_file_atomically(path, header, gz);
+    write_pieces(image, {voxels}, progress);
+    write_pieces(path, {header}, nullptr);
 }
 
 }  // namespace
@@ -69,16 +107,18 @@ void write_nifti(const std::string& path, const Volume& volume, const NiftiWrite
     const bool swapped = options.big_endian != host_is_big_endian();
     const NiftiHeader h =
         header_for(volume.dims(), volume.spacing(), volume.orientation, type, options.pair);
-    write_header_and_voxels(path, h, encode_voxels(volume.data(), type, swapped),
-                            options.big_endian);
+    std::vector<std::uint8_t> encoded;
+    write_header_and_voxels(path, h, stored_voxels(volume, type, swapped, encoded),
+                            options.big_endian, options.progress);
 }
 
-void write_nifti(const std::string& path, const LabelVolume& labels) {
+void write_nifti(const std::string& path, const LabelVolume& labels,
+                 const CompressionProgress& progress) {
     check_writable_dims(labels.dims(), path);
     NiftiHeader h =
         header_for(labels.dims(), labels.spacing(), labels.orientation, DataType::UInt8, false);
     h.descrip = "volpaint labels";
-    write_header_and_voxels(path, h, labels.data(), false);
+    write_header_and_voxels(path, h, labels.data(), false, progress);
 }
 
 void write_raw_with_sidecar(const std::string& raw_path, const Volume& volume, DataType datatype,

@@ -2,6 +2,7 @@
 // Loading and saving volumes: NIfTI-1 (.nii, .nii.gz, .hdr/.img pairs, either byte order) and raw
 // voxels described by a JSON sidecar. Every failure throws VolumeError naming the file and reason.
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <string>
 
@@ -39,15 +40,20 @@ struct NiftiWriteOptions {
     DataType datatype = DataType::Float32;  // values are rounded and clamped for integer types
     bool big_endian = false;
     bool pair = false;  // write path (.hdr) + .img instead of one .nii
+    // Called on the writing thread with the fraction (0..1] of the voxels compressed and written.
+    std::function<void(double)> progress;
 };
 
-// Writes a volume, gzip-compressed when the name ends in .gz; spacing and orientation come from the
-// volume (copy them from the source to overlay it in ITK-SNAP, FSLeyes or nibabel). A 3-channel
-// volume is written as RGB24.
+// Writes a volume, gzip-compressed when the name ends in .gz (as several gzip members compressed
+// in parallel, which every gzip reader takes as one stream), uncompressed otherwise (.nii: the
+// fastest, four to five times the size); spacing and orientation come from the volume (copy them
+// from the source to overlay it in ITK-SNAP, FSLeyes or nibabel). A 3-channel volume is written
+// as RGB24.
 void write_nifti(const std::string& path, const Volume& volume,
                  const NiftiWriteOptions& options = {});
 // A label map as uint8.
-void write_nifti(const std::string& path, const LabelVolume& labels);
+void write_nifti(const std::string& path, const LabelVolume& labels,
+                 const std::function<void(double)>& progress = {});
 
 // Raw voxels plus sidecar (format "volpaint-raw/1"): writes `raw_path` and `raw_path + ".json"`.
 void write_raw_with_sidecar(const std::string& raw_path, const Volume& volume, DataType datatype,

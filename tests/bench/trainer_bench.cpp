@@ -1,7 +1,8 @@
 // Trainer figures on Colin27: stroke-to-publish latency (a stroke painted while training runs,
 // until the protocol server holds weights trained on it), training steps per second with about
 // 5 000 samples, the cost of an autosave, and the cost of painting many strokes: 10 000 random
-// disks on Colin27, and the 102 brain strokes on Colin27 resampled to 512^3 (issue 15, item 13).
+// disks on Colin27, and the 102 brain strokes on Colin27 resampled to 512^3 (issue 15, item 13);
+// and the probability export (issue 14): Colin27 and 512^3, as .nii.gz and as .nii.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -16,6 +17,7 @@
 #include "common/session/session.h"
 #include "common/volume/volume_io.h"
 #include "trainer/engine.h"
+#include "trainer/exports.h"
 #include "trainer/weight_server.h"
 
 namespace {
@@ -110,6 +112,50 @@ void paint_figures(const std::shared_ptr<const Volume>& colin, const StrokeFile&
     std::printf("figure paint_102_strokes_512cubed_s %.3f s\n", s);
 }
 
+// Trains the live material until it has weights, so that it can be exported.
+void train_briefly(Engine& engine) {
+    engine.start_training();
+    engine.wait_for_new_weights(0, std::chrono::seconds(30));
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    engine.pause_training();
+    engine.refresh_weights();
+}
+
+// Seconds of the whole export as the window and --export-probability run it (classification,
+// encoding, compression, the atomic write), with the classification alone beside it.
+double export_seconds(const Engine& engine, const std::string& name, const std::string& extension) {
+    const auto path = std::filesystem::temp_directory_path() / ("volpaint-bench-p" + extension);
+    const auto classify_start = Clock::now();
+    engine.classify_volume(0);
+    const double classify_s = seconds_since(classify_start);
+    const auto start = Clock::now();
+    export_probabilities(engine, path.string());
+    const double s = seconds_since(start);
+    std::printf("export %s%s: %.3f s (classification alone %.3f s), %ju bytes\n", name.c_str(),
+                extension.c_str(), s, classify_s,
+                static_cast<std::uintmax_t>(std::filesystem::file_size(path)));
+    std::filesystem::remove(path);
+    return s;
+}
+
+void export_figures(const std::shared_ptr<const Volume>& colin, const StrokeFile& brain) {
+    {
+        Engine engine(colin, FeatureSpec::paper_scalar(), TrainingOptions{});
+        for (const Stroke& s : brain.strokes) engine.paint(s);
+        train_briefly(engine);
+        std::printf("figure export_probability_colin27_s %.3f s\n",
+                    export_seconds(engine, "colin27", ".nii.gz"));
+    }
+    constexpr std::int64_t n = 512;
+    Engine engine(resampled(*colin, n), FeatureSpec::paper_scalar(), TrainingOptions{});
+    for (const Stroke& s : scaled(brain.strokes, colin->dims(), n)) engine.paint(s);
+    train_briefly(engine);
+    std::printf("figure export_probability_512cubed_s %.3f s\n",
+                export_seconds(engine, "512^3", ".nii.gz"));
+    std::printf("figure export_probability_512cubed_uncompressed_s %.3f s\n",
+                export_seconds(engine, "512^3", ".nii"));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -119,8 +165,10 @@ int main(int argc, char** argv) {
                  : std::string(VOLPAINT_SOURCE_DIR) + "/scripts/strokes/colin27_brain.json";
     auto volume = std::make_shared<const Volume>(load_volume(volume_path));
     const StrokeFile strokes = read_strokes(strokes_path);
-    paint_figures(volume, strokes);
-    if (argc > 3 && std::string(argv[3]) == "paint-only") return 0;
+    const std::string only = argc > 3 ? argv[3] : "";
+    if (only != "export-only") paint_figures(volume, strokes);
+    if (only != "paint-only") export_figures(volume, strokes);
+    if (!only.empty()) return 0;
     Engine engine(volume, FeatureSpec::paper_scalar(), TrainingOptions{});
     for (const Stroke& s : strokes.strokes) engine.paint(s);
     // The issue's load: about 5 000 samples. Repeat the strokes on neighbouring slices until then.

@@ -1,0 +1,128 @@
+#include "common/volume/deflate_writer.h"
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include <libdeflate.h>
+
+#include "common/base/volume_error.h"
+
+namespace volpaint {
+
+namespace {
+
+struct CompressorDeleter {
+    void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
+};
+using Compressor = std::unique_ptr<libdeflate_compressor, CompressorDeleter>;
+
+Compressor make_compressor(int level, const std::string& name) {
+    if (level < 1 || level > 12)
+        throw VolumeError(name, "gzip level " + std::to_string(level) + " is outside 1..12");
+    Compressor c(libdeflate_alloc_compressor(level));
+    if (!c) throw VolumeError(name, "cannot start gzip compression (out of memory)");
+    return c;
+}
+
+std::vector<std::uint8_t> compress_member(libdeflate_compressor* c,
+                                          std::span<const std::uint8_t> piece) {
+    std::vector<std::uint8_t> out(libdeflate_gzip_compress_bound(c, piece.size()));
+    const std::size_t size =
+        libdeflate_gzip_compress(c, piece.data(), piece.size(), out.data(), out.size());
+    // The bound is the worst case, so 0 (did not fit) cannot happen; checked all the same.
+    if (size == 0) throw std::runtime_error("gzip member did not fit its bound");
+    out.resize(size);
+    return out;
+}
+
+// The pieces handed out one at a time to every thread; the first failure is kept and rethrown
+// on the calling thread, since an exception may not leave a worker.
+class MemberWork {
+  public:
+    MemberWork(std::span<const std::uint8_t> bytes, std::size_t member_bytes)
+        : bytes_(bytes),
+          member_bytes_(member_bytes),
+          members_(std::max<std::size_t>(1, (bytes.size() + member_bytes - 1) / member_bytes)) {}
+
+    // Compresses pieces until none is left; returns after each piece when `after_each` is set.
+    void run(libdeflate_compressor* c, const std::function<void()>& after_each) {
+        for (std::size_t i = next_++; i < members_.size() && !failed_; i = next_++) {
+            try {
+                const std::size_t begin = std::min(bytes_.size(), i * member_bytes_);
+                const std::size_t end = std::min(bytes_.size(), begin + member_bytes_);
+                members_[i] = compress_member(c, bytes_.subspan(begin, end - begin));
+            } catch (...) {
+                keep_failure(std::current_exception());
+            }
+            ++done_;
+            if (after_each) after_each();
+        }
+    }
+
+    double fraction_done() const { return double(done_) / double(members_.size()); }
+    std::size_t member_count() const { return members_.size(); }
+
+    std::vector<std::vector<std::uint8_t>> take(const std::string& name) {
+        if (failure_) {
+            try {
+                std::rethrow_exception(failure_);
+            } catch (const std::exception& e) {
+                throw VolumeError(name, std::string("gzip compression failed: ") + e.what());
+            }
+        }
+        return std::move(members_);
+    }
+
+  private:
+    void keep_failure(std::exception_ptr e) {
+        const std::scoped_lock lock(failure_mutex_);
+        if (!failure_) failure_ = e;
+        failed_ = true;
+    }
+
+    std::span<const std::uint8_t> bytes_;
+    std::size_t member_bytes_;
+    std::vector<std::vector<std::uint8_t>> members_;
+    std::atomic<std::size_t> next_{0}, done_{0};
+    std::atomic<bool> failed_{false};
+    std::mutex failure_mutex_;
+    std::exception_ptr failure_;
+};
+
+int thread_count(const GzipOptions& options, std::size_t members) {
+    const int wanted = options.threads > 0
+                           ? options.threads
+                           : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    return static_cast<int>(std::min<std::size_t>(members, static_cast<std::size_t>(wanted)));
+}
+
+}  // namespace
+
+std::vector<std::vector<std::uint8_t>> gzip_members(std::span<const std::uint8_t> bytes,
+                                                    const std::string& name,
+                                                    const GzipOptions& options,
+                                                    const CompressionProgress& progress) {
+    if (options.member_bytes == 0) throw VolumeError(name, "gzip member size must be positive");
+    MemberWork work(bytes, options.member_bytes);
+    const int threads = thread_count(options, work.member_count());
+    // Every compressor is made here, so running out of memory throws on this thread.
+    std::vector<Compressor> compressors;
+    for (int t = 0; t < threads; ++t) compressors.push_back(make_compressor(options.level, name));
+    {
+        std::vector<std::jthread> helpers;
+        for (int t = 1; t < threads; ++t)
+            helpers.emplace_back([&work, c = compressors[t].get()] { work.run(c, {}); });
+        // Only the calling thread reports, so the callback needs no locking of its own.
+        std::function<void()> report;
+        if (progress) report = [&] { progress(work.fraction_done()); };
+        work.run(compressors[0].get(), report);
+    }  // the helpers join here
+    if (progress) progress(1.0);
+    return work.take(name);
+}
+
+}  // namespace volpaint

@@ -1,0 +1,35 @@
+#pragma once
+// gzip for exported volumes, fast: the bytes are cut into pieces and each piece becomes an
+// independent gzip member, compressed on every core with libdeflate (this file is the only one
+// that knows the library). RFC 1952 lets a file be several members one after another, and zlib,
+// gzip(1), nibabel and the project's own reader inflate them as one stream. A single zlib stream
+// of a 512^3 float32 volume took about 90 s on the project's VM.
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace volpaint {
+
+struct GzipOptions {
+    // libdeflate's 1..12; 1 is its fastest, near zlib's 6 in size for probability volumes.
+    int level = 1;
+    // Input bytes per member: small enough to spread over the cores and report progress, large
+    // enough that the 32 KiB window each member starts without costs nothing measurable.
+    std::size_t member_bytes = std::size_t{4} << 20;
+    int threads = 0;  // 0: one per hardware thread
+};
+
+// Called on the calling thread with the fraction (0..1] of the input compressed so far.
+using CompressionProgress = std::function<void(double fraction)>;
+
+// The gzip members of `bytes`, in order; written one after another they are one .gz file.
+// `name` (the file being written) names errors.
+std::vector<std::vector<std::uint8_t>> gzip_members(std::span<const std::uint8_t> bytes,
+                                                    const std::string& name,
+                                                    const GzipOptions& options = {},
+                                                    const CompressionProgress& progress = {});
+
+}  // namespace volpaint
