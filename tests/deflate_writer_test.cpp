@@ -95,19 +95,54 @@ TEST(GzipMembers, EmptyInputIsOneEmptyMember) {
     EXPECT_TRUE(gunzip(members[0], "empty", 1024).empty());
 }
 
-TEST(GzipMembers, ProgressRisesToOneOnTheCallingThread) {
+TEST(GzipMembers, MembersAndProgressComeInOrderOnTheCallingThread) {
     const auto input = noisy_bytes(50000);
+    std::vector<std::uint8_t> file;
     std::vector<double> seen;
     const auto caller = std::this_thread::get_id();
     bool other_thread = false;
-    gzip_members(input, "test", {.member_bytes = 1000, .threads = 2}, [&](double f) {
-        seen.push_back(f);
-        other_thread |= std::this_thread::get_id() != caller;
-    });
+    gzip_members(
+        input, "test", {.member_bytes = 1000, .threads = 2},
+        [&](std::span<const std::uint8_t> member) {
+            file.insert(file.end(), member.begin(), member.end());
+            other_thread |= std::this_thread::get_id() != caller;
+        },
+        [&](double f) {
+            seen.push_back(f);
+            other_thread |= std::this_thread::get_id() != caller;
+        });
+    EXPECT_EQ(inflate_members(file).size(), 50u);
+    EXPECT_EQ(gunzip(file, "test", 1 << 20), input);
     ASSERT_FALSE(seen.empty());
     EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
     EXPECT_EQ(seen.back(), 1.0);
     EXPECT_FALSE(other_thread);
+}
+
+TEST(GzipMembers, AFailingSinkStopsTheCompression) {
+    int handed = 0;
+    const auto failing = [&](std::span<const std::uint8_t>) {
+        if (++handed == 3) throw VolumeError("out.nii.gz", "write failed: disk full");
+    };
+    EXPECT_THROW(gzip_members(noisy_bytes(100000), "out.nii.gz",
+                              {.member_bytes = 1000, .threads = 2}, failing),
+                 VolumeError);
+    EXPECT_EQ(handed, 3);
+}
+
+TEST(AtomicFileWriter, NothingUnderTheNameUntilCommitted) {
+    const auto dir = scratch_dir();
+    const auto path = dir / "out.nii.gz";
+    {
+        AtomicFileWriter file(path.string());
+        file.write(noisy_bytes(100));
+    }  // an exception's way out: no commit
+    EXPECT_TRUE(std::filesystem::is_empty(dir));
+    AtomicFileWriter file(path.string());
+    file.write(noisy_bytes(100));
+    EXPECT_FALSE(std::filesystem::exists(path));
+    file.commit();
+    EXPECT_EQ(read_raw(path), noisy_bytes(100));
 }
 
 TEST(GzipMembers, BadSettingsNameTheFile) {
@@ -165,7 +200,9 @@ TEST(NiftiExport, ProgressEndsAtOneAfterTheFileIsWritten) {
     NiftiWriteOptions options;
     options.progress = [&](double f) {
         seen.push_back(f);
-        if (f == 1.0) EXPECT_TRUE(std::filesystem::exists(path));
+        if (f == 1.0) {
+            EXPECT_TRUE(std::filesystem::exists(path));
+        }
     };
     write_nifti(path, probability_like_volume(), options);
     ASSERT_FALSE(seen.empty());

@@ -109,29 +109,6 @@ std::vector<std::uint8_t> gzip_bytes(std::span<const std::uint8_t> bytes, const 
     return out;
 }
 
-struct FileDescriptor {
-    int fd = -1;
-    ~FileDescriptor() {
-        if (fd >= 0) ::close(fd);
-    }
-};
-
-// Writes every byte, or removes the temporary file and throws.
-void write_all_or_unlink(int fd, std::span<const std::uint8_t> bytes, const std::string& path,
-                         const std::string& temporary) {
-    std::size_t written = 0;
-    while (written < bytes.size()) {
-        const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) {
-            const std::string why = errno_text();
-            ::unlink(temporary.c_str());
-            throw VolumeError(path, "write failed: " + why);
-        }
-        written += static_cast<std::size_t>(n);
-    }
-}
-
 }  // namespace
 
 void write_file_atomically(const std::string& path, std::span<const std::uint8_t> bytes,
@@ -141,28 +118,58 @@ void write_file_atomically(const std::string& path, std::span<const std::uint8_t
         packed = gzip_bytes(bytes, path);
         bytes = packed;
     }
-    const std::span<const std::uint8_t> parts[] = {bytes};
-    write_file_atomically(path, parts, mode);
+    AtomicFileWriter file(path, mode);
+    file.write(bytes);
+    file.commit();
 }
 
-void write_file_atomically(const std::string& path,
-                           std::span<const std::span<const std::uint8_t>> parts, unsigned mode) {
-    const std::string temporary = path + ".tmp-" + std::to_string(::getpid());
-    {
-        FileDescriptor f{
-            ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC, static_cast<mode_t>(mode))};
-        if (f.fd < 0) throw VolumeError(path, "cannot create " + temporary + ": " + errno_text());
-        for (const auto part : parts) write_all_or_unlink(f.fd, part, path, temporary);
-        if (::fsync(f.fd) != 0) {
-            const std::string why = errno_text();
-            ::unlink(temporary.c_str());
-            throw VolumeError(path, "fsync failed: " + why);
-        }
+AtomicFileWriter::AtomicFileWriter(std::string path, unsigned mode)
+    : path_(std::move(path)), temporary_(path_ + ".tmp-" + std::to_string(::getpid())) {
+    fd_ = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, static_cast<mode_t>(mode));
+    if (fd_ < 0) throw VolumeError(path_, "cannot create " + temporary_ + ": " + errno_text());
+}
+
+AtomicFileWriter::~AtomicFileWriter() {
+    if (fd_ < 0) return;  // committed, or failed and cleaned up
+    ::close(fd_);
+    ::unlink(temporary_.c_str());
+}
+
+void AtomicFileWriter::fail(const std::string& what) {
+    const std::string why = what + ": " + errno_text();
+    ::close(fd_);
+    fd_ = -1;
+    ::unlink(temporary_.c_str());
+    throw VolumeError(path_, why);
+}
+
+void AtomicFileWriter::write(std::span<const std::uint8_t> bytes) {
+    std::size_t done = 0;
+    while (done < bytes.size()) {
+        const ssize_t n = ::write(fd_, bytes.data() + done, bytes.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) fail("write failed");
+        done += static_cast<std::size_t>(n);
     }
-    if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    // Only a hint (the kernel would otherwise hold the pages until fsync or its 30 s timer), so
+    // its failure is not one.
+    ::sync_file_range(fd_, static_cast<off_t>(written_), static_cast<off_t>(bytes.size()),
+                      SYNC_FILE_RANGE_WRITE);
+    written_ += bytes.size();
+}
+
+void AtomicFileWriter::commit() {
+    if (::fsync(fd_) != 0) fail("fsync failed");
+    if (::close(fd_) != 0) {
+        fd_ = -1;
+        ::unlink(temporary_.c_str());
+        throw VolumeError(path_, "close failed: " + errno_text());
+    }
+    fd_ = -1;
+    if (std::rename(temporary_.c_str(), path_.c_str()) != 0) {
         const std::string why = errno_text();
-        ::unlink(temporary.c_str());
-        throw VolumeError(path, "rename failed: " + why);
+        ::unlink(temporary_.c_str());
+        throw VolumeError(path_, "rename failed: " + why);
     }
 }
 

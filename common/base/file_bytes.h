@@ -21,11 +21,28 @@ std::vector<std::uint8_t> gunzip(std::span<const std::uint8_t> compressed, const
 // file's permission bits (before the umask): 0600 for a private key.
 void write_file_atomically(const std::string& path, std::span<const std::uint8_t> bytes,
                            bool compress, unsigned mode = 0644);
-// The same for a file made of `parts` written one after another (a header and its voxels, or
-// gzip members), so the parts are never copied into one buffer; no compression of its own.
-void write_file_atomically(const std::string& path,
-                           std::span<const std::span<const std::uint8_t>> parts,
-                           unsigned mode = 0644);
+// A file written piece by piece, as its pieces are made, under a temporary name; commit()
+// fsyncs it and renames it into place. Destroyed without commit() (an exception on the way) it
+// removes the temporary file, so the final name never holds a half-written file.
+class AtomicFileWriter {
+  public:
+    explicit AtomicFileWriter(std::string path, unsigned mode = 0644);
+    ~AtomicFileWriter();
+    AtomicFileWriter(const AtomicFileWriter&) = delete;
+    AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
+
+    // Appends `bytes` and starts their write-back to the disk at once, so that commit()'s fsync
+    // waits for little when the pieces came over seconds (an export compressing).
+    void write(std::span<const std::uint8_t> bytes);
+    void commit();
+
+  private:
+    [[noreturn]] void fail(const std::string& what);
+
+    std::string path_, temporary_;
+    int fd_ = -1;
+    std::uint64_t written_ = 0;
+};
 
 bool is_gzip(std::span<const std::uint8_t> bytes);
 

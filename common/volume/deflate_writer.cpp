@@ -39,16 +39,18 @@ std::vector<std::uint8_t> compress_member(libdeflate_compressor* c,
     return out;
 }
 
-// The pieces handed out one at a time to every thread; the first failure is kept and rethrown
-// on the calling thread, since an exception may not leave a worker.
+// The pieces handed out one at a time to every thread. A failure stops every thread at its next
+// piece; it is kept and rethrown on the calling thread, since an exception may not leave a
+// worker.
 class MemberWork {
   public:
     MemberWork(std::span<const std::uint8_t> bytes, std::size_t member_bytes)
         : bytes_(bytes),
           member_bytes_(member_bytes),
-          members_(std::max<std::size_t>(1, (bytes.size() + member_bytes - 1) / member_bytes)) {}
+          members_(std::max<std::size_t>(1, (bytes.size() + member_bytes - 1) / member_bytes)),
+          ready_(members_.size()) {}
 
-    // Compresses pieces until none is left; returns after each piece when `after_each` is set.
+    // Compresses pieces until none is left (or one failed), calling `after_each` after each.
     void run(libdeflate_compressor* c, const std::function<void()>& after_each) {
         for (std::size_t i = next_++; i < members_.size() && !failed_; i = next_++) {
             try {
@@ -59,23 +61,33 @@ class MemberWork {
                 keep_failure(std::current_exception());
             }
             ++done_;
+            ready_[i].store(true, std::memory_order_release);
             if (after_each) after_each();
+        }
+    }
+
+    // Calling thread only: hands over, in order, the members done so far and frees them.
+    void deliver_ready(const MemberSink& sink) {
+        while (delivered_ < members_.size() && ready_[delivered_].load(std::memory_order_acquire)) {
+            if (failed_) return;  // read after `ready_`: a failed member is never handed over
+            sink(members_[delivered_]);
+            members_[delivered_] = {};
+            ++delivered_;
+        }
+    }
+
+    void stop() { failed_ = true; }
+    void rethrow_failure(const std::string& name) {
+        if (!failure_) return;
+        try {
+            std::rethrow_exception(failure_);
+        } catch (const std::exception& e) {
+            throw VolumeError(name, std::string("gzip compression failed: ") + e.what());
         }
     }
 
     double fraction_done() const { return double(done_) / double(members_.size()); }
     std::size_t member_count() const { return members_.size(); }
-
-    std::vector<std::vector<std::uint8_t>> take(const std::string& name) {
-        if (failure_) {
-            try {
-                std::rethrow_exception(failure_);
-            } catch (const std::exception& e) {
-                throw VolumeError(name, std::string("gzip compression failed: ") + e.what());
-            }
-        }
-        return std::move(members_);
-    }
 
   private:
     void keep_failure(std::exception_ptr e) {
@@ -87,6 +99,8 @@ class MemberWork {
     std::span<const std::uint8_t> bytes_;
     std::size_t member_bytes_;
     std::vector<std::vector<std::uint8_t>> members_;
+    std::vector<std::atomic<bool>> ready_;
+    std::size_t delivered_ = 0;
     std::atomic<std::size_t> next_{0}, done_{0};
     std::atomic<bool> failed_{false};
     std::mutex failure_mutex_;
@@ -102,10 +116,9 @@ int thread_count(const GzipOptions& options, std::size_t members) {
 
 }  // namespace
 
-std::vector<std::vector<std::uint8_t>> gzip_members(std::span<const std::uint8_t> bytes,
-                                                    const std::string& name,
-                                                    const GzipOptions& options,
-                                                    const CompressionProgress& progress) {
+void gzip_members(std::span<const std::uint8_t> bytes, const std::string& name,
+                  const GzipOptions& options, const MemberSink& sink,
+                  const CompressionProgress& progress) {
     if (options.member_bytes == 0) throw VolumeError(name, "gzip member size must be positive");
     MemberWork work(bytes, options.member_bytes);
     const int threads = thread_count(options, work.member_count());
@@ -116,13 +129,31 @@ std::vector<std::vector<std::uint8_t>> gzip_members(std::span<const std::uint8_t
         std::vector<std::jthread> helpers;
         for (int t = 1; t < threads; ++t)
             helpers.emplace_back([&work, c = compressors[t].get()] { work.run(c, {}); });
-        // Only the calling thread reports, so the callback needs no locking of its own.
-        std::function<void()> report;
-        if (progress) report = [&] { progress(work.fraction_done()); };
-        work.run(compressors[0].get(), report);
+        // Only the calling thread writes and reports, so neither callback needs a lock.
+        const auto hand_over = [&] {
+            work.deliver_ready(sink);
+            if (progress) progress(work.fraction_done());
+        };
+        try {
+            work.run(compressors[0].get(), hand_over);
+        } catch (...) {
+            work.stop();  // the sink failed: the helpers stop at their next piece
+            throw;
+        }
     }  // the helpers join here
+    work.rethrow_failure(name);
+    work.deliver_ready(sink);  // the members the helpers finished last
     if (progress) progress(1.0);
-    return work.take(name);
+}
+
+std::vector<std::vector<std::uint8_t>> gzip_members(std::span<const std::uint8_t> bytes,
+                                                    const std::string& name,
+                                                    const GzipOptions& options) {
+    std::vector<std::vector<std::uint8_t>> members;
+    gzip_members(bytes, name, options, [&members](std::span<const std::uint8_t> m) {
+        members.emplace_back(m.begin(), m.end());
+    });
+    return members;
 }
 
 }  // namespace volpaint

@@ -25,11 +25,21 @@ struct GzipOptions {
 // Called on the calling thread with the fraction (0..1] of the input compressed so far.
 using CompressionProgress = std::function<void(double fraction)>;
 
-// The gzip members of `bytes`, in order; written one after another they are one .gz file.
-// `name` (the file being written) names errors.
+// Receives the members in file order, on the calling thread, each as soon as it and all before
+// it are done: the caller writes them while the rest are compressed, and they need not all be
+// held at once.
+using MemberSink = std::function<void(std::span<const std::uint8_t> member)>;
+
+// Compresses `bytes` into gzip members handed to `sink`; written one after another they are one
+// .gz file. `name` (the file being written) names errors. An exception from `sink` stops the
+// compression and propagates.
+void gzip_members(std::span<const std::uint8_t> bytes, const std::string& name,
+                  const GzipOptions& options, const MemberSink& sink,
+                  const CompressionProgress& progress = {});
+
+// The same members, all returned at once.
 std::vector<std::vector<std::uint8_t>> gzip_members(std::span<const std::uint8_t> bytes,
                                                     const std::string& name,
-                                                    const GzipOptions& options = {},
-                                                    const CompressionProgress& progress = {});
+                                                    const GzipOptions& options = {});
 
 }  // namespace volpaint

@@ -1,6 +1,5 @@
 #include <cstring>
 #include <filesystem>
-#include <iterator>
 
 #include <nlohmann/json.hpp>
 
@@ -56,26 +55,26 @@ std::span<const std::uint8_t> stored_voxels(const Volume& volume, DataType type,
 }
 
 // Writes `pieces` one after another as `path`, as gzip members when the name ends in .gz: each
-// piece compressed on its own, so the voxels are never copied behind the header. `progress`
-// follows the last piece, the voxels.
+// piece compressed on its own, so the voxels are never copied behind the header, and each member
+// written while the next ones are compressed. `progress` follows the last piece, the voxels.
 void write_pieces(const std::string& path,
                   std::initializer_list<std::span<const std::uint8_t>> pieces,
                   const CompressionProgress& progress) {
-    std::vector<std::span<const std::uint8_t>> parts(pieces);
-    std::vector<std::vector<std::uint8_t>> members;
-    if (path.ends_with(".gz")) {
-        // Compression is most of the time; the write and fsync are the last tenth, and only
-        // their end reports 1.
-        CompressionProgress compressing;
-        if (progress) compressing = [&progress](double f) { progress(0.9 * f); };
-        for (std::size_t i = 0; i < parts.size(); ++i) {
-            auto compressed =
-                gzip_members(parts[i], path, {}, i + 1 == parts.size() ? compressing : nullptr);
-            std::move(compressed.begin(), compressed.end(), std::back_inserter(members));
-        }
-        parts.assign(members.begin(), members.end());
+    AtomicFileWriter file(path);
+    const auto write = [&file](std::span<const std::uint8_t> bytes) { file.write(bytes); };
+    // Compression is most of the time; the final fsync is the last tenth, and only its end
+    // reports 1.
+    CompressionProgress compressing;
+    if (progress) compressing = [&progress](double f) { progress(0.9 * f); };
+    std::size_t left = pieces.size();
+    for (const auto piece : pieces) {
+        const bool last = --left == 0;
+        if (path.ends_with(".gz"))
+            gzip_members(piece, path, {}, write, last ? compressing : nullptr);
+        else
+            write(piece);
     }
-    write_file_atomically(path, parts);
+    file.commit();
     if (progress) progress(1.0);
 }
 
