@@ -47,7 +47,8 @@ else()
 endif()
 
 # scripts/package.sh: a .deb whose dependencies are the Debian runtime packages of the libraries
-# the programs link (checked with ldd and dpkg -S on Debian 12).
+# the three programs link (readelf -d NEEDED, then dpkg -S, on Debian 12), plus libgl1, which GLFW
+# loads at run time (dlopen) for the windows' GLX contexts.
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME volpaint)
 set(CPACK_PACKAGE_VENDOR "the volpaint authors")
@@ -63,8 +64,8 @@ set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
-    "libc6, libstdc++6, libgcc-s1, libglfw3, libgl1, libopengl0, libglx0, libosmesa6, libegl1, \
-libssl3, zlib1g, libxxhash0, libdeflate0")
+    "libc6, libstdc++6, libgcc-s1, libglfw3, libopengl0, libgl1, libosmesa6, libegl1, libssl3, \
+zlib1g, libxxhash0, libdeflate0, libstb0")
 # The bundled MRI head (Colin27) that the trainer opens when no --volume is given.
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS mricron-data)
 set(CPACK_OUTPUT_FILE_PREFIX ${CMAKE_BINARY_DIR}/package)

@@ -22,9 +22,11 @@ std::string with_suffix(const std::string& path, const std::string& suffix) {
 }
 
 Volume probability_volume(const Engine& engine, std::size_t material) {
-    Volume v(engine.volume().dims(), 1, engine.volume().spacing());
+    // Built around the classified voxels: a zero-filled volume to assign them to would cost a
+    // pass over 512 MiB at 512^3.
+    Volume v(engine.volume().dims(), 1, engine.volume().spacing(),
+             engine.classify_volume(material));
     v.orientation = engine.volume().orientation;
-    v.data() = engine.classify_volume(material);
     return v;
 }
 

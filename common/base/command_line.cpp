@@ -140,11 +140,12 @@ int CommandLine::get_int(const std::string& name) const {
 
 std::string CommandLine::help() const {
     std::ostringstream out;
-    out << "usage: " << program_ << (positional_.empty() ? "" : " " + positional_) << " [options]\n"
+    // "Usage:" as GNU programs spell it: help2man makes the man page's SYNOPSIS from that line.
+    out << "Usage: " << program_ << (positional_.empty() ? "" : " " + positional_) << " [options]\n"
         << summary_ << "\n\n";
     if (!positional_.empty())
         out << "  " << positional_ << ": " << specs_.at(positional_).help << "\n\n";
-    out << "options:\n";
+    out << "Options:\n";
     for (const auto& name : order_) {
         const Spec& s = specs_.at(name);
         std::string left = "--" + name + (s.takes_value ? " " + s.value_name : "");

@@ -129,11 +129,16 @@ double export_seconds(const Engine& engine, const std::string& name, const std::
     engine.classify_volume(0);
     const double classify_s = seconds_since(classify_start);
     const auto start = Clock::now();
+    const std::clock_t cpu_start =
+        std::clock();  // every thread's: the VM's load inflates wall time
     export_probabilities(engine, path.string());
     const double s = seconds_since(start);
-    std::printf("export %s%s: %.3f s (classification alone %.3f s), %ju bytes\n", name.c_str(),
-                extension.c_str(), s, classify_s,
-                static_cast<std::uintmax_t>(std::filesystem::file_size(path)));
+    std::printf(
+        "export %s%s: %.3f s (classification alone %.3f s; %.3f s of processor time), %ju "
+        "bytes\n",
+        name.c_str(), extension.c_str(), s, classify_s,
+        double(std::clock() - cpu_start) / CLOCKS_PER_SEC,
+        static_cast<std::uintmax_t>(std::filesystem::file_size(path)));
     std::filesystem::remove(path);
     return s;
 }
