@@ -49,7 +49,8 @@ void declare_flags(volpaint::CommandLine& cli) {
                "mask (voxels > 0) of the first material: prints error against time");
     cli.option("error-csv", "OUT.csv", "write the error-against-time table");
     cli.option("export-probability", "OUT.nii.gz",
-               "float32 probability (more materials: OUT-<name>.nii.gz)");
+               "float32 probability; .nii.gz is compressed on every core, .nii is not (fastest); "
+               "more materials: OUT-<name>.nii.gz");
     cli.option("export-labels", "OUT.nii.gz", "uint8 label map: 0 none, k = material k");
     cli.option("export-slices", "DIR", "classified x, y, z slices as PNG with the colour bar");
     cli.option("export-weights", "OUT.json",
