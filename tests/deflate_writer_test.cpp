@@ -1,6 +1,7 @@
 // Exports compressed as several gzip members in parallel: each member stands alone (RFC 1952),
 // their concatenation inflates to the input, and an exported volume reads back bitwise equal.
 #include "common/volume/deflate_writer.h"
+#include "common/volume/huffman_gzip.h"
 
 #include <zlib.h>
 
@@ -11,6 +12,7 @@
 #include <limits>
 #include <random>
 #include <thread>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -74,6 +76,42 @@ std::vector<std::uint8_t> joined(const std::vector<std::vector<std::uint8_t>>& p
     std::vector<std::uint8_t> out;
     for (const auto& p : parts) out.insert(out.end(), p.begin(), p.end());
     return out;
+}
+
+// Byte counts that grow like Fibonacci numbers give the deepest Huffman tree there is: past
+// DEFLATE's 15 bits unless the code is limited.
+std::vector<std::uint8_t> fibonacci_skewed_bytes() {
+    std::vector<std::uint8_t> bytes;
+    std::uint64_t a = 1, b = 1;
+    for (int symbol = 0; symbol < 24; ++symbol) {
+        bytes.insert(bytes.end(), a, static_cast<std::uint8_t>(symbol));
+        b = std::exchange(a, a + b);
+    }
+    std::shuffle(bytes.begin(), bytes.end(), std::mt19937(3));
+    return bytes;
+}
+
+TEST(HuffmanOnlyGzip, InflatesToTheInputWhateverTheBytes) {
+    std::vector<std::vector<std::uint8_t>> inputs = {
+        {},
+        std::vector<std::uint8_t>(1000, 7),  // one byte value
+        noisy_bytes(256 * 1024 + 1),         // one byte past a block
+        noisy_bytes(1 << 20),
+        fibonacci_skewed_bytes(),
+    };
+    std::vector<std::uint8_t> uniform(1 << 16);
+    for (std::size_t i = 0; i < uniform.size(); ++i) uniform[i] = static_cast<std::uint8_t>(i);
+    inputs.push_back(uniform);
+    for (const auto& input : inputs) {
+        const auto member = huffman_only_gzip_member(input);
+        const auto [inflated, used] = inflate_one_member(member);
+        EXPECT_EQ(used, member.size()) << input.size() << " bytes";
+        EXPECT_EQ(inflated, input) << input.size() << " bytes";
+        // Literals cost at most about a bit more than the entropy; headers are small.
+        EXPECT_LE(double(member.size()),
+                  (byte_entropy_bits(input) + 1.0) / 8 * double(input.size()) + 400)
+            << input.size() << " bytes";
+    }
 }
 
 TEST(GzipMembers, EachMemberStandsAloneAndTheirConcatenationIsTheInput) {

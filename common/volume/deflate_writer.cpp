@@ -10,6 +10,7 @@
 #include <libdeflate.h>
 
 #include "common/base/volume_error.h"
+#include "common/volume/huffman_gzip.h"
 
 namespace volpaint {
 
@@ -28,8 +29,27 @@ Compressor make_compressor(int level, const std::string& name) {
     return c;
 }
 
+// Matches pay where bytes repeat (label maps, masks, integer scans); the low bytes of float
+// voxels are noise and never repeat, and there literals alone leave about the same size three
+// times faster. A sample at the piece's start decides: the match search when its output is clearly
+// smaller than literals alone can be.
+bool matches_pay(libdeflate_compressor* c, std::span<const std::uint8_t> piece) {
+    constexpr std::size_t kSampleBytes = 64 * 1024;
+    const auto sample = piece.first(std::min(piece.size(), kSampleBytes));
+    if (sample.empty()) return false;
+    std::vector<std::uint8_t> out(libdeflate_deflate_compress_bound(c, sample.size()));
+    const std::size_t with_matches =
+        libdeflate_deflate_compress(c, sample.data(), sample.size(), out.data(), out.size());
+    // A Huffman code spends at least one bit on every byte, whatever the entropy says.
+    const double literals_only =
+        std::max(1.0, byte_entropy_bits(sample)) / 8 * double(sample.size());
+    // Matches cost several times the time of literals alone: they must save a fifth of the size.
+    return with_matches != 0 && double(with_matches) < 0.8 * literals_only;
+}
+
 std::vector<std::uint8_t> compress_member(libdeflate_compressor* c,
                                           std::span<const std::uint8_t> piece) {
+    if (!matches_pay(c, piece)) return huffman_only_gzip_member(piece);
     std::vector<std::uint8_t> out(libdeflate_gzip_compress_bound(c, piece.size()));
     const std::size_t size =
         libdeflate_gzip_compress(c, piece.data(), piece.size(), out.data(), out.size());

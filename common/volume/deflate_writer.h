@@ -1,9 +1,11 @@
 #pragma once
 // gzip for exported volumes, fast: the bytes are cut into pieces and each piece becomes an
-// independent gzip member, compressed on every core with libdeflate (this file is the only one
-// that knows the library). RFC 1952 lets a file be several members one after another, and zlib,
-// gzip(1), nibabel and the project's own reader inflate them as one stream. A single zlib stream
-// of a 512^3 float32 volume took about 90 s on the project's VM.
+// independent gzip member, compressed on every core. RFC 1952 lets a file be several members one
+// after another, and zlib, gzip(1), nibabel and the project's own reader inflate them as one
+// stream. A piece whose bytes repeat (a label map) gets libdeflate's match search (this file is
+// the only one that knows the library); one of float noise gets literals only
+// (huffman_gzip.h), within 1 % of the size, three times faster. A single zlib stream of a 512^3
+// float32 volume took 44 to 58 s on the project's VM.
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -14,7 +16,8 @@
 namespace volpaint {
 
 struct GzipOptions {
-    // libdeflate's 1..12; 1 is its fastest, near zlib's 6 in size for probability volumes.
+    // libdeflate's 1..12 for pieces whose bytes repeat; 1 is its fastest, and within 1 % of
+    // zlib's 6 in size on probability and label volumes.
     int level = 1;
     // Input bytes per member: small enough to spread over the cores and report progress, large
     // enough that the 32 KiB window each member starts without costs nothing measurable.
