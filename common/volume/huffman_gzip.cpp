@@ -6,7 +6,6 @@
 #include <array>
 #include <cmath>
 #include <cstring>
-#include <queue>
 
 namespace volpaint {
 
@@ -25,30 +24,31 @@ constexpr std::size_t kBlockBytes = 32 * 1024;
 constexpr std::array<int, 19> kCodeLengthOrder = {16, 17, 18, 0, 8,  7, 9,  6, 10, 5,
                                                   11, 4,  12, 3, 13, 2, 14, 1, 15};
 
-// LSB-first bit packing into a buffer sized beforehand, four bytes at a time.
+// LSB-first bit packing into a buffer sized beforehand with 8 spare bytes at its end: every flush
+// stores 8 bytes and keeps the bits of the last, partial byte, so the data loop needs no branch.
 class BitWriter {
   public:
     explicit BitWriter(std::vector<std::uint8_t>& out, std::size_t at) : out_(out), at_(at) {}
 
-    void put(std::uint32_t bits, int count) {  // count <= 16
+    // Appends `count` <= 16 bits; at most three calls between flushes (3 x 15 + 7 < 64).
+    void add(std::uint32_t bits, int count) {
         buffer_ |= std::uint64_t{bits} << filled_;
         filled_ += count;
-        if (filled_ >= 32) {
-            const auto word = static_cast<std::uint32_t>(buffer_);
-            std::memcpy(out_.data() + at_, &word, 4);  // x86-64: little-endian, as DEFLATE
-            at_ += 4;
-            buffer_ >>= 32;
-            filled_ -= 32;
-        }
     }
-    // Pads the last byte with zero bits; returns the end of the written bytes.
+    void flush() {
+        std::memcpy(out_.data() + at_, &buffer_, 8);  // x86-64: little-endian, as DEFLATE
+        at_ += static_cast<std::size_t>(filled_ >> 3);
+        buffer_ >>= filled_ & ~7;
+        filled_ &= 7;
+    }
+    void put(std::uint32_t bits, int count) {
+        add(bits, count);
+        flush();
+    }
+    // The last byte padded with zero bits; returns the end of the written bytes.
     std::size_t finish() {
-        for (; filled_ > 0; filled_ -= std::min(filled_, 8)) {
-            out_[at_++] = static_cast<std::uint8_t>(buffer_);
-            buffer_ >>= 8;
-        }
-        filled_ = 0;
-        return at_;
+        flush();
+        return at_ + (filled_ > 0 ? 1 : 0);
     }
 
   private:
@@ -58,42 +58,42 @@ class BitWriter {
     int filled_ = 0;
 };
 
-// Huffman code lengths for `freq`, none longer than `max_bits`. Too long a code is rare (it
-// needs very skewed counts); then the counts are flattened and the code built again.
+// Huffman code lengths for `freq`, none longer than `max_bits`. The two-queue construction on
+// symbols sorted by count needs no allocation (a code is built for every 32 KiB). Too long a code
+// (very skewed counts) makes the counts flatter and the code is built again.
 template <std::size_t N>
 std::array<std::uint8_t, N> code_lengths(std::array<std::uint32_t, N> freq, int max_bits) {
     for (;;) {
-        struct Node {
-            std::uint64_t weight;
-            int left, right;  // children, or -1 for a leaf
-        };
-        std::vector<Node> nodes;
-        using Entry = std::pair<std::uint64_t, int>;  // weight, node
-        std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
-        std::vector<int> leaf_symbol;
+        std::array<int, N> symbol{};  // of each leaf, leaves in rising count
+        int leaves = 0;
         for (std::size_t s = 0; s < N; ++s)
-            if (freq[s] > 0) {
-                queue.emplace(freq[s], static_cast<int>(nodes.size()));
-                nodes.push_back({freq[s], -1, -1});
-                leaf_symbol.push_back(static_cast<int>(s));
-            }
-        while (queue.size() > 1) {
-            const auto [wa, a] = queue.top();
-            queue.pop();
-            const auto [wb, b] = queue.top();
-            queue.pop();
-            queue.emplace(wa + wb, static_cast<int>(nodes.size()));
-            nodes.push_back({wa + wb, a, b});
+            if (freq[s] > 0) symbol[leaves++] = static_cast<int>(s);
+        std::sort(symbol.begin(), symbol.begin() + leaves,
+                  [&freq](int a, int b) { return freq[a] < freq[b]; });
+        // Nodes 0..leaves-1 are the leaves, the rest are made in rising weight, so the lightest
+        // of either queue is always at its front; each node's parent comes after it.
+        std::array<std::uint64_t, 2 * N> weight{};
+        std::array<int, 2 * N> parent{};
+        for (int i = 0; i < leaves; ++i) weight[i] = freq[symbol[i]];
+        int next_leaf = 0, next_inner = leaves, made = leaves;
+        const auto lightest = [&] {
+            if (next_leaf < leaves &&
+                (next_inner == made || weight[next_leaf] <= weight[next_inner]))
+                return next_leaf++;
+            return next_inner++;
+        };
+        while (made < 2 * leaves - 1) {
+            const int a = lightest(), b = lightest();
+            weight[made] = weight[a] + weight[b];
+            parent[a] = parent[b] = made++;
         }
-        // Depths from the root (the last node) down: every node comes after its children.
-        std::vector<int> depth(nodes.size(), 0);
-        for (int n = static_cast<int>(nodes.size()) - 1; n >= 0; --n)
-            if (nodes[n].left >= 0) depth[nodes[n].left] = depth[nodes[n].right] = depth[n] + 1;
+        std::array<int, 2 * N> depth{};  // the root, made last, has depth 0
+        for (int n = made - 2; n >= 0; --n) depth[n] = depth[parent[n]] + 1;
         std::array<std::uint8_t, N> lengths{};
         bool fits = true;
-        for (std::size_t leaf = 0; leaf < leaf_symbol.size(); ++leaf) {
-            fits &= depth[leaf] <= max_bits;
-            lengths[leaf_symbol[leaf]] = static_cast<std::uint8_t>(std::max(depth[leaf], 1));
+        for (int i = 0; i < leaves; ++i) {
+            fits &= depth[i] <= max_bits;
+            lengths[symbol[i]] = static_cast<std::uint8_t>(std::max(depth[i], 1));
         }
         if (fits) return lengths;
         for (auto& f : freq)
@@ -173,7 +173,13 @@ void put_block(BitWriter& out, std::span<const std::uint8_t> bytes, bool last) {
     const auto lengths = code_lengths(histogram(bytes), kMaxLiteralBits);
     const auto codes = canonical_codes(lengths);
     put_block_header(out, lengths, last);
-    for (const std::uint8_t b : bytes) out.put(codes[b].bits, codes[b].length);
+    std::size_t i = 0;
+    for (; i + 3 <= bytes.size(); i += 3) {  // three codes fill at most 45 bits
+        for (std::size_t k = i; k < i + 3; ++k)
+            out.add(codes[bytes[k]].bits, codes[bytes[k]].length);
+        out.flush();
+    }
+    for (; i < bytes.size(); ++i) out.put(codes[bytes[i]].bits, codes[bytes[i]].length);
     out.put(codes[kEndOfBlock].bits, codes[kEndOfBlock].length);
 }
 

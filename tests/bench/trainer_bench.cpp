@@ -121,26 +121,34 @@ void train_briefly(Engine& engine) {
     engine.refresh_weights();
 }
 
-// Seconds of the whole export as the window and --export-probability run it (classification,
-// encoding, compression, the atomic write), with the classification alone beside it.
-double export_seconds(const Engine& engine, const std::string& name, const std::string& extension) {
+struct ExportTime {
+    double wall_s, processor_s;  // processor: every thread's, which the VM's load does not inflate
+};
+
+// The whole export as the window and --export-probability run it (classification, encoding,
+// compression, the atomic write), with the classification alone beside it.
+ExportTime export_time(const Engine& engine, const std::string& name,
+                       const std::string& extension) {
     const auto path = std::filesystem::temp_directory_path() / ("volpaint-bench-p" + extension);
     const auto classify_start = Clock::now();
     engine.classify_volume(0);
     const double classify_s = seconds_since(classify_start);
     const auto start = Clock::now();
-    const std::clock_t cpu_start =
-        std::clock();  // every thread's: the VM's load inflates wall time
+    const std::clock_t cpu_start = std::clock();
     export_probabilities(engine, path.string());
-    const double s = seconds_since(start);
+    const ExportTime t{seconds_since(start), double(std::clock() - cpu_start) / CLOCKS_PER_SEC};
     std::printf(
         "export %s%s: %.3f s (classification alone %.3f s; %.3f s of processor time), %ju "
         "bytes\n",
-        name.c_str(), extension.c_str(), s, classify_s,
-        double(std::clock() - cpu_start) / CLOCKS_PER_SEC,
+        name.c_str(), extension.c_str(), t.wall_s, classify_s, t.processor_s,
         static_cast<std::uintmax_t>(std::filesystem::file_size(path)));
     std::filesystem::remove(path);
-    return s;
+    return t;
+}
+
+void print_export_figures(const std::string& name, const ExportTime& t) {
+    std::printf("figure %s_s %.3f s\n", name.c_str(), t.wall_s);
+    std::printf("figure %s_cpu_s %.3f s\n", name.c_str(), t.processor_s);
 }
 
 void export_figures(const std::shared_ptr<const Volume>& colin, const StrokeFile& brain) {
@@ -148,17 +156,16 @@ void export_figures(const std::shared_ptr<const Volume>& colin, const StrokeFile
         Engine engine(colin, FeatureSpec::paper_scalar(), TrainingOptions{});
         for (const Stroke& s : brain.strokes) engine.paint(s);
         train_briefly(engine);
-        std::printf("figure export_probability_colin27_s %.3f s\n",
-                    export_seconds(engine, "colin27", ".nii.gz"));
+        print_export_figures("export_probability_colin27",
+                             export_time(engine, "colin27", ".nii.gz"));
     }
     constexpr std::int64_t n = 512;
     Engine engine(resampled(*colin, n), FeatureSpec::paper_scalar(), TrainingOptions{});
     for (const Stroke& s : scaled(brain.strokes, colin->dims(), n)) engine.paint(s);
     train_briefly(engine);
-    std::printf("figure export_probability_512cubed_s %.3f s\n",
-                export_seconds(engine, "512^3", ".nii.gz"));
-    std::printf("figure export_probability_512cubed_uncompressed_s %.3f s\n",
-                export_seconds(engine, "512^3", ".nii"));
+    print_export_figures("export_probability_512cubed", export_time(engine, "512^3", ".nii.gz"));
+    print_export_figures("export_probability_512cubed_uncompressed",
+                         export_time(engine, "512^3", ".nii"));
 }
 
 }  // namespace
