@@ -5,11 +5,14 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/base/version.h"
+
 namespace volpaint {
 
 CommandLine::CommandLine(std::string program, std::string summary)
     : program_(std::move(program)), summary_(std::move(summary)) {
     flag("help", "show this help and exit");
+    flag("version", "print the version and exit");
 }
 
 void CommandLine::option(const std::string& name, const std::string& value_name,
@@ -92,6 +95,10 @@ bool CommandLine::parse(const std::vector<std::string>& args) {
         std::fputs(help().c_str(), stdout);
         return false;
     }
+    if (has("version")) {
+        std::printf("%s %s\n", program_.c_str(), version_text().c_str());
+        return false;
+    }
     return true;
 }
 
@@ -133,11 +140,12 @@ int CommandLine::get_int(const std::string& name) const {
 
 std::string CommandLine::help() const {
     std::ostringstream out;
-    out << "usage: " << program_ << (positional_.empty() ? "" : " " + positional_) << " [options]\n"
+    // "Usage:" as GNU programs spell it: help2man makes the man page's SYNOPSIS from that line.
+    out << "Usage: " << program_ << (positional_.empty() ? "" : " " + positional_) << " [options]\n"
         << summary_ << "\n\n";
     if (!positional_.empty())
         out << "  " << positional_ << ": " << specs_.at(positional_).help << "\n\n";
-    out << "options:\n";
+    out << "Options:\n";
     for (const auto& name : order_) {
         const Spec& s = specs_.at(name);
         std::string left = "--" + name + (s.takes_value ? " " + s.value_name : "");
