@@ -79,19 +79,20 @@ void fail_if_untrainable(Engine& engine) {
 }
 
 // Trains the live material for `seconds` of training time; evaluation pauses the clock.
-void train_live(Engine& engine, const HeadlessOptions& options, const LabelVolume* truth,
-                std::vector<ErrorRow>& table, const WeightsListener& listener) {
+void train_live(Engine& engine, const HeadlessOptions& options, double seconds,
+                const LabelVolume* truth, std::vector<ErrorRow>& table,
+                const WeightsListener& listener) {
     engine.pause_training();      // returns once the loop holds every stroke's samples
     fail_if_untrainable(engine);  // no material or no background samples: nothing to train
     double trained = 0;
     double next_sample = options.sample_interval;
     engine.start_training();
     auto started = Clock::now();
-    while (trained < options.train_seconds) {
+    while (trained < seconds) {
         std::this_thread::sleep_for(std::chrono::milliseconds(2));
         if (engine.refresh_weights() && listener) listener(engine);
         const double now = trained + std::chrono::duration<double>(Clock::now() - started).count();
-        if (now < next_sample && now < options.train_seconds) continue;
+        if (now < next_sample && now < seconds) continue;
         engine.pause_training();
         trained = now;
         engine.refresh_weights();
@@ -100,11 +101,39 @@ void train_live(Engine& engine, const HeadlessOptions& options, const LabelVolum
         table.push_back(evaluate(engine, truth, trained));
         print_row(table.back());
         next_sample = trained + options.sample_interval;
-        if (trained >= options.train_seconds) break;
+        if (trained >= seconds) break;
         engine.start_training();
         started = Clock::now();
     }
     engine.pause_training();
+}
+
+// The corrective loop: each round the simulated user looks at the classification and paints,
+// then training goes on warm (from the current weights) for round_seconds.
+void run_corrective_rounds(Engine& engine, const HeadlessOptions& options, const LabelVolume& truth,
+                           std::vector<ErrorRow>& table, const WeightsListener& listener) {
+    const char* user =
+        options.simulated_user.kind == SimulatedUserKind::Errors ? "errors" : "suggestions";
+    std::printf("corrective round 0 (%s): Dice %.4f\n", user, table.back().dice);
+    SimulatedUser simulated(engine, truth, options.simulated_user);
+    for (int round = 1; round <= options.simulate_rounds; ++round) {
+        const RoundPainted painted = simulated.paint_round(engine);
+        train_live(engine, options, options.round_seconds, &truth, table, listener);
+        std::printf("corrective round %d (%s): %d disks, %lld voxels painted, Dice %.4f\n", round,
+                    user, painted.disks, static_cast<long long>(painted.voxels), table.back().dice);
+    }
+}
+
+// The corrective loop scores against the ground truth of the one material it paints.
+void check_corrective_inputs(const HeadlessOptions& options,
+                             const std::vector<StrokeScript>& scripts) {
+    if (options.simulate_rounds <= 0) return;
+    if (options.ground_truth.empty())
+        throw std::invalid_argument("--simulate-rounds needs --ground-truth MASK");
+    for (const StrokeScript& s : scripts)
+        if (s.material != scripts.front().material)
+            throw std::invalid_argument("--simulate-rounds paints one material; " + s.path +
+                                        " starts another ('" + s.material + "')");
 }
 
 void write_csv(const std::string& path, const std::vector<ErrorRow>& table) {
@@ -117,6 +146,10 @@ void write_csv(const std::string& path, const std::vector<ErrorRow>& table) {
             << (r.balanced_error >= 0 ? std::to_string(r.balanced_error) : "") << '\n';
 }
 
+std::string dims_text(const Dims& d) {
+    return std::to_string(d.x) + "x" + std::to_string(d.y) + "x" + std::to_string(d.z);
+}
+
 // Output files may name folders that do not exist yet.
 void make_parent_folder(const std::string& path) {
     const auto parent = std::filesystem::path(path).parent_path();
@@ -127,9 +160,8 @@ void make_parent_folder(const std::string& path) {
 
 std::unique_ptr<Engine> run_headless(const HeadlessOptions& options,
                                      const WeightsListener& listener) {
-    for (const std::string* out :
-         {&options.error_csv, &options.export_probability, &options.export_labels,
-          &options.export_weights})
+    for (const std::string* out : {&options.error_csv, &options.export_probability,
+                                   &options.export_labels, &options.export_weights})
         if (!out->empty()) make_parent_folder(*out);
     auto volume = std::make_shared<Volume>(load_volume(options.volume, options.load));
     std::printf("%s\n", describe(*volume).c_str());
@@ -137,8 +169,9 @@ std::unique_ptr<Engine> run_headless(const HeadlessOptions& options,
     if (!options.ground_truth.empty()) {
         truth = load_mask(options.ground_truth, options.load);
         if (truth->dims() != volume->dims())
-            throw std::runtime_error(options.ground_truth +
-                                     ": ground truth grid differs from the volume's");
+            throw std::runtime_error(options.ground_truth + ": ground truth grid " +
+                                     dims_text(truth->dims()) + " differs from the volume's " +
+                                     dims_text(volume->dims()));
     }
     if (options.strokes.empty())
         throw std::runtime_error("headless mode needs at least one --strokes file");
@@ -147,6 +180,7 @@ std::unique_ptr<Engine> run_headless(const HeadlessOptions& options,
         scripts.push_back(read_stroke_script(path));
         check_strokes(scripts.back().file, volume->dims(), path);
     }
+    check_corrective_inputs(options, scripts);
 
     auto engine = std::make_unique<Engine>(volume, options.spec, options.training);
     // Tell the listener at once, so a server it starts listens (or fails to) before training.
@@ -159,7 +193,7 @@ std::unique_ptr<Engine> run_headless(const HeadlessOptions& options,
     engine->set_style(0, scripts.front().style_for(0));
     for (const StrokeScript& script : scripts) {
         if (script.material != engine->live().style.name) {
-            train_live(*engine, options, truth_of_live(), table, listener);
+            train_live(*engine, options, options.train_seconds, truth_of_live(), table, listener);
             engine->add_material(script.style_for(engine->materials().size()));
             if (listener) listener(*engine);
         }
@@ -169,7 +203,9 @@ std::unique_ptr<Engine> run_headless(const HeadlessOptions& options,
     }
     std::printf("training: %d inputs, %d hidden, %.1f s per material\n",
                 engine->spec().input_count(), options.training.hidden, options.train_seconds);
-    train_live(*engine, options, truth_of_live(), table, listener);
+    train_live(*engine, options, options.train_seconds, truth_of_live(), table, listener);
+    if (options.simulate_rounds > 0)
+        run_corrective_rounds(*engine, options, *truth, table, listener);
 
     if (!options.error_csv.empty()) {
         write_csv(options.error_csv, table);

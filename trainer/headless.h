@@ -10,6 +10,7 @@
 #include "common/features/feature_spec.h"
 #include "common/learning/network_trainer.h"
 #include "common/volume/volume_io.h"
+#include "trainer/simulated_user.h"
 
 namespace volpaint {
 
@@ -29,6 +30,12 @@ struct HeadlessOptions {
     std::string export_labels;       // uint8 NIfTI: 0 none, k = material k (highest p >= 0.5)
     std::string export_slices;       // folder for PNGs
     std::string export_weights;      // volpaint-weights/1 JSON (the renderer's --weights)
+    // The corrective loop: after the strokes' training, this many rounds of a simulated user
+    // painting where the classification is wrong (it needs ground_truth and one material), each
+    // followed by round_seconds of training from the current weights.
+    int simulate_rounds = 0;
+    double round_seconds = 1.0;
+    SimulatedUserOptions simulated_user;
 };
 
 // Called each time the live material's weights change (the server publishes from it) and once a

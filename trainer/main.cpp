@@ -48,6 +48,18 @@ void declare_flags(volpaint::CommandLine& cli) {
     cli.option("ground-truth", "MASK",
                "mask (voxels > 0) of the first material: prints error against time");
     cli.option("error-csv", "OUT.csv", "write the error-against-time table");
+    cli.option("simulate-rounds", "N",
+               "headless, with --ground-truth: N rounds of a simulated user correcting the "
+               "classification after the strokes' training (3 slices, one per axis; up to "
+               "--round-disks disks each, clipped to their true class); prints Dice per round",
+               "0");
+    cli.option("simulate-user", "WHO",
+               "errors: paints the largest wrong regions of the slices with most wrong voxels; "
+               "suggestions: paints at the trainer's suggestions, asking the truth only the label",
+               "errors");
+    cli.option("round-seconds", "S", "training time after each simulated round (warm)", "1");
+    cli.option("round-disks", "N", "simulated user: disks per slice and round", "4");
+    cli.option("round-radius", "R", "simulated user: disk radius in voxels", "4");
     cli.option("export-probability", "OUT.nii.gz",
                "float32 probability (more materials: OUT-<name>.nii.gz)");
     cli.option("export-labels", "OUT.nii.gz", "uint8 label map: 0 none, k = material k");
@@ -92,6 +104,11 @@ volpaint::HeadlessOptions headless_options(const volpaint::CommandLine& cli) {
     o.train_seconds = cli.get_double("train-seconds");
     if (cli.has("ground-truth")) o.ground_truth = cli.get("ground-truth");
     if (cli.has("error-csv")) o.error_csv = cli.get("error-csv");
+    o.simulate_rounds = cli.get_int("simulate-rounds");
+    o.round_seconds = cli.get_double("round-seconds");
+    o.simulated_user.kind = simulated_user_from_string(cli.get("simulate-user"));
+    o.simulated_user.disks_per_slice = cli.get_int("round-disks");
+    o.simulated_user.disk_radius = cli.get_double("round-radius");
     if (cli.has("export-probability")) o.export_probability = cli.get("export-probability");
     if (cli.has("export-labels")) o.export_labels = cli.get("export-labels");
     if (cli.has("export-slices")) o.export_slices = cli.get("export-slices");

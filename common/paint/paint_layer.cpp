@@ -14,11 +14,12 @@ PaintLayer::PaintLayer(Dims dims)
       paint_(static_cast<std::size_t>(dims.count()), 0),
       stroke_(static_cast<std::size_t>(dims.count()), -1) {}
 
-// Calls on_voxel(linear index) for each voxel of the stroke's disk inside the volume.
+namespace {
+// Calls on_voxel(linear index) for each voxel of the stroke's disk inside a volume of `dims`.
 template <class OnVoxel>
-std::int64_t PaintLayer::for_each_voxel(const Stroke& s, OnVoxel on_voxel) const {
+std::int64_t for_each_disk_voxel(const Stroke& s, Dims dims, OnVoxel on_voxel) {
     if (s.axis < 0 || s.axis > 2) throw std::invalid_argument("paint: stroke axis must be 0..2");
-    const std::int64_t extent[3] = {dims_.x, dims_.y, dims_.z};
+    const std::int64_t extent[3] = {dims.x, dims.y, dims.z};
     const int u = (s.axis + 1) % 3, v = (s.axis + 2) % 3;  // the in-plane axes
     if (s.center[s.axis] < 0 || s.center[s.axis] >= extent[s.axis]) return 0;
     // Clamped so that the integer radius cannot overflow; the loops clamp to the plane anyway.
@@ -36,10 +37,22 @@ std::int64_t PaintLayer::for_each_voxel(const Stroke& s, OnVoxel on_voxel) const
             if (du * du + dv * dv > r2) continue;
             p[u] = a;
             p[v] = b;
-            on_voxel(index(p[0], p[1], p[2]));
+            on_voxel(static_cast<std::size_t>((p[2] * dims.y + p[1]) * dims.x + p[0]));
             ++touched;
         }
     return touched;
+}
+}  // namespace
+
+template <class OnVoxel>
+std::int64_t PaintLayer::for_each_voxel(const Stroke& s, OnVoxel on_voxel) const {
+    return for_each_disk_voxel(s, dims_, on_voxel);
+}
+
+std::vector<std::int64_t> stroke_voxels(const Stroke& stroke, Dims dims) {
+    std::vector<std::int64_t> out;
+    for_each_disk_voxel(stroke, dims, [&](std::size_t i) { out.push_back(std::int64_t(i)); });
+    return out;
 }
 
 std::int64_t PaintLayer::apply(const Stroke& s, std::int32_t stroke_id) {

@@ -62,6 +62,10 @@ class PaintLayer {
     std::vector<std::int32_t> stroke_;
 };
 
+// The linear indices (x fastest) of the voxels `stroke`'s disk covers on a volume of `dims`, in
+// the order apply() paints them.
+std::vector<std::int64_t> stroke_voxels(const Stroke& stroke, Dims dims);
+
 // Raw features (FeatureSpec order) of every painted voxel; group = the stroke that painted it.
 SampleSet extract_samples(const Volume& volume, const FeatureSpec& spec, const PaintLayer& paint);
 

@@ -12,7 +12,9 @@ slice is the one nearest the centroid on which K inside disks fit.
 The ground_truth field names the mask exactly, in one of two forms the corpus benchmark reads:
 "ch2bet.nii.gz > 0" or "aal.nii.gz in 3,4,5" (voxel values of the atlas).
 
-Usage: /usr/bin/python3 scripts/strokes/make_corpus_strokes.py [TEMPLATES_DIR]
+Usage: /usr/bin/python3 scripts/strokes/make_corpus_strokes.py [TEMPLATES_DIR] [--masks OUT_DIR]
+With --masks, writes each task's ground truth instead, as OUT_DIR/<task>.nii.gz (uint8, 1 inside,
+on the volume's grid: the trainer's --ground-truth for the corrective loop); never commit those.
 Needs Debian's python3-numpy, python3-scipy, python3-nibabel."""
 import json
 import os
@@ -38,7 +40,13 @@ TASKS = {
     "insula": ("Insula_",),
 }
 
-templates = sys.argv[1] if len(sys.argv) > 1 else "/usr/share/mricron/templates"
+args = sys.argv[1:]
+masks_dir = None
+if "--masks" in args:
+    at = args.index("--masks")
+    masks_dir = args[at + 1]
+    del args[at:at + 2]
+templates = args[0] if args else "/usr/share/mricron/templates"
 out_dir = os.path.join(sys.path[0], "corpus")
 
 
@@ -129,6 +137,17 @@ def dumps(doc):
     return json.dumps(head)[:-1] + ', "strokes": [\n ' + ",\n ".join(lines) + "\n]}\n"
 
 
+def write_masks(folder):
+    """Each task's mask as a uint8 NIfTI on the atlas's (the volume's) grid."""
+    os.makedirs(folder, exist_ok=True)
+    affine = nibabel.load(os.path.join(templates, "ch2bet.nii.gz")).affine
+    for name in TASKS:
+        mask, truth = task_mask(name)
+        path = os.path.join(folder, f"{name}.nii.gz")
+        nibabel.save(nibabel.Nifti1Image(mask.astype(np.uint8), affine), path)
+        print(f"{path}: {int(mask.sum())} voxels, {truth[:60]}")
+
+
 def main():
     os.makedirs(out_dir, exist_ok=True)
     for task_index, name in enumerate(TASKS):
@@ -147,4 +166,7 @@ def main():
         print(f"{name}: {int(mask.sum())} voxels, {truth[:60]}")
 
 
-main()
+if masks_dir:
+    write_masks(masks_dir)
+else:
+    main()
