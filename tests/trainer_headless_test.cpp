@@ -216,5 +216,69 @@ TEST(Engine, RestoredSessionDoesNotPaintTheSameStrokesTwice) {
     EXPECT_EQ(restored->live().strokes.size(), 2u);
 }
 
+// The Dice of each "corrective round R (...): ... Dice D" line of a trainer's output, in order.
+std::vector<double> round_dice(const std::string& out) {
+    std::vector<double> dice;
+    for (std::size_t at = out.find("corrective round "); at != std::string::npos;
+         at = out.find("corrective round ", at + 1)) {
+        const std::size_t d = out.find("Dice ", at), end = out.find('\n', at);
+        if (d != std::string::npos && d < end) dice.push_back(std::stod(out.substr(d + 5)));
+    }
+    return dice;
+}
+
+// The corrective loop (issue 11 section 3): two rounds of either simulated user on the 48^3
+// head phantom, from the phantom strokes, must not lower the Dice they started from.
+TEST(Headless, SimulatedCorrectiveRoundsDoNotLowerDice) {
+    const auto dir = testing::scratch_dir();
+    const Phantom p = make_head_phantom(48, 11);
+    write_nifti((dir / "head.nii.gz").string(), p.volume);
+    write_nifti((dir / "brain.nii.gz").string(), p.truth);
+    std::ofstream(dir / "brain.json") << phantom_strokes("brain", true);
+    for (const std::string user : {"errors", "suggestions"}) {
+        std::string out;
+        const int rc = run_trainer("--volume " + (dir / "head.nii.gz").string() + " --strokes " +
+                                       (dir / "brain.json").string() + " --ground-truth " +
+                                       (dir / "brain.nii.gz").string() +
+                                       " --train-seconds 0.5 --simulate-rounds 2 --round-seconds "
+                                       "0.5 --simulate-user " +
+                                       user,
+                                   out);
+        ASSERT_EQ(rc, 0) << out;
+        const std::vector<double> dice = round_dice(out);
+        ASSERT_EQ(dice.size(), 3u) << out;
+        EXPECT_GE(dice.back(), dice.front() - 0.01) << user << ":\n" << out;
+        EXPECT_NE(out.find("corrective round 2 (" + user + "): "), std::string::npos) << out;
+    }
+}
+
+TEST(Headless, SimulatedRoundsRefuseAMissingOrMisfitMaskNamingIt) {
+    const auto dir = testing::scratch_dir();
+    write_nifti((dir / "head.nii.gz").string(), make_head_phantom(48, 11).volume);
+    write_nifti((dir / "small.nii.gz").string(), make_head_phantom(24, 11).truth);
+    std::ofstream(dir / "brain.json") << phantom_strokes("brain", true);
+    const std::string common = "--volume " + (dir / "head.nii.gz").string() + " --strokes " +
+                               (dir / "brain.json").string() + " --simulate-rounds 1";
+    std::string out;
+    EXPECT_NE(run_trainer(common + " --ground-truth " + (dir / "small.nii.gz").string(), out), 0);
+    EXPECT_NE(out.find("small.nii.gz: ground truth grid 24x24x24 differs from the volume's "
+                       "48x48x48"),
+              std::string::npos)
+        << out;
+    out.clear();
+    EXPECT_NE(run_trainer(common + " --ground-truth " + (dir / "gone.nii.gz").string(), out), 0);
+    EXPECT_NE(out.find("gone.nii.gz"), std::string::npos) << out;
+    out.clear();
+    EXPECT_NE(run_trainer(common, out), 0);
+    EXPECT_NE(out.find("--simulate-rounds needs --ground-truth MASK"), std::string::npos) << out;
+    out.clear();
+    EXPECT_NE(run_trainer(common + " --ground-truth " + (dir / "small.nii.gz").string() +
+                              " --simulate-user oracle",
+                          out),
+              0);
+    EXPECT_NE(out.find("simulated user 'oracle': want errors or suggestions"), std::string::npos)
+        << out;
+}
+
 }  // namespace
 }  // namespace volpaint

@@ -119,8 +119,13 @@ void run_corrective_rounds(Engine& engine, const HeadlessOptions& options, const
     for (int round = 1; round <= options.simulate_rounds; ++round) {
         const RoundPainted painted = simulated.paint_round(engine);
         train_live(engine, options, options.round_seconds, &truth, table, listener);
-        std::printf("corrective round %d (%s): %d disks, %lld voxels painted, Dice %.4f\n", round,
-                    user, painted.disks, static_cast<long long>(painted.voxels), table.back().dice);
+        const auto& at = painted.slices;
+        std::printf(
+            "corrective round %d (%s): %d disks on slices x %lld y %lld z %lld, %lld voxels "
+            "painted, Dice %.4f\n",
+            round, user, painted.disks, static_cast<long long>(at[0]),
+            static_cast<long long>(at[1]), static_cast<long long>(at[2]),
+            static_cast<long long>(painted.voxels), table.back().dice);
     }
 }
 

@@ -128,6 +128,7 @@ RoundPainted SimulatedUser::paint_round(Engine& engine) {
         engine.paint(voxels, /*continue_action=*/false);
         ++painted.disks;
         painted.voxels += std::int64_t(voxels.size());
+        painted.slices[disk.axis] = disk.center[disk.axis];
     }
     return painted;
 }

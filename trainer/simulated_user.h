@@ -4,6 +4,7 @@
 // errors (the ground truth tells where), and one who follows the trainer's suggestions and
 // consults the ground truth only for the label of what it paints. Both paint disks clipped to
 // voxels of the disk's true class, so they never paint a wrong label.
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -49,6 +50,7 @@ std::vector<Stroke> disks_at_suggestions(std::span<const Suggestion> suggestions
 struct RoundPainted {
     int disks = 0;
     std::int64_t voxels = 0;
+    std::array<std::int64_t, 3> slices{-1, -1, -1};  // per axis, the slice painted (-1: none)
 };
 
 class SimulatedUser {

@@ -62,7 +62,8 @@ void SlicerView::refresh_textures(const Engine& engine, std::size_t material, Cl
 }
 
 bool SlicerView::draw(const Engine& engine, ImVec2 box, ClassifiedView view,
-                      const std::array<std::int64_t, 3>& cursor) {
+                      const std::array<std::int64_t, 3>& cursor,
+                      const std::optional<std::array<std::int64_t, 3>>& marker) {
     const auto [w, h] = extent(engine);
     const bool side = view != ClassifiedView::Overlay;
     const float panes = side ? 2.0f : 1.0f;
@@ -88,6 +89,12 @@ bool SlicerView::draw(const Engine& engine, ImVec2 box, ClassifiedView view,
     const ImU32 cross = IM_COL32(255, 220, 60, 140);
     dl->AddLine({cx, image_min.y}, {cx, image_max.y}, cross);
     dl->AddLine({image_min.x, cy}, {image_max.x, cy}, cross);
+    if (marker && (*marker)[axis] == index) {  // a ring of the simulated user's disk, 4 voxels
+        const float mx = image_min.x + (float((*marker)[u_axis]) + 0.5f) / float(w) * size.x;
+        const float my = image_max.y - (float((*marker)[v_axis]) + 0.5f) / float(h) * size.y;
+        dl->AddCircle({mx, my}, std::max(6.0f, 4.0f * size.x / float(w)),
+                      IM_COL32(80, 255, 120, 230), 24, 2.0f);
+    }
     static constexpr const char* kNames[] = {"sagittal (x)", "coronal (y)", "axial (z)"};
     char label[64];
     std::snprintf(label, sizeof label, "%s  %lld", kNames[axis], static_cast<long long>(index));

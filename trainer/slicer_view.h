@@ -36,8 +36,10 @@ struct SlicerView {
 
     void refresh_textures(const Engine& engine, std::size_t material, ClassifiedView view);
     // Draws the slice (and, side by side, its classification) into a box; returns true if hovered.
+    // A marker (the suggested next stroke) shows as a ring when it lies on this slice.
     bool draw(const Engine& engine, ImVec2 box, ClassifiedView view,
-              const std::array<std::int64_t, 3>& cursor);
+              const std::array<std::int64_t, 3>& cursor,
+              const std::optional<std::array<std::int64_t, 3>>& marker = std::nullopt);
 };
 
 }  // namespace volpaint

@@ -26,7 +26,10 @@ std::vector<float> suggestion_scores(std::span<const float> p, std::span<const f
         const float unsure = 1.0f - std::abs(2.0f * p[i] - 1.0f);
         const float disagree = second.empty() ? 0.0f : std::abs(p[i] - second[i]);
         const float far = std::min(std::sqrt(distance2[i]) / reach, 1.0f);
-        score[i] = std::max(unsure, disagree) * (near + (1.0f - near) * far);
+        // Squared: the whole volume's faint doubt (p = 0.02 everywhere) must not outweigh a
+        // patch of real doubt when slices are summed.
+        const float doubt = std::max(unsure, disagree);
+        score[i] = doubt * doubt * (near + (1.0f - near) * far);
     }
     return score;
 }

@@ -29,8 +29,8 @@ struct SuggestionOptions {
     float region_share = 0.5f;
 };
 
-// Per voxel in [0, 1]: max(1 - |2p - 1|, |p - q|), times the paint-distance factor. `second`
-// (q) may be empty (no second opinion yet).
+// Per voxel in [0, 1]: max(1 - |2p - 1|, |p - q|) squared, times the paint-distance factor.
+// `second` (q) may be empty (no second opinion yet).
 std::vector<float> suggestion_scores(std::span<const float> p, std::span<const float> second,
                                      const PaintLayer& paint, const SuggestionOptions& options);
 

@@ -149,6 +149,7 @@ void TrainerApp::controls_window(ImVec2 screen) {
     ImGui::Text("volpaint trainer  %.0f fps", ImGui::GetIO().Framerate);
     materials_panel();
     paint_panel();
+    suggestion_panel();
     slice_sliders();
     network_panel();
     training_panel();
@@ -196,6 +197,7 @@ void TrainerApp::materials_panel() {
             .opacity = 0.3f,
             .ramp = {}};
         engine_->add_material(s);
+        forget_suggestions();
         shown_material_ = engine_->materials().size() - 1;
         mark_all(true, true);
         scene_changed();
@@ -235,6 +237,46 @@ void TrainerApp::paint_panel() {
     }
 }
 
+// "next" jumps the slicers to the trainer's next suggestion of where to paint (suggestions.h),
+// ranking again first when the live material's paint changed since the last ranking.
+void TrainerApp::suggestion_panel() {
+    section("Where to paint next");
+    if (ImGui::Button("next")) jump_to_next_suggestion();
+    ImGui::SameLine();
+    if (shown_suggestion_) {
+        const Suggestion& s = *shown_suggestion_;
+        static constexpr const char* kAxes[] = {"x", "y", "z"};
+        ImGui::Text("%zu of %zu: %s slice %lld, at %lld %lld %lld", next_suggestion_,
+                    suggestions_.size(), kAxes[s.axis], static_cast<long long>(s.voxel[s.axis]),
+                    static_cast<long long>(s.voxel[0]), static_cast<long long>(s.voxel[1]),
+                    static_cast<long long>(s.voxel[2]));
+    } else {
+        ImGui::TextDisabled("unsure, disputed, far from paint");
+    }
+}
+
+void TrainerApp::jump_to_next_suggestion() {
+    if (!engine_->live().weights) {
+        message_ = "no suggestions before the live material has weights";
+        return;
+    }
+    const std::size_t strokes = engine_->live().strokes.size();
+    if (suggestions_.empty() || next_suggestion_ >= suggestions_.size() ||
+        suggested_for_strokes_ != strokes) {
+        if (!suggester_) suggester_.emplace(*engine_);
+        suggestions_ = suggester_->suggest(*engine_);  // blocks a fraction of a second
+        suggested_for_strokes_ = strokes;
+        next_suggestion_ = 0;
+    }
+    if (suggestions_.empty()) {
+        message_ = "no suggestion: nothing unsure";
+        shown_suggestion_.reset();
+        return;
+    }
+    shown_suggestion_ = suggestions_[next_suggestion_++];
+    set_cursor(shown_suggestion_->voxel);
+}
+
 // A slider per slicer, beside the wheel, for jumping through the volume.
 void TrainerApp::slice_sliders() {
     section("Slices");
@@ -271,6 +313,7 @@ void TrainerApp::network_panel() {
         try {
             engine_->set_spec(s);
             engine_->set_hidden(pending_hidden_);
+            forget_suggestions();
             mark_all(false, true);
         } catch (const std::exception& e) {
             message_ = e.what();
@@ -320,7 +363,9 @@ void TrainerApp::slicers_window(ImVec2 screen) {
     for (SlicerView& s : slicers_) {
         ImGui::PushID(s.axis);
         s.refresh_textures(*engine_, shown_material_, view_);
-        const bool hovered = s.draw(*engine_, box, view_, cursor_);
+        std::optional<std::array<std::int64_t, 3>> marker;
+        if (shown_suggestion_) marker = shown_suggestion_->voxel;
+        const bool hovered = s.draw(*engine_, box, view_, cursor_, marker);
         handle_slicer_input(s, hovered);
         ImGui::PopID();
     }
@@ -420,6 +465,13 @@ void TrainerApp::set_cursor(const std::array<std::int64_t, 3>& voxel) {
     }
 }
 
+void TrainerApp::forget_suggestions() {
+    suggester_.reset();
+    suggestions_.clear();
+    shown_suggestion_.reset();
+    next_suggestion_ = 0;
+}
+
 void TrainerApp::scene_changed() {
     if (hooks_.scene_changed) hooks_.scene_changed(*engine_);
 }
@@ -463,6 +515,7 @@ void TrainerApp::export_results() {
 // before, the panel's pending spec and shown material valid for it, renderers told at once.
 void TrainerApp::adopt(std::unique_ptr<Engine> engine) {
     const bool was_training = engine_->training();
+    forget_suggestions();  // its second network was made for the old engine
     engine_ = std::move(engine);
     if (was_training) engine_->start_training();
     pending_spec_ = engine_->spec();

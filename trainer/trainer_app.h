@@ -8,13 +8,16 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include <imgui.h>
 
 #include "common/features/feature_spec.h"
 #include "common/paint/strokes.h"
 #include "trainer/slicer_view.h"
+#include "trainer/suggester.h"
 #include "trainer/trainer_probes.h"
 #include "trainer/trainer_window.h"
 
@@ -62,6 +65,9 @@ class TrainerApp {
     void controls_window(ImVec2 screen);
     void materials_panel();
     void paint_panel();
+    void suggestion_panel();
+    void jump_to_next_suggestion();
+    void forget_suggestions();
     void slice_sliders();
     void network_panel();
     void training_panel();
@@ -99,6 +105,14 @@ class TrainerApp {
     int pending_hidden_ = 8;
     std::string message_;
     char name_edit_[64] = {};
+
+    // Where to paint next: ranked when "next" is pressed after the paint changed, kept warm
+    // (its second network) until the engine or its network is replaced.
+    std::optional<Suggester> suggester_;
+    std::vector<Suggestion> suggestions_;
+    std::size_t next_suggestion_ = 0;
+    std::size_t suggested_for_strokes_ = 0;       // the live material's stroke count when ranked
+    std::optional<Suggestion> shown_suggestion_;  // the marker on the slicers
 
     bool unsaved_ = false;
     Clock::time_point last_save_ = Clock::now();
