@@ -228,13 +228,22 @@ std::vector<double> round_dice(const std::string& out) {
 }
 
 // The corrective loop (issue 11 section 3): two rounds of either simulated user on the 48^3
-// head phantom, from the phantom strokes, must not lower the Dice they started from.
+// head phantom must not lower the Dice they started from. The strokes paint the brain and the
+// air on one slice only, so the network first takes the shell for brain (Dice about 0.63) and
+// the users have errors to correct (about 0.8 after two rounds).
 TEST(Headless, SimulatedCorrectiveRoundsDoNotLowerDice) {
     const auto dir = testing::scratch_dir();
     const Phantom p = make_head_phantom(48, 11);
     write_nifti((dir / "head.nii.gz").string(), p.volume);
     write_nifti((dir / "brain.nii.gz").string(), p.truth);
-    std::ofstream(dir / "brain.json") << phantom_strokes("brain", true);
+    const auto disk = [](int x, int y, int r, const char* paint) {
+        return "{\"axis\": 2, \"center\": [" + std::to_string(x) + ", " + std::to_string(y) +
+               ", 24], \"radius\": " + std::to_string(r) + ", \"paint\": \"" + paint + "\"}";
+    };
+    std::ofstream(dir / "brain.json") << one_stroke_file(
+        "brain", disk(24, 24, 6, "material") + ", " + disk(4, 24, 2, "background") + ", " +
+                     disk(44, 24, 2, "background") + ", " + disk(24, 4, 2, "background") + ", " +
+                     disk(24, 44, 2, "background"));
     for (const std::string user : {"errors", "suggestions"}) {
         std::string out;
         const int rc = run_trainer("--volume " + (dir / "head.nii.gz").string() + " --strokes " +
@@ -247,7 +256,7 @@ TEST(Headless, SimulatedCorrectiveRoundsDoNotLowerDice) {
         ASSERT_EQ(rc, 0) << out;
         const std::vector<double> dice = round_dice(out);
         ASSERT_EQ(dice.size(), 3u) << out;
-        EXPECT_GE(dice.back(), dice.front() - 0.01) << user << ":\n" << out;
+        EXPECT_GE(dice.back(), dice.front()) << user << ":\n" << out;
         EXPECT_NE(out.find("corrective round 2 (" + user + "): "), std::string::npos) << out;
     }
 }

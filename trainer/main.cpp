@@ -45,6 +45,11 @@ void declare_flags(volpaint::CommandLine& cli) {
     cli.option("learning-rate", "R", "step size (0: the optimiser's default)", "0");
     cli.option("seed", "N", "seed of the network's initial weights and sample order", "1");
     cli.option("train-seconds", "S", "training time per material", "3");
+    const volpaint::TrainingOptions defaults;
+    cli.option("input-noise", "SIGMA", "training noise on intensity inputs (normalised units)",
+               std::to_string(defaults.input_noise));
+    cli.option("position-noise", "SIGMA", "training noise on position inputs (normalised units)",
+               std::to_string(defaults.position_noise));
     cli.option("ground-truth", "MASK",
                "mask (voxels > 0) of the first material: prints error against time");
     cli.option("error-csv", "OUT.csv", "write the error-against-time table");
@@ -102,6 +107,8 @@ volpaint::HeadlessOptions headless_options(const volpaint::CommandLine& cli) {
         o.training.learning_rate = 0.1f;
     o.training.seed = static_cast<std::uint64_t>(cli.get_int("seed"));
     o.train_seconds = cli.get_double("train-seconds");
+    o.training.input_noise = static_cast<float>(cli.get_double("input-noise"));
+    o.training.position_noise = static_cast<float>(cli.get_double("position-noise"));
     if (cli.has("ground-truth")) o.ground_truth = cli.get("ground-truth");
     if (cli.has("error-csv")) o.error_csv = cli.get("error-csv");
     o.simulate_rounds = cli.get_int("simulate-rounds");
