@@ -7,7 +7,10 @@
 # voxels; "suggestions" paints where the trainer suggests (p near 0.5, a second network disagreeing,
 # far from paint) and asks the ground truth only for the label. Ground truth masks: written from
 # Debian's mricron-data (COLIN_DIR elsewhere) into build/corrective/masks by make_corpus_strokes.py.
-# SEEDS="0 1 2" for more stroke seeds (default 0). Extra arguments go to the trainer.
+# Position noise 0.05 (POSITION_NOISE; the trainer's default 0.15 guards three painted slices
+# against overfitting position, which the loop's paint on more slices makes unneeded: thalamus
+# 0.58 -> 0.86 after 5 rounds). SEEDS="0 1 2" for more stroke seeds (default 0). Extra arguments
+# go to the trainer.
 # CSV: build/corrective/curve.csv (task, user, seed, round, Dice).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -29,7 +32,7 @@ for seed in ${SEEDS:-0}; do
       ./build/bin/volpaint-trainer --headless --volume "$colin/ch2.nii.gz" \
         --strokes "scripts/strokes/corpus/${task}_K10_seed${seed}.json" \
         --ground-truth "$out/masks/$task.nii.gz" --simulate-rounds "$rounds" \
-        --simulate-user "$user" "$@" >"$log" 2>&1 || { cat "$log" >&2; exit 1; }
+        --simulate-user "$user" --position-noise "${POSITION_NOISE:-0.05}" "$@" >"$log" 2>&1 || { cat "$log" >&2; exit 1; }
       # "corrective round R (user): ... Dice D"
       sed -n 's/^corrective round \([0-9]*\) .* Dice \([0-9.]*\)$/\1 \2/p' "$log" |
         while read -r round dice; do echo "$task,$user,$seed,$round,$dice" >>"$csv"; done
