@@ -24,6 +24,22 @@
 
 namespace {
 
+// The corrective loop's simulated user (headless, issue 11 sections 3 and 4).
+void declare_corrective_flags(volpaint::CommandLine& cli) {
+    cli.option("simulate-rounds", "N",
+               "headless, with --ground-truth: N rounds of a simulated user correcting the "
+               "classification after the strokes' training (3 slices, one per axis; up to "
+               "--round-disks disks each, clipped to their true class); prints Dice per round",
+               "0");
+    cli.option("simulate-user", "WHO",
+               "errors: paints the largest wrong regions of the slices with most wrong voxels; "
+               "suggestions: paints at the trainer's suggestions, asking the truth only the label",
+               "errors");
+    cli.option("round-seconds", "S", "training time after each simulated round (warm)", "1");
+    cli.option("round-disks", "N", "simulated user: disks per slice and round", "4");
+    cli.option("round-radius", "R", "simulated user: disk radius in voxels", "4");
+}
+
 void declare_flags(volpaint::CommandLine& cli) {
     cli.flag("headless", "no window: apply --strokes files, train, export, optionally serve");
     cli.option("volume", "PATH", "volume (.nii, .nii.gz, .hdr/.img, raw + .json sidecar)",
@@ -53,18 +69,7 @@ void declare_flags(volpaint::CommandLine& cli) {
     cli.option("ground-truth", "MASK",
                "mask (voxels > 0) of the first material: prints error against time");
     cli.option("error-csv", "OUT.csv", "write the error-against-time table");
-    cli.option("simulate-rounds", "N",
-               "headless, with --ground-truth: N rounds of a simulated user correcting the "
-               "classification after the strokes' training (3 slices, one per axis; up to "
-               "--round-disks disks each, clipped to their true class); prints Dice per round",
-               "0");
-    cli.option("simulate-user", "WHO",
-               "errors: paints the largest wrong regions of the slices with most wrong voxels; "
-               "suggestions: paints at the trainer's suggestions, asking the truth only the label",
-               "errors");
-    cli.option("round-seconds", "S", "training time after each simulated round (warm)", "1");
-    cli.option("round-disks", "N", "simulated user: disks per slice and round", "4");
-    cli.option("round-radius", "R", "simulated user: disk radius in voxels", "4");
+    declare_corrective_flags(cli);
     cli.option("export-probability", "OUT.nii.gz",
                "float32 probability (more materials: OUT-<name>.nii.gz)");
     cli.option("export-labels", "OUT.nii.gz", "uint8 label map: 0 none, k = material k");
@@ -91,6 +96,14 @@ void declare_flags(volpaint::CommandLine& cli) {
     cli.flag("print-layout", "window (tests): print where each slicer draws its slice");
 }
 
+void read_corrective_options(const volpaint::CommandLine& cli, volpaint::HeadlessOptions& o) {
+    o.simulate_rounds = cli.get_int("simulate-rounds");
+    o.round_seconds = cli.get_double("round-seconds");
+    o.simulated_user.kind = volpaint::simulated_user_from_string(cli.get("simulate-user"));
+    o.simulated_user.disks_per_slice = cli.get_int("round-disks");
+    o.simulated_user.disk_radius = cli.get_double("round-radius");
+}
+
 volpaint::HeadlessOptions headless_options(const volpaint::CommandLine& cli) {
     using namespace volpaint;
     HeadlessOptions o;
@@ -111,11 +124,7 @@ volpaint::HeadlessOptions headless_options(const volpaint::CommandLine& cli) {
     o.training.position_noise = static_cast<float>(cli.get_double("position-noise"));
     if (cli.has("ground-truth")) o.ground_truth = cli.get("ground-truth");
     if (cli.has("error-csv")) o.error_csv = cli.get("error-csv");
-    o.simulate_rounds = cli.get_int("simulate-rounds");
-    o.round_seconds = cli.get_double("round-seconds");
-    o.simulated_user.kind = simulated_user_from_string(cli.get("simulate-user"));
-    o.simulated_user.disks_per_slice = cli.get_int("round-disks");
-    o.simulated_user.disk_radius = cli.get_double("round-radius");
+    read_corrective_options(cli, o);
     if (cli.has("export-probability")) o.export_probability = cli.get("export-probability");
     if (cli.has("export-labels")) o.export_labels = cli.get("export-labels");
     if (cli.has("export-slices")) o.export_slices = cli.get("export-slices");

@@ -242,6 +242,8 @@ void TrainerApp::paint_panel() {
 void TrainerApp::suggestion_panel() {
     section("Where to paint next");
     if (ImGui::Button("next")) jump_to_next_suggestion();
+    const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+    probes_.print_widget("next_suggestion", {0.5f * (lo.x + hi.x), 0.5f * (lo.y + hi.y)});
     ImGui::SameLine();
     if (shown_suggestion_) {
         const Suggestion& s = *shown_suggestion_;
