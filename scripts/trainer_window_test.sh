@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The trainer window as a person uses it: under Xvfb, paint with real mouse events (xdotool) on the
 # axial slicer, let it train, then check the session recorded the strokes in the expected voxels
-# and that the classified slice changed. Prints PASS or SKIP (when Xvfb or xdotool is missing).
+# and that the classified slice changed; then that "next" jumps to a suggestion. Prints PASS or SKIP (when Xvfb or xdotool is missing).
 set -uo pipefail
 cd "$(dirname "$0")/.."
 name=trainer_window
@@ -52,9 +52,22 @@ wait "$trainer"; status=$?; trainer=
 # The classified pane is the right half of the slicer's row.
 box="[$(python3 -c "print(int(${x1}+20), int(${y0}), 1280, int(${y1}))" | tr ' ' ',')]"
 expect="{\"axis\": 2, \"slice\": $slice, \"material\": [[80, 100], [100, 120]], \"background\": [[10, 10], [10, 60], [170, 10]], \"classified_box\": $box}"
-if python3 tests/gui/check_trainer_window.py "$out/session.vps" "$out/trainer.png" "$expect"; then
-  sort -n "$out/frames.txt" | awk '{a[NR]=$1} END {printf "frames %d, median %.1f ms, max %.1f ms\n", NR, a[int(NR/2)+1], a[NR]}'
-  echo "PASS $name (screenshot: $out/trainer.png)"
-else
-  echo "FAIL $name"; exit 1
-fi
+python3 tests/gui/check_trainer_window.py "$out/session.vps" "$out/trainer.png" "$expect" ||
+  { echo "FAIL $name"; exit 1; }
+# "next" (where to paint next): a second short run from the bundled brain strokes; a click on the
+# button must jump the slicers to a suggestion (the trainer prints it).
+build/bin/volpaint-trainer --volume "$volume" --session "$out/next.vps" --exit-after 12 \
+  --strokes scripts/strokes/colin27_brain.json --print-layout --autosave-seconds 0 \
+  --screenshot "$out/next.png" >"$out/next.log" 2>&1 &
+trainer=$!
+for _ in $(seq 100); do grep -q "layout widget next_suggestion" "$out/next.log" && break; sleep 0.1; done
+read -r _ _ _ nx ny <<<"$(grep "layout widget next_suggestion" "$out/next.log" | tail -1)"
+[ -n "${nx:-}" ] || { echo "FAIL $name: the trainer printed no layout for the 'next' button"; exit 1; }
+sleep 3  # weights first: the button suggests nothing before the live material has some
+xdotool mousemove "$nx" "$ny" sleep 0.3 mousedown 1 sleep 0.3 mouseup 1
+wait "$trainer"; status=$?; trainer=
+[ $status -eq 0 ] || { echo "FAIL $name: trainer exited with $status"; tail -20 "$out/next.log"; exit 1; }
+grep "^suggestion 1 of " "$out/next.log" ||
+  { echo "FAIL $name: 'next' suggested nothing"; tail -20 "$out/next.log"; exit 1; }
+sort -n "$out/frames.txt" | awk '{a[NR]=$1} END {printf "frames %d, median %.1f ms, max %.1f ms\n", NR, a[int(NR/2)+1], a[NR]}'
+echo "PASS $name (screenshots: $out/trainer.png, $out/next.png)"

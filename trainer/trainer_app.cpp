@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 #include <utility>
@@ -277,6 +278,10 @@ void TrainerApp::jump_to_next_suggestion() {
     }
     shown_suggestion_ = suggestions_[next_suggestion_++];
     set_cursor(shown_suggestion_->voxel);
+    const auto& v = shown_suggestion_->voxel;  // also on stdout, for scripts and the terminal
+    std::printf("suggestion %zu of %zu: axis %d, voxel %lld %lld %lld\n", next_suggestion_,
+                suggestions_.size(), shown_suggestion_->axis, static_cast<long long>(v[0]),
+                static_cast<long long>(v[1]), static_cast<long long>(v[2]));
 }
 
 // A slider per slicer, beside the wheel, for jumping through the volume.
