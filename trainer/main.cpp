@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <string>
 
 #include "common/base/command_line.h"
 #include "common/features/feature_spec_text.h"
@@ -23,6 +24,13 @@
 #include "trainer/weight_server.h"
 
 namespace {
+
+// A default as --help shows it: 0.3, not 0.300000.
+std::string shortest(float value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", double(value));
+    return text;
+}
 
 // The corrective loop's simulated user (headless, issue 11 sections 3 and 4).
 void declare_corrective_flags(volpaint::CommandLine& cli) {
@@ -63,9 +71,9 @@ void declare_flags(volpaint::CommandLine& cli) {
     cli.option("train-seconds", "S", "training time per material", "3");
     const volpaint::TrainingOptions defaults;
     cli.option("input-noise", "SIGMA", "training noise on intensity inputs (normalised units)",
-               std::to_string(defaults.input_noise));
+               shortest(defaults.input_noise));
     cli.option("position-noise", "SIGMA", "training noise on position inputs (normalised units)",
-               std::to_string(defaults.position_noise));
+               shortest(defaults.position_noise));
     cli.option("ground-truth", "MASK",
                "mask (voxels > 0) of the first material: prints error against time");
     cli.option("error-csv", "OUT.csv", "write the error-against-time table");
