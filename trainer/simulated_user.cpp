@@ -1,5 +1,6 @@
 #include "trainer/simulated_user.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "trainer/engine.h"
@@ -15,18 +16,6 @@ SimulatedUserKind simulated_user_from_string(const std::string& name) {
     throw std::invalid_argument("simulated user '" + name + "': want errors or suggestions");
 }
 
-std::vector<Stroke> clip_to_truth(const Stroke& disk, const LabelVolume& truth) {
-    const bool material = disk.paint == Paint::Material;
-    const Dims d = truth.dims();
-    std::vector<Stroke> kept;
-    for (const std::int64_t i : stroke_voxels(disk, d)) {  // exactly the voxels apply() paints
-        if ((truth.data()[std::size_t(i)] != 0) != material) continue;
-        const std::array<std::int64_t, 3> at{i % d.x, (i / d.x) % d.y, i / (d.x * d.y)};
-        kept.push_back({.axis = disk.axis, .center = at, .radius = 0, .paint = disk.paint});
-    }
-    return kept;
-}
-
 namespace {
 
 bool is_true(const LabelVolume& truth, std::int64_t i) {
@@ -36,6 +25,22 @@ bool is_true(const LabelVolume& truth, std::int64_t i) {
 bool predicted(std::span<const float> p, std::int64_t i) {
     return p[std::size_t(i)] >= 0.5f;
 }
+
+}  // namespace
+
+std::vector<Stroke> clip_to_truth(const Stroke& disk, const LabelVolume& truth) {
+    const bool material = disk.paint == Paint::Material;
+    const Dims d = truth.dims();
+    std::vector<Stroke> kept;
+    for (const std::int64_t i : stroke_voxels(disk, d)) {  // exactly the voxels apply() paints
+        if (is_true(truth, i) != material) continue;
+        const std::array<std::int64_t, 3> at{i % d.x, (i / d.x) % d.y, i / (d.x * d.y)};
+        kept.push_back({.axis = disk.axis, .center = at, .radius = 0, .paint = disk.paint});
+    }
+    return kept;
+}
+
+namespace {
 
 struct LabelledRegion {
     SliceRegion region;
