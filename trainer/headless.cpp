@@ -94,8 +94,9 @@ void fail_if_untrainable(Engine& engine) {
 }
 
 // Trains the live material for `seconds` of training time; evaluation pauses the clock.
-void train_live(Engine& engine, const HeadlessOptions& options, const LabelVolume* truth,
-                std::vector<ErrorRow>& table, const WeightsListener& listener) {
+void train_live(Engine& engine, const HeadlessOptions& options, double seconds,
+                const LabelVolume* truth, std::vector<ErrorRow>& table,
+                const WeightsListener& listener) {
     {
         ProgressStep handing_over("handing samples to training");
         engine.pause_training();  // returns once the loop holds every stroke's samples
@@ -106,12 +107,12 @@ void train_live(Engine& engine, const HeadlessOptions& options, const LabelVolum
     double next_sample = options.sample_interval;
     engine.start_training();
     auto started = Clock::now();
-    while (trained < options.train_seconds) {
+    while (trained < seconds) {
         std::this_thread::sleep_for(std::chrono::milliseconds(2));
         if (engine.refresh_weights() && listener) listener(engine);
         const double now = trained + std::chrono::duration<double>(Clock::now() - started).count();
-        progress.update(now / options.train_seconds);
-        if (now < next_sample && now < options.train_seconds) continue;
+        progress.update(now / seconds);
+        if (now < next_sample && now < seconds) continue;
         engine.pause_training();
         trained = now;
         engine.refresh_weights();
@@ -121,11 +122,44 @@ void train_live(Engine& engine, const HeadlessOptions& options, const LabelVolum
         progress.make_room();
         print_row(table.back());
         next_sample = trained + options.sample_interval;
-        if (trained >= options.train_seconds) break;
+        if (trained >= seconds) break;
         engine.start_training();
         started = Clock::now();
     }
     engine.pause_training();
+}
+
+// The corrective loop: each round the simulated user looks at the classification and paints,
+// then training goes on warm (from the current weights) for round_seconds.
+void run_corrective_rounds(Engine& engine, const HeadlessOptions& options, const LabelVolume& truth,
+                           std::vector<ErrorRow>& table, const WeightsListener& listener) {
+    const char* user =
+        options.simulated_user.kind == SimulatedUserKind::Errors ? "errors" : "suggestions";
+    std::printf("corrective round 0 (%s): Dice %.4f\n", user, table.back().dice);
+    SimulatedUser simulated(engine, truth, options.simulated_user);
+    for (int round = 1; round <= options.simulate_rounds; ++round) {
+        const RoundPainted painted = simulated.paint_round(engine);
+        train_live(engine, options, options.round_seconds, &truth, table, listener);
+        const auto& at = painted.slices;
+        std::printf(
+            "corrective round %d (%s): %d disks on slices x %lld y %lld z %lld, %lld voxels "
+            "painted, Dice %.4f\n",
+            round, user, painted.disks, static_cast<long long>(at[0]),
+            static_cast<long long>(at[1]), static_cast<long long>(at[2]),
+            static_cast<long long>(painted.voxels), table.back().dice);
+    }
+}
+
+// The corrective loop scores against the ground truth of the one material it paints.
+void check_corrective_inputs(const HeadlessOptions& options,
+                             const std::vector<StrokeScript>& scripts) {
+    if (options.simulate_rounds <= 0) return;
+    if (options.ground_truth.empty())
+        throw std::invalid_argument("--simulate-rounds needs --ground-truth MASK");
+    for (const StrokeScript& s : scripts)
+        if (s.material != scripts.front().material)
+            throw std::invalid_argument("--simulate-rounds paints one material; " + s.path +
+                                        " starts another ('" + s.material + "')");
 }
 
 void write_csv(const std::string& path, const std::vector<ErrorRow>& table) {
@@ -147,6 +181,10 @@ void paint_script(Engine& engine, const StrokeScript& script) {
     }
 }
 
+std::string dims_text(const Dims& d) {
+    return std::to_string(d.x) + "x" + std::to_string(d.y) + "x" + std::to_string(d.z);
+}
+
 // Output files may name folders that do not exist yet.
 void make_parent_folder(const std::string& path) {
     const auto parent = std::filesystem::path(path).parent_path();
@@ -166,8 +204,9 @@ std::unique_ptr<Engine> run_headless(const HeadlessOptions& options,
     if (!options.ground_truth.empty()) {
         truth = load_mask(options.ground_truth, options.load);
         if (truth->dims() != volume->dims())
-            throw std::runtime_error(options.ground_truth +
-                                     ": ground truth grid differs from the volume's");
+            throw std::runtime_error(options.ground_truth + ": ground truth grid " +
+                                     dims_text(truth->dims()) + " differs from the volume's " +
+                                     dims_text(volume->dims()));
     }
     if (options.strokes.empty())
         throw std::runtime_error("headless mode needs at least one --strokes file");
@@ -176,6 +215,7 @@ std::unique_ptr<Engine> run_headless(const HeadlessOptions& options,
         scripts.push_back(read_stroke_script(path));
         check_strokes(scripts.back().file, volume->dims(), path);
     }
+    check_corrective_inputs(options, scripts);
 
     auto engine = std::make_unique<Engine>(volume, options.spec, options.training);
     // Tell the listener at once, so a server it starts listens (or fails to) before training.
@@ -188,7 +228,7 @@ std::unique_ptr<Engine> run_headless(const HeadlessOptions& options,
     engine->set_style(0, scripts.front().style_for(0));
     for (const StrokeScript& script : scripts) {
         if (script.material != engine->live().style.name) {
-            train_live(*engine, options, truth_of_live(), table, listener);
+            train_live(*engine, options, options.train_seconds, truth_of_live(), table, listener);
             engine->add_material(script.style_for(engine->materials().size()));
             if (listener) listener(*engine);
         }
@@ -198,7 +238,9 @@ std::unique_ptr<Engine> run_headless(const HeadlessOptions& options,
     }
     std::printf("training: %d inputs, %d hidden, %.1f s per material\n",
                 engine->spec().input_count(), options.training.hidden, options.train_seconds);
-    train_live(*engine, options, truth_of_live(), table, listener);
+    train_live(*engine, options, options.train_seconds, truth_of_live(), table, listener);
+    if (options.simulate_rounds > 0)
+        run_corrective_rounds(*engine, options, *truth, table, listener);
 
     if (!options.error_csv.empty()) {
         write_csv(options.error_csv, table);

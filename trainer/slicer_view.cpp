@@ -100,7 +100,8 @@ void add_edge_labels(ImDrawList* dl, const SliceFrame& f, ImVec2 lo, ImVec2 hi) 
 }  // namespace
 
 bool SlicerView::draw(const Engine& engine, ImVec2 box, ClassifiedView view,
-                      const std::array<std::int64_t, 3>& cursor) {
+                      const std::array<std::int64_t, 3>& cursor,
+                      const std::optional<std::array<std::int64_t, 3>>& marker) {
     const auto [w, h] = extent(engine);
     const int lower = axis == 0 ? 1 : 0, higher = axis == 2 ? 1 : 2;  // the texture's u, v axes
     // On screen the frame's right and up axes run across and up, in millimetres: a volume of
@@ -130,6 +131,12 @@ bool SlicerView::draw(const Engine& engine, ImVec2 box, ClassifiedView view,
     const ImU32 cross = IM_COL32(255, 220, 60, 140);
     dl->AddLine({c.x, image_min.y}, {c.x, image_max.y}, cross);
     dl->AddLine({image_min.x, c.y}, {image_max.x, c.y}, cross);
+    if (marker && (*marker)[axis] == index) {  // a ring of the simulated user's disk, 4 voxels
+        const ImVec2 m =
+            screen_at(engine, {float((*marker)[lower]) + 0.5f, float((*marker)[higher]) + 0.5f});
+        dl->AddCircle(m, std::max(6.0f, 4.0f * size.x / across * mm[frame.right]),
+                      IM_COL32(80, 255, 120, 230), 24, 2.0f);
+    }
     add_edge_labels(dl, frame, image_min, image_max);
     static constexpr const char* kPlanes[] = {"sagittal", "coronal", "axial"};
     static constexpr char kAxes[] = {'x', 'y', 'z'};

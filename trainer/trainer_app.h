@@ -8,7 +8,9 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include <imgui.h>
 
@@ -16,6 +18,7 @@
 #include "common/paint/strokes.h"
 #include "common/volume/display_window.h"
 #include "trainer/slicer_view.h"
+#include "trainer/suggester.h"
 #include "trainer/trainer_probes.h"
 #include "trainer/trainer_window.h"
 
@@ -64,6 +67,9 @@ class TrainerApp {
     void controls_window(ImVec2 screen);
     void materials_panel();
     void paint_panel();
+    void suggestion_panel();
+    void jump_to_next_suggestion();
+    void forget_suggestions();
     void slice_sliders();
     void network_panel();
     void training_panel();
@@ -105,6 +111,14 @@ class TrainerApp {
     int pending_hidden_ = 8;
     std::string message_;
     char name_edit_[64] = {};
+
+    // Where to paint next: ranked when "next" is pressed after the paint changed, kept warm
+    // (its second network) until the engine or its network is replaced.
+    std::optional<Suggester> suggester_;
+    std::vector<Suggestion> suggestions_;
+    std::size_t next_suggestion_ = 0;
+    std::size_t suggested_for_strokes_ = 0;       // the live material's stroke count when ranked
+    std::optional<Suggestion> shown_suggestion_;  // the marker on the slicers
 
     bool unsaved_ = false;
     Clock::time_point last_save_ = Clock::now();

@@ -41,7 +41,7 @@ struct NiftiWriteOptions {
     bool big_endian = false;
     bool pair = false;  // write path (.hdr) + .img instead of one .nii
     // Called on the writing thread with the fraction (0..1] of the voxels compressed and written.
-    std::function<void(double)> progress;
+    std::function<void(double)> progress = {};
 };
 
 // Writes a volume, gzip-compressed when the name ends in .gz (as several gzip members compressed
