@@ -5,7 +5,7 @@
 // stream. A piece whose bytes repeat (a label map) gets libdeflate's match search (this file is
 // the only one that knows the library); one of float noise gets literals only
 // (huffman_gzip.h), within 1 % of the size, three times faster. A single zlib stream of a 512^3
-// float32 volume took 44 to 58 s on the project's VM.
+// float32 volume took 40 to 70 s on the project's VM.
 #include <cstddef>
 #include <cstdint>
 #include <functional>
