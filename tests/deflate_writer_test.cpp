@@ -127,6 +127,16 @@ TEST(GzipMembers, EachMemberStandsAloneAndTheirConcatenationIsTheInput) {
     EXPECT_EQ(gunzip(file, "test", 1 << 20), input);  // the project's own reader
 }
 
+TEST(GzipMembers, ALabelMapGetsMatchesNotLiteralsOnly) {
+    // Background, then a run of material: literals alone cannot go below a bit a byte (512 KiB
+    // here); matches take a few KiB.
+    std::vector<std::uint8_t> labels(4 << 20, 0);
+    std::fill(labels.begin() + (1 << 20), labels.begin() + (3 << 20), 1);
+    const auto file = joined(gzip_members(labels, "labels.nii.gz"));
+    EXPECT_LT(file.size(), 64u * 1024);
+    EXPECT_EQ(gunzip(file, "labels.nii.gz", 8 << 20), labels);
+}
+
 TEST(GzipMembers, EmptyInputIsOneEmptyMember) {
     const auto members = gzip_members({}, "empty");
     ASSERT_EQ(members.size(), 1u);
