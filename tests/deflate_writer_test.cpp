@@ -241,22 +241,24 @@ TEST(NiftiExport, MultiMemberGzipReadsBackBitwiseEqual) {
     }
 }
 
-TEST(NiftiExport, ProgressEndsAtOneAfterTheFileIsWritten) {
+TEST(NiftiExport, ProgressRisesAndEndsAtOneAfterTheFileIsWritten) {
     const auto dir = scratch_dir();
-    const std::string path = (dir / "p.nii.gz").string();
-    std::vector<double> seen;
-    NiftiWriteOptions options;
-    options.progress = [&](double f) {
-        seen.push_back(f);
-        if (f == 1.0) {
-            EXPECT_TRUE(std::filesystem::exists(path));
-        }
-    };
-    write_nifti(path, probability_like_volume(), options);
-    ASSERT_FALSE(seen.empty());
-    EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
-    EXPECT_EQ(seen.back(), 1.0);
-    EXPECT_EQ(std::count(seen.begin(), seen.end(), 1.0), 1);
+    for (const std::string name : {"p.nii.gz", "p.nii"}) {
+        const std::string path = (dir / name).string();
+        std::vector<double> seen;
+        NiftiWriteOptions options;
+        options.progress = [&](double f) {
+            seen.push_back(f);
+            if (f == 1.0) {
+                EXPECT_TRUE(std::filesystem::exists(path));
+            }
+        };
+        write_nifti(path, probability_like_volume(), options);  // 4.9 MB: two pieces, or more
+        ASSERT_GE(seen.size(), 3u) << name;
+        EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end())) << name;
+        EXPECT_EQ(seen.back(), 1.0) << name;
+        EXPECT_EQ(std::count(seen.begin(), seen.end(), 1.0), 1) << name;
+    }
 }
 
 }  // namespace

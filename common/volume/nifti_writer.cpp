@@ -57,22 +57,32 @@ std::span<const std::uint8_t> stored_voxels(const Volume& volume, DataType type,
 // Writes `pieces` one after another as `path`, as gzip members when the name ends in .gz: each
 // piece compressed on its own, so the voxels are never copied behind the header, and each member
 // written while the next ones are compressed. `progress` follows the last piece, the voxels.
+// Writes `bytes` a few MiB at a time, reporting the fraction written: a 512^3 .nii takes seconds.
+void write_in_slices(AtomicFileWriter& file, std::span<const std::uint8_t> bytes,
+                     const CompressionProgress& progress) {
+    constexpr std::size_t kSliceBytes = std::size_t{4} << 20;
+    for (std::size_t at = 0; at < bytes.size(); at += kSliceBytes) {
+        file.write(bytes.subspan(at, std::min(kSliceBytes, bytes.size() - at)));
+        if (progress) progress(double(at + kSliceBytes) / double(bytes.size()));
+    }
+}
+
 void write_pieces(const std::string& path,
                   std::initializer_list<std::span<const std::uint8_t>> pieces,
                   const CompressionProgress& progress) {
     AtomicFileWriter file(path);
     const auto write = [&file](std::span<const std::uint8_t> bytes) { file.write(bytes); };
-    // Compression is most of the time; the final fsync is the last tenth, and only its end
-    // reports 1.
-    CompressionProgress compressing;
-    if (progress) compressing = [&progress](double f) { progress(0.9 * f); };
+    // Compressing or writing is most of the time; the final fsync is the last tenth, and only
+    // its end reports 1.
+    CompressionProgress writing;
+    if (progress) writing = [&progress](double f) { progress(0.9 * std::min(f, 1.0)); };
     std::size_t left = pieces.size();
     for (const auto piece : pieces) {
-        const bool last = --left == 0;
+        const CompressionProgress& report = --left == 0 ? writing : nullptr;
         if (path.ends_with(".gz"))
-            gzip_members(piece, path, {}, write, last ? compressing : nullptr);
+            gzip_members(piece, path, {}, write, report);
         else
-            write(piece);
+            write_in_slices(file, piece, report);
     }
     file.commit();
     if (progress) progress(1.0);
