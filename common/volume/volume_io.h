@@ -46,9 +46,9 @@ struct NiftiWriteOptions {
 
 // Writes a volume, gzip-compressed when the name ends in .gz (as several gzip members compressed
 // in parallel, which every gzip reader takes as one stream), uncompressed otherwise (.nii: the
-// fastest, four to five times the size); spacing and orientation come from the volume (copy them
-// from the source to overlay it in ITK-SNAP, FSLeyes or nibabel). A 3-channel volume is written
-// as RGB24.
+// fastest; a float probability is only about 10 % larger than its gzip, a label map 50 times);
+// spacing and orientation come from the volume (copy them from the source to overlay it in
+// ITK-SNAP, FSLeyes or nibabel). A 3-channel volume is written as RGB24.
 void write_nifti(const std::string& path, const Volume& volume,
                  const NiftiWriteOptions& options = {});
 // A label map as uint8.
