@@ -127,6 +127,16 @@ TEST(GzipMembers, EachMemberStandsAloneAndTheirConcatenationIsTheInput) {
     EXPECT_EQ(gunzip(file, "test", 1 << 20), input);  // the project's own reader
 }
 
+TEST(GzipMembers, ALabelMapGetsMatchesNotLiteralsOnly) {
+    // Background, then a run of material: literals alone cannot go below a bit a byte (512 KiB
+    // here); matches take a few KiB.
+    std::vector<std::uint8_t> labels(4 << 20, 0);
+    std::fill(labels.begin() + (1 << 20), labels.begin() + (3 << 20), 1);
+    const auto file = joined(gzip_members(labels, "labels.nii.gz"));
+    EXPECT_LT(file.size(), 64u * 1024);
+    EXPECT_EQ(gunzip(file, "labels.nii.gz", 8 << 20), labels);
+}
+
 TEST(GzipMembers, EmptyInputIsOneEmptyMember) {
     const auto members = gzip_members({}, "empty");
     ASSERT_EQ(members.size(), 1u);
@@ -231,22 +241,24 @@ TEST(NiftiExport, MultiMemberGzipReadsBackBitwiseEqual) {
     }
 }
 
-TEST(NiftiExport, ProgressEndsAtOneAfterTheFileIsWritten) {
+TEST(NiftiExport, ProgressRisesAndEndsAtOneAfterTheFileIsWritten) {
     const auto dir = scratch_dir();
-    const std::string path = (dir / "p.nii.gz").string();
-    std::vector<double> seen;
-    NiftiWriteOptions options;
-    options.progress = [&](double f) {
-        seen.push_back(f);
-        if (f == 1.0) {
-            EXPECT_TRUE(std::filesystem::exists(path));
-        }
-    };
-    write_nifti(path, probability_like_volume(), options);
-    ASSERT_FALSE(seen.empty());
-    EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
-    EXPECT_EQ(seen.back(), 1.0);
-    EXPECT_EQ(std::count(seen.begin(), seen.end(), 1.0), 1);
+    for (const std::string name : {"p.nii.gz", "p.nii"}) {
+        const std::string path = (dir / name).string();
+        std::vector<double> seen;
+        NiftiWriteOptions options;
+        options.progress = [&](double f) {
+            seen.push_back(f);
+            if (f == 1.0) {
+                EXPECT_TRUE(std::filesystem::exists(path));
+            }
+        };
+        write_nifti(path, probability_like_volume(), options);  // 4.9 MB: two pieces, or more
+        ASSERT_GE(seen.size(), 3u) << name;
+        EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end())) << name;
+        EXPECT_EQ(seen.back(), 1.0) << name;
+        EXPECT_EQ(std::count(seen.begin(), seen.end(), 1.0), 1) << name;
+    }
 }
 
 }  // namespace
