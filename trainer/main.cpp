@@ -17,6 +17,7 @@
 #include "common/volume/volume_summary.h"
 #include "protocol/tls_options.h"
 #include "protocol/token_source.h"
+#include "trainer/apply_classifier.h"
 #include "trainer/engine.h"
 #include "trainer/headless.h"
 #include "trainer/stroke_script.h"
@@ -50,6 +51,9 @@ void declare_corrective_flags(volpaint::CommandLine& cli) {
 
 void declare_flags(volpaint::CommandLine& cli) {
     cli.flag("headless", "no window: apply --strokes files, train, export, optionally serve");
+    cli.option("apply", "WEIGHTS.json",
+               "batch: classify --volume with weights saved by --export-weights and write "
+               "--export-probability / --export-labels (no painting, no training)");
     cli.option("volume", "PATH", "volume (.nii, .nii.gz, .hdr/.img, raw + .json sidecar)",
                "/usr/share/mricron/templates/ch2.nii.gz");
     cli.option("max-memory-mb", "MB", "refuse volumes larger than this in memory (0: half the RAM)",
@@ -176,6 +180,15 @@ void serve_until_stopped(const sigset_t& signals, double seconds) {
     }
 }
 
+volpaint::ApplyOptions apply_options(const volpaint::CommandLine& cli) {
+    const volpaint::HeadlessOptions h = headless_options(cli);
+    return {.weights = cli.get("apply"),
+            .volume = h.volume,
+            .load = h.load,
+            .export_probability = h.export_probability,
+            .export_labels = h.export_labels};
+}
+
 bool display_available() {
     return std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY");
 }
@@ -235,6 +248,10 @@ int main(int argc, char** argv) {
     std::setvbuf(stdout, nullptr, _IOLBF, 0);
     try {
         if (!cli.parse(argc, argv)) return 0;
+        if (cli.has("apply")) {
+            apply_classifier(apply_options(cli));
+            return 0;
+        }
         if (!cli.has("headless") && display_available()) {
             run_window_mode(cli);
             return 0;
