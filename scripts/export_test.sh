@@ -2,7 +2,8 @@
 # Exports as other programs read them: the headless trainer exports Colin27's brain probability
 # (.nii.gz: gzip members, literals-only pieces among them) and labels; gzip(1) tests the files,
 # and nibabel (Debian's python3) loads them with Colin27's grid and affine, the probability in
-# [0, 1] and the labels 0 and 1. Prints PASS, or SKIP without Colin27 or nibabel.
+# [0, 1] and the labels 0 and 1 with NIFTI_INTENT_LABEL, and the ITK-SNAP and Slicer label tables
+# beside them name the material. Prints PASS, or SKIP without Colin27 or nibabel.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 name=export
@@ -29,6 +30,10 @@ assert np.allclose(probability.affine, source.affine), "probability affine diffe
 assert np.isfinite(p).all() and p.min() >= 0 and p.max() <= 1, "probability outside [0, 1]"
 assert set(np.unique(l)) <= {0, 1}, f"labels {np.unique(l)}"
 assert 0.05 < (l == 1).mean() < 0.5, f"brain fraction {(l == 1).mean()}"
+assert labels.header.get_intent()[0] == "label", f"labels intent {labels.header.get_intent()}"
 print("ok")
 PY
-echo "PASS $name (gzip and nibabel read the probability and labels)"
+for table in "$out/labels_itksnap.txt" "$out/labels_slicer.ctbl"; do
+  grep -q 'brain' "$table" || fail "$table does not name the brain material"
+done
+echo "PASS $name (gzip and nibabel read the probability and labels, NIFTI_INTENT_LABEL, label tables)"

@@ -8,6 +8,7 @@
 #include "common/session/weight_set_io.h"
 #include "common/volume/volume_io.h"
 #include "trainer/engine.h"
+#include "trainer/label_tables.h"
 #include "trainer/slice_image.h"
 
 namespace volpaint {
@@ -59,8 +60,11 @@ void export_labels(const Engine& engine, const std::string& path, const ExportPr
     LabelVolume labels(engine.volume().dims(), engine.volume().spacing());
     labels.orientation = engine.volume().orientation;
     std::vector<float> best(labels.data().size(), 0.5f);
+    std::vector<LabelEntry> entries;
     for (std::size_t m = 0; m < engine.materials().size(); ++m) {
         if (!engine.materials()[m].weights) continue;
+        const MaterialStyle& style = engine.materials()[m].style;
+        entries.push_back({.value = int(m + 1), .name = style.name, .colour = style.colour});
         const auto p = engine.classify_volume(m);
         for (std::size_t i = 0; i < p.size(); ++i)
             if (p[i] >= best[i]) {
@@ -71,7 +75,9 @@ void export_labels(const Engine& engine, const std::string& path, const ExportPr
     write_nifti(path, labels, [&](double f) {
         if (progress) progress(path, f);
     });
-    std::printf("wrote %s (labels: 0 none, k = material k)\n", path.c_str());
+    const auto tables = write_label_tables(path, entries);
+    std::printf("wrote %s (labels: 0 none, k = material k; names and colours in %s, %s)\n",
+                path.c_str(), tables[0].c_str(), tables[1].c_str());
 }
 
 void export_weights(const Engine& engine, const std::string& path) {

@@ -14,6 +14,7 @@ namespace {
 enum Offset : std::size_t {
     kSizeofHdr = 0,
     kDim = 40,
+    kIntentCode = 68,
     kDatatype = 70,
     kBitpix = 72,
     kPixdim = 76,
@@ -26,6 +27,7 @@ enum Offset : std::size_t {
     kSformCode = 254,
     kQuaternB = 256,
     kSrowX = 280,
+    kIntentName = 328,
     kMagic = 344,
 };
 
@@ -145,6 +147,9 @@ NiftiHeader parse_nifti_header(std::span<const std::uint8_t> bytes, const std::s
     for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 4; ++c)
             o.srow[r][c] = load_value<float>(p + kSrowX + 16 * r + 4 * c, s);
+    h.intent_code = load_value<std::int16_t>(p + kIntentCode, s);
+    h.intent_name.assign(reinterpret_cast<const char*>(p + kIntentName),
+                         strnlen(reinterpret_cast<const char*>(p + kIntentName), 16));
     h.descrip.assign(reinterpret_cast<const char*>(p + kDescrip),
                      strnlen(reinterpret_cast<const char*>(p + kDescrip), 80));
 
@@ -170,6 +175,9 @@ std::vector<std::uint8_t> encode_nifti_header(const NiftiHeader& h, bool big_end
     store_value<std::int32_t>(p + kSizeofHdr, 348, s);
     p[38] = 'r';  // "regular", expected by old ANALYZE readers
     for (int i = 0; i < 8; ++i) store_value<std::int16_t>(p + kDim + 2 * i, h.dim[i], s);
+    store_value<std::int16_t>(p + kIntentCode, h.intent_code, s);
+    std::memcpy(p + kIntentName, h.intent_name.data(),
+                std::min<std::size_t>(h.intent_name.size(), 15));
     store_value<std::int16_t>(p + kDatatype, h.datatype, s);
     store_value<std::int16_t>(p + kBitpix, h.bitpix, s);
     for (int i = 0; i < 8; ++i) store_value<float>(p + kPixdim + 4 * i, h.pixdim[i], s);

@@ -25,6 +25,10 @@ struct NiftiHeader {
     float scl_slope = 0, scl_inter = 0;
     Orientation orientation;
     std::string descrip;
+    std::int16_t intent_code = 0;  // kNiftiIntentLabel for label maps
+    std::string intent_name;
+
+    static constexpr std::int16_t kNiftiIntentLabel = 1002;  // NIFTI_INTENT_LABEL
 
     Dims dims() const { return {dim[1], dim[2], dim[3]}; }
 };

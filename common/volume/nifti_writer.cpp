@@ -127,6 +127,9 @@ void write_nifti(const std::string& path, const LabelVolume& labels,
     NiftiHeader h =
         header_for(labels.dims(), labels.spacing(), labels.orientation, DataType::UInt8, false);
     h.descrip = "volpaint labels";
+    h.intent_code =
+        NiftiHeader::kNiftiIntentLabel;  // ITK-SNAP, Slicer and FSLeyes show it as labels
+    h.intent_name = "labels";
     write_header_and_voxels(path, h, labels.data(), false, progress);
 }
 
