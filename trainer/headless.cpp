@@ -135,6 +135,10 @@ void check_corrective_inputs(const HeadlessOptions& options,
     if (options.simulate_rounds <= 0) return;
     if (options.ground_truth.empty())
         throw std::invalid_argument("--simulate-rounds needs --ground-truth MASK");
+    const SimulatedUserOptions& user = options.simulated_user;
+    if (user.disks_per_slice < 0 || !(user.disk_radius >= 0) || !(options.round_seconds >= 0))
+        throw std::invalid_argument(
+            "--round-disks, --round-radius and --round-seconds must not be negative");
     for (const StrokeScript& s : scripts)
         if (s.material != scripts.front().material)
             throw std::invalid_argument("--simulate-rounds paints one material; " + s.path +
