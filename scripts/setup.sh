@@ -14,7 +14,10 @@ cd "$(dirname "$0")/.."
 # under Asio's SSL layer for trainers reachable from other machines (TLS, certificate fingerprints),
 # libegl-dev for the EGL context (--context egl): GPU render nodes and machines without an X server;
 # numpy, scipy, nibabel and scikit-learn for the corpus's stroke generator and its random-forest
-# reference (scripts/bench_corpus.sh; Debian's python3, never the product).
+# reference (scripts/bench_corpus.sh; Debian's python3, never the product); ITK's image I/O
+# (libinsighttoolkit5-dev: GDCM for DICOM, NRRD, MetaImage, NIfTI-2, Analyze, TIFF) behind one
+# adapter; dcm2niix as the outside referee for DICOM geometry and pydicom to write the DICOM test
+# series (tests/data/write_colin27_formats.py).
 packages=(
   build-essential cmake pkg-config
   libglfw3-dev libglm-dev libasio-dev nlohmann-json3-dev
@@ -23,6 +26,7 @@ packages=(
   mricron-data clang
   xvfb xdotool python3 iproute2
   python3-numpy python3-scipy python3-nibabel python3-sklearn
+  libinsighttoolkit5-dev dcm2niix python3-pydicom
 )
 
 missing=()

@@ -1,0 +1,164 @@
+#!/usr/bin/python3
+"""Writes Colin27 (or any 3-D uint8/uint16 NIfTI) in the formats volpaint reads through ITK, so
+the tests can check each loads to the same voxels and world geometry as the NIfTI original.
+Test data only, written into the build's scratch folder at test time; never committed.
+
+usage: write_colin27_formats.py IN.nii.gz OUT_DIR
+
+OUT_DIR receives
+  reference.nii.gz   the voxels of IN with an oblique voxel-to-world matrix (IN's matrix turned
+                     20 degrees about x and 15 about z): the geometry every file below must carry
+  dicom/             a DICOM MR series (one file per slice, uint16, rescale intercept -24)
+  colin.nrrd         NRRD, gzip, RAS space;  colin.nhdr + colin.raw: detached NRRD header
+  colin.mha          MetaImage, one file;    colin.mhd + colin_mhd.raw: header and raw data
+  colin_uint16.nii.gz  the same voxels and matrix as IN, stored as uint16 (the stored-type test)
+"""
+import math
+import os
+import sys
+
+import nibabel as nib
+import numpy as np
+import pydicom
+from pydicom.dataset import FileDataset, FileMetaDataset
+from pydicom.uid import ExplicitVRLittleEndian, generate_uid
+
+MR_IMAGE_STORAGE = "1.2.840.10008.5.1.4.1.1.4"
+RESCALE_INTERCEPT = -24  # stored = value + 24: the reader must apply it
+
+
+def rotation(axis, degrees):
+    c, s = math.cos(math.radians(degrees)), math.sin(math.radians(degrees))
+    i, j = [(1, 2), (0, 2), (0, 1)][axis]
+    r = np.eye(4)
+    r[i, i], r[i, j], r[j, i], r[j, j] = c, -s, s, c
+    return r
+
+
+def oblique(affine):
+    return rotation(2, 15) @ rotation(0, 20) @ affine
+
+
+def to_lps(affine):
+    return np.diag([-1.0, -1.0, 1.0, 1.0]) @ affine
+
+
+def write_reference(data, affine, path):
+    img = nib.Nifti1Image(data, affine)
+    img.set_qform(affine, 1)
+    img.set_sform(affine, 1)
+    nib.save(img, path)
+
+
+def write_dicom_series(data, affine, folder):
+    os.makedirs(folder, exist_ok=True)
+    lps = to_lps(affine)
+    spacing = np.linalg.norm(affine[:3, :3], axis=0)
+    row_cosine = lps[:3, 0] / spacing[0]  # along a row: the x index (DICOM column)
+    col_cosine = lps[:3, 1] / spacing[1]  # down a column: the y index (DICOM row)
+    study, series, frame = generate_uid(), generate_uid(), generate_uid()
+    for k in range(data.shape[2]):
+        meta = FileMetaDataset()
+        meta.MediaStorageSOPClassUID = MR_IMAGE_STORAGE
+        meta.MediaStorageSOPInstanceUID = generate_uid()
+        meta.TransferSyntaxUID = ExplicitVRLittleEndian
+        path = os.path.join(folder, "slice%04d.dcm" % k)
+        ds = FileDataset(path, {}, file_meta=meta, preamble=b"\0" * 128)
+        ds.SOPClassUID = MR_IMAGE_STORAGE
+        ds.SOPInstanceUID = meta.MediaStorageSOPInstanceUID
+        ds.StudyInstanceUID, ds.SeriesInstanceUID, ds.FrameOfReferenceUID = study, series, frame
+        ds.Modality = "MR"
+        ds.PatientName, ds.PatientID = "Colin27^Test", "colin27"
+        ds.StudyDate, ds.SeriesNumber, ds.InstanceNumber = "20260101", 1, k + 1
+        ds.SeriesDescription = "colin27 oblique"
+        ds.ImageOrientationPatient = [float("%.8f" % v) for v in (*row_cosine, *col_cosine)]
+        ds.ImagePositionPatient = [float("%.6f" % v) for v in lps[:3, :3] @ [0, 0, k] + lps[:3, 3]]
+        ds.PixelSpacing = [float(spacing[1]), float(spacing[0])]  # row spacing, column spacing
+        ds.SliceThickness = float(spacing[2])
+        ds.SpacingBetweenSlices = float(spacing[2])
+        ds.SamplesPerPixel, ds.PhotometricInterpretation = 1, "MONOCHROME2"
+        ds.Rows, ds.Columns = data.shape[1], data.shape[0]
+        ds.BitsAllocated, ds.BitsStored, ds.HighBit, ds.PixelRepresentation = 16, 16, 15, 0
+        ds.RescaleIntercept, ds.RescaleSlope, ds.RescaleType = RESCALE_INTERCEPT, 1, "US"
+        frame_pixels = (data[:, :, k].T.astype(np.int32) - RESCALE_INTERCEPT).astype("<u2")
+        ds.PixelData = frame_pixels.tobytes()
+        ds.is_little_endian, ds.is_implicit_VR = True, False
+        ds.save_as(path, write_like_original=False)
+
+
+def vector(v):
+    return "(" + ",".join("%.10g" % x for x in v) + ")"
+
+
+def write_nrrd(data, affine, out_dir):
+    """RAS space, so the reader's conversion to ITK's LPS and back is exercised."""
+    header = [
+        "NRRD0004",
+        "type: unsigned char",
+        "dimension: 3",
+        "space: right-anterior-superior",
+        "sizes: %d %d %d" % data.shape,
+        "space directions: " + " ".join(vector(affine[:3, i]) for i in range(3)),
+        "kinds: domain domain domain",
+        "endian: little",
+        "space origin: " + vector(affine[:3, 3]),
+    ]
+    raw = np.asfortranarray(data).tobytes(order="F")
+    import gzip
+    with open(os.path.join(out_dir, "colin.nrrd"), "wb") as f:
+        f.write(("\n".join(header + ["encoding: gzip"]) + "\n\n").encode())
+        f.write(gzip.compress(raw))
+    with open(os.path.join(out_dir, "colin.nhdr"), "w") as f:
+        f.write("\n".join(header + ["encoding: raw", "data file: colin.raw"]) + "\n")
+    with open(os.path.join(out_dir, "colin.raw"), "wb") as f:
+        f.write(raw)
+
+
+def write_metaimage(data, affine, out_dir):
+    """MetaImage is LPS; TransformMatrix lists each axis's direction in turn."""
+    lps = to_lps(affine)
+    spacing = np.linalg.norm(lps[:3, :3], axis=0)
+    direction = lps[:3, :3] / spacing
+    def header(data_file):
+        return "\n".join([
+            "ObjectType = Image",
+            "NDims = 3",
+            "BinaryData = True",
+            "BinaryDataByteOrderMSB = False",
+            "CompressedData = False",
+            "TransformMatrix = " + " ".join("%.10g" % direction[r, c] for c in range(3) for r in range(3)),
+            "Offset = " + " ".join("%.10g" % v for v in lps[:3, 3]),
+            "ElementSpacing = " + " ".join("%.10g" % v for v in spacing),
+            "DimSize = %d %d %d" % data.shape,
+            "ElementType = MET_UCHAR",
+            "ElementDataFile = " + data_file,
+        ]) + "\n"
+    raw = np.asfortranarray(data).tobytes(order="F")
+    with open(os.path.join(out_dir, "colin.mha"), "wb") as f:
+        f.write(header("LOCAL").encode())
+        f.write(raw)
+    with open(os.path.join(out_dir, "colin.mhd"), "w") as f:
+        f.write(header("colin_mhd.raw"))
+    with open(os.path.join(out_dir, "colin_mhd.raw"), "wb") as f:
+        f.write(raw)
+
+
+def main():
+    source, out_dir = sys.argv[1], sys.argv[2]
+    os.makedirs(out_dir, exist_ok=True)
+    img = nib.load(source)
+    data = np.asanyarray(img.dataobj)
+    if data.dtype != np.uint8:
+        sys.exit("write_colin27_formats: %s is %s; this writer expects uint8" % (source, data.dtype))
+    affine = oblique(img.affine)
+    write_reference(data, affine, os.path.join(out_dir, "reference.nii.gz"))
+    write_dicom_series(data, affine, os.path.join(out_dir, "dicom"))
+    write_nrrd(data, affine, out_dir)
+    write_metaimage(data, affine, out_dir)
+    wide = nib.Nifti1Image(data.astype(np.uint16), img.affine, img.header)
+    wide.set_data_dtype(np.uint16)
+    nib.save(wide, os.path.join(out_dir, "colin_uint16.nii.gz"))
+
+
+if __name__ == "__main__":
+    main()
