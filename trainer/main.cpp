@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <sstream>
 
 #include "common/base/command_line.h"
 #include "common/features/feature_spec_text.h"
@@ -26,8 +27,12 @@ namespace {
 
 void declare_flags(volpaint::CommandLine& cli) {
     cli.flag("headless", "no window: apply --strokes files, train, export, optionally serve");
-    cli.option("volume", "PATH", "volume (.nii, .nii.gz, .hdr/.img, raw + .json sidecar)",
+    cli.option("volume", "PATH",
+               "volume: .nii[.gz], .hdr/.img (NIfTI-1/2, Analyze), .nrrd, .nhdr, .mha, .mhd, "
+               ".tif[f], .dcm, a DICOM series or TIFF folder, raw + .json sidecar",
                "/usr/share/mricron/templates/ch2.nii.gz");
+    cli.option("dicom-series", "UID", "the series to read from a DICOM folder holding several");
+    cli.option("spacing", "X,Y,Z", "voxel size in mm of a TIFF stack (which carries none)");
     cli.option("max-memory-mb", "MB", "refuse volumes larger than this in memory (0: half the RAM)",
                "0");
     cli.flag("reject-nonfinite",
@@ -74,6 +79,18 @@ void declare_flags(volpaint::CommandLine& cli) {
     cli.flag("print-layout", "window (tests): print where each slicer draws its slice");
 }
 
+// "X,Y,Z": three positive numbers.
+volpaint::Spacing parse_spacing(const std::string& text) {
+    float x = 0, y = 0, z = 0;
+    char comma1 = 0, comma2 = 0;
+    std::istringstream in(text);
+    if (!(in >> x >> comma1 >> y >> comma2 >> z) || comma1 != ',' || comma2 != ',' || !in.eof() ||
+        !(x > 0 && y > 0 && z > 0))
+        throw std::invalid_argument("--spacing " + text +
+                                    ": expected three positive numbers X,Y,Z");
+    return {x, y, z};
+}
+
 volpaint::HeadlessOptions headless_options(const volpaint::CommandLine& cli) {
     using namespace volpaint;
     HeadlessOptions o;
@@ -81,6 +98,8 @@ volpaint::HeadlessOptions headless_options(const volpaint::CommandLine& cli) {
     o.strokes = cli.get_all("strokes");
     o.load.max_bytes = static_cast<std::uint64_t>(cli.get_double("max-memory-mb") * 1024 * 1024);
     if (cli.has("reject-nonfinite")) o.load.nonfinite = NonFinitePolicy::Reject;
+    if (cli.has("dicom-series")) o.load.dicom_series = cli.get("dicom-series");
+    if (cli.has("spacing")) o.load.spacing = parse_spacing(cli.get("spacing"));
     o.spec = parse_feature_spec(cli.get("features"));
     o.training.hidden = cli.get_int("hidden");
     o.training.optimiser = optimiser_from_string(cli.get("optimiser"));

@@ -81,6 +81,102 @@ void check_dims(const NiftiHeader& h, const std::string& name) {
                                         "first (e.g. fslroi)");
 }
 
+// What both versions must satisfy before a voxel is read.
+void validate(const NiftiHeader& h, const std::string& name) {
+    check_dims(h, name);
+    const DataType type = data_type_from_nifti(h.datatype, name);
+    if (h.bitpix != static_cast<std::int16_t>(8 * bytes_per_voxel(type)))
+        throw VolumeError(name, "bitpix " + std::to_string(h.bitpix) + " disagrees with datatype " +
+                                    to_string(type));
+    if (!std::isfinite(h.vox_offset) || h.vox_offset < 0 || h.vox_offset > 1e12)
+        throw VolumeError(name, "invalid vox_offset " + std::to_string(h.vox_offset));
+    const std::size_t first_voxel =
+        h.version == 2 ? kNifti2SingleFileOffset : kNiftiSingleFileOffset;
+    if (h.single_file && h.vox_offset < first_voxel)
+        throw VolumeError(name, "vox_offset " + std::to_string(h.vox_offset) +
+                                    " lies inside the header (a .nii file needs at least " +
+                                    std::to_string(first_voxel) + ")");
+    if (!std::isfinite(h.scl_slope) || !std::isfinite(h.scl_inter))
+        throw VolumeError(name, "non-finite scl_slope/scl_inter");
+}
+
+// Byte offsets of the NIfTI-2 fields volpaint uses.
+enum Offset2 : std::size_t {
+    k2Magic = 4,
+    k2Datatype = 12,
+    k2Bitpix = 14,
+    k2Dim = 16,
+    k2Pixdim = 104,
+    k2VoxOffset = 168,
+    k2SclSlope = 176,
+    k2SclInter = 184,
+    k2Descrip = 240,
+    k2QformCode = 344,
+    k2SformCode = 348,
+    k2QuaternB = 352,
+    k2SrowX = 400,
+    k2XyztUnits = 500,
+};
+
+float narrow(double v) {
+    return static_cast<float>(v);
+}
+
+void read_nifti2_orientation(const std::uint8_t* p, bool s, NiftiHeader& h) {
+    Orientation& o = h.orientation;
+    o.xyzt_units = static_cast<std::int8_t>(load_value<std::int32_t>(p + k2XyztUnits, s));
+    o.qform_code = static_cast<std::int16_t>(load_value<std::int32_t>(p + k2QformCode, s));
+    o.sform_code = static_cast<std::int16_t>(load_value<std::int32_t>(p + k2SformCode, s));
+    double q[6];
+    for (int i = 0; i < 6; ++i) q[i] = load_value<double>(p + k2QuaternB + 8 * i, s);
+    o.quatern_b = narrow(q[0]), o.quatern_c = narrow(q[1]), o.quatern_d = narrow(q[2]);
+    o.qoffset_x = narrow(q[3]), o.qoffset_y = narrow(q[4]), o.qoffset_z = narrow(q[5]);
+    o.qfac = h.pixdim[0] < 0 ? -1.0f : 1.0f;
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 4; ++c)
+            o.srow[r][c] = narrow(load_value<double>(p + k2SrowX + 32 * r + 8 * c, s));
+}
+
+// NIfTI-2: the same fields as NIfTI-1 in 64-bit integers and doubles, held here in NIfTI-1's
+// types (doubles narrowed to float, as the voxels become float32 anyway).
+NiftiHeader parse_nifti2_header(std::span<const std::uint8_t> bytes, const std::string& name,
+                                bool swapped) {
+    if (bytes.size() < kNifti2HeaderBytes)
+        throw VolumeError(
+            name, "truncated NIfTI-2 header: " + std::to_string(bytes.size()) + " bytes, need 540");
+    const std::uint8_t* p = bytes.data();
+    NiftiHeader h;
+    h.version = 2;
+    h.swapped = swapped;
+    const char* magic = reinterpret_cast<const char*>(p + k2Magic);
+    if (std::memcmp(magic, "n+2\0\r\n\032\n", 8) == 0) {
+        h.single_file = true;
+    } else if (std::memcmp(magic, "ni2\0\r\n\032\n", 8) == 0) {
+        h.single_file = false;
+    } else {
+        throw VolumeError(name,
+                          "bad NIfTI-2 magic (not \"n+2\" or \"ni2\" with its \\r\\n\\032\\n "
+                          "tail)");
+    }
+    const bool s = swapped;
+    h.datatype = load_value<std::int16_t>(p + k2Datatype, s);
+    h.bitpix = load_value<std::int16_t>(p + k2Bitpix, s);
+    for (int i = 0; i < 8; ++i) h.dim[i] = load_value<std::int64_t>(p + k2Dim + 8 * i, s);
+    for (int i = 0; i < 8; ++i) h.pixdim[i] = narrow(load_value<double>(p + k2Pixdim + 8 * i, s));
+    h.vox_offset = static_cast<double>(load_value<std::int64_t>(p + k2VoxOffset, s));
+    const double slope = load_value<double>(p + k2SclSlope, s);
+    const double inter = load_value<double>(p + k2SclInter, s);
+    // Outside float's range a slope is garbage, not a scale; refuse rather than read Inf.
+    if (!(std::abs(slope) < 3e38) || !(std::abs(inter) < 3e38))
+        throw VolumeError(name, "scl_slope/scl_inter out of range or not finite");
+    h.scl_slope = narrow(slope), h.scl_inter = narrow(inter);
+    read_nifti2_orientation(p, s, h);
+    h.descrip.assign(reinterpret_cast<const char*>(p + k2Descrip),
+                     strnlen(reinterpret_cast<const char*>(p + k2Descrip), 80));
+    validate(h, name);
+    return h;
+}
+
 }  // namespace
 
 std::int16_t nifti_code(DataType type) {
@@ -98,6 +194,14 @@ DataType data_type_from_nifti(std::int16_t code, const std::string& name) {
                                 "float64, RGB24");
 }
 
+bool is_analyze_header(std::span<const std::uint8_t> bytes) {
+    if (bytes.size() < kNiftiHeaderBytes) return false;
+    const auto sizeof_hdr = load_value<std::int32_t>(bytes.data() + kSizeofHdr, false);
+    if (sizeof_hdr != 348 && byteswap_value(sizeof_hdr) != 348) return false;
+    const char* magic = reinterpret_cast<const char*>(bytes.data() + kMagic);
+    return std::memcmp(magic, "n+1\0", 4) != 0 && std::memcmp(magic, "ni1\0", 4) != 0;
+}
+
 NiftiHeader parse_nifti_header(std::span<const std::uint8_t> bytes, const std::string& name) {
     if (bytes.size() < kNiftiHeaderBytes)
         throw VolumeError(
@@ -110,8 +214,7 @@ NiftiHeader parse_nifti_header(std::span<const std::uint8_t> bytes, const std::s
     } else if (byteswap_value(sizeof_hdr) == 348) {
         h.swapped = true;
     } else if (sizeof_hdr == 540 || byteswap_value(sizeof_hdr) == 540) {
-        throw VolumeError(name,
-                          "NIfTI-2 files are not supported (sizeof_hdr 540); convert to NIfTI-1");
+        return parse_nifti2_header(bytes, name, sizeof_hdr != 540);
     } else {
         throw VolumeError(name, "not a NIfTI-1 file (sizeof_hdr " + std::to_string(sizeof_hdr) +
                                     ", expected 348)");
@@ -122,8 +225,9 @@ NiftiHeader parse_nifti_header(std::span<const std::uint8_t> bytes, const std::s
     } else if (std::memcmp(magic, "ni1\0", 4) == 0) {
         h.single_file = false;
     } else {
-        throw VolumeError(
-            name, "bad NIfTI magic (not \"n+1\" or \"ni1\"); ANALYZE 7.5 files are not supported");
+        throw VolumeError(name,
+                          "bad NIfTI magic (not \"n+1\" or \"ni1\"); an ANALYZE 7.5 header "
+                          "(load_volume reads those through ITK)");
     }
     const bool s = h.swapped;
     for (int i = 0; i < 8; ++i) h.dim[i] = load_value<std::int16_t>(p + kDim + 2 * i, s);
@@ -148,18 +252,7 @@ NiftiHeader parse_nifti_header(std::span<const std::uint8_t> bytes, const std::s
     h.descrip.assign(reinterpret_cast<const char*>(p + kDescrip),
                      strnlen(reinterpret_cast<const char*>(p + kDescrip), 80));
 
-    check_dims(h, name);
-    const DataType type = data_type_from_nifti(h.datatype, name);
-    if (h.bitpix != static_cast<std::int16_t>(8 * bytes_per_voxel(type)))
-        throw VolumeError(name, "bitpix " + std::to_string(h.bitpix) + " disagrees with datatype " +
-                                    to_string(type));
-    if (!std::isfinite(h.vox_offset) || h.vox_offset < 0 || h.vox_offset > 1e9f)
-        throw VolumeError(name, "invalid vox_offset " + std::to_string(h.vox_offset));
-    if (h.single_file && h.vox_offset < kNiftiSingleFileOffset)
-        throw VolumeError(name, "vox_offset " + std::to_string(h.vox_offset) +
-                                    " lies inside the header (a .nii file needs at least 352)");
-    if (!std::isfinite(h.scl_slope) || !std::isfinite(h.scl_inter))
-        throw VolumeError(name, "non-finite scl_slope/scl_inter");
+    validate(h, name);
     return h;
 }
 
@@ -169,11 +262,12 @@ std::vector<std::uint8_t> encode_nifti_header(const NiftiHeader& h, bool big_end
     std::uint8_t* p = b.data();
     store_value<std::int32_t>(p + kSizeofHdr, 348, s);
     p[38] = 'r';  // "regular", expected by old ANALYZE readers
-    for (int i = 0; i < 8; ++i) store_value<std::int16_t>(p + kDim + 2 * i, h.dim[i], s);
+    for (int i = 0; i < 8; ++i)
+        store_value<std::int16_t>(p + kDim + 2 * i, static_cast<std::int16_t>(h.dim[i]), s);
     store_value<std::int16_t>(p + kDatatype, h.datatype, s);
     store_value<std::int16_t>(p + kBitpix, h.bitpix, s);
     for (int i = 0; i < 8; ++i) store_value<float>(p + kPixdim + 4 * i, h.pixdim[i], s);
-    store_value<float>(p + kVoxOffset, h.vox_offset, s);
+    store_value<float>(p + kVoxOffset, static_cast<float>(h.vox_offset), s);
     store_value<float>(p + kSclSlope, h.scl_slope, s);
     store_value<float>(p + kSclInter, h.scl_inter, s);
     const Orientation& o = h.orientation;

@@ -17,18 +17,11 @@ namespace {
 NiftiHeader header_for(Dims d, Spacing s, const Orientation& o, DataType type, bool pair) {
     NiftiHeader h;
     h.single_file = !pair;
-    h.dim = {3,
-             static_cast<std::int16_t>(d.x),
-             static_cast<std::int16_t>(d.y),
-             static_cast<std::int16_t>(d.z),
-             1,
-             1,
-             1,
-             1};
+    h.dim = {3, d.x, d.y, d.z, 1, 1, 1, 1};
     h.datatype = nifti_code(type);
     h.bitpix = static_cast<std::int16_t>(8 * bytes_per_voxel(type));
     h.pixdim = {o.qfac, s.x, s.y, s.z, 0, 0, 0, 0};
-    h.vox_offset = pair ? 0.0f : static_cast<float>(kNiftiSingleFileOffset);
+    h.vox_offset = pair ? 0.0 : static_cast<double>(kNiftiSingleFileOffset);
     h.scl_slope = 1.0f;
     h.scl_inter = 0.0f;
     h.orientation = o;

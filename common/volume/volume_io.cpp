@@ -2,43 +2,27 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <optional>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
 #include "common/base/byte_order.h"
 #include "common/base/file_bytes.h"
 #include "common/base/volume_error.h"
+#include "common/volume/itk_reader.h"
 #include "common/volume/nifti_header.h"
+#include "common/volume/volume_limits.h"
 #include "common/volume/voxel_codec.h"
 
 namespace volpaint {
 
 namespace {
-
-std::uint64_t limit_of(const LoadOptions& options) {
-    return options.max_bytes ? options.max_bytes : default_memory_limit();
-}
-
-// Voxel count of dims, refusing overflow and volumes whose float copy passes the memory limit.
-std::uint64_t checked_float_bytes(Dims d, int channels, std::uint64_t limit,
-                                  const std::string& path) {
-    std::uint64_t n = 1;
-    for (std::int64_t v : {d.x, d.y, d.z, std::int64_t{channels}, std::int64_t{4}}) {
-        if (v <= 0) throw VolumeError(path, "dimensions must be positive");
-        if (__builtin_mul_overflow(n, static_cast<std::uint64_t>(v), &n))
-            throw VolumeError(path, "dimensions " + std::to_string(d.x) + " x " +
-                                        std::to_string(d.y) + " x " + std::to_string(d.z) +
-                                        " overflow 64 bits");
-    }
-    if (n > limit)
-        throw VolumeError(path, "volume needs " + std::to_string(n) +
-                                    " bytes as float32, over the "
-                                    "memory limit of " +
-                                    std::to_string(limit) + " bytes");
-    return n;
-}
 
 Spacing spacing_from_pixdim(const NiftiHeader& h) {
     auto fix = [](float v) { return std::isfinite(v) && v > 0 ? v : 1.0f; };
@@ -50,7 +34,7 @@ Volume decode_nifti(const NiftiHeader& h, std::span<const std::uint8_t> voxels,
                     const std::string& header_path, const LoadOptions& options) {
     const DataType type = data_type_from_nifti(h.datatype, header_path);
     const int channels = type == DataType::RGB24 ? 3 : 1;
-    checked_float_bytes(h.dims(), channels, limit_of(options), header_path);
+    checked_float_bytes(h.dims(), channels, memory_limit_of(options), header_path);
     const std::uint64_t needed =
         static_cast<std::uint64_t>(h.dims().count()) * bytes_per_voxel(type);
     if (offset > voxels.size() || voxels.size() - offset < needed)
@@ -85,10 +69,11 @@ std::string pair_partner(const std::string& path, const std::string& from, const
 }
 
 Volume load_nifti(const std::string& path, const LoadOptions& options) {
-    const std::uint64_t limit = limit_of(options);
+    const std::uint64_t limit = memory_limit_of(options);
     const bool is_img = path.ends_with(".img") || path.ends_with(".img.gz");
     const std::string header_path = is_img ? pair_partner(path, ".img", ".hdr") : path;
     const auto header_bytes = read_file_bytes(header_path, limit + 1024 * 1024);
+    if (is_analyze_header(header_bytes)) return load_with_itk(path, ItkFormat::Analyze, options);
     const NiftiHeader h = parse_nifti_header(header_bytes, header_path);
     if (h.single_file) {
         if (is_img)
@@ -103,12 +88,49 @@ Volume load_nifti(const std::string& path, const LoadOptions& options) {
                         header_path, options);
 }
 
+std::string lower_case(std::string text) {
+    std::transform(text.begin(), text.end(), text.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return text;
+}
+
+bool folder_holds_tiff(const std::filesystem::path& folder) {
+    for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+        const std::string ext = lower_case(entry.path().extension().string());
+        if (ext == ".tif" || ext == ".tiff") return true;
+    }
+    return false;
+}
+
+// DICOM Part 10 files carry "DICM" after a 128-byte preamble, whatever their name.
+bool has_dicom_mark(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    char mark[132] = {};
+    return in.read(mark, sizeof mark) && std::string_view(mark + 128, 4) == "DICM";
+}
+
+// The formats ITK reads for volpaint, by folder, name or DICOM mark; nullopt for volpaint's own.
+std::optional<ItkFormat> itk_format_of(const std::string& path) {
+    if (std::filesystem::is_directory(path))
+        return folder_holds_tiff(path) ? ItkFormat::Tiff : ItkFormat::Dicom;
+    const std::string name = lower_case(path);
+    for (const char* ext : {".nrrd", ".nhdr"})
+        if (name.ends_with(ext)) return ItkFormat::Nrrd;
+    for (const char* ext : {".mha", ".mhd"})
+        if (name.ends_with(ext)) return ItkFormat::MetaImage;
+    for (const char* ext : {".tif", ".tiff"})
+        if (name.ends_with(ext)) return ItkFormat::Tiff;
+    if (name.ends_with(".dcm") || has_dicom_mark(path)) return ItkFormat::Dicom;
+    return std::nullopt;
+}
+
 std::string sidecar_for(const std::string& path) {
     if (path.ends_with(".json")) return path;
     if (std::filesystem::exists(path + ".json")) return path + ".json";
     throw VolumeError(path,
-                      "unknown volume format (expected .nii, .nii.gz, .hdr/.img, or a raw file "
-                      "with a JSON sidecar named <file>.json)");
+                      "unknown volume format (expected .nii, .nii.gz, .hdr/.img, .nrrd, .nhdr, "
+                      ".mha, .mhd, .tif, .tiff, .dcm, a DICOM or TIFF folder, or a raw file with "
+                      "a JSON sidecar named <file>.json)");
 }
 
 Volume load_raw(const std::string& sidecar_path, const LoadOptions& options) {
@@ -141,8 +163,8 @@ Volume load_raw(const std::string& sidecar_path, const LoadOptions& options) {
         if (raw.is_relative()) raw = std::filesystem::path(sidecar_path).parent_path() / raw;
 
         const Dims d{dims[0], dims[1], dims[2]};
-        checked_float_bytes(d, channels, limit_of(options), sidecar_path);
-        const auto bytes = read_file_bytes(raw.string(), limit_of(options) + offset);
+        checked_float_bytes(d, channels, memory_limit_of(options), sidecar_path);
+        const auto bytes = read_file_bytes(raw.string(), memory_limit_of(options) + offset);
         const std::size_t scalar_bytes = type == DataType::RGB24 ? 1 : bytes_per_voxel(type);
         const DataType scalar_type = type == DataType::RGB24 ? DataType::UInt8 : type;
         const std::uint64_t needed =
@@ -171,8 +193,8 @@ Volume load_raw(const std::string& sidecar_path, const LoadOptions& options) {
 Volume load_nifti_from_memory(std::span<const std::uint8_t> bytes, const std::string& name,
                               const LoadOptions& options) {
     if (is_gzip(bytes))
-        return load_nifti_from_memory(gunzip(bytes, name, limit_of(options) + (1 << 20)), name,
-                                      options);
+        return load_nifti_from_memory(gunzip(bytes, name, memory_limit_of(options) + (1 << 20)),
+                                      name, options);
     const NiftiHeader h = parse_nifti_header(bytes, name);
     if (!h.single_file)
         throw VolumeError(name, "header of a .hdr/.img pair; its voxels are in the .img file");
@@ -188,6 +210,12 @@ std::uint64_t default_memory_limit() {
 
 Volume load_volume(const std::string& path, const LoadOptions& options) {
     if (!std::filesystem::exists(path)) throw VolumeError(path, "no such file");
+    const std::optional<ItkFormat> itk_format = itk_format_of(path);
+    if (options.spacing && itk_format != ItkFormat::Tiff)
+        throw VolumeError(path,
+                          "a spacing was given, but only TIFF stacks take one; this format "
+                          "carries its own");
+    if (itk_format) return load_with_itk(path, *itk_format, options);
     for (const char* ext : {".nii", ".nii.gz", ".hdr", ".hdr.gz", ".img", ".img.gz"})
         if (path.ends_with(ext)) return load_nifti(path, options);
     return load_raw(sidecar_for(path), options);

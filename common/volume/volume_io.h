@@ -1,7 +1,10 @@
 #pragma once
-// Loading and saving volumes: NIfTI-1 (.nii, .nii.gz, .hdr/.img pairs, either byte order) and raw
-// voxels described by a JSON sidecar. Every failure throws VolumeError naming the file and reason.
+// Loading and saving volumes. volpaint's own readers: NIfTI-1 (.nii, .nii.gz, .hdr/.img pairs,
+// either byte order) and raw voxels described by a JSON sidecar; through ITK (itk_reader.h): DICOM
+// series and files, NRRD, MetaImage, Analyze 7.5 and TIFF stacks. Every failure throws VolumeError
+// naming the file and reason.
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 
@@ -19,13 +22,19 @@ struct LoadOptions {
     // Refuse volumes whose float32 copy would exceed this many bytes; 0 = half the physical RAM.
     std::uint64_t max_bytes = 0;
     NonFinitePolicy nonfinite = NonFinitePolicy::ReplaceWithMinimum;
+    // The series to read from a DICOM folder holding several (its UID as the refusal lists it).
+    std::string dicom_series{};
+    // The voxel size of a TIFF stack (which carries no slice spacing); refused for other formats.
+    std::optional<Spacing> spacing{};
 };
 
 // Half of physical memory: the default limit above.
 std::uint64_t default_memory_limit();
 
-// Chooses the reader by name: *.nii, *.nii.gz, *.hdr / *.img (pair), *.json (raw sidecar), or a
-// raw file whose sidecar is "<file>.json".
+// Chooses the reader by name: *.nii, *.nii.gz, *.hdr / *.img (pair; Analyze 7.5 when the header
+// has no NIfTI magic), *.json (raw sidecar), *.nrrd / *.nhdr, *.mha / *.mhd, *.tif / *.tiff, *.dcm
+// or a file with DICOM's "DICM" mark, a folder (a DICOM series, or a TIFF stack when it holds .tif
+// files), or a raw file whose sidecar is "<file>.json".
 Volume load_volume(const std::string& path, const LoadOptions& options = {});
 
 // A single-file NIfTI (.nii, or its gzip) already in memory; `name` is used in errors.

@@ -1,0 +1,332 @@
+#include "common/volume/itk_reader.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string_view>
+#include <vector>
+
+#include <gdcmReader.h>
+#include <itkGDCMImageIO.h>
+#include <itkGDCMSeriesFileNames.h>
+#include <itkImageFileReader.h>
+#include <itkImageSeriesReader.h>
+#include <itkMetaDataObject.h>
+#include <itkMetaImageIO.h>
+#include <itkNiftiImageIO.h>
+#include <itkNrrdImageIO.h>
+#include <itkTIFFImageIO.h>
+#include <itkVectorImage.h>
+
+#include "common/base/volume_error.h"
+#include "common/volume/orientation.h"
+#include "common/volume/volume_limits.h"
+#include "common/volume/voxel_codec.h"
+
+namespace volpaint {
+
+namespace {
+
+// Float voxels with any number of components: ITK converts every stored type (and RGB) into it,
+// and its buffer is laid out as a Volume's (components fastest, then x, y, z).
+using ItkVolume = itk::VectorImage<float, 3>;
+
+itk::ImageIOBase::Pointer image_io_for(ItkFormat format) {
+    switch (format) {
+        case ItkFormat::Dicom:
+            return itk::GDCMImageIO::New().GetPointer();
+        case ItkFormat::Nrrd:
+            return itk::NrrdImageIO::New().GetPointer();
+        case ItkFormat::MetaImage:
+            return itk::MetaImageIO::New().GetPointer();
+        case ItkFormat::Analyze:
+            return itk::NiftiImageIO::New().GetPointer();
+        case ItkFormat::Tiff:
+            return itk::TIFFImageIO::New().GetPointer();
+    }
+    return {};
+}
+
+DataType data_type_of(itk::IOComponentEnum component, int channels) {
+    using C = itk::IOComponentEnum;
+    if (channels == 3 && component == C::UCHAR) return DataType::RGB24;
+    switch (component) {
+        case C::UCHAR:
+            return DataType::UInt8;
+        case C::CHAR:
+            return DataType::Int8;
+        case C::USHORT:
+            return DataType::UInt16;
+        case C::SHORT:
+            return DataType::Int16;
+        case C::UINT:
+            return DataType::UInt32;
+        case C::INT:
+            return DataType::Int32;
+        case C::FLOAT:
+            return DataType::Float32;
+        default:  // 64-bit integers and doubles arrive as float32 like everything else
+            return DataType::Float64;
+    }
+}
+
+std::size_t component_bytes(itk::IOComponentEnum component) {
+    using C = itk::IOComponentEnum;
+    switch (component) {
+        case C::UCHAR:
+        case C::CHAR:
+            return 1;
+        case C::USHORT:
+        case C::SHORT:
+            return 2;
+        case C::UINT:
+        case C::INT:
+        case C::FLOAT:
+            return 4;
+        default:
+            return 8;
+    }
+}
+
+// Whether a DICOM file's pixels are compressed (JPEG and other encapsulated or deflated syntaxes),
+// read from its meta header alone.
+bool dicom_pixels_compressed(const std::string& file) {
+    gdcm::Reader reader;
+    reader.SetFileName(file.c_str());
+    if (!reader.ReadUpToTag(gdcm::Tag(0x0008, 0x0016))) return true;  // GDCM's read will say why
+    const gdcm::TransferSyntax& syntax = reader.GetFile().GetHeader().GetDataSetTransferSyntax();
+    return syntax.IsEncapsulated() ||
+           syntax == gdcm::TransferSyntax::DeflatedExplicitVRLittleEndian;
+}
+
+// Uncompressed DICOM keeps every pixel in the file: one shorter than its pixels is truncated
+// (GDCM would read the missing part as zeros without a word).
+void check_dicom_pixel_bytes(const itk::GDCMImageIO& io, const std::vector<std::string>& files) {
+    if (dicom_pixels_compressed(files.front())) return;  // the decoder checks its stream
+    std::uintmax_t pixel_bytes =
+        io.GetNumberOfComponents() * component_bytes(io.GetInternalComponentType());
+    for (unsigned axis = 0; axis < io.GetNumberOfDimensions(); ++axis)
+        pixel_bytes *= io.GetDimensions(axis);
+    for (const auto& file : files)
+        if (std::filesystem::file_size(file) < pixel_bytes)
+            throw VolumeError(file, "truncated: its pixels need " + std::to_string(pixel_bytes) +
+                                        " bytes, the file holds " +
+                                        std::to_string(std::filesystem::file_size(file)));
+}
+
+// A DICOM file of the folder that GDCM could not place in any series (a damaged header) would
+// leave a hole in the volume: refuse it by name.
+void check_no_dicom_left_out(const std::string& folder, itk::GDCMSeriesFileNames& names) {
+    std::set<std::filesystem::path> placed;
+    for (const auto& uid : names.GetSeriesUIDs())
+        for (const auto& file : names.GetFileNames(uid)) placed.insert(file);
+    for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+        if (!entry.is_regular_file() || placed.count(entry.path())) continue;
+        std::ifstream in(entry.path(), std::ios::binary);
+        char mark[132] = {};
+        if (in.read(mark, sizeof mark) && std::string_view(mark + 128, 4) == "DICM")
+            throw VolumeError(entry.path().string(),
+                              "a DICOM file in the series folder that GDCM cannot read");
+    }
+}
+
+// Where the voxels of a MetaImage start and how many bytes its data file holds from there.
+// MetaIO reports a short file on stderr but lets ITK carry on with the rest unfilled.
+void check_metaimage_bytes(itk::MetaImageIO& io, const std::string& path) {
+    const MetaImage& meta = *io.GetMetaImagePointer();
+    if (meta.CompressedData()) return;  // zlib checks its own stream
+    const std::string data_file = meta.ElementDataFileName();
+    std::uintmax_t needed = io.GetNumberOfComponents() * component_bytes(io.GetComponentType());
+    for (unsigned axis = 0; axis < io.GetNumberOfDimensions(); ++axis)
+        needed *= io.GetDimensions(axis);  // MetaIO's own Quantity() is 0 until voxels are read
+    std::filesystem::path data = path;
+    if (data_file == "LOCAL") {
+        std::ifstream in(path, std::ios::binary);
+        std::string line;
+        while (std::getline(in, line) && line.rfind("ElementDataFile", 0) != 0) {
+        }
+        needed += static_cast<std::uintmax_t>(in.tellg());
+    } else if (data_file.find_first_of("%") == std::string::npos && data_file != "LIST") {
+        data = std::filesystem::path(path).parent_path() / data_file;
+        if (meta.HeaderSize() > 0) needed += static_cast<std::uintmax_t>(meta.HeaderSize());
+    } else {
+        return;  // a file list or pattern: each slice is checked by MetaIO
+    }
+    const std::uintmax_t held = std::filesystem::file_size(data);
+    if (held < needed)
+        throw VolumeError(data.string(), "truncated: the header asks for " +
+                                             std::to_string(needed) + " bytes, the file holds " +
+                                             std::to_string(held));
+}
+
+// Slices GDCM or a TIFF folder stacked unevenly (a missing slice) would stretch the volume.
+void check_even_slices(const ItkVolume& image, const std::string& path) {
+    double deviation = 0;
+    if (!itk::ExposeMetaData<double>(image.GetMetaDataDictionary(),
+                                     "ITK_non_uniform_sampling_deviation", deviation))
+        return;
+    if (deviation > 0.01 * image.GetSpacing()[2])
+        throw VolumeError(path, "slices are not evenly spaced (deviation " +
+                                    std::to_string(deviation) +
+                                    " mm): a slice is missing or the series mixes stacks");
+}
+
+std::string series_list(const itk::GDCMSeriesFileNames& names,
+                        const std::vector<std::string>& uids) {
+    std::string list;
+    for (const auto& uid : uids) {
+        auto& self = const_cast<itk::GDCMSeriesFileNames&>(names);  // GetFileNames is not const
+        list += "\n  " + uid + " (" + std::to_string(self.GetFileNames(uid).size()) + " files)";
+    }
+    return list;
+}
+
+// The files of one series, sorted by GDCM along the slice normal (ImagePositionPatient).
+std::vector<std::string> dicom_series_files(const std::string& folder, const std::string& wanted) {
+    auto names = itk::GDCMSeriesFileNames::New();
+    names->SetUseSeriesDetails(true);  // split series that mix orientations or sizes
+    names->SetDirectory(folder);
+    const std::vector<std::string> uids = names->GetSeriesUIDs();
+    if (uids.empty()) throw VolumeError(folder, "no DICOM series in this folder");
+    check_no_dicom_left_out(folder, *names);
+    if (!wanted.empty()) {
+        if (std::find(uids.begin(), uids.end(), wanted) == uids.end())
+            throw VolumeError(folder, "no DICOM series " + wanted +
+                                          " here; the folder holds:" + series_list(*names, uids));
+        return names->GetFileNames(wanted);
+    }
+    if (uids.size() > 1)
+        throw VolumeError(folder, std::to_string(uids.size()) +
+                                      " DICOM series in this folder; choose one with "
+                                      "--dicom-series UID:" +
+                                      series_list(*names, uids));
+    return names->GetFileNames(uids.front());
+}
+
+// A TIFF stack's slices: every .tif/.tiff file of the folder, in name order.
+std::vector<std::string> tiff_folder_files(const std::string& folder) {
+    std::vector<std::string> files;
+    for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+        const auto ext = entry.path().extension().string();
+        if (entry.is_regular_file() && (ext == ".tif" || ext == ".tiff" || ext == ".TIF"))
+            files.push_back(entry.path().string());
+    }
+    if (files.empty()) throw VolumeError(folder, "no .tif or .tiff files in this folder");
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+std::vector<std::string> files_of(const std::string& path, ItkFormat format,
+                                  const LoadOptions& options) {
+    if (!std::filesystem::is_directory(path)) return {path};
+    if (format == ItkFormat::Dicom) return dicom_series_files(path, options.dicom_series);
+    if (format == ItkFormat::Tiff) return tiff_folder_files(path);
+    throw VolumeError(path, "is a folder; only DICOM series and TIFF stacks are read from folders");
+}
+
+// Dims and channels from the first file's header, before any voxel is read, so a volume over the
+// memory limit or with more than three dimensions is refused without allocating it.
+void check_header(itk::ImageIOBase& io, std::size_t file_count, const std::string& path,
+                  const LoadOptions& options) {
+    io.SetFileName(path);
+    io.ReadImageInformation();
+    const unsigned rank = io.GetNumberOfDimensions();
+    for (unsigned axis = 3; axis < rank; ++axis)
+        if (io.GetDimensions(axis) > 1)
+            throw VolumeError(path, std::to_string(rank) + "-D data with " +
+                                        std::to_string(io.GetDimensions(axis)) +
+                                        " entries along axis " + std::to_string(axis) +
+                                        "; volpaint classifies one 3-D volume");
+    const int channels = static_cast<int>(io.GetNumberOfComponents());
+    if (channels != 1 && channels != 3)
+        throw VolumeError(path, std::to_string(channels) +
+                                    " components per voxel; volpaint reads 1 (scalar) or 3 (RGB)");
+    auto extent = [&](unsigned axis) -> std::int64_t {
+        return axis < rank ? static_cast<std::int64_t>(io.GetDimensions(axis)) : 1;
+    };
+    const Dims dims{extent(0), extent(1), extent(2) * static_cast<std::int64_t>(file_count)};
+    checked_float_bytes(dims, channels, memory_limit_of(options), path);
+}
+
+ItkVolume::Pointer read_image(const std::vector<std::string>& files, itk::ImageIOBase* io) {
+    if (files.size() == 1) {
+        auto reader = itk::ImageFileReader<ItkVolume>::New();
+        reader->SetImageIO(io);
+        reader->SetFileName(files.front());
+        reader->Update();
+        return reader->GetOutput();
+    }
+    auto reader = itk::ImageSeriesReader<ItkVolume>::New();
+    reader->SetImageIO(io);
+    reader->SetFileNames(files);
+    reader->Update();
+    return reader->GetOutput();
+}
+
+// ITK's LPS voxel-to-world (direction x spacing, origin) as NIfTI's RAS: x and y rows negated.
+Affine ras_affine_of(const ItkVolume& image) {
+    const auto& direction = image.GetDirection();
+    const auto& spacing = image.GetSpacing();
+    const auto& origin = image.GetOrigin();
+    Affine m{};
+    for (int row = 0; row < 3; ++row) {
+        const double flip = row < 2 ? -1.0 : 1.0;
+        for (int col = 0; col < 3; ++col) m[row][col] = flip * direction[row][col] * spacing[col];
+        m[row][3] = flip * origin[row];
+    }
+    return m;
+}
+
+// A stack without geometry (TIFF) takes the spacing the user gave, on an unrotated grid.
+Affine with_spacing(Spacing s) {
+    return {{{s.x, 0, 0, 0}, {0, s.y, 0, 0}, {0, 0, s.z, 0}}};
+}
+
+Volume to_volume(const ItkVolume& image, const Affine& affine, DataType type) {
+    const auto size = image.GetLargestPossibleRegion().GetSize();
+    const Dims dims{static_cast<std::int64_t>(size[0]), static_cast<std::int64_t>(size[1]),
+                    static_cast<std::int64_t>(size[2])};
+    const int channels = static_cast<int>(image.GetNumberOfComponentsPerPixel());
+    const float* voxels = image.GetBufferPointer();
+    std::vector<float> data(voxels, voxels + dims.count() * channels);
+    Volume volume(dims, channels, spacing_of(affine), std::move(data));
+    volume.orientation = orientation_from_affine(affine);
+    volume.source.datatype = type;
+    return volume;
+}
+
+Volume read_volume(const std::string& path, ItkFormat format, const LoadOptions& options) {
+    const std::vector<std::string> files = files_of(path, format, options);
+    itk::ImageIOBase::Pointer io = image_io_for(format);
+    check_header(*io, files.size(), files.front(), options);
+    const int channels = static_cast<int>(io->GetNumberOfComponents());
+    const DataType type = data_type_of(io->GetComponentType(), channels);
+    if (format == ItkFormat::Dicom)
+        check_dicom_pixel_bytes(static_cast<itk::GDCMImageIO&>(*io), files);
+    if (format == ItkFormat::MetaImage)
+        check_metaimage_bytes(static_cast<itk::MetaImageIO&>(*io), files.front());
+    const ItkVolume::Pointer image = read_image(files, io);
+    if (files.size() > 1) check_even_slices(*image, path);
+    const Affine affine = format == ItkFormat::Tiff && options.spacing
+                              ? with_spacing(*options.spacing)
+                              : ras_affine_of(*image);
+    Volume volume = to_volume(*image, affine, type);
+    volume.source.path = path;
+    apply_nonfinite_policy(volume, options.nonfinite == NonFinitePolicy::Reject, path);
+    return volume;
+}
+
+}  // namespace
+
+Volume load_with_itk(const std::string& path, ItkFormat format, const LoadOptions& options) {
+    try {
+        return read_volume(path, format, options);
+    } catch (const itk::ExceptionObject& e) {
+        throw VolumeError(path, std::string("unreadable: ") + e.GetDescription());
+    } catch (const std::filesystem::filesystem_error& e) {
+        throw VolumeError(path, e.code().message());
+    }
+}
+
+}  // namespace volpaint

@@ -1,0 +1,26 @@
+#pragma once
+// The voxel-to-world matrix of a volume, to and from its NIfTI-style Orientation. World is
+// NIfTI's RAS+ (x to the right, y to the front, z up, millimetres): readers of LPS formats (DICOM,
+// NRRD in LPS space, MetaImage) negate the first two rows before they store a matrix here.
+#include <array>
+
+#include "common/volume/volume.h"
+
+namespace volpaint {
+
+// Rows of the 3 x 4 affine: world = M * (i, j, k, 1), voxel indices from 0.
+using Affine = std::array<std::array<double, 4>, 3>;
+
+// NIfTI's choice: the sform when sform_code > 0, else the qform when qform_code > 0, else the
+// spacing alone (NIfTI's "method 1", an unrotated grid at the origin).
+Affine voxel_to_world(const Orientation& orientation, const Spacing& spacing);
+
+// An Orientation holding `affine` as both sform (exactly, in float) and qform (its rotation as a
+// quaternion, qfac = -1 for a left-handed grid), both with code 1 (scanner anatomical), so
+// exports and NIfTI readers that prefer either form see the same geometry.
+Orientation orientation_from_affine(const Affine& affine);
+
+// The column lengths of the affine: the voxel size along i, j and k.
+Spacing spacing_of(const Affine& affine);
+
+}  // namespace volpaint

@@ -1,0 +1,20 @@
+#pragma once
+// The memory checks every reader makes before it allocates a volume, shared by the NIfTI and raw
+// reader and the ITK adapter so a refusal reads the same whatever the format.
+#include <cstdint>
+#include <string>
+
+#include "common/volume/volume.h"
+#include "common/volume/volume_io.h"
+
+namespace volpaint {
+
+// options.max_bytes, or half the physical RAM when it is 0.
+std::uint64_t memory_limit_of(const LoadOptions& options);
+
+// Bytes of the float32 copy of dims x channels; throws VolumeError naming `path` when a size is
+// not positive, the product overflows, or it passes `limit`.
+std::uint64_t checked_float_bytes(Dims dims, int channels, std::uint64_t limit,
+                                  const std::string& path);
+
+}  // namespace volpaint
