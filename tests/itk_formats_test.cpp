@@ -124,6 +124,19 @@ TEST_F(ItkFormats, NrrdAndMetaImageLoadAsTheNiftiOriginal) {
     }
 }
 
+TEST_F(ItkFormats, Nifti2AndAnalyzeLoad) {
+    const Volume reference = load_volume((data_dir() / "reference.nii.gz").string());
+    expect_same_volume(load_volume((data_dir() / "colin_nifti2.nii").string()), reference,
+                       "NIfTI-2");
+    // Analyze 7.5 holds no world matrix: the voxels and their size are what it can be held to.
+    for (const char* half : {"colin_analyze.hdr", "colin_analyze.img"}) {
+        const Volume analyze = load_volume((data_dir() / half).string());
+        ASSERT_EQ(analyze.dims(), reference.dims()) << half;
+        EXPECT_TRUE(analyze.data() == reference.data()) << half;
+        EXPECT_EQ(analyze.spacing(), (Spacing{1, 1, 1})) << half;
+    }
+}
+
 // The index in b of voxel (i, j, k) of a, when b's grid is a's with axes flipped or swapped (as
 // dcm2niix flips DICOM's top-down rows): b_index = inverse(Mb) * Ma * a_index, rounded.
 struct IndexMap {

@@ -12,6 +12,8 @@ OUT_DIR receives
   colin.nrrd         NRRD, gzip, RAS space;  colin.nhdr + colin.raw: detached NRRD header
   colin.mha          MetaImage, one file;    colin.mhd + colin_mhd.raw: header and raw data
   colin_uint16.nii.gz  the same voxels and matrix as IN, stored as uint16 (the stored-type test)
+  colin_nifti2.nii   NIfTI-2 with the oblique matrix
+  colin_analyze.hdr + .img  Analyze 7.5 (voxels and spacing only: Analyze has no world matrix)
 """
 import math
 import os
@@ -155,6 +157,11 @@ def main():
     write_dicom_series(data, affine, os.path.join(out_dir, "dicom"))
     write_nrrd(data, affine, out_dir)
     write_metaimage(data, affine, out_dir)
+    nifti2 = nib.Nifti2Image(data, affine)
+    nifti2.set_qform(affine, 1)
+    nifti2.set_sform(affine, 1)
+    nib.save(nifti2, os.path.join(out_dir, "colin_nifti2.nii"))
+    nib.save(nib.AnalyzeImage(data, img.affine), os.path.join(out_dir, "colin_analyze.hdr"))
     wide = nib.Nifti1Image(data.astype(np.uint16), img.affine, img.header)
     wide.set_data_dtype(np.uint16)
     nib.save(wide, os.path.join(out_dir, "colin_uint16.nii.gz"))
