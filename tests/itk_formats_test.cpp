@@ -128,12 +128,15 @@ TEST_F(ItkFormats, Nifti2AndAnalyzeLoad) {
     const Volume reference = load_volume((data_dir() / "reference.nii.gz").string());
     expect_same_volume(load_volume((data_dir() / "colin_nifti2.nii").string()), reference,
                        "NIfTI-2");
-    // Analyze 7.5 holds no world matrix: the voxels and their size are what it can be held to.
+    // Analyze 7.5 holds no world matrix: the voxels as stored and their size are what it can be
+    // held to. (ITK, like nibabel and SPM, takes Analyze as radiological, x running to the left,
+    // so the default load mirrors x into RAS order.)
     for (const char* half : {"colin_analyze.hdr", "colin_analyze.img"}) {
-        const Volume analyze = load_volume((data_dir() / half).string());
+        const Volume analyze = load_volume((data_dir() / half).string(), {.keep_file_axes = true});
         ASSERT_EQ(analyze.dims(), reference.dims()) << half;
         EXPECT_TRUE(analyze.data() == reference.data()) << half;
         EXPECT_EQ(analyze.spacing(), (Spacing{1, 1, 1})) << half;
+        EXPECT_LT(world_of(analyze)[0][0], 0) << half << ": radiological";
     }
 }
 
@@ -253,6 +256,23 @@ TEST_F(ItkFormats, DamagedFilesAreRefusedByName) {
         const std::string error = load_error(dir / name);
         EXPECT_NE(error.find(name), std::string::npos) << error;
     }
+}
+
+// dcm2niix's uint16 NIfTI of a uint8 series stores the rows bottom-up; loaded, it must be the
+// original grid again, voxel for voxel, so stroke files paint the same anatomy on both.
+TEST_F(ItkFormats, Dcm2niixOfAnAxialSeriesLoadsAsTheOriginalGrid) {
+    if (!command_succeeds("command -v dcm2niix")) GTEST_SKIP() << "dcm2niix is not installed";
+    const fs::path out = data_dir() / "dcm2niix_axial";
+    fs::create_directories(out);
+    ASSERT_TRUE(command_succeeds("dcm2niix -o " + out.string() + " -f colin " +
+                                 (data_dir() / "dicom_axial").string()));
+    const std::string converted = (out / "colin.nii").string();
+    const Volume as_stored = load_volume(converted, {.keep_file_axes = true});
+    EXPECT_LT(world_of(as_stored)[1][1], 0) << "dcm2niix no longer flips rows; the test is moot";
+    const Volume colin = load_volume(kColin27);
+    const Volume loaded = load_volume(converted);
+    EXPECT_EQ(loaded.source.datatype, DataType::UInt16);
+    expect_same_volume(loaded, colin, "dcm2niix of the axial series");
 }
 
 TEST(ItkFormatErrors, NameTheFileAndTheReason) {

@@ -33,6 +33,8 @@ void declare_flags(volpaint::CommandLine& cli) {
                "/usr/share/mricron/templates/ch2.nii.gz");
     cli.option("dicom-series", "UID", "the series to read from a DICOM folder holding several");
     cli.option("spacing", "X,Y,Z", "voxel size in mm of a TIFF stack (which carries none)");
+    cli.flag("keep-file-axes",
+             "keep the file's voxel order (default: reorder to the closest RAS order, losslessly)");
     cli.option("max-memory-mb", "MB", "refuse volumes larger than this in memory (0: half the RAM)",
                "0");
     cli.flag("reject-nonfinite",
@@ -100,6 +102,7 @@ volpaint::HeadlessOptions headless_options(const volpaint::CommandLine& cli) {
     if (cli.has("reject-nonfinite")) o.load.nonfinite = NonFinitePolicy::Reject;
     if (cli.has("dicom-series")) o.load.dicom_series = cli.get("dicom-series");
     if (cli.has("spacing")) o.load.spacing = parse_spacing(cli.get("spacing"));
+    o.load.keep_file_axes = cli.has("keep-file-axes");
     o.spec = parse_feature_spec(cli.get("features"));
     o.training.hidden = cli.get_int("hidden");
     o.training.optimiser = optimiser_from_string(cli.get("optimiser"));

@@ -17,6 +17,7 @@
 #include "common/base/volume_error.h"
 #include "common/volume/itk_reader.h"
 #include "common/volume/nifti_header.h"
+#include "common/volume/reorient.h"
 #include "common/volume/volume_limits.h"
 #include "common/volume/voxel_codec.h"
 
@@ -208,7 +209,9 @@ std::uint64_t default_memory_limit() {
     return static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page_size) / 2;
 }
 
-Volume load_volume(const std::string& path, const LoadOptions& options) {
+namespace {
+
+Volume load_in_file_axes(const std::string& path, const LoadOptions& options) {
     if (!std::filesystem::exists(path)) throw VolumeError(path, "no such file");
     const std::optional<ItkFormat> itk_format = itk_format_of(path);
     if (options.spacing && itk_format != ItkFormat::Tiff)
@@ -219,6 +222,14 @@ Volume load_volume(const std::string& path, const LoadOptions& options) {
     for (const char* ext : {".nii", ".nii.gz", ".hdr", ".hdr.gz", ".img", ".img.gz"})
         if (path.ends_with(ext)) return load_nifti(path, options);
     return load_raw(sidecar_for(path), options);
+}
+
+}  // namespace
+
+Volume load_volume(const std::string& path, const LoadOptions& options) {
+    Volume volume = load_in_file_axes(path, options);
+    if (!options.keep_file_axes) reorient_to_closest_ras(volume);
+    return volume;
 }
 
 LabelVolume load_mask(const std::string& path, const LoadOptions& options) {

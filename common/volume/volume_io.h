@@ -26,6 +26,9 @@ struct LoadOptions {
     std::string dicom_series{};
     // The voxel size of a TIFF stack (which carries no slice spacing); refused for other formats.
     std::optional<Spacing> spacing{};
+    // Keep the file's voxel order instead of reorienting to the closest RAS order (reorient.h),
+    // e.g. to export results on the file's own grid.
+    bool keep_file_axes = false;
 };
 
 // Half of physical memory: the default limit above.
@@ -34,7 +37,9 @@ std::uint64_t default_memory_limit();
 // Chooses the reader by name: *.nii, *.nii.gz, *.hdr / *.img (pair; Analyze 7.5 when the header
 // has no NIfTI magic), *.json (raw sidecar), *.nrrd / *.nhdr, *.mha / *.mhd, *.tif / *.tiff, *.dcm
 // or a file with DICOM's "DICM" mark, a folder (a DICOM series, or a TIFF stack when it holds .tif
-// files), or a raw file whose sidecar is "<file>.json".
+// files), or a raw file whose sidecar is "<file>.json". Unless options.keep_file_axes, the voxels
+// are then reordered to the closest RAS order (lossless; the matrix follows), so two files of one
+// scan give the same grid whatever order their writer chose.
 Volume load_volume(const std::string& path, const LoadOptions& options = {});
 
 // A single-file NIfTI (.nii, or its gzip) already in memory; `name` is used in errors.

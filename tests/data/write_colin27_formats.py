@@ -9,6 +9,8 @@ OUT_DIR receives
   reference.nii.gz   the voxels of IN with an oblique voxel-to-world matrix (IN's matrix turned
                      20 degrees about x and 15 about z): the geometry every file below must carry
   dicom/             a DICOM MR series (one file per slice, uint16, rescale intercept -24)
+  dicom_axial/       the same with IN's own (axial) matrix: dcm2niix turns it into a uint16
+                     NIfTI of IN's voxels, rows stored bottom-up (the stored-type test)
   colin.nrrd         NRRD, gzip, RAS space;  colin.nhdr + colin.raw: detached NRRD header
   colin.mha          MetaImage, one file;    colin.mhd + colin_mhd.raw: header and raw data
   colin_uint16.nii.gz  the same voxels and matrix as IN, stored as uint16 (the stored-type test)
@@ -155,6 +157,7 @@ def main():
     affine = oblique(img.affine)
     write_reference(data, affine, os.path.join(out_dir, "reference.nii.gz"))
     write_dicom_series(data, affine, os.path.join(out_dir, "dicom"))
+    write_dicom_series(data, img.affine, os.path.join(out_dir, "dicom_axial"))
     write_nrrd(data, affine, out_dir)
     write_metaimage(data, affine, out_dir)
     nifti2 = nib.Nifti2Image(data, affine)
