@@ -140,6 +140,20 @@ TEST_F(ItkFormats, Nifti2AndAnalyzeLoad) {
     }
 }
 
+TEST_F(ItkFormats, TiffStacksLoadAsStoredWithTheGivenSpacing) {
+    const Volume colin = load_volume(kColin27);
+    for (const char* name : {"colin_stack.tif", "tiff"}) {
+        const Volume stack = load_volume((data_dir() / name).string());
+        ASSERT_EQ(stack.dims(), colin.dims()) << name;
+        EXPECT_TRUE(stack.data() == colin.data()) << name;
+        EXPECT_EQ(stack.spacing(), (Spacing{1, 1, 1})) << name;
+        const Volume spaced =
+            load_volume((data_dir() / name).string(), {.spacing = Spacing{0.5f, 0.5f, 2}});
+        EXPECT_EQ(spaced.spacing(), (Spacing{0.5f, 0.5f, 2})) << name;
+        EXPECT_TRUE(spaced.data() == colin.data()) << name;
+    }
+}
+
 // The index in b of voxel (i, j, k) of a, when b's grid is a's with axes flipped or swapped (as
 // dcm2niix flips DICOM's top-down rows): b_index = inverse(Mb) * Ma * a_index, rounded.
 struct IndexMap {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <string_view>
 #include <vector>
@@ -278,9 +279,12 @@ Affine ras_affine_of(const ItkVolume& image) {
     return m;
 }
 
-// A stack without geometry (TIFF) takes the spacing the user gave, on an unrotated grid.
-Affine with_spacing(Spacing s) {
-    return {{{s.x, 0, 0, 0}, {0, s.y, 0, 0}, {0, 0, s.z, 0}}};
+// TIFF has no world position: the voxels stay as stored, on an unrotated grid of the spacing the
+// user gave (else the file's resolution tags, else 1 mm).
+Affine tiff_affine(const ItkVolume& image, const std::optional<Spacing>& given) {
+    const auto& s = image.GetSpacing();
+    const Spacing v = given ? *given : Spacing{float(s[0]), float(s[1]), float(s[2])};
+    return {{{v.x, 0, 0, 0}, {0, v.y, 0, 0}, {0, 0, v.z, 0}}};
 }
 
 Volume to_volume(const ItkVolume& image, const Affine& affine, DataType type) {
@@ -308,10 +312,10 @@ Volume read_volume(const std::string& path, ItkFormat format, const LoadOptions&
         check_metaimage_bytes(static_cast<itk::MetaImageIO&>(*io), files.front());
     const ItkVolume::Pointer image = read_image(files, io);
     if (files.size() > 1) check_even_slices(*image, path);
-    const Affine affine = format == ItkFormat::Tiff && options.spacing
-                              ? with_spacing(*options.spacing)
-                              : ras_affine_of(*image);
+    const bool tiff = format == ItkFormat::Tiff;
+    const Affine affine = tiff ? tiff_affine(*image, options.spacing) : ras_affine_of(*image);
     Volume volume = to_volume(*image, affine, type);
+    if (tiff) volume.orientation = Orientation{};  // no qform, no sform: spacing alone
     volume.source.path = path;
     apply_nonfinite_policy(volume, options.nonfinite == NonFinitePolicy::Reject, path);
     return volume;

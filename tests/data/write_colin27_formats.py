@@ -16,6 +16,8 @@ OUT_DIR receives
   colin_uint16.nii.gz  the same voxels and matrix as IN, stored as uint16 (the stored-type test)
   colin_nifti2.nii   NIfTI-2 with the oblique matrix
   colin_analyze.hdr + .img  Analyze 7.5 (voxels and spacing only: Analyze has no world matrix)
+  colin_stack.tif    a multi-page 8-bit TIFF, one page per slice (z), rows = y
+  tiff/              the same pages as one file each, slice000.tif ...
 """
 import math
 import os
@@ -147,6 +149,44 @@ def write_metaimage(data, affine, out_dir):
         f.write(raw)
 
 
+def tiff_page(pixels, next_ifd_at, ifd_at):
+    """One uncompressed 8-bit grey page: its pixels, then its IFD (baseline TIFF, little endian)."""
+    import struct
+    height, width = pixels.shape
+    data_at = ifd_at - pixels.nbytes
+    tags = [(256, 3, width), (257, 3, height), (258, 3, 8), (259, 3, 1), (262, 3, 1),
+            (273, 4, data_at), (277, 3, 1), (278, 3, height), (279, 4, pixels.nbytes),
+            (284, 3, 1)]
+    ifd = struct.pack("<H", len(tags))
+    for tag, kind, value in tags:
+        ifd += struct.pack("<HHI", tag, kind, 1) + (struct.pack("<HH", value, 0) if kind == 3
+                                                     else struct.pack("<I", value))
+    return pixels.tobytes() + ifd + struct.pack("<I", next_ifd_at)
+
+
+def write_tiff(pages, path):
+    import struct
+    out = bytearray(b"II*\0" + struct.pack("<I", 0))
+    first_ifd = None
+    for n, page in enumerate(pages):
+        ifd_at = len(out) + page.nbytes
+        ifd_bytes = 2 + 12 * 10 + 4
+        next_at = ifd_at + ifd_bytes + page.nbytes if n + 1 < len(pages) else 0
+        out += tiff_page(page, next_at, ifd_at)
+        first_ifd = first_ifd or ifd_at
+    out[4:8] = struct.pack("<I", first_ifd)
+    with open(path, "wb") as f:
+        f.write(out)
+
+
+def write_tiffs(data, out_dir):
+    pages = [np.ascontiguousarray(data[:, :, k].T) for k in range(data.shape[2])]
+    write_tiff(pages, os.path.join(out_dir, "colin_stack.tif"))
+    os.makedirs(os.path.join(out_dir, "tiff"), exist_ok=True)
+    for k, page in enumerate(pages):
+        write_tiff([page], os.path.join(out_dir, "tiff", "slice%03d.tif" % k))
+
+
 def main():
     source, out_dir = sys.argv[1], sys.argv[2]
     os.makedirs(out_dir, exist_ok=True)
@@ -160,6 +200,7 @@ def main():
     write_dicom_series(data, img.affine, os.path.join(out_dir, "dicom_axial"))
     write_nrrd(data, affine, out_dir)
     write_metaimage(data, affine, out_dir)
+    write_tiffs(data, out_dir)
     nifti2 = nib.Nifti2Image(data, affine)
     nifti2.set_qform(affine, 1)
     nifti2.set_sform(affine, 1)
