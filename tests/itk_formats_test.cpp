@@ -99,6 +99,15 @@ void expect_same_volume(const Volume& got, const Volume& want, const std::string
         EXPECT_NEAR((&got.spacing().x)[axis], (&want.spacing().x)[axis], 1e-5) << what;
 }
 
+std::string load_error(const fs::path& path) {
+    try {
+        load_volume(path.string());
+    } catch (const VolumeError& e) {
+        return e.what();
+    }
+    return "";
+}
+
 TEST_F(ItkFormats, ObliqueReferenceHoldsColin27sVoxels) {
     const Volume colin = load_volume(kColin27);
     const Volume reference = load_volume((data_dir() / "reference.nii.gz").string());
@@ -113,6 +122,30 @@ TEST_F(ItkFormats, DicomSeriesLoadsAsTheNiftiOriginal) {
     expect_same_volume(dicom, reference, "DICOM series");
     // Stored value + 24 with rescale intercept -24: the intercept was applied.
     EXPECT_EQ(dicom.source.original_min, reference.source.original_min);
+}
+
+TEST_F(ItkFormats, AFolderOfTwoSeriesIsRefusedUntilOneIsChosen) {
+    const fs::path both = testing::scratch_dir() / "two_series";
+    fs::create_directories(both);
+    for (const char* series : {"dicom", "dicom_axial"})
+        for (const auto& file : fs::directory_iterator(data_dir() / series))
+            fs::create_symlink(
+                file.path(), both / (std::string(series) + "_" + file.path().filename().string()));
+    const std::string error = load_error(both);
+    EXPECT_NE(error.find("2 DICOM series in this folder; choose one with --dicom-series UID"),
+              std::string::npos)
+        << error;
+    const std::size_t listed = error.find("\n  ");
+    ASSERT_NE(listed, std::string::npos);
+    const std::string uid = error.substr(listed + 3, error.find(" (", listed) - listed - 3);
+    const Volume chosen = load_volume(both.string(), {.dicom_series = uid});
+    EXPECT_EQ(chosen.dims(), (Dims{181, 217, 181}));
+}
+
+TEST_F(ItkFormats, MultiFrameDicomLoadsAsTheNiftiOriginal) {
+    const Volume reference = load_volume((data_dir() / "reference.nii.gz").string());
+    const Volume frames = load_volume((data_dir() / "colin_multiframe.dcm").string());
+    expect_same_volume(frames, reference, "multi-frame DICOM");
 }
 
 TEST_F(ItkFormats, NrrdAndMetaImageLoadAsTheNiftiOriginal) {
@@ -228,15 +261,6 @@ TEST_F(ItkFormats, DicomAgreesWithDcm2niixsConversion) {
         worst = std::max(worst, std::sqrt(squared));
     }
     EXPECT_LT(worst, kRefereeToleranceMm) << "corner positions differ by up to " << worst << " mm";
-}
-
-std::string load_error(const fs::path& path) {
-    try {
-        load_volume(path.string());
-    } catch (const VolumeError& e) {
-        return e.what();
-    }
-    return "";
 }
 
 // A copy of the generated series, damaged by `damage`, must be refused naming the reason.

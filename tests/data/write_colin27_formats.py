@@ -11,6 +11,8 @@ OUT_DIR receives
   dicom/             a DICOM MR series (one file per slice, uint16, rescale intercept -24)
   dicom_axial/       the same with IN's own (axial) matrix: dcm2niix turns it into a uint16
                      NIfTI of IN's voxels, rows stored bottom-up (the stored-type test)
+  colin_multiframe.dcm  one Enhanced MR multi-frame file of the same oblique volume (uint16,
+                     rescale intercept -24 in the shared functional groups)
   colin.nrrd         NRRD, gzip, RAS space;  colin.nhdr + colin.raw: detached NRRD header
   colin.mha          MetaImage, one file;    colin.mhd + colin_mhd.raw: header and raw data
   colin_uint16.nii.gz  the same voxels and matrix as IN, stored as uint16 (the stored-type test)
@@ -90,6 +92,60 @@ def write_dicom_series(data, affine, folder):
         ds.PixelData = frame_pixels.tobytes()
         ds.is_little_endian, ds.is_implicit_VR = True, False
         ds.save_as(path, write_like_original=False)
+
+
+ENHANCED_MR_IMAGE_STORAGE = "1.2.840.10008.5.1.4.1.1.4.1"
+
+
+def write_dicom_multiframe(data, affine, path):
+    """Geometry in the functional groups: orientation, pixel measures and rescale shared, each
+    frame's ImagePositionPatient on its own."""
+    from pydicom.sequence import Sequence
+    from pydicom.dataset import Dataset
+    lps = to_lps(affine)
+    spacing = np.linalg.norm(affine[:3, :3], axis=0)
+    meta = FileMetaDataset()
+    meta.MediaStorageSOPClassUID = ENHANCED_MR_IMAGE_STORAGE
+    meta.MediaStorageSOPInstanceUID = generate_uid()
+    meta.TransferSyntaxUID = ExplicitVRLittleEndian
+    ds = FileDataset(path, {}, file_meta=meta, preamble=b"\0" * 128)
+    ds.SOPClassUID, ds.SOPInstanceUID = ENHANCED_MR_IMAGE_STORAGE, meta.MediaStorageSOPInstanceUID
+    ds.StudyInstanceUID, ds.SeriesInstanceUID = generate_uid(), generate_uid()
+    ds.FrameOfReferenceUID = generate_uid()
+    ds.Modality, ds.PatientName, ds.PatientID = "MR", "Colin27^Test", "colin27"
+    ds.StudyDate, ds.SeriesNumber, ds.InstanceNumber = "20260101", 2, 1
+    ds.ImageType = ["ORIGINAL", "PRIMARY", "M", "NONE"]
+    ds.NumberOfFrames = data.shape[2]
+    ds.SamplesPerPixel, ds.PhotometricInterpretation = 1, "MONOCHROME2"
+    ds.Rows, ds.Columns = data.shape[1], data.shape[0]
+    ds.BitsAllocated, ds.BitsStored, ds.HighBit, ds.PixelRepresentation = 16, 16, 15, 0
+    measures = Dataset()
+    measures.PixelSpacing = [float(spacing[1]), float(spacing[0])]
+    measures.SliceThickness = float(spacing[2])
+    measures.SpacingBetweenSlices = float(spacing[2])
+    orientation = Dataset()
+    orientation.ImageOrientationPatient = [
+        float("%.8f" % v) for v in (*(lps[:3, 0] / spacing[0]), *(lps[:3, 1] / spacing[1]))]
+    rescale = Dataset()
+    rescale.RescaleIntercept, rescale.RescaleSlope, rescale.RescaleType = RESCALE_INTERCEPT, 1, "US"
+    shared = Dataset()
+    shared.PixelMeasuresSequence = Sequence([measures])
+    shared.PlaneOrientationSequence = Sequence([orientation])
+    shared.PixelValueTransformationSequence = Sequence([rescale])
+    ds.SharedFunctionalGroupsSequence = Sequence([shared])
+    frames = []
+    for k in range(data.shape[2]):
+        position = Dataset()
+        position.ImagePositionPatient = [
+            float("%.6f" % v) for v in lps[:3, :3] @ [0, 0, k] + lps[:3, 3]]
+        frame = Dataset()
+        frame.PlanePositionSequence = Sequence([position])
+        frames.append(frame)
+    ds.PerFrameFunctionalGroupsSequence = Sequence(frames)
+    pixels = (np.transpose(data, (2, 1, 0)).astype(np.int32) - RESCALE_INTERCEPT).astype("<u2")
+    ds.PixelData = pixels.tobytes()
+    ds.is_little_endian, ds.is_implicit_VR = True, False
+    ds.save_as(path, write_like_original=False)
 
 
 def vector(v):
@@ -198,6 +254,7 @@ def main():
     write_reference(data, affine, os.path.join(out_dir, "reference.nii.gz"))
     write_dicom_series(data, affine, os.path.join(out_dir, "dicom"))
     write_dicom_series(data, img.affine, os.path.join(out_dir, "dicom_axial"))
+    write_dicom_multiframe(data, affine, os.path.join(out_dir, "colin_multiframe.dcm"))
     write_nrrd(data, affine, out_dir)
     write_metaimage(data, affine, out_dir)
     write_tiffs(data, out_dir)
