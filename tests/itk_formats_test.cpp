@@ -288,6 +288,12 @@ TEST_F(ItkFormats, DamagedFilesAreRefusedByName) {
                                    [](const fs::path& d) { fs::remove(d / "slice0090.dcm"); })
                   .find("slices are not evenly spaced"),
               std::string::npos);
+    // Cut inside the meta header GDCM would abort on (an assertion): refused before it opens it.
+    EXPECT_NE(
+        damaged_series_error(series, dir / "cut_meta",
+                             [](const fs::path& d) { truncate_file(d / "slice0000.dcm", 200); })
+            .find("slice0000.dcm: truncated inside its DICOM meta header"),
+        std::string::npos);
     for (const char* name : {"colin.nrrd", "colin.mha"}) {
         fs::copy_file(data_dir() / name, dir / name);
         truncate_file(dir / name, 3000000);

@@ -116,6 +116,36 @@ void check_dicom_pixel_bytes(const itk::GDCMImageIO& io, const std::vector<std::
                                         std::to_string(std::filesystem::file_size(file)));
 }
 
+// GDCM aborts (an assertion, not an exception) on a file cut inside its meta header, so each
+// file with the DICM mark is held to the length its group 0002 declares before GDCM opens it.
+void check_dicom_meta_complete(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    unsigned char head[144] = {};
+    if (!in.read(reinterpret_cast<char*>(head), sizeof head)) {
+        if (in.gcount() >= 132 &&
+            std::string_view(reinterpret_cast<char*>(head) + 128, 4) == "DICM")
+            throw VolumeError(file.string(), "truncated inside its DICOM meta header");
+        return;
+    }
+    if (std::string_view(reinterpret_cast<char*>(head) + 128, 4) != "DICM") return;
+    // (0002,0000) UL, explicit VR little endian as Part 10 requires: the group's length.
+    const bool group_length = head[132] == 2 && head[133] == 0 && head[134] == 0 &&
+                              head[135] == 0 && head[136] == 'U' && head[137] == 'L';
+    if (!group_length) return;
+    const std::uintmax_t length =
+        head[140] | head[141] << 8 | head[142] << 16 | std::uintmax_t{head[143]} << 24;
+    if (std::filesystem::file_size(file) < 144 + length)
+        throw VolumeError(file.string(),
+                          "truncated inside its DICOM meta header (group 0002 "
+                          "declares " +
+                              std::to_string(length) + " bytes)");
+}
+
+void check_folder_meta_headers(const std::string& folder) {
+    for (const auto& entry : std::filesystem::directory_iterator(folder))
+        if (entry.is_regular_file()) check_dicom_meta_complete(entry.path());
+}
+
 // A DICOM file of the folder that GDCM could not place in any series (a damaged header) would
 // leave a hole in the volume: refuse it by name.
 void check_no_dicom_left_out(const std::string& folder, itk::GDCMSeriesFileNames& names) {
@@ -185,6 +215,7 @@ std::string series_list(const itk::GDCMSeriesFileNames& names,
 
 // The files of one series, sorted by GDCM along the slice normal (ImagePositionPatient).
 std::vector<std::string> dicom_series_files(const std::string& folder, const std::string& wanted) {
+    check_folder_meta_headers(folder);
     auto names = itk::GDCMSeriesFileNames::New();
     names->SetUseSeriesDetails(true);  // split series that mix orientations or sizes
     names->SetDirectory(folder);
@@ -220,7 +251,10 @@ std::vector<std::string> tiff_folder_files(const std::string& folder) {
 
 std::vector<std::string> files_of(const std::string& path, ItkFormat format,
                                   const LoadOptions& options) {
-    if (!std::filesystem::is_directory(path)) return {path};
+    if (!std::filesystem::is_directory(path)) {
+        if (format == ItkFormat::Dicom) check_dicom_meta_complete(path);
+        return {path};
+    }
     if (format == ItkFormat::Dicom) return dicom_series_files(path, options.dicom_series);
     if (format == ItkFormat::Tiff) return tiff_folder_files(path);
     throw VolumeError(path, "is a folder; only DICOM series and TIFF stacks are read from folders");
