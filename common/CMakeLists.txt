@@ -7,22 +7,26 @@ target_link_libraries(volpaint_volume PUBLIC volpaint_base PRIVATE ZLIB::ZLIB Pk
 # ITK's image I/O (DICOM through GDCM, NRRD, MetaImage, Analyze, TIFF) for common/volume/
 # itk_reader.cpp alone: its headers are found through that one file's flags, as system headers
 # (their warnings are not ours), so no other file's compile line, nor its build time, changes.
-find_package(ITK 5 REQUIRED COMPONENTS ITKIOImageBase ITKIOGDCM ITKIONRRD ITKIOMeta ITKIONIFTI
-             ITKIOTIFF)
-find_package(GDCM REQUIRED)  # the adapter asks GDCM itself whether a file's pixels are compressed
-# /usr/include is the compiler's own: as -isystem it would break <cstdlib>'s #include_next.
-set(itk_include_flags "")
-foreach(dir IN LISTS ITK_INCLUDE_DIRS GDCM_INCLUDE_DIRS)
-  if(NOT dir STREQUAL "/usr/include")
-    list(APPEND itk_include_flags -isystem ${dir})
-  endif()
-endforeach()
-set_source_files_properties(${CMAKE_SOURCE_DIR}/common/volume/itk_reader.cpp
-                            PROPERTIES COMPILE_OPTIONS "${itk_include_flags}")
-# LINK_ONLY: ITK's targets carry include paths that would otherwise reach every file here.
-foreach(lib IN LISTS ITK_LIBRARIES ITKGDCM_LIBRARIES)
-  target_link_libraries(volpaint_volume PRIVATE $<LINK_ONLY:${lib}>)
-endforeach()
+# Debian's ITK headers accept GCC only; a clang build (the libFuzzer targets, which cover what the
+# project parses itself) gets the adapter's refusal instead of ITK.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  find_package(ITK 5 REQUIRED COMPONENTS ITKIOImageBase ITKIOGDCM ITKIONRRD ITKIOMeta ITKIONIFTI
+               ITKIOTIFF)
+  find_package(GDCM REQUIRED)  # the adapter asks GDCM itself whether a file's pixels are compressed
+  # /usr/include is the compiler's own: as -isystem it would break <cstdlib>'s #include_next.
+  set(itk_flags -DVOLPAINT_WITH_ITK=1)
+  foreach(dir IN LISTS ITK_INCLUDE_DIRS GDCM_INCLUDE_DIRS)
+    if(NOT dir STREQUAL "/usr/include")
+      list(APPEND itk_flags -isystem ${dir})
+    endif()
+  endforeach()
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/common/volume/itk_reader.cpp
+                              PROPERTIES COMPILE_OPTIONS "${itk_flags}")
+  # LINK_ONLY: ITK's targets carry include paths that would otherwise reach every file here.
+  foreach(lib IN LISTS ITK_LIBRARIES ITKGDCM_LIBRARIES)
+    target_link_libraries(volpaint_volume PRIVATE $<LINK_ONLY:${lib}>)
+  endforeach()
+endif()
 
 volpaint_folder_library(volpaint_features common/features)
 target_link_libraries(volpaint_features PUBLIC volpaint_volume)

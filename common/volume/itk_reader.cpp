@@ -1,5 +1,7 @@
 #include "common/volume/itk_reader.h"
 
+#if VOLPAINT_WITH_ITK
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -368,3 +370,17 @@ Volume load_with_itk(const std::string& path, ItkFormat format, const LoadOption
 }
 
 }  // namespace volpaint
+
+#else  // built without ITK (clang: Debian's ITK headers accept GCC only)
+
+#include "common/base/volume_error.h"
+
+namespace volpaint {
+
+Volume load_with_itk(const std::string& path, ItkFormat, const LoadOptions&) {
+    throw VolumeError(path, "this build of volpaint has no ITK image I/O (build it with GCC)");
+}
+
+}  // namespace volpaint
+
+#endif
