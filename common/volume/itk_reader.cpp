@@ -23,6 +23,7 @@
 #include <itkVectorImage.h>
 
 #include "common/base/volume_error.h"
+#include "common/volume/dicom_meta.h"
 #include "common/volume/orientation.h"
 #include "common/volume/volume_limits.h"
 #include "common/volume/voxel_codec.h"
@@ -118,29 +119,14 @@ void check_dicom_pixel_bytes(const itk::GDCMImageIO& io, const std::vector<std::
                                         std::to_string(std::filesystem::file_size(file)));
 }
 
-// GDCM aborts (an assertion, not an exception) on a file cut inside its meta header, so each
-// file with the DICM mark is held to the length its group 0002 declares before GDCM opens it.
+// GDCM aborts on a file cut inside its meta header: refuse those by name before it opens them.
 void check_dicom_meta_complete(const std::filesystem::path& file) {
     std::ifstream in(file, std::ios::binary);
-    unsigned char head[144] = {};
-    if (!in.read(reinterpret_cast<char*>(head), sizeof head)) {
-        if (in.gcount() >= 132 &&
-            std::string_view(reinterpret_cast<char*>(head) + 128, 4) == "DICM")
-            throw VolumeError(file.string(), "truncated inside its DICOM meta header");
-        return;
-    }
-    if (std::string_view(reinterpret_cast<char*>(head) + 128, 4) != "DICM") return;
-    // (0002,0000) UL, explicit VR little endian as Part 10 requires: the group's length.
-    const bool group_length = head[132] == 2 && head[133] == 0 && head[134] == 0 &&
-                              head[135] == 0 && head[136] == 'U' && head[137] == 'L';
-    if (!group_length) return;
-    const std::uintmax_t length =
-        head[140] | head[141] << 8 | head[142] << 16 | std::uintmax_t{head[143]} << 24;
-    if (std::filesystem::file_size(file) < 144 + length)
-        throw VolumeError(file.string(),
-                          "truncated inside its DICOM meta header (group 0002 "
-                          "declares " +
-                              std::to_string(length) + " bytes)");
+    std::uint8_t head[kDicomMetaProbeBytes] = {};
+    in.read(reinterpret_cast<char*>(head), sizeof head);
+    const auto got = static_cast<std::size_t>(in.gcount());
+    if (auto reason = dicom_meta_truncation(std::span(head, got), std::filesystem::file_size(file)))
+        throw VolumeError(file.string(), *reason);
 }
 
 void check_folder_meta_headers(const std::string& folder) {
