@@ -4,6 +4,7 @@
 // to what dcm2niix, an outside referee, makes of it.
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -122,6 +123,21 @@ TEST_F(ItkFormats, DicomSeriesLoadsAsTheNiftiOriginal) {
     expect_same_volume(dicom, reference, "DICOM series");
     // Stored value + 24 with rescale intercept -24: the intercept was applied.
     EXPECT_EQ(dicom.source.original_min, reference.source.original_min);
+}
+
+// Slice order comes from ImagePositionPatient, not from the file names.
+TEST_F(ItkFormats, SlicesAreOrderedByPositionNotName) {
+    const fs::path reversed = testing::scratch_dir() / "reversed";
+    fs::create_directories(reversed);
+    const int last = 180;
+    for (int k = 0; k <= last; ++k) {
+        char from[32], to[32];
+        std::snprintf(from, sizeof from, "slice%04d.dcm", k);
+        std::snprintf(to, sizeof to, "slice%04d.dcm", last - k);
+        fs::create_symlink(data_dir() / "dicom" / from, reversed / to);
+    }
+    const Volume reference = load_volume((data_dir() / "reference.nii.gz").string());
+    expect_same_volume(load_volume(reversed.string()), reference, "series named in reverse");
 }
 
 TEST_F(ItkFormats, AFolderOfTwoSeriesIsRefusedUntilOneIsChosen) {
