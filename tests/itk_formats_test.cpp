@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -281,7 +282,7 @@ TEST_F(ItkFormats, DicomAgreesWithDcm2niixsConversion) {
 
 // A copy of the generated series, damaged by `damage`, must be refused naming the reason.
 std::string damaged_series_error(const fs::path& series, const fs::path& copy,
-                                 void (*damage)(const fs::path&)) {
+                                 const std::function<void(const fs::path&)>& damage) {
     fs::remove_all(copy);
     fs::copy(series, copy);
     damage(copy);
@@ -304,12 +305,15 @@ TEST_F(ItkFormats, DamagedFilesAreRefusedByName) {
                                    [](const fs::path& d) { fs::remove(d / "slice0090.dcm"); })
                   .find("slices are not evenly spaced"),
               std::string::npos);
-    // Cut inside the meta header GDCM would abort on (an assertion): refused before it opens it.
-    EXPECT_NE(
-        damaged_series_error(series, dir / "cut_meta",
-                             [](const fs::path& d) { truncate_file(d / "slice0000.dcm", 200); })
-            .find("slice0000.dcm: truncated inside its DICOM meta header"),
-        std::string::npos);
+    // Cut before the pixels, where GDCM would abort (an assertion): refused before it opens it.
+    for (std::uintmax_t size : {140, 200, 350, 360, 600, 900}) {
+        const std::string error = damaged_series_error(
+            series, dir / ("cut_" + std::to_string(size)),
+            [size](const fs::path& d) { truncate_file(d / "slice0000.dcm", size); });
+        const bool refused = error.find("slice0000.dcm: truncated") != std::string::npos ||
+                             error.find("slice0000.dcm: ends after") != std::string::npos;
+        EXPECT_TRUE(refused) << size << " bytes: " << error;
+    }
     for (const char* name : {"colin.nrrd", "colin.mha"}) {
         fs::copy_file(data_dir() / name, dir / name);
         truncate_file(dir / name, 3000000);

@@ -1,37 +1,123 @@
 #include "common/volume/dicom_meta.h"
 
+#include <cstdio>
 #include <string_view>
 
 namespace volpaint {
 
 namespace {
 
-constexpr std::size_t kMarkAt = 128;         // after the preamble
-constexpr std::size_t kGroupLengthAt = 132;  // (0002,0000) UL, explicit VR little endian
-constexpr std::size_t kGroupValueAt = 140;
+constexpr std::size_t kMarkAt = 128;  // after the preamble
+constexpr std::size_t kMetaAt = 132;  // the meta group: explicit VR little endian, always
+constexpr std::uint32_t kUndefinedLength = 0xffffffff;
+constexpr std::uint32_t kPixelData = 0x7fe00010;
 
-bool has_mark(std::span<const std::uint8_t> head) {
-    return head.size() >= kMarkAt + 4 &&
-           std::string_view(reinterpret_cast<const char*>(head.data()) + kMarkAt, 4) == "DICM";
+struct Element {
+    std::uint32_t tag = 0;  // group << 16 | element
+    std::uint64_t value_at = 0;
+    std::uint32_t length = 0;
+};
+
+std::uint32_t u16(const std::uint8_t* p) {
+    return std::uint32_t{p[0]} | std::uint32_t{p[1]} << 8;
+}
+std::uint32_t u32(const std::uint8_t* p) {
+    return u16(p) | u16(p + 2) << 16;
+}
+
+bool long_length_vr(const std::uint8_t* vr) {
+    for (const char* v :
+         {"OB", "OD", "OF", "OL", "OV", "OW", "SQ", "SV", "UC", "UN", "UR", "UT", "UV"})
+        if (vr[0] == v[0] && vr[1] == v[1]) return true;
+    return false;
+}
+
+// The element header at `at`, or nullopt when it does not lie inside `head`.
+std::optional<Element> element_at(std::span<const std::uint8_t> head, std::uint64_t at,
+                                  bool explicit_vr) {
+    if (at + 8 > head.size()) return std::nullopt;
+    const std::uint8_t* p = head.data() + at;
+    Element e{u16(p) << 16 | u16(p + 2), at + 8, 0};
+    if (!explicit_vr) {
+        e.length = u32(p + 4);
+    } else if (long_length_vr(p + 4)) {
+        if (at + 12 > head.size()) return std::nullopt;
+        e.value_at = at + 12;
+        e.length = u32(p + 8);
+    } else {
+        e.length = u16(p + 6);
+    }
+    return e;
+}
+
+std::string cut_at(const Element& e, std::uintmax_t file_size) {
+    char tag[16];
+    std::snprintf(tag, sizeof tag, "(%04X,%04X)", e.tag >> 16, e.tag & 0xffff);
+    return std::string("truncated: element ") + tag + " needs " + std::to_string(e.length) +
+           " bytes at offset " + std::to_string(e.value_at) + ", the file holds " +
+           std::to_string(file_size);
+}
+
+// The meta group's elements; what its transfer syntax (0002,0010) says about the data set:
+// implicit VR or not, and whether the walk can go on at all.
+struct Meta {
+    std::uint64_t end = kMetaAt;
+    bool implicit_vr = false;
+    bool walkable = true;
+    std::optional<std::string> truncated;
+};
+
+Meta walk_meta(std::span<const std::uint8_t> head, std::uintmax_t file_size) {
+    Meta meta;
+    std::uint64_t at = kMetaAt;
+    while (auto e = element_at(head, at, true)) {
+        if (e->tag >> 16 != 0x0002) break;
+        if (e->length == kUndefinedLength || e->value_at + e->length > file_size) {
+            meta.truncated = cut_at(*e, file_size);
+            return meta;
+        }
+        if (e->tag == 0x00020010 && e->value_at + e->length <= head.size()) {
+            std::string_view syntax(reinterpret_cast<const char*>(head.data() + e->value_at),
+                                    e->length);
+            while (!syntax.empty() && (syntax.back() == '\0' || syntax.back() == ' '))
+                syntax.remove_suffix(1);
+            meta.implicit_vr = syntax == "1.2.840.10008.1.2";
+            meta.walkable =
+                syntax == "1.2.840.10008.1.2" || syntax.starts_with("1.2.840.10008.1.2.4") ||
+                syntax.starts_with("1.2.840.10008.1.2.5") || syntax == "1.2.840.10008.1.2.1";
+        }
+        at = e->value_at + e->length;
+    }
+    if (at + 8 > head.size() && at < file_size && at + 8 > file_size)
+        meta.truncated = "truncated inside its DICOM meta header";
+    meta.end = at;
+    return meta;
 }
 
 }  // namespace
 
-std::optional<std::string> dicom_meta_truncation(std::span<const std::uint8_t> head,
-                                                 std::uintmax_t file_size) {
-    if (!has_mark(head)) return std::nullopt;
-    if (head.size() < kDicomMetaProbeBytes || file_size < kDicomMetaProbeBytes)
-        return "truncated inside its DICOM meta header";
-    const std::uint8_t* p = head.data() + kGroupLengthAt;
-    const bool group_length =
-        p[0] == 2 && p[1] == 0 && p[2] == 0 && p[3] == 0 && p[4] == 'U' && p[5] == 'L';
-    if (!group_length) return std::nullopt;  // no declared length: GDCM reads it as it can
-    const std::uint8_t* v = head.data() + kGroupValueAt;
-    const std::uintmax_t length = std::uintmax_t{v[0]} | std::uintmax_t{v[1]} << 8 |
-                                  std::uintmax_t{v[2]} << 16 | std::uintmax_t{v[3]} << 24;
-    if (file_size < kDicomMetaProbeBytes + length)
-        return "truncated inside its DICOM meta header (group 0002 declares " +
-               std::to_string(length) + " bytes)";
+std::optional<std::string> dicom_truncation(std::span<const std::uint8_t> head,
+                                            std::uintmax_t file_size) {
+    if (head.size() < kMarkAt + 4 ||
+        std::string_view(reinterpret_cast<const char*>(head.data()) + kMarkAt, 4) != "DICM")
+        return std::nullopt;
+    if (file_size < kMetaAt + 8) return "truncated inside its DICOM meta header";
+    const Meta meta = walk_meta(head, file_size);
+    if (meta.truncated || !meta.walkable) return meta.truncated;
+    std::uint64_t at = meta.end;
+    if (at >= file_size) return "ends after its DICOM meta header, before any data set";
+    while (at < file_size) {
+        const auto e = element_at(head, at, !meta.implicit_vr);
+        if (!e) {
+            if (at + 8 > file_size)
+                return "truncated inside an element header at offset " + std::to_string(at);
+            return std::nullopt;  // past what was read: left to GDCM
+        }
+        if (e->length == kUndefinedLength) return std::nullopt;  // nested items: left to GDCM
+        if (e->value_at + e->length > file_size) return cut_at(*e, file_size);
+        if (e->tag == kPixelData) return std::nullopt;
+        at = e->value_at + e->length;
+    }
     return std::nullopt;
 }
 

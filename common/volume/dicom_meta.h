@@ -1,7 +1,8 @@
 #pragma once
-// The one piece of DICOM volpaint parses itself: whether a file cut short ends inside its Part 10
-// meta header. GDCM aborts (an assertion, not an exception) on such files, so the ITK adapter asks
-// this first; kept free of ITK so the libFuzzer target (tests/fuzz/dicom_meta_fuzz.cpp) drives it.
+// The one piece of DICOM volpaint parses itself: whether a file cut short ends inside the elements
+// before its pixels. GDCM 3.0 aborts (an assertion, not an exception) on a file cut anywhere from
+// its meta header to its pixel data, so the ITK adapter asks this first; kept free of ITK so the
+// libFuzzer target (tests/fuzz/dicom_meta_fuzz.cpp) drives it.
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -9,13 +10,15 @@
 
 namespace volpaint {
 
-// Bytes of a file's start that dicom_meta_truncation looks at.
-inline constexpr std::size_t kDicomMetaProbeBytes = 144;
+// Bytes of a file's start that dicom_truncation looks at; elements past them are not walked.
+inline constexpr std::size_t kDicomProbeBytes = 64 * 1024;
 
-// `head`: the first bytes of a file (up to kDicomMetaProbeBytes), `file_size`: its whole size.
-// The reason when it carries DICOM's "DICM" mark but ends inside the meta group (0002) whose
-// length (0002,0000) declares; nullopt for a complete meta header or a file that is not DICOM.
-std::optional<std::string> dicom_meta_truncation(std::span<const std::uint8_t> head,
-                                                 std::uintmax_t file_size);
+// `head`: the first bytes of a file (up to kDicomProbeBytes), `file_size`: its whole size. Walks
+// the meta group and then the data set's element headers (explicit or implicit VR little endian;
+// it stops, finding nothing, at a sequence of undefined length, a big-endian or deflated data set,
+// or the pixel data) and returns the reason when the file carries DICOM's "DICM" mark but an
+// element runs past its end; nullopt when none does or the file is not DICOM.
+std::optional<std::string> dicom_truncation(std::span<const std::uint8_t> head,
+                                            std::uintmax_t file_size);
 
 }  // namespace volpaint

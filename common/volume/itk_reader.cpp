@@ -119,19 +119,19 @@ void check_dicom_pixel_bytes(const itk::GDCMImageIO& io, const std::vector<std::
                                         std::to_string(std::filesystem::file_size(file)));
 }
 
-// GDCM aborts on a file cut inside its meta header: refuse those by name before it opens them.
-void check_dicom_meta_complete(const std::filesystem::path& file) {
+// GDCM aborts on a file cut before its pixels: refuse those by name before it opens them.
+void check_dicom_complete(const std::filesystem::path& file) {
     std::ifstream in(file, std::ios::binary);
-    std::uint8_t head[kDicomMetaProbeBytes] = {};
-    in.read(reinterpret_cast<char*>(head), sizeof head);
-    const auto got = static_cast<std::size_t>(in.gcount());
-    if (auto reason = dicom_meta_truncation(std::span(head, got), std::filesystem::file_size(file)))
+    std::vector<std::uint8_t> head(kDicomProbeBytes);
+    in.read(reinterpret_cast<char*>(head.data()), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(in.gcount()));
+    if (auto reason = dicom_truncation(head, std::filesystem::file_size(file)))
         throw VolumeError(file.string(), *reason);
 }
 
 void check_folder_meta_headers(const std::string& folder) {
     for (const auto& entry : std::filesystem::directory_iterator(folder))
-        if (entry.is_regular_file()) check_dicom_meta_complete(entry.path());
+        if (entry.is_regular_file()) check_dicom_complete(entry.path());
 }
 
 // A DICOM file of the folder that GDCM could not place in any series (a damaged header) would
@@ -240,7 +240,7 @@ std::vector<std::string> tiff_folder_files(const std::string& folder) {
 std::vector<std::string> files_of(const std::string& path, ItkFormat format,
                                   const LoadOptions& options) {
     if (!std::filesystem::is_directory(path)) {
-        if (format == ItkFormat::Dicom) check_dicom_meta_complete(path);
+        if (format == ItkFormat::Dicom) check_dicom_complete(path);
         return {path};
     }
     if (format == ItkFormat::Dicom) return dicom_series_files(path, options.dicom_series);
