@@ -178,6 +178,9 @@ TEST_F(ItkFormats, Nifti2AndAnalyzeLoad) {
     const Volume reference = load_volume((data_dir() / "reference.nii.gz").string());
     expect_same_volume(load_volume((data_dir() / "colin_nifti2.nii").string()), reference,
                        "NIfTI-2");
+    const Volume big_endian = load_volume((data_dir() / "colin_nifti2_be.nii.gz").string());
+    expect_same_volume(big_endian, reference, "NIfTI-2, big-endian int16");
+    EXPECT_EQ(big_endian.source.datatype, DataType::Int16);
     // Analyze 7.5 holds no world matrix: the voxels as stored and their size are what it can be
     // held to. (ITK, like nibabel and SPM, takes Analyze as radiological, x running to the left,
     // so the default load mirrors x into RAS order.)

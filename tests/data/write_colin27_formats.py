@@ -16,7 +16,8 @@ OUT_DIR receives
   colin.nrrd         NRRD, gzip, RAS space;  colin.nhdr + colin.raw: detached NRRD header
   colin.mha          MetaImage, one file;    colin.mhd + colin_mhd.raw: header and raw data
   colin_uint16.nii.gz  the same voxels and matrix as IN, stored as uint16 (the stored-type test)
-  colin_nifti2.nii   NIfTI-2 with the oblique matrix
+  colin_nifti2.nii   NIfTI-2 with the oblique matrix; colin_nifti2_be.nii.gz the same, big-endian
+                     int16
   colin_analyze.hdr + .img  Analyze 7.5 (voxels and spacing only: Analyze has no world matrix)
   colin_stack.tif    a multi-page 8-bit TIFF, one page per slice (z), rows = y
   tiff/              the same pages as one file each, slice000.tif ...
@@ -262,6 +263,10 @@ def main():
     nifti2.set_qform(affine, 1)
     nifti2.set_sform(affine, 1)
     nib.save(nifti2, os.path.join(out_dir, "colin_nifti2.nii"))
+    big = nib.Nifti2Image(data.astype(">i2"), affine)
+    big.set_qform(affine, 1)
+    big.set_sform(affine, 1)
+    nib.save(big, os.path.join(out_dir, "colin_nifti2_be.nii.gz"))
     nib.save(nib.AnalyzeImage(data, img.affine), os.path.join(out_dir, "colin_analyze.hdr"))
     wide = nib.Nifti1Image(data.astype(np.uint16), img.affine, img.header)
     wide.set_data_dtype(np.uint16)
