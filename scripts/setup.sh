@@ -16,7 +16,10 @@ cd "$(dirname "$0")/.."
 # numpy, scipy, nibabel and scikit-learn for the corpus's stroke generator and its random-forest
 # reference (scripts/bench_corpus.sh; Debian's python3, never the product); libdeflate for fast
 # parallel gzip of exported volumes (a 512^3 probability in seconds, not a minute and a half);
-# help2man for the man pages made from each program's --help at build time.
+# help2man for the man pages made from each program's --help at build time; ITK's image I/O
+# (libinsighttoolkit5-dev: GDCM for DICOM, NRRD, MetaImage, NIfTI-2, Analyze, TIFF) behind one
+# adapter; dcm2niix as the outside referee for DICOM geometry and pydicom to write the DICOM test
+# series (tests/data/write_colin27_formats.py).
 packages=(
   build-essential cmake pkg-config
   libglfw3-dev libglm-dev libasio-dev nlohmann-json3-dev
@@ -25,7 +28,7 @@ packages=(
   mricron-data clang
   xvfb xdotool python3 iproute2
   python3-numpy python3-scipy python3-nibabel python3-sklearn
-  libdeflate-dev help2man
+  libdeflate-dev help2man libinsighttoolkit5-dev dcm2niix python3-pydicom
 )
 
 missing=()

@@ -15,6 +15,17 @@
 namespace volpaint {
 namespace {
 
+// Field by field: GCC 12 warns of designated initialisers around LoadOptions' strings.
+ApplyOptions apply_options(const std::filesystem::path& dir, const std::string& volume,
+                           const std::string& probability, const std::string& labels = {}) {
+    ApplyOptions o;
+    o.weights = (dir / "w.json").string();
+    o.volume = (dir / volume).string();
+    o.export_probability = probability.empty() ? "" : (dir / probability).string();
+    o.export_labels = labels.empty() ? "" : (dir / labels).string();
+    return o;
+}
+
 // A phantom head painted with one disk of each paint and trained until its first weights.
 std::unique_ptr<Engine> trained_engine(std::shared_ptr<const Volume> volume) {
     auto engine = std::make_unique<Engine>(volume, FeatureSpec::paper_scalar(), TrainingOptions{});
@@ -38,11 +49,7 @@ TEST(ApplyClassifier, ExportsWhatTheTrainingSessionExports) {
         trained_engine(std::make_shared<const Volume>(load_volume((dir / "head.nii.gz").string())));
     export_weights(*engine, (dir / "w.json").string());
     export_probabilities(*engine, (dir / "session.nii.gz").string());
-    apply_classifier({.weights = (dir / "w.json").string(),
-                      .volume = (dir / "head.nii.gz").string(),
-                      .load = {},
-                      .export_probability = (dir / "applied.nii.gz").string(),
-                      .export_labels = (dir / "labels.nii.gz").string()});
+    apply_classifier(apply_options(dir, "head.nii.gz", "applied.nii.gz", "labels.nii.gz"));
     const Volume a = load_volume((dir / "session.nii.gz").string());
     const Volume b = load_volume((dir / "applied.nii.gz").string());
     EXPECT_EQ(a.data(), b.data());
@@ -57,11 +64,7 @@ TEST(ApplyClassifier, ARgbVolumeIsRefusedByItsChannels) {
     Volume rgb(Dims{24, 24, 24}, 3);
     write_nifti((dir / "rgb.nii.gz").string(), rgb, {});
     try {
-        apply_classifier({.weights = (dir / "w.json").string(),
-                          .volume = (dir / "rgb.nii.gz").string(),
-                          .load = {},
-                          .export_probability = (dir / "p.nii.gz").string(),
-                          .export_labels = {}});
+        apply_classifier(apply_options(dir, "rgb.nii.gz", "p.nii.gz"));
         FAIL() << "a 1-channel classifier was applied to an RGB volume";
     } catch (const std::invalid_argument& e) {
         EXPECT_NE(std::string(e.what()).find("3"), std::string::npos) << e.what();
@@ -76,11 +79,7 @@ TEST(ApplyClassifier, WeightsWithoutAFeatureSpecAreRefused) {
     write_nifti((dir / "head.nii.gz").string(), *volume, {.datatype = DataType::UInt8});
     auto engine = trained_engine(volume);
     save_weights_json((dir / "w.json").string(), engine->weights());  // no spec recorded
-    EXPECT_THROW(apply_classifier({.weights = (dir / "w.json").string(),
-                                   .volume = (dir / "head.nii.gz").string(),
-                                   .load = {},
-                                   .export_probability = (dir / "p.nii.gz").string(),
-                                   .export_labels = {}}),
+    EXPECT_THROW(apply_classifier(apply_options(dir, "head.nii.gz", "p.nii.gz")),
                  std::invalid_argument);
 }
 

@@ -14,8 +14,8 @@ constexpr int kN = 10;  // a 10^3 volume of 1 mm voxels, centred on the world or
 
 // voxel (i, j, k) = world (s_x * (i - 4.5), ...) with the voxel axes in `order` (voxel axis v
 // runs along world axis order[v]) and `sign` per voxel axis.
-AffineRows affine(std::array<int, 3> order, std::array<double, 3> sign) {
-    AffineRows m{};
+Affine affine(std::array<int, 3> order, std::array<double, 3> sign) {
+    Affine m{};
     for (int v = 0; v < 3; ++v) {
         m[order[v]][v] = sign[v];
         m[order[v]][3] = -sign[v] * 4.5;
@@ -25,7 +25,7 @@ AffineRows affine(std::array<int, 3> order, std::array<double, 3> sign) {
 
 // The world point a screen point (sx, sy in [0, 1]) of `plane` shows, cutting at world height
 // `at` along the plane's normal, for a volume with voxel-to-world m.
-std::array<double, 3> world_under(const AffineRows& m, Plane plane, float sx, float sy, double at,
+std::array<double, 3> world_under(const Affine& m, Plane plane, float sx, float sy, double at,
                                   Convention c) {
     const SliceFrame f = slice_frame(axis_codes(m), plane, c);
     const auto [fa, fb] = slice_fractions(f, sx, sy);
@@ -40,9 +40,9 @@ std::array<double, 3> world_under(const AffineRows& m, Plane plane, float sx, fl
 }
 
 TEST(SliceOrientation, RasLasAndPermutedCopiesShowTheSameWorldSpot) {
-    const AffineRows ras = affine({0, 1, 2}, {1, 1, 1});
-    const AffineRows las = affine({0, 1, 2}, {-1, 1, 1});
-    const AffineRows sagittal = affine({1, 2, 0}, {1, -1, 1});  // voxel i along A, j along I
+    const Affine ras = affine({0, 1, 2}, {1, 1, 1});
+    const Affine las = affine({0, 1, 2}, {-1, 1, 1});
+    const Affine sagittal = affine({1, 2, 0}, {1, -1, 1});  // voxel i along A, j along I
     for (Convention c : {Convention::Radiological, Convention::Neurological})
         for (Plane p : {Plane::Sagittal, Plane::Coronal, Plane::Axial})
             for (float sx : {0.13f, 0.52f, 0.91f})
@@ -58,7 +58,7 @@ TEST(SliceOrientation, RasLasAndPermutedCopiesShowTheSameWorldSpot) {
 }
 
 TEST(SliceOrientation, RadiologicalPutsThePatientsRightOnTheScreensLeft) {
-    const AffineRows ras = affine({0, 1, 2}, {1, 1, 1});
+    const Affine ras = affine({0, 1, 2}, {1, 1, 1});
     const SliceFrame radiological =
         slice_frame(axis_codes(ras), Plane::Axial, Convention::Radiological);
     EXPECT_EQ(radiological.horizontal, (std::array<char, 2>{'R', 'L'}));

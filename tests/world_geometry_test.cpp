@@ -1,4 +1,4 @@
-// Voxel to world (common/volume/world_geometry.h) by NIfTI's three methods, and the cursor
+// Voxel to world (common/volume/orientation.h) by NIfTI's three methods, and the cursor
 // readout built on it (trainer/voxel_readout.h).
 #include <gtest/gtest.h>
 
@@ -6,8 +6,8 @@
 #include <fstream>
 #include <string>
 
+#include "common/volume/orientation.h"
 #include "common/volume/volume_io.h"
-#include "common/volume/world_geometry.h"
 #include "trainer/engine.h"
 #include "trainer/voxel_readout.h"
 
@@ -19,7 +19,7 @@ TEST(WorldGeometry, Colin27UsesItsSform) {
     if (!std::ifstream(path)) GTEST_SKIP() << path << " is not installed";
     const Volume v = load_volume(path);
     // ch2.nii.gz: sform code 4, 1 mm axes, origin at (-90, -125, -71) mm (nibabel says so too).
-    const auto w = world_of(voxel_to_world(v), 90, 126, 72);
+    const auto w = world_of(voxel_to_world(v.orientation, v.spacing()), 90, 126, 72);
     EXPECT_NEAR(w[0], 0.0, 1e-4);
     EXPECT_NEAR(w[1], 1.0, 1e-4);
     EXPECT_NEAR(w[2], 1.0, 1e-4);
@@ -32,7 +32,7 @@ TEST(WorldGeometry, AQformQuaternionRotatesAndQfacFlipsK) {
     v.orientation.quatern_d = float(std::sqrt(0.5));
     v.orientation.qoffset_x = 10;
     v.orientation.qfac = -1;
-    const AffineRows m = voxel_to_world(v);
+    const Affine m = voxel_to_world(v.orientation, v.spacing());
     const auto w = world_of(m, 1, 1, 1);
     EXPECT_NEAR(w[0], 10.0 - 3.0, 1e-5);  // j (3 mm) along -x, plus the offset
     EXPECT_NEAR(w[1], 2.0, 1e-5);         // i (2 mm) along +y
@@ -41,7 +41,7 @@ TEST(WorldGeometry, AQformQuaternionRotatesAndQfacFlipsK) {
 
 TEST(WorldGeometry, WithoutOrientationTheSpacingAlone) {
     const Volume v(Dims{4, 4, 4}, 1, Spacing{0.5f, 1, 2});
-    const auto w = world_of(voxel_to_world(v), 2, 2, 2);
+    const auto w = world_of(voxel_to_world(v.orientation, v.spacing()), 2, 2, 2);
     EXPECT_DOUBLE_EQ(w[0], 1.0);
     EXPECT_DOUBLE_EQ(w[1], 2.0);
     EXPECT_DOUBLE_EQ(w[2], 4.0);

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <sstream>
 #include <string>
 
 #include "common/base/command_line.h"
@@ -54,8 +55,14 @@ void declare_flags(volpaint::CommandLine& cli) {
     cli.option("apply", "WEIGHTS.json",
                "batch: classify --volume with weights saved by --export-weights and write "
                "--export-probability / --export-labels (no painting, no training)");
-    cli.option("volume", "PATH", "volume (.nii, .nii.gz, .hdr/.img, raw + .json sidecar)",
+    cli.option("volume", "PATH",
+               "volume: .nii[.gz], .hdr/.img (NIfTI-1/2, Analyze), .nrrd, .nhdr, .mha, .mhd, "
+               ".tif[f], .dcm, a DICOM series or TIFF folder, raw + .json sidecar",
                "/usr/share/mricron/templates/ch2.nii.gz");
+    cli.option("dicom-series", "UID", "the series to read from a DICOM folder holding several");
+    cli.option("spacing", "X,Y,Z", "voxel size in mm of a TIFF stack (which carries none)");
+    cli.flag("keep-file-axes",
+             "keep the file's voxel order (default: reorder to the closest RAS order, losslessly)");
     cli.option("max-memory-mb", "MB", "refuse volumes larger than this in memory (0: half the RAM)",
                "0");
     cli.flag("reject-nonfinite",
@@ -121,6 +128,18 @@ void read_corrective_options(const volpaint::CommandLine& cli, volpaint::Headles
     o.simulated_user.disk_radius = cli.get_double("round-radius");
 }
 
+// "X,Y,Z": three positive numbers.
+volpaint::Spacing parse_spacing(const std::string& text) {
+    float x = 0, y = 0, z = 0;
+    char comma1 = 0, comma2 = 0;
+    std::istringstream in(text);
+    if (!(in >> x >> comma1 >> y >> comma2 >> z) || comma1 != ',' || comma2 != ',' || !in.eof() ||
+        !(x > 0 && y > 0 && z > 0))
+        throw std::invalid_argument("--spacing " + text +
+                                    ": expected three positive numbers X,Y,Z");
+    return {x, y, z};
+}
+
 volpaint::HeadlessOptions headless_options(const volpaint::CommandLine& cli) {
     using namespace volpaint;
     HeadlessOptions o;
@@ -128,6 +147,9 @@ volpaint::HeadlessOptions headless_options(const volpaint::CommandLine& cli) {
     o.strokes = cli.get_all("strokes");
     o.load.max_bytes = static_cast<std::uint64_t>(cli.get_double("max-memory-mb") * 1024 * 1024);
     if (cli.has("reject-nonfinite")) o.load.nonfinite = NonFinitePolicy::Reject;
+    if (cli.has("dicom-series")) o.load.dicom_series = cli.get("dicom-series");
+    if (cli.has("spacing")) o.load.spacing = parse_spacing(cli.get("spacing"));
+    o.load.keep_file_axes = cli.has("keep-file-axes");
     o.spec = parse_feature_spec(cli.get("features"));
     o.training.hidden = cli.get_int("hidden");
     o.training.optimiser = optimiser_from_string(cli.get("optimiser"));

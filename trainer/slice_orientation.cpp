@@ -11,7 +11,7 @@ Convention parse_convention(const std::string& text) {
     throw std::invalid_argument("convention '" + text + "': expected radiological or neurological");
 }
 
-AxisCodes axis_codes(const AffineRows& m) {
+AxisCodes axis_codes(const Affine& m) {
     AxisCodes codes;
     std::array<bool, 3> voxel_taken{}, world_taken{};
     for (int pass = 0; pass < 3; ++pass) {  // the largest remaining |cosine| first

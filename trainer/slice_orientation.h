@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <string>
 
-#include "common/volume/world_geometry.h"
+#include "common/volume/orientation.h"
 
 namespace volpaint {
 
@@ -33,7 +33,7 @@ struct AxisCodes {
     std::array<int, 3> world{0, 1, 2};
     std::array<bool, 3> negative{false, false, false};
 };
-AxisCodes axis_codes(const AffineRows& voxel_to_world);
+AxisCodes axis_codes(const Affine& voxel_to_world);
 
 SliceFrame slice_frame(const AxisCodes& codes, Plane plane, Convention convention);
 

@@ -13,7 +13,7 @@
 
 #include "common/features/feature_spec_text.h"
 #include "common/session/session.h"
-#include "common/volume/world_geometry.h"
+#include "common/volume/orientation.h"
 #include "trainer/engine.h"
 #include "trainer/exports.h"
 #include "trainer/voxel_readout.h"
@@ -76,7 +76,8 @@ TrainerApp::~TrainerApp() = default;
 
 // Each slicer shows one anatomical plane, turned by the volume's voxel-to-world matrix.
 void TrainerApp::orient_slicers() {
-    const AxisCodes codes = axis_codes(voxel_to_world(engine_->volume()));
+    const AxisCodes codes =
+        axis_codes(voxel_to_world(engine_->volume().orientation, engine_->volume().spacing()));
     for (int p = 0; p < 3; ++p) {
         SlicerView& s = slicers_[std::size_t(p)];
         s.plane = static_cast<Plane>(p);

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "common/features/features.h"
-#include "common/volume/world_geometry.h"
+#include "common/volume/orientation.h"
 #include "trainer/engine.h"
 
 namespace volpaint {
@@ -26,7 +26,8 @@ std::string value_text(const Volume& v, std::int64_t x, std::int64_t y, std::int
 std::string voxel_readout(const Engine& engine, const std::array<std::int64_t, 3>& voxel) {
     const Volume& v = engine.volume();
     const auto [x, y, z] = voxel;
-    const auto world = world_of(voxel_to_world(v), double(x), double(y), double(z));
+    const auto world =
+        world_of(voxel_to_world(v.orientation, v.spacing()), double(x), double(y), double(z));
     std::string line = formatted("voxel %lld,%lld,%lld  world %.1f,%.1f,%.1f mm  value ",
                                  static_cast<long long>(x), static_cast<long long>(y),
                                  static_cast<long long>(z), world[0], world[1], world[2]) +
