@@ -291,3 +291,36 @@ TEST(Headless, SimulatedRoundsRefuseAMissingOrMisfitMaskNamingIt) {
 
 }  // namespace
 }  // namespace volpaint
+
+namespace volpaint {
+namespace {
+
+// Issue 13: a previous segmentation as the paint; the run trains from it alone and scores well
+// against the very region it was painted from, and a mask on another grid is refused by name.
+TEST(Headless, PaintsFromAMaskAndTrainsFromItAlone) {
+    const auto dir = testing::scratch_dir();
+    const Phantom p = make_head_phantom(48, 4);
+    write_nifti((dir / "head.nii.gz").string(), p.volume);
+    write_nifti((dir / "brain.nii.gz").string(), p.truth);
+    std::string out;
+    const int rc = run_trainer("--volume " + (dir / "head.nii.gz").string() + " --paint-from " +
+                                   (dir / "brain.nii.gz").string() + " --ground-truth " +
+                                   (dir / "brain.nii.gz").string() + " --train-seconds 1",
+                               out);
+    ASSERT_EQ(rc, 0) << out;
+    EXPECT_NE(out.find("not-material disks from the region"), std::string::npos) << out;
+    const auto at = out.rfind("Dice ");
+    ASSERT_NE(at, std::string::npos) << out;
+    EXPECT_GT(std::stod(out.substr(at + 5)), 0.7) << out;  // 0.80 here; the shell is a decoy
+    write_nifti((dir / "small.nii.gz").string(), make_head_phantom(24, 4).truth);
+    std::string refused;
+    EXPECT_NE(run_trainer("--volume " + (dir / "head.nii.gz").string() + " --paint-from " +
+                              (dir / "small.nii.gz").string(),
+                          refused),
+              0);
+    EXPECT_NE(refused.find("small.nii.gz"), std::string::npos) << refused;
+    EXPECT_NE(refused.find("differs"), std::string::npos) << refused;
+}
+
+}  // namespace
+}  // namespace volpaint

@@ -15,6 +15,7 @@
 #include "common/volume/volume_summary.h"
 #include "trainer/engine.h"
 #include "trainer/exports.h"
+#include "trainer/mask_strokes.h"
 #include "trainer/progress_reporter.h"
 #include "trainer/slice_image.h"
 #include "trainer/stroke_script.h"
@@ -212,8 +213,8 @@ std::unique_ptr<Engine> run_headless(const HeadlessOptions& options,
                                      dims_text(truth->dims()) + " differs from the volume's " +
                                      dims_text(volume->dims()));
     }
-    if (options.strokes.empty())
-        throw std::runtime_error("headless mode needs at least one --strokes file");
+    if (options.strokes.empty() && options.paint_from.empty())
+        throw std::runtime_error("headless mode needs a --strokes file or --paint-from MASK");
     std::vector<StrokeScript> scripts;
     for (const auto& path : options.strokes) {
         scripts.push_back(read_stroke_script(path));
@@ -229,7 +230,10 @@ std::unique_ptr<Engine> run_headless(const HeadlessOptions& options,
         return engine->materials().size() == 1 && truth ? &*truth : nullptr;
     };
     std::vector<ErrorRow> table;
-    engine->set_style(0, scripts.front().style_for(0));
+    if (!scripts.empty()) engine->set_style(0, scripts.front().style_for(0));
+    if (!options.paint_from.empty())
+        engine->paint(strokes_from_mask_file(options.paint_from, volume->dims(), options.load),
+                      false);
     for (const StrokeScript& script : scripts) {
         if (script.material != engine->live().style.name) {
             train_live(*engine, options, options.train_seconds, truth_of_live(), table, listener);

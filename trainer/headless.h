@@ -20,6 +20,7 @@ struct HeadlessOptions {
     std::string volume;
     LoadOptions load;  // memory limit and NaN/Inf policy
     std::vector<std::string> strokes;
+    std::string paint_from;  // MASK[:label]: the first material's paint from a mask's region
     FeatureSpec spec = FeatureSpec::recommended_scalar();
     TrainingOptions training;
     double train_seconds = 3.0;    // per material

@@ -21,6 +21,7 @@
 #include "trainer/apply_classifier.h"
 #include "trainer/engine.h"
 #include "trainer/headless.h"
+#include "trainer/mask_strokes.h"
 #include "trainer/stroke_script.h"
 #include "trainer/trainer_app.h"
 #include "trainer/weight_server.h"
@@ -52,6 +53,9 @@ void declare_corrective_flags(volpaint::CommandLine& cli) {
 
 void declare_flags(volpaint::CommandLine& cli) {
     cli.flag("headless", "no window: apply --strokes files, train, export, optionally serve");
+    cli.option("paint-from", "MASK[:LABEL]",
+               "paint the first material from a mask or label map's region (LABEL: that value): "
+               "disks on the 3 slices through its centre, inside as material, outside as not");
     cli.option("apply", "WEIGHTS.json",
                "batch: classify --volume with weights saved by --export-weights and write "
                "--export-probability / --export-labels (no painting, no training)");
@@ -145,6 +149,7 @@ volpaint::HeadlessOptions headless_options(const volpaint::CommandLine& cli) {
     HeadlessOptions o;
     o.volume = cli.get("volume");
     o.strokes = cli.get_all("strokes");
+    if (cli.has("paint-from")) o.paint_from = cli.get("paint-from");
     o.load.max_bytes = static_cast<std::uint64_t>(cli.get_double("max-memory-mb") * 1024 * 1024);
     if (cli.has("reject-nonfinite")) o.load.nonfinite = NonFinitePolicy::Reject;
     if (cli.has("dicom-series")) o.load.dicom_series = cli.get("dicom-series");
@@ -247,6 +252,8 @@ void run_window_mode(const volpaint::CommandLine& cli) {
             std::printf("%s: %zu of %zu strokes already in the session, not painted again\n",
                         path.c_str(), skipped, script.file.strokes.size());
     }
+    if (!o.paint_from.empty() && engine->live().strokes.empty())  // a restored session has paint
+        engine->paint(strokes_from_mask_file(o.paint_from, volume->dims(), o.load), false);
     std::unique_ptr<WeightServer> server;
     if (cli.has("serve")) server = start_server(cli, *engine);
     WindowHooks hooks;

@@ -16,6 +16,7 @@
 #include "common/volume/orientation.h"
 #include "trainer/engine.h"
 #include "trainer/exports.h"
+#include "trainer/mask_strokes.h"
 #include "trainer/voxel_readout.h"
 
 namespace volpaint {
@@ -401,7 +402,27 @@ void TrainerApp::session_panel() {
     ImGui::SameLine();
     if (ImGui::Button("export")) export_results();
     ImGui::TextWrapped("%s%s", options_.session_path.c_str(), unsaved_ ? " (unsaved)" : "");
+    mask_import();
     if (!message_.empty()) ImGui::TextWrapped("%s", message_.c_str());
+}
+
+// A previous segmentation or an atlas region (MASK or LABELS:value) as the live material's
+// paint, one action (undo takes it back), as --paint-from does.
+void TrainerApp::mask_import() {
+    ImGui::SetNextItemWidth(170);
+    ImGui::InputTextWithHint("##mask", "mask.nii.gz[:label]", mask_path_.data(), mask_path_.size());
+    ImGui::SameLine();
+    if (!ImGui::Button("paint from mask")) return;
+    try {
+        engine_->paint(
+            strokes_from_mask_file(mask_path_.data(), engine_->volume().dims(), LoadOptions{}),
+            false);
+        message_ = std::string("painted from ") + mask_path_.data();
+        unsaved_ = true;
+        mark_all(true, false);
+    } catch (const std::exception& e) {  // a missing file, another grid, an empty region
+        message_ = e.what();
+    }
 }
 
 // The three slicers, stacked, right of the panel.

@@ -91,6 +91,7 @@ class TrainerApp {
     void reset_grey_window();
     void orient_slicers();
     void grey_window_controls();
+    void mask_import();
 
     WindowOptions options_;
     WindowHooks hooks_;
@@ -102,6 +103,7 @@ class TrainerApp {
     std::array<SlicerView, 3> slicers_;
     std::array<std::int64_t, 3> cursor_{};  // the voxel where the three planes meet
     DisplayWindow grey_window_;             // of the grey slices: display only
+    std::array<char, 512> mask_path_{};     // the panel's "paint from mask" field
     Paint paint_ = Paint::Material;
     Tool tool_ = Tool::Brush;
     float brush_radius_ = 3;
