@@ -54,6 +54,14 @@ target_link_libraries(volpaint_paint PUBLIC volpaint_learning)
 volpaint_folder_library(volpaint_session common/session)
 target_link_libraries(volpaint_session PUBLIC volpaint_paint volpaint_learning)
 
+# Surface meshes through VTK's filters (flying edges, windowed-sinc smoothing, STL and OBJ
+# writers) for common/mesh/surface_mesh.cpp alone, the room's one file: VTK's targets are linked
+# to this library only, so their include paths reach no other file.
+volpaint_folder_library(volpaint_mesh common/mesh)
+find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel CommonTransforms FiltersCore
+             FiltersGeneral IOGeometry)
+target_link_libraries(volpaint_mesh PUBLIC volpaint_volume PRIVATE ${VTK_LIBRARIES})
+
 # Everything above, for the programs and tests that use common/ as a whole.
 add_library(volpaint_common INTERFACE)
-target_link_libraries(volpaint_common INTERFACE volpaint_session volpaint_classify)
+target_link_libraries(volpaint_common INTERFACE volpaint_session volpaint_classify volpaint_mesh)

@@ -19,7 +19,8 @@ cd "$(dirname "$0")/.."
 # help2man for the man pages made from each program's --help at build time; ITK's image I/O
 # (libinsighttoolkit5-dev: GDCM for DICOM, NRRD, MetaImage, NIfTI-2, Analyze, TIFF) behind one
 # adapter; dcm2niix as the outside referee for DICOM geometry and pydicom to write the DICOM test
-# series (tests/data/write_colin27_formats.py).
+# series (tests/data/write_colin27_formats.py); VTK's filters (libvtk9-dev) for the surface meshes
+# of each material (--export-mesh: flying edges, smoothing, STL and OBJ) behind one adapter.
 packages=(
   build-essential cmake pkg-config
   libglfw3-dev libglm-dev libasio-dev nlohmann-json3-dev
@@ -28,7 +29,7 @@ packages=(
   mricron-data clang
   xvfb xdotool python3 iproute2
   python3-numpy python3-scipy python3-nibabel python3-sklearn
-  libdeflate-dev help2man libinsighttoolkit5-dev dcm2niix python3-pydicom
+  libdeflate-dev help2man libinsighttoolkit5-dev dcm2niix python3-pydicom libvtk9-dev
 )
 
 missing=()

@@ -45,8 +45,9 @@ void check_fits(const WeightFile& file, const ApplyOptions& o, const Volume& vol
 }  // namespace
 
 void apply_classifier(const ApplyOptions& o) {
-    if (o.export_probability.empty() && o.export_labels.empty())
-        throw std::invalid_argument("--apply needs --export-probability or --export-labels");
+    if (o.export_probability.empty() && o.export_labels.empty() && o.export_mesh.empty())
+        throw std::invalid_argument(
+            "--apply needs --export-probability, --export-labels or --export-mesh");
     const WeightFile file = load_weights_json(o.weights);
     auto volume = std::make_shared<const Volume>(load_volume(o.volume, o.load));
     check_fits(file, o, *volume);
@@ -60,6 +61,7 @@ void apply_classifier(const ApplyOptions& o) {
                 file.weight_sets.size(), file.spec->input_count(), o.volume.c_str());
     if (!o.export_probability.empty()) export_probabilities(*engine, o.export_probability);
     if (!o.export_labels.empty()) export_labels(*engine, o.export_labels);
+    if (!o.export_mesh.empty()) export_meshes(*engine, o.export_mesh);
 }
 
 }  // namespace volpaint

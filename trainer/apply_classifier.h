@@ -13,7 +13,7 @@ struct ApplyOptions {
     std::string weights;  // volpaint-weights/1 JSON
     std::string volume;
     LoadOptions load;
-    std::string export_probability, export_labels;  // at least one
+    std::string export_probability, export_labels, export_mesh;  // at least one
 };
 
 void apply_classifier(const ApplyOptions& options);

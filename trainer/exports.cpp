@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "common/base/png_writer.h"
+#include "common/mesh/surface_mesh.h"
 #include "common/session/weight_set_io.h"
 #include "common/volume/volume_io.h"
 #include "trainer/engine.h"
@@ -16,7 +17,7 @@ namespace volpaint {
 namespace {
 
 std::string with_suffix(const std::string& path, const std::string& suffix) {
-    for (const char* ext : {".nii.gz", ".nii"})
+    for (const char* ext : {".nii.gz", ".nii", ".stl", ".obj"})
         if (path.ends_with(ext))
             return path.substr(0, path.size() - std::strlen(ext)) + suffix + ext;
     return path + suffix;
@@ -78,6 +79,22 @@ void export_labels(const Engine& engine, const std::string& path, const ExportPr
     const auto tables = write_label_tables(path, entries);
     std::printf("wrote %s (labels: 0 none, k = material k; names and colours in %s, %s)\n",
                 path.c_str(), tables[0].c_str(), tables[1].c_str());
+}
+
+void export_meshes(const Engine& engine, const std::string& path) {
+    const auto& ms = engine.materials();
+    const Volume& v = engine.volume();
+    for (std::size_t m = 0; m < ms.size(); ++m) {
+        if (!ms[m].weights) continue;
+        const std::string out = m == 0 ? path : with_suffix(path, "-" + ms[m].style.name);
+        const OpacityRamp& ramp = ms[m].style.ramp;
+        const MeshSummary s = write_surface_mesh(out, engine.classify_volume(m), v.dims(),
+                                                 voxel_to_world(v.orientation, v.spacing()),
+                                                 {.threshold = 0.5f * (ramp.lo + ramp.hi)});
+        std::printf("wrote %s (surface of %s at p = %.2f: %lld triangles)\n", out.c_str(),
+                    ms[m].style.name.c_str(), 0.5 * (ramp.lo + ramp.hi),
+                    static_cast<long long>(s.triangles));
+    }
 }
 
 void export_weights(const Engine& engine, const std::string& path) {

@@ -19,6 +19,10 @@ void export_probabilities(const Engine& engine, const std::string& path,
 // A uint8 label NIfTI: 0 none, k = material k (the most probable of those at p >= 0.5).
 void export_labels(const Engine& engine, const std::string& path,
                    const ExportProgress& progress = {});
+// Each material's surface at its opacity ramp's centre, smoothed, in world mm, as binary STL
+// or OBJ by the extension (common/mesh/surface_mesh.h): for 3-D printing, Slicer and MeshLab.
+// The first at `path`, the others with "-<name>" before the extension.
+void export_meshes(const Engine& engine, const std::string& path);
 // Every material's newest weights with the feature spec and each material's style, as the
 // volpaint-weights/1 JSON the renderer reads with --weights (renders the same as served).
 void export_weights(const Engine& engine, const std::string& path);

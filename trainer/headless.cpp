@@ -200,8 +200,9 @@ void make_parent_folder(const std::string& path) {
 
 std::unique_ptr<Engine> run_headless(const HeadlessOptions& options,
                                      const WeightsListener& listener) {
-    for (const std::string* out : {&options.error_csv, &options.export_probability,
-                                   &options.export_labels, &options.export_weights})
+    for (const std::string* out :
+         {&options.error_csv, &options.export_probability, &options.export_labels,
+          &options.export_weights, &options.export_mesh})
         if (!out->empty()) make_parent_folder(*out);
     auto volume = std::make_shared<Volume>(load_volume(options.volume, options.load));
     std::printf("%s\n", describe(*volume).c_str());
@@ -261,6 +262,7 @@ std::unique_ptr<Engine> run_headless(const HeadlessOptions& options,
         export_labels(*engine, options.export_labels, std::ref(exporting));
     if (!options.export_slices.empty()) export_slices(*engine, options.export_slices);
     if (!options.export_weights.empty()) export_weights(*engine, options.export_weights);
+    if (!options.export_mesh.empty()) export_meshes(*engine, options.export_mesh);
     return engine;
 }
 

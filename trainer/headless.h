@@ -31,6 +31,7 @@ struct HeadlessOptions {
     std::string export_labels;       // uint8 NIfTI: 0 none, k = material k (highest p >= 0.5)
     std::string export_slices;       // folder for PNGs
     std::string export_weights;      // volpaint-weights/1 JSON (the renderer's --weights)
+    std::string export_mesh;         // each material's surface, .stl or .obj
     // The corrective loop: after the strokes' training, this many rounds of a simulated user
     // painting where the classification is wrong (it needs ground_truth and one material), each
     // followed by round_seconds of training from the current weights.

@@ -58,7 +58,7 @@ void declare_flags(volpaint::CommandLine& cli) {
                "disks on the 3 slices through its centre, inside as material, outside as not");
     cli.option("apply", "WEIGHTS.json",
                "batch: classify --volume with weights saved by --export-weights and write "
-               "--export-probability / --export-labels (no painting, no training)");
+               "--export-probability / --export-labels / --export-mesh (no painting, no training)");
     cli.option("volume", "PATH",
                "volume: .nii[.gz], .hdr/.img (NIfTI-1/2, Analyze), .nrrd, .nhdr, .mha, .mhd, "
                ".tif[f], .dcm, a DICOM series or TIFF folder, raw + .json sidecar",
@@ -98,6 +98,8 @@ void declare_flags(volpaint::CommandLine& cli) {
                "more materials: OUT-<name>.nii.gz");
     cli.option("export-labels", "OUT.nii.gz", "uint8 label map: 0 none, k = material k");
     cli.option("export-slices", "DIR", "classified x, y, z slices as PNG with the colour bar");
+    cli.option("export-mesh", "OUT.stl|OUT.obj",
+               "each material's surface at its ramp's centre, smoothed, in world mm (VTK)");
     cli.option("export-weights", "OUT.json",
                "every material's weights, spec and style (volpaint-renderer --weights)");
     cli.flag("serve",
@@ -173,6 +175,7 @@ volpaint::HeadlessOptions headless_options(const volpaint::CommandLine& cli) {
     if (cli.has("export-labels")) o.export_labels = cli.get("export-labels");
     if (cli.has("export-slices")) o.export_slices = cli.get("export-slices");
     if (cli.has("export-weights")) o.export_weights = cli.get("export-weights");
+    if (cli.has("export-mesh")) o.export_mesh = cli.get("export-mesh");
     return o;
 }
 
@@ -213,7 +216,8 @@ volpaint::ApplyOptions apply_options(const volpaint::CommandLine& cli) {
             .volume = h.volume,
             .load = h.load,
             .export_probability = h.export_probability,
-            .export_labels = h.export_labels};
+            .export_labels = h.export_labels,
+            .export_mesh = h.export_mesh};
 }
 
 bool display_available() {
