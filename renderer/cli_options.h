@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "common/volume/volume_io.h"
 #include "protocol/trainer_trust.h"
 #include "renderer/orbit_camera.h"
 #include "renderer/volume_renderer.h"
@@ -20,6 +21,7 @@ struct CliOptions {
     int frames = -1;  // -1: until the window closes (off-screen: 1)
     std::string out_prefix;
     std::string volume_path;  // empty: the head phantom
+    LoadOptions load;         // --dicom-series, --spacing, --keep-file-axes
     int phantom_size = 128;
     std::string weights_path;  // empty: a plain 1-D transfer function
     std::string connect;       // HOST:PORT of a trainer (volpaint-trainer --serve)

@@ -24,7 +24,7 @@ namespace {
 using namespace volpaint;
 
 std::shared_ptr<const Volume> load_input_volume(const CliOptions& o) {
-    if (!o.volume_path.empty()) return std::make_shared<Volume>(load_volume(o.volume_path));
+    if (!o.volume_path.empty()) return std::make_shared<Volume>(load_volume(o.volume_path, o.load));
     return std::make_shared<Volume>(make_head_phantom(o.phantom_size, 7).volume);
 }
 
@@ -106,7 +106,8 @@ int run_connected(const CliOptions& o) {
     client.token = o.token;
     client.tls = o.tls;
     std::shared_ptr<const Volume> local;
-    if (!o.volume_path.empty()) local = std::make_shared<Volume>(load_volume(o.volume_path));
+    if (!o.volume_path.empty())
+        local = std::make_shared<Volume>(load_volume(o.volume_path, o.load));
     TrainerWeightSource source(client, local);
     auto context = make_context(o);
     std::cerr << "volpaint-renderer: " << context->describe() << "\n";

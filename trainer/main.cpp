@@ -14,6 +14,7 @@
 #include "common/features/feature_spec_text.h"
 #include "common/learning/optimiser.h"
 #include "common/session/session.h"
+#include "common/volume/spacing_text.h"
 #include "common/volume/volume_io.h"
 #include "common/volume/volume_summary.h"
 #include "protocol/tls_options.h"
@@ -134,18 +135,6 @@ void read_corrective_options(const volpaint::CommandLine& cli, volpaint::Headles
     o.simulated_user.disk_radius = cli.get_double("round-radius");
 }
 
-// "X,Y,Z": three positive numbers.
-volpaint::Spacing parse_spacing(const std::string& text) {
-    float x = 0, y = 0, z = 0;
-    char comma1 = 0, comma2 = 0;
-    std::istringstream in(text);
-    if (!(in >> x >> comma1 >> y >> comma2 >> z) || comma1 != ',' || comma2 != ',' || !in.eof() ||
-        !(x > 0 && y > 0 && z > 0))
-        throw std::invalid_argument("--spacing " + text +
-                                    ": expected three positive numbers X,Y,Z");
-    return {x, y, z};
-}
-
 volpaint::HeadlessOptions headless_options(const volpaint::CommandLine& cli) {
     using namespace volpaint;
     HeadlessOptions o;
@@ -155,7 +144,7 @@ volpaint::HeadlessOptions headless_options(const volpaint::CommandLine& cli) {
     o.load.max_bytes = static_cast<std::uint64_t>(cli.get_double("max-memory-mb") * 1024 * 1024);
     if (cli.has("reject-nonfinite")) o.load.nonfinite = NonFinitePolicy::Reject;
     if (cli.has("dicom-series")) o.load.dicom_series = cli.get("dicom-series");
-    if (cli.has("spacing")) o.load.spacing = parse_spacing(cli.get("spacing"));
+    if (cli.has("spacing")) o.load.spacing = volpaint::parse_spacing(cli.get("spacing"));
     o.load.keep_file_axes = cli.has("keep-file-axes");
     o.spec = parse_feature_spec(cli.get("features"));
     o.training.hidden = cli.get_int("hidden");
