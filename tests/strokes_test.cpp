@@ -204,3 +204,21 @@ TEST(PaintLayer, ApplyListsOnlyVoxelsThatChanged) {
 }
 
 }  // namespace volpaint
+
+namespace volpaint {
+namespace {
+
+// Issue 14: the window says "not material"; a stroke file may say it too.
+TEST(Strokes, NotMaterialIsTheBackgroundPaint) {
+    const StrokeFile f = parse_strokes(
+        R"({"format": "volpaint-strokes/1", "strokes": [
+            {"axis": 2, "center": [4, 4, 4], "radius": 2, "paint": "not material"},
+            {"axis": 2, "center": [5, 5, 5], "radius": 2, "paint": "background"}]})",
+        "inline.json");
+    ASSERT_EQ(f.strokes.size(), 2u);
+    EXPECT_EQ(f.strokes[0].paint, Paint::Background);
+    EXPECT_EQ(f.strokes[1].paint, Paint::Background);
+}
+
+}  // namespace
+}  // namespace volpaint

@@ -16,6 +16,7 @@
 #include "common/volume/orientation.h"
 #include "trainer/engine.h"
 #include "trainer/exports.h"
+#include "trainer/help_overlay.h"
 #include "trainer/mask_strokes.h"
 #include "trainer/voxel_readout.h"
 
@@ -111,6 +112,7 @@ bool TrainerApp::frame() {
     controls_window(screen);
     const auto slicers_start = Clock::now();
     slicers_window(screen);
+    draw_help_overlay(help_open_);
     probes_.print_layout(slicers_, *engine_);
 
     const auto draw_start = Clock::now();
@@ -190,7 +192,8 @@ void TrainerApp::materials_panel() {
         bool changed =
             ImGui::ColorEdit3("##colour", style.colour.data(), ImGuiColorEditFlags_NoInputs);
         ImGui::SameLine();
-        if (ImGui::RadioButton(style.name.c_str(), shown_material_ == i)) {
+        // "show": which classification the slicers show, not what is painted (the Paint panel).
+        if (ImGui::RadioButton(("show " + style.name).c_str(), shown_material_ == i)) {
             shown_material_ = i;
             mark_all(true, true);
         }
@@ -467,6 +470,10 @@ void TrainerApp::handle_keys() {
         brush_radius_ = std::max(0.5f, brush_radius_ - 1);
     if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT_BRACKET))
         brush_radius_ = std::min(max_brush(), brush_radius_ + 1);
+    // No key repeat: a held key would open and close it again.
+    const bool question = io.KeyShift && ImGui::IsKeyPressed(GLFW_KEY_SLASH, false);
+    if (ImGui::IsKeyPressed(GLFW_KEY_F1, false) || question) help_open_ = !help_open_;
+    if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) help_open_ = false;
     if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Z) && engine_->undo()) mark_all(true, false);
     if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Y) && engine_->redo()) mark_all(true, false);
 }
@@ -503,6 +510,18 @@ void TrainerApp::handle_slicer_input(SlicerView& s, bool hovered) {
         paint_drag(s, io.MousePos, right || tool_ == Tool::Eraser ? Paint::None : paint_);
     if (io.KeyShift && hovered)
         if (auto v = s.voxel_at(*engine_, io.MousePos)) set_cursor(*v);
+    if (hovered) draw_brush_outline(s, io.MousePos);
+}
+
+// The brush as a circle under the cursor, its radius in the slicer's own voxels.
+void TrainerApp::draw_brush_outline(const SlicerView& s, ImVec2 mouse) const {
+    const ImVec2 p = s.plane_at(*engine_, mouse);
+    const ImVec2 edge = s.screen_at(*engine_, {p.x + brush_radius_, p.y});
+    const float r = std::hypot(edge.x - mouse.x, edge.y - mouse.y);
+    const ImU32 colour = tool_ == Tool::Eraser       ? IM_COL32(255, 255, 255, 200)
+                         : paint_ == Paint::Material ? IM_COL32(255, 90, 190, 220)
+                                                     : IM_COL32(80, 150, 255, 220);
+    ImGui::GetForegroundDrawList()->AddCircle(mouse, std::max(r, 2.0f), colour, 32, 1.5f);
 }
 
 // Paints dabs from the last drag position to this one, so a fast stroke leaves no gaps; a drag is
@@ -510,6 +529,10 @@ void TrainerApp::handle_slicer_input(SlicerView& s, bool hovered) {
 void TrainerApp::paint_drag(SlicerView& s, ImVec2 screen, Paint paint) {
     const ImVec2 p = s.plane_at(*engine_, screen);
     const bool continuing = s.last_dab.has_value();
+    if (!continuing && !s.voxel_at(*engine_, screen)) {  // a press beside the image paints nothing
+        message_ = "outside the slice: nothing painted (press on the image)";
+        return;
+    }
     const ImVec2 from = s.last_dab.value_or(p);
     const float dx = p.x - from.x, dy = p.y - from.y;
     const float step = std::max(0.5f, brush_radius_ * 0.5f);

@@ -92,6 +92,7 @@ class TrainerApp {
     void orient_slicers();
     void grey_window_controls();
     void mask_import();
+    void draw_brush_outline(const SlicerView& slicer, ImVec2 mouse) const;
 
     WindowOptions options_;
     WindowHooks hooks_;
@@ -104,6 +105,7 @@ class TrainerApp {
     std::array<std::int64_t, 3> cursor_{};  // the voxel where the three planes meet
     DisplayWindow grey_window_;             // of the grey slices: display only
     std::array<char, 512> mask_path_{};     // the panel's "paint from mask" field
+    bool help_open_ = false;                // the keys-and-mouse overlay (F1, ?)
     Paint paint_ = Paint::Material;
     Tool tool_ = Tool::Brush;
     float brush_radius_ = 3;

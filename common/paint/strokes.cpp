@@ -48,11 +48,13 @@ std::string paint_name(Paint p) {
 }
 
 Paint paint_from(const nlohmann::json& paint) {
+    // "not material" is what the window's button says; files keep writing "background".
+    if (paint.is_string() && paint.get<std::string>() == "not material") return Paint::Background;
     const auto named =
         paint.is_string() ? value_named(kPaintNames, paint.get<std::string>()) : std::nullopt;
     if (!named)
-        throw std::invalid_argument("'paint' must be " + names_listed(kPaintNames) + ", got " +
-                                    paint.dump());
+        throw std::invalid_argument("'paint' must be " + names_listed(kPaintNames) +
+                                    " (or \"not material\"), got " + paint.dump());
     return *named;
 }
 
@@ -62,8 +64,9 @@ Stroke parse_stroke(const nlohmann::json& j, const std::string& name, std::size_
         const Stroke s = j.get<Stroke>();
         // Erasing is an edit a session records; a script only paints.
         if (s.paint == Paint::None)
-            throw std::invalid_argument("'paint' must be \"material\" or \"background\", got " +
-                                        j["paint"].dump());
+            throw std::invalid_argument(
+                "'paint' must be \"material\", \"background\" or \"not material\", got " +
+                j["paint"].dump());
         return s;
     } catch (const std::invalid_argument& e) {
         fail(name, where + e.what());
