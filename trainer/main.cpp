@@ -15,6 +15,7 @@
 #include "common/learning/optimiser.h"
 #include "common/session/session.h"
 #include "common/volume/spacing_text.h"
+#include "common/volume/volume_hash.h"
 #include "common/volume/volume_io.h"
 #include "common/volume/volume_summary.h"
 #include "protocol/tls_options.h"
@@ -23,6 +24,7 @@
 #include "trainer/engine.h"
 #include "trainer/headless.h"
 #include "trainer/mask_strokes.h"
+#include "trainer/session_location.h"
 #include "trainer/stroke_script.h"
 #include "trainer/trainer_app.h"
 #include "trainer/weight_server.h"
@@ -112,8 +114,9 @@ void declare_flags(volpaint::CommandLine& cli) {
     volpaint::protocol::declare_server_tls_options(cli);
     cli.option("serve-seconds", "S",
                "headless --serve: stop after S seconds (0: until SIGINT/SIGTERM)", "0");
-    cli.option("session", "PATH", "window: session file, loaded if it exists, autosaved",
-               "volpaint-session.vps");
+    cli.option("session", "PATH",
+               "window: session file, loaded if it exists, autosaved (default: one per volume, "
+               "by its hash, under $XDG_DATA_HOME/volpaint/sessions)");
     cli.option("autosave-seconds", "S", "window: autosave interval (0: off)", "5");
     cli.option("convention", "radiological|neurological",
                "window: coronal and axial slices with the patient's right on the screen's left "
@@ -219,7 +222,9 @@ void run_window_mode(const volpaint::CommandLine& cli) {
     auto volume = std::make_shared<const Volume>(load_volume(o.volume, o.load));
     std::printf("%s\n", describe(*volume).c_str());
     WindowOptions w;
-    w.session_path = cli.get("session");
+    w.volume_hash = format_volume_hash(volume_hash(*volume));
+    w.session_path = cli.has("session") ? cli.get("session") : default_session_path(w.volume_hash);
+    std::printf("session %s\n", w.session_path.c_str());
     w.autosave_seconds = cli.get_double("autosave-seconds");
     w.convention = parse_convention(cli.get("convention"));
     w.volume_path = o.volume;
@@ -231,7 +236,13 @@ void run_window_mode(const volpaint::CommandLine& cli) {
         throw std::invalid_argument("--size expects WxH, e.g. 1280x800");
     std::unique_ptr<Engine> engine;
     if (std::filesystem::exists(w.session_path)) {
-        engine = Engine::restore(volume, load_session(w.session_path));
+        const Session session = load_session(w.session_path);
+        if (!session.volume_hash.empty() && session.volume_hash != w.volume_hash)
+            throw std::runtime_error(w.session_path + ": a session of another volume (hash " +
+                                     session.volume_hash + ", this one " + w.volume_hash +
+                                     "); name another --session, or leave it out for this "
+                                     "volume's own");
+        engine = Engine::restore(volume, session);
         std::printf("restored session %s\n", w.session_path.c_str());
     } else {
         engine = std::make_unique<Engine>(volume, o.spec, o.training);

@@ -401,7 +401,8 @@ void TrainerApp::session_panel() {
     section("Session");
     if (ImGui::Button("save")) save();
     ImGui::SameLine();
-    if (ImGui::Button("load")) load();
+    // "revert": what it does is go back to the session last saved (or autosaved).
+    if (ImGui::Button("revert to saved")) load();
     ImGui::SameLine();
     if (ImGui::Button("export")) export_results();
     ImGui::TextWrapped("%s%s", options_.session_path.c_str(), unsaved_ ? " (unsaved)" : "");
@@ -601,7 +602,7 @@ void TrainerApp::save() {
 void TrainerApp::load() {
     try {
         adopt(Engine::restore(engine_->shared_volume(), load_session(options_.session_path)));
-        message_ = "loaded " + options_.session_path;
+        message_ = "reverted to the session saved in " + options_.session_path;
     } catch (const std::exception& e) {
         message_ = e.what();  // the engine in use stays
     }

@@ -28,7 +28,8 @@ class Engine;
 
 struct WindowOptions {
     int width = 1280, height = 800;
-    std::string session_path = "volpaint-session.vps";  // saved here, and autosaved
+    std::string session_path =
+        "volpaint-session.vps";  // saved here, and autosaved (main: per volume)
     double autosave_seconds = 5;
     Convention convention = Convention::Radiological;  // how coronal and axial slices face
     std::string volume_path, volume_hash;              // recorded in saved sessions

@@ -6,14 +6,25 @@
 
 namespace volpaint {
 
-std::filesystem::path user_config_dir() {
-    if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg)
+namespace {
+// $variable/volpaint, else $HOME/fallback/volpaint, by the XDG base-directory rules.
+std::filesystem::path xdg_dir(const char* variable, const char* fallback) {
+    if (const char* xdg = std::getenv(variable); xdg && *xdg)
         return std::filesystem::path(xdg) / "volpaint";
     if (const char* home = std::getenv("HOME"); home && *home)
-        return std::filesystem::path(home) / ".config" / "volpaint";
-    throw std::runtime_error(
-        "neither XDG_CONFIG_HOME nor HOME is set: no folder for volpaint's "
-        "own files; give the path by flag");
+        return std::filesystem::path(home) / fallback / "volpaint";
+    throw std::runtime_error(std::string("neither ") + variable +
+                             " nor HOME is set: no folder for volpaint's own files; give the "
+                             "path by flag");
+}
+}  // namespace
+
+std::filesystem::path user_config_dir() {
+    return xdg_dir("XDG_CONFIG_HOME", ".config");
+}
+
+std::filesystem::path user_data_dir() {
+    return xdg_dir("XDG_DATA_HOME", ".local/share");
 }
 
 void make_private_dir(const std::filesystem::path& dir) {

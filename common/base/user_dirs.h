@@ -9,6 +9,10 @@ namespace volpaint {
 // variable is set (a service account without a home: pass the path by flag instead).
 std::filesystem::path user_config_dir();
 
+// $XDG_DATA_HOME/volpaint, else $HOME/.local/share/volpaint: the trainer's sessions, one per
+// volume. Throws std::runtime_error when neither variable is set.
+std::filesystem::path user_data_dir();
+
 // Creates `dir` and its parents; the last level gets mode 0700 when it is new (it may hold keys).
 // Throws std::runtime_error naming the folder when it cannot.
 void make_private_dir(const std::filesystem::path& dir);
