@@ -8,6 +8,7 @@
 #include "common/volume/phantom.h"
 #include "common/volume/volume_io.h"
 #include "scratch_dir.h"
+#include "trained_engine.h"
 #include "trainer/apply_classifier.h"
 #include "trainer/engine.h"
 #include "trainer/exports.h"
@@ -26,27 +27,12 @@ ApplyOptions apply_options(const std::filesystem::path& dir, const std::string& 
     return o;
 }
 
-// A phantom head painted with one disk of each paint and trained until its first weights.
-std::unique_ptr<Engine> trained_engine(std::shared_ptr<const Volume> volume) {
-    auto engine = std::make_unique<Engine>(volume, FeatureSpec::paper_scalar(), TrainingOptions{});
-    const Dims d = volume->dims();
-    engine->paint(Stroke{
-        .axis = 2, .center = {d.x / 2, d.y / 2, d.z / 2}, .radius = 3, .paint = Paint::Material});
-    engine->paint(
-        Stroke{.axis = 2, .center = {2, 2, d.z / 2}, .radius = 2, .paint = Paint::Background});
-    engine->start_training();
-    EXPECT_TRUE(engine->wait_for_new_weights(0, std::chrono::seconds(30)));
-    engine->pause_training();
-    engine->refresh_weights();
-    return engine;
-}
-
 TEST(ApplyClassifier, ExportsWhatTheTrainingSessionExports) {
     const auto dir = testing::scratch_dir();
     auto volume = std::make_shared<const Volume>(make_head_phantom(32, 5).volume);
     write_nifti((dir / "head.nii.gz").string(), *volume, {.datatype = DataType::UInt8});
-    auto engine =
-        trained_engine(std::make_shared<const Volume>(load_volume((dir / "head.nii.gz").string())));
+    auto engine = test::trained_engine(
+        std::make_shared<const Volume>(load_volume((dir / "head.nii.gz").string())));
     export_weights(*engine, (dir / "w.json").string());
     export_probabilities(*engine, (dir / "session.nii.gz").string());
     apply_classifier(apply_options(dir, "head.nii.gz", "applied.nii.gz", "labels.nii.gz"));
@@ -59,7 +45,7 @@ TEST(ApplyClassifier, ExportsWhatTheTrainingSessionExports) {
 TEST(ApplyClassifier, ARgbVolumeIsRefusedByItsChannels) {
     const auto dir = testing::scratch_dir();
     auto volume = std::make_shared<const Volume>(make_head_phantom(24, 5).volume);
-    auto engine = trained_engine(volume);
+    auto engine = test::trained_engine(volume);
     export_weights(*engine, (dir / "w.json").string());
     Volume rgb(Dims{24, 24, 24}, 3);
     write_nifti((dir / "rgb.nii.gz").string(), rgb, {});
@@ -77,10 +63,27 @@ TEST(ApplyClassifier, WeightsWithoutAFeatureSpecAreRefused) {
     const auto dir = testing::scratch_dir();
     auto volume = std::make_shared<const Volume>(make_head_phantom(24, 5).volume);
     write_nifti((dir / "head.nii.gz").string(), *volume, {.datatype = DataType::UInt8});
-    auto engine = trained_engine(volume);
+    auto engine = test::trained_engine(volume);
     save_weights_json((dir / "w.json").string(), engine->weights());  // no spec recorded
     EXPECT_THROW(apply_classifier(apply_options(dir, "head.nii.gz", "p.nii.gz")),
                  std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace volpaint
+
+namespace volpaint {
+namespace {
+
+// Issue 14: the window exports the slices on screen, not each material's most painted ones.
+TEST(ExportSlices, AtTheSlicesGivenWhenGiven) {
+    const auto dir = testing::scratch_dir();
+    auto engine =
+        test::trained_engine(std::make_shared<const Volume>(make_head_phantom(24, 5).volume));
+    export_slices(*engine, (dir / "shown").string(), std::array<std::int64_t, 3>{5, 6, 7});
+    for (const char* name :
+         {"material_axis0_5.png", "material_axis1_6.png", "material_axis2_7.png"})
+        EXPECT_TRUE(std::filesystem::exists(dir / "shown" / name)) << name;
 }
 
 }  // namespace

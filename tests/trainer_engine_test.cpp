@@ -224,6 +224,14 @@ TEST(SliceImage, ColourBarRunsFromBlueToPinkAndLayoutFollowsTheAxis) {
     EXPECT_GT(bar.width, 40);
     EXPECT_EQ(uncertainty_colour(0.5f)[0], 255);
     EXPECT_EQ(uncertainty_colour(0.0f)[0], 0);
+    // The uncertainty view's own bar: its middle (p = 0.5) is the uncertainty view's brightest
+    // colour, where the probability bar's middle is red-green.
+    RgbImage key = with_colour_bar(RgbImage(40, 120), true);
+    RgbImage plain = with_colour_bar(RgbImage(40, 120));
+    const int bar_x = 40 + 6;  // inside the bar, past its 4-pixel gap
+    const std::uint8_t* middle = key.pixel(bar_x, key.height / 2);
+    EXPECT_NEAR(middle[0], uncertainty_colour(0.5f)[0], 8);
+    EXPECT_NE(plain.pixel(bar_x, plain.height / 2)[0], middle[0]);
 }
 
 }  // namespace

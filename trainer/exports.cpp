@@ -109,14 +109,15 @@ void export_weights(const Engine& engine, const std::string& path) {
     std::printf("wrote %s (weights of %zu materials)\n", path.c_str(), sets.size());
 }
 
-void export_slices(const Engine& engine, const std::string& folder) {
+void export_slices(const Engine& engine, const std::string& folder,
+                   const std::optional<std::array<std::int64_t, 3>>& at) {
     std::filesystem::create_directories(folder);
     const Dims d = engine.volume().dims();
     for (std::size_t m = 0; m < engine.materials().size(); ++m) {
         const PaintedMaterial& mat = engine.materials()[m];
         if (!mat.weights) continue;
         for (int axis = 0; axis < 3; ++axis) {
-            const std::int64_t index = slice_to_show(mat, d, axis);
+            const std::int64_t index = at ? (*at)[std::size_t(axis)] : slice_to_show(mat, d, axis);
             const auto [w, h] = slice_size(d, axis);
             std::vector<float> p(static_cast<std::size_t>(w * h));
             engine.classify_slice(m, axis, index, p);

@@ -1,6 +1,9 @@
 #pragma once
 // What a painting session produces, written the same way from the window and from headless runs.
+#include <array>
+#include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 
 namespace volpaint {
@@ -26,8 +29,10 @@ void export_meshes(const Engine& engine, const std::string& path);
 // Every material's newest weights with the feature spec and each material's style, as the
 // volpaint-weights/1 JSON the renderer reads with --weights (renders the same as served).
 void export_weights(const Engine& engine, const std::string& path);
-// Each material's x, y, z slices (where it was painted, else the middle) as PNG: the grey slice
-// with paint beside the classified slice and its colour bar.
-void export_slices(const Engine& engine, const std::string& folder);
+// Each material's x, y, z slices as PNG: the grey slice with paint beside the classified slice
+// and its colour bar; at `at` (the window: the slices on screen), else where it was painted most
+// (headless), else the middle.
+void export_slices(const Engine& engine, const std::string& folder,
+                   const std::optional<std::array<std::int64_t, 3>>& at = std::nullopt);
 
 }  // namespace volpaint

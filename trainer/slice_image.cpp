@@ -117,7 +117,7 @@ RgbImage probability_slice(std::span<const float> probability, Dims dims, int ax
     return img;
 }
 
-RgbImage with_colour_bar(const RgbImage& image) {
+RgbImage with_colour_bar(const RgbImage& image, bool uncertainty) {
     const int scale = std::max(1, image.height / 120);
     const int bar_width = 6 * scale + 4, label_width = 13 * scale + 4;
     RgbImage out(image.width + bar_width + label_width, std::max(image.height, 20 * scale));
@@ -126,7 +126,7 @@ RgbImage with_colour_bar(const RgbImage& image) {
     const int top = 3 * scale, bottom = out.height - 3 * scale;
     for (int y = top; y < bottom; ++y) {
         const float p = 1.0f - float(y - top) / float(bottom - top - 1);
-        const auto c = probability_colour(p);
+        const auto c = uncertainty ? uncertainty_colour(p) : probability_colour(p);
         for (int x = image.width + 4; x < image.width + bar_width; ++x)
             std::copy(c.begin(), c.end(), out.pixel(x, y));
     }

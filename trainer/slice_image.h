@@ -42,7 +42,9 @@ RgbImage grey_slice(const Volume& volume, const PaintLayer* paint, int axis, std
 RgbImage probability_slice(std::span<const float> probability, Dims dims, int axis,
                            bool uncertainty = false);
 // The image with the colour bar and its labels (0, 0.5, 1) to its right.
-RgbImage with_colour_bar(const RgbImage& image);
+// With `uncertainty`, the bar shows the uncertainty view's colours over the same probabilities
+// (brightest at 0.5), so that view has its own key.
+RgbImage with_colour_bar(const RgbImage& image, bool uncertainty = false);
 // Images side by side, separated by a dark gap.
 RgbImage side_by_side(const std::vector<RgbImage>& images);
 

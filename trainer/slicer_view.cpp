@@ -63,7 +63,7 @@ void SlicerView::refresh_textures(const Engine& engine, std::size_t material, Cl
     if (classified_dirty) {
         const RgbImage cls =
             probability_slice(p, engine.volume().dims(), axis, view == ClassifiedView::Uncertainty);
-        const RgbImage barred = with_colour_bar(cls);
+        const RgbImage barred = with_colour_bar(cls, view == ClassifiedView::Uncertainty);
         classified_size = {barred.width, barred.height};
         classified_texture.upload(barred);
         classified_dirty = false;

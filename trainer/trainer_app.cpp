@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
@@ -609,14 +610,21 @@ void TrainerApp::load() {
 }
 
 // Beside the session: probability and labels as NIfTI on the volume's grid, slice PNGs.
+// Into the current folder, named after the volume (ch2-probability.nii.gz, ...): the session
+// may live under $XDG_DATA_HOME, where nobody would look for results.
 void TrainerApp::export_results() {
-    const std::string stem =
-        std::filesystem::path(options_.session_path).replace_extension().string();
+    std::string name = std::filesystem::path(options_.volume_path).filename().string();
+    for (const char* ext : {".nii.gz", ".nii", ".nrrd", ".nhdr", ".mha", ".mhd", ".hdr"})
+        if (name.ends_with(ext)) name.resize(name.size() - std::strlen(ext));
+    const std::string stem = name.empty() ? std::string("volpaint") : name;
     try {
         export_probabilities(*engine_, stem + "-probability.nii.gz");
         export_labels(*engine_, stem + "-labels.nii.gz");
-        export_slices(*engine_, stem + "-slices");
-        message_ = "exported " + stem + "-probability.nii.gz, -labels.nii.gz, -slices/";
+        export_slices(*engine_, stem + "-slices", cursor_);  // the slices on screen
+        message_ = "exported " + stem +
+                   "-probability.nii.gz, -labels.nii.gz, -slices/ (the "
+                   "slices shown) in " +
+                   std::filesystem::current_path().string();
     } catch (const std::exception& e) {
         message_ = e.what();
     }
