@@ -236,3 +236,26 @@ TEST(SliceImage, ColourBarRunsFromBlueToPinkAndLayoutFollowsTheAxis) {
 
 }  // namespace
 }  // namespace volpaint
+
+namespace volpaint {
+namespace {
+
+// Issue 14: a frozen material's paint stays visible, dimmed, beneath the live material's.
+TEST(SliceImage, FrozenPaintIsTintedLessThanLivePaint) {
+    Volume v(Dims{8, 8, 1}, 1);  // all 0: a black slice
+    PaintLayer frozen(v.dims()), live(v.dims());
+    frozen.apply(Stroke{.axis = 2, .center = {2, 2, 0}, .radius = 0, .paint = Paint::Material}, 0);
+    live.apply(Stroke{.axis = 2, .center = {5, 5, 0}, .radius = 0, .paint = Paint::Material}, 0);
+    RgbImage img = grey_slice(v, nullptr, 2, 0, {0.0f, 1.0f});
+    tint_with_paint(img, frozen, 2, 0, 0.25f);
+    tint_with_paint(img, live, 2, 0, 0.6f);
+    const int rows = img.height;
+    const std::uint8_t frozen_red = img.pixel(2, rows - 1 - 2)[0];
+    const std::uint8_t live_red = img.pixel(5, rows - 1 - 5)[0];
+    EXPECT_GT(frozen_red, 0);          // visible
+    EXPECT_LT(frozen_red, live_red);   // dimmer than the live paint
+    EXPECT_EQ(img.pixel(0, 0)[0], 0);  // unpainted stays as it was
+}
+
+}  // namespace
+}  // namespace volpaint

@@ -92,15 +92,26 @@ RgbImage grey_slice(const Volume& volume, const PaintLayer* paint, int axis, std
             std::uint8_t* px = img.pixel(static_cast<int>(u), static_cast<int>(h - 1 - v));
             for (int c = 0; c < 3; ++c)
                 px[c] = to_byte((volume.at(x, y, z, c % volume.channels()) - lo) * scale);
-            if (!paint) continue;
-            const Paint p = paint->at(x, y, z);
+        }
+    if (paint) tint_with_paint(img, *paint, axis, index, 0.6f);
+    return img;
+}
+
+void tint_with_paint(RgbImage& img, const PaintLayer& paint, int axis, std::int64_t index,
+                     float strength) {
+    const auto [w, h] = slice_size(paint.dims(), axis);
+    for (std::int64_t v = 0; v < h; ++v)
+        for (std::int64_t u = 0; u < w; ++u) {
+            const auto [x, y, z] = slice_voxel(axis, index, u, v);
+            const Paint p = paint.at(x, y, z);
             if (p == Paint::None) continue;
             const std::array<float, 3> tint = p == Paint::Material
                                                   ? std::array<float, 3>{255, 90, 190}
                                                   : std::array<float, 3>{40, 110, 255};
-            for (int c = 0; c < 3; ++c) px[c] = to_byte(0.4f * px[c] + 0.6f * tint[c]);
+            std::uint8_t* px = img.pixel(static_cast<int>(u), static_cast<int>(h - 1 - v));
+            for (int c = 0; c < 3; ++c)
+                px[c] = to_byte((1 - strength) * px[c] + strength * tint[c]);
         }
-    return img;
 }
 
 RgbImage probability_slice(std::span<const float> probability, Dims dims, int axis,

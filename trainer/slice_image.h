@@ -38,6 +38,10 @@ std::array<std::uint8_t, 3> uncertainty_colour(float p);
 // `range` is the value window (lo, hi); pass the volume's value_range(), computed once.
 RgbImage grey_slice(const Volume& volume, const PaintLayer* paint, int axis, std::int64_t index,
                     std::pair<float, float> range);
+// Blends each painted voxel of the slice towards its paint's colour by `strength` (0..1): 0.6
+// for the live material's paint, less for a frozen material's, shown dimmed beneath it.
+void tint_with_paint(RgbImage& img, const PaintLayer& paint, int axis, std::int64_t index,
+                     float strength);
 // A probability slice (classify_slice layout) through the colour bar.
 RgbImage probability_slice(std::span<const float> probability, Dims dims, int axis,
                            bool uncertainty = false);
