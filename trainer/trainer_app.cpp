@@ -210,7 +210,8 @@ void TrainerApp::materials_panel() {
         ImGui::PopID();
     }
     ImGui::SetNextItemWidth(140);
-    ImGui::InputText("##name", name_edit_, sizeof name_edit_);
+    // The name for "rename live" and for the material "freeze live, add material" starts.
+    ImGui::InputTextWithHint("##name", "name (rename / new)", name_edit_, sizeof name_edit_);
     ImGui::SameLine();
     if (ImGui::Button("rename live")) {
         MaterialStyle s = engine_->live().style;
