@@ -156,13 +156,24 @@ bool SlicerView::draw(const Engine& engine, ImVec2 box, ClassifiedView view,
         // The classified texture is the slice with a colour bar to its right (with_colour_bar).
         const float u_max = float(w) / float(classified_size[0]);
         const float v_max = float(h) / float(classified_size[1]);
-        const ImVec2 csize{size.x / zoom * 0.9f, size.y / zoom * 0.9f};
+        // It follows the slice's zoom and pan, so the two panes show the same anatomy; the
+        // colour bar stays put at its unzoomed size.
+        constexpr float kScale = 0.9f;
+        const ImVec2 rest{size.x / zoom * kScale, size.y / zoom * kScale};  // at zoom 1
         // The bar keeps its texels square: (W - w) of them across, h rows down its height.
-        const float bar = float(classified_size[0] - w) * csize.y / float(h);
-        const ImVec2 cmin{o2.x + (box.x / 2 - csize.x - bar) / 2, o2.y + (box.y - csize.y) / 2};
+        const float bar = float(classified_size[0] - w) * rest.y / float(h);
+        const ImVec2 csize{rest.x * zoom, rest.y * zoom};
+        const ImVec2 centre{o2.x + (box.x / 2 - bar) / 2 + pan.x * kScale,
+                            o2.y + box.y / 2 + pan.y * kScale};
+        const ImVec2 cmin{centre.x - csize.x / 2, centre.y - csize.y / 2};
         const ImVec2 cmax{cmin.x + csize.x, cmin.y + csize.y};
+        const float bar_x =
+            std::min(o2.x + (box.x / 2 - rest.x - bar) / 2 + rest.x, o2.x + box.x / 2 - bar);
+        dl->PushClipRect(o2, {bar_x, o2.y + box.y}, true);
         add_turned_image(dl, texture_id(classified_texture), frame, cmin, cmax, u_max, v_max);
-        dl->AddImage(texture_id(classified_texture), {cmax.x, cmin.y}, {cmax.x + bar, cmax.y},
+        dl->PopClipRect();
+        const float bar_y = o2.y + (box.y - rest.y) / 2;
+        dl->AddImage(texture_id(classified_texture), {bar_x, bar_y}, {bar_x + bar, bar_y + rest.y},
                      {u_max, 0}, {1, v_max});
     }
     return hovered;
