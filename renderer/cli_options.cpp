@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "common/base/command_line.h"
-#include "common/volume/spacing_text.h"
+#include "common/volume/volume_load_flags.h"
 #include "protocol/endpoint.h"
 #include "protocol/tls_options.h"
 #include "protocol/token_source.h"
@@ -25,10 +25,7 @@ CommandLine renderer_command_line() {
     cli.option("out", "PREFIX", "off-screen: write PREFIX_0000.png ...");
     cli.option("volume", "PATH", "NIfTI / raw+JSON volume (default: head phantom)");
     cli.option("phantom", "SIZE", "head phantom size when no --volume", "128");
-    cli.option("dicom-series", "UID", "the series to read from a DICOM folder holding several");
-    cli.option("spacing", "X,Y,Z", "voxel size in mm of a TIFF stack (which carries none)");
-    cli.flag("keep-file-axes",
-             "keep the file's voxel order (default: the closest RAS order, as the trainer)");
+    declare_volume_load_flags(cli);
     cli.option("connect", "HOST:PORT", "render what a trainer serves (volpaint-trainer --serve)");
     protocol::declare_token_options(cli, "the trainer's access");
     protocol::declare_client_tls_options(cli);
@@ -130,9 +127,7 @@ CliOptions parse_cli(const std::vector<std::string>& args) {
     if (cli.has("frames")) o.frames = integer_at_least(cli, "frames", 1);
     o.out_prefix = text("out");
     o.volume_path = text("volume");
-    if (cli.has("dicom-series")) o.load.dicom_series = cli.get("dicom-series");
-    if (cli.has("spacing")) o.load.spacing = parse_spacing(cli.get("spacing"));
-    o.load.keep_file_axes = cli.has("keep-file-axes");
+    read_volume_load_flags(cli, o.load);
     o.phantom_size = integer_at_least(cli, "phantom", 8);
     o.connect = text("connect");
     o.token = protocol::resolve_token(cli).value_or("");

@@ -71,12 +71,13 @@ ProbabilityPlanes probability_planes(const Material& m, const RenderScene& scene
     };
 }
 
-// Bytes of the textures a scene's layout samples the volume through (taps or colour).
-std::size_t volume_texture_bytes(const ShaderLayout& layout, const Dims& d) {
-    const std::size_t textures = layout.spec.channels == 1
-                                     ? std::size_t(layout.tap_needs().texture_count())
-                                     : std::size_t(layout.live_hidden > 0);
-    return textures * std::size_t(d.count()) * 8;
+// Bytes of a scene's textures with every one in 16 bits: those its layout samples the volume
+// through (taps or colour) and one per baked material.
+std::size_t sixteen_bit_texture_bytes(const ShaderLayout& layout, int baked, const Dims& d) {
+    const std::size_t volume_textures = layout.spec.channels == 1
+                                            ? std::size_t(layout.tap_needs().texture_count())
+                                            : std::size_t(layout.live_hidden > 0);
+    return (volume_textures + std::size_t(baked)) * std::size_t(d.count()) * 8;
 }
 
 int baked_count(const RenderScene& scene) {
@@ -117,9 +118,8 @@ void VolumeRenderer::set_texture_budget(std::optional<double> mebibytes) {
 
 // The live shader path's textures (taps, and every frozen material in 16 bits) within budget.
 bool VolumeRenderer::shader_path_fits() const {
-    const Dims d = given_scene_.volume->dims();
-    const std::size_t baked = std::size_t(baked_count(given_scene_)) * std::size_t(d.count()) * 8;
-    return volume_texture_bytes(ShaderLayout::of(given_scene_), d) + baked <= budget_.bytes;
+    return sixteen_bit_texture_bytes(ShaderLayout::of(given_scene_), baked_count(given_scene_),
+                                     given_scene_.volume->dims()) <= budget_.bytes;
 }
 
 void VolumeRenderer::set_ramp_override(std::optional<OpacityRamp> ramp) {
@@ -152,8 +152,7 @@ void VolumeRenderer::set_scene(const RenderScene& scene) {
     scene.validate();
     const Dims d = scene.volume->dims();
     if (std::max({d.x, d.y, d.z}) > max_3d_texture_size_)
-        throw std::invalid_argument("render scene: the volume is " + std::to_string(d.x) + "x" +
-                                    std::to_string(d.y) + "x" + std::to_string(d.z) +
+        throw std::invalid_argument("render scene: the volume is " + to_string(d) +
                                     ", this GL's 3-D textures hold at most " +
                                     std::to_string(max_3d_texture_size_) + " voxels per axis");
     given_scene_ = scene;
@@ -198,10 +197,9 @@ void VolumeRenderer::build_scene(const RenderScene& scene) {
         for (auto& m : scene_.materials) m.style.ramp = *ramp_override_;
     layout_ = layout;
     has_layout_ = true;
-    const Dims d = scene.volume->dims();
-    const std::size_t baked16 = std::size_t(baked) * std::size_t(d.count()) * 8;
-    baked_format_ = volume_texture_bytes(layout, d) + baked16 <= budget_.bytes ? TexelFormat::Rgba16
-                                                                               : TexelFormat::Rgba8;
+    baked_format_ = sixteen_bit_texture_bytes(layout, baked, scene.volume->dims()) <= budget_.bytes
+                        ? TexelFormat::Rgba16
+                        : TexelFormat::Rgba8;
     if (new_volume) {
         upload_volume_textures();
         bounds_ = brick_bounds(*scene_.volume);

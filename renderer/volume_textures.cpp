@@ -208,16 +208,15 @@ CellMaxima BakedTexels::pack(const Volume& volume, const ProbabilityPlanes& prob
         // The normal comes from a smoothed probability (central differences of [1 2 1]^3): a
         // baked probability is nearly binary, and its raw gradient shades the voxel staircase.
         smooth_121(Dims{d.x, d.y, b - a}, p_, smooth_, scratch_);
-        const std::size_t texels = std::size_t((z1 - z0) * plane) * 4;
-        if (format == TexelFormat::Rgba16) {
-            texels16_.resize(texels);
-            pack_baked_planes(d, volume.spacing(), a, b - a, z0, z1, smooth_, p_, texels16_.data());
-            sink(z0, z1, texels16_.data());
-        } else {
-            texels8_.resize(texels);
-            pack_baked_planes(d, volume.spacing(), a, b - a, z0, z1, smooth_, p_, texels8_.data());
-            sink(z0, z1, texels8_.data());
-        }
+        const auto pack_into = [&](auto& texels) {
+            texels.resize(std::size_t((z1 - z0) * plane) * 4);
+            pack_baked_planes(d, volume.spacing(), a, b - a, z0, z1, smooth_, p_, texels.data());
+            sink(z0, z1, texels.data());
+        };
+        if (format == TexelFormat::Rgba16)
+            pack_into(texels16_);
+        else
+            pack_into(texels8_);
     });
     return maxima;
 }

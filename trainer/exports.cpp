@@ -1,7 +1,6 @@
 #include "trainer/exports.h"
 
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 
 #include "common/base/png_writer.h"
@@ -10,6 +9,7 @@
 #include "common/volume/volume_io.h"
 #include "trainer/engine.h"
 #include "trainer/label_tables.h"
+#include "trainer/output_names.h"
 #include "trainer/slice_image.h"
 
 namespace volpaint {
@@ -17,10 +17,8 @@ namespace volpaint {
 namespace {
 
 std::string with_suffix(const std::string& path, const std::string& suffix) {
-    for (const char* ext : {".nii.gz", ".nii", ".stl", ".obj"})
-        if (path.ends_with(ext))
-            return path.substr(0, path.size() - std::strlen(ext)) + suffix + ext;
-    return path + suffix;
+    const auto [stem, ext] = split_extension(path);
+    return stem + suffix + ext;
 }
 
 Volume probability_volume(const Engine& engine, std::size_t material) {

@@ -186,10 +186,6 @@ void paint_script(Engine& engine, const StrokeScript& script) {
     }
 }
 
-std::string dims_text(const Dims& d) {
-    return std::to_string(d.x) + "x" + std::to_string(d.y) + "x" + std::to_string(d.z);
-}
-
 // Output files may name folders that do not exist yet.
 void make_parent_folder(const std::string& path) {
     const auto parent = std::filesystem::path(path).parent_path();
@@ -211,8 +207,8 @@ std::unique_ptr<Engine> run_headless(const HeadlessOptions& options,
         truth = load_mask(options.ground_truth, options.load);
         if (truth->dims() != volume->dims())
             throw std::runtime_error(options.ground_truth + ": ground truth grid " +
-                                     dims_text(truth->dims()) + " differs from the volume's " +
-                                     dims_text(volume->dims()));
+                                     to_string(truth->dims()) + " differs from the volume's " +
+                                     to_string(volume->dims()));
     }
     if (options.strokes.empty() && options.paint_from.empty())
         throw std::runtime_error("headless mode needs a --strokes file or --paint-from MASK");

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <string_view>
 
 #include "common/base/file_bytes.h"
+#include "trainer/output_names.h"
 
 namespace volpaint {
 
@@ -33,11 +33,6 @@ std::string line(const char* format, auto... values) {
     return text;
 }
 
-std::string stem_of(std::string_view path) {
-    for (std::string_view ext : {".nii.gz", ".nii"})
-        if (path.ends_with(ext)) return std::string(path.substr(0, path.size() - ext.size()));
-    return std::string(path);
-}
 }  // namespace
 
 std::string itksnap_label_description(const std::vector<LabelEntry>& labels) {
@@ -65,7 +60,7 @@ std::string slicer_colour_table(const std::vector<LabelEntry>& labels) {
 
 std::array<std::string, 2> write_label_tables(const std::string& labels_path,
                                               const std::vector<LabelEntry>& labels) {
-    const std::string stem = stem_of(labels_path);
+    const std::string stem = split_extension(labels_path).first;
     const std::array<std::string, 2> paths{stem + "_itksnap.txt", stem + "_slicer.ctbl"};
     const std::string texts[2] = {itksnap_label_description(labels), slicer_colour_table(labels)};
     for (int i = 0; i < 2; ++i)

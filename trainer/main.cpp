@@ -14,9 +14,9 @@
 #include "common/features/feature_spec_text.h"
 #include "common/learning/optimiser.h"
 #include "common/session/session.h"
-#include "common/volume/spacing_text.h"
 #include "common/volume/volume_hash.h"
 #include "common/volume/volume_io.h"
+#include "common/volume/volume_load_flags.h"
 #include "common/volume/volume_summary.h"
 #include "protocol/tls_options.h"
 #include "protocol/token_source.h"
@@ -66,10 +66,7 @@ void declare_flags(volpaint::CommandLine& cli) {
                "volume: .nii[.gz], .hdr/.img (NIfTI-1/2, Analyze), .nrrd, .nhdr, .mha, .mhd, "
                ".tif[f], .dcm, a DICOM series or TIFF folder, raw + .json sidecar",
                "/usr/share/mricron/templates/ch2.nii.gz");
-    cli.option("dicom-series", "UID", "the series to read from a DICOM folder holding several");
-    cli.option("spacing", "X,Y,Z", "voxel size in mm of a TIFF stack (which carries none)");
-    cli.flag("keep-file-axes",
-             "keep the file's voxel order (default: reorder to the closest RAS order, losslessly)");
+    volpaint::declare_volume_load_flags(cli);
     cli.option("max-memory-mb", "MB", "refuse volumes larger than this in memory (0: half the RAM)",
                "0");
     cli.flag("reject-nonfinite",
@@ -146,9 +143,7 @@ volpaint::HeadlessOptions headless_options(const volpaint::CommandLine& cli) {
     if (cli.has("paint-from")) o.paint_from = cli.get("paint-from");
     o.load.max_bytes = static_cast<std::uint64_t>(cli.get_double("max-memory-mb") * 1024 * 1024);
     if (cli.has("reject-nonfinite")) o.load.nonfinite = NonFinitePolicy::Reject;
-    if (cli.has("dicom-series")) o.load.dicom_series = cli.get("dicom-series");
-    if (cli.has("spacing")) o.load.spacing = volpaint::parse_spacing(cli.get("spacing"));
-    o.load.keep_file_axes = cli.has("keep-file-axes");
+    volpaint::read_volume_load_flags(cli, o.load);
     o.spec = parse_feature_spec(cli.get("features"));
     o.training.hidden = cli.get_int("hidden");
     o.training.optimiser = optimiser_from_string(cli.get("optimiser"));

@@ -125,11 +125,8 @@ std::vector<Stroke> strokes_from_mask_file(const std::string& source, const Dims
     const Volume values = load_volume(path, load);
     const Dims d = values.dims();
     if (d != volume_dims)
-        throw std::invalid_argument(
-            "--paint-from " + path + ": the mask's grid " + std::to_string(d.x) + "x" +
-            std::to_string(d.y) + "x" + std::to_string(d.z) + " differs from the volume's " +
-            std::to_string(volume_dims.x) + "x" + std::to_string(volume_dims.y) + "x" +
-            std::to_string(volume_dims.z));
+        throw std::invalid_argument("--paint-from " + path + ": the mask's grid " + to_string(d) +
+                                    " differs from the volume's " + to_string(volume_dims));
     LabelVolume region(d, values.spacing());
     for (std::size_t i = 0; i < region.data().size(); ++i) {
         const float v = values.data()[i * std::size_t(values.channels())];

@@ -12,23 +12,7 @@ Convention parse_convention(const std::string& text) {
 }
 
 AxisCodes axis_codes(const Affine& m) {
-    AxisCodes codes;
-    std::array<bool, 3> voxel_taken{}, world_taken{};
-    for (int pass = 0; pass < 3; ++pass) {  // the largest remaining |cosine| first
-        double best = -1;
-        int bv = 0, bw = 0;
-        for (int v = 0; v < 3; ++v) {
-            const double length = std::hypot(m[0][v], m[1][v], m[2][v]);
-            for (int w = 0; w < 3; ++w) {
-                const double c = length > 0 ? std::abs(m[w][v]) / length : (v == w ? 1 : 0);
-                if (!voxel_taken[v] && !world_taken[w] && c > best) best = c, bv = v, bw = w;
-            }
-        }
-        voxel_taken[bv] = world_taken[bw] = true;
-        codes.world[bv] = bw;
-        codes.negative[bv] = m[bw][bv] < 0;
-    }
-    return codes;
+    return closest_world_axes(m).value_or(AxisCodes{});
 }
 
 namespace {

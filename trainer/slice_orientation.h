@@ -27,12 +27,8 @@ struct SliceFrame {
     std::array<char, 2> horizontal{'?', '?'}, vertical{'?', '?'};
 };
 
-// Voxel axis k's world axis (0 x, 1 y, 2 z) and whether it points to -world; each world axis
-// taken once, the most aligned pairs first.
-struct AxisCodes {
-    std::array<int, 3> world{0, 1, 2};
-    std::array<bool, 3> negative{false, false, false};
-};
+// The voxel axes' world axes (closest_world_axes); a matrix with no direction shows the
+// slices in voxel order.
 AxisCodes axis_codes(const Affine& voxel_to_world);
 
 SliceFrame slice_frame(const AxisCodes& codes, Plane plane, Convention convention);

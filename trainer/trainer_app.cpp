@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
@@ -19,6 +18,7 @@
 #include "trainer/exports.h"
 #include "trainer/help_overlay.h"
 #include "trainer/mask_strokes.h"
+#include "trainer/output_names.h"
 #include "trainer/voxel_readout.h"
 
 namespace volpaint {
@@ -614,9 +614,8 @@ void TrainerApp::load() {
 // Into the current folder, named after the volume (ch2-probability.nii.gz, ...): the session
 // may live under $XDG_DATA_HOME, where nobody would look for results.
 void TrainerApp::export_results() {
-    std::string name = std::filesystem::path(options_.volume_path).filename().string();
-    for (const char* ext : {".nii.gz", ".nii", ".nrrd", ".nhdr", ".mha", ".mhd", ".hdr"})
-        if (name.ends_with(ext)) name.resize(name.size() - std::strlen(ext));
+    const std::string name =
+        split_extension(std::filesystem::path(options_.volume_path).filename().string()).first;
     const std::string stem = name.empty() ? std::string("volpaint") : name;
     try {
         export_probabilities(*engine_, stem + "-probability.nii.gz");

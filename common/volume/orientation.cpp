@@ -90,6 +90,28 @@ Affine voxel_to_world(const Orientation& o, const Spacing& s) {
     return {{{s.x, 0, 0, 0}, {0, s.y, 0, 0}, {0, 0, s.z, 0}}};
 }
 
+std::optional<AxisCodes> closest_world_axes(const Affine& m) {
+    AxisCodes codes;
+    std::array<bool, 3> axis_taken{}, world_taken{};
+    for (int round = 0; round < 3; ++round) {
+        double best = 0;
+        int best_axis = -1, best_world = -1;
+        for (int axis = 0; axis < 3; ++axis) {
+            const double length = column_length(m, axis);
+            for (int world = 0; world < 3; ++world) {
+                const double cosine = length > 0 ? std::abs(m[world][axis]) / length : 0;
+                if (!axis_taken[axis] && !world_taken[world] && cosine > best)
+                    best = cosine, best_axis = axis, best_world = world;
+            }
+        }
+        if (best_axis < 0) return std::nullopt;
+        axis_taken[best_axis] = world_taken[best_world] = true;
+        codes.world[best_axis] = best_world;
+        codes.negative[best_axis] = m[best_world][best_axis] < 0;
+    }
+    return codes;
+}
+
 std::array<double, 3> world_of(const Affine& m, double i, double j, double k) {
     std::array<double, 3> w{};
     for (int row = 0; row < 3; ++row)

@@ -3,6 +3,7 @@
 // NIfTI's RAS+ (x to the right, y to the front, z up, millimetres): readers of LPS formats (DICOM,
 // NRRD in LPS space, MetaImage) negate the first two rows before they store a matrix here.
 #include <array>
+#include <optional>
 
 #include "common/volume/volume.h"
 
@@ -19,6 +20,19 @@ Affine voxel_to_world(const Orientation& orientation, const Spacing& spacing);
 // quaternion, qfac = -1 for a left-handed grid), both with code 1 (scanner anatomical), so
 // exports and NIfTI readers that prefer either form see the same geometry.
 Orientation orientation_from_affine(const Affine& affine);
+
+// For each voxel axis: the world axis (0 x, 1 y, 2 z) it runs closest to, and whether it runs
+// towards -world. Greedy on the largest direction cosine first, so the axes form a permutation
+// (as nibabel's io_orientation); what reorienting to RAS and the slicers' frames both follow.
+struct AxisCodes {
+    std::array<int, 3> world{0, 1, 2};
+    std::array<bool, 3> negative{false, false, false};
+    bool identity() const {
+        return world == std::array<int, 3>{0, 1, 2} && !negative[0] && !negative[1] && !negative[2];
+    }
+};
+// Nullopt when a column is zero: no direction to follow.
+std::optional<AxisCodes> closest_world_axes(const Affine& affine);
 
 // Where voxel (i, j, k) is in the world (fractional indices between centres).
 std::array<double, 3> world_of(const Affine& m, double i, double j, double k);

@@ -9,54 +9,26 @@ namespace volpaint {
 
 namespace {
 
-// For each stored axis: the world axis it runs along most, and whether it runs backwards.
-struct AxisOrder {
-    std::array<int, 3> world{0, 1, 2};
-    std::array<bool, 3> flipped{false, false, false};
-    bool identity() const {
-        return world == std::array<int, 3>{0, 1, 2} && !flipped[0] && !flipped[1] && !flipped[2];
-    }
-};
-
-// Greedy on the largest direction cosine first, so the axes form a permutation.
-std::optional<AxisOrder> closest_axes(const Affine& m) {
-    AxisOrder order;
-    std::array<bool, 3> axis_taken{}, world_taken{};
-    for (int round = 0; round < 3; ++round) {
-        double best = 0;
-        int best_axis = -1, best_world = -1;
-        for (int axis = 0; axis < 3; ++axis)
-            for (int world = 0; world < 3; ++world)
-                if (!axis_taken[axis] && !world_taken[world] && std::abs(m[world][axis]) > best)
-                    best = std::abs(m[world][axis]), best_axis = axis, best_world = world;
-        if (best_axis < 0) return std::nullopt;  // a zero column: no direction to follow
-        axis_taken[best_axis] = world_taken[best_world] = true;
-        order.world[best_axis] = best_world;
-        order.flipped[best_axis] = m[best_world][best_axis] < 0;
-    }
-    return order;
-}
-
 std::int64_t extent(const Dims& d, int axis) {
     return axis == 0 ? d.x : axis == 1 ? d.y : d.z;
 }
 
 // The matrix of the reordered grid: new column world[c] is old column c, negated when flipped,
 // and the origin moves to the old far end of each flipped axis.
-Affine reordered_affine(const Affine& m, const AxisOrder& order, const Dims& d) {
+Affine reordered_affine(const Affine& m, const AxisCodes& order, const Dims& d) {
     Affine out{};
     for (int row = 0; row < 3; ++row) out[row][3] = m[row][3];
     for (int c = 0; c < 3; ++c) {
-        const double sign = order.flipped[c] ? -1.0 : 1.0;
+        const double sign = order.negative[c] ? -1.0 : 1.0;
         for (int row = 0; row < 3; ++row) {
             out[row][order.world[c]] = sign * m[row][c];
-            if (order.flipped[c]) out[row][3] += m[row][c] * double(extent(d, c) - 1);
+            if (order.negative[c]) out[row][3] += m[row][c] * double(extent(d, c) - 1);
         }
     }
     return out;
 }
 
-std::vector<float> reordered_voxels(const Volume& v, const AxisOrder& order, const Dims& to) {
+std::vector<float> reordered_voxels(const Volume& v, const AxisCodes& order, const Dims& to) {
     const Dims& from = v.dims();
     const int channels = v.channels();
     std::vector<float> out(v.data().size());
@@ -67,7 +39,7 @@ std::vector<float> reordered_voxels(const Volume& v, const AxisOrder& order, con
             for (n[0] = 0; n[0] < to.x; ++n[0]) {
                 for (int c = 0; c < 3; ++c) {
                     const std::int64_t i = n[order.world[c]];
-                    o[c] = order.flipped[c] ? extent(from, c) - 1 - i : i;
+                    o[c] = order.negative[c] ? extent(from, c) - 1 - i : i;
                 }
                 const std::size_t at = v.index(o[0], o[1], o[2]);
                 for (int ch = 0; ch < channels; ++ch) out[next++] = v.data()[at + ch];
@@ -79,7 +51,7 @@ std::vector<float> reordered_voxels(const Volume& v, const AxisOrder& order, con
 
 bool reorient_to_closest_ras(Volume& volume) {
     const Affine m = voxel_to_world(volume.orientation, volume.spacing());
-    const std::optional<AxisOrder> order = closest_axes(m);
+    const std::optional<AxisCodes> order = closest_world_axes(m);
     if (!order || order->identity()) return false;
     const Dims& d = volume.dims();
     std::array<std::int64_t, 3> dims{};

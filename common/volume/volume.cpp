@@ -21,6 +21,10 @@ constexpr TypeName kTypes[] = {
 };
 }  // namespace
 
+std::string to_string(const Dims& d) {
+    return std::to_string(d.x) + "x" + std::to_string(d.y) + "x" + std::to_string(d.z);
+}
+
 std::string to_string(DataType type) {
     for (const auto& t : kTypes)
         if (t.type == type) return t.name;

@@ -21,6 +21,9 @@ struct Dims {
     bool operator==(const Dims&) const = default;
 };
 
+// "181x217x181": how errors and logs name a grid.
+std::string to_string(const Dims& dims);
+
 struct Spacing {
     float x = 1, y = 1, z = 1;  // millimetres (or the file's unit) per voxel
     bool operator==(const Spacing&) const = default;
