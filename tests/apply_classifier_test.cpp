@@ -33,8 +33,8 @@ TEST(ApplyClassifier, ExportsWhatTheTrainingSessionExports) {
     write_nifti((dir / "head.nii.gz").string(), *volume, {.datatype = DataType::UInt8});
     auto engine = test::trained_engine(
         std::make_shared<const Volume>(load_volume((dir / "head.nii.gz").string())));
-    export_weights(*engine, (dir / "w.json").string());
-    export_probabilities(*engine, (dir / "session.nii.gz").string());
+    export_weights(export_source(*engine), (dir / "w.json").string());
+    export_probabilities(export_source(*engine), (dir / "session.nii.gz").string());
     apply_classifier(apply_options(dir, "head.nii.gz", "applied.nii.gz", "labels.nii.gz"));
     const Volume a = load_volume((dir / "session.nii.gz").string());
     const Volume b = load_volume((dir / "applied.nii.gz").string());
@@ -46,7 +46,7 @@ TEST(ApplyClassifier, ARgbVolumeIsRefusedByItsChannels) {
     const auto dir = testing::scratch_dir();
     auto volume = std::make_shared<const Volume>(make_head_phantom(24, 5).volume);
     auto engine = test::trained_engine(volume);
-    export_weights(*engine, (dir / "w.json").string());
+    export_weights(export_source(*engine), (dir / "w.json").string());
     Volume rgb(Dims{24, 24, 24}, 3);
     write_nifti((dir / "rgb.nii.gz").string(), rgb, {});
     try {

@@ -55,8 +55,18 @@ auto fields(const Dims& d) {
     return std::tie(x, y, z);
 }
 auto fields(const Session& s) {
-    const auto& [volume_path, volume_hash, dims, channels, spec, training, version, materials] = s;
-    return std::tie(volume_path, volume_hash, dims, channels, spec, training, version, materials);
+    const auto& [volume_path, volume_hash, dims, channels, spec, training, version, materials,
+                 view] = s;
+    return std::tie(volume_path, volume_hash, dims, channels, spec, training, version, materials,
+                    view);
+}
+auto fields(const SessionView& v) {
+    const auto& [cursor, brush_radius, paint, tool, mode, shown_material, slicers, grey_window] = v;
+    return std::tie(cursor, brush_radius, paint, tool, mode, shown_material, slicers, grey_window);
+}
+auto fields(const SlicerPose& p) {
+    const auto& [zoom, pan_x, pan_y] = p;
+    return std::tie(zoom, pan_x, pan_y);
 }
 
 template <typename T>
@@ -127,6 +137,15 @@ Session non_default_session() {
     live.strokes = {{1, {7, 8, 9}, 4, Paint::Material}};
     live.action_ends = {1};
     s.materials = {frozen, live};
+    s.view = SessionView{.cursor = {3, 4, 5},
+                         .brush_radius = 6.5f,
+                         .paint = "not material",
+                         .tool = "eraser",
+                         .mode = "uncertainty",
+                         .shown_material = 1,
+                         .slicers = {SlicerPose{2.5f, -10, 12.5f}, SlicerPose{0.75f, 3, 4},
+                                     SlicerPose{1.5f, 0.5f, -7}},
+                         .grey_window = std::array<float, 2>{-100.5f, 2000}};
     return s;
 }
 
@@ -142,6 +161,8 @@ TEST(SessionRoundTrip, EveryFieldOfEveryStructSurvivesSaveAndLoad) {
     expect_every_field_set(*m.weights, "WeightSet");
     expect_every_field_set(m.strokes[0], "Stroke");  // [1] erases, [2] paints material
     expect_every_field_set(m.strokes[1], "Stroke");
+    expect_every_field_set(*s.view, "SessionView");
+    expect_every_field_set(s.view->slicers[0], "SlicerPose");
 
     const auto path = (testing::scratch_dir() / "every_field.volpaint").string();
     save_session(path, s);
@@ -166,6 +187,7 @@ TEST(SessionRoundTrip, EveryFieldOfEveryStructSurvivesSaveAndLoad) {
         EXPECT_EQ(a.action_ends, b.action_ends) << "undo groups of material " << i;
         EXPECT_EQ(a.weights, b.weights);
     }
+    EXPECT_TRUE(back.view == s.view) << "the window's view";
     EXPECT_TRUE(back == s);
 }
 
@@ -276,6 +298,24 @@ TEST(SessionRoundTrip, BadDocumentsAreRefusedNamingTheField) {
     EXPECT_TRUE(has(e, "'weights'")) << e;
     e = error_when([](auto& d) { d["volume"].erase("dims"); });
     EXPECT_TRUE(has(e, "volume") && has(e, "'dims'")) << e;
+    e = error_when([](auto& d) { d["view"]["mode"] = "x-ray"; });
+    EXPECT_TRUE(has(e, "view") && has(e, "'mode'") && has(e, "x-ray")) << e;
+    e = error_when([](auto& d) { d["view"]["slicers"][1]["zoom"] = -2; });
+    EXPECT_TRUE(has(e, "view") && has(e, "slicers[1]")) << e;
+    e = error_when([](auto& d) { d["view"]["slicers"].erase(2); });
+    EXPECT_TRUE(has(e, "'slicers'")) << e;
+}
+
+TEST(SessionRoundTrip, SessionsWithoutAViewLoadWithNone) {
+    const auto [doc, block] = saved_parts();
+    nlohmann::json d = doc;
+    d.erase("view");
+    EXPECT_EQ(load_error(d, block), "");
+    const auto path = (testing::scratch_dir() / "no_view.volpaint").string();
+    Session s = non_default_session();
+    s.view.reset();
+    save_session(path, s);
+    EXPECT_FALSE(load_session(path).view.has_value());
 }
 
 TEST(SessionRoundTrip, ASessionLoadWouldRefuseIsNotSavedAndThePreviousFileStays) {

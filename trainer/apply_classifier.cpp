@@ -59,9 +59,10 @@ void apply_classifier(const ApplyOptions& o) {
     }
     std::printf("applying %s (%zu material(s), %d inputs) to %s\n", o.weights.c_str(),
                 file.weight_sets.size(), file.spec->input_count(), o.volume.c_str());
-    if (!o.export_probability.empty()) export_probabilities(*engine, o.export_probability);
-    if (!o.export_labels.empty()) export_labels(*engine, o.export_labels);
-    if (!o.export_mesh.empty()) export_meshes(*engine, o.export_mesh);
+    const ExportSource source = export_source(*engine);
+    if (!o.export_probability.empty()) export_probabilities(source, o.export_probability);
+    if (!o.export_labels.empty()) export_labels(source, o.export_labels);
+    if (!o.export_mesh.empty()) export_meshes(source, o.export_mesh);
 }
 
 }  // namespace volpaint

@@ -21,14 +21,32 @@ std::string with_suffix(const std::string& path, const std::string& suffix) {
     return stem + suffix + ext;
 }
 
-Volume probability_volume(const Engine& engine, std::size_t material) {
+// Classification is about a third of a compressed export's time; the writing the rest.
+constexpr double kClassifyShare = 0.35;
+
+Volume probability_volume(const ExportSource& source, std::size_t material,
+                          const ClassifyProgress& progress) {
     // Built around the classified voxels: a zero-filled volume to assign them to would cost a
     // pass over 512 MiB at 512^3.
-    Volume v(engine.volume().dims(), 1, engine.volume().spacing(),
-             engine.classify_volume(material));
-    v.orientation = engine.volume().orientation;
+    const Volume& volume = *source.volume;
+    Volume v(volume.dims(), 1, volume.spacing(), classify_material(source, material, progress));
+    v.orientation = volume.orientation;
     return v;
 }
+
+// Reports a file's classification as its first part and its writing as the rest.
+struct FileProgress {
+    const ExportProgress& progress;
+    std::string file;
+    ClassifyProgress classifying(double from, double to) const {
+        if (!progress) return {};
+        return [this, from, to](double f) { progress(file, from + (to - from) * f); };
+    }
+    std::function<void(double)> writing() const {
+        if (!progress) return {};
+        return [this](double f) { progress(file, kClassifyShare + (1 - kClassifyShare) * f); };
+    }
+};
 
 // The slice each axis was painted on first, or the middle one.
 std::int64_t slice_to_show(const PaintedMaterial& m, const Dims& d, int axis) {
@@ -40,70 +58,80 @@ std::int64_t slice_to_show(const PaintedMaterial& m, const Dims& d, int axis) {
 
 }  // namespace
 
-void export_probabilities(const Engine& engine, const std::string& path,
+void export_probabilities(const ExportSource& source, const std::string& path,
                           const ExportProgress& progress) {
-    const auto& ms = engine.materials();
+    const auto& ms = source.materials;
     for (std::size_t m = 0; m < ms.size(); ++m) {
         if (!ms[m].weights) continue;
-        const std::string out = m == 0 ? path : with_suffix(path, "-" + ms[m].style.name);
-        if (progress) progress(out, 0.0);
+        const FileProgress file{progress,
+                                m == 0 ? path : with_suffix(path, "-" + ms[m].style.name)};
+        if (progress) progress(file.file, 0.0);
         NiftiWriteOptions options;
-        if (progress) options.progress = [&](double f) { progress(out, f); };
-        write_nifti(out, probability_volume(engine, m), options);
-        std::printf("wrote %s (probability of %s)\n", out.c_str(), ms[m].style.name.c_str());
+        options.progress = file.writing();
+        write_nifti(file.file, probability_volume(source, m, file.classifying(0, kClassifyShare)),
+                    options);
+        std::printf("wrote %s (probability of %s)\n", file.file.c_str(), ms[m].style.name.c_str());
     }
 }
 
-void export_labels(const Engine& engine, const std::string& path, const ExportProgress& progress) {
+void export_labels(const ExportSource& source, const std::string& path,
+                   const ExportProgress& progress) {
+    const FileProgress file{progress, path};
     if (progress) progress(path, 0.0);
-    LabelVolume labels(engine.volume().dims(), engine.volume().spacing());
-    labels.orientation = engine.volume().orientation;
+    const Volume& volume = *source.volume;
+    LabelVolume labels(volume.dims(), volume.spacing());
+    labels.orientation = volume.orientation;
     std::vector<float> best(labels.data().size(), 0.5f);
     std::vector<LabelEntry> entries;
-    for (std::size_t m = 0; m < engine.materials().size(); ++m) {
-        if (!engine.materials()[m].weights) continue;
-        const MaterialStyle& style = engine.materials()[m].style;
+    const auto& ms = source.materials;
+    const double share = kClassifyShare / double(std::max<std::size_t>(1, ms.size()));
+    for (std::size_t m = 0; m < ms.size(); ++m) {
+        if (!ms[m].weights) continue;
+        const MaterialStyle& style = ms[m].style;
         entries.push_back({.value = int(m + 1), .name = style.name, .colour = style.colour});
-        const auto p = engine.classify_volume(m);
+        const auto p = classify_material(source, m, file.classifying(m * share, (m + 1) * share));
         for (std::size_t i = 0; i < p.size(); ++i)
             if (p[i] >= best[i]) {
                 best[i] = p[i];
                 labels.data()[i] = static_cast<std::uint8_t>(m + 1);
             }
     }
-    write_nifti(path, labels, [&](double f) {
-        if (progress) progress(path, f);
-    });
+    write_nifti(path, labels, file.writing());
     const auto tables = write_label_tables(path, entries);
     std::printf("wrote %s (labels: 0 none, k = material k; names and colours in %s, %s)\n",
                 path.c_str(), tables[0].c_str(), tables[1].c_str());
 }
 
-void export_meshes(const Engine& engine, const std::string& path) {
-    const auto& ms = engine.materials();
-    const Volume& v = engine.volume();
+void export_meshes(const ExportSource& source, const std::string& path,
+                   const ExportProgress& progress) {
+    const auto& ms = source.materials;
+    const Volume& v = *source.volume;
     for (std::size_t m = 0; m < ms.size(); ++m) {
         if (!ms[m].weights) continue;
-        const std::string out = m == 0 ? path : with_suffix(path, "-" + ms[m].style.name);
+        const FileProgress file{progress,
+                                m == 0 ? path : with_suffix(path, "-" + ms[m].style.name)};
+        const std::string& out = file.file;
         const OpacityRamp& ramp = ms[m].style.ramp;
-        const MeshSummary s = write_surface_mesh(out, engine.classify_volume(m), v.dims(),
-                                                 voxel_to_world(v.orientation, v.spacing()),
-                                                 {.threshold = 0.5f * (ramp.lo + ramp.hi)});
+        auto p = classify_material(source, m, file.classifying(0, 0.5));
+        const MeshSummary s =
+            write_surface_mesh(out, p, v.dims(), voxel_to_world(v.orientation, v.spacing()),
+                               {.threshold = 0.5f * (ramp.lo + ramp.hi)});
         std::printf("wrote %s (surface of %s at p = %.2f: %lld triangles)\n", out.c_str(),
                     ms[m].style.name.c_str(), 0.5 * (ramp.lo + ramp.hi),
                     static_cast<long long>(s.triangles));
+        if (progress) progress(out, 1.0);
     }
 }
 
-void export_weights(const Engine& engine, const std::string& path) {
+void export_weights(const ExportSource& source, const std::string& path) {
     std::vector<WeightSet> sets;
     std::vector<MaterialStyle> styles;
-    for (const PaintedMaterial& m : engine.materials()) {
+    for (const ExportMaterial& m : source.materials) {
         if (!m.weights) continue;
         sets.push_back(*m.weights);
         styles.push_back(m.style);
     }
-    save_weights_json(path, sets, engine.spec(), styles);
+    save_weights_json(path, sets, source.spec, styles);
     std::printf("wrote %s (weights of %zu materials)\n", path.c_str(), sets.size());
 }
 

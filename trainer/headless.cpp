@@ -252,13 +252,15 @@ std::unique_ptr<Engine> run_headless(const HeadlessOptions& options,
         std::printf("wrote %s\n", options.error_csv.c_str());
     }
     NamedProgress exporting("exporting");
+    const ExportSource source = export_source(*engine);
     if (!options.export_probability.empty())
-        export_probabilities(*engine, options.export_probability, std::ref(exporting));
+        export_probabilities(source, options.export_probability, std::ref(exporting));
     if (!options.export_labels.empty())
-        export_labels(*engine, options.export_labels, std::ref(exporting));
+        export_labels(source, options.export_labels, std::ref(exporting));
     if (!options.export_slices.empty()) export_slices(*engine, options.export_slices);
-    if (!options.export_weights.empty()) export_weights(*engine, options.export_weights);
-    if (!options.export_mesh.empty()) export_meshes(*engine, options.export_mesh);
+    if (!options.export_weights.empty()) export_weights(source, options.export_weights);
+    if (!options.export_mesh.empty())
+        export_meshes(source, options.export_mesh, std::ref(exporting));
     return engine;
 }
 

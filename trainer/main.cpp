@@ -120,6 +120,11 @@ void declare_flags(volpaint::CommandLine& cli) {
                "(radiological) or right (neurological); from the volume's sform/qform",
                "radiological");
     cli.option("size", "WxH", "window: size", "1280x800");
+    cli.option("ui-scale", "S",
+               "window: scale of text and controls (0: the monitor's, e.g. 2 on a HiDPI screen)",
+               "0");
+    cli.option("recent-file", "FILE",
+               "window: the recent-volumes list (default $XDG_DATA_HOME/volpaint/recent.json)");
     cli.option("exit-after", "S", "window (tests): quit after S seconds", "0");
     cli.option("screenshot", "PNG", "window (tests): screenshot written when quitting");
     cli.option("frame-log", "FILE",
@@ -223,6 +228,9 @@ void run_window_mode(const volpaint::CommandLine& cli) {
     w.autosave_seconds = cli.get_double("autosave-seconds");
     w.convention = parse_convention(cli.get("convention"));
     w.volume_path = o.volume;
+    w.load = o.load;
+    w.ui_scale = static_cast<float>(cli.get_double("ui-scale"));
+    if (cli.has("recent-file")) w.recent_file = cli.get("recent-file");
     w.probes.exit_after_seconds = cli.get_double("exit-after");
     if (cli.has("screenshot")) w.probes.screenshot_path = cli.get("screenshot");
     if (cli.has("frame-log")) w.probes.frame_log_path = cli.get("frame-log");
@@ -238,6 +246,7 @@ void run_window_mode(const volpaint::CommandLine& cli) {
                                      "); name another --session, or leave it out for this "
                                      "volume's own");
         engine = Engine::restore(volume, session);
+        w.view = session.view;
         std::printf("restored session %s\n", w.session_path.c_str());
     } else {
         engine = std::make_unique<Engine>(volume, o.spec, o.training);

@@ -17,15 +17,20 @@
 #include "trainer/engine.h"
 #include "trainer/exports.h"
 #include "trainer/help_overlay.h"
+#include "trainer/job_progress_window.h"
 #include "trainer/mask_strokes.h"
 #include "trainer/output_names.h"
+#include "trainer/slicer_layout.h"
 #include "trainer/voxel_readout.h"
 
 namespace volpaint {
 
 namespace {
 
-constexpr float kPanelWidth = 330;
+// A size that follows the text (and so the UI scale): n times the font's height.
+float em(float n) {
+    return n * ImGui::GetFontSize();
+}
 
 // Dear ImGui 1.86 (Debian's) has no SeparatorText; its keys are GLFW key codes.
 void section(const char* title) {
@@ -43,10 +48,10 @@ bool ramp_controls(OpacityRamp& ramp) {
     if (changed) ramp = linear ? OpacityRamp::linear() : OpacityRamp{};
     if (linear) return changed;
     float threshold = 0.5f * (ramp.lo + ramp.hi), width = ramp.hi - ramp.lo;
-    ImGui::SetNextItemWidth(100);
+    ImGui::SetNextItemWidth(em(6.5f));
     bool moved = ImGui::SliderFloat("surface", &threshold, 0.05f, 0.95f, "%.2f");
     ImGui::SameLine();
-    ImGui::SetNextItemWidth(80);
+    ImGui::SetNextItemWidth(em(5.5f));
     moved |= ImGui::SliderFloat("width", &width, OpacityRamp::kMinWidth, 0.5f, "%.2f");
     if (moved) {  // kept inside [0, 1]: a wide ramp near an end is narrowed, not refused
         width = std::min(width, 2.0f * std::min(threshold, 1.0f - threshold));
@@ -65,14 +70,22 @@ TrainerApp::TrainerApp(std::unique_ptr<Engine> engine, WindowOptions options, Wi
     : options_(std::move(options)),
       hooks_(std::move(hooks)),
       engine_(std::move(engine)),
-      window_(options_.width, options_.height),
-      probes_(options_.probes) {
+      window_(options_.width, options_.height, options_.ui_scale),
+      probes_(options_.probes),
+      recent_(options_.recent_file.empty() ? RecentVolumes::default_file()
+                                           : std::filesystem::path(options_.recent_file)) {
     orient_slicers();
     const Dims d = engine_->volume().dims();
     set_cursor({d.x / 2, d.y / 2, d.z / 2});
     pending_spec_ = engine_->spec();
     pending_hidden_ = engine_->options().hidden;
     reset_grey_window();
+    if (options_.view) restore_view(*options_.view);
+    if (!recent_.load_error().empty()) std::fprintf(stderr, "%s\n", recent_.load_error().c_str());
+    if (!options_.volume_path.empty()) recent_.add(options_.volume_path);
+    window_.set_title("volpaint trainer - " +
+                      std::filesystem::path(options_.volume_path).filename().string());
+    std::printf("ui scale %.2f\n", double(window_.ui_scale()));
 }
 
 TrainerApp::~TrainerApp() = default;
@@ -107,12 +120,17 @@ void TrainerApp::run() {
 
 bool TrainerApp::frame() {
     take_new_weights();
+    poll_job();
+    open_dropped();
     window_.new_frame();
     handle_keys();
     const ImVec2 screen = ImGui::GetIO().DisplaySize;
-    controls_window(screen);
+    const float top = menu_bar();
+    const float panel = panel_width(screen);
+    controls_window({0, top}, {panel, screen.y - top});
     const auto slicers_start = Clock::now();
-    slicers_window(screen);
+    slicers_window({panel, top}, {screen.x - panel, screen.y - top});
+    if (job_) draw_job_progress(*job_, slicers_min_, slicers_size_);
     draw_help_overlay(help_open_);
     probes_.print_layout(slicers_, *engine_);
 
@@ -123,7 +141,7 @@ bool TrainerApp::frame() {
     if (last) probes_.write_screenshot(size.width, size.height);
     window_.present();
     probes_.record_frame({milliseconds(now - last_frame_), milliseconds(draw_start - slicers_start),
-                          milliseconds(Clock::now() - draw_start)});
+                          milliseconds(Clock::now() - draw_start), job_ != nullptr});
     last_frame_ = now;
     update_steps_per_second(now);
     autosave_if_due(now);
@@ -161,18 +179,30 @@ void TrainerApp::autosave_if_due(Clock::time_point now) {
 }
 
 void TrainerApp::finish() {
+    if (job_) {  // a window closed mid-export: the file being written is left out
+        job_->cancel();
+        poll_job_until_done();
+    }
     engine_->pause_training();
     engine_->refresh_weights();
     if (unsaved_ || !std::filesystem::exists(options_.session_path)) save();
     probes_.write_frame_log();
 }
 
-// The panel on the left, top to bottom.
-void TrainerApp::controls_window(ImVec2 screen) {
-    ImGui::SetNextWindowPos({0, 0});
-    ImGui::SetNextWindowSize({kPanelWidth, screen.y});
+// Wide enough for the longest row of controls at this text size, never more than ~45 % of the
+// window, so on a small screen the slicers keep the larger part.
+float TrainerApp::panel_width(ImVec2 screen) const {
+    return std::min(em(24), std::max(em(17), 0.45f * screen.x));
+}
+
+// The panel on the left, top to bottom; it scrolls when the window is too short for it.
+void TrainerApp::controls_window(ImVec2 origin, ImVec2 size) {
+    ImGui::SetNextWindowPos(origin);
+    ImGui::SetNextWindowSize(size);
     ImGui::Begin("controls", nullptr,
                  ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove);
+    // Sliders leave room for their labels: "neighbours" and "opacity" are never clipped.
+    ImGui::PushItemWidth(-em(6));
     ImGui::Text("volpaint trainer  %.0f fps", ImGui::GetIO().Framerate);
     materials_panel();
     paint_panel();
@@ -181,6 +211,7 @@ void TrainerApp::controls_window(ImVec2 screen) {
     network_panel();
     training_panel();
     session_panel();
+    ImGui::PopItemWidth();
     ImGui::End();
 }
 
@@ -200,7 +231,7 @@ void TrainerApp::materials_panel() {
         }
         ImGui::SameLine();
         ImGui::TextDisabled(mats[i].frozen ? "frozen" : "live");
-        ImGui::SetNextItemWidth(120);
+        ImGui::SetNextItemWidth(em(8));
         changed |= ImGui::SliderFloat("opacity", &style.opacity, 0, 1);
         changed |= ramp_controls(style.ramp);
         if (changed) {
@@ -209,7 +240,7 @@ void TrainerApp::materials_panel() {
         }
         ImGui::PopID();
     }
-    ImGui::SetNextItemWidth(140);
+    ImGui::SetNextItemWidth(em(9.5f));
     // The name for "rename live" and for the material "freeze live, add material" starts.
     ImGui::InputTextWithHint("##name", "name (rename / new)", name_edit_, sizeof name_edit_);
     ImGui::SameLine();
@@ -339,10 +370,10 @@ void TrainerApp::grey_window_controls() {
     const auto [min, max] = engine_->volume().value_range();
     float level = grey_window_.level(), width = grey_window_.width();
     const float range = std::max(max - min, 1e-6f);
-    ImGui::SetNextItemWidth(80);
+    ImGui::SetNextItemWidth(em(5.5f));
     bool moved = ImGui::SliderFloat("level", &level, min, max, "%.4g");
     ImGui::SameLine();
-    ImGui::SetNextItemWidth(80);
+    ImGui::SetNextItemWidth(em(5.5f));
     moved |= ImGui::SliderFloat("window", &width, range / 1000, 2 * range, "%.4g");
     ImGui::SameLine();
     if (ImGui::Button("auto")) reset_grey_window();
@@ -361,8 +392,6 @@ void TrainerApp::network_panel() {
     }
     ImGui::Checkbox("position", &s.position);
     int n = s.neighbours == 0 ? 0 : s.neighbours == 6 ? 1 : 2;
-    ImGui::SameLine();
-    ImGui::SetNextItemWidth(90);
     ImGui::Combo("neighbours", &n, "none\0six\0twelve\0");
     s.neighbours = n == 0 ? 0 : n == 1 ? 6 : 12;
     ImGui::SliderInt("hidden", &pending_hidden_, 1, 32);
@@ -380,8 +409,8 @@ void TrainerApp::network_panel() {
         }
     }
     ImGui::EndDisabled();
-    ImGui::Text("%d inputs: %s", engine_->spec().input_count(),
-                format_feature_spec(engine_->spec()).c_str());
+    ImGui::TextWrapped("%d inputs: %s", engine_->spec().input_count(),
+                       format_feature_spec(engine_->spec()).c_str());
 }
 
 void TrainerApp::training_panel() {
@@ -403,10 +432,15 @@ void TrainerApp::session_panel() {
     section("Session");
     if (ImGui::Button("save")) save();
     ImGui::SameLine();
+    if (ImGui::Button("save as...")) save_session_as();
+    ImGui::SameLine();
     // "revert": what it does is go back to the session last saved (or autosaved).
     if (ImGui::Button("revert to saved")) load();
+    ImGui::BeginDisabled(job_ != nullptr);
+    if (ImGui::Button("export (ctrl+e)")) export_results();
+    ImGui::EndDisabled();
     ImGui::SameLine();
-    if (ImGui::Button("export")) export_results();
+    if (ImGui::Button("open volume... (ctrl+o)") && !job_) choose_and_open(false);
     ImGui::TextWrapped("%s%s", options_.session_path.c_str(), unsaved_ ? " (unsaved)" : "");
     mask_import();
     if (!message_.empty()) ImGui::TextWrapped("%s", message_.c_str());
@@ -415,7 +449,7 @@ void TrainerApp::session_panel() {
 // A previous segmentation or an atlas region (MASK or LABELS:value) as the live material's
 // paint, one action (undo takes it back), as --paint-from does.
 void TrainerApp::mask_import() {
-    ImGui::SetNextItemWidth(170);
+    ImGui::SetNextItemWidth(em(11.5f));
     ImGui::InputTextWithHint("##mask", "mask.nii.gz[:label]", mask_path_.data(), mask_path_.size());
     ImGui::SameLine();
     if (!ImGui::Button("paint from mask")) return;
@@ -431,29 +465,39 @@ void TrainerApp::mask_import() {
     }
 }
 
-// The three slicers, stacked, right of the panel.
-void TrainerApp::slicers_window(ImVec2 screen) {
-    ImGui::SetNextWindowPos({kPanelWidth, 0});
-    ImGui::SetNextWindowSize({screen.x - kPanelWidth, screen.y});
+// The three slicers right of the panel, in the grid that shows them largest (slicer_layout.h).
+void TrainerApp::slicers_window(ImVec2 origin, ImVec2 area) {
+    slicers_min_ = origin;
+    slicers_size_ = area;
+    ImGui::SetNextWindowPos(origin);
+    ImGui::SetNextWindowSize(area);
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, {2, 2});
     ImGui::Begin("slicers", nullptr,
                  ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
                      ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
-    const ImVec2 box{screen.x - kPanelWidth - 8, (screen.y - 12) / 3};
+    const float readout = ImGui::GetTextLineHeightWithSpacing();  // the line along the foot
+    const ImVec2 inner{area.x - 8, area.y - 8 - readout};
+    const SlicerGrid grid =
+        choose_slicer_grid(inner, 3, view_ == ClassifiedView::Overlay ? 1.1f : 2.2f);
     std::optional<std::array<std::int64_t, 3>> under_cursor;
-    for (SlicerView& s : slicers_) {
+    for (std::size_t i = 0; i < slicers_.size(); ++i) {
+        SlicerView& s = slicers_[i];
         ImGui::PushID(s.axis);
+        const int column = int(i) % grid.columns, row = int(i) / grid.columns;
+        ImGui::SetCursorScreenPos(
+            {origin.x + 4 + float(column) * grid.cell.x, origin.y + 4 + float(row) * grid.cell.y});
         s.refresh_textures(*engine_, shown_material_, view_, {grey_window_.lo, grey_window_.hi});
         std::optional<std::array<std::int64_t, 3>> marker;
         if (shown_suggestion_) marker = shown_suggestion_->voxel;
-        const bool hovered = s.draw(*engine_, box, view_, cursor_, marker);
+        const bool hovered =
+            s.draw(*engine_, {grid.cell.x - 4, grid.cell.y - 4}, view_, cursor_, marker);
         if (hovered) under_cursor = s.voxel_at(*engine_, ImGui::GetIO().MousePos);
         handle_slicer_input(s, hovered);
         ImGui::PopID();
     }
     if (under_cursor) {  // what is under the cursor, along the window's foot
         const std::string line = voxel_readout(*engine_, *under_cursor);
-        ImGui::GetWindowDrawList()->AddText({kPanelWidth + 6, screen.y - 18},
+        ImGui::GetWindowDrawList()->AddText({origin.x + 6, origin.y + area.y - readout},
                                             IM_COL32(240, 240, 200, 255), line.c_str());
     }
     ImGui::End();
@@ -469,6 +513,7 @@ float TrainerApp::max_brush() const {
 void TrainerApp::handle_keys() {
     ImGuiIO& io = ImGui::GetIO();
     if (io.WantTextInput) return;
+    handle_file_keys();
     if (ImGui::IsKeyPressed(GLFW_KEY_LEFT_BRACKET))
         brush_radius_ = std::max(0.5f, brush_radius_ - 1);
     if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT_BRACKET))
@@ -591,8 +636,9 @@ void TrainerApp::scene_changed() {
 
 void TrainerApp::save() {
     try {
-        save_session(options_.session_path,
-                     engine_->to_session(options_.volume_path, options_.volume_hash));
+        Session session = engine_->to_session(options_.volume_path, options_.volume_hash);
+        session.view = view_state();
+        save_session(options_.session_path, session);
         message_ = "saved " + options_.session_path;
         unsaved_ = false;
     } catch (const std::exception& e) {
@@ -607,26 +653,6 @@ void TrainerApp::load() {
         message_ = "reverted to the session saved in " + options_.session_path;
     } catch (const std::exception& e) {
         message_ = e.what();  // the engine in use stays
-    }
-}
-
-// Beside the session: probability and labels as NIfTI on the volume's grid, slice PNGs.
-// Into the current folder, named after the volume (ch2-probability.nii.gz, ...): the session
-// may live under $XDG_DATA_HOME, where nobody would look for results.
-void TrainerApp::export_results() {
-    const std::string name =
-        split_extension(std::filesystem::path(options_.volume_path).filename().string()).first;
-    const std::string stem = name.empty() ? std::string("volpaint") : name;
-    try {
-        export_probabilities(*engine_, stem + "-probability.nii.gz");
-        export_labels(*engine_, stem + "-labels.nii.gz");
-        export_slices(*engine_, stem + "-slices", cursor_);  // the slices on screen
-        message_ = "exported " + stem +
-                   "-probability.nii.gz, -labels.nii.gz, -slices/ (the "
-                   "slices shown) in " +
-                   std::filesystem::current_path().string();
-    } catch (const std::exception& e) {
-        message_ = e.what();
     }
 }
 

@@ -16,7 +16,11 @@
 
 #include "common/features/feature_spec.h"
 #include "common/paint/strokes.h"
+#include "common/session/session_view.h"
 #include "common/volume/display_window.h"
+#include "common/volume/volume_io.h"
+#include "trainer/background_job.h"
+#include "trainer/recent_volumes.h"
 #include "trainer/slicer_view.h"
 #include "trainer/suggester.h"
 #include "trainer/trainer_probes.h"
@@ -33,7 +37,11 @@ struct WindowOptions {
     double autosave_seconds = 5;
     Convention convention = Convention::Radiological;  // how coronal and axial slices face
     std::string volume_path, volume_hash;              // recorded in saved sessions
-    ProbeOptions probes;                               // test hooks
+    LoadOptions load;                 // how volumes opened from the window are read
+    std::optional<SessionView> view;  // where the restored session left the window
+    float ui_scale = 0;               // 0: the monitor's content scale
+    std::string recent_file;          // "": RecentVolumes::default_file()
+    ProbeOptions probes;              // test hooks
 };
 
 struct WindowHooks {
@@ -65,7 +73,26 @@ class TrainerApp {
     void autosave_if_due(Clock::time_point now);
     void finish();
 
-    void controls_window(ImVec2 screen);
+    void controls_window(ImVec2 origin, ImVec2 size);
+    float panel_width(ImVec2 screen) const;
+
+    // The File menu and its work (trainer/trainer_app_files.cpp).
+    float menu_bar();  // returns its height
+    void file_menu();
+    void handle_file_keys();
+    void open_dropped();
+    void choose_and_open(bool folder);
+    void choose_and_open_session();
+    void open_volume(const std::string& path, const std::string& session_path = "");
+    void adopt_volume(std::unique_ptr<Engine> engine, const std::string& path,
+                      const std::string& hash, const std::string& session_path,
+                      const std::optional<SessionView>& view);
+    void save_session_as();
+    void start_job(std::string title, BackgroundJob::Work work);
+    void poll_job();
+    void poll_job_until_done();
+    SessionView view_state() const;
+    void restore_view(const SessionView& view);
     void materials_panel();
     void paint_panel();
     void suggestion_panel();
@@ -75,7 +102,7 @@ class TrainerApp {
     void network_panel();
     void training_panel();
     void session_panel();
-    void slicers_window(ImVec2 screen);
+    void slicers_window(ImVec2 origin, ImVec2 size);
 
     float max_brush() const;
     void handle_keys();
@@ -124,6 +151,10 @@ class TrainerApp {
     std::size_t next_suggestion_ = 0;
     std::size_t suggested_for_strokes_ = 0;       // the live material's stroke count when ranked
     std::optional<Suggestion> shown_suggestion_;  // the marker on the slicers
+
+    RecentVolumes recent_;
+    std::unique_ptr<BackgroundJob> job_;             // opening a volume or exporting; one at a time
+    ImVec2 slicers_min_{0, 0}, slicers_size_{0, 0};  // where the job's progress shows
 
     bool unsaved_ = false;
     Clock::time_point last_save_ = Clock::now();

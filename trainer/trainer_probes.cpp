@@ -65,7 +65,8 @@ void TrainerProbes::write_frame_log() const {
     if (options_.frame_log_path.empty()) return;
     std::ofstream log(options_.frame_log_path);
     for (const FrameTimes& f : frames_)
-        log << f.total_ms << ' ' << f.slicers_ms << ' ' << f.draw_ms << '\n';
+        log << f.total_ms << ' ' << f.slicers_ms << ' ' << f.draw_ms << ' ' << f.job_running
+            << '\n';
 }
 
 }  // namespace volpaint

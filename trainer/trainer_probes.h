@@ -23,10 +23,11 @@ struct ProbeOptions {
     bool print_layout = false;      // print each slicer's image rectangle whenever it moves
 };
 
-// The frame log's columns: the whole frame, the three slicers (texture refresh, painting), and
-// Dear ImGui's draw with the buffer swap.
+// The frame log's columns: the whole frame, the three slicers (texture refresh, painting),
+// Dear ImGui's draw with the buffer swap, and 1 while a background job (an export) ran.
 struct FrameTimes {
     double total_ms, slicers_ms, draw_ms;
+    bool job_running = false;
 };
 
 class TrainerProbes {

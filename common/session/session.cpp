@@ -134,12 +134,14 @@ nlohmann::json document(const Session& s, std::vector<std::uint8_t>& block) {
     for (std::size_t i = 0; i < s.materials.size(); ++i)
         materials.push_back(json_section("materials[" + std::to_string(i) + "]",
                                          [&] { return material_json(s.materials[i], block); }));
-    return {{"format", kFormatPrefix + std::to_string(kFormatVersion)},
-            {"volume", volume_json(s)},
-            {"features", s.spec},
-            {"training", s.training},
-            {"version", s.version},
-            {"materials", materials}};
+    nlohmann::json j = {{"format", kFormatPrefix + std::to_string(kFormatVersion)},
+                        {"volume", volume_json(s)},
+                        {"features", s.spec},
+                        {"training", s.training},
+                        {"version", s.version},
+                        {"materials", materials}};
+    if (s.view) j["view"] = *s.view;
+    return j;
 }
 
 Session session_from(const nlohmann::json& j, std::span<const std::uint8_t> block) {
@@ -156,6 +158,8 @@ Session session_from(const nlohmann::json& j, std::span<const std::uint8_t> bloc
             return material_from(materials[i], format, block);
         }));
     if (s.materials.empty()) throw std::invalid_argument("a session has at least one material");
+    if (j.contains("view"))  // older sessions and headless ones have none
+        s.view = json_section("view", [&] { return j.at("view").get<SessionView>(); });
     return s;
 }
 

@@ -22,6 +22,7 @@
 #include "common/learning/weight_set.h"
 #include "common/paint/material.h"
 #include "common/paint/strokes.h"
+#include "common/session/session_view.h"
 #include "common/volume/volume.h"
 
 namespace volpaint {
@@ -50,6 +51,7 @@ struct Session {
     TrainingOptions training;
     std::uint64_t version = 0;  // newest weight version handed out
     std::vector<SessionMaterial> materials;
+    std::optional<SessionView> view;  // the window's, when a window saved it
     bool operator==(const Session&) const = default;
 };
 

@@ -135,7 +135,7 @@ ExportTime export_time(const Engine& engine, const std::string& name,
     const double classify_s = seconds_since(classify_start);
     const auto start = Clock::now();
     const std::clock_t cpu_start = std::clock();
-    export_probabilities(engine, path.string());
+    export_probabilities(export_source(engine), path.string());
     const ExportTime t{seconds_since(start), double(std::clock() - cpu_start) / CLOCKS_PER_SEC};
     std::printf(
         "export %s%s: %.3f s (classification alone %.3f s; %.3f s of processor time), %ju "
