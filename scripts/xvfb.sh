@@ -1,11 +1,12 @@
 # Sourced by the scripts that drive the trainer window: starts a virtual X server on a display
 # number it picks itself (-displayfd), so two runs, or a real X server, never collide.
-# XVFB_SCREEN (default 1280x800x24) sets the screen.
+# XVFB_SCREEN (default 1280x800x24) sets the screen. -noreset: X resources set with xrdb (Xft.dpi,
+# the HiDPI scale GLFW reads) outlive the xrdb client.
 # start_xvfb LOG: sets DISPLAY and xvfb (its pid); returns 1 when Xvfb does not come up in 10 s.
 start_xvfb() {
   local number_file
   number_file=$(mktemp)
-  Xvfb -displayfd 3 -screen 0 "${XVFB_SCREEN:-1280x800x24}" -nolisten tcp 3>"$number_file" >"$1" 2>&1 &
+  Xvfb -displayfd 3 -screen 0 "${XVFB_SCREEN:-1280x800x24}" -nolisten tcp -noreset 3>"$number_file" >"$1" 2>&1 &
   xvfb=$!
   for _ in $(seq 100); do
     if [ -s "$number_file" ]; then

@@ -23,10 +23,10 @@ std::vector<float> classify_material(const ExportSource& source, std::size_t m,
     const Volume& volume = *source.volume;
     const Dims d = volume.dims();
     std::vector<float> p(static_cast<std::size_t>(d.count()));
-    // About 4 MiB of probabilities a slab: a progress step every few tens of milliseconds,
+    // About 1 MiB of probabilities a slab: a progress step every few tens of milliseconds,
     // each slab still wide enough to keep every core busy.
     const std::int64_t plane = d.x * d.y;
-    const std::int64_t slab = std::max<std::int64_t>(1, (std::int64_t{1} << 20) / plane);
+    const std::int64_t slab = std::max<std::int64_t>(1, (std::int64_t{1} << 18) / plane);
     for (std::int64_t z = 0; z < d.z; z += slab) {
         const std::int64_t last = std::min(d.z, z + slab);
         classify_planes(

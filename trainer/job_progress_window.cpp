@@ -26,7 +26,7 @@ void draw_job_progress(BackgroundJob& job, ImVec2 area_min, ImVec2 area_size) {
     if (ImGui::Button(job.cancelling() ? "cancelling..." : "cancel")) job.cancel();
     ImGui::EndDisabled();
     ImGui::SameLine();
-    ImGui::TextDisabled("painting and training go on meanwhile");
+    ImGui::TextDisabled("painting goes on meanwhile");
     ImGui::End();
 }
 

@@ -32,11 +32,11 @@ float em(float n) {
     return n * ImGui::GetFontSize();
 }
 
-// Dear ImGui 1.86 (Debian's) has no SeparatorText; its keys are GLFW key codes.
-void section(const char* title) {
+// A panel section the user can fold away, so a short window shows what matters to them.
+// Returns whether it is open.
+bool section(const char* title) {
     ImGui::Spacing();
-    ImGui::Separator();
-    ImGui::TextColored({0.95f, 0.7f, 0.85f, 1}, "%s", title);
+    return ImGui::CollapsingHeader(title, ImGuiTreeNodeFlags_DefaultOpen);
 }
 
 // Where the probability becomes opaque: a surface at `threshold` (the network's 0.5 by default)
@@ -204,6 +204,12 @@ void TrainerApp::controls_window(ImVec2 origin, ImVec2 size) {
     // Sliders leave room for their labels: "neighbours" and "opacity" are never clipped.
     ImGui::PushItemWidth(-em(6));
     ImGui::Text("volpaint trainer  %.0f fps", ImGui::GetIO().Framerate);
+    // What the last action did, or why not: above the sections, so folding one never hides it.
+    if (!message_.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4{1.0f, 0.9f, 0.6f, 1});
+        ImGui::TextWrapped("%s", message_.c_str());
+        ImGui::PopStyleColor();
+    }
     materials_panel();
     paint_panel();
     suggestion_panel();
@@ -216,7 +222,7 @@ void TrainerApp::controls_window(ImVec2 origin, ImVec2 size) {
 }
 
 void TrainerApp::materials_panel() {
-    section("Materials");
+    if (!section("Materials")) return;
     const auto& mats = engine_->materials();
     for (std::size_t i = 0; i < mats.size(); ++i) {
         ImGui::PushID(static_cast<int>(i));
@@ -265,7 +271,7 @@ void TrainerApp::materials_panel() {
 }
 
 void TrainerApp::paint_panel() {
-    section("Paint");
+    if (!section("Paint")) return;
     int paint = paint_ == Paint::Material ? 0 : 1;
     ImGui::RadioButton("material", &paint, 0);
     ImGui::SameLine();
@@ -300,7 +306,7 @@ void TrainerApp::paint_panel() {
 // "next" jumps the slicers to the trainer's next suggestion of where to paint (suggestions.h),
 // ranking again first when the live material's paint changed since the last ranking.
 void TrainerApp::suggestion_panel() {
-    section("Where to paint next");
+    if (!section("Where to paint next")) return;
     if (ImGui::Button("next")) jump_to_next_suggestion();
     const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
     probes_.print_widget("next_suggestion", {0.5f * (lo.x + hi.x), 0.5f * (lo.y + hi.y)});
@@ -345,7 +351,7 @@ void TrainerApp::jump_to_next_suggestion() {
 
 // A slider per slicer, beside the wheel, for jumping through the volume.
 void TrainerApp::slice_sliders() {
-    section("Slices");
+    if (!section("Slices")) return;
     static constexpr const char* kPlanes[] = {"sagittal", "coronal", "axial"};
     const Dims d = engine_->volume().dims();
     const std::int64_t n[3] = {d.x, d.y, d.z};
@@ -384,7 +390,7 @@ void TrainerApp::grey_window_controls() {
 }
 
 void TrainerApp::network_panel() {
-    section("Network");
+    if (!section("Network")) return;
     FeatureSpec& s = pending_spec_;
     if (s.channels == 1) {
         ImGui::Checkbox("gradient", &s.gradient);
@@ -414,7 +420,13 @@ void TrainerApp::network_panel() {
 }
 
 void TrainerApp::training_panel() {
-    section("Training");
+    if (section("Training")) training_status();
+    if (section("Server"))
+        ImGui::TextWrapped("%s",
+                           hooks_.server_status ? hooks_.server_status().c_str() : "not serving");
+}
+
+void TrainerApp::training_status() {
     bool on = engine_->training();
     if (ImGui::Checkbox("train continuously", &on))
         on ? engine_->start_training() : engine_->pause_training();
@@ -424,12 +436,10 @@ void TrainerApp::training_panel() {
     ImGui::Text("weight version %llu", static_cast<unsigned long long>(engine_->version()));
     if (!st.cannot_train_reason.empty())
         ImGui::TextWrapped("waiting: %s", st.cannot_train_reason.c_str());
-    section("Server");
-    ImGui::TextWrapped("%s", hooks_.server_status ? hooks_.server_status().c_str() : "not serving");
 }
 
 void TrainerApp::session_panel() {
-    section("Session");
+    if (!section("Session")) return;
     if (ImGui::Button("save")) save();
     ImGui::SameLine();
     if (ImGui::Button("save as...")) save_session_as();
@@ -443,7 +453,6 @@ void TrainerApp::session_panel() {
     if (ImGui::Button("open volume... (ctrl+o)") && !job_) choose_and_open(false);
     ImGui::TextWrapped("%s%s", options_.session_path.c_str(), unsaved_ ? " (unsaved)" : "");
     mask_import();
-    if (!message_.empty()) ImGui::TextWrapped("%s", message_.c_str());
 }
 
 // A previous segmentation or an atlas region (MASK or LABELS:value) as the live material's

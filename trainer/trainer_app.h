@@ -101,6 +101,7 @@ class TrainerApp {
     void slice_sliders();
     void network_panel();
     void training_panel();
+    void training_status();
     void session_panel();
     void slicers_window(ImVec2 origin, ImVec2 size);
 
@@ -154,6 +155,7 @@ class TrainerApp {
 
     RecentVolumes recent_;
     std::unique_ptr<BackgroundJob> job_;             // opening a volume or exporting; one at a time
+    bool resume_training_after_job_ = false;         // an export paused it
     ImVec2 slicers_min_{0, 0}, slicers_size_{0, 0};  // where the job's progress shows
 
     bool unsaved_ = false;

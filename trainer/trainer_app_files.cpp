@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <thread>
+#include <utility>
 
 #include "common/session/session.h"
 #include "common/volume/volume_hash.h"
@@ -255,6 +256,7 @@ void TrainerApp::poll_job() {
     if (!outcome) return;
     std::printf("%s (%.1f s)\n", outcome->message.c_str(), job_->seconds());
     job_.reset();
+    if (std::exchange(resume_training_after_job_, false)) engine_->start_training();
     message_ = outcome->message;
     if (outcome->on_ui_thread) {
         try {
@@ -286,6 +288,12 @@ void TrainerApp::export_results() {
         return;
     }
     const std::string folder = std::filesystem::current_path().string();
+    // The export's threads run below the UI's priority; training would take the cores from
+    // them, so it waits (its weights are already in `source`) and resumes when the job ends.
+    if (engine_->training()) {
+        engine_->pause_training();
+        resume_training_after_job_ = true;
+    }
     start_job(
         "exporting " + stem,
         [source = std::move(source), stem, folder, files](JobProgress& p) -> BackgroundJob::Result {
@@ -337,6 +345,10 @@ void TrainerApp::restore_view(const SessionView& v) {
     if (v.grey_window && (*v.grey_window)[1] > (*v.grey_window)[0])
         grey_window_ = {(*v.grey_window)[0], (*v.grey_window)[1]};
     mark_all(true, true);
+    std::printf("view restored: slices %lld %lld %lld, brush %.1f, %s, zoom %.2f %.2f %.2f\n",
+                static_cast<long long>(cursor_[0]), static_cast<long long>(cursor_[1]),
+                static_cast<long long>(cursor_[2]), double(brush_radius_), v.mode.c_str(),
+                double(v.slicers[0].zoom), double(v.slicers[1].zoom), double(v.slicers[2].zoom));
 }
 
 }  // namespace volpaint

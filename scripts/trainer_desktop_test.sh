@@ -1,0 +1,104 @@
+#!/usr/bin/env bash
+# The trainer as a desktop application, under Xvfb as a person uses it (issue 14): File > Open
+# through GTK's chooser (photographed, then a path typed into it), the recent list, the view
+# restored from the session, an export on the background job with its progress window
+# (photographed mid-export, the frames meanwhile logged), and the layouts at 800x600 and at
+# 2560x1440 with a HiDPI scale from Xft.dpi. Prints PASS or SKIP; screenshots in $out.
+set -uo pipefail
+cd "$(dirname "$0")/.."
+name=trainer_desktop
+for tool in Xvfb xdotool xrdb import python3; do
+  command -v "$tool" >/dev/null || { echo "SKIP $name: $tool is not installed"; exit 0; }
+done
+templates=/usr/share/mricron/templates
+[ -f "$templates/ch2bet.nii.gz" ] || { echo "SKIP $name: mricron-data is not installed"; exit 0; }
+out=${VOLPAINT_GUI_OUT:-build/gui-test}/desktop
+rm -rf "$out"; mkdir -p "$out"
+out=$(cd "$out" && pwd)
+# Sessions, the recent list and GTK's settings stay inside the test's folder.
+export XDG_DATA_HOME="$out/xdg" XDG_CONFIG_HOME="$out/config" NO_AT_BRIDGE=1 GSETTINGS_BACKEND=memory
+source scripts/xvfb.sh
+trainer= xvfb=
+cleanup() { [ -n "$trainer" ] && kill "$trainer" 2>/dev/null; [ -n "$xvfb" ] && kill "$xvfb" 2>/dev/null; wait 2>/dev/null; }
+trap cleanup EXIT
+fail() { echo "FAIL $name: $*"; exit 1; }
+wait_for_line() {  # LOG PATTERN SECONDS
+  for _ in $(seq $(($3 * 10))); do grep -q "$2" "$1" && return 0; sleep 0.1; done
+  return 1
+}
+keys() { xdotool keydown "$1" keydown "$2" sleep 0.25 keyup "$2" keyup "$1"; }  # ImGui needs a held key
+repo=$(pwd)
+trainer_bin=$repo/build/bin/volpaint-trainer
+start_xvfb "$out/xvfb.log" || fail "Xvfb did not start"
+
+# 1. File > Open (Ctrl+O): GTK's chooser appears; a path typed into it opens ch2bet; the recent
+#    list names it. The chooser has no window manager to focus it, so xdotool does.
+(cd "$out" && "$trainer_bin" --volume "$templates/ch2.nii.gz" --exit-after 40 \
+  --screenshot "$out/opened.png" >"$out/open.log" 2>&1) &
+trainer=$!
+wait_for_line "$out/open.log" "^ui scale" 30 || fail "the window did not start: $(tail -3 "$out/open.log")"
+sleep 2
+keys ctrl o
+dialog=$(timeout 20 xdotool search --sync --name "Open a volume" | head -1)
+[ -n "$dialog" ] || fail "Ctrl+O showed no chooser"
+sleep 1.5
+import -window root "$out/open_dialog.png"
+xdotool windowfocus --sync "$dialog" sleep 0.3 key ctrl+l sleep 0.3
+xdotool type --delay 15 "$templates/ch2bet.nii.gz"
+xdotool sleep 0.5 key Return
+wait_for_line "$out/open.log" "^opened $templates/ch2bet.nii.gz" 30 ||
+  fail "the chosen volume did not open: $(grep -v dconf "$out/open.log" | tail -3)"
+keys ctrl q  # quits, saving the new volume's session
+wait "$trainer" || fail "the trainer did not quit cleanly on Ctrl+Q"; trainer=
+grep -q "ch2bet.nii.gz" "$XDG_DATA_HOME/volpaint/recent.json" || fail "recent.json does not list ch2bet"
+[ "$(ls "$XDG_DATA_HOME/volpaint/sessions" | wc -l)" -eq 2 ] || fail "expected one session per volume"
+
+# 2. The view comes back: five wheel notches on the axial slicer move its slice; the next start
+#    from the same session restores it.
+session="$out/view.vps"
+"$trainer_bin" --volume "$templates/ch2.nii.gz" --session "$session" --exit-after 8 \
+  --print-layout --autosave-seconds 0 >"$out/view1.log" 2>&1 &
+trainer=$!
+wait_for_line "$out/view1.log" "layout slicer 2" 30 || fail "no slicer layout printed"
+read -r _ _ _ _ slice _ x0 y0 x1 y1 _ <<<"$(grep "layout slicer 2" "$out/view1.log" | tail -1)"
+xdotool mousemove "$(awk "BEGIN {print int(($x0 + $x1) / 2)}")" "$(awk "BEGIN {print int(($y0 + $y1) / 2)}")" sleep 0.3
+for _ in 1 2 3 4 5; do xdotool click 4 sleep 0.15; done
+wait "$trainer"; trainer=
+"$trainer_bin" --volume "$templates/ch2.nii.gz" --session "$session" --exit-after 3 \
+  --autosave-seconds 0 >"$out/view2.log" 2>&1 || fail "second start failed"
+restored=$(grep "^view restored" "$out/view2.log")
+[ -n "$restored" ] || fail "the view was not restored"
+axial=$(awk '{print $6}' <<<"${restored//,/}")
+[ "$axial" -eq $((slice + 5)) ] || fail "axial slice restored as $axial, left at $((slice + 5)): $restored"
+
+# 3. Export (Ctrl+E) on the background job: its progress window is photographed mid-export, the
+#    files appear, and the frame log marks the frames drawn meanwhile.
+(cd "$out" && "$trainer_bin" --volume "$templates/ch2.nii.gz" --session "$out/export.vps" \
+  --strokes "$repo/scripts/strokes/colin27_brain.json" --exit-after 14 --frame-log "$out/frames.txt" \
+  --autosave-seconds 0 >"$out/export.log" 2>&1) &
+trainer=$!
+wait_for_line "$out/export.log" "^ui scale" 30 || fail "the window did not start"
+sleep 5
+keys ctrl e
+wait_for_line "$out/export.log" "^exporting ch2" 10 || fail "Ctrl+E started no export"
+sleep 0.3
+import -window root "$out/export_progress.png"
+wait_for_line "$out/export.log" "^exported ch2" 60 || fail "the export did not finish: $(tail -3 "$out/export.log")"
+wait "$trainer"; trainer=
+for f in ch2-probability.nii.gz ch2-labels.nii.gz; do [ -s "$out/$f" ] || fail "$f not written"; done
+awk '$4 == 1' "$out/frames.txt" | grep -q . || fail "no frame was drawn during the export"
+awk '$4 == 1 {n++; if ($1 > m) m = $1} END {printf "frames during export %d, slowest %.1f ms\n", n, m}' "$out/frames.txt"
+kill "$xvfb"; wait "$xvfb" 2>/dev/null; xvfb=
+
+# 4. Layouts: 800x600 at scale 1, 2560x1440 at a HiDPI scale of 2 (Xft.dpi 192, as a desktop sets it).
+XVFB_SCREEN=800x600x24 start_xvfb "$out/xvfb-small.log" || fail "Xvfb 800x600 did not start"
+"$trainer_bin" --volume "$templates/ch2.nii.gz" --session "$out/layout.vps" --size 800x600 \
+  --strokes scripts/strokes/colin27_brain.json --exit-after 6 --screenshot "$out/layout_800x600.png" \
+  >"$out/small.log" 2>&1 || fail "800x600 run failed"
+kill "$xvfb"; wait "$xvfb" 2>/dev/null; xvfb=
+XVFB_SCREEN=2560x1440x24 start_xvfb "$out/xvfb-big.log" || fail "Xvfb 2560x1440 did not start"
+echo "Xft.dpi: 192" | xrdb -nocpp -merge
+"$trainer_bin" --volume "$templates/ch2.nii.gz" --session "$out/layout.vps" --size 2560x1440 \
+  --exit-after 6 --screenshot "$out/layout_2560x1440.png" >"$out/big.log" 2>&1 || fail "2560x1440 run failed"
+grep -q "^ui scale 2.00" "$out/big.log" || fail "Xft.dpi 192 did not give scale 2: $(grep 'ui scale' "$out/big.log")"
+echo "PASS $name (screenshots: $out/open_dialog.png, export_progress.png, layout_800x600.png, layout_2560x1440.png)"
