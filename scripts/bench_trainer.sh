@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Trainer: UI frame time while training (Xvfb, 1280x800), stroke-to-publish latency, steps/s, autosave,
 # painting 10 000 strokes on Colin27 and 102 on Colin27 resampled to 512^3, exporting the
-# probability (.nii.gz and .nii) of Colin27 and of Colin27 resampled to 512^3.
+# probability (.nii.gz and .nii) of Colin27 and of Colin27 resampled to 512^3; UI frames during a
+# window export (Ctrl+E, the background job).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build/bin/volpaint-bench-trainer
@@ -22,4 +23,26 @@ if command -v Xvfb >/dev/null && command -v xdotool >/dev/null; then
     awk '{a[NR]=$1} END {printf "frames %d\nfigure ui_frame_ms_median %.1f ms\nfigure ui_frame_ms_max %.1f ms\n", NR, a[int((NR+1)/2)], a[NR]}'
 else
   echo "ui frame figures skipped: Xvfb or xdotool is not installed"
+fi
+# The window during an export (issue 14): Ctrl+E after the brain strokes trained; the probability and
+# labels are written on the background job while the window draws. Figures over the frames drawn
+# while the job ran (the frame log's 4th column), and the job's own duration.
+if command -v Xvfb >/dev/null && command -v xdotool >/dev/null; then
+  out=build/bench-trainer/export; rm -rf "$out"; mkdir -p "$out"
+  [ -n "${xvfb:-}" ] && kill "$xvfb" 2>/dev/null  # the run above's X server
+  source scripts/xvfb.sh
+  start_xvfb "$out/xvfb.log" || { echo "Xvfb did not start" >&2; exit 1; }
+  trap 'kill $xvfb 2>/dev/null' EXIT
+  repo=$(pwd)
+  (cd "$out" && XDG_DATA_HOME="$repo/$out/xdg" NO_AT_BRIDGE=1 "$repo/build/bin/volpaint-trainer" \
+    --strokes "$repo/scripts/strokes/colin27_brain.json" --session "$repo/$out/s.vps" --exit-after 20 \
+    --frame-log "$repo/$out/frames.txt" --autosave-seconds 0 >"$repo/$out/trainer.log" 2>&1) &
+  trainer=$!
+  sleep 6
+  xdotool keydown ctrl keydown e sleep 0.25 keyup e keyup ctrl
+  wait $trainer
+  awk '$4 == 1 {print $1}' "$out/frames.txt" | sort -n |
+    awk '{a[NR]=$1} END {if (NR == 0) {print "no frame drawn during the export" > "/dev/stderr"; exit 1}
+      printf "frames during export %d\nfigure ui_frame_ms_median_during_export %.1f ms\nfigure ui_frame_ms_max_during_export %.1f ms\n", NR, a[int((NR+1)/2)], a[NR]}'
+  sed -n 's/^exported .*(\([0-9.]*\) s)$/figure export_in_window_colin27_s \1 s/p' "$out/trainer.log"
 fi
