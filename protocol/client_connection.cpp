@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <iostream>
+#include <utility>
 
 #include "protocol/log_text.h"
 #include "protocol/tls.h"
@@ -211,7 +212,7 @@ void ClientConnection::on_welcome(const Welcome& welcome) {
     state_ = ClientState::Connected;
     backoff_ = options_.backoff_initial;
     counters_.connects++;
-    volume_requested_ = false;
+    volume_requested_ = answer_pending_ = stale_answer_pending_ = false;
 }
 
 void ClientConnection::on_scene(Scene scene) {
@@ -230,6 +231,8 @@ void ClientConnection::on_scene(Scene scene) {
     scene_ = std::move(scene);
     if (!want_volume_ || scene_->volume.dims.count() <= 0) return;
     if (!(fetch_.identity() == scene_->volume)) {
+        stale_answer_pending_ = answer_pending_;
+        answer_pending_ = false;
         start_fetch();  // another volume now: what we hold is not it
         volume_requested_ = false;
     } else if (fetch_.failed() && !volume_requested_) {
@@ -269,14 +272,23 @@ void ClientConnection::on_error(const ErrorMessage& error) {
         server_text() + ": " + log_safe(error.code, 64) + ": " + log_safe(error.reason, 256);
     if (error.code == to_string(ErrorCode::VolumeUnavailable)) {
         // Only a failure when the server's own scene names the volume we ask for; else a SCENE
-        // naming another volume is on its way and restarts the fetch.
-        if (fetch_.active() && scene_ && fetch_.identity() == scene_->volume) fetch_.fail(text);
+        // naming another volume is on its way and restarts the fetch. An answer to a request
+        // for the volume before the scene switched fails nothing.
+        const bool stale = std::exchange(stale_answer_pending_, false);
+        if (!stale && fetch_.active() && scene_ && fetch_.identity() == scene_->volume) {
+            answer_pending_ = false;
+            fetch_.fail(text);
+        }
     }
     if (error.fatal) return lose(text, /*already_reported=*/true);
     last_error_ = text;
 }
 
 void ClientConnection::on_volume_chunk(const VolumeChunk& chunk) {
+    if (chunk.hash == fetch_.identity().hash)
+        answer_pending_ = false;
+    else
+        stale_answer_pending_ = false;  // the old request was answered with chunks
     const bool was_active = fetch_.active();
     fetch_.accept(chunk);
     if (was_active && fetch_.failed())  // the last chunk's hash check failed: say so
@@ -285,6 +297,7 @@ void ClientConnection::on_volume_chunk(const VolumeChunk& chunk) {
 
 void ClientConnection::request_volume() {
     volume_requested_ = true;
+    answer_pending_ = true;
     send(encode(fetch_.next_request()));
 }
 

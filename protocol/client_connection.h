@@ -122,6 +122,11 @@ class ClientConnection : public std::enable_shared_from_this<ClientConnection> {
     VolumeFetch fetch_;
     bool want_volume_ = false;  // fetch_volume() was called: follow the scene's volume
     bool volume_requested_ = false;
+    // A VOLUME_REQUEST sent and not yet answered (by a first chunk or an error). When the scene
+    // switches volumes meanwhile, that answer is stale: the server answers in order, so the
+    // next VolumeUnavailable (or chunk of the old volume) answers it, not the new request.
+    bool answer_pending_ = false;
+    bool stale_answer_pending_ = false;
 
     // This connection's bytes.
     FrameDecoder decoder_{kMaxPayloadBytes};

@@ -7,9 +7,7 @@
 namespace volpaint {
 
 WeightServer::WeightServer(const Engine& engine, protocol::ServerOptions options)
-    : volume_(protocol::identify_volume(engine.volume())),
-      server_(std::make_unique<protocol::Server>(std::move(options))) {
-    server_->set_volume(engine.shared_volume());
+    : server_(std::make_unique<protocol::Server>(std::move(options))) {
     update_scene(engine);
     publish(engine);
 }
@@ -28,6 +26,11 @@ protocol::Scene WeightServer::scene_of(const Engine& engine) const {
 }
 
 void WeightServer::update_scene(const Engine& engine) {
+    if (engine.shared_volume() != served_) {  // hashed once per volume, not per scene
+        served_ = engine.shared_volume();
+        volume_ = protocol::identify_volume(*served_);
+        server_->set_volume(served_);
+    }
     protocol::Scene next = scene_of(engine);
     next.version = scene_.version;
     if (scene_.version != 0 && next == scene_) return;

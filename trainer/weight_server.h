@@ -18,7 +18,9 @@ class WeightServer {
 
     // Publishes the newest weights of every material (never blocks).
     void publish(const Engine& engine);
-    // Re-sends the scene when materials or the spec changed.
+    // Re-sends the scene when materials or the spec changed; when the engine holds another
+    // volume (opened from the window), serves that one and names it in the scene, so renderers
+    // fetch it.
     void update_scene(const Engine& engine);
     std::string status() const;
     protocol::Server& server() { return *server_; }
@@ -26,6 +28,7 @@ class WeightServer {
   private:
     protocol::Scene scene_of(const Engine& engine) const;
 
+    std::shared_ptr<const Volume> served_;  // the volume renderers may fetch
     protocol::VolumeIdentity volume_;
     std::unique_ptr<protocol::Server> server_;
     protocol::Scene scene_;
