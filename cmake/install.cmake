@@ -48,7 +48,8 @@ endif()
 
 # scripts/package.sh: a .deb whose dependencies are the Debian runtime packages of the libraries
 # the three programs link (readelf -d NEEDED, then dpkg -S, on Debian 12), plus libgl1, which GLFW
-# loads at run time (dlopen) for the windows' GLX contexts.
+# loads at run time (dlopen) for the windows' GLX contexts, and fonts-dejavu-core, whose
+# DejaVu Sans the trainer's window draws its text with (read by path, so no NEEDED names it).
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME volpaint)
 set(CPACK_PACKAGE_VENDOR "the volpaint authors")
@@ -65,7 +66,8 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
     "libc6, libstdc++6, libgcc-s1, libglfw3, libopengl0, libgl1, libosmesa6, libegl1, libssl3, \
-zlib1g, libxxhash0, libdeflate0, libstb0")
+zlib1g, libxxhash0, libdeflate0, libstb0, libglib2.0-0, libgtk-3-0, libinsighttoolkit5.2, \
+libgdcm3.0, libvtk9.1, fonts-dejavu-core")
 # The bundled MRI head (Colin27) that the trainer opens when no --volume is given.
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS mricron-data)
 set(CPACK_OUTPUT_FILE_PREFIX ${CMAKE_BINARY_DIR}/package)

@@ -21,7 +21,8 @@ cd "$(dirname "$0")/.."
 # adapter; dcm2niix as the outside referee for DICOM geometry and pydicom to write the DICOM test
 # series (tests/data/write_colin27_formats.py); VTK's filters (libvtk9-dev) for the surface meshes
 # of each material (--export-mesh: flying edges, smoothing, STL and OBJ) behind one adapter; GTK 3
-# (libgtk-3-dev) for the window's native file choosers, behind one adapter; xrdb (x11-xserver-utils)
+# (libgtk-3-dev) for the window's native file choosers, behind one adapter; DejaVu Sans
+# (fonts-dejavu-core), the window's text, sharp at any UI scale; xrdb (x11-xserver-utils)
 # and ImageMagick's import so the window test sets a HiDPI scale and photographs the open dialog.
 packages=(
   build-essential cmake pkg-config
@@ -32,7 +33,7 @@ packages=(
   xvfb xdotool python3 iproute2
   python3-numpy python3-scipy python3-nibabel python3-sklearn
   libdeflate-dev help2man libinsighttoolkit5-dev dcm2niix python3-pydicom libvtk9-dev
-  libgtk-3-dev x11-xserver-utils imagemagick
+  libgtk-3-dev fonts-dejavu-core x11-xserver-utils imagemagick
 )
 
 missing=()
