@@ -12,7 +12,7 @@ for tool in Xvfb xdotool xrdb import python3; do
 done
 templates=/usr/share/mricron/templates
 [ -f "$templates/ch2bet.nii.gz" ] || { echo "SKIP $name: mricron-data is not installed"; exit 0; }
-out=${VOLPAINT_GUI_OUT:-build/gui-test}/desktop
+out=${VOLPAINT_GUI_OUT:-build/gui-test}-desktop
 rm -rf "$out"; mkdir -p "$out"
 out=$(cd "$out" && pwd)
 # Sessions, the recent list and GTK's settings stay inside the test's folder.

@@ -481,9 +481,12 @@ void TrainerApp::slicers_window(ImVec2 origin, ImVec2 area) {
     ImGui::SetNextWindowPos(origin);
     ImGui::SetNextWindowSize(area);
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, {2, 2});
+    // No background of its own: the frame's clear is it, and on a software rasteriser at
+    // 2560 x 1440 every full-window fill costs several milliseconds.
     ImGui::Begin("slicers", nullptr,
                  ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
-                     ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
+                     ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse |
+                     ImGuiWindowFlags_NoBackground);
     const float readout = ImGui::GetTextLineHeightWithSpacing();  // the line along the foot
     const ImVec2 inner{area.x - 8, area.y - 8 - readout};
     const SlicerGrid grid =
