@@ -54,7 +54,7 @@ grep -q "ch2bet.nii.gz" "$XDG_DATA_HOME/volpaint/recent.json" || fail "recent.js
 [ "$(ls "$XDG_DATA_HOME/volpaint/sessions" | wc -l)" -eq 2 ] || fail "expected one session per volume"
 
 # 2. The view comes back: five wheel notches on the axial slicer move its slice; the next start
-#    from the same session restores it.
+#    from the same session restores it. F1 meanwhile shows the keys-and-mouse overlay.
 session="$out/view.vps"
 "$trainer_bin" --volume "$templates/ch2.nii.gz" --session "$session" --exit-after 8 \
   --print-layout --autosave-seconds 0 >"$out/view1.log" 2>&1 &
@@ -63,6 +63,8 @@ wait_for_line "$out/view1.log" "layout slicer 2" 30 || fail "no slicer layout pr
 read -r _ _ _ _ slice _ x0 y0 x1 y1 _ <<<"$(grep "layout slicer 2" "$out/view1.log" | tail -1)"
 xdotool mousemove "$(awk "BEGIN {print int(($x0 + $x1) / 2)}")" "$(awk "BEGIN {print int(($y0 + $y1) / 2)}")" sleep 0.3
 for _ in 1 2 3 4 5; do xdotool click 4 sleep 0.15; done
+xdotool keydown F1 sleep 0.25 keyup F1 sleep 1  # the keys-and-mouse overlay, photographed
+import -window root "$out/help_overlay.png"
 wait "$trainer"; trainer=
 "$trainer_bin" --volume "$templates/ch2.nii.gz" --session "$session" --exit-after 3 \
   --autosave-seconds 0 >"$out/view2.log" 2>&1 || fail "second start failed"
@@ -101,4 +103,4 @@ echo "Xft.dpi: 192" | xrdb -nocpp -merge
 "$trainer_bin" --volume "$templates/ch2.nii.gz" --session "$out/layout.vps" --size 2560x1440 \
   --exit-after 6 --screenshot "$out/layout_2560x1440.png" >"$out/big.log" 2>&1 || fail "2560x1440 run failed"
 grep -q "^ui scale 2.00" "$out/big.log" || fail "Xft.dpi 192 did not give scale 2: $(grep 'ui scale' "$out/big.log")"
-echo "PASS $name (screenshots: $out/open_dialog.png, export_progress.png, layout_800x600.png, layout_2560x1440.png)"
+echo "PASS $name (screenshots: $out/open_dialog.png, help_overlay.png, export_progress.png, layout_800x600.png, layout_2560x1440.png)"

@@ -16,6 +16,10 @@ const std::vector<std::pair<std::string, std::string>>& trainer_controls() {
         {"Alt + left drag", "grey window: right wider, up brighter (display only)"},
         {"Ctrl+Z / Ctrl+Y", "undo / redo a whole drag"},
         {"next (panel)", "jump to where the trainer suggests painting"},
+        {"Ctrl+O", "open a volume (or drop a file or folder on the window)"},
+        {"Ctrl+S / Ctrl+Shift+S", "save the session / save it as"},
+        {"Ctrl+E", "export probability, labels and the slices shown"},
+        {"Ctrl+Q", "quit (the session is saved)"},
         {"F1 or ?", "this help; Esc closes it"},
     };
     return kControls;

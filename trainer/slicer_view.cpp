@@ -65,8 +65,12 @@ void SlicerView::refresh_textures(const Engine& engine, std::size_t material, Cl
         paint_dirty = false;
     }
     if (classified_dirty) {
-        const RgbImage cls =
+        // Before any weights the pane is dark grey, not the colour bar's blue, which would
+        // read as "nothing here is material".
+        RgbImage cls =
             probability_slice(p, engine.volume().dims(), axis, view == ClassifiedView::Uncertainty);
+        if (!classified) std::fill(cls.rgb.begin(), cls.rgb.end(), std::uint8_t{40});
+        untrained = !classified;
         const RgbImage barred = with_colour_bar(cls, view == ClassifiedView::Uncertainty);
         classified_size = {barred.width, barred.height};
         classified_texture.upload(barred);
@@ -171,6 +175,12 @@ bool SlicerView::draw(const Engine& engine, ImVec2 box, ClassifiedView view,
             std::min(o2.x + (box.x / 2 - rest.x - bar) / 2 + rest.x, o2.x + box.x / 2 - bar);
         dl->PushClipRect(o2, {bar_x, o2.y + box.y}, true);
         add_turned_image(dl, texture_id(classified_texture), frame, cmin, cmax, u_max, v_max);
+        if (untrained) {
+            const char* note = "not trained yet: paint material and not material";
+            const ImVec2 t = ImGui::CalcTextSize(note);
+            dl->AddText({0.5f * (cmin.x + cmax.x - t.x), 0.5f * (cmin.y + cmax.y - t.y)},
+                        IM_COL32(220, 220, 220, 255), note);
+        }
         dl->PopClipRect();
         const float bar_y = o2.y + (box.y - rest.y) / 2;
         dl->AddImage(texture_id(classified_texture), {bar_x, bar_y}, {bar_x + bar, bar_y + rest.y},

@@ -27,6 +27,7 @@ struct SlicerView {
     ImVec2 pan{0, 0};
     bool paint_dirty = true;
     bool classified_dirty = true;
+    bool untrained = true;  // the shown material has no weights yet
     GlTexture slice_texture, classified_texture;
     ImVec2 image_min{0, 0}, image_max{0, 0};  // where the slice was drawn last frame
     std::optional<ImVec2> last_dab;           // in voxel units, while a drag paints
