@@ -16,6 +16,9 @@ class GlContext {
     virtual void make_current() = 0;
     virtual int width() const = 0;
     virtual int height() const = 0;
+    // The framebuffer object frames are drawn into: 0, the context's own (a window's back buffer
+    // or an off-screen surface), unless the context is a framebuffer object inside another's.
+    virtual GLuint framebuffer() const { return 0; }
     // Shows the finished frame (swaps buffers in a window; finishes rendering off-screen).
     virtual void present() = 0;
     // Processes window events; false once the user closed the window.

@@ -540,7 +540,7 @@ void VolumeRenderer::set_frame_uniforms(const OrbitCamera& camera, const RenderS
 void VolumeRenderer::render(const OrbitCamera& camera, const RenderSettings& settings) {
     if (!has_layout_) throw std::logic_error("VolumeRenderer::render before set_scene");
     frame_start_ = std::chrono::steady_clock::now();
-    gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, context_.framebuffer());
     gl_.Viewport(0, 0, context_.width(), context_.height());
     gl_.UseProgram(program_.program.id());
     gl_.BindVertexArray(vertex_array_.id());
@@ -563,6 +563,7 @@ void VolumeRenderer::time_frame_for_trial() {
 std::vector<std::uint8_t> VolumeRenderer::read_rgb() const {
     const int w = context_.width(), h = context_.height();
     std::vector<std::uint8_t> rgba(std::size_t(w) * h * 4), rgb(std::size_t(w) * h * 3);
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, context_.framebuffer());
     gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
     gl_.ReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
     for (int y = 0; y < h; ++y)  // GL rows are bottom-up
@@ -598,7 +599,7 @@ std::vector<float> VolumeRenderer::render_probability_slice(int z) {
     std::vector<float> out(std::size_t(d.x) * d.y);
     gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
     gl_.ReadPixels(0, 0, GLsizei(d.x), GLsizei(d.y), GL_RED, GL_FLOAT, out.data());
-    gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, context_.framebuffer());
     debug_check_gl(gl_, "VolumeRenderer::render_probability_slice");
     return out;
 }

@@ -120,6 +120,10 @@ void declare_flags(volpaint::CommandLine& cli) {
                "(radiological) or right (neurological); from the volume's sform/qform",
                "radiological");
     cli.option("size", "WxH", "window: size", "1280x800");
+    cli.option("3d-view", "on|off|auto",
+               "window: the 3-D view of the live classification beside the slicers (auto: on "
+               "while its frames take at most 33 ms)",
+               "auto");
     cli.option("exit-after", "S", "window (tests): quit after S seconds", "0");
     cli.option("screenshot", "PNG", "window (tests): screenshot written when quitting");
     cli.option("frame-log", "FILE",
@@ -227,6 +231,7 @@ void run_window_mode(const volpaint::CommandLine& cli) {
     if (cli.has("screenshot")) w.probes.screenshot_path = cli.get("screenshot");
     if (cli.has("frame-log")) w.probes.frame_log_path = cli.get("frame-log");
     w.probes.print_layout = cli.has("print-layout");
+    w.volume_pane = parse_pane_mode(cli.get("3d-view"));
     if (std::sscanf(cli.get("size").c_str(), "%dx%d", &w.width, &w.height) != 2)
         throw std::invalid_argument("--size expects WxH, e.g. 1280x800");
     std::unique_ptr<Engine> engine;

@@ -19,6 +19,7 @@
 #include "trainer/help_overlay.h"
 #include "trainer/mask_strokes.h"
 #include "trainer/output_names.h"
+#include "trainer/volume_pane.h"
 #include "trainer/voxel_readout.h"
 
 namespace volpaint {
@@ -66,7 +67,8 @@ TrainerApp::TrainerApp(std::unique_ptr<Engine> engine, WindowOptions options, Wi
       hooks_(std::move(hooks)),
       engine_(std::move(engine)),
       window_(options_.width, options_.height),
-      probes_(options_.probes) {
+      probes_(options_.probes),
+      volume_pane_(std::make_unique<VolumePane>(options_.volume_pane)) {
     orient_slicers();
     const Dims d = engine_->volume().dims();
     set_cursor({d.x / 2, d.y / 2, d.z / 2});
@@ -113,6 +115,7 @@ bool TrainerApp::frame() {
     controls_window(screen);
     const auto slicers_start = Clock::now();
     slicers_window(screen);
+    volume_pane_->draw(*engine_, screen);
     draw_help_overlay(help_open_);
     probes_.print_layout(slicers_, *engine_);
 
@@ -133,6 +136,7 @@ bool TrainerApp::frame() {
 void TrainerApp::take_new_weights() {
     if (engine_->refresh_weights()) {
         classified_stale_ = true;
+        volume_pane_->follow();
         if (hooks_.weights_changed)
             hooks_.weights_changed(*engine_);  // renderers get every version
     }
@@ -180,6 +184,7 @@ void TrainerApp::controls_window(ImVec2 screen) {
     slice_sliders();
     network_panel();
     training_panel();
+    volume_pane_->checkbox();
     session_panel();
     ImGui::End();
 }
@@ -434,12 +439,13 @@ void TrainerApp::mask_import() {
 // The three slicers, stacked, right of the panel.
 void TrainerApp::slicers_window(ImVec2 screen) {
     ImGui::SetNextWindowPos({kPanelWidth, 0});
-    ImGui::SetNextWindowSize({screen.x - kPanelWidth, screen.y});
+    const float width = screen.x - kPanelWidth - volume_pane_->width(screen);
+    ImGui::SetNextWindowSize({width, screen.y});
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, {2, 2});
     ImGui::Begin("slicers", nullptr,
                  ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
                      ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
-    const ImVec2 box{screen.x - kPanelWidth - 8, (screen.y - 12) / 3};
+    const ImVec2 box{width - 8, (screen.y - 12) / 3};
     std::optional<std::array<std::int64_t, 3>> under_cursor;
     for (SlicerView& s : slicers_) {
         ImGui::PushID(s.axis);
@@ -586,6 +592,7 @@ void TrainerApp::forget_suggestions() {
 }
 
 void TrainerApp::scene_changed() {
+    volume_pane_->follow();
     if (hooks_.scene_changed) hooks_.scene_changed(*engine_);
 }
 

@@ -17,6 +17,7 @@
 #include "common/features/feature_spec.h"
 #include "common/paint/strokes.h"
 #include "common/volume/display_window.h"
+#include "trainer/pane_mode.h"
 #include "trainer/slicer_view.h"
 #include "trainer/suggester.h"
 #include "trainer/trainer_probes.h"
@@ -25,6 +26,7 @@
 namespace volpaint {
 
 class Engine;
+class VolumePane;
 
 struct WindowOptions {
     int width = 1280, height = 800;
@@ -34,6 +36,7 @@ struct WindowOptions {
     Convention convention = Convention::Radiological;  // how coronal and axial slices face
     std::string volume_path, volume_hash;              // recorded in saved sessions
     ProbeOptions probes;                               // test hooks
+    PaneMode volume_pane = PaneMode::Auto;             // the 3-D view (--3d-view)
 };
 
 struct WindowHooks {
@@ -100,6 +103,7 @@ class TrainerApp {
     std::unique_ptr<Engine> engine_;
     TrainerWindow window_;  // before the slicers: their textures need its GL context
     TrainerProbes probes_;
+    std::unique_ptr<VolumePane> volume_pane_;  // in the window's GL context
 
     // What the UI remembers between frames.
     std::array<SlicerView, 3> slicers_;

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "trainer/engine.h"
+#include "trainer/engine_scene.h"
 
 namespace volpaint {
 
@@ -14,21 +15,8 @@ WeightServer::WeightServer(const Engine& engine, protocol::ServerOptions options
     publish(engine);
 }
 
-protocol::Scene WeightServer::scene_of(const Engine& engine) const {
-    protocol::Scene scene;
-    scene.volume = volume_;
-    scene.spec = engine.spec();
-    for (const PaintedMaterial& m : engine.materials())
-        scene.materials.push_back(
-            {.id = m.id,
-             .style = m.style,
-             .frozen = m.frozen,
-             .hidden = m.weights ? m.weights->hidden : engine.options().hidden});
-    return scene;
-}
-
 void WeightServer::update_scene(const Engine& engine) {
-    protocol::Scene next = scene_of(engine);
+    protocol::Scene next = engine_scene(engine, volume_);
     next.version = scene_.version;
     if (scene_.version != 0 && next == scene_) return;
     next.version = scene_.version + 1;

@@ -24,8 +24,6 @@ class WeightServer {
     protocol::Server& server() { return *server_; }
 
   private:
-    protocol::Scene scene_of(const Engine& engine) const;
-
     protocol::VolumeIdentity volume_;
     std::unique_ptr<protocol::Server> server_;
     protocol::Scene scene_;

@@ -1,0 +1,79 @@
+#include "trainer/pane_renderer.h"
+
+#include <chrono>
+
+#include "renderer/interactive_step.h"
+#include "renderer/scene_builder.h"
+#include "renderer/shader_generator.h"
+#include "trainer/engine.h"
+#include "trainer/engine_scene.h"
+
+namespace volpaint {
+
+namespace {
+
+// Frozen materials' weights are final, but a restored session may bring other ones under the
+// same scene: their versions tell.
+std::vector<std::pair<std::uint32_t, std::uint64_t>> frozen_versions(const Engine& engine) {
+    std::vector<std::pair<std::uint32_t, std::uint64_t>> out;
+    for (const PaintedMaterial& m : engine.materials())
+        if (m.frozen) out.emplace_back(m.id, m.weights ? m.weights->version : 0);
+    return out;
+}
+
+}  // namespace
+
+// The pane starts at 1 x 1: its size comes with the first frame.
+PaneRenderer::PaneRenderer(GlFunctions gl) : target_(gl, 1, 1), renderer_(target_) {}
+
+void PaneRenderer::follow(const Engine& engine) {
+    protocol::Scene scene = engine_scene(engine);
+    FrozenVersions frozen = frozen_versions(engine);
+    const std::vector<WeightSet> weights = engine.weights();
+    if (!renderer_.has_scene() || !(scene == scene_) || frozen != frozen_) {
+        // A live network the shader cannot hold is baked instead, as the renderer does.
+        const int limit =
+            max_live_hidden(renderer_.fragment_uniform_vectors(), scene.spec.input_count());
+        renderer_.set_scene(build_render_scene(scene, engine.shared_volume(), weights, limit));
+        scene_ = std::move(scene);
+        frozen_ = std::move(frozen);
+        stale_ = true;
+    }
+    for (const WeightSet& w : weights) stale_ |= renderer_.update_weights(w);
+}
+
+void PaneRenderer::apply(const InputDelta& input) {
+    apply_input(input, home_, view_);
+}
+
+RenderSettings PaneRenderer::settings() const {
+    RenderSettings s;
+    s.background = {0.06f, 0.06f, 0.07f};  // Dear ImGui's dark window background
+    s.cuts = active_cuts(view_);
+    return s;
+}
+
+double PaneRenderer::render(int width, int height, bool moving) {
+    const auto start = std::chrono::steady_clock::now();
+    const GlFunctions& gl = target_.gl();
+    GLint host = 0;
+    gl.GetIntegerv(GL_FRAMEBUFFER_BINDING, &host);
+    target_.resize(width, height);
+    step_ = interactive_step(kRestStep, step_, moving, last_ms_, kMovingBudgetMs);
+    RenderSettings s = settings();
+    s.step_voxels = step_;
+    renderer_.render(view_.camera, s);
+    target_.present();  // waits: the time measured is the frame's, not its submission's
+    gl.BindFramebuffer(GL_FRAMEBUFFER, GLuint(host));
+    stale_ = false;
+    last_ms_ =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return last_ms_;
+}
+
+std::string PaneRenderer::gl_renderer() const {
+    const GLubyte* name = target_.gl().GetString(GL_RENDERER);
+    return name ? reinterpret_cast<const char*>(name) : "this GL";
+}
+
+}  // namespace volpaint

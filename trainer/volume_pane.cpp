@@ -1,0 +1,182 @@
+#include "trainer/volume_pane.h"
+
+#define GLFW_INCLUDE_NONE  // GL comes from renderer/gl_functions.h
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <exception>
+
+#include "renderer/view_input.h"
+#include "trainer/pane_renderer.h"
+
+namespace volpaint {
+
+namespace {
+
+constexpr double kFrameBudgetMs = 33;    // 30 fps: what painting needs to feel live
+constexpr std::size_t kTrialFrames = 5;  // after the first, which builds the program and uploads
+// Weights arrive up to fifty times a second; ten redraws a second look live (as the slicers).
+constexpr auto kWeightsInterval = std::chrono::milliseconds(100);
+constexpr float kControlsHeight = 120;  // below the image: the buttons and two lines of text
+
+double median(std::vector<double> values) {
+    std::nth_element(values.begin(), values.begin() + std::ptrdiff_t(values.size() / 2),
+                     values.end());
+    return values[values.size() / 2];
+}
+
+// The renderer's keys that mean the same in the trainer: [ ] size the brush here, and h, ? and
+// Esc belong to the trainer's own help.
+bool pane_key(ViewKey key) {
+    return key != ViewKey::ToggleHelp && key != ViewKey::Quit && key != ViewKey::FirstCutForward &&
+           key != ViewKey::FirstCutBack;
+}
+
+}  // namespace
+
+VolumePane::VolumePane(PaneMode mode)
+    : mode_(mode), shown_(mode != PaneMode::Off), trial_done_(mode != PaneMode::Auto) {
+    if (mode == PaneMode::Off) reason_ = "3-D view off (--3d-view off); tick to show it";
+}
+
+VolumePane::~VolumePane() = default;
+
+void VolumePane::checkbox() {
+    ImGui::Separator();
+    if (ImGui::Checkbox("3-D view", &shown_) && shown_) {
+        trial_done_ = true;  // the user's choice stands over auto's
+        reason_.clear();
+    }
+    if (!reason_.empty()) ImGui::TextWrapped("%s", reason_.c_str());
+}
+
+float VolumePane::width(ImVec2 screen) const {
+    if (!shown_) return 0;
+    return std::clamp(0.28f * screen.x, 240.0f, 0.45f * screen.x);
+}
+
+void VolumePane::turn_off(const std::string& reason) {
+    shown_ = false;
+    reason_ = reason;
+    std::printf("%s\n", reason.c_str());
+}
+
+// GL is touched only once the pane shows: a hidden pane costs nothing.
+bool VolumePane::ensure_renderer() {
+    if (renderer_) return true;
+    try {
+        const GlFunctions gl = load_gl_functions(
+            [](const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); });
+        renderer_ = std::make_unique<PaneRenderer>(gl);
+        return true;
+    } catch (const std::exception& e) {
+        turn_off(std::string("3-D view off: ") + e.what());
+        return false;
+    }
+}
+
+void VolumePane::draw(const Engine& engine, ImVec2 screen) {
+    if (!shown_ || !ensure_renderer()) return;
+    const float w = width(screen);
+    ImGui::SetNextWindowPos({screen.x - w, 0});
+    ImGui::SetNextWindowSize({w, screen.y});
+    ImGui::Begin("3-D view", nullptr,
+                 ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
+                     ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
+    const float side = std::max(16.0f, std::min(w - 16, screen.y - kControlsHeight));
+    try {
+        if (engine_changed_) renderer_->follow(engine);
+        engine_changed_ = false;
+        image({side, side});
+        controls();
+    } catch (const std::exception& e) {  // a scene the renderer cannot show: say so, stay up
+        turn_off(std::string("3-D view off: ") + e.what());
+    }
+    ImGui::End();
+}
+
+// The image as a button, so that drags on it stay its own: left orbits, right moves the cut.
+void VolumePane::image(ImVec2 size) {
+    const ImVec2 at = ImGui::GetCursorScreenPos();
+    ImGui::InvisibleButton("view", size,
+                           ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
+    const InputDelta input = pointer_input();
+    renderer_->apply(input);
+    const bool moved = moves_view(input);
+    if (due(moved, size)) judge_frame(renderer_->render(int(size.x), int(size.y), moved));
+    const auto texture = reinterpret_cast<ImTextureID>(std::uintptr_t(renderer_->texture()));
+    // GL's rows are bottom-up: v runs from 1 at the top to 0.
+    ImGui::GetWindowDrawList()->AddImage(texture, at, {at.x + size.x, at.y + size.y}, {0, 1},
+                                         {1, 0});
+}
+
+InputDelta VolumePane::pointer_input() const {
+    const ImGuiIO& io = ImGui::GetIO();
+    InputDelta input;
+    if (ImGui::IsItemActive() && ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+        input.drag_x = io.MouseDelta.x;
+        input.drag_y = io.MouseDelta.y;
+    }
+    if (ImGui::IsItemActive() && ImGui::IsMouseDown(ImGuiMouseButton_Right))
+        input.cut_drag = -io.MouseDelta.y;  // upwards moves the plane forward
+    if (!ImGui::IsItemHovered()) return input;
+    input.scroll = io.MouseWheel;
+    if (!io.WantTextInput)
+        for (const ImWchar c : io.InputQueueCharacters)
+            if (const auto key = view_key_for_char(c); key && pane_key(*key))
+                input.keys.push_back(*key);
+    return input;
+}
+
+// Buttons for what the renderer's window does with keys; they go through the same controls.
+void VolumePane::controls() {
+    InputDelta keys;
+    bool cuts = renderer_->view().cuts_on && !renderer_->view().cuts.empty();
+    if (ImGui::Checkbox("cut (c)", &cuts)) keys.keys.push_back(ViewKey::ToggleCuts);
+    ImGui::SameLine();
+    if (ImGui::Button("cut -")) keys.keys.push_back(ViewKey::FirstCutBack);
+    ImGui::SameLine();
+    if (ImGui::Button("cut +")) keys.keys.push_back(ViewKey::FirstCutForward);
+    ImGui::SameLine();
+    if (ImGui::Button("reset (r)")) keys.keys.push_back(ViewKey::ResetView);
+    renderer_->apply(keys);
+    if (moves_view(keys)) last_render_ = {};  // drawn again next frame
+    ImGui::TextWrapped("left-drag orbit, wheel zoom, right-drag the cut");
+    ImGui::TextDisabled("%.0f ms a frame, step %.1f voxels", last_ms_, renderer_->step());
+}
+
+// A frame only when the picture would change: the view moved, the size changed, new weights
+// (at most ten a second), a coarse frame to sharpen, or auto's trial.
+bool VolumePane::due(bool moved, ImVec2 size) const {
+    if (moved || !trial_done_ || last_render_ == Clock::time_point{}) return true;
+    if (int(size.x) != renderer_->width() || int(size.y) != renderer_->height()) return true;
+    if (renderer_->stale()) return Clock::now() - last_render_ >= kWeightsInterval;
+    return renderer_->coarse();
+}
+
+void VolumePane::judge_frame(double ms) {
+    last_ms_ = ms;
+    last_render_ = Clock::now();
+    if (trial_done_ || !renderer_->weight_version()) return;  // nothing to draw is no measure
+    trial_ms_.push_back(ms);
+    if (trial_ms_.size() <= kTrialFrames) return;
+    trial_done_ = true;
+    trial_ms_.erase(trial_ms_.begin());  // the first frame built the program
+    const double typical = median(trial_ms_);
+    char line[256];
+    if (typical > kFrameBudgetMs) {
+        std::snprintf(line, sizeof line,
+                      "3-D view off: %.0f ms a frame with it on %s (> %.0f ms); tick to show it "
+                      "anyway",
+                      typical, renderer_->gl_renderer().c_str(), kFrameBudgetMs);
+        turn_off(line);
+        return;
+    }
+    std::snprintf(line, sizeof line, "3-D view on: %.0f ms a frame on %s (<= %.0f ms)", typical,
+                  renderer_->gl_renderer().c_str(), kFrameBudgetMs);
+    std::printf("%s\n", line);
+}
+
+}  // namespace volpaint

@@ -1,0 +1,61 @@
+#pragma once
+// The trainer's 3-D view: a column right of the slicers showing the live classification ray cast
+// by the renderer library (trainer/pane_renderer.h) into a texture of the window's own GL
+// context, its weights taken from the engine as it publishes them (no TCP inside one process).
+// Left-drag orbits, the wheel zooms, right-drag moves the cut plane, as in volpaint-renderer.
+// --3d-view auto shows it only while its frames fit painting's 30 fps; the panel's checkbox
+// shows or hides it, and says why it went off.
+#include <chrono>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <imgui.h>
+
+#include "trainer/pane_mode.h"
+
+namespace volpaint {
+
+class Engine;
+class PaneRenderer;
+struct InputDelta;
+
+class VolumePane {
+  public:
+    // Nothing is made in GL until the pane is first shown.
+    explicit VolumePane(PaneMode mode);
+    ~VolumePane();
+    VolumePane(const VolumePane&) = delete;
+    VolumePane& operator=(const VolumePane&) = delete;
+
+    // The engine's weights or scene changed (cheap: taken when the pane next draws).
+    void follow() { engine_changed_ = true; }
+    // The panel's row: the checkbox, and why the pane is off when it is.
+    void checkbox();
+    // The width of the column the pane takes at the window's right (0 while hidden).
+    float width(ImVec2 screen) const;
+    // The pane's own window in that column.
+    void draw(const Engine& engine, ImVec2 screen);
+
+  private:
+    using Clock = std::chrono::steady_clock;
+    bool ensure_renderer();
+    void turn_off(const std::string& reason);
+    void image(ImVec2 size);
+    InputDelta pointer_input() const;
+    void controls();
+    bool due(bool moved, ImVec2 size) const;
+    void judge_frame(double ms);
+
+    PaneMode mode_;
+    bool shown_;
+    std::string reason_;  // why it is off (or what the trial found)
+    std::unique_ptr<PaneRenderer> renderer_;
+    bool engine_changed_ = true;
+    std::vector<double> trial_ms_;  // auto: the first frames' times, until it decides
+    bool trial_done_;
+    double last_ms_ = 0;
+    Clock::time_point last_render_{};
+};
+
+}  // namespace volpaint
