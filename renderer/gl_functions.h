@@ -13,6 +13,7 @@ namespace volpaint {
     X(PFNGLGETERRORPROC, GetError)                               \
     X(PFNGLGETINTEGERVPROC, GetIntegerv)                         \
     X(PFNGLVIEWPORTPROC, Viewport)                               \
+    X(PFNGLSCISSORPROC, Scissor)                                 \
     X(PFNGLCLEARCOLORPROC, ClearColor)                           \
     X(PFNGLCLEARPROC, Clear)                                     \
     X(PFNGLENABLEPROC, Enable)                                   \

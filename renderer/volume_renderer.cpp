@@ -546,7 +546,13 @@ void VolumeRenderer::render(const OrbitCamera& camera, const RenderSettings& set
     gl_.BindVertexArray(vertex_array_.id());
     bind_textures();
     set_frame_uniforms(camera, settings);
+    if (settings.rows) {
+        gl_.Enable(GL_SCISSOR_TEST);
+        gl_.Scissor(0, settings.rows->begin, context_.width(),
+                    std::max(0, settings.rows->end - settings.rows->begin));
+    }
     gl_.DrawArrays(GL_TRIANGLES, 0, 3);
+    if (settings.rows) gl_.Disable(GL_SCISSOR_TEST);
     ++counters_.frames;
     debug_check_gl(gl_, "VolumeRenderer::render");
     if (trial_ && !trial_->decided() && weights_) time_frame_for_trial();

@@ -31,6 +31,11 @@ struct CutPlane {
     float offset = 0;
 };
 
+// Framebuffer rows [begin, end), bottom-up as GL counts them.
+struct RowBand {
+    int begin = 0, end = 0;
+};
+
 struct RenderSettings {
     float step_voxels = 1.0f;  // 1 or less at rest; up to 4 only while the camera moves
     bool jitter = true;
@@ -38,6 +43,9 @@ struct RenderSettings {
     std::vector<CutPlane> cuts;            // at most two
     glm::vec3 light{0.35f, 0.65f, 0.25f};  // ambient, diffuse, specular
     bool skip_empty = true;  // jump over bricks where nothing can show (see occupancy.h)
+    // Set: only these rows are drawn and the others keep their pixels, so that a frame too slow
+    // for one call is drawn band by band over several (the trainer's 3-D pane on a slow GL).
+    std::optional<RowBand> rows{};
 };
 
 // What the renderer did to GL, so tests can assert that an unchanged frame did nothing more.

@@ -82,5 +82,16 @@ TEST(TrainerPane, NewWeightsFromTheEngineChangeTheImage) {
     EXPECT_NE(f.pane.read_rgb(), before);
 }
 
+// A frame drawn a few rows per call, as the pane does on a slow GL, is the frame drawn at once.
+TEST(TrainerPane, RowByRowFrameEqualsTheWholeFrame) {
+    PaneFixture f;
+    const auto whole = f.pane_image();
+    int calls = 0;
+    while (!f.pane.render_rows(kWidth, kHeight, 0.0)) ++calls;  // no budget: one row a call
+    EXPECT_EQ(calls, kHeight - 8) << "8 rows first, then one per call";
+    EXPECT_EQ(f.pane.read_rgb(), whole);
+    EXPECT_FALSE(f.pane.drawing_rows());
+}
+
 }  // namespace
 }  // namespace volpaint

@@ -1,5 +1,6 @@
 #include "trainer/pane_renderer.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include "renderer/interactive_step.h"
@@ -24,7 +25,9 @@ std::vector<std::pair<std::uint32_t, std::uint64_t>> frozen_versions(const Engin
 }  // namespace
 
 // The pane starts at 1 x 1: its size comes with the first frame.
-PaneRenderer::PaneRenderer(GlFunctions gl) : target_(gl, 1, 1), renderer_(target_) {}
+PaneRenderer::PaneRenderer(GlFunctions gl) : target_(gl, 1, 1), renderer_(target_) {
+    view_.camera = home_;
+}
 
 void PaneRenderer::follow(const Engine& engine) {
     protocol::Scene scene = engine_scene(engine);
@@ -53,22 +56,56 @@ RenderSettings PaneRenderer::settings() const {
     return s;
 }
 
-double PaneRenderer::render(int width, int height, bool moving) {
+double PaneRenderer::draw(const RenderSettings& settings) {
     const auto start = std::chrono::steady_clock::now();
     const GlFunctions& gl = target_.gl();
     GLint host = 0;
     gl.GetIntegerv(GL_FRAMEBUFFER_BINDING, &host);
-    target_.resize(width, height);
-    step_ = interactive_step(kRestStep, step_, moving, last_ms_, kMovingBudgetMs);
-    RenderSettings s = settings();
-    s.step_voxels = step_;
-    renderer_.render(view_.camera, s);
+    renderer_.render(view_.camera, settings);
     target_.present();  // waits: the time measured is the frame's, not its submission's
     gl.BindFramebuffer(GL_FRAMEBUFFER, GLuint(host));
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+        .count();
+}
+
+double PaneRenderer::render(int width, int height, bool moving) {
+    target_.resize(width, height);
+    step_ = interactive_step(kRestStep, step_, moving, last_ms_, kMovingBudgetMs);
+    rows_done_.reset();
     stale_ = false;
-    last_ms_ =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    RenderSettings s = settings();
+    s.step_voxels = step_;
+    last_ms_ = frame_ms_ = draw(s);
     return last_ms_;
+}
+
+bool PaneRenderer::render_rows(int width, int height, double budget_ms) {
+    if (!rows_done_ || width != target_.width() || height != target_.height()) {
+        target_.resize(width, height);
+        rows_done_ = 0;
+        rows_ms_ = 0;
+        last_rows_ = kFirstRows;
+        step_ = kRestStep;
+        stale_ = false;
+    }
+    // Rows cost what the rays behind them meet: the empty rows above the volume are cheap, so
+    // the count at most doubles from one call to the next instead of jumping into the volume.
+    const int rows =
+        ms_per_row_ > 0 ? std::clamp(int(budget_ms / ms_per_row_), 1, 2 * last_rows_) : kFirstRows;
+    last_rows_ = rows;
+    const int top = height - *rows_done_;  // GL counts rows from the bottom
+    const int bottom = std::max(0, top - rows);
+    RenderSettings s = settings();
+    s.step_voxels = step_;
+    s.rows = RowBand{bottom, top};
+    const double ms = draw(s);
+    ms_per_row_ = ms / double(std::max(1, top - bottom));
+    rows_ms_ += ms;
+    *rows_done_ += top - bottom;
+    if (*rows_done_ < height) return false;
+    frame_ms_ = rows_ms_;
+    rows_done_.reset();
+    return true;
 }
 
 std::string PaneRenderer::gl_renderer() const {

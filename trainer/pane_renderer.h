@@ -30,15 +30,22 @@ class PaneRenderer {
     // The view's controls as volpaint-renderer's window has them.
     void apply(const InputDelta& input);
 
-    // Draws a width x height frame, with a coarser step while `moving` (renderer/
+    // Draws a whole width x height frame, with a coarser step while `moving` (renderer/
     // interactive_step.h); waits for it and returns its milliseconds. The host's framebuffer
     // binding is left as it was.
     double render(int width, int height, bool moving);
-    // Whether the scene or the weights changed since the last frame.
+    // Draws the next rows, top down, of a frame too slow for one call (at the rest step): as many
+    // as the last rows' cost says fit in `budget_ms`; a new frame starts when none is under way,
+    // and an earlier render's picture stays in the rows not drawn yet. True when it is complete.
+    bool render_rows(int width, int height, double budget_ms);
+    bool drawing_rows() const { return rows_done_.has_value(); }
+    // Whether the scene or the weights changed since the last frame began.
     bool stale() const { return stale_; }
-    // Whether the last frame took a coarser step than at rest (one more frame makes it sharp).
-    bool coarse() const { return step_ > kRestStep; }
+    // Whether the last whole frame took a coarser step than at rest (rows at rest sharpen it).
+    bool coarse() const { return step_ > kRestStep && !drawing_rows(); }
     float step() const { return step_; }
+    // Milliseconds of the last complete frame, whether drawn at once or row by row.
+    double frame_ms() const { return frame_ms_; }
     bool has_scene() const { return renderer_.has_scene(); }
     std::optional<std::uint64_t> weight_version() const { return renderer_.weight_version(); }
 
@@ -54,6 +61,7 @@ class PaneRenderer {
 
   private:
     static constexpr float kRestStep = 1.0f;
+    static constexpr int kFirstRows = 8;  // of a frame drawn row by row, before any were timed
     static constexpr double kMovingBudgetMs = 15;  // of the trainer's 33 ms, while the view moves
 
     using FrozenVersions = std::vector<std::pair<std::uint32_t, std::uint64_t>>;
@@ -61,11 +69,20 @@ class PaneRenderer {
     VolumeRenderer renderer_;
     protocol::Scene scene_;
     FrozenVersions frozen_;
+    // Nearer and more oblique than volpaint-renderer's default: the pane is small.
+    OrbitCamera home_{.azimuth_deg = 60, .elevation_deg = 25, .distance = 1.9f};
     ViewState view_;
-    OrbitCamera home_;
     float step_ = kRestStep;
-    double last_ms_ = 0;
+    double last_ms_ = 0;            // of the last whole frame: what the interactive step adapts to
+    double frame_ms_ = 0;           // of the last complete frame, rows included
+    std::optional<int> rows_done_;  // of the frame drawn row by row, from the top
+    double rows_ms_ = 0;            // its time so far
+    double ms_per_row_ = 0;         // the last rows' cost
+    int last_rows_ = kFirstRows;
     bool stale_ = true;
+
+    // Draws `settings` into the target, then puts the host's framebuffer back; milliseconds.
+    double draw(const RenderSettings& settings);
 };
 
 }  // namespace volpaint

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <exception>
+#include <utility>
 
 #include "renderer/view_input.h"
 #include "trainer/pane_renderer.h"
@@ -19,6 +20,7 @@ constexpr double kFrameBudgetMs = 33;    // 30 fps: what painting needs to feel 
 constexpr std::size_t kTrialFrames = 5;  // after the first, which builds the program and uploads
 // Weights arrive up to fifty times a second; ten redraws a second look live (as the slicers).
 constexpr auto kWeightsInterval = std::chrono::milliseconds(100);
+constexpr double kRowsBudgetMs = 12;    // of a UI frame, for rows of a frame drawn row by row
 constexpr float kControlsHeight = 120;  // below the image: the buttons and two lines of text
 
 double median(std::vector<double> values) {
@@ -38,18 +40,26 @@ bool pane_key(ViewKey key) {
 
 VolumePane::VolumePane(PaneMode mode)
     : mode_(mode), shown_(mode != PaneMode::Off), trial_done_(mode != PaneMode::Auto) {
-    if (mode == PaneMode::Off) reason_ = "3-D view off (--3d-view off); tick to show it";
+    if (mode == PaneMode::Off) {
+        reason_ = "3-D view off (--3d-view off); tick to show it";
+        summary_ = "off (--3d-view off)";
+    }
 }
 
 VolumePane::~VolumePane() = default;
 
+// One row: the panel has no room for the whole reason, which the tooltip and the log give.
 void VolumePane::checkbox() {
     ImGui::Separator();
     if (ImGui::Checkbox("3-D view", &shown_) && shown_) {
         trial_done_ = true;  // the user's choice stands over auto's
         reason_.clear();
+        summary_.clear();
     }
-    if (!reason_.empty()) ImGui::TextWrapped("%s", reason_.c_str());
+    if (summary_.empty()) return;
+    ImGui::SameLine();
+    ImGui::TextDisabled("%s", summary_.c_str());
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", reason_.c_str());
 }
 
 float VolumePane::width(ImVec2 screen) const {
@@ -57,9 +67,10 @@ float VolumePane::width(ImVec2 screen) const {
     return std::clamp(0.28f * screen.x, 240.0f, 0.45f * screen.x);
 }
 
-void VolumePane::turn_off(const std::string& reason) {
+void VolumePane::turn_off(const std::string& reason, const std::string& summary) {
     shown_ = false;
     reason_ = reason;
+    summary_ = summary;
     std::printf("%s\n", reason.c_str());
 }
 
@@ -72,7 +83,7 @@ bool VolumePane::ensure_renderer() {
         renderer_ = std::make_unique<PaneRenderer>(gl);
         return true;
     } catch (const std::exception& e) {
-        turn_off(std::string("3-D view off: ") + e.what());
+        turn_off(std::string("3-D view off: ") + e.what(), "off: no GL for it (hover)");
         return false;
     }
 }
@@ -92,7 +103,7 @@ void VolumePane::draw(const Engine& engine, ImVec2 screen) {
         image({side, side});
         controls();
     } catch (const std::exception& e) {  // a scene the renderer cannot show: say so, stay up
-        turn_off(std::string("3-D view off: ") + e.what());
+        turn_off(std::string("3-D view off: ") + e.what(), "off: cannot show it (hover)");
     }
     ImGui::End();
 }
@@ -104,8 +115,7 @@ void VolumePane::image(ImVec2 size) {
                            ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
     const InputDelta input = pointer_input();
     renderer_->apply(input);
-    const bool moved = moves_view(input);
-    if (due(moved, size)) judge_frame(renderer_->render(int(size.x), int(size.y), moved));
+    draw_frame(moves_view(input), size);
     const auto texture = reinterpret_cast<ImTextureID>(std::uintptr_t(renderer_->texture()));
     // GL's rows are bottom-up: v runs from 1 at the top to 0.
     ImGui::GetWindowDrawList()->AddImage(texture, at, {at.x + size.x, at.y + size.y}, {0, 1},
@@ -142,26 +152,35 @@ void VolumePane::controls() {
     ImGui::SameLine();
     if (ImGui::Button("reset (r)")) keys.keys.push_back(ViewKey::ResetView);
     renderer_->apply(keys);
-    if (moves_view(keys)) last_render_ = {};  // drawn again next frame
+    controls_moved_ |= moves_view(keys);  // drawn whole next frame, as a drag would be
     ImGui::TextWrapped("left-drag orbit, wheel zoom, right-drag the cut");
-    ImGui::TextDisabled("%.0f ms a frame, step %.1f voxels", last_ms_, renderer_->step());
+    ImGui::TextDisabled("%.0f ms a frame, step %.1f voxels%s", renderer_->frame_ms(),
+                        renderer_->step(), renderer_->drawing_rows() ? ", drawing rows" : "");
 }
 
-// A frame only when the picture would change: the view moved, the size changed, new weights
-// (at most ten a second), a coarse frame to sharpen, or auto's trial.
-bool VolumePane::due(bool moved, ImVec2 size) const {
-    if (moved || !trial_done_ || last_render_ == Clock::time_point{}) return true;
-    if (int(size.x) != renderer_->width() || int(size.y) != renderer_->height()) return true;
-    if (renderer_->stale()) return Clock::now() - last_render_ >= kWeightsInterval;
-    return renderer_->coarse();
+// A whole frame while the view moves (coarser as it needs: the user orbits, nobody paints),
+// when the size changes, and for auto's trial; otherwise, when the picture would change (new
+// weights, at most ten times a second, or a coarse frame to sharpen), rows within the budget
+// each UI frame, so that painting keeps its frame rate however slow a whole frame is.
+void VolumePane::draw_frame(bool moved, ImVec2 size) {
+    const bool resized = int(size.x) != renderer_->width() || int(size.y) != renderer_->height();
+    moved |= std::exchange(controls_moved_, false);
+    if (moved || resized || !trial_done_) {
+        judge_frame(renderer_->render(int(size.x), int(size.y), moved));
+        return;
+    }
+    const bool weights_due = renderer_->stale() && Clock::now() - last_refresh_ >= kWeightsInterval;
+    if (!renderer_->drawing_rows() && !weights_due && !renderer_->coarse()) return;
+    if (!renderer_->drawing_rows()) last_refresh_ = Clock::now();
+    renderer_->render_rows(int(size.x), int(size.y), kRowsBudgetMs);
 }
 
 void VolumePane::judge_frame(double ms) {
-    last_ms_ = ms;
-    last_render_ = Clock::now();
     if (trial_done_ || !renderer_->weight_version()) return;  // nothing to draw is no measure
     trial_ms_.push_back(ms);
-    if (trial_ms_.size() <= kTrialFrames) return;
+    // A frame far over the budget decides at once: five of them would stall the window.
+    const bool clearly_slow = trial_ms_.size() > 1 && ms > 4 * kFrameBudgetMs;
+    if (!clearly_slow && trial_ms_.size() <= kTrialFrames) return;
     trial_done_ = true;
     trial_ms_.erase(trial_ms_.begin());  // the first frame built the program
     const double typical = median(trial_ms_);
@@ -171,7 +190,10 @@ void VolumePane::judge_frame(double ms) {
                       "3-D view off: %.0f ms a frame with it on %s (> %.0f ms); tick to show it "
                       "anyway",
                       typical, renderer_->gl_renderer().c_str(), kFrameBudgetMs);
-        turn_off(line);
+        char summary[64];
+        std::snprintf(summary, sizeof summary, "off: %.0f ms a frame (> %.0f)", typical,
+                      kFrameBudgetMs);
+        turn_off(line, summary);
         return;
     }
     std::snprintf(line, sizeof line, "3-D view on: %.0f ms a frame on %s (<= %.0f ms)", typical,

@@ -40,22 +40,23 @@ class VolumePane {
   private:
     using Clock = std::chrono::steady_clock;
     bool ensure_renderer();
-    void turn_off(const std::string& reason);
+    void turn_off(const std::string& reason, const std::string& summary);
     void image(ImVec2 size);
     InputDelta pointer_input() const;
     void controls();
-    bool due(bool moved, ImVec2 size) const;
+    void draw_frame(bool moved, ImVec2 size);
     void judge_frame(double ms);
 
     PaneMode mode_;
     bool shown_;
-    std::string reason_;  // why it is off (or what the trial found)
+    std::string reason_;   // why it is off, in full (the tooltip, the log)
+    std::string summary_;  // the same in a few words, beside the checkbox
     std::unique_ptr<PaneRenderer> renderer_;
     bool engine_changed_ = true;
+    bool controls_moved_ = false;   // a button moved the view or a cut after the image drew
     std::vector<double> trial_ms_;  // auto: the first frames' times, until it decides
     bool trial_done_;
-    double last_ms_ = 0;
-    Clock::time_point last_render_{};
+    Clock::time_point last_refresh_{};  // when the last frame for new weights began
 };
 
 }  // namespace volpaint
