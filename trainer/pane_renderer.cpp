@@ -90,11 +90,14 @@ bool PaneRenderer::render_rows(int width, int height, double budget_ms) {
     }
     // Rows cost what the rays behind them meet: the empty rows above the volume are cheap, so
     // the count at most doubles from one call to the next instead of jumping into the volume.
-    const int rows =
-        ms_per_row_ > 0 ? std::clamp(int(budget_ms / ms_per_row_), 1, 2 * last_rows_) : kFirstRows;
+    const int rows = ms_per_row_ > 0
+                         ? std::clamp(int(budget_ms / ms_per_row_), kRowQuantum, 2 * last_rows_)
+                         : kFirstRows;
     last_rows_ = rows;
     const int top = height - *rows_done_;  // GL counts rows from the bottom
-    const int bottom = std::max(0, top - rows);
+    // Bands start on a multiple of the quantum: a GPU shades pixels in blocks (llvmpipe 4 x 4),
+    // and a band across a block pays for all of it.
+    const int bottom = std::max(0, (top - rows) / kRowQuantum * kRowQuantum);
     RenderSettings s = settings();
     s.step_voxels = step_;
     s.rows = RowBand{bottom, top};

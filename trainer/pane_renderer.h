@@ -62,6 +62,7 @@ class PaneRenderer {
   private:
     static constexpr float kRestStep = 1.0f;
     static constexpr int kFirstRows = 8;  // of a frame drawn row by row, before any were timed
+    static constexpr int kRowQuantum = 4;
     static constexpr double kMovingBudgetMs = 15;  // of the trainer's 33 ms, while the view moves
 
     using FrozenVersions = std::vector<std::pair<std::uint32_t, std::uint64_t>>;

@@ -20,7 +20,8 @@ constexpr double kFrameBudgetMs = 33;    // 30 fps: what painting needs to feel 
 constexpr std::size_t kTrialFrames = 5;  // after the first, which builds the program and uploads
 // Weights arrive up to fifty times a second; ten redraws a second look live (as the slicers).
 constexpr auto kWeightsInterval = std::chrono::milliseconds(100);
-constexpr double kRowsBudgetMs = 12;    // of a UI frame, for rows of a frame drawn row by row
+constexpr double kRowsBudgetMs = 12;  // of a UI frame, for rows of a frame drawn row by row
+constexpr double kHalfSizeAboveMs = 4 * kFrameBudgetMs;  // a whole frame at rest, full size
 constexpr float kControlsHeight = 120;  // below the image: the buttons and two lines of text
 
 double median(std::vector<double> values) {
@@ -163,16 +164,26 @@ void VolumePane::controls() {
 // weights, at most ten times a second, or a coarse frame to sharpen), rows within the budget
 // each UI frame, so that painting keeps its frame rate however slow a whole frame is.
 void VolumePane::draw_frame(bool moved, ImVec2 size) {
-    const bool resized = int(size.x) != renderer_->width() || int(size.y) != renderer_->height();
+    const int w = std::max(1, int(size.x * scale_)), h = std::max(1, int(size.y * scale_));
+    const bool resized = w != renderer_->width() || h != renderer_->height();
     moved |= std::exchange(controls_moved_, false);
     if (moved || resized || !trial_done_) {
-        judge_frame(renderer_->render(int(size.x), int(size.y), moved));
+        const double ms = renderer_->render(w, h, moved);
+        if (!moved) adapt_scale();
+        judge_frame(ms);
         return;
     }
     const bool weights_due = renderer_->stale() && Clock::now() - last_refresh_ >= kWeightsInterval;
     if (!renderer_->drawing_rows() && !weights_due && !renderer_->coarse()) return;
     if (!renderer_->drawing_rows()) last_refresh_ = Clock::now();
-    renderer_->render_rows(int(size.x), int(size.y), kRowsBudgetMs);
+    if (renderer_->render_rows(w, h, kRowsBudgetMs)) adapt_scale();
+}
+
+// A GL this slow for a whole frame at rest draws the pane at half its size, scaled up: a
+// quarter of the rays. Once: the size does not flip back and forth.
+void VolumePane::adapt_scale() {
+    if (scale_ == 1 && renderer_->weight_version() && renderer_->frame_ms() > kHalfSizeAboveMs)
+        scale_ = 0.5f;
 }
 
 void VolumePane::judge_frame(double ms) {

@@ -45,6 +45,7 @@ class VolumePane {
     InputDelta pointer_input() const;
     void controls();
     void draw_frame(bool moved, ImVec2 size);
+    void adapt_scale();
     void judge_frame(double ms);
 
     PaneMode mode_;
@@ -53,7 +54,9 @@ class VolumePane {
     std::string summary_;  // the same in a few words, beside the checkbox
     std::unique_ptr<PaneRenderer> renderer_;
     bool engine_changed_ = true;
-    bool controls_moved_ = false;   // a button moved the view or a cut after the image drew
+    bool controls_moved_ = false;
+    float scale_ = 1;  // of the image drawn to the pane's size: 1/2 on a slow GL   // a button
+                       // moved the view or a cut after the image drew
     std::vector<double> trial_ms_;  // auto: the first frames' times, until it decides
     bool trial_done_;
     Clock::time_point last_refresh_{};  // when the last frame for new weights began
