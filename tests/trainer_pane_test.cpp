@@ -87,8 +87,8 @@ TEST(TrainerPane, RowByRowFrameEqualsTheWholeFrame) {
     PaneFixture f;
     const auto whole = f.pane_image();
     int calls = 0;
-    while (!f.pane.render_rows(kWidth, kHeight, 0.0)) ++calls;  // no budget: one row a call
-    EXPECT_EQ(calls, kHeight - 8) << "8 rows first, then one per call";
+    while (!f.pane.render_rows(kWidth, kHeight, 0.0)) ++calls;  // no budget: the fewest rows
+    EXPECT_EQ(calls, (kHeight - 8) / 4) << "8 rows first, then one 4-row block a call";
     EXPECT_EQ(f.pane.read_rgb(), whole);
     EXPECT_FALSE(f.pane.drawing_rows());
 }
