@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The trainer window as a person uses it: under Xvfb, paint with real mouse events (xdotool) on the
 # axial slicer, let it train, then check the session recorded the strokes in the expected voxels
-# and that the classified slice changed; then that "next" jumps to a suggestion. Prints PASS or SKIP (when Xvfb or xdotool is missing).
+# and that the classified slice changed; then that "next" jumps to a suggestion, and that the 3-D
+# pane shows the trained brain. Prints PASS or SKIP (when Xvfb or xdotool is missing).
 set -uo pipefail
 cd "$(dirname "$0")/.."
 name=trainer_window
@@ -76,5 +77,19 @@ wait "$trainer"; status=$?; trainer=
 [ $status -eq 0 ] || { echo "FAIL $name: trainer exited with $status"; tail -20 "$out/next.log"; exit 1; }
 grep "^suggestion 1 of " "$out/next.log" ||
   { echo "FAIL $name: 'next' suggested nothing"; tail -20 "$out/next.log"; exit 1; }
+# The 3-D pane (issue 14, section 3): the brain strokes trained with the pane on; a left-drag on
+# it orbits. At 1280 x 800 the pane is the column right of the slicers, its image at the top.
+build/bin/volpaint-trainer --volume "$volume" --session "$out/pane.vps" --exit-after 18 \
+  --strokes scripts/strokes/colin27_brain.json --autosave-seconds 0 --3d-view on \
+  --screenshot "$out/trainer_3d_pane.png" >"$out/pane.log" 2>&1 &
+trainer=$!
+sleep 8  # the first weights and the pane's first frames
+xdotool mousemove 1050 180 sleep 0.3 mousedown 1 sleep 0.3
+for t in 1 2 3 4 5 6 7 8; do xdotool mousemove $((1050 + 6 * t)) $((180 + t)) sleep 0.15; done
+xdotool sleep 0.3 mouseup 1
+wait "$trainer"; status=$?; trainer=
+[ $status -eq 0 ] || { echo "FAIL $name: trainer exited with $status"; tail -20 "$out/pane.log"; exit 1; }
+python3 tests/gui/check_3d_pane.py "$out/trainer_3d_pane.png" "[922, 0, 1280, 360]" ||
+  { echo "FAIL $name: 3-D pane"; tail -5 "$out/pane.log"; exit 1; }
 sort -n "$out/frames.txt" | awk '{a[NR]=$1} END {printf "frames %d, median %.1f ms, max %.1f ms\n", NR, a[int(NR/2)+1], a[NR]}'
-echo "PASS $name (screenshots: $out/trainer.png, $out/next.png)"
+echo "PASS $name (screenshots: $out/trainer.png, $out/next.png, $out/trainer_3d_pane.png)"

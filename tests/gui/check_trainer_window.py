@@ -67,4 +67,5 @@ def main():
         sys.exit(1)
 
 
-main()
+if __name__ == "__main__":  # check_3d_pane.py imports read_png_rgb
+    main()
