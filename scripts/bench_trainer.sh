@@ -21,8 +21,10 @@ if command -v Xvfb >/dev/null && command -v xdotool >/dev/null; then
     sleep 4
     for i in $(seq 20); do xdotool mousemove $((480 + i * 4)) 660 mousedown 1 mousemove $((490 + i * 4)) 680 mouseup 1 sleep 0.2; done
     wait $trainer
-    # Skip the first second (start-up: shader compile, first textures).
-    awk 'BEGIN{t=0} {t+=$1; if (t > 1000) print $1}' "$out/frames$suffix.txt" | sort -n |
+    # Skip the frames that begin in the first second (start-up: shader compile, first textures;
+    # the 3-D pane's scene upload), and say what the first frame took.
+    head -1 "$out/frames$suffix.txt" | awk -v s="$suffix" '{printf "first_frame_ms%s %.1f ms\n", s, $1}'
+    awk 'BEGIN{t=0} {if (t > 1000) print $1; t+=$1}' "$out/frames$suffix.txt" | sort -n |
       awk -v s="$suffix" '{a[NR]=$1} END {printf "frames%s %d\nfigure ui_frame_ms_median%s %.1f ms\nfigure ui_frame_ms_max%s %.1f ms\n", s, NR, s, a[int((NR+1)/2)], s, a[NR]}'
   }
   ui_run "" --3d-view off

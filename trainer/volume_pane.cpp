@@ -99,14 +99,23 @@ void VolumePane::draw(const Engine& engine, ImVec2 screen) {
                      ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
     const float side = std::max(16.0f, std::min(w - 16, screen.y - kControlsHeight));
     try {
-        if (engine_changed_) renderer_->follow(engine);
-        engine_changed_ = false;
+        follow_if_due(engine);
         image({side, side});
         controls();
     } catch (const std::exception& e) {  // a scene the renderer cannot show: say so, stay up
         turn_off(std::string("3-D view off: ") + e.what(), "off: cannot show it (hover)");
     }
     ImGui::End();
+}
+
+// Each new version costs the renderer an upload and a pass over the volume's bricks (where the
+// network can show anything): taken at most ten times a second, as the picture is redrawn.
+void VolumePane::follow_if_due(const Engine& engine) {
+    if (!engine_changed_) return;
+    if (renderer_->has_scene() && Clock::now() - last_follow_ < kWeightsInterval) return;
+    renderer_->follow(engine);
+    engine_changed_ = false;
+    last_follow_ = Clock::now();
 }
 
 // The image as a button, so that drags on it stay its own: left orbits, right moves the cut.
@@ -161,8 +170,8 @@ void VolumePane::controls() {
 
 // A whole frame while the view moves (coarser as it needs: the user orbits, nobody paints),
 // when the size changes, and for auto's trial; otherwise, when the picture would change (new
-// weights, at most ten times a second, or a coarse frame to sharpen), rows within the budget
-// each UI frame, so that painting keeps its frame rate however slow a whole frame is.
+// weights or a coarse frame to sharpen), rows within the budget each UI frame, so that painting
+// keeps its frame rate however slow a whole frame is.
 void VolumePane::draw_frame(bool moved, ImVec2 size) {
     const int w = std::max(1, int(size.x * scale_)), h = std::max(1, int(size.y * scale_));
     const bool resized = w != renderer_->width() || h != renderer_->height();
@@ -173,9 +182,7 @@ void VolumePane::draw_frame(bool moved, ImVec2 size) {
         judge_frame(ms);
         return;
     }
-    const bool weights_due = renderer_->stale() && Clock::now() - last_refresh_ >= kWeightsInterval;
-    if (!renderer_->drawing_rows() && !weights_due && !renderer_->coarse()) return;
-    if (!renderer_->drawing_rows()) last_refresh_ = Clock::now();
+    if (!renderer_->drawing_rows() && !renderer_->stale() && !renderer_->coarse()) return;
     if (renderer_->render_rows(w, h, kRowsBudgetMs)) adapt_scale();
 }
 

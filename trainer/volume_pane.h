@@ -40,6 +40,7 @@ class VolumePane {
   private:
     using Clock = std::chrono::steady_clock;
     bool ensure_renderer();
+    void follow_if_due(const Engine& engine);
     void turn_off(const std::string& reason, const std::string& summary);
     void image(ImVec2 size);
     InputDelta pointer_input() const;
@@ -59,7 +60,7 @@ class VolumePane {
                        // moved the view or a cut after the image drew
     std::vector<double> trial_ms_;  // auto: the first frames' times, until it decides
     bool trial_done_;
-    Clock::time_point last_refresh_{};  // when the last frame for new weights began
+    Clock::time_point last_follow_{};  // when the engine's weights were last taken
 };
 
 }  // namespace volpaint
