@@ -18,9 +18,11 @@ trainer= xvfb=
 cleanup() { [ -n "$trainer" ] && kill "$trainer" 2>/dev/null; [ -n "$xvfb" ] && kill "$xvfb" 2>/dev/null; wait 2>/dev/null; }
 trap cleanup EXIT
 start_xvfb "$out/xvfb.log" || { echo "FAIL $name: Xvfb did not start: $(tail -2 "$out/xvfb.log")"; exit 1; }
+# No 3-D pane here: on llvmpipe auto's trial frames (half a second each, once the first weights
+# come) would swallow the drags' steps; the pane has its own run below.
 build/bin/volpaint-trainer --volume "$volume" --session "$out/session.vps" --exit-after 25 \
   --screenshot "$out/trainer.png" --frame-log "$out/frames.txt" --print-layout --autosave-seconds 2 \
-  >"$out/trainer.log" 2>&1 &
+  --3d-view off >"$out/trainer.log" 2>&1 &
 trainer=$!
 for _ in $(seq 100); do grep -q "layout slicer 2" "$out/trainer.log" && break; sleep 0.1; done
 sleep 1  # let the first frames (texture uploads) pass
@@ -77,6 +79,9 @@ wait "$trainer"; status=$?; trainer=
 [ $status -eq 0 ] || { echo "FAIL $name: trainer exited with $status"; tail -20 "$out/next.log"; exit 1; }
 grep "^suggestion 1 of " "$out/next.log" ||
   { echo "FAIL $name: 'next' suggested nothing"; tail -20 "$out/next.log"; exit 1; }
+# This run left --3d-view at auto: its trial must have decided, and said so.
+grep -E "^3-D view (on|off): [0-9]+ ms a frame" "$out/next.log" ||
+  { echo "FAIL $name: --3d-view auto decided nothing"; tail -20 "$out/next.log"; exit 1; }
 # The 3-D pane (issue 14, section 3): the brain strokes trained with the pane on; a left-drag on
 # it orbits. At 1280 x 800 the pane is the column right of the slicers, its image at the top.
 build/bin/volpaint-trainer --volume "$volume" --session "$out/pane.vps" --exit-after 18 \

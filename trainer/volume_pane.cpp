@@ -63,8 +63,12 @@ void VolumePane::checkbox() {
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", reason_.c_str());
 }
 
+// Auto's trial takes no room: the slicers move aside only for a pane that stays.
 float VolumePane::width(ImVec2 screen) const {
-    if (!shown_) return 0;
+    return shown_ && trial_done_ ? column_width(screen) : 0;
+}
+
+float VolumePane::column_width(ImVec2 screen) {
     return std::clamp(0.28f * screen.x, 240.0f, 0.45f * screen.x);
 }
 
@@ -91,21 +95,40 @@ bool VolumePane::ensure_renderer() {
 
 void VolumePane::draw(const Engine& engine, ImVec2 screen) {
     if (!shown_ || !ensure_renderer()) return;
-    const float w = width(screen);
+    const float w = column_width(screen);
+    const float side = std::max(16.0f, std::min(w - 16, screen.y - kControlsHeight));
+    try {
+        follow_if_due(engine);
+        if (!trial_done_) return trial_frame({side, side});
+    } catch (const std::exception& e) {
+        return fail(e);
+    }
     ImGui::SetNextWindowPos({screen.x - w, 0});
     ImGui::SetNextWindowSize({w, screen.y});
     ImGui::Begin("3-D view", nullptr,
                  ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
                      ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
-    const float side = std::max(16.0f, std::min(w - 16, screen.y - kControlsHeight));
     try {
-        follow_if_due(engine);
         image({side, side});
         controls();
-    } catch (const std::exception& e) {  // a scene the renderer cannot show: say so, stay up
-        turn_off(std::string("3-D view off: ") + e.what(), "off: cannot show it (hover)");
+    } catch (const std::exception& e) {
+        fail(e);
     }
     ImGui::End();
+}
+
+// A scene the renderer cannot show: say so, and the trainer goes on without the pane.
+void VolumePane::fail(const std::exception& e) {
+    turn_off(std::string("3-D view off: ") + e.what(), "off: cannot show it (hover)");
+}
+
+// Auto's frames, drawn unseen at the pane's size once there are weights to show (before them a
+// frame shows nothing and costs nothing, so it measures nothing).
+void VolumePane::trial_frame(ImVec2 size) {
+    if (!renderer_->weight_version()) return;
+    const double ms = renderer_->render(int(size.x * scale_), int(size.y * scale_), false);
+    adapt_scale();
+    judge_frame(ms);
 }
 
 // Each new version costs the renderer an upload and a pass over the volume's bricks (where the
@@ -176,10 +199,9 @@ void VolumePane::draw_frame(bool moved, ImVec2 size) {
     const int w = std::max(1, int(size.x * scale_)), h = std::max(1, int(size.y * scale_));
     const bool resized = w != renderer_->width() || h != renderer_->height();
     moved |= std::exchange(controls_moved_, false);
-    if (moved || resized || !trial_done_) {
-        const double ms = renderer_->render(w, h, moved);
+    if (moved || resized) {
+        renderer_->render(w, h, moved);
         if (!moved) adapt_scale();
-        judge_frame(ms);
         return;
     }
     if (!renderer_->drawing_rows() && !renderer_->stale() && !renderer_->coarse()) return;
@@ -194,7 +216,6 @@ void VolumePane::adapt_scale() {
 }
 
 void VolumePane::judge_frame(double ms) {
-    if (trial_done_ || !renderer_->weight_version()) return;  // nothing to draw is no measure
     trial_ms_.push_back(ms);
     // A frame far over the budget decides at once: five of them would stall the window.
     const bool clearly_slow = trial_ms_.size() > 1 && ms > 4 * kFrameBudgetMs;

@@ -6,6 +6,7 @@
 // --3d-view auto shows it only while its frames fit painting's 30 fps; the panel's checkbox
 // shows or hides it, and says why it went off.
 #include <chrono>
+#include <exception>
 #include <memory>
 #include <string>
 #include <vector>
@@ -39,7 +40,10 @@ class VolumePane {
 
   private:
     using Clock = std::chrono::steady_clock;
+    static float column_width(ImVec2 screen);
     bool ensure_renderer();
+    void fail(const std::exception& e);
+    void trial_frame(ImVec2 size);
     void follow_if_due(const Engine& engine);
     void turn_off(const std::string& reason, const std::string& summary);
     void image(ImVec2 size);
