@@ -40,7 +40,7 @@ bool pane_key(ViewKey key) {
 }  // namespace
 
 VolumePane::VolumePane(PaneMode mode)
-    : mode_(mode), shown_(mode != PaneMode::Off), trial_done_(mode != PaneMode::Auto) {
+    : shown_(mode != PaneMode::Off), trial_done_(mode != PaneMode::Auto) {
     if (mode == PaneMode::Off) {
         reason_ = "3-D view off (--3d-view off); tick to show it";
         summary_ = "off (--3d-view off)";

@@ -53,7 +53,6 @@ class VolumePane {
     void adapt_scale();
     void judge_frame(double ms);
 
-    PaneMode mode_;
     bool shown_;
     std::string reason_;   // why it is off, in full (the tooltip, the log)
     std::string summary_;  // the same in a few words, beside the checkbox
