@@ -3,6 +3,7 @@
 // newest weights into a framebuffer object of the GL context current now (the trainer's
 // window), seen through the renderer's own orbit camera and cut planes (renderer/view_controls.h).
 // No ImGui here: trainer/volume_pane.h shows the texture and feeds the mouse in.
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <utility>
@@ -46,6 +47,11 @@ class PaneRenderer {
     float step() const { return step_; }
     // Milliseconds of the last complete frame, whether drawn at once or row by row.
     double frame_ms() const { return frame_ms_; }
+    // What a whole frame costs as far as known: the frame under way, at its last rows' cost,
+    // when that says more than the last complete one.
+    double expected_frame_ms() const {
+        return std::max(frame_ms_, drawing_rows() ? ms_per_row_ * target_.height() : 0.0);
+    }
     bool has_scene() const { return renderer_.has_scene(); }
     std::optional<std::uint64_t> weight_version() const { return renderer_.weight_version(); }
 

@@ -17,7 +17,7 @@ namespace volpaint {
 namespace {
 
 constexpr double kFrameBudgetMs = 33;    // 30 fps: what painting needs to feel live
-constexpr std::size_t kTrialFrames = 5;  // after the first, which builds the program and uploads
+constexpr std::size_t kTrialFrames = 5;  // one more: the first pays the driver's compile
 // Weights arrive up to fifty times a second; ten redraws a second look live (as the slicers).
 constexpr auto kWeightsInterval = std::chrono::milliseconds(100);
 constexpr double kRowsBudgetMs = 12;  // of a UI frame, for rows of a frame drawn row by row
@@ -187,31 +187,35 @@ void VolumePane::controls() {
     renderer_->apply(keys);
     controls_moved_ |= moves_view(keys);  // drawn whole next frame, as a drag would be
     ImGui::TextWrapped("left-drag orbit, wheel zoom, right-drag the cut");
-    ImGui::TextDisabled("%.0f ms a frame, step %.1f voxels%s", renderer_->frame_ms(),
-                        renderer_->step(), renderer_->drawing_rows() ? ", drawing rows" : "");
+    ImGui::TextDisabled("%.0f ms a frame at %s size", renderer_->expected_frame_ms(),
+                        scale_ == 1 ? "full" : "half");
+    ImGui::TextDisabled("step %.1f voxels%s", renderer_->step(),
+                        renderer_->drawing_rows() ? ", drawing rows" : "");
 }
 
-// A whole frame while the view moves (coarser as it needs: the user orbits, nobody paints),
-// when the size changes, and for auto's trial; otherwise, when the picture would change (new
-// weights or a coarse frame to sharpen), rows within the budget each UI frame, so that painting
-// keeps its frame rate however slow a whole frame is.
+// A whole frame while the view moves (coarser as it needs: the user orbits, nobody paints);
+// otherwise, when the picture would change (new weights or size, a coarse frame to sharpen),
+// rows within the budget each UI frame, so that painting keeps its frame rate however slow a
+// whole frame is.
 void VolumePane::draw_frame(bool moved, ImVec2 size) {
     const int w = std::max(1, int(size.x * scale_)), h = std::max(1, int(size.y * scale_));
     const bool resized = w != renderer_->width() || h != renderer_->height();
-    moved |= std::exchange(controls_moved_, false);
-    if (moved || resized) {
-        renderer_->render(w, h, moved);
-        if (!moved) adapt_scale();
+    if (std::exchange(controls_moved_, false) || moved) {
+        renderer_->render(w, h, true);
         return;
     }
-    if (!renderer_->drawing_rows() && !renderer_->stale() && !renderer_->coarse()) return;
-    if (renderer_->render_rows(w, h, kRowsBudgetMs)) adapt_scale();
+    // A new size starts rows too (black until they come): a whole frame would stall painting.
+    if (!resized && !renderer_->drawing_rows() && !renderer_->stale() && !renderer_->coarse())
+        return;
+    renderer_->render_rows(w, h, kRowsBudgetMs);
+    adapt_scale();  // as soon as the rows say so: the rest of the frame comes at the new size
 }
 
 // A GL this slow for a whole frame at rest draws the pane at half its size, scaled up: a
 // quarter of the rays. Once: the size does not flip back and forth.
 void VolumePane::adapt_scale() {
-    if (scale_ == 1 && renderer_->weight_version() && renderer_->frame_ms() > kHalfSizeAboveMs)
+    if (scale_ == 1 && renderer_->weight_version() &&
+        renderer_->expected_frame_ms() > kHalfSizeAboveMs)
         scale_ = 0.5f;
 }
 
@@ -221,7 +225,7 @@ void VolumePane::judge_frame(double ms) {
     const bool clearly_slow = trial_ms_.size() > 1 && ms > 4 * kFrameBudgetMs;
     if (!clearly_slow && trial_ms_.size() <= kTrialFrames) return;
     trial_done_ = true;
-    trial_ms_.erase(trial_ms_.begin());  // the first frame built the program
+    trial_ms_.erase(trial_ms_.begin());  // the first frame pays the driver's shader compile
     const double typical = median(trial_ms_);
     char line[256];
     if (typical > kFrameBudgetMs) {
