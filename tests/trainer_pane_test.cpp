@@ -12,6 +12,7 @@
 #include "renderer/shader_generator.h"
 #include "trained_engine.h"
 #include "trainer/engine_scene.h"
+#include "trainer/pane_mode.h"
 #include "trainer/pane_renderer.h"
 
 namespace volpaint {
@@ -91,6 +92,18 @@ TEST(TrainerPane, RowByRowFrameEqualsTheWholeFrame) {
     EXPECT_EQ(calls, (kHeight - 8) / 4) << "8 rows first, then one 4-row block a call";
     EXPECT_EQ(f.pane.read_rgb(), whole);
     EXPECT_FALSE(f.pane.drawing_rows());
+}
+
+TEST(TrainerPane, ThreeDViewFlagNamesWhatItTakes) {
+    EXPECT_EQ(parse_pane_mode("on"), PaneMode::On);
+    EXPECT_EQ(parse_pane_mode("off"), PaneMode::Off);
+    EXPECT_EQ(parse_pane_mode("auto"), PaneMode::Auto);
+    try {
+        parse_pane_mode("yes");
+        FAIL() << "'yes' was taken";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_STREQ(e.what(), "--3d-view: expected on, off or auto, got 'yes'");
+    }
 }
 
 }  // namespace
