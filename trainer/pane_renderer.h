@@ -5,6 +5,7 @@
 // No ImGui here: trainer/volume_pane.h shows the texture and feeds the mouse in.
 #include <algorithm>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -24,8 +25,8 @@ class PaneRenderer {
     // hold the pane's framebuffer.
     explicit PaneRenderer(GlFunctions gl);
 
-    // Takes the engine's scene (when its spec, materials or frozen weights changed) and its live
-    // weights (when newer). Throws std::invalid_argument or std::runtime_error naming why the
+    // Takes the engine's scene (when its volume, spec, materials or frozen weights changed) and its
+    // live weights (when newer). Throws std::invalid_argument or std::runtime_error naming why the
     // renderer cannot show them (a volume too large for 3-D textures, a shader that fails).
     void follow(const Engine& engine);
     // The view's controls as volpaint-renderer's window has them.
@@ -74,6 +75,7 @@ class PaneRenderer {
     using FrozenVersions = std::vector<std::pair<std::uint32_t, std::uint64_t>>;
     FramebufferContext target_;
     VolumeRenderer renderer_;
+    std::shared_ptr<const Volume> volume_;  // the scene's, as the engine shares it
     protocol::Scene scene_;
     FrozenVersions frozen_;
     // Nearer and more oblique than volpaint-renderer's default: the pane is small.

@@ -22,7 +22,6 @@ constexpr std::size_t kTrialFrames = 5;  // one more: the first pays the driver'
 constexpr auto kWeightsInterval = std::chrono::milliseconds(100);
 constexpr double kRowsBudgetMs = 12;  // of a UI frame, for rows of a frame drawn row by row
 constexpr double kHalfSizeAboveMs = 4 * kFrameBudgetMs;  // a whole frame at rest, full size
-constexpr float kControlsHeight = 120;  // below the image: the buttons and two lines of text
 
 double median(std::vector<double> values) {
     std::nth_element(values.begin(), values.begin() + std::ptrdiff_t(values.size() / 2),
@@ -93,18 +92,21 @@ bool VolumePane::ensure_renderer() {
     }
 }
 
-void VolumePane::draw(const Engine& engine, ImVec2 screen) {
+void VolumePane::draw(const Engine& engine, ImVec2 screen, float top) {
     if (!shown_ || !ensure_renderer()) return;
     const float w = column_width(screen);
-    const float side = std::max(16.0f, std::min(w - 16, screen.y - kControlsHeight));
+    // Below the image: the buttons and three lines of text, in the UI's own text size.
+    const float below = 4 * ImGui::GetFrameHeightWithSpacing() + ImGui::GetStyle().WindowPadding.y;
+    const float side = std::max(
+        16.0f, std::min(w - 2 * ImGui::GetStyle().WindowPadding.x, screen.y - top - below));
     try {
         follow_if_due(engine);
         if (!trial_done_) return trial_frame({side, side});
     } catch (const std::exception& e) {
         return fail(e);
     }
-    ImGui::SetNextWindowPos({screen.x - w, 0});
-    ImGui::SetNextWindowSize({w, screen.y});
+    ImGui::SetNextWindowPos({screen.x - w, top});
+    ImGui::SetNextWindowSize({w, screen.y - top});
     ImGui::Begin("3-D view", nullptr,
                  ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
                      ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);

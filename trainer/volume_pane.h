@@ -35,8 +35,8 @@ class VolumePane {
     void checkbox();
     // The width of the column the pane takes at the window's right (0 while hidden).
     float width(ImVec2 screen) const;
-    // The pane's own window in that column.
-    void draw(const Engine& engine, ImVec2 screen);
+    // The pane's own window in that column, below `top` (the menu bar).
+    void draw(const Engine& engine, ImVec2 screen, float top);
 
   private:
     using Clock = std::chrono::steady_clock;
