@@ -94,6 +94,19 @@ TEST(TrainerPane, RowByRowFrameEqualsTheWholeFrame) {
     EXPECT_FALSE(f.pane.drawing_rows());
 }
 
+// A volume opened from the window comes with a new engine whose scene may read the same (spec,
+// materials): the pane must still take the new volume.
+TEST(TrainerPane, AnotherEnginesVolumeReplacesTheScene) {
+    PaneFixture f;
+    const auto first = f.pane_image();
+    auto other =
+        test::trained_engine(std::make_shared<const Volume>(make_head_phantom(16, 5).volume));
+    f.pane.follow(*other);
+    EXPECT_TRUE(f.pane.stale());
+    f.pane.render(kWidth, kHeight, false);
+    EXPECT_NE(f.pane.read_rgb(), first);
+}
+
 TEST(TrainerPane, ThreeDViewFlagNamesWhatItTakes) {
     EXPECT_EQ(parse_pane_mode("on"), PaneMode::On);
     EXPECT_EQ(parse_pane_mode("off"), PaneMode::Off);
