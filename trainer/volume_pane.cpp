@@ -20,7 +20,7 @@ constexpr double kFrameBudgetMs = 33;    // 30 fps: what painting needs to feel 
 constexpr std::size_t kTrialFrames = 5;  // one more: the first pays the driver's compile
 // Weights arrive up to fifty times a second; ten redraws a second look live (as the slicers).
 constexpr auto kWeightsInterval = std::chrono::milliseconds(100);
-constexpr double kRowsBudgetMs = 12;  // of a UI frame, for rows of a frame drawn row by row
+constexpr double kRowsBudgetMs = 12;  // of a UI frame on average, for rows of a frame
 constexpr double kHalfSizeAboveMs = 4 * kFrameBudgetMs;  // a whole frame at rest, full size
 
 double median(std::vector<double> values) {
@@ -209,7 +209,16 @@ void VolumePane::draw_frame(bool moved, ImVec2 size) {
     // A new size starts rows too (black until they come): a whole frame would stall painting.
     if (!resized && !renderer_->drawing_rows() && !renderer_->stale() && !renderer_->coarse())
         return;
+    // The fewest rows may cost more than the budget (a 4-row block on llvmpipe): then the next
+    // UI frames draw none until the overrun is paid back, so the average keeps to the budget.
+    if (rows_debt_ms_ > 0) {
+        rows_debt_ms_ -= kRowsBudgetMs;
+        return;
+    }
+    const auto start = Clock::now();
     renderer_->render_rows(w, h, kRowsBudgetMs);
+    const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    rows_debt_ms_ = std::max(0.0, ms - kRowsBudgetMs);
     adapt_scale();  // as soon as the rows say so: the rest of the frame comes at the new size
 }
 

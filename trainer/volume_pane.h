@@ -59,6 +59,7 @@ class VolumePane {
     std::unique_ptr<PaneRenderer> renderer_;
     bool engine_changed_ = true;
     bool controls_moved_ = false;
+    double rows_debt_ms_ = 0;  // what the last rows took over the budget, paid back in frames
     float scale_ = 1;  // of the image drawn to the pane's size: 1/2 on a slow GL   // a button
                        // moved the view or a cut after the image drew
     std::vector<double> trial_ms_;  // auto: the first frames' times, until it decides
