@@ -18,12 +18,15 @@ class WeightServer {
 
     // Publishes the newest weights of every material (never blocks).
     void publish(const Engine& engine);
-    // Re-sends the scene when materials or the spec changed.
+    // Re-sends the scene when materials or the spec changed; when the engine holds another
+    // volume (opened from the window), serves that one and names it in the scene, so renderers
+    // fetch it.
     void update_scene(const Engine& engine);
     std::string status() const;
     protocol::Server& server() { return *server_; }
 
   private:
+    std::shared_ptr<const Volume> served_;  // the volume renderers may fetch
     protocol::VolumeIdentity volume_;
     std::unique_ptr<protocol::Server> server_;
     protocol::Scene scene_;
