@@ -31,7 +31,6 @@ if command -v Xvfb >/dev/null && command -v xdotool >/dev/null; then
   ui_run "" --3d-view off
   # The same with the 3-D pane beside the slicers (drawn row by row where a whole frame is slow).
   ui_run _3d_pane --3d-view on
-  grep -h "3-D view" "$out"/trainer*.log || true
 else
   echo "ui frame figures skipped: Xvfb or xdotool is not installed"
 fi
