@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Trainer: UI frame time while training (Xvfb, 1280x800), stroke-to-publish latency, steps/s, autosave,
+# Trainer: UI frame time while training (Xvfb, 1280x800; with and without the 3-D pane), stroke-to-publish latency, steps/s, autosave,
 # painting 10 000 strokes on Colin27 and 102 on Colin27 resampled to 512^3, exporting the
 # probability (.nii.gz and .nii) of Colin27 and of Colin27 resampled to 512^3; UI frames during a
 # window export (Ctrl+E, the background job).
