@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The trainer window as a person uses it: under Xvfb, paint with real mouse events (xdotool) on the
 # axial slicer, let it train, then check the session recorded the strokes in the expected voxels
-# and that the classified slice changed; then that "next" jumps to a suggestion. Prints PASS or SKIP (when Xvfb or xdotool is missing).
+# and that the classified slice changed; then that "next" jumps to a suggestion, and that the 3-D
+# pane shows the trained brain. Prints PASS or SKIP (when Xvfb or xdotool is missing).
 set -uo pipefail
 cd "$(dirname "$0")/.."
 name=trainer_window
@@ -17,9 +18,11 @@ trainer= xvfb=
 cleanup() { [ -n "$trainer" ] && kill "$trainer" 2>/dev/null; [ -n "$xvfb" ] && kill "$xvfb" 2>/dev/null; wait 2>/dev/null; }
 trap cleanup EXIT
 start_xvfb "$out/xvfb.log" || { echo "FAIL $name: Xvfb did not start: $(tail -2 "$out/xvfb.log")"; exit 1; }
+# No 3-D pane here: on llvmpipe auto's trial frames (half a second each, once the first weights
+# come) would swallow the drags' steps; the pane has its own run below.
 build/bin/volpaint-trainer --volume "$volume" --session "$out/session.vps" --exit-after 25 \
   --screenshot "$out/trainer.png" --frame-log "$out/frames.txt" --print-layout --autosave-seconds 2 \
-  >"$out/trainer.log" 2>&1 &
+  --3d-view off >"$out/trainer.log" 2>&1 &
 trainer=$!
 for _ in $(seq 100); do grep -q "layout slicer 2" "$out/trainer.log" && break; sleep 0.1; done
 sleep 1  # let the first frames (texture uploads) pass
@@ -76,5 +79,22 @@ wait "$trainer"; status=$?; trainer=
 [ $status -eq 0 ] || { echo "FAIL $name: trainer exited with $status"; tail -20 "$out/next.log"; exit 1; }
 grep "^suggestion 1 of " "$out/next.log" ||
   { echo "FAIL $name: 'next' suggested nothing"; tail -20 "$out/next.log"; exit 1; }
+# This run left --3d-view at auto: its trial must have decided, and said so.
+grep -E "^3-D view (on|off): [0-9]+ ms a frame" "$out/next.log" ||
+  { echo "FAIL $name: --3d-view auto decided nothing"; tail -20 "$out/next.log"; exit 1; }
+# The 3-D pane (issue 14, section 3): the brain strokes trained with the pane on; a left-drag on
+# it orbits. At 1280 x 800 the pane is the column right of the slicers, its image at the top.
+build/bin/volpaint-trainer --volume "$volume" --session "$out/pane.vps" --exit-after 18 \
+  --strokes scripts/strokes/colin27_brain.json --autosave-seconds 0 --3d-view on \
+  --screenshot "$out/trainer_3d_pane.png" >"$out/pane.log" 2>&1 &
+trainer=$!
+sleep 8  # the first weights and the pane's first frames
+xdotool mousemove 1050 180 sleep 0.3 mousedown 1 sleep 0.3
+for t in 1 2 3 4 5 6 7 8; do xdotool mousemove $((1050 + 6 * t)) $((180 + t)) sleep 0.15; done
+xdotool sleep 0.3 mouseup 1
+wait "$trainer"; status=$?; trainer=
+[ $status -eq 0 ] || { echo "FAIL $name: trainer exited with $status"; tail -20 "$out/pane.log"; exit 1; }
+python3 tests/gui/check_3d_pane.py "$out/trainer_3d_pane.png" "[922, 0, 1280, 360]" ||
+  { echo "FAIL $name: 3-D pane"; tail -5 "$out/pane.log"; exit 1; }
 sort -n "$out/frames.txt" | awk '{a[NR]=$1} END {printf "frames %d, median %.1f ms, max %.1f ms\n", NR, a[int(NR/2)+1], a[NR]}'
-echo "PASS $name (screenshots: $out/trainer.png, $out/next.png)"
+echo "PASS $name (screenshots: $out/trainer.png, $out/next.png, $out/trainer_3d_pane.png)"

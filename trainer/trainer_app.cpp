@@ -21,6 +21,7 @@
 #include "trainer/mask_strokes.h"
 #include "trainer/output_names.h"
 #include "trainer/slicer_layout.h"
+#include "trainer/volume_pane.h"
 #include "trainer/voxel_readout.h"
 
 namespace volpaint {
@@ -72,6 +73,7 @@ TrainerApp::TrainerApp(std::unique_ptr<Engine> engine, WindowOptions options, Wi
       engine_(std::move(engine)),
       window_(options_.width, options_.height, options_.ui_scale),
       probes_(options_.probes),
+      volume_pane_(std::make_unique<VolumePane>(options_.volume_pane)),
       recent_(options_.recent_file.empty() ? RecentVolumes::default_file()
                                            : std::filesystem::path(options_.recent_file)) {
     orient_slicers();
@@ -129,7 +131,9 @@ bool TrainerApp::frame() {
     const float panel = panel_width(screen);
     controls_window({0, top}, {panel, screen.y - top});
     const auto slicers_start = Clock::now();
-    slicers_window({panel, top}, {screen.x - panel, screen.y - top});
+    const float pane = volume_pane_->width(screen);  // 0 while it is off
+    slicers_window({panel, top}, {screen.x - panel - pane, screen.y - top});
+    volume_pane_->draw(*engine_, screen, top);
     if (job_) draw_job_progress(*job_, slicers_min_, slicers_size_);
     draw_help_overlay(help_open_);
     probes_.print_layout(slicers_, *engine_);
@@ -151,6 +155,7 @@ bool TrainerApp::frame() {
 void TrainerApp::take_new_weights() {
     if (engine_->refresh_weights()) {
         classified_stale_ = true;
+        volume_pane_->follow();
         if (hooks_.weights_changed)
             hooks_.weights_changed(*engine_);  // renderers get every version
     }
@@ -216,6 +221,7 @@ void TrainerApp::controls_window(ImVec2 origin, ImVec2 size) {
     slice_sliders();
     network_panel();
     training_panel();
+    volume_pane_->checkbox();
     session_panel();
     ImGui::PopItemWidth();
     ImGui::End();
@@ -643,6 +649,7 @@ void TrainerApp::forget_suggestions() {
 }
 
 void TrainerApp::scene_changed() {
+    volume_pane_->follow();
     if (hooks_.scene_changed) hooks_.scene_changed(*engine_);
 }
 

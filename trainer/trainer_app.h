@@ -20,6 +20,7 @@
 #include "common/volume/display_window.h"
 #include "common/volume/volume_io.h"
 #include "trainer/background_job.h"
+#include "trainer/pane_mode.h"
 #include "trainer/recent_volumes.h"
 #include "trainer/slicer_view.h"
 #include "trainer/suggester.h"
@@ -29,6 +30,7 @@
 namespace volpaint {
 
 class Engine;
+class VolumePane;
 
 struct WindowOptions {
     int width = 1280, height = 800;
@@ -37,11 +39,12 @@ struct WindowOptions {
     double autosave_seconds = 5;
     Convention convention = Convention::Radiological;  // how coronal and axial slices face
     std::string volume_path, volume_hash;              // recorded in saved sessions
-    LoadOptions load;                 // how volumes opened from the window are read
-    std::optional<SessionView> view;  // where the restored session left the window
-    float ui_scale = 0;               // 0: the monitor's content scale
-    std::string recent_file;          // "": RecentVolumes::default_file()
-    ProbeOptions probes;              // test hooks
+    LoadOptions load;                       // how volumes opened from the window are read
+    std::optional<SessionView> view;        // where the restored session left the window
+    float ui_scale = 0;                     // 0: the monitor's content scale
+    std::string recent_file;                // "": RecentVolumes::default_file()
+    ProbeOptions probes;                    // test hooks
+    PaneMode volume_pane = PaneMode::Auto;  // the 3-D view (--3d-view)
 };
 
 struct WindowHooks {
@@ -128,6 +131,7 @@ class TrainerApp {
     std::unique_ptr<Engine> engine_;
     TrainerWindow window_;  // before the slicers: their textures need its GL context
     TrainerProbes probes_;
+    std::unique_ptr<VolumePane> volume_pane_;  // in the window's GL context
 
     // What the UI remembers between frames.
     std::array<SlicerView, 3> slicers_;

@@ -26,8 +26,6 @@ class WeightServer {
     protocol::Server& server() { return *server_; }
 
   private:
-    protocol::Scene scene_of(const Engine& engine) const;
-
     std::shared_ptr<const Volume> served_;  // the volume renderers may fetch
     protocol::VolumeIdentity volume_;
     std::unique_ptr<protocol::Server> server_;
