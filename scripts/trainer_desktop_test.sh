@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The trainer as a desktop application, under Xvfb as a person uses it (issue 14): File > Open
-# through GTK's chooser (photographed, then a path typed into it), the recent list, the view
+# through GTK's chooser (photographed, then a path typed into it), a file dropped on the window
+# (XDND), the recent list, the view
 # restored from the session, an export on the background job with its progress window
 # (photographed mid-export, the frames meanwhile logged), and the layouts at 800x600 and at
 # 2560x1440 with a HiDPI scale from Xft.dpi. Prints PASS or SKIP; screenshots in $out.
@@ -10,6 +11,8 @@ name=trainer_desktop
 for tool in Xvfb xdotool xrdb import python3; do
   command -v "$tool" >/dev/null || { echo "SKIP $name: $tool is not installed"; exit 0; }
 done
+python="${PYTHON:-/usr/bin/python3}"  # Debian's, which has python3-xlib
+"$python" -c "import Xlib" 2>/dev/null || { echo "SKIP $name: python3-xlib is not installed"; exit 0; }
 templates=/usr/share/mricron/templates
 [ -f "$templates/ch2bet.nii.gz" ] || { echo "SKIP $name: mricron-data is not installed"; exit 0; }
 out=${VOLPAINT_GUI_OUT:-build/gui-test}-desktop
@@ -48,10 +51,18 @@ xdotool type --delay 15 "$templates/ch2bet.nii.gz"
 xdotool sleep 0.5 key Return
 wait_for_line "$out/open.log" "^opened $templates/ch2bet.nii.gz" 30 ||
   fail "the chosen volume did not open: $(grep -v dconf "$out/open.log" | tail -3)"
+# Drag and drop: a file dropped on the window opens (tests/gui/xdnd_drop.py speaks XDND as a
+# file manager does).
+sleep 1
+window=$(xdotool search --name "volpaint trainer" | head -1)
+"$python" tests/gui/xdnd_drop.py "$window" 600 400 "$templates/ch2better.nii.gz" ||
+  fail "the drop was not taken"
+wait_for_line "$out/open.log" "^opened $templates/ch2better.nii.gz" 30 ||
+  fail "the dropped volume did not open: $(grep -v dconf "$out/open.log" | tail -3)"
 keys ctrl q  # quits, saving the new volume's session
 wait "$trainer" || fail "the trainer did not quit cleanly on Ctrl+Q"; trainer=
 grep -q "ch2bet.nii.gz" "$XDG_DATA_HOME/volpaint/recent.json" || fail "recent.json does not list ch2bet"
-[ "$(ls "$XDG_DATA_HOME/volpaint/sessions" | wc -l)" -eq 2 ] || fail "expected one session per volume"
+[ "$(ls "$XDG_DATA_HOME/volpaint/sessions" | wc -l)" -eq 3 ] || fail "expected one session per volume"
 
 # 2. The view comes back: five wheel notches on the axial slicer move its slice; the next start
 #    from the same session restores it. F1 meanwhile shows the keys-and-mouse overlay.
@@ -88,7 +99,7 @@ import -window root "$out/export_progress.png"
 wait_for_line "$out/export.log" "^exported ch2" 60 || fail "the export did not finish: $(tail -3 "$out/export.log")"
 wait "$trainer"; trainer=
 for f in ch2-probability.nii.gz ch2-labels.nii.gz; do [ -s "$out/$f" ] || fail "$f not written"; done
-awk '$4 == 1' "$out/frames.txt" | grep -q . || fail "no frame was drawn during the export"
+[ "$(awk '$4 == 1' "$out/frames.txt" | wc -l)" -gt 0 ] || fail "no frame was drawn during the export"
 awk '$4 == 1 {n++; if ($1 > m) m = $1} END {printf "frames during export %d, slowest %.1f ms\n", n, m}' "$out/frames.txt"
 kill "$xvfb"; wait "$xvfb" 2>/dev/null; xvfb=
 
