@@ -2,7 +2,7 @@
 # Trainer: UI frame time while training (Xvfb, 1280x800; with and without the 3-D pane), stroke-to-publish latency, steps/s, autosave,
 # painting 10 000 strokes on Colin27 and 102 on Colin27 resampled to 512^3, exporting the
 # probability (.nii.gz and .nii) of Colin27 and of Colin27 resampled to 512^3; UI frames during a
-# window export (Ctrl+E, the background job).
+# window export (Ctrl+E, the background job); frames at 2560x1440 with a HiDPI scale of 2.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build/bin/volpaint-bench-trainer
@@ -56,4 +56,22 @@ if command -v Xvfb >/dev/null && command -v xdotool >/dev/null; then
     awk '{a[NR]=$1} END {if (NR == 0) {print "no frame drawn during the export" > "/dev/stderr"; exit 1}
       printf "frames during export %d\nfigure ui_frame_ms_median_during_export %.1f ms\nfigure ui_frame_ms_max_during_export %.1f ms\n", NR, a[int((NR+1)/2)], a[NR]}'
   sed -n 's/^exported .*(\([0-9.]*\) s)$/figure export_in_window_colin27_s \1 s/p' "$out/trainer.log"
+fi
+# A HiDPI desktop (issue 14): 2560x1440 at Xft.dpi 192 (UI scale 2), training, the mouse moving
+# over the slicers; median and max frame over the run after its first second.
+if command -v Xvfb >/dev/null && command -v xrdb >/dev/null; then
+  out=build/bench-trainer/hidpi; rm -rf "$out"; mkdir -p "$out"
+  [ -n "${xvfb:-}" ] && kill "$xvfb" 2>/dev/null
+  XVFB_SCREEN=2560x1440x24 start_xvfb "$out/xvfb.log" || { echo "Xvfb did not start" >&2; exit 1; }
+  echo "Xft.dpi: 192" | xrdb -nocpp -merge
+  XDG_DATA_HOME="$out/xdg" build/bin/volpaint-trainer --strokes scripts/strokes/colin27_brain.json \
+    --session "$out/s.vps" --size 2560x1440 --exit-after 12 --frame-log "$out/frames.txt" \
+    --autosave-seconds 0 --3d-view off >"$out/trainer.log" 2>&1 &
+  trainer=$!
+  sleep 4
+  for i in $(seq 20); do xdotool mousemove $((1200 + i * 20)) 700 sleep 0.2; done
+  wait $trainer
+  grep -q "^ui scale 2.00" "$out/trainer.log" || echo "warning: the UI scale was not 2" >&2
+  awk 'BEGIN{t=0} {t+=$1; if (t > 1000) print $1}' "$out/frames.txt" | sort -n |
+    awk '{a[NR]=$1} END {printf "figure ui_frame_ms_median_2560x1440 %.1f ms\nfigure ui_frame_ms_max_2560x1440 %.1f ms\n", a[int((NR+1)/2)], a[NR]}'
 fi
