@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 
@@ -112,6 +113,43 @@ void write_nifti(const std::string& path, const Volume& volume, const NiftiWrite
     std::vector<std::uint8_t> encoded;
     write_header_and_voxels(path, h, stored_voxels(volume, type, swapped, encoded),
                             options.big_endian, options.progress);
+}
+
+void write_nifti(const std::string& path, const FloatPlanes& source,
+                 const std::function<void(double)>& progress) {
+    const Dims d = source.dims;
+    check_writable_dims(d, path);
+    if (host_is_big_endian())
+        throw VolumeError(path, "streamed float export needs a little-endian host");
+    const NiftiHeader h =
+        header_for(d, source.spacing, source.orientation, DataType::Float32, false);
+    auto header = encode_nifti_header(h, false);
+    header.resize(kNiftiSingleFileOffset, 0);  // 4 zero bytes: no extensions
+    AtomicFileWriter file(path);
+    const bool gz = path.ends_with(".gz");
+    const auto write = [&file](std::span<const std::uint8_t> bytes) { file.write(bytes); };
+    if (gz)
+        gzip_members(header, path, {}, write);
+    else
+        file.write(header);
+    // 32 MiB of voxels a slab: eight 4 MiB gzip members to spread over the cores.
+    const std::int64_t plane = d.x * d.y;
+    const std::int64_t slab = std::max<std::int64_t>(1, (std::int64_t{8} << 20) / plane);
+    std::vector<float> buffer(static_cast<std::size_t>(std::min(slab, d.z) * plane));
+    for (std::int64_t z = 0; z < d.z; z += slab) {
+        const std::int64_t last = std::min(d.z, z + slab);
+        const std::span<float> out(buffer.data(), static_cast<std::size_t>((last - z) * plane));
+        source.planes(z, last, out);
+        const std::span<const std::uint8_t> bytes(reinterpret_cast<const std::uint8_t*>(out.data()),
+                                                  out.size_bytes());
+        if (gz)
+            gzip_members(bytes, path, {}, write);
+        else
+            file.write(bytes);
+        if (progress) progress(0.95 * double(last) / double(d.z));
+    }
+    file.commit();
+    if (progress) progress(1.0);
 }
 
 void write_nifti(const std::string& path, const LabelVolume& labels,

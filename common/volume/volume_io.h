@@ -69,6 +69,20 @@ void write_nifti(const std::string& path, const Volume& volume,
 void write_nifti(const std::string& path, const LabelVolume& labels,
                  const std::function<void(double)>& progress = {});
 
+// Float32 voxels made a slab of z planes at a time, for volumes never held whole (a 512^3
+// probability): `planes(first, last, out)` fills out with planes [first, last) in Volume index
+// order. Each slab is written (and, for .gz, compressed as its own gzip members on every core)
+// before the next is asked for, so memory stays at one slab and no full-size buffer is zeroed
+// and faulted in. Called on the writing thread; it may throw to stop, leaving no file.
+struct FloatPlanes {
+    Dims dims;
+    Spacing spacing;
+    Orientation orientation;
+    std::function<void(std::int64_t first, std::int64_t last, std::span<float> out)> planes;
+};
+void write_nifti(const std::string& path, const FloatPlanes& source,
+                 const std::function<void(double)>& progress = {});
+
 // Raw voxels plus sidecar (format "volpaint-raw/1"): writes `raw_path` and `raw_path + ".json"`.
 void write_raw_with_sidecar(const std::string& raw_path, const Volume& volume, DataType datatype,
                             bool big_endian);
