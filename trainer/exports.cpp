@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "common/base/png_writer.h"
+#include "common/classify/classify.h"
 #include "common/mesh/surface_mesh.h"
 #include "common/session/weight_set_io.h"
 #include "common/volume/volume_io.h"
@@ -24,14 +25,15 @@ std::string with_suffix(const std::string& path, const std::string& suffix) {
 // Classification is about a third of a compressed export's time; the writing the rest.
 constexpr double kClassifyShare = 0.35;
 
-Volume probability_volume(const ExportSource& source, std::size_t material,
-                          const ClassifyProgress& progress) {
-    // Built around the classified voxels: a zero-filled volume to assign them to would cost a
-    // pass over 512 MiB at 512^3.
-    const Volume& volume = *source.volume;
-    Volume v(volume.dims(), 1, volume.spacing(), classify_material(source, material, progress));
-    v.orientation = volume.orientation;
-    return v;
+// Classified a slab of planes at a time as the file is written: a 512^3 export never holds the
+// probabilities whole, nor zeroes and faults in 512 MiB for them.
+FloatPlanes probability_planes(const ExportSource& source, std::size_t m) {
+    const Volume& v = *source.volume;
+    return {v.dims(), v.spacing(), v.orientation,
+            [&source, m](std::int64_t first, std::int64_t last, std::span<float> out) {
+                classify_planes(*source.volume, source.spec, *source.materials[m].weights, first,
+                                last, out);
+            }};
 }
 
 // Reports a file's classification as its first part and its writing as the rest.
@@ -66,10 +68,9 @@ void export_probabilities(const ExportSource& source, const std::string& path,
         const FileProgress file{progress,
                                 m == 0 ? path : with_suffix(path, "-" + ms[m].style.name)};
         if (progress) progress(file.file, 0.0);
-        NiftiWriteOptions options;
-        options.progress = file.writing();
-        write_nifti(file.file, probability_volume(source, m, file.classifying(0, kClassifyShare)),
-                    options);
+        write_nifti(file.file, probability_planes(source, m), [&](double f) {
+            if (progress) progress(file.file, f);
+        });
         std::printf("wrote %s (probability of %s)\n", file.file.c_str(), ms[m].style.name.c_str());
     }
 }
