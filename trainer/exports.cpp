@@ -75,6 +75,27 @@ void export_probabilities(const ExportSource& source, const std::string& path,
     }
 }
 
+namespace {
+
+// Labels slab by slab: each material's probability over a slab of planes, the most probable at
+// p >= 0.5 kept, so no full-size probability (512 MiB at 512^3 per material) is ever made.
+void label_planes(const ExportSource& source, std::int64_t first, std::int64_t last,
+                  std::span<std::uint8_t> labels, std::vector<float>& best, std::vector<float>& p) {
+    best.assign(labels.size(), 0.5f);
+    p.resize(labels.size());
+    for (std::size_t m = 0; m < source.materials.size(); ++m) {
+        if (!source.materials[m].weights) continue;
+        classify_planes(*source.volume, source.spec, *source.materials[m].weights, first, last, p);
+        for (std::size_t i = 0; i < p.size(); ++i)
+            if (p[i] >= best[i]) {
+                best[i] = p[i];
+                labels[i] = static_cast<std::uint8_t>(m + 1);
+            }
+    }
+}
+
+}  // namespace
+
 void export_labels(const ExportSource& source, const std::string& path,
                    const ExportProgress& progress) {
     const FileProgress file{progress, path};
@@ -82,20 +103,24 @@ void export_labels(const ExportSource& source, const std::string& path,
     const Volume& volume = *source.volume;
     LabelVolume labels(volume.dims(), volume.spacing());
     labels.orientation = volume.orientation;
-    std::vector<float> best(labels.data().size(), 0.5f);
     std::vector<LabelEntry> entries;
-    const auto& ms = source.materials;
-    const double share = kClassifyShare / double(std::max<std::size_t>(1, ms.size()));
-    for (std::size_t m = 0; m < ms.size(); ++m) {
-        if (!ms[m].weights) continue;
-        const MaterialStyle& style = ms[m].style;
-        entries.push_back({.value = int(m + 1), .name = style.name, .colour = style.colour});
-        const auto p = classify_material(source, m, file.classifying(m * share, (m + 1) * share));
-        for (std::size_t i = 0; i < p.size(); ++i)
-            if (p[i] >= best[i]) {
-                best[i] = p[i];
-                labels.data()[i] = static_cast<std::uint8_t>(m + 1);
-            }
+    for (std::size_t m = 0; m < source.materials.size(); ++m)
+        if (source.materials[m].weights) {
+            const MaterialStyle& style = source.materials[m].style;
+            entries.push_back({.value = int(m + 1), .name = style.name, .colour = style.colour});
+        }
+    const Dims d = volume.dims();
+    const std::int64_t plane = d.x * d.y;
+    const std::int64_t slab = std::max<std::int64_t>(1, (std::int64_t{1} << 20) / plane);
+    std::vector<float> best, p;
+    const auto report = file.classifying(0, kClassifyShare);
+    for (std::int64_t z = 0; z < d.z; z += slab) {
+        const std::int64_t last = std::min(d.z, z + slab);
+        label_planes(source, z, last,
+                     std::span(labels.data())
+                         .subspan(std::size_t(z * plane), std::size_t((last - z) * plane)),
+                     best, p);
+        if (report) report(double(last) / double(d.z));
     }
     write_nifti(path, labels, file.writing());
     const auto tables = write_label_tables(path, entries);
