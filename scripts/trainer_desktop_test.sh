@@ -99,6 +99,7 @@ import -window root "$out/export_progress.png"
 wait_for_line "$out/export.log" "^exported ch2" 60 || fail "the export did not finish: $(tail -3 "$out/export.log")"
 wait "$trainer"; trainer=
 for f in ch2-probability.nii.gz ch2-labels.nii.gz; do [ -s "$out/$f" ] || fail "$f not written"; done
+[ "$(ls "$out/ch2-slices" 2>/dev/null | wc -l)" -eq 3 ] || fail "ch2-slices/ should hold the 3 slices shown"
 [ "$(awk '$4 == 1' "$out/frames.txt" | wc -l)" -gt 0 ] || fail "no frame was drawn during the export"
 awk '$4 == 1 {n++; if ($1 > m) m = $1} END {printf "frames during export %d, slowest %.1f ms\n", n, m}' "$out/frames.txt"
 kill "$xvfb"; wait "$xvfb" 2>/dev/null; xvfb=

@@ -161,9 +161,9 @@ void export_weights(const ExportSource& source, const std::string& path) {
     std::printf("wrote %s (weights of %zu materials)\n", path.c_str(), sets.size());
 }
 
-void export_slices(const Engine& engine, const std::string& folder,
-                   const std::optional<std::array<std::int64_t, 3>>& at) {
-    std::filesystem::create_directories(folder);
+std::vector<NamedImage> slice_images(const Engine& engine,
+                                     const std::optional<std::array<std::int64_t, 3>>& at) {
+    std::vector<NamedImage> images;
     const Dims d = engine.volume().dims();
     for (std::size_t m = 0; m < engine.materials().size(); ++m) {
         const PaintedMaterial& mat = engine.materials()[m];
@@ -173,15 +173,28 @@ void export_slices(const Engine& engine, const std::string& folder,
             const auto [w, h] = slice_size(d, axis);
             std::vector<float> p(static_cast<std::size_t>(w * h));
             engine.classify_slice(m, axis, index, p);
-            const RgbImage image = side_by_side(
-                {grey_slice(engine.volume(), &mat.paint, axis, index, engine.display_range()),
-                 with_colour_bar(probability_slice(p, d, axis))});
-            const std::string path = folder + "/" + mat.style.name + "_axis" +
-                                     std::to_string(axis) + "_" + std::to_string(index) + ".png";
-            write_png_rgb(path, image.width, image.height, image.rgb);
-            std::printf("wrote %s\n", path.c_str());
+            images.push_back({mat.style.name + "_axis" + std::to_string(axis) + "_" +
+                                  std::to_string(index) + ".png",
+                              side_by_side({grey_slice(engine.volume(), &mat.paint, axis, index,
+                                                       engine.display_range()),
+                                            with_colour_bar(probability_slice(p, d, axis))})});
         }
     }
+    return images;
+}
+
+void write_slice_images(const std::string& folder, const std::vector<NamedImage>& images) {
+    std::filesystem::create_directories(folder);
+    for (const NamedImage& n : images) {
+        const std::string path = folder + "/" + n.name;
+        write_png_rgb(path, n.image.width, n.image.height, n.image.rgb);
+        std::printf("wrote %s\n", path.c_str());
+    }
+}
+
+void export_slices(const Engine& engine, const std::string& folder,
+                   const std::optional<std::array<std::int64_t, 3>>& at) {
+    write_slice_images(folder, slice_images(engine, at));
 }
 
 }  // namespace volpaint

@@ -7,8 +7,10 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "trainer/export_source.h"
+#include "trainer/slice_image.h"
 
 namespace volpaint {
 
@@ -39,5 +41,14 @@ void export_weights(const ExportSource& source, const std::string& path);
 // (headless), else the middle.
 void export_slices(const Engine& engine, const std::string& folder,
                    const std::optional<std::array<std::int64_t, 3>>& at = std::nullopt);
+// export_slices in two halves: the images, made from the engine (milliseconds), and their PNG
+// files, written on a worker by the window (each file is written atomically, fsync included).
+struct NamedImage {
+    std::string name;  // file name inside the folder
+    RgbImage image;
+};
+std::vector<NamedImage> slice_images(const Engine& engine,
+                                     const std::optional<std::array<std::int64_t, 3>>& at);
+void write_slice_images(const std::string& folder, const std::vector<NamedImage>& images);
 
 }  // namespace volpaint

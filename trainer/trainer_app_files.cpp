@@ -269,8 +269,8 @@ void TrainerApp::poll_job() {
 
 // Beside the session: probability and labels as NIfTI on the volume's grid, slice PNGs.
 // Into the current folder, named after the volume (ch2-probability.nii.gz, ...): the session
-// may live under $XDG_DATA_HOME, where nobody would look for results. The slices on screen are
-// written at once (milliseconds); the volumes on a worker, from the weights as they are now.
+// may live under $XDG_DATA_HOME, where nobody would look for results. Written on a worker, from
+// the weights as they are now.
 void TrainerApp::export_results() {
     const std::string name = split_extension(file_name(options_.volume_path)).first;
     const std::string stem = name.empty() ? std::string("volpaint") : name;
@@ -281,12 +281,8 @@ void TrainerApp::export_results() {
         message_ = "nothing to export yet: no material has weights (paint both paints first)";
         return;
     }
-    try {
-        export_slices(*engine_, stem + "-slices", cursor_);
-    } catch (const std::exception& e) {
-        message_ = e.what();
-        return;
-    }
+    // The slices on screen are made here (the engine is the UI thread's), written by the job.
+    std::vector<NamedImage> slices = slice_images(*engine_, cursor_);
     const std::string folder = std::filesystem::current_path().string();
     // The export's threads run below the UI's priority; training would take the cores from
     // them, so it waits (its weights are already in `source`) and resumes when the job ends.
@@ -294,16 +290,18 @@ void TrainerApp::export_results() {
         engine_->pause_training();
         resume_training_after_job_ = true;
     }
-    start_job(
-        "exporting " + stem,
-        [source = std::move(source), stem, folder, files](JobProgress& p) -> BackgroundJob::Result {
-            ExportSteps steps{p, files, -1, {}};
-            export_probabilities(source, stem + "-probability.nii.gz", std::ref(steps));
-            export_labels(source, stem + "-labels.nii.gz", std::ref(steps));
-            return {.message = "exported " + stem +
-                               "-probability.nii.gz, -labels.nii.gz, -slices/ " +
-                               "(the slices shown) in " + folder};
-        });
+    start_job("exporting " + stem,
+              [source = std::move(source), slices = std::move(slices), stem, folder,
+               files](JobProgress& p) -> BackgroundJob::Result {
+                  p.report("writing " + stem + "-slices/", 0);
+                  write_slice_images(stem + "-slices", slices);
+                  ExportSteps steps{p, files, -1, {}};
+                  export_probabilities(source, stem + "-probability.nii.gz", std::ref(steps));
+                  export_labels(source, stem + "-labels.nii.gz", std::ref(steps));
+                  return {.message = "exported " + stem +
+                                     "-probability.nii.gz, -labels.nii.gz, -slices/ " +
+                                     "(the slices shown) in " + folder};
+              });
 }
 
 SessionView TrainerApp::view_state() const {
