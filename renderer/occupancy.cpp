@@ -184,9 +184,11 @@ Interval input_range(const BrickBounds& b, const FeatureInput& in, int brick) {
             return {0.0f, b.grad_hi[brick]};
         case InputKind::Position:
         case InputKind::PositionSquared:
+        case InputKind::PositionSine:
+        case InputKind::PositionCosine:
             break;
     }
-    return axis_input_range(in.kind, b.pos_lo[brick][in.axis], b.pos_hi[brick][in.axis]);
+    return axis_input_range(in, b.pos_lo[brick][in.axis], b.pos_hi[brick][in.axis]);
 }
 }  // namespace
 

@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/features/features.h"
 #include "embedded_shaders.h"  // generated from renderer/shaders/*.glsl
 #include "renderer/occupancy.h"
 #include "renderer/shader_composer.h"
@@ -44,14 +45,29 @@ std::string rgb_tap_name(Offset o) {
 
 // The GLSL expression of an axis-only input (FeatureInput::axis_only): the twin of axis_input in
 // common/features/features.h, over the sample's normalised position along the axis.
-std::string axis_input_glsl(InputKind kind, char axis) {
+std::string axis_input_glsl(const FeatureInput& in) {
+    const char axis = kSwizzle[in.axis];
     // Clamped to the voxel centres, like the taps (CLAMP_TO_EDGE): within the outer half voxel
     // the network sees the face voxel's inputs, never a position past any painted voxel's.
     const std::string pos =
         cat("clamp(p.", axis, " * uPosScale.", axis, " + uPosOffset.", axis, ", 0.0, 1.0)");
-    if (kind == InputKind::PositionSquared) {
-        const std::string c = cat("(2.0 * ", pos, " - 1.0)");
-        return cat(c, " * ", c);
+    // Nine significant digits: the float the CPU multiplies by (encoding_frequency).
+    std::ostringstream w;
+    w.precision(9);
+    w << std::showpoint << encoding_frequency(in.octave);
+    switch (in.kind) {
+        case InputKind::PositionSquared: {
+            const std::string c = cat("(2.0 * ", pos, " - 1.0)");
+            return cat(c, " * ", c);
+        }
+        case InputKind::PositionSine:
+            return cat("sin(", w.str(), " * ", pos, ")");
+        case InputKind::PositionCosine:
+            return cat("cos(", w.str(), " * ", pos, ")");
+        case InputKind::Position:
+        case InputKind::Tap:  // not axis-only: never asked
+        case InputKind::GradientMagnitude:
+            break;
     }
     return pos;
 }
@@ -80,7 +96,9 @@ class FeatureWriter {
                            " - ", tap({0, 0, -1}, 0), ") * uHalfInvSpacing)");
             case InputKind::Position:
             case InputKind::PositionSquared:
-                return axis_input_glsl(in.kind, kSwizzle[in.axis]);
+            case InputKind::PositionSine:
+            case InputKind::PositionCosine:
+                return axis_input_glsl(in);
         }
         return "";
     }

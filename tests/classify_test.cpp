@@ -71,6 +71,23 @@ const Case kCases[] = {
       .position_squared = true},
      4},
     {"rgb42", FeatureSpec::paper_rgb(12), 12},
+    {"paper11_squared_encoded",
+     {.channels = 1,
+      .value = true,
+      .gradient = true,
+      .neighbours = 6,
+      .position = true,
+      .position_squared = true,
+      .position_frequencies = FeatureSpec::kMaxPositionFrequencies},
+     8},
+    {"encoded_only",
+     {.channels = 1,
+      .value = false,
+      .gradient = false,
+      .neighbours = 0,
+      .position = false,
+      .position_frequencies = 2},
+     3},
 };
 
 std::vector<Kernel> kernels() {

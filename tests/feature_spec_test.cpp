@@ -100,15 +100,48 @@ TEST(FeatureSpec, ExtractionIsEachInputsExpression) {
     EXPECT_FLOAT_EQ(f[inputs.size() - 4], 0.5f);  // pos_z = 2 / 4
 }
 
+TEST(FeatureSpec, PositionEncodingsFollowPositionSquaredAndAreOptionalInJson) {
+    FeatureSpec spec = FeatureSpec::recommended_scalar();
+    spec.position_frequencies = 2;
+    const auto inputs = spec.inputs();
+    ASSERT_EQ(inputs.size(), 14u + 12u);
+    EXPECT_EQ(inputs[14], (FeatureInput{.kind = InputKind::PositionSine, .axis = 0, .octave = 0}));
+    EXPECT_EQ(inputs[17].name(1), "pos_x_cos1");
+    EXPECT_EQ(inputs.back().name(1), "pos_z_cos1");
+    nlohmann::json j = spec;
+    EXPECT_EQ(j.get<FeatureSpec>(), spec);
+    j.erase("position_frequencies");  // a message or session from before the encodings
+    EXPECT_EQ(j.get<FeatureSpec>().position_frequencies, 0);
+    spec.position_frequencies = FeatureSpec::kMaxPositionFrequencies + 1;
+    EXPECT_THROW(spec.validate(), std::invalid_argument);
+}
+
+TEST(FeatureSpec, PositionEncodingValues) {
+    Volume v({5, 3, 9}, 1, {1.0f, 1.0f, 1.0f});
+    const FeatureInput sin_x1{.kind = InputKind::PositionSine, .axis = 0, .octave = 1};
+    const FeatureInput cos_z0{.kind = InputKind::PositionCosine, .axis = 2, .octave = 0};
+    EXPECT_NEAR(input_value(v, sin_x1, 1, 0, 0), 1.0f, 1e-6f);   // sin(2 pi / 4)
+    EXPECT_NEAR(input_value(v, sin_x1, 2, 0, 0), 0.0f, 1e-6f);   // sin(pi)
+    EXPECT_NEAR(input_value(v, cos_z0, 0, 0, 0), 1.0f, 1e-6f);   // cos(0)
+    EXPECT_NEAR(input_value(v, cos_z0, 0, 0, 8), -1.0f, 1e-6f);  // cos(pi)
+    // Bounds per brick stay tight where a brick spans less than a period.
+    const Interval r = axis_input_range(cos_z0, 0.1f, 0.2f);
+    EXPECT_NEAR(r.hi, std::cos(0.1f * 3.14159265f), 1e-4f);
+    EXPECT_NEAR(r.lo, std::cos(0.2f * 3.14159265f), 1e-4f);
+}
+
 // Occupancy bounds rely on this: every value an axis-only input takes over an interval of
 // positions lies in the range claimed for it.
 TEST(FeatureSpec, AxisInputRangeHoldsEveryValue) {
-    for (const InputKind kind : {InputKind::Position, InputKind::PositionSquared})
+    FeatureSpec spec = FeatureSpec::recommended_scalar();
+    spec.position_frequencies = FeatureSpec::kMaxPositionFrequencies;
+    for (const FeatureInput& in : spec.inputs())
         for (float lo = -0.1f; lo < 1.1f; lo += 0.07f)
             for (float hi = lo; hi < 1.2f; hi += 0.11f) {
-                const Interval r = axis_input_range(kind, lo, hi);
-                for (int k = 0; k <= 20; ++k) {
-                    const float v = axis_input(kind, lo + (hi - lo) * float(k) / 20.0f);
+                if (!in.axis_only()) continue;
+                const Interval r = axis_input_range(in, lo, hi);
+                for (int k = 0; k <= 200; ++k) {
+                    const float v = axis_input(in, lo + (hi - lo) * float(k) / 200.0f);
                     EXPECT_LE(r.lo, v + 1e-6f);
                     EXPECT_GE(r.hi, v - 1e-6f);
                 }
@@ -120,12 +153,16 @@ TEST(FeatureSpec, AxisInputRangeHoldsEveryValue) {
 namespace volpaint {
 
 TEST(FeatureSpecText, FormattedSpecsParseBack) {
-    for (const char* name : {"paper", "recommended", "rgb6", "rgb12", "tf2d", "value,position2"}) {
+    for (const char* name : {"paper", "recommended", "rgb6", "rgb12", "tf2d", "value,position2",
+                             "recommended,posenc4", "value,posenc8"}) {
         const FeatureSpec spec = parse_feature_spec(name);
         EXPECT_EQ(parse_feature_spec(format_feature_spec(spec)), spec) << name;
     }
     EXPECT_TRUE(parse_feature_spec("recommended").position_squared);
     EXPECT_THROW(parse_feature_spec("value,colour"), std::invalid_argument);
+    EXPECT_EQ(parse_feature_spec("paper,posenc3").position_frequencies, 3);
+    EXPECT_THROW(parse_feature_spec("value,posenc9"), std::invalid_argument);
+    EXPECT_THROW(parse_feature_spec("value,posenc0"), std::invalid_argument);
 }
 
 }  // namespace volpaint

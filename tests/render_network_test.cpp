@@ -58,6 +58,23 @@ TEST(RenderNetwork, RecommendedSpecWithSquaredPositionMatchesCpuPerVoxel) {
     expect_matches_cpu(test::small_head(20), FeatureSpec::recommended_scalar(), 16);
 }
 
+// The highest octave has the most to lose from a different sine or position rounding.
+TEST(RenderNetwork, PositionEncodingsMatchCpuPerVoxel) {
+    FeatureSpec spec = FeatureSpec::recommended_scalar();
+    spec.position_frequencies = FeatureSpec::kMaxPositionFrequencies;
+    expect_matches_cpu(test::small_head(20), spec, 8);
+}
+
+TEST(RenderNetwork, PositionEncodingsAloneMatchCpuPerVoxel) {
+    const FeatureSpec spec{.channels = 1,
+                           .value = true,
+                           .gradient = false,
+                           .neighbours = 0,
+                           .position = false,
+                           .position_frequencies = 3};
+    expect_matches_cpu(test::small_head(16), spec, 5);
+}
+
 TEST(RenderNetwork, ColourSpecMatchesCpuPerVoxel) {
     auto volume = std::make_shared<Volume>(make_rgb_phantom(16, 5).volume);
     expect_matches_cpu(volume, FeatureSpec::paper_rgb(12), 3);

@@ -93,11 +93,12 @@ class ReferenceRayCaster {
                 return glm::length(grad);
             case InputKind::Position:
             case InputKind::PositionSquared:
+            case InputKind::PositionSine:
+            case InputKind::PositionCosine:
                 break;
         }
         const int a = in.axis;  // clamped to the voxel centres, as the taps are
-        return axis_input(in.kind,
-                          std::clamp((p[a] * n_[a] - 0.5f) / (n_[a] - 1), 0.0f, 1.0f));
+        return axis_input(in, std::clamp((p[a] * n_[a] - 0.5f) / (n_[a] - 1), 0.0f, 1.0f));
     }
 
     glm::vec4 sample(glm::vec3 p, glm::vec3 rd, const RenderSettings& rs) const {

@@ -21,6 +21,9 @@ std::vector<FeatureSpec> every_valid_spec() {
                     for (bool position : {false, true})
                         for (bool squared : {false, true}) {
                             FeatureSpec s{channels, value, gradient, neighbours, position, squared};
+                            // Encodings on half the specs, with and without the other positions;
+                            // the count stays that of the specs valid without them.
+                            if (value != gradient) s.position_frequencies = 2;
                             try {
                                 s.validate();
                                 specs.push_back(s);
@@ -44,9 +47,13 @@ void expect_only_enabled_features(const std::string& src, const FeatureSpec& spe
     EXPECT_EQ(src.find("// grad\n") != std::string::npos, scalar_gradient);
     EXPECT_EQ(src.find("n+x1") != std::string::npos, spec.neighbours >= 6);
     EXPECT_EQ(src.find("n+x2") != std::string::npos, spec.neighbours == 12);
-    EXPECT_EQ(src.find("uPosScale") != std::string::npos, spec.position || spec.position_squared);
+    const bool encoded = spec.position_frequencies > 0;
+    EXPECT_EQ(src.find("uPosScale") != std::string::npos,
+              spec.position || spec.position_squared || encoded);
     EXPECT_EQ(src.find("// pos_x\n") != std::string::npos, spec.position);
     EXPECT_EQ(src.find("// pos_x2\n") != std::string::npos, spec.position_squared);
+    EXPECT_EQ(src.find("// pos_z_cos1\n") != std::string::npos, encoded);
+    EXPECT_EQ(count(src, "sin("), 3 * spec.position_frequencies);  // one per axis and octave
     EXPECT_EQ(src.find("uColour") != std::string::npos, spec.channels == 3);
     if (spec.channels == 1) {
         // Packed tap textures: only as many as the taps used need.
@@ -80,7 +87,8 @@ TEST(RenderShader, EveryFeatureSpecCompilesLinksAndHasNoDisabledFeature) {
         SCOPED_TRACE(testing::Message()
                      << "channels " << spec.channels << " value " << spec.value << " gradient "
                      << spec.gradient << " neighbours " << spec.neighbours << " position "
-                     << spec.position << " hidden " << hidden);
+                     << spec.position << " encodings " << spec.position_frequencies
+                     << " hidden " << hidden);
         for (ShaderMode mode : {ShaderMode::RayCast, ShaderMode::ProbabilitySlice}) {
             const std::string src = generate_fragment_shader(layout, mode);
             expect_only_enabled_features(src, spec, hidden, shading && mode == ShaderMode::RayCast);

@@ -33,8 +33,10 @@ auto fields(const Stroke& s) {
     return std::tie(axis, center, radius, paint);
 }
 auto fields(const FeatureSpec& s) {
-    const auto& [channels, value, gradient, neighbours, position, position_squared] = s;
-    return std::tie(channels, value, gradient, neighbours, position, position_squared);
+    const auto& [channels, value, gradient, neighbours, position, position_squared,
+                 position_frequencies] = s;
+    return std::tie(channels, value, gradient, neighbours, position, position_squared,
+                    position_frequencies);
 }
 auto fields(const TrainingOptions& o) {
     const auto& [hidden, optimiser, learning_rate, momentum, batch_size, class_balance,
@@ -99,7 +101,8 @@ Session non_default_session() {
               .gradient = false,
               .neighbours = 12,
               .position = false,
-              .position_squared = true};
+              .position_squared = true,
+              .position_frequencies = 5};
     s.training = {.hidden = 3,
                   .optimiser = OptimiserKind::SgdMomentum,
                   .learning_rate = 0.125f,

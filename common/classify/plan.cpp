@@ -59,11 +59,13 @@ Source source_of(Plan& p, const FeatureInput& in, std::int64_t run_length) {
             return {Source::Gradient};
         case InputKind::Position:
         case InputKind::PositionSquared:
+        case InputKind::PositionSine:
+        case InputKind::PositionCosine:
             break;
     }
     std::vector<float> table(run_length);
     for (std::int64_t i = 0; i < run_length; ++i)
-        table[i] = axis_input(in.kind, normalised_position(static_cast<float>(i), run_length));
+        table[i] = axis_input(in, normalised_position(static_cast<float>(i), run_length));
     p.run_tables.push_back(std::move(table));
     return {.kind = Source::AlongRun, .table = static_cast<int>(p.run_tables.size()) - 1};
 }
@@ -81,7 +83,7 @@ Plan make_plan(const Volume& volume, const FeatureSpec& spec, const WeightSet& w
     for (int i = 0; i < static_cast<int>(inputs.size()); ++i) {
         const FeatureInput& in = inputs[i];
         if (in.axis_only() && in.axis != run_axis) {
-            p.fixed.push_back({in.kind, in.axis, weight_column(w, i, hp)});
+            p.fixed.push_back({in, weight_column(w, i, hp)});
             continue;
         }
         p.sources.push_back(source_of(p, in, run_length));
@@ -105,7 +107,7 @@ Plan make_plan(const Volume& volume, const FeatureSpec& spec, const WeightSet& w
 void fold_fixed_inputs(const Plan& plan, const std::array<float, 3>& at, std::vector<float>& b1) {
     std::copy(plan.b1.begin(), plan.b1.end(), b1.begin());
     for (const FixedInput& f : plan.fixed) {
-        const float v = axis_input(f.kind, at[f.axis]);
+        const float v = axis_input(f.input, at[f.input.axis]);
         for (int h = 0; h < plan.hidden_padded; ++h) b1[h] += f.weights[h] * v;
     }
 }

@@ -27,8 +27,7 @@ struct Source {
 
 // An axis-only input whose axis is constant along a run: folded into the first-layer biases.
 struct FixedInput {
-    InputKind kind;
-    int axis;
+    FeatureInput input;
     std::vector<float> weights;  // [hidden_padded], pre-scaled like w1t
 };
 

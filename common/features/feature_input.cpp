@@ -27,8 +27,12 @@ std::string FeatureInput::name(int channels) const {
             return "grad";
         case InputKind::Position:
         case InputKind::PositionSquared:
+        case InputKind::PositionSine:
+        case InputKind::PositionCosine:
             (n = "pos_") += "xyz"[axis];
             if (kind == InputKind::PositionSquared) n += '2';
+            if (kind == InputKind::PositionSine) (n += "_sin") += std::to_string(octave);
+            if (kind == InputKind::PositionCosine) (n += "_cos") += std::to_string(octave);
             return n;
     }
     return n;

@@ -19,20 +19,25 @@ enum class InputKind {
     GradientMagnitude,  // central differences of channel 0, scaled by the spacing
     Position,           // the coordinate along `axis`, scaled to [0, 1]
     PositionSquared,    // (2 * position - 1)^2 along `axis`
+    PositionSine,       // sin(2^octave * pi * position) along `axis`
+    PositionCosine,     // cos(2^octave * pi * position) along `axis`
 };
 
 struct FeatureInput {
     InputKind kind = InputKind::Tap;
     int channel = 0;  // Tap
     Offset offset{};  // Tap
-    int axis = 0;     // Position, PositionSquared: 0 x, 1 y, 2 z
+    int axis = 0;     // Position, PositionSquared, PositionSine, PositionCosine: 0 x, 1 y, 2 z
+    int octave = 0;   // PositionSine, PositionCosine: the frequency is 2^octave half periods
 
     // True for inputs that depend on the coordinate along `axis` only: fast paths fold them
     // into biases where that coordinate is constant, and bound them per brick.
     bool axis_only() const {
-        return kind == InputKind::Position || kind == InputKind::PositionSquared;
+        return kind == InputKind::Position || kind == InputKind::PositionSquared ||
+               kind == InputKind::PositionSine || kind == InputKind::PositionCosine;
     }
-    // e.g. "value", "grad", "n+x1", "n-z2_g", "pos_x", "pos_y2"; `channels` adds a colour suffix.
+    // e.g. "value", "grad", "n+x1", "n-z2_g", "pos_x", "pos_y2", "pos_z_sin3"; `channels` adds a
+    // colour suffix.
     std::string name(int channels) const;
     bool operator==(const FeatureInput&) const = default;
 };

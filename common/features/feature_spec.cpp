@@ -24,6 +24,13 @@ void add_taps(std::vector<FeatureInput>& list, Offset offset, int channels) {
 void add_axes(std::vector<FeatureInput>& list, InputKind kind) {
     for (int a = 0; a < 3; ++a) list.push_back({.kind = kind, .axis = a});
 }
+
+void add_encodings(std::vector<FeatureInput>& list, int frequencies) {
+    for (int a = 0; a < 3; ++a)
+        for (int f = 0; f < frequencies; ++f)
+            for (const InputKind kind : {InputKind::PositionSine, InputKind::PositionCosine})
+                list.push_back({.kind = kind, .axis = a, .octave = f});
+}
 }  // namespace
 
 std::vector<FeatureInput> FeatureSpec::inputs() const {
@@ -33,6 +40,7 @@ std::vector<FeatureInput> FeatureSpec::inputs() const {
     for (int k = 0; k < neighbours; ++k) add_taps(list, neighbour_offset(k), channels);
     if (position) add_axes(list, InputKind::Position);
     if (position_squared) add_axes(list, InputKind::PositionSquared);
+    add_encodings(list, position_frequencies);
     return list;
 }
 
@@ -53,6 +61,10 @@ void FeatureSpec::validate() const {
     if (neighbours != 0 && neighbours != 6 && neighbours != 12)
         throw std::invalid_argument("feature spec: neighbours must be 0, 6 or 12, got " +
                                     std::to_string(neighbours));
+    if (position_frequencies < 0 || position_frequencies > kMaxPositionFrequencies)
+        throw std::invalid_argument("feature spec: position_frequencies must be 0 to " +
+                                    std::to_string(kMaxPositionFrequencies) + ", got " +
+                                    std::to_string(position_frequencies));
     if (gradient && channels != 1)
         throw std::invalid_argument("feature spec: gradient magnitude is for scalar data only");
     if (input_count() == 0) throw std::invalid_argument("feature spec: no inputs enabled");
@@ -80,6 +92,7 @@ void to_json(nlohmann::json& j, const FeatureSpec& spec) {
     j = nlohmann::json{{"channels", spec.channels},   {"value", spec.value},
                        {"gradient", spec.gradient},   {"neighbours", spec.neighbours},
                        {"position", spec.position},   {"position_squared", spec.position_squared},
+                       {"position_frequencies", spec.position_frequencies},
                        {"inputs", spec.input_count()}};
 }
 
@@ -91,6 +104,7 @@ void from_json(const nlohmann::json& j, FeatureSpec& spec) {
     s.neighbours = j.at("neighbours").get<int>();
     s.position = j.at("position").get<bool>();
     s.position_squared = j.value("position_squared", false);  // absent in older messages
+    s.position_frequencies = j.value("position_frequencies", 0);  // likewise
     s.validate();
     spec = s;
 }

@@ -19,6 +19,10 @@ namespace volpaint {
 //   4. position: x, y, z scaled to [0, 1] (i / (n - 1), 0 for n == 1)      [3]
 //   5. position squared: (2x - 1)^2, (2y - 1)^2, (2z - 1)^2 of those x, y, z [3]
 //      (lets one hidden unit draw an axis-aligned ellipsoid; no texture fetch in a shader)
+//   6. position encodings: for x, then y, then z, for octave f = 0 .. position_frequencies - 1,
+//      sin(2^f pi p) and cos(2^f pi p) of that axis's p above               [6 * frequencies]
+//      (sharper position boundaries than a small sigmoid net draws from p alone; computed from
+//      the sample position in a shader, no texture fetch)
 // Borders clamp, as a GL texture with CLAMP_TO_EDGE sampled at voxel centres does.
 struct FeatureSpec {
     int channels = 1;  // 1 scalar, 3 RGB
@@ -27,6 +31,9 @@ struct FeatureSpec {
     int neighbours = 6;    // 0, 6 or 12
     bool position = true;
     bool position_squared = false;  // added after the paper's inputs; default off
+    int position_frequencies = 0;   // 0 .. kMaxPositionFrequencies octaves of sin/cos encodings
+
+    static constexpr int kMaxPositionFrequencies = 8;  // 2^7 half periods: under 2 voxels at 256
 
     // The enabled inputs in the order above: the one list every consumer walks.
     std::vector<FeatureInput> inputs() const;

@@ -39,25 +39,58 @@ inline float normalised_position(float i, std::int64_t n) {
     return n > 1 ? i / static_cast<float>(n - 1) : 0.0f;
 }
 
+// The angular frequency of a position encoding at `octave`: 2^octave half periods over [0, 1].
+inline float encoding_frequency(int octave) {
+    return std::ldexp(3.14159265358979f, octave);
+}
+
 // An axis-only input (FeatureInput::axis_only) at normalised position p along its axis.
-inline float axis_input(InputKind kind, float p) {
-    if (kind == InputKind::PositionSquared) {
-        const float c = 2.0f * p - 1.0f;
-        return c * c;
+inline float axis_input(const FeatureInput& in, float p) {
+    switch (in.kind) {
+        case InputKind::PositionSquared: {
+            const float c = 2.0f * p - 1.0f;
+            return c * c;
+        }
+        case InputKind::PositionSine:
+            return std::sin(encoding_frequency(in.octave) * p);
+        case InputKind::PositionCosine:
+            return std::cos(encoding_frequency(in.octave) * p);
+        case InputKind::Position:
+        case InputKind::Tap:  // not axis-only: never asked
+        case InputKind::GradientMagnitude:
+            break;
     }
-    return p;  // InputKind::Position
+    return p;
 }
 
 struct Interval {
     float lo, hi;
 };
 
+// The range of sin(t) over angles t in [a, b] (a <= b), widened by a little float slack so a
+// bound still holds where another sine (a GPU's) rounds differently.
+Interval sine_range(double a, double b);
+
 // The range of axis_input over positions [lo, hi] (lo <= hi), for bounds per brick.
-inline Interval axis_input_range(InputKind kind, float lo, float hi) {
-    if (kind != InputKind::PositionSquared) return {lo, hi};
-    const float a = 2.0f * lo - 1.0f, b = 2.0f * hi - 1.0f;
-    const float top = std::max(a * a, b * b);
-    return {a <= 0.0f && b >= 0.0f ? 0.0f : std::min(a * a, b * b), top};
+inline Interval axis_input_range(const FeatureInput& in, float lo, float hi) {
+    constexpr double kQuarterTurn = 1.57079632679489662;
+    const double w = encoding_frequency(in.octave);
+    switch (in.kind) {
+        case InputKind::PositionSquared: {
+            const float a = 2.0f * lo - 1.0f, b = 2.0f * hi - 1.0f;
+            const float top = std::max(a * a, b * b);
+            return {a <= 0.0f && b >= 0.0f ? 0.0f : std::min(a * a, b * b), top};
+        }
+        case InputKind::PositionSine:
+            return sine_range(w * lo, w * hi);
+        case InputKind::PositionCosine:  // cos(t) = sin(t + pi / 2)
+            return sine_range(w * lo + kQuarterTurn, w * hi + kQuarterTurn);
+        case InputKind::Position:
+        case InputKind::Tap:  // not axis-only: never asked
+        case InputKind::GradientMagnitude:
+            break;
+    }
+    return {lo, hi};
 }
 
 // The raw value of one input at voxel (x, y, z), which lies inside the volume.
@@ -70,10 +103,11 @@ inline float input_value(const Volume& v, const FeatureInput& in, std::int64_t x
         case InputKind::GradientMagnitude:
             return gradient_magnitude(v, x, y, z);
         case InputKind::Position:
-        case InputKind::PositionSquared: {
+        case InputKind::PositionSquared:
+        case InputKind::PositionSine:
+        case InputKind::PositionCosine: {
             const std::int64_t at[3] = {x, y, z}, n[3] = {v.dims().x, v.dims().y, v.dims().z};
-            return axis_input(in.kind,
-                              normalised_position(static_cast<float>(at[in.axis]), n[in.axis]));
+            return axis_input(in, normalised_position(static_cast<float>(at[in.axis]), n[in.axis]));
         }
     }
     return 0.0f;

@@ -3,10 +3,9 @@
 // file: trains one network, scores Dice at p >= 0.5 over the whole volume at a few checkpoints of
 // training time (evaluation off the clock) against the mask its "ground_truth" field names, and
 // optionally exports the painted samples' and the whole volume's raw feature vectors so a
-// reference model (tests/bench/corpus_forest.py) sees exactly the same inputs. Two bench-only
-// experiments of issue 11 ride along: sin/cos position encodings (--position-frequencies) and a
-// per-run position noise chosen by slice-out cross-validation (--choose-position-noise). A plain
-// main.
+// reference model (tests/bench/corpus_forest.py) sees exactly the same inputs. A bench-only
+// experiment of issue 11 rides along: a per-run position noise chosen by slice-out
+// cross-validation (--choose-position-noise). A plain main.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -23,6 +22,7 @@
 
 #include "common/base/command_line.h"
 #include "common/classify/classify.h"
+#include "common/features/feature_spec_text.h"
 #include "common/features/features.h"
 #include "common/features/normalisation.h"
 #include "common/learning/network_trainer.h"
@@ -98,85 +98,21 @@ struct Options {
     TrainingOptions training;
     std::vector<double> checkpoints;
     fs::path export_dir;
-    int frequencies = 0;  // bench-only experiment: sin/cos encodings of position appended
     std::vector<double> noise_candidates;  // bench-only experiment: position noise chosen by CV
     double cv_seconds = 0.5;
 };
 
-// A bench-only experiment (issue 11 section 2), not an input kind yet: after the spec's inputs,
-// sin(2^f pi p) and cos(2^f pi p) of each normalised position p, f = 0 .. frequencies - 1. The
-// spec must have position inputs; they supply p.
-class PositionEncoding {
-  public:
-    PositionEncoding(const FeatureSpec& spec, int frequencies) : frequencies_(frequencies) {
-        const auto inputs = spec.inputs();
-        for (std::size_t i = 0; i < inputs.size(); ++i)
-            if (inputs[i].kind == InputKind::Position) position_.push_back(int(i));
-        if (frequencies > 0 && position_.size() != 3)
-            throw std::invalid_argument("--position-frequencies needs a spec with position");
-        base_ = int(inputs.size());
-    }
-    int extra() const { return frequencies_ > 0 ? 6 * frequencies_ : 0; }
-    int inputs() const { return base_ + extra(); }
-    // raw holds the spec's inputs; writes all inputs() into out.
-    void encode(std::span<const float> raw, std::span<float> out) const {
-        std::copy(raw.begin(), raw.begin() + base_, out.begin());
-        int at = base_;
-        for (int a : position_)
-            for (int f = 0; f < frequencies_; ++f) {
-                const double angle = std::ldexp(M_PI, f) * raw[a];
-                out[at++] = static_cast<float>(std::sin(angle));
-                out[at++] = static_cast<float>(std::cos(angle));
-            }
-    }
-    SampleSet encode(const SampleSet& samples) const {
-        SampleSet out(inputs());
-        std::vector<float> row(inputs());
-        for (std::size_t i = 0; i < samples.size(); ++i) {
-            encode(samples.row(i), row);
-            out.add(row, samples.labels[i] != 0, samples.groups[i]);
-        }
-        return out;
-    }
-    // Sines and cosines over whole periods have mean 0 and spread 1/sqrt(2).
-    Normalisation normalisation(Normalisation base) const {
-        base.offset.resize(inputs(), 0.0f);
-        base.scale.resize(inputs(), static_cast<float>(std::sqrt(2.0)));
-        return base;
-    }
-    std::vector<bool> is_position(const FeatureSpec& spec) const {
-        std::vector<bool> out;
-        for (const FeatureInput& in : spec.inputs()) out.push_back(in.axis_only());
-        out.resize(inputs(), true);
-        return out;
-    }
-    std::vector<std::string> names(const FeatureSpec& spec) const {
-        std::vector<std::string> out = spec.input_names();
-        for (char axis : {'x', 'y', 'z'})
-            for (int f = 0; f < frequencies_; ++f)
-                for (const char* fn : {"sin", "cos"})
-                    out.push_back(std::string(fn) + std::to_string(f) + "_" + axis);
-        return out;
-    }
-
-  private:
-    int frequencies_, base_ = 0;
-    std::vector<int> position_;
-};
-
-// Every voxel's encoded raw row through fn(voxel index, row).
+// Every voxel's raw row through fn(voxel index, row).
 template <class Fn>
-void for_each_row(const Volume& volume, const FeatureSpec& spec, const PositionEncoding& enc,
-                  Fn fn) {
+void for_each_row(const Volume& volume, const FeatureSpec& spec, Fn fn) {
     const auto inputs = spec.inputs();
     const Dims& d = volume.dims();
-    std::vector<float> raw(inputs.size()), row(enc.inputs());
+    std::vector<float> row(inputs.size());
     std::size_t i = 0;
     for (std::int64_t z = 0; z < d.z; ++z)
         for (std::int64_t y = 0; y < d.y; ++y)
             for (std::int64_t x = 0; x < d.x; ++x, ++i) {
-                extract_features(volume, inputs, x, y, z, raw);
-                enc.encode(raw, row);
+                extract_features(volume, inputs, x, y, z, row);
                 fn(i, std::span<const float>(row));
             }
 }
@@ -189,16 +125,15 @@ void write_binary(const fs::path& path, const std::vector<T>& v) {
 }
 
 // Every voxel's raw feature row, Volume index order: what the reference model predicts over.
-void export_volume(const Volume& volume, const FeatureSpec& spec, const PositionEncoding& enc,
-                   const fs::path& dir) {
-    const std::size_t n = enc.inputs();
+void export_volume(const Volume& volume, const FeatureSpec& spec, const fs::path& dir) {
+    const std::size_t n = spec.input_count();
     std::vector<float> rows(std::size_t(volume.dims().count()) * n);
-    for_each_row(volume, spec, enc, [&](std::size_t i, std::span<const float> row) {
+    for_each_row(volume, spec, [&](std::size_t i, std::span<const float> row) {
         std::copy(row.begin(), row.end(), rows.begin() + i * n);
     });
     write_binary(dir / "volume.f32", rows);
     const Dims& d = volume.dims();
-    const nlohmann::json meta{{"dims", {d.x, d.y, d.z}}, {"inputs", n}, {"names", enc.names(spec)}};
+    const nlohmann::json meta{{"dims", {d.x, d.y, d.z}}, {"inputs", n}, {"names", spec.input_names()}};
     std::ofstream(dir / "volume.json") << meta.dump() << '\n';
 }
 
@@ -207,25 +142,10 @@ void export_samples(const SampleSet& samples, const std::string& run, const fs::
     write_binary(dir / (run + ".labels.u8"), samples.labels);
 }
 
-// The plain per-voxel path for inputs the classifier does not know (the encoding experiment).
-void classify_encoded(const Volume& volume, const FeatureSpec& spec, const PositionEncoding& enc,
-                      const NetworkTrainer& trainer, std::vector<float>& probabilities) {
-    const Network net = trainer.evaluated();
-    std::vector<float> normalised(enc.inputs());
-    for_each_row(volume, spec, enc, [&](std::size_t i, std::span<const float> row) {
-        trainer.normalisation().apply(row, normalised);
-        probabilities[i] = net.probability(normalised);
-    });
-}
-
 Checkpoint evaluate(const Volume& volume, const LabelVolume& truth, const Options& o,
                     const NetworkTrainer& trainer, std::vector<float>& probabilities,
                     double seconds) {
-    if (o.frequencies > 0)
-        classify_encoded(volume, o.spec, PositionEncoding(o.spec, o.frequencies), trainer,
-                         probabilities);
-    else
-        classify_volume(volume, o.spec, trainer.export_weights(), probabilities);
+    classify_volume(volume, o.spec, trainer.export_weights(), probabilities);
     const SegmentationScore seg = score_segmentation(probabilities, truth);
     const SampleScore on_samples = trainer.score();
     return {seconds, seg.dice, seg.balanced_error, on_samples.loss, on_samples.error};
@@ -239,13 +159,11 @@ double slice_out_error(const Volume& volume, const SampleSet& samples,
     using Clock = std::chrono::steady_clock;
     TrainingOptions t = o.training;
     t.position_noise = noise;
-    const PositionEncoding enc(o.spec, o.frequencies);
     double error = 0;
     for (int axis = 0; axis < 3; ++axis) {
         auto on = [&](std::int32_t g) { return axis_of_group[g] == axis; };
         const SampleSet held = samples.filtered(on);
-        NetworkTrainer trainer(enc.is_position(o.spec),
-                               enc.normalisation(normalisation_from_volume(volume, o.spec)), t);
+        NetworkTrainer trainer(o.spec, normalisation_from_volume(volume, o.spec), t);
         trainer.set_samples(samples.filtered([&](std::int32_t g) { return !on(g); }));
         if (!trainer.ready() || held.size() == 0) continue;
         const auto end = Clock::now() + std::chrono::duration<double>(o.cv_seconds);
@@ -270,10 +188,7 @@ float chosen_position_noise(const Volume& volume, const SampleSet& samples,
 Run train_and_measure(const Volume& volume, const LabelVolume& truth, const SampleSet& samples,
                       Run run, const Options& o) {
     using Clock = std::chrono::steady_clock;
-    const PositionEncoding enc(o.spec, o.frequencies);
-    NetworkTrainer trainer(enc.is_position(o.spec),
-                           enc.normalisation(normalisation_from_volume(volume, o.spec)),
-                           o.training);
+    NetworkTrainer trainer(o.spec, normalisation_from_volume(volume, o.spec), o.training);
     trainer.set_samples(samples);
     if (!trainer.ready()) throw std::runtime_error(run.name + ": " + trainer.cannot_train_reason());
     std::vector<float> probabilities(volume.dims().count());
@@ -354,10 +269,11 @@ std::vector<double> parse_checkpoints(const std::string& text) {
     return out;
 }
 
+// paper11 and paper11_sq as the other benches name them, else a trainer --features text.
 FeatureSpec spec_by_name(const std::string& name) {
     if (name == "paper11") return FeatureSpec::paper_scalar();
     if (name == "paper11_sq") return FeatureSpec::recommended_scalar();
-    throw std::invalid_argument("--spec: paper11 or paper11_sq, got '" + name + "'");
+    return parse_feature_spec(name);
 }
 
 void add_training_options(CommandLine& cl) {
@@ -388,15 +304,15 @@ int run_main(int argc, char** argv) {
     cl.option("templates", "DIR", "where ground_truth files (ch2bet, aal) are", "");
     cl.option("corpus", "DIR", "every *.json stroke file in DIR", "");
     cl.option("strokes", "PATH", "one more stroke file (repeatable)", std::nullopt, true);
-    cl.option("spec", "NAME", "feature spec: paper11 or paper11_sq", "paper11_sq");
+    cl.option("spec", "NAME", "feature spec: paper11, paper11_sq or a --features list",
+              "paper11_sq");
     cl.option("checkpoints", "S,S", "training seconds at which Dice is measured; the last is final",
               "1,3");
     cl.option("export", "DIR", "write raw feature rows for the reference model here", "");
     cl.option("choose-position-noise", "S,S",
               "experiment: per run, the position noise of least slice-out error", "");
     cl.option("cv-seconds", "S", "training seconds per slice-out fit", "0.5");
-    cl.option("position-frequencies", "N",
-              "experiment: append sin/cos of position at N octaves (plain, slow classifier)", "0");
+    cl.option("position-frequencies", "N", "sin/cos position encodings at N octaves added", "0");
     cl.option("csv", "PATH", "every checkpoint of every run", "corpus_curve.csv");
     cl.option("summary", "PATH", "one line per run", "corpus_network.csv");
     add_training_options(cl);
@@ -407,11 +323,11 @@ int run_main(int argc, char** argv) {
     o.training = training_options(cl);
     o.checkpoints = parse_checkpoints(cl.get("checkpoints"));
     o.export_dir = cl.get("export");
-    o.frequencies = cl.get_int("position-frequencies");
+    o.spec.position_frequencies = cl.get_int("position-frequencies");
+    o.spec.validate();
     if (!cl.get("choose-position-noise").empty())
         o.noise_candidates = parse_checkpoints(cl.get("choose-position-noise"));
     o.cv_seconds = cl.get_double("cv-seconds");
-    const PositionEncoding enc(o.spec, o.frequencies);
     const Volume volume = load_volume(cl.get("volume"));
     const fs::path templates = cl.get("templates").empty()
                                    ? fs::path(cl.get("volume")).parent_path()
@@ -424,7 +340,7 @@ int run_main(int argc, char** argv) {
         t.input_noise, t.position_noise, cl.get("checkpoints").c_str(), best_kernel_name().c_str());
     if (!o.export_dir.empty()) {
         fs::create_directories(o.export_dir);
-        export_volume(volume, o.spec, enc, o.export_dir);
+        export_volume(volume, o.spec, o.export_dir);
     }
     std::map<std::string, LabelVolume> truths;  // by ground_truth text
     std::vector<Run> runs;
@@ -443,7 +359,7 @@ int run_main(int argc, char** argv) {
         parse_run_name(run);
         PaintLayer paint(volume.dims());
         paint.apply_all(file.strokes);
-        const SampleSet samples = enc.encode(extract_samples(volume, o.spec, paint));
+        const SampleSet samples = extract_samples(volume, o.spec, paint);
         if (!o.export_dir.empty()) export_samples(samples, run.name, o.export_dir);
         Options run_options = o;
         if (!o.noise_candidates.empty()) {
