@@ -87,8 +87,8 @@ TEST(RenderShader, EveryFeatureSpecCompilesLinksAndHasNoDisabledFeature) {
         SCOPED_TRACE(testing::Message()
                      << "channels " << spec.channels << " value " << spec.value << " gradient "
                      << spec.gradient << " neighbours " << spec.neighbours << " position "
-                     << spec.position << " encodings " << spec.position_frequencies
-                     << " hidden " << hidden);
+                     << spec.position << " encodings " << spec.position_frequencies << " hidden "
+                     << hidden);
         for (ShaderMode mode : {ShaderMode::RayCast, ShaderMode::ProbabilitySlice}) {
             const std::string src = generate_fragment_shader(layout, mode);
             expect_only_enabled_features(src, spec, hidden, shading && mode == ShaderMode::RayCast);

@@ -89,9 +89,12 @@ FeatureSpec FeatureSpec::paper_rgb(int neighbours) {
 }
 
 void to_json(nlohmann::json& j, const FeatureSpec& spec) {
-    j = nlohmann::json{{"channels", spec.channels},   {"value", spec.value},
-                       {"gradient", spec.gradient},   {"neighbours", spec.neighbours},
-                       {"position", spec.position},   {"position_squared", spec.position_squared},
+    j = nlohmann::json{{"channels", spec.channels},
+                       {"value", spec.value},
+                       {"gradient", spec.gradient},
+                       {"neighbours", spec.neighbours},
+                       {"position", spec.position},
+                       {"position_squared", spec.position_squared},
                        {"position_frequencies", spec.position_frequencies},
                        {"inputs", spec.input_count()}};
 }
@@ -103,7 +106,7 @@ void from_json(const nlohmann::json& j, FeatureSpec& spec) {
     s.gradient = j.at("gradient").get<bool>();
     s.neighbours = j.at("neighbours").get<int>();
     s.position = j.at("position").get<bool>();
-    s.position_squared = j.value("position_squared", false);  // absent in older messages
+    s.position_squared = j.value("position_squared", false);      // absent in older messages
     s.position_frequencies = j.value("position_frequencies", 0);  // likewise
     s.validate();
     spec = s;

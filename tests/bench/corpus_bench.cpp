@@ -133,7 +133,8 @@ void export_volume(const Volume& volume, const FeatureSpec& spec, const fs::path
     });
     write_binary(dir / "volume.f32", rows);
     const Dims& d = volume.dims();
-    const nlohmann::json meta{{"dims", {d.x, d.y, d.z}}, {"inputs", n}, {"names", spec.input_names()}};
+    const nlohmann::json meta{
+        {"dims", {d.x, d.y, d.z}}, {"inputs", n}, {"names", spec.input_names()}};
     std::ofstream(dir / "volume.json") << meta.dump() << '\n';
 }
 
