@@ -2,7 +2,7 @@
 # Dice on the Colin27 corpus (8 structures x K10/K20 x 3 seeds), network beside a 100-tree random forest.
 # Strokes: scripts/strokes/corpus/ (scripts/strokes/make_corpus_strokes.py); ground truth: ch2bet and
 # the AAL atlas from Debian's mricron-data (COLIN_DIR to read them from elsewhere). The network: the
-# trainer's defaults on paper11 + position squared, Dice at p >= 0.5 after 1 and 3 s of training
+# trainer's defaults (paper11 + position squared + sin/cos position encodings at 3 octaves), Dice at p >= 0.5 after 1 and 3 s of training
 # (SECONDS_TO_CHECK, e.g. 1,3,10). The forest (tests/bench/corpus_forest.py, reference only) trains on
 # the same painted samples' feature rows, exported by the bench; its results are cached by sample
 # hash in build/corpus/forest.csv. Extra arguments go to the bench (e.g. --position-noise 0).

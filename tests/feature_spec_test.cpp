@@ -79,7 +79,7 @@ TEST(FeatureSpec, InputListIsTheOneOrder) {
     EXPECT_EQ(names[8], "n-x1_b");
     EXPECT_EQ(names[38], "n-z2_b");
     EXPECT_EQ(names[39], "pos_x");
-    const auto scalar = FeatureSpec::recommended_scalar().inputs();
+    const auto scalar = FeatureSpec::paper_squared_scalar().inputs();
     EXPECT_EQ(scalar[1].kind, InputKind::GradientMagnitude);
     EXPECT_EQ(scalar.back(), (FeatureInput{.kind = InputKind::PositionSquared, .axis = 2}));
 }
@@ -87,7 +87,7 @@ TEST(FeatureSpec, InputListIsTheOneOrder) {
 TEST(FeatureSpec, ExtractionIsEachInputsExpression) {
     Volume v({4, 3, 5}, 1, {0.5f, 1.0f, 2.0f});
     for (std::size_t i = 0; i < v.data().size(); ++i) v.data()[i] = float((i * 37) % 11) - 3.0f;
-    FeatureSpec spec = FeatureSpec::recommended_scalar();
+    FeatureSpec spec = FeatureSpec::paper_squared_scalar();
     spec.neighbours = 12;
     const auto inputs = spec.inputs();
     std::vector<float> f(inputs.size());
@@ -101,7 +101,7 @@ TEST(FeatureSpec, ExtractionIsEachInputsExpression) {
 }
 
 TEST(FeatureSpec, PositionEncodingsFollowPositionSquaredAndAreOptionalInJson) {
-    FeatureSpec spec = FeatureSpec::recommended_scalar();
+    FeatureSpec spec = FeatureSpec::paper_squared_scalar();
     spec.position_frequencies = 2;
     const auto inputs = spec.inputs();
     ASSERT_EQ(inputs.size(), 14u + 12u);
@@ -133,7 +133,7 @@ TEST(FeatureSpec, PositionEncodingValues) {
 // Occupancy bounds rely on this: every value an axis-only input takes over an interval of
 // positions lies in the range claimed for it.
 TEST(FeatureSpec, AxisInputRangeHoldsEveryValue) {
-    FeatureSpec spec = FeatureSpec::recommended_scalar();
+    FeatureSpec spec = FeatureSpec::paper_squared_scalar();
     spec.position_frequencies = FeatureSpec::kMaxPositionFrequencies;
     for (const FeatureInput& in : spec.inputs())
         for (float lo = -0.1f; lo < 1.1f; lo += 0.07f)
@@ -159,6 +159,8 @@ TEST(FeatureSpecText, FormattedSpecsParseBack) {
         EXPECT_EQ(parse_feature_spec(format_feature_spec(spec)), spec) << name;
     }
     EXPECT_TRUE(parse_feature_spec("recommended").position_squared);
+    EXPECT_EQ(parse_feature_spec("recommended").position_frequencies, 3);  // the corpus's best
+    EXPECT_EQ(parse_feature_spec("paper,position2"), FeatureSpec::paper_squared_scalar());
     EXPECT_THROW(parse_feature_spec("value,colour"), std::invalid_argument);
     EXPECT_EQ(parse_feature_spec("paper,posenc3").position_frequencies, 3);
     EXPECT_THROW(parse_feature_spec("value,posenc9"), std::invalid_argument);

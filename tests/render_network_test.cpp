@@ -55,12 +55,12 @@ TEST(RenderNetwork, ScalarTwelveNeighboursMatchesCpuPerVoxel) {
 }
 
 TEST(RenderNetwork, RecommendedSpecWithSquaredPositionMatchesCpuPerVoxel) {
-    expect_matches_cpu(test::small_head(20), FeatureSpec::recommended_scalar(), 16);
+    expect_matches_cpu(test::small_head(20), FeatureSpec::paper_squared_scalar(), 16);
 }
 
 // The highest octave has the most to lose from a different sine or position rounding.
 TEST(RenderNetwork, PositionEncodingsMatchCpuPerVoxel) {
-    FeatureSpec spec = FeatureSpec::recommended_scalar();
+    FeatureSpec spec = FeatureSpec::paper_squared_scalar();
     spec.position_frequencies = FeatureSpec::kMaxPositionFrequencies;
     expect_matches_cpu(test::small_head(20), spec, 8);
 }

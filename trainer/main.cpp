@@ -76,9 +76,9 @@ void declare_flags(volpaint::CommandLine& cli) {
                std::nullopt, true);
     cli.option("hidden", "N", "hidden units of each material's network", "16");
     cli.option("features", "SPEC",
-               "recommended | paper | value | tf2d | rgb6 | rgb12 | or a list of value, gradient, "
-               "n6, n12, "
-               "position, position2, rgb",
+               "recommended (paper, position2, posenc3) | paper | value | tf2d | rgb6 | rgb12 | or "
+               "a list of value, gradient, n6, n12, position, position2, posenc1..8, rgb, "
+               "perhaps after paper or recommended",
                "recommended");
     cli.option("optimiser", "NAME", "adam or sgd (with momentum, the paper's)", "adam");
     cli.option("learning-rate", "R", "step size (0: the optimiser's default)", "0");

@@ -74,9 +74,15 @@ FeatureSpec FeatureSpec::paper_scalar() {
     return FeatureSpec{};
 }
 
-FeatureSpec FeatureSpec::recommended_scalar() {
+FeatureSpec FeatureSpec::paper_squared_scalar() {
     FeatureSpec s = paper_scalar();
     s.position_squared = true;
+    return s;
+}
+
+FeatureSpec FeatureSpec::recommended_scalar() {
+    FeatureSpec s = paper_squared_scalar();
+    s.position_frequencies = 3;
     return s;
 }
 

@@ -3,9 +3,9 @@
 // file: trains one network, scores Dice at p >= 0.5 over the whole volume at a few checkpoints of
 // training time (evaluation off the clock) against the mask its "ground_truth" field names, and
 // optionally exports the painted samples' and the whole volume's raw feature vectors so a
-// reference model (tests/bench/corpus_forest.py) sees exactly the same inputs. A bench-only
-// experiment of issue 11 rides along: a per-run position noise chosen by slice-out
-// cross-validation (--choose-position-noise). A plain main.
+// reference model (tests/bench/corpus_forest.py) sees exactly the same inputs. Two bench-only
+// experiments of issue 11 ride along: a per-run position noise chosen by slice-out
+// cross-validation (--choose-position-noise) and networks averaged (--ensemble). A plain main.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -100,6 +100,9 @@ struct Options {
     fs::path export_dir;
     std::vector<double> noise_candidates;  // bench-only experiment: position noise chosen by CV
     double cv_seconds = 0.5;
+    std::vector<double> frequency_candidates;  // bench-only: position encodings chosen by CV
+    // Bench-only experiment: networks of successive seeds, their probabilities averaged.
+    int ensemble = 1;
 };
 
 // Every voxel's raw row through fn(voxel index, row).
@@ -143,23 +146,29 @@ void export_samples(const SampleSet& samples, const std::string& run, const fs::
     write_binary(dir / (run + ".labels.u8"), samples.labels);
 }
 
+// The mean probability of the members (one network unless --ensemble).
 Checkpoint evaluate(const Volume& volume, const LabelVolume& truth, const Options& o,
-                    const NetworkTrainer& trainer, std::vector<float>& probabilities,
+                    const std::vector<NetworkTrainer>& members, std::vector<float>& probabilities,
                     double seconds) {
-    classify_volume(volume, o.spec, trainer.export_weights(), probabilities);
+    classify_volume(volume, o.spec, members[0].export_weights(), probabilities);
+    std::vector<float> other(members.size() > 1 ? probabilities.size() : 0);
+    for (std::size_t m = 1; m < members.size(); ++m) {
+        classify_volume(volume, o.spec, members[m].export_weights(), other);
+        for (std::size_t i = 0; i < other.size(); ++i) probabilities[i] += other[i];
+    }
+    for (float& p : probabilities) p /= float(members.size());
     const SegmentationScore seg = score_segmentation(probabilities, truth);
-    const SampleScore on_samples = trainer.score();
+    const SampleScore on_samples = members[0].score();
     return {seconds, seg.dice, seg.balanced_error, on_samples.loss, on_samples.error};
 }
 
 // Bench-only experiment: the held-out balanced error of training on two painted slices and
-// scoring the third, summed over the three, for one position noise. A whole slice held out is
-// what the network must do everywhere off the painted slices.
+// scoring the third, summed over the three, for one recipe (spec and options). A whole slice
+// held out is what the network must do everywhere off the painted slices.
 double slice_out_error(const Volume& volume, const SampleSet& samples,
-                       const std::vector<int>& axis_of_group, const Options& o, float noise) {
+                       const std::vector<int>& axis_of_group, const Options& o) {
     using Clock = std::chrono::steady_clock;
-    TrainingOptions t = o.training;
-    t.position_noise = noise;
+    const TrainingOptions& t = o.training;
     double error = 0;
     for (int axis = 0; axis < 3; ++axis) {
         auto on = [&](std::int32_t g) { return axis_of_group[g] == axis; };
@@ -175,31 +184,56 @@ double slice_out_error(const Volume& volume, const SampleSet& samples,
     return error;
 }
 
+// The candidate whose error(candidate) is least; `fallback` when there are none.
+template <class Error>
+double least_error(const std::vector<double>& candidates, double fallback, Error error) {
+    double best = fallback, lowest = 1e9;
+    for (double c : candidates)
+        if (const double e = error(c); e < lowest) lowest = e, best = c;
+    return best;
+}
+
 float chosen_position_noise(const Volume& volume, const SampleSet& samples,
                             const std::vector<int>& axis_of_group, const Options& o) {
-    float best = o.training.position_noise;
-    double lowest = 1e9;
-    for (double c : o.noise_candidates) {
-        const double e = slice_out_error(volume, samples, axis_of_group, o, float(c));
-        if (e < lowest) lowest = e, best = float(c);
-    }
-    return best;
+    return float(least_error(o.noise_candidates, o.training.position_noise, [&](double c) {
+        Options candidate = o;
+        candidate.training.position_noise = float(c);
+        return slice_out_error(volume, samples, axis_of_group, candidate);
+    }));
+}
+
+// Bench-only experiment: the number of position encodings of least slice-out error.
+int chosen_frequencies(const Volume& volume, const PaintLayer& paint,
+                       const std::vector<int>& axis_of_group, const Options& o) {
+    return int(least_error(o.frequency_candidates, o.spec.position_frequencies, [&](double c) {
+        Options candidate = o;
+        candidate.spec.position_frequencies = int(c);
+        const SampleSet samples = extract_samples(volume, candidate.spec, paint);
+        return slice_out_error(volume, samples, axis_of_group, candidate);
+    }));
 }
 
 Run train_and_measure(const Volume& volume, const LabelVolume& truth, const SampleSet& samples,
                       Run run, const Options& o) {
     using Clock = std::chrono::steady_clock;
-    NetworkTrainer trainer(o.spec, normalisation_from_volume(volume, o.spec), o.training);
-    trainer.set_samples(samples);
-    if (!trainer.ready()) throw std::runtime_error(run.name + ": " + trainer.cannot_train_reason());
+    std::vector<NetworkTrainer> members;
+    for (int m = 0; m < o.ensemble; ++m) {
+        TrainingOptions t = o.training;
+        t.seed += std::uint64_t(m);
+        members.emplace_back(o.spec, normalisation_from_volume(volume, o.spec), t);
+        members.back().set_samples(samples);
+    }
+    if (!members[0].ready())
+        throw std::runtime_error(run.name + ": " + members[0].cannot_train_reason());
     std::vector<float> probabilities(volume.dims().count());
     Clock::duration trained{};
     for (double target : o.checkpoints) {
         const auto start = Clock::now();
         while (trained + (Clock::now() - start) < std::chrono::duration<double>(target))
-            for (int i = 0; i < 16; ++i) trainer.step();  // read the clock less often
+            for (int i = 0; i < 16; ++i)  // read the clock less often; members share the time
+                for (NetworkTrainer& member : members) member.step();
         trained += Clock::now() - start;
-        run.curve.push_back(evaluate(volume, truth, o, trainer, probabilities,
+        run.curve.push_back(evaluate(volume, truth, o, members, probabilities,
                                      std::chrono::duration<double>(trained).count()));
     }
     run.samples = samples.size();
@@ -273,7 +307,7 @@ std::vector<double> parse_checkpoints(const std::string& text) {
 // paper11 and paper11_sq as the other benches name them, else a trainer --features text.
 FeatureSpec spec_by_name(const std::string& name) {
     if (name == "paper11") return FeatureSpec::paper_scalar();
-    if (name == "paper11_sq") return FeatureSpec::recommended_scalar();
+    if (name == "paper11_sq") return FeatureSpec::paper_squared_scalar();
     return parse_feature_spec(name);
 }
 
@@ -306,14 +340,20 @@ int run_main(int argc, char** argv) {
     cl.option("corpus", "DIR", "every *.json stroke file in DIR", "");
     cl.option("strokes", "PATH", "one more stroke file (repeatable)", std::nullopt, true);
     cl.option("spec", "NAME", "feature spec: paper11, paper11_sq or a --features list",
-              "paper11_sq");
+              "recommended");
     cl.option("checkpoints", "S,S", "training seconds at which Dice is measured; the last is final",
               "1,3");
     cl.option("export", "DIR", "write raw feature rows for the reference model here", "");
     cl.option("choose-position-noise", "S,S",
               "experiment: per run, the position noise of least slice-out error", "");
+    cl.option("choose-position-frequencies", "N,N",
+              "experiment: per run, the position encodings of least slice-out error", "");
     cl.option("cv-seconds", "S", "training seconds per slice-out fit", "0.5");
     cl.option("position-frequencies", "N", "sin/cos position encodings at N octaves added", "0");
+    cl.option("ensemble", "N",
+              "experiment: N networks (seeds seed .. seed + N - 1) share the training time, "
+              "their probabilities averaged",
+              "1");
     cl.option("csv", "PATH", "every checkpoint of every run", "corpus_curve.csv");
     cl.option("summary", "PATH", "one line per run", "corpus_network.csv");
     add_training_options(cl);
@@ -324,11 +364,19 @@ int run_main(int argc, char** argv) {
     o.training = training_options(cl);
     o.checkpoints = parse_checkpoints(cl.get("checkpoints"));
     o.export_dir = cl.get("export");
-    o.spec.position_frequencies = cl.get_int("position-frequencies");
+    if (const int f = cl.get_int("position-frequencies"); f > 0) o.spec.position_frequencies = f;
     o.spec.validate();
     if (!cl.get("choose-position-noise").empty())
         o.noise_candidates = parse_checkpoints(cl.get("choose-position-noise"));
+    if (!cl.get("choose-position-frequencies").empty()) {
+        std::stringstream list(cl.get("choose-position-frequencies"));
+        for (std::string item; std::getline(list, item, ',');)
+            o.frequency_candidates.push_back(std::stod(item));
+        if (!o.export_dir.empty())
+            throw std::invalid_argument("--choose-position-frequencies: no --export (one spec)");
+    }
     o.cv_seconds = cl.get_double("cv-seconds");
+    o.ensemble = std::max(1, cl.get_int("ensemble"));
     const Volume volume = load_volume(cl.get("volume"));
     const fs::path templates = cl.get("templates").empty()
                                    ? fs::path(cl.get("volume")).parent_path()
@@ -360,14 +408,20 @@ int run_main(int argc, char** argv) {
         parse_run_name(run);
         PaintLayer paint(volume.dims());
         paint.apply_all(file.strokes);
-        const SampleSet samples = extract_samples(volume, o.spec, paint);
-        if (!o.export_dir.empty()) export_samples(samples, run.name, o.export_dir);
+        std::vector<int> axis_of_group;
+        for (const Stroke& st : file.strokes) axis_of_group.push_back(st.axis);
         Options run_options = o;
+        if (!o.frequency_candidates.empty()) {
+            run_options.spec.position_frequencies =
+                chosen_frequencies(volume, paint, axis_of_group, o);
+            std::printf("  %-28s %d position frequencies chosen\n", run.name.c_str(),
+                        run_options.spec.position_frequencies);
+        }
+        const SampleSet samples = extract_samples(volume, run_options.spec, paint);
+        if (!o.export_dir.empty()) export_samples(samples, run.name, o.export_dir);
         if (!o.noise_candidates.empty()) {
-            std::vector<int> axis_of_group;
-            for (const Stroke& st : file.strokes) axis_of_group.push_back(st.axis);
             run_options.training.position_noise =
-                chosen_position_noise(volume, samples, axis_of_group, o);
+                chosen_position_noise(volume, samples, axis_of_group, run_options);
             std::printf("  %-28s position noise %g chosen\n", run.name.c_str(),
                         run_options.training.position_noise);
         }

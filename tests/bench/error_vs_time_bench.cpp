@@ -41,7 +41,7 @@ FeatureSpec spec_by_name(const std::string& name) {
     if (name == "value_grad") return s.gradient = true, s;
     if (name == "paper11") return FeatureSpec::paper_scalar();
     if (name == "nbr6") return s.neighbours = 6, s;
-    if (name == "paper11_sq") return FeatureSpec::recommended_scalar();
+    if (name == "paper11_sq") return FeatureSpec::paper_squared_scalar();
     if (name == "value_grad_sq")
         return s.gradient = true, s.position = true, s.position_squared = true, s;
     if (name == "nbr6_sq") return s.neighbours = 6, s.position = true, s.position_squared = true, s;

@@ -112,8 +112,8 @@ RenderScene real_scene(const std::string& weights_path, const BenchConfig& confi
     WeightFile file = load_weights_json(weights_path);
     weights = file.weight_sets;
     return make_weight_scene(volume_for("colin27", config),
-                             file.spec.value_or(FeatureSpec::recommended_scalar()), weights, choice,
-                             file.styles);
+                             file.spec.value_or(FeatureSpec::paper_squared_scalar()), weights,
+                             choice, file.styles);
 }
 
 // mode: auto | shader | bake (the live path) or frozen (every material baked). training: each
