@@ -207,7 +207,7 @@ void TrainerApp::controls_window(ImVec2 origin, ImVec2 size) {
     ImGui::Begin("controls", nullptr,
                  ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove);
     // Sliders leave room for their labels: "neighbours" and "opacity" are never clipped.
-    ImGui::PushItemWidth(-em(6));
+    ImGui::PushItemWidth(-em(8.5f));
     ImGui::Text("volpaint trainer  %.0f fps", ImGui::GetIO().Framerate);
     // What the last action did, or why not: above the sections, so folding one never hides it.
     if (!message_.empty()) {
@@ -406,6 +406,10 @@ void TrainerApp::network_panel() {
     int n = s.neighbours == 0 ? 0 : s.neighbours == 6 ? 1 : 2;
     ImGui::Combo("neighbours", &n, "none\0six\0twelve\0");
     s.neighbours = n == 0 ? 0 : n == 1 ? 6 : 12;
+    // sin/cos of x, y, z at 1, 2, 4, ... cycles across the volume: sharper position-defined
+    // boundaries (deep structures), at some cost in the shader.
+    ImGui::SliderInt("position octaves", &s.position_frequencies, 0,
+                     FeatureSpec::kMaxPositionFrequencies);
     ImGui::SliderInt("hidden", &pending_hidden_, 1, 32);
     const bool differs = !(s == engine_->spec()) || pending_hidden_ != engine_->options().hidden;
     ImGui::BeginDisabled(!differs);
