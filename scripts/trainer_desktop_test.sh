@@ -84,20 +84,20 @@ restored=$(grep "^view restored" "$out/view2.log")
 axial=$(awk '{print $6}' <<<"${restored//,/}")
 [ "$axial" -eq $((slice + 5)) ] || fail "axial slice restored as $axial, left at $((slice + 5)): $restored"
 
-# 3. Export (Ctrl+E) on the background job: its progress window is photographed mid-export, the
+# 3. Export (Ctrl+E) on the background job: its progress window is photographed mid-export (by the
+#    trainer itself, a third into the job: the export takes well under a second), the
 #    files appear, and the frame log marks the frames drawn meanwhile.
 (cd "$out" && "$trainer_bin" --volume "$templates/ch2.nii.gz" --session "$out/export.vps" \
   --strokes "$repo/scripts/strokes/colin27_brain.json" --exit-after 14 --frame-log "$out/frames.txt" \
-  --autosave-seconds 0 >"$out/export.log" 2>&1) &
+  --autosave-seconds 0 --job-screenshot "$out/export_progress.png" >"$out/export.log" 2>&1) &
 trainer=$!
 wait_for_line "$out/export.log" "^ui scale" 30 || fail "the window did not start"
 sleep 5
 keys ctrl e
 wait_for_line "$out/export.log" "^exporting ch2" 10 || fail "Ctrl+E started no export"
-sleep 0.3
-import -window root "$out/export_progress.png"
 wait_for_line "$out/export.log" "^exported ch2" 60 || fail "the export did not finish: $(tail -3 "$out/export.log")"
 wait "$trainer"; trainer=
+[ -s "$out/export_progress.png" ] || fail "no screenshot of the export's progress window"
 for f in ch2-probability.nii.gz ch2-labels.nii.gz; do [ -s "$out/$f" ] || fail "$f not written"; done
 [ "$(ls "$out/ch2-slices" 2>/dev/null | wc -l)" -eq 3 ] || fail "ch2-slices/ should hold the 3 slices shown"
 [ "$(awk '$4 == 1' "$out/frames.txt" | wc -l)" -gt 0 ] || fail "no frame was drawn during the export"

@@ -131,6 +131,8 @@ void declare_flags(volpaint::CommandLine& cli) {
                "auto");
     cli.option("exit-after", "S", "window (tests): quit after S seconds", "0");
     cli.option("screenshot", "PNG", "window (tests): screenshot written when quitting");
+    cli.option("job-screenshot", "PNG",
+               "window (tests): screenshot of the first frame a third into a background job");
     cli.option("frame-log", "FILE",
                "window (tests): per frame, milliseconds of the frame, the slicers, the draw");
     cli.flag("print-layout", "window (tests): print where each slicer draws its slice");
@@ -237,6 +239,7 @@ void run_window_mode(const volpaint::CommandLine& cli) {
     if (cli.has("recent-file")) w.recent_file = cli.get("recent-file");
     w.probes.exit_after_seconds = cli.get_double("exit-after");
     if (cli.has("screenshot")) w.probes.screenshot_path = cli.get("screenshot");
+    if (cli.has("job-screenshot")) w.probes.job_screenshot_path = cli.get("job-screenshot");
     if (cli.has("frame-log")) w.probes.frame_log_path = cli.get("frame-log");
     w.probes.print_layout = cli.has("print-layout");
     w.volume_pane = parse_pane_mode(cli.get("3d-view"));
@@ -299,7 +302,9 @@ int main(int argc, char** argv) {
             return 0;
         }
         if (!cli.has("headless")) std::printf("no display: running headless\n");
-        const sigset_t stop = block_stop_signals();
+        // Only a serving run waits for SIGINT/SIGTERM (sigwait, after training); blocked in any
+        // other run they would be ignored until it ended, so Ctrl+C or a kill did nothing.
+        const sigset_t stop = cli.has("serve") ? block_stop_signals() : sigset_t{};
         std::unique_ptr<WeightServer> server;
         WeightsListener listener;
         if (cli.has("serve"))

@@ -143,6 +143,8 @@ bool TrainerApp::frame() {
     const auto now = Clock::now();
     const bool last = probes_.exit_due(now);
     if (last) probes_.write_screenshot(size.width, size.height);
+    probes_.job_frame(job_ ? std::optional(job_->progress().fraction) : std::nullopt, size.width,
+                      size.height);
     window_.present();
     probes_.record_frame({milliseconds(now - last_frame_), milliseconds(draw_start - slicers_start),
                           milliseconds(Clock::now() - draw_start), job_ != nullptr});

@@ -17,15 +17,27 @@ bool TrainerProbes::exit_due(Clock::time_point now) const {
            std::chrono::duration<double>(now - start_).count() >= options_.exit_after_seconds;
 }
 
+void TrainerProbes::job_frame(std::optional<double> job_fraction, int width, int height) {
+    if (!job_fraction || *job_fraction < 1.0 / 3 || options_.job_screenshot_path.empty() ||
+        job_screenshot_written_)
+        return;
+    write_png(options_.job_screenshot_path, width, height);
+    job_screenshot_written_ = true;
+}
+
 void TrainerProbes::write_screenshot(int width, int height) const {
     if (options_.screenshot_path.empty()) return;
+    write_png(options_.screenshot_path, width, height);
+}
+
+void TrainerProbes::write_png(const std::string& path, int width, int height) const {
     const std::size_t row = std::size_t(width) * 3;
     std::vector<std::uint8_t> rgb(row * height), flipped(rgb.size());
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
     for (int y = 0; y < height; ++y)  // GL's rows run bottom-up, PNG's top-down
         std::copy_n(&rgb[std::size_t(height - 1 - y) * row], row, &flipped[std::size_t(y) * row]);
-    write_png_rgb(options_.screenshot_path, width, height, flipped);
+    write_png_rgb(path, width, height, flipped);
 }
 
 void TrainerProbes::print_widget(const char* name, ImVec2 centre) {

@@ -5,6 +5,7 @@
 #include <array>
 #include <chrono>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -17,10 +18,11 @@ class Engine;
 struct SlicerView;
 
 struct ProbeOptions {
-    double exit_after_seconds = 0;  // quit after this many seconds (0: never)
-    std::string screenshot_path;    // PNG of the last frame, written when quitting
-    std::string frame_log_path;     // per frame: milliseconds of the frame, the slicers, the draw
-    bool print_layout = false;      // print each slicer's image rectangle whenever it moves
+    double exit_after_seconds = 0;    // quit after this many seconds (0: never)
+    std::string screenshot_path;      // PNG of the last frame, written when quitting
+    std::string job_screenshot_path;  // PNG of a frame a third into a background job
+    std::string frame_log_path;       // per frame: milliseconds of the frame, the slicers, the draw
+    bool print_layout = false;        // print each slicer's image rectangle whenever it moves
 };
 
 // The frame log's columns: the whole frame, the three slicers (texture refresh, painting),
@@ -40,6 +42,9 @@ class TrainerProbes {
     bool exit_due(Clock::time_point now) const;
     // Reads back the current framebuffer (call before the buffer swap).
     void write_screenshot(int width, int height) const;
+    // Call each frame before the buffer swap with the running job's progress, if any: writes
+    // job_screenshot_path once, on the first frame past a third of the job (its bar moving).
+    void job_frame(std::optional<double> job_fraction, int width, int height);
     void print_layout(const std::array<SlicerView, 3>& slicers, const Engine& engine);
     // The centre of a panel widget a scripted test clicks, printed whenever it moves (the panel
     // grows as features are added; a fixed coordinate in the test would break).
@@ -48,9 +53,12 @@ class TrainerProbes {
     void write_frame_log() const;
 
   private:
+    void write_png(const std::string& path, int width, int height) const;  // the framebuffer
+
     ProbeOptions options_;
     Clock::time_point start_ = Clock::now();
     std::vector<FrameTimes> frames_;
+    bool job_screenshot_written_ = false;
     std::array<ImVec2, 3> printed_layout_{};
     std::map<std::string, ImVec2> printed_widgets_;
 };
