@@ -28,9 +28,11 @@ struct TrainingOptions {
     float momentum = 0.9f;        // SGD only
     int batch_size = 128;
     bool class_balance = true;  // weight classes equally whatever their paint counts
-    // L2 on weights (not biases), per step. 1e-3 underfit the corpus's structures (mean Dice
-    // 0.36 against 0.38 at 1e-4 with the old noise, 0.49 against 0.55 without position noise).
-    float weight_decay = 1e-4f;
+    // L2 on weights (not biases), per step. With the 14 inputs of before, 1e-3 underfit the
+    // corpus's structures (mean Dice 0.49 against 0.55 at 1e-4); with the 32-input default
+    // (position encodings) 1e-3 wins: K20 mean 0.597 against 0.560 at 3 s, brain 0.923 against
+    // 0.916, and less fall after the first second (scripts/bench.sh corpus).
+    float weight_decay = 1e-3f;
     // Gaussian noise (in normalised units) added to training inputs, per input group: intensity
     // inputs (taps, gradient) and position inputs (position, position squared). Noise on
     // position blurs every position-defined boundary (at 0.3: corpus mean Dice 0.38); without
