@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include "common/base/parallel_slabs.h"
+#include "common/base/plane_slabs.h"
 #include "common/features/features.h"
 #include "renderer/tap_layout.h"
 
@@ -22,11 +23,6 @@ std::uint16_t to_unorm16(float v, ValueRange r) {
 // A slab's working buffers stay under this: at 512^3 that is 30 planes of baking at a time.
 constexpr std::size_t kSlabBytes = std::size_t(160) << 20;
 
-// Calls f(z0, z1) for consecutive slabs of `planes` planes covering [0, n).
-template <class F>
-void for_each_plane_slab(std::int64_t n, std::int64_t planes, const F& f) {
-    for (std::int64_t z0 = 0; z0 < n; z0 += planes) f(z0, std::min(n, z0 + planes));
-}
 }  // namespace
 
 std::size_t texel_bytes(TexelFormat format) {
@@ -34,9 +30,7 @@ std::size_t texel_bytes(TexelFormat format) {
 }
 
 std::int64_t planes_per_slab(std::int64_t plane_voxels, std::size_t bytes_per_voxel) {
-    const std::size_t plane_bytes = std::size_t(std::max<std::int64_t>(plane_voxels, 1)) *
-                                    std::max<std::size_t>(bytes_per_voxel, 1);
-    return std::max<std::int64_t>(1, std::int64_t(kSlabBytes / plane_bytes));
+    return planes_within(kSlabBytes, plane_voxels, bytes_per_voxel);
 }
 
 void pack_scalar_taps(const Volume& volume, int texture, ValueRange range, const SlabSink& sink) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "common/base/plane_slabs.h"
 #include "common/classify/classify.h"
 #include "trainer/engine.h"
 
@@ -26,14 +27,14 @@ std::vector<float> classify_material(const ExportSource& source, std::size_t m,
     // About 1 MiB of probabilities a slab: a progress step every few tens of milliseconds,
     // each slab still wide enough to keep every core busy.
     const std::int64_t plane = d.x * d.y;
-    const std::int64_t slab = std::max<std::int64_t>(1, (std::int64_t{1} << 18) / plane);
-    for (std::int64_t z = 0; z < d.z; z += slab) {
-        const std::int64_t last = std::min(d.z, z + slab);
-        classify_planes(
-            volume, source.spec, *material.weights, z, last,
-            std::span(p).subspan(std::size_t(z * plane), std::size_t((last - z) * plane)));
-        if (progress) progress(double(last) / double(d.z));
-    }
+    for_each_plane_slab(d.z, planes_within(1 << 20, plane, sizeof(float)),
+                        [&](std::int64_t first, std::int64_t last) {
+                            const auto out = std::span(p).subspan(
+                                std::size_t(first * plane), std::size_t((last - first) * plane));
+                            classify_planes(volume, source.spec, *material.weights, first, last,
+                                            out);
+                            if (progress) progress(double(last) / double(d.z));
+                        });
     return p;
 }
 

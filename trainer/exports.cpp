@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "common/base/plane_slabs.h"
 #include "common/base/png_writer.h"
 #include "common/classify/classify.h"
 #include "common/mesh/surface_mesh.h"
@@ -111,17 +112,16 @@ void export_labels(const ExportSource& source, const std::string& path,
         }
     const Dims d = volume.dims();
     const std::int64_t plane = d.x * d.y;
-    const std::int64_t slab = std::max<std::int64_t>(1, (std::int64_t{1} << 20) / plane);
-    std::vector<float> best, p;
+    std::vector<float> best, p;  // a slab's, reused
     const auto report = file.classifying(0, kClassifyShare);
-    for (std::int64_t z = 0; z < d.z; z += slab) {
-        const std::int64_t last = std::min(d.z, z + slab);
-        label_planes(source, z, last,
-                     std::span(labels.data())
-                         .subspan(std::size_t(z * plane), std::size_t((last - z) * plane)),
-                     best, p);
-        if (report) report(double(last) / double(d.z));
-    }
+    for_each_plane_slab(d.z, planes_within(4 << 20, plane, sizeof(float)),
+                        [&](std::int64_t first, std::int64_t last) {
+                            const auto out = std::span(labels.data())
+                                                 .subspan(std::size_t(first * plane),
+                                                          std::size_t((last - first) * plane));
+                            label_planes(source, first, last, out, best, p);
+                            if (report) report(double(last) / double(d.z));
+                        });
     write_nifti(path, labels, file.writing());
     const auto tables = write_label_tables(path, entries);
     std::printf("wrote %s (labels: 0 none, k = material k; names and colours in %s, %s)\n",

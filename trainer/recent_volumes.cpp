@@ -47,9 +47,9 @@ bool RecentVolumes::add(const std::string& path) {
     try {
         std::filesystem::create_directories(file_.parent_path());
         const std::string text = j.dump(2) + "\n";
-        AtomicFileWriter out(file_.string(), 0600);  // it names the scans a user opened
-        out.write({reinterpret_cast<const std::uint8_t*>(text.data()), text.size()});
-        out.commit();
+        write_file_atomically(file_.string(),  // 0600: it names the scans a user opened
+                              {reinterpret_cast<const std::uint8_t*>(text.data()), text.size()},
+                              false, 0600);
         write_error_.clear();
         return true;
     } catch (const std::exception& e) {

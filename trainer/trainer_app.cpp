@@ -76,17 +76,11 @@ TrainerApp::TrainerApp(std::unique_ptr<Engine> engine, WindowOptions options, Wi
       volume_pane_(std::make_unique<VolumePane>(options_.volume_pane)),
       recent_(options_.recent_file.empty() ? RecentVolumes::default_file()
                                            : std::filesystem::path(options_.recent_file)) {
-    orient_slicers();
-    const Dims d = engine_->volume().dims();
-    set_cursor({d.x / 2, d.y / 2, d.z / 2});
     pending_spec_ = engine_->spec();
     pending_hidden_ = engine_->options().hidden;
     reset_grey_window();
-    if (options_.view) restore_view(*options_.view);
     if (!recent_.load_error().empty()) std::fprintf(stderr, "%s\n", recent_.load_error().c_str());
-    if (!options_.volume_path.empty()) recent_.add(options_.volume_path);
-    window_.set_title("volpaint trainer - " +
-                      std::filesystem::path(options_.volume_path).filename().string());
+    present_volume(options_.view);
     std::printf("ui scale %.2f\n", double(window_.ui_scale()));
 }
 

@@ -86,6 +86,8 @@ class TrainerApp {
     void open_dropped();
     void choose_and_open(bool folder);
     void choose_and_open_session();
+    void open_session_file(const std::string& path);
+    void present_volume(const std::optional<SessionView>& view);
     void open_volume(const std::string& path, const std::string& session_path = "");
     void adopt_volume(std::unique_ptr<Engine> engine, const std::string& path,
                       const std::string& hash, const std::string& session_path,

@@ -8,6 +8,7 @@
 #include <thread>
 #include <utility>
 
+#include "common/base/enum_names.h"
 #include "common/session/session.h"
 #include "common/volume/volume_hash.h"
 #include "common/volume/volume_summary.h"
@@ -66,6 +67,11 @@ OpenedVolume open_on_worker(const std::string& path, const std::string& named_se
     progress.report("done", 1);
     return o;
 }
+
+// The view modes as sessions name them (session_view.h checks the names on load).
+constexpr EnumName<ClassifiedView> kViewModes[] = {{ClassifiedView::SideBySide, "side by side"},
+                                                   {ClassifiedView::Overlay, "overlay"},
+                                                   {ClassifiedView::Uncertainty, "uncertainty"}};
 
 // One step per file of an export, so the bar runs once across all of them.
 struct ExportSteps {
@@ -138,15 +144,10 @@ void TrainerApp::open_dropped() {
         message_ = "dropped " + std::to_string(dropped.size()) + " files: opening the first, " +
                    dropped.front();
     const std::string& path = dropped.front();
-    if (path.ends_with(".vps")) {
-        try {
-            open_volume(load_session(path).volume_path, path);
-        } catch (const std::exception& e) {
-            message_ = e.what();
-        }
-        return;
-    }
-    open_volume(path);
+    if (path.ends_with(".vps"))
+        open_session_file(path);
+    else
+        open_volume(path);
 }
 
 void TrainerApp::choose_and_open(bool folder) {
@@ -164,7 +165,6 @@ void TrainerApp::choose_and_open(bool folder) {
     }
 }
 
-// A session names its volume; that volume opens with this session (not its per-volume one).
 void TrainerApp::choose_and_open_session() {
     try {
         const auto path = choose_path({.kind = ChooserKind::OpenFile,
@@ -172,8 +172,17 @@ void TrainerApp::choose_and_open_session() {
                                        .folder = "",
                                        .suggested_name = "",
                                        .filters = session_filters()});
-        if (path) open_volume(load_session(*path).volume_path, *path);
+        if (path) open_session_file(*path);
     } catch (const std::exception& e) {
+        message_ = e.what();
+    }
+}
+
+// A session names its volume; that volume opens with this session (not its per-volume one).
+void TrainerApp::open_session_file(const std::string& path) {
+    try {
+        open_volume(load_session(path).volume_path, path);
+    } catch (const std::exception& e) {  // unreadable, or not a session
         message_ = e.what();
     }
 }
@@ -207,6 +216,14 @@ void TrainerApp::adopt_volume(std::unique_ptr<Engine> engine, const std::string&
     options_.volume_hash = hash;
     options_.session_path = session_path;
     adopt(std::move(engine));
+    present_volume(view);
+    std::printf("%s\n", describe(engine_->volume()).c_str());
+}
+
+// What a volume shown anew starts from, at start-up and after opening one: the slicers oriented
+// to it and centred at zoom 1, then the view its session saved, if any; the recent list and the
+// window's title name it.
+void TrainerApp::present_volume(const std::optional<SessionView>& view) {
     orient_slicers();
     const Dims d = engine_->volume().dims();
     set_cursor({d.x / 2, d.y / 2, d.z / 2});
@@ -215,10 +232,9 @@ void TrainerApp::adopt_volume(std::unique_ptr<Engine> engine, const std::string&
         s.pan = {0, 0};
     }
     if (view) restore_view(*view);
-    if (!recent_.add(path))
+    if (!options_.volume_path.empty() && !recent_.add(options_.volume_path))
         std::fprintf(stderr, "recent volumes: %s\n", recent_.write_error().c_str());
-    window_.set_title("volpaint trainer - " + file_name(path));
-    std::printf("%s\n", describe(engine_->volume()).c_str());
+    window_.set_title("volpaint trainer - " + file_name(options_.volume_path));
 }
 
 void TrainerApp::save_session_as() {
@@ -310,9 +326,7 @@ SessionView TrainerApp::view_state() const {
     v.brush_radius = brush_radius_;
     v.paint = paint_ == Paint::Material ? "material" : "not material";
     v.tool = tool_ == Tool::Brush ? "brush" : "eraser";
-    v.mode = view_ == ClassifiedView::SideBySide ? "side by side"
-             : view_ == ClassifiedView::Overlay  ? "overlay"
-                                                 : "uncertainty";
+    v.mode = name_of(kViewModes, view_);
     v.shown_material = shown_material_;
     for (const SlicerView& s : slicers_)
         v.slicers[std::size_t(s.plane)] = {s.zoom, s.pan.x, s.pan.y};
@@ -331,9 +345,7 @@ void TrainerApp::restore_view(const SessionView& v) {
     brush_radius_ = std::clamp(v.brush_radius, 0.5f, max_brush());
     paint_ = v.paint == "material" ? Paint::Material : Paint::Background;
     tool_ = v.tool == "brush" ? Tool::Brush : Tool::Eraser;
-    view_ = v.mode == "side by side" ? ClassifiedView::SideBySide
-            : v.mode == "overlay"    ? ClassifiedView::Overlay
-                                     : ClassifiedView::Uncertainty;
+    view_ = value_named(kViewModes, v.mode).value_or(ClassifiedView::SideBySide);
     shown_material_ = std::min(v.shown_material, engine_->materials().size() - 1);
     for (SlicerView& s : slicers_) {
         const SlicerPose& pose = v.slicers[std::size_t(s.plane)];

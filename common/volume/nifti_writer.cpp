@@ -6,6 +6,7 @@
 
 #include "common/base/byte_order.h"
 #include "common/base/file_bytes.h"
+#include "common/base/plane_slabs.h"
 #include "common/base/volume_error.h"
 #include "common/volume/deflate_writer.h"
 #include "common/volume/nifti_header.h"
@@ -31,6 +32,13 @@ NiftiHeader header_for(Dims d, Spacing s, const Orientation& o, DataType type, b
     return h;
 }
 
+// A .nii's header with the 4 zero bytes (no extensions) before the voxels at offset 352.
+std::vector<std::uint8_t> single_file_header(const NiftiHeader& h, bool big_endian) {
+    auto header = encode_nifti_header(h, big_endian);
+    header.resize(kNiftiSingleFileOffset, 0);
+    return header;
+}
+
 void check_writable_dims(Dims d, const std::string& path) {
     for (std::int64_t v : {d.x, d.y, d.z})
         if (v < 1 || v > 32767) throw VolumeError(path, "NIfTI-1 dimensions must be 1..32767");
@@ -48,9 +56,6 @@ std::span<const std::uint8_t> stored_voxels(const Volume& volume, DataType type,
     return encoded;
 }
 
-// Writes `pieces` one after another as `path`, as gzip members when the name ends in .gz: each
-// piece compressed on its own, so the voxels are never copied behind the header, and each member
-// written while the next ones are compressed. `progress` follows the last piece, the voxels.
 // Writes `bytes` a few MiB at a time, reporting the fraction written: a 512^3 .nii takes seconds.
 void write_in_slices(AtomicFileWriter& file, std::span<const std::uint8_t> bytes,
                      const CompressionProgress& progress) {
@@ -61,23 +66,30 @@ void write_in_slices(AtomicFileWriter& file, std::span<const std::uint8_t> bytes
     }
 }
 
+// Appends one piece to `file`: as its own gzip members when the name ends in .gz (compressed on
+// every core, each member written while the next ones are compressed), else as it is.
+void append_piece(AtomicFileWriter& file, const std::string& path,
+                  std::span<const std::uint8_t> piece, const CompressionProgress& progress) {
+    if (path.ends_with(".gz"))
+        gzip_members(
+            piece, path, {}, [&file](std::span<const std::uint8_t> b) { file.write(b); }, progress);
+    else
+        write_in_slices(file, piece, progress);
+}
+
+// Writes `pieces` one after another as `path`, each through append_piece, so the voxels are never
+// copied behind the header. `progress` follows the last piece, the voxels.
 void write_pieces(const std::string& path,
                   std::initializer_list<std::span<const std::uint8_t>> pieces,
                   const CompressionProgress& progress) {
     AtomicFileWriter file(path);
-    const auto write = [&file](std::span<const std::uint8_t> bytes) { file.write(bytes); };
     // Compressing or writing is most of the time; the final fsync is the last tenth, and only
     // its end reports 1.
     CompressionProgress writing;
     if (progress) writing = [&progress](double f) { progress(0.9 * std::min(f, 1.0)); };
     std::size_t left = pieces.size();
-    for (const auto piece : pieces) {
-        const CompressionProgress& report = --left == 0 ? writing : nullptr;
-        if (path.ends_with(".gz"))
-            gzip_members(piece, path, {}, write, report);
-        else
-            write_in_slices(file, piece, report);
-    }
+    for (const auto piece : pieces)
+        append_piece(file, path, piece, --left == 0 ? writing : nullptr);
     file.commit();
     if (progress) progress(1.0);
 }
@@ -86,10 +98,8 @@ void write_header_and_voxels(const std::string& path, const NiftiHeader& h,
                              std::span<const std::uint8_t> voxels, bool big_endian,
                              const CompressionProgress& progress) {
     const bool gz = path.ends_with(".gz");
-    auto header = encode_nifti_header(h, big_endian);
     if (h.single_file) {
-        header.resize(kNiftiSingleFileOffset, 0);  // 4 zero bytes: no extensions
-        write_pieces(path, {header, voxels}, progress);
+        write_pieces(path, {single_file_header(h, big_endian), voxels}, progress);
         return;
     }
     std::string base = gz ? path.substr(0, path.size() - 3) : path;
@@ -97,7 +107,7 @@ void write_header_and_voxels(const std::string& path, const NiftiHeader& h,
         throw VolumeError(path, "a .hdr/.img pair is written through its .hdr name");
     const std::string image = base.substr(0, base.size() - 4) + ".img" + (gz ? ".gz" : "");
     write_pieces(image, {voxels}, progress);
-    write_pieces(path, {header}, nullptr);
+    write_pieces(path, {encode_nifti_header(h, big_endian)}, nullptr);
 }
 
 }  // namespace
@@ -123,31 +133,20 @@ void write_nifti(const std::string& path, const FloatPlanes& source,
         throw VolumeError(path, "streamed float export needs a little-endian host");
     const NiftiHeader h =
         header_for(d, source.spacing, source.orientation, DataType::Float32, false);
-    auto header = encode_nifti_header(h, false);
-    header.resize(kNiftiSingleFileOffset, 0);  // 4 zero bytes: no extensions
     AtomicFileWriter file(path);
-    const bool gz = path.ends_with(".gz");
-    const auto write = [&file](std::span<const std::uint8_t> bytes) { file.write(bytes); };
-    if (gz)
-        gzip_members(header, path, {}, write);
-    else
-        file.write(header);
+    append_piece(file, path, single_file_header(h, false), nullptr);
     // 32 MiB of voxels a slab: eight 4 MiB gzip members to spread over the cores.
     const std::int64_t plane = d.x * d.y;
-    const std::int64_t slab = std::max<std::int64_t>(1, (std::int64_t{8} << 20) / plane);
+    const std::int64_t slab = planes_within(32 << 20, plane, sizeof(float));
     std::vector<float> buffer(static_cast<std::size_t>(std::min(slab, d.z) * plane));
-    for (std::int64_t z = 0; z < d.z; z += slab) {
-        const std::int64_t last = std::min(d.z, z + slab);
-        const std::span<float> out(buffer.data(), static_cast<std::size_t>((last - z) * plane));
-        source.planes(z, last, out);
-        const std::span<const std::uint8_t> bytes(reinterpret_cast<const std::uint8_t*>(out.data()),
-                                                  out.size_bytes());
-        if (gz)
-            gzip_members(bytes, path, {}, write);
-        else
-            file.write(bytes);
+    for_each_plane_slab(d.z, slab, [&](std::int64_t first, std::int64_t last) {
+        const std::span<float> out(buffer.data(), static_cast<std::size_t>((last - first) * plane));
+        source.planes(first, last, out);
+        append_piece(file, path,
+                     {reinterpret_cast<const std::uint8_t*>(out.data()), out.size_bytes()},
+                     nullptr);
         if (progress) progress(0.95 * double(last) / double(d.z));
-    }
+    });
     file.commit();
     if (progress) progress(1.0);
 }
