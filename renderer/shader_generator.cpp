@@ -44,32 +44,50 @@ std::string rgb_tap_name(Offset o) {
 }
 
 // The GLSL expression of an axis-only input (FeatureInput::axis_only): the twin of axis_input in
-// common/features/features.h, over the sample's normalised position along the axis.
+// common/features/features.h, over the sample's normalised position along the axis (`pn`) and
+// the encodings of position_prelude.
 std::string axis_input_glsl(const FeatureInput& in) {
-    const char axis = kSwizzle[in.axis];
-    // Clamped to the voxel centres, like the taps (CLAMP_TO_EDGE): within the outer half voxel
-    // the network sees the face voxel's inputs, never a position past any painted voxel's.
-    const std::string pos =
-        cat("clamp(p.", axis, " * uPosScale.", axis, " + uPosOffset.", axis, ", 0.0, 1.0)");
-    // Nine significant digits: the float the CPU multiplies by (encoding_frequency).
-    std::ostringstream w;
-    w.precision(9);
-    w << std::showpoint << encoding_frequency(in.octave);
+    const std::string pos = cat("pn.", kSwizzle[in.axis]);
     switch (in.kind) {
         case InputKind::PositionSquared: {
             const std::string c = cat("(2.0 * ", pos, " - 1.0)");
             return cat(c, " * ", c);
         }
         case InputKind::PositionSine:
-            return cat("sin(", w.str(), " * ", pos, ")");
+            return cat("s", in.octave, ".", kSwizzle[in.axis]);
         case InputKind::PositionCosine:
-            return cat("cos(", w.str(), " * ", pos, ")");
+            return cat("c", in.octave, ".", kSwizzle[in.axis]);
         case InputKind::Position:
         case InputKind::Tap:  // not axis-only: never asked
         case InputKind::GradientMagnitude:
             break;
     }
     return pos;
+}
+
+// The normalised position and its encodings, once per sample for all three axes. Octave 0 is a
+// sine and a cosine; each further octave doubles the angle of the one below (sin 2a = 2 sin a
+// cos a, cos 2a = 1 - 2 sin^2 a): three multiplies instead of a transcendental. The rounding
+// doubles with each octave, about 1e-5 at the highest; a GPU's own sine of a large argument is
+// far worse.
+std::string position_prelude(const FeatureSpec& spec) {
+    const std::vector<FeatureInput> inputs = spec.inputs();
+    if (std::none_of(inputs.begin(), inputs.end(),
+                     [](const FeatureInput& in) { return in.axis_only(); }))
+        return "";
+    // Clamped to the voxel centres, like the taps (CLAMP_TO_EDGE): within the outer half voxel
+    // the network sees the face voxel's inputs, never a position past any painted voxel's.
+    std::ostringstream s;
+    s << "    vec3 pn = clamp(p * uPosScale + uPosOffset, 0.0, 1.0);\n";
+    if (spec.position_frequencies == 0) return s.str();
+    // Nine significant digits: the float the CPU multiplies by (encoding_frequency).
+    s.precision(9);
+    s << std::showpoint << "    vec3 s0 = sin(" << encoding_frequency(0) << " * pn);\n"
+      << "    vec3 c0 = cos(" << encoding_frequency(0) << " * pn);\n";
+    for (int k = 1; k < spec.position_frequencies; ++k)
+        s << "    vec3 s" << k << " = 2.0 * s" << k - 1 << " * c" << k - 1 << ";\n"
+          << "    vec3 c" << k << " = 1.0 - 2.0 * s" << k - 1 << " * s" << k - 1 << ";\n";
+    return s.str();
 }
 
 // The shader body that defines the network inputs f0, f1, ... in FeatureSpec order: the GLSL
@@ -79,6 +97,7 @@ class FeatureWriter {
     explicit FeatureWriter(const FeatureSpec& spec) : spec_(spec) {}
 
     std::string write() {
+        out_ << position_prelude(spec_);
         for (const FeatureInput& in : spec_.inputs())
             out_ << "    float f" << next_++ << " = " << expression(in) << ";  // "
                  << in.name(spec_.channels) << "\n";

@@ -137,6 +137,7 @@ TEST(NetworkTrainer, PositionNoiseIsItsOwnGroup) {
             }
     auto score_with = [&](float position_noise) {
         TrainingOptions o;
+        o.hidden = 16;  // capacity beside the point: the test is of the noise groups
         o.input_noise = 2.0f;
         o.position_noise = position_noise;
         NetworkTrainer t(spec, normalisation_from_volume(v, spec), o);

@@ -53,7 +53,11 @@ void expect_only_enabled_features(const std::string& src, const FeatureSpec& spe
     EXPECT_EQ(src.find("// pos_x\n") != std::string::npos, spec.position);
     EXPECT_EQ(src.find("// pos_x2\n") != std::string::npos, spec.position_squared);
     EXPECT_EQ(src.find("// pos_z_cos1\n") != std::string::npos, encoded);
-    EXPECT_EQ(count(src, "sin("), 3 * spec.position_frequencies);  // one per axis and octave
+    // One vec3 sine and cosine for all axes, at the lowest octave; the others double its angle.
+    EXPECT_EQ(count(src, "sin("), encoded ? 1 : 0);
+    EXPECT_EQ(count(src, "cos("), encoded ? 1 : 0);
+    const std::string top = std::to_string(spec.position_frequencies - 1);
+    EXPECT_EQ(src.find("vec3 s" + top + " = ") != std::string::npos, encoded);
     EXPECT_EQ(src.find("uColour") != std::string::npos, spec.channels == 3);
     if (spec.channels == 1) {
         // Packed tap textures: only as many as the taps used need.

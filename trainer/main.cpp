@@ -74,7 +74,8 @@ void declare_flags(volpaint::CommandLine& cli) {
     cli.option("strokes", "FILE.json",
                "volpaint-strokes/1 file; files in order, a new material name starts a material",
                std::nullopt, true);
-    cli.option("hidden", "N", "hidden units of each material's network", "16");
+    cli.option("hidden", "N", "hidden units of each material's network",
+               std::to_string(volpaint::TrainingOptions{}.hidden));
     cli.option("features", "SPEC",
                "recommended (paper, position2, posenc3) | paper | value | tf2d | rgb6 | rgb12 | or "
                "a list of value, gradient, n6, n12, position, position2, posenc1..8, rgb, "

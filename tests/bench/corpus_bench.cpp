@@ -7,6 +7,7 @@
 // experiments of issue 11 ride along: a per-run position noise chosen by slice-out
 // cross-validation (--choose-position-noise) and networks averaged (--ensemble). A plain main.
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -103,7 +104,40 @@ struct Options {
     std::vector<double> frequency_candidates;  // bench-only: position encodings chosen by CV
     // Bench-only experiment: networks of successive seeds, their probabilities averaged.
     int ensemble = 1;
+    // Bench-only experiment: samples within boundary_voxels of the other paint, repeated
+    // boundary_copies more times (sample weighting near the paint's class boundary).
+    int boundary_copies = 0;
+    double boundary_voxels = 0;
 };
+
+// The samples of extract_samples, each painted voxel within `radius` voxels of a voxel painted
+// with the other paint repeated `copies` more times (a weight of 1 + copies in every epoch).
+SampleSet weighted_near_boundary(const SampleSet& samples, const PaintLayer& paint, int copies,
+                                 double radius) {
+    const std::vector<std::int64_t> voxels = paint.painted();  // the samples' order
+    const Dims& d = paint.dims();
+    const auto coord = [&](std::int64_t i) {
+        return std::array<double, 3>{double(i % d.x), double((i / d.x) % d.y),
+                                     double(i / (d.x * d.y))};
+    };
+    SampleSet out(samples.inputs);
+    std::size_t near = 0;
+    for (std::size_t i = 0; i < voxels.size(); ++i) {
+        const auto a = coord(voxels[i]);
+        bool close = false;
+        for (std::size_t j = 0; j < voxels.size() && !close; ++j) {
+            if (samples.labels[j] == samples.labels[i]) continue;
+            const auto b = coord(voxels[j]);
+            const double dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
+            close = dx * dx + dy * dy + dz * dz <= radius * radius;
+        }
+        near += close;
+        for (int c = 0; c <= (close ? copies : 0); ++c)
+            out.add(samples.row(i), samples.labels[i] != 0, samples.groups[i]);
+    }
+    std::printf("    %zu of %zu samples near the other paint\n", near, voxels.size());
+    return out;
+}
 
 // Every voxel's raw row through fn(voxel index, row).
 template <class Fn>
@@ -354,6 +388,9 @@ int run_main(int argc, char** argv) {
               "experiment: N networks (seeds seed .. seed + N - 1) share the training time, "
               "their probabilities averaged",
               "1");
+    cl.option("boundary-copies", "N",
+              "experiment: samples near the other paint repeated N more times", "0");
+    cl.option("boundary-voxels", "D", "experiment: 'near' for --boundary-copies, in voxels", "4");
     cl.option("csv", "PATH", "every checkpoint of every run", "corpus_curve.csv");
     cl.option("summary", "PATH", "one line per run", "corpus_network.csv");
     add_training_options(cl);
@@ -377,6 +414,8 @@ int run_main(int argc, char** argv) {
     }
     o.cv_seconds = cl.get_double("cv-seconds");
     o.ensemble = std::max(1, cl.get_int("ensemble"));
+    o.boundary_copies = std::max(0, cl.get_int("boundary-copies"));
+    o.boundary_voxels = cl.get_double("boundary-voxels");
     const Volume volume = load_volume(cl.get("volume"));
     const fs::path templates = cl.get("templates").empty()
                                    ? fs::path(cl.get("volume")).parent_path()
@@ -417,7 +456,9 @@ int run_main(int argc, char** argv) {
             std::printf("  %-28s %d position frequencies chosen\n", run.name.c_str(),
                         run_options.spec.position_frequencies);
         }
-        const SampleSet samples = extract_samples(volume, run_options.spec, paint);
+        SampleSet samples = extract_samples(volume, run_options.spec, paint);
+        if (o.boundary_copies > 0)
+            samples = weighted_near_boundary(samples, paint, o.boundary_copies, o.boundary_voxels);
         if (!o.export_dir.empty()) export_samples(samples, run.name, o.export_dir);
         if (!o.noise_candidates.empty()) {
             run_options.training.position_noise =
