@@ -153,4 +153,69 @@ TEST(NetworkTrainer, PositionNoiseIsItsOwnGroup) {
     EXPECT_GT(blurred.loss, 0.5);
 }
 
+// Jitter moves the painted voxel, every position input with it: with the band of the test above
+// drawn by position and its encodings alone, a small jitter keeps it sharp and a jitter wider
+// than the band blurs it.
+TEST(NetworkTrainer, PositionJitterMovesEveryPositionInputTogether) {
+    const auto v = testing::make_volume(32, [](int, int, int) { return 1.0f; });
+    const FeatureSpec spec{.channels = 1,
+                           .value = false,
+                           .gradient = false,
+                           .neighbours = 0,
+                           .position = true,
+                           .position_frequencies = 3};
+    SampleSet s(spec.input_count());
+    std::vector<float> row(spec.input_count());
+    for (int x = 4; x < 28; ++x)
+        for (int y = 0; y < 32; y += 3)
+            for (int z = 0; z < 32; z += 3) {
+                extract_features(v, spec, x, y, z, row);
+                s.add(row, x >= 18 && x < 24);
+            }
+    auto score_with = [&](float jitter) {
+        TrainingOptions o;
+        o.hidden = 16;
+        o.input_noise = 0.0f;
+        o.position_noise = 0.0f;
+        o.position_jitter = jitter;
+        NetworkTrainer t(spec, normalisation_from_volume(v, spec), o);
+        t.set_samples(s);
+        testing::train_steps(t, 1500);
+        return t.score();
+    };
+    // 0.3 of the axis is about 9 voxels: wider than the 6-voxel band.
+    const SampleScore sharp = score_with(0.005f), blurred = score_with(0.3f);
+    EXPECT_LT(sharp.balanced_error, 0.08);
+    EXPECT_GT(blurred.balanced_error, 0.12);
+    EXPECT_GT(blurred.loss, sharp.loss + 0.2);
+}
+
+// A spec without plain position inputs cannot know the coordinate: jitter is off, not wrong.
+TEST(NetworkTrainer, PositionJitterNeedsPlainPositionInputs) {
+    const auto v = testing::make_volume(16, [](int x, int, int) { return float(x); });
+    const FeatureSpec spec{.channels = 1,
+                           .value = true,
+                           .gradient = false,
+                           .neighbours = 0,
+                           .position = false,
+                           .position_frequencies = 2};
+    SampleSet s(spec.input_count());
+    std::vector<float> row(spec.input_count());
+    for (int x = 0; x < 16; ++x) {
+        extract_features(v, spec, x, 8, 8, row);
+        s.add(row, x >= 8);
+    }
+    TrainingOptions o;
+    o.input_noise = o.position_noise = 0.0f;
+    NetworkTrainer plain(spec, normalisation_from_volume(v, spec), o);
+    o.position_jitter = 0.5f;
+    NetworkTrainer jittered(spec, normalisation_from_volume(v, spec), o);
+    plain.set_samples(s);
+    jittered.set_samples(s);
+    testing::train_steps(plain, 200);
+    testing::train_steps(jittered, 200);
+    const auto a = plain.network().parameters(), b = jittered.network().parameters();
+    EXPECT_TRUE(std::equal(a.begin(), a.end(), b.begin(), b.end()));
+}
+
 }  // namespace volpaint

@@ -40,9 +40,11 @@ auto fields(const FeatureSpec& s) {
 }
 auto fields(const TrainingOptions& o) {
     const auto& [hidden, optimiser, learning_rate, momentum, batch_size, class_balance,
-                 weight_decay, input_noise, position_noise, average_steps, seed] = o;
+                 weight_decay, input_noise, position_noise, position_jitter, average_steps, seed] =
+        o;
     return std::tie(hidden, optimiser, learning_rate, momentum, batch_size, class_balance,
-                    weight_decay, input_noise, position_noise, average_steps, seed);
+                    weight_decay, input_noise, position_noise, position_jitter, average_steps,
+                    seed);
 }
 auto fields(const WeightSet& w) {
     const auto& [material_id, version, inputs, hidden, w1, b1, w2, b2] = w;
@@ -122,6 +124,7 @@ Session non_default_session() {
                   .weight_decay = 0.25f,
                   .input_noise = 0.0625f,
                   .position_noise = 0.03125f,
+                  .position_jitter = 0.015625f,
                   .average_steps = 17,
                   .seed = 0xfeedfacecafeULL};
     s.version = 42;
@@ -244,6 +247,7 @@ TEST(SessionRoundTrip, Version1FilesLoadWithTheDefaultsOfFieldsTheyLack) {
     EXPECT_EQ(s.training.average_steps, TrainingOptions{}.average_steps);
     // Before the noise was split one level applied to every input, position included.
     EXPECT_EQ(s.training.position_noise, s.training.input_noise);
+    EXPECT_EQ(s.training.position_jitter, 0.0f);  // no jitter before it existed
     ASSERT_EQ(s.materials.size(), 1u);
     const SessionMaterial& m = s.materials[0];
     // A file from before the ramp gets the default one.

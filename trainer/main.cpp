@@ -90,6 +90,10 @@ void declare_flags(volpaint::CommandLine& cli) {
                shortest(defaults.input_noise));
     cli.option("position-noise", "SIGMA", "training noise on position inputs (normalised units)",
                shortest(defaults.position_noise));
+    cli.option("position-jitter", "P",
+               "training jitter of each painted voxel's position (fraction of each axis; every "
+               "position input follows it)",
+               shortest(defaults.position_jitter));
     cli.option("ground-truth", "MASK",
                "mask (voxels > 0) of the first material: prints error against time");
     cli.option("error-csv", "OUT.csv", "write the error-against-time table");
@@ -167,6 +171,7 @@ volpaint::HeadlessOptions headless_options(const volpaint::CommandLine& cli) {
     o.train_seconds = cli.get_double("train-seconds");
     o.training.input_noise = static_cast<float>(cli.get_double("input-noise"));
     o.training.position_noise = static_cast<float>(cli.get_double("position-noise"));
+    o.training.position_jitter = static_cast<float>(cli.get_double("position-jitter"));
     if (cli.has("ground-truth")) o.ground_truth = cli.get("ground-truth");
     if (cli.has("error-csv")) o.error_csv = cli.get("error-csv");
     read_corrective_options(cli, o);

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/base/json_field.h"
+#include "common/features/features.h"
 #include "common/learning/weight_set.h"
 
 namespace volpaint {
@@ -39,7 +40,14 @@ std::vector<float> noise_per_input(const std::vector<bool>& is_position, const T
 
 NetworkTrainer::NetworkTrainer(const FeatureSpec& spec, Normalisation normalisation,
                                TrainingOptions options)
-    : NetworkTrainer(position_inputs(spec), std::move(normalisation), options) {}
+    : NetworkTrainer(position_inputs(spec), std::move(normalisation), options) {
+    const std::vector<FeatureInput> inputs = spec.inputs();
+    for (int i = 0; i < int(inputs.size()); ++i) {
+        if (!inputs[i].axis_only()) continue;
+        axis_inputs_.emplace_back(i, inputs[i]);
+        if (inputs[i].kind == InputKind::Position) position_index_[inputs[i].axis] = i;
+    }
+}
 
 NetworkTrainer::NetworkTrainer(int inputs, Normalisation normalisation, TrainingOptions options)
     : NetworkTrainer(std::vector<bool>(std::max(inputs, 0), false), std::move(normalisation),
@@ -77,6 +85,11 @@ void NetworkTrainer::set_samples(const SampleSet& samples) {
         normalisation_.apply(samples.row(i),
                              std::span<float>(samples_x_.data() + i * inputs_, inputs_));
     labels_ = samples.labels;
+    positions_.clear();
+    const bool jitter = options_.position_jitter > 0 && position_index_[0] >= 0 &&
+                        position_index_[1] >= 0 && position_index_[2] >= 0;
+    for (std::size_t i = 0; jitter && i < n; ++i)
+        for (const int at : position_index_) positions_.push_back(samples.row(i)[at]);
     const std::size_t n1 = samples.material_count(), n0 = n - n1;
     class_weight_[0] = class_weight_[1] = 1.0f;
     if (options_.class_balance && n0 > 0 && n1 > 0) {
@@ -123,9 +136,11 @@ double NetworkTrainer::step() {
     for (std::size_t k = cursor_; k < end; ++k) {
         const std::uint32_t i = order_[k];
         std::span<const float> x(samples_x_.data() + std::size_t(i) * inputs_, inputs_);
-        if (noisy_) {
+        if (noisy_ || jitters()) {
+            std::copy(x.begin(), x.end(), noisy_row_.begin());
+            if (jitters()) jitter_position(i, noisy_row_);
             for (int f = 0; f < inputs_; ++f)
-                noisy_row_[f] = noise_[f] > 0 ? x[f] + noise_[f] * rng_.normal() : x[f];
+                if (noise_[f] > 0) noisy_row_[f] += noise_[f] * rng_.normal();
             x = noisy_row_;
         }
         const int y = labels_[i];
@@ -152,6 +167,16 @@ double NetworkTrainer::step() {
     update_average();
     maybe_checkpoint(loss);
     return loss;
+}
+
+void NetworkTrainer::jitter_position(std::size_t sample, std::span<float> row) {
+    float p[3];
+    for (int a = 0; a < 3; ++a)
+        p[a] = std::clamp(positions_[sample * 3 + a] + options_.position_jitter * rng_.normal(),
+                          0.0f, 1.0f);
+    for (const auto& [at, in] : axis_inputs_)
+        row[at] =
+            (axis_input(in, p[in.axis]) - normalisation_.offset[at]) * normalisation_.scale[at];
 }
 
 void NetworkTrainer::start_from(const WeightSet& weights) {
@@ -257,6 +282,7 @@ void to_json(nlohmann::json& j, const TrainingOptions& o) {
                        {"weight_decay", o.weight_decay},
                        {"input_noise", o.input_noise},
                        {"position_noise", o.position_noise},
+                       {"position_jitter", o.position_jitter},
                        {"average_steps", o.average_steps},
                        {"seed", o.seed}};
 }
@@ -275,6 +301,8 @@ void from_json(const nlohmann::json& j, TrainingOptions& options) {
     o.input_noise = json_field<float>(j, "input_noise");
     // Sessions written before the noise was split had one level for every input.
     o.position_noise = json_field_or<float>(j, "position_noise", o.input_noise);
+    // Sessions written before position_jitter existed trained without it.
+    o.position_jitter = json_field_or<float>(j, "position_jitter", 0.0f);
     // Sessions written before average_steps was saved lack it; they trained with the default.
     o.average_steps = json_field_or<int>(j, "average_steps", TrainingOptions{}.average_steps);
     o.seed = json_field<std::uint64_t>(j, "seed");

@@ -3,6 +3,7 @@
 // caller (TrainingLoop, a benchmark, a test) decides when to stop. Samples can be replaced at any
 // time: training resumes from the current weights. Divergence (a non-finite or exploding loss)
 // restores the last good weights and shrinks the step.
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -37,12 +38,18 @@ struct TrainingOptions {
     // 0.916, and less fall after the first second (scripts/bench.sh corpus).
     float weight_decay = 1e-3f;
     // Gaussian noise (in normalised units) added to training inputs, per input group: intensity
-    // inputs (taps, gradient) and position inputs (position, position squared). Noise on
-    // position blurs every position-defined boundary (at 0.3: corpus mean Dice 0.38); without
-    // it the brain, painted on three slices, overfits position (0.92 against 0.94). 0.15 is the
-    // least position noise that keeps the brain at 0.94 (corpus mean 0.49).
+    // inputs (taps, gradient) and position inputs (position, its square, its encodings). Noise on
+    // position blurs every position-defined boundary (at 0.3: corpus mean Dice 0.38).
     float input_noise = 0.3f;
-    float position_noise = 0.15f;
+    float position_noise = 0.0f;
+    // Jitter of the painted voxel's position itself, in normalised position units (a fraction
+    // of each axis): every position input of the axis (position, its square, its sin/cos
+    // encodings) is recomputed from the jittered coordinate, so they move together, where
+    // position_noise moves each on its own. Needs the spec's plain position inputs; 0: off.
+    // 0.01 (about 2 voxels at 181) with no position noise wins the corpus: K20 mean 0.615
+    // against 0.602 and 0.592 for position noise 0.15 (network seeds 1 and 2; thalamus 0.76
+    // against 0.72, brain 0.917 against 0.921); 0.02 ties, 0.04 blurs (0.497).
+    float position_jitter = 0.01f;
     // Exported and scored weights are an exponential moving average of the iterates (Polyak
     // averaging) over about this many steps; 0 exports the raw iterate.
     int average_steps = 300;
@@ -106,6 +113,8 @@ class NetworkTrainer {
   private:
     SampleScore score(const std::vector<float>& x, const std::vector<std::uint8_t>& labels) const;
     void next_batch();
+    void jitter_position(std::size_t sample, std::span<float> row);
+    bool jitters() const { return !positions_.empty(); }
     bool diverged(double batch_loss) const;
     void recover_from_divergence();
     void maybe_checkpoint(double batch_loss);
@@ -120,6 +129,12 @@ class NetworkTrainer {
     Network network_;
     Optimiser optimiser_;
     SplitMix64 rng_;
+
+    // position_jitter: the axis-only inputs by index, each axis's plain position input, and
+    // per sample its raw x, y, z (empty when jitter is off).
+    std::vector<std::pair<int, FeatureInput>> axis_inputs_;
+    std::array<int, 3> position_index_{-1, -1, -1};
+    std::vector<float> positions_;
 
     std::vector<float> samples_x_;  // normalised, row-major
     std::vector<std::uint8_t> labels_;

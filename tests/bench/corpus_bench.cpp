@@ -353,6 +353,9 @@ void add_training_options(CommandLine& cl) {
     cl.option("input-noise", "SIGMA", "noise on intensity inputs", std::to_string(d.input_noise));
     cl.option("position-noise", "SIGMA", "noise on position inputs",
               std::to_string(d.position_noise));
+    cl.option("position-jitter", "P",
+              "jitter of the sample's position, every position input recomputed from it",
+              std::to_string(d.position_jitter));
     cl.option("seed", "N", "network seed", std::to_string(d.seed));
 }
 
@@ -363,6 +366,7 @@ TrainingOptions training_options(const CommandLine& cl) {
     t.weight_decay = static_cast<float>(cl.get_double("weight-decay"));
     t.input_noise = static_cast<float>(cl.get_double("input-noise"));
     t.position_noise = static_cast<float>(cl.get_double("position-noise"));
+    t.position_jitter = static_cast<float>(cl.get_double("position-jitter"));
     t.seed = static_cast<std::uint64_t>(cl.get_int("seed"));
     return t;
 }
@@ -423,9 +427,10 @@ int run_main(int argc, char** argv) {
     const TrainingOptions& t = o.training;
     std::printf(
         "spec %s (%d inputs), %d hidden, lr %g, weight decay %g, noise %g on intensity, "
-        "%g on position; checkpoints %s s; classify kernel %s\n",
+        "%g on position, position jitter %g; checkpoints %s s; classify kernel %s\n",
         cl.get("spec").c_str(), o.spec.input_count(), t.hidden, t.learning_rate, t.weight_decay,
-        t.input_noise, t.position_noise, cl.get("checkpoints").c_str(), best_kernel_name().c_str());
+        t.input_noise, t.position_noise, t.position_jitter, cl.get("checkpoints").c_str(),
+        best_kernel_name().c_str());
     if (!o.export_dir.empty()) {
         fs::create_directories(o.export_dir);
         export_volume(volume, o.spec, o.export_dir);
