@@ -7,9 +7,10 @@
 # voxels; "suggestions" paints where the trainer suggests (p near 0.5, a second network disagreeing,
 # far from paint) and asks the ground truth only for the label. Ground truth masks: written from
 # Debian's mricron-data (COLIN_DIR elsewhere) into build/corrective/masks by make_corpus_strokes.py.
-# Position noise 0.05 (POSITION_NOISE; the trainer's default 0.15 guards three painted slices
-# against overfitting position, which the loop's paint on more slices makes unneeded: thalamus
-# 0.58 -> 0.86 after 5 rounds). SEEDS="0 1 2" for more stroke seeds (default 0). Extra arguments
+# The trainer's training defaults (no position noise, position jitter 0.01); POSITION_NOISE=S adds
+# position noise (0.05 was this bench's choice while the trainer's default was 0.15, which guards
+# three painted slices against overfitting position and held the loop back). SEEDS="0 1 2" for more
+# stroke seeds (default 0). Extra arguments
 # go to the trainer.
 # CSV: build/corrective/curve.csv (task, user, seed, round, Dice).
 set -euo pipefail
@@ -32,7 +33,7 @@ for seed in ${SEEDS:-0}; do
       ./build/bin/volpaint-trainer --headless --volume "$colin/ch2.nii.gz" \
         --strokes "scripts/strokes/corpus/${task}_K10_seed${seed}.json" \
         --ground-truth "$out/masks/$task.nii.gz" --simulate-rounds "$rounds" \
-        --simulate-user "$user" --position-noise "${POSITION_NOISE:-0.05}" "$@" >"$log" 2>&1 || { cat "$log" >&2; exit 1; }
+        --simulate-user "$user" ${POSITION_NOISE:+--position-noise "$POSITION_NOISE"} "$@" >"$log" 2>&1 || { cat "$log" >&2; exit 1; }
       # "corrective round R (user): ... Dice D"
       sed -n 's/^corrective round \([0-9]*\) .* Dice \([0-9.]*\)$/\1 \2/p' "$log" |
         while read -r round dice; do echo "$task,$user,$seed,$round,$dice" >>"$csv"; done

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Dice against training time on the Colin27 brain strokes (K10, K20 x 3 seeds) and the head phantom.
-# Headline spec: paper11 + position squared (14 inputs), 16 hidden, the trainer's defaults, 10 s per
+# Headline spec: paper11 + position squared (14 inputs), the trainer's defaults (8 hidden), 10 s per
 # run; the comparison specs (value, value+gradient, paper's 11) run 5 s. CSV: build/error_vs_time.csv.
 # Colin27 comes from Debian's mricron-data; set COLIN_DIR to read it from elsewhere.
 set -euo pipefail

@@ -117,16 +117,13 @@ TEST(NetworkTrainer, ClassBalanceKeepsTheRareClass) {
     EXPECT_LT(t.score().balanced_error, 0.05);
 }
 
-// A band defined by position alone beside an uninformative value: heavy noise on the intensity
-// inputs must leave it sharp, and the same noise on position must blur it.
-// (Issue 11: noise on position blurred every position-defined structure by centimetres.)
-TEST(NetworkTrainer, PositionNoiseIsItsOwnGroup) {
-    const auto v = testing::make_volume(
-        32, [](int x, int y, int z) { return float((x * 7 + y * 3 + z) % 5); });
-    const FeatureSpec spec{
-        .channels = 1, .value = true, .gradient = false, .neighbours = 0, .position = true};
-    // Material: x in [18, 24); background: the rest of x in [4, 28). Off centre: a band centred
-    // on the volume starts training at a saddle point.
+namespace {
+
+// Material: x in [18, 24); background: the rest of x in [4, 28), on a lattice of y and z. Off
+// centre: a band centred on the volume starts training at a saddle point. The score on those
+// samples after 1500 steps with options `o` and 16 hidden units (capacity is beside the point of
+// the noise and jitter tests that use it).
+SampleScore score_on_band(const Volume& v, const FeatureSpec& spec, TrainingOptions o) {
     SampleSet s(spec.input_count());
     std::vector<float> row(spec.input_count());
     for (int x = 4; x < 28; ++x)
@@ -135,15 +132,27 @@ TEST(NetworkTrainer, PositionNoiseIsItsOwnGroup) {
                 extract_features(v, spec, x, y, z, row);
                 s.add(row, x >= 18 && x < 24);
             }
-    auto score_with = [&](float position_noise) {
-        TrainingOptions o;
-        o.hidden = 16;  // capacity beside the point: the test is of the noise groups
-        o.input_noise = 2.0f;
-        o.position_noise = position_noise;
-        NetworkTrainer t(spec, normalisation_from_volume(v, spec), o);
-        t.set_samples(s);
-        testing::train_steps(t, 1500);
-        return t.score();
+    o.hidden = 16;
+    NetworkTrainer t(spec, normalisation_from_volume(v, spec), o);
+    t.set_samples(s);
+    testing::train_steps(t, 1500);
+    return t.score();
+}
+
+}  // namespace
+
+// A band defined by position alone beside an uninformative value: heavy noise on the intensity
+// inputs must leave it sharp, and the same noise on position must blur it.
+// (Issue 11: noise on position blurred every position-defined structure by centimetres.)
+TEST(NetworkTrainer, PositionNoiseIsItsOwnGroup) {
+    const auto v = testing::make_volume(
+        32, [](int x, int y, int z) { return float((x * 7 + y * 3 + z) % 5); });
+    const FeatureSpec spec{
+        .channels = 1, .value = true, .gradient = false, .neighbours = 0, .position = true};
+    const auto score_with = [&](float position_noise) {
+        return score_on_band(
+            v, spec,
+            {.input_noise = 2.0f, .position_noise = position_noise, .position_jitter = 0.0f});
     };
     // Sharp: at most one column of voxels beside the band on the wrong side, and confident.
     const SampleScore sharp = score_with(0.0f), blurred = score_with(2.0f);
@@ -153,9 +162,9 @@ TEST(NetworkTrainer, PositionNoiseIsItsOwnGroup) {
     EXPECT_GT(blurred.loss, 0.5);
 }
 
-// Jitter moves the painted voxel, every position input with it: with the band of the test above
-// drawn by position and its encodings alone, a small jitter keeps it sharp and a jitter wider
-// than the band blurs it.
+// Jitter moves the painted voxel, every position input with it: with the band drawn by position
+// and its encodings alone, a small jitter keeps it sharp and a jitter wider than the band blurs
+// it.
 TEST(NetworkTrainer, PositionJitterMovesEveryPositionInputTogether) {
     const auto v = testing::make_volume(32, [](int, int, int) { return 1.0f; });
     const FeatureSpec spec{.channels = 1,
@@ -164,24 +173,9 @@ TEST(NetworkTrainer, PositionJitterMovesEveryPositionInputTogether) {
                            .neighbours = 0,
                            .position = true,
                            .position_frequencies = 3};
-    SampleSet s(spec.input_count());
-    std::vector<float> row(spec.input_count());
-    for (int x = 4; x < 28; ++x)
-        for (int y = 0; y < 32; y += 3)
-            for (int z = 0; z < 32; z += 3) {
-                extract_features(v, spec, x, y, z, row);
-                s.add(row, x >= 18 && x < 24);
-            }
-    auto score_with = [&](float jitter) {
-        TrainingOptions o;
-        o.hidden = 16;
-        o.input_noise = 0.0f;
-        o.position_noise = 0.0f;
-        o.position_jitter = jitter;
-        NetworkTrainer t(spec, normalisation_from_volume(v, spec), o);
-        t.set_samples(s);
-        testing::train_steps(t, 1500);
-        return t.score();
+    const auto score_with = [&](float jitter) {
+        return score_on_band(
+            v, spec, {.input_noise = 0.0f, .position_noise = 0.0f, .position_jitter = jitter});
     };
     // 0.3 of the axis is about 9 voxels: wider than the 6-voxel band.
     const SampleScore sharp = score_with(0.005f), blurred = score_with(0.3f);
