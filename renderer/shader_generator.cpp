@@ -43,6 +43,17 @@ std::string rgb_tap_name(Offset o) {
     return cat("c_", part(o.dx), "_", part(o.dy), "_", part(o.dz));
 }
 
+// Only what the layout reads: a disabled feature leaves no trace in the source.
+bool reads_kind(const FeatureSpec& spec, bool (*match)(const FeatureInput&)) {
+    const std::vector<FeatureInput> inputs = spec.inputs();
+    return std::any_of(inputs.begin(), inputs.end(), match);
+}
+
+// Any position input (position, its square, its encodings): they need uPosScale and pn.
+bool reads_position(const FeatureSpec& spec) {
+    return reads_kind(spec, [](const FeatureInput& in) { return in.axis_only(); });
+}
+
 // The GLSL expression of an axis-only input (FeatureInput::axis_only): the twin of axis_input in
 // common/features/features.h, over the sample's normalised position along the axis (`pn`) and
 // the encodings of position_prelude.
@@ -71,10 +82,7 @@ std::string axis_input_glsl(const FeatureInput& in) {
 // doubles with each octave, about 1e-5 at the highest; a GPU's own sine of a large argument is
 // far worse.
 std::string position_prelude(const FeatureSpec& spec) {
-    const std::vector<FeatureInput> inputs = spec.inputs();
-    if (std::none_of(inputs.begin(), inputs.end(),
-                     [](const FeatureInput& in) { return in.axis_only(); }))
-        return "";
+    if (!reads_position(spec)) return "";
     // Clamped to the voxel centres, like the taps (CLAMP_TO_EDGE): within the outer half voxel
     // the network sees the face voxel's inputs, never a position past any painted voxel's.
     std::ostringstream s;
@@ -222,18 +230,12 @@ std::string live_probability_call(const ShaderLayout& l) {
     return FeatureWriter(l.spec).write() + network_body(l.spec, l.live_hidden);
 }
 
-// Only what the layout reads: a disabled feature leaves no trace in the source.
-bool reads_kind(const FeatureSpec& spec, bool (*match)(const FeatureInput&)) {
-    const std::vector<FeatureInput> inputs = spec.inputs();
-    return std::any_of(inputs.begin(), inputs.end(), match);
-}
-
 std::string common_uniforms(const ShaderLayout& l, ShaderMode mode) {
     const bool live = l.live_hidden > 0;
     const bool lit = mode == ShaderMode::RayCast && l.shading && (live || l.transfer_function);
     const bool gradient = reads_kind(
         l.spec, [](const FeatureInput& in) { return in.kind == InputKind::GradientMagnitude; });
-    const bool position = reads_kind(l.spec, [](const FeatureInput& in) { return in.axis_only(); });
+    const bool position = reads_position(l.spec);
     std::string s = "uniform vec3 uVoxel;  // one voxel in texture coordinates\n";
     if ((live && gradient) || lit)
         s += "uniform vec3 uHalfInvSpacing;  // 1 / (2 * spacing), for central differences\n";

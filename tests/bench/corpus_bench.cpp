@@ -3,9 +3,11 @@
 // file: trains one network, scores Dice at p >= 0.5 over the whole volume at a few checkpoints of
 // training time (evaluation off the clock) against the mask its "ground_truth" field names, and
 // optionally exports the painted samples' and the whole volume's raw feature vectors so a
-// reference model (tests/bench/corpus_forest.py) sees exactly the same inputs. Two bench-only
-// experiments of issue 11 ride along: a per-run position noise chosen by slice-out
-// cross-validation (--choose-position-noise) and networks averaged (--ensemble). A plain main.
+// reference model (tests/bench/corpus_forest.py) sees exactly the same inputs. Bench-only
+// experiments of issue 11 ride along: a per-run position noise or encoding count chosen by
+// slice-out cross-validation (--choose-position-noise, --choose-position-frequencies), networks
+// averaged (--ensemble) and samples near the other paint weighted more (--boundary-copies). A
+// plain main.
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -114,28 +116,29 @@ struct Options {
 // with the other paint repeated `copies` more times (a weight of 1 + copies in every epoch).
 SampleSet weighted_near_boundary(const SampleSet& samples, const PaintLayer& paint, int copies,
                                  double radius) {
-    const std::vector<std::int64_t> voxels = paint.painted();  // the samples' order
     const Dims& d = paint.dims();
-    const auto coord = [&](std::int64_t i) {
-        return std::array<double, 3>{double(i % d.x), double((i / d.x) % d.y),
-                                     double(i / (d.x * d.y))};
+    std::vector<std::array<double, 3>> at;  // each sample's voxel: painted() is the samples' order
+    for (const std::int64_t i : paint.painted())
+        at.push_back({double(i % d.x), double((i / d.x) % d.y), double(i / (d.x * d.y))});
+    const auto near_other_paint = [&](std::size_t i) {
+        for (std::size_t j = 0; j < at.size(); ++j) {
+            const double dx = at[i][0] - at[j][0], dy = at[i][1] - at[j][1],
+                         dz = at[i][2] - at[j][2];
+            if (samples.labels[j] != samples.labels[i] &&
+                dx * dx + dy * dy + dz * dz <= radius * radius)
+                return true;
+        }
+        return false;
     };
     SampleSet out(samples.inputs);
     std::size_t near = 0;
-    for (std::size_t i = 0; i < voxels.size(); ++i) {
-        const auto a = coord(voxels[i]);
-        bool close = false;
-        for (std::size_t j = 0; j < voxels.size() && !close; ++j) {
-            if (samples.labels[j] == samples.labels[i]) continue;
-            const auto b = coord(voxels[j]);
-            const double dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
-            close = dx * dx + dy * dy + dz * dz <= radius * radius;
-        }
+    for (std::size_t i = 0; i < at.size(); ++i) {
+        const bool close = near_other_paint(i);
         near += close;
         for (int c = 0; c <= (close ? copies : 0); ++c)
             out.add(samples.row(i), samples.labels[i] != 0, samples.groups[i]);
     }
-    std::printf("    %zu of %zu samples near the other paint\n", near, voxels.size());
+    std::printf("    %zu of %zu samples near the other paint\n", near, at.size());
     return out;
 }
 
@@ -329,10 +332,16 @@ std::vector<std::string> stroke_files(const CommandLine& cl) {
     return files;
 }
 
-std::vector<double> parse_checkpoints(const std::string& text) {
+// "1,3" -> {1, 3}.
+std::vector<double> parse_numbers(const std::string& text) {
     std::vector<double> out;
     std::stringstream list(text);
     for (std::string item; std::getline(list, item, ',');) out.push_back(std::stod(item));
+    return out;
+}
+
+std::vector<double> parse_checkpoints(const std::string& text) {
+    const std::vector<double> out = parse_numbers(text);
     if (out.empty() || !std::is_sorted(out.begin(), out.end()) || out.front() <= 0)
         throw std::invalid_argument("--checkpoints: increasing positive seconds, e.g. 1,3");
     return out;
@@ -408,11 +417,9 @@ int run_main(int argc, char** argv) {
     if (const int f = cl.get_int("position-frequencies"); f > 0) o.spec.position_frequencies = f;
     o.spec.validate();
     if (!cl.get("choose-position-noise").empty())
-        o.noise_candidates = parse_checkpoints(cl.get("choose-position-noise"));
+        o.noise_candidates = parse_numbers(cl.get("choose-position-noise"));
     if (!cl.get("choose-position-frequencies").empty()) {
-        std::stringstream list(cl.get("choose-position-frequencies"));
-        for (std::string item; std::getline(list, item, ',');)
-            o.frequency_candidates.push_back(std::stod(item));
+        o.frequency_candidates = parse_numbers(cl.get("choose-position-frequencies"));
         if (!o.export_dir.empty())
             throw std::invalid_argument("--choose-position-frequencies: no --export (one spec)");
     }
