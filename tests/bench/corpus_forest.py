@@ -121,4 +121,5 @@ def main():
         report([r for r in rows if r["k"] == k], k)
 
 
-main()
+if __name__ == "__main__":
+    main()
