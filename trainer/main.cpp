@@ -74,8 +74,9 @@ void declare_flags(volpaint::CommandLine& cli) {
     cli.option("strokes", "FILE.json",
                "volpaint-strokes/1 file; files in order, a new material name starts a material",
                std::nullopt, true);
+    const volpaint::TrainingOptions defaults;
     cli.option("hidden", "N", "hidden units of each material's network",
-               std::to_string(volpaint::TrainingOptions{}.hidden));
+               std::to_string(defaults.hidden));
     cli.option("features", "SPEC",
                "recommended (paper, position2, posenc3) | paper | value | tf2d | rgb6 | rgb12 | or "
                "a list of value, gradient, n6, n12, position, position2, posenc1..8, rgb, "
@@ -85,7 +86,6 @@ void declare_flags(volpaint::CommandLine& cli) {
     cli.option("learning-rate", "R", "step size (0: the optimiser's default)", "0");
     cli.option("seed", "N", "seed of the network's initial weights and sample order", "1");
     cli.option("train-seconds", "S", "training time per material", "3");
-    const volpaint::TrainingOptions defaults;
     cli.option("input-noise", "SIGMA", "training noise on intensity inputs (normalised units)",
                shortest(defaults.input_noise));
     cli.option("position-noise", "SIGMA", "training noise on position inputs (normalised units)",

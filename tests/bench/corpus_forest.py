@@ -37,18 +37,34 @@ def sample_key(export, run, names, trees):
     return h.hexdigest()
 
 
-def forest_dice(export, run, task, volume, trees, jobs, seed):
-    inputs = volume.shape[1]
+def read_run(export, run, inputs):
+    """A run's painted samples (rows of `inputs` raw values) and their labels."""
     x = np.fromfile(os.path.join(export, run + ".samples.f32"), np.float32).reshape(-1, inputs)
     y = np.fromfile(os.path.join(export, run + ".labels.u8"), np.uint8)
+    return x, y
+
+
+def read_truth(export, task):
+    return np.fromfile(os.path.join(export, task + ".truth.u8"), np.uint8) > 0
+
+
+def fit_and_score(x, y, volume, truth, trees, jobs, seed, columns=None):
+    """Dice over the whole volume of a forest fitted to (x, y); `columns` picks some inputs."""
+    if columns is not None:
+        x = x[:, columns]
     forest = RandomForestClassifier(n_estimators=trees, n_jobs=jobs, random_state=seed).fit(x, y)
     material = list(forest.classes_).index(1)
     predicted = np.empty(len(volume), bool)
     for start in range(0, len(volume), CHUNK):
-        rows = np.ascontiguousarray(volume[start:start + CHUNK])
+        rows = volume[start:start + CHUNK]
+        rows = np.ascontiguousarray(rows if columns is None else rows[:, columns])
         predicted[start:start + CHUNK] = forest.predict_proba(rows)[:, material] >= 0.5
-    truth = np.fromfile(os.path.join(export, task + ".truth.u8"), np.uint8) > 0
     return dice(predicted, truth)
+
+
+def forest_dice(export, run, task, volume, trees, jobs, seed):
+    x, y = read_run(export, run, volume.shape[1])
+    return fit_and_score(x, y, volume, read_truth(export, task), trees, jobs, seed)
 
 
 def read_cache(path):

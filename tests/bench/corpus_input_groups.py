@@ -14,9 +14,8 @@ import json
 import os
 
 import numpy as np
-from sklearn.ensemble import RandomForestClassifier
 
-from corpus_forest import CHUNK, dice
+from corpus_forest import fit_and_score, read_run, read_truth
 
 
 def groups(names):
@@ -31,17 +30,6 @@ def groups(names):
     }
 
 
-def forest_dice(x, y, volume, columns, truth, trees, seed):
-    forest = RandomForestClassifier(n_estimators=trees, n_jobs=-1, random_state=seed)
-    forest.fit(x[:, columns], y)
-    material = list(forest.classes_).index(1)
-    predicted = np.empty(len(volume), bool)
-    for start in range(0, len(volume), CHUNK):
-        rows = np.ascontiguousarray(volume[start:start + CHUNK][:, columns])
-        predicted[start:start + CHUNK] = forest.predict_proba(rows)[:, material] >= 0.5
-    return dice(predicted, truth)
-
-
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("export")
@@ -54,13 +42,11 @@ def main():
         meta = json.load(f)
     names, inputs = meta["names"], meta["inputs"]
     volume = np.memmap(os.path.join(args.export, "volume.f32"), np.float32, "r").reshape(-1, inputs)
-    run = os.path.join(args.export, f"{args.task}_K{args.k}_seed{args.seed}")
-    x = np.fromfile(run + ".samples.f32", np.float32).reshape(-1, inputs)
-    y = np.fromfile(run + ".labels.u8", np.uint8)
-    truth = np.fromfile(os.path.join(args.export, args.task + ".truth.u8"), np.uint8) > 0
+    x, y = read_run(args.export, f"{args.task}_K{args.k}_seed{args.seed}", inputs)
+    truth = read_truth(args.export, args.task)
     for group, chosen in groups(names).items():
         columns = [names.index(n) for n in chosen if n in names]
-        d = forest_dice(x, y, volume, columns, truth, args.trees, 0)
+        d = fit_and_score(x, y, volume, truth, args.trees, -1, 0, columns)
         print(f"{args.task} K{args.k} seed {args.seed}  forest on {group:<21} "
               f"({len(columns):2d} inputs): Dice {d:.3f}", flush=True)
 
