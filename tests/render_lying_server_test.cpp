@@ -268,7 +268,7 @@ TEST(RenderLyingServer, HostileSceneIsCheapAndNamed) {
     }
 }
 
-// Item 12: the probe prints an 8 MiB ERROR reason as one short, escaped line.
+// The probe prints an 8 MiB ERROR reason as one short, escaped line, once.
 TEST(RenderLyingServer, ProbePrintsAHostileReasonEscapedAndCut) {
     const std::string reason = "\x1b[2J" + std::string(8u << 20, 'A');
     LyingServer server(LyingServer::after_welcome(
@@ -280,6 +280,12 @@ TEST(RenderLyingServer, ProbePrintsAHostileReasonEscapedAndCut) {
     EXPECT_EQ(run.output.find('\x1b'), std::string::npos);
     EXPECT_NE(run.output.find("\\x1b[2J"), std::string::npos) << run.output;
     EXPECT_NE(run.output.find("(8388612 bytes)"), std::string::npos) << run.output;
+    // The client reconnects after each refusal; the probe says the reason once however often.
+    std::size_t said = 0;
+    for (auto at = run.output.find("\\x1b[2J"); at != std::string::npos;
+         at = run.output.find("\\x1b[2J", at + 1))
+        ++said;
+    EXPECT_EQ(said, 1u) << run.output.substr(0, 400);
 }
 
 }  // namespace

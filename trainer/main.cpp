@@ -140,6 +140,8 @@ void declare_flags(volpaint::CommandLine& cli) {
                "window (tests): screenshot of the first frame a third into a background job");
     cli.option("frame-log", "FILE",
                "window (tests): per frame, milliseconds of the frame, the slicers, the draw");
+    cli.option("debug-frame-sleep-ms", "MS",
+               "window (tests): sleep this long each frame, as a slow machine would", "0");
     cli.flag("print-layout", "window (tests): print where each slicer draws its slice");
 }
 
@@ -248,6 +250,7 @@ void run_window_mode(const volpaint::CommandLine& cli) {
     if (cli.has("job-screenshot")) w.probes.job_screenshot_path = cli.get("job-screenshot");
     if (cli.has("frame-log")) w.probes.frame_log_path = cli.get("frame-log");
     w.probes.print_layout = cli.has("print-layout");
+    w.probes.frame_sleep_ms = static_cast<int>(cli.get_double("debug-frame-sleep-ms"));
     w.volume_pane = parse_pane_mode(cli.get("3d-view"));
     if (std::sscanf(cli.get("size").c_str(), "%dx%d", &w.width, &w.height) != 2)
         throw std::invalid_argument("--size expects WxH, e.g. 1280x800");

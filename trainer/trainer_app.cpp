@@ -140,6 +140,7 @@ bool TrainerApp::frame() {
     probes_.job_frame(job_ ? std::optional(job_->progress().fraction) : std::nullopt, size.width,
                       size.height);
     window_.present();
+    probes_.slow_down();
     probes_.record_frame({milliseconds(now - last_frame_), milliseconds(draw_start - slicers_start),
                           milliseconds(Clock::now() - draw_start), job_ != nullptr});
     last_frame_ = now;
@@ -572,8 +573,7 @@ void TrainerApp::handle_slicer_input(SlicerView& s, bool hovered) {
         mark_all(true, false);
         return;
     }
-    if (left || right)
-        paint_drag(s, io.MousePos, right || tool_ == Tool::Eraser ? Paint::None : paint_);
+    if (left || right) paint_frame_path(s, right || tool_ == Tool::Eraser ? Paint::None : paint_);
     if (io.KeyShift && hovered)
         if (auto v = s.voxel_at(*engine_, io.MousePos)) set_cursor(*v);
     if (hovered) draw_brush_outline(s, io.MousePos);
@@ -588,6 +588,17 @@ void TrainerApp::draw_brush_outline(const SlicerView& s, ImVec2 mouse) const {
                          : paint_ == Paint::Material ? IM_COL32(255, 90, 190, 220)
                                                      : IM_COL32(80, 150, 255, 220);
     ImGui::GetForegroundDrawList()->AddCircle(mouse, std::max(r, 2.0f), colour, 32, 1.5f);
+}
+
+// A drag paints through every cursor position of the frame in order (a slow frame holds many),
+// so its path is the mouse's, not a straight line from the last frame's position.
+void TrainerApp::paint_frame_path(SlicerView& s, Paint paint) {
+    const auto& path = window_.cursor_path();
+    if (path.empty() || !s.last_dab) {
+        paint_drag(s, ImGui::GetIO().MousePos, paint);
+        return;
+    }
+    for (const CursorSample& at : path) paint_drag(s, {at.x, at.y}, paint);
 }
 
 // Paints dabs from the last drag position to this one, so a fast stroke leaves no gaps; a drag is

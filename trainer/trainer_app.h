@@ -113,6 +113,7 @@ class TrainerApp {
     float max_brush() const;
     void handle_keys();
     void handle_slicer_input(SlicerView& slicer, bool hovered);
+    void paint_frame_path(SlicerView& s, Paint paint);
     void paint_drag(SlicerView& slicer, ImVec2 screen, Paint paint);
 
     void mark_all(bool paint, bool classified);

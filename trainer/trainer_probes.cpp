@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
+#include <thread>
 
 #include "common/base/png_writer.h"
 #include "trainer/slicer_view.h"
@@ -71,6 +72,11 @@ void TrainerProbes::print_layout(const std::array<SlicerView, 3>& slicers, const
 
 void TrainerProbes::record_frame(const FrameTimes& times) {
     if (!options_.frame_log_path.empty()) frames_.push_back(times);
+}
+
+void TrainerProbes::slow_down() const {
+    if (options_.frame_sleep_ms > 0)
+        std::this_thread::sleep_for(std::chrono::milliseconds(options_.frame_sleep_ms));
 }
 
 void TrainerProbes::write_frame_log() const {

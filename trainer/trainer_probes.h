@@ -23,6 +23,9 @@ struct ProbeOptions {
     std::string job_screenshot_path;  // PNG of a frame a third into a background job
     std::string frame_log_path;       // per frame: milliseconds of the frame, the slicers, the draw
     bool print_layout = false;        // print each slicer's image rectangle whenever it moves
+    // Sleeps this long each frame: a slow machine's few frames a second, to test that no key
+    // tap or drag is lost between frames (0: off).
+    int frame_sleep_ms = 0;
 };
 
 // The frame log's columns: the whole frame, the three slicers (texture refresh, painting),
@@ -50,6 +53,7 @@ class TrainerProbes {
     // grows as features are added; a fixed coordinate in the test would break).
     void print_widget(const char* name, ImVec2 centre);
     void record_frame(const FrameTimes& times);
+    void slow_down() const;  // frame_sleep_ms
     void write_frame_log() const;
 
   private:

@@ -7,10 +7,14 @@
 // X11, the compositor's scale on Wayland) or by a fixed --ui-scale; the text is a TrueType font
 // rasterised at that size (DejaVu Sans when installed), so it stays sharp instead of a 13-pixel
 // bitmap font blown up. A window moved to a monitor of another scale is re-laid at the next frame.
+//
+// Input: keys, buttons and cursor moves are queued and replayed one transition a frame
+// (trainer/input_queue.h), so nothing a person does is lost when frames are slow.
 #include <string>
 #include <vector>
 
 #include "renderer/glfw_window.h"
+#include "trainer/input_queue.h"
 
 namespace volpaint {
 
@@ -38,17 +42,29 @@ class TrainerWindow {
     float ui_scale() const { return scale_; }
     // Paths dropped onto the window since the last call (glfwSetDropCallback), oldest first.
     std::vector<std::string> take_dropped();
+    // Every cursor position of this frame in order (trainer/input_queue.h): a drag paints
+    // through all of them, not only the last.
+    const std::vector<CursorSample>& cursor_path() const { return input_.cursor_path; }
 
   private:
     float wanted_scale() const;
     // Fonts and style sizes; call between frames. The backend makes the first font texture
     // itself on its first frame, so only later changes rebuild it here.
     void apply_scale(float scale, bool rebuild_texture);
+    void install_callbacks();
+    // This frame's keys, buttons and cursor from the queue, over what the GLFW backend polled.
+    void replay_input();
 
     GlfwWindow glfw_;  // outlives Dear ImGui, whose backends hold its window
     float fixed_scale_ = 0;
     float scale_ = 0;
-    std::vector<std::string> dropped_;
+    // What GLFW's callbacks collect between frames; the window's user pointer points here.
+    struct Events {
+        std::vector<std::string> dropped;
+        InputQueue input;
+    };
+    Events events_;
+    InputState input_;
 };
 
 }  // namespace volpaint

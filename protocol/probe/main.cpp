@@ -50,6 +50,41 @@ std::optional<ProbeArgs> parse(int argc, char** argv) {
     return a;
 }
 
+// The probe's progress on stderr, each reason said once: a trainer that refuses every reconnect
+// (the client retries with back-off) gives one line with the reason and a count, not a screenful.
+class StatusLines {
+  public:
+    explicit StatusLines(std::ostream& out) : out_(out) {}
+
+    void show(ClientState state, const std::string& error, const std::string& peer) {
+        if (shown_ && state == *shown_) return;
+        shown_ = state;
+        if (!error.empty() && error == said_) {
+            ++repeats_;
+            return;
+        }
+        out_ << "probe: " << to_string(state) << (peer.empty() ? "" : " to " + peer)
+             << (error.empty() ? "" : " (" + error + ")") << "\n";
+        if (!error.empty()) said_ = error;
+    }
+
+    void give_up(double seconds, const std::string& reason) {
+        out_ << "probe: gave up after " << seconds << " s: ";
+        if (reason == said_)
+            out_ << "the reason above";
+        else
+            out_ << reason;
+        if (repeats_ > 0) out_ << " (the same reason " << repeats_ + 1 << " times)";
+        out_ << "\n";
+    }
+
+  private:
+    std::ostream& out_;
+    std::optional<ClientState> shown_;
+    std::string said_;  // the last reason printed
+    int repeats_ = 0;   // state changes that only repeated it
+};
+
 nlohmann::json weights_json(const WeightSet& w) {
     return {{"material_id", w.material_id},
             {"version", w.version},
@@ -75,17 +110,12 @@ int main(int argc, char** argv) {
     Client client(args.client);
     const auto deadline =
         std::chrono::steady_clock::now() + std::chrono::duration<double>(args.timeout_s);
-    ClientState shown = client.state();
-    std::cerr << "probe: " << to_string(shown) << " to " << args.client.server.to_string() << "\n";
+    StatusLines status(std::cerr);
+    status.show(client.state(), "", args.client.server.to_string());
     bool asked_volume = false;
     while (std::chrono::steady_clock::now() < deadline) {
         client.poll();
-        if (client.state() != shown) {
-            shown = client.state();
-            std::cerr << "probe: " << to_string(shown)
-                      << (client.last_error().empty() ? "" : " (" + client.last_error() + ")")
-                      << "\n";
-        }
+        status.show(client.state(), client.last_error(), "");
         if (args.fetch_volume && client.scene() && !asked_volume) {
             client.fetch_volume();
             asked_volume = true;
@@ -97,12 +127,10 @@ int main(int argc, char** argv) {
         std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
     if (!client.scene() || client.weights().empty()) {
-        std::cerr << "probe: gave up after " << args.timeout_s << " s: "
-                  << (client.last_error().empty()
-                          ? std::string(client.scene() ? "no weights published yet"
-                                                       : "no scene received")
-                          : client.last_error())
-                  << "\n";
+        status.give_up(args.timeout_s, client.last_error().empty()
+                                           ? std::string(client.scene() ? "no weights published yet"
+                                                                        : "no scene received")
+                                           : client.last_error());
         if (client.scene()) std::cout << nlohmann::json(*client.scene()).dump(2) << "\n";
         return 1;
     }

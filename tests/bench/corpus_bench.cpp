@@ -66,11 +66,12 @@ LabelVolume load_truth(const std::string& text, const fs::path& templates) {
 
 struct Checkpoint {
     double seconds, dice, balanced_error, loss, sample_error;
+    std::int64_t air_material = 0;  // voxels of the air outside the head called material
 };
 
 struct Run {
     std::string name, task;
-    int k = 0, seed = 0;
+    int k = 0, seed = 0;  // k 0: a drags file (TASK_STYLE_seedS), no disk count
     std::size_t samples = 0;
     std::vector<Checkpoint> curve;
     double dice() const { return curve.back().dice; }
@@ -87,17 +88,54 @@ struct Run {
     }
 };
 
-// "hippocampus_K20_seed1.json" -> K 20, seed 1; the task comes from the file's own field.
+// "hippocampus_K20_seed1.json" -> K 20, seed 1: a disk file. "thalamus_one_slice_seed2.json"
+// -> K 0, seed 2: a drags file (scripts/strokes/drags/); the task comes from the file's own field.
 void parse_run_name(Run& run) {
-    const auto k = run.name.rfind("_K"), s = run.name.rfind("_seed");
-    if (k == std::string::npos || s == std::string::npos || s < k)
-        throw std::invalid_argument(run.name + ": want TASK_K<k>_seed<s>.json");
-    run.k = std::stoi(run.name.substr(k + 2, s - k - 2));
+    const auto s = run.name.rfind("_seed");
+    if (s == std::string::npos)
+        throw std::invalid_argument(run.name + ": want TASK_K<k>_seed<s> or TASK_STYLE_seed<s>");
     run.seed = std::stoi(run.name.substr(s + 5));
+    const auto k = run.name.rfind("_K");
+    const bool disks = k != std::string::npos && k < s &&
+                       run.name.find_first_not_of("0123456789", k + 2) == s && s > k + 2;
+    run.k = disks ? std::stoi(run.name.substr(k + 2, s - k - 2)) : 0;
+}
+
+// The air around the head: voxels of value exactly 0 joined to the volume's faces through other
+// value-0 voxels (6-connected). What no one paints as material, and a classifier that calls it
+// material has extrapolated by position alone.
+std::vector<std::int64_t> outside_air(const Volume& volume) {
+    const Dims& d = volume.dims();
+    const auto& v = volume.data();
+    std::vector<std::uint8_t> seen(v.size(), 0);
+    std::vector<std::int64_t> stack, air;
+    const auto visit = [&](std::int64_t x, std::int64_t y, std::int64_t z) {
+        if (x < 0 || y < 0 || z < 0 || x >= d.x || y >= d.y || z >= d.z) return;
+        const std::int64_t i = (z * d.y + y) * d.x + x;
+        if (seen[i] || v[i] != 0.0f) return;
+        seen[i] = 1;
+        stack.push_back(i);
+    };
+    for (std::int64_t z = 0; z < d.z; ++z)
+        for (std::int64_t y = 0; y < d.y; ++y)
+            for (std::int64_t x = 0; x < d.x; ++x)
+                if (x == 0 || y == 0 || z == 0 || x == d.x - 1 || y == d.y - 1 || z == d.z - 1)
+                    visit(x, y, z);
+    while (!stack.empty()) {
+        const std::int64_t i = stack.back();
+        stack.pop_back();
+        air.push_back(i);
+        const std::int64_t x = i % d.x, y = (i / d.x) % d.y, z = i / (d.x * d.y);
+        visit(x + 1, y, z), visit(x - 1, y, z), visit(x, y + 1, z), visit(x, y - 1, z);
+        visit(x, y, z + 1), visit(x, y, z - 1);
+    }
+    std::sort(air.begin(), air.end());
+    return air;
 }
 
 struct Options {
     FeatureSpec spec;
+    std::vector<std::int64_t> air;  // outside_air of the volume
     TrainingOptions training;
     std::vector<double> checkpoints;
     fs::path export_dir;
@@ -196,7 +234,9 @@ Checkpoint evaluate(const Volume& volume, const LabelVolume& truth, const Option
     for (float& p : probabilities) p /= float(members.size());
     const SegmentationScore seg = score_segmentation(probabilities, truth);
     const SampleScore on_samples = members[0].score();
-    return {seconds, seg.dice, seg.balanced_error, on_samples.loss, on_samples.error};
+    std::int64_t air_material = 0;
+    for (const std::int64_t i : o.air) air_material += probabilities[std::size_t(i)] >= 0.5f;
+    return {seconds, seg.dice, seg.balanced_error, on_samples.loss, on_samples.error, air_material};
 }
 
 // Bench-only experiment: the held-out balanced error of training on two painted slices and
@@ -282,14 +322,15 @@ void write_csvs(const std::string& curve_path, const std::string& summary_path,
     std::ofstream curve(curve_path), summary(summary_path);
     if (!curve || !summary) throw std::runtime_error("cannot write " + curve_path);
     curve << "run,task,k,seed,seconds,dice,balanced_error,loss,sample_error\n";
-    summary << "run,task,k,seed,samples,dice,best_dice,seconds_to_best\n";
+    summary << "run,task,k,seed,samples,dice,best_dice,seconds_to_best,air_material\n";
     for (const auto& r : runs) {
         for (const auto& c : r.curve)
             curve << r.name << ',' << r.task << ',' << r.k << ',' << r.seed << ',' << c.seconds
                   << ',' << c.dice << ',' << c.balanced_error << ',' << c.loss << ','
                   << c.sample_error << '\n';
         summary << r.name << ',' << r.task << ',' << r.k << ',' << r.seed << ',' << r.samples << ','
-                << r.dice() << ',' << r.best() << ',' << r.seconds_to_best() << '\n';
+                << r.dice() << ',' << r.best() << ',' << r.seconds_to_best() << ','
+                << r.curve.back().air_material << '\n';
     }
 }
 
@@ -307,25 +348,41 @@ std::vector<std::pair<std::string, double>> task_means(const std::vector<Run>& r
     return out;
 }
 
-void print_figures(const std::vector<Run>& runs) {
-    for (int k : {10, 20}) {
+// "corpus_k20" for the disk files of K 20, "corpus_drags" for the drags files.
+std::string figure_prefix(int k) {
+    return k == 0 ? "corpus_drags" : "corpus_k" + std::to_string(k);
+}
+
+void print_figures(const std::vector<Run>& runs, std::size_t air_voxels) {
+    for (int k : {10, 20, 0}) {
         const auto means = task_means(runs, k);
         if (means.empty()) continue;
+        const std::string prefix = figure_prefix(k);
         double mean = 0, slowest = 0;
         for (const auto& [task, dice] : means) {
             mean += dice / means.size();
-            if (k == 20) std::printf("figure corpus_k20_dice_%s %.4f dice\n", task.c_str(), dice);
+            if (k != 10)
+                std::printf("figure %s_dice_%s %.4f dice\n", prefix.c_str(), task.c_str(), dice);
         }
+        std::int64_t air_material = 0;
+        std::size_t air_runs = 0;
         for (const auto& r : runs)
-            if (r.k == k) slowest = std::max(slowest, r.seconds_to_best());
-        std::printf("figure corpus_k%d_dice_mean %.4f dice\n", k, mean);
-        std::printf("figure corpus_k%d_seconds_to_best_max %.2f s\n", k, slowest);
+            if (r.k == k) {
+                slowest = std::max(slowest, r.seconds_to_best());
+                air_material += r.curve.back().air_material;
+                ++air_runs;
+            }
+        std::printf("figure %s_dice_mean %.4f dice\n", prefix.c_str(), mean);
+        std::printf("figure %s_seconds_to_best_max %.2f s\n", prefix.c_str(), slowest);
+        if (air_voxels > 0)
+            std::printf("figure %s_air_material %.6f share\n", prefix.c_str(),
+                        double(air_material) / double(air_voxels * air_runs));
     }
 }
 
 std::vector<std::string> stroke_files(const CommandLine& cl) {
     std::vector<std::string> files = cl.get_all("strokes");
-    if (const std::string dir = cl.get("corpus"); !dir.empty())
+    for (const std::string& dir : cl.get_all("corpus"))
         for (const auto& e : fs::directory_iterator(dir))
             if (e.path().extension() == ".json") files.push_back(e.path().string());
     std::sort(files.begin(), files.end());
@@ -384,7 +441,7 @@ int run_main(int argc, char** argv) {
     CommandLine cl("volpaint-bench-corpus", "Dice on the Colin27 corpus of painted structures.");
     cl.option("volume", "PATH", "the volume (ch2.nii.gz)", "");
     cl.option("templates", "DIR", "where ground_truth files (ch2bet, aal) are", "");
-    cl.option("corpus", "DIR", "every *.json stroke file in DIR", "");
+    cl.option("corpus", "DIR", "every *.json stroke file in DIR (repeatable)", std::nullopt, true);
     cl.option("strokes", "PATH", "one more stroke file (repeatable)", std::nullopt, true);
     cl.option("spec", "NAME", "feature spec: paper11, paper11_sq or a --features list",
               "recommended");
@@ -428,6 +485,7 @@ int run_main(int argc, char** argv) {
     o.boundary_copies = std::max(0, cl.get_int("boundary-copies"));
     o.boundary_voxels = cl.get_double("boundary-voxels");
     const Volume volume = load_volume(cl.get("volume"));
+    o.air = outside_air(volume);
     const fs::path templates = cl.get("templates").empty()
                                    ? fs::path(cl.get("volume")).parent_path()
                                    : fs::path(cl.get("templates"));
@@ -483,12 +541,13 @@ int run_main(int argc, char** argv) {
         const Run& r = runs.back();
         std::printf("  %-28s %6zu samples  dice", r.name.c_str(), r.samples);
         for (const auto& c : r.curve) std::printf(" %.3f@%.1fs", c.dice, c.seconds);
-        std::printf("  bal_err %.3f  sample_err %.3f\n", r.curve.back().balanced_error,
-                    r.curve.back().sample_error);
+        std::printf("  bal_err %.3f  sample_err %.3f  air_material %lld\n",
+                    r.curve.back().balanced_error, r.curve.back().sample_error,
+                    static_cast<long long>(r.curve.back().air_material));
         std::fflush(stdout);
     }
     write_csvs(cl.get("csv"), cl.get("summary"), runs);
-    print_figures(runs);
+    print_figures(runs, o.air.size());
     return 0;
 }
 

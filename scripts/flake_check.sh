@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# Hunts flaky tests: runs the whole ctest suite N times in a row in random order, and every
+# scripted test (scripts/*_test.sh) twice, then prints each test that failed at least once.
+# Not part of CI. Run two copies at once to see the suite under load.
+# Usage: scripts/flake_check.sh [N]   (default 5; the build must exist: scripts/setup.sh)
+# Exit status: 0 when nothing failed, 1 otherwise.
+set -uo pipefail
+cd "$(dirname "$0")/.."
+rounds=${1:-5}
+[[ "$rounds" =~ ^[1-9][0-9]*$ ]] || { echo "flake_check.sh: N must be a positive count, not '$rounds'" >&2; exit 2; }
+[ -f build/CTestTestfile.cmake ] || { echo "flake_check.sh: no build/ (run scripts/setup.sh first)" >&2; exit 2; }
+
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures="$work/failures"
+: >"$failures"
+
+for round in $(seq "$rounds"); do
+  log="$work/ctest_$round.log"
+  start=$SECONDS
+  before=$(wc -l <"$failures")
+  ctest --test-dir build -j"$(nproc)" --schedule-random --timeout 900 --output-on-failure >"$log" 2>&1
+  # ctest lists each failure after "The following tests FAILED:" as "  NN - Name (Failed)".
+  sed -n '/The following tests FAILED:/,$p' "$log" |
+    sed -nE 's/^[[:space:]]*[0-9]+ - (.+) \(([A-Za-z ]+)\)$/ctest \1 (\2)/p' >>"$failures"
+  summary=$(grep -E '^[0-9]+% tests passed' "$log" | tail -1)
+  echo "round $round/$rounds: ${summary:-ctest printed no summary} ($((SECONDS - start)) s)"
+  [ "$(wc -l <"$failures")" -gt "$before" ] && cp "$log" "build/flake_check_round_$round.log"
+done
+
+for pass in 1 2; do
+  for t in scripts/*_test.sh; do
+    [ -e "$t" ] || continue
+    name=$(basename "$t" .sh)
+    if ! bash "$t" >"$work/$name.log" 2>&1; then
+      echo "script $name (failed)" >>"$failures"
+      cp "$work/$name.log" "build/flake_check_${name}_$pass.log"
+    fi
+  done
+  echo "scripts pass $pass/2 done"
+done
+
+if [ -s "$failures" ]; then
+  echo "flake_check: tests that failed at least once (count, test); logs in build/flake_check_*.log"
+  sort "$failures" | uniq -c | sort -rn
+  exit 1
+fi
+echo "flake_check: no failures in $rounds ctest rounds and 2 script passes"

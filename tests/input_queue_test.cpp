@@ -1,0 +1,104 @@
+// The trainer window's input queue (trainer/input_queue.h): what a slow frame would have merged
+// or lost comes out one transition a frame, in the order it happened.
+#include <gtest/gtest.h>
+
+#include "trainer/input_queue.h"
+
+namespace volpaint {
+namespace {
+
+constexpr int kCtrl = 341, kS = 83;  // GLFW_KEY_LEFT_CONTROL, GLFW_KEY_S
+constexpr int kLeft = 0;
+
+// A tap (press and release before the next frame) is seen pressed for one frame, then released.
+TEST(InputQueue, AKeyTapShorterThanAFrameIsSeen) {
+    InputQueue queue;
+    InputState state;
+    queue.push_key(kCtrl, true);
+    queue.push_key(kS, true);
+    queue.push_key(kS, false);
+    queue.push_key(kCtrl, false);
+    queue.replay_frame(state);
+    EXPECT_TRUE(state.keys[kCtrl]);
+    EXPECT_TRUE(state.keys[kS]);  // Ctrl+S is down together in this frame
+    queue.replay_frame(state);
+    EXPECT_FALSE(state.keys[kS]);
+    EXPECT_FALSE(state.keys[kCtrl]);
+    EXPECT_TRUE(queue.empty());
+}
+
+// Two drags whose release and next press fall between two frames stay two drags: the UI sees
+// the button up for a frame, and the second press where it happened.
+TEST(InputQueue, AReleaseAndTheNextPressInOneFrameStayTwoDrags) {
+    InputQueue queue;
+    InputState state;
+    queue.push_cursor(10, 10);
+    queue.push_button(kLeft, true);
+    queue.push_cursor(20, 10);
+    queue.push_cursor(30, 10);
+    queue.push_button(kLeft, false);
+    queue.push_cursor(100, 50);
+    queue.push_button(kLeft, true);
+    queue.push_cursor(110, 50);
+
+    std::vector<std::pair<bool, CursorSample>> frames;  // button, cursor at each frame
+    std::vector<CursorSample> painted;                  // the path while the button was down
+    while (!queue.empty()) {
+        queue.replay_frame(state);
+        frames.emplace_back(state.buttons[kLeft], state.cursor);
+        if (state.buttons[kLeft])
+            painted.insert(painted.end(), state.cursor_path.begin(), state.cursor_path.end());
+    }
+    // Frame by frame: move, press there, drag, release, move, press there, drag.
+    ASSERT_EQ(frames.size(), 7u);
+    EXPECT_EQ(frames[0], std::pair(false, CursorSample{10, 10}));
+    EXPECT_EQ(frames[1], std::pair(true, CursorSample{10, 10}));
+    EXPECT_EQ(frames[2], std::pair(true, CursorSample{30, 10}));
+    EXPECT_EQ(frames[3], std::pair(false, CursorSample{30, 10}));
+    EXPECT_EQ(frames[4], std::pair(false, CursorSample{100, 50}));
+    EXPECT_EQ(frames[5], std::pair(true, CursorSample{100, 50}));
+    EXPECT_EQ(frames[6], std::pair(true, CursorSample{110, 50}));
+    // Nothing between (30, 10) and (100, 50) was painted: the jump happened with the button up.
+    const std::vector<CursorSample> expected{{20, 10}, {30, 10}, {110, 50}};
+    EXPECT_EQ(painted, expected);
+}
+
+// Every move of a slow frame is kept, in order: the drag follows the mouse's path.
+TEST(InputQueue, AllMovesOfAFrameAreKept) {
+    InputQueue queue;
+    InputState state;
+    for (int i = 0; i < 50; ++i) queue.push_cursor(float(i), float(i * i));
+    EXPECT_EQ(queue.replay_frame(state), 50u);
+    ASSERT_EQ(state.cursor_path.size(), 50u);
+    EXPECT_EQ(state.cursor_path[7], (CursorSample{7, 49}));
+    EXPECT_EQ(state.cursor, (CursorSample{49, 2401}));
+    EXPECT_EQ(queue.replay_frame(state), 0u);
+    EXPECT_TRUE(state.cursor_path.empty());  // a frame without moves has no path
+}
+
+// Codes GLFW can send that Dear ImGui has no slot for (GLFW_KEY_UNKNOWN is -1) are ignored.
+TEST(InputQueue, UnknownKeysAndButtonsAreIgnored) {
+    InputQueue queue;
+    queue.push_key(-1, true);
+    queue.push_key(InputState::kKeys, true);
+    queue.push_button(InputState::kButtons, true);
+    EXPECT_TRUE(queue.empty());
+}
+
+// The cursor leaving the window is an event too: the UI stops seeing it where it left.
+TEST(InputQueue, LeavingTheWindowIsReplayedInOrder) {
+    InputQueue queue;
+    InputState state;
+    queue.push_cursor(5, 5);
+    queue.push_cursor_inside(false);
+    queue.replay_frame(state);
+    EXPECT_FALSE(state.cursor_inside);
+    queue.push_cursor_inside(true);
+    queue.push_cursor(6, 6);
+    queue.replay_frame(state);
+    EXPECT_TRUE(state.cursor_inside);
+    EXPECT_EQ(state.cursor, (CursorSample{6, 6}));
+}
+
+}  // namespace
+}  // namespace volpaint
