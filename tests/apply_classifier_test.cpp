@@ -75,7 +75,7 @@ TEST(ApplyClassifier, WeightsWithoutAFeatureSpecAreRefused) {
 namespace volpaint {
 namespace {
 
-// Issue 14: the window exports the slices on screen, not each material's most painted ones.
+// The window exports the slices on screen, not each material's most painted ones.
 TEST(ExportSlices, AtTheSlicesGivenWhenGiven) {
     const auto dir = testing::scratch_dir();
     auto engine =

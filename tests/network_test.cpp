@@ -143,7 +143,7 @@ SampleScore score_on_band(const Volume& v, const FeatureSpec& spec, TrainingOpti
 
 // A band defined by position alone beside an uninformative value: heavy noise on the intensity
 // inputs must leave it sharp, and the same noise on position must blur it.
-// (Issue 11: noise on position blurred every position-defined structure by centimetres.)
+// (On the corpus, noise on position blurs every position-defined structure by centimetres.)
 TEST(NetworkTrainer, PositionNoiseIsItsOwnGroup) {
     const auto v = testing::make_volume(
         32, [](int x, int y, int z) { return float((x * 7 + y * 3 + z) % 5); });

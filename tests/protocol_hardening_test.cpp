@@ -32,7 +32,7 @@ bool client_gets_weights(Client& client, std::uint64_t generation) {
     return poll_until(client, [&] { return client.weights_generation() == generation; });
 }
 
-// Issue 15.1: silent connections, more than max_clients of them, from many hosts and from the
+// Silent connections, more than max_clients of them, from many hosts and from the
 // renderer's own, must not keep a renderer with the right token out.
 TEST(ProtocolHandshakeBudget, SilentConnectionsCannotLockOutAnAuthenticatedClient) {
     LogSink log;
@@ -81,7 +81,7 @@ TEST(ProtocolHandshakeBudget, TheOldestHandshakeIsDroppedFirst) {
     EXPECT_EQ(server.stats().handshakes_evicted, 2u);
 }
 
-// Issue 15.2: each wrong token from an address delays the next comparison for that address.
+// Each wrong token from an address delays the next comparison for that address.
 class ProtocolTokenBackoff : public ::testing::Test {
   protected:
     void SetUp() override {
@@ -171,7 +171,7 @@ TEST(ProtocolTokenBackoffLimit, AHelloHeldPastTheHandshakeTimeoutIsRefused) {
     EXPECT_TRUE(second.closed_by_server());
 }
 
-// Issue 15.3: peer text in the log.
+// Peer text in the log is escaped and capped.
 TEST(ProtocolLogText, EscapesControlCharactersAndCapsLength) {
     EXPECT_EQ(log_safe("renderer-1"), "renderer-1");
     EXPECT_EQ(log_safe("a\nprotocol server: forged"), "a\\x0aprotocol server: forged");

@@ -48,7 +48,7 @@ bool error_says(const Client& client, const std::string& what) {
     return client.last_error().find(what) != std::string::npos;
 }
 
-// Item 6: WEIGHTS for 7 inputs when the scene's spec has 11.
+// WEIGHTS for 7 inputs when the scene's spec has 11: dropped, the good ones kept.
 TEST(ProtocolLyingServer, WeightsForAnotherInputCountAreDroppedAndTheGoodOnesKept) {
     LyingServer server(LyingServer::after_welcome(
         {encode(make_scene(1)), encode(WeightsMessage{1, {make_weights(1, 1)}}),
@@ -66,7 +66,7 @@ TEST(ProtocolLyingServer, WeightsForAnotherInputCountAreDroppedAndTheGoodOnesKep
     EXPECT_GE(client.counters().disconnects, 1u);
 }
 
-// Item 8: 40 frozen materials for a renderer that bakes 8: refused on arrival, nothing built.
+// 40 frozen materials for a renderer that bakes 8: refused on arrival, nothing built.
 TEST(ProtocolLyingServer, SceneOverTheBakedLimitIsRefusedOnArrival) {
     Scene scene = make_scene(1);
     scene.materials.clear();
@@ -84,7 +84,7 @@ TEST(ProtocolLyingServer, SceneOverTheBakedLimitIsRefusedOnArrival) {
     EXPECT_FALSE(client.scene().has_value());
 }
 
-// Item 12: dims must be exact integers; ids must differ.
+// A scene's dims must be exact integers; material ids must differ.
 TEST(ProtocolLyingServer, SceneDimsMustBeWholeNumbersAndIdsUnique) {
     EXPECT_NE(decode_error_of(scene_frame(scene_json_with_dims("[1.5,4,4]")))
                   .find("dimension 1.5 is not a whole number"),
@@ -111,7 +111,7 @@ TEST(ProtocolLyingServer, DuplicateMaterialIdsOverTheWireAreNamed) {
     EXPECT_FALSE(client.scene().has_value());
 }
 
-// Item 10: the volume's bytes do not hash to what the scene promised: the client says so and
+// The volume's bytes do not hash to what the scene promised: the client says so and
 // does not start the fetch over (which would hide the reason).
 TEST(ProtocolLyingServer, VolumeWithTheWrongHashIsNamed) {
     auto volume = std::make_shared<Volume>(Dims{8, 8, 8}, 1, Spacing{1, 1, 1});
@@ -134,7 +134,7 @@ TEST(ProtocolLyingServer, VolumeWithTheWrongHashIsNamed) {
     EXPECT_EQ(client.fetched_volume(), nullptr);
 }
 
-// Item 9: a volume over the memory limit is refused before anything is allocated.
+// A volume over the memory limit is refused before anything is allocated.
 TEST(ProtocolLyingServer, VolumeOverTheMemoryLimitIsNeverAllocated) {
     for (const std::int64_t n : {1024, 65536}) {
         VolumeIdentity huge;
@@ -154,7 +154,7 @@ TEST(ProtocolLyingServer, VolumeOverTheMemoryLimitIsNeverAllocated) {
     }
 }
 
-// Item 11: 16 MiB of "[" costs a size check, not a parse; deep nesting is refused unparsed.
+// 16 MiB of "[" costs a size check, not a parse; deep nesting is refused unparsed.
 TEST(ProtocolLyingServer, HostileSceneJsonCostsLittle) {
     LyingServer big(LyingServer::after_welcome({scene_frame(std::string(16u << 20, '['))}));
     Client client(lying_client_options(big));
@@ -177,7 +177,7 @@ TEST(ProtocolLyingServer, HostileSceneJsonCostsLittle) {
     EXPECT_EQ(decode_scene(*decoder.next()).materials[0].style.name, named.materials[0].style.name);
 }
 
-// Item 12: a peer's text reaches the terminal escaped and cut to a line.
+// A peer's text reaches the terminal escaped and cut to a line.
 TEST(ProtocolLyingServer, PeerTextIsEscapedAndCapped) {
     EXPECT_EQ(log_safe("ok \x1b[2J\n\\ caf\xc3\xa9"), "ok \\x1b[2J\\x0a\\\\ caf\\xc3\\xa9");
     const std::string flood(8u << 20, 'A');

@@ -1,4 +1,4 @@
-// Large volumes (issue 12, section 4): baking slab by slab gives the texels and bounds a bake of
+// Large volumes: baking slab by slab gives the texels and bounds a bake of
 // the whole volume gives; a material baked from its network renders as one baked from its
 // probabilities; a texture budget too small for the shader path makes auto bake without trying
 // the shader, in 8-bit texels that render like 16-bit ones; a volume wider than GL's 3-D

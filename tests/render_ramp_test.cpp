@@ -1,4 +1,4 @@
-// Probability -> opacity through each material's ramp (issue 12.2): the GL path applies it as
+// Probability -> opacity through each material's ramp: the GL path applies it as
 // the CPU reference does; below the ramp nothing shows and no brick is marked, so haze and the
 // bounding-box glow of low-probability voxels are gone; the paper's linear mapping still haze.
 #include <gtest/gtest.h>

@@ -151,7 +151,7 @@ void expect_same_samples(const SampleSet& a, const SampleSet& b, const std::stri
 }
 }  // namespace
 
-// Issue 15 item 13: samples follow the paint stroke by stroke, as a full extraction would give
+// Samples follow the paint stroke by stroke, as a full extraction would give
 // them, through overwriting, erasing and reverting.
 TEST(PaintSamples, IncrementalSamplesEqualAFullExtraction) {
     const auto v = testing::make_volume(
@@ -208,7 +208,7 @@ TEST(PaintLayer, ApplyListsOnlyVoxelsThatChanged) {
 namespace volpaint {
 namespace {
 
-// Issue 14: the window says "not material"; a stroke file may say it too.
+// The window says "not material"; a stroke file may say it too.
 TEST(Strokes, NotMaterialIsTheBackgroundPaint) {
     const StrokeFile f = parse_strokes(
         R"({"format": "volpaint-strokes/1", "strokes": [

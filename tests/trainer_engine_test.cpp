@@ -70,7 +70,7 @@ TEST(Engine, UndoRedoRestoreThePaint) {
     EXPECT_EQ(engine.live().paint.count(Paint::Material), 0);
 }
 
-// Issue 15 item 13: the samples the loop trains on follow painting, erasing, undo and redo, and
+// The samples the loop trains on follow painting, erasing, undo and redo, and
 // are those a full extraction of the paint would give.
 TEST(Engine, SamplesFollowPaintEraseUndoAndRedo) {
     auto volume = phantom_volume();
@@ -100,8 +100,8 @@ TEST(Engine, SamplesFollowPaintEraseUndoAndRedo) {
     expect_full("redone");
 }
 
-// Issue 15 item 13: a stroke costs its voxels, not the volume. Each of 2 000 small strokes on
-// 256^3 used to rescan the 16.8 M voxels (minutes in all); now they take milliseconds.
+// A stroke costs its voxels, not the volume: 2 000 small strokes on 256^3 take milliseconds,
+// where rescanning the 16.8 M voxels for each would take minutes in all.
 // Speed is the trainer bench's (paint_10000_strokes_colin27_s); this checks that the incremental
 // samples of thousands of overlapping strokes still hold one row per painted voxel.
 TEST(Engine, ThousandsOfStrokesKeepOneSamplePerPaintedVoxel) {
@@ -177,10 +177,10 @@ TEST(Engine, AddingAMaterialFreezesTheLiveOne) {
 
 TEST(Engine, SessionRestoresTheSameClassification) {
     auto volume = phantom_volume();
-    // Strong regularisation (the defaults before issue 11) so that the network settles within the
-    // few versions this test trains: then a resumed net that did not start from the saved weights
-    // stands out. With the lighter defaults the boundary is still moving (12 to 22 of 1 024
-    // voxels flip in the short resumed run), which says nothing about the session.
+    // Strong regularisation (noise 0.3 on every input, weight decay 1e-3) so that the network
+    // settles within the few versions this test trains: then a resumed net that did not start from
+    // the saved weights stands out. With the lighter defaults the boundary is still moving (12 to
+    // 22 of 1 024 voxels flip in the short resumed run), which says nothing about the session.
     Engine engine(
         volume, FeatureSpec::paper_scalar(),
         TrainingOptions{
@@ -240,7 +240,7 @@ TEST(SliceImage, ColourBarRunsFromBlueToPinkAndLayoutFollowsTheAxis) {
 namespace volpaint {
 namespace {
 
-// Issue 14: a frozen material's paint stays visible, dimmed, beneath the live material's.
+// A frozen material's paint stays visible, dimmed, beneath the live material's.
 TEST(SliceImage, FrozenPaintIsTintedLessThanLivePaint) {
     Volume v(Dims{8, 8, 1}, 1);  // all 0: a black slice
     PaintLayer frozen(v.dims()), live(v.dims());

@@ -132,7 +132,7 @@ int run_trainer_on_phantom(int size, std::uint64_t seed, const std::string& stro
                        out);
 }
 
-// Issue 15 item 4: painting only material used to print "cannot train" and exit 0.
+// Painting only material cannot train: the run fails, naming the material and the reason.
 TEST(Headless, AMaterialThatCannotTrainFailsTheRunNamingIt) {
     std::string out;
     const int rc = run_trainer_on_phantom(
@@ -146,7 +146,7 @@ TEST(Headless, AMaterialThatCannotTrainFailsTheRunNamingIt) {
         << out;
 }
 
-// Issue 15 item 4: a radius of 10 000 painted whole slices and training diverged; it is refused
+// An absurd radius (10 000) would paint whole slices and make training diverge; it is refused
 // when the file is read, naming the file, the stroke and the limit.
 TEST(Headless, AnAbsurdRadiusIsRefusedNamingTheLimit) {
     std::string out;
@@ -163,7 +163,7 @@ TEST(Headless, AnAbsurdRadiusIsRefusedNamingTheLimit) {
     EXPECT_EQ(out.find("training:"), std::string::npos) << "trained anyway: " << out;
 }
 
-// Issue 15 item 4: a run whose training diverged repeatedly printed the reason and exited 0. The
+// A run whose training diverges repeatedly prints the reason and exits non-zero. The
 // trainer calls it that once the step has shrunk below 1e-7; a learning rate below that floor
 // reaches the same state from the first step, without waiting for real explosions.
 TEST(Headless, RepeatedDivergenceFailsTheRun) {
@@ -195,8 +195,8 @@ TEST(Engine, PaintRefusesAnAbsurdRadiusAndChangesNothing) {
     EXPECT_THROW(engine.paint({2, {8, 8, 8}, -1, Paint::Material}), std::invalid_argument);
 }
 
-// Issue 15 item 4: a session restored and the same --strokes file given again painted every
-// stroke twice; strokes the live material holds already are skipped.
+// A session restored and the same --strokes file given again must not paint every stroke
+// twice: strokes the live material holds already are skipped.
 TEST(Engine, RestoredSessionDoesNotPaintTheSameStrokesTwice) {
     auto volume = std::make_shared<const Volume>(make_head_phantom(16, 1).volume);
     const std::vector<Stroke> file = {{2, {8, 8, 8}, 3, Paint::Material},
@@ -227,7 +227,7 @@ std::vector<double> round_dice(const std::string& out) {
     return dice;
 }
 
-// The corrective loop (issue 11 section 3): two rounds of either simulated user on the 48^3
+// The corrective loop: two rounds of either simulated user on the 48^3
 // head phantom must not lower the Dice they started from. The strokes paint the brain and the
 // air on one slice only, so the network first takes the shell for brain (Dice about 0.63) and
 // the users have errors to correct (about 0.8 after two rounds).
@@ -295,7 +295,7 @@ TEST(Headless, SimulatedRoundsRefuseAMissingOrMisfitMaskNamingIt) {
 namespace volpaint {
 namespace {
 
-// Issue 13: a previous segmentation as the paint; the run trains from it alone and scores well
+// A previous segmentation as the paint: the run trains from it alone and scores well
 // against the very region it was painted from, and a mask on another grid is refused by name.
 TEST(Headless, PaintsFromAMaskAndTrainsFromItAlone) {
     const auto dir = testing::scratch_dir();

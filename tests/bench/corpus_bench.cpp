@@ -1,10 +1,10 @@
-// The development corpus (issue 11): structures of the Colin27 head painted by a simulated user
+// The corpus (docs/corpus.md): structures of the Colin27 head painted by a simulated user
 // (scripts/strokes/corpus/, made by scripts/strokes/make_corpus_strokes.py). For every stroke
 // file: trains one network, scores Dice at p >= 0.5 over the whole volume at a few checkpoints of
 // training time (evaluation off the clock) against the mask its "ground_truth" field names, and
 // optionally exports the painted samples' and the whole volume's raw feature vectors so a
 // reference model (tests/bench/corpus_forest.py) sees exactly the same inputs. Bench-only
-// experiments of issue 11 ride along: a per-run position noise or encoding count chosen by
+// experiments ride along: a per-run position noise or encoding count chosen by
 // slice-out cross-validation (--choose-position-noise, --choose-position-frequencies), networks
 // averaged (--ensemble) and samples near the other paint weighted more (--boundary-copies). A
 // plain main.

@@ -1,5 +1,5 @@
-"""The corpus benchmark's reference column (issue 11): a 100-tree random forest trained on exactly
-the painted samples the network trained on, with the same raw inputs, both exported by
+"""The corpus benchmark's reference column (docs/corpus.md): a 100-tree random forest trained on
+exactly the painted samples the network trained on, with the same raw inputs, both exported by
 volpaint-bench-corpus --export. Predicts over every voxel's feature row, scores Dice at p >= 0.5
 against the same mask, and prints the forest's figures beside the network's (read from the
 bench's summary CSV). A reference only: nothing in the product runs Python.

@@ -1,4 +1,4 @@
-"""Which inputs the corpus's reference forest needs (issue 11): the 100-tree random forest of
+"""Which inputs the corpus's reference forest needs (docs/corpus.md): the 100-tree random forest of
 corpus_forest.py, trained on the same exported samples but given one group of inputs at a time:
 every input, intensity only (value, gradient, neighbours), position only (x, y, z), and the
 plain position with its square and its sin/cos encodings. A forest that does as well from

@@ -322,7 +322,7 @@ void bench_connect(const BenchTls& tls, int runs) {
     std::printf("figure connect_ms_tls %.2f ms\n", percentile(tls_ms, 0.5));
 }
 
-// Issue 15.1: `unauth` connections that never send HELLO, from 16 per source address
+// `unauth` connections that never send HELLO, from 16 per source address
 // (127.1.x.y, as a botnet would), held open by this process; then a renderer with the right
 // token connects. The server keeps only its handshake budget of them, dropping the oldest.
 void bench_auth_connect_with_unauth(int unauth) {

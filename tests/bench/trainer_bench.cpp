@@ -1,8 +1,8 @@
 // Trainer figures on Colin27: stroke-to-publish latency (a stroke painted while training runs,
 // until the protocol server holds weights trained on it), training steps per second with about
 // 5 000 samples, the cost of an autosave, and the cost of painting many strokes: 10 000 random
-// disks on Colin27, and the 102 brain strokes on Colin27 resampled to 512^3 (issue 15, item 13);
-// and the probability export (issue 14): Colin27 and 512^3, as .nii.gz and as .nii.
+// disks on Colin27, and the 102 brain strokes on Colin27 resampled to 512^3; and the probability
+// export: Colin27 and 512^3, as .nii.gz and as .nii.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -39,8 +39,8 @@ double seconds_since(Clock::time_point t) {
 }
 
 // Seconds to paint `strokes` one by one (each its own undo action, as a stroke file applies) until
-// the training loop holds their samples; infinity when it takes longer than `limit_s` (the code
-// before issue 15 needed minutes for 10 000).
+// the training loop holds their samples; infinity when it takes longer than `limit_s` (painting
+// that rescanned the volume for each stroke would need minutes for 10 000).
 double paint_seconds(Engine& engine, const std::vector<Stroke>& strokes, double limit_s) {
     const auto start = Clock::now();
     const std::clock_t cpu_start = std::clock();  // the VM's load inflates wall time
