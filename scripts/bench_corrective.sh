@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The corrective loop (issue 11 sections 3-4): Dice per round of a simulated user, errors vs suggestions.
+# The corrective loop: Dice per round of a simulated user, errors vs suggestions.
 # Every corpus task (scripts/strokes/corpus/, K10) starts from its strokes (3 s of training), then
 # ROUNDS (5) rounds: the user paints up to 4 disks of radius 4 on each of 3 slices (one per axis),
 # clipped to their true class, and training goes on warm for 1 s. Two users: "errors" paints the
@@ -8,10 +8,9 @@
 # far from paint) and asks the ground truth only for the label. Ground truth masks: written from
 # Debian's mricron-data (COLIN_DIR elsewhere) into build/corrective/masks by make_corpus_strokes.py.
 # The trainer's training defaults (no position noise, position jitter 0.01); POSITION_NOISE=S adds
-# position noise (0.05 was this bench's choice while the trainer's default was 0.15, which guards
-# three painted slices against overfitting position and held the loop back). SEEDS="0 1 2" for more
-# stroke seeds (default 0). Extra arguments
-# go to the trainer.
+# position noise (more of it guards three painted slices against overfitting position, but holds
+# the loop back). SEEDS="0 1 2" for more stroke seeds (default 0). Extra arguments go to the
+# trainer.
 # CSV: build/corrective/curve.csv (task, user, seed, round, Dice).
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -5,8 +5,8 @@
 # trainer training on this machine meanwhile). Figures: render_real_{brain,two}_ms (the live path
 # auto picks), render_real_brain_training_ms, render_real_brain_1024_ms, per path
 # render_real_{brain,two}_{shader,bake,frozen}[_training]_ms; the easy case, a hand-made band
-# network: render_band_{live,baked,tf1d}_{128,256,colin27}_512_ms. The shader path of the brain
-# network before issue 11 (14 inputs, 16 hidden): render_real_brain_14inputs_shader_ms. Large volumes: Colin27
+# network: render_band_{live,baked,tf1d}_{128,256,colin27}_512_ms. The shader path of a 14-input,
+# 16-hidden brain network: render_real_brain_14inputs_shader_ms. Large volumes: Colin27
 # resampled (trilinear) to 512^3 with its brain strokes scaled, trained there, rendered by the
 # renderer program itself: render_real_512cubed_ms (median of frames 1-8),
 # render_real_512cubed_first_frame_s (after the volume arrived), render_real_512cubed_rss_mb.
@@ -31,7 +31,7 @@ train() {  # $1: output weights, then the stroke files
 }
 train "$out/brain.json" scripts/strokes/colin27_brain.json
 train "$out/two.json" scripts/strokes/colin27_brain.json scripts/strokes/colin27_scalp.json
-# The default before issue 11 (paper11 + position squared, 14 inputs, 16 hidden), for the shader's
+# A 14-input network (paper11 + position squared, 16 hidden), for the shader's
 # cost of today's inputs: render_real_brain_14inputs_shader_ms beside render_real_brain_shader_ms.
 FEATURES=paper,position2 HIDDEN=16 train "$out/brain14.json" scripts/strokes/colin27_brain.json
 bench=(./build/bin/volpaint-bench-render --colin27 "$colin27" --real-brain "$out/brain.json"

@@ -34,7 +34,7 @@ if command -v Xvfb >/dev/null && command -v xdotool >/dev/null; then
 else
   echo "ui frame figures skipped: Xvfb or xdotool is not installed"
 fi
-# The window during an export (issue 14): Ctrl+E after the brain strokes trained; the probability and
+# The window during an export: Ctrl+E after the brain strokes trained; the probability and
 # labels are written on the background job while the window draws. Figures over the frames drawn
 # while the job ran (the frame log's 4th column), and the job's own duration.
 if command -v Xvfb >/dev/null && command -v xdotool >/dev/null; then
@@ -57,7 +57,7 @@ if command -v Xvfb >/dev/null && command -v xdotool >/dev/null; then
       printf "frames during export %d\nfigure ui_frame_ms_median_during_export %.1f ms\nfigure ui_frame_ms_max_during_export %.1f ms\n", NR, a[int((NR+1)/2)], a[NR]}'
   sed -n 's/^exported .*(\([0-9.]*\) s)$/figure export_in_window_colin27_s \1 s/p' "$out/trainer.log"
 fi
-# A HiDPI desktop (issue 14): 2560x1440 at Xft.dpi 192 (UI scale 2), training, the mouse moving
+# A HiDPI desktop: 2560x1440 at Xft.dpi 192 (UI scale 2), training, the mouse moving
 # over the slicers; median and max frame over the run after its first second.
 if command -v Xvfb >/dev/null && command -v xrdb >/dev/null; then
   out=build/bench-trainer/hidpi; rm -rf "$out"; mkdir -p "$out"

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The trainer as a desktop application, under Xvfb as a person uses it (issue 14): File > Open
+# The trainer as a desktop application, under Xvfb as a person uses it: File > Open
 # through GTK's chooser (photographed, then a path typed into it), a file dropped on the window
 # (XDND), the recent list, the view
 # restored from the session, an export on the background job with its progress window

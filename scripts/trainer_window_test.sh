@@ -82,7 +82,7 @@ grep "^suggestion 1 of " "$out/next.log" ||
 # This run left --3d-view at auto: its trial must have decided, and said so.
 grep -E "^3-D view (on|off): [0-9]+ ms a frame" "$out/next.log" ||
   { echo "FAIL $name: --3d-view auto decided nothing"; tail -20 "$out/next.log"; exit 1; }
-# The 3-D pane (issue 14, section 3): the brain strokes trained with the pane on; a left-drag on
+# The 3-D pane: the brain strokes trained with the pane on; a left-drag on
 # it orbits. At 1280 x 800 the pane is the column right of the slicers, its image at the top.
 build/bin/volpaint-trainer --volume "$volume" --session "$out/pane.vps" --exit-after 18 \
   --strokes scripts/strokes/colin27_brain.json --autosave-seconds 0 --3d-view on \

@@ -38,7 +38,7 @@ std::string shortest(float value) {
     return text;
 }
 
-// The corrective loop's simulated user (headless, issue 11 sections 3 and 4).
+// The corrective loop's simulated user (headless; the paper's figures 6 to 8).
 void declare_corrective_flags(volpaint::CommandLine& cli) {
     cli.option("simulate-rounds", "N",
                "headless, with --ground-truth: N rounds of a simulated user correcting the "

@@ -47,10 +47,10 @@ struct FeatureSpec {
     // The paper's scalar spec: value, gradient, 6 neighbours, position = 11 inputs.
     static FeatureSpec paper_scalar();
     // The paper's 11 plus position squared (14 inputs): the spec measured best on the Colin27
-    // brain strokes (see tests/bench/error_vs_time_bench.cpp), the default before issue 11.
+    // brain strokes (see tests/bench/error_vs_time_bench.cpp).
     static FeatureSpec paper_squared_scalar();
     // The trainer's default: paper_squared_scalar plus position encodings at 3 octaves (32
-    // inputs), measured best on the corpus of structures (scripts/bench.sh corpus, issue 11).
+    // inputs), measured best on the corpus of structures (scripts/bench.sh corpus, docs/corpus.md).
     static FeatureSpec recommended_scalar();
     // The paper's colour spec: RGB, 6 or 12 neighbours, position = 24 or 42 inputs.
     static FeatureSpec paper_rgb(int neighbours);

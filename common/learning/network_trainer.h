@@ -22,7 +22,7 @@ namespace volpaint {
 
 struct TrainingOptions {
     // Defaults measured on the Colin27 brain strokes (tests/bench/error_vs_time_bench.cpp); noise
-    // and weight decay on the whole corpus of structures (scripts/bench.sh corpus, issue 11).
+    // and weight decay on the whole corpus of structures (scripts/bench.sh corpus, docs/corpus.md).
     // 8 hidden units: on the 32-input default as good as 16 on the corpus (K20 mean 0.602
     // against 0.597 at 3 s, brain 0.921 against 0.923), and the live shader's first layer is half
     // the multiply-adds (256, against 224 for the 14-input network with 16 of before).

@@ -89,7 +89,7 @@ void TrainingLoop::run(std::stop_token stop) {
                 pending_.reset();
                 update_status(trainer, loss);
                 // A new stroke should reach the screen soon: publish after a few ms of steps
-                // with it instead of waiting out the interval (stroke to screen, issue 12).
+                // with it instead of waiting out the interval (stroke_to_screen_ms, bench render).
                 publish_due = std::min(publish_due, Clock::now() + kFreshSamplesPublish);
             }
             const bool can_run = want_running_ && trainer.ready();

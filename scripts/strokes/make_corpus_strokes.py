@@ -1,5 +1,6 @@
-"""Writes the development corpus's stroke files (issue 11): simulated users painting structures of
-the Colin27 head the way ../shared/bench was painted, volpaint-strokes/1, into scripts/strokes/corpus/.
+"""Writes the corpus's stroke files (docs/corpus.md): simulated users painting structures of the
+Colin27 head the way the brain benchmark's strokes are painted, volpaint-strokes/1, into
+scripts/strokes/corpus/.
 Run once; the output is committed, so the benchmark never depends on this script's libraries.
 
 Tasks: the brain (ch2bet > 0) and AAL parcels, left and right together, chosen by name prefix

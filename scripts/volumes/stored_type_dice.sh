@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Issue 13's stored-type question, reproduced: Colin27 (uint8) written as an axial DICOM series,
+# Does the stored type change the classification? Colin27 (uint8) written as an axial DICOM series,
 # converted by dcm2niix (a uint16 NIfTI, rows stored bottom-up), and both trained headless with
 # the bundled brain strokes; prints the Dice of the two probability exports (p >= 0.5) against
-# two runs on the same file. --keep-file-axes shows the behaviour before volpaint reoriented.
+# two runs on the same file. --keep-file-axes keeps each file's own axis order (no RAS reordering).
 # Usage: scripts/volumes/stored_type_dice.sh [OUT_DIR] [--keep-file-axes]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
