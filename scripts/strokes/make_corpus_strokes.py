@@ -10,13 +10,13 @@ A bilateral structure's centroid can fall between its halves (hippocampus, insul
 slice is the one nearest the centroid on which K inside disks fit.
 
 The ground_truth field names the mask exactly, in one of two forms the corpus benchmark reads:
-"ch2bet.nii.gz > 0" or "aal.nii.gz in 3,4,5" (voxel values of the atlas).
+"ch2bet.nii.gz > 0" or "aal.nii.gz in 3,4,5" (voxel values of the atlas). The tasks, their masks
+and the writer are shared with make_drag_strokes.py (the drag corpus) in colin27_tasks.py.
 
 Usage: /usr/bin/python3 scripts/strokes/make_corpus_strokes.py [TEMPLATES_DIR] [--masks OUT_DIR]
 With --masks, writes each task's ground truth instead, as OUT_DIR/<task>.nii.gz (uint8, 1 inside,
 on the volume's grid: the trainer's --ground-truth for the corrective loop); never commit those.
 Needs Debian's python3-numpy, python3-scipy, python3-nibabel."""
-import json
 import os
 import sys
 
@@ -24,21 +24,13 @@ import nibabel
 import numpy as np
 from scipy import ndimage
 
+import colin27_tasks
+from colin27_tasks import BRUSH, TASKS, centre, dumps, fits, take
+
 RADIUS = 4
 NEAR = 10  # voxels: an outside disk whose centre is this close to the structure is "near"
 KS = (10, 20)
 SEEDS = (0, 1, 2)
-# Task name -> AAL name prefixes (None: the brain mask).
-TASKS = {
-    "brain": None,
-    "frontal": ("Frontal_",),
-    "temporal": ("Temporal_",),
-    "occipital": ("Occipital_",),
-    "thalamus": ("Thalamus_",),
-    "caudate_putamen": ("Caudate_", "Putamen_"),
-    "hippocampus": ("Hippocampus_",),
-    "insula": ("Insula_",),
-}
 
 args = sys.argv[1:]
 masks_dir = None
@@ -46,52 +38,19 @@ if "--masks" in args:
     at = args.index("--masks")
     masks_dir = args[at + 1]
     del args[at:at + 2]
-templates = args[0] if args else "/usr/share/mricron/templates"
+templates = args[0] if args else colin27_tasks.TEMPLATES
 out_dir = os.path.join(sys.path[0], "corpus")
 
 
-def load(name):
-    return np.asarray(nibabel.load(os.path.join(templates, name)).dataobj)
-
-
-def atlas_labels(prefixes):
-    labels = []
-    with open(os.path.join(templates, "aal.nii.txt")) as f:
-        for line in f:
-            fields = line.split()
-            if len(fields) >= 2 and fields[1].startswith(prefixes):
-                labels.append(int(fields[0]))
-    return sorted(labels)
-
-
 def task_mask(name):
-    prefixes = TASKS[name]
-    if prefixes is None:
-        return load("ch2bet.nii.gz") > 0, "ch2bet.nii.gz > 0"
-    labels = atlas_labels(prefixes)
-    truth = f"aal.nii.gz in {','.join(map(str, labels))}"
-    return np.isin(load("aal.nii.gz"), labels), truth
-
-
-def disk():
-    r = np.arange(-RADIUS, RADIUS + 1)
-    return (r[:, None] ** 2 + r[None, :] ** 2) <= RADIUS * RADIUS
-
-
-def fits(plane):
-    """Centres where a whole disk lies in `plane` (and in the volume: the border counts as not)."""
-    return ndimage.binary_erosion(plane, structure=disk(), border_value=0)
-
-
-def take(volume, axis, index):
-    return np.take(volume, index, axis=axis)
+    return colin27_tasks.task_mask(name, templates)
 
 
 def choose_slice(mask, axis, k):
     centroid = int(round(np.argwhere(mask)[:, axis].mean()))
     order = sorted(range(mask.shape[axis]), key=lambda i: (abs(i - centroid), i))
     for i in order:
-        if fits(take(mask, axis, i)).sum() >= k:
+        if fits(take(mask, axis, i), RADIUS).sum() >= k:
             return i
     raise RuntimeError(f"no slice along axis {axis} fits {k} disks")
 
@@ -104,21 +63,13 @@ def pick(rng, candidates, count):
     return coords[rng.choice(len(coords), size=count, replace=False)]
 
 
-def centre(axis, index, uv):
-    c = [0, 0, 0]
-    c[axis] = int(index)
-    free = [a for a in range(3) if a != axis]
-    c[free[0]], c[free[1]] = int(uv[0]), int(uv[1])
-    return c
-
-
 def paint(mask, distance, k, seed, task_index):
     rng = np.random.default_rng([seed, task_index, k])
     strokes = []
     for axis in (2, 1, 0):  # the order of ../shared/bench's files
         index = choose_slice(mask, axis, k)
-        inside = fits(take(mask, axis, index))
-        outside = fits(~take(mask, axis, index))
+        inside = fits(take(mask, axis, index), RADIUS)
+        outside = fits(~take(mask, axis, index), RADIUS)
         near = outside & (take(distance, axis, index) <= NEAR)
         far = outside & ~near
         groups = ((inside, k, "material"), (near, k // 2, "background"),
@@ -128,13 +79,6 @@ def paint(mask, distance, k, seed, task_index):
                 strokes.append({"axis": axis, "center": centre(axis, index, uv),
                                 "radius": RADIUS, "paint": label})
     return strokes
-
-
-def dumps(doc):
-    """JSON with one stroke a line, so a diff of two paintings reads stroke by stroke."""
-    head = {key: value for key, value in doc.items() if key != "strokes"}
-    lines = [json.dumps(stroke) for stroke in doc["strokes"]]
-    return json.dumps(head)[:-1] + ', "strokes": [\n ' + ",\n ".join(lines) + "\n]}\n"
 
 
 def write_masks(folder):
@@ -157,8 +101,7 @@ def main():
             for seed in SEEDS:
                 doc = {"format": "volpaint-strokes/1", "volume": "ch2.nii.gz", "task": name,
                        "ground_truth": truth,
-                       "brush": "disk in the slice plane: voxels whose in-plane squared "
-                                "distance to center <= radius^2",
+                       "brush": BRUSH,
                        "strokes": paint(mask, distance, k, seed, task_index)}
                 path = os.path.join(out_dir, f"{name}_K{k}_seed{seed}.json")
                 with open(path, "w") as f:
