@@ -1,6 +1,6 @@
 """Writes the drag corpus: simulated testers painting the 8 Colin27 tasks of the disk corpus
 (colin27_tasks.py: same TASKS, same ground_truth strings) the way a person paints in the trainer
-window, by dragging the mouse, into scripts/strokes/drags/<task>_<style>_seed<s>.json
+window, by dragging the mouse, into scripts/strokes/drags/<task>_<style>_seed<s>.json, 24 files
 (volpaint-strokes/1, one dab a line). Run once; the output is committed.
 
 The tester modelled (measured in the trainer: 27 drags with the default brush, 376 material and
@@ -43,7 +43,7 @@ Order: slice by slice, the material drags, then the background drags; then the c
   "style", "seed".
 The figure "share of value-0 voxels outside the head called material" counts outside the head
   as colin27_tasks.outside_head_mask does; colin27_tasks.py's docstring states it for C++.
-Styles (each × seeds 0-2):
+Styles (seed 0 more_background, seed 1 more_material, seed 2 one_slice: STYLE_OF_SEED):
   more_background  2 or 3 slices (axes drawn), 2-4 material drags a slice, background dabs
                    about 2.5-3.5 times the material dabs (the measured tester);
   more_material    2 or 3 slices, 4-6 material drags a slice, background dabs about 0.25-0.4
@@ -79,6 +79,9 @@ STYLES = {
     "one_slice": ((1,), (3, 6), (1.0, 3.0)),
 }
 SEEDS = (0, 1, 2)
+# Each seed paints in one style, so a task has three testers (and the benchmark 24 runs, not 72:
+# its forest reference costs most of a minute a run).
+STYLE_OF_SEED = {0: "more_background", 1: "more_material", 2: "one_slice"}
 NEAR = 10         # voxels: "near" other brain has the dab centre this close to the structure
 DARK = 45         # ch2 below this inside ch2bet is CSF a person sees as dark
 HEAD_NEAR = 15    # voxels: correction drags on the air stay this close to the head
@@ -358,7 +361,7 @@ def main():
         distance = ndimage.distance_transform_edt(~mask)  # voxels to the structure (0 inside)
         volumes = (mask, bet, outside, dark, distance, head_distance)
         for style_index, style in enumerate(STYLES):
-            for seed in SEEDS:
+            for seed in (s for s in SEEDS if STYLE_OF_SEED[s] == style):
                 rng = np.random.default_rng([task_index, style_index, seed])
                 brush = int(rng.choice([3, 3, 3, 2, 4, 5]))
                 strokes, corrections, kinds, _ = paint(rng, volumes, mask, style, brush,

@@ -7,7 +7,7 @@ bench's summary CSV). A reference only: nothing in the product runs Python.
 Results are cached by a hash of the samples, labels and input names, so a rerun with other
 training options for the network costs no forest time.
 
-Usage: /usr/bin/python3 tests/bench/corpus_forest.py EXPORT_DIR NETWORK_CSV CACHE_CSV [--k 20]
+Usage: /usr/bin/python3 tests/bench/corpus_forest.py EXPORT_DIR NETWORK_CSV CACHE_CSV [--k 20] [--k 0]
 Needs Debian's python3-numpy and python3-sklearn."""
 import argparse
 import csv
@@ -89,17 +89,23 @@ def task_means(rows, column):
     return {task: sum(v) / len(v) for task, v in sums.items()}
 
 
+def figure_prefix(k):
+    """The bench's names: K 0 is the drags corpus (scripts/strokes/drags/)."""
+    return "corpus_drags" if k == 0 else f"corpus_k{k}"
+
+
 def report(rows, k):
     net, rf = task_means(rows, "dice"), task_means(rows, "rf_dice")
-    print(f"\nK{k}, mean over seeds: task, network Dice, forest Dice, network - forest")
+    prefix = figure_prefix(k)
+    print(f"\n{prefix}, mean over seeds: task, network Dice, forest Dice, network - forest")
     for task in net:
         print(f"  {task:<16} {net[task]:.3f}  {rf[task]:.3f}  {net[task] - rf[task]:+.3f}")
     for task in net:
-        print(f"figure corpus_k{k}_rf_dice_{task} {rf[task]:.4f} dice")
-    print(f"figure corpus_k{k}_rf_dice_mean {sum(rf.values()) / len(rf):.4f} dice")
+        print(f"figure {prefix}_rf_dice_{task} {rf[task]:.4f} dice")
+    print(f"figure {prefix}_rf_dice_mean {sum(rf.values()) / len(rf):.4f} dice")
     margins = [net[t] - rf[t] for t in net]
-    print(f"figure corpus_k{k}_worst_margin {min(margins):.4f} dice")
-    print(f"figure corpus_k{k}_mean_margin {sum(margins) / len(margins):.4f} dice")
+    print(f"figure {prefix}_worst_margin {min(margins):.4f} dice")
+    print(f"figure {prefix}_mean_margin {sum(margins) / len(margins):.4f} dice")
 
 
 def main():
@@ -107,7 +113,8 @@ def main():
     parser.add_argument("export")
     parser.add_argument("network_csv")
     parser.add_argument("cache_csv")
-    parser.add_argument("--k", type=int, action="append", help="K values to run (default 20)")
+    parser.add_argument("--k", type=int, action="append",
+                        help="K values to run (default 20; 0: the drags corpus)")
     parser.add_argument("--trees", type=int, default=100)
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--seed", type=int, default=0)
