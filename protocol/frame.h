@@ -19,7 +19,9 @@
 namespace volpaint::protocol {
 
 inline constexpr std::uint8_t kMagic[4] = {'V', 'P', 'W', 'F'};
-inline constexpr std::uint16_t kProtocolVersion = 1;
+// 2: each WEIGHTS record ends with its position box (common/learning/weight_set.h); a peer of
+// version 1 is refused with version_mismatch, naming both versions.
+inline constexpr std::uint16_t kProtocolVersion = 2;
 inline constexpr std::size_t kHeaderBytes = 16;
 // Hard cap on any payload (a VOLUME_CHUNK is at most 4 MiB; SCENE JSON is a few KiB).
 inline constexpr std::size_t kMaxPayloadBytes = 16u << 20;

@@ -173,8 +173,10 @@ float network_upper_bound(const WeightSet& w, const std::vector<float>& lo,
 }
 
 namespace {
-// The range input `in` takes over a brick.
-Interval input_range(const BrickBounds& b, const FeatureInput& in, int brick) {
+// The range input `in` takes over a brick, its positions clamped into `box` (a monotone map, so
+// the clamped ends bound the clamped range).
+Interval input_range(const BrickBounds& b, const FeatureInput& in, int brick,
+                     const PositionBox& box) {
     switch (in.kind) {
         case InputKind::Tap: {
             const std::size_t i = std::size_t(brick) * b.channels + in.channel;
@@ -188,7 +190,8 @@ Interval input_range(const BrickBounds& b, const FeatureInput& in, int brick) {
         case InputKind::PositionCosine:
             break;
     }
-    return axis_input_range(in, b.pos_lo[brick][in.axis], b.pos_hi[brick][in.axis]);
+    return axis_input_range(in, box.clamp(in.axis, b.pos_lo[brick][in.axis]),
+                            box.clamp(in.axis, b.pos_hi[brick][in.axis]));
 }
 }  // namespace
 
@@ -198,7 +201,7 @@ void mark_live(const BrickBounds& b, const FeatureSpec& spec, const WeightSet& w
     std::vector<float> lo(inputs.size()), hi(inputs.size());
     for (int brick = 0; brick < b.grid.bricks(); ++brick) {
         for (std::size_t i = 0; i < inputs.size(); ++i) {
-            const Interval r = input_range(b, inputs[i], brick);
+            const Interval r = input_range(b, inputs[i], brick, w.box);
             lo[i] = r.lo;
             hi[i] = r.hi;
         }

@@ -83,10 +83,10 @@ std::string axis_input_glsl(const FeatureInput& in) {
 // far worse.
 std::string position_prelude(const FeatureSpec& spec) {
     if (!reads_position(spec)) return "";
-    // Clamped to the voxel centres, like the taps (CLAMP_TO_EDGE): within the outer half voxel
-    // the network sees the face voxel's inputs, never a position past any painted voxel's.
+    // Clamped into the weights' position box (common/features/position_box.h), which lies within
+    // the voxel centres: past the paint the network sees the box's face, as the CPU does.
     std::ostringstream s;
-    s << "    vec3 pn = clamp(p * uPosScale + uPosOffset, 0.0, 1.0);\n";
+    s << "    vec3 pn = clamp(p * uPosScale + uPosOffset, uPosLo, uPosHi);\n";
     if (spec.position_frequencies == 0) return s.str();
     // Nine significant digits: the float the CPU multiplies by (encoding_frequency).
     s.precision(9);
@@ -241,7 +241,8 @@ std::string common_uniforms(const ShaderLayout& l, ShaderMode mode) {
         s += "uniform vec3 uHalfInvSpacing;  // 1 / (2 * spacing), for central differences\n";
     if (live && position)
         s += "uniform vec3 uPosScale;  // texture coordinate -> i / (n - 1)\nuniform vec3 "
-             "uPosOffset;\n";
+             "uPosOffset;\nuniform vec3 uPosLo;  // the weights' position box\n"
+             "uniform vec3 uPosHi;\n";
     return s;
 }
 

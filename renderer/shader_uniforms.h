@@ -33,6 +33,8 @@ inline constexpr const char* kW1 = "uW1";
 inline constexpr const char* kB1 = "uB1";
 inline constexpr const char* kW2 = "uW2";
 inline constexpr const char* kB2 = "uB2";
+inline constexpr const char* kPosLo = "uPosLo";  // the weights' position box (position_box.h)
+inline constexpr const char* kPosHi = "uPosHi";
 
 // The ray march (shaders/raycast.frag.glsl, shaders/lighting.glsl).
 inline constexpr const char* kInvViewProj = "uInvViewProj";

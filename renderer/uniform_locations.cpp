@@ -36,6 +36,8 @@ void locate_network(const VolumeUniforms::Lookup& at, VolumeUniforms& u) {
     u.b1 = at(kB1);
     u.w2 = at(kW2);
     u.b2 = at(kB2);
+    u.pos_lo = at(kPosLo);
+    u.pos_hi = at(kPosHi);
 }
 
 void locate_march(const VolumeUniforms::Lookup& at, VolumeUniforms& u) {

@@ -33,7 +33,7 @@ struct VolumeUniforms {
     std::array<GLint, kMaxBaked> baked_colour = no_locations<kMaxBaked>();
     std::array<GLint, kMaxBaked> baked_ramp = no_locations<kMaxBaked>();
     // The live network (set per weight version).
-    GLint w1 = -1, b1 = -1, w2 = -1, b2 = -1;
+    GLint w1 = -1, b1 = -1, w2 = -1, b2 = -1, pos_lo = -1, pos_hi = -1;
     // The ray march (set per frame) and empty-space skipping (per weight version).
     GLint inv_view_proj = -1, viewport = -1, box_min = -1, box_max = -1;
     GLint tex_scale = -1, tex_offset = -1, step = -1, jitter = -1, max_steps = -1;

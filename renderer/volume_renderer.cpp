@@ -443,6 +443,8 @@ void VolumeRenderer::upload_network(const VolumeProgram& p, const WeightSet& w) 
     gl_.Uniform4fv(u.b1, groups, b1.data());
     gl_.Uniform4fv(u.w2, groups, w2.data());
     gl_.Uniform1f(u.b2, kLog2e * w.b2);
+    gl_.Uniform3f(u.pos_lo, w.box.lo[0], w.box.lo[1], w.box.lo[2]);
+    gl_.Uniform3f(u.pos_hi, w.box.hi[0], w.box.hi[1], w.box.hi[2]);
 }
 
 bool VolumeRenderer::update_weights(const WeightSet& w) {

@@ -177,6 +177,58 @@ TEST(Classify, SlicesOnEveryAxisMatchTheVolume) {
     }
 }
 
+// A position box (common/features/position_box.h) inside the volume on every axis: the fast
+// kernels, the slices and the reference clamp positions into it alike.
+TEST(Classify, APositionBoxIsClampedAlikeEverywhere) {
+    const Dims dims{21, 13, 7};
+    for (const Case& c : kCases) {
+        if (!c.spec.position && !c.spec.position_squared && c.spec.position_frequencies == 0)
+            continue;
+        const Volume v = random_volume(dims, c.spec.channels, 6);
+        WeightSet w = random_weights(v, c.spec, c.hidden, 12);
+        w.box = {{0.2f, 0.3f, 0.0f}, {0.7f, 0.6f, 0.5f}};
+        std::vector<float> ref(dims.count()), fast(dims.count()), s0(dims.y * dims.z);
+        classify_volume_reference(v, c.spec, w, ref);
+        for (Kernel k : kernels()) {
+            classify_volume(v, c.spec, w, fast, {1, k});
+            for (std::size_t i = 0; i < ref.size(); ++i)
+                ASSERT_NEAR(fast[i], ref[i], 1e-4) << c.name << " at " << i;
+        }
+        classify_slice(v, c.spec, w, 0, 20, s0);  // runs along y: the other kernel path
+        for (int z = 0; z < dims.z; ++z)
+            for (int y = 0; y < dims.y; ++y)
+                ASSERT_NEAR(s0[z * dims.y + y], ref[(z * dims.y + y) * dims.x + 20], 1e-4)
+                    << c.name;
+    }
+}
+
+// Past the box, a voxel is classified as the box's face would be with its own intensity: on a
+// volume of one value, the probability stops changing along an axis once the box ends.
+TEST(Classify, PastThePositionBoxTheNetworkSeesTheBoxFace) {
+    const Dims dims{20, 6, 5};
+    Volume v(dims, 1, Spacing{1, 1, 1});
+    std::fill(v.data().begin(), v.data().end(), 40.0f);
+    const FeatureSpec spec = kCases[9].spec;  // position, its square and 8 octaves of encodings
+    WeightSet w = random_weights(random_volume(dims, 1, 7), spec, 8, 13);
+    const WeightSet unclamped = w;
+    w.box = {{0.0f, 0.0f, 0.0f}, {0.5f, 1.0f, 1.0f}};  // x up to i = 9.5 of 0..19
+    std::vector<float> p(dims.count()), free(dims.count());
+    classify_volume(v, spec, w, p);
+    classify_volume(v, spec, unclamped, free);
+    const auto at = [&](const std::vector<float>& q, int x) {
+        return q[(2 * dims.y + 3) * dims.x + x];
+    };
+    const float face = at(p, 10);  // normalised 10 / 19 is past 0.5: clamped to the face
+    float spread_free = 0;
+    for (int x = 10; x < dims.x; ++x) {
+        EXPECT_NEAR(at(p, x), face, 1e-5) << x;
+        spread_free = std::max(spread_free, std::abs(at(free, x) - at(free, 10)));
+    }
+    EXPECT_GT(spread_free, 1e-3)
+        << "without the box the same voxels differ: the test would pass anyway";
+    for (int x = 0; x <= 9; ++x) EXPECT_NEAR(at(p, x), at(free, x), 1e-5) << "inside the box " << x;
+}
+
 TEST(Classify, OneVoxelThickAndExtremeValues) {
     const FeatureSpec spec = FeatureSpec::paper_scalar();
     for (float scale : {1e-6f, 1e6f, 1e30f}) {

@@ -212,4 +212,44 @@ TEST(NetworkTrainer, PositionJitterNeedsPlainPositionInputs) {
     EXPECT_TRUE(std::equal(a.begin(), a.end(), b.begin(), b.end()));
 }
 
+// The exported position box is the painted samples' bounding box widened by the margin, within
+// [0, 1]; off (negative margin) or without plain position inputs it clamps nothing.
+TEST(NetworkTrainer, ThePositionBoxIsThePaintsBoundingBoxPlusTheMargin) {
+    const auto v = testing::make_volume(21, [](int x, int, int) { return float(x); });
+    const FeatureSpec spec = FeatureSpec::recommended_scalar();
+    SampleSet s(spec.input_count());
+    std::vector<float> row(spec.input_count());
+    for (int x = 4; x <= 12; ++x) {  // positions 0.2 .. 0.6 along x, 0.5 along y, 0 .. 0.05 z
+        extract_features(v, spec, x, 10, x % 2, row);
+        s.add(row, x >= 8);
+    }
+    TrainingOptions o;
+    o.position_box_margin = 0.1f;
+    NetworkTrainer boxed(spec, normalisation_from_volume(v, spec), o);
+    boxed.set_samples(s);
+    const PositionBox b = boxed.export_weights().box;
+    EXPECT_NEAR(b.lo[0], 0.1f, 1e-6);
+    EXPECT_NEAR(b.hi[0], 0.7f, 1e-6);
+    EXPECT_NEAR(b.lo[1], 0.4f, 1e-6);
+    EXPECT_NEAR(b.hi[1], 0.6f, 1e-6);
+    EXPECT_EQ(b.lo[2], 0.0f);  // the margin stops at the volume
+    EXPECT_NEAR(b.hi[2], 0.15f, 1e-6);
+    o.position_box_margin = -1;
+    NetworkTrainer off(spec, normalisation_from_volume(v, spec), o);
+    off.set_samples(s);
+    EXPECT_EQ(off.export_weights().box, PositionBox{});
+    FeatureSpec encodings_only = spec;
+    encodings_only.position = false;
+    SampleSet e(encodings_only.input_count());
+    std::vector<float> erow(encodings_only.input_count());
+    for (int x = 4; x <= 12; ++x) {
+        extract_features(v, encodings_only, x, 10, 0, erow);
+        e.add(erow, x >= 8);
+    }
+    o.position_box_margin = 0.1f;
+    NetworkTrainer blind(encodings_only, normalisation_from_volume(v, encodings_only), o);
+    blind.set_samples(e);
+    EXPECT_EQ(blind.export_weights().box, PositionBox{});
+}
+
 }  // namespace volpaint

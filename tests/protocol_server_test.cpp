@@ -181,20 +181,26 @@ TEST_F(ProtocolBadPeer, UnknownMessageType) {
     expect_refused(peer, "unknown_type");
 }
 
+// An older peer (version 1: WEIGHTS records without a position box) and a newer one are both
+// refused with a reason naming the two versions; the good client keeps its connection.
 TEST_F(ProtocolBadPeer, WrongProtocolVersionGetsAClearError) {
-    RawPeer peer(server_->port());
-    const std::string json = R"({"client":"future"})";
-    peer.send(
-        encode_frame(MessageType::Hello,
-                     std::span(reinterpret_cast<const std::uint8_t*>(json.data()), json.size()),
-                     kProtocolVersion + 1));
-    auto error = peer.read_frame_of(MessageType::Error);
-    ASSERT_TRUE(error);
-    const auto e = decode_error(*error);
-    EXPECT_EQ(e.code, "version_mismatch");
-    EXPECT_NE(e.reason.find("version 2"), std::string::npos) << e.reason;
-    EXPECT_NE(e.reason.find("version 1"), std::string::npos) << e.reason;
-    EXPECT_TRUE(peer.closed_by_server());
+    for (const std::uint16_t version :
+         {std::uint16_t(kProtocolVersion - 1), std::uint16_t(kProtocolVersion + 1)}) {
+        RawPeer peer(server_->port());
+        const std::string json = R"({"client":"other"})";
+        peer.send(encode_frame(
+            MessageType::Hello,
+            std::span(reinterpret_cast<const std::uint8_t*>(json.data()), json.size()), version));
+        auto error = peer.read_frame_of(MessageType::Error);
+        ASSERT_TRUE(error);
+        const auto e = decode_error(*error);
+        EXPECT_EQ(e.code, "version_mismatch");
+        EXPECT_NE(e.reason.find("version " + std::to_string(version)), std::string::npos)
+            << e.reason;
+        EXPECT_NE(e.reason.find("version " + std::to_string(kProtocolVersion)), std::string::npos)
+            << e.reason;
+        EXPECT_TRUE(peer.closed_by_server());
+    }
     expect_good_client_unaffected();
 }
 

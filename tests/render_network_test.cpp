@@ -20,10 +20,11 @@ float max_slice_error(VolumeRenderer& r, const Volume& v, const FeatureSpec& spe
                       const WeightSet& w, int z) {
     const auto gl = r.render_probability_slice(z);
     std::vector<float> f(std::size_t(spec.input_count()));
+    const std::vector<FeatureInput> inputs = spec.inputs();
     float worst = 0;
     for (int y = 0; y < v.dims().y; ++y)
         for (int x = 0; x < v.dims().x; ++x) {
-            extract_features(v, spec, x, y, z, f);
+            extract_features(v, inputs, x, y, z, f, w.box);
             const float cpu = w.evaluate(f);
             const float got = gl[std::size_t(y) * v.dims().x + x];
             EXPECT_FALSE(std::isnan(got));
@@ -33,11 +34,12 @@ float max_slice_error(VolumeRenderer& r, const Volume& v, const FeatureSpec& spe
 }
 
 void expect_matches_cpu(const std::shared_ptr<const Volume>& volume, const FeatureSpec& spec,
-                        int hidden) {
+                        int hidden, const PositionBox& box = {}) {
     OsMesaContext context(8, 8);
     VolumeRenderer r(context);
     r.set_scene(test::live_scene(volume, spec, hidden));
-    const WeightSet w = test::random_weights(spec, hidden, 11 + hidden);
+    WeightSet w = test::random_weights(spec, hidden, 11 + hidden);
+    w.box = box;
     ASSERT_TRUE(r.update_weights(w));
     // Border slices exercise the clamped neighbours, the middle one the interior.
     for (int z : {0, 1, int(volume->dims().z) / 2, int(volume->dims().z) - 1})
@@ -63,6 +65,13 @@ TEST(RenderNetwork, PositionEncodingsMatchCpuPerVoxel) {
     FeatureSpec spec = FeatureSpec::paper_squared_scalar();
     spec.position_frequencies = FeatureSpec::kMaxPositionFrequencies;
     expect_matches_cpu(test::small_head(20), spec, 8);
+}
+
+// The weights' position box, clamped in the shader as on the CPU: slices 0 and 1 lie below the
+// box along z, the last one above it, and x and y are clamped on both sides.
+TEST(RenderNetwork, APositionBoxMatchesCpuPerVoxel) {
+    FeatureSpec spec = FeatureSpec::recommended_scalar();
+    expect_matches_cpu(test::small_head(20), spec, 8, {{0.25f, 0.1f, 0.3f}, {0.6f, 0.8f, 0.7f}});
 }
 
 TEST(RenderNetwork, PositionEncodingsAloneMatchCpuPerVoxel) {

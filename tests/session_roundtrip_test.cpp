@@ -40,15 +40,15 @@ auto fields(const FeatureSpec& s) {
 }
 auto fields(const TrainingOptions& o) {
     const auto& [hidden, optimiser, learning_rate, momentum, batch_size, class_balance,
-                 weight_decay, input_noise, position_noise, position_jitter, average_steps, seed] =
-        o;
+                 weight_decay, input_noise, position_noise, position_jitter, position_box_margin,
+                 average_steps, seed] = o;
     return std::tie(hidden, optimiser, learning_rate, momentum, batch_size, class_balance,
-                    weight_decay, input_noise, position_noise, position_jitter, average_steps,
-                    seed);
+                    weight_decay, input_noise, position_noise, position_jitter, position_box_margin,
+                    average_steps, seed);
 }
 auto fields(const WeightSet& w) {
-    const auto& [material_id, version, inputs, hidden, w1, b1, w2, b2] = w;
-    return std::tie(material_id, version, inputs, hidden, w1, b1, w2, b2);
+    const auto& [material_id, version, inputs, hidden, w1, b1, w2, b2, box] = w;
+    return std::tie(material_id, version, inputs, hidden, w1, b1, w2, b2, box);
 }
 auto fields(const SessionMaterial& m) {
     const auto& [id, style, frozen, strokes, action_ends, weights] = m;
@@ -98,6 +98,7 @@ WeightSet non_default_weights(const FeatureSpec& spec) {
     w.b1 = {0.1f, -0.2f, 1e-7f};
     w.w2 = {1.5f, -2.5f, 3.0e5f};
     w.b2 = -0.75f;
+    w.box = {{0.125f, 0.25f, 0.0f}, {0.5f, 1.0f, 0.75f}};
     return w;
 }
 
@@ -125,6 +126,7 @@ Session non_default_session() {
                   .input_noise = 0.0625f,
                   .position_noise = 0.03125f,
                   .position_jitter = 0.015625f,
+                  .position_box_margin = 0.0078125f,
                   .average_steps = 17,
                   .seed = 0xfeedfacecafeULL};
     s.version = 42;
@@ -247,7 +249,8 @@ TEST(SessionRoundTrip, Version1FilesLoadWithTheDefaultsOfFieldsTheyLack) {
     EXPECT_EQ(s.training.average_steps, TrainingOptions{}.average_steps);
     // Before the noise was split one level applied to every input, position included.
     EXPECT_EQ(s.training.position_noise, s.training.input_noise);
-    EXPECT_EQ(s.training.position_jitter, 0.0f);  // no jitter before it existed
+    EXPECT_EQ(s.training.position_jitter, 0.0f);      // no jitter before it existed
+    EXPECT_LT(s.training.position_box_margin, 0.0f);  // nor a position box
     ASSERT_EQ(s.materials.size(), 1u);
     const SessionMaterial& m = s.materials[0];
     // A file from before the ramp gets the default one.
@@ -280,7 +283,7 @@ std::string load_error(const nlohmann::json& document, const std::string& block)
 
 TEST(SessionRoundTrip, BadDocumentsAreRefusedNamingTheField) {
     const auto [doc, block] = saved_parts();
-    EXPECT_EQ(doc.at("format"), "volpaint-session/2");
+    EXPECT_EQ(doc.at("format"), "volpaint-session/3");
     const auto error_when = [&, &doc = doc, &block = block](auto edit) {
         nlohmann::json d = doc;
         edit(d);

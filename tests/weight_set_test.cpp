@@ -37,19 +37,59 @@ WeightSet decoded(const std::vector<std::uint8_t>& bytes) {
     return decode_weight_set(in);
 }
 
+// protocol/README.md: u32 id, u64 version, u16 inputs, u16 hidden, float32 w1, b1, w2, b2 (the
+// layout of session format 2), then float32 box lo[3], hi[3].
+const std::vector<std::uint8_t> kRecordWithoutBox = {
+    0x04, 0x03, 0x02, 0x01,                          // material id
+    0x88, 0x77, 0x66, 0x55, 0x44, 0x33, 0x22, 0x11,  // version
+    0x02, 0x00, 0x01, 0x00,                          // inputs, hidden
+    0x00, 0x00, 0x80, 0x3f, 0x00, 0x00, 0x00, 0x40,  // w1 = 1, 2
+    0x00, 0x00, 0x40, 0x40,                          // b1 = 3
+    0x00, 0x00, 0x80, 0x40,                          // w2 = 4
+    0x00, 0x00, 0xa0, 0x40};                         // b2 = 5
+
 TEST(WeightSet, BinaryRecordIsTheDocumentedLittleEndianLayout) {
-    // protocol/README.md: u32 id, u64 version, u16 inputs, u16 hidden, float32 w1, b1, w2, b2.
-    const std::vector<std::uint8_t> expected = {
-        0x04, 0x03, 0x02, 0x01,                          // material id
-        0x88, 0x77, 0x66, 0x55, 0x44, 0x33, 0x22, 0x11,  // version
-        0x02, 0x00, 0x01, 0x00,                          // inputs, hidden
-        0x00, 0x00, 0x80, 0x3f, 0x00, 0x00, 0x00, 0x40,  // w1 = 1, 2
-        0x00, 0x00, 0x40, 0x40,                          // b1 = 3
-        0x00, 0x00, 0x80, 0x40,                          // w2 = 4
-        0x00, 0x00, 0xa0, 0x40};                         // b2 = 5
-    EXPECT_EQ(record(small_set()), expected);
-    EXPECT_EQ(weight_set_record_bytes(small_set()), expected.size());
-    EXPECT_EQ(decoded(expected), small_set());
+    WeightSet boxed = small_set();
+    boxed.box = {{0.5f, 0.0f, 0.25f}, {1.0f, 0.5f, 0.75f}};
+    std::vector<std::uint8_t> expected = kRecordWithoutBox;
+    const std::vector<std::uint8_t> box = {
+        0x00, 0x00, 0x00, 0x3f, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x80, 0x3e,   // lo
+        0x00, 0x00, 0x80, 0x3f, 0x00, 0x00, 0x00, 0x3f, 0x00, 0x00, 0x40, 0x3f};  // hi
+    expected.insert(expected.end(), box.begin(), box.end());
+    EXPECT_EQ(record(boxed), expected);
+    EXPECT_EQ(weight_set_record_bytes(boxed), expected.size());
+    EXPECT_EQ(decoded(expected), boxed);
+}
+
+// A record of a session written before the position box is read as one that clamps nothing.
+TEST(WeightSet, ARecordWithoutABoxReadsAsTheWholeVolume) {
+    std::span<const std::uint8_t> in(kRecordWithoutBox);
+    const WeightSet w = decode_weight_set(in, WeightRecordLayout::WithoutBox);
+    EXPECT_EQ(w, small_set());
+    EXPECT_EQ(w.box, PositionBox{});
+    EXPECT_TRUE(in.empty());
+    // Read as today's layout, the same bytes are cut short, and say so.
+    std::span<const std::uint8_t> again(kRecordWithoutBox);
+    EXPECT_THROW(decode_weight_set(again), std::invalid_argument);
+}
+
+// The box is checked like every weight: inverted, past [0, 1] or NaN is refused everywhere.
+TEST(WeightSet, ABoxOutsideTheVolumeOrInvertedIsRefused) {
+    for (const PositionBox& bad :
+         {PositionBox{{0.6f, 0, 0}, {0.5f, 1, 1}}, PositionBox{{0, 0, 0}, {1, 1.5f, 1}},
+          PositionBox{{0, -0.1f, 0}, {1, 1, 1}}, PositionBox{{0, 0, NAN}, {1, 1, 1}}}) {
+        WeightSet w = small_set();
+        w.box = bad;
+        EXPECT_THROW(w.validate(), std::invalid_argument);
+        std::vector<std::uint8_t> out;
+        EXPECT_THROW(encode_weight_set(w, out), std::invalid_argument);
+        nlohmann::json j = small_set();
+        j["position_box"] = {{"lo", bad.lo}, {"hi", bad.hi}};
+        if (!std::isnan(bad.lo[2])) EXPECT_THROW(j.get<WeightSet>(), std::invalid_argument);
+    }
+    nlohmann::json older = small_set();
+    older.erase("position_box");  // a volpaint-weights/1 file of an older trainer
+    EXPECT_EQ(older.get<WeightSet>().box, PositionBox{});
 }
 
 TEST(WeightSet, RecordsDecodeBackToBackAndJsonRoundTrips) {

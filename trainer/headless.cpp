@@ -57,7 +57,7 @@ ErrorRow evaluate(Engine& engine, const LabelVolume* truth, double seconds) {
         if (truth) {
             probability = p[static_cast<std::size_t>(i)];
         } else {
-            extract_features(engine.volume(), inputs, x, y, z, features);
+            extract_features(engine.volume(), inputs, x, y, z, features, w.box);
             probability = w.evaluate(features);
         }
         wrong += (probability >= 0.5f) != material;

@@ -94,6 +94,10 @@ void declare_flags(volpaint::CommandLine& cli) {
                "training jitter of each painted voxel's position (fraction of each axis; every "
                "position input follows it)",
                shortest(defaults.position_jitter));
+    cli.option("position-box-margin", "M",
+               "position inputs clamped into the painted box widened by M (fraction of each axis) "
+               "so nothing extrapolates past the paint; negative: off",
+               shortest(defaults.position_box_margin));
     cli.option("ground-truth", "MASK",
                "mask (voxels > 0) of the first material: prints error against time");
     cli.option("error-csv", "OUT.csv", "write the error-against-time table");
@@ -174,6 +178,7 @@ volpaint::HeadlessOptions headless_options(const volpaint::CommandLine& cli) {
     o.training.input_noise = static_cast<float>(cli.get_double("input-noise"));
     o.training.position_noise = static_cast<float>(cli.get_double("position-noise"));
     o.training.position_jitter = static_cast<float>(cli.get_double("position-jitter"));
+    o.training.position_box_margin = static_cast<float>(cli.get_double("position-box-margin"));
     if (cli.has("ground-truth")) o.ground_truth = cli.get("ground-truth");
     if (cli.has("error-csv")) o.error_csv = cli.get("error-csv");
     read_corrective_options(cli, o);

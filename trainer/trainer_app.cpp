@@ -109,6 +109,7 @@ void TrainerApp::run() {
     const auto start = Clock::now();
     probes_.start(start);
     last_frame_ = last_classified_ = rate_clock_ = start;
+    saved_view_ = view_state();
     while (window_.poll_events())
         if (frame()) break;
     finish();
@@ -131,6 +132,7 @@ bool TrainerApp::frame() {
     if (job_) draw_job_progress(*job_, slicers_min_, slicers_size_);
     draw_help_overlay(help_open_);
     probes_.print_layout(slicers_, *engine_);
+    note_view_change();
 
     const auto draw_start = Clock::now();
     const FramebufferSize size = window_.render();
@@ -172,6 +174,12 @@ void TrainerApp::update_steps_per_second(Clock::time_point now) {
     steps_per_second_ = double(steps - last_steps_) / seconds;
     last_steps_ = steps;
     rate_clock_ = now;
+}
+
+// A slice scrolled, a zoom, a pan, the brush, the view mode or the grey window changed since the
+// last save: the session is unsaved, so autosave and quitting keep where the user was.
+void TrainerApp::note_view_change() {
+    if (!unsaved_ && view_state() != saved_view_) unsaved_ = true;
 }
 
 void TrainerApp::autosave_if_due(Clock::time_point now) {
@@ -245,6 +253,7 @@ void TrainerApp::materials_panel() {
         changed |= ramp_controls(style.ramp);
         if (changed) {
             engine_->set_style(i, style);
+            unsaved_ = true;
             scene_changed();
         }
         ImGui::PopID();
@@ -257,6 +266,7 @@ void TrainerApp::materials_panel() {
         MaterialStyle s = engine_->live().style;
         s.name = name_edit_[0] ? name_edit_ : s.name;
         engine_->set_style(mats.size() - 1, s);
+        unsaved_ = true;
         scene_changed();
     }
     if (ImGui::Button("freeze live, add material")) {
@@ -268,6 +278,7 @@ void TrainerApp::materials_panel() {
         engine_->add_material(s);
         forget_suggestions();
         shown_material_ = engine_->materials().size() - 1;
+        unsaved_ = true;
         mark_all(true, true);
         scene_changed();
     }
@@ -669,6 +680,7 @@ void TrainerApp::save() {
         Session session = engine_->to_session(options_.volume_path, options_.volume_hash);
         session.view = view_state();
         save_session(options_.session_path, session);
+        saved_view_ = *session.view;
         message_ = "saved " + options_.session_path;
         unsaved_ = false;
     } catch (const std::exception& e) {
@@ -698,6 +710,7 @@ void TrainerApp::adopt(std::unique_ptr<Engine> engine) {
     shown_material_ = std::min(shown_material_, engine_->materials().size() - 1);
     reset_grey_window();
     unsaved_ = false;
+    saved_view_ = view_state();
     mark_all(true, true);
     scene_changed();
     if (hooks_.weights_changed) hooks_.weights_changed(*engine_);

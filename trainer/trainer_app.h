@@ -97,6 +97,7 @@ class TrainerApp {
     void poll_job();
     void poll_job_until_done();
     SessionView view_state() const;
+    void note_view_change();
     void restore_view(const SessionView& view);
     void materials_panel();
     void paint_panel();
@@ -166,6 +167,7 @@ class TrainerApp {
     ImVec2 slicers_min_{0, 0}, slicers_size_{0, 0};  // where the job's progress shows
 
     bool unsaved_ = false;
+    SessionView saved_view_;  // the view as last saved or loaded: a change marks unsaved_
     Clock::time_point last_save_ = Clock::now();
     bool classified_stale_ = false;
     Clock::time_point last_classified_ = Clock::now();

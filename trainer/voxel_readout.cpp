@@ -34,9 +34,9 @@ std::string voxel_readout(const Engine& engine, const std::array<std::int64_t, 3
                        value_text(v, x, y, z);
     const auto inputs = engine.spec().inputs();
     std::vector<float> features(inputs.size());
-    extract_features(v, inputs, x, y, z, features);
     for (const PaintedMaterial& m : engine.materials()) {
         line += "  " + m.style.name + " ";
+        if (m.weights) extract_features(v, inputs, x, y, z, features, m.weights->box);
         line += m.weights && m.weights->inputs == int(features.size())
                     ? formatted("%.2f", double(m.weights->evaluate(features)))
                     : std::string("-");

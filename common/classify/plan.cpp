@@ -65,7 +65,8 @@ Source source_of(Plan& p, const FeatureInput& in, std::int64_t run_length) {
     }
     std::vector<float> table(run_length);
     for (std::int64_t i = 0; i < run_length; ++i)
-        table[i] = axis_input(in, normalised_position(static_cast<float>(i), run_length));
+        table[i] = axis_input(
+            in, p.box.clamp(in.axis, normalised_position(static_cast<float>(i), run_length)));
     p.run_tables.push_back(std::move(table));
     return {.kind = Source::AlongRun, .table = static_cast<int>(p.run_tables.size()) - 1};
 }
@@ -74,6 +75,7 @@ Source source_of(Plan& p, const FeatureInput& in, std::int64_t run_length) {
 
 Plan make_plan(const Volume& volume, const FeatureSpec& spec, const WeightSet& w, int run_axis) {
     Plan p;
+    p.box = w.box;
     p.hidden_padded = (w.hidden + 3) / 4 * 4;
     const int hp = p.hidden_padded;
     row_slot(p, 0, 0);  // slot 0 is the centre row, the only one read shifted along x
@@ -107,7 +109,7 @@ Plan make_plan(const Volume& volume, const FeatureSpec& spec, const WeightSet& w
 void fold_fixed_inputs(const Plan& plan, const std::array<float, 3>& at, std::vector<float>& b1) {
     std::copy(plan.b1.begin(), plan.b1.end(), b1.begin());
     for (const FixedInput& f : plan.fixed) {
-        const float v = axis_input(f.input, at[f.input.axis]);
+        const float v = axis_input(f.input, plan.box.clamp(f.input.axis, at[f.input.axis]));
         for (int h = 0; h < plan.hidden_padded; ++h) b1[h] += f.weights[h] * v;
     }
 }

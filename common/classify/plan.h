@@ -43,6 +43,7 @@ struct Plan {
     float b2 = 0;
     std::vector<FixedInput> fixed;
     std::vector<std::vector<float>> run_tables;  // an axis-only input at each index along the run
+    PositionBox box;  // the weights' own: positions are clamped into it (both of the above)
 };
 
 // Throws std::invalid_argument naming the mismatch of spec, weights, volume and output size.

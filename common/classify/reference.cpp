@@ -17,7 +17,7 @@ void classify_volume_reference(const Volume& volume, const FeatureSpec& spec,
     for (std::int64_t z = 0; z < d.z; ++z)
         for (std::int64_t y = 0; y < d.y; ++y)
             for (std::int64_t x = 0; x < d.x; ++x, ++i) {
-                extract_features(volume, inputs, x, y, z, raw);
+                extract_features(volume, inputs, x, y, z, raw, weights.box);
                 out[i] = weights.evaluate(raw);
             }
 }

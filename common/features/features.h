@@ -8,6 +8,7 @@
 #include <span>
 
 #include "common/features/feature_spec.h"
+#include "common/features/position_box.h"
 #include "common/volume/volume.h"
 
 namespace volpaint {
@@ -93,9 +94,10 @@ inline Interval axis_input_range(const FeatureInput& in, float lo, float hi) {
     return {lo, hi};
 }
 
-// The raw value of one input at voxel (x, y, z), which lies inside the volume.
+// The raw value of one input at voxel (x, y, z), which lies inside the volume; position inputs
+// from the voxel's position clamped into `box`.
 inline float input_value(const Volume& v, const FeatureInput& in, std::int64_t x, std::int64_t y,
-                         std::int64_t z) {
+                         std::int64_t z, const PositionBox& box = {}) {
     switch (in.kind) {
         case InputKind::Tap:
             return clamped_value(v, x + in.offset.dx, y + in.offset.dy, z + in.offset.dz,
@@ -107,15 +109,18 @@ inline float input_value(const Volume& v, const FeatureInput& in, std::int64_t x
         case InputKind::PositionSine:
         case InputKind::PositionCosine: {
             const std::int64_t at[3] = {x, y, z}, n[3] = {v.dims().x, v.dims().y, v.dims().z};
-            return axis_input(in, normalised_position(static_cast<float>(at[in.axis]), n[in.axis]));
+            const float p = normalised_position(static_cast<float>(at[in.axis]), n[in.axis]);
+            return axis_input(in, box.clamp(in.axis, p));
         }
     }
     return 0.0f;
 }
 
-// Writes one raw value per input for voxel (x, y, z) into out (at least inputs.size() long).
+// Writes one raw value per input for voxel (x, y, z) into out (at least inputs.size() long);
+// a network's own box (WeightSet::box) when the features are for classifying, not training.
 void extract_features(const Volume& volume, std::span<const FeatureInput> inputs, std::int64_t x,
-                      std::int64_t y, std::int64_t z, std::span<float> out);
+                      std::int64_t y, std::int64_t z, std::span<float> out,
+                      const PositionBox& box = {});
 // The same for spec.inputs(); loops over many voxels should take the list once and call the above.
 void extract_features(const Volume& volume, const FeatureSpec& spec, std::int64_t x, std::int64_t y,
                       std::int64_t z, std::span<float> out);

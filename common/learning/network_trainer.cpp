@@ -86,8 +86,8 @@ void NetworkTrainer::set_samples(const SampleSet& samples) {
                              std::span<float>(samples_x_.data() + i * inputs_, inputs_));
     labels_ = samples.labels;
     positions_.clear();
-    const bool jitter = options_.position_jitter > 0 && position_index_[0] >= 0 &&
-                        position_index_[1] >= 0 && position_index_[2] >= 0;
+    update_position_box(samples);
+    const bool jitter = options_.position_jitter > 0 && has_positions();
     for (std::size_t i = 0; jitter && i < n; ++i)
         for (const int at : position_index_) positions_.push_back(samples.row(i)[at]);
     const std::size_t n1 = samples.material_count(), n0 = n - n1;
@@ -105,6 +105,20 @@ void NetworkTrainer::set_samples(const SampleSet& samples) {
     good_loss_ = ready() ? score().loss : std::log(2.0);
     window_loss_ = 0;
     window_steps_ = 0;
+}
+
+void NetworkTrainer::update_position_box(const SampleSet& samples) {
+    box_ = {};
+    if (options_.position_box_margin < 0 || !has_positions() || samples.size() == 0) return;
+    for (int a = 0; a < 3; ++a) {
+        float lo = 1, hi = 0;
+        for (std::size_t i = 0; i < samples.size(); ++i) {
+            const float p = samples.row(i)[position_index_[a]];
+            lo = std::min(lo, p), hi = std::max(hi, p);
+        }
+        box_.lo[a] = std::clamp(lo - options_.position_box_margin, 0.0f, 1.0f);
+        box_.hi[a] = std::clamp(hi + options_.position_box_margin, box_.lo[a], 1.0f);
+    }
 }
 
 std::string NetworkTrainer::cannot_train_reason() const {
@@ -172,8 +186,7 @@ double NetworkTrainer::step() {
 void NetworkTrainer::jitter_position(std::size_t sample, std::span<float> row) {
     float p[3];
     for (int a = 0; a < 3; ++a)
-        p[a] = std::clamp(positions_[sample * 3 + a] + options_.position_jitter * rng_.normal(),
-                          0.0f, 1.0f);
+        p[a] = box_.clamp(a, positions_[sample * 3 + a] + options_.position_jitter * rng_.normal());
     for (const auto& [at, in] : axis_inputs_)
         row[at] =
             (axis_input(in, p[in.axis]) - normalisation_.offset[at]) * normalisation_.scale[at];
@@ -283,6 +296,7 @@ void to_json(nlohmann::json& j, const TrainingOptions& o) {
                        {"input_noise", o.input_noise},
                        {"position_noise", o.position_noise},
                        {"position_jitter", o.position_jitter},
+                       {"position_box_margin", o.position_box_margin},
                        {"average_steps", o.average_steps},
                        {"seed", o.seed}};
 }
@@ -303,6 +317,8 @@ void from_json(const nlohmann::json& j, TrainingOptions& options) {
     o.position_noise = json_field_or<float>(j, "position_noise", o.input_noise);
     // Sessions written before position_jitter existed trained without it.
     o.position_jitter = json_field_or<float>(j, "position_jitter", 0.0f);
+    // Sessions written before the position box existed clamped nothing.
+    o.position_box_margin = json_field_or<float>(j, "position_box_margin", -1.0f);
     // Sessions written before average_steps was saved lack it; they trained with the default.
     o.average_steps = json_field_or<int>(j, "average_steps", TrainingOptions{}.average_steps);
     o.seed = json_field<std::uint64_t>(j, "seed");

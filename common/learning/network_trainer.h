@@ -50,6 +50,11 @@ struct TrainingOptions {
     // against 0.602 and 0.592 for position noise 0.15 (network seeds 1 and 2; thalamus 0.76
     // against 0.72, brain 0.917 against 0.921); 0.02 ties, 0.04 blurs (0.497).
     float position_jitter = 0.01f;
+    // The position box (common/learning/weight_set.h): exported weights clamp every voxel's
+    // position into the painted samples' bounding box widened by this much on each side, in
+    // normalised position units, so the network never extrapolates position past the paint.
+    // Needs the spec's plain position inputs (where the samples' coordinates are); < 0: off.
+    float position_box_margin = 0.02f;
     // Exported and scored weights are an exponential moving average of the iterates (Polyak
     // averaging) over about this many steps; 0 exports the raw iterate.
     int average_steps = 300;
@@ -96,8 +101,12 @@ class NetworkTrainer {
     SampleScore score(const SampleSet& samples) const;
 
     WeightSet export_weights(std::uint32_t material_id = 0, std::uint64_t version = 0) const {
-        return evaluated().export_folded(normalisation_, material_id, version);
+        WeightSet w = evaluated().export_folded(normalisation_, material_id, version);
+        w.box = box_;
+        return w;
     }
+    // The samples' position box (TrainingOptions::position_box_margin); whole when off.
+    const PositionBox& position_box() const { return box_; }
     // The network that scores and exports use: the averaged weights when averaging is on.
     Network evaluated() const;
     // The raw iterate the optimiser moves.
@@ -115,6 +124,10 @@ class NetworkTrainer {
     void next_batch();
     void jitter_position(std::size_t sample, std::span<float> row);
     bool jitters() const { return !positions_.empty(); }
+    bool has_positions() const {
+        return position_index_[0] >= 0 && position_index_[1] >= 0 && position_index_[2] >= 0;
+    }
+    void update_position_box(const SampleSet& samples);
     bool diverged(double batch_loss) const;
     void recover_from_divergence();
     void maybe_checkpoint(double batch_loss);
@@ -135,6 +148,7 @@ class NetworkTrainer {
     std::vector<std::pair<int, FeatureInput>> axis_inputs_;
     std::array<int, 3> position_index_{-1, -1, -1};
     std::vector<float> positions_;
+    PositionBox box_;
 
     std::vector<float> samples_x_;  // normalised, row-major
     std::vector<std::uint8_t> labels_;

@@ -33,8 +33,11 @@ void check_shape_bounds(const WeightSet& w) {
                                     " hidden units");
 }
 
-std::size_t float_count(int inputs, int hidden) {
-    return std::size_t(hidden) * std::size_t(inputs + 2) + 1;
+constexpr std::size_t kBoxFloats = 6;
+
+std::size_t float_count(int inputs, int hidden, WeightRecordLayout layout) {
+    return std::size_t(hidden) * std::size_t(inputs + 2) + 1 +
+           (layout == WeightRecordLayout::WithBox ? kBoxFloats : 0);
 }
 
 // Little-endian whatever the host, so files and frames move between machines.
@@ -68,6 +71,9 @@ void WeightSet::validate() const {
                                     shape_text(inputs, hidden));
     if (!all_finite(w1) || !all_finite(b1) || !all_finite(w2) || !std::isfinite(b2))
         throw std::invalid_argument(who(*this) + ": a weight is NaN or infinite");
+    if (!box.valid())
+        throw std::invalid_argument(who(*this) +
+                                    ": position box not within 0 <= lo <= hi <= 1 on every axis");
 }
 
 void to_json(nlohmann::json& j, const WeightSet& w) {
@@ -78,7 +84,8 @@ void to_json(nlohmann::json& j, const WeightSet& w) {
                        {"w1", w.w1},
                        {"b1", w.b1},
                        {"w2", w.w2},
-                       {"b2", w.b2}};
+                       {"b2", w.b2},
+                       {"position_box", {{"lo", w.box.lo}, {"hi", w.box.hi}}}};
 }
 
 void from_json(const nlohmann::json& j, WeightSet& w) {
@@ -91,13 +98,19 @@ void from_json(const nlohmann::json& j, WeightSet& w) {
     s.b1 = json_field<std::vector<float>>(j, "b1");
     s.w2 = json_field<std::vector<float>>(j, "w2");
     s.b2 = json_field<float>(j, "b2");
+    if (j.contains("position_box"))
+        json_section("field 'position_box'", [&] {
+            const auto& b = j.at("position_box");
+            s.box.lo = json_field<std::array<float, 3>>(b, "lo");
+            s.box.hi = json_field<std::array<float, 3>>(b, "hi");
+        });
     s.validate();
     w = std::move(s);
 }
 
 std::size_t weight_set_record_bytes(const WeightSet& w) {
     return kWeightSetRecordHeaderBytes +
-           sizeof(float) * (w.w1.size() + w.b1.size() + w.w2.size() + 1);
+           sizeof(float) * (w.w1.size() + w.b1.size() + w.w2.size() + 1 + kBoxFloats);
 }
 
 void encode_weight_set(const WeightSet& w, std::vector<std::uint8_t>& out) {
@@ -113,9 +126,11 @@ void encode_weight_set(const WeightSet& w, std::vector<std::uint8_t>& out) {
     put_floats(p, w.b1);
     put_floats(p, w.w2);
     put(p, w.b2);
+    for (float x : w.box.lo) put(p, x);
+    for (float x : w.box.hi) put(p, x);
 }
 
-WeightSet decode_weight_set(std::span<const std::uint8_t>& bytes) {
+WeightSet decode_weight_set(std::span<const std::uint8_t>& bytes, WeightRecordLayout layout) {
     if (bytes.size() < kWeightSetRecordHeaderBytes)
         throw std::invalid_argument("weight set record cut short: " + std::to_string(bytes.size()) +
                                     " of its " + std::to_string(kWeightSetRecordHeaderBytes) +
@@ -127,13 +142,17 @@ WeightSet decode_weight_set(std::span<const std::uint8_t>& bytes) {
     w.inputs = get<std::uint16_t>(p);
     w.hidden = get<std::uint16_t>(p);
     check_shape_bounds(w);
-    const std::size_t need = sizeof(float) * float_count(w.inputs, w.hidden);
+    const std::size_t need = sizeof(float) * float_count(w.inputs, w.hidden, layout);
     if (need > bytes.size() - kWeightSetRecordHeaderBytes)  // before allocating
         throw std::invalid_argument(who(w) + ": claims more weights than the bytes hold");
     get_floats(p, w.w1, std::size_t(w.inputs) * w.hidden);
     get_floats(p, w.b1, std::size_t(w.hidden));
     get_floats(p, w.w2, std::size_t(w.hidden));
     w.b2 = get<float>(p);
+    if (layout == WeightRecordLayout::WithBox) {
+        for (float& x : w.box.lo) x = get<float>(p);
+        for (float& x : w.box.hi) x = get<float>(p);
+    }
     w.validate();
     bytes = bytes.subspan(kWeightSetRecordHeaderBytes + need);
     return w;

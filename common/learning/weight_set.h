@@ -14,6 +14,8 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "common/features/position_box.h"
+
 namespace volpaint {
 
 // The largest network any reader accepts, checked before allocating. The binary record carries
@@ -38,15 +40,18 @@ struct WeightSet {
     std::vector<float> b1;  // hidden
     std::vector<float> w2;  // hidden
     float b2 = 0;
+    PositionBox box;  // position inputs are computed from positions clamped into it
 
     bool shape_ok() const {
         return inputs > 0 && hidden > 0 && w1.size() == std::size_t(inputs) * hidden &&
                b1.size() == std::size_t(hidden) && w2.size() == std::size_t(hidden);
     }
     // Throws std::invalid_argument naming the material and the fault: a shape outside
-    // 1..kMaxWeightSet*, arrays that do not fit the shape, or a NaN or infinite weight.
+    // 1..kMaxWeightSet*, arrays that do not fit the shape, a NaN or infinite weight, or a box
+    // that is not 0 <= lo <= hi <= 1 on every axis.
     void validate() const;
-    // Plain scalar reference evaluation: the probability of "material" for one input vector.
+    // Plain scalar reference evaluation: the probability of "material" for one input vector
+    // (whose position inputs were computed from a position already clamped into box).
     float evaluate(std::span<const float> input) const {
         float out = b2;
         for (int h = 0; h < hidden; ++h) {
@@ -59,22 +64,30 @@ struct WeightSet {
     bool operator==(const WeightSet&) const = default;
 };
 
-// {"material_id", "version", "inputs", "hidden", "w1", "b1", "w2", "b2"}.
+// {"material_id", "version", "inputs", "hidden", "w1", "b1", "w2", "b2", "position_box":
+// {"lo": [x, y, z], "hi": [x, y, z]}}; a file without "position_box" (an older trainer's) clamps
+// nothing.
 void to_json(nlohmann::json& j, const WeightSet& w);
 // Validates; throws std::invalid_argument naming the field or the fault.
 void from_json(const nlohmann::json& j, WeightSet& w);
 
 // The binary record, little-endian: u32 material id, u64 version, u16 inputs, u16 hidden, then
-// float32 w1[hidden * inputs], b1[hidden], w2[hidden], b2. protocol/README.md documents it as
-// part of the WEIGHTS message, whose bytes must not change.
+// float32 w1[hidden * inputs], b1[hidden], w2[hidden], b2, then (layout WithBox, protocol 2 and
+// session format 3) float32 box lo[3], hi[3]. protocol/README.md documents it as part of the
+// WEIGHTS message.
 inline constexpr std::size_t kWeightSetRecordHeaderBytes = 16;
+enum class WeightRecordLayout {
+    WithoutBox,  // session format 2: a record read this way clamps nothing
+    WithBox,     // what is written
+};
 std::size_t weight_set_record_bytes(const WeightSet& w);
-// Appends w's record to out; validates first (throws std::invalid_argument), so no record is
-// written that decode_weight_set would refuse.
+// Appends w's record (WithBox) to out; validates first (throws std::invalid_argument), so no
+// record is written that decode_weight_set would refuse.
 void encode_weight_set(const WeightSet& w, std::vector<std::uint8_t>& out);
 // Reads the record at the front of `bytes` and advances `bytes` past it. Throws
 // std::invalid_argument naming the material when the record is cut short (checked before
 // allocating) or does not validate.
-WeightSet decode_weight_set(std::span<const std::uint8_t>& bytes);
+WeightSet decode_weight_set(std::span<const std::uint8_t>& bytes,
+                            WeightRecordLayout layout = WeightRecordLayout::WithBox);
 
 }  // namespace volpaint

@@ -18,16 +18,17 @@ constexpr char kMagic[8] = {'V', 'P', 'S', 'E', 'S', 'S', '0', '1'};
 constexpr std::size_t kHeaderBytes = 8 + 8 + 8 + 4;
 constexpr std::uint64_t kMaxSessionBytes = 1ull << 30;
 // Version 1 kept each weight set's shape in the JSON and its floats in the weight block; version
-// 2 keeps whole binary records (common/learning/weight_set.h) there. Both are read.
+// 2 keeps whole binary records (common/learning/weight_set.h) there; version 3's records end
+// with their position box. All three are read.
 constexpr const char* kFormatPrefix = "volpaint-session/";
-constexpr int kFormatVersion = 2;
+constexpr int kFormatVersion = 3;
 
 int format_version(const std::string& format) {
-    if (format == kFormatPrefix + std::string("1")) return 1;
-    if (format == kFormatPrefix + std::to_string(kFormatVersion)) return kFormatVersion;
+    for (int version = 1; version <= kFormatVersion; ++version)
+        if (format == kFormatPrefix + std::to_string(version)) return version;
     throw std::invalid_argument("field 'format': '" + format +
                                 "' is not a session format this build reads (" + kFormatPrefix +
-                                "1 or " + kFormatPrefix + std::to_string(kFormatVersion) + ")");
+                                "1 to " + kFormatPrefix + std::to_string(kFormatVersion) + ")");
 }
 
 nlohmann::json volume_json(const Session& s) {
@@ -100,7 +101,8 @@ std::optional<WeightSet> weights_from(const nlohmann::json& j, int format,
     const std::size_t at = json_field<std::size_t>(j, "offset");
     if (at > block.size()) throw std::invalid_argument("offset past the weight block");
     auto record = block.subspan(at);
-    return decode_weight_set(record);
+    return decode_weight_set(
+        record, format >= 3 ? WeightRecordLayout::WithBox : WeightRecordLayout::WithoutBox);
 }
 
 std::vector<Stroke> strokes_from(const nlohmann::json& j) {

@@ -422,6 +422,8 @@ void add_training_options(CommandLine& cl) {
     cl.option("position-jitter", "P",
               "jitter of the sample's position, every position input recomputed from it",
               std::to_string(d.position_jitter));
+    cl.option("position-box-margin", "M", "position box margin (negative: off)",
+              std::to_string(d.position_box_margin));
     cl.option("seed", "N", "network seed", std::to_string(d.seed));
 }
 
@@ -433,6 +435,7 @@ TrainingOptions training_options(const CommandLine& cl) {
     t.input_noise = static_cast<float>(cl.get_double("input-noise"));
     t.position_noise = static_cast<float>(cl.get_double("position-noise"));
     t.position_jitter = static_cast<float>(cl.get_double("position-jitter"));
+    t.position_box_margin = static_cast<float>(cl.get_double("position-box-margin"));
     t.seed = static_cast<std::uint64_t>(cl.get_int("seed"));
     return t;
 }
@@ -492,10 +495,11 @@ int run_main(int argc, char** argv) {
     const TrainingOptions& t = o.training;
     std::printf(
         "spec %s (%d inputs), %d hidden, lr %g, weight decay %g, noise %g on intensity, "
-        "%g on position, position jitter %g; checkpoints %s s; classify kernel %s\n",
+        "%g on position, position jitter %g, box margin %g; checkpoints %s s; classify kernel "
+        "%s\n",
         cl.get("spec").c_str(), o.spec.input_count(), t.hidden, t.learning_rate, t.weight_decay,
-        t.input_noise, t.position_noise, t.position_jitter, cl.get("checkpoints").c_str(),
-        best_kernel_name().c_str());
+        t.input_noise, t.position_noise, t.position_jitter, t.position_box_margin,
+        cl.get("checkpoints").c_str(), best_kernel_name().c_str());
     if (!o.export_dir.empty()) {
         fs::create_directories(o.export_dir);
         export_volume(volume, o.spec, o.export_dir);
