@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The trainer window at five frames a second (--debug-frame-sleep-ms 200), driven with real X
 # events: a release and the next press inside one frame stay two drags (no line painted between
-# them), a Ctrl+S tap shorter than a frame saves, a Ctrl+Q tap quits. Prints PASS or SKIP.
+# them), a Ctrl+S tap shorter than a frame saves, a slice scrolled afterwards is saved on quit, and
+# a Ctrl+Q tap quits. Prints PASS or SKIP.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 name=trainer_slow_frames
@@ -13,6 +14,7 @@ volume=/usr/share/mricron/templates/ch2.nii.gz
 out=${VOLPAINT_GUI_OUT:-build/gui-test}/slow_frames
 rm -rf "$out"; mkdir -p "$out"
 source scripts/xvfb.sh
+source scripts/slicer_screen.sh
 trainer= xvfb=
 cleanup() { [ -n "$trainer" ] && kill "$trainer" 2>/dev/null; [ -n "$xvfb" ] && kill "$xvfb" 2>/dev/null; wait 2>/dev/null; }
 trap cleanup EXIT
@@ -24,17 +26,7 @@ trainer=$!
 started=$SECONDS
 for _ in $(seq 200); do grep -q "layout slicer 2" "$out/trainer.log" && break; sleep 0.1; done
 sleep 2  # the first (slow) frames
-layout=$(grep "layout slicer 2" "$out/trainer.log" | tail -1)
-[ -n "$layout" ] || { echo "FAIL $name: the window never drew its slicers"; cat "$out/trainer.log"; exit 1; }
-read -r _ _ _ _ slice _ x0 y0 x1 y1 _ w h _ turned _ flip_right flip_up <<<"$layout"
-screen() { python3 -c "
-import sys
-u, v = map(float, sys.argv[1:3]); x0, y0, x1, y1, w, h, turned, fr, fu = map(float, sys.argv[3:])
-fa, fb = (u + 0.5) / w, (v + 0.5) / h
-right, up = (fb, fa) if turned else (fa, fb)
-fx = 1 - right if fr else right
-fy = up if fu else 1 - up
-print(int(x0 + fx * (x1 - x0)), int(y0 + fy * (y1 - y0)))" "$@" "$x0" "$y0" "$x1" "$y1" "$w" "$h" "$turned" "$flip_right" "$flip_up"; }
+read_slicer_layout "$out/trainer.log" || { echo "FAIL $name: the window never drew its slicers"; cat "$out/trainer.log"; exit 1; }
 read -r ax ay <<<"$(screen 60 100)"; read -r bx by <<<"$(screen 80 100)"
 read -r cx cy <<<"$(screen 100 140)"; read -r dx dy <<<"$(screen 120 140)"
 # Drag one, moving in small steps several to a frame; its release, the jump to drag two and its
@@ -49,16 +41,21 @@ xdotool key ctrl+s  # press and release within milliseconds
 for _ in $(seq 30); do [ -e "$out/session.vps" ] && break; sleep 0.1; done
 [ -e "$out/session.vps" ] || { echo "FAIL $name: a Ctrl+S tap at 5 frames a second did not save"; exit 1; }
 cp "$out/session.vps" "$out/saved_by_ctrl_s.vps"
+# A view change alone (the wheel scrolls the axial slice) must make quitting save again.
+xdotool mousemove "$ax" "$ay" sleep 0.5 click 4 sleep 1
 xdotool key ctrl+q
 for _ in $(seq 50); do kill -0 "$trainer" 2>/dev/null || break; sleep 0.1; done
 kill -0 "$trainer" 2>/dev/null && { echo "FAIL $name: a Ctrl+Q tap at 5 frames a second did not quit"; exit 1; }
 wait "$trainer"; status=$?; trainer=
 [ $status -eq 0 ] || { echo "FAIL $name: trainer exited with $status"; tail -20 "$out/trainer.log"; exit 1; }
-python3 - "$out/saved_by_ctrl_s.vps" "$slice" <<'EOF' || { echo "FAIL $name"; exit 1; }
+python3 - "$out/saved_by_ctrl_s.vps" "$slice" "$out/session.vps" <<'EOF' || { echo "FAIL $name"; exit 1; }
 import json, struct, sys
-data = open(sys.argv[1], "rb").read()
-size, _ = struct.unpack_from("<QQ", data, 8)
-material = json.loads(data[28:28 + size])["materials"][-1]
+def document(path):
+    data = open(path, "rb").read()
+    size, _ = struct.unpack_from("<QQ", data, 8)
+    return json.loads(data[28:28 + size])
+saved, final = document(sys.argv[1]), document(sys.argv[3])
+material = saved["materials"][-1]
 strokes, ends = material["strokes"], material["action_ends"]
 slice_ = int(sys.argv[2])
 dabs = [s["center"][:2] for s in strokes if s["axis"] == 2 and s["center"][2] == slice_]
@@ -72,6 +69,9 @@ for u, v in [(60, 100), (80, 100), (100, 140), (120, 140)]:
 between = [(a, b) for a, b in dabs if 84 <= a <= 96 and 104 <= b <= 136]
 if between:
     problems.append(f"{len(between)} dabs between the drags, e.g. {between[:3]}")
+before, after = saved["view"]["cursor"][2], final["view"]["cursor"][2]
+if after != before + 1:
+    problems.append(f"the wheel's slice change was not saved on quit: slice {before} then {after}")
 for p in problems:
     print("check:", p)
 print(f"{len(dabs)} dabs in {len(ends)} drags")

@@ -14,6 +14,7 @@ volume=/usr/share/mricron/templates/ch2.nii.gz
 out=${VOLPAINT_GUI_OUT:-build/gui-test}
 rm -rf "$out"; mkdir -p "$out"
 source scripts/xvfb.sh
+source scripts/slicer_screen.sh
 trainer= xvfb=
 cleanup() { [ -n "$trainer" ] && kill "$trainer" 2>/dev/null; [ -n "$xvfb" ] && kill "$xvfb" 2>/dev/null; wait 2>/dev/null; }
 trap cleanup EXIT
@@ -26,22 +27,10 @@ build/bin/volpaint-trainer --volume "$volume" --session "$out/session.vps" --exi
 trainer=$!
 for _ in $(seq 100); do grep -q "layout slicer 2" "$out/trainer.log" && break; sleep 0.1; done
 sleep 1  # let the first frames (texture uploads) pass
-layout=$(grep "layout slicer 2" "$out/trainer.log" | tail -1)
-[ -n "$layout" ] || { echo "FAIL $name: the window never drew its slicers"; cat "$out/trainer.log"; exit 1; }
-read -r _ _ _ _ slice _ x0 y0 x1 y1 _ w h _ turned _ flip_right flip_up <<<"$layout"
-# Screen point of in-plane voxel (u, v), through the slicer's orientation (radiological by
-# default: the axial slice is shown mirrored, the patient's right on the screen's left).
-screen() { python3 -c "
-import sys
-u, v = map(float, sys.argv[1:3]); x0, y0, x1, y1, w, h, turned, fr, fu = map(float, sys.argv[3:])
-fa, fb = (u + 0.5) / w, (v + 0.5) / h
-right, up = (fb, fa) if turned else (fa, fb)
-fx = 1 - right if fr else right
-fy = up if fu else 1 - up
-print(int(x0 + fx * (x1 - x0)), int(y0 + fy * (y1 - y0)))" "$@" "$x0" "$y0" "$x1" "$y1" "$w" "$h" "$turned" "$flip_right" "$flip_up"; }
+read_slicer_layout "$out/trainer.log" || { echo "FAIL $name: the window never drew its slicers"; cat "$out/trainer.log"; exit 1; }
 drag() {  # drag from voxel ($1,$2) to ($3,$4) with mouse button $5
   read -r sx sy <<<"$(screen "$1" "$2")"; read -r ex ey <<<"$(screen "$3" "$4")"
-  # Dear ImGui 1.86 samples the mouse once per frame: hold each state for several frames.
+  # A hand's pace: the window replays every event in order, however the frames fall.
   xdotool mousemove "$sx" "$sy" sleep 0.3 mousedown "$5" sleep 0.3
   for t in 1 2 3 4 5 6 7 8; do
     xdotool mousemove $((sx + (ex - sx) * t / 8)) $((sy + (ey - sy) * t / 8)) sleep 0.15

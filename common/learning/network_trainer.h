@@ -50,11 +50,14 @@ struct TrainingOptions {
     // against 0.602 and 0.592 for position noise 0.15 (network seeds 1 and 2; thalamus 0.76
     // against 0.72, brain 0.917 against 0.921); 0.02 ties, 0.04 blurs (0.497).
     float position_jitter = 0.01f;
-    // The position box (common/learning/weight_set.h): exported weights clamp every voxel's
+    // The position box (common/features/position_box.h): exported weights clamp every voxel's
     // position into the painted samples' bounding box widened by this much on each side, in
     // normalised position units, so the network never extrapolates position past the paint.
     // Needs the spec's plain position inputs (where the samples' coordinates are); < 0: off.
-    float position_box_margin = 0.02f;
+    // Off by default: on the drags corpus it ties on Dice (mean 0.243 at margins 0 to 0.1 and
+    // off) and calls more of the air material (0.043 to 0.047 of it, against 0.037 off), and the
+    // scalp's corner wedges of scripts/run.sh's scene stay (scripts/bench.sh run_scene).
+    float position_box_margin = -1.0f;
     // Exported and scored weights are an exponential moving average of the iterates (Polyak
     // averaging) over about this many steps; 0 exports the raw iterate.
     int average_steps = 300;
