@@ -229,6 +229,10 @@ TEST(ProtocolToken, ComparesWholeTokens) {
     EXPECT_FALSE(tokens_equal("abc", "abcd"));
     EXPECT_FALSE(tokens_equal("abc", ""));
     EXPECT_TRUE(tokens_equal("", ""));
+    // Bytes past a NUL count too: tokens are byte strings, not C strings.
+    using std::string_view_literals::operator""sv;
+    EXPECT_FALSE(tokens_equal("a\0c"sv, "a\0d"sv));
+    EXPECT_TRUE(tokens_equal("a\0c"sv, "a\0c"sv));
 }
 
 }  // namespace
