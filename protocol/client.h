@@ -9,18 +9,16 @@
 //
 // It keeps the last good weights and scene while the trainer is away, reconnects with
 // exponential back-off, and resumes a volume fetch where it stopped.
-#include <chrono>
 #include <cstdint>
-#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "common/learning/weight_set.h"
-#include "protocol/endpoint.h"
+#include "protocol/client_options.h"
+#include "protocol/client_status.h"
 #include "protocol/scene.h"
-#include "protocol/trainer_trust.h"
 #include "protocol/volume_fetch.h"
 
 namespace asio {
@@ -30,44 +28,6 @@ class io_context;
 namespace volpaint::protocol {
 
 class ClientConnection;
-
-enum class ClientState {
-    Connecting,    // first connection not yet accepted
-    Connected,     // accepted and hearing from the server
-    Stale,         // connected, but nothing heard for stale_after (trainer stalled?)
-    Reconnecting,  // lost or refused: waiting out the back-off, then trying again
-};
-std::string to_string(ClientState state);
-
-struct ClientOptions {
-    HostPort server{"127.0.0.1", kDefaultPort};
-    std::string token;
-    // Enabled: TLS first, and the trainer's certificate judged (protocol/trainer_trust.h)
-    // before HELLO carries the token.
-    ClientTls tls;
-    std::string name = "volpaint-renderer";
-    std::chrono::milliseconds connect_timeout{3000};
-    std::chrono::milliseconds stale_after{3000};  // the server speaks at least every keepalive
-    std::chrono::milliseconds dead_after{10000};  // then drop the connection and reconnect
-    std::chrono::milliseconds backoff_initial{100};
-    std::chrono::milliseconds backoff_max{2000};
-    std::chrono::microseconds poll_budget{2000};  // most time one poll() spends on handlers
-    // What this renderer can take: a SCENE over them is refused on arrival (the connection is
-    // dropped, the last good scene kept), a volume over max_volume_bytes is never allocated.
-    SceneLimits limits;
-    // Notes worth a line that are not errors (a trainer trusted on first use); default std::clog.
-    std::function<void(const std::string&)> log;
-};
-
-struct ClientCounters {
-    std::uint64_t connects = 0;        // accepted by a server (HELLO answered)
-    std::uint64_t disconnects = 0;     // connections lost, refused or failed
-    std::uint64_t scene_changes = 0;   // SCENE frames that changed something
-    std::uint64_t weight_updates = 0;  // WEIGHTS frames
-    std::uint64_t not_modified = 0;
-    std::uint64_t errors = 0;  // ERROR frames received
-    std::uint64_t bytes_received = 0;
-};
 
 class Client {
   public:

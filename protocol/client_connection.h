@@ -40,7 +40,8 @@
 
 #include "common/learning/weight_set.h"
 #include "protocol/byte_stream.h"
-#include "protocol/client.h"
+#include "protocol/client_options.h"
+#include "protocol/client_status.h"
 #include "protocol/frame_decoder.h"
 #include "protocol/messages.h"
 #include "protocol/scene.h"

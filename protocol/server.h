@@ -4,46 +4,17 @@
 // they never wait for the network. Each client long-polls (GET_WEIGHTS with the generation it
 // holds), so a client is sent the newest generation when it next asks: nothing queues behind a
 // slow client, and it cannot delay anyone else.
-#include <chrono>
 #include <cstdint>
-#include <functional>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include "common/learning/weight_set.h"
 #include "common/volume/volume.h"
-#include "protocol/endpoint.h"
-#include "protocol/peer_table.h"
 #include "protocol/scene.h"
-#include "protocol/tls.h"
+#include "protocol/server_options.h"
 
 namespace volpaint::protocol {
-
-struct ServerOptions {
-    HostPort listen{"127.0.0.1", kDefaultPort};  // port 0: any free port (see Server::port())
-    std::string token;                           // empty: no token required
-    // Set: every connection speaks TLS with this identity (protocol/tls.h) before any frame.
-    std::optional<TlsIdentity> tls;
-    std::string name = "volpaint-trainer";
-    std::chrono::milliseconds handshake_timeout{5000};  // connect to HELLO
-    std::chrono::milliseconds idle_timeout{30000};      // silence from a client after HELLO
-    std::chrono::milliseconds write_timeout{5000};      // one frame not taken by the peer
-    std::chrono::milliseconds keepalive{1000};  // a held GET_WEIGHTS is answered NOT_MODIFIED
-    std::chrono::milliseconds linger{500};      // after a fatal ERROR: time for the peer to read it
-    // Two budgets, so that connections which never finish HELLO cannot lock out renderers that
-    // do: max_clients counts connections past HELLO; max_handshakes (all addresses) and
-    // max_handshakes_per_address count those still before it. A new connection over a handshake
-    // budget drops the oldest handshaking one (of its address, else of all) to make room.
-    std::size_t max_clients = 4096;
-    std::size_t max_handshakes = 256;
-    std::size_t max_handshakes_per_address = 64;
-    PeerLimits peer_limits;  // per address: back-off after wrong tokens, log lines
-    std::size_t volume_chunk_bytes = 1u << 20;  // capped at kMaxChunkBytes
-    // One line per event worth a log (start-up, refusals, drops); default: std::clog.
-    std::function<void(const std::string&)> log;
-};
 
 struct ServerStats {
     std::uint64_t accepted = 0;        // TCP connections

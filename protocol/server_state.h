@@ -8,7 +8,7 @@
 
 #include "common/volume/volume.h"
 #include "protocol/peer_table.h"
-#include "protocol/server.h"
+#include "protocol/server_options.h"
 #include "protocol/snapshot_slot.h"
 
 namespace volpaint::protocol {
