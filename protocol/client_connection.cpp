@@ -39,7 +39,7 @@ void ClientConnection::fetch_volume() {
     if (!scene_ || scene_->volume.dims.count() <= 0) return;
     const bool held =
         fetch_.progress().state == FetchState::Done && fetch_.identity() == scene_->volume;
-    want_volume_ = true;  // from now on, follow the scene's volume
+    fetch_.follow_scene();
     // A fetch of this volume that failed (hash mismatch, over the memory limit) stays failed, so
     // its reason stays visible; a SCENE naming another volume starts a new one.
     const bool this_volume = fetch_.identity() == scene_->volume;
@@ -212,7 +212,7 @@ void ClientConnection::on_welcome(const Welcome& welcome) {
     state_ = ClientState::Connected;
     backoff_ = options_.backoff_initial;
     counters_.connects++;
-    volume_requested_ = answer_pending_ = stale_answer_pending_ = false;
+    fetch_.on_connected();
 }
 
 void ClientConnection::on_scene(Scene scene) {
@@ -229,16 +229,14 @@ void ClientConnection::on_scene(Scene scene) {
         pending.materials |= change.materials;
     }
     scene_ = std::move(scene);
-    if (!want_volume_ || scene_->volume.dims.count() <= 0) return;
+    if (!fetch_.following_scene() || scene_->volume.dims.count() <= 0) return;
     if (!(fetch_.identity() == scene_->volume)) {
-        stale_answer_pending_ = answer_pending_;
-        answer_pending_ = false;
+        fetch_.forget_request();
         start_fetch();  // another volume now: what we hold is not it
-        volume_requested_ = false;
-    } else if (fetch_.failed() && !volume_requested_) {
+    } else if (fetch_.failed() && !fetch_.requested()) {
         start_fetch();  // once per connection: a restarted trainer may have it right now
     }
-    if (fetch_.active() && !volume_requested_) request_volume();
+    if (fetch_.active() && !fetch_.requested()) request_volume();
 }
 
 // Why these weights cannot run with the scene held ("" when they can): a network built for
@@ -270,25 +268,13 @@ void ClientConnection::on_error(const ErrorMessage& error) {
     // The peer's words reach a terminal: escaped and cut to a line.
     const std::string text =
         server_text() + ": " + log_safe(error.code, 64) + ": " + log_safe(error.reason, 256);
-    if (error.code == to_string(ErrorCode::VolumeUnavailable)) {
-        // Only a failure when the server's own scene names the volume we ask for; else a SCENE
-        // naming another volume is on its way and restarts the fetch. An answer to a request
-        // for the volume before the scene switched fails nothing.
-        const bool stale = std::exchange(stale_answer_pending_, false);
-        if (!stale && fetch_.active() && scene_ && fetch_.identity() == scene_->volume) {
-            answer_pending_ = false;
-            fetch_.fail(text);
-        }
-    }
+    if (error.code == to_string(ErrorCode::VolumeUnavailable))
+        fetch_.unavailable(text, scene_ && fetch_.identity() == scene_->volume);
     if (error.fatal) return lose(text, /*already_reported=*/true);
     last_error_ = text;
 }
 
 void ClientConnection::on_volume_chunk(const VolumeChunk& chunk) {
-    if (chunk.hash == fetch_.identity().hash)
-        answer_pending_ = false;
-    else
-        stale_answer_pending_ = false;  // the old request was answered with chunks
     const bool was_active = fetch_.active();
     fetch_.accept(chunk);
     if (was_active && fetch_.failed())  // the last chunk's hash check failed: say so
@@ -296,8 +282,6 @@ void ClientConnection::on_volume_chunk(const VolumeChunk& chunk) {
 }
 
 void ClientConnection::request_volume() {
-    volume_requested_ = true;
-    answer_pending_ = true;
     send(encode(fetch_.next_request()));
 }
 

@@ -120,14 +120,7 @@ class ClientConnection : public std::enable_shared_from_this<ClientConnection> {
     bool weights_changed_ = false;
     std::optional<Scene> scene_;
     std::optional<SceneChange> scene_change_;
-    VolumeFetch fetch_;
-    bool want_volume_ = false;  // fetch_volume() was called: follow the scene's volume
-    bool volume_requested_ = false;
-    // A VOLUME_REQUEST sent and not yet answered (by a first chunk or an error). When the scene
-    // switches volumes meanwhile, that answer is stale: the server answers in order, so the
-    // next VolumeUnavailable (or chunk of the old volume) answers it, not the new request.
-    bool answer_pending_ = false;
-    bool stale_answer_pending_ = false;
+    VolumeFetch fetch_;  // with which request the server still owes an answer to
 
     // This connection's bytes.
     FrameDecoder decoder_{kMaxPayloadBytes};

@@ -2,6 +2,7 @@
 
 #include <cstring>
 #include <stdexcept>
+#include <utility>
 
 #include "common/base/enum_names.h"
 #include "common/volume/volume_hash.h"
@@ -49,10 +50,27 @@ void VolumeFetch::start(const VolumeIdentity& identity, std::uint64_t max_bytes)
 
 VolumeRequest VolumeFetch::next_request() {
     if (progress_.received > 0) ++progress_.resumes;
+    requested_ = answer_pending_ = true;
     return {identity_.hash, progress_.received, 0};
 }
 
+void VolumeFetch::forget_request() {
+    stale_answer_pending_ = answer_pending_;
+    requested_ = answer_pending_ = false;
+}
+
+void VolumeFetch::unavailable(const std::string& reason, bool scene_names_it) {
+    const bool stale = std::exchange(stale_answer_pending_, false);
+    if (stale || !active() || !scene_names_it) return;
+    answer_pending_ = false;
+    fail(reason);
+}
+
 void VolumeFetch::accept(const VolumeChunk& chunk) {
+    if (chunk.hash == identity_.hash)
+        answer_pending_ = false;
+    else
+        stale_answer_pending_ = false;  // the old request was answered with chunks
     if (!active() || chunk.hash != identity_.hash) return;
     if (chunk.total != progress_.total)
         throw ProtocolError(ErrorCode::BadPayload, "VOLUME_CHUNK: server sends a volume of " +

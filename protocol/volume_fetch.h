@@ -1,6 +1,7 @@
 #pragma once
 // The renderer's half of a volume transfer: collects VOLUME_CHUNK bytes for one volume identity,
-// knows where to resume after a lost connection, and checks the content hash of the result.
+// knows where to resume after a lost connection, checks the content hash of the result, and keeps
+// which request the server still owes an answer to on the connection now open.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -33,12 +34,29 @@ class VolumeFetch {
     // identity with no voxels.
     void start(const VolumeIdentity& identity, std::uint64_t max_bytes = 0);
     bool failed() const { return progress_.state == FetchState::Failed; }
-    // The request that continues the fetch; counts a resume when the offset is nonzero.
+    // The request that continues the fetch, sent on this connection from now on; counts a resume
+    // when the offset is nonzero.
     VolumeRequest next_request();
     // Takes one chunk; throws ProtocolError when it does not fit the volume being fetched.
     // A chunk of another volume (a stream that was replaced) is ignored.
     void accept(const VolumeChunk& chunk);
     void fail(const std::string& reason);
+
+    // fetch_volume() was called: from then on the fetch follows the scene's volume.
+    void follow_scene() { following_scene_ = true; }
+    bool following_scene() const { return following_scene_; }
+
+    // A new connection: nothing requested on it yet, no answer owed.
+    void on_connected() { requested_ = answer_pending_ = stale_answer_pending_ = false; }
+    bool requested() const { return requested_; }
+    // The scene switched volumes: the request sent for the old one no longer counts, and as the
+    // server answers in order, the answer it still owes (chunks of the old volume or a
+    // VOLUME_UNAVAILABLE) is stale.
+    void forget_request();
+    // A VOLUME_UNAVAILABLE: fails the fetch with `reason` when it answers this fetch's request
+    // and the server's scene names this volume (`scene_names_it`); otherwise a SCENE naming
+    // another volume is on its way and restarts the fetch.
+    void unavailable(const std::string& reason, bool scene_names_it);
 
     bool active() const { return progress_.state == FetchState::Fetching; }
     const VolumeIdentity& identity() const { return identity_; }
@@ -54,6 +72,10 @@ class VolumeFetch {
     std::vector<float> building_;
     DataType datatype_ = DataType::Float32;
     std::shared_ptr<const Volume> done_;
+    bool following_scene_ = false;
+    bool requested_ = false;       // on this connection
+    bool answer_pending_ = false;  // a request sent and not yet answered
+    bool stale_answer_pending_ = false;
 };
 
 }  // namespace volpaint::protocol
