@@ -40,64 +40,49 @@ void encode_as(std::span<const float> values, bool swapped, std::vector<std::uin
     }
 }
 
+// Calls f with a value of the C++ type that stores one component of `type`, and whether the
+// file's byte order applies (never to RGB24's single bytes).
+template <typename F>
+void with_stored_type(DataType type, bool swapped, F f) {
+    switch (type) {
+        case DataType::UInt8:
+            return f(std::uint8_t{}, swapped);
+        case DataType::Int8:
+            return f(std::int8_t{}, swapped);
+        case DataType::Int16:
+            return f(std::int16_t{}, swapped);
+        case DataType::UInt16:
+            return f(std::uint16_t{}, swapped);
+        case DataType::Int32:
+            return f(std::int32_t{}, swapped);
+        case DataType::UInt32:
+            return f(std::uint32_t{}, swapped);
+        case DataType::Float32:
+            return f(float{}, swapped);
+        case DataType::Float64:
+            return f(double{}, swapped);
+        case DataType::RGB24:
+            return f(std::uint8_t{}, false);
+    }
+}
+
 }  // namespace
 
 void decode_voxels(std::span<const std::uint8_t> bytes, DataType type, bool swapped, float slope,
                    float inter, std::span<float> out) {
-    switch (type) {
-        case DataType::UInt8:
-            return decode_as<std::uint8_t>(bytes, swapped, slope, inter, out);
-        case DataType::Int8:
-            return decode_as<std::int8_t>(bytes, swapped, slope, inter, out);
-        case DataType::Int16:
-            return decode_as<std::int16_t>(bytes, swapped, slope, inter, out);
-        case DataType::UInt16:
-            return decode_as<std::uint16_t>(bytes, swapped, slope, inter, out);
-        case DataType::Int32:
-            return decode_as<std::int32_t>(bytes, swapped, slope, inter, out);
-        case DataType::UInt32:
-            return decode_as<std::uint32_t>(bytes, swapped, slope, inter, out);
-        case DataType::Float32:
-            return decode_as<float>(bytes, swapped, slope, inter, out);
-        case DataType::Float64:
-            return decode_as<double>(bytes, swapped, slope, inter, out);
-        case DataType::RGB24:
-            return decode_as<std::uint8_t>(bytes, false, 0.0f, 0.0f, out);
-    }
+    // NIfTI never scales RGB24.
+    if (type == DataType::RGB24) slope = inter = 0.0f;
+    with_stored_type(type, swapped, [&](auto stored, bool swap) {
+        decode_as<decltype(stored)>(bytes, swap, slope, inter, out);
+    });
 }
 
 std::vector<std::uint8_t> encode_voxels(std::span<const float> values, DataType type,
                                         bool swapped) {
     std::vector<std::uint8_t> out;
-    switch (type) {
-        case DataType::UInt8:
-            encode_as<std::uint8_t>(values, swapped, out);
-            break;
-        case DataType::Int8:
-            encode_as<std::int8_t>(values, swapped, out);
-            break;
-        case DataType::Int16:
-            encode_as<std::int16_t>(values, swapped, out);
-            break;
-        case DataType::UInt16:
-            encode_as<std::uint16_t>(values, swapped, out);
-            break;
-        case DataType::Int32:
-            encode_as<std::int32_t>(values, swapped, out);
-            break;
-        case DataType::UInt32:
-            encode_as<std::uint32_t>(values, swapped, out);
-            break;
-        case DataType::Float32:
-            encode_as<float>(values, swapped, out);
-            break;
-        case DataType::Float64:
-            encode_as<double>(values, swapped, out);
-            break;
-        case DataType::RGB24:
-            encode_as<std::uint8_t>(values, false, out);
-            break;
-    }
+    with_stored_type(type, swapped, [&](auto stored, bool swap) {
+        encode_as<decltype(stored)>(values, swap, out);
+    });
     return out;
 }
 
