@@ -246,11 +246,12 @@ std::unique_ptr<EglContext::Handle> open_any(int width, int height, EglPlatform 
 
 }  // namespace
 
-EglContext::EglContext(int width, int height, EglPlatform platform)
-    : width_(width), height_(height) {
+EglContext::EglContext(int width, int height, EglPlatform platform) {
     if (width <= 0 || height <= 0)
         throw std::invalid_argument("EGL: image size must be positive, got " +
                                     std::to_string(width) + "x" + std::to_string(height));
+    width_ = width;
+    height_ = height;
     handle_ = open_any(width, height, platform);
     gl_ = load_gl_functions(
         [](const char* name) { return reinterpret_cast<void*>(eglGetProcAddress(name)); });

@@ -12,29 +12,21 @@ namespace volpaint {
 // Which EGL platforms to try; Any is the device platform, then surfaceless (tests pick one).
 enum class EglPlatform { Any, Device, Surfaceless };
 
-class EglContext final : public GlContext {
+class EglContext final : public SizedGlContext {
   public:
     // Tries each EGL device (hardware first), then the surfaceless platform. Throws
     // std::runtime_error starting "EGL:" and giving each platform's reason when none works.
     EglContext(int width, int height, EglPlatform platform = EglPlatform::Any);
     ~EglContext() override;
-    EglContext(const EglContext&) = delete;
-    EglContext& operator=(const EglContext&) = delete;
 
-    const GlFunctions& gl() const override { return gl_; }
     void make_current() override;
-    int width() const override { return width_; }
-    int height() const override { return height_; }
     void present() override;
-    bool offscreen() const override { return true; }
     std::string platform() const override;
 
     struct Handle;  // EGL display, context and surface
 
   private:
     std::unique_ptr<Handle> handle_;
-    int width_ = 0, height_ = 0;
-    GlFunctions gl_;
 };
 
 }  // namespace volpaint

@@ -6,7 +6,7 @@
 namespace volpaint {
 
 FramebufferContext::FramebufferContext(GlFunctions gl, int width, int height)
-    : gl_(gl), colour_(make_texture(gl_)), framebuffer_(make_framebuffer(gl_)) {
+    : SizedGlContext(gl), colour_(make_texture(gl_)), framebuffer_(make_framebuffer(gl_)) {
     resize(width, height);
 }
 

@@ -7,16 +7,13 @@
 
 namespace volpaint {
 
-class FramebufferContext final : public GlContext {
+class FramebufferContext final : public SizedGlContext {
   public:
     // `gl`: the host context's entry points. Throws std::runtime_error when the driver cannot
     // make an RGBA8 framebuffer of that size, std::invalid_argument for a size below 1 x 1.
     FramebufferContext(GlFunctions gl, int width, int height);
 
-    const GlFunctions& gl() const override { return gl_; }
     void make_current() override {}  // the host's context is current: it owns the window
-    int width() const override { return width_; }
-    int height() const override { return height_; }
     void present() override;  // waits for the frame (nothing is shown here: the host shows it)
     GLuint framebuffer() const override { return framebuffer_.id(); }
 
@@ -26,8 +23,6 @@ class FramebufferContext final : public GlContext {
     void resize(int width, int height);
 
   private:
-    GlFunctions gl_;
-    int width_ = 0, height_ = 0;
     GlTexture colour_;
     GlFramebuffer framebuffer_;
 };

@@ -10,7 +10,11 @@ namespace volpaint {
 
 class GlContext {
   public:
+    GlContext() = default;
     virtual ~GlContext() = default;
+    // A context owns a driver's state, and the renderer holds on to the one it was made with.
+    GlContext(const GlContext&) = delete;
+    GlContext& operator=(const GlContext&) = delete;
     virtual const GlFunctions& gl() const = 0;
     // GL calls go to the current context; a renderer makes its own current when it is made.
     virtual void make_current() = 0;
@@ -32,6 +36,22 @@ class GlContext {
     virtual std::string platform() const { return {}; }
     // GL_VERSION and GL_RENDERER of the context (and its platform), for logs.
     std::string describe() const;
+};
+
+// A context that keeps its entry points and size itself: the off-screen ones and a framebuffer
+// object inside another context (a window's size is whatever GLFW says).
+class SizedGlContext : public GlContext {
+  public:
+    const GlFunctions& gl() const override { return gl_; }
+    int width() const override { return width_; }
+    int height() const override { return height_; }
+
+  protected:
+    SizedGlContext() = default;
+    explicit SizedGlContext(GlFunctions gl) : gl_(gl) {}
+
+    GlFunctions gl_;
+    int width_ = 0, height_ = 0;
 };
 
 }  // namespace volpaint

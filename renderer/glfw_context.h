@@ -17,8 +17,6 @@ class GlfwContext final : public GlContext {
     // Throws std::runtime_error when GLFW has no display or cannot create the context.
     GlfwContext(int width, int height, const std::string& title);
     ~GlfwContext() override;
-    GlfwContext(const GlfwContext&) = delete;
-    GlfwContext& operator=(const GlfwContext&) = delete;
 
     const GlFunctions& gl() const override { return gl_; }
     void make_current() override;
