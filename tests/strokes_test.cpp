@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -43,6 +44,24 @@ std::string error_of(const std::string& text) {
 }
 
 const std::string kHead = R"({"format": "volpaint-strokes/1", "strokes": [)";
+
+// A malformed file and a fragment its error must contain.
+struct Malformed {
+    std::string text, error;
+};
+
+// One stroke with fields as JSON text; a null field is left out.
+struct BadStroke {
+    const char *axis, *center, *radius, *paint, *error;
+    std::string json() const {
+        std::string fields;
+        for (const auto& [name, value] :
+             {std::pair{"axis", axis}, {"center", center}, {"radius", radius}, {"paint", paint}})
+            if (value)
+                fields += std::string(fields.empty() ? "" : ", ") + '"' + name + "\": " + value;
+        return "{" + fields + "}";
+    }
+};
 }  // namespace
 
 TEST(Strokes, ReadsTheBenchFiles) {
@@ -63,33 +82,24 @@ TEST(Strokes, ReadsTheBenchFiles) {
 }
 
 TEST(Strokes, MalformedFilesNameTheFileAndTheReason) {
-    EXPECT_NE(error_of("{not json").find("not valid JSON"), std::string::npos);
-    EXPECT_NE(error_of("[1, 2]").find("JSON object"), std::string::npos);
-    EXPECT_NE(error_of(R"({"strokes": []})").find("missing 'format'"), std::string::npos);
-    EXPECT_NE(error_of(R"({"format": "volpaint-strokes/2", "strokes": []})").find("unsupported"),
-              std::string::npos);
-    EXPECT_NE(error_of(R"({"format": "volpaint-strokes/1"})").find("'strokes'"), std::string::npos);
-    const auto stroke_error = [](const std::string& stroke) {
-        return error_of(kHead + stroke + "]}");
+    const Malformed files[] = {
+        {"{not json", "not valid JSON"},
+        {"[1, 2]", "JSON object"},
+        {R"({"strokes": []})", "missing 'format'"},
+        {R"({"format": "volpaint-strokes/2", "strokes": []})", "unsupported"},
+        {R"({"format": "volpaint-strokes/1"})", "'strokes'"},
     };
-    EXPECT_NE(stroke_error(R"({"axis": 3, "center": [1,2,3], "radius": 1, "paint": "material"})")
-                  .find("stroke 0: 'axis' must be 0, 1 or 2"),
-              std::string::npos);
-    EXPECT_NE(stroke_error(R"({"axis": 0, "center": [1,2], "radius": 1, "paint": "material"})")
-                  .find("'center'"),
-              std::string::npos);
-    EXPECT_NE(stroke_error(R"({"axis": 0, "center": [1,2.5,3], "radius": 1, "paint": "material"})")
-                  .find("integer"),
-              std::string::npos);
-    EXPECT_NE(stroke_error(R"({"axis": 0, "center": [1,2,3], "radius": -1, "paint": "material"})")
-                  .find("'radius'"),
-              std::string::npos);
-    EXPECT_NE(stroke_error(R"({"axis": 0, "center": [1,2,3], "radius": 1, "paint": "bone"})")
-                  .find("'paint'"),
-              std::string::npos);
-    EXPECT_NE(
-        stroke_error(R"({"axis": 0, "center": [1,2,3], "paint": "bone"})").find("missing 'radius'"),
-        std::string::npos);
+    for (const Malformed& m : files) EXPECT_NE(error_of(m.text).find(m.error), std::string::npos);
+    const BadStroke strokes[] = {
+        {"3", "[1,2,3]", "1", R"("material")", "stroke 0: 'axis' must be 0, 1 or 2"},
+        {"0", "[1,2]", "1", R"("material")", "'center'"},
+        {"0", "[1,2.5,3]", "1", R"("material")", "integer"},
+        {"0", "[1,2,3]", "-1", R"("material")", "'radius'"},
+        {"0", "[1,2,3]", "1", R"("bone")", "'paint'"},
+        {"0", "[1,2,3]", nullptr, R"("bone")", "missing 'radius'"},
+    };
+    for (const BadStroke& b : strokes)
+        EXPECT_NE(error_of(kHead + b.json() + "]}").find(b.error), std::string::npos) << b.json();
 }
 
 TEST(Strokes, MissingFileIsNamed) {
