@@ -54,6 +54,16 @@ class ItkFormats : public ::testing::Test {
     }
     static void TearDownTestSuite() { fs::remove_all(data_dir()); }
 
+    // dcm2niix's NIfTI of the DICOM series in data_dir()/series; "" when dcm2niix is missing.
+    static std::string dcm2niix_of(const std::string& series) {
+        if (!command_succeeds("command -v dcm2niix")) return "";
+        const fs::path out = data_dir() / ("dcm2niix_" + series);
+        fs::create_directories(out);
+        EXPECT_TRUE(command_succeeds("dcm2niix -o " + out.string() + " -f colin " +
+                                     (data_dir() / series).string()));
+        return (out / "colin.nii").string();
+    }
+
     static void SetUpTestSuite() {
         skip_reason_ = missing_tool();
         if (!skip_reason_.empty()) return;
@@ -243,12 +253,9 @@ IndexMap index_map(const Affine& a, const Affine& b) {
 }
 
 TEST_F(ItkFormats, DicomAgreesWithDcm2niixsConversion) {
-    if (!command_succeeds("command -v dcm2niix")) GTEST_SKIP() << "dcm2niix is not installed";
-    const fs::path out = data_dir() / "dcm2niix";
-    fs::create_directories(out);
-    ASSERT_TRUE(command_succeeds("dcm2niix -o " + out.string() + " -f colin " +
-                                 (data_dir() / "dicom").string()));
-    const Volume referee = load_volume((out / "colin.nii").string());
+    const std::string converted = dcm2niix_of("dicom");
+    if (converted.empty()) GTEST_SKIP() << "dcm2niix is not installed";
+    const Volume referee = load_volume(converted);
     const Volume ours = load_volume((data_dir() / "dicom").string());
     ASSERT_EQ(ours.dims().count(), referee.dims().count());
     const Affine ours_world = world_of(ours), referee_world = world_of(referee);
@@ -333,12 +340,8 @@ TEST_F(ItkFormats, DamagedFilesAreRefusedByName) {
 // dcm2niix's uint16 NIfTI of a uint8 series stores the rows bottom-up; loaded, it must be the
 // original grid again, voxel for voxel, so stroke files paint the same anatomy on both.
 TEST_F(ItkFormats, Dcm2niixOfAnAxialSeriesLoadsAsTheOriginalGrid) {
-    if (!command_succeeds("command -v dcm2niix")) GTEST_SKIP() << "dcm2niix is not installed";
-    const fs::path out = data_dir() / "dcm2niix_axial";
-    fs::create_directories(out);
-    ASSERT_TRUE(command_succeeds("dcm2niix -o " + out.string() + " -f colin " +
-                                 (data_dir() / "dicom_axial").string()));
-    const std::string converted = (out / "colin.nii").string();
+    const std::string converted = dcm2niix_of("dicom_axial");
+    if (converted.empty()) GTEST_SKIP() << "dcm2niix is not installed";
     const Volume as_stored = load_volume(converted, {.keep_file_axes = true});
     EXPECT_LT(world_of(as_stored)[1][1], 0) << "dcm2niix no longer flips rows; the test is moot";
     const Volume colin = load_volume(kColin27);

@@ -17,6 +17,14 @@ std::shared_ptr<Volume> make_volume(Dims dims, float seed) {
     return v;
 }
 
+// What the client reports changed once it holds `scene` from the server (nothing on a timeout).
+std::optional<SceneChange> change_after(Server& server, Client& client, Scene scene) {
+    const std::uint64_t version = scene.version;
+    server.set_scene(std::move(scene));
+    EXPECT_TRUE(poll_until(client, [&] { return client.scene()->version == version; }));
+    return client.take_scene_change();
+}
+
 TEST(ProtocolClient, ManyClientsSeeIncreasingVersionsAndEndOnTheNewest) {
     LogSink log;
     Server server(fast_server_options(log));
@@ -95,9 +103,7 @@ TEST(ProtocolClient, SceneChangesAreReportedApartFromWeightUpdates) {
 
     Scene more = make_scene(2);
     more.materials.push_back({2, {"skull", {1, 1, 1}, 0.8f, {}}, true, 8});
-    server.set_scene(more);
-    ASSERT_TRUE(poll_until(client, [&] { return client.scene()->version == 2; }));
-    auto added = client.take_scene_change();
+    const auto added = change_after(server, client, more);
     ASSERT_TRUE(added);
     EXPECT_TRUE(added->materials);
     EXPECT_FALSE(added->spec || added->volume);
@@ -105,9 +111,7 @@ TEST(ProtocolClient, SceneChangesAreReportedApartFromWeightUpdates) {
     Scene spec = more;
     spec.version = 3;
     spec.spec.neighbours = 0;
-    server.set_scene(spec);
-    ASSERT_TRUE(poll_until(client, [&] { return client.scene()->version == 3; }));
-    auto respec = client.take_scene_change();
+    const auto respec = change_after(server, client, spec);
     ASSERT_TRUE(respec);
     EXPECT_TRUE(respec->spec);
     EXPECT_FALSE(respec->materials || respec->volume);

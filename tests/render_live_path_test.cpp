@@ -14,6 +14,13 @@ namespace {
 struct Fixture : test::RenderView {
     std::shared_ptr<const Volume> volume = test::small_head(32);
     FeatureSpec spec = FeatureSpec::paper_scalar();
+
+    // Shows the live material and returns its weights (not yet sent): a band of values.
+    WeightSet band_scene() {
+        WeightSet w = make_band_network(spec, 70, 135, 6);
+        renderer.set_scene(test::live_scene(volume, spec, w.hidden, 0.3f));
+        return w;
+    }
 };
 
 double coverage(const std::vector<std::uint8_t>& img) {
@@ -22,8 +29,7 @@ double coverage(const std::vector<std::uint8_t>& img) {
 
 TEST(LivePath, BakedOnTheCpuItRendersLikeTheShaderNetwork) {
     Fixture f;
-    WeightSet w = make_band_network(f.spec, 70, 135, 6);
-    f.renderer.set_scene(test::live_scene(f.volume, f.spec, w.hidden, 0.3f));
+    WeightSet w = f.band_scene();
     f.renderer.update_weights(w);
     const auto shader = f.render();
     f.renderer.set_live_path(LivePath::Bake);
@@ -41,8 +47,7 @@ TEST(LivePath, BakedOnTheCpuItRendersLikeTheShaderNetwork) {
 TEST(LivePath, EachNewVersionIsBakedWithoutANewProgram) {
     Fixture f;
     f.renderer.set_live_path(LivePath::Bake);
-    WeightSet w = make_band_network(f.spec, 70, 135, 6);
-    f.renderer.set_scene(test::live_scene(f.volume, f.spec, w.hidden, 0.3f));
+    WeightSet w = f.band_scene();
     const auto empty = f.render();  // no weights yet: nothing shows
     EXPECT_LT(coverage(empty), 0.01);
     ASSERT_TRUE(f.renderer.update_weights(w));
@@ -63,8 +68,7 @@ TEST(LivePath, EachNewVersionIsBakedWithoutANewProgram) {
 TEST(LivePath, AutoMeasuresBothPathsThenKeepsOne) {
     Fixture f;
     f.renderer.set_live_path(LivePath::Auto);
-    WeightSet w = make_band_network(f.spec, 70, 135, 6);
-    f.renderer.set_scene(test::live_scene(f.volume, f.spec, w.hidden, 0.3f));
+    WeightSet w = f.band_scene();
     for (int i = 0; i < 3; ++i) f.render();  // no weights: nothing to measure
     EXPECT_EQ(f.renderer.live_path(), LivePath::Shader);
     EXPECT_EQ(f.renderer.live_path_decision(), "");

@@ -132,6 +132,12 @@ int run_trainer_on_phantom(int size, std::uint64_t seed, const std::string& stro
                        out);
 }
 
+// A run that failed and said why.
+void expect_failed_saying(int rc, const std::string& out, const std::string& reason) {
+    EXPECT_NE(rc, 0) << out;
+    EXPECT_NE(out.find(reason), std::string::npos) << out;
+}
+
 // Painting only material cannot train: the run fails, naming the material and the reason.
 TEST(Headless, AMaterialThatCannotTrainFailsTheRunNamingIt) {
     std::string out;
@@ -140,10 +146,7 @@ TEST(Headless, AMaterialThatCannotTrainFailsTheRunNamingIt) {
         one_stroke_file("tumour",
                         R"({"axis": 2, "center": [12, 12, 12], "radius": 3, "paint": "material"})"),
         "", out);
-    EXPECT_NE(rc, 0) << out;
-    EXPECT_NE(out.find("material 'tumour' could not be trained: no background samples"),
-              std::string::npos)
-        << out;
+    expect_failed_saying(rc, out, "material 'tumour' could not be trained: no background samples");
 }
 
 // An absurd radius (10 000) would paint whole slices and make training diverge; it is refused
@@ -156,10 +159,7 @@ TEST(Headless, AnAbsurdRadiusIsRefusedNamingTheLimit) {
                         R"({"axis": 2, "center": [12, 12, 12], "radius": 3, "paint": "background"},
                     {"axis": 2, "center": [12, 12, 13], "radius": 10000, "paint": "material"})"),
         "", out);
-    EXPECT_NE(rc, 0) << out;
-    EXPECT_NE(out.find("huge.json': stroke 1: radius 10000 exceeds the limit 24"),
-              std::string::npos)
-        << out;
+    expect_failed_saying(rc, out, "huge.json': stroke 1: radius 10000 exceeds the limit 24");
     EXPECT_EQ(out.find("training:"), std::string::npos) << "trained anyway: " << out;
 }
 
@@ -170,10 +170,8 @@ TEST(Headless, RepeatedDivergenceFailsTheRun) {
     std::string out;
     const int rc = run_trainer_on_phantom(48, 11, "brain.json", phantom_strokes("brain", true),
                                           " --learning-rate 1e-9", out);
-    EXPECT_NE(rc, 0) << out;
-    EXPECT_NE(out.find("material 'brain' could not be trained: training diverged repeatedly"),
-              std::string::npos)
-        << out;
+    expect_failed_saying(rc, out,
+                         "material 'brain' could not be trained: training diverged repeatedly");
 }
 
 TEST(Engine, PaintRefusesAnAbsurdRadiusAndChangesNothing) {
