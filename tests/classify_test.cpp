@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/features/feature_spec_text.h"
 #include "common/features/normalisation.h"
 #include "common/learning/network.h"
 #include "synthetic_samples.h"
@@ -39,55 +40,23 @@ struct Case {
     int hidden;
 };
 
+FeatureSpec most_encodings(FeatureSpec spec) {
+    spec.position_frequencies = FeatureSpec::kMaxPositionFrequencies;
+    return spec;
+}
+
 const Case kCases[] = {
     {"paper11", FeatureSpec::paper_scalar(), 8},
-    {"value",
-     {.channels = 1, .value = true, .gradient = false, .neighbours = 0, .position = false},
-     4},
-    {"value_grad",
-     {.channels = 1, .value = true, .gradient = true, .neighbours = 0, .position = false},
-     5},
-    {"scalar12",
-     {.channels = 1, .value = true, .gradient = true, .neighbours = 12, .position = true},
-     20},
-    {"neighbours_only",
-     {.channels = 1, .value = false, .gradient = false, .neighbours = 6, .position = false},
-     3},
+    {"value", parse_feature_spec("value"), 4},
+    {"value_grad", parse_feature_spec("value,gradient"), 5},
+    {"scalar12", parse_feature_spec("value,gradient,n12,position"), 20},
+    {"neighbours_only", parse_feature_spec("n6"), 3},
     {"rgb24", FeatureSpec::paper_rgb(6), 8},
-    {"paper11_squared",
-     {.channels = 1,
-      .value = true,
-      .gradient = true,
-      .neighbours = 6,
-      .position = true,
-      .position_squared = true},
-     8},
-    {"squared_only",
-     {.channels = 1,
-      .value = true,
-      .gradient = false,
-      .neighbours = 0,
-      .position = false,
-      .position_squared = true},
-     4},
+    {"paper11_squared", FeatureSpec::paper_squared_scalar(), 8},
+    {"squared_only", parse_feature_spec("value,position2"), 4},
     {"rgb42", FeatureSpec::paper_rgb(12), 12},
-    {"paper11_squared_encoded",
-     {.channels = 1,
-      .value = true,
-      .gradient = true,
-      .neighbours = 6,
-      .position = true,
-      .position_squared = true,
-      .position_frequencies = FeatureSpec::kMaxPositionFrequencies},
-     8},
-    {"encoded_only",
-     {.channels = 1,
-      .value = false,
-      .gradient = false,
-      .neighbours = 0,
-      .position = false,
-      .position_frequencies = 2},
-     3},
+    {"paper11_squared_encoded", most_encodings(FeatureSpec::paper_squared_scalar()), 8},
+    {"encoded_only", parse_feature_spec("posenc2"), 3},
 };
 
 std::vector<Kernel> kernels() {

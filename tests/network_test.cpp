@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "common/base/random.h"
+#include "common/features/feature_spec_text.h"
 #include "common/features/features.h"
 #include "common/features/normalisation.h"
 #include "common/learning/network_trainer.h"
@@ -167,12 +168,7 @@ TEST(NetworkTrainer, PositionNoiseIsItsOwnGroup) {
 // it.
 TEST(NetworkTrainer, PositionJitterMovesEveryPositionInputTogether) {
     const auto v = testing::make_volume(32, [](int, int, int) { return 1.0f; });
-    const FeatureSpec spec{.channels = 1,
-                           .value = false,
-                           .gradient = false,
-                           .neighbours = 0,
-                           .position = true,
-                           .position_frequencies = 3};
+    const FeatureSpec spec = parse_feature_spec("position,posenc3");
     const auto score_with = [&](float jitter) {
         return score_on_band(
             v, spec, {.input_noise = 0.0f, .position_noise = 0.0f, .position_jitter = jitter});
@@ -187,12 +183,7 @@ TEST(NetworkTrainer, PositionJitterMovesEveryPositionInputTogether) {
 // A spec without plain position inputs cannot know the coordinate: jitter is off, not wrong.
 TEST(NetworkTrainer, PositionJitterNeedsPlainPositionInputs) {
     const auto v = testing::make_volume(16, [](int x, int, int) { return float(x); });
-    const FeatureSpec spec{.channels = 1,
-                           .value = true,
-                           .gradient = false,
-                           .neighbours = 0,
-                           .position = false,
-                           .position_frequencies = 2};
+    const FeatureSpec spec = parse_feature_spec("value,posenc2");
     SampleSet s(spec.input_count());
     std::vector<float> row(spec.input_count());
     for (int x = 0; x < 16; ++x) {

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/features/feature_spec_text.h"
 #include "common/features/features.h"
 #include "render_fixtures.h"
 #include "renderer/osmesa_context.h"
@@ -66,12 +67,7 @@ TEST(RenderNetwork, PositionEncodingsMatchCpuPerVoxel) {
 }
 
 TEST(RenderNetwork, PositionEncodingsAloneMatchCpuPerVoxel) {
-    const FeatureSpec spec{.channels = 1,
-                           .value = true,
-                           .gradient = false,
-                           .neighbours = 0,
-                           .position = false,
-                           .position_frequencies = 3};
+    const FeatureSpec spec = parse_feature_spec("value,posenc3");
     expect_matches_cpu(test::small_head(16), spec, 5);
 }
 
