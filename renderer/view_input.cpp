@@ -1,36 +1,28 @@
 #include "renderer/view_input.h"
 
+#include <string_view>
+
 namespace volpaint {
 
+namespace {
+// The characters typed for each view action: either case, and a key's shifted and unshifted
+// character ('+' and '=') so that no modifier is needed.
+struct KeyChars {
+    std::string_view chars;
+    ViewKey key;
+};
+constexpr KeyChars kKeyChars[] = {
+    {"rR", ViewKey::ResetView},   {"cC", ViewKey::ToggleCuts},      {"+=", ViewKey::ZoomIn},
+    {"-_", ViewKey::ZoomOut},     {"hH?", ViewKey::ToggleHelp},     {"]", ViewKey::FirstCutForward},
+    {"[", ViewKey::FirstCutBack}, {"}", ViewKey::SecondCutForward}, {"{", ViewKey::SecondCutBack},
+};
+}  // namespace
+
 std::optional<ViewKey> view_key_for_char(unsigned codepoint) {
-    switch (codepoint) {
-        case 'r':
-        case 'R':
-            return ViewKey::ResetView;
-        case 'c':
-        case 'C':
-            return ViewKey::ToggleCuts;
-        case '+':
-        case '=':
-            return ViewKey::ZoomIn;
-        case '-':
-        case '_':
-            return ViewKey::ZoomOut;
-        case 'h':
-        case 'H':
-        case '?':
-            return ViewKey::ToggleHelp;
-        case ']':
-            return ViewKey::FirstCutForward;
-        case '[':
-            return ViewKey::FirstCutBack;
-        case '}':
-            return ViewKey::SecondCutForward;
-        case '{':
-            return ViewKey::SecondCutBack;
-        default:
-            return std::nullopt;
-    }
+    if (codepoint > 127) return std::nullopt;
+    for (const KeyChars& k : kKeyChars)
+        if (k.chars.find(static_cast<char>(codepoint)) != std::string_view::npos) return k.key;
+    return std::nullopt;
 }
 
 void PointerTracker::move(double x, double y, InputDelta& into) {

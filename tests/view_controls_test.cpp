@@ -72,7 +72,9 @@ TEST(ViewKeys, CharactersAndSpecialKeysMapToActions) {
     EXPECT_EQ(view_key_for_char('}'), ViewKey::SecondCutForward);
     EXPECT_EQ(view_key_for_char('{'), ViewKey::SecondCutBack);
     EXPECT_EQ(view_key_for_char('x'), std::nullopt);
-    EXPECT_EQ(view_key_for_char(0x00e9), std::nullopt);  // é
+    EXPECT_EQ(view_key_for_char(0x00e9), std::nullopt);       // é
+    EXPECT_EQ(view_key_for_char(0x100 + 'r'), std::nullopt);  // not 'r' cut to a byte
+    EXPECT_EQ(view_key_for_char(0), std::nullopt);
     EXPECT_EQ(view_key_for_glfw_key(GLFW_KEY_ESCAPE), ViewKey::Quit);
     EXPECT_EQ(view_key_for_glfw_key(GLFW_KEY_F1), ViewKey::ToggleHelp);
     EXPECT_EQ(view_key_for_glfw_key(GLFW_KEY_H), std::nullopt);  // typed: the char callback's
