@@ -6,15 +6,12 @@
 set -uo pipefail
 cd "$(dirname "$0")/.."
 name=renderer_window
-for tool in Xvfb xdotool python3; do
-  command -v "$tool" >/dev/null || { echo "SKIP $name: $tool is not installed"; exit 0; }
-done
+source scripts/xvfb.sh
+if tool=$(missing_tool Xvfb xdotool python3); then echo "SKIP $name: $tool is not installed"; exit 0; fi
 out=${VOLPAINT_GUI_OUT:-build/gui-test}/renderer
 rm -rf "$out"; mkdir -p "$out"
-source scripts/xvfb.sh
 renderer= xvfb=
-cleanup() { [ -n "$renderer" ] && kill "$renderer" 2>/dev/null; [ -n "$xvfb" ] && kill "$xvfb" 2>/dev/null; wait 2>/dev/null; }
-trap cleanup EXIT
+trap 'stop_watching "$renderer"' EXIT
 start_xvfb "$out/xvfb.log" || { echo "FAIL $name: Xvfb did not start: $(tail -2 "$out/xvfb.log")"; exit 1; }
 frames=400
 # Frames 300 ms apart: a drag sent in one xdotool call lands between two of them.

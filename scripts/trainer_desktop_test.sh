@@ -8,9 +8,8 @@
 set -uo pipefail
 cd "$(dirname "$0")/.."
 name=trainer_desktop
-for tool in Xvfb xdotool xrdb import python3; do
-  command -v "$tool" >/dev/null || { echo "SKIP $name: $tool is not installed"; exit 0; }
-done
+source scripts/xvfb.sh
+if tool=$(missing_tool Xvfb xdotool xrdb import python3); then echo "SKIP $name: $tool is not installed"; exit 0; fi
 python="${PYTHON:-/usr/bin/python3}"  # Debian's, which has python3-xlib
 "$python" -c "import Xlib" 2>/dev/null || { echo "SKIP $name: python3-xlib is not installed"; exit 0; }
 templates=/usr/share/mricron/templates
@@ -20,10 +19,8 @@ rm -rf "$out"; mkdir -p "$out"
 out=$(cd "$out" && pwd)
 # Sessions, the recent list and GTK's settings stay inside the test's folder.
 export XDG_DATA_HOME="$out/xdg" XDG_CONFIG_HOME="$out/config" NO_AT_BRIDGE=1 GSETTINGS_BACKEND=memory
-source scripts/xvfb.sh
 trainer= xvfb=
-cleanup() { [ -n "$trainer" ] && kill "$trainer" 2>/dev/null; [ -n "$xvfb" ] && kill "$xvfb" 2>/dev/null; wait 2>/dev/null; }
-trap cleanup EXIT
+trap 'stop_watching "$trainer"' EXIT
 fail() { echo "FAIL $name: $*"; exit 1; }
 wait_for_line() {  # LOG PATTERN SECONDS
   for _ in $(seq $(($3 * 10))); do grep -q "$2" "$1" && return 0; sleep 0.1; done

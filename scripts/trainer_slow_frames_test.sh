@@ -6,18 +6,15 @@
 set -uo pipefail
 cd "$(dirname "$0")/.."
 name=trainer_slow_frames
-for tool in Xvfb xdotool python3; do
-  command -v "$tool" >/dev/null || { echo "SKIP $name: $tool is not installed"; exit 0; }
-done
+source scripts/xvfb.sh
+if tool=$(missing_tool Xvfb xdotool python3); then echo "SKIP $name: $tool is not installed"; exit 0; fi
 volume=/usr/share/mricron/templates/ch2.nii.gz
 [ -f "$volume" ] || { echo "SKIP $name: $volume missing (scripts/setup.sh installs mricron-data)"; exit 0; }
 out=${VOLPAINT_GUI_OUT:-build/gui-test}/slow_frames
 rm -rf "$out"; mkdir -p "$out"
-source scripts/xvfb.sh
 source scripts/slicer_screen.sh
 trainer= xvfb=
-cleanup() { [ -n "$trainer" ] && kill "$trainer" 2>/dev/null; [ -n "$xvfb" ] && kill "$xvfb" 2>/dev/null; wait 2>/dev/null; }
-trap cleanup EXIT
+trap 'stop_watching "$trainer"' EXIT
 start_xvfb "$out/xvfb.log" || { echo "FAIL $name: Xvfb did not start: $(tail -2 "$out/xvfb.log")"; exit 1; }
 build/bin/volpaint-trainer --volume "$volume" --session "$out/session.vps" --exit-after 60 \
   --print-layout --autosave-seconds 0 --3d-view off --debug-frame-sleep-ms 200 \

@@ -21,3 +21,21 @@ start_xvfb() {
   rm -f "$number_file"
   return 1
 }
+
+# missing_tool TOOL...: prints the first TOOL not on PATH and returns 0; returns 1 when all are
+# there. The window tests skip (exit 0 with "SKIP name: ...") rather than fail without them.
+missing_tool() {
+  local tool
+  for tool in "$@"; do
+    command -v "$tool" >/dev/null || { echo "$tool"; return 0; }
+  done
+  return 1
+}
+
+# stop_watching PID...: the cleanup every window test traps on EXIT: kills the named pids
+# (empty ones skipped) and Xvfb, and reaps them.
+stop_watching() {
+  local pid
+  for pid in "$@" "${xvfb:-}"; do [ -n "$pid" ] && kill "$pid" 2>/dev/null; done
+  wait 2>/dev/null
+}

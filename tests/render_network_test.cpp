@@ -109,7 +109,8 @@ TEST(RenderNetwork, SigmoidExtremesGiveZeroOrOneNeverNaN) {
                     .w1 = {1e4f},
                     .b1 = {0.0f},
                     .w2 = {out_weight},
-                    .b2 = -0.5f * out_weight};
+                    .b2 = -0.5f * out_weight,
+                    .box = {}};
         ASSERT_TRUE(r.update_weights(w));
         const auto p = r.render_probability_slice(0);
         // value -1: hidden sig(-1e4) = 0, output sig(-0.5 * w2); value +1: sig(+0.5 * w2).
