@@ -8,8 +8,11 @@ install(TARGETS ${volpaint_programs} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
 install(FILES ${CMAKE_SOURCE_DIR}/scripts/strokes/colin27_brain.json
               ${CMAKE_SOURCE_DIR}/scripts/strokes/colin27_scalp.json
         DESTINATION ${CMAKE_INSTALL_DATADIR}/volpaint/strokes)
-install(DIRECTORY ${CMAKE_SOURCE_DIR}/scripts/strokes/corpus
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/scripts/strokes/corpus ${CMAKE_SOURCE_DIR}/scripts/strokes/drags
         DESTINATION ${CMAKE_INSTALL_DATADIR}/volpaint/strokes FILES_MATCHING PATTERN "*.json")
+# The README links into docs/: installed beside it, so the links resolve there too.
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/docs DESTINATION ${CMAKE_INSTALL_DOCDIR}
+        FILES_MATCHING PATTERN "*.md")
 install(FILES ${CMAKE_SOURCE_DIR}/README.md ${CMAKE_SOURCE_DIR}/LICENSE
         DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(FILES ${CMAKE_SOURCE_DIR}/protocol/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR}
