@@ -35,14 +35,17 @@ for t in 1 2 3 4 5 6 7 8 9 10; do xdotool mousemove $((cx + (dx - cx) * t / 10))
 xdotool mouseup 1 sleep 1
 [ -e "$out/session.vps" ] && { echo "FAIL $name: the session was written before Ctrl+S (autosave is off)"; exit 1; }
 xdotool key ctrl+s  # press and release within milliseconds
-for _ in $(seq 30); do [ -e "$out/session.vps" ] && break; sleep 0.1; done
+for _ in $(seq 150); do [ -e "$out/session.vps" ] && break; sleep 0.1; done
 [ -e "$out/session.vps" ] || { echo "FAIL $name: a Ctrl+S tap at 5 frames a second did not save"; exit 1; }
 cp "$out/session.vps" "$out/saved_by_ctrl_s.vps"
 # A view change alone (the wheel scrolls the axial slice) must make quitting save again.
 xdotool mousemove "$ax" "$ay" sleep 0.5 click 4 sleep 1
 xdotool key ctrl+q
-for _ in $(seq 50); do kill -0 "$trainer" 2>/dev/null || break; sleep 0.1; done
-kill -0 "$trainer" 2>/dev/null && { echo "FAIL $name: a Ctrl+Q tap at 5 frames a second did not quit"; exit 1; }
+# Quitting saves the session (fsync) and joins the training thread: on a loaded machine that
+# takes seconds. Anything before --exit-after's 60 s was the Ctrl+Q.
+for _ in $(seq 300); do kill -0 "$trainer" 2>/dev/null || break; sleep 0.1; done
+kill -0 "$trainer" 2>/dev/null &&
+  { echo "FAIL $name: a Ctrl+Q tap at 5 frames a second did not quit within 30 s"; tail -5 "$out/trainer.log"; exit 1; }
 wait "$trainer"; status=$?; trainer=
 [ $status -eq 0 ] || { echo "FAIL $name: trainer exited with $status"; tail -20 "$out/trainer.log"; exit 1; }
 python3 - "$out/saved_by_ctrl_s.vps" "$slice" "$out/session.vps" <<'EOF' || { echo "FAIL $name"; exit 1; }

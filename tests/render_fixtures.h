@@ -5,6 +5,7 @@
 #include <random>
 #include <vector>
 
+#include "common/classify/classify.h"
 #include "common/features/feature_spec.h"
 #include "common/learning/weight_set.h"
 #include "common/volume/phantom.h"
@@ -14,6 +15,16 @@ namespace volpaint::test {
 
 inline std::shared_ptr<const Volume> small_head(int size = 32) {
     return std::make_shared<Volume>(make_head_phantom(size, 3).volume);
+}
+
+// A material's probability at every voxel, made up front (Material::probability): what a
+// caller hands the renderer instead of weights, for a test of the packing from probabilities.
+inline std::shared_ptr<const std::vector<float>> probability_of(const Volume& volume,
+                                                                const FeatureSpec& spec,
+                                                                const WeightSet& weights) {
+    auto p = std::make_shared<std::vector<float>>(std::size_t(volume.dims().count()));
+    classify_volume(volume, spec, weights, *p);
+    return p;
 }
 
 // Weights whose hidden activations span the sigmoid's useful range on 0..255 data.

@@ -8,7 +8,6 @@
 
 #include "render_fixtures.h"
 #include "render_reference.h"
-#include "renderer/bake.h"
 #include "renderer/band_network.h"
 #include "renderer/osmesa_context.h"
 #include "renderer/volume_renderer.h"
@@ -145,7 +144,7 @@ TEST(RenderImage, BakedMaterialMatchesLiveNetworkUnshaded) {
     const auto live_image = f.render({});
     RenderScene frozen = live;
     frozen.materials[0].kind = MaterialKind::Baked;
-    frozen.materials[0].probability = bake_probability(*f.volume, f.spec, f.weights);
+    frozen.materials[0].probability = test::probability_of(*f.volume, f.spec, f.weights);
     f.renderer.set_scene(frozen);
     const auto baked_image = f.render({});
     const auto coverage = [](const std::vector<std::uint8_t>& img) {

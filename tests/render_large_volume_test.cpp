@@ -10,7 +10,6 @@
 #include "common/classify/classify.h"
 #include "render_fixtures.h"
 #include "render_view.h"
-#include "renderer/bake.h"
 #include "renderer/live_path.h"
 #include "renderer/volume_renderer.h"
 #include "renderer/volume_textures.h"
@@ -28,7 +27,7 @@ struct Fixture : test::RenderView {
         if (from_weights)
             s.materials[0].weights = std::make_shared<const WeightSet>(weights);
         else
-            s.materials[0].probability = bake_probability(*volume, spec, weights);
+            s.materials[0].probability = test::probability_of(*volume, spec, weights);
         return s;
     }
 };
@@ -69,7 +68,7 @@ TEST(LargeVolume, ClassifyingPlanesGivesTheWholeVolumesValues) {
 TEST(LargeVolume, BakingSlabBySlabGivesTheTexelsOfOneWholeBake) {
     Fixture f;
     const Volume& v = *f.volume;
-    const auto p = bake_probability(v, f.spec, f.weights);
+    const auto p = test::probability_of(v, f.spec, f.weights);
     const std::size_t plane = std::size_t(v.dims().x * v.dims().y);
     const ProbabilityPlanes planes = [&](std::int64_t z0, std::int64_t z1, std::span<float> out) {
         std::memcpy(out.data(), p->data() + std::size_t(z0) * plane,

@@ -85,7 +85,9 @@ TEST(WeightSet, ABoxOutsideTheVolumeOrInvertedIsRefused) {
         EXPECT_THROW(encode_weight_set(w, out), std::invalid_argument);
         nlohmann::json j = small_set();
         j["position_box"] = {{"lo", bad.lo}, {"hi", bad.hi}};
-        if (!std::isnan(bad.lo[2])) EXPECT_THROW(j.get<WeightSet>(), std::invalid_argument);
+        if (!std::isnan(bad.lo[2])) {  // JSON has no NaN: that case is the binary reader's
+            EXPECT_THROW(j.get<WeightSet>(), std::invalid_argument);
+        }
     }
     nlohmann::json older = small_set();
     older.erase("position_box");  // a volpaint-weights/1 file of an older trainer

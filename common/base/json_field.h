@@ -1,7 +1,11 @@
 #pragma once
 // Reading named fields of a JSON document so that every failure names the field: nlohmann's own
 // type errors ("type must be number, but is string") do not say which field, and a file or
-// message that fails to load should.
+// message that fails to load should. nlohmann's JSON_DIAGNOSTICS would add a JSON pointer to its
+// own type and missing-key errors ("(/materials/1/opacity) type must be number"), but not to the
+// refusals of our from_json checks (a ramp with lo above hi), which json_section prefixes with
+// their path here; and it costs every value of every document a parent pointer, on the wire's
+// 16 MiB limit as well. So these stay.
 #include <stdexcept>
 #include <string>
 #include <utility>
