@@ -42,10 +42,15 @@ pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 find_path(ASIO_INCLUDE_DIR asio.hpp REQUIRED)
 
-# Adds a library from every .cpp in a folder except its main.cpp, so adding a file never needs an
-# edit here; files named *_avx512.cpp get the AVX-512 flags.
-function(volpaint_folder_library name folder)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${folder}/*.cpp)
+# Adds a library from every .cpp in the folders given (one folder, or the rooms of one) except a
+# main.cpp, so adding a file never needs an edit here; files named *_avx512.cpp get the
+# AVX-512 flags.
+function(volpaint_folder_library name)
+  set(sources)
+  foreach(folder IN LISTS ARGN)
+    file(GLOB folder_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${folder}/*.cpp)
+    list(APPEND sources ${folder_sources})
+  endforeach()
   list(FILTER sources EXCLUDE REGEX "/main\\.cpp$")
   add_library(${name} STATIC ${sources})
   target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR})

@@ -1,4 +1,4 @@
-// Batch mode (trainer/apply_classifier.h): saved weights applied to a volume export what the
+// Batch mode (trainer/batch/apply_classifier.h): saved weights applied to a volume export what the
 // session that trained them exports; weights that cannot read the volume are refused by name.
 #include <gtest/gtest.h>
 
@@ -9,9 +9,9 @@
 #include "common/volume/volume_io.h"
 #include "scratch_dir.h"
 #include "trained_engine.h"
-#include "trainer/apply_classifier.h"
-#include "trainer/engine.h"
-#include "trainer/exports.h"
+#include "trainer/batch/apply_classifier.h"
+#include "trainer/batch/exports.h"
+#include "trainer/engine/engine.h"
 
 namespace volpaint {
 namespace {

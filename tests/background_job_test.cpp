@@ -1,7 +1,7 @@
-// The window's background jobs (trainer/background_job.h) with the real export they run: the
+// The window's background jobs (trainer/window/background_job.h) with the real export they run: the
 // outcome of work that finishes, fails or is cancelled, and a cancelled export that leaves no
 // file, neither the one it was writing nor a temporary beside it.
-#include "trainer/background_job.h"
+#include "trainer/window/background_job.h"
 
 #include <chrono>
 #include <filesystem>
@@ -13,8 +13,8 @@
 #include "common/volume/volume_io.h"
 #include "tests/scratch_dir.h"
 #include "tests/trained_engine.h"
-#include "trainer/export_source.h"
-#include "trainer/exports.h"
+#include "trainer/batch/export_source.h"
+#include "trainer/batch/exports.h"
 
 namespace volpaint {
 namespace {

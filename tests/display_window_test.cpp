@@ -5,7 +5,7 @@
 #include <random>
 
 #include "common/volume/display_window.h"
-#include "trainer/engine.h"
+#include "trainer/engine/engine.h"
 
 namespace volpaint {
 namespace {

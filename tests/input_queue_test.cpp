@@ -1,8 +1,8 @@
-// The trainer window's input queue (trainer/input_queue.h): what a slow frame would have merged
-// or lost comes out one transition a frame, in the order it happened.
+// The trainer window's input queue (trainer/window/input_queue.h): what a slow frame would have
+// merged or lost comes out one transition a frame, in the order it happened.
 #include <gtest/gtest.h>
 
-#include "trainer/input_queue.h"
+#include "trainer/window/input_queue.h"
 
 namespace volpaint {
 namespace {

@@ -1,8 +1,8 @@
-// Label descriptions for ITK-SNAP and 3D Slicer (trainer/label_tables.h): one line per material
-// at its label value, its colour in 0..255, names kept readable by each format's rules.
+// Label descriptions for ITK-SNAP and 3D Slicer (trainer/batch/label_tables.h): one line per
+// material at its label value, its colour in 0..255, names kept readable by each format's rules.
 #include <gtest/gtest.h>
 
-#include "trainer/label_tables.h"
+#include "trainer/batch/label_tables.h"
 
 namespace volpaint {
 namespace {

@@ -1,9 +1,9 @@
-// A mask or label map as paint (trainer/mask_strokes.h): disks wholly inside the region are
+// A mask or label map as paint (trainer/batch/mask_strokes.h): disks wholly inside the region are
 // material, disks wholly outside are not; one label of a map is its own region.
 #include <gtest/gtest.h>
 
 #include "common/paint/paint_layer.h"
-#include "trainer/mask_strokes.h"
+#include "trainer/batch/mask_strokes.h"
 
 namespace volpaint {
 namespace {

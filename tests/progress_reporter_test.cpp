@@ -1,6 +1,6 @@
 // Headless progress: silent for steps under a second, plain lines for logs, a bar on a terminal.
 // The clock is the test's own, so nothing here waits or depends on the machine's speed.
-#include "trainer/progress_reporter.h"
+#include "trainer/batch/progress_reporter.h"
 
 #include <cstdio>
 #include <cstdlib>

@@ -1,6 +1,6 @@
-// File > Open recent (trainer/recent_volumes.h): newest first, no duplicates, at most ten, kept
-// across runs, gone files hidden, and a damaged list never stops the window.
-#include "trainer/recent_volumes.h"
+// File > Open recent (trainer/window/recent_volumes.h): newest first, no duplicates, at most ten,
+// kept across runs, gone files hidden, and a damaged list never stops the window.
+#include "trainer/window/recent_volumes.h"
 
 #include <cstdio>
 #include <fstream>

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "common/volume/phantom.h"
-#include "trainer/simulated_user.h"
+#include "trainer/corrective/simulated_user.h"
 
 namespace volpaint {
 namespace {

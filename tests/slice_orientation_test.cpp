@@ -1,11 +1,11 @@
-// Slices shown the right way round (trainer/slice_orientation.h): an RAS, an LAS and a
+// Slices shown the right way round (trainer/window/slice_orientation.h): an RAS, an LAS and a
 // sagittally stored (axes permuted) copy of one scan show the same anatomy at the same screen
 // point, so a stroke there paints the same world spot; labels follow the convention.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "trainer/slice_orientation.h"
+#include "trainer/window/slice_orientation.h"
 
 namespace volpaint {
 namespace {

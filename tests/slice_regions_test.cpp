@@ -5,9 +5,9 @@
 
 #include <gtest/gtest.h>
 
-#include "trainer/distance_transform.h"
-#include "trainer/slice_choice.h"
-#include "trainer/slice_regions.h"
+#include "trainer/corrective/distance_transform.h"
+#include "trainer/corrective/slice_choice.h"
+#include "trainer/corrective/slice_regions.h"
 
 namespace volpaint {
 namespace {

@@ -1,5 +1,5 @@
-// The slicers' grid (trainer/slicer_layout.h) follows the window's shape.
-#include "trainer/slicer_layout.h"
+// The slicers' grid (trainer/window/slicer_layout.h) follows the window's shape.
+#include "trainer/window/slicer_layout.h"
 
 #include <gtest/gtest.h>
 

@@ -12,7 +12,7 @@
 #include "common/volume/phantom.h"
 #include "common/volume/volume_io.h"
 #include "tests/scratch_dir.h"
-#include "trainer/engine.h"
+#include "trainer/engine/engine.h"
 
 namespace volpaint {
 namespace {

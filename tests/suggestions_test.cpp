@@ -2,7 +2,7 @@
 // and the ranking puts the top suggestion on such a spot.
 #include <gtest/gtest.h>
 
-#include "trainer/suggestions.h"
+#include "trainer/corrective/suggestions.h"
 
 namespace volpaint {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "trainer/engine.h"
+#include "trainer/engine/engine.h"
 
 namespace volpaint::test {
 

@@ -6,8 +6,8 @@
 #include "common/volume/phantom.h"
 #include "common/volume/segmentation_score.h"
 #include "tests/scratch_dir.h"
-#include "trainer/engine.h"
-#include "trainer/slice_image.h"
+#include "trainer/engine/engine.h"
+#include "trainer/engine/slice_image.h"
 
 namespace volpaint {
 namespace {

@@ -11,8 +11,8 @@
 #include "common/volume/segmentation_score.h"
 #include "common/volume/volume_io.h"
 #include "tests/scratch_dir.h"
-#include "trainer/engine.h"
-#include "trainer/headless.h"
+#include "trainer/batch/headless.h"
+#include "trainer/engine/engine.h"
 
 namespace volpaint {
 namespace {

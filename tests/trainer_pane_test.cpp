@@ -1,4 +1,4 @@
-// The trainer's 3-D pane (trainer/pane_renderer.h) in a real OSMesa context: its framebuffer
+// The trainer's 3-D pane (trainer/window/pane_renderer.h) in a real OSMesa context: its framebuffer
 // image is the renderer's own picture of the same scene, camera and weights, and new weights
 // from the engine change it.
 #include <chrono>
@@ -11,9 +11,9 @@
 #include "renderer/scene_builder.h"
 #include "renderer/shader_generator.h"
 #include "trained_engine.h"
-#include "trainer/engine_scene.h"
-#include "trainer/pane_mode.h"
-#include "trainer/pane_renderer.h"
+#include "trainer/engine/engine_scene.h"
+#include "trainer/window/pane_mode.h"
+#include "trainer/window/pane_renderer.h"
 
 namespace volpaint {
 namespace {

@@ -1,13 +1,14 @@
-// The trainer's server (trainer/weight_server.h) when the window opens another volume: the scene
-// names the new volume and a renderer's fetch gets its voxels, over real sockets on 127.0.0.1.
-#include "trainer/weight_server.h"
+// The trainer's server (trainer/engine/weight_server.h) when the window opens another volume:
+// the scene names the new volume and a renderer's fetch gets its voxels, over real sockets on
+// 127.0.0.1.
+#include "trainer/engine/weight_server.h"
 
 #include <gtest/gtest.h>
 
 #include "common/volume/phantom.h"
 #include "protocol/client.h"
 #include "tests/protocol_test_support.h"
-#include "trainer/engine.h"
+#include "trainer/engine/engine.h"
 
 namespace volpaint {
 namespace {

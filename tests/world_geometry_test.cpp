@@ -1,5 +1,5 @@
 // Voxel to world (common/volume/orientation.h) by NIfTI's three methods, and the cursor
-// readout built on it (trainer/voxel_readout.h).
+// readout built on it (trainer/window/voxel_readout.h).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,8 +8,8 @@
 
 #include "common/volume/orientation.h"
 #include "common/volume/volume_io.h"
-#include "trainer/engine.h"
-#include "trainer/voxel_readout.h"
+#include "trainer/engine/engine.h"
+#include "trainer/window/voxel_readout.h"
 
 namespace volpaint {
 namespace {

@@ -20,14 +20,14 @@
 #include "common/volume/volume_summary.h"
 #include "protocol/tls_options.h"
 #include "protocol/token_source.h"
-#include "trainer/apply_classifier.h"
-#include "trainer/engine.h"
-#include "trainer/headless.h"
-#include "trainer/mask_strokes.h"
-#include "trainer/session_location.h"
-#include "trainer/stroke_script.h"
-#include "trainer/trainer_app.h"
-#include "trainer/weight_server.h"
+#include "trainer/batch/apply_classifier.h"
+#include "trainer/batch/headless.h"
+#include "trainer/batch/mask_strokes.h"
+#include "trainer/batch/stroke_script.h"
+#include "trainer/engine/engine.h"
+#include "trainer/engine/weight_server.h"
+#include "trainer/window/session_location.h"
+#include "trainer/window/trainer_app.h"
 
 namespace {
 

@@ -16,7 +16,7 @@ Brush: one radius per file (3, the trainer's default, half the time; else 2, 4 o
   to 2), as a person shrinks the brush for a small structure.
 A drag: the mouse moves at 60 Hz along a smooth path (heading with inertia, a random turn rate,
   speed 0.8-3 voxels a frame, started in the direction of the longest straight run); each frame
-  leaves dabs exactly as the trainer's paint_drag does (trainer/trainer_app.cpp: a dab every
+  leaves dabs exactly as the trainer's paint_drag does (trainer/window/trainer_app.cpp: a dab every
   max(0.5, radius/2) voxels from the last dab, centres floored; a frame that moved less than
   that adds nothing), except that the press leaves one dab (the trainer's leaves the same dab
   twice). When the next frame would put a dab where the whole disk does not fit the drag's

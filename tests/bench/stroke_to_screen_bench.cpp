@@ -26,8 +26,8 @@
 #include "renderer/osmesa_context.h"
 #include "renderer/trainer_weight_source.h"
 #include "renderer/volume_renderer.h"
-#include "trainer/engine.h"
-#include "trainer/weight_server.h"
+#include "trainer/engine/engine.h"
+#include "trainer/engine/weight_server.h"
 
 namespace volpaint {
 namespace {

@@ -16,9 +16,9 @@
 #include "common/paint/strokes.h"
 #include "common/session/session.h"
 #include "common/volume/volume_io.h"
-#include "trainer/engine.h"
-#include "trainer/exports.h"
-#include "trainer/weight_server.h"
+#include "trainer/batch/exports.h"
+#include "trainer/engine/engine.h"
+#include "trainer/engine/weight_server.h"
 
 namespace {
 

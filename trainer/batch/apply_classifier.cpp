@@ -1,0 +1,68 @@
+#include "trainer/batch/apply_classifier.h"
+
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+
+#include "common/session/session.h"
+#include "common/session/weight_set_io.h"
+#include "trainer/batch/exports.h"
+#include "trainer/engine/engine.h"
+
+namespace volpaint {
+
+namespace {
+// The weights as a session with no paint: the engine restored from it classifies and exports
+// exactly as the session that trained them did.
+Session session_of(const WeightFile& file, const Volume& volume) {
+    Session s;
+    s.dims = volume.dims();
+    s.channels = volume.channels();
+    s.spec = *file.spec;
+    for (std::size_t i = 0; i < file.weight_sets.size(); ++i) {
+        SessionMaterial m;
+        m.id = file.weight_sets[i].material_id;
+        if (i < file.styles.size()) m.style = file.styles[i];
+        m.frozen = true;
+        m.weights = file.weight_sets[i];
+        s.materials.push_back(std::move(m));
+    }
+    return s;
+}
+
+void check_fits(const WeightFile& file, const ApplyOptions& o, const Volume& volume) {
+    const std::string who = "--apply " + o.weights + " to " + o.volume + ": ";
+    if (!file.spec)
+        throw std::invalid_argument(who +
+                                    "the weights file names no feature spec (write it with "
+                                    "--export-weights, which records one)");
+    if (file.weight_sets.empty()) throw std::invalid_argument(who + "the file holds no weights");
+    if (file.spec->channels != volume.channels())
+        throw std::invalid_argument(
+            who + "the classifier reads " + std::to_string(file.spec->channels) +
+            "-channel volumes, this one has " + std::to_string(volume.channels()));
+}
+}  // namespace
+
+void apply_classifier(const ApplyOptions& o) {
+    if (o.export_probability.empty() && o.export_labels.empty() && o.export_mesh.empty())
+        throw std::invalid_argument(
+            "--apply needs --export-probability, --export-labels or --export-mesh");
+    const WeightFile file = load_weights_json(o.weights);
+    auto volume = std::make_shared<const Volume>(load_volume(o.volume, o.load));
+    check_fits(file, o, *volume);
+    std::unique_ptr<Engine> engine;
+    try {
+        engine = Engine::restore(volume, session_of(file, *volume));
+    } catch (const std::exception& e) {  // e.g. a spec whose neighbours the volume cannot hold
+        throw std::invalid_argument("--apply " + o.weights + " to " + o.volume + ": " + e.what());
+    }
+    std::printf("applying %s (%zu material(s), %d inputs) to %s\n", o.weights.c_str(),
+                file.weight_sets.size(), file.spec->input_count(), o.volume.c_str());
+    const ExportSource source = export_source(*engine);
+    if (!o.export_probability.empty()) export_probabilities(source, o.export_probability);
+    if (!o.export_labels.empty()) export_labels(source, o.export_labels);
+    if (!o.export_mesh.empty()) export_meshes(source, o.export_mesh);
+}
+
+}  // namespace volpaint

@@ -1,0 +1,304 @@
+#include "trainer/engine/engine.h"
+
+#include <set>
+#include <stdexcept>
+#include <thread>
+#include <tuple>
+
+#include "common/classify/classify.h"
+#include "common/volume/display_window.h"
+
+namespace volpaint {
+
+namespace {
+PaintedMaterial untrained_material(std::uint32_t id, MaterialStyle style, Dims dims) {
+    PaintedMaterial m;
+    m.id = id;
+    m.style = std::move(style);
+    m.paint = PaintLayer(dims);
+    return m;
+}
+}  // namespace
+
+void Engine::check_fits_volume(const FeatureSpec& spec) const {
+    spec.validate();
+    if (spec.channels != volume_->channels())
+        throw std::invalid_argument("engine: feature spec has " + std::to_string(spec.channels) +
+                                    " channel(s), the volume " +
+                                    std::to_string(volume_->channels()));
+}
+
+Engine::Engine(std::shared_ptr<const Volume> volume, FeatureSpec spec, TrainingOptions options)
+    : volume_(std::move(volume)), spec_(spec), options_(options) {
+    if (!volume_) throw std::invalid_argument("engine: no volume");
+    const DisplayWindow window = auto_window(*volume_);
+    display_range_ = {window.lo, window.hi};
+    check_fits_volume(spec_);
+    normalisation_ = normalisation_from_volume(*volume_, spec_);
+    materials_.push_back(untrained_material(0, MaterialStyle{}, volume_->dims()));
+    restart_loop();
+}
+
+Engine::~Engine() = default;
+
+void Engine::restart_loop(const WeightSet* start_from) {
+    loop_.reset();  // joins the old worker before a new one starts
+    seen_snapshot_.reset();
+    loop_ = std::make_unique<TrainingLoop>(
+        spec_, normalisation_, options_, live().id,
+        std::chrono::milliseconds(20),  // a stroke reaches renderers in ~a frame
+        start_from);
+    samples_ = PaintSamples(*volume_, spec_);
+    samples_.rebuild(live().paint);
+    samples_changed_ = true;
+    hand_over_samples();
+    if (training_) loop_->resume();
+}
+
+void Engine::hand_over_samples() {
+    if (!samples_changed_) return;
+    loop_->set_samples(samples_.samples());
+    samples_changed_ = false;
+}
+
+TrainingStatus Engine::status() {
+    hand_over_samples();
+    return loop_->status();
+}
+
+void Engine::add_material(MaterialStyle style) {
+    loop_->pause();
+    refresh_weights();
+    PaintedMaterial& old = materials_.back();
+    old.frozen = true;
+    old.redo.clear();
+    old.changes.clear();  // frozen: never undone
+    const std::uint32_t id = old.id + 1;
+    materials_.push_back(untrained_material(id, std::move(style), volume_->dims()));
+    restart_loop();
+}
+
+void Engine::set_style(std::size_t material, MaterialStyle style) {
+    materials_.at(material).style = std::move(style);
+}
+
+void Engine::paint(std::span<const Stroke> strokes, bool continue_action) {
+    if (strokes.empty()) return;
+    for (const Stroke& s : strokes)  // before any change: a refused action leaves no trace
+        if (const std::string why = stroke_problem(s, volume_->dims()); !why.empty())
+            throw std::invalid_argument("engine: stroke refused: " + why);
+    PaintedMaterial& m = materials_.back();
+    if (!continue_action || m.action_ends.empty()) {
+        m.action_ends.push_back(m.strokes.size());
+        m.changes.emplace_back();
+    }
+    const auto action = static_cast<std::int32_t>(m.action_ends.size() - 1);
+    std::vector<VoxelChange>& changes = m.changes.back();
+    const std::size_t first_new = changes.size();
+    for (const Stroke& s : strokes) {
+        m.strokes.push_back(s);
+        m.paint.apply(s, action, changes);
+    }
+    m.action_ends.back() = m.strokes.size();
+    m.redo.clear();
+    samples_.update(m.paint, std::span(changes).subspan(first_new));
+    samples_changed_ = true;
+}
+
+std::size_t Engine::paint_new(std::span<const Stroke> strokes) {
+    using Key = std::tuple<int, std::array<std::int64_t, 3>, double, Paint>;
+    const auto key = [](const Stroke& s) { return Key{s.axis, s.center, s.radius, s.paint}; };
+    std::set<Key> held;
+    for (const Stroke& s : live().strokes) held.insert(key(s));
+    std::size_t skipped = 0;
+    for (const Stroke& s : strokes) {
+        if (!held.insert(key(s)).second) {
+            ++skipped;
+            continue;
+        }
+        paint(s);
+    }
+    return skipped;
+}
+
+namespace {
+// Paints a restored material's strokes onto its empty layer, recording each action's changes.
+void replay(PaintedMaterial& m) {
+    m.changes.assign(m.action_ends.size(), {});
+    std::size_t begin = 0;
+    for (std::size_t a = 0; a < m.action_ends.size(); ++a) {
+        for (std::size_t i = begin; i < m.action_ends[a]; ++i)
+            m.paint.apply(m.strokes[i], static_cast<std::int32_t>(a), m.changes[a]);
+        begin = m.action_ends[a];
+    }
+}
+}  // namespace
+
+bool Engine::undo() {
+    PaintedMaterial& m = materials_.back();
+    if (m.action_ends.empty()) return false;
+    const std::size_t begin =
+        m.action_ends.size() > 1 ? m.action_ends[m.action_ends.size() - 2] : 0;
+    m.redo.emplace_back(m.strokes.begin() + static_cast<std::ptrdiff_t>(begin), m.strokes.end());
+    m.strokes.resize(begin);
+    m.action_ends.pop_back();
+    const std::vector<VoxelChange> changes = std::move(m.changes.back());
+    m.changes.pop_back();
+    m.paint.revert(changes);
+    samples_.update(m.paint, changes);
+    samples_changed_ = true;
+    return true;
+}
+
+bool Engine::redo() {
+    PaintedMaterial& m = materials_.back();
+    if (m.redo.empty()) return false;
+    std::vector<Stroke> action = std::move(m.redo.back());
+    m.redo.pop_back();
+    auto redo_rest = std::move(m.redo);
+    paint(action, false);
+    m.redo = std::move(redo_rest);
+    return true;
+}
+
+void Engine::set_spec(FeatureSpec spec) {
+    check_fits_volume(spec);
+    if (spec == spec_) return;
+    if (materials_.size() > 1)
+        throw std::invalid_argument(
+            "engine: the feature spec is shared by all materials; change it before adding a "
+            "second");
+    spec_ = spec;
+    normalisation_ = normalisation_from_volume(*volume_, spec_);
+    materials_.back().weights.reset();
+    restart_loop();
+}
+
+void Engine::set_hidden(int hidden) {
+    if (hidden < 1 || hidden > 64)
+        throw std::invalid_argument("engine: hidden units must be 1..64");
+    if (hidden == options_.hidden) return;
+    options_.hidden = hidden;
+    materials_.back().weights.reset();
+    restart_loop();
+}
+
+void Engine::start_training() {
+    hand_over_samples();
+    training_ = true;
+    loop_->resume();
+}
+
+void Engine::pause_training() {
+    hand_over_samples();  // so that the paused loop holds every stroke painted
+    training_ = false;
+    loop_->pause();
+}
+
+bool Engine::refresh_weights() {
+    hand_over_samples();
+    auto snapshot = loop_->latest();
+    if (!snapshot || snapshot == seen_snapshot_) return false;
+    seen_snapshot_ = snapshot;
+    auto stamped = std::make_shared<WeightSet>(*snapshot);
+    stamped->material_id = live().id;
+    stamped->version = ++version_;
+    materials_.back().weights = std::move(stamped);
+    return true;
+}
+
+std::vector<WeightSet> Engine::weights() const {
+    std::vector<WeightSet> out;
+    for (const PaintedMaterial& m : materials_)
+        if (m.weights) out.push_back(*m.weights);
+    return out;
+}
+
+bool Engine::wait_for_new_weights(std::uint64_t version, std::chrono::milliseconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < deadline) {
+        refresh_weights();
+        if (version_ > version) return true;
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    return false;
+}
+
+Session Engine::to_session(const std::string& volume_path, const std::string& volume_hash) const {
+    Session s;
+    s.volume_path = volume_path;
+    s.volume_hash = volume_hash;
+    s.dims = volume_->dims();
+    s.channels = volume_->channels();
+    s.spec = spec_;
+    s.training = options_;
+    s.version = version_;
+    for (const PaintedMaterial& m : materials_) {
+        SessionMaterial sm{.id = m.id,
+                           .style = m.style,
+                           .frozen = m.frozen,
+                           .strokes = m.strokes,
+                           .action_ends = m.action_ends,
+                           .weights = std::nullopt};
+        if (m.weights) sm.weights = *m.weights;
+        s.materials.push_back(std::move(sm));
+    }
+    return s;
+}
+
+std::unique_ptr<Engine> Engine::restore(std::shared_ptr<const Volume> volume,
+                                        const Session& session) {
+    if (volume->dims() != session.dims || volume->channels() != session.channels)
+        throw SessionError("session was painted on a volume of another size or channel count");
+    auto engine = std::make_unique<Engine>(std::move(volume), session.spec, session.training);
+    engine->loop_.reset();
+    engine->materials_.clear();
+    for (const SessionMaterial& sm : session.materials) {
+        PaintedMaterial m = untrained_material(sm.id, sm.style, engine->volume_->dims());
+        m.frozen = sm.frozen;
+        m.strokes = sm.strokes;
+        m.action_ends = sm.action_ends;
+        for (const Stroke& s : m.strokes)
+            if (const std::string why = stroke_problem(s, session.dims); !why.empty())
+                throw SessionError("session stroke of material '" + sm.style.name +
+                                   "' refused: " + why);
+        if (m.action_ends.empty() || m.action_ends.back() != m.strokes.size()) {
+            m.action_ends.clear();  // an older or foreign session: one action per stroke
+            for (std::size_t i = 1; i <= m.strokes.size(); ++i) m.action_ends.push_back(i);
+        }
+        replay(m);
+        if (sm.weights) {
+            if (sm.weights->inputs != session.spec.input_count() || !sm.weights->shape_ok())
+                throw SessionError("session weights of material '" + sm.style.name +
+                                   "' do not fit its feature spec");
+            m.weights = std::make_shared<const WeightSet>(*sm.weights);
+        }
+        engine->materials_.push_back(std::move(m));
+    }
+    engine->version_ = session.version;
+    // Training resumes from the saved weights; until it runs, they stand unchanged.
+    auto kept = engine->materials_.back().weights;
+    engine->restart_loop(kept.get());
+    engine->materials_.back().weights = kept;
+    return engine;
+}
+
+bool Engine::classify_slice(std::size_t material, int axis, std::int64_t index,
+                            std::span<float> out) const {
+    const auto& w = materials_.at(material).weights;
+    if (!w) return false;
+    volpaint::classify_slice(*volume_, spec_, *w, axis, index, out, {.threads = 1});
+    return true;
+}
+
+std::vector<float> Engine::classify_volume(std::size_t material) const {
+    const auto& w = materials_.at(material).weights;
+    if (!w)
+        throw std::logic_error("engine: material '" + materials_.at(material).style.name +
+                               "' has no weights yet");
+    std::vector<float> p(static_cast<std::size_t>(volume_->dims().count()));
+    volpaint::classify_volume(*volume_, spec_, *w, p);
+    return p;
+}
+
+}  // namespace volpaint

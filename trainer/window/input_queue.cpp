@@ -1,0 +1,54 @@
+#include "trainer/window/input_queue.h"
+
+namespace volpaint {
+
+void InputQueue::push_key(int key, bool down) {
+    if (key >= 0 && key < InputState::kKeys) push({Kind::Key, key, down, {}});
+}
+
+void InputQueue::push_button(int button, bool down) {
+    if (button >= 0 && button < InputState::kButtons) push({Kind::Button, button, down, {}});
+}
+
+void InputQueue::push_cursor(float x, float y) {
+    push({Kind::Cursor, 0, false, {x, y}});
+}
+
+void InputQueue::push_cursor_inside(bool inside) {
+    push({Kind::Inside, 0, inside, {}});
+}
+
+void InputQueue::push(const Event& event) {
+    events_.push_back(event);
+}
+
+std::size_t InputQueue::replay_frame(InputState& state) {
+    state.cursor_path.clear();
+    std::array<bool, InputState::kKeys> key_changed{};
+    std::size_t applied = 0;
+    while (!events_.empty()) {
+        const Event& e = events_.front();
+        if (e.kind == Kind::Button) {
+            if (applied > 0) break;  // a button change gets a frame of its own
+            state.buttons[e.code] = e.down;
+            events_.pop_front();
+            ++applied;
+            break;
+        }
+        if (e.kind == Kind::Key) {
+            if (key_changed[e.code]) break;  // the second change of one key: next frame
+            key_changed[e.code] = true;
+            state.keys[e.code] = e.down;
+        } else if (e.kind == Kind::Cursor) {
+            state.cursor = e.at;
+            state.cursor_path.push_back(e.at);
+        } else {
+            state.cursor_inside = e.down;
+        }
+        events_.pop_front();
+        ++applied;
+    }
+    return applied;
+}
+
+}  // namespace volpaint

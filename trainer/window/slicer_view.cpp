@@ -1,0 +1,192 @@
+#include "trainer/window/slicer_view.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "trainer/engine/engine.h"
+#include "trainer/engine/slice_image.h"
+
+namespace volpaint {
+
+std::array<std::int64_t, 2> SlicerView::extent(const Engine& engine) const {
+    return slice_size(engine.volume().dims(), axis);
+}
+
+ImVec2 SlicerView::plane_at(const Engine& engine, ImVec2 screen) const {
+    const auto [w, h] = extent(engine);
+    const float fx = (screen.x - image_min.x) / std::max(1.0f, image_max.x - image_min.x);
+    const float fy = (screen.y - image_min.y) / std::max(1.0f, image_max.y - image_min.y);
+    const auto [fa, fb] = slice_fractions(frame, fx, fy);
+    return {fa * float(w), fb * float(h)};
+}
+
+ImVec2 SlicerView::screen_at(const Engine& engine, ImVec2 plane) const {
+    const auto [w, h] = extent(engine);
+    const auto [fx, fy] = screen_fractions(frame, plane.x / float(w), plane.y / float(h));
+    return {image_min.x + fx * (image_max.x - image_min.x),
+            image_min.y + fy * (image_max.y - image_min.y)};
+}
+
+std::array<std::int64_t, 3> SlicerView::voxel_of(ImVec2 p) const {
+    const auto u = static_cast<std::int64_t>(std::floor(p.x));
+    const auto v = static_cast<std::int64_t>(std::floor(p.y));
+    return slice_voxel(axis, index, u, v);
+}
+
+std::optional<std::array<std::int64_t, 3>> SlicerView::voxel_at(const Engine& engine,
+                                                                ImVec2 screen) const {
+    const ImVec2 p = plane_at(engine, screen);
+    const auto [w, h] = extent(engine);
+    if (p.x < 0 || p.y < 0 || p.x >= float(w) || p.y >= float(h)) return std::nullopt;
+    return voxel_of(p);
+}
+
+void SlicerView::refresh_textures(const Engine& engine, std::size_t material, ClassifiedView view,
+                                  std::pair<float, float> grey_window) {
+    const bool overlay = view == ClassifiedView::Overlay;
+    if (!paint_dirty && !classified_dirty) return;
+    const std::size_t shown = std::min(material, engine.materials().size() - 1);
+    const auto [w, h] = extent(engine);
+    std::vector<float> p(static_cast<std::size_t>(w * h), 0.0f);
+    const bool classified = engine.classify_slice(shown, axis, index, p);
+    if (paint_dirty || (classified_dirty && overlay)) {
+        // Frozen materials' paint stays in view, dimmed, beneath the live material's.
+        RgbImage grey = grey_slice(engine.volume(), nullptr, axis, index, grey_window);
+        for (const PaintedMaterial& m : engine.materials())
+            if (m.frozen) tint_with_paint(grey, m.paint, axis, index, 0.25f);
+        tint_with_paint(grey, engine.live().paint, axis, index, 0.6f);
+        if (overlay && classified) {
+            const RgbImage cls = probability_slice(p, engine.volume().dims(), axis);
+            for (std::size_t i = 0; i < grey.rgb.size(); ++i)
+                grey.rgb[i] = static_cast<std::uint8_t>(0.55f * grey.rgb[i] + 0.45f * cls.rgb[i]);
+        }
+        slice_texture.upload(grey);
+        paint_dirty = false;
+    }
+    if (classified_dirty) {
+        // Before any weights the pane is dark grey, not the colour bar's blue, which would
+        // read as "nothing here is material".
+        RgbImage cls =
+            probability_slice(p, engine.volume().dims(), axis, view == ClassifiedView::Uncertainty);
+        if (!classified) std::fill(cls.rgb.begin(), cls.rgb.end(), std::uint8_t{40});
+        untrained = !classified;
+        const RgbImage barred = with_colour_bar(cls, view == ClassifiedView::Uncertainty);
+        classified_size = {barred.width, barred.height};
+        classified_texture.upload(barred);
+        classified_dirty = false;
+    }
+}
+
+namespace {
+ImTextureID texture_id(const GlTexture& t) {
+    return reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(t.id()));
+}
+
+// The slice texture (its image in UV [0, u_max] x [0, v_max]) turned by the frame into the
+// screen rectangle [lo, hi]: each corner gets the texel the frame puts there.
+void add_turned_image(ImDrawList* dl, ImTextureID texture, const SliceFrame& f, ImVec2 lo,
+                      ImVec2 hi, float u_max = 1, float v_max = 1) {
+    const auto uv = [&](float sx, float sy) {
+        const auto [fa, fb] = slice_fractions(f, sx, sy);
+        return ImVec2(fa * u_max, (1 - fb) * v_max);  // texture rows: the highest index on top
+    };
+    dl->AddImageQuad(texture, lo, {hi.x, lo.y}, hi, {lo.x, hi.y}, uv(0, 0), uv(1, 0), uv(1, 1),
+                     uv(0, 1));
+}
+
+void add_edge_labels(ImDrawList* dl, const SliceFrame& f, ImVec2 lo, ImVec2 hi) {
+    const ImU32 colour = IM_COL32(255, 230, 120, 230);
+    const float mx = 0.5f * (lo.x + hi.x), my = 0.5f * (lo.y + hi.y);
+    const char left[2] = {f.horizontal[0], 0}, right[2] = {f.horizontal[1], 0};
+    const char top[2] = {f.vertical[0], 0}, bottom[2] = {f.vertical[1], 0};
+    dl->AddText({lo.x + 3, my - 7}, colour, left);
+    dl->AddText({hi.x - 11, my - 7}, colour, right);
+    dl->AddText({mx - 4, lo.y + 2}, colour, top);
+    dl->AddText({mx - 4, hi.y - 16}, colour, bottom);
+}
+}  // namespace
+
+bool SlicerView::draw(const Engine& engine, ImVec2 box, ClassifiedView view,
+                      const std::array<std::int64_t, 3>& cursor,
+                      const std::optional<std::array<std::int64_t, 3>>& marker) {
+    const auto [w, h] = extent(engine);
+    const int lower = axis == 0 ? 1 : 0, higher = axis == 2 ? 1 : 2;  // the texture's u, v axes
+    // On screen the frame's right and up axes run across and up, in millimetres: a volume of
+    // 0.5 x 0.5 x 3 mm voxels is not shown squashed.
+    const Spacing& sp = engine.volume().spacing();
+    const float mm[3] = {sp.x, sp.y, sp.z};
+    const float across = float(frame.right == lower ? w : h) * mm[frame.right],
+                tall = float(frame.right == lower ? h : w) * mm[frame.up];
+    const bool side = view != ClassifiedView::Overlay;
+    const float panes = side ? 2.0f : 1.0f;
+    const float fit = std::min((box.x / panes - 8) / across, (box.y - 8) / tall);
+    const ImVec2 size{across * fit * zoom, tall * fit * zoom};
+    const ImVec2 origin = ImGui::GetCursorScreenPos();
+    ImGui::InvisibleButton("slice", ImVec2(box.x / panes, box.y),
+                           ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
+                               ImGuiButtonFlags_MouseButtonMiddle);
+    const bool hovered = ImGui::IsItemHovered();
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    const ImVec2 clip_max{origin.x + box.x / panes, origin.y + box.y};
+    dl->PushClipRect(origin, clip_max, true);
+    image_min = {origin.x + (box.x / panes - size.x) / 2 + pan.x,
+                 origin.y + (box.y - size.y) / 2 + pan.y};
+    image_max = {image_min.x + size.x, image_min.y + size.y};
+    add_turned_image(dl, texture_id(slice_texture), frame, image_min, image_max);
+    // Crosshairs: where the other two slicers' planes cut this one.
+    const ImVec2 c = screen_at(engine, {float(cursor[lower]) + 0.5f, float(cursor[higher]) + 0.5f});
+    const ImU32 cross = IM_COL32(255, 220, 60, 140);
+    dl->AddLine({c.x, image_min.y}, {c.x, image_max.y}, cross);
+    dl->AddLine({image_min.x, c.y}, {image_max.x, c.y}, cross);
+    if (marker && (*marker)[axis] == index) {  // a ring of the simulated user's disk, 4 voxels
+        const ImVec2 m =
+            screen_at(engine, {float((*marker)[lower]) + 0.5f, float((*marker)[higher]) + 0.5f});
+        dl->AddCircle(m, std::max(6.0f, 4.0f * size.x / across * mm[frame.right]),
+                      IM_COL32(80, 255, 120, 230), 24, 2.0f);
+    }
+    add_edge_labels(dl, frame, image_min, image_max);
+    static constexpr const char* kPlanes[] = {"sagittal", "coronal", "axial"};
+    static constexpr char kAxes[] = {'x', 'y', 'z'};
+    char label[64];
+    std::snprintf(label, sizeof label, "%s (%c)  %lld", kPlanes[static_cast<int>(plane)],
+                  kAxes[axis], static_cast<long long>(index));
+    dl->AddText({origin.x + 4, origin.y + 2}, IM_COL32(230, 230, 230, 255), label);
+    dl->PopClipRect();
+    if (side) {
+        ImGui::SameLine(0, 0);
+        const ImVec2 o2 = ImGui::GetCursorScreenPos();
+        ImGui::Dummy(ImVec2(box.x / 2, box.y));
+        // The classified texture is the slice with a colour bar to its right (with_colour_bar).
+        const float u_max = float(w) / float(classified_size[0]);
+        const float v_max = float(h) / float(classified_size[1]);
+        // It follows the slice's zoom and pan, so the two panes show the same anatomy; the
+        // colour bar stays put at its unzoomed size.
+        constexpr float kScale = 0.9f;
+        const ImVec2 rest{size.x / zoom * kScale, size.y / zoom * kScale};  // at zoom 1
+        // The bar keeps its texels square: (W - w) of them across, h rows down its height.
+        const float bar = float(classified_size[0] - w) * rest.y / float(h);
+        const ImVec2 csize{rest.x * zoom, rest.y * zoom};
+        const ImVec2 centre{o2.x + (box.x / 2 - bar) / 2 + pan.x * kScale,
+                            o2.y + box.y / 2 + pan.y * kScale};
+        const ImVec2 cmin{centre.x - csize.x / 2, centre.y - csize.y / 2};
+        const ImVec2 cmax{cmin.x + csize.x, cmin.y + csize.y};
+        const float bar_x =
+            std::min(o2.x + (box.x / 2 - rest.x - bar) / 2 + rest.x, o2.x + box.x / 2 - bar);
+        dl->PushClipRect(o2, {bar_x, o2.y + box.y}, true);
+        add_turned_image(dl, texture_id(classified_texture), frame, cmin, cmax, u_max, v_max);
+        if (untrained) {
+            const char* note = "not trained yet: paint material and not material";
+            const ImVec2 t = ImGui::CalcTextSize(note);
+            dl->AddText({0.5f * (cmin.x + cmax.x - t.x), 0.5f * (cmin.y + cmax.y - t.y)},
+                        IM_COL32(220, 220, 220, 255), note);
+        }
+        dl->PopClipRect();
+        const float bar_y = o2.y + (box.y - rest.y) / 2;
+        dl->AddImage(texture_id(classified_texture), {bar_x, bar_y}, {bar_x + bar, bar_y + rest.y},
+                     {u_max, 0}, {1, v_max});
+    }
+    return hovered;
+}
+
+}  // namespace volpaint

@@ -1,0 +1,55 @@
+#pragma once
+// One axis-aligned slicer of the trainer window: which slice, zoom and pan, the textures it shows
+// (grey + paint, classified), and the mapping from the mouse to a voxel.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <utility>
+
+#include <imgui.h>
+
+#include "trainer/window/gl_texture.h"
+#include "trainer/window/slice_orientation.h"
+
+namespace volpaint {
+
+class Engine;
+
+enum class ClassifiedView { SideBySide, Overlay, Uncertainty };
+
+struct SlicerView {
+    Plane plane = Plane::Axial;                // the anatomical plane it shows
+    int axis = 2;                              // the voxel axis normal to it (frame.normal)
+    SliceFrame frame;                          // how the slice is turned to show the plane
+    std::array<int, 2> classified_size{1, 1};  // the classified texture's, colour bar included
+    std::int64_t index = 0;
+    float zoom = 1.0f;
+    ImVec2 pan{0, 0};
+    bool paint_dirty = true;
+    bool classified_dirty = true;
+    bool untrained = true;  // the shown material has no weights yet
+    GlTexture slice_texture, classified_texture;
+    ImVec2 image_min{0, 0}, image_max{0, 0};  // where the slice was drawn last frame
+    std::optional<ImVec2> last_dab;           // in voxel units, while a drag paints
+
+    // Slice extent in voxels (width, height).
+    std::array<std::int64_t, 2> extent(const Engine& engine) const;
+    // The voxel under a screen point, if it lies on the slice.
+    std::optional<std::array<std::int64_t, 3>> voxel_at(const Engine& engine, ImVec2 screen) const;
+    // In-plane (u, v) of a screen point in voxel units (may lie outside).
+    ImVec2 plane_at(const Engine& engine, ImVec2 screen) const;
+    // The screen point of in-plane (u, v) in voxel units: plane_at's inverse.
+    ImVec2 screen_at(const Engine& engine, ImVec2 plane) const;
+    std::array<std::int64_t, 3> voxel_of(ImVec2 plane) const;
+
+    // `grey_window`: the values shown black and white (the window and level).
+    void refresh_textures(const Engine& engine, std::size_t material, ClassifiedView view,
+                          std::pair<float, float> grey_window);
+    // Draws the slice (and, side by side, its classification) into a box; returns true if hovered.
+    // A marker (the suggested next stroke) shows as a ring when it lies on this slice.
+    bool draw(const Engine& engine, ImVec2 box, ClassifiedView view,
+              const std::array<std::int64_t, 3>& cursor,
+              const std::optional<std::array<std::int64_t, 3>>& marker = std::nullopt);
+};
+
+}  // namespace volpaint

@@ -1,0 +1,364 @@
+// TrainerApp's File menu: opening volumes and sessions (dialog, drag and drop, recent list),
+// "save as", and the background jobs that keep the window drawing meanwhile. The rest of the
+// app is trainer/window/trainer_app.cpp.
+#include <GLFW/glfw3.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <thread>
+#include <utility>
+
+#include "common/base/enum_names.h"
+#include "common/session/session.h"
+#include "common/volume/volume_hash.h"
+#include "common/volume/volume_summary.h"
+#include "trainer/batch/exports.h"
+#include "trainer/batch/output_names.h"
+#include "trainer/engine/engine.h"
+#include "trainer/window/file_dialog.h"
+#include "trainer/window/session_location.h"
+#include "trainer/window/trainer_app.h"
+
+namespace volpaint {
+
+namespace {
+
+std::string file_name(const std::string& path) {
+    return std::filesystem::path(path).filename().string();
+}
+
+// A spec carried over from the volume open before, unless the new one has other channels
+// (grey after colour, or colour after grey): then that kind's recommended spec.
+FeatureSpec spec_for(const FeatureSpec& previous, const Volume& volume) {
+    if (previous.channels == volume.channels()) return previous;
+    return volume.channels() == 3 ? FeatureSpec::paper_rgb(6) : FeatureSpec::recommended_scalar();
+}
+
+// What opening a volume makes on the worker: the engine for it, from its session when it has
+// one (the one named, else its own per-volume session), and where the user left the window.
+struct OpenedVolume {
+    std::unique_ptr<Engine> engine;
+    std::string hash, session_path, how;
+    std::optional<SessionView> view;
+};
+
+OpenedVolume open_on_worker(const std::string& path, const std::string& named_session,
+                            const LoadOptions& load, const FeatureSpec& spec,
+                            const TrainingOptions& training, JobProgress& progress) {
+    progress.report("reading " + file_name(path), 0.02);
+    auto volume = std::make_shared<const Volume>(load_volume(path, load));
+    progress.report("hashing the voxels", 0.5);
+    OpenedVolume o;
+    o.hash = format_volume_hash(volume_hash(*volume));
+    o.session_path = named_session.empty() ? default_session_path(o.hash) : named_session;
+    progress.report("features and normalisation", 0.7);
+    if (std::filesystem::exists(o.session_path)) {
+        Session session = load_session(o.session_path);
+        if (!session.volume_hash.empty() && session.volume_hash != o.hash)
+            throw std::runtime_error(o.session_path + ": a session of another volume (hash " +
+                                     session.volume_hash + "; " + path + " has " + o.hash + ")");
+        o.view = session.view;
+        o.engine = Engine::restore(volume, session);
+        o.how = "restored its session " + o.session_path;
+    } else {
+        o.engine = std::make_unique<Engine>(volume, spec_for(spec, *volume), training);
+        o.how = "new session " + o.session_path;
+    }
+    progress.report("done", 1);
+    return o;
+}
+
+// The view modes as sessions name them (session_view.h checks the names on load).
+constexpr EnumName<ClassifiedView> kViewModes[] = {{ClassifiedView::SideBySide, "side by side"},
+                                                   {ClassifiedView::Overlay, "overlay"},
+                                                   {ClassifiedView::Uncertainty, "uncertainty"}};
+
+// One step per file of an export, so the bar runs once across all of them.
+struct ExportSteps {
+    JobProgress& job;
+    int files;
+    int index = -1;
+    std::string current;
+    void operator()(const std::string& file, double fraction) {
+        if (file != current) {
+            current = file;
+            ++index;
+        }
+        job.report("writing " + file_name(file), (index + fraction) / files);
+    }
+};
+
+}  // namespace
+
+float TrainerApp::menu_bar() {
+    if (!ImGui::BeginMainMenuBar()) return 0;
+    file_menu();
+    if (ImGui::BeginMenu("Help")) {
+        if (ImGui::MenuItem("Keys and mouse", "F1")) help_open_ = true;
+        ImGui::EndMenu();
+    }
+    const float height = ImGui::GetWindowSize().y;
+    ImGui::EndMainMenuBar();
+    return height;
+}
+
+void TrainerApp::file_menu() {
+    if (!ImGui::BeginMenu("File")) return;
+    const bool idle = !job_;
+    if (ImGui::MenuItem("Open volume...", "Ctrl+O", false, idle)) choose_and_open(false);
+    if (ImGui::MenuItem("Open DICOM or TIFF folder...", nullptr, false, idle))
+        choose_and_open(true);
+    if (ImGui::BeginMenu("Open recent", idle)) {
+        const auto recent = recent_.existing();
+        if (recent.empty()) ImGui::TextDisabled("none yet");
+        for (const std::string& path : recent)
+            if (ImGui::MenuItem(path.c_str())) open_volume(path);
+        ImGui::EndMenu();
+    }
+    if (ImGui::MenuItem("Open session...", nullptr, false, idle)) choose_and_open_session();
+    ImGui::Separator();
+    if (ImGui::MenuItem("Save session", "Ctrl+S")) save();
+    if (ImGui::MenuItem("Save session as...", "Ctrl+Shift+S")) save_session_as();
+    if (ImGui::MenuItem("Revert to saved")) load();
+    ImGui::Separator();
+    if (ImGui::MenuItem("Export results", "Ctrl+E", false, idle)) export_results();
+    ImGui::Separator();
+    if (ImGui::MenuItem("Quit", "Ctrl+Q")) window_.request_close();
+    ImGui::EndMenu();
+}
+
+void TrainerApp::handle_file_keys() {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (io.WantTextInput || !io.KeyCtrl) return;
+    if (ImGui::IsKeyPressed(GLFW_KEY_O, false) && !job_) choose_and_open(false);
+    if (ImGui::IsKeyPressed(GLFW_KEY_S, false)) io.KeyShift ? save_session_as() : save();
+    if (ImGui::IsKeyPressed(GLFW_KEY_E, false) && !job_) export_results();
+    if (ImGui::IsKeyPressed(GLFW_KEY_Q, false)) window_.request_close();
+}
+
+// A volume (or a folder of slices) dropped on the window opens; a .vps opens as a session.
+void TrainerApp::open_dropped() {
+    const auto dropped = window_.take_dropped();
+    if (dropped.empty()) return;
+    if (dropped.size() > 1)
+        message_ = "dropped " + std::to_string(dropped.size()) + " files: opening the first, " +
+                   dropped.front();
+    const std::string& path = dropped.front();
+    if (path.ends_with(".vps"))
+        open_session_file(path);
+    else
+        open_volume(path);
+}
+
+void TrainerApp::choose_and_open(bool folder) {
+    try {
+        const auto folder_now = std::filesystem::path(options_.volume_path).parent_path().string();
+        const auto path = choose_path(
+            {.kind = folder ? ChooserKind::OpenFolder : ChooserKind::OpenFile,
+             .title = folder ? "Open a DICOM series or TIFF stack folder" : "Open a volume",
+             .folder = folder_now,
+             .suggested_name = "",
+             .filters = folder ? std::vector<FileFilter>{} : volume_filters()});
+        if (path) open_volume(*path);
+    } catch (const std::exception& e) {
+        message_ = e.what();
+    }
+}
+
+void TrainerApp::choose_and_open_session() {
+    try {
+        const auto path = choose_path({.kind = ChooserKind::OpenFile,
+                                       .title = "Open a session",
+                                       .folder = "",
+                                       .suggested_name = "",
+                                       .filters = session_filters()});
+        if (path) open_session_file(*path);
+    } catch (const std::exception& e) {
+        message_ = e.what();
+    }
+}
+
+// A session names its volume; that volume opens with this session (not its per-volume one).
+void TrainerApp::open_session_file(const std::string& path) {
+    try {
+        open_volume(load_session(path).volume_path, path);
+    } catch (const std::exception& e) {  // unreadable, or not a session
+        message_ = e.what();
+    }
+}
+
+// The work so far is saved in the current volume's session first; the new volume is read, hashed
+// and its features prepared on a worker, and replaces the current one only once all that worked.
+void TrainerApp::open_volume(const std::string& path, const std::string& session_path) {
+    if (job_) {
+        message_ = "busy (" + job_->title() + "): open " + path + " when it is done";
+        return;
+    }
+    save();
+    const LoadOptions load = options_.load;
+    const FeatureSpec spec = engine_->spec();
+    const TrainingOptions training = engine_->options();
+    start_job("opening " + file_name(path), [=, this](JobProgress& p) -> BackgroundJob::Result {
+        auto opened = std::make_shared<OpenedVolume>(
+            open_on_worker(path, session_path, load, spec, training, p));
+        std::string message = "opened " + path + "; " + opened->how;
+        return {.message = std::move(message), .on_ui_thread = [this, path, opened] {
+                    adopt_volume(std::move(opened->engine), path, opened->hash,
+                                 opened->session_path, opened->view);
+                }};
+    });
+}
+
+void TrainerApp::adopt_volume(std::unique_ptr<Engine> engine, const std::string& path,
+                              const std::string& hash, const std::string& session_path,
+                              const std::optional<SessionView>& view) {
+    options_.volume_path = path;
+    options_.volume_hash = hash;
+    options_.session_path = session_path;
+    adopt(std::move(engine));
+    present_volume(view);
+    std::printf("%s\n", describe(engine_->volume()).c_str());
+}
+
+// What a volume shown anew starts from, at start-up and after opening one: the slicers oriented
+// to it and centred at zoom 1, then the view its session saved, if any; the recent list and the
+// window's title name it.
+void TrainerApp::present_volume(const std::optional<SessionView>& view) {
+    orient_slicers();
+    const Dims d = engine_->volume().dims();
+    set_cursor({d.x / 2, d.y / 2, d.z / 2});
+    for (SlicerView& s : slicers_) {
+        s.zoom = 1;
+        s.pan = {0, 0};
+    }
+    if (view) restore_view(*view);
+    if (!options_.volume_path.empty() && !recent_.add(options_.volume_path))
+        std::fprintf(stderr, "recent volumes: %s\n", recent_.write_error().c_str());
+    window_.set_title("volpaint trainer - " + file_name(options_.volume_path));
+}
+
+void TrainerApp::save_session_as() {
+    try {
+        const std::string stem = split_extension(file_name(options_.volume_path)).first;
+        const auto path =
+            choose_path({.kind = ChooserKind::Save,
+                         .title = "Save the session as",
+                         .folder = std::filesystem::current_path().string(),
+                         .suggested_name = (stem.empty() ? "volpaint" : stem) + ".vps",
+                         .filters = session_filters()});
+        if (!path) return;
+        options_.session_path = *path;  // autosaves go there from now on
+        save();
+    } catch (const std::exception& e) {
+        message_ = e.what();
+    }
+}
+
+void TrainerApp::poll_job_until_done() {
+    while (job_) {
+        poll_job();
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+}
+
+void TrainerApp::start_job(std::string title, BackgroundJob::Work work) {
+    std::printf("%s...\n", title.c_str());
+    job_ = std::make_unique<BackgroundJob>(std::move(title), std::move(work));
+}
+
+void TrainerApp::poll_job() {
+    if (!job_) return;
+    std::optional<JobOutcome> outcome = job_->poll();
+    if (!outcome) return;
+    std::printf("%s (%.1f s)\n", outcome->message.c_str(), job_->seconds());
+    job_.reset();
+    if (std::exchange(resume_training_after_job_, false)) engine_->start_training();
+    message_ = outcome->message;
+    if (outcome->on_ui_thread) {
+        try {
+            outcome->on_ui_thread();
+        } catch (const std::exception& e) {
+            message_ = e.what();
+        }
+    }
+}
+
+// Beside the session: probability and labels as NIfTI on the volume's grid, slice PNGs.
+// Into the current folder, named after the volume (ch2-probability.nii.gz, ...): the session
+// may live under $XDG_DATA_HOME, where nobody would look for results. Written on a worker, from
+// the weights as they are now.
+void TrainerApp::export_results() {
+    const std::string name = split_extension(file_name(options_.volume_path)).first;
+    const std::string stem = name.empty() ? std::string("volpaint") : name;
+    ExportSource source = export_source(*engine_);
+    int files = 1;  // the labels
+    for (const ExportMaterial& m : source.materials) files += m.weights ? 1 : 0;
+    if (files == 1) {
+        message_ = "nothing to export yet: no material has weights (paint both paints first)";
+        return;
+    }
+    // The slices on screen are made here (the engine is the UI thread's), written by the job.
+    std::vector<NamedImage> slices = slice_images(*engine_, cursor_);
+    const std::string folder = std::filesystem::current_path().string();
+    // The export's threads run below the UI's priority; training would take the cores from
+    // them, so it waits (its weights are already in `source`) and resumes when the job ends.
+    if (engine_->training()) {
+        engine_->pause_training();
+        resume_training_after_job_ = true;
+    }
+    start_job("exporting " + stem,
+              [source = std::move(source), slices = std::move(slices), stem, folder,
+               files](JobProgress& p) -> BackgroundJob::Result {
+                  p.report("writing " + stem + "-slices/", 0);
+                  write_slice_images(stem + "-slices", slices);
+                  ExportSteps steps{p, files, -1, {}};
+                  export_probabilities(source, stem + "-probability.nii.gz", std::ref(steps));
+                  export_labels(source, stem + "-labels.nii.gz", std::ref(steps));
+                  return {.message = "exported " + stem +
+                                     "-probability.nii.gz, -labels.nii.gz, -slices/ " +
+                                     "(the slices shown) in " + folder};
+              });
+}
+
+SessionView TrainerApp::view_state() const {
+    SessionView v;
+    v.cursor = cursor_;
+    v.brush_radius = brush_radius_;
+    v.paint = paint_ == Paint::Material ? "material" : "not material";
+    v.tool = tool_ == Tool::Brush ? "brush" : "eraser";
+    v.mode = name_of(kViewModes, view_);
+    v.shown_material = shown_material_;
+    for (const SlicerView& s : slicers_)
+        v.slicers[std::size_t(s.plane)] = {s.zoom, s.pan.x, s.pan.y};
+    v.grey_window = std::array<float, 2>{grey_window_.lo, grey_window_.hi};
+    return v;
+}
+
+// A view saved for this volume; what no longer fits it (a slice past the end, a material that
+// is gone) is clamped rather than refused, since the rest of the view is still worth having.
+void TrainerApp::restore_view(const SessionView& v) {
+    const Dims d = engine_->volume().dims();
+    const std::int64_t n[3] = {d.x, d.y, d.z};
+    auto c = v.cursor;
+    for (int a = 0; a < 3; ++a) c[a] = std::clamp<std::int64_t>(c[a], 0, n[a] - 1);
+    set_cursor(c);
+    brush_radius_ = std::clamp(v.brush_radius, 0.5f, max_brush());
+    paint_ = v.paint == "material" ? Paint::Material : Paint::Background;
+    tool_ = v.tool == "brush" ? Tool::Brush : Tool::Eraser;
+    view_ = value_named(kViewModes, v.mode).value_or(ClassifiedView::SideBySide);
+    shown_material_ = std::min(v.shown_material, engine_->materials().size() - 1);
+    for (SlicerView& s : slicers_) {
+        const SlicerPose& pose = v.slicers[std::size_t(s.plane)];
+        s.zoom = std::clamp(pose.zoom, 0.5f, 12.0f);
+        s.pan = {pose.pan_x, pose.pan_y};
+    }
+    if (v.grey_window && (*v.grey_window)[1] > (*v.grey_window)[0])
+        grey_window_ = {(*v.grey_window)[0], (*v.grey_window)[1]};
+    mark_all(true, true);
+    std::printf("view restored: slices %lld %lld %lld, brush %.1f, %s, zoom %.2f %.2f %.2f\n",
+                static_cast<long long>(cursor_[0]), static_cast<long long>(cursor_[1]),
+                static_cast<long long>(cursor_[2]), double(brush_radius_), v.mode.c_str(),
+                double(v.slicers[0].zoom), double(v.slicers[1].zoom), double(v.slicers[2].zoom));
+}
+
+}  // namespace volpaint
