@@ -11,6 +11,9 @@
 # position noise (more of it guards three painted slices against overfitting position, but holds
 # the loop back). SEEDS="0 1 2" for more stroke seeds (default 0). Extra arguments go to the
 # trainer.
+# STROKES=drags: the drags corpus instead (scripts/strokes/drags/, the tester of each seed), and the
+# error-following user drags along each wrong region instead of clicking a disk in it; figures
+# corrective_drags_*.
 # CSV: build/corrective/curve.csv (task, user, seed, round, Dice).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -23,15 +26,21 @@ mkdir -p "$out/masks" "$out/logs"
 [ -f "$out/masks/insula.nii.gz" ] ||
   "$python" scripts/strokes/make_corpus_strokes.py "$colin" --masks "$out/masks" >/dev/null
 tasks="brain frontal temporal occipital thalamus caudate_putamen hippocampus insula"
+users="errors suggestions" drag_flags=() prefix=corrective
+[ "${STROKES:-disks}" = drags ] && users=errors drag_flags=(--round-drags) prefix=corrective_drags
+strokes_of() {  # the task's stroke file for a seed
+  if [ "${STROKES:-disks}" = drags ]; then ls scripts/strokes/drags/"$1"_*_seed"$2".json; else
+    echo "scripts/strokes/corpus/${1}_K10_seed${2}.json"; fi
+}
 csv="$out/curve.csv"
 echo "task,user,seed,round,dice" >"$csv"
 for seed in ${SEEDS:-0}; do
   for task in $tasks; do
-    for user in errors suggestions; do
+    for user in $users; do
       log="$out/logs/${task}_seed${seed}_${user}.log"
       ./build/bin/volpaint-trainer --headless --volume "$colin/ch2.nii.gz" \
-        --strokes "scripts/strokes/corpus/${task}_K10_seed${seed}.json" \
-        --ground-truth "$out/masks/$task.nii.gz" --simulate-rounds "$rounds" \
+        --strokes "$(strokes_of "$task" "$seed")" \
+        --ground-truth "$out/masks/$task.nii.gz" --simulate-rounds "$rounds" "${drag_flags[@]}" \
         --simulate-user "$user" ${POSITION_NOISE:+--position-noise "$POSITION_NOISE"} "$@" >"$log" 2>&1 || { cat "$log" >&2; exit 1; }
       # "corrective round R (user): ... Dice D"
       sed -n 's/^corrective round \([0-9]*\) .* Dice \([0-9.]*\)$/\1 \2/p' "$log" |
@@ -40,7 +49,7 @@ for seed in ${SEEDS:-0}; do
   done
 done
 # Per task and user: Dice per round (mean over seeds); the figures at the last round.
-awk -F, -v last="$rounds" 'NR > 1 {
+awk -F, -v last="$rounds" -v base="$prefix" 'NR > 1 {
     key = $1 "," $2; sum[key "," $4] += $5; n[key "," $4]++; seen[key] = 1
     if (!($1 in order)) { order[$1] = ++tasks; name[tasks] = $1 }
   }
@@ -56,10 +65,11 @@ awk -F, -v last="$rounds" 'NR > 1 {
         for (r = 0; r <= last; r++) printf " %7.4f", sum[key "," r] / n[key "," r]
         printf "\n"
         final = sum[key "," last] / n[key "," last]; total[user] += final
-        prefix = user == "errors" ? "corrective" : "corrective_suggestions"
+        prefix = user == "errors" ? base : base "_suggestions"
         figures = figures sprintf("figure %s_round%d_dice_%s %.4f dice\n", prefix, last, name[t], final)
       }
     printf "%s", figures
-    printf "figure corrective_round%d_dice_mean %.4f dice\n", last, total["errors"] / tasks
-    printf "figure corrective_suggestions_round%d_dice_mean %.4f dice\n", last, total["suggestions"] / tasks
+    printf "figure %s_round%d_dice_mean %.4f dice\n", base, last, total["errors"] / tasks
+    if ("suggestions" in total)
+      printf "figure %s_suggestions_round%d_dice_mean %.4f dice\n", base, last, total["suggestions"] / tasks
   }' "$csv"

@@ -65,6 +65,37 @@ TEST(SimulatedUser, TheErrorUserPaintsTheLargestWrongRegionsWithTheirLabels) {
     EXPECT_EQ(on_z[1].paint, Paint::Material);
 }
 
+// The dragging user paints the same regions as drags: along a long thin false positive, dabs
+// half a brush apart from one end to the other, every one inside the strip.
+TEST(SimulatedUser, TheDraggingUserDragsAlongEachWrongRegion) {
+    LabelVolume truth(Dims{40, 40, 40});
+    for (std::int64_t z = 15; z < 25; ++z)
+        for (std::int64_t y = 15; y < 25; ++y)
+            for (std::int64_t x = 15; x < 25; ++x) truth.at(x, y, z) = 1;
+    std::vector<float> p(truth.data().size(), 0.0f);
+    for (std::size_t i = 0; i < p.size(); ++i) p[i] = truth.data()[i] ? 0.9f : 0.1f;
+    for (std::int64_t x = 2; x < 32; ++x)  // a strip 30 voxels long, 3 wide, called material
+        for (std::int64_t y = 4; y < 7; ++y) p[truth.index(x, y, 20)] = 0.8f;
+    SimulatedUserOptions options;
+    options.drags = true;
+    options.disk_radius = 2;
+    const auto drags = drags_at_errors(p, truth, options);
+    const std::vector<Stroke>* strip = nullptr;
+    for (const auto& d : drags)
+        if (d.front().axis == 2) strip = &d;
+    ASSERT_NE(strip, nullptr);
+    EXPECT_EQ(strip->size(), 30u);  // 29 voxels end to end, a dab each (spacing max(0.5, 1))
+    for (const Stroke& dab : *strip) {
+        EXPECT_EQ(dab.paint, Paint::Background);
+        EXPECT_EQ(dab.center[1], 5);  // along the strip's middle row
+        EXPECT_EQ(dab.center[2], 20);
+        EXPECT_GE(dab.center[0], 2);
+        EXPECT_LE(dab.center[0], 31);
+    }
+    EXPECT_EQ(strip->front().center[0], 2);
+    EXPECT_EQ(strip->back().center[0], 31);
+}
+
 TEST(SimulatedUser, SuggestionDisksTakeTheirLabelFromTheTruth) {
     LabelVolume truth(Dims{8, 8, 8});
     truth.at(2, 3, 4) = 1;

@@ -52,6 +52,8 @@ void declare_corrective_flags(volpaint::CommandLine& cli) {
     cli.option("round-seconds", "S", "training time after each simulated round (warm)", "1");
     cli.option("round-disks", "N", "simulated user: disks per slice and round", "4");
     cli.option("round-radius", "R", "simulated user: disk radius in voxels", "4");
+    cli.flag("round-drags",
+             "simulated user (errors): drags along each wrong region instead of one disk in it");
 }
 
 void declare_flags(volpaint::CommandLine& cli) {
@@ -155,6 +157,7 @@ void read_corrective_options(const volpaint::CommandLine& cli, volpaint::Headles
     o.simulated_user.kind = volpaint::simulated_user_from_string(cli.get("simulate-user"));
     o.simulated_user.disks_per_slice = cli.get_int("round-disks");
     o.simulated_user.disk_radius = cli.get_double("round-radius");
+    o.simulated_user.drags = cli.has("round-drags");
 }
 
 volpaint::HeadlessOptions headless_options(const volpaint::CommandLine& cli) {

@@ -28,6 +28,9 @@ struct SimulatedUserOptions {
     SimulatedUserKind kind = SimulatedUserKind::Errors;
     int disks_per_slice = 4;  // on each of the round's 3 slices (one per axis)
     double disk_radius = 4;
+    // The error-following user drags instead of clicking: through each wrong region's deepest
+    // pixel, the longest straight run of the region, dabs half a brush apart, one action a drag.
+    bool drags = false;
 };
 
 // The voxels of `disk` whose true class (truth > 0: material) is the disk's paint, one radius-0
@@ -40,6 +43,13 @@ std::vector<Stroke> clip_to_truth(const Stroke& disk, const LabelVolume& truth);
 // (painted material), a disk at the point of each farthest from its border. Not yet clipped.
 std::vector<Stroke> disks_at_errors(std::span<const float> p, const LabelVolume& truth,
                                     const SimulatedUserOptions& options);
+
+// The error-following user's drags (options.drags) for one round: the regions of
+// disks_at_errors, each painted as a drag along the region's longest straight run through its
+// deepest pixel (8 directions; dabs max(0.5, radius / 2) apart, the trainer window's spacing).
+// Not yet clipped.
+std::vector<std::vector<Stroke>> drags_at_errors(std::span<const float> p, const LabelVolume& truth,
+                                                 const SimulatedUserOptions& options);
 
 // The suggestion-following user's disks: one at each suggestion, its paint the true class of
 // the suggested voxel (the only thing it asks the ground truth). Not yet clipped.
