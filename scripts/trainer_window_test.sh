@@ -8,11 +8,10 @@ cd "$(dirname "$0")/.."
 name=trainer_window
 source scripts/xvfb.sh
 if tool=$(missing_tool Xvfb xdotool python3); then echo "SKIP $name: $tool is not installed"; exit 0; fi
-volume=/usr/share/mricron/templates/ch2.nii.gz
-[ -f "$volume" ] || { echo "SKIP $name: $volume missing (scripts/setup.sh installs mricron-data)"; exit 0; }
+source scripts/slicer_screen.sh
+colin27_or_skip "$name" || exit 0
 out=${VOLPAINT_GUI_OUT:-build/gui-test}
 rm -rf "$out"; mkdir -p "$out"
-source scripts/slicer_screen.sh
 trainer= xvfb=
 trap 'stop_watching "$trainer"' EXIT
 start_xvfb "$out/xvfb.log" || { echo "FAIL $name: Xvfb did not start: $(tail -2 "$out/xvfb.log")"; exit 1; }
