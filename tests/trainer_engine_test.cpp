@@ -175,10 +175,22 @@ TEST(Engine, AddingAMaterialFreezesTheLiveOne) {
     EXPECT_EQ(all[1].material_id, 1u);
 }
 
+// Trains until the engine has taken at least `steps` more steps: an amount of training, not of
+// time (a version is published every 50 ms, so on a loaded machine a version holds fewer steps).
+bool train_steps(Engine& engine, std::int64_t steps) {
+    const std::int64_t target = engine.status().steps + steps;
+    engine.start_training();
+    for (int i = 0; i < 2000 && engine.status().steps < target; ++i)
+        if (!engine.wait_for_new_weights(engine.version() + 1, 5s)) break;
+    engine.pause_training();
+    engine.refresh_weights();
+    return engine.status().steps >= target;
+}
+
 TEST(Engine, SessionRestoresTheSameClassification) {
     auto volume = phantom_volume();
     // Strong regularisation (noise 0.3 on every input, weight decay 1e-3) so that the network
-    // settles within the few versions this test trains: then a resumed net that did not start from
+    // settles within the 3 000 steps this test trains: then a resumed net that did not start from
     // the saved weights stands out. With the lighter defaults the boundary is still moving (12 to
     // 22 of 1 024 voxels flip in the short resumed run), which says nothing about the session.
     Engine engine(
@@ -186,10 +198,7 @@ TEST(Engine, SessionRestoresTheSameClassification) {
         TrainingOptions{
             .hidden = 8, .weight_decay = 1e-3f, .input_noise = 0.3f, .position_noise = 0.3f});
     for (const Stroke& s : phantom_strokes()) engine.paint(s);
-    engine.start_training();
-    ASSERT_TRUE(engine.wait_for_new_weights(3, 5s));
-    engine.pause_training();
-    engine.refresh_weights();
+    ASSERT_TRUE(train_steps(engine, 3000));
     const Session session = engine.to_session("phantom", "hash");
     const auto restored = Engine::restore(volume, session);
     std::vector<float> a(32 * 32), b(32 * 32);
@@ -201,10 +210,7 @@ TEST(Engine, SessionRestoresTheSameClassification) {
     EXPECT_EQ(restored->version(), engine.version());
 
     // Training resumes from the saved weights: a little more training barely moves the slice.
-    restored->start_training();
-    ASSERT_TRUE(restored->wait_for_new_weights(restored->version(), 5s));
-    restored->pause_training();
-    restored->refresh_weights();
+    ASSERT_TRUE(train_steps(*restored, 1000));
     std::vector<float> c(32 * 32);
     ASSERT_TRUE(restored->classify_slice(0, 2, 16, c));
     int flipped = 0;
