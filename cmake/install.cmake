@@ -30,6 +30,9 @@ if(HELP2MAN_EXECUTABLE)
   set(volpaint-trainer_name "paint material on volume slices; a small network learns it live")
   set(volpaint-renderer_name "ray cast a volume through the trainer's newest network")
   set(volpaint-probe_name "connect to a volpaint trainer and print its scene and weights")
+  # Sections help2man cannot make from --help (EXAMPLES), where a program has them.
+  set(volpaint-trainer_include_file ${CMAKE_SOURCE_DIR}/packaging/volpaint-trainer.h2m)
+  set(volpaint-trainer_include --include=${volpaint-trainer_include_file})
   set(man_pages "")
   foreach(program IN LISTS volpaint_programs)
     set(page ${CMAKE_BINARY_DIR}/man/${program}.1)
@@ -37,8 +40,8 @@ if(HELP2MAN_EXECUTABLE)
       OUTPUT ${page}
       COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/man
       COMMAND ${HELP2MAN_EXECUTABLE} --no-info "--name=${${program}_name}"
-              --section=1 --output=${page} $<TARGET_FILE:${program}>
-      DEPENDS ${program}
+              ${${program}_include} --section=1 --output=${page} $<TARGET_FILE:${program}>
+      DEPENDS ${program} ${${program}_include_file}
       COMMENT "Man page of ${program} (help2man)"
       VERBATIM)
     list(APPEND man_pages ${page})

@@ -33,6 +33,7 @@ if command -v help2man >/dev/null; then
   for p in volpaint-trainer volpaint-renderer volpaint-probe; do
     grep -q "^\.TH" "$tmp/share/man/man1/$p.1" 2>/dev/null || fail "man page $p.1 missing or empty"
   done
+  grep -q "^\.SH EXAMPLES" "$tmp/share/man/man1/volpaint-trainer.1" || fail "volpaint-trainer.1 has no EXAMPLES"
 fi
 if ! command -v dpkg-deb >/dev/null; then
   echo "PASS $name (installed to a temporary prefix; no dpkg-deb, so no .deb)"; exit 0
