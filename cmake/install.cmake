@@ -21,6 +21,8 @@ install(FILES ${CMAKE_SOURCE_DIR}/renderer/README.md DESTINATION ${CMAKE_INSTALL
         RENAME renderer.md)
 install(FILES ${CMAKE_SOURCE_DIR}/packaging/volpaint-trainer.desktop
         DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+install(FILES ${CMAKE_SOURCE_DIR}/packaging/volpaint-mime.xml
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages RENAME volpaint.xml)
 install(FILES ${CMAKE_SOURCE_DIR}/packaging/volpaint-trainer.svg
         DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
 

@@ -26,9 +26,11 @@ for p in volpaint-renderer volpaint-probe; do
 done
 for f in share/volpaint/strokes/colin27_brain.json share/doc/volpaint/README.md \
          share/doc/volpaint/LICENSE share/applications/volpaint-trainer.desktop \
-         share/icons/hicolor/scalable/apps/volpaint-trainer.svg; do
+         share/icons/hicolor/scalable/apps/volpaint-trainer.svg share/mime/packages/volpaint.xml; do
   [ -s "$tmp/$f" ] || fail "$f is not installed"
 done
+grep -q "^Exec=volpaint-trainer %f$" "$tmp/share/applications/volpaint-trainer.desktop" ||
+  fail "the .desktop file does not pass the opened file (%f)"
 if command -v help2man >/dev/null; then
   for p in volpaint-trainer volpaint-renderer volpaint-probe; do
     grep -q "^\.TH" "$tmp/share/man/man1/$p.1" 2>/dev/null || fail "man page $p.1 missing or empty"

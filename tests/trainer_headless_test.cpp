@@ -138,6 +138,24 @@ void expect_failed_saying(int rc, const std::string& out, const std::string& rea
     EXPECT_NE(out.find(reason), std::string::npos) << out;
 }
 
+// The volume as the one plain argument (a file manager's "open with"): the same as --volume.
+TEST(Headless, APlainArgumentIsTheVolume) {
+    const auto dir = testing::scratch_dir();
+    std::string out;
+    const std::string missing = (dir / "no_such_scan.nii.gz").string();
+    expect_failed_saying(run_trainer(missing + " --train-seconds 0.1", out), out, "no_such_scan");
+    write_nifti((dir / "head.nii.gz").string(), make_head_phantom(24, 3).volume);
+    std::ofstream(dir / "brain.json")
+        << one_stroke_file("brain",
+                           R"({"axis": 2, "center": [12, 12, 12], "radius": 3, "paint": "material"},
+           {"axis": 2, "center": [2, 2, 12], "radius": 2, "paint": "background"})");
+    out.clear();
+    const int rc = run_trainer((dir / "head.nii.gz").string() + " --strokes " +
+                                   (dir / "brain.json").string() + " --train-seconds 0.2",
+                               out);
+    EXPECT_EQ(rc, 0) << out;
+}
+
 // Painting only material cannot train: the run fails, naming the material and the reason.
 TEST(Headless, AMaterialThatCannotTrainFailsTheRunNamingIt) {
     std::string out;

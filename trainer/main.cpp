@@ -64,6 +64,7 @@ void declare_flags(volpaint::CommandLine& cli) {
     cli.option("apply", "WEIGHTS.json",
                "batch: classify --volume with weights saved by --export-weights and write "
                "--export-probability / --export-labels / --export-mesh (no painting, no training)");
+    cli.positional("FILE", "the volume to open, as --volume (how a file manager opens one)");
     cli.option("volume", "PATH",
                "volume: .nii[.gz], .hdr/.img (NIfTI-1/2, Analyze), .nrrd, .nhdr, .mha, .mhd, "
                ".tif[f], .dcm, a DICOM series or TIFF folder, raw + .json sidecar",
@@ -163,7 +164,8 @@ void read_corrective_options(const volpaint::CommandLine& cli, volpaint::Headles
 volpaint::HeadlessOptions headless_options(const volpaint::CommandLine& cli) {
     using namespace volpaint;
     HeadlessOptions o;
-    o.volume = cli.get("volume");
+    // A file manager (the .desktop file's %f) passes the volume as the one plain argument.
+    o.volume = cli.has("FILE") ? cli.get("FILE") : cli.get("volume");
     o.strokes = cli.get_all("strokes");
     if (cli.has("paint-from")) o.paint_from = cli.get("paint-from");
     o.load.max_bytes = static_cast<std::uint64_t>(cli.get_double("max-memory-mb") * 1024 * 1024);
