@@ -97,7 +97,7 @@ struct LyingScene {
     }
 };
 
-// Item 6, in the frame loop: the bad weights are dropped, the last good ones keep rendering.
+// In the frame loop: the bad weights are dropped, the last good ones keep rendering.
 TEST(RenderLyingServer, WeightsForAnotherInputCountKeepTheLastGoodPicture) {
     LyingScene s;
     LyingServer server(LyingServer::after_welcome(
@@ -123,7 +123,7 @@ TEST(RenderLyingServer, WeightsForAnotherInputCountKeepTheLastGoodPicture) {
     EXPECT_NO_THROW(run_frame_loop(context, renderer, source, one, log));
 }
 
-// Item 7: 1024 hidden units (legal on the wire) do not fit a fragment shader's uniforms: that
+// 1024 hidden units (legal on the wire) do not fit a fragment shader's uniforms: that
 // material is baked instead of live, whether the scene or only its weights say 1024.
 TEST(RenderLyingServer, NetworkTooBigForTheShaderIsBakedInstead) {
     for (const int scene_hidden : {1024, 8}) {
@@ -158,7 +158,7 @@ TEST(RenderLyingServer, NetworkTooBigForTheShaderIsBakedInstead) {
     }
 }
 
-// Item 6, the binary: it used to exit 1; now it renders its frames and says why it dropped.
+// The binary renders its frames after bad weights and says why it dropped them.
 TEST(RenderLyingServer, RendererBinaryKeepsRenderingAfterBadWeights) {
     LyingScene s;
     // The lie comes once the renderer holds the volume (it asks for it only once).
@@ -172,7 +172,7 @@ TEST(RenderLyingServer, RendererBinaryKeepsRenderingAfterBadWeights) {
     EXPECT_NE(run.output.find("weights v1"), std::string::npos) << run.output;
 }
 
-// Item 8: 40 frozen materials are refused on arrival: nothing is baked, the reason is printed.
+// 40 frozen materials are refused on arrival: nothing is baked, the reason is printed.
 TEST(RenderLyingServer, SceneWithTooManyFrozenMaterialsIsRefusedBeforeBaking) {
     LyingScene s;
     s.scene.materials.clear();
@@ -213,7 +213,7 @@ LyingServer::Script scene_of_volume(Dims dims) {
     return LyingServer::after_welcome({protocol::encode(protocol::testing::make_scene(1, volume))});
 }
 
-// Item 9: a scene naming a huge volume, no --volume: refused at once, before any allocation.
+// A scene naming a huge volume, no --volume: refused at once, before any allocation.
 TEST(RenderLyingServer, HugeVolumeIsRefusedAtOnceWithTheReason) {
     LyingServer server(scene_of_volume({65536, 65536, 65536}));
     const BinaryRun run = run_binary("volpaint-renderer", connect_args(server) + " --wait 10");
@@ -222,7 +222,7 @@ TEST(RenderLyingServer, HugeVolumeIsRefusedAtOnceWithTheReason) {
     EXPECT_LT(run.seconds, 8) << run.output;  // the refusal ends the wait
 }
 
-// Item 9: 1024^3 within the memory limit: nothing is allocated before bytes arrive, so --wait
+// 1024^3 within the memory limit: nothing is allocated before bytes arrive, so --wait
 // is kept and the state says how far the volume got.
 TEST(RenderLyingServer, LargeVolumeCostsNothingBeforeItsBytesCome) {
     LyingServer server(scene_of_volume({1024, 1024, 1024}));
@@ -237,7 +237,7 @@ TEST(RenderLyingServer, LargeVolumeCostsNothingBeforeItsBytesCome) {
     }
 }
 
-// Item 10: bytes that do not hash to the scene's hash: the renderer says so and stops waiting.
+// Bytes that do not hash to the scene's hash: the renderer says so and stops waiting.
 TEST(RenderLyingServer, VolumeHashMismatchIsShown) {
     LyingScene s;
     s.scene.volume.hash ^= 0x10;  // the true bytes come under a hash they do not have
@@ -253,7 +253,7 @@ TEST(RenderLyingServer, VolumeHashMismatchIsShown) {
     EXPECT_LT(run.seconds, 8) << run.output;
 }
 
-// Item 11: 16 MiB of "[" as the SCENE: refused by size, quickly, with the reason.
+// 16 MiB of "[" as the SCENE: refused by size, quickly, with the reason.
 TEST(RenderLyingServer, HostileSceneIsCheapAndNamed) {
     const std::string brackets(16u << 20, '[');
     LyingServer server(LyingServer::after_welcome({protocol::encode_frame(
