@@ -108,8 +108,6 @@ class NetworkTrainer {
         w.box = box_;
         return w;
     }
-    // The samples' position box (TrainingOptions::position_box_margin); whole when off.
-    const PositionBox& position_box() const { return box_; }
     // The network that scores and exports use: the averaged weights when averaging is on.
     Network evaluated() const;
     // The raw iterate the optimiser moves.

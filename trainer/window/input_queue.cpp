@@ -3,23 +3,20 @@
 namespace volpaint {
 
 void InputQueue::push_key(int key, bool down) {
-    if (key >= 0 && key < InputState::kKeys) push({Kind::Key, key, down, {}});
+    if (key >= 0 && key < InputState::kKeys) events_.push_back({Kind::Key, key, down, {}});
 }
 
 void InputQueue::push_button(int button, bool down) {
-    if (button >= 0 && button < InputState::kButtons) push({Kind::Button, button, down, {}});
+    if (button >= 0 && button < InputState::kButtons)
+        events_.push_back({Kind::Button, button, down, {}});
 }
 
 void InputQueue::push_cursor(float x, float y) {
-    push({Kind::Cursor, 0, false, {x, y}});
+    events_.push_back({Kind::Cursor, 0, false, {x, y}});
 }
 
 void InputQueue::push_cursor_inside(bool inside) {
-    push({Kind::Inside, 0, inside, {}});
-}
-
-void InputQueue::push(const Event& event) {
-    events_.push_back(event);
+    events_.push_back({Kind::Inside, 0, inside, {}});
 }
 
 std::size_t InputQueue::replay_frame(InputState& state) {
@@ -28,12 +25,11 @@ std::size_t InputQueue::replay_frame(InputState& state) {
     std::size_t applied = 0;
     while (!events_.empty()) {
         const Event& e = events_.front();
-        if (e.kind == Kind::Button) {
-            if (applied > 0) break;  // a button change gets a frame of its own
+        if (e.kind == Kind::Button) {  // a button change gets a frame of its own
+            if (applied > 0) break;
             state.buttons[e.code] = e.down;
             events_.pop_front();
-            ++applied;
-            break;
+            return 1;
         }
         if (e.kind == Kind::Key) {
             if (key_changed[e.code]) break;  // the second change of one key: next frame

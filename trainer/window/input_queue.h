@@ -47,7 +47,6 @@ class InputQueue {
     // how many were applied.
     std::size_t replay_frame(InputState& state);
     bool empty() const { return events_.empty(); }
-    std::size_t size() const { return events_.size(); }
 
   private:
     enum class Kind { Key, Button, Cursor, Inside };
@@ -57,8 +56,7 @@ class InputQueue {
         bool down = false;  // pressed, or inside the window
         CursorSample at;
     };
-    // Out-of-range codes (GLFW_KEY_UNKNOWN is -1) are dropped here, so replay can index freely.
-    void push(const Event& event);
+    // Out-of-range codes (GLFW_KEY_UNKNOWN is -1) are never queued, so replay indexes freely.
     std::deque<Event> events_;
 };
 
