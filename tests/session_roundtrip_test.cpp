@@ -41,10 +41,10 @@ auto fields(const FeatureSpec& s) {
 auto fields(const TrainingOptions& o) {
     const auto& [hidden, optimiser, learning_rate, momentum, batch_size, class_balance,
                  weight_decay, input_noise, position_noise, position_jitter, position_box_margin,
-                 average_steps, seed] = o;
+                 background_prior_margin, background_prior_share, average_steps, seed] = o;
     return std::tie(hidden, optimiser, learning_rate, momentum, batch_size, class_balance,
                     weight_decay, input_noise, position_noise, position_jitter, position_box_margin,
-                    average_steps, seed);
+                    background_prior_margin, background_prior_share, average_steps, seed);
 }
 auto fields(const WeightSet& w) {
     const auto& [material_id, version, inputs, hidden, w1, b1, w2, b2, box] = w;
@@ -127,6 +127,8 @@ Session non_default_session() {
                   .position_noise = 0.03125f,
                   .position_jitter = 0.015625f,
                   .position_box_margin = 0.0078125f,
+                  .background_prior_margin = 0.1875f,
+                  .background_prior_share = 0.375f,
                   .average_steps = 17,
                   .seed = 0xfeedfacecafeULL};
     s.version = 42;
@@ -249,8 +251,9 @@ TEST(SessionRoundTrip, Version1FilesLoadWithTheDefaultsOfFieldsTheyLack) {
     EXPECT_EQ(s.training.average_steps, TrainingOptions{}.average_steps);
     // Before the noise was split one level applied to every input, position included.
     EXPECT_EQ(s.training.position_noise, s.training.input_noise);
-    EXPECT_EQ(s.training.position_jitter, 0.0f);      // no jitter before it existed
-    EXPECT_LT(s.training.position_box_margin, 0.0f);  // nor a position box
+    EXPECT_EQ(s.training.position_jitter, 0.0f);          // no jitter before it existed
+    EXPECT_LT(s.training.position_box_margin, 0.0f);      // nor a position box
+    EXPECT_LT(s.training.background_prior_margin, 0.0f);  // nor a background prior
     ASSERT_EQ(s.materials.size(), 1u);
     const SessionMaterial& m = s.materials[0];
     // A file from before the ramp gets the default one.

@@ -297,6 +297,8 @@ void to_json(nlohmann::json& j, const TrainingOptions& o) {
                        {"position_noise", o.position_noise},
                        {"position_jitter", o.position_jitter},
                        {"position_box_margin", o.position_box_margin},
+                       {"background_prior_margin", o.background_prior_margin},
+                       {"background_prior_share", o.background_prior_share},
                        {"average_steps", o.average_steps},
                        {"seed", o.seed}};
 }
@@ -319,6 +321,9 @@ void from_json(const nlohmann::json& j, TrainingOptions& options) {
     o.position_jitter = json_field_or<float>(j, "position_jitter", 0.0f);
     // Sessions written before the position box existed clamped nothing.
     o.position_box_margin = json_field_or<float>(j, "position_box_margin", -1.0f);
+    // Sessions saved before the prior existed trained without it.
+    o.background_prior_margin = json_field_or<float>(j, "background_prior_margin", -1.0f);
+    o.background_prior_share = json_field_or<float>(j, "background_prior_share", 0.0f);
     // Sessions written before average_steps was saved lack it; they trained with the default.
     o.average_steps = json_field_or<int>(j, "average_steps", TrainingOptions{}.average_steps);
     o.seed = json_field<std::uint64_t>(j, "seed");

@@ -58,6 +58,12 @@ struct TrainingOptions {
     // off) and calls more of the air material (0.043 to 0.047 of it, against 0.037 off), and the
     // scalp's corner wedges of scripts/run.sh's scene stay (scripts/bench.sh run_scene).
     float position_box_margin = -1.0f;
+    // The background prior (common/paint/background_prior.h): voxels drawn from the whole volume
+    // whose value lies this far (a fraction of the display window) outside the material's painted
+    // values train as not material, so what no paint reaches is decided by value, not by
+    // position alone; < 0: off. Applied by whoever builds the samples (the engine, the benches).
+    float background_prior_margin = 0.1f;
+    float background_prior_share = 0.25f;  // its samples at most this times the painted ones
     // Exported and scored weights are an exponential moving average of the iterates (Polyak
     // averaging) over about this many steps; 0 exports the raw iterate.
     int average_steps = 300;

@@ -29,6 +29,7 @@
 #include "common/features/features.h"
 #include "common/features/normalisation.h"
 #include "common/learning/network_trainer.h"
+#include "common/paint/background_prior.h"
 #include "common/paint/paint_layer.h"
 #include "common/paint/strokes.h"
 #include "common/volume/segmentation_score.h"
@@ -424,6 +425,11 @@ void add_training_options(CommandLine& cl) {
               std::to_string(d.position_jitter));
     cl.option("position-box-margin", "M", "position box margin (negative: off)",
               std::to_string(d.position_box_margin));
+    cl.option("background-prior-margin", "M", "background prior margin (negative: off)",
+              std::to_string(d.background_prior_margin));
+    cl.option("background-prior-share", "S",
+              "background prior: at most S times the painted samples",
+              std::to_string(d.background_prior_share));
     cl.option("seed", "N", "network seed", std::to_string(d.seed));
 }
 
@@ -436,6 +442,8 @@ TrainingOptions training_options(const CommandLine& cl) {
     t.position_noise = static_cast<float>(cl.get_double("position-noise"));
     t.position_jitter = static_cast<float>(cl.get_double("position-jitter"));
     t.position_box_margin = static_cast<float>(cl.get_double("position-box-margin"));
+    t.background_prior_margin = static_cast<float>(cl.get_double("background-prior-margin"));
+    t.background_prior_share = static_cast<float>(cl.get_double("background-prior-share"));
     t.seed = static_cast<std::uint64_t>(cl.get_int("seed"));
     return t;
 }
@@ -495,11 +503,11 @@ int run_main(int argc, char** argv) {
     const TrainingOptions& t = o.training;
     std::printf(
         "spec %s (%d inputs), %d hidden, lr %g, weight decay %g, noise %g on intensity, "
-        "%g on position, position jitter %g, box margin %g; checkpoints %s s; classify kernel "
-        "%s\n",
+        "%g on position, position jitter %g, box margin %g, background prior margin %g; "
+        "checkpoints %s s; classify kernel %s\n",
         cl.get("spec").c_str(), o.spec.input_count(), t.hidden, t.learning_rate, t.weight_decay,
         t.input_noise, t.position_noise, t.position_jitter, t.position_box_margin,
-        cl.get("checkpoints").c_str(), best_kernel_name().c_str());
+        t.background_prior_margin, cl.get("checkpoints").c_str(), best_kernel_name().c_str());
     if (!o.export_dir.empty()) {
         fs::create_directories(o.export_dir);
         export_volume(volume, o.spec, o.export_dir);
@@ -533,13 +541,19 @@ int run_main(int argc, char** argv) {
         SampleSet samples = extract_samples(volume, run_options.spec, paint);
         if (o.boundary_copies > 0)
             samples = weighted_near_boundary(samples, paint, o.boundary_copies, o.boundary_voxels);
-        if (!o.export_dir.empty()) export_samples(samples, run.name, o.export_dir);
         if (!o.noise_candidates.empty()) {
             run_options.training.position_noise =
                 chosen_position_noise(volume, samples, axis_of_group, run_options);
             std::printf("  %-28s position noise %g chosen\n", run.name.c_str(),
                         run_options.training.position_noise);
         }
+        // As the engine trains: the paint's samples, then the background prior's.
+        samples =
+            BackgroundPrior(volume, run_options.spec, run_options.training.background_prior_margin,
+                            run_options.training.background_prior_share)
+                .with_prior(samples);
+        // The forest trains on the same rows as the network, the prior's included.
+        if (!o.export_dir.empty()) export_samples(samples, run.name, o.export_dir);
         runs.push_back(
             train_and_measure(volume, truths[file.ground_truth], samples, run, run_options));
         const Run& r = runs.back();

@@ -20,6 +20,7 @@
 #include "common/classify/classify.h"
 #include "common/features/normalisation.h"
 #include "common/learning/network_trainer.h"
+#include "common/paint/background_prior.h"
 #include "common/paint/paint_layer.h"
 #include "common/paint/strokes.h"
 #include "common/volume/phantom.h"
@@ -90,7 +91,10 @@ struct Options {
 Run train_and_measure(const Volume& volume, const LabelVolume& truth, const NamedSpec& spec,
                       const PaintLayer& paint, const std::string& strokes_name, const Options& o) {
     using Clock = std::chrono::steady_clock;
-    const SampleSet samples = extract_samples(volume, spec.spec, paint);
+    // As the engine trains: the paint's samples, then the background prior's.
+    const SampleSet samples = BackgroundPrior(volume, spec.spec, o.training.background_prior_margin,
+                                              o.training.background_prior_share)
+                                  .with_prior(extract_samples(volume, spec.spec, paint));
     NetworkTrainer trainer(spec.spec,
                            o.normalise_from_samples
                                ? normalisation_from_samples(samples.features, samples.inputs)

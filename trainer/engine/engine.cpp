@@ -50,6 +50,8 @@ void Engine::restart_loop(const WeightSet* start_from) {
         start_from);
     samples_ = PaintSamples(*volume_, spec_);
     samples_.rebuild(live().paint);
+    prior_ = BackgroundPrior(*volume_, spec_, options_.background_prior_margin,
+                             options_.background_prior_share);
     samples_changed_ = true;
     hand_over_samples();
     if (training_) loop_->resume();
@@ -57,7 +59,7 @@ void Engine::restart_loop(const WeightSet* start_from) {
 
 void Engine::hand_over_samples() {
     if (!samples_changed_) return;
-    loop_->set_samples(samples_.samples());
+    loop_->set_samples(live_samples());
     samples_changed_ = false;
 }
 

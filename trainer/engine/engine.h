@@ -15,6 +15,7 @@
 #include "common/learning/network_trainer.h"
 #include "common/learning/training_loop.h"
 #include "common/learning/weight_set.h"
+#include "common/paint/background_prior.h"
 #include "common/paint/material.h"
 #include "common/paint/paint_layer.h"
 #include "common/paint/strokes.h"
@@ -73,7 +74,8 @@ class Engine {
     bool undo();
     bool redo();
     // The live material's samples as the loop gets them: extract_samples of its paint layer.
-    SampleSet live_samples() const { return samples_.samples(); }
+    // With the background prior's samples after the paint's (TrainingOptions).
+    SampleSet live_samples() const { return prior_.with_prior(samples_.samples()); }
 
     // Changing what the network sees or its size retrains the live material from scratch.
     void set_spec(FeatureSpec spec);
@@ -123,6 +125,7 @@ class Engine {
     std::uint64_t version_ = 0;
     bool training_ = false;
     PaintSamples samples_;  // of the live material
+    BackgroundPrior prior_;
     bool samples_changed_ = false;
     std::unique_ptr<TrainingLoop> loop_;
 };
