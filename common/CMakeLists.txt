@@ -1,6 +1,6 @@
 # common/ in rooms, bottom up; each room is one library that names the rooms it stands on.
 volpaint_folder_library(volpaint_base common/base)
-target_link_libraries(volpaint_base PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(volpaint_base PUBLIC nlohmann_json::nlohmann_json CLI11::CLI11)
 # version.cpp's header, regenerated at every build (the git revision moves without a configure).
 set(version_header ${CMAKE_BINARY_DIR}/generated/volpaint_version.h)
 add_custom_target(volpaint_version_header

@@ -10,8 +10,7 @@ namespace volpaint::protocol {
 
 namespace {
 
-bool tls_wanted(const CommandLine& cli, const std::string& host) {
-    const std::string mode = cli.get("tls");
+bool tls_wanted(const std::string& mode, const std::string& host) {
     if (mode == "on") return true;
     if (mode == "off") return false;
     if (mode == "auto") return !is_loopback_host(host);
@@ -27,7 +26,12 @@ std::filesystem::path config_file(const std::string& name, const char* flag) {
     }
 }
 
-const char* kTlsHelp = "TLS: on, off, or auto (on unless the address is loopback)";
+void declare_tls_mode(cli::Program& cli, TlsFlags& flags) {
+    cli::word(
+        cli, "tls", {"on", "off", "auto"}, flags.mode,
+        [&flags](const std::string& mode) { flags.mode = mode; },
+        "TLS: on, off, or auto (on unless the address is loopback)");
+}
 
 }  // namespace
 
@@ -38,45 +42,45 @@ bool is_loopback_host(const std::string& host) {
     return !ec && address.is_loopback();
 }
 
-void declare_server_tls_options(CommandLine& cli) {
-    cli.option("tls", "on|off|auto", kTlsHelp, "auto");
-    cli.option("tls-dir", "DIR",
+void declare_server_tls_options(cli::Program& cli, TlsFlags& flags) {
+    declare_tls_mode(cli, flags);
+    cli::value(cli, "tls-dir", flags.dir, "DIR",
                "where the TLS identity is kept (made on first start; default: "
                "$XDG_CONFIG_HOME/volpaint/tls)");
 }
 
-std::optional<TlsIdentity> resolve_server_tls(const CommandLine& cli, const HostPort& listen) {
-    if (!tls_wanted(cli, listen.host)) return std::nullopt;
-    const auto dir = cli.has("tls-dir") ? std::filesystem::path(cli.get("tls-dir"))
-                                        : config_file("tls", "--tls-dir");
+std::optional<TlsIdentity> resolve_server_tls(const TlsFlags& flags, const HostPort& listen) {
+    if (!tls_wanted(flags.mode, listen.host)) return std::nullopt;
+    const auto dir =
+        !flags.dir.empty() ? std::filesystem::path(flags.dir) : config_file("tls", "--tls-dir");
     return load_or_create_tls_identity(dir);
 }
 
-void declare_client_tls_options(CommandLine& cli) {
-    cli.option("tls", "on|off|auto", kTlsHelp, "auto");
-    cli.option("tls-fingerprint", "FP",
+void declare_client_tls_options(cli::Program& cli, TlsFlags& flags) {
+    declare_tls_mode(cli, flags);
+    cli::value(cli, "tls-fingerprint", flags.fingerprint, "FP",
                "the trainer's certificate fingerprint, as it prints it (SHA256:AB:CD:...)");
-    cli.option("tls-known-trainers", "FILE",
+    cli::value(cli, "tls-known-trainers", flags.known_trainers, "FILE",
                "without --tls-fingerprint: trust a trainer's first certificate and keep it here "
                "(default: $XDG_CONFIG_HOME/volpaint/known_trainers)");
 }
 
-ClientTls resolve_client_tls(const CommandLine& cli, const HostPort& server) {
+ClientTls resolve_client_tls(const TlsFlags& flags, const HostPort& server) {
     ClientTls tls;
-    tls.enabled = tls_wanted(cli, server.host);
-    if (cli.has("tls-fingerprint")) {
+    tls.enabled = tls_wanted(flags.mode, server.host);
+    if (!flags.fingerprint.empty()) {
         if (!tls.enabled)
             throw std::invalid_argument("--tls-fingerprint: TLS is off for " + server.to_string() +
                                         " (add --tls on)");
         try {
-            tls.fingerprint = canonical_fingerprint(cli.get("tls-fingerprint"));
+            tls.fingerprint = canonical_fingerprint(flags.fingerprint);
         } catch (const std::invalid_argument& e) {
             throw std::invalid_argument(std::string("--tls-fingerprint: ") + e.what());
         }
     }
     if (tls.enabled && tls.fingerprint.empty())
-        tls.known_trainers = cli.has("tls-known-trainers")
-                                 ? std::filesystem::path(cli.get("tls-known-trainers"))
+        tls.known_trainers = !flags.known_trainers.empty()
+                                 ? std::filesystem::path(flags.known_trainers)
                                  : config_file("known_trainers", "--tls-known-trainers");
     return tls;
 }

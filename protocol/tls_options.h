@@ -8,7 +8,7 @@
 #include <optional>
 #include <string>
 
-#include "common/base/command_line.h"
+#include "common/base/cli.h"
 #include "protocol/endpoint.h"
 #include "protocol/tls.h"
 #include "protocol/trainer_trust.h"
@@ -18,13 +18,23 @@ namespace volpaint::protocol {
 // 127.0.0.0/8, ::1 and "localhost": the connection never leaves this machine.
 bool is_loopback_host(const std::string& host);
 
-void declare_server_tls_options(CommandLine& cli);
+// What the TLS flags said; empty: not given.
+struct TlsFlags {
+    std::string mode = "auto";   // on, off or auto
+    std::string dir;             // trainer: --tls-dir
+    std::string fingerprint;     // renderer, probe: --tls-fingerprint
+    std::string known_trainers;  // renderer, probe: --tls-known-trainers
+};
+
+// Declares --tls and --tls-dir bound to `flags`.
+void declare_server_tls_options(cli::Program& cli, TlsFlags& flags);
 // The identity to serve with (made on first start), or nothing for plain TCP. Throws naming the
 // flag or the identity's file.
-std::optional<TlsIdentity> resolve_server_tls(const CommandLine& cli, const HostPort& listen);
+std::optional<TlsIdentity> resolve_server_tls(const TlsFlags& flags, const HostPort& listen);
 
-void declare_client_tls_options(CommandLine& cli);
+// Declares --tls, --tls-fingerprint and --tls-known-trainers bound to `flags`.
+void declare_client_tls_options(cli::Program& cli, TlsFlags& flags);
 // Throws std::invalid_argument naming the flag for a malformed fingerprint or a pin with TLS off.
-ClientTls resolve_client_tls(const CommandLine& cli, const HostPort& server);
+ClientTls resolve_client_tls(const TlsFlags& flags, const HostPort& server);
 
 }  // namespace volpaint::protocol

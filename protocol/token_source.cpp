@@ -17,16 +17,15 @@ std::string first_line_of(const std::string& path) {
         throw std::invalid_argument("token file '" + path + "': the first line is empty");
     return line;
 }
-
-std::optional<std::string> flag_value(const CommandLine& cli, const char* name) {
-    return cli.has(name) ? std::optional(cli.get(name)) : std::nullopt;
-}
 }  // namespace
 
-void declare_token_options(CommandLine& cli, const std::string& role) {
-    cli.option("token", "T",
-               role + " token (visible in ps: prefer --token-file or $" + kTokenEnvironment + ")");
-    cli.option("token-file", "PATH", role + " token, the first line of PATH");
+void declare_token_options(cli::Program& cli, TokenFlags& flags, const std::string& role) {
+    cli::parsed(
+        cli, "token", "T", [&flags](const std::string& text) { flags.token = text; },
+        role + " token (visible in ps: prefer --token-file or $" + kTokenEnvironment + ")");
+    cli::parsed(
+        cli, "token-file", "PATH", [&flags](const std::string& path) { flags.file = path; },
+        role + " token, the first line of PATH");
 }
 
 std::optional<std::string> resolve_token(const std::optional<std::string>& flag,
@@ -39,9 +38,9 @@ std::optional<std::string> resolve_token(const std::optional<std::string>& flag,
     return std::nullopt;
 }
 
-std::optional<std::string> resolve_token(const CommandLine& cli) {
+std::optional<std::string> resolve_token(const TokenFlags& flags) {
     const char* environment = std::getenv(kTokenEnvironment);
-    return resolve_token(flag_value(cli, "token"), flag_value(cli, "token-file"),
+    return resolve_token(flags.token, flags.file,
                          environment ? std::optional<std::string>(environment) : std::nullopt);
 }
 

@@ -6,19 +6,24 @@
 #include <optional>
 #include <string>
 
-#include "common/base/command_line.h"
+#include "common/base/cli.h"
 
 namespace volpaint::protocol {
 
 inline constexpr const char* kTokenEnvironment = "VOLPAINT_TOKEN";
 
-// Declares --token and --token-file; `role` completes their help ("renderers must present",
-// "the trainer's").
-void declare_token_options(CommandLine& cli, const std::string& role);
+// What --token and --token-file said, if given.
+struct TokenFlags {
+    std::optional<std::string> token, file;
+};
+
+// Declares --token and --token-file bound to `flags`; `role` completes their help ("renderers
+// must present", "the trainer's").
+void declare_token_options(cli::Program& cli, TokenFlags& flags, const std::string& role);
 
 // --token-file, else --token, else $VOLPAINT_TOKEN, else none. Throws std::invalid_argument naming
 // the file when it cannot be read, is empty, or when both flags are given.
-std::optional<std::string> resolve_token(const CommandLine& cli);
+std::optional<std::string> resolve_token(const TokenFlags& flags);
 
 // The same from its parts, for tests: `environment` is the variable's value, if set.
 std::optional<std::string> resolve_token(const std::optional<std::string>& flag,

@@ -46,7 +46,7 @@ struct CliOptions {
     bool help = false;                         // --help was given and printed
 };
 
-// Parses the arguments after the program name with the shared CommandLine. With --help the help
+// Parses the arguments after the program name (common/base/cli.h). With --help the help
 // is printed and `help` is set. Throws std::invalid_argument naming the option and the reason.
 CliOptions parse_cli(const std::vector<std::string>& args);
 

@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 # Why each package: GLFW/GL/OSMesa/GLM for the renderer (windowed and off-screen), Asio for the
-# wire, nlohmann-json for SCENE messages and sidecars, zlib for .nii.gz, GoogleTest and Google
+# wire, nlohmann-json for SCENE messages and sidecars, CLI11 for the command lines, zlib for .nii.gz, GoogleTest and Google
 # Benchmark for tests and figures, Dear ImGui for the trainer's window, mricron-data for the
 # Colin27 MRI head (the bundled real data set), clang for the libFuzzer targets, Xvfb and xdotool
 # so the trainer window is tested as a person uses it (scripts/trainer_window_test.sh), iproute2
@@ -27,7 +27,7 @@ cd "$(dirname "$0")/.."
 # python3-xlib for the test's drag and drop (tests/gui/xdnd_drop.py speaks XDND).
 packages=(
   build-essential cmake pkg-config
-  libglfw3-dev libglm-dev libasio-dev nlohmann-json3-dev
+  libglfw3-dev libglm-dev libasio-dev nlohmann-json3-dev libcli11-dev
   libgl-dev libosmesa6-dev libegl-dev libimgui-dev
   zlib1g-dev libxxhash-dev libssl-dev libgtest-dev libbenchmark-dev
   mricron-data clang

@@ -1,4 +1,4 @@
-// Where a volume's session lives by default (trainer/window/session_location.h): under
+// Where a volume's session lives by default (trainer/engine/session_location.h): under
 // $XDG_DATA_HOME/volpaint/sessions, one file per volume hash.
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "scratch_dir.h"
-#include "trainer/window/session_location.h"
+#include "trainer/engine/session_location.h"
 
 namespace volpaint {
 namespace {

@@ -120,24 +120,28 @@ TEST(TlsOptions, AutoMeansTlsExactlyWhenTheAddressLeavesThisMachine) {
     EXPECT_FALSE(is_loopback_host("10.77.0.1"));
     EXPECT_FALSE(is_loopback_host("trainer.lab"));
 
-    CommandLine cli("t", "t");
-    declare_client_tls_options(cli);
-    ASSERT_TRUE(cli.parse(std::vector<std::string>{"--tls-known-trainers", "kt"}));
-    EXPECT_FALSE(resolve_client_tls(cli, {"127.0.0.1", 1}).enabled);
-    const auto remote = resolve_client_tls(cli, {"10.77.0.1", 1});
+    const auto client_tls = [](const std::vector<std::string>& args, const HostPort& server) {
+        cli::Program cli("t", "t");
+        TlsFlags flags;
+        declare_client_tls_options(cli, flags);
+        EXPECT_TRUE(cli.parse(args));
+        return resolve_client_tls(flags, server);
+    };
+    EXPECT_FALSE(client_tls({"--tls-known-trainers", "kt"}, {"127.0.0.1", 1}).enabled);
+    const auto remote = client_tls({"--tls-known-trainers", "kt"}, {"10.77.0.1", 1});
     EXPECT_TRUE(remote.enabled);
     EXPECT_EQ(remote.known_trainers, fs::path("kt"));
 
-    CommandLine pinned_off("t", "t");
-    declare_client_tls_options(pinned_off);
-    ASSERT_TRUE(pinned_off.parse(
-        std::vector<std::string>{"--tls", "off", "--tls-fingerprint", std::string(64, 'a')}));
-    EXPECT_THROW(resolve_client_tls(pinned_off, {"10.77.0.1", 1}), std::invalid_argument);
-
-    CommandLine bad("t", "t");
-    declare_client_tls_options(bad);
-    ASSERT_TRUE(bad.parse(std::vector<std::string>{"--tls", "maybe"}));
-    EXPECT_THROW(resolve_client_tls(bad, {"10.77.0.1", 1}), std::invalid_argument);
+    EXPECT_THROW(
+        client_tls({"--tls", "off", "--tls-fingerprint", std::string(64, 'a')}, {"10.77.0.1", 1}),
+        std::invalid_argument);
+    try {
+        client_tls({"--tls", "maybe"}, {"10.77.0.1", 1});
+        ADD_FAILURE() << "--tls maybe accepted";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("--tls"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("maybe"), std::string::npos) << e.what();
+    }
 }
 
 }  // namespace

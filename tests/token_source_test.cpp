@@ -46,11 +46,12 @@ TEST(TokenSource, BadFilesAreRefusedByName) {
 
 TEST(TokenSource, CommandLineReadsTheFile) {
     const auto file = write_token_file(testing::scratch_dir(), "cli-token", "from-file\n");
-    CommandLine cli("probe", "test");
-    declare_token_options(cli, "the trainer's access");
+    cli::Program cli("probe", "test");
+    TokenFlags flags;
+    declare_token_options(cli, flags, "the trainer's access");
     const char* argv[] = {"probe", "--token-file", file.c_str()};
-    cli.parse(3, argv);
-    EXPECT_EQ(resolve_token(cli), "from-file");
+    ASSERT_TRUE(cli.parse(3, argv));
+    EXPECT_EQ(resolve_token(flags), "from-file");
 }
 
 }  // namespace

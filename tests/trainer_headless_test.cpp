@@ -156,6 +156,26 @@ TEST(Headless, APlainArgumentIsTheVolume) {
     EXPECT_EQ(rc, 0) << out;
 }
 
+// The trainer's own command line: a mistyped flag names the nearest ones and fails before any
+// work; --help lists the user's groups apart from the test-only flags.
+TEST(Headless, ATyposFlagNamesTheNearestAndHelpIsGrouped) {
+    std::string out;
+    expect_failed_saying(run_trainer("--strokez a.json", out), out,
+                         "unknown flag --strokez; did you mean --strokes?");
+    out.clear();
+    expect_failed_saying(run_trainer("--hidden many", out), out, "--hidden");
+    out.clear();
+    ASSERT_EQ(run_trainer("--help", out), 0) << out;
+    EXPECT_EQ(out.rfind("Usage: volpaint-trainer [FILE] [options]\n", 0), 0u) << out;
+    const std::size_t serving = out.find("\nServing:\n"),
+                      testing = out.find("\nTesting and benchmarks:\n");
+    ASSERT_NE(serving, std::string::npos) << out;
+    ASSERT_NE(testing, std::string::npos) << out;
+    EXPECT_GT(out.find("--debug-frame-sleep-ms", testing), testing) << out;
+    EXPECT_LT(out.find("--listen ADDR:PORT"), testing) << out;
+    EXPECT_NE(out.find("(default: 127.0.0.1:47800)"), std::string::npos) << out;
+}
+
 // Painting only material cannot train: the run fails, naming the material and the reason.
 TEST(Headless, AMaterialThatCannotTrainFailsTheRunNamingIt) {
     std::string out;

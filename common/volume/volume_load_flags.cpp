@@ -5,17 +5,17 @@
 
 namespace volpaint {
 
-void declare_volume_load_flags(CommandLine& cli) {
-    cli.option("dicom-series", "UID", "the series to read from a DICOM folder holding several");
-    cli.option("spacing", "X,Y,Z", "voxel size in mm of a TIFF stack (which carries none)");
-    cli.flag("keep-file-axes",
-             "keep the file's voxel order (default: reorder to the closest RAS order, losslessly)");
-}
-
-void read_volume_load_flags(const CommandLine& cli, LoadOptions& load) {
-    if (cli.has("dicom-series")) load.dicom_series = cli.get("dicom-series");
-    if (cli.has("spacing")) load.spacing = parse_spacing(cli.get("spacing"));
-    load.keep_file_axes = cli.has("keep-file-axes");
+void declare_volume_load_flags(cli::Program& cli, LoadOptions& load) {
+    cli::value(cli, "dicom-series", load.dicom_series, "UID",
+               "the series to read from a DICOM folder holding several");
+    const auto set_spacing = [&load](const std::string& text) {
+        load.spacing = parse_spacing(text);
+    };
+    cli::parsed(cli, "spacing", "X,Y,Z", set_spacing,
+                "voxel size in mm of a TIFF stack (which carries none)");
+    cli::flag(
+        cli, "keep-file-axes", load.keep_file_axes,
+        "keep the file's voxel order (default: reorder to the closest RAS order, losslessly)");
 }
 
 Spacing parse_spacing(const std::string& text) {

@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/base/command_line.h"
+#include "common/base/cli.h"
 #include "common/volume/volume_hash.h"
 #include "protocol/client.h"
 #include "protocol/tls_options.h"
@@ -30,23 +30,29 @@ struct ProbeArgs {
 
 // Returns nothing when --help was printed.
 std::optional<ProbeArgs> parse(int argc, char** argv) {
-    CommandLine cli("volpaint-probe",
-                    "Connects like a renderer and prints the scene JSON and the newest weights.");
-    cli.positional("HOST:PORT", "the trainer (volpaint-trainer --serve --listen HOST:PORT)");
-    declare_token_options(cli, "the trainer's access");
-    declare_client_tls_options(cli);
-    cli.option("timeout", "SECONDS", "give up after this long", "5");
-    cli.option("name", "NAME", "the name the trainer logs for this client", "volpaint-probe");
-    cli.flag("fetch-volume", "also fetch the volume and check its hash");
-    if (!cli.parse(argc, argv)) return std::nullopt;
-    if (!cli.has("HOST:PORT")) throw std::invalid_argument("no HOST:PORT (see --help)");
+    cli::Program cli("volpaint-probe",
+                     "Connects like a renderer and prints the scene JSON and the newest weights.");
     ProbeArgs a;
-    a.client.server = parse_host_port(cli.get("HOST:PORT"));
-    a.client.token = resolve_token(cli).value_or("");
-    a.client.tls = resolve_client_tls(cli, a.client.server);
-    a.client.name = cli.get("name");
-    a.timeout_s = cli.get_double("timeout");
-    a.fetch_volume = cli.has("fetch-volume");
+    a.client.name = "volpaint-probe";
+    std::string server;
+    TokenFlags token;
+    TlsFlags tls;
+    cli.app()
+        .add_option("HOST:PORT", server,
+                    "the trainer (volpaint-trainer --serve --listen HOST:PORT)")
+        ->type_name("");
+    cli.group("Connection");
+    declare_token_options(cli, token, "the trainer's access");
+    declare_client_tls_options(cli, tls);
+    cli::value(cli, "timeout", a.timeout_s, "SECONDS", "give up after this long")
+        ->check(cli::at_least(0));
+    cli::value(cli, "name", a.client.name, "NAME", "the name the trainer logs for this client");
+    cli::flag(cli, "fetch-volume", a.fetch_volume, "also fetch the volume and check its hash");
+    if (!cli.parse(argc, argv)) return std::nullopt;
+    if (server.empty()) throw std::invalid_argument("no HOST:PORT (see --help)");
+    a.client.server = parse_host_port(server);
+    a.client.token = resolve_token(token).value_or("");
+    a.client.tls = resolve_client_tls(tls, a.client.server);
     return a;
 }
 

@@ -23,7 +23,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/base/command_line.h"
+#include "common/base/cli.h"
 #include "common/classify/classify.h"
 #include "common/features/feature_spec_text.h"
 #include "common/features/features.h"
@@ -380,9 +380,9 @@ void print_figures(const std::vector<Run>& runs, std::size_t air_voxels) {
     }
 }
 
-std::vector<std::string> stroke_files(const CommandLine& cl) {
-    std::vector<std::string> files = cl.get_all("strokes");
-    for (const std::string& dir : cl.get_all("corpus"))
+std::vector<std::string> stroke_files(std::vector<std::string> files,
+                                      const std::vector<std::string>& corpus_dirs) {
+    for (const std::string& dir : corpus_dirs)
         for (const auto& e : fs::directory_iterator(dir))
             if (e.path().extension() == ".json") files.push_back(e.path().string());
     std::sort(files.begin(), files.end());
@@ -411,102 +411,98 @@ FeatureSpec spec_by_name(const std::string& name) {
     return parse_feature_spec(name);
 }
 
-void add_training_options(CommandLine& cl) {
-    const TrainingOptions d;
-    cl.option("hidden", "N", "hidden units", std::to_string(d.hidden));
-    cl.option("learning-rate", "LR", "step size", std::to_string(d.learning_rate));
-    cl.option("weight-decay", "L2", "L2 on weights", std::to_string(d.weight_decay));
-    cl.option("input-noise", "SIGMA", "noise on intensity inputs", std::to_string(d.input_noise));
-    cl.option("position-noise", "SIGMA", "noise on position inputs",
-              std::to_string(d.position_noise));
-    cl.option("position-jitter", "P",
-              "jitter of the sample's position, every position input recomputed from it",
-              std::to_string(d.position_jitter));
-    cl.option("position-box-margin", "M", "position box margin (negative: off)",
-              std::to_string(d.position_box_margin));
-    cl.option("seed", "N", "network seed", std::to_string(d.seed));
+void add_training_options(cli::Program& cl, TrainingOptions& t) {
+    cli::value(cl, "hidden", t.hidden, "N", "hidden units")->check(cli::positive());
+    cli::value(cl, "learning-rate", t.learning_rate, "LR", "step size");
+    cli::value(cl, "weight-decay", t.weight_decay, "L2", "L2 on weights");
+    cli::value(cl, "input-noise", t.input_noise, "SIGMA", "noise on intensity inputs");
+    cli::value(cl, "position-noise", t.position_noise, "SIGMA", "noise on position inputs");
+    cli::value(cl, "position-jitter", t.position_jitter, "P",
+               "jitter of the sample's position, every position input recomputed from it");
+    cli::value(cl, "position-box-margin", t.position_box_margin, "M",
+               "position box margin (negative: off)");
+    cli::value(cl, "seed", t.seed, "N", "network seed");
 }
 
-TrainingOptions training_options(const CommandLine& cl) {
-    TrainingOptions t;
-    t.hidden = cl.get_int("hidden");
-    t.learning_rate = static_cast<float>(cl.get_double("learning-rate"));
-    t.weight_decay = static_cast<float>(cl.get_double("weight-decay"));
-    t.input_noise = static_cast<float>(cl.get_double("input-noise"));
-    t.position_noise = static_cast<float>(cl.get_double("position-noise"));
-    t.position_jitter = static_cast<float>(cl.get_double("position-jitter"));
-    t.position_box_margin = static_cast<float>(cl.get_double("position-box-margin"));
-    t.seed = static_cast<std::uint64_t>(cl.get_int("seed"));
-    return t;
+// The text-valued flags, parsed after the command line.
+struct CorpusFlags {
+    std::string volume, templates, spec = "recommended", checkpoints = "1,3", export_dir;
+    std::string noise_candidates, frequency_candidates;
+    std::vector<std::string> corpus, strokes;
+    int position_frequencies = 0;
+    std::string csv = "corpus_curve.csv", summary = "corpus_network.csv";
+};
+
+void declare_corpus_flags(cli::Program& cl, CorpusFlags& f, Options& o) {
+    cli::value(cl, "volume", f.volume, "PATH", "the volume (ch2.nii.gz)");
+    cli::value(cl, "templates", f.templates, "DIR", "where ground_truth files (ch2bet, aal) are");
+    cli::repeatable(cl, "corpus", f.corpus, "DIR", "every *.json stroke file in DIR");
+    cli::repeatable(cl, "strokes", f.strokes, "PATH", "one more stroke file");
+    cli::value(cl, "spec", f.spec, "NAME",
+               "feature spec: paper11, paper11_sq or a --features list");
+    cli::value(cl, "checkpoints", f.checkpoints, "S,S",
+               "training seconds at which Dice is measured; the last is final");
+    cli::value(cl, "export", f.export_dir, "DIR",
+               "write raw feature rows for the reference model here");
+    cli::value(cl, "choose-position-noise", f.noise_candidates, "S,S",
+               "experiment: per run, the position noise of least slice-out error");
+    cli::value(cl, "choose-position-frequencies", f.frequency_candidates, "N,N",
+               "experiment: per run, the position encodings of least slice-out error");
+    cli::value(cl, "cv-seconds", o.cv_seconds, "S", "training seconds per slice-out fit");
+    cli::value(cl, "position-frequencies", f.position_frequencies, "N",
+               "sin/cos position encodings at N octaves added");
+    cli::value(cl, "ensemble", o.ensemble, "N",
+               "experiment: N networks (seeds seed .. seed + N - 1) share the training time, "
+               "their probabilities averaged")
+        ->check(cli::positive());
+    cli::value(cl, "boundary-copies", o.boundary_copies, "N",
+               "experiment: samples near the other paint repeated N more times")
+        ->check(cli::at_least(0));
+    cli::value(cl, "boundary-voxels", o.boundary_voxels, "D",
+               "experiment: 'near' for --boundary-copies, in voxels");
+    cli::value(cl, "csv", f.csv, "PATH", "every checkpoint of every run");
+    cli::value(cl, "summary", f.summary, "PATH", "one line per run");
+    add_training_options(cl, o.training);
 }
 
 int run_main(int argc, char** argv) {
-    CommandLine cl("volpaint-bench-corpus", "Dice on the Colin27 corpus of painted structures.");
-    cl.option("volume", "PATH", "the volume (ch2.nii.gz)", "");
-    cl.option("templates", "DIR", "where ground_truth files (ch2bet, aal) are", "");
-    cl.option("corpus", "DIR", "every *.json stroke file in DIR (repeatable)", std::nullopt, true);
-    cl.option("strokes", "PATH", "one more stroke file (repeatable)", std::nullopt, true);
-    cl.option("spec", "NAME", "feature spec: paper11, paper11_sq or a --features list",
-              "recommended");
-    cl.option("checkpoints", "S,S", "training seconds at which Dice is measured; the last is final",
-              "1,3");
-    cl.option("export", "DIR", "write raw feature rows for the reference model here", "");
-    cl.option("choose-position-noise", "S,S",
-              "experiment: per run, the position noise of least slice-out error", "");
-    cl.option("choose-position-frequencies", "N,N",
-              "experiment: per run, the position encodings of least slice-out error", "");
-    cl.option("cv-seconds", "S", "training seconds per slice-out fit", "0.5");
-    cl.option("position-frequencies", "N", "sin/cos position encodings at N octaves added", "0");
-    cl.option("ensemble", "N",
-              "experiment: N networks (seeds seed .. seed + N - 1) share the training time, "
-              "their probabilities averaged",
-              "1");
-    cl.option("boundary-copies", "N",
-              "experiment: samples near the other paint repeated N more times", "0");
-    cl.option("boundary-voxels", "D", "experiment: 'near' for --boundary-copies, in voxels", "4");
-    cl.option("csv", "PATH", "every checkpoint of every run", "corpus_curve.csv");
-    cl.option("summary", "PATH", "one line per run", "corpus_network.csv");
-    add_training_options(cl);
+    cli::Program cl("volpaint-bench-corpus", "Dice on the Colin27 corpus of painted structures.");
+    Options o;
+    o.boundary_voxels = 4;
+    CorpusFlags f;
+    declare_corpus_flags(cl, f, o);
     if (!cl.parse(argc, argv)) return 0;
 
-    Options o;
-    o.spec = spec_by_name(cl.get("spec"));
-    o.training = training_options(cl);
-    o.checkpoints = parse_checkpoints(cl.get("checkpoints"));
-    o.export_dir = cl.get("export");
-    if (const int f = cl.get_int("position-frequencies"); f > 0) o.spec.position_frequencies = f;
+    o.spec = spec_by_name(f.spec);
+    o.checkpoints = parse_checkpoints(f.checkpoints);
+    o.export_dir = f.export_dir;
+    if (f.position_frequencies > 0) o.spec.position_frequencies = f.position_frequencies;
     o.spec.validate();
-    if (!cl.get("choose-position-noise").empty())
-        o.noise_candidates = parse_numbers(cl.get("choose-position-noise"));
-    if (!cl.get("choose-position-frequencies").empty()) {
-        o.frequency_candidates = parse_numbers(cl.get("choose-position-frequencies"));
+    if (!f.noise_candidates.empty()) o.noise_candidates = parse_numbers(f.noise_candidates);
+    if (!f.frequency_candidates.empty()) {
+        o.frequency_candidates = parse_numbers(f.frequency_candidates);
         if (!o.export_dir.empty())
             throw std::invalid_argument("--choose-position-frequencies: no --export (one spec)");
     }
-    o.cv_seconds = cl.get_double("cv-seconds");
-    o.ensemble = std::max(1, cl.get_int("ensemble"));
-    o.boundary_copies = std::max(0, cl.get_int("boundary-copies"));
-    o.boundary_voxels = cl.get_double("boundary-voxels");
-    const Volume volume = load_volume(cl.get("volume"));
+    const Volume volume = load_volume(f.volume);
     o.air = outside_air(volume);
-    const fs::path templates = cl.get("templates").empty()
-                                   ? fs::path(cl.get("volume")).parent_path()
-                                   : fs::path(cl.get("templates"));
+    const fs::path templates =
+        f.templates.empty() ? fs::path(f.volume).parent_path() : fs::path(f.templates);
     const TrainingOptions& t = o.training;
     std::printf(
         "spec %s (%d inputs), %d hidden, lr %g, weight decay %g, noise %g on intensity, "
         "%g on position, position jitter %g, box margin %g; checkpoints %s s; classify kernel "
         "%s\n",
-        cl.get("spec").c_str(), o.spec.input_count(), t.hidden, t.learning_rate, t.weight_decay,
+        f.spec.c_str(), o.spec.input_count(), t.hidden, t.learning_rate, t.weight_decay,
         t.input_noise, t.position_noise, t.position_jitter, t.position_box_margin,
-        cl.get("checkpoints").c_str(), best_kernel_name().c_str());
+        f.checkpoints.c_str(), best_kernel_name().c_str());
     if (!o.export_dir.empty()) {
         fs::create_directories(o.export_dir);
         export_volume(volume, o.spec, o.export_dir);
     }
     std::map<std::string, LabelVolume> truths;  // by ground_truth text
     std::vector<Run> runs;
-    for (const auto& path : stroke_files(cl)) {
+    for (const auto& path : stroke_files(f.strokes, f.corpus)) {
         const StrokeFile file = read_strokes(path);
         check_strokes(file, volume.dims(), path);
         if (!truths.count(file.ground_truth)) {
@@ -550,7 +546,7 @@ int run_main(int argc, char** argv) {
                     static_cast<long long>(r.curve.back().air_material));
         std::fflush(stdout);
     }
-    write_csvs(cl.get("csv"), cl.get("summary"), runs);
+    write_csvs(f.csv, f.summary, runs);
     print_figures(runs, o.air.size());
     return 0;
 }

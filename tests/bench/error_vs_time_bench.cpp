@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "common/base/command_line.h"
+#include "common/base/cli.h"
 #include "common/base/random.h"
 #include "common/classify/classify.h"
 #include "common/features/normalisation.h"
@@ -237,73 +237,71 @@ void summarise(const std::string& dataset, const std::vector<Run>& runs,
 }
 
 int run_main(int argc, char** argv) {
-    CommandLine cl("volpaint-bench-error-vs-time",
-                   "Dice and losses against training time on scripted strokes.");
-    cl.option("volume", "PATH", "volume to classify (brain mode)", "");
-    cl.option("truth", "PATH", "ground-truth mask, voxels > 0 are material", "");
-    cl.option("strokes", "PATH", "volpaint-strokes/1 file (repeatable)", std::nullopt, true);
-    cl.option("phantom", "SIZE", "also run the head phantom of SIZE^3 (0: no)", "0");
-    cl.option("phantom-seeds", "N", "phantom paintings (seeds 0..N-1)", "3");
-    cl.option("spec", "NAME", "feature spec (repeatable): value, value_grad, paper11, nbr6, ...",
-              std::nullopt, true);
-    cl.option("headline", "NAME", "the spec whose brain figures are printed", "paper11");
-    cl.option("seconds", "S", "training seconds per run", "10");
-    cl.option("interval", "S", "seconds of training between evaluations", "0.1");
-    const TrainingOptions defaults;
-    cl.option("hidden", "N", "hidden units", std::to_string(defaults.hidden));
-    cl.option("optimiser", "NAME", "adam or sgd", to_string(defaults.optimiser));
-    cl.option("learning-rate", "LR", "step size", std::to_string(defaults.learning_rate));
-    cl.option("batch", "N", "mini-batch size", std::to_string(defaults.batch_size));
-    cl.option("weight-decay", "L2", "L2 on weights", std::to_string(defaults.weight_decay));
-    cl.option("input-noise", "SIGMA", "Gaussian noise on intensity inputs (normalised units)",
-              std::to_string(defaults.input_noise));
-    cl.option("position-noise", "SIGMA", "Gaussian noise on position inputs (normalised units)",
-              std::to_string(defaults.position_noise));
-    cl.option("seed", "N", "network seed", "1");
-    cl.option("average", "STEPS", "export the moving average of the weights over STEPS",
-              std::to_string(defaults.average_steps));
-    cl.option("compare-seconds", "S", "training seconds for specs other than the headline", "");
-    cl.option("normalisation", "FROM", "volume or samples: the statistics inputs are scaled by",
-              "volume");
-    cl.option("csv", "PATH", "write every evaluation here", "error_vs_time.csv");
+    cli::Program cl("volpaint-bench-error-vs-time",
+                    "Dice and losses against training time on scripted strokes.");
+    Options o;
+    std::string volume_path, truth_path, headline = "paper11", normalisation = "volume",
+                                         csv = "error_vs_time.csv";
+    double compare_seconds = 0;
+    std::vector<std::string> stroke_paths, spec_names;
+    int phantom = 0, phantom_seeds = 3;
+    TrainingOptions& t = o.training;
+    cli::value(cl, "volume", volume_path, "PATH", "volume to classify (brain mode)");
+    cli::value(cl, "truth", truth_path, "PATH", "ground-truth mask, voxels > 0 are material");
+    cli::repeatable(cl, "strokes", stroke_paths, "PATH", "volpaint-strokes/1 file");
+    cli::value(cl, "phantom", phantom, "SIZE", "also run the head phantom of SIZE^3 (0: no)");
+    cli::value(cl, "phantom-seeds", phantom_seeds, "N", "phantom paintings (seeds 0..N-1)");
+    cli::repeatable(cl, "spec", spec_names, "NAME",
+                    "feature spec: value, value_grad, paper11, nbr6, ...");
+    cli::value(cl, "headline", headline, "NAME", "the spec whose brain figures are printed");
+    cli::value(cl, "seconds", o.seconds, "S", "training seconds per run");
+    cli::value(cl, "interval", o.interval, "S", "seconds of training between evaluations")
+        ->check(cli::positive());
+    cli::value(cl, "hidden", t.hidden, "N", "hidden units")->check(cli::positive());
+    cli::word(
+        cl, "optimiser", {"adam", "sgd"}, to_string(t.optimiser),
+        [&t](const std::string& name) { t.optimiser = optimiser_from_string(name); },
+        "adam or sgd");
+    cli::value(cl, "learning-rate", t.learning_rate, "LR", "step size");
+    cli::value(cl, "batch", t.batch_size, "N", "mini-batch size")->check(cli::positive());
+    cli::value(cl, "weight-decay", t.weight_decay, "L2", "L2 on weights");
+    cli::value(cl, "input-noise", t.input_noise, "SIGMA",
+               "Gaussian noise on intensity inputs (normalised units)");
+    cli::value(cl, "position-noise", t.position_noise, "SIGMA",
+               "Gaussian noise on position inputs (normalised units)");
+    cli::value(cl, "seed", t.seed, "N", "network seed");
+    cli::value(cl, "average", t.average_steps, "STEPS",
+               "export the moving average of the weights over STEPS");
+    cli::value(cl, "compare-seconds", compare_seconds, "S",
+               "training seconds for specs other than the headline (0: --seconds)")
+        ->check(cli::at_least(0));
+    cli::value(cl, "normalisation", normalisation, "FROM",
+               "volume or samples: the statistics inputs are scaled by")
+        ->check(CLI::IsMember({"volume", "samples"}));
+    cli::value(cl, "csv", csv, "PATH", "write every evaluation here");
     if (!cl.parse(argc, argv)) return 0;
 
-    Options o;
-    o.seconds = cl.get_double("seconds");
-    o.interval = cl.get_double("interval");
-    o.training.hidden = cl.get_int("hidden");
-    o.training.optimiser = optimiser_from_string(cl.get("optimiser"));
-    o.training.learning_rate = static_cast<float>(cl.get_double("learning-rate"));
-    o.training.batch_size = cl.get_int("batch");
-    o.training.weight_decay = static_cast<float>(cl.get_double("weight-decay"));
-    o.training.input_noise = static_cast<float>(cl.get_double("input-noise"));
-    o.training.position_noise = static_cast<float>(cl.get_double("position-noise"));
-    o.training.seed = static_cast<std::uint64_t>(cl.get_int("seed"));
-    o.training.average_steps = cl.get_int("average");
-    if (cl.get("normalisation") != "volume" && cl.get("normalisation") != "samples")
-        throw std::invalid_argument("--normalisation: volume or samples");
-    o.normalise_from_samples = cl.get("normalisation") == "samples";
+    o.normalise_from_samples = normalisation == "samples";
     std::vector<NamedSpec> specs;
-    std::vector<std::string> spec_names = cl.get_all("spec");
     if (spec_names.empty()) spec_names = {"value", "value_grad", "paper11"};
     for (const auto& n : spec_names) specs.push_back({n, spec_by_name(n)});
 
     std::vector<Dataset> datasets;
-    if (!cl.get("volume").empty()) {
-        Dataset brain{"brain", load_volume(cl.get("volume")), load_mask(cl.get("truth")), {}};
-        for (const auto& path : cl.get_all("strokes")) {
+    if (!volume_path.empty()) {
+        Dataset brain{"brain", load_volume(volume_path), load_mask(truth_path), {}};
+        for (const auto& path : stroke_paths) {
             PaintLayer paint(brain.volume.dims());
             paint.apply_all(read_strokes(path).strokes);
             brain.paintings.emplace_back(base_name(path), std::move(paint));
         }
         datasets.push_back(std::move(brain));
     }
-    if (const int size = cl.get_int("phantom"); size > 0) {
-        Phantom p = make_head_phantom(size, 1);
+    if (phantom > 0) {
+        Phantom p = make_head_phantom(phantom, 1);
         Dataset ph{"phantom", std::move(p.volume), std::move(p.truth), {}};
-        for (int s = 0; s < cl.get_int("phantom-seeds"); ++s) {
+        for (int s = 0; s < phantom_seeds; ++s) {
             PaintLayer paint(ph.volume.dims());
-            paint.apply_all(phantom_strokes(ph.truth, 20, std::max(1.0, size / 24.0), s));
+            paint.apply_all(phantom_strokes(ph.truth, 20, std::max(1.0, phantom / 24.0), s));
             ph.paintings.emplace_back("phantom_K20_seed" + std::to_string(s), std::move(paint));
         }
         datasets.push_back(std::move(ph));
@@ -323,19 +321,19 @@ int run_main(int argc, char** argv) {
         for (const auto& spec : specs)
             for (const auto& [name, paint] : ds.paintings) {
                 Options spec_options = o;
-                if (spec.name != cl.get("headline") && !cl.get("compare-seconds").empty())
-                    spec_options.seconds = cl.get_double("compare-seconds");
+                if (spec.name != headline && compare_seconds > 0)
+                    spec_options.seconds = compare_seconds;
                 runs.push_back(
                     train_and_measure(ds.volume, ds.truth, spec, paint, name, spec_options));
                 print_curve(runs.back());
                 std::fflush(stdout);
             }
-        summarise(ds.name, runs, spec_names, cl.get("headline"));
+        summarise(ds.name, runs, spec_names, headline);
         for (auto& r : runs) r.strokes = ds.name + ":" + r.strokes;
         all.insert(all.end(), runs.begin(), runs.end());
     }
-    write_csv(cl.get("csv"), all);
-    std::printf("\nwrote %s\n", cl.get("csv").c_str());
+    write_csv(csv, all);
+    std::printf("\nwrote %s\n", csv.c_str());
     return 0;
 }
 

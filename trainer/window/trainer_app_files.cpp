@@ -15,8 +15,8 @@
 #include "trainer/batch/exports.h"
 #include "trainer/batch/output_names.h"
 #include "trainer/engine/engine.h"
+#include "trainer/engine/volume_session.h"
 #include "trainer/window/file_dialog.h"
-#include "trainer/window/session_location.h"
 #include "trainer/window/trainer_app.h"
 
 namespace volpaint {
@@ -34,38 +34,17 @@ FeatureSpec spec_for(const FeatureSpec& previous, const Volume& volume) {
     return volume.channels() == 3 ? FeatureSpec::paper_rgb(6) : FeatureSpec::recommended_scalar();
 }
 
-// What opening a volume makes on the worker: the engine for it, from its session when it has
-// one (the one named, else its own per-volume session), and where the user left the window.
-struct OpenedVolume {
-    std::unique_ptr<Engine> engine;
-    std::string hash, session_path, how;
-    std::optional<SessionView> view;
-};
-
+// Opening a volume on the worker, its steps on the job's progress bar.
 OpenedVolume open_on_worker(const std::string& path, const std::string& named_session,
                             const LoadOptions& load, const FeatureSpec& spec,
                             const TrainingOptions& training, JobProgress& progress) {
-    progress.report("reading " + file_name(path), 0.02);
-    auto volume = std::make_shared<const Volume>(load_volume(path, load));
-    progress.report("hashing the voxels", 0.5);
-    OpenedVolume o;
-    o.hash = format_volume_hash(volume_hash(*volume));
-    o.session_path = named_session.empty() ? default_session_path(o.hash) : named_session;
-    progress.report("features and normalisation", 0.7);
-    if (std::filesystem::exists(o.session_path)) {
-        Session session = load_session(o.session_path);
-        if (!session.volume_hash.empty() && session.volume_hash != o.hash)
-            throw std::runtime_error(o.session_path + ": a session of another volume (hash " +
-                                     session.volume_hash + "; " + path + " has " + o.hash + ")");
-        o.view = session.view;
-        o.engine = Engine::restore(volume, session);
-        o.how = "restored its session " + o.session_path;
-    } else {
-        o.engine = std::make_unique<Engine>(volume, spec_for(spec, *volume), training);
-        o.how = "new session " + o.session_path;
-    }
-    progress.report("done", 1);
-    return o;
+    return open_volume_session(
+        {.volume_path = path,
+         .session_path = named_session,
+         .load = load,
+         .spec_for = [spec](const Volume& volume) { return spec_for(spec, volume); },
+         .training = training},
+        [&progress](const std::string& step, double done) { progress.report(step, done); });
 }
 
 // The view modes as sessions name them (session_view.h checks the names on load).
@@ -201,7 +180,9 @@ void TrainerApp::open_volume(const std::string& path, const std::string& session
     start_job("opening " + file_name(path), [=, this](JobProgress& p) -> BackgroundJob::Result {
         auto opened = std::make_shared<OpenedVolume>(
             open_on_worker(path, session_path, load, spec, training, p));
-        std::string message = "opened " + path + "; " + opened->how;
+        std::string message = "opened " + path + "; " +
+                              (opened->restored ? "restored its session " : "new session ") +
+                              opened->session_path;
         return {.message = std::move(message), .on_ui_thread = [this, path, opened] {
                     adopt_volume(std::move(opened->engine), path, opened->hash,
                                  opened->session_path, opened->view);

@@ -1,5 +1,5 @@
 #pragma once
-// Where the window keeps a volume's session when --session names none: one file per volume,
+// Where a volume's session is kept when --session names none: one file per volume,
 // named by the volume's hash, under $XDG_DATA_HOME/volpaint/sessions, so a second scan in the
 // same folder gets its own session instead of being refused by the first one's.
 #include <string>

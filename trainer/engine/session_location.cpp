@@ -1,4 +1,4 @@
-#include "trainer/window/session_location.h"
+#include "trainer/engine/session_location.h"
 
 #include <algorithm>
 
