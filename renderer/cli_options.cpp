@@ -2,6 +2,7 @@
 
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "common/base/cli.h"
 #include "common/volume/volume_load_flags.h"
@@ -79,15 +80,14 @@ void declare_weight_flags(cli::Program& cli, CliOptions& o) {
     cli.group("Networks");
     cli::value(cli, "weights", o.weights_path, "FILE",
                "volpaint-weights/1 JSON: last set live, others frozen");
-    const auto set_band = [&o](const std::vector<float>& band) {
+    const auto set_band = [&o](const std::pair<float, float>& band) {
         o.band_network = true;
-        o.band_lo = band[0];
-        o.band_hi = band[1];
+        o.band_lo = band.first;
+        o.band_hi = band.second;
     };
     cli.app()
-        .add_option_function<std::vector<float>>("--band", set_band,
-                                                 "a known band-pass network instead of weights")
-        ->expected(2)
+        .add_option_function<std::pair<float, float>>(
+            "--band", set_band, "a known band-pass network instead of weights")
         ->type_name("LO HI");
     cli::value(cli, "hidden", o.band_hidden, "H", "hidden units of the --band network")
         ->check(cli::at_least(2));

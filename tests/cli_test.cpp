@@ -15,7 +15,7 @@ struct Example {
     int size = 3;
     std::string name;
     std::vector<std::string> tags;
-    std::vector<float> range;
+    std::pair<float, float> range;
     bool quiet = false;
     std::string mode = "fast";
     std::string file;
@@ -29,7 +29,7 @@ bool parse_example(Example& e, std::vector<const char*> argv, std::string* help 
     cli::value(cli, "size", e.size, "N", "a number")->check(cli::positive());
     cli::value(cli, "name", e.name, "TEXT", "some text");
     cli::repeatable(cli, "tag", e.tags, "T", "a tag");
-    cli.app().add_option("--range", e.range, "two values")->expected(2)->type_name("LO HI");
+    cli.app().add_option("--range", e.range, "two values")->type_name("LO HI");
     cli.group("Testing and benchmarks");
     cli::flag(cli, "quiet", e.quiet, "a switch");
     cli::word(
@@ -57,7 +57,7 @@ TEST(CommandLine, BindsValuesRepeatsPairsAndThePositional) {
     EXPECT_EQ(e.size, 5);                                     // the last of two
     EXPECT_EQ(e.tags, (std::vector<std::string>{"a", "b"}));  // one value each: in.nii is FILE
     EXPECT_EQ(e.file, "in.nii");
-    EXPECT_EQ(e.range, (std::vector<float>{-1, 2.5f}));
+    EXPECT_EQ(e.range, (std::pair<float, float>{-1, 2.5f}));
     EXPECT_TRUE(e.quiet);
     Example defaults;
     ASSERT_TRUE(parse_example(defaults, {"example"}));
@@ -98,6 +98,7 @@ TEST(CommandLine, MistakesNameTheFlag) {
     names({"example", "--size", "0"}, "--size");  // not positive
     names({"example", "--name"}, "--name");       // no value
     names({"example", "--range", "1"}, "--range");
+    names({"example", "--range", "1", "--quiet"}, "--range");
     names({"example", "--mode", "medium"}, "--mode");
     names({"example", "--mode", "medium"}, "medium");
 }

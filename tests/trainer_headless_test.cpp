@@ -321,7 +321,7 @@ TEST(Headless, SimulatedRoundsRefuseAMissingOrMisfitMaskNamingIt) {
                               " --simulate-user oracle",
                           out),
               0);
-    EXPECT_NE(out.find("simulated user 'oracle': want errors or suggestions"), std::string::npos)
+    EXPECT_NE(out.find("--simulate-user: oracle not in {errors,suggestions}"), std::string::npos)
         << out;
 }
 
