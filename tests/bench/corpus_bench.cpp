@@ -33,6 +33,7 @@
 #include "common/paint/strokes.h"
 #include "common/volume/segmentation_score.h"
 #include "common/volume/volume_io.h"
+#include "tests/bench/training_flags.h"
 
 namespace volpaint {
 namespace {
@@ -411,19 +412,6 @@ FeatureSpec spec_by_name(const std::string& name) {
     return parse_feature_spec(name);
 }
 
-void add_training_options(cli::Program& cl, TrainingOptions& t) {
-    cli::value(cl, "hidden", t.hidden, "N", "hidden units")->check(cli::positive());
-    cli::value(cl, "learning-rate", t.learning_rate, "LR", "step size");
-    cli::value(cl, "weight-decay", t.weight_decay, "L2", "L2 on weights");
-    cli::value(cl, "input-noise", t.input_noise, "SIGMA", "noise on intensity inputs");
-    cli::value(cl, "position-noise", t.position_noise, "SIGMA", "noise on position inputs");
-    cli::value(cl, "position-jitter", t.position_jitter, "P",
-               "jitter of the sample's position, every position input recomputed from it");
-    cli::value(cl, "position-box-margin", t.position_box_margin, "M",
-               "position box margin (negative: off)");
-    cli::value(cl, "seed", t.seed, "N", "network seed");
-}
-
 // The text-valued flags, parsed after the command line.
 struct CorpusFlags {
     std::string volume, templates, spec = "recommended", checkpoints = "1,3", export_dir;
@@ -462,7 +450,7 @@ void declare_corpus_flags(cli::Program& cl, CorpusFlags& f, Options& o) {
                "experiment: 'near' for --boundary-copies, in voxels");
     cli::value(cl, "csv", f.csv, "PATH", "every checkpoint of every run");
     cli::value(cl, "summary", f.summary, "PATH", "one line per run");
-    add_training_options(cl, o.training);
+    declare_bench_training_flags(cl, o.training);
 }
 
 int run_main(int argc, char** argv) {

@@ -25,6 +25,7 @@
 #include "common/volume/phantom.h"
 #include "common/volume/segmentation_score.h"
 #include "common/volume/volume_io.h"
+#include "tests/bench/training_flags.h"
 
 namespace volpaint {
 namespace {
@@ -255,21 +256,14 @@ int run_main(int argc, char** argv) {
                     "feature spec: value, value_grad, paper11, nbr6, ...");
     cli::value(cl, "headline", headline, "NAME", "the spec whose brain figures are printed");
     cli::value(cl, "seconds", o.seconds, "S", "training seconds per run");
+    declare_bench_training_flags(cl, t);
     cli::value(cl, "interval", o.interval, "S", "seconds of training between evaluations")
         ->check(cli::positive());
-    cli::value(cl, "hidden", t.hidden, "N", "hidden units")->check(cli::positive());
     cli::word(
         cl, "optimiser", {"adam", "sgd"}, to_string(t.optimiser),
         [&t](const std::string& name) { t.optimiser = optimiser_from_string(name); },
         "adam or sgd");
-    cli::value(cl, "learning-rate", t.learning_rate, "LR", "step size");
     cli::value(cl, "batch", t.batch_size, "N", "mini-batch size")->check(cli::positive());
-    cli::value(cl, "weight-decay", t.weight_decay, "L2", "L2 on weights");
-    cli::value(cl, "input-noise", t.input_noise, "SIGMA",
-               "Gaussian noise on intensity inputs (normalised units)");
-    cli::value(cl, "position-noise", t.position_noise, "SIGMA",
-               "Gaussian noise on position inputs (normalised units)");
-    cli::value(cl, "seed", t.seed, "N", "network seed");
     cli::value(cl, "average", t.average_steps, "STEPS",
                "export the moving average of the weights over STEPS");
     cli::value(cl, "compare-seconds", compare_seconds, "S",
