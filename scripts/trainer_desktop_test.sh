@@ -2,8 +2,9 @@
 # The trainer as a desktop application, under Xvfb as a person uses it: File > Open
 # through GTK's chooser (photographed, then a path typed into it), a file dropped on the window
 # (XDND), the recent list, the view
-# restored from the session, an export on the background job with its progress window
-# (photographed mid-export, the frames meanwhile logged), and the layouts at 800x600 and at
+# restored from the session, an export through GTK's Save chooser on the background job with
+# its progress window (photographed mid-export, the frames meanwhile logged), asking before it
+# overwrites and removing its own stale files, and the layouts at 800x600 and at
 # 2560x1440 with a HiDPI scale from Xft.dpi. Prints PASS or SKIP; screenshots in $out.
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -81,24 +82,58 @@ restored=$(grep "^view restored" "$out/view2.log")
 axial=$(awk '{print $6}' <<<"${restored//,/}")
 [ "$axial" -eq $((slice + 5)) ] || fail "axial slice restored as $axial, left at $((slice + 5)): $restored"
 
-# 3. Export (Ctrl+E) on the background job: its progress window is photographed mid-export (by the
-#    trainer itself, a third into the job: the export takes well under a second), the
-#    files appear, and the frame log marks the frames drawn meanwhile.
+# 3. Export (Ctrl+E): GTK's Save chooser asks for the folder and base name (a name typed into
+#    it), then the background job writes; its progress window is photographed mid-export (by
+#    the trainer itself, a third into the job: the export takes well under a second), the files
+#    appear, and the frame log marks the frames drawn meanwhile. A second export to the same
+#    name asks before overwriting, and once told to, removes the earlier export's stale files
+#    (a material since gone, a slice since moved) but no file of anyone else's.
 (cd "$out" && "$trainer_bin" --volume "$templates/ch2.nii.gz" --session "$out/export.vps" \
-  --strokes "$repo/scripts/strokes/colin27_brain.json" --exit-after 14 --frame-log "$out/frames.txt" \
-  --autosave-seconds 0 --job-screenshot "$out/export_progress.png" >"$out/export.log" 2>&1) &
+  --strokes "$repo/scripts/strokes/colin27_brain.json" --exit-after 40 --frame-log "$out/frames.txt" \
+  --autosave-seconds 0 --print-layout --job-screenshot "$out/export_progress.png" >"$out/export.log" 2>&1) &
 trainer=$!
 wait_for_line "$out/export.log" "^ui scale" 30 || fail "the window did not start"
 sleep 5
+export_dialog() {  # waits for the Save chooser, photographs it, sends it KEYS... then Return
+  local dialog
+  dialog=$(timeout 20 xdotool search --sync --name "Export results" | head -1)
+  [ -n "$dialog" ] || fail "Ctrl+E showed no Save chooser"
+  sleep 1.5
+  import -window root "$out/$1"
+  shift
+  xdotool windowfocus --sync "$dialog" sleep 0.3 "$@" sleep 0.5 key Return
+}
 keys ctrl e
-wait_for_line "$out/export.log" "^exporting ch2" 10 || fail "Ctrl+E started no export"
-wait_for_line "$out/export.log" "^exported ch2" 60 || fail "the export did not finish: $(tail -3 "$out/export.log")"
-wait "$trainer"; trainer=
+export_dialog export_dialog.png key ctrl+a type --delay 15 "colin"
+wait_for_line "$out/export.log" "^exporting colin" 10 || fail "the chooser started no export"
+wait_for_line "$out/export.log" "^exported colin" 60 || fail "the export did not finish: $(tail -3 "$out/export.log")"
 [ -s "$out/export_progress.png" ] || fail "no screenshot of the export's progress window"
-for f in ch2-probability.nii.gz ch2-labels.nii.gz; do [ -s "$out/$f" ] || fail "$f not written"; done
-[ "$(ls "$out/ch2-slices" 2>/dev/null | wc -l)" -eq 3 ] || fail "ch2-slices/ should hold the 3 slices shown"
+for f in colin-probability.nii.gz colin-labels.nii.gz colin-labels_itksnap.txt; do
+  [ -s "$out/$f" ] || fail "$f not written"
+done
+[ "$(ls "$out/colin-slices" 2>/dev/null | wc -l)" -eq 3 ] || fail "colin-slices/ should hold the 3 slices shown"
 [ "$(awk '$4 == 1' "$out/frames.txt" | wc -l)" -gt 0 ] || fail "no frame was drawn during the export"
 awk '$4 == 1 {n++; if ($1 > m) m = $1} END {printf "frames during export %d, slowest %.1f ms\n", n, m}' "$out/frames.txt"
+# As an export with a second material, since removed, and another slice would have left them.
+touch "$out/colin-probability-scalp.nii.gz" "$out/colin-slices/scalp_axis2_90.png" \
+  "$out/colin-slices/brain_axis0_1.png" "$out/colin-slices/notes.txt"
+before=$(stat -c %Y.%s "$out/colin-labels.nii.gz")
+sleep 1
+keys ctrl e
+export_dialog export_dialog_again.png sleep 0.1  # the chooser proposes the last name: colin
+sleep 1.5
+read -r _ _ _ ox oy <<<"$(grep "layout widget export_overwrite" "$out/export.log" | tail -1)"
+[ -n "${ox:-}" ] || fail "exporting to an existing name asked nothing: $(tail -3 "$out/export.log")"
+import -window root "$out/export_overwrite.png"
+[ "$(stat -c %Y.%s "$out/colin-labels.nii.gz")" = "$before" ] || fail "the labels were overwritten before the answer"
+xdotool mousemove "$ox" "$oy" sleep 0.3 mousedown 1 sleep 0.2 mouseup 1
+wait_for_line "$out/export.log" "^exported colin.*removed 3 file(s) of an earlier export" 60 ||
+  fail "the second export did not remove the stale files: $(grep '^exported' "$out/export.log" | tail -1)"
+for f in colin-probability-scalp.nii.gz colin-slices/scalp_axis2_90.png colin-slices/brain_axis0_1.png; do
+  [ ! -e "$out/$f" ] || fail "stale $f left behind"
+done
+[ -e "$out/colin-slices/notes.txt" ] || fail "a file not of the export's naming was removed"
+wait "$trainer"; trainer=
 kill "$xvfb"; wait "$xvfb" 2>/dev/null; xvfb=
 
 # 4. Layouts: 800x600 at scale 1, 2560x1440 at a HiDPI scale of 2 (Xft.dpi 192, as a desktop sets it).
@@ -112,4 +147,4 @@ echo "Xft.dpi: 192" | xrdb -nocpp -merge
 "$trainer_bin" --volume "$templates/ch2.nii.gz" --session "$out/layout.vps" --size 2560x1440 \
   --exit-after 6 --screenshot "$out/layout_2560x1440.png" >"$out/big.log" 2>&1 || fail "2560x1440 run failed"
 grep -q "^ui scale 2.00" "$out/big.log" || fail "Xft.dpi 192 did not give scale 2: $(grep 'ui scale' "$out/big.log")"
-echo "PASS $name (screenshots: $out/open_dialog.png, help_overlay.png, export_progress.png, layout_800x600.png, layout_2560x1440.png)"
+echo "PASS $name (screenshots: $out/open_dialog.png, help_overlay.png, export_dialog.png, export_overwrite.png, export_progress.png, layout_800x600.png, layout_2560x1440.png)"

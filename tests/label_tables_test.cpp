@@ -27,5 +27,12 @@ TEST(LabelTables, SlicerNamesAreOneWordEach) {
     EXPECT_NE(text.find("\n2 the_\"grey\"_one 0 0 255 255\n"), std::string::npos) << text;
 }
 
+TEST(LabelTables, BothTablesStateTheOverlapRule) {
+    const std::vector<LabelEntry> labels = {{1, "brain", {1, 1, 1}}, {2, "thalamus", {1, 0, 0}}};
+    const std::string rule = std::string("# ") + kLabelOrderRule + "\n";
+    EXPECT_NE(itksnap_label_description(labels).find(rule), std::string::npos);
+    EXPECT_NE(slicer_colour_table(labels).find(rule), std::string::npos);
+}
+
 }  // namespace
 }  // namespace volpaint

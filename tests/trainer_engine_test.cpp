@@ -1,4 +1,5 @@
 #include <chrono>
+#include <cmath>
 
 #include <gtest/gtest.h>
 
@@ -127,14 +128,14 @@ TEST(Engine, ADragIsOneActionForUndo) {
                                       {2, {18, 16, 16}, 2, Paint::Material}};
     engine.paint(first, false);
     engine.paint(more, true);  // the same drag, a frame later
-    EXPECT_EQ(engine.live().strokes.size(), 5u);
+    EXPECT_EQ(engine.live().strokes().size(), 5u);
     EXPECT_EQ(engine.live().paint.stroke_at(18, 16, 16), 1);  // sample group = the action
     ASSERT_TRUE(engine.undo());
-    EXPECT_EQ(engine.live().strokes.size(), 1u);
+    EXPECT_EQ(engine.live().strokes().size(), 1u);
     EXPECT_EQ(engine.live().paint.count(Paint::Material), 0);
     EXPECT_GT(engine.live().paint.count(Paint::Background), 0);
     ASSERT_TRUE(engine.redo());
-    EXPECT_EQ(engine.live().strokes.size(), 5u);
+    EXPECT_EQ(engine.live().strokes().size(), 5u);
     EXPECT_EQ(engine.live().paint.at(18, 16, 16), Paint::Material);
 }
 
@@ -153,7 +154,7 @@ TEST(Engine, ASavedDragIsStillOneActionAfterARestart) {
     const auto restored = Engine::restore(volume, load_session(path));
     EXPECT_EQ(restored->options().average_steps, 17);
     ASSERT_TRUE(restored->undo());
-    EXPECT_EQ(restored->live().strokes.size(), 1u);
+    EXPECT_EQ(restored->live().strokes().size(), 1u);
     EXPECT_EQ(restored->live().paint.count(Paint::Material), 0);
 }
 
@@ -252,15 +253,60 @@ TEST(SliceImage, FrozenPaintIsTintedLessThanLivePaint) {
     PaintLayer frozen(v.dims()), live(v.dims());
     frozen.apply(Stroke{.axis = 2, .center = {2, 2, 0}, .radius = 0, .paint = Paint::Material}, 0);
     live.apply(Stroke{.axis = 2, .center = {5, 5, 0}, .radius = 0, .paint = Paint::Material}, 0);
-    RgbImage img = grey_slice(v, nullptr, 2, 0, {0.0f, 1.0f});
-    tint_with_paint(img, frozen, 2, 0, 0.25f);
-    tint_with_paint(img, live, 2, 0, 0.6f);
+    RgbImage img = grey_slice(v, 2, 0, {0.0f, 1.0f});
+    tint_with_paint(img, frozen, 2, 0, {1, 0, 0}, 0.25f);
+    tint_with_paint(img, live, 2, 0, {1, 0, 0}, 0.6f);
     const int rows = img.height;
     const std::uint8_t frozen_red = img.pixel(2, rows - 1 - 2)[0];
     const std::uint8_t live_red = img.pixel(5, rows - 1 - 5)[0];
     EXPECT_GT(frozen_red, 0);          // visible
     EXPECT_LT(frozen_red, live_red);   // dimmer than the live paint
     EXPECT_EQ(img.pixel(0, 0)[0], 0);  // unpainted stays as it was
+}
+
+std::array<std::uint8_t, 3> bytes(const Rgb& c) {
+    return {std::uint8_t(std::lround(255 * c[0])), std::uint8_t(std::lround(255 * c[1])),
+            std::uint8_t(std::lround(255 * c[2]))};
+}
+
+std::array<std::uint8_t, 3> at(RgbImage& img, int u, int v) {
+    const std::uint8_t* px = img.pixel(u, img.height - 1 - v);
+    return {px[0], px[1], px[2]};
+}
+
+// Each material's paint in its own colour: material solid, "not material" the same colour
+// hatched (on the stripes its colour, between them mostly the slice beneath).
+TEST(SliceImage, PaintCarriesItsMaterialsColour) {
+    Volume v(Dims{12, 12, 1}, 1);  // black
+    const Rgb brain = material_palette()[0], thalamus = material_palette()[1];
+    PaintLayer first(v.dims()), second(v.dims());
+    first.apply(Stroke{.axis = 2, .center = {3, 3, 0}, .radius = 2, .paint = Paint::Material}, 0);
+    second.apply(Stroke{.axis = 2, .center = {8, 8, 0}, .radius = 2, .paint = Paint::Material}, 0);
+    second.apply(Stroke{.axis = 2, .center = {8, 3, 0}, .radius = 2, .paint = Paint::Background},
+                 1);
+    RgbImage img = grey_slice(v, 2, 0, {0.0f, 1.0f});
+    tint_with_paint(img, first, 2, 0, brain, 1.0f);
+    tint_with_paint(img, second, 2, 0, thalamus, 1.0f);
+    EXPECT_EQ(at(img, 3, 3), bytes(brain));
+    EXPECT_EQ(at(img, 4, 2), bytes(brain));
+    EXPECT_EQ(at(img, 8, 8), bytes(thalamus));
+    EXPECT_NE(bytes(brain), bytes(thalamus));
+    // "Not material" around (8, 3): full colour on the stripes, a fifth of it between.
+    int stripes = 0, gaps = 0;
+    for (int u = 7; u <= 9; ++u)
+        for (int v2 = 2; v2 <= 4; ++v2) {
+            const auto px = at(img, u, v2);
+            if (on_hatch_stripe(u, v2)) {
+                EXPECT_EQ(px, bytes(thalamus)) << u << "," << v2;
+                ++stripes;
+            } else {
+                EXPECT_NEAR(px[0], 0.2 * bytes(thalamus)[0], 1.0) << u << "," << v2;
+                ++gaps;
+            }
+        }
+    EXPECT_GT(stripes, 0);
+    EXPECT_GT(gaps, 0);
+    EXPECT_EQ(at(img, 0, 11), (std::array<std::uint8_t, 3>{0, 0, 0}));  // unpainted
 }
 
 }  // namespace

@@ -206,7 +206,7 @@ TEST(Engine, PaintRefusesAnAbsurdRadiusAndChangesNothing) {
         EXPECT_NE(std::string(e.what()).find("exceeds the limit 16"), std::string::npos)
             << e.what();
     }
-    EXPECT_EQ(engine.live().strokes.size(), 1u);
+    EXPECT_EQ(engine.live().strokes().size(), 1u);
     EXPECT_EQ(engine.live().paint.count(Paint::Background), 0);
     EXPECT_THROW(engine.paint({2, {8, 8, 8}, -1, Paint::Material}), std::invalid_argument);
 }
@@ -223,13 +223,13 @@ TEST(Engine, RestoredSessionDoesNotPaintTheSameStrokesTwice) {
     save_session(path, engine.to_session("phantom", "hash"));
     const auto restored = Engine::restore(volume, load_session(path));
     EXPECT_EQ(restored->paint_new(file), 2u);
-    EXPECT_EQ(restored->live().strokes.size(), 2u);
+    EXPECT_EQ(restored->live().strokes().size(), 2u);
     std::vector<Stroke> more = file;
     more.push_back({2, {12, 12, 8}, 1, Paint::Background});  // an edited file: only the new one
     EXPECT_EQ(restored->paint_new(more), 2u);
-    EXPECT_EQ(restored->live().strokes.size(), 3u);
+    EXPECT_EQ(restored->live().strokes().size(), 3u);
     ASSERT_TRUE(restored->undo());  // each painted stroke is its own action, as before
-    EXPECT_EQ(restored->live().strokes.size(), 2u);
+    EXPECT_EQ(restored->live().strokes().size(), 2u);
 }
 
 // The Dice of each "corrective round R (...): ... Dice D" line of a trainer's output, in order.

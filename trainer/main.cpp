@@ -287,7 +287,7 @@ void run_window_mode(const volpaint::CommandLine& cli) {
             std::printf("%s: %zu of %zu strokes already in the session, not painted again\n",
                         path.c_str(), skipped, script.file.strokes.size());
     }
-    if (!o.paint_from.empty() && engine->live().strokes.empty())  // a restored session has paint
+    if (!o.paint_from.empty() && engine->live().strokes().empty())  // a restored session has paint
         engine->paint(strokes_from_mask_file(o.paint_from, volume->dims(), o.load), false);
     std::unique_ptr<WeightServer> server;
     if (cli.has("serve")) server = start_server(cli, *engine);

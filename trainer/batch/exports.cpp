@@ -9,19 +9,14 @@
 #include "common/mesh/surface_mesh.h"
 #include "common/session/weight_set_io.h"
 #include "common/volume/volume_io.h"
+#include "trainer/batch/export_files.h"
 #include "trainer/batch/label_tables.h"
-#include "trainer/batch/output_names.h"
 #include "trainer/engine/engine.h"
 #include "trainer/engine/slice_image.h"
 
 namespace volpaint {
 
 namespace {
-
-std::string with_suffix(const std::string& path, const std::string& suffix) {
-    const auto [stem, ext] = split_extension(path);
-    return stem + suffix + ext;
-}
 
 // Classification is about a third of a compressed export's time; the writing the rest.
 constexpr double kClassifyShare = 0.35;
@@ -53,7 +48,7 @@ struct FileProgress {
 
 // The slice each axis was painted on first, or the middle one.
 std::int64_t slice_to_show(const PaintedMaterial& m, const Dims& d, int axis) {
-    for (const Stroke& s : m.strokes)
+    for (const Stroke& s : m.strokes())
         if (s.axis == axis) return s.center[axis];
     const std::int64_t n[3] = {d.x, d.y, d.z};
     return n[axis] / 2;
@@ -66,8 +61,7 @@ void export_probabilities(const ExportSource& source, const std::string& path,
     const auto& ms = source.materials;
     for (std::size_t m = 0; m < ms.size(); ++m) {
         if (!ms[m].weights) continue;
-        const FileProgress file{progress,
-                                m == 0 ? path : with_suffix(path, "-" + ms[m].style.name)};
+        const FileProgress file{progress, material_file(path, m, ms[m].style.name)};
         if (progress) progress(file.file, 0.0);
         write_nifti(file.file, probability_planes(source, m), [&](double f) {
             if (progress) progress(file.file, f);
@@ -78,20 +72,18 @@ void export_probabilities(const ExportSource& source, const std::string& path,
 
 namespace {
 
-// Labels slab by slab: each material's probability over a slab of planes, the most probable at
-// p >= 0.5 kept, so no full-size probability (512 MiB at 512^3 per material) is ever made.
+// Labels slab by slab: each material's probability over a slab of planes, every voxel at
+// p >= 0.5 taking that material's label over any earlier one's (kLabelOrderRule), so no
+// full-size probability (512 MiB at 512^3 per material) is ever made.
 void label_planes(const ExportSource& source, std::int64_t first, std::int64_t last,
-                  std::span<std::uint8_t> labels, std::vector<float>& best, std::vector<float>& p) {
-    best.assign(labels.size(), 0.5f);
+                  std::span<std::uint8_t> labels, std::vector<float>& p) {
+    std::fill(labels.begin(), labels.end(), std::uint8_t{0});
     p.resize(labels.size());
     for (std::size_t m = 0; m < source.materials.size(); ++m) {
         if (!source.materials[m].weights) continue;
         classify_planes(*source.volume, source.spec, *source.materials[m].weights, first, last, p);
         for (std::size_t i = 0; i < p.size(); ++i)
-            if (p[i] >= best[i]) {
-                best[i] = p[i];
-                labels[i] = static_cast<std::uint8_t>(m + 1);
-            }
+            if (p[i] >= 0.5f) labels[i] = static_cast<std::uint8_t>(m + 1);
     }
 }
 
@@ -112,14 +104,14 @@ void export_labels(const ExportSource& source, const std::string& path,
         }
     const Dims d = volume.dims();
     const std::int64_t plane = d.x * d.y;
-    std::vector<float> best, p;  // a slab's, reused
+    std::vector<float> p;  // a slab's, reused
     const auto report = file.classifying(0, kClassifyShare);
     for_each_plane_slab(d.z, planes_within(4 << 20, plane, sizeof(float)),
                         [&](std::int64_t first, std::int64_t last) {
                             const auto out = std::span(labels.data())
                                                  .subspan(std::size_t(first * plane),
                                                           std::size_t((last - first) * plane));
-                            label_planes(source, first, last, out, best, p);
+                            label_planes(source, first, last, out, p);
                             if (report) report(double(last) / double(d.z));
                         });
     write_nifti(path, labels, file.writing());
@@ -134,8 +126,7 @@ void export_meshes(const ExportSource& source, const std::string& path,
     const Volume& v = *source.volume;
     for (std::size_t m = 0; m < ms.size(); ++m) {
         if (!ms[m].weights) continue;
-        const FileProgress file{progress,
-                                m == 0 ? path : with_suffix(path, "-" + ms[m].style.name)};
+        const FileProgress file{progress, material_file(path, m, ms[m].style.name)};
         const std::string& out = file.file;
         const OpacityRamp& ramp = ms[m].style.ramp;
         auto p = classify_material(source, m, file.classifying(0, 0.5));
@@ -173,11 +164,11 @@ std::vector<NamedImage> slice_images(const Engine& engine,
             const auto [w, h] = slice_size(d, axis);
             std::vector<float> p(static_cast<std::size_t>(w * h));
             engine.classify_slice(m, axis, index, p);
-            images.push_back({mat.style.name + "_axis" + std::to_string(axis) + "_" +
-                                  std::to_string(index) + ".png",
-                              side_by_side({grey_slice(engine.volume(), &mat.paint, axis, index,
-                                                       engine.display_range()),
-                                            with_colour_bar(probability_slice(p, d, axis))})});
+            RgbImage grey = grey_slice(engine.volume(), axis, index, engine.display_range());
+            tint_with_paint(grey, mat.paint, axis, index, mat.style.colour, 0.6f);
+            images.push_back(
+                {slice_image_name(mat.style.name, axis, index),
+                 side_by_side({grey, with_colour_bar(probability_slice(p, d, axis))})});
         }
     }
     return images;

@@ -25,7 +25,8 @@ using ExportProgress = std::function<void(const std::string& file, double fracti
 // in .nii.gz is compressed (on every core), one ending in .nii is not (faster, larger).
 void export_probabilities(const ExportSource& source, const std::string& path,
                           const ExportProgress& progress = {});
-// A uint8 label NIfTI: 0 none, k = material k (the most probable of those at p >= 0.5).
+// A uint8 label NIfTI: 0 none, k = material k where its p >= 0.5; where several are, the one
+// listed later wins (kLabelOrderRule: a thalamus painted after the brain keeps its voxels).
 void export_labels(const ExportSource& source, const std::string& path,
                    const ExportProgress& progress = {});
 // Each material's surface at its opacity ramp's centre, smoothed, in world mm, as binary STL

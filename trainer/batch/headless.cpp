@@ -227,14 +227,14 @@ std::unique_ptr<Engine> run_headless(const HeadlessOptions& options,
         return engine->materials().size() == 1 && truth ? &*truth : nullptr;
     };
     std::vector<ErrorRow> table;
-    if (!scripts.empty()) engine->set_style(0, scripts.front().style_for(0));
+    if (!scripts.empty()) engine->set_style(0, scripts.front().style_for({}));
     if (!options.paint_from.empty())
         engine->paint(strokes_from_mask_file(options.paint_from, volume->dims(), options.load),
                       false);
     for (const StrokeScript& script : scripts) {
         if (script.material != engine->live().style.name) {
             train_live(*engine, options, options.train_seconds, truth_of_live(), table, listener);
-            engine->add_material(script.style_for(engine->materials().size()));
+            engine->add_material(script.style_for(engine->colours()));
             if (listener) listener(*engine);
         }
         paint_script(*engine, script);

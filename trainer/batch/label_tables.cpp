@@ -39,6 +39,9 @@ std::string itksnap_label_description(const std::vector<LabelEntry>& labels) {
     std::string out =
         "################################################\n"
         "# ITK-SnAP Label Description File, written by volpaint\n"
+        "# " +
+        std::string(kLabelOrderRule) +
+        "\n"
         "# IDX   -R-  -G-  -B-  -A--  VIS MSH  LABEL\n"
         "################################################\n"
         "    0     0    0    0        0  0  0    \"Clear Label\"\n";
@@ -50,6 +53,7 @@ std::string itksnap_label_description(const std::vector<LabelEntry>& labels) {
 
 std::string slicer_colour_table(const std::vector<LabelEntry>& labels) {
     std::string out = "# Color table file, written by volpaint\n";
+    out += "# " + std::string(kLabelOrderRule) + "\n";
     out += line("# %zu values\n", labels.size() + 1);
     out += "0 background 0 0 0 0\n";
     for (const LabelEntry& l : labels)
@@ -58,10 +62,14 @@ std::string slicer_colour_table(const std::vector<LabelEntry>& labels) {
     return out;
 }
 
+std::array<std::string, 2> label_table_paths(const std::string& labels_path) {
+    const std::string stem = split_extension(labels_path).first;
+    return {stem + "_itksnap.txt", stem + "_slicer.ctbl"};
+}
+
 std::array<std::string, 2> write_label_tables(const std::string& labels_path,
                                               const std::vector<LabelEntry>& labels) {
-    const std::string stem = split_extension(labels_path).first;
-    const std::array<std::string, 2> paths{stem + "_itksnap.txt", stem + "_slicer.ctbl"};
+    const std::array<std::string, 2> paths = label_table_paths(labels_path);
     const std::string texts[2] = {itksnap_label_description(labels), slicer_colour_table(labels)};
     for (int i = 0; i < 2; ++i)
         write_file_atomically(

@@ -8,17 +8,15 @@
 
 namespace volpaint {
 
-MaterialStyle default_style(std::size_t material_index, const std::string& name) {
-    constexpr std::array<std::array<float, 3>, 4> kPalette = {
-        {{1.0f, 0.55f, 0.75f}, {0.95f, 0.85f, 0.6f}, {0.5f, 0.8f, 1.0f}, {0.6f, 1.0f, 0.6f}}};
+MaterialStyle default_style(std::span<const Rgb> used, const std::string& name) {
     return MaterialStyle{.name = name,
-                         .colour = kPalette[material_index % kPalette.size()],
-                         .opacity = material_index == 0 ? 1.0f : 0.25f,
+                         .colour = next_material_colour(used),
+                         .opacity = used.empty() ? 1.0f : 0.25f,
                          .ramp = {}};
 }
 
-MaterialStyle StrokeScript::style_for(std::size_t material_index) const {
-    MaterialStyle style = default_style(material_index, material);
+MaterialStyle StrokeScript::style_for(std::span<const Rgb> used) const {
+    MaterialStyle style = default_style(used, material);
     if (colour) style.colour = *colour;
     if (opacity) style.opacity = *opacity;
     return style;

@@ -6,9 +6,11 @@
 // material freezes the live one and starts that material.
 #include <array>
 #include <optional>
+#include <span>
 #include <string>
 
 #include "common/paint/material.h"
+#include "common/paint/material_palette.h"
 #include "common/paint/strokes.h"
 
 namespace volpaint {
@@ -20,14 +22,16 @@ struct StrokeScript {
     std::optional<float> opacity;
     StrokeFile file;
 
-    // The look of this script's material when it is the n-th: the file's choices over the defaults.
-    MaterialStyle style_for(std::size_t material_index) const;
+    // The look of this script's material after materials of the colours `used`: the file's
+    // choices over the defaults.
+    MaterialStyle style_for(std::span<const Rgb> used) const;
 };
 
 // Throws StrokeError naming the file for unreadable or malformed files.
 StrokeScript read_stroke_script(const std::string& path);
 
-// Default look of the n-th material: the first opaque pink, later ones faint context colours.
-MaterialStyle default_style(std::size_t material_index, const std::string& name);
+// Default look of a material after materials of the colours `used`: the palette's next colour
+// (common/paint/material_palette.h), the first opaque, later ones faint context.
+MaterialStyle default_style(std::span<const Rgb> used, const std::string& name);
 
 }  // namespace volpaint

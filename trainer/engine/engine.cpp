@@ -35,7 +35,9 @@ Engine::Engine(std::shared_ptr<const Volume> volume, FeatureSpec spec, TrainingO
     display_range_ = {window.lo, window.hi};
     check_fits_volume(spec_);
     normalisation_ = normalisation_from_volume(*volume_, spec_);
-    materials_.push_back(untrained_material(0, MaterialStyle{}, volume_->dims()));
+    MaterialStyle first;
+    first.colour = material_palette().front();
+    materials_.push_back(untrained_material(0, std::move(first), volume_->dims()));
     restart_loop();
 }
 
@@ -71,11 +73,16 @@ void Engine::add_material(MaterialStyle style) {
     refresh_weights();
     PaintedMaterial& old = materials_.back();
     old.frozen = true;
-    old.redo.clear();
-    old.changes.clear();  // frozen: never undone
+    old.history.freeze();
     const std::uint32_t id = old.id + 1;
     materials_.push_back(untrained_material(id, std::move(style), volume_->dims()));
     restart_loop();
+}
+
+std::vector<Rgb> Engine::colours() const {
+    std::vector<Rgb> out;
+    for (const PaintedMaterial& m : materials_) out.push_back(m.style.colour);
+    return out;
 }
 
 void Engine::set_style(std::size_t material, MaterialStyle style) {
@@ -88,20 +95,7 @@ void Engine::paint(std::span<const Stroke> strokes, bool continue_action) {
         if (const std::string why = stroke_problem(s, volume_->dims()); !why.empty())
             throw std::invalid_argument("engine: stroke refused: " + why);
     PaintedMaterial& m = materials_.back();
-    if (!continue_action || m.action_ends.empty()) {
-        m.action_ends.push_back(m.strokes.size());
-        m.changes.emplace_back();
-    }
-    const auto action = static_cast<std::int32_t>(m.action_ends.size() - 1);
-    std::vector<VoxelChange>& changes = m.changes.back();
-    const std::size_t first_new = changes.size();
-    for (const Stroke& s : strokes) {
-        m.strokes.push_back(s);
-        m.paint.apply(s, action, changes);
-    }
-    m.action_ends.back() = m.strokes.size();
-    m.redo.clear();
-    samples_.update(m.paint, std::span(changes).subspan(first_new));
+    samples_.update(m.paint, m.history.paint(m.paint, strokes, continue_action));
     samples_changed_ = true;
 }
 
@@ -109,7 +103,7 @@ std::size_t Engine::paint_new(std::span<const Stroke> strokes) {
     using Key = std::tuple<int, std::array<std::int64_t, 3>, double, Paint>;
     const auto key = [](const Stroke& s) { return Key{s.axis, s.center, s.radius, s.paint}; };
     std::set<Key> held;
-    for (const Stroke& s : live().strokes) held.insert(key(s));
+    for (const Stroke& s : live().strokes()) held.insert(key(s));
     std::size_t skipped = 0;
     for (const Stroke& s : strokes) {
         if (!held.insert(key(s)).second) {
@@ -121,43 +115,21 @@ std::size_t Engine::paint_new(std::span<const Stroke> strokes) {
     return skipped;
 }
 
-namespace {
-// Paints a restored material's strokes onto its empty layer, recording each action's changes.
-void replay(PaintedMaterial& m) {
-    m.changes.assign(m.action_ends.size(), {});
-    std::size_t begin = 0;
-    for (std::size_t a = 0; a < m.action_ends.size(); ++a) {
-        for (std::size_t i = begin; i < m.action_ends[a]; ++i)
-            m.paint.apply(m.strokes[i], static_cast<std::int32_t>(a), m.changes[a]);
-        begin = m.action_ends[a];
-    }
-}
-}  // namespace
-
 bool Engine::undo() {
     PaintedMaterial& m = materials_.back();
-    if (m.action_ends.empty()) return false;
-    const std::size_t begin =
-        m.action_ends.size() > 1 ? m.action_ends[m.action_ends.size() - 2] : 0;
-    m.redo.emplace_back(m.strokes.begin() + static_cast<std::ptrdiff_t>(begin), m.strokes.end());
-    m.strokes.resize(begin);
-    m.action_ends.pop_back();
-    const std::vector<VoxelChange> changes = std::move(m.changes.back());
-    m.changes.pop_back();
-    m.paint.revert(changes);
-    samples_.update(m.paint, changes);
+    const auto changes = m.history.undo(m.paint);
+    if (!changes) return false;
+    samples_.update(m.paint, *changes);
     samples_changed_ = true;
     return true;
 }
 
 bool Engine::redo() {
     PaintedMaterial& m = materials_.back();
-    if (m.redo.empty()) return false;
-    std::vector<Stroke> action = std::move(m.redo.back());
-    m.redo.pop_back();
-    auto redo_rest = std::move(m.redo);
-    paint(action, false);
-    m.redo = std::move(redo_rest);
+    const auto changes = m.history.redo(m.paint);
+    if (!changes) return false;
+    samples_.update(m.paint, *changes);
+    samples_changed_ = true;
     return true;
 }
 
@@ -237,8 +209,8 @@ Session Engine::to_session(const std::string& volume_path, const std::string& vo
         SessionMaterial sm{.id = m.id,
                            .style = m.style,
                            .frozen = m.frozen,
-                           .strokes = m.strokes,
-                           .action_ends = m.action_ends,
+                           .strokes = m.history.strokes(),
+                           .action_ends = m.history.action_ends(),
                            .weights = std::nullopt};
         if (m.weights) sm.weights = *m.weights;
         s.materials.push_back(std::move(sm));
@@ -256,17 +228,11 @@ std::unique_ptr<Engine> Engine::restore(std::shared_ptr<const Volume> volume,
     for (const SessionMaterial& sm : session.materials) {
         PaintedMaterial m = untrained_material(sm.id, sm.style, engine->volume_->dims());
         m.frozen = sm.frozen;
-        m.strokes = sm.strokes;
-        m.action_ends = sm.action_ends;
-        for (const Stroke& s : m.strokes)
+        for (const Stroke& s : sm.strokes)
             if (const std::string why = stroke_problem(s, session.dims); !why.empty())
                 throw SessionError("session stroke of material '" + sm.style.name +
                                    "' refused: " + why);
-        if (m.action_ends.empty() || m.action_ends.back() != m.strokes.size()) {
-            m.action_ends.clear();  // an older or foreign session: one action per stroke
-            for (std::size_t i = 1; i <= m.strokes.size(); ++i) m.action_ends.push_back(i);
-        }
-        replay(m);
+        m.history = PaintHistory(sm.strokes, sm.action_ends, m.paint);
         if (sm.weights) {
             if (sm.weights->inputs != session.spec.input_count() || !sm.weights->shape_ok())
                 throw SessionError("session weights of material '" + sm.style.name +

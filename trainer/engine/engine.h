@@ -16,6 +16,8 @@
 #include "common/learning/training_loop.h"
 #include "common/learning/weight_set.h"
 #include "common/paint/material.h"
+#include "common/paint/material_palette.h"
+#include "common/paint/paint_history.h"
 #include "common/paint/paint_layer.h"
 #include "common/paint/strokes.h"
 #include "common/session/session.h"
@@ -27,12 +29,9 @@ struct PaintedMaterial {
     std::uint32_t id = 0;
     MaterialStyle style;
     bool frozen = false;
-    std::vector<Stroke> strokes;            // applied in order
-    std::vector<std::size_t> action_ends;   // strokes[action_ends[k-1], action_ends[k]) = action k
-    std::vector<std::vector<Stroke>> redo;  // undone actions, newest last
-    // Per action, the voxels it changed and what they held before: undo reverts only those.
-    std::vector<std::vector<VoxelChange>> changes;
     PaintLayer paint;
+    PaintHistory history;  // the strokes that made `paint`, as undoable actions
+    const std::vector<Stroke>& strokes() const { return history.strokes(); }
     std::shared_ptr<const WeightSet> weights;  // frozen: final; live: refreshed from training
 };
 
@@ -53,6 +52,9 @@ class Engine {
     const std::vector<PaintedMaterial>& materials() const { return materials_; }
     const PaintedMaterial& live() const { return materials_.back(); }
 
+    // Every material's colour, in order: what a new material's colour is picked against
+    // (next_material_colour, common/paint/material_palette.h).
+    std::vector<Rgb> colours() const;
     // Freezes the live material at its newest weights and starts a new, untrained one.
     void add_material(MaterialStyle style);
     void set_style(std::size_t material, MaterialStyle style);

@@ -80,7 +80,7 @@ std::array<std::uint8_t, 3> uncertainty_colour(float p) {
     return {to_byte(255 * u), to_byte(220 * u * u), to_byte(40 * u)};
 }
 
-RgbImage grey_slice(const Volume& volume, const PaintLayer* paint, int axis, std::int64_t index,
+RgbImage grey_slice(const Volume& volume, int axis, std::int64_t index,
                     std::pair<float, float> range) {
     const auto [w, h] = slice_size(volume.dims(), axis);
     RgbImage img(static_cast<int>(w), static_cast<int>(h));
@@ -93,24 +93,27 @@ RgbImage grey_slice(const Volume& volume, const PaintLayer* paint, int axis, std
             for (int c = 0; c < 3; ++c)
                 px[c] = to_byte((volume.at(x, y, z, c % volume.channels()) - lo) * scale);
         }
-    if (paint) tint_with_paint(img, *paint, axis, index, 0.6f);
     return img;
 }
 
+// Why hatching for "not material": an anatomist reads a solid fill as "this is the structure"
+// and a hatched one as "looked at, and excluded", as drawings and maps mark cut-away or
+// excluded areas. The same hue keeps each "not" tied to its material when several are painted;
+// a neutral grey would sink into the grey scan, and a second hue would read as another material.
+// The faint fill between the stripes keeps a small dab's extent visible.
 void tint_with_paint(RgbImage& img, const PaintLayer& paint, int axis, std::int64_t index,
-                     float strength) {
+                     const std::array<float, 3>& colour, float strength) {
     const auto [w, h] = slice_size(paint.dims(), axis);
+    const std::array<float, 3> tint{255 * colour[0], 255 * colour[1], 255 * colour[2]};
     for (std::int64_t v = 0; v < h; ++v)
         for (std::int64_t u = 0; u < w; ++u) {
             const auto [x, y, z] = slice_voxel(axis, index, u, v);
             const Paint p = paint.at(x, y, z);
             if (p == Paint::None) continue;
-            const std::array<float, 3> tint = p == Paint::Material
-                                                  ? std::array<float, 3>{255, 90, 190}
-                                                  : std::array<float, 3>{40, 110, 255};
+            const float f =
+                p == Paint::Material || on_hatch_stripe(u, v) ? strength : 0.2f * strength;
             std::uint8_t* px = img.pixel(static_cast<int>(u), static_cast<int>(h - 1 - v));
-            for (int c = 0; c < 3; ++c)
-                px[c] = to_byte((1 - strength) * px[c] + strength * tint[c]);
+            for (int c = 0; c < 3; ++c) px[c] = to_byte((1 - f) * px[c] + f * tint[c]);
         }
 }
 

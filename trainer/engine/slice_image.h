@@ -33,15 +33,20 @@ std::array<std::uint8_t, 3> probability_colour(float p);
 // Highlights probabilities near 0.5 (where more paint helps most): bright at 0.5, dark at 0 or 1.
 std::array<std::uint8_t, 3> uncertainty_colour(float p);
 
-// The grey slice, windowed to the volume's range, paint blended on top (material pink,
-// background blue).
-// `range` is the value window (lo, hi); pass the volume's value_range(), computed once.
-RgbImage grey_slice(const Volume& volume, const PaintLayer* paint, int axis, std::int64_t index,
+// The grey slice, windowed to `range` (lo, hi): the engine's display_range(), computed once.
+RgbImage grey_slice(const Volume& volume, int axis, std::int64_t index,
                     std::pair<float, float> range);
-// Blends each painted voxel of the slice towards its paint's colour by `strength` (0..1): 0.6
-// for the live material's paint, less for a frozen material's, shown dimmed beneath it.
+// Whether slice pixel (u, v) lies on a stripe of the hatching that marks "not material" paint:
+// diagonal bands two voxels wide, two apart.
+inline bool on_hatch_stripe(std::int64_t u, std::int64_t v) {
+    return (u + v) % 4 < 2;
+}
+// Blends each painted voxel of the slice towards its material's `colour` (0..1) by `strength`
+// (0..1): 0.6 for the live material's paint, less for a frozen material's, shown dimmed beneath
+// it. Material paint is solid; "not material" paint is the same colour hatched (on_hatch_stripe
+// at `strength`, the gaps at a fifth of it).
 void tint_with_paint(RgbImage& img, const PaintLayer& paint, int axis, std::int64_t index,
-                     float strength);
+                     const std::array<float, 3>& colour, float strength);
 // A probability slice (classify_slice layout) through the colour bar.
 RgbImage probability_slice(std::span<const float> probability, Dims dims, int axis,
                            bool uncertainty = false);

@@ -24,6 +24,9 @@ struct ChooserRequest {
     std::string folder;          // where it starts ("" the toolkit's choice)
     std::string suggested_name;  // Save: the name it proposes
     std::vector<FileFilter> filters;
+    // Save: GTK asks before the chosen file is replaced; off where the chosen name is a base of
+    // several files, whose overwriting the caller asks about itself.
+    bool confirm_overwrite = true;
 };
 
 // The path chosen, or nothing when the user cancelled. Throws std::runtime_error naming the
@@ -33,5 +36,6 @@ std::optional<std::string> choose_path(const ChooserRequest& request);
 // The volume formats the trainer reads, for Open (volume_io's list, with "all files").
 std::vector<FileFilter> volume_filters();
 std::vector<FileFilter> session_filters();
+std::vector<FileFilter> weights_filters();
 
 }  // namespace volpaint

@@ -64,7 +64,7 @@ std::optional<std::string> choose_path(const ChooserRequest& request) {
     if (!request.folder.empty())
         gtk_file_chooser_set_current_folder(chooser, request.folder.c_str());
     if (saving) {
-        gtk_file_chooser_set_do_overwrite_confirmation(chooser, TRUE);
+        gtk_file_chooser_set_do_overwrite_confirmation(chooser, request.confirm_overwrite);
         if (!request.suggested_name.empty())
             gtk_file_chooser_set_current_name(chooser, request.suggested_name.c_str());
     }

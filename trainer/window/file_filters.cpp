@@ -16,4 +16,8 @@ std::vector<FileFilter> session_filters() {
     return {{"volpaint sessions (.vps)", {"*.vps"}}, {"all files", {"*"}}};
 }
 
+std::vector<FileFilter> weights_filters() {
+    return {{"volpaint weights (.json)", {"*.json"}}, {"all files", {"*"}}};
+}
+
 }  // namespace volpaint

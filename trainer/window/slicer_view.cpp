@@ -52,10 +52,10 @@ void SlicerView::refresh_textures(const Engine& engine, std::size_t material, Cl
     const bool classified = engine.classify_slice(shown, axis, index, p);
     if (paint_dirty || (classified_dirty && overlay)) {
         // Frozen materials' paint stays in view, dimmed, beneath the live material's.
-        RgbImage grey = grey_slice(engine.volume(), nullptr, axis, index, grey_window);
+        RgbImage grey = grey_slice(engine.volume(), axis, index, grey_window);
         for (const PaintedMaterial& m : engine.materials())
-            if (m.frozen) tint_with_paint(grey, m.paint, axis, index, 0.25f);
-        tint_with_paint(grey, engine.live().paint, axis, index, 0.6f);
+            if (m.frozen) tint_with_paint(grey, m.paint, axis, index, m.style.colour, 0.25f);
+        tint_with_paint(grey, engine.live().paint, axis, index, engine.live().style.colour, 0.6f);
         if (overlay && classified) {
             const RgbImage cls = probability_slice(p, engine.volume().dims(), axis);
             for (std::size_t i = 0; i < grey.rgb.size(); ++i)

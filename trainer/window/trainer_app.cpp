@@ -272,7 +272,7 @@ void TrainerApp::materials_panel() {
     if (ImGui::Button("freeze live, add material")) {
         MaterialStyle s{
             .name = name_edit_[0] ? name_edit_ : "material " + std::to_string(mats.size() + 1),
-            .colour = {0.95f, 0.85f, 0.6f},
+            .colour = next_material_colour(engine_->colours()),
             .opacity = 0.3f,
             .ramp = {}};
         engine_->add_material(s);
@@ -342,7 +342,7 @@ void TrainerApp::jump_to_next_suggestion() {
         message_ = "no suggestions before the live material has weights";
         return;
     }
-    const std::size_t strokes = engine_->live().strokes.size();
+    const std::size_t strokes = engine_->live().strokes().size();
     if (suggestions_.empty() || next_suggestion_ >= suggestions_.size() ||
         suggested_for_strokes_ != strokes) {
         if (!suggester_) suggester_.emplace(*engine_);
@@ -595,10 +595,23 @@ void TrainerApp::draw_brush_outline(const SlicerView& s, ImVec2 mouse) const {
     const ImVec2 p = s.plane_at(*engine_, mouse);
     const ImVec2 edge = s.screen_at(*engine_, {p.x + brush_radius_, p.y});
     const float r = std::hypot(edge.x - mouse.x, edge.y - mouse.y);
-    const ImU32 colour = tool_ == Tool::Eraser       ? IM_COL32(255, 255, 255, 200)
-                         : paint_ == Paint::Material ? IM_COL32(255, 90, 190, 220)
-                                                     : IM_COL32(80, 150, 255, 220);
-    ImGui::GetForegroundDrawList()->AddCircle(mouse, std::max(r, 2.0f), colour, 32, 1.5f);
+    // In the live material's colour, as its paint is drawn: solid for material, dashed for "not
+    // material" (the paint's hatching); white for the eraser.
+    const auto& c = engine_->live().style.colour;
+    const ImU32 colour = tool_ == Tool::Eraser
+                             ? IM_COL32(255, 255, 255, 200)
+                             : ImGui::ColorConvertFloat4ToU32({c[0], c[1], c[2], 0.9f});
+    ImDrawList* dl = ImGui::GetForegroundDrawList();
+    if (tool_ == Tool::Eraser || paint_ == Paint::Material) {
+        dl->AddCircle(mouse, std::max(r, 2.0f), colour, 32, 1.5f);
+        return;
+    }
+    constexpr int kDashes = 12;
+    constexpr float kStep = 2.0f * 3.14159265f / kDashes;
+    for (int i = 0; i < kDashes; ++i) {
+        dl->PathArcTo(mouse, std::max(r, 2.0f), i * kStep, (i + 0.6f) * kStep, 4);
+        dl->PathStroke(colour, 0, 1.5f);
+    }
 }
 
 // A drag paints through every cursor position of the frame in order (a slow frame holds many),

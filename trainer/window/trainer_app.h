@@ -93,6 +93,10 @@ class TrainerApp {
                       const std::string& hash, const std::string& session_path,
                       const std::optional<SessionView>& view);
     void save_session_as();
+    std::string volume_stem() const;
+    void choose_export_weights();
+    void export_to(const std::string& base, bool overwrite);
+    void export_overwrite_prompt();
     void start_job(std::string title, BackgroundJob::Work work);
     void poll_job();
     void poll_job_until_done();
@@ -164,6 +168,9 @@ class TrainerApp {
     RecentVolumes recent_;
     std::unique_ptr<BackgroundJob> job_;             // opening a volume or exporting; one at a time
     bool resume_training_after_job_ = false;         // an export paused it
+    std::string export_base_;  // folder/name of the last export, where the next dialog starts
+    // An export whose files exist already, waiting for "overwrite" or "cancel".
+    std::optional<std::vector<std::string>> export_would_overwrite_;
     ImVec2 slicers_min_{0, 0}, slicers_size_{0, 0};  // where the job's progress shows
 
     bool unsaved_ = false;

@@ -3,6 +3,7 @@
 // app is trainer/window/trainer_app.cpp.
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <thread>
@@ -12,6 +13,7 @@
 #include "common/session/session.h"
 #include "common/volume/volume_hash.h"
 #include "common/volume/volume_summary.h"
+#include "trainer/batch/export_files.h"
 #include "trainer/batch/exports.h"
 #include "trainer/batch/output_names.h"
 #include "trainer/engine/engine.h"
@@ -73,6 +75,11 @@ constexpr EnumName<ClassifiedView> kViewModes[] = {{ClassifiedView::SideBySide, 
                                                    {ClassifiedView::Overlay, "overlay"},
                                                    {ClassifiedView::Uncertainty, "uncertainty"}};
 
+int trained_materials(const ExportSource& source) {
+    return static_cast<int>(std::count_if(source.materials.begin(), source.materials.end(),
+                                          [](const ExportMaterial& m) { return m.weights; }));
+}
+
 // One step per file of an export, so the bar runs once across all of them.
 struct ExportSteps {
     JobProgress& job;
@@ -91,6 +98,7 @@ struct ExportSteps {
 }  // namespace
 
 float TrainerApp::menu_bar() {
+    export_overwrite_prompt();
     if (!ImGui::BeginMainMenuBar()) return 0;
     file_menu();
     if (ImGui::BeginMenu("Help")) {
@@ -121,7 +129,8 @@ void TrainerApp::file_menu() {
     if (ImGui::MenuItem("Save session as...", "Ctrl+Shift+S")) save_session_as();
     if (ImGui::MenuItem("Revert to saved")) load();
     ImGui::Separator();
-    if (ImGui::MenuItem("Export results", "Ctrl+E", false, idle)) export_results();
+    if (ImGui::MenuItem("Export results...", "Ctrl+E", false, idle)) export_results();
+    if (ImGui::MenuItem("Export weights...")) choose_export_weights();
     ImGui::Separator();
     if (ImGui::MenuItem("Quit", "Ctrl+Q")) window_.request_close();
     ImGui::EndMenu();
@@ -158,7 +167,8 @@ void TrainerApp::choose_and_open(bool folder) {
              .title = folder ? "Open a DICOM series or TIFF stack folder" : "Open a volume",
              .folder = folder_now,
              .suggested_name = "",
-             .filters = folder ? std::vector<FileFilter>{} : volume_filters()});
+             .filters = folder ? std::vector<FileFilter>{} : volume_filters(),
+             .confirm_overwrite = true});
         if (path) open_volume(*path);
     } catch (const std::exception& e) {
         message_ = e.what();
@@ -171,7 +181,8 @@ void TrainerApp::choose_and_open_session() {
                                        .title = "Open a session",
                                        .folder = "",
                                        .suggested_name = "",
-                                       .filters = session_filters()});
+                                       .filters = session_filters(),
+                                       .confirm_overwrite = true});
         if (path) open_session_file(*path);
     } catch (const std::exception& e) {
         message_ = e.what();
@@ -245,7 +256,8 @@ void TrainerApp::save_session_as() {
                          .title = "Save the session as",
                          .folder = std::filesystem::current_path().string(),
                          .suggested_name = (stem.empty() ? "volpaint" : stem) + ".vps",
-                         .filters = session_filters()});
+                         .filters = session_filters(),
+                         .confirm_overwrite = true});
         if (!path) return;
         options_.session_path = *path;  // autosaves go there from now on
         save();
@@ -283,41 +295,125 @@ void TrainerApp::poll_job() {
     }
 }
 
-// Beside the session: probability and labels as NIfTI on the volume's grid, slice PNGs.
-// Into the current folder, named after the volume (ch2-probability.nii.gz, ...): the session
-// may live under $XDG_DATA_HOME, where nobody would look for results. Written on a worker, from
-// the weights as they are now.
-void TrainerApp::export_results() {
+// The volume's name without its extension: what exports are named after by default.
+std::string TrainerApp::volume_stem() const {
     const std::string name = split_extension(file_name(options_.volume_path)).first;
-    const std::string stem = name.empty() ? std::string("volpaint") : name;
-    ExportSource source = export_source(*engine_);
-    int files = 1;  // the labels
-    for (const ExportMaterial& m : source.materials) files += m.weights ? 1 : 0;
-    if (files == 1) {
+    return name.empty() ? std::string("volpaint") : name;
+}
+
+// Probability and labels as NIfTI on the volume's grid, slice PNGs: to a folder and base name
+// chosen in a Save dialog (first the current folder and the volume's name, then the last
+// export's), written on a worker from the weights as they are now.
+void TrainerApp::export_results() {
+    if (trained_materials(export_source(*engine_)) == 0) {
         message_ = "nothing to export yet: no material has weights (paint both paints first)";
         return;
     }
+    const std::filesystem::path last(export_base_);
+    try {
+        const auto path = choose_path(
+            {.kind = ChooserKind::Save,
+             .title = "Export results",
+             .folder = last.empty() ? std::filesystem::current_path().string()
+                                    : last.parent_path().string(),
+             .suggested_name = last.empty() ? volume_stem() : last.filename().string(),
+             .filters = {},
+             .confirm_overwrite = false});  // the name is a base of several files: asked below
+        if (path) export_to(split_extension(*path).first, false);
+    } catch (const std::exception& e) {
+        message_ = e.what();
+    }
+}
+
+// No silent overwrite: when any of the export's files exist, the prompt asks first. Files of an
+// earlier export to the same base that this one no longer writes are removed once it is done.
+void TrainerApp::export_to(const std::string& base, bool overwrite) {
+    export_base_ = base;
+    ExportSource source = export_source(*engine_);
     // The slices on screen are made here (the engine is the UI thread's), written by the job.
     std::vector<NamedImage> slices = slice_images(*engine_, cursor_);
-    const std::string folder = std::filesystem::current_path().string();
+    std::vector<std::string> slice_names;
+    for (const NamedImage& n : slices) slice_names.push_back(n.name);
+    ExportFiles files = export_files(base, source, slice_names);
+    if (!overwrite) {
+        auto existing = existing_files(files);
+        if (!existing.empty()) {
+            export_would_overwrite_ = std::move(existing);
+            return;
+        }
+    }
+    const int steps = trained_materials(source) + 1;  // a probability each, then the labels
     // The export's threads run below the UI's priority; training would take the cores from
     // them, so it waits (its weights are already in `source`) and resumes when the job ends.
     if (engine_->training()) {
         engine_->pause_training();
         resume_training_after_job_ = true;
     }
-    start_job("exporting " + stem,
-              [source = std::move(source), slices = std::move(slices), stem, folder,
-               files](JobProgress& p) -> BackgroundJob::Result {
-                  p.report("writing " + stem + "-slices/", 0);
-                  write_slice_images(stem + "-slices", slices);
-                  ExportSteps steps{p, files, -1, {}};
-                  export_probabilities(source, stem + "-probability.nii.gz", std::ref(steps));
-                  export_labels(source, stem + "-labels.nii.gz", std::ref(steps));
-                  return {.message = "exported " + stem +
+    const std::string name = file_name(base);
+    start_job("exporting " + name,
+              [source = std::move(source), slices = std::move(slices), files = std::move(files),
+               name, steps](JobProgress& p) -> BackgroundJob::Result {
+                  p.report("writing " + name + "-slices/", 0);
+                  write_slice_images(files.slices_folder, slices);
+                  ExportSteps progress{p, steps, -1, {}};
+                  export_probabilities(source, files.probability, std::ref(progress));
+                  export_labels(source, files.labels, std::ref(progress));
+                  const std::size_t removed = remove_stale_files(files);
+                  return {.message = "exported " + name +
                                      "-probability.nii.gz, -labels.nii.gz, -slices/ " +
-                                     "(the slices shown) in " + folder};
+                                     "(the slices shown) in " +
+                                     std::filesystem::path(files.labels).parent_path().string() +
+                                     (removed ? "; removed " + std::to_string(removed) +
+                                                    " file(s) of an earlier export"
+                                              : "")};
               });
+}
+
+void TrainerApp::export_overwrite_prompt() {
+    if (!export_would_overwrite_) return;
+    constexpr const char* kTitle = "Overwrite the earlier export?";
+    if (!ImGui::IsPopupOpen(kTitle)) ImGui::OpenPopup(kTitle);
+    if (!ImGui::BeginPopupModal(kTitle, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+    const auto& existing = *export_would_overwrite_;
+    ImGui::Text("%zu file(s) of this export exist already:", existing.size());
+    constexpr std::size_t kListed = 6;
+    for (std::size_t i = 0; i < std::min(existing.size(), kListed); ++i)
+        ImGui::BulletText("%s", existing[i].c_str());
+    if (existing.size() > kListed) ImGui::BulletText("and %zu more", existing.size() - kListed);
+    const bool overwrite = ImGui::Button("overwrite");
+    const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+    probes_.print_widget("export_overwrite", {0.5f * (lo.x + hi.x), 0.5f * (lo.y + hi.y)});
+    ImGui::SameLine();
+    const bool cancel = ImGui::Button("cancel");
+    if (overwrite || cancel) {
+        export_would_overwrite_.reset();
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+    if (overwrite) export_to(export_base_, true);
+    if (cancel) message_ = "export cancelled: nothing was overwritten";
+}
+
+// The weights file the renderer (--weights) and --apply read, as --export-weights writes it.
+void TrainerApp::choose_export_weights() {
+    const ExportSource source = export_source(*engine_);
+    if (trained_materials(source) == 0) {
+        message_ = "no weights to export yet (paint both paints first)";
+        return;
+    }
+    try {
+        const auto path = choose_path({.kind = ChooserKind::Save,
+                                       .title = "Export weights",
+                                       .folder = std::filesystem::current_path().string(),
+                                       .suggested_name = volume_stem() + "-weights.json",
+                                       .filters = weights_filters(),
+                                       .confirm_overwrite = true});
+        if (!path) return;
+        export_weights(source, *path);
+        message_ = "wrote " + *path + " (volpaint-renderer --weights, volpaint-trainer --apply)";
+    } catch (const std::exception& e) {
+        message_ = e.what();
+    }
 }
 
 SessionView TrainerApp::view_state() const {
