@@ -94,17 +94,18 @@ axial=$(awk '{print $6}' <<<"${restored//,/}")
 trainer=$!
 wait_for_line "$out/export.log" "^ui scale" 30 || fail "the window did not start"
 sleep 5
-export_dialog() {  # waits for the Save chooser, photographs it, sends it KEYS... then Return
+export_dialog() {  # SCREENSHOT [NAME]: photographs the Save chooser, types NAME if given, saves
   local dialog
   dialog=$(timeout 20 xdotool search --sync --name "Export results" | head -1)
   [ -n "$dialog" ] || fail "Ctrl+E showed no Save chooser"
   sleep 1.5
   import -window root "$out/$1"
-  shift
-  xdotool windowfocus --sync "$dialog" sleep 0.3 "$@" sleep 0.5 key Return
+  xdotool windowfocus --sync "$dialog" sleep 0.3
+  [ -z "${2:-}" ] || { xdotool key ctrl+a; xdotool type --delay 15 "$2"; }  # type eats what follows
+  xdotool sleep 0.5 key Return
 }
 keys ctrl e
-export_dialog export_dialog.png key ctrl+a type --delay 15 "colin"
+export_dialog export_dialog.png colin
 wait_for_line "$out/export.log" "^exporting colin" 10 || fail "the chooser started no export"
 wait_for_line "$out/export.log" "^exported colin" 60 || fail "the export did not finish: $(tail -3 "$out/export.log")"
 [ -s "$out/export_progress.png" ] || fail "no screenshot of the export's progress window"
@@ -112,15 +113,13 @@ for f in colin-probability.nii.gz colin-labels.nii.gz colin-labels_itksnap.txt; 
   [ -s "$out/$f" ] || fail "$f not written"
 done
 [ "$(ls "$out/colin-slices" 2>/dev/null | wc -l)" -eq 3 ] || fail "colin-slices/ should hold the 3 slices shown"
-[ "$(awk '$4 == 1' "$out/frames.txt" | wc -l)" -gt 0 ] || fail "no frame was drawn during the export"
-awk '$4 == 1 {n++; if ($1 > m) m = $1} END {printf "frames during export %d, slowest %.1f ms\n", n, m}' "$out/frames.txt"
 # As an export with a second material, since removed, and another slice would have left them.
 touch "$out/colin-probability-scalp.nii.gz" "$out/colin-slices/scalp_axis2_90.png" \
   "$out/colin-slices/brain_axis0_1.png" "$out/colin-slices/notes.txt"
 before=$(stat -c %Y.%s "$out/colin-labels.nii.gz")
 sleep 1
 keys ctrl e
-export_dialog export_dialog_again.png sleep 0.1  # the chooser proposes the last name: colin
+export_dialog export_dialog_again.png  # the chooser proposes the last name: colin
 sleep 1.5
 read -r _ _ _ ox oy <<<"$(grep "layout widget export_overwrite" "$out/export.log" | tail -1)"
 [ -n "${ox:-}" ] || fail "exporting to an existing name asked nothing: $(tail -3 "$out/export.log")"
@@ -133,7 +132,10 @@ for f in colin-probability-scalp.nii.gz colin-slices/scalp_axis2_90.png colin-sl
   [ ! -e "$out/$f" ] || fail "stale $f left behind"
 done
 [ -e "$out/colin-slices/notes.txt" ] || fail "a file not of the export's naming was removed"
-wait "$trainer"; trainer=
+wait "$trainer"; trainer=  # the frame log is written on quitting
+[ "$(awk '$4 == 1' "$out/frames.txt" | wc -l)" -gt 0 ] || fail "no frame was drawn during the export"
+# The frame that started a job also held the Save chooser open: counted from the next one on.
+awk 'prev && $4 == 1 {n++; if ($1 > m) m = $1} {prev = $4} END {printf "frames during export %d, slowest %.1f ms\n", n, m}' "$out/frames.txt"
 kill "$xvfb"; wait "$xvfb" 2>/dev/null; xvfb=
 
 # 4. Layouts: 800x600 at scale 1, 2560x1440 at a HiDPI scale of 2 (Xft.dpi 192, as a desktop sets it).
