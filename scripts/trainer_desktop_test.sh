@@ -87,9 +87,10 @@ axial=$(awk '{print $6}' <<<"${restored//,/}")
 #    the trainer itself, a third into the job: the export takes well under a second), the files
 #    appear, and the frame log marks the frames drawn meanwhile. A second export to the same
 #    name asks before overwriting, and once told to, removes the earlier export's stale files
-#    (a material since gone, a slice since moved) but no file of anyone else's.
+#    (a material since gone, a slice since moved) but no file of anyone else's. File > Export
+#    weights... writes the weights file through its own chooser.
 (cd "$out" && "$trainer_bin" --volume "$templates/ch2.nii.gz" --session "$out/export.vps" \
-  --strokes "$repo/scripts/strokes/colin27_brain.json" --exit-after 40 --frame-log "$out/frames.txt" \
+  --strokes "$repo/scripts/strokes/colin27_brain.json" --exit-after 50 --frame-log "$out/frames.txt" \
   --autosave-seconds 0 --print-layout --job-screenshot "$out/export_progress.png" >"$out/export.log" 2>&1) &
 trainer=$!
 wait_for_line "$out/export.log" "^ui scale" 30 || fail "the window did not start"
@@ -132,6 +133,17 @@ for f in colin-probability-scalp.nii.gz colin-slices/scalp_axis2_90.png colin-sl
   [ ! -e "$out/$f" ] || fail "stale $f left behind"
 done
 [ -e "$out/colin-slices/notes.txt" ] || fail "a file not of the export's naming was removed"
+# File > Export weights...: its own Save chooser, proposing ch2-weights.json here.
+xdotool mousemove 23 10 sleep 0.2 mousedown 1 sleep 0.2 mouseup 1 sleep 0.5
+read -r _ _ _ wx wy <<<"$(grep "layout widget export_weights" "$out/export.log" | tail -1)"
+[ -n "${wx:-}" ] || fail "the File menu shows no 'Export weights...'"
+xdotool mousemove "$wx" "$wy" sleep 0.3 mousedown 1 sleep 0.2 mouseup 1
+dialog=$(timeout 20 xdotool search --sync --name "Export weights" | head -1)
+[ -n "$dialog" ] || fail "'Export weights...' showed no Save chooser"
+sleep 1
+xdotool windowfocus --sync "$dialog" sleep 0.5 key Return
+wait_for_line "$out/export.log" "^wrote $out/ch2-weights.json" 20 || fail "no weights written: $(tail -3 "$out/export.log")"
+grep -q '"volpaint-weights/1"' "$out/ch2-weights.json" || fail "ch2-weights.json is not a volpaint-weights/1 file"
 wait "$trainer"; trainer=  # the frame log is written on quitting
 [ "$(awk '$4 == 1' "$out/frames.txt" | wc -l)" -gt 0 ] || fail "no frame was drawn during the export"
 # The frame that started a job also held the Save chooser open: counted from the next one on.

@@ -46,6 +46,17 @@ TEST(ExportFiles, NamesEveryFileTheExportWrites) {
     EXPECT_FALSE(is_slice_image_name("_axis0_1.png"));
 }
 
+TEST(ExportFiles, AChosenFileOfAnEarlierExportStandsForItsBase) {
+    EXPECT_EQ(export_base("/d/ch2"), "/d/ch2");
+    EXPECT_EQ(export_base("/d/ch2.nii.gz"), "/d/ch2");
+    EXPECT_EQ(export_base("/d/ch2-"), "/d/ch2");  // the chooser's completion of "ch2"
+    EXPECT_EQ(export_base("/d/ch2-probability.nii.gz"), "/d/ch2");
+    EXPECT_EQ(export_base("/d/ch2-labels.nii"), "/d/ch2");
+    EXPECT_EQ(export_base("/d/ch2-labels_itksnap.txt"), "/d/ch2");
+    EXPECT_EQ(export_base("/d/ch2-labels_slicer.ctbl"), "/d/ch2");
+    EXPECT_EQ(export_base("/d/my-labels-v2"), "/d/my-labels-v2");
+}
+
 TEST(ExportFiles, FindsWhichFilesWouldBeOverwritten) {
     const fs::path dir = testing::scratch_dir();
     const std::string base = (dir / "ch2").string();

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <set>
 #include <stdexcept>
+#include <string_view>
 
 #include "trainer/batch/label_tables.h"
 #include "trainer/batch/output_names.h"
@@ -48,6 +49,19 @@ ExportFiles export_files(const std::string& base, const ExportSource& source,
     f.files.push_back(f.labels);
     for (const std::string& table : label_table_paths(f.labels)) f.files.push_back(table);
     return f;
+}
+
+std::string export_base(const std::string& chosen) {
+    std::string base = split_extension(chosen).first;
+    for (const char* ext : {".txt", ".ctbl"})
+        if (base.ends_with(ext)) base.resize(base.size() - std::string_view(ext).size());
+    for (const char* suffix : {"-probability", "-labels", "-labels_itksnap", "-labels_slicer"})
+        if (base.ends_with(suffix)) {
+            base.resize(base.size() - std::string_view(suffix).size());
+            break;
+        }
+    while (base.ends_with('-')) base.pop_back();
+    return base;
 }
 
 std::vector<std::string> existing_files(const ExportFiles& files) {

@@ -30,6 +30,12 @@ struct ExportFiles {
 ExportFiles export_files(const std::string& base, const ExportSource& source,
                          const std::vector<std::string>& slice_image_names);
 
+// The base an export to `chosen` (a Save dialog's answer) writes to: the name without its
+// extension; a file of an earlier export (its probability, labels or a label table) stands for
+// that export's base; trailing '-' are dropped (GTK's chooser completes a typed name to the
+// common prefix of the files beside it, "ch2" to "ch2-").
+std::string export_base(const std::string& chosen);
+
 // The export's files that exist now.
 std::vector<std::string> existing_files(const ExportFiles& files);
 // Files of an earlier export to the same base that this one does not write: other materials'

@@ -131,6 +131,8 @@ void TrainerApp::file_menu() {
     ImGui::Separator();
     if (ImGui::MenuItem("Export results...", "Ctrl+E", false, idle)) export_results();
     if (ImGui::MenuItem("Export weights...")) choose_export_weights();
+    const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+    probes_.print_widget("export_weights", {0.5f * (lo.x + hi.x), 0.5f * (lo.y + hi.y)});
     ImGui::Separator();
     if (ImGui::MenuItem("Quit", "Ctrl+Q")) window_.request_close();
     ImGui::EndMenu();
@@ -250,14 +252,12 @@ void TrainerApp::present_volume(const std::optional<SessionView>& view) {
 
 void TrainerApp::save_session_as() {
     try {
-        const std::string stem = split_extension(file_name(options_.volume_path)).first;
-        const auto path =
-            choose_path({.kind = ChooserKind::Save,
-                         .title = "Save the session as",
-                         .folder = std::filesystem::current_path().string(),
-                         .suggested_name = (stem.empty() ? "volpaint" : stem) + ".vps",
-                         .filters = session_filters(),
-                         .confirm_overwrite = true});
+        const auto path = choose_path({.kind = ChooserKind::Save,
+                                       .title = "Save the session as",
+                                       .folder = std::filesystem::current_path().string(),
+                                       .suggested_name = volume_stem() + ".vps",
+                                       .filters = session_filters(),
+                                       .confirm_overwrite = true});
         if (!path) return;
         options_.session_path = *path;  // autosaves go there from now on
         save();
@@ -319,7 +319,7 @@ void TrainerApp::export_results() {
              .suggested_name = last.empty() ? volume_stem() : last.filename().string(),
              .filters = {},
              .confirm_overwrite = false});  // the name is a base of several files: asked below
-        if (path) export_to(split_extension(*path).first, false);
+        if (path) export_to(export_base(*path), false);
     } catch (const std::exception& e) {
         message_ = e.what();
     }
