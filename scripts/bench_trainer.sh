@@ -34,9 +34,11 @@ if command -v Xvfb >/dev/null && command -v xdotool >/dev/null; then
 else
   echo "ui frame figures skipped: Xvfb or xdotool is not installed"
 fi
-# The window during an export: Ctrl+E after the brain strokes trained; the probability and
-# labels are written on the background job while the window draws. Figures over the frames drawn
-# while the job ran (the frame log's 4th column), and the job's own duration.
+# The window during an export: Ctrl+E after the brain strokes trained, its Save chooser taken as
+# it proposes (the volume's name, here); the probability and labels are written on the
+# background job while the window draws. Figures over the frames drawn while the job ran (the
+# frame log's 4th column; the frame that held the chooser open left out), and the job's own
+# duration.
 if command -v Xvfb >/dev/null && command -v xdotool >/dev/null; then
   out=build/bench-trainer/export; rm -rf "$out"; mkdir -p "$out"
   [ -n "${xvfb:-}" ] && kill "$xvfb" 2>/dev/null  # the run above's X server
@@ -44,15 +46,20 @@ if command -v Xvfb >/dev/null && command -v xdotool >/dev/null; then
   start_xvfb "$out/xvfb.log" || { echo "Xvfb did not start" >&2; exit 1; }
   trap 'kill $xvfb 2>/dev/null' EXIT
   repo=$(pwd)
-  (cd "$out" && XDG_DATA_HOME="$repo/$out/xdg" NO_AT_BRIDGE=1 "$repo/build/bin/volpaint-trainer" \
+  (cd "$out" && XDG_DATA_HOME="$repo/$out/xdg" XDG_CONFIG_HOME="$repo/$out/config" NO_AT_BRIDGE=1 \
+    GSETTINGS_BACKEND=memory "$repo/build/bin/volpaint-trainer" \
     --strokes "$repo/scripts/strokes/colin27_brain.json" --session "$repo/$out/s.vps" --exit-after 20 \
     --frame-log "$repo/$out/frames.txt" --autosave-seconds 0 --3d-view off \
     >"$repo/$out/trainer.log" 2>&1) &
   trainer=$!
   sleep 6
   xdotool keydown ctrl keydown e sleep 0.25 keyup e keyup ctrl
+  dialog=$(timeout 20 xdotool search --sync --name "Export results" | head -1)
+  [ -n "$dialog" ] || { echo "Ctrl+E showed no Save chooser" >&2; exit 1; }
+  sleep 1
+  xdotool windowfocus --sync "$dialog" sleep 0.3 key Return
   wait $trainer
-  awk '$4 == 1 {print $1}' "$out/frames.txt" | sort -n |
+  awk 'prev && $4 == 1 {print $1} {prev = $4}' "$out/frames.txt" | sort -n |
     awk '{a[NR]=$1} END {if (NR == 0) {print "no frame drawn during the export" > "/dev/stderr"; exit 1}
       printf "frames during export %d\nfigure ui_frame_ms_median_during_export %.1f ms\nfigure ui_frame_ms_max_during_export %.1f ms\n", NR, a[int((NR+1)/2)], a[NR]}'
   sed -n 's/^exported .*(\([0-9.]*\) s)$/figure export_in_window_colin27_s \1 s/p' "$out/trainer.log"
