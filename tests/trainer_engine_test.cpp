@@ -176,6 +176,22 @@ TEST(Engine, AddingAMaterialFreezesTheLiveOne) {
     EXPECT_EQ(all[1].material_id, 1u);
 }
 
+// The first material takes the palette's first colour; one added after it, the next colour not
+// in use: with the first recoloured by the user to the second colour, the first, then the third.
+TEST(Engine, MaterialsTakeDistinctPaletteColours) {
+    Engine engine(phantom_volume(), FeatureSpec::paper_scalar(), TrainingOptions{.hidden = 4});
+    const auto palette = material_palette();
+    EXPECT_EQ(engine.live().style.colour, palette[0]);
+    MaterialStyle style = engine.live().style;
+    style.colour = palette[1];
+    engine.set_style(0, style);
+    engine.add_material({"shell", next_material_colour(engine.colours()), 0.3f, {}});
+    EXPECT_EQ(engine.live().style.colour, palette[0]);
+    engine.add_material({"skull", next_material_colour(engine.colours()), 0.3f, {}});
+    EXPECT_EQ(engine.live().style.colour, palette[2]);
+    EXPECT_EQ(engine.colours(), (std::vector<Rgb>{palette[1], palette[0], palette[2]}));
+}
+
 // Trains until the engine has taken at least `steps` more steps: an amount of training, not of
 // time (a version is published every 50 ms, so on a loaded machine a version holds fewer steps).
 bool train_steps(Engine& engine, std::int64_t steps) {
