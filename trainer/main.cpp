@@ -308,7 +308,7 @@ void paint_from_command_line(const HeadlessOptions& o, Engine& engine) {
             std::printf("%s: %zu of %zu strokes already in the session, not painted again\n",
                         path.c_str(), skipped, script.file.strokes.size());
     }
-    if (!o.paint_from.empty() && engine.live().strokes.empty())  // a restored session has paint
+    if (!o.paint_from.empty() && engine.live().strokes().empty())  // a restored session has paint
         engine.paint(strokes_from_mask_file(o.paint_from, dims, o.load), false);
 }
 
