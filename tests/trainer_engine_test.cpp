@@ -78,25 +78,27 @@ TEST(Engine, SamplesFollowPaintEraseUndoAndRedo) {
     Engine engine(volume, FeatureSpec::paper_scalar(), TrainingOptions{});
     const auto full = [&] { return extract_samples(*volume, engine.spec(), engine.live().paint); };
     const auto expect_full = [&](const char* when) {
-        const SampleSet a = engine.live_samples(), b = full();
+        const SampleSet a = engine.painted_samples(), b = full();
         EXPECT_EQ(a.features, b.features) << when;
         EXPECT_EQ(a.labels, b.labels) << when;
         EXPECT_EQ(a.groups, b.groups) << when;
         engine.pause_training();  // returns once the loop holds the samples
-        EXPECT_EQ(engine.status().samples, b.size()) << when;
+        // The loop trains on the paint and, after it, the background prior's samples.
+        EXPECT_EQ(engine.status().samples, engine.live_samples().size()) << when;
+        EXPECT_GE(engine.live_samples().size(), b.size()) << when;
     };
     for (const Stroke& s : phantom_strokes()) engine.paint(s);
     expect_full("painted");
-    const std::size_t painted = engine.live_samples().size();
+    const std::size_t painted = engine.painted_samples().size();
     engine.paint({2, {16, 16, 16}, 3, Paint::None});
     expect_full("erased");
-    EXPECT_LT(engine.live_samples().size(), painted);
+    EXPECT_LT(engine.painted_samples().size(), painted);
     engine.paint({2, {16, 16, 16}, 2, Paint::Background});
     expect_full("repainted");
     ASSERT_TRUE(engine.undo());
     ASSERT_TRUE(engine.undo());
     expect_full("undone");
-    EXPECT_EQ(engine.live_samples().size(), painted);
+    EXPECT_EQ(engine.painted_samples().size(), painted);
     ASSERT_TRUE(engine.redo());
     expect_full("redone");
 }

@@ -177,14 +177,27 @@ TEST(Headless, ATyposFlagNamesTheNearestAndHelpIsGrouped) {
 }
 
 // Painting only material cannot train: the run fails, naming the material and the reason.
+// Without the background prior, material paint alone has nothing to tell it from.
 TEST(Headless, AMaterialThatCannotTrainFailsTheRunNamingIt) {
     std::string out;
     const int rc = run_trainer_on_phantom(
         24, 2, "only.json",
         one_stroke_file("tumour",
                         R"({"axis": 2, "center": [12, 12, 12], "radius": 3, "paint": "material"})"),
-        "", out);
+        " --background-prior-margin -1", out);
     expect_failed_saying(rc, out, "material 'tumour' could not be trained: no background samples");
+}
+
+// With it (the default), the voxels far from the painted values are the background.
+TEST(Headless, MaterialPaintAloneTrainsOnTheBackgroundPrior) {
+    std::string out;
+    const int rc = run_trainer_on_phantom(
+        24, 2, "only.json",
+        one_stroke_file("tumour",
+                        R"({"axis": 2, "center": [12, 12, 12], "radius": 3, "paint": "material"})"),
+        "", out);
+    EXPECT_EQ(rc, 0) << out;
+    EXPECT_EQ(out.find("could not be trained"), std::string::npos) << out;
 }
 
 // An absurd radius (10 000) would paint whole slices and make training diverge; it is refused

@@ -76,7 +76,9 @@ class Engine {
     bool undo();
     bool redo();
     // The live material's samples as the loop gets them: extract_samples of its paint layer.
-    // With the background prior's samples after the paint's (TrainingOptions).
+    // The live material's paint alone, and with the background prior's samples after it
+    // (TrainingOptions): what the loop trains on.
+    SampleSet painted_samples() const { return samples_.samples(); }
     SampleSet live_samples() const { return prior_.with_prior(samples_.samples()); }
 
     // Changing what the network sees or its size retrains the live material from scratch.
