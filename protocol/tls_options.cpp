@@ -10,8 +10,7 @@ namespace volpaint::protocol {
 
 namespace {
 
-bool tls_wanted(const CommandLine& cli, const std::string& host) {
-    const std::string mode = cli.get("tls");
+bool tls_wanted(const std::string& mode, const std::string& host) {
     if (mode == "on") return true;
     if (mode == "off") return false;
     if (mode == "auto") return !is_loopback_host(host);
@@ -46,10 +45,14 @@ void declare_server_tls_options(CommandLine& cli) {
 }
 
 std::optional<TlsIdentity> resolve_server_tls(const CommandLine& cli, const HostPort& listen) {
-    if (!tls_wanted(cli, listen.host)) return std::nullopt;
-    const auto dir = cli.has("tls-dir") ? std::filesystem::path(cli.get("tls-dir"))
-                                        : config_file("tls", "--tls-dir");
-    return load_or_create_tls_identity(dir);
+    return resolve_server_tls(cli.get("tls"), cli.has("tls-dir") ? cli.get("tls-dir") : "", listen);
+}
+
+std::optional<TlsIdentity> resolve_server_tls(const std::string& mode, const std::string& dir,
+                                              const HostPort& listen) {
+    if (!tls_wanted(mode, listen.host)) return std::nullopt;
+    return load_or_create_tls_identity(dir.empty() ? config_file("tls", "--tls-dir")
+                                                   : std::filesystem::path(dir));
 }
 
 void declare_client_tls_options(CommandLine& cli) {
@@ -63,7 +66,7 @@ void declare_client_tls_options(CommandLine& cli) {
 
 ClientTls resolve_client_tls(const CommandLine& cli, const HostPort& server) {
     ClientTls tls;
-    tls.enabled = tls_wanted(cli, server.host);
+    tls.enabled = tls_wanted(cli.get("tls"), server.host);
     if (cli.has("tls-fingerprint")) {
         if (!tls.enabled)
             throw std::invalid_argument("--tls-fingerprint: TLS is off for " + server.to_string() +

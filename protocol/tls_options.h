@@ -22,6 +22,10 @@ void declare_server_tls_options(CommandLine& cli);
 // The identity to serve with (made on first start), or nothing for plain TCP. Throws naming the
 // flag or the identity's file.
 std::optional<TlsIdentity> resolve_server_tls(const CommandLine& cli, const HostPort& listen);
+// The same from the flags' values (`mode` on|off|auto, `dir` "" for the default), for a server
+// started later than the command line was read (the trainer window's toggle).
+std::optional<TlsIdentity> resolve_server_tls(const std::string& mode, const std::string& dir,
+                                              const HostPort& listen);
 
 void declare_client_tls_options(CommandLine& cli);
 // Throws std::invalid_argument naming the flag for a malformed fingerprint or a pin with TLS off.

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The trainer window at five frames a second (--debug-frame-sleep-ms 200), driven with real X
 # events: a release and the next press inside one frame stay two drags (no line painted between
-# them), a Ctrl+S tap shorter than a frame saves, and a slice scrolled afterwards is saved on quit.
-# Prints PASS or SKIP.
+# them), a Ctrl+S tap shorter than a frame saves, a slice scrolled afterwards is saved on quit, and
+# a Ctrl+Q tap a second after that wheel step quits. Prints PASS or SKIP.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 name=trainer_slow_frames
@@ -15,10 +15,11 @@ rm -rf "$out"; mkdir -p "$out"
 trainer= xvfb=
 trap 'stop_watching "$trainer"' EXIT
 start_xvfb "$out/xvfb.log" || { echo "FAIL $name: Xvfb did not start: $(tail -2 "$out/xvfb.log")"; exit 1; }
-build/bin/volpaint-trainer --volume "$volume" --session "$out/session.vps" --exit-after 30 \
+build/bin/volpaint-trainer --volume "$volume" --session "$out/session.vps" --exit-after 60 \
   --print-layout --autosave-seconds 0 --3d-view off --debug-frame-sleep-ms 200 \
   >"$out/trainer.log" 2>&1 &
 trainer=$!
+started=$SECONDS
 for _ in $(seq 200); do grep -q "layout slicer 2" "$out/trainer.log" && break; sleep 0.1; done
 sleep 2  # the first (slow) frames
 read_slicer_layout "$out/trainer.log" || { echo "FAIL $name: the window never drew its slicers"; cat "$out/trainer.log"; exit 1; }
@@ -38,7 +39,12 @@ for _ in $(seq 150); do [ -e "$out/session.vps" ] && break; sleep 0.1; done
 cp "$out/session.vps" "$out/saved_by_ctrl_s.vps"
 # A view change alone (the wheel scrolls the axial slice) must make quitting save again.
 xdotool mousemove "$ax" "$ay" sleep 0.5 click 4 sleep 1
-# It quits by --exit-after (the same finish() as Ctrl+Q): the unsaved view must be saved then.
+xdotool key ctrl+q
+# Quitting saves the session (fsync) and joins the training thread: on a loaded machine that
+# takes seconds. Anything before --exit-after's 60 s was the Ctrl+Q.
+for _ in $(seq 300); do kill -0 "$trainer" 2>/dev/null || break; sleep 0.1; done
+kill -0 "$trainer" 2>/dev/null &&
+  { echo "FAIL $name: a Ctrl+Q tap at 5 frames a second did not quit within 30 s"; tail -5 "$out/trainer.log"; exit 1; }
 wait "$trainer"; status=$?; trainer=
 [ $status -eq 0 ] || { echo "FAIL $name: trainer exited with $status"; tail -20 "$out/trainer.log"; exit 1; }
 python3 - "$out/saved_by_ctrl_s.vps" "$slice" "$out/session.vps" <<'EOF' || { echo "FAIL $name"; exit 1; }
@@ -70,4 +76,4 @@ for p in problems:
 print(f"{len(dabs)} dabs in {len(ends)} drags")
 sys.exit(1 if problems else 0)
 EOF
-echo "PASS $name"
+echo "PASS $name (quit $((SECONDS - started)) s after start, before --exit-after 60)"

@@ -7,7 +7,7 @@
 namespace volpaint {
 namespace {
 
-constexpr int kCtrl = 341, kS = 83;  // GLFW_KEY_LEFT_CONTROL, GLFW_KEY_S
+constexpr int kCtrl = 341, kS = 83, kQ = 81;  // GLFW_KEY_LEFT_CONTROL, GLFW_KEY_S, GLFW_KEY_Q
 constexpr int kLeft = 0;
 
 // A tap (press and release before the next frame) is seen pressed for one frame, then released.
@@ -25,6 +25,39 @@ TEST(InputQueue, AKeyTapShorterThanAFrameIsSeen) {
     EXPECT_FALSE(state.keys[kS]);
     EXPECT_FALSE(state.keys[kCtrl]);
     EXPECT_TRUE(queue.empty());
+}
+
+// xdotool's chord order (Ctrl down, Q down, Ctrl up, Q up), with Ctrl's press in the frame
+// before: Ctrl's release must not join Q's press, or the frame sees a plain Q.
+TEST(InputQueue, AModifierReleasedJustAfterItsKeyStaysDownWhileTheKeyIsSeenPressed) {
+    InputQueue queue;
+    InputState state;
+    queue.push_key(kCtrl, true);
+    queue.replay_frame(state);  // a frame came between the two presses
+    EXPECT_TRUE(state.keys[kCtrl]);
+    queue.push_key(kQ, true);
+    queue.push_key(kCtrl, false);
+    queue.push_key(kQ, false);
+    queue.replay_frame(state);
+    EXPECT_TRUE(state.keys[kQ]);
+    EXPECT_TRUE(state.keys[kCtrl]);  // Ctrl+Q, not Q
+    queue.replay_frame(state);
+    EXPECT_FALSE(state.keys[kCtrl]);
+    EXPECT_FALSE(state.keys[kQ]);
+    EXPECT_TRUE(queue.empty());
+}
+
+// A modifier pressed after a key in one frame waits too: Q then Ctrl is not Ctrl+Q.
+TEST(InputQueue, AModifierPressedAfterAKeyIsNotPartOfItsFrame) {
+    InputQueue queue;
+    InputState state;
+    queue.push_key(kQ, true);
+    queue.push_key(kCtrl, true);
+    queue.replay_frame(state);
+    EXPECT_TRUE(state.keys[kQ]);
+    EXPECT_FALSE(state.keys[kCtrl]);
+    queue.replay_frame(state);
+    EXPECT_TRUE(state.keys[kCtrl]);
 }
 
 // Two drags whose release and next press fall between two frames stay two drags: the UI sees

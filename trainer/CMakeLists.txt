@@ -9,14 +9,14 @@ target_link_libraries(volpaint_trainer PUBLIC volpaint_render_core volpaint_prot
                       PkgConfig::IMGUI OpenGL::GL glfw)
 add_executable(volpaint-trainer main.cpp)
 target_link_libraries(volpaint-trainer PRIVATE volpaint_trainer)
-# GTK 3 for the native file choosers, trainer/window/file_dialog_gtk.cpp alone: its include paths
-# go to that one file's flags (as system headers) and its libraries are linked only, so no other
-# file's compile line changes.
+# GTK 3 for the native file choosers and the start-up error dialog, the two window/*_gtk.cpp
+# files alone: its include paths go to their flags (as system headers) and its libraries are
+# linked only, so no other file's compile line changes.
 pkg_check_modules(GTK3 REQUIRED gtk+-3.0)
 set(gtk_flags)
 foreach(dir IN LISTS GTK3_INCLUDE_DIRS)
   list(APPEND gtk_flags -isystem ${dir})
 endforeach()
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/window/file_dialog_gtk.cpp
-                            PROPERTIES COMPILE_OPTIONS "${gtk_flags};${GTK3_CFLAGS_OTHER}")
+                            ${CMAKE_CURRENT_SOURCE_DIR}/window/error_dialog_gtk.cpp PROPERTIES COMPILE_OPTIONS "${gtk_flags};${GTK3_CFLAGS_OTHER}")
 target_link_libraries(volpaint_trainer PRIVATE ${GTK3_LINK_LIBRARIES})

@@ -26,6 +26,7 @@
 #include "trainer/batch/stroke_script.h"
 #include "trainer/engine/engine.h"
 #include "trainer/engine/weight_server.h"
+#include "trainer/window/error_dialog.h"
 #include "trainer/window/session_location.h"
 #include "trainer/window/trainer_app.h"
 
@@ -204,6 +205,19 @@ std::unique_ptr<volpaint::WeightServer> start_server(const volpaint::CommandLine
     return std::make_unique<volpaint::WeightServer>(engine, std::move(options));
 }
 
+// The window's server settings: read now, resolved when its toggle turns serving on.
+volpaint::ServeSettings serve_settings(const volpaint::CommandLine& cli) {
+    volpaint::ServeSettings s;
+    s.listen = volpaint::protocol::parse_host_port(cli.get("listen"));
+    if (cli.has("token")) s.token_flag = cli.get("token");
+    if (cli.has("token-file")) s.token_file = cli.get("token-file");
+    if (const char* env = std::getenv(volpaint::protocol::kTokenEnvironment))
+        s.token_environment = env;
+    s.tls_mode = cli.get("tls");
+    if (cli.has("tls-dir")) s.tls_dir = cli.get("tls-dir");
+    return s;
+}
+
 // Blocks SIGINT and SIGTERM in every thread (call before any thread starts) so that the main
 // thread can wait for them with sigwait: no handler, no global flag.
 sigset_t block_stop_signals() {
@@ -289,15 +303,9 @@ void run_window_mode(const volpaint::CommandLine& cli) {
     }
     if (!o.paint_from.empty() && engine->live().strokes.empty())  // a restored session has paint
         engine->paint(strokes_from_mask_file(o.paint_from, volume->dims(), o.load), false);
-    std::unique_ptr<WeightServer> server;
-    if (cli.has("serve")) server = start_server(cli, *engine);
-    WindowHooks hooks;
-    if (server) {
-        hooks.weights_changed = [&server](const Engine& e) { server->publish(e); };
-        hooks.scene_changed = [&server](const Engine& e) { server->update_scene(e); };
-        hooks.server_status = [&server] { return server->status(); };
-    }
-    TrainerApp app(std::move(engine), std::move(w), std::move(hooks));  // after server: uses it
+    w.serve = serve_settings(cli);
+    w.serve_at_start = cli.has("serve");
+    TrainerApp app(std::move(engine), std::move(w));
     app.run();
 }
 
@@ -310,6 +318,7 @@ int main(int argc, char** argv) {
     declare_flags(cli);
     // Scripts read stdout and stderr from one file: line buffering keeps them in order.
     std::setvbuf(stdout, nullptr, _IOLBF, 0);
+    bool window_mode = false;  // a failure now is shown in a dialog too (error_dialog.h)
     try {
         if (!cli.parse(argc, argv)) return 0;
         if (cli.has("apply")) {
@@ -317,6 +326,7 @@ int main(int argc, char** argv) {
             return 0;
         }
         if (!cli.has("headless") && display_available()) {
+            window_mode = true;
             run_window_mode(cli);
             return 0;
         }
@@ -341,6 +351,8 @@ int main(int argc, char** argv) {
         }
     } catch (const std::exception& e) {
         std::fprintf(stderr, "volpaint-trainer: %s\n", e.what());
+        if (window_mode && error_needs_dialog())
+            show_error_dialog("volpaint trainer could not start", e.what());
         return 1;
     }
     return 0;

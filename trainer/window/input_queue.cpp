@@ -19,9 +19,16 @@ void InputQueue::push_cursor_inside(bool inside) {
     events_.push_back({Kind::Inside, 0, inside, {}});
 }
 
+namespace {
+bool is_modifier(int key) {
+    return key >= InputState::kFirstModifier && key <= InputState::kLastModifier;
+}
+}  // namespace
+
 std::size_t InputQueue::replay_frame(InputState& state) {
     state.cursor_path.clear();
     std::array<bool, InputState::kKeys> key_changed{};
+    bool key_pressed = false;  // a key other than a modifier went down in this frame
     std::size_t applied = 0;
     while (!events_.empty()) {
         const Event& e = events_.front();
@@ -33,7 +40,9 @@ std::size_t InputQueue::replay_frame(InputState& state) {
         }
         if (e.kind == Kind::Key) {
             if (key_changed[e.code]) break;  // the second change of one key: next frame
+            if (is_modifier(e.code) && key_pressed) break;  // the chord keeps its modifiers
             key_changed[e.code] = true;
+            key_pressed |= e.down && !is_modifier(e.code);
             state.keys[e.code] = e.down;
         } else if (e.kind == Kind::Cursor) {
             state.cursor = e.at;

@@ -10,7 +10,10 @@
 //   - a mouse button changes: it is applied alone, at the cursor where it happened (a press ends
 //     the frame before the drag moves on; a release waits for a frame of its own, so the moves
 //     before it are painted while the button is still down);
-//   - a key changes a second time (press and release of a tap fall in two frames).
+//   - a key changes a second time (press and release of a tap fall in two frames);
+//   - a modifier (Ctrl, Shift, Alt, Super) changes after another key went down: a chord's
+//     modifier released just after its key (xdotool's order, and a quick hand's) would otherwise
+//     be up in the very frame the key is seen pressed, and Ctrl+Q arrive as a plain Q.
 // Cursor moves applied in a frame are all kept (cursor_path), so a drag paints exactly the
 // samples between its press and its release, however slow the frames.
 #include <array>
@@ -29,6 +32,8 @@ struct CursorSample {
 struct InputState {
     static constexpr int kKeys = 512;  // Dear ImGui 1.86's io.KeysDown, indexed by GLFW key
     static constexpr int kButtons = 5;
+    // GLFW_KEY_LEFT_SHIFT .. GLFW_KEY_RIGHT_SUPER: the keys Dear ImGui reads as io.KeyCtrl etc.
+    static constexpr int kFirstModifier = 340, kLastModifier = 347;
     std::array<bool, kKeys> keys{};
     std::array<bool, kButtons> buttons{};
     bool cursor_inside = true;  // false after the cursor left the window

@@ -20,6 +20,7 @@
 #include "trainer/engine/engine.h"
 #include "trainer/window/help_overlay.h"
 #include "trainer/window/job_progress_window.h"
+#include "trainer/window/message_footer.h"
 #include "trainer/window/slicer_layout.h"
 #include "trainer/window/volume_pane.h"
 #include "trainer/window/voxel_readout.h"
@@ -67,9 +68,9 @@ double milliseconds(std::chrono::steady_clock::duration d) {
 
 }  // namespace
 
-TrainerApp::TrainerApp(std::unique_ptr<Engine> engine, WindowOptions options, WindowHooks hooks)
+TrainerApp::TrainerApp(std::unique_ptr<Engine> engine, WindowOptions options)
     : options_(std::move(options)),
-      hooks_(std::move(hooks)),
+      serve_(options_.serve),
       engine_(std::move(engine)),
       window_(options_.width, options_.height, options_.ui_scale),
       probes_(options_.probes),
@@ -81,6 +82,7 @@ TrainerApp::TrainerApp(std::unique_ptr<Engine> engine, WindowOptions options, Wi
     reset_grey_window();
     if (!recent_.load_error().empty()) std::fprintf(stderr, "%s\n", recent_.load_error().c_str());
     present_volume(options_.view);
+    if (options_.serve_at_start) serve_or_throw();
     std::printf("ui scale %.2f\n", double(window_.ui_scale()));
 }
 
@@ -123,8 +125,9 @@ bool TrainerApp::frame() {
     handle_keys();
     const ImVec2 screen = ImGui::GetIO().DisplaySize;
     const float top = menu_bar();
-    const float panel = panel_width(screen);
-    controls_window({0, top}, {panel, screen.y - top});
+    const float panel = panel_width(screen), footer = message_footer_height();
+    controls_window({0, top}, {panel, screen.y - top - footer});
+    draw_message_footer(message_, {0, screen.y - footer}, panel);
     const auto slicers_start = Clock::now();
     const float pane = volume_pane_->width(screen);  // 0 while it is off
     slicers_window({panel, top}, {screen.x - panel - pane, screen.y - top});
@@ -155,8 +158,7 @@ void TrainerApp::take_new_weights() {
     if (engine_->refresh_weights()) {
         classified_stale_ = true;
         volume_pane_->follow();
-        if (hooks_.weights_changed)
-            hooks_.weights_changed(*engine_);  // renderers get every version
+        serve_.publish(*engine_);  // renderers get every version
     }
     // Redrawing the classified slices ten times a second looks live and leaves the frame budget
     // to painting; weights arrive up to fifty times a second.
@@ -214,12 +216,6 @@ void TrainerApp::controls_window(ImVec2 origin, ImVec2 size) {
     // Sliders leave room for their labels: "neighbours" and "opacity" are never clipped.
     ImGui::PushItemWidth(-em(8.5f));
     ImGui::Text("volpaint trainer  %.0f fps", ImGui::GetIO().Framerate);
-    // What the last action did, or why not: above the sections, so folding one never hides it.
-    if (!message_.empty()) {
-        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4{1.0f, 0.9f, 0.6f, 1});
-        ImGui::TextWrapped("%s", message_.c_str());
-        ImGui::PopStyleColor();
-    }
     materials_panel();
     paint_panel();
     suggestion_panel();
@@ -285,7 +281,10 @@ void TrainerApp::materials_panel() {
 }
 
 void TrainerApp::paint_panel() {
-    if (!section("Paint")) return;
+    const bool open = section("Paint");
+    const ImVec2 top = ImGui::GetItemRectMin();  // the header: a test checks it never moves
+    probes_.print_widget("paint_header", top);
+    if (!open) return;
     int paint = paint_ == Paint::Material ? 0 : 1;
     ImGui::RadioButton("material", &paint, 0);
     ImGui::SameLine();
@@ -439,9 +438,7 @@ void TrainerApp::network_panel() {
 
 void TrainerApp::training_panel() {
     if (section("Training")) training_status();
-    if (section("Server"))
-        ImGui::TextWrapped("%s",
-                           hooks_.server_status ? hooks_.server_status().c_str() : "not serving");
+    if (section("Server")) server_panel();
 }
 
 void TrainerApp::training_status() {
@@ -672,7 +669,7 @@ void TrainerApp::forget_suggestions() {
 
 void TrainerApp::scene_changed() {
     volume_pane_->follow();
-    if (hooks_.scene_changed) hooks_.scene_changed(*engine_);
+    serve_.update_scene(*engine_);
 }
 
 void TrainerApp::save() {
@@ -713,7 +710,7 @@ void TrainerApp::adopt(std::unique_ptr<Engine> engine) {
     saved_view_ = view_state();
     mark_all(true, true);
     scene_changed();
-    if (hooks_.weights_changed) hooks_.weights_changed(*engine_);
+    serve_.publish(*engine_);
 }
 
 }  // namespace volpaint

@@ -2,7 +2,7 @@
 // The trainer's window as one object, in the shape of Dear ImGui's examples: it owns the engine,
 // the window, what the UI remembers between frames and the test probes; run() is the frame loop
 // and each panel is a short member function. Loading a session rebuilds the engine in here, so
-// nobody outside holds one that went away: hooks are handed the current engine on every call.
+// nobody outside holds one that went away: the server is handed the current engine on every call.
 #include <array>
 #include <chrono>
 #include <cstdint>
@@ -23,6 +23,7 @@
 #include "trainer/window/background_job.h"
 #include "trainer/window/pane_mode.h"
 #include "trainer/window/recent_volumes.h"
+#include "trainer/window/serve_control.h"
 #include "trainer/window/slicer_view.h"
 #include "trainer/window/trainer_probes.h"
 #include "trainer/window/trainer_window.h"
@@ -45,18 +46,15 @@ struct WindowOptions {
     std::string recent_file;                // "": RecentVolumes::default_file()
     ProbeOptions probes;                    // test hooks
     PaneMode volume_pane = PaneMode::Auto;  // the 3-D view (--3d-view)
-};
-
-struct WindowHooks {
-    std::function<void(const Engine&)> weights_changed;  // e.g. publish to the server
-    std::function<std::string()> server_status;          // one line for the panel
-    std::function<void(const Engine&)> scene_changed;    // materials or spec changed
+    ServeSettings serve;                    // where and how the panel's toggle serves
+    bool serve_at_start = false;            // --serve: the toggle starts on
 };
 
 class TrainerApp {
   public:
-    // Opens the window; throws std::runtime_error with GLFW's reason when it cannot.
-    TrainerApp(std::unique_ptr<Engine> engine, WindowOptions options, WindowHooks hooks);
+    // Opens the window (and with serve_at_start, the server); throws std::runtime_error with
+    // GLFW's reason, or the server's, when it cannot.
+    TrainerApp(std::unique_ptr<Engine> engine, WindowOptions options);
     ~TrainerApp();
     TrainerApp(const TrainerApp&) = delete;
     TrainerApp& operator=(const TrainerApp&) = delete;
@@ -108,6 +106,11 @@ class TrainerApp {
     void network_panel();
     void training_panel();
     void training_status();
+    // The server toggle (trainer/window/trainer_app_serve.cpp).
+    void server_panel();
+    void start_serving();
+    void serve_or_throw();
+    void stop_serving();
     void session_panel();
     void slicers_window(ImVec2 origin, ImVec2 size);
 
@@ -131,7 +134,7 @@ class TrainerApp {
     void draw_brush_outline(const SlicerView& slicer, ImVec2 mouse) const;
 
     WindowOptions options_;
-    WindowHooks hooks_;
+    ServeControl serve_;  // renderers get every weight version and scene change while it serves
     std::unique_ptr<Engine> engine_;
     TrainerWindow window_;  // before the slicers: their textures need its GL context
     TrainerProbes probes_;
