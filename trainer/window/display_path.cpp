@@ -15,7 +15,7 @@ std::string with_tilde(const std::string& path, std::string home) {
     if (path == home) return "~";
     if (path.size() > home.size() && path.compare(0, home.size(), home) == 0 &&
         path[home.size()] == '/')
-        return "~" + path.substr(home.size());
+        return std::string("~").append(path, home.size());
     return path;
 }
 

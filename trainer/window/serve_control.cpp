@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <array>
+#include <cctype>
+#include <string_view>
 
 #include "protocol/server.h"
 #include "protocol/tls_options.h"
