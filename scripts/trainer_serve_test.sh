@@ -82,14 +82,19 @@ xdotool key ctrl+q
 wait "$trainer"; status=$?; trainer=
 [ $status -eq 0 ] || fail "the trainer exited with $status after Ctrl+Q"
 
-# --serve: serving from the start, the toggle on.
+# --serve: serving from the start, the toggle on; with TLS (on even on loopback) the command the
+# panel offers carries the fingerprint, and the probe connects with exactly its flags.
 build/bin/volpaint-trainer --volume "$volume" --session "$out/serve.vps" --size 1280x1000 --serve \
   --strokes scripts/strokes/colin27_brain.json --listen "127.0.0.1:$port" --token-file "$out/token" \
-  --autosave-seconds 0 --3d-view off --exit-after 15 --screenshot "$out/started_serving.png" \
-  >"$out/serve.log" 2>&1 &
+  --tls on --tls-dir "$out/tls" --autosave-seconds 0 --3d-view off --exit-after 15 \
+  --screenshot "$out/started_serving.png" >"$out/serve.log" 2>&1 &
 trainer=$!
 wait_for_line "$out/serve.log" "^serving on 127.0.0.1:$port" 30 || fail "--serve did not serve: $(tail -3 "$out/serve.log")"
-probe 10 || fail "the probe got no weights from --serve: $(tail -3 "$out/probe.txt")"
+flags=$(sed -n "s|^serving on 127.0.0.1:$port: volpaint-renderer --connect 127.0.0.1:$port ||p" "$out/serve.log")
+[[ "$flags" == *"--tls on --tls-fingerprint SHA256:"* ]] || fail "the renderer command lacks the TLS flags: '$flags'"
+# shellcheck disable=SC2086  # the command's own words
+build/bin/volpaint-probe "127.0.0.1:$port" ${flags//\~\//$HOME/} --timeout 10 >"$out/probe.txt" 2>&1 ||
+  fail "the probe with the panel's flags ($flags) got no weights: $(tail -3 "$out/probe.txt")"
 wait "$trainer"; status=$?; trainer=
 [ $status -eq 0 ] || fail "the --serve run exited with $status"
 echo "PASS $name (screenshots: $out/port_taken.png, serving.png, saved.png, started_serving.png)"
