@@ -27,6 +27,7 @@
 #include "trainer/engine/engine.h"
 #include "trainer/engine/volume_session.h"
 #include "trainer/engine/weight_server.h"
+#include "trainer/window/error_dialog.h"
 #include "trainer/window/trainer_app.h"
 
 namespace {
@@ -253,6 +254,18 @@ void finish(TrainerFlags& f) {
         o.training.learning_rate = 0.1f;
 }
 
+// The window's serve settings: the flags as given, resolved when its toggle starts serving.
+ServeSettings serve_settings(const TrainerFlags& f) {
+    ServeSettings s;
+    s.listen = protocol::parse_host_port(f.listen);
+    s.token_flag = f.token.token;
+    s.token_file = f.token.file;
+    if (const char* env = std::getenv(protocol::kTokenEnvironment)) s.token_environment = env;
+    s.tls_mode = f.tls.mode;
+    s.tls_dir = f.tls.dir;
+    return s;
+}
+
 std::unique_ptr<WeightServer> start_server(const TrainerFlags& f, const Engine& engine) {
     protocol::ServerOptions options;
     options.listen = protocol::parse_host_port(f.listen);
@@ -330,15 +343,9 @@ void run_window_mode(TrainerFlags& f) {
     w.view = opened.view;
     std::unique_ptr<Engine> engine = std::move(opened.engine);
     paint_from_command_line(o, *engine);
-    std::unique_ptr<WeightServer> server;
-    if (f.serve) server = start_server(f, *engine);
-    WindowHooks hooks;
-    if (server) {
-        hooks.weights_changed = [&server](const Engine& e) { server->publish(e); };
-        hooks.scene_changed = [&server](const Engine& e) { server->update_scene(e); };
-        hooks.server_status = [&server] { return server->status(); };
-    }
-    TrainerApp app(std::move(engine), std::move(w), std::move(hooks));  // after server: uses it
+    w.serve = serve_settings(f);
+    w.serve_at_start = f.serve;
+    TrainerApp app(std::move(engine), std::move(w));
     app.run();
 }
 
@@ -373,17 +380,21 @@ int main(int argc, char** argv) {
     declare_flags(cli, flags);
     // Scripts read stdout and stderr from one file: line buffering keeps them in order.
     std::setvbuf(stdout, nullptr, _IOLBF, 0);
+    bool window_mode = false;  // a failure now is shown in a dialog too (error_dialog.h)
     try {
         if (!cli.parse(argc, argv)) return 0;
         finish(flags);
         if (!flags.apply.empty())
             apply_classifier(apply_options(flags));
-        else if (!flags.headless && display_available())
+        else if (!flags.headless && display_available()) {
+            window_mode = true;
             run_window_mode(flags);
-        else
+        } else
             run_headless_mode(flags);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "volpaint-trainer: %s\n", e.what());
+        if (window_mode && error_needs_dialog())
+            show_error_dialog("volpaint trainer could not start", e.what());
         return 1;
     }
     return 0;
