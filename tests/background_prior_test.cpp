@@ -100,3 +100,30 @@ TEST(BackgroundPrior, TheEngineTrainsOnThePaintAndThePrior) {
 
 }  // namespace
 }  // namespace volpaint
+
+namespace volpaint {
+namespace {
+
+TEST(BackgroundPrior, TheEngineSwitchesItOffAndOnWhileTraining) {
+    auto volume = std::make_shared<const Volume>(half_air_half_tissue());
+    Engine engine(volume, FeatureSpec::paper_scalar(), TrainingOptions{});
+    engine.paint(Stroke{.axis = 2, .center = {18, 12, 12}, .radius = 3, .paint = Paint::Material});
+    engine.pause_training();  // hands the samples over
+    ASSERT_TRUE(engine.background_prior());
+    const std::size_t painted = engine.painted_samples().size();
+    EXPECT_GT(engine.prior_samples(), 0u);
+    EXPECT_EQ(engine.status().samples, painted + engine.prior_samples());
+
+    engine.set_background_prior(false);
+    EXPECT_FALSE(engine.background_prior());
+    EXPECT_EQ(engine.prior_samples(), 0u);
+    EXPECT_EQ(engine.status().samples, painted);
+    EXPECT_FALSE(engine.status().cannot_train_reason.empty());  // material paint alone
+
+    engine.set_background_prior(true);
+    EXPECT_GT(engine.prior_samples(), 0u);
+    EXPECT_TRUE(engine.status().cannot_train_reason.empty());
+}
+
+}  // namespace
+}  // namespace volpaint

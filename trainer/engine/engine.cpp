@@ -61,7 +61,10 @@ void Engine::restart_loop(const WeightSet* start_from) {
 
 void Engine::hand_over_samples() {
     if (!samples_changed_) return;
-    loop_->set_samples(live_samples());
+    const SampleSet painted = samples_.samples();
+    const SampleSet samples = prior_.with_prior(painted);
+    prior_samples_ = samples.size() - painted.size();
+    loop_->set_samples(samples);
     samples_changed_ = false;
 }
 
@@ -155,6 +158,17 @@ void Engine::set_hidden(int hidden) {
     options_.hidden = hidden;
     materials_.back().weights.reset();
     restart_loop();
+}
+
+void Engine::set_background_prior(bool on) {
+    if (on == background_prior()) return;
+    options_.background_prior_margin = on ? TrainingOptions{}.background_prior_margin : -1.0f;
+    if (on && options_.background_prior_share <= 0)
+        options_.background_prior_share = TrainingOptions{}.background_prior_share;
+    prior_ = BackgroundPrior(*volume_, spec_, options_.background_prior_margin,
+                             options_.background_prior_share);
+    samples_changed_ = true;
+    hand_over_samples();
 }
 
 void Engine::start_training() {

@@ -84,6 +84,12 @@ class Engine {
     // Changing what the network sees or its size retrains the live material from scratch.
     void set_spec(FeatureSpec spec);
     void set_hidden(int hidden);
+    // The background prior on (TrainingOptions' default margin) or off, for the live material;
+    // its training goes on with the samples changed.
+    void set_background_prior(bool on);
+    bool background_prior() const { return options_.background_prior_margin >= 0; }
+    // How many of the samples the loop holds came from the background prior.
+    std::size_t prior_samples() const { return prior_samples_; }
 
     void start_training();
     void pause_training();
@@ -130,6 +136,7 @@ class Engine {
     bool training_ = false;
     PaintSamples samples_;  // of the live material
     BackgroundPrior prior_;
+    std::size_t prior_samples_ = 0;
     bool samples_changed_ = false;
     std::unique_ptr<TrainingLoop> loop_;
 };

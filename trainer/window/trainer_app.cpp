@@ -445,8 +445,19 @@ void TrainerApp::training_status() {
     bool on = engine_->training();
     if (ImGui::Checkbox("train continuously", &on))
         on ? engine_->start_training() : engine_->pause_training();
+    bool prior = engine_->background_prior();
+    if (ImGui::Checkbox("far values are not material", &prior)) {
+        engine_->set_background_prior(prior);
+        unsaved_ = true;
+    }
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip(
+            "voxels all over the volume whose value lies far from every value painted as this\n"
+            "material train as not material, so what no stroke reaches (air, the other side\n"
+            "of the head) is decided by its value, not by where it is");
     const TrainingStatus st = engine_->status();
-    ImGui::Text("samples %zu   steps %lld", st.samples, static_cast<long long>(st.steps));
+    ImGui::Text("samples %zu (%zu from far values)   steps %lld", st.samples,
+                engine_->prior_samples(), static_cast<long long>(st.steps));
     ImGui::Text("loss %.4f   %.0f steps/s", st.batch_loss, steps_per_second_);
     ImGui::Text("weight version %llu", static_cast<unsigned long long>(engine_->version()));
     if (!st.cannot_train_reason.empty())
