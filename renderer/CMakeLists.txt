@@ -1,4 +1,4 @@
-volpaint_folder_library(volpaint_render_core renderer)
+volpaint_folder_library(volpaint_render_core renderer renderer/components)
 # Nothing here reads errno or floating-point traps: without them GCC may if-convert float selects
 # and sqrt, so the texel-packing rows vectorise (baking a 512^3 material: the pack ran 2x faster).
 # Results are unchanged (no reassociation; this is not -ffast-math).

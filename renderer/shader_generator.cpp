@@ -6,9 +6,9 @@
 
 #include "common/features/features.h"
 #include "embedded_shaders.h"  // generated from renderer/shaders/*.glsl
+#include "renderer/components/shader_components.h"
 #include "renderer/occupancy.h"
 #include "renderer/shader_composer.h"
-#include "renderer/shader_uniforms.h"
 
 namespace volpaint {
 
@@ -43,7 +43,6 @@ std::string rgb_tap_name(Offset o) {
     return cat("c_", part(o.dx), "_", part(o.dy), "_", part(o.dz));
 }
 
-// Only what the layout reads: a disabled feature leaves no trace in the source.
 bool reads_kind(const FeatureSpec& spec, bool (*match)(const FeatureInput&)) {
     const std::vector<FeatureInput> inputs = spec.inputs();
     return std::any_of(inputs.begin(), inputs.end(), match);
@@ -139,33 +138,6 @@ class FeatureWriter {
     int next_ = 0;
 };
 
-std::string sigmoid_functions(int hidden) {
-    std::ostringstream s;
-    // Pre-activations arrive in base-2 units (log2(e) is folded into the weights on upload), so
-    // exp2 serves without a multiply. The exponent is clamped: 2^126 is finite in float, and
-    // beyond it the result is 0 or 1 anyway.
-    s << "float sig(float a) { return 1.0 / (1.0 + exp2(-clamp(a, -126.0, 126.0))); }\n";
-    const int remainder = hidden % 4;
-    for (int n = 2; n <= 4; ++n)
-        if ((n == 4 && hidden >= 4) || n == remainder)
-            s << "vec" << n << " sig(vec" << n << " a) { return vec" << n << "(1.0) / (vec" << n
-              << "(1.0) + exp2(-clamp(a, -126.0, 126.0))); }\n";
-    return s.str();
-}
-
-std::string network_uniforms(const FeatureSpec& spec, int hidden) {
-    const int inputs = spec.input_count();
-    const int groups = hidden_groups(hidden);
-    std::ostringstream s;
-    s << "// Live network: " << inputs << " inputs, " << hidden << " hidden units, 1 output.\n";
-    s << "uniform vec4 " << uniform::kW1 << "[" << inputs * groups << "];  // [input * " << groups
-      << " + group]: hidden unit 4 * group + i in component i\n";
-    s << "uniform vec4 " << uniform::kB1 << "[" << groups << "];\n";
-    s << "uniform vec4 " << uniform::kW2 << "[" << groups << "];\n";
-    s << "uniform float " << uniform::kB2 << ";\n" << sigmoid_functions(hidden);
-    return s.str();
-}
-
 // The network over inputs f0..fN: hidden units in groups of four, each input one vec4
 // multiply-add per group; the last group is as wide as the hidden units left.
 std::string network_body(const FeatureSpec& spec, int hidden) {
@@ -192,20 +164,8 @@ bool has_central(const ShaderLayout& l) {
     return l.spec.channels == 1 ? l.tap_needs().central : l.spec.neighbours > 0;
 }
 
-// Uniforms and the fetch block shared by both modes: every packed texture or RGB offset that the
-// layout needs, fetched once per sample and converted to raw volume units.
-std::string fetch_declarations(const ShaderLayout& l) {
-    std::ostringstream s;
-    const int textures = l.spec.channels == 1 ? l.tap_needs().texture_count() : 0;
-    for (int t = 0; t < textures; ++t) s << "uniform sampler3D uTaps" << t << ";\n";
-    const bool colour = l.spec.channels == 3 && l.live_hidden > 0;
-    if (colour) s << "uniform sampler3D uColour;\n";
-    if (textures > 0 || colour)
-        s << "uniform vec4 uTapLo;     // raw value = uTapLo + uTapRange * unorm16 texel\n"
-             "uniform vec4 uTapRange;\n";
-    return s.str();
-}
-
+// The fetch block shared by both modes: every packed texture or RGB offset that the layout
+// needs, fetched once per sample and converted to raw volume units.
 std::string fetch_block(const ShaderLayout& l) {
     std::ostringstream s;
     if (l.spec.channels == 1) {
@@ -230,28 +190,10 @@ std::string live_probability_call(const ShaderLayout& l) {
     return FeatureWriter(l.spec).write() + network_body(l.spec, l.live_hidden);
 }
 
-std::string common_uniforms(const ShaderLayout& l, ShaderMode mode) {
-    const bool live = l.live_hidden > 0;
-    const bool lit = mode == ShaderMode::RayCast && l.shading && (live || l.transfer_function);
-    const bool gradient = reads_kind(
-        l.spec, [](const FeatureInput& in) { return in.kind == InputKind::GradientMagnitude; });
-    const bool position = reads_position(l.spec);
-    std::string s = "uniform vec3 uVoxel;  // one voxel in texture coordinates\n";
-    if ((live && gradient) || lit)
-        s += "uniform vec3 uHalfInvSpacing;  // 1 / (2 * spacing), for central differences\n";
-    if (live && position)
-        s += "uniform vec3 uPosScale;  // texture coordinate -> i / (n - 1)\nuniform vec3 "
-             "uPosOffset;\nuniform vec3 uPosLo;  // the weights' position box\n"
-             "uniform vec3 uPosHi;\n";
-    return s;
-}
-
 std::string slice_shader(const ShaderLayout& l) {
-    return compose_shader(
-        shaders::kSliceFrag,
-        {{"Declarations", cat(common_uniforms(l, ShaderMode::ProbabilitySlice),
-                              fetch_declarations(l), network_uniforms(l.spec, l.live_hidden))},
-         {"LiveProbability", cat(fetch_block(l), live_probability_call(l))}});
+    return compose_shader(shaders::kSliceFrag,
+                          {{"Declarations", ShaderComponents().slice_declarations(l)},
+                           {"LiveProbability", cat(fetch_block(l), live_probability_call(l))}});
 }
 
 // The shading gradient comes from the same taps the network reads: central differences when
@@ -274,23 +216,6 @@ std::string gradient_block(const ShaderLayout& l) {
     } else {
         s << "    vec3 grad = vec3(0.0);\n";
     }
-    return s.str();
-}
-
-std::string material_uniforms(const ShaderLayout& l) {
-    using namespace uniform;
-    std::ostringstream s;
-    if (l.live_hidden > 0)
-        s << "uniform vec4 " << kLiveColour << ";  // rgb, opacity\n"
-          << "uniform vec2 " << kLiveRamp << ";  // probability -> opacity: lo, 1 / (hi - lo)\n";
-    for (int b = 0; b < l.baked_count; ++b)
-        s << "uniform sampler3D " << kBaked << b
-          << ";  // rgb: normal * 0.5 + 0.5, a: probability\n"
-          << "uniform vec4 " << kBakedColour << b << ";\n"
-          << "uniform vec2 " << kBakedRamp << b << ";\n";
-    if (l.transfer_function)
-        s << "uniform sampler2D " << kTransfer << ";\nuniform vec4 " << kTransferRange
-          << ";  // lo, 1 / (hi - lo), opacity\n";
     return s.str();
 }
 
@@ -338,23 +263,16 @@ constexpr const char* kRampFunction =
     "float ramp(float p, vec2 r) { return clamp((p - r.x) * r.y, 0.0, 1.0); }\n";
 
 std::string ray_cast_declarations(const ShaderLayout& l) {
-    std::string s =
-        cat(common_uniforms(l, ShaderMode::RayCast), fetch_declarations(l), material_uniforms(l));
+    std::string s = ShaderComponents().ray_cast_declarations(l);
     if (l.live_hidden > 0 || l.baked_count > 0) s += kRampFunction;
-    if (l.live_hidden > 0) s += network_uniforms(l.spec, l.live_hidden);
     return s;
-}
-
-// The mask's size comes from the C++ constant, so the shader and the CPU side cannot disagree.
-std::string occupancy_constants() {
-    return cat("const int kOccupancyWords = ", kOccupancyWords, ";  // renderer/occupancy.h\n");
 }
 
 std::string ray_cast_shader(const ShaderLayout& l) {
     return compose_shader(
         shaders::kRaycastFrag,
-        {{"Constants", occupancy_constants()},
-         {"Declarations", ray_cast_declarations(l)},
+        {{"Declarations", ray_cast_declarations(l)},
+         {"PixelHash", std::string(shaders::kPixelHash.text)},
          {"Lighting", l.shading ? std::string(shaders::kLighting.text) : std::string()},
          {"SampleBody", sample_block(l)}});
 }
@@ -381,6 +299,15 @@ ShaderLayout ShaderLayout::of(const RenderScene& scene) {
         if (m.kind == MaterialKind::TransferFunction) l.transfer_function = true;
     }
     return l;
+}
+
+bool ShaderLayout::reads_position() const {
+    return volpaint::reads_position(spec);
+}
+
+bool ShaderLayout::reads_gradient_magnitude() const {
+    return reads_kind(
+        spec, [](const FeatureInput& in) { return in.kind == InputKind::GradientMagnitude; });
 }
 
 TapNeeds ShaderLayout::tap_needs() const {

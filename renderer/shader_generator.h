@@ -1,6 +1,7 @@
 #pragma once
 // The per-scene parts of the shaders, composed into the static GLSL of renderer/shaders/ at its
-// //VP:: slots: exactly the features the spec enables, the live network with its exact hidden
+// //VP:: slots: the declarations of the shader components (components/shader_components.h),
+// exactly the features the spec enables, the live network with its exact hidden
 // count as vec4 multiply-adds, one fetch per packed tap texture, for the ray caster (or, for
 // tests, a probability slice through the same network code).
 #include <string>
@@ -21,6 +22,10 @@ struct ShaderLayout {
 
     static ShaderLayout of(const RenderScene& scene);
     TapNeeds tap_needs() const;  // scalar scenes only; RGB fetches one texel per offset
+    // Only what the layout reads: a disabled feature leaves no trace in the source.
+    bool reads_position() const;  // any position input (its square, its encodings): pn
+    bool reads_gradient_magnitude() const;
+    bool lit() const { return shading && (live_hidden > 0 || transfer_function); }
     bool operator==(const ShaderLayout&) const = default;
 };
 

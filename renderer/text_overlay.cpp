@@ -9,7 +9,6 @@
 #include "embedded_shaders.h"  // generated from renderer/shaders/*.glsl
 #include "renderer/gl_check.h"
 #include "renderer/shader_composer.h"
-#include "renderer/shader_uniforms.h"
 
 namespace volpaint {
 
@@ -101,8 +100,8 @@ TextOverlay::TextOverlay(const GlFunctions& gl)
     : gl_(gl),
       program_(make_program(gl, compose_shader(shaders::kOverlayVert, {}),
                             compose_shader(shaders::kOverlayFrag, {}))),
-      viewport_(gl.GetUniformLocation(program_.id(), uniform::kViewport)),
-      colour_(gl.GetUniformLocation(program_.id(), uniform::kTextColour)),
+      viewport_(gl.GetUniformLocation(program_.id(), kViewportUniform)),
+      colour_(gl.GetUniformLocation(program_.id(), kColourUniform)),
       vertex_array_(make_vertex_array(gl)),
       buffer_(make_buffer(gl)) {}
 

@@ -12,6 +12,10 @@ enum class PanelPlace { Centre, BelowStatus };
 
 class TextOverlay {
   public:
+    // The uniforms shaders/overlay.*.glsl declare, which the overlay looks up.
+    static constexpr const char* kViewportUniform = "uViewport";
+    static constexpr const char* kColourUniform = "uTextColour";
+
     explicit TextOverlay(const GlFunctions& gl);
 
     // Draws `line` at the top left of a width x height framebuffer, on a dark band.

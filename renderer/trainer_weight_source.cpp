@@ -5,9 +5,9 @@
 
 #include "common/volume/volume_hash.h"
 #include "common/volume/volume_io.h"
+#include "renderer/components/baked_materials.h"
 #include "renderer/scene_builder.h"
 #include "renderer/shader_generator.h"
-#include "renderer/uniform_locations.h"
 
 namespace volpaint {
 

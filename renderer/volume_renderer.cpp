@@ -16,11 +16,6 @@
 namespace volpaint {
 
 namespace {
-constexpr int kBakedUnit = 4;  // texture units: taps 0-3 (or the colour volume at 0), baked 4-11
-constexpr int kTransferUnit = 12;
-static_assert(kBakedUnit >= kMaxTapTextures && kBakedUnit + kMaxBaked <= kTransferUnit);
-// Steps above one voxel only while the camera moves in a window (the frame budget asks for them).
-
 void set_volume_parameters(const GlFunctions& gl, GLenum target) {
     gl.TexParameteri(target, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     gl.TexParameteri(target, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
@@ -89,16 +84,6 @@ int baked_count(const RenderScene& scene) {
 double milliseconds_since(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
         .count();
-}
-
-glm::vec3 position_scale(const Dims& d) {
-    const auto s = [](std::int64_t n) { return n > 1 ? float(n) / float(n - 1) : 0.0f; };
-    return {s(d.x), s(d.y), s(d.z)};
-}
-
-glm::vec3 position_offset(const Dims& d) {
-    const auto o = [](std::int64_t n) { return n > 1 ? -0.5f / float(n - 1) : 0.0f; };
-    return {o(d.x), o(d.y), o(d.z)};
 }
 }  // namespace
 
@@ -346,12 +331,8 @@ void VolumeRenderer::upload_occupancy(const VolumeProgram& p) {
         occupied_min_ = (glm::vec3(lo * g.size) / n - 0.5f) * extent_;
         occupied_max_ = (glm::min(glm::vec3((hi + 1) * g.size), n) / n - 0.5f) * extent_;
     }
-    const VolumeUniforms& u = p.uniforms;
     gl_.UseProgram(p.program.id());
-    gl_.Uniform1uiv(u.occupancy, kOccupancyWords, mask_.data());
-    gl_.Uniform3i(u.brick_count, g.count.x, g.count.y, g.count.z);
-    gl_.Uniform3f(u.brick_scale, n.x / float(g.size.x), n.y / float(g.size.y),
-                  n.z / float(g.size.z));
+    p.components.march.set_occupancy(gl_, mask_, g, d);
 }
 
 void VolumeRenderer::upload_transfer_function(const Material& m) {
@@ -376,75 +357,29 @@ void VolumeRenderer::build_program() {
 }
 
 void VolumeRenderer::set_static_uniforms(const VolumeProgram& p) const {
-    const VolumeUniforms& u = p.uniforms;
-    const Volume& v = *scene_.volume;
-    const Dims d = v.dims();
-    const Spacing s = v.spacing();
-    gl_.Uniform3f(u.voxel, 1.0f / float(d.x), 1.0f / float(d.y), 1.0f / float(d.z));
-    gl_.Uniform3f(u.half_inv_spacing, 0.5f / s.x, 0.5f / s.y, 0.5f / s.z);
-    const glm::vec3 ps = position_scale(d), po = position_offset(d);
-    gl_.Uniform3f(u.pos_scale, ps.x, ps.y, ps.z);
-    gl_.Uniform3f(u.pos_offset, po.x, po.y, po.z);
-    gl_.Uniform4f(u.tap_lo, range_.lo, range_.lo, range_.lo, range_.lo);
-    const float w = range_.width();
-    gl_.Uniform4f(u.tap_range, w, w, w, w);
-    for (int t = 0; t < kMaxTapTextures; ++t) gl_.Uniform1i(u.taps[t], t);
-    gl_.Uniform1i(u.colour, 0);
-    int b = 0;
-    for (const auto& m : scene_.materials) {
-        if (m.kind == MaterialKind::Baked) {
-            gl_.Uniform1i(u.baked[b], kBakedUnit + b);
-            ++b;
-        }
-        if (m.kind == MaterialKind::TransferFunction) gl_.Uniform1i(u.transfer, kTransferUnit);
-    }
+    const ShaderComponents& c = p.components;
+    c.inputs.set(gl_, *scene_.volume, range_);
+    c.baked.set_samplers(gl_, baked_count(scene_));
+    c.transfer.set_sampler(gl_);
 }
 
 // Colour and opacity per material, the opacity corrected for a step of `ratio` voxels:
 // 1 - (1 - opacity)^ratio, exact where the probability is 0 or 1.
 void VolumeRenderer::set_material_uniforms(const VolumeProgram& p, float ratio) const {
-    const VolumeUniforms& u = p.uniforms;
+    const ShaderComponents& c = p.components;
     int b = 0;
     for (const auto& m : scene_.materials) {
         const float opacity = 1.0f - std::pow(1.0f - std::min(m.style.opacity, 0.9999f), ratio);
-        const OpacityRamp& r = m.style.ramp;
-        if (m.kind == MaterialKind::Live) {  // shows nothing until its first weights arrive
-            gl_.Uniform4f(u.live_colour, m.style.colour[0], m.style.colour[1], m.style.colour[2],
-                          weights_ ? opacity : 0.0f);
-            gl_.Uniform2f(u.live_ramp, r.lo, 1.0f / (r.hi - r.lo));
-        }
-        if (m.kind == MaterialKind::Baked) {
-            gl_.Uniform2f(u.baked_ramp[b], r.lo, 1.0f / (r.hi - r.lo));
-            gl_.Uniform4f(u.baked_colour[b++], m.style.colour[0], m.style.colour[1],
-                          m.style.colour[2], opacity);
-        }
-        if (m.kind == MaterialKind::TransferFunction)
-            gl_.Uniform4f(u.transfer_range, range_.lo, 1.0f / range_.width(), opacity, 0);
+        // The live material shows nothing until its first weights arrive.
+        if (m.kind == MaterialKind::Live) c.live.set_style(gl_, m.style, weights_ ? opacity : 0.0f);
+        if (m.kind == MaterialKind::Baked) c.baked.set_style(gl_, b++, m.style, opacity);
+        if (m.kind == MaterialKind::TransferFunction) c.transfer.set_style(gl_, range_, opacity);
     }
 }
 
-// Layer-1 weights regrouped so that each input multiplies four hidden units at once, and every
-// weight scaled by log2(e) so that the shader's sigmoid is 1 / (1 + 2^-a).
 void VolumeRenderer::upload_network(const VolumeProgram& p, const WeightSet& w) const {
-    constexpr float kLog2e = 1.44269504f;
-    const int groups = hidden_groups(w.hidden);
-    std::vector<float> w1(std::size_t(w.inputs) * groups * 4, 0.0f), b1(groups * 4, 0.0f),
-        w2(groups * 4, 0.0f);
-    for (int h = 0; h < w.hidden; ++h) {
-        for (int i = 0; i < w.inputs; ++i)
-            w1[(std::size_t(i) * groups + h / 4) * 4 + h % 4] =
-                kLog2e * w.w1[std::size_t(h) * w.inputs + i];
-        b1[h] = kLog2e * w.b1[h];
-        w2[h] = kLog2e * w.w2[h];
-    }
-    const VolumeUniforms& u = p.uniforms;
     gl_.UseProgram(p.program.id());
-    gl_.Uniform4fv(u.w1, GLsizei(w.inputs * groups), w1.data());
-    gl_.Uniform4fv(u.b1, groups, b1.data());
-    gl_.Uniform4fv(u.w2, groups, w2.data());
-    gl_.Uniform1f(u.b2, kLog2e * w.b2);
-    gl_.Uniform3f(u.pos_lo, w.box.lo[0], w.box.lo[1], w.box.lo[2]);
-    gl_.Uniform3f(u.pos_hi, w.box.hi[0], w.box.hi[1], w.box.hi[2]);
+    p.components.live.set_network(gl_, w);
 }
 
 bool VolumeRenderer::update_weights(const WeightSet& w) {
@@ -488,55 +423,24 @@ void VolumeRenderer::bind_textures() const {
         gl_.BindTexture(GL_TEXTURE_3D, colour_texture_.id());
     }
     for (std::size_t b = 0; b < baked_.size(); ++b) {
-        gl_.ActiveTexture(GL_TEXTURE0 + kBakedUnit + GLenum(b));
+        gl_.ActiveTexture(GL_TEXTURE0 + BakedMaterials::kFirstUnit + GLenum(b));
         gl_.BindTexture(GL_TEXTURE_3D, baked_[b].texture.id());
     }
     if (transfer_texture_) {
-        gl_.ActiveTexture(GL_TEXTURE0 + kTransferUnit);
+        gl_.ActiveTexture(GL_TEXTURE0 + TransferFunction::kUnit);
         gl_.BindTexture(GL_TEXTURE_2D, transfer_texture_.id());
     }
     gl_.ActiveTexture(GL_TEXTURE0);
 }
 
 void VolumeRenderer::set_frame_uniforms(const OrbitCamera& camera, const RenderSettings& rs) const {
-    const VolumeUniforms& u = program_.uniforms;
-    const int w = context_.width(), h = context_.height();
-    const glm::mat4 inverse = glm::inverse(camera.view_projection(float(w) / float(h)));
-    gl_.UniformMatrix4fv(u.inv_view_proj, 1, GL_FALSE, glm::value_ptr(inverse));
-    gl_.Uniform2f(u.viewport, float(w), float(h));
-    const glm::vec3 box_min = rs.skip_empty ? occupied_min_ : -0.5f * extent_;
-    const glm::vec3 box_max = rs.skip_empty ? occupied_max_ : 0.5f * extent_;
-    gl_.Uniform3fv(u.box_min, 1, glm::value_ptr(box_min));
-    gl_.Uniform3fv(u.box_max, 1, glm::value_ptr(box_max));
-    gl_.Uniform1i(u.skip_empty, rs.skip_empty ? 1 : 0);
-    const glm::vec3 tex_scale = 1.0f / extent_;
-    gl_.Uniform3fv(u.tex_scale, 1, glm::value_ptr(tex_scale));
-    gl_.Uniform3f(u.tex_offset, 0.5f, 0.5f, 0.5f);
-    // One voxel along the axis with the finest spacing, in world units.
-    const Dims d = scene_.volume->dims();
-    const glm::vec3 voxel = extent_ / glm::vec3(float(d.x), float(d.y), float(d.z));
+    const Volume& v = *scene_.volume;
+    const MarchGeometry geometry{extent_,  occupied_min_, occupied_max_,
+                                 v.dims(), v.spacing(),   range_.width()};
     const float ratio = std::clamp(rs.step_voxels, 0.05f, kMaxInteractiveStep);
-    const float step = ratio * std::min({voxel.x, voxel.y, voxel.z});
-    gl_.Uniform1f(u.step, step);
+    program_.components.march.set_frame(gl_, camera, rs, context_.width(), context_.height(),
+                                        geometry, ratio);
     set_material_uniforms(program_, ratio);
-    gl_.Uniform1f(u.jitter, rs.jitter ? 1.0f : 0.0f);
-    gl_.Uniform1i(u.max_steps, int(std::ceil(glm::length(extent_) / step)) + 2);
-    if (rs.cuts.size() > 2) throw std::invalid_argument("render settings: at most two cut planes");
-    // A missing plane: with no plane at all nothing is cut; with one, the other cuts everywhere.
-    const glm::vec4 never(0, 0, 0, 1), always(0, 0, 0, -1);
-    const auto plane = [&](std::size_t i) {
-        if (i < rs.cuts.size()) return glm::vec4(rs.cuts[i].normal, rs.cuts[i].offset);
-        return rs.cuts.empty() ? never : always;
-    };
-    gl_.Uniform4fv(u.cut0, 1, glm::value_ptr(plane(0)));
-    gl_.Uniform4fv(u.cut1, 1, glm::value_ptr(plane(1)));
-    gl_.Uniform3fv(u.background, 1, glm::value_ptr(rs.background));
-    gl_.Uniform3fv(u.light, 1, glm::value_ptr(rs.light));
-    // Gradients below 1% of the value range per voxel are noise: leave those samples unlit.
-    const float per_mm =
-        range_.width() / std::min({scene_.volume->spacing().x, scene_.volume->spacing().y,
-                                   scene_.volume->spacing().z});
-    gl_.Uniform2f(u.gradient_ramp, 0.01f * per_mm, 0.04f * per_mm);
 }
 
 void VolumeRenderer::render(const OrbitCamera& camera, const RenderSettings& settings) {
@@ -602,7 +506,7 @@ std::vector<float> VolumeRenderer::render_probability_slice(int z) {
     gl_.UseProgram(slice_program_->program.id());
     gl_.BindVertexArray(vertex_array_.id());
     bind_textures();
-    gl_.Uniform1f(slice_program_->uniforms.slice, float(z));
+    gl_.Uniform1f(slice_program_->components.slice.location(), float(z));
     gl_.DrawArrays(GL_TRIANGLES, 0, 3);
     std::vector<float> out(std::size_t(d.x) * d.y);
     gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);

@@ -11,6 +11,7 @@
 #include <glm/vec3.hpp>
 
 #include "common/learning/weight_set.h"
+#include "renderer/components/shader_components.h"
 #include "renderer/gl_context.h"
 #include "renderer/gl_handle.h"
 #include "renderer/live_path.h"
@@ -19,7 +20,6 @@
 #include "renderer/render_scene.h"
 #include "renderer/shader_generator.h"
 #include "renderer/texture_budget.h"
-#include "renderer/uniform_locations.h"
 #include "renderer/volume_textures.h"
 
 namespace volpaint {

@@ -53,14 +53,14 @@ class ReferenceRayCaster {
     }
 
   private:
+    // The shader's own pixel hash, uint pixel_hash(uint x, uint y): GLSL that is also C++.
+    struct Glsl {
+        using uint = std::uint32_t;
+#include "renderer/shaders/pixel_hash.glsl"
+    };
+
     static float jitter_of(std::uint32_t x, std::uint32_t y) {
-        std::uint32_t h = x + y * 65536u;
-        h ^= h >> 16u;
-        h *= 0x7feb352du;
-        h ^= h >> 15u;
-        h *= 0x846ca68bu;
-        h ^= h >> 16u;
-        return float(h & 65535u) / 65536.0f;
+        return float(Glsl{}.pixel_hash(x, y) & 65535u) / 65536.0f;
     }
 
     // The packed tap texture at p: trilinear over clamped texels of the shifted volume.

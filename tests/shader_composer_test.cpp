@@ -9,12 +9,12 @@
 #include <gtest/gtest.h>
 
 #include "embedded_shaders.h"
+#include "renderer/components/shader_components.h"
 #include "renderer/gl_version.h"
 #include "renderer/occupancy.h"
 #include "renderer/shader_composer.h"
 #include "renderer/shader_generator.h"
-#include "renderer/shader_uniforms.h"
-#include "renderer/uniform_locations.h"
+#include "renderer/text_overlay.h"
 
 namespace volpaint {
 namespace {
@@ -129,7 +129,7 @@ std::set<std::string> declared_uniforms(const std::string& src) {
 
 std::set<std::string> names_the_renderer_looks_up() {
     std::set<std::string> names;
-    VolumeUniforms::locate([&](const std::string& name) {
+    ShaderComponents().locate([&](const std::string& name) {
         EXPECT_TRUE(names.insert(name).second) << name << " looked up twice";
         return -1;
     });
@@ -152,7 +152,8 @@ TEST(ShaderUniforms, EveryDeclaredUniformIsLookedUpAndEveryLookedUpOneIsDeclared
 TEST(ShaderUniforms, OverlayTemplatesDeclareTheOverlayNames) {
     std::set<std::string> declared = declared_uniforms(std::string(shaders::kOverlayVert.text));
     declared.merge(declared_uniforms(std::string(shaders::kOverlayFrag.text)));
-    EXPECT_EQ(declared, (std::set<std::string>{uniform::kViewport, uniform::kTextColour}));
+    EXPECT_EQ(declared,
+              (std::set<std::string>{TextOverlay::kViewportUniform, TextOverlay::kColourUniform}));
 }
 
 }  // namespace

@@ -1,6 +1,5 @@
-// Shading for raycast.frag.glsl, inserted at its VP::Lighting slot when the scene is shaded.
-uniform vec3 uLight;  // ambient, diffuse, specular
-uniform vec2 uGradientRamp;  // no shading below x, full above y
+// Shading for raycast.frag.glsl, inserted at its VP::Lighting slot when the scene is shaded;
+// the march component (renderer/components/march.h) declares uLight and uGradientRamp.
 // Blinn-Phong with a headlight (half vector = light = view), two-sided.
 vec3 shade(vec3 colour, vec3 g, float strength, vec3 view) {
     float m = length(g);

@@ -2,27 +2,11 @@
 precision highp float;
 // The ray caster: one full-screen pass that marches each pixel's ray front to back through the
 // volume's box. What depends on the scene fills the VP:: slots, generated per layout by
-// renderer/shader_generator.cpp: the uniforms of exactly the enabled inputs and materials, the
-// live network, and sample_at's body (one sample's fetches, network and material colours).
-//VP::Constants
+// renderer/shader_generator.cpp: the uniforms of the shader components (renderer/components/:
+// exactly the enabled inputs and materials, the live network, the march's own), and sample_at's
+// body (one sample's fetches, network and material colours).
 //VP::Declarations
 //VP::Lighting
-uniform mat4 uInvViewProj;
-uniform vec2 uViewport;
-uniform vec3 uBoxMin;       // world box of the volume (or of its non-empty part)
-uniform vec3 uBoxMax;
-uniform vec3 uTexScale;     // world -> texture: p = x * uTexScale + uTexOffset
-uniform vec3 uTexOffset;
-uniform float uStep;        // world step, at most one voxel along every axis
-uniform float uJitter;      // 1: per-pixel jittered start, 0: none
-uniform int uMaxSteps;
-uniform vec4 uCut0;         // cut away where dot(n, x) > d for both planes (n, d)
-uniform vec4 uCut1;
-uniform vec3 uBackground;
-uniform uint uOccupancy[kOccupancyWords];  // one bit per brick: may anything show there?
-uniform ivec3 uBrickCount;
-uniform vec3 uBrickScale;       // texture coordinate -> brick coordinate
-uniform bool uSkipEmpty;
 out vec4 outColour;
 
 bool brick_occupied(ivec3 b) {
@@ -57,16 +41,11 @@ vec2 cut_interval(vec3 ro, vec3 rd) {
     return c;
 }
 
-// Integer hash of the pixel (lowbias32, C. Wellons): the same jitter on the CPU reference and in
-// every frame, with no visible structure between neighbouring pixels.
+//VP::PixelHash
+// The same jitter on the CPU reference and in every frame, with no visible structure between
+// neighbouring pixels.
 float jitter_of(uvec2 q) {
-    uint h = q.x + q.y * 65536u;
-    h ^= h >> 16u;
-    h *= 0x7feb352du;
-    h ^= h >> 15u;
-    h *= 0x846ca68bu;
-    h ^= h >> 16u;
-    return float(h & 65535u) / 65536.0;
+    return float(pixel_hash(q.x, q.y) & 65535u) / 65536.0;
 }
 
 void main() {
