@@ -1,11 +1,11 @@
 // Exports compressed as several gzip members in parallel: each member stands alone (RFC 1952),
 // their concatenation inflates to the input, and an exported volume reads back bitwise equal.
 #include "common/volume/deflate_writer.h"
-#include "common/volume/huffman_gzip.h"
 
 #include <zlib.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -91,11 +91,21 @@ std::vector<std::uint8_t> fibonacci_skewed_bytes() {
     return bytes;
 }
 
-TEST(HuffmanOnlyGzip, InflatesToTheInputWhateverTheBytes) {
+// Shannon's bound of the byte histogram, in bits per byte.
+double entropy_bits(const std::vector<std::uint8_t>& bytes) {
+    std::vector<double> freq(256, 0.0);
+    for (const std::uint8_t b : bytes) freq[b] += 1;
+    double bits = 0;
+    for (const double f : freq)
+        if (f > 0) bits -= f / double(bytes.size()) * std::log2(f / double(bytes.size()));
+    return bits;
+}
+
+TEST(GzipMembers, OneMemberInflatesToTheInputWhateverTheBytes) {
     std::vector<std::vector<std::uint8_t>> inputs = {
         {},
         std::vector<std::uint8_t>(1000, 7),  // one byte value
-        noisy_bytes(256 * 1024 + 1),         // one byte past a block
+        noisy_bytes(256 * 1024 + 1),         // literals only, past a block
         noisy_bytes(1 << 20),
         fibonacci_skewed_bytes(),
     };
@@ -103,13 +113,14 @@ TEST(HuffmanOnlyGzip, InflatesToTheInputWhateverTheBytes) {
     for (std::size_t i = 0; i < uniform.size(); ++i) uniform[i] = static_cast<std::uint8_t>(i);
     inputs.push_back(uniform);
     for (const auto& input : inputs) {
-        const auto member = huffman_only_gzip_member(input);
-        const auto [inflated, used] = inflate_one_member(member);
-        EXPECT_EQ(used, member.size()) << input.size() << " bytes";
+        const auto members = gzip_members(input, "test", {.member_bytes = 2 << 20});
+        ASSERT_EQ(members.size(), 1u);
+        const auto [inflated, used] = inflate_one_member(members[0]);
+        EXPECT_EQ(used, members[0].size()) << input.size() << " bytes";
         EXPECT_EQ(inflated, input) << input.size() << " bytes";
         // Literals cost at most about a bit more than the entropy; headers are small.
-        EXPECT_LE(double(member.size()),
-                  (byte_entropy_bits(input) + 1.0) / 8 * double(input.size()) + 400)
+        EXPECT_LE(double(members[0].size()),
+                  (entropy_bits(input) + 1.0) / 8 * double(input.size()) + 400)
             << input.size() << " bytes";
     }
 }

@@ -1,16 +1,19 @@
 #include "common/volume/deflate_writer.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
+#include <cmath>
 #include <exception>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <thread>
 
 #include <libdeflate.h>
+#include <zlib.h>
 
 #include "common/base/volume_error.h"
-#include "common/volume/huffman_gzip.h"
 
 namespace volpaint {
 
@@ -27,6 +30,48 @@ Compressor make_compressor(int level, const std::string& name) {
     Compressor c(libdeflate_alloc_compressor(level));
     if (!c) throw VolumeError(name, "cannot start gzip compression (out of memory)");
     return c;
+}
+
+// Bits per byte the piece's own Huffman code would need (Shannon's bound of the byte histogram).
+double byte_entropy_bits(std::span<const std::uint8_t> bytes) {
+    if (bytes.empty()) return 0;
+    std::array<std::size_t, 256> freq{};
+    for (const std::uint8_t b : bytes) ++freq[b];
+    double bits = 0;
+    for (const std::size_t f : freq)
+        if (f > 0) {
+            const double p = double(f) / double(bytes.size());
+            bits -= p * std::log2(p);
+        }
+    return bits;
+}
+
+struct DeflateEnd {
+    void operator()(z_stream* z) const { deflateEnd(z); }
+};
+
+// A gzip member of literals only, each block with its own Huffman code: zlib's Z_HUFFMAN_ONLY.
+// For float32 voxels, whose low bytes are noise, a match search buys nothing (0.90 of a
+// probability volume either way) at several times the time.
+std::vector<std::uint8_t> literals_only_member(std::span<const std::uint8_t> piece) {
+    if (piece.size() > std::numeric_limits<uInt>::max())
+        throw std::runtime_error("gzip piece over 4 GiB");
+    z_stream z{};
+    constexpr int kGzipWindow = 15 + 16;  // a 32 KiB window, with the gzip header and trailer
+    if (deflateInit2(&z, 1, Z_DEFLATED, kGzipWindow, 8, Z_HUFFMAN_ONLY) != Z_OK)
+        throw std::runtime_error("cannot start zlib compression (out of memory)");
+    const std::unique_ptr<z_stream, DeflateEnd> end(&z);
+    std::vector<std::uint8_t> out(deflateBound(&z, uLong(piece.size())));
+    z.next_in = const_cast<Bytef*>(piece.data());  // zlib's API is not const; it only reads
+    z.avail_in = uInt(piece.size());
+    z.next_out = out.data();
+    z.avail_out = uInt(out.size());
+    // The bound is the worst case, so anything but the stream's end cannot happen; checked all
+    // the same.
+    if (deflate(&z, Z_FINISH) != Z_STREAM_END)
+        throw std::runtime_error("gzip member did not fit its bound");
+    out.resize(z.total_out);
+    return out;
 }
 
 // Matches pay where bytes repeat (label maps, masks, integer scans); the low bytes of float
@@ -49,7 +94,7 @@ bool matches_pay(libdeflate_compressor* c, std::span<const std::uint8_t> piece) 
 
 std::vector<std::uint8_t> compress_member(libdeflate_compressor* c,
                                           std::span<const std::uint8_t> piece) {
-    if (!matches_pay(c, piece)) return huffman_only_gzip_member(piece);
+    if (!matches_pay(c, piece)) return literals_only_member(piece);
     std::vector<std::uint8_t> out(libdeflate_gzip_compress_bound(c, piece.size()));
     const std::size_t size =
         libdeflate_gzip_compress(c, piece.data(), piece.size(), out.data(), out.size());

@@ -3,8 +3,8 @@
 // independent gzip member, compressed on every core. RFC 1952 lets a file be several members one
 // after another, and zlib, gzip(1), nibabel and the project's own reader inflate them as one
 // stream. A piece whose bytes repeat (a label map) gets libdeflate's match search (this file is
-// the only one that knows the library); one of float noise gets literals only
-// (huffman_gzip.h), within 1 % of the size, three times faster. A single zlib stream of a 512^3
+// the only one that knows the library); one of float noise gets literals only (zlib's
+// Z_HUFFMAN_ONLY), within 1 % of the size, over twice as fast. A single zlib stream of a 512^3
 // float32 volume took 40 to 70 s on the project's VM.
 #include <cstddef>
 #include <cstdint>
