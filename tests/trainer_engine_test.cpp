@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "common/classify/classify.h"
+#include "common/classify/slice_geometry.h"
 #include "common/volume/phantom.h"
 #include "common/volume/segmentation_score.h"
 #include "tests/scratch_dir.h"

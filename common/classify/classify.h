@@ -41,7 +41,8 @@ void classify_planes(const Volume& volume, const FeatureSpec& spec, const Weight
                      const ClassifyOptions& options = {});
 
 // The slice normal to `axis` at `index`. out holds the slice's two in-plane axes in increasing
-// axis order, the lower axis fastest: axis 2 gives x + X*y, axis 1 x + X*z, axis 0 y + Y*z.
+// axis order, the lower axis fastest: axis 2 gives x + X*y, axis 1 x + X*z, axis 0 y + Y*z
+// (slice_geometry.h maps between the two).
 void classify_slice(const Volume& volume, const FeatureSpec& spec, const WeightSet& weights,
                     int axis, std::int64_t index, std::span<float> out,
                     const ClassifyOptions& options = {});

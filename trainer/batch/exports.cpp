@@ -6,6 +6,7 @@
 #include "common/base/plane_slabs.h"
 #include "common/base/png_writer.h"
 #include "common/classify/classify.h"
+#include "common/classify/slice_geometry.h"
 #include "common/mesh/surface_mesh.h"
 #include "common/session/weight_set_io.h"
 #include "common/volume/volume_io.h"

@@ -6,9 +6,9 @@
 #include <random>
 #include <stdexcept>
 
+#include "common/classify/slice_geometry.h"
 #include "trainer/corrective/distance_transform.h"
 #include "trainer/corrective/slice_regions.h"
-#include "trainer/engine/slice_image.h"
 
 namespace volpaint {
 

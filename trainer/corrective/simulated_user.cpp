@@ -5,10 +5,10 @@
 #include <memory>
 #include <stdexcept>
 
+#include "common/classify/slice_geometry.h"
 #include "trainer/corrective/slice_choice.h"
 #include "trainer/corrective/slice_regions.h"
 #include "trainer/engine/engine.h"
-#include "trainer/engine/slice_image.h"
 
 namespace volpaint {
 

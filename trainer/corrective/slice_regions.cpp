@@ -4,8 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/classify/slice_geometry.h"
 #include "trainer/corrective/distance_transform.h"
-#include "trainer/engine/slice_image.h"
 
 namespace volpaint {
 

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/classify/slice_geometry.h"
 #include "trainer/corrective/distance_transform.h"
 #include "trainer/corrective/slice_choice.h"
 #include "trainer/corrective/slice_regions.h"
-#include "trainer/engine/slice_image.h"
 
 namespace volpaint {
 

@@ -21,13 +21,6 @@ struct RgbImage {
     std::uint8_t* pixel(int x, int y) { return &rgb[(std::size_t(y) * width + x) * 3]; }
 };
 
-// The voxel at in-plane coordinates (u, v) of slice `index` normal to `axis` (the same layout).
-std::array<std::int64_t, 3> slice_voxel(int axis, std::int64_t index, std::int64_t u,
-                                        std::int64_t v);
-
-// The in-plane size of the slice normal to `axis` (classify_slice layout: lower axis fastest).
-std::array<std::int64_t, 2> slice_size(Dims dims, int axis);
-
 // The colour bar: p in [0, 1] to RGB.
 std::array<std::uint8_t, 3> probability_colour(float p);
 // Highlights probabilities near 0.5 (where more paint helps most): bright at 0.5, dark at 0 or 1.

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "common/classify/slice_geometry.h"
 #include "trainer/engine/engine.h"
 #include "trainer/engine/slice_image.h"
 
