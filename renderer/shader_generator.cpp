@@ -262,19 +262,18 @@ std::string sample_block(const ShaderLayout& l) {
 constexpr const char* kRampFunction =
     "float ramp(float p, vec2 r) { return clamp((p - r.x) * r.y, 0.0, 1.0); }\n";
 
-std::string ray_cast_declarations(const ShaderLayout& l) {
-    std::string s = ShaderComponents().ray_cast_declarations(l);
-    if (l.live_hidden > 0 || l.baked_count > 0) s += kRampFunction;
-    return s;
-}
-
 std::string ray_cast_shader(const ShaderLayout& l) {
-    return compose_shader(
-        shaders::kRaycastFrag,
-        {{"Declarations", ray_cast_declarations(l)},
-         {"PixelHash", std::string(shaders::kPixelHash.text)},
-         {"Lighting", l.shading ? std::string(shaders::kLighting.text) : std::string()},
-         {"SampleBody", sample_block(l)}});
+    const ShaderComponents components;
+    std::string declarations = components.ray_cast_declarations(l);
+    if (l.live_hidden > 0 || l.baked_count > 0) declarations += kRampFunction;
+    std::string lighting = components.march.lighting_declarations(l);
+    if (l.shading) lighting += shaders::kLighting.text;
+    return compose_shader(shaders::kRaycastFrag,
+                          {{"Declarations", declarations},
+                           {"Lighting", lighting},
+                           {"March", components.march.declarations()},
+                           {"PixelHash", std::string(shaders::kPixelHash.text)},
+                           {"SampleBody", sample_block(l)}});
 }
 
 }  // namespace

@@ -11,7 +11,7 @@
 
 namespace volpaint {
 
-std::string March::declarations(const ShaderLayout& l) const {
+std::string March::declarations() const {
     std::string s = "const int kOccupancyWords = " + std::to_string(kOccupancyWords) +
                     ";  // renderer/occupancy.h\n";
     for (const Uniform* u :
@@ -19,9 +19,11 @@ std::string March::declarations(const ShaderLayout& l) const {
           &jitter_, &max_steps_, &cut0_, &cut1_, &background_})
         s += u->declaration();
     s += occupancy_.declaration("kOccupancyWords");
-    s += brick_count_.declaration() + brick_scale_.declaration() + skip_empty_.declaration();
-    if (l.shading) s += light_.declaration() + gradient_ramp_.declaration();
-    return s;
+    return s + brick_count_.declaration() + brick_scale_.declaration() + skip_empty_.declaration();
+}
+
+std::string March::lighting_declarations(const ShaderLayout& l) const {
+    return l.shading ? light_.declaration() + gradient_ramp_.declaration() : std::string();
 }
 
 void March::locate(const UniformLookup& at) {

@@ -26,9 +26,11 @@ struct MarchGeometry {
 
 class March {
   public:
-    // The occupancy mask's size comes from the C++ constant, so that the shader and the CPU side
-    // cannot disagree.
-    std::string declarations(const ShaderLayout& layout) const;
+    // For the //VP::March slot. The occupancy mask's size comes from the C++ constant, so that
+    // the shader and the CPU side cannot disagree.
+    std::string declarations() const;
+    // The light's, ahead of the lighting function (//VP::Lighting) when the scene is shaded.
+    std::string lighting_declarations(const ShaderLayout& layout) const;
     void locate(const UniformLookup& at);
     // Per frame; `step_ratio` is the step in voxels.
     void set_frame(const GlFunctions& gl, const OrbitCamera& camera, const RenderSettings& settings,

@@ -4,7 +4,7 @@ namespace volpaint {
 
 std::string ShaderComponents::ray_cast_declarations(const ShaderLayout& l) const {
     return inputs.declarations(l) + live.declarations(l, ShaderMode::RayCast) +
-           baked.declarations(l) + transfer.declarations(l) + march.declarations(l);
+           baked.declarations(l) + transfer.declarations(l);
 }
 
 std::string ShaderComponents::slice_declarations(const ShaderLayout& l) const {

@@ -1,8 +1,8 @@
 #pragma once
 // The shader components of the ray caster and the probability slice. Each one owns its
-// uniforms: it writes their GLSL declarations into the //VP::Declarations slot (only those its
-// layout reads), looks their locations up once after linking, and sets their values. A uniform
-// thus lives in one class, its name written once (uniform.h).
+// uniforms: it writes their GLSL declarations into its slot (only those its layout reads), looks
+// their locations up once after linking, and sets their values. A uniform thus lives in one class,
+// its name written once (uniform.h).
 #include <string>
 
 #include "renderer/components/baked_materials.h"
@@ -27,6 +27,7 @@ struct ShaderComponents {
     March march;
     Uniform slice{"float", "uSlice", "the probability slice's z, in voxels"};
 
+    // The ray caster's //VP::Declarations; the march fills its own slots (march.h).
     std::string ray_cast_declarations(const ShaderLayout& layout) const;
     std::string slice_declarations(const ShaderLayout& layout) const;
     void locate(const UniformLookup& at);

@@ -7,6 +7,7 @@ precision highp float;
 // body (one sample's fetches, network and material colours).
 //VP::Declarations
 //VP::Lighting
+//VP::March
 out vec4 outColour;
 
 bool brick_occupied(ivec3 b) {
