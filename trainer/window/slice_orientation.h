@@ -34,7 +34,8 @@ AxisCodes axis_codes(const Affine& voxel_to_world);
 SliceFrame slice_frame(const AxisCodes& codes, Plane plane, Convention convention);
 
 // Screen fractions (sx right, sy down, in [0, 1] over the drawn image) to the fractions along
-// the slice's own (lower, higher) in-plane voxel axes, as slice_image.h lays slices out; and back.
+// the slice's own (lower, higher) in-plane voxel axes, as common/classify/slice_geometry.h lays
+// slices out; and back.
 std::array<float, 2> slice_fractions(const SliceFrame& f, float sx, float sy);
 std::array<float, 2> screen_fractions(const SliceFrame& f, float fa, float fb);
 
