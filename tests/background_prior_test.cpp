@@ -115,12 +115,14 @@ TEST(BackgroundPrior, TheEngineSwitchesItOffAndOnWhileTraining) {
     EXPECT_EQ(engine.status().samples, painted + engine.prior_samples());
 
     engine.set_background_prior(false);
+    engine.pause_training();  // returns once the loop holds the new samples
     EXPECT_FALSE(engine.background_prior());
     EXPECT_EQ(engine.prior_samples(), 0u);
     EXPECT_EQ(engine.status().samples, painted);
     EXPECT_FALSE(engine.status().cannot_train_reason.empty());  // material paint alone
 
     engine.set_background_prior(true);
+    engine.pause_training();
     EXPECT_GT(engine.prior_samples(), 0u);
     EXPECT_TRUE(engine.status().cannot_train_reason.empty());
 }
