@@ -12,7 +12,7 @@
 
 #include "common/base/cli.h"
 #include "common/features/feature_spec_text.h"
-#include "common/learning/optimiser.h"
+#include "common/learning/training_flags.h"
 #include "common/session/session.h"
 #include "common/volume/volume_hash.h"
 #include "common/volume/volume_io.h"
@@ -69,8 +69,7 @@ void declare_volume_flags(cli::Program& cli, TrainerFlags& f) {
               "refuse volumes with NaN/Inf voxels (default: count, report, read as the minimum)");
 }
 
-void declare_training_flags(cli::Program& cli, TrainerFlags& f) {
-    TrainingOptions& t = f.o.training;
+void declare_painting_flags(cli::Program& cli, TrainerFlags& f) {
     cli.group("Painting and training");
     cli::flag(cli, "headless", f.headless,
               "no window: apply --strokes files, train, export, optionally serve");
@@ -80,8 +79,6 @@ void declare_training_flags(cli::Program& cli, TrainerFlags& f) {
     cli::value(cli, "paint-from", f.o.paint_from, "MASK[:LABEL]",
                "paint the first material from a mask or label map's region (LABEL: that value): "
                "disks on the 3 slices through its centre, inside as material, outside as not");
-    cli::value(cli, "hidden", t.hidden, "N", "hidden units of each material's network")
-        ->check(cli::positive());
     cli::parsed(
         cli, "features", "SPEC",
         [&f](const std::string& text) { f.o.spec = parse_feature_spec(text); },
@@ -89,33 +86,8 @@ void declare_training_flags(cli::Program& cli, TrainerFlags& f) {
         "a list of value, gradient, n6, n12, position, position2, posenc1..8, rgb, "
         "perhaps after paper or recommended")
         ->default_str("recommended");
-    cli::word(
-        cli, "optimiser", {"adam", "sgd"}, "adam",
-        [&t](const std::string& name) { t.optimiser = optimiser_from_string(name); },
-        "adam or sgd (with momentum, the paper's)");
-    cli::value(cli, "learning-rate", f.learning_rate, "R", "step size (0: the optimiser's default)")
-        ->check(cli::at_least(0));
-    cli::value(cli, "seed", t.seed, "N", "seed of the network's initial weights and sample order");
+    declare_training_flags(cli, f.o.training, f.learning_rate);
     cli::value(cli, "train-seconds", f.o.train_seconds, "S", "training time per material")
-        ->check(cli::at_least(0));
-    cli::value(cli, "input-noise", t.input_noise, "SIGMA",
-               "training noise on intensity inputs (normalised units)")
-        ->check(cli::at_least(0));
-    cli::value(cli, "position-noise", t.position_noise, "SIGMA",
-               "training noise on position inputs (normalised units)")
-        ->check(cli::at_least(0));
-    cli::value(cli, "position-jitter", t.position_jitter, "P",
-               "training jitter of each painted voxel's position (fraction of each axis; every "
-               "position input follows it)")
-        ->check(cli::at_least(0));
-    cli::value(cli, "position-box-margin", t.position_box_margin, "M",
-               "position inputs clamped into the painted box widened by M (fraction of each axis) "
-               "so nothing extrapolates past the paint; negative: off");
-    cli::value(cli, "background-prior-margin", t.background_prior_margin, "M",
-               "voxels valued more than M (fraction of the display window) outside the "
-               "material's painted values train as not material; negative: off");
-    cli::value(cli, "background-prior-share", t.background_prior_share, "S",
-               "the background prior adds at most S times the painted samples")
         ->check(cli::at_least(0));
     cli::value(cli, "ground-truth", f.o.ground_truth, "MASK",
                "mask (voxels > 0) of the first material: prints error against time");
@@ -234,7 +206,7 @@ void declare_test_flags(cli::Program& cli, ProbeOptions& p) {
 
 void declare_flags(cli::Program& cli, TrainerFlags& f) {
     declare_volume_flags(cli, f);
-    declare_training_flags(cli, f);
+    declare_painting_flags(cli, f);
     declare_corrective_flags(cli, f.o);
     declare_export_flags(cli, f);
     declare_serving_flags(cli, f);
@@ -248,10 +220,7 @@ void finish(TrainerFlags& f) {
     if (!f.file.empty()) o.volume = f.file;
     o.load.max_bytes = static_cast<std::uint64_t>(f.max_memory_mb * 1024 * 1024);
     if (f.reject_nonfinite) o.load.nonfinite = NonFinitePolicy::Reject;
-    if (f.learning_rate > 0)
-        o.training.learning_rate = static_cast<float>(f.learning_rate);
-    else if (o.training.optimiser == OptimiserKind::SgdMomentum)
-        o.training.learning_rate = 0.1f;
+    apply_learning_rate(f.learning_rate, o.training);
 }
 
 // The window's serve settings: the flags as given, resolved when its toggle starts serving.

@@ -29,12 +29,13 @@
 #include "common/features/features.h"
 #include "common/features/normalisation.h"
 #include "common/learning/network_trainer.h"
+#include "common/learning/training_flags.h"
 #include "common/paint/background_prior.h"
 #include "common/paint/paint_layer.h"
 #include "common/paint/strokes.h"
 #include "common/volume/segmentation_score.h"
 #include "common/volume/volume_io.h"
-#include "tests/bench/training_flags.h"
+#include "tests/bench/bench_main.h"
 
 namespace volpaint {
 namespace {
@@ -419,6 +420,7 @@ struct CorpusFlags {
     std::string noise_candidates, frequency_candidates;
     std::vector<std::string> corpus, strokes;
     int position_frequencies = 0;
+    double learning_rate = 0;  // 0: the optimiser's default
     std::string csv = "corpus_curve.csv", summary = "corpus_network.csv";
 };
 
@@ -451,7 +453,8 @@ void declare_corpus_flags(cli::Program& cl, CorpusFlags& f, Options& o) {
                "experiment: 'near' for --boundary-copies, in voxels");
     cli::value(cl, "csv", f.csv, "PATH", "every checkpoint of every run");
     cli::value(cl, "summary", f.summary, "PATH", "one line per run");
-    declare_bench_training_flags(cl, o.training);
+    declare_training_flags(cl, o.training, f.learning_rate);
+    cli::value(cl, "weight-decay", o.training.weight_decay, "L2", "L2 on weights");
 }
 
 int run_main(int argc, char** argv) {
@@ -462,6 +465,7 @@ int run_main(int argc, char** argv) {
     declare_corpus_flags(cl, f, o);
     if (!cl.parse(argc, argv)) return 0;
 
+    apply_learning_rate(f.learning_rate, o.training);
     o.spec = spec_by_name(f.spec);
     o.checkpoints = parse_checkpoints(f.checkpoints);
     o.export_dir = f.export_dir;
@@ -552,10 +556,5 @@ int run_main(int argc, char** argv) {
 }  // namespace volpaint
 
 int main(int argc, char** argv) {
-    try {
-        return volpaint::run_main(argc, argv);
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "volpaint-bench-corpus: %s\n", e.what());
-        return 1;
-    }
+    return volpaint::run_bench_main("volpaint-bench-corpus", volpaint::run_main, argc, argv);
 }

@@ -20,13 +20,14 @@
 #include "common/classify/classify.h"
 #include "common/features/normalisation.h"
 #include "common/learning/network_trainer.h"
+#include "common/learning/training_flags.h"
 #include "common/paint/background_prior.h"
 #include "common/paint/paint_layer.h"
 #include "common/paint/strokes.h"
 #include "common/volume/phantom.h"
 #include "common/volume/segmentation_score.h"
 #include "common/volume/volume_io.h"
-#include "tests/bench/training_flags.h"
+#include "tests/bench/bench_main.h"
 
 namespace volpaint {
 namespace {
@@ -260,13 +261,11 @@ int run_main(int argc, char** argv) {
                     "feature spec: value, value_grad, paper11, nbr6, ...");
     cli::value(cl, "headline", headline, "NAME", "the spec whose brain figures are printed");
     cli::value(cl, "seconds", o.seconds, "S", "training seconds per run");
-    declare_bench_training_flags(cl, t);
+    double learning_rate = 0;  // 0: the optimiser's default
+    declare_training_flags(cl, t, learning_rate);
+    cli::value(cl, "weight-decay", t.weight_decay, "L2", "L2 on weights");
     cli::value(cl, "interval", o.interval, "S", "seconds of training between evaluations")
         ->check(cli::positive());
-    cli::word(
-        cl, "optimiser", {"adam", "sgd"}, to_string(t.optimiser),
-        [&t](const std::string& name) { t.optimiser = optimiser_from_string(name); },
-        "adam or sgd");
     cli::value(cl, "batch", t.batch_size, "N", "mini-batch size")->check(cli::positive());
     cli::value(cl, "average", t.average_steps, "STEPS",
                "export the moving average of the weights over STEPS");
@@ -279,6 +278,7 @@ int run_main(int argc, char** argv) {
     cli::value(cl, "csv", csv, "PATH", "write every evaluation here");
     if (!cl.parse(argc, argv)) return 0;
 
+    apply_learning_rate(learning_rate, t);
     o.normalise_from_samples = normalisation == "samples";
     std::vector<NamedSpec> specs;
     if (spec_names.empty()) spec_names = {"value", "value_grad", "paper11"};
@@ -339,10 +339,5 @@ int run_main(int argc, char** argv) {
 }  // namespace volpaint
 
 int main(int argc, char** argv) {
-    try {
-        return volpaint::run_main(argc, argv);
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "volpaint-bench-error-vs-time: %s\n", e.what());
-        return 1;
-    }
+    return volpaint::run_bench_main("volpaint-bench-error-vs-time", volpaint::run_main, argc, argv);
 }
