@@ -21,10 +21,12 @@
 
 #include <asio.hpp>
 
+#include "common/base/cli.h"
 #include "protocol/client.h"
 #include "protocol/messages.h"
 #include "protocol/server.h"
 #include "protocol/tls.h"
+#include "tests/bench/bench_main.h"
 
 namespace {
 
@@ -40,21 +42,14 @@ struct Args {
     int unauth = 4000;
 };
 
-Args parse_args(int argc, char** argv) {
-    Args a;
-    for (int i = 1; i + 1 < argc; i += 2) {
-        const std::string k = argv[i];
-        const int v = std::stoi(argv[i + 1]);
-        if (k == "--publishes")
-            a.publishes = v;
-        else if (k == "--max-clients")
-            a.max_clients = v;
-        else if (k == "--fetches")
-            a.fetches = v;
-        else if (k == "--unauth")
-            a.unauth = v;
-    }
-    return a;
+void declare_args(cli::Program& cl, Args& a) {
+    cli::value(cl, "publishes", a.publishes, "N", "weight versions published per latency run")
+        ->check(cli::positive());
+    cli::value(cl, "max-clients", a.max_clients, "N", "clients tried at most for the maximum")
+        ->check(cli::positive());
+    cli::value(cl, "fetches", a.fetches, "N", "volume fetches timed")->check(cli::positive());
+    cli::value(cl, "unauth", a.unauth, "N", "connections held that never send HELLO")
+        ->check(cli::at_least(0));
 }
 
 WeightSet network(int inputs, int hidden, std::uint64_t version) {
@@ -368,10 +363,12 @@ void bench_auth_connect_with_unauth(int unauth) {
                 percentile(flooded, 0.5));
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-    const Args args = parse_args(argc, argv);
+int run_main(int argc, char** argv) {
+    cli::Program cl("volpaint-bench-protocol",
+                    "Wire latency, frame size, volume fetch and connection limits on 127.0.0.1.");
+    Args args;
+    declare_args(cl, args);
+    if (!cl.parse(argc, argv)) return 0;
     const auto frame = encode(WeightsMessage{1, {network(11, 8, 1)}});
     const auto rgb = encode(WeightsMessage{1, {network(42, 8, 1)}});
     std::printf("WEIGHTS frame, header included: 11-8-1 %zu bytes, 42-8-1 %zu bytes\n",
@@ -388,4 +385,10 @@ int main(int argc, char** argv) {
     bench_auth_connect_with_unauth(args.unauth);
     bench_max_clients(args.max_clients);
     return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    return volpaint::run_bench_main("volpaint-bench-protocol", run_main, argc, argv);
 }
