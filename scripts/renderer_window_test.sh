@@ -7,7 +7,7 @@ set -uo pipefail
 cd "$(dirname "$0")/.."
 name=renderer_window
 source scripts/xvfb.sh
-if tool=$(missing_tool Xvfb xdotool python3); then echo "SKIP $name: $tool is not installed"; exit 0; fi
+skip_without "$name" Xvfb xdotool python3
 out=${VOLPAINT_GUI_OUT:-build/gui-test}/renderer
 rm -rf "$out"; mkdir -p "$out"
 renderer= xvfb=

@@ -10,7 +10,7 @@ set -uo pipefail
 cd "$(dirname "$0")/.."
 name=trainer_desktop
 source scripts/xvfb.sh
-if tool=$(missing_tool Xvfb xdotool xrdb import python3); then echo "SKIP $name: $tool is not installed"; exit 0; fi
+skip_without "$name" Xvfb xdotool xrdb import python3
 python="${PYTHON:-/usr/bin/python3}"  # Debian's, which has python3-xlib
 "$python" -c "import Xlib" 2>/dev/null || { echo "SKIP $name: python3-xlib is not installed"; exit 0; }
 templates=/usr/share/mricron/templates
@@ -22,7 +22,6 @@ out=$(cd "$out" && pwd)
 export XDG_DATA_HOME="$out/xdg" XDG_CONFIG_HOME="$out/config" NO_AT_BRIDGE=1 GSETTINGS_BACKEND=memory
 trainer= xvfb=
 trap 'stop_watching "$trainer"' EXIT
-fail() { echo "FAIL $name: $*"; exit 1; }
 wait_for_line() {  # LOG PATTERN SECONDS
   for _ in $(seq $(($3 * 10))); do grep -q "$2" "$1" && return 0; sleep 0.1; done
   return 1

@@ -8,10 +8,8 @@
 set -uo pipefail
 cd "$(dirname "$0")/.."
 name=trainer_serve
-source scripts/xvfb.sh
-if tool=$(missing_tool Xvfb xdotool python3 import); then echo "SKIP $name: $tool is not installed"; exit 0; fi
 source scripts/slicer_screen.sh
-colin27_or_skip "$name" || exit 0
+slicer_test_or_skip "$name" import
 out=${VOLPAINT_GUI_OUT:-build/gui-test}/serve
 rm -rf "$out"; mkdir -p "$out"
 out=$(cd "$out" && pwd)
@@ -19,7 +17,6 @@ out=$(cd "$out" && pwd)
 export HOME="$out" XDG_DATA_HOME="$out/xdg" XDG_CONFIG_HOME="$out/config"
 trainer= xvfb= holder=
 trap 'stop_watching "$trainer" "$holder"' EXIT
-fail() { echo "FAIL $name: $*"; exit 1; }
 wait_for_line() {  # LOG PATTERN SECONDS
   for _ in $(seq $(($3 * 10))); do grep -q "$2" "$1" && return 0; sleep 0.1; done
   return 1

@@ -7,14 +7,13 @@ set -uo pipefail
 cd "$(dirname "$0")/.."
 name=trainer_startup_error
 source scripts/xvfb.sh
-if tool=$(missing_tool Xvfb xdotool import script); then echo "SKIP $name: $tool is not installed"; exit 0; fi
+skip_without "$name" Xvfb xdotool import script
 out=${VOLPAINT_GUI_OUT:-build/gui-test}/startup_error
 rm -rf "$out"; mkdir -p "$out"
 out=$(cd "$out" && pwd)
 export XDG_DATA_HOME="$out/xdg" XDG_CONFIG_HOME="$out/config" NO_AT_BRIDGE=1 GSETTINGS_BACKEND=memory
 trainer= xvfb=
 trap 'stop_watching "$trainer"' EXIT
-fail() { echo "FAIL $name: $*"; exit 1; }
 start_xvfb "$out/xvfb.log" || fail "Xvfb did not start"
 echo "not a volume" >"$out/broken.nii"
 

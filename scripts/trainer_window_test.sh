@@ -6,10 +6,8 @@
 set -uo pipefail
 cd "$(dirname "$0")/.."
 name=trainer_window
-source scripts/xvfb.sh
-if tool=$(missing_tool Xvfb xdotool python3); then echo "SKIP $name: $tool is not installed"; exit 0; fi
 source scripts/slicer_screen.sh
-colin27_or_skip "$name" || exit 0
+slicer_test_or_skip "$name"
 out=${VOLPAINT_GUI_OUT:-build/gui-test}
 rm -rf "$out"; mkdir -p "$out"
 trainer= xvfb=

@@ -22,15 +22,18 @@ start_xvfb() {
   return 1
 }
 
-# missing_tool TOOL...: prints the first TOOL not on PATH and returns 0; returns 1 when all are
-# there. The window tests skip (exit 0 with "SKIP name: ...") rather than fail without them.
-missing_tool() {
-  local tool
+# skip_without NAME TOOL...: ends the test NAME with "SKIP NAME: TOOL is not installed" (exit
+# status 0) at the first TOOL not on PATH. The window tests skip rather than fail without them.
+skip_without() {
+  local name=$1 tool
+  shift
   for tool in "$@"; do
-    command -v "$tool" >/dev/null || { echo "$tool"; return 0; }
+    command -v "$tool" >/dev/null || { echo "SKIP $name: $tool is not installed"; exit 0; }
   done
-  return 1
 }
+
+# fail MESSAGE...: ends the test named $name with "FAIL $name: MESSAGE" and exit status 1.
+fail() { echo "FAIL $name: $*"; exit 1; }
 
 # stop_watching PID...: the cleanup every window test traps on EXIT: kills the named pids
 # (empty ones skipped) and Xvfb, and reaps them.
