@@ -2,6 +2,9 @@
 // merged or lost comes out one transition a frame, in the order it happened.
 #include <gtest/gtest.h>
 
+#include <initializer_list>
+#include <vector>
+
 #include "trainer/window/input_queue.h"
 
 namespace volpaint {
@@ -10,20 +13,32 @@ namespace {
 constexpr int kCtrl = 341, kS = 83, kQ = 81;  // GLFW_KEY_LEFT_CONTROL, GLFW_KEY_S, GLFW_KEY_Q
 constexpr int kLeft = 0;
 
+struct KeyEvent {
+    int key;
+    bool down;
+};
+using Keys = std::vector<int>;
+
+void push_keys(InputQueue& queue, std::initializer_list<KeyEvent> events) {
+    for (const KeyEvent& e : events) queue.push_key(e.key, e.down);
+}
+
+// Replays one frame; which of the tests' keys (Ctrl, S, Q) that frame holds down.
+Keys keys_of_next_frame(InputQueue& queue, InputState& state) {
+    queue.replay_frame(state);
+    Keys down;
+    for (const int key : {kCtrl, kS, kQ})
+        if (state.keys[key]) down.push_back(key);
+    return down;
+}
+
 // A tap (press and release before the next frame) is seen pressed for one frame, then released.
 TEST(InputQueue, AKeyTapShorterThanAFrameIsSeen) {
     InputQueue queue;
     InputState state;
-    queue.push_key(kCtrl, true);
-    queue.push_key(kS, true);
-    queue.push_key(kS, false);
-    queue.push_key(kCtrl, false);
-    queue.replay_frame(state);
-    EXPECT_TRUE(state.keys[kCtrl]);
-    EXPECT_TRUE(state.keys[kS]);  // Ctrl+S is down together in this frame
-    queue.replay_frame(state);
-    EXPECT_FALSE(state.keys[kS]);
-    EXPECT_FALSE(state.keys[kCtrl]);
+    push_keys(queue, {{kCtrl, true}, {kS, true}, {kS, false}, {kCtrl, false}});
+    EXPECT_EQ(keys_of_next_frame(queue, state), (Keys{kCtrl, kS}));  // Ctrl+S down together
+    EXPECT_EQ(keys_of_next_frame(queue, state), Keys{});
     EXPECT_TRUE(queue.empty());
 }
 
@@ -32,18 +47,12 @@ TEST(InputQueue, AKeyTapShorterThanAFrameIsSeen) {
 TEST(InputQueue, AModifierReleasedJustAfterItsKeyStaysDownWhileTheKeyIsSeenPressed) {
     InputQueue queue;
     InputState state;
-    queue.push_key(kCtrl, true);
-    queue.replay_frame(state);  // a frame came between the two presses
-    EXPECT_TRUE(state.keys[kCtrl]);
-    queue.push_key(kQ, true);
-    queue.push_key(kCtrl, false);
-    queue.push_key(kQ, false);
-    queue.replay_frame(state);
-    EXPECT_TRUE(state.keys[kQ]);
-    EXPECT_TRUE(state.keys[kCtrl]);  // Ctrl+Q, not Q
-    queue.replay_frame(state);
-    EXPECT_FALSE(state.keys[kCtrl]);
-    EXPECT_FALSE(state.keys[kQ]);
+    push_keys(queue, {{kCtrl, true}});
+    // A frame came between the two presses.
+    EXPECT_EQ(keys_of_next_frame(queue, state), Keys{kCtrl});
+    push_keys(queue, {{kQ, true}, {kCtrl, false}, {kQ, false}});
+    EXPECT_EQ(keys_of_next_frame(queue, state), (Keys{kCtrl, kQ}));  // Ctrl+Q, not Q
+    EXPECT_EQ(keys_of_next_frame(queue, state), Keys{});
     EXPECT_TRUE(queue.empty());
 }
 
@@ -51,13 +60,9 @@ TEST(InputQueue, AModifierReleasedJustAfterItsKeyStaysDownWhileTheKeyIsSeenPress
 TEST(InputQueue, AModifierPressedAfterAKeyIsNotPartOfItsFrame) {
     InputQueue queue;
     InputState state;
-    queue.push_key(kQ, true);
-    queue.push_key(kCtrl, true);
-    queue.replay_frame(state);
-    EXPECT_TRUE(state.keys[kQ]);
-    EXPECT_FALSE(state.keys[kCtrl]);
-    queue.replay_frame(state);
-    EXPECT_TRUE(state.keys[kCtrl]);
+    push_keys(queue, {{kQ, true}, {kCtrl, true}});
+    EXPECT_EQ(keys_of_next_frame(queue, state), Keys{kQ});
+    EXPECT_EQ(keys_of_next_frame(queue, state), (Keys{kCtrl, kQ}));
 }
 
 // Two drags whose release and next press fall between two frames stay two drags: the UI sees

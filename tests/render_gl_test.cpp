@@ -43,6 +43,7 @@ TEST(RenderGl, ErrorCheckNamesTheErrorAndThePlaceAndClearsIt) {
     }
     EXPECT_NO_THROW(throw_on_gl_error(gl, "the error was taken"));
     EXPECT_EQ(gl_error_name(GL_INVALID_OPERATION), "GL_INVALID_OPERATION");
+    EXPECT_EQ(gl_error_name(0x50a), "GL error 0x50a");  // a code the table does not know
 }
 
 TEST(RenderGl, MovedHandleOwnsTheObjectOnce) {

@@ -176,26 +176,27 @@ TEST(Headless, ATyposFlagNamesTheNearestAndHelpIsGrouped) {
     EXPECT_NE(out.find("(default: 127.0.0.1:47800)"), std::string::npos) << out;
 }
 
+// The phantom painted with one material disk and nothing else, trained with `flags`.
+int run_material_paint_only(const std::string& flags, std::string& out) {
+    return run_trainer_on_phantom(
+        24, 2, "only.json",
+        one_stroke_file("tumour",
+                        R"({"axis": 2, "center": [12, 12, 12], "radius": 3, "paint": "material"})"),
+        flags, out);
+}
+
 // Painting only material cannot train: the run fails, naming the material and the reason.
 // Without the background prior, material paint alone has nothing to tell it from.
 TEST(Headless, AMaterialThatCannotTrainFailsTheRunNamingIt) {
     std::string out;
-    const int rc = run_trainer_on_phantom(
-        24, 2, "only.json",
-        one_stroke_file("tumour",
-                        R"({"axis": 2, "center": [12, 12, 12], "radius": 3, "paint": "material"})"),
-        " --background-prior-margin -1", out);
+    const int rc = run_material_paint_only(" --background-prior-margin -1", out);
     expect_failed_saying(rc, out, "material 'tumour' could not be trained: no background samples");
 }
 
 // With it (the default), the voxels far from the painted values are the background.
 TEST(Headless, MaterialPaintAloneTrainsOnTheBackgroundPrior) {
     std::string out;
-    const int rc = run_trainer_on_phantom(
-        24, 2, "only.json",
-        one_stroke_file("tumour",
-                        R"({"axis": 2, "center": [12, 12, 12], "radius": 3, "paint": "material"})"),
-        "", out);
+    const int rc = run_material_paint_only("", out);
     EXPECT_EQ(rc, 0) << out;
     EXPECT_EQ(out.find("could not be trained"), std::string::npos) << out;
 }

@@ -6,6 +6,7 @@
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
+#include <array>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -16,6 +17,13 @@
 
 namespace volpaint {
 namespace {
+
+using Drags = std::array<double, 3>;
+
+// What `input` gathered: the orbit drag's x and y, the cut plane's drag.
+Drags drags(const InputDelta& input) {
+    return {input.drag_x, input.drag_y, input.cut_drag};
+}
 
 // A whole drag handled in one poll, as at 2 fps: press, three moves, release, then the frame
 // takes the input. GLFW's cursor query would already say (130, 85) when the press is handled;
@@ -30,9 +38,7 @@ TEST(PointerTracker, AQuickDragBetweenTwoFramesKeepsAllItsMotion) {
     pointer.move(130, 85, input);
     pointer.release(PointerButton::Orbit);
     pointer.move(200, 200, input);  // after the release: not dragged
-    EXPECT_DOUBLE_EQ(input.drag_x, 30);
-    EXPECT_DOUBLE_EQ(input.drag_y, 5);
-    EXPECT_DOUBLE_EQ(input.cut_drag, 0);
+    EXPECT_EQ(drags(input), (Drags{30, 5, 0}));
 }
 
 TEST(PointerTracker, HoveringDoesNothingAndTheRightButtonMovesTheCut) {
@@ -44,9 +50,7 @@ TEST(PointerTracker, HoveringDoesNothingAndTheRightButtonMovesTheCut) {
     pointer.press(PointerButton::Cut);
     pointer.move(50, 40, input);  // 30 px up
     pointer.release(PointerButton::Cut);
-    EXPECT_DOUBLE_EQ(input.cut_drag, 30);
-    EXPECT_DOUBLE_EQ(input.drag_x, 0);
-    EXPECT_DOUBLE_EQ(input.drag_y, 0);
+    EXPECT_EQ(drags(input), (Drags{0, 0, 30}));
 }
 
 // Pressed before any motion was reported: the first motion only tells where the cursor is.
@@ -56,8 +60,7 @@ TEST(PointerTracker, APressBeforeAnyMotionStartsAtTheFirstReportedPosition) {
     pointer.press(PointerButton::Orbit);
     pointer.move(300, 300, input);
     pointer.move(305, 301, input);
-    EXPECT_DOUBLE_EQ(input.drag_x, 5);
-    EXPECT_DOUBLE_EQ(input.drag_y, 1);
+    EXPECT_EQ(drags(input), (Drags{5, 1, 0}));
 }
 
 TEST(ViewKeys, CharactersAndSpecialKeysMapToActions) {
