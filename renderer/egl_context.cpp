@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "renderer/gl_check.h"
 #include "renderer/gl_version.h"
 
 namespace volpaint {
@@ -60,11 +61,8 @@ std::string error_text() {
             return "EGL_BAD_PARAMETER";
         case EGL_BAD_SURFACE:
             return "EGL_BAD_SURFACE";
-        default: {
-            std::ostringstream s;
-            s << "EGL error 0x" << std::hex << e;
-            return s.str();
-        }
+        default:
+            return unnamed_error("EGL", e);
     }
 }
 

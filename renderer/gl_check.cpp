@@ -23,12 +23,15 @@ std::string gl_error_name(GLenum error) {
             return "GL_STACK_UNDERFLOW";
         case GL_STACK_OVERFLOW:
             return "GL_STACK_OVERFLOW";
-        default: {
-            std::ostringstream s;
-            s << "GL error 0x" << std::hex << error;
-            return s.str();
-        }
+        default:
+            return unnamed_error("GL", error);
     }
+}
+
+std::string unnamed_error(std::string_view api, long long code) {
+    std::ostringstream s;
+    s << api << " error 0x" << std::hex << code;
+    return s.str();
 }
 
 void throw_on_gl_error(const GlFunctions& gl, std::string_view where) {

@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <cstring>
+#include <optional>
+#include <string>
+#include <string_view>
 
 #include "common/base/byte_order.h"
 #include "common/base/volume_error.h"
@@ -9,6 +12,8 @@
 namespace volpaint {
 
 namespace {
+
+using namespace std::string_view_literals;
 
 // Byte offsets of the NIfTI-1 fields volpaint uses.
 enum Offset : std::size_t {
@@ -139,6 +144,21 @@ void read_nifti2_orientation(const std::uint8_t* p, bool s, NiftiHeader& h) {
             o.srow[r][c] = narrow(load_value<double>(p + k2SrowX + 32 * r + 8 * c, s));
 }
 
+// A header's text field: up to `width` bytes, ended early by a NUL.
+std::string text_field(const std::uint8_t* at, std::size_t width) {
+    const char* text = reinterpret_cast<const char*>(at);
+    return std::string(text, strnlen(text, width));
+}
+
+// The magic's word on the layout: true for one file (n+1, n+2), false for a .hdr/.img pair
+// (ni1, ni2), nothing when it is neither.
+std::optional<bool> single_file_by_magic(const std::uint8_t* magic, std::string_view single,
+                                         std::string_view pair) {
+    if (std::memcmp(magic, single.data(), single.size()) == 0) return true;
+    if (std::memcmp(magic, pair.data(), pair.size()) == 0) return false;
+    return std::nullopt;
+}
+
 // NIfTI-2: the same fields as NIfTI-1 in 64-bit integers and doubles, held here in NIfTI-1's
 // types (doubles narrowed to float, as the voxels become float32 anyway).
 NiftiHeader parse_nifti2_header(std::span<const std::uint8_t> bytes, const std::string& name,
@@ -150,16 +170,12 @@ NiftiHeader parse_nifti2_header(std::span<const std::uint8_t> bytes, const std::
     NiftiHeader h;
     h.version = 2;
     h.swapped = swapped;
-    const char* magic = reinterpret_cast<const char*>(p + k2Magic);
-    if (std::memcmp(magic, "n+2\0\r\n\032\n", 8) == 0) {
-        h.single_file = true;
-    } else if (std::memcmp(magic, "ni2\0\r\n\032\n", 8) == 0) {
-        h.single_file = false;
-    } else {
+    const auto single = single_file_by_magic(p + k2Magic, "n+2\0\r\n\032\n"sv, "ni2\0\r\n\032\n"sv);
+    if (!single)
         throw VolumeError(name,
                           "bad NIfTI-2 magic (not \"n+2\" or \"ni2\" with its \\r\\n\\032\\n "
                           "tail)");
-    }
+    h.single_file = *single;
     const bool s = swapped;
     h.datatype = load_value<std::int16_t>(p + k2Datatype, s);
     h.bitpix = load_value<std::int16_t>(p + k2Bitpix, s);
@@ -173,8 +189,7 @@ NiftiHeader parse_nifti2_header(std::span<const std::uint8_t> bytes, const std::
         throw VolumeError(name, "scl_slope/scl_inter out of range or not finite");
     h.scl_slope = narrow(slope), h.scl_inter = narrow(inter);
     read_nifti2_orientation(p, s, h);
-    h.descrip.assign(reinterpret_cast<const char*>(p + k2Descrip),
-                     strnlen(reinterpret_cast<const char*>(p + k2Descrip), 80));
+    h.descrip = text_field(p + k2Descrip, 80);
     validate(h, name);
     return h;
 }
@@ -221,16 +236,12 @@ NiftiHeader parse_nifti_header(std::span<const std::uint8_t> bytes, const std::s
         throw VolumeError(name, "not a NIfTI-1 file (sizeof_hdr " + std::to_string(sizeof_hdr) +
                                     ", expected 348)");
     }
-    const char* magic = reinterpret_cast<const char*>(p + kMagic);
-    if (std::memcmp(magic, "n+1\0", 4) == 0) {
-        h.single_file = true;
-    } else if (std::memcmp(magic, "ni1\0", 4) == 0) {
-        h.single_file = false;
-    } else {
+    const auto single = single_file_by_magic(p + kMagic, "n+1\0"sv, "ni1\0"sv);
+    if (!single)
         throw VolumeError(name,
                           "bad NIfTI magic (not \"n+1\" or \"ni1\"); an ANALYZE 7.5 header "
                           "(load_volume reads those through ITK)");
-    }
+    h.single_file = *single;
     const bool s = h.swapped;
     for (int i = 0; i < 8; ++i) h.dim[i] = load_value<std::int16_t>(p + kDim + 2 * i, s);
     h.datatype = load_value<std::int16_t>(p + kDatatype, s);
@@ -252,10 +263,8 @@ NiftiHeader parse_nifti_header(std::span<const std::uint8_t> bytes, const std::s
         for (int c = 0; c < 4; ++c)
             o.srow[r][c] = load_value<float>(p + kSrowX + 16 * r + 4 * c, s);
     h.intent_code = load_value<std::int16_t>(p + kIntentCode, s);
-    h.intent_name.assign(reinterpret_cast<const char*>(p + kIntentName),
-                         strnlen(reinterpret_cast<const char*>(p + kIntentName), 16));
-    h.descrip.assign(reinterpret_cast<const char*>(p + kDescrip),
-                     strnlen(reinterpret_cast<const char*>(p + kDescrip), 80));
+    h.intent_name = text_field(p + kIntentName, 16);
+    h.descrip = text_field(p + kDescrip, 80);
 
     validate(h, name);
     return h;

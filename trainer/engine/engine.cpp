@@ -122,18 +122,17 @@ std::size_t Engine::paint_new(std::span<const Stroke> strokes) {
 
 bool Engine::undo() {
     PaintedMaterial& m = materials_.back();
-    const auto changes = m.history.undo(m.paint);
-    if (!changes) return false;
-    samples_.update(m.paint, *changes);
-    samples_changed_ = true;
-    return true;
+    return resample(m.history.undo(m.paint));
 }
 
 bool Engine::redo() {
     PaintedMaterial& m = materials_.back();
-    const auto changes = m.history.redo(m.paint);
+    return resample(m.history.redo(m.paint));
+}
+
+bool Engine::resample(std::optional<std::span<const VoxelChange>> changes) {
     if (!changes) return false;
-    samples_.update(m.paint, *changes);
+    samples_.update(materials_.back().paint, *changes);
     samples_changed_ = true;
     return true;
 }

@@ -124,6 +124,9 @@ class Engine {
     void check_fits_volume(const FeatureSpec& spec) const;  // throws naming the mismatch
     void restart_loop(const WeightSet* start_from = nullptr);
     void hand_over_samples();  // the live material's samples to the loop, if they changed
+    // The voxels an undo or redo of the live material changed, to its samples; false when there
+    // was nothing to step (no changes).
+    bool resample(std::optional<std::span<const VoxelChange>> changes);
 
     std::shared_ptr<const Volume> volume_;
     std::pair<float, float> display_range_;

@@ -6,8 +6,11 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
+#include <string>
 #include <thread>
 #include <utility>
+#include <vector>
 
 #include "common/base/enum_names.h"
 #include "common/session/session.h"
@@ -73,6 +76,18 @@ struct ExportSteps {
         job.report("writing " + file_name(file), (index + fraction) / files);
     }
 };
+
+// A Save chooser starting in the working folder, proposing `name`; it asks before replacing a
+// file.
+std::optional<std::string> choose_save_path(const std::string& title, const std::string& name,
+                                            std::vector<FileFilter> filters) {
+    return choose_path({.kind = ChooserKind::Save,
+                        .title = title,
+                        .folder = std::filesystem::current_path().string(),
+                        .suggested_name = name,
+                        .filters = std::move(filters),
+                        .confirm_overwrite = true});
+}
 
 }  // namespace
 
@@ -233,12 +248,8 @@ void TrainerApp::present_volume(const std::optional<SessionView>& view) {
 
 void TrainerApp::save_session_as() {
     try {
-        const auto path = choose_path({.kind = ChooserKind::Save,
-                                       .title = "Save the session as",
-                                       .folder = std::filesystem::current_path().string(),
-                                       .suggested_name = volume_stem() + ".vps",
-                                       .filters = session_filters(),
-                                       .confirm_overwrite = true});
+        const auto path =
+            choose_save_path("Save the session as", volume_stem() + ".vps", session_filters());
         if (!path) return;
         options_.session_path = *path;  // autosaves go there from now on
         save();
@@ -383,12 +394,8 @@ void TrainerApp::choose_export_weights() {
         return;
     }
     try {
-        const auto path = choose_path({.kind = ChooserKind::Save,
-                                       .title = "Export weights",
-                                       .folder = std::filesystem::current_path().string(),
-                                       .suggested_name = volume_stem() + "-weights.json",
-                                       .filters = weights_filters(),
-                                       .confirm_overwrite = true});
+        const auto path =
+            choose_save_path("Export weights", volume_stem() + "-weights.json", weights_filters());
         if (!path) return;
         export_weights(source, *path);
         message_ = "wrote " + *path + " (volpaint-renderer --weights, volpaint-trainer --apply)";
