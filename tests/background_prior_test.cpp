@@ -35,9 +35,9 @@ TEST(BackgroundPrior, AddsFarValuesAsNotMaterialAndNothingNearThePaintedOnes) {
     const SampleSet all = prior.with_prior(painted);
     ASSERT_GT(all.size(), painted.size());
     const std::size_t added = all.size() - painted.size();
-    // Half the volume is air: about half the 4096 drawn voxels, and none of the tissue.
-    EXPECT_GT(added, 1600u);
-    EXPECT_LT(added, 2500u);
+    // Half the volume is air: about half the 4096 + 1024 drawn voxels, and none of the tissue.
+    EXPECT_GT(added, 2000u);
+    EXPECT_LT(added, 3100u);
     for (std::size_t i = painted.size(); i < all.size(); ++i) {
         EXPECT_EQ(all.labels[i], 0);
         EXPECT_EQ(all.groups[i], BackgroundPrior::kPriorGroup);
@@ -50,8 +50,33 @@ TEST(BackgroundPrior, NeverOutweighsThePaint) {
     const Volume v = half_air_half_tissue();
     const SampleSet painted = painted_on(v, {18, 12, 12});
     const BackgroundPrior prior(v, FeatureSpec::paper_scalar(), 0.1f, 0.25f);
-    EXPECT_LE(prior.added(painted), painted.size() / 4);
+    // A quarter from the even draw, a third of that from the boundary.
+    EXPECT_LE(prior.added(painted), painted.size() / 4 + painted.size() / 12);
     EXPECT_GT(prior.added(painted), 0u);
+}
+
+// The box's corners, where position inputs are at their extremes, are drawn too.
+TEST(BackgroundPrior, DrawsTheBoxsFacesEdgesAndCorners) {
+    const Volume v = half_air_half_tissue();
+    const SampleSet painted = painted_on(v, {18, 12, 12});
+    const std::vector<FeatureInput> inputs = FeatureSpec::paper_scalar().inputs();
+    std::array<int, 3> position{-1, -1, -1};
+    for (std::size_t i = 0; i < inputs.size(); ++i)
+        if (inputs[i].kind == InputKind::Position) position[std::size_t(inputs[i].axis)] = int(i);
+    ASSERT_GE(position[0], 0);
+    const SampleSet all =
+        BackgroundPrior(v, FeatureSpec::paper_scalar(), 0.1f, 100.0f).with_prior(painted);
+    int corners = 0;
+    for (std::size_t i = painted.size(); i < all.size(); ++i) {
+        int extreme = 0;
+        for (const int at : position) {
+            const float p = all.row(i)[std::size_t(at)];
+            if (p == 0.0f || p == 1.0f) ++extreme;
+        }
+        if (extreme == 3) ++corners;
+    }
+    // 1024 boundary voxels, one in seven snapped on all three axes, half of them in the air.
+    EXPECT_GT(corners, 30);
 }
 
 TEST(BackgroundPrior, SaysNothingWhereThePaintCoversEveryValueOrWhereOff) {

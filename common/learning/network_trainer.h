@@ -62,11 +62,12 @@ struct TrainingOptions {
     // whose value lies this far (a fraction of the display window) outside the material's painted
     // values train as not material, so what no paint reaches is decided by value, not by
     // position alone; < 0: off. Applied by whoever builds the samples (the engine, the benches).
-    // At most `share` times as many prior samples as painted ones. Margin 0.1 and share 0.15 win
-    // both corpora together (scripts/bench.sh corpus, docs/corpus.md): drags mean 0.300 against
-    // 0.241 off, the brain 0.838 against 0.770, the air called material 0.0004 against 0.039;
-    // disks K20 0.633 against 0.614 with no task 0.02 below. A wider margin lets air through
-    // (0.2: 0.008), a larger share costs the deep grey nuclei on disks (0.25: thalamus -0.022).
+    // At most `share` times as many prior samples as painted ones (and a third of that from the
+    // box's boundary). Margin 0.05 and share 0.15 win both corpora together (scripts/bench.sh
+    // corpus, docs/corpus.md): drags mean 0.318 against 0.241 off, the brain 0.850 against 0.770,
+    // the air called material 0.0003 against 0.039; disks K20 0.639 against 0.614 with no task
+    // 0.02 below. A wider margin lets air through (0.2: 0.008), a larger share costs the deep
+    // grey nuclei on disks (0.25: thalamus -0.022).
     float background_prior_margin = 0.05f;
     float background_prior_share = 0.15f;
     // Exported and scored weights are an exponential moving average of the iterates (Polyak

@@ -1,6 +1,7 @@
 #include "common/paint/background_prior.h"
 
 #include <algorithm>
+#include <array>
 
 #include "common/base/random.h"
 #include "common/features/features.h"
@@ -20,6 +21,15 @@ std::vector<int> value_inputs(const std::vector<FeatureInput>& inputs, int chann
     }
     if (std::count(out.begin(), out.end(), -1) > 0) out.clear();
     return out;
+}
+
+// Moves the voxel onto the box's boundary: each axis, with even odds, to its first or last slice
+// (at least one axis), so faces, edges and corners are all drawn.
+void snap_to_boundary(std::array<std::int64_t, 3>& at, const std::array<std::int64_t, 3>& size,
+                      SplitMix64& random) {
+    const std::uint64_t axes = 1 + random.below(7);  // a non-empty subset of {x, y, z}
+    for (int a = 0; a < 3; ++a)
+        if (axes & (1u << a)) at[a] = random.below(2) ? size[a] - 1 : 0;
 }
 
 float percentile(std::vector<float>& values, double q) {
@@ -43,11 +53,18 @@ BackgroundPrior::BackgroundPrior(const Volume& volume, const FeatureSpec& spec, 
     // Seeded by the volume's shape: the same volume gets the same pool in every run.
     SplitMix64 random(0x9e3779b9u ^ std::uint64_t(d.x * 73856093 ^ d.y * 19349663 ^ d.z));
     std::vector<float> row(inputs.size());
-    for (int i = 0; i < pool; ++i) {
-        const auto x = std::int64_t(random.below(std::uint64_t(d.x)));
-        const auto y = std::int64_t(random.below(std::uint64_t(d.y)));
-        const auto z = std::int64_t(random.below(std::uint64_t(d.z)));
-        extract_features(volume, inputs, x, y, z, row);
+    const std::array<std::int64_t, 3> size{d.x, d.y, d.z};
+    // After the pool drawn evenly, a quarter as many on the box's faces, edges and corners:
+    // there the position inputs are at their extremes, where a network left alone extrapolates
+    // the most, and an even draw has few voxels (a scalp painted all round the head otherwise
+    // fills the box's corners).
+    const int boundary = pool / 4;
+    even_ = std::size_t(pool);
+    for (int i = 0; i < pool + boundary; ++i) {
+        std::array<std::int64_t, 3> at{};
+        for (int a = 0; a < 3; ++a) at[a] = std::int64_t(random.below(std::uint64_t(size[a])));
+        if (i >= pool) snap_to_boundary(at, size, random);
+        extract_features(volume, inputs, at[0], at[1], at[2], row);
         pool_.add(row, false, kPriorGroup);
     }
 }
@@ -76,13 +93,18 @@ SampleSet BackgroundPrior::with_prior(const SampleSet& painted) const {
     const std::vector<bool> outside = outside_material(painted);
     if (outside.empty()) return painted;
     SampleSet out = painted;
-    // The pool is in random order: its first voxels outside are an even draw of them all.
-    auto room = static_cast<std::size_t>(share_ * float(painted.size()));
-    for (std::size_t i = 0; i < pool_.size() && room > 0; ++i)
-        if (outside[i]) {
-            out.add(pool_.row(i), false, kPriorGroup);
-            --room;
-        }
+    // Each part of the pool is in random order: its first voxels outside are an even draw of
+    // them all. The boundary's allowance is a third of the even draw's, on top of it.
+    const auto add_from = [&](std::size_t begin, std::size_t end, float share) {
+        auto room = static_cast<std::size_t>(share * float(painted.size()));
+        for (std::size_t i = begin; i < end && room > 0; ++i)
+            if (outside[i]) {
+                out.add(pool_.row(i), false, kPriorGroup);
+                --room;
+            }
+    };
+    add_from(0, even_, share_);
+    add_from(even_, pool_.size(), share_ / 3);
     return out;
 }
 

@@ -18,11 +18,13 @@ namespace volpaint {
 class BackgroundPrior {
   public:
     BackgroundPrior() = default;
-    // Draws `pool` voxels from `volume` (the same ones each run) and extracts their features.
+    // Draws `pool` voxels evenly from `volume` and a quarter as many on its boundary (the same
+    // ones each run), and extracts their features.
     // `margin` widens the material's painted values (their 2nd to 98th percentile, so a stray
     // dab in a sulcus does not stretch them) on each side, as a fraction of the volume's display
     // window (its 0.5 to 99.5 percentile width); < 0: no prior. The prior adds at most `share`
-    // times as many samples as are painted, so it never outweighs the paint near a boundary.
+    // times as many samples as are painted from the even draw, and a third of that from the
+    // boundary, so it never outweighs the paint near a structure's border.
     BackgroundPrior(const Volume& volume, const FeatureSpec& spec, float margin, float share,
                     int pool = 4096);
 
@@ -40,6 +42,7 @@ class BackgroundPrior {
     float margin_ = -1.0f;
     float share_ = 0;
     SampleSet pool_;
+    std::size_t even_ = 0;           // the pool's evenly drawn voxels; the boundary's follow
     std::vector<int> value_inputs_;  // per channel, the index of its own (centre) tap
     float window_ = 0;               // the volume's display window width
 };
