@@ -54,7 +54,7 @@ if command -v Xvfb >/dev/null && command -v xdotool >/dev/null; then
   trainer=$!
   sleep 6
   xdotool keydown ctrl keydown e sleep 0.25 keyup e keyup ctrl
-  dialog=$(timeout 20 xdotool search --sync --name "Export results" | head -1)
+  dialog=$(find_window "Export results" 20)
   [ -n "$dialog" ] || { echo "Ctrl+E showed no Save chooser" >&2; exit 1; }
   sleep 1
   xdotool windowfocus --sync "$dialog" sleep 0.3 key Return

@@ -39,7 +39,7 @@ trainer=$!
 wait_for_line "$out/open.log" "^ui scale" 30 || fail "the window did not start: $(tail -3 "$out/open.log")"
 sleep 2
 keys ctrl o
-dialog=$(timeout 20 xdotool search --sync --name "Open a volume" | head -1)
+dialog=$(find_window "Open a volume" 20)
 [ -n "$dialog" ] || fail "Ctrl+O showed no chooser"
 sleep 1.5
 import -window root "$out/open_dialog.png"
@@ -51,7 +51,7 @@ wait_for_line "$out/open.log" "^opened $templates/ch2bet.nii.gz" 30 ||
 # Drag and drop: a file dropped on the window opens (tests/gui/xdnd_drop.py speaks XDND as a
 # file manager does).
 sleep 1
-window=$(xdotool search --name "volpaint trainer" | head -1)
+window=$(find_window "volpaint trainer" 10)
 "$python" tests/gui/xdnd_drop.py "$window" 600 400 "$templates/ch2better.nii.gz" ||
   fail "the drop was not taken"
 wait_for_line "$out/open.log" "^opened $templates/ch2better.nii.gz" 30 ||
@@ -96,7 +96,7 @@ wait_for_line "$out/export.log" "^ui scale" 30 || fail "the window did not start
 sleep 5
 export_dialog() {  # SCREENSHOT [NAME]: photographs the Save chooser, types NAME if given, saves
   local dialog
-  dialog=$(timeout 20 xdotool search --sync --name "Export results" | head -1)
+  dialog=$(find_window "Export results" 20)
   [ -n "$dialog" ] || fail "Ctrl+E showed no Save chooser"
   sleep 1.5
   import -window root "$out/$1"
@@ -137,7 +137,7 @@ xdotool mousemove 23 10 sleep 0.2 mousedown 1 sleep 0.2 mouseup 1 sleep 0.5
 read -r _ _ _ wx wy <<<"$(grep "layout widget export_weights" "$out/export.log" | tail -1)"
 [ -n "${wx:-}" ] || fail "the File menu shows no 'Export weights...'"
 xdotool mousemove "$wx" "$wy" sleep 0.3 mousedown 1 sleep 0.2 mouseup 1
-dialog=$(timeout 20 xdotool search --sync --name "Export weights" | head -1)
+dialog=$(find_window "Export weights" 20)
 [ -n "$dialog" ] || fail "'Export weights...' showed no Save chooser"
 sleep 1
 xdotool windowfocus --sync "$dialog" sleep 0.5 key Return

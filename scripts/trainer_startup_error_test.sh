@@ -19,7 +19,7 @@ echo "not a volume" >"$out/broken.nii"
 
 build/bin/volpaint-trainer "$out/broken.nii" >"$out/stdout.txt" 2>"$out/stderr.txt" &
 trainer=$!
-dialog=$(timeout 20 xdotool search --sync --name "could not start" | head -1)
+dialog=$(find_window "could not start" 20)
 [ -n "$dialog" ] || fail "no dialog appeared; stderr: $(tail -2 "$out/stderr.txt")"
 title=$(xdotool getwindowname "$dialog")
 [[ "$title" == *broken.nii* ]] || fail "the dialog does not name the file: '$title'"

@@ -32,6 +32,19 @@ skip_without() {
   done
 }
 
+# find_window NAME SECONDS: prints the id of the first window whose name matches NAME, waiting up
+# to SECONDS. Each try is one pass of xdotool search, retried: a window closing while xdotool walks
+# the tree makes that pass die on X's BadWindow (as `search --sync` then does, for good).
+find_window() {
+  local id _
+  for _ in $(seq $(($2 * 4))); do
+    id=$(xdotool search --name "$1" 2>/dev/null | head -1)
+    [ -n "$id" ] && { echo "$id"; return 0; }
+    sleep 0.25
+  done
+  return 1
+}
+
 # fail MESSAGE...: ends the test named $name with "FAIL $name: MESSAGE" and exit status 1.
 fail() { echo "FAIL $name: $*"; exit 1; }
 
