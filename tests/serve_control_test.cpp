@@ -23,7 +23,7 @@ std::unique_ptr<Engine> phantom_engine() {
 ServeSettings on_loopback(std::uint16_t port) {
     ServeSettings s;
     s.listen = {"127.0.0.1", port};
-    s.token_flag = "s3cret";
+    s.token.token = "s3cret";
     return s;
 }
 

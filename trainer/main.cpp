@@ -26,8 +26,8 @@
 #include "trainer/batch/stroke_script.h"
 #include "trainer/engine/engine.h"
 #include "trainer/engine/volume_session.h"
-#include "trainer/engine/weight_server.h"
 #include "trainer/window/error_dialog.h"
+#include "trainer/window/serve_control.h"
 #include "trainer/window/trainer_app.h"
 
 namespace {
@@ -223,24 +223,9 @@ void finish(TrainerFlags& f) {
     apply_learning_rate(f.learning_rate, o.training);
 }
 
-// The window's serve settings: the flags as given, resolved when its toggle starts serving.
+// The serve settings, window and headless alike: the flags as given, resolved when serving starts.
 ServeSettings serve_settings(const TrainerFlags& f) {
-    ServeSettings s;
-    s.listen = protocol::parse_host_port(f.listen);
-    s.token_flag = f.token.token;
-    s.token_file = f.token.file;
-    if (const char* env = std::getenv(protocol::kTokenEnvironment)) s.token_environment = env;
-    s.tls_mode = f.tls.mode;
-    s.tls_dir = f.tls.dir;
-    return s;
-}
-
-std::unique_ptr<WeightServer> start_server(const TrainerFlags& f, const Engine& engine) {
-    protocol::ServerOptions options;
-    options.listen = protocol::parse_host_port(f.listen);
-    options.token = protocol::resolve_token(f.token).value_or("");
-    options.tls = protocol::resolve_server_tls(f.tls, options.listen);
-    return std::make_unique<WeightServer>(engine, std::move(options));
+    return {.listen = protocol::parse_host_port(f.listen), .token = f.token, .tls = f.tls};
 }
 
 // Blocks SIGINT and SIGTERM in every thread (call before any thread starts) so that the main
@@ -323,16 +308,16 @@ void run_headless_mode(const TrainerFlags& f) {
     // Only a serving run waits for SIGINT/SIGTERM (sigwait, after training); blocked in any
     // other run they would be ignored until it ended, so Ctrl+C or a kill did nothing.
     const sigset_t stop = f.serve ? block_stop_signals() : sigset_t{};
-    std::unique_ptr<WeightServer> server;
+    ServeControl server(serve_settings(f));
     WeightsListener listener;
     if (f.serve)
         listener = [&](const Engine& e) {
-            if (!server) server = start_server(f, e);
-            server->publish(e);
+            if (!server.serving()) server.start(e);
+            server.publish(e);
         };
     auto engine = run_headless(f.o, listener);
-    if (server) {  // started by the listener when the engine was made
-        server->publish(*engine);
+    if (server.serving()) {  // started by the listener when the engine was made
+        server.publish(*engine);
         std::printf("serving the final weights (version %llu)%s\n",
                     static_cast<unsigned long long>(engine->version()),
                     f.serve_seconds > 0 ? "" : " until SIGINT/SIGTERM");

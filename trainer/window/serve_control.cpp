@@ -56,14 +56,9 @@ void ServeControl::start(const Engine& engine) {
 void ServeControl::listen(const Engine& engine) {
     protocol::ServerOptions options;
     options.listen = settings_.listen;
-    token_ = protocol::resolve_token(settings_.token_flag, settings_.token_file,
-                                     settings_.token_environment)
-                 .value_or("");
+    token_ = protocol::resolve_token(settings_.token).value_or("");
     options.token = token_;
-    protocol::TlsFlags tls;
-    tls.mode = settings_.tls_mode;
-    tls.dir = settings_.tls_dir;
-    options.tls = protocol::resolve_server_tls(tls, settings_.listen);
+    options.tls = protocol::resolve_server_tls(settings_.tls, settings_.listen);
     server_ = std::make_unique<WeightServer>(engine, std::move(options));
 }
 
@@ -87,8 +82,8 @@ ServeInfo ServeControl::info() const {
     info.tls_fingerprint = server.tls_fingerprint();
     TokenHint hint;
     if (!token_.empty()) {
-        if (settings_.token_file) {
-            hint.file = display_path(*settings_.token_file, home_folder(), std::string::npos);
+        if (settings_.token.file) {
+            hint.file = display_path(*settings_.token.file, home_folder(), std::string::npos);
             info.token = "the first line of " + hint.file + " (copy it to the render PC)";
         } else {
             hint.token = token_;

@@ -8,6 +8,8 @@
 #include <string>
 
 #include "protocol/endpoint.h"
+#include "protocol/tls_options.h"
+#include "protocol/token_source.h"
 
 namespace volpaint {
 
@@ -18,11 +20,9 @@ class WeightServer;
 // or a TLS identity is read (or made) only when serving begins.
 struct ServeSettings {
     protocol::HostPort listen;
-    std::optional<std::string> token_flag, token_file, token_environment;
-    std::string tls_mode = "auto";  // on|off|auto
-    std::string tls_dir;            // "": the default
+    protocol::TokenFlags token;
+    protocol::TlsFlags tls;
 };
-
 // What the panel shows while serving.
 struct ServeInfo {
     std::string address;           // where it listens, "0.0.0.0:47800"
