@@ -72,6 +72,20 @@ TEST(CommandLine, AnUnknownFlagNamesTheNearestKnownOnes) {
     EXPECT_EQ(error_of({"example", "a", "b"}), "unexpected argument 'b' (see --help)");
 }
 
+// CLI11 would read -quiet as -q -u -i -e -t and -help as -h: a help page and exit 0 where the
+// user typed a long flag with one dash. Negative numbers stay values.
+TEST(CommandLine, ALongFlagWithOneDashIsRefusedByName) {
+    EXPECT_EQ(error_of({"example", "-quiet"}),
+              "unknown flag -quiet (long flags take two dashes); did you mean --quiet?");
+    EXPECT_EQ(error_of({"example", "-hlep"}),
+              "unknown flag -hlep (long flags take two dashes); did you mean --help?");
+    EXPECT_EQ(error_of({"example", "-zzzzzz"}),
+              "unknown flag -zzzzzz (long flags take two dashes)");
+    Example e;
+    ASSERT_TRUE(parse_example(e, {"example", "--range", "-1", "-2.5", "-h"}) == false);
+    EXPECT_EQ(error_of({"example", "--range", "-1", "-2.5"}), "");
+}
+
 TEST(CommandLine, NearestFlagsByEditDistance) {
     cli::Program cli("example", "a test program");
     bool on = false;

@@ -1,6 +1,7 @@
 #include "common/base/cli.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
@@ -69,15 +70,33 @@ std::string without_dashes_or_value(const std::string& arg) {
     return name.substr(0, name.find('='));
 }
 
+// "; did you mean --a, --b or --c?" for the flags nearest `arg`, or `otherwise` when none is.
+std::string did_you_mean(const CLI::App& app, const std::string& arg,
+                         const std::string& otherwise) {
+    const std::vector<std::string> near = nearest_flags(app, arg);
+    std::string out;
+    for (std::size_t i = 0; i < near.size(); ++i)
+        out += (i == 0 ? "; did you mean " : i + 1 == near.size() ? " or " : ", ") + near[i];
+    return near.empty() ? otherwise : out + "?";
+}
+
 // "unknown flag --strokez; did you mean --strokes?", or "unexpected argument 'x'".
 std::string leftover_message(const CLI::App& app, const std::vector<std::string>& leftovers) {
     const std::string& first = leftovers.front();
     if (first.rfind("-", 0) != 0) return "unexpected argument '" + first + "' (see --help)";
-    std::string out = "unknown flag --" + without_dashes_or_value(first);
-    const std::vector<std::string> near = nearest_flags(app, first);
-    for (std::size_t i = 0; i < near.size(); ++i)
-        out += (i == 0 ? "; did you mean " : i + 1 == near.size() ? " or " : ", ") + near[i];
-    return out + (near.empty() ? " (see --help)" : "?");
+    return "unknown flag --" + without_dashes_or_value(first) +
+           did_you_mean(app, first, " (see --help)");
+}
+
+// CLI11 reads "-headless" as the short flags -h -e -a ..., so a long flag typed with one dash
+// would print the help (-h) and exit 0: refuse it and name the flag it was meant to be.
+void refuse_single_dash_words(const CLI::App& app, const std::vector<std::string>& args) {
+    for (const std::string& arg : args) {
+        if (arg.size() <= 2 || arg[0] != '-' || !std::isalpha(static_cast<unsigned char>(arg[1])))
+            continue;
+        throw std::invalid_argument("unknown flag " + arg + " (long flags take two dashes)" +
+                                    did_you_mean(app, "-" + arg, ""));
+    }
 }
 
 // CLI11's own words for a mistake, which already name the flag.
@@ -106,6 +125,7 @@ bool Program::parse(int argc, const char* const* argv) {
 }
 
 bool Program::parse(const std::vector<std::string>& args) {
+    refuse_single_dash_words(app_, args);
     // CLI11 takes the arguments last first.
     std::vector<std::string> reversed(args.rbegin(), args.rend());
     try {

@@ -250,22 +250,27 @@ void bench_volume_fetch(int fetches, const char* figure, const BenchTls* tls = n
     Server server(quiet_server(tls));
     Scene scene;
     scene.volume = identify_volume(*volume);
-    scene.materials = {{1, "brain", {1, 1, 1}, 1, false, 8}};
+    scene.materials = {{.id = 1, .style = {.name = "brain", .colour = {1, 1, 1}}}};
     server.set_scene(scene);
     server.set_volume(volume);
     std::vector<double> rates;
     for (int i = 0; i < fetches; ++i) {
         Client client(client_for(server));
         std::vector<Client*> one{&client};
-        spin_until(
-            one, [&] { return client.scene().has_value(); }, 5s);
+        if (!spin_until(
+                one, [&] { return client.scene().has_value(); }, 5s)) {
+            std::printf("volume fetch: no scene in 5 s: %s\n", client.last_error().c_str());
+            continue;
+        }
         const auto t0 = Clock::now();
         client.fetch_volume();
         spin_until(
             one, [&] { return client.volume_progress().state != FetchState::Fetching; }, 60s);
         const double s = std::chrono::duration<double>(Clock::now() - t0).count();
         if (client.volume_progress().state != FetchState::Done) {
-            std::printf("volume fetch failed: %s\n", client.volume_progress().error.c_str());
+            std::printf("volume fetch failed (%s): %s\n",
+                        to_string(client.volume_progress().state).c_str(),
+                        client.volume_progress().error.c_str());
             continue;
         }
         rates.push_back(double(scene.volume.voxel_bytes()) / 1e6 / s);
