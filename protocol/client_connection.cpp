@@ -1,9 +1,9 @@
 #include "protocol/client_connection.h"
 
 #include <algorithm>
-#include <iostream>
 #include <utility>
 
+#include "common/base/whole_line.h"
 #include "protocol/log_text.h"
 #include "protocol/tls.h"
 
@@ -16,6 +16,7 @@ ClientConnection::ClientConnection(asio::io_context& io, ClientOptions options)
       resolver_(io),
       connect_timer_(io),
       backoff_timer_(io),
+      good_timer_(io),
       backoff_(options_.backoff_initial),
       jitter_(std::random_device{}()) {}
 
@@ -116,9 +117,16 @@ void ClientConnection::on_connected() {
 }
 
 void ClientConnection::on_tls_handshake(const asio::error_code& ec) {
-    if (ec)
-        return lose("TLS handshake failed: " + log_safe(ec.message()) +
-                    " (does the trainer speak TLS? one without it needs --tls off here)");
+    if (ec) {
+        // A hint only where it fits: a trainer that answered with a TLS record speaks TLS.
+        const auto began_as_tls = stream_->peer_began_as_tls();
+        const std::string hint =
+            !began_as_tls ? " (does the trainer speak TLS? one without it needs --tls off here)"
+            : !*began_as_tls
+                ? " (the trainer's first bytes are not TLS: one without it needs --tls off here)"
+                : "";
+        return lose("TLS handshake failed: " + log_safe(ec.message()) + hint);
+    }
     const auto verdict = judge_trainer(options_.tls, options_.server.to_string(),
                                        peer_fingerprint(stream_->tls()->native_handle()));
     if (!verdict.trusted) return lose(verdict.message);
@@ -126,7 +134,7 @@ void ClientConnection::on_tls_handshake(const asio::error_code& ec) {
         if (options_.log)
             options_.log(verdict.message);
         else
-            std::clog << verdict.message << '\n';
+            write_whole_line(stderr, verdict.message);
     }
     on_secured();
 }
@@ -184,6 +192,10 @@ void ClientConnection::handle(const Frame& frame) {
         throw ProtocolError(ErrorCode::VersionMismatch,
                             "server speaks protocol version " + std::to_string(frame.version) +
                                 ", this client speaks " + std::to_string(kProtocolVersion));
+    // Until its HELLO is answered the renderer has not been accepted: nothing else counts yet.
+    if (!welcomed_ && frame.type != MessageType::Hello && frame.type != MessageType::Error)
+        throw ProtocolError(ErrorCode::ExpectedHello,
+                            to_string(frame.type) + " before the server answered HELLO");
     switch (frame.type) {
         case MessageType::Hello:
             return on_welcome(decode_welcome(frame));
@@ -210,8 +222,13 @@ void ClientConnection::on_welcome(const Welcome& welcome) {
     connect_timer_.cancel();
     server_name_ = welcome.server;
     state_ = ClientState::Connected;
-    backoff_ = options_.backoff_initial;
     counters_.connects++;
+    good_timer_.expires_after(options_.backoff_reset_after);
+    good_timer_.async_wait(guarded([](ClientConnection& self, const asio::error_code& ec) {
+        if (ec) return;
+        self.backoff_ = self.options_.backoff_initial;
+        self.counters_.good_connects++;
+    }));
     fetch_.on_connected();
 }
 
@@ -240,8 +257,13 @@ void ClientConnection::on_scene(Scene scene) {
 }
 
 // Why these weights cannot run with the scene held ("" when they can): a network built for
-// another input count would not fit the shader.
+// another input count would not fit the shader; two for one material leave it unclear which.
 std::string ClientConnection::weights_misfit(const WeightsMessage& message) const {
+    for (std::size_t i = 0; i < message.sets.size(); ++i)
+        for (std::size_t j = 0; j < i; ++j)
+            if (message.sets[i].material_id == message.sets[j].material_id)
+                return "WEIGHTS hold material " + std::to_string(message.sets[i].material_id) +
+                       " twice";
     if (!scene_) return {};
     const int inputs = scene_->spec.input_count();
     for (const WeightSet& w : message.sets)
@@ -316,6 +338,7 @@ void ClientConnection::drop_socket() {
     if (stream_) stream_->tcp().close(ignored);
     resolver_.cancel();
     connect_timer_.cancel();
+    good_timer_.cancel();
 }
 
 // Gives up this connection and schedules the next attempt; weights and scene stay.

@@ -21,6 +21,10 @@
 //   +-- to backoff_max, +-20 % jitter <--- RECONNECTING <--- lose(reason): from any state
 //                                                            above, on any failure below
 //
+// The back-off starts again from backoff_initial only once a connection has stayed up for
+// backoff_reset_after (good_timer_), not when HELLO is answered: a trainer that is accepted and
+// then refused at once is retried ever more slowly.
+//
 // Failures: resolve or connect failed, a TLS handshake failed or the certificate was not the
 // trainer's (then the token is never sent), no HELLO within connect_timeout, a read or write error,
 // a broken frame, a fatal ERROR, nothing heard for dead_after. lose() bumps the epoch, so every
@@ -105,7 +109,7 @@ class ClientConnection : public std::enable_shared_from_this<ClientConnection> {
     // SSL stream must outlive the operations in flight on it.
     std::shared_ptr<ByteStream> stream_;
     asio::ip::tcp::resolver resolver_;
-    asio::steady_timer connect_timer_, backoff_timer_;
+    asio::steady_timer connect_timer_, backoff_timer_, good_timer_;
     std::chrono::milliseconds backoff_;
     std::mt19937 jitter_;
     std::uint64_t epoch_ = 0;  // one per connection attempt; stale handlers compare it

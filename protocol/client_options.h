@@ -23,6 +23,10 @@ struct ClientOptions {
     std::chrono::milliseconds dead_after{10000};  // then drop the connection and reconnect
     std::chrono::milliseconds backoff_initial{100};
     std::chrono::milliseconds backoff_max{2000};
+    // A connection counts as good once it has stayed up this long: only then does the back-off
+    // start again from backoff_initial. A trainer that is accepted and then refused at once
+    // (a scene over the limits) is retried ever more slowly, not eight times a second.
+    std::chrono::milliseconds backoff_reset_after{3000};
     std::chrono::microseconds poll_budget{2000};  // most time one poll() spends on handlers
     // What this renderer can take: a SCENE over them is refused on arrival (the connection is
     // dropped, the last good scene kept), a volume over max_volume_bytes is never allocated.

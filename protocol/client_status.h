@@ -17,6 +17,7 @@ std::string to_string(ClientState state);  // defined in client.cpp
 struct ClientCounters {
     std::uint64_t connects = 0;        // accepted by a server (HELLO answered)
     std::uint64_t disconnects = 0;     // connections lost, refused or failed
+    std::uint64_t good_connects = 0;   // stayed up backoff_reset_after: the back-off was reset
     std::uint64_t scene_changes = 0;   // SCENE frames that changed something
     std::uint64_t weight_updates = 0;  // WEIGHTS frames
     std::uint64_t not_modified = 0;

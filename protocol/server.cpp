@@ -1,6 +1,5 @@
 #include "protocol/server.h"
 
-#include <iostream>
 #include <list>
 #include <mutex>
 #include <set>
@@ -11,6 +10,7 @@
 #include <asio.hpp>
 #include <asio/ssl.hpp>
 
+#include "common/base/whole_line.h"
 #include "common/volume/volume_hash.h"
 #include "protocol/messages.h"
 #include "protocol/server_session.h"
@@ -22,7 +22,7 @@ void ServerState::log(const std::string& line) const {
     if (options.log)
         options.log(line);
     else
-        std::clog << line << '\n';
+        write_whole_line(stderr, line);  // never mid-line into the trainer's progress
 }
 
 void ServerState::peer_log(const std::string& address, const std::string& line) {

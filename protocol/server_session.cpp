@@ -78,8 +78,12 @@ void ServerSession::on_secured(const asio::error_code& ec) {
     if (phase_ == Phase::Closed) return;
     if (ec) {
         state_.counters.tls_failures++;
+        const auto began_as_tls = stream_.peer_began_as_tls();
+        const std::string hint = began_as_tls && *began_as_tls
+                                     ? ""  // it spoke TLS: the hint would mislead
+                                     : " (a renderer without TLS? it needs --tls on)";
         log("protocol server: TLS handshake with " + peer_ + " failed: " + log_safe(ec.message()) +
-            " (a renderer without TLS? it needs --tls on)");
+            hint);
         return close();
     }
     secured_ = true;
@@ -200,13 +204,14 @@ void ServerSession::handle_hello(const Frame& frame) {
 
 void ServerSession::check_token() {
     const auto now = std::chrono::steady_clock::now();
-    const auto at = state_.peers.token_check_at(address_);
-    if (now < at) {  // this address failed recently: compare later, so guesses cannot be fast
+    const auto at = state_.peers.token_check_at(address_, now);
+    if (now < at) {  // this address, or all together, failed recently: compare later
         if (!hello_deadline_rearmed_) {  // bounds the wait behind other held HELLOs, too
             hello_deadline_rearmed_ = true;
             arm_deadline(state_.options.handshake_timeout, ErrorCode::Unauthorized,
                          "token not checked within " + ms(state_.options.handshake_timeout) +
-                             ": too many wrong tokens from this address, try again later");
+                             ": too many wrong tokens from this address or from all, try "
+                             "again later");
         }
         hello_timer_.expires_at(at);
         hello_timer_.async_wait([self = shared_from_this()](const asio::error_code& ec) {
@@ -219,12 +224,19 @@ void ServerSession::check_token() {
     const Hello hello = std::move(*held_hello_);
     held_hello_.reset();
     if (hello.token.empty() || !tokens_equal(state_.options.token, hello.token)) {
-        state_.peers.token_failed(address_, now);
+        if (state_.peers.token_failed(address_, now)) {
+            const auto& l = state_.options.peer_limits;
+            // Once until the budget is full again: the guesser may have thousands of addresses.
+            state_.log("protocol server: wrong tokens from all addresses over the budget (" +
+                       std::to_string(int(l.guess_burst)) + " at once, " +
+                       std::to_string(int(l.guesses_per_second)) +
+                       " a second): every token now waits its turn (last from " + address_ + ")");
+        }
         state_.counters.token_failures++;
         return fail(ErrorCode::Unauthorized,
                     hello.token.empty() ? "this server requires a token (--token)" : "wrong token");
     }
-    state_.peers.token_accepted(address_);
+    state_.peers.token_accepted(address_, now);
     accept_hello(hello);
 }
 

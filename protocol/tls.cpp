@@ -14,7 +14,8 @@
 #include <asio/ssl.hpp>
 
 #include "common/base/file_bytes.h"
-#include "common/base/user_dirs.h"
+#include "protocol/log_text.h"
+#include "protocol/private_file.h"
 
 namespace volpaint::protocol {
 
@@ -132,6 +133,17 @@ std::string read_pem(const std::filesystem::path& path) {
     return {bytes.begin(), bytes.end()};
 }
 
+// As ssh reads a private key: a key others can read is refused, naming the chmod that fixes it.
+std::string read_private_key(const std::filesystem::path& path) {
+    try {
+        auto text = read_private_file(path, Readers::OwnerOnly, kMaxPemBytes);
+        if (!text) throw std::runtime_error(quoted_path(path) + ": missing");
+        return *std::move(text);
+    } catch (const std::runtime_error& e) {
+        throw std::runtime_error(std::string("TLS identity ") + e.what());
+    }
+}
+
 // Readable by its owner only; written beside and renamed, as every file the project writes.
 void write_private_file(const std::filesystem::path& path, const std::string& text) {
     const auto* bytes = reinterpret_cast<const std::uint8_t*>(text.data());
@@ -142,7 +154,7 @@ TlsIdentity load_identity(const std::filesystem::path& cert_file,
                           const std::filesystem::path& key_file) {
     TlsIdentity id;
     id.certificate_pem = read_pem(cert_file);
-    id.private_key_pem = read_pem(key_file);
+    id.private_key_pem = read_private_key(key_file);
     const auto cert =
         parse_certificate(id.certificate_pem, "TLS identity '" + cert_file.string() + "'");
     const auto key = parse_key(id.private_key_pem, "TLS identity '" + key_file.string() + "'");
@@ -156,10 +168,8 @@ TlsIdentity load_identity(const std::filesystem::path& cert_file,
 
 // With `key` given (a key kept without its certificate: a crash between the two writes), the
 // certificate is made for it; that certificate was never served, so nobody pinned it.
-TlsIdentity create_identity(const std::filesystem::path& dir,
-                            const std::filesystem::path& cert_file,
+TlsIdentity create_identity(const std::filesystem::path& cert_file,
                             const std::filesystem::path& key_file, KeyPtr key) {
-    make_private_dir(dir);
     const bool new_key = !key;
     if (new_key) key = make_key();
     const auto cert = make_self_signed(key.get());
@@ -174,13 +184,18 @@ TlsIdentity create_identity(const std::filesystem::path& dir,
 
 TlsIdentity load_or_create_tls_identity(const std::filesystem::path& dir) {
     const auto cert_file = dir / kCertificateName, key_file = dir / kKeyName;
+    try {
+        secure_private_dir(dir, Readers::OwnerOnly);  // made 0700, or a loose one tightened
+    } catch (const std::runtime_error& e) {
+        throw std::runtime_error(std::string("TLS identity folder ") + e.what());
+    }
     const bool has_cert = std::filesystem::exists(cert_file);
     const bool has_key = std::filesystem::exists(key_file);
     if (has_cert && has_key) return load_identity(cert_file, key_file);
-    if (!has_cert && !has_key) return create_identity(dir, cert_file, key_file, nullptr);
+    if (!has_cert && !has_key) return create_identity(cert_file, key_file, nullptr);
     if (has_key) {
         const std::string where = "TLS identity '" + key_file.string() + "'";
-        return create_identity(dir, cert_file, key_file, parse_key(read_pem(key_file), where));
+        return create_identity(cert_file, key_file, parse_key(read_private_key(key_file), where));
     }
     throw std::runtime_error("TLS identity: '" + key_file.string() +
                              "' is missing beside its certificate; restore it, or delete '" +
@@ -201,12 +216,12 @@ std::string canonical_fingerprint(const std::string& text) {
     for (char c : body) {
         if (c == ':') continue;
         if (!std::isxdigit(static_cast<unsigned char>(c)))
-            throw std::invalid_argument("fingerprint '" + text + "': '" + std::string(1, c) +
-                                        "' is not a hex digit");
+            throw std::invalid_argument("fingerprint '" + log_safe(text) + "': '" +
+                                        log_safe(std::string(1, c)) + "' is not a hex digit");
         hex += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
     }
     if (hex.size() != 64)
-        throw std::invalid_argument("fingerprint '" + text +
+        throw std::invalid_argument("fingerprint '" + log_safe(text) +
                                     "': " + std::to_string(hex.size() / 2) +
                                     " bytes, a SHA-256 fingerprint has 32");
     std::string canonical = "SHA256";

@@ -1,20 +1,20 @@
 #include "protocol/trainer_trust.h"
 
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
-#include "common/base/user_dirs.h"
+#include "protocol/private_file.h"
 #include "protocol/tls.h"
 
 namespace volpaint::protocol {
 
 namespace {
 
+// A known-trainers file is a few lines per trainer; one near this size is not one.
+constexpr std::size_t kMaxKnownTrainersBytes = 1 << 20;
+
 std::string where(const std::filesystem::path& file, int line) {
-    std::string text = "'";  // appended: GCC 12 warns (-Wrestrict) on "literal" + std::string
-    text.append(file.string()).append("' line ").append(std::to_string(line));
-    return text;
+    return quoted_path(file) + " line " + std::to_string(line);
 }
 
 TrustVerdict refuse(std::string why) {
@@ -50,7 +50,7 @@ TrustVerdict judge_known(const KnownTrainers& known, const std::string& server,
         return refuse(std::string("TLS: ") + e.what());
     }
     return {true, "TLS: trusting the trainer at " + server + " on first use, certificate " +
-                      presented + " (kept in '" + known.file().string() + "')"};
+                      presented + " (kept in " + quoted_path(known.file()) + ")"};
 }
 
 }  // namespace
@@ -66,8 +66,10 @@ TrustVerdict judge_trainer(const ClientTls& tls, const std::string& server,
 }
 
 std::optional<KnownTrainers::Entry> KnownTrainers::find(const std::string& server) const {
-    std::ifstream in(file_);
-    if (!in) return std::nullopt;  // no file yet: nothing known
+    // Trust decided by a file others may change is no trust: checked as ssh checks its own.
+    const auto bytes = read_private_file(file_, Readers::Anyone, kMaxKnownTrainersBytes);
+    if (!bytes) return std::nullopt;  // no file yet: nothing known
+    std::istringstream in(*bytes);
     std::string text;
     for (int line = 1; std::getline(in, text); ++line) {
         const auto hash = text.find('#');
@@ -87,11 +89,8 @@ std::optional<KnownTrainers::Entry> KnownTrainers::find(const std::string& serve
 }
 
 void KnownTrainers::add(const std::string& server, const std::string& fingerprint) const {
-    if (file_.has_parent_path()) make_private_dir(file_.parent_path());
-    std::ofstream out(file_, std::ios::app);
-    out << server << ' ' << fingerprint << '\n';
-    if (!out.flush())
-        throw std::runtime_error("cannot add a trusted trainer to '" + file_.string() + "'");
+    // Never through a link: one to /dev/null would make every connection a first one.
+    append_private_file(file_, server + ' ' + fingerprint + '\n');
 }
 
 }  // namespace volpaint::protocol

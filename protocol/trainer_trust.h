@@ -27,6 +27,9 @@ TrustVerdict judge_trainer(const ClientTls& tls, const std::string& server,
                            const std::string& presented);
 
 // The trust-on-first-use store: one "HOST:PORT SHA256:..." per line, '#' starts a comment.
+// Read and appended as ssh treats known_hosts, only stricter (protocol/private_file.h): never
+// through a symbolic link, a regular file of this user's that nobody else may write, in a folder
+// nobody else may write; anything else is refused by name, with the chmod that fixes it.
 class KnownTrainers {
   public:
     explicit KnownTrainers(std::filesystem::path file) : file_(std::move(file)) {}
@@ -34,9 +37,11 @@ class KnownTrainers {
         std::string fingerprint;
         int line = 0;
     };
-    // Throws std::runtime_error naming file and line for a malformed line.
+    // Throws std::runtime_error naming file and line for a malformed line, or the file for
+    // loose permissions, a link, another owner.
     std::optional<Entry> find(const std::string& server) const;
-    // Appends; creates the file (and a private folder) when missing. Throws naming the file.
+    // Appends in one write; creates the file (0600, in a 0700 folder) when missing. Throws
+    // naming the file.
     void add(const std::string& server, const std::string& fingerprint) const;
     const std::filesystem::path& file() const { return file_; }
 

@@ -23,7 +23,8 @@ TrainerWeightSource::TrainerWeightSource(protocol::ClientOptions options,
                                          std::shared_ptr<const Volume> local)
     : client_(with_renderer_limits(options)),
       server_(options.server.to_string()),
-      local_(std::move(local)) {
+      local_(std::move(local)),
+      failures_("trainer " + server_) {
     if (local_) local_hash_ = volume_hash(*local_);
 }
 
@@ -107,10 +108,15 @@ std::shared_ptr<const RenderScene> TrainerWeightSource::poll_scene() {
 std::string TrainerWeightSource::take_event() {
     if (!note_.empty()) return std::exchange(note_, {});
     const auto& c = client_.counters();
+    if (c.good_connects != good_seen_) {
+        good_seen_ = c.good_connects;
+        failures_.recovered();
+    }
+    const auto now = FailureReport::Clock::now();
     const std::uint64_t errors = c.disconnects + c.errors;
-    if (errors == errors_seen_ || client_.last_error().empty()) return {};
+    if (errors == errors_seen_ || client_.last_error().empty()) return failures_.due(now);
     errors_seen_ = errors;
-    return client_.last_error();
+    return failures_.failed(client_.last_error(), now);
 }
 
 std::string TrainerWeightSource::failure() const {

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "protocol/client.h"
+#include "renderer/failure_report.h"
 #include "renderer/weight_source.h"
 
 namespace volpaint {
@@ -21,7 +22,8 @@ class TrainerWeightSource final : public WeightSource {
     std::vector<WeightSet> poll() override;
     std::shared_ptr<const RenderScene> poll_scene() override;
     std::string state() const override;
-    std::string take_event() override;  // each new connection error, once
+    // Each new connection error once; the same one again is summarised (renderer/failure_report.h).
+    std::string take_event() override;
     // Why no scene can come from this trainer as things stand ("" while one still may): the
     // volume fetch failed (hash mismatch, over the memory limit) and no local copy fits.
     std::string failure() const;
@@ -45,6 +47,8 @@ class TrainerWeightSource final : public WeightSource {
     std::shared_ptr<const Volume> checked_fetch_;  // the fetched volume whose hash was checked
     bool scene_pending_ = false;
     std::uint64_t errors_seen_ = 0;  // disconnects + ERROR frames already reported
+    std::uint64_t good_seen_ = 0;    // good connections already taken into failures_
+    FailureReport failures_;
     int uniform_vectors_ = 0;
     std::string note_;  // for take_event: a degradation the log should mention once
     std::map<std::uint32_t, std::uint64_t> baked_versions_;  // material id -> version baked

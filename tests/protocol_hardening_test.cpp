@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <thread>
 
 #include "protocol/log_text.h"
 #include "protocol_test_support.h"
@@ -252,6 +253,79 @@ TEST(ProtocolServerLog, ManyHostsShareOneBudgetForAll) {
     EXPECT_TRUE(wait_until([&] {
         return log.text().find("about all peers suppressed") != std::string::npos;
     })) << log.text();
+}
+
+std::size_t line_count(const std::string& text) {
+    return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
+
+double seconds_since(Clock::time_point t0) {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// Each address's "N lines suppressed" summary is a line of the all-peers budget too: 300 noisy
+// addresses add at most one aggregate line a second, not 300 summaries.
+TEST(ProtocolServerLog, SummariesOfManyHostsStayInsideTheBudgetForAll) {
+    LogSink log;
+    auto options = fast_server_options(log);
+    options.peer_limits.log_burst = 1;
+    options.peer_limits.log_per_second = 1;
+    options.peer_limits.log_burst_all = 30;
+    options.peer_limits.log_per_second_all = 2;
+    const auto t0 = Clock::now();
+    Server server(options);
+    for (int i = 0; i < 300; ++i)
+        for (int k = 0; k < 3; ++k) {  // one line each, so two suppressed per address
+            RawPeer bad(server.port(), host(8 + i / 250, 1 + i % 250));
+            bad.send_text("garbage");
+            bad.closed_by_server();
+        }
+    // Every per-address budget has room again after a second: the sweeps have summarised.
+    std::this_thread::sleep_for(2500ms);
+    const std::string text = log.text();
+    const double seconds = seconds_since(t0);
+    // The burst, the rate, one aggregate line per sweep (1 s), and the start-up line.
+    EXPECT_LE(double(line_count(text)), 30 + 2 * seconds + (seconds + 1) + 1) << text;
+    EXPECT_NE(text.find("about all peers suppressed"), std::string::npos) << text;
+    EXPECT_GE(server.stats().log_lines_suppressed, 600u);
+}
+
+// Guesses from many addresses, one each (so no address's own back-off holds them), share one
+// budget of failures: 200 addresses do not get 200 guesses at once.
+TEST(ProtocolTokenBudget, GuessesFromManyAddressesShareOneBudget) {
+    LogSink log;
+    auto options = hardened_options(log, "secret");
+    options.max_handshakes = 256;
+    options.peer_limits.guess_burst = 20;
+    options.peer_limits.guesses_per_second = 5;
+    Server server(options);
+    server.publish({make_weights(1, 1)});
+    const auto t0 = Clock::now();
+    // A renderer known to this trainer before the flood.
+    Client known(fast_client_options(server.port(), "secret"));
+    ASSERT_TRUE(client_gets_weights(known, 1)) << known.last_error();
+
+    std::vector<std::unique_ptr<RawPeer>> guessers;
+    for (int i = 0; i < 200; ++i) {
+        guessers.push_back(std::make_unique<RawPeer>(server.port(), host(9, 1 + i)));
+        guessers.back()->hello("guess" + std::to_string(i));
+    }
+    ASSERT_TRUE(wait_until([&] { return server.stats().token_failures >= 20; }, 10s));
+    std::this_thread::sleep_for(1s);
+    const auto failures = server.stats().token_failures;
+    const double seconds = seconds_since(t0);
+    // The burst and the rate since the first guess, plus one compared in the same instant.
+    EXPECT_LE(double(failures), 20 + 5 * seconds + 1) << failures << " in " << seconds << " s";
+    EXPECT_LT(failures, 200u);
+    const std::string text = log.text();
+    const std::string line = "wrong tokens from all addresses over the budget";
+    const auto said = text.find(line);
+    EXPECT_NE(said, std::string::npos) << text;
+    EXPECT_EQ(text.find(line, said + 1), std::string::npos) << text;  // once
+
+    // The known renderer's address is not held by the flood's budget.
+    Client again(fast_client_options(server.port(), "secret"));
+    EXPECT_TRUE(client_gets_weights(again, 1)) << again.last_error();
 }
 
 }  // namespace

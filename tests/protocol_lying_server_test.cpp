@@ -2,6 +2,8 @@
 // lie ends in a clear error naming the server, no crash, and little time and memory.
 #include <chrono>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -10,6 +12,7 @@
 
 #include "protocol/log_text.h"
 #include "protocol_test_support.h"
+#include "renderer/trainer_weight_source.h"
 
 namespace volpaint::protocol {
 namespace {
@@ -66,13 +69,18 @@ TEST(ProtocolLyingServer, WeightsForAnotherInputCountAreDroppedAndTheGoodOnesKep
     EXPECT_GE(client.counters().disconnects, 1u);
 }
 
-// 40 frozen materials for a renderer that bakes 8: refused on arrival, nothing built.
-TEST(ProtocolLyingServer, SceneOverTheBakedLimitIsRefusedOnArrival) {
+// A scene this renderer must refuse: more materials to bake than it bakes.
+Scene scene_over_the_baked_limit() {
     Scene scene = make_scene(1);
     scene.materials.clear();
     for (std::uint32_t id = 1; id <= 40; ++id)
         scene.materials.push_back({id, {std::to_string(id), {1, 1, 1}, 0.3f, {}}, true, 8});
-    LyingServer server(LyingServer::after_welcome({encode(scene)}));
+    return scene;
+}
+
+// 40 frozen materials for a renderer that bakes 8: refused on arrival, nothing built.
+TEST(ProtocolLyingServer, SceneOverTheBakedLimitIsRefusedOnArrival) {
+    LyingServer server(LyingServer::after_welcome({encode(scene_over_the_baked_limit())}));
     ClientOptions o = lying_client_options(server);
     o.limits.max_baked = 8;
     Client client(o);
@@ -192,6 +200,67 @@ TEST(ProtocolLyingServer, PeerTextIsEscapedAndCapped) {
     EXPECT_LT(client.last_error().size(), 400u);
     EXPECT_TRUE(error_says(client, "\\x1b[2J"));
     EXPECT_EQ(client.last_error().find('\x1b'), std::string::npos);
+}
+
+// A trainer that accepts the renderer and then sends a scene it must refuse, every time: the
+// renderer retries ever more slowly (100 ms doubling, a good connection would reset it) and its
+// log says the reason once and that it keeps retrying once, not a line per reconnect.
+TEST(ProtocolLyingServer, ARefusedSceneIsRetriedWithBackOffAndLoggedOnce) {
+    LyingServer server(LyingServer::after_welcome({encode(scene_over_the_baked_limit())}));
+    ClientOptions o;  // the renderer's own back-off, not the tests' fast one
+    o.server = {"127.0.0.1", server.port()};
+    TrainerWeightSource source(o, nullptr);
+    std::vector<std::string> lines;
+    const auto start = Clock::now();
+    // A window of 4 s, longer where a loaded machine has not yet tried three times.
+    while ((Clock::now() - start < 4s || server.connections() < 3) && Clock::now() - start < 30s) {
+        source.poll();
+        if (std::string line = source.take_event(); !line.empty()) lines.push_back(line);
+        std::this_thread::sleep_for(5ms);
+    }
+    std::string all;
+    for (const auto& l : lines) all += l + "\n";
+    // Retries after 100, 200, 400, 800, 1600 ms (+-20 %): at most 6 connections in 4 s, fewer
+    // on a slow machine, never more. Reset at every HELLO, it was about 32.
+    EXPECT_GE(server.connections(), 3);
+    EXPECT_LE(server.connections(), 7);
+    ASSERT_EQ(lines.size(), 2u) << all;
+    EXPECT_NE(lines[0].find("SCENE has 40 materials to bake"), std::string::npos) << all;
+    EXPECT_NE(lines[0].find("127.0.0.1:" + std::to_string(server.port())), std::string::npos);
+    EXPECT_NE(lines[1].find("retrying with back-off"), std::string::npos) << all;
+}
+
+// Nothing counts before the server has answered HELLO: a SCENE or WEIGHTS ahead of it is
+// refused, naming the server and what came.
+TEST(ProtocolLyingServer, SceneOrWeightsBeforeHelloAreRefusedByName) {
+    LyingServer scene_first({encode(make_scene(1))});
+    Client a(lying_client_options(scene_first));
+    ASSERT_TRUE(poll_until(a, [&] { return error_says(a, "before the server answered HELLO"); }))
+        << a.last_error();
+    EXPECT_TRUE(error_says(a, "SCENE before")) << a.last_error();
+    EXPECT_TRUE(error_says(a, "127.0.0.1:" + std::to_string(scene_first.port())));
+    EXPECT_FALSE(a.scene().has_value());
+
+    LyingServer weights_first({encode(WeightsMessage{1, {make_weights(1, 1)}})});
+    Client b(lying_client_options(weights_first));
+    ASSERT_TRUE(poll_until(b, [&] { return error_says(b, "before the server answered HELLO"); }))
+        << b.last_error();
+    EXPECT_TRUE(error_says(b, "WEIGHTS before")) << b.last_error();
+    EXPECT_TRUE(b.weights().empty());
+    EXPECT_EQ(b.counters().weight_updates, 0u);
+}
+
+// Two weight sets for one material: which one would the renderer draw? Refused by name.
+TEST(ProtocolLyingServer, DuplicateWeightSetIdsAreRefusedByName) {
+    LyingServer server(LyingServer::after_welcome(
+        {encode(make_scene(1)),
+         encode(WeightsMessage{1, {make_weights(1, 1), make_weights(1, 2)}})}));
+    Client client(lying_client_options(server));
+    ASSERT_TRUE(poll_until(client, [&] { return error_says(client, "material 1 twice"); }))
+        << client.last_error();
+    EXPECT_TRUE(error_says(client, "127.0.0.1:" + std::to_string(server.port())));
+    EXPECT_TRUE(client.weights().empty());
+    EXPECT_EQ(client.weights_generation(), 0u);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <mutex>
 
 #include "common/volume/volume_hash.h"
+#include "protocol/log_text.h"
 #include "protocol/tls.h"
 #include "protocol_test_support.h"
 #include "scratch_dir.h"
@@ -223,6 +224,91 @@ TEST(ProtocolTls, AMalformedKnownTrainersFileIsARefusalNamingItsLine) {
     EXPECT_NE(client.last_error().find("line 2"), std::string::npos) << client.last_error();
 }
 
+// What a renderer trusting by `known` says to a real TLS trainer (nothing: it got in). The
+// trainer's identity is kept beside `known`.
+struct KnownTrainersRun {
+    std::string error;
+    std::uint64_t served = 0;  // HELLOs the trainer accepted
+};
+KnownTrainersRun connect_with_known_trainers(const fs::path& known,
+                                             const std::string& content = {}) {
+    LogSink log;
+    Server server(tls_server_options(log, known.parent_path() / "identity"));
+    server.publish({make_weights(1, 1)});
+    if (!content.empty()) {
+        const std::string me = "127.0.0.1:" + std::to_string(server.port());
+        std::ofstream(known) << me << " " << content << "\n";
+    }
+    auto options = fast_client_options(server.port(), kToken);
+    options.tls.enabled = true;
+    options.tls.known_trainers = known;
+    options.log = [](const std::string&) {};
+    Client client(options);
+    poll_until(
+        client, [&] { return client.weights_generation() > 0 || !client.last_error().empty(); },
+        2000ms);
+    return {client.last_error(), server.stats().handshakes};
+}
+
+void expect_no_raw_control_bytes(const std::string& text) {
+    EXPECT_FALSE(std::any_of(text.begin(), text.end(), [](char c) {
+        return static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
+    })) << log_safe(text, 1000);
+}
+
+// A file others may write decides nothing: refused, naming the file, its mode and the fix.
+TEST(ProtocolTls, AKnownTrainersFileOthersMayWriteIsRefused) {
+    const auto dir = volpaint::testing::scratch_dir();
+    const auto known = dir / "known_trainers";
+    std::ofstream(known) << "# trainers this renderer trusts\n";
+    fs::permissions(known, fs::perms(0666));
+    const auto run = connect_with_known_trainers(known);
+    EXPECT_EQ(run.served, 0u);
+    EXPECT_NE(run.error.find("'" + known.string() + "'"), std::string::npos) << run.error;
+    EXPECT_NE(run.error.find("permissions 0666 are too open"), std::string::npos) << run.error;
+    EXPECT_NE(run.error.find("chmod go-w '" + known.string() + "'"), std::string::npos)
+        << run.error;
+}
+
+// A folder others may write to (they could swap the file): this user's own is tightened.
+TEST(ProtocolTls, AWorldWritableKnownTrainersFolderIsTightened) {
+    const auto dir = volpaint::testing::scratch_dir() / "open";
+    fs::create_directories(dir);
+    fs::permissions(dir, fs::perms(0777));
+    const auto run = connect_with_known_trainers(dir / "known_trainers");
+    EXPECT_EQ(run.served, 1u) << run.error;
+    EXPECT_EQ(fs::status(dir).permissions() & fs::perms(022), fs::perms::none);
+    EXPECT_EQ(fs::symlink_status(dir / "known_trainers").permissions() & fs::perms(077),
+              fs::perms::none);
+}
+
+// Appends never follow a link: to /dev/null every connection would be a first one, and a
+// dangling one would create its target wherever it points.
+TEST(ProtocolTls, AKnownTrainersLinkIsRefusedNotFollowed) {
+    const auto dir = volpaint::testing::scratch_dir();
+    fs::create_symlink("/dev/null", dir / "to_null");
+    auto run = connect_with_known_trainers(dir / "to_null");
+    EXPECT_EQ(run.served, 0u);
+    EXPECT_NE(run.error.find("is a symbolic link"), std::string::npos) << run.error;
+    EXPECT_NE(run.error.find(dir.string() + "/to_null'"), std::string::npos) << run.error;
+
+    fs::create_symlink(dir / "elsewhere", dir / "dangling");
+    run = connect_with_known_trainers(dir / "dangling");
+    EXPECT_EQ(run.served, 0u);
+    EXPECT_NE(run.error.find("is a symbolic link"), std::string::npos) << run.error;
+    EXPECT_FALSE(fs::exists(dir / "elsewhere"));
+}
+
+// The file's bytes quoted in a refusal are escaped: no ESC or BEL reaches the terminal.
+TEST(ProtocolTls, AKnownTrainersRefusalEscapesTheFilesBytes) {
+    const auto dir = volpaint::testing::scratch_dir();
+    const auto run = connect_with_known_trainers(dir / "known_trainers", "SHA256:\x1b]0;owned\x07");
+    EXPECT_EQ(run.served, 0u);
+    EXPECT_NE(run.error.find("line 1"), std::string::npos) << log_safe(run.error, 1000);
+    EXPECT_NE(run.error.find("\\x1b]0;owned\\x07"), std::string::npos) << log_safe(run.error, 1000);
+    expect_no_raw_control_bytes(run.error);
+}
+
 TEST(ProtocolTls, PlainAndTlsEndsThatMeetSaySoOnBothSides) {
     LogSink tls_log, plain_log;
     const auto dir = volpaint::testing::scratch_dir();
@@ -242,6 +328,37 @@ TEST(ProtocolTls, PlainAndTlsEndsThatMeetSaySoOnBothSides) {
     EXPECT_NE(secure.last_error().find("TLS handshake failed"), std::string::npos)
         << secure.last_error();
     EXPECT_NE(secure.last_error().find("--tls off"), std::string::npos) << secure.last_error();
+    // It answered with a frame, not a TLS record: the hint says so rather than asking.
+    EXPECT_NE(secure.last_error().find("first bytes are not TLS"), std::string::npos)
+        << secure.last_error();
+}
+
+// A trainer that answers in TLS records, however broken (here a ServerHello claiming 16 MiB),
+// speaks TLS: the refusal says what failed, without the hint that the trainer lacks TLS.
+TEST(ProtocolTls, ABrokenTlsAnswerGetsNoHintThatTheTrainerLacksTls) {
+    asio::io_context io;
+    asio::ip::tcp::acceptor acceptor(io, {asio::ip::make_address("127.0.0.1"), 0});
+    std::thread liar([&] {
+        asio::ip::tcp::socket socket(io);
+        acceptor.accept(socket);
+        std::array<std::uint8_t, 4096> buffer{};
+        asio::error_code ec;
+        socket.read_some(asio::buffer(buffer), ec);  // the ClientHello
+        const std::array<std::uint8_t, 9> record{0x16, 0x03, 0x03, 0x00, 0x04,
+                                                 0x02, 0xff, 0xff, 0xff};
+        asio::write(socket, asio::buffer(record), ec);
+        while (!ec) socket.read_some(asio::buffer(buffer), ec);  // until the client hangs up
+    });
+    std::string error;
+    {
+        Client client(pinned_client(acceptor.local_endpoint().port(), std::string(64, 'A')));
+        poll_until(client, [&] { return !client.last_error().empty(); });
+        error = client.last_error();
+    }
+    liar.join();
+    EXPECT_NE(error.find("TLS handshake failed"), std::string::npos) << error;
+    EXPECT_EQ(error.find("speak TLS"), std::string::npos) << error;
+    EXPECT_EQ(error.find("--tls off"), std::string::npos) << error;
 }
 
 // Refusals made before the TLS handshake (server full) and after it (wrong token) both reach

@@ -2,6 +2,7 @@
 // fingerprint in the form users compare by hand.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -92,6 +93,50 @@ TEST(TlsIdentity, AKeyWithoutItsCertificateGetsOne) {
     EXPECT_TRUE(second.created);
     EXPECT_EQ(second.private_key_pem, first.private_key_pem);
     EXPECT_EQ(load_or_create_tls_identity(dir).fingerprint, second.fingerprint);
+}
+
+// As ssh refuses a private key others can read: named with its mode and the fix, not used.
+TEST(TlsIdentity, AKeyOthersCanReadIsRefused) {
+    const auto dir = volpaint::testing::scratch_dir();
+    load_or_create_tls_identity(dir);
+    for (const auto mode : {fs::perms(0644), fs::perms(0666), fs::perms(0640)}) {
+        fs::permissions(dir / "trainer.key", mode);
+        const auto error = error_of(dir);
+        char octal[8];
+        std::snprintf(octal, sizeof octal, "%04o", static_cast<unsigned>(mode));
+        EXPECT_NE(error.find("'" + (dir / "trainer.key").string() + "'"), std::string::npos)
+            << error;
+        EXPECT_NE(error.find(std::string("permissions ") + octal + " are too open"),
+                  std::string::npos)
+            << error;
+        EXPECT_NE(error.find("chmod 600 '" + (dir / "trainer.key").string() + "'"),
+                  std::string::npos)
+            << error;
+    }
+    fs::permissions(dir / "trainer.key", fs::perms(0600));
+    EXPECT_EQ(error_of(dir), "");
+}
+
+TEST(TlsIdentity, AKeyThatIsALinkIsRefused) {
+    const auto dir = volpaint::testing::scratch_dir();
+    load_or_create_tls_identity(dir / "real");
+    load_or_create_tls_identity(dir / "linked");
+    fs::remove(dir / "linked" / "trainer.key");
+    fs::create_symlink(dir / "real" / "trainer.key", dir / "linked" / "trainer.key");
+    const auto error = error_of(dir / "linked");
+    EXPECT_NE(error.find("is a symbolic link"), std::string::npos) << error;
+}
+
+// A folder others may enter or write to, made before (or by hand): tightened to 0700.
+TEST(TlsIdentity, ALooseFolderIsTightened) {
+    const auto dir = volpaint::testing::scratch_dir() / "tls";
+    fs::create_directories(dir);
+    fs::permissions(dir, fs::perms(0777));
+    load_or_create_tls_identity(dir);
+    EXPECT_EQ(fs::status(dir).permissions() & fs::perms(077), fs::perms::none);
+    fs::permissions(dir, fs::perms(0755));
+    EXPECT_FALSE(load_or_create_tls_identity(dir).created);
+    EXPECT_EQ(fs::status(dir).permissions() & fs::perms(077), fs::perms::none);
 }
 
 TEST(TlsFingerprint, TakesTheFormsUsersTypeAndRefusesOthers) {

@@ -3,10 +3,21 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <string>
+
+#include "common/base/whole_line.h"
 
 namespace volpaint {
 
 namespace {
+
+// The server's log shares the terminal or file: each piece goes out whole (whole_line.h).
+template <typename... Args>
+std::string formatted(const char* format, Args... args) {
+    char text[512];
+    std::snprintf(text, sizeof text, format, args...);
+    return text;
+}
 
 constexpr double kQuietSeconds = 1.0;      // steps shorter than this print nothing
 constexpr double kBarRedrawSeconds = 0.1;  // a terminal bar moves smoothly at ten frames a second
@@ -29,11 +40,10 @@ ProgressStep::~ProgressStep() {
     if (elapsed < kQuietSeconds && !shown_) return;
     if (output_.terminal) {
         draw_bar(1.0, elapsed);
-        std::fputc('\n', output_.file);
+        write_at_once(output_.file, "\n");
     } else {
-        std::fprintf(output_.file, "%s: done in %.1f s\n", what_.c_str(), elapsed);
+        write_whole_line(output_.file, formatted("%s: done in %.1f s", what_.c_str(), elapsed));
     }
-    std::fflush(output_.file);
 }
 
 double ProgressStep::seconds_since(ProgressOutput::Clock::time_point t) const {
@@ -50,14 +60,13 @@ void ProgressStep::update(double fraction) {
         draw_bar(fraction_, elapsed);
     else
         print_line(fraction_, elapsed);
-    std::fflush(output_.file);
     last_shown_ = output_.now();
     shown_ = true;
 }
 
 void ProgressStep::make_room() {
     if (!bar_open_) return;
-    std::fputs("\r\033[K", output_.file);  // back to the line's start, erase to its end
+    write_at_once(output_.file, "\r\033[K");  // back to the line's start, erase to its end
     bar_open_ = false;
     // Drawn again at the next update, whatever the redraw interval says.
     last_shown_ = start_;
@@ -67,13 +76,14 @@ void ProgressStep::draw_bar(double fraction, double elapsed) {
     const int filled = static_cast<int>(fraction * kBarWidth + 0.5);
     const std::string bar = std::string(static_cast<std::size_t>(filled), '#') +
                             std::string(static_cast<std::size_t>(kBarWidth - filled), '.');
-    std::fprintf(output_.file, "\r\033[K%s [%s] %3.0f%% %.1f s", what_.c_str(), bar.c_str(),
-                 fraction * 100, elapsed);
+    write_at_once(output_.file, formatted("\r\033[K%s [%s] %3.0f%% %.1f s", what_.c_str(),
+                                          bar.c_str(), fraction * 100, elapsed));
     bar_open_ = true;
 }
 
 void ProgressStep::print_line(double fraction, double elapsed) {
-    std::fprintf(output_.file, "%s: %.0f%% (%.1f s)\n", what_.c_str(), fraction * 100, elapsed);
+    write_whole_line(output_.file,
+                     formatted("%s: %.0f%% (%.1f s)", what_.c_str(), fraction * 100, elapsed));
 }
 
 NamedProgress::NamedProgress(std::string prefix, ProgressOutput output)
