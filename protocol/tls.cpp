@@ -156,11 +156,11 @@ TlsIdentity load_identity(const std::filesystem::path& cert_file,
     id.certificate_pem = read_pem(cert_file);
     id.private_key_pem = read_private_key(key_file);
     const auto cert =
-        parse_certificate(id.certificate_pem, "TLS identity '" + cert_file.string() + "'");
-    const auto key = parse_key(id.private_key_pem, "TLS identity '" + key_file.string() + "'");
+        parse_certificate(id.certificate_pem, "TLS identity " + quoted_path(cert_file));
+    const auto key = parse_key(id.private_key_pem, "TLS identity " + quoted_path(key_file));
     if (X509_check_private_key(cert.get(), key.get()) != 1)
-        throw std::runtime_error("TLS identity: '" + key_file.string() + "' is not the key of '" +
-                                 cert_file.string() + "'");
+        throw std::runtime_error("TLS identity: " + quoted_path(key_file) + " is not the key of " +
+                                 quoted_path(cert_file));
     id.fingerprint = fingerprint_of(cert.get());
     id.certificate_file = cert_file;
     return id;
@@ -194,13 +194,13 @@ TlsIdentity load_or_create_tls_identity(const std::filesystem::path& dir) {
     if (has_cert && has_key) return load_identity(cert_file, key_file);
     if (!has_cert && !has_key) return create_identity(cert_file, key_file, nullptr);
     if (has_key) {
-        const std::string where = "TLS identity '" + key_file.string() + "'";
+        const std::string where = "TLS identity " + quoted_path(key_file);
         return create_identity(cert_file, key_file, parse_key(read_private_key(key_file), where));
     }
-    throw std::runtime_error("TLS identity: '" + key_file.string() +
-                             "' is missing beside its certificate; restore it, or delete '" +
-                             cert_file.string() +
-                             "' to make a new identity (renderers must then trust it anew)");
+    throw std::runtime_error("TLS identity: " + quoted_path(key_file) +
+                             " is missing beside its certificate; restore it, or delete " +
+                             quoted_path(cert_file) +
+                             " to make a new identity (renderers must then trust it anew)");
 }
 
 std::string certificate_fingerprint(const std::string& certificate_pem) {

@@ -163,6 +163,21 @@ TEST(ProtocolClient, ServerRestartedWhileClientsPoll) {
     for (Client* c : all) EXPECT_EQ(c->counters().connects, 2u);
 }
 
+// A connection counts as good (and resets the reconnect back-off) once it has stayed up for
+// backoff_reset_after, not when HELLO is answered: a trainer that refuses at once never resets it.
+TEST(ProtocolClient, AConnectionThatStaysUpIsCountedGood) {
+    LogSink log;
+    Server server(fast_server_options(log));
+    server.publish({make_weights(1, 1)});
+    auto options = fast_client_options(server.port());
+    options.backoff_reset_after = 300ms;
+    Client client(options);
+    ASSERT_TRUE(poll_until(client, [&] { return client.counters().connects == 1; }));
+    ASSERT_TRUE(poll_until(client, [&] { return client.counters().good_connects == 1; }))
+        << client.last_error();
+    EXPECT_EQ(client.counters().disconnects, 0u);
+}
+
 // A scripted server: accepts one connection on an ephemeral port and lets the test write to it.
 class FakeServer {
   public:
