@@ -250,7 +250,11 @@ void bench_volume_fetch(int fetches, const char* figure, const BenchTls* tls = n
     Server server(quiet_server(tls));
     Scene scene;
     scene.volume = identify_volume(*volume);
-    scene.materials = {{.id = 1, .style = {.name = "brain", .colour = {1, 1, 1}}}};
+    MaterialInfo brain;
+    brain.id = 1;
+    brain.style.name = "brain";
+    brain.style.colour = {1, 1, 1};
+    scene.materials = {brain};
     server.set_scene(scene);
     server.set_volume(volume);
     std::vector<double> rates;
