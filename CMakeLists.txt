@@ -42,6 +42,8 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 # Parallel gzip members for exported volumes (common/volume/deflate_writer.cpp, its only user).
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+# libtiff: the TIFF reader checks every page before ITK stacks them (common/volume/tiff_pages.h).
+pkg_check_modules(TIFF REQUIRED IMPORTED_TARGET libtiff-4)
 find_path(ASIO_INCLUDE_DIR asio.hpp REQUIRED)
 
 # Adds a library from every .cpp in the folders given (one folder, or the rooms of one) except a

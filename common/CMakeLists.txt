@@ -14,7 +14,7 @@ target_include_directories(volpaint_base PRIVATE ${CMAKE_BINARY_DIR}/generated)
 
 volpaint_folder_library(volpaint_volume common/volume)
 target_link_libraries(volpaint_volume PUBLIC volpaint_base PRIVATE ZLIB::ZLIB PkgConfig::XXHASH
-                      PkgConfig::DEFLATE)
+                      PkgConfig::DEFLATE PkgConfig::TIFF)
 # ITK's image I/O (DICOM through GDCM, NRRD, MetaImage, Analyze, TIFF) for common/volume/
 # itk_reader.cpp alone: its headers are found through that one file's flags, as system headers
 # (their warnings are not ours), so no other file's compile line, nor its build time, changes.

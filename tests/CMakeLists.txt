@@ -5,7 +5,7 @@ file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(volpaint_tests ${test_sources})
 target_include_directories(volpaint_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(volpaint_tests PRIVATE volpaint_renderer volpaint_trainer volpaint_protocol
-                      volpaint_common GTest::gtest_main)
+                      volpaint_common GTest::gtest_main PkgConfig::TIFF ZLIB::ZLIB)
 # Tests find shared data (the bench stroke files) and write scratch files relative to these.
 target_compile_definitions(volpaint_tests PRIVATE
   VOLPAINT_SOURCE_DIR="${CMAKE_SOURCE_DIR}" VOLPAINT_SCRATCH_DIR="${CMAKE_BINARY_DIR}/scratch"

@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include "binary_run.h"
 #include "lying_server.h"
 #include "protocol_test_support.h"
 #include "render_fixtures.h"
@@ -30,39 +31,11 @@ using namespace std::chrono_literals;
 using protocol::testing::LyingServer;
 using Clock = std::chrono::steady_clock;
 
-struct BinaryRun {
-    int exit_code = -1;
-    std::string output;  // stdout and stderr
-    double seconds = 0;
-    long max_rss_kb = -1;  // peak memory, where GNU time measured it
-};
+using testing::BinaryRun;
+using testing::run_binary;
 
-// Runs a binary of the build with a hard time limit; its output is read back from a file.
-BinaryRun run_binary(const std::string& name, const std::string& args) {
-    const auto out = testing::scratch_dir() / "output.txt";
-    const std::string path =
-        name.starts_with("/") ? name : std::string(VOLPAINT_BIN_DIR) + "/" + name;
-    const std::string command = "timeout 60 " + path + " " + args + " >" + out.string() + " 2>&1";
-    const auto start = Clock::now();
-    const int status = std::system(command.c_str());
-    BinaryRun run;
-    run.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-    run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    std::ifstream in(out);
-    std::stringstream text;
-    text << in.rdbuf();
-    run.output = text.str();
-    return run;
-}
-
-// The renderer under GNU time where it is installed, for its peak memory.
 BinaryRun run_renderer_measured(const std::string& args) {
-    const std::string renderer = std::string(VOLPAINT_BIN_DIR) + "/volpaint-renderer";
-    if (!std::filesystem::exists("/usr/bin/time")) return run_binary(renderer, args);
-    BinaryRun run = run_binary("/usr/bin/time", "-f 'max_rss_kb %M' " + renderer + " " + args);
-    if (const auto at = run.output.rfind("max_rss_kb "); at != std::string::npos)
-        run.max_rss_kb = std::stol(run.output.substr(at + 11));
-    return run;
+    return testing::run_measured("volpaint-renderer", args);
 }
 
 std::string connect_args(const LyingServer& server) {

@@ -11,6 +11,7 @@
 
 #include <zlib.h>
 
+#include "common/base/regular_file.h"
 #include "common/base/volume_error.h"
 
 namespace volpaint {
@@ -76,6 +77,7 @@ std::vector<std::uint8_t> gunzip(std::span<const std::uint8_t> compressed, const
 }
 
 std::vector<std::uint8_t> read_file_bytes(const std::string& path, std::uint64_t max_bytes) {
+    require_regular_file(path);
     std::ifstream in(path, std::ios::binary | std::ios::ate);
     if (!in) throw VolumeError(path, "cannot open: " + errno_text());
     const auto size = static_cast<std::uint64_t>(in.tellg());

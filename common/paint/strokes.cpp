@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/base/enum_names.h"
+#include "common/base/regular_file.h"
 
 namespace volpaint {
 
@@ -108,7 +109,8 @@ StrokeFile parse_strokes(const std::string& text, const std::string& name) {
     nlohmann::json j;
     try {
         j = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) {
+        // out_of_range too: a number beyond double's range (a radius of 1e400)
         fail(name, std::string("not valid JSON: ") + e.what());
     }
     if (!j.is_object()) fail(name, "top level must be a JSON object");
@@ -153,6 +155,7 @@ void check_strokes(const StrokeFile& file, const Dims& dims, const std::string& 
 }
 
 StrokeFile read_strokes(const std::string& path) {
+    if (const auto why = not_a_regular_file(path)) fail(path, *why);
     std::ifstream in(path, std::ios::binary);
     if (!in) fail(path, "cannot open for reading");
     std::ostringstream text;

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/base/json_field.h"
+#include "common/base/regular_file.h"
 
 namespace volpaint {
 
@@ -13,6 +14,7 @@ namespace {
 constexpr const char* kFormat = "volpaint-weights/1";
 
 nlohmann::json parse_file(const std::string& path) {
+    if (const auto why = not_a_regular_file(path)) throw std::runtime_error(path + ": " + *why);
     std::ifstream in(path);
     if (!in) throw std::runtime_error(path + ": cannot open weight file");
     try {

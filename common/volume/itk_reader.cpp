@@ -24,7 +24,10 @@
 
 #include "common/base/volume_error.h"
 #include "common/volume/dicom_meta.h"
+#include "common/volume/metaimage_files.h"
+#include "common/volume/nrrd_data_files.h"
 #include "common/volume/orientation.h"
+#include "common/volume/tiff_pages.h"
 #include "common/volume/volume_limits.h"
 #include "common/volume/voxel_codec.h"
 
@@ -150,33 +153,18 @@ void check_no_dicom_left_out(const std::string& folder, itk::GDCMSeriesFileNames
     }
 }
 
-// Where the voxels of a MetaImage start and how many bytes its data file holds from there.
-// MetaIO reports a short file on stderr but lets ITK carry on with the rest unfilled.
-void check_metaimage_bytes(itk::MetaImageIO& io, const std::string& path) {
+// Every data file a MetaImage names, checked before MetaIO reads it (metaimage_files.h).
+void check_metaimage_data(itk::MetaImageIO& io, const std::string& path,
+                          const LoadOptions& options) {
     const MetaImage& meta = *io.GetMetaImagePointer();
-    if (meta.CompressedData()) return;  // zlib checks its own stream
-    const std::string data_file = meta.ElementDataFileName();
-    std::uintmax_t needed = io.GetNumberOfComponents() * component_bytes(io.GetComponentType());
+    MetaImageVoxels voxels{
+        .dims = {},
+        .voxel_bytes = io.GetNumberOfComponents() * component_bytes(io.GetComponentType()),
+        .binary = meta.BinaryData(),
+        .header_size = meta.HeaderSize()};
     for (unsigned axis = 0; axis < io.GetNumberOfDimensions(); ++axis)
-        needed *= io.GetDimensions(axis);  // MetaIO's own Quantity() is 0 until voxels are read
-    std::filesystem::path data = path;
-    if (data_file == "LOCAL") {
-        std::ifstream in(path, std::ios::binary);
-        std::string line;
-        while (std::getline(in, line) && line.rfind("ElementDataFile", 0) != 0) {
-        }
-        needed += static_cast<std::uintmax_t>(in.tellg());
-    } else if (data_file.find_first_of("%") == std::string::npos && data_file != "LIST") {
-        data = std::filesystem::path(path).parent_path() / data_file;
-        if (meta.HeaderSize() > 0) needed += static_cast<std::uintmax_t>(meta.HeaderSize());
-    } else {
-        return;  // a file list or pattern: each slice is checked by MetaIO
-    }
-    const std::uintmax_t held = std::filesystem::file_size(data);
-    if (held < needed)
-        throw VolumeError(data.string(), "truncated: the header asks for " +
-                                             std::to_string(needed) + " bytes, the file holds " +
-                                             std::to_string(held));
+        voxels.dims.push_back(static_cast<std::int64_t>(io.GetDimensions(axis)));
+    check_metaimage_files(path, voxels, options.allow_outside_data_files);
 }
 
 // Slices GDCM or a TIFF folder stacked unevenly (a missing slice) would stretch the volume.
@@ -325,13 +313,17 @@ Volume to_volume(const ItkVolume& image, const Affine& affine, DataType type) {
 Volume read_volume(const std::string& path, ItkFormat format, const LoadOptions& options) {
     const std::vector<std::string> files = files_of(path, format, options);
     itk::ImageIOBase::Pointer io = image_io_for(format);
+    // Before ITK parses it: Teem opens what "data file:" names while it reads the header.
+    if (format == ItkFormat::Nrrd)
+        check_nrrd_data_files(files.front(), options.allow_outside_data_files);
     check_header(*io, files.size(), files.front(), options);
     const int channels = static_cast<int>(io->GetNumberOfComponents());
     const DataType type = data_type_of(io->GetComponentType(), channels);
     if (format == ItkFormat::Dicom)
         check_dicom_pixel_bytes(static_cast<itk::GDCMImageIO&>(*io), files);
     if (format == ItkFormat::MetaImage)
-        check_metaimage_bytes(static_cast<itk::MetaImageIO&>(*io), files.front());
+        check_metaimage_data(static_cast<itk::MetaImageIO&>(*io), files.front(), options);
+    if (format == ItkFormat::Tiff) check_tiff_pages_agree(files);
     const ItkVolume::Pointer image = read_image(files, io);
     if (files.size() > 1) check_even_slices(*image, path);
     const bool tiff = format == ItkFormat::Tiff;

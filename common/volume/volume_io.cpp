@@ -14,7 +14,9 @@
 
 #include "common/base/byte_order.h"
 #include "common/base/file_bytes.h"
+#include "common/base/regular_file.h"
 #include "common/base/volume_error.h"
+#include "common/volume/data_file_reference.h"
 #include "common/volume/itk_reader.h"
 #include "common/volume/nifti_header.h"
 #include "common/volume/reorient.h"
@@ -160,8 +162,8 @@ Volume load_raw(const std::string& sidecar_path, const LoadOptions& options) {
         if (spacing.size() != 3 || !(spacing[0] > 0 && spacing[1] > 0 && spacing[2] > 0))
             throw VolumeError(sidecar_path, "spacing must be 3 positive numbers");
         const std::uint64_t offset = j.value("offset", std::uint64_t{0});
-        std::filesystem::path raw = j.at("file").get<std::string>();
-        if (raw.is_relative()) raw = std::filesystem::path(sidecar_path).parent_path() / raw;
+        const std::filesystem::path raw = resolve_data_file(
+            sidecar_path, j.at("file").get<std::string>(), options.allow_outside_data_files);
 
         const Dims d{dims[0], dims[1], dims[2]};
         checked_float_bytes(d, channels, memory_limit_of(options), sidecar_path);
@@ -212,7 +214,9 @@ std::uint64_t default_memory_limit() {
 namespace {
 
 Volume load_in_file_axes(const std::string& path, const LoadOptions& options) {
-    if (!std::filesystem::exists(path)) throw VolumeError(path, "no such file");
+    // A folder is a DICOM series or a TIFF stack; anything else must be a regular file, not a
+    // FIFO that blocks the open or a device that never ends.
+    if (!std::filesystem::is_directory(path)) require_regular_file(path);
     const std::optional<ItkFormat> itk_format = itk_format_of(path);
     if (options.spacing && itk_format != ItkFormat::Tiff)
         throw VolumeError(path,

@@ -30,6 +30,9 @@ struct LoadOptions {
     // Keep the file's voxel order instead of reorienting to the closest RAS order (reorient.h),
     // e.g. to export results on the file's own grid.
     bool keep_file_axes = false;
+    // Let a header's data-file reference (NRRD, MetaImage, raw sidecar) leave the header's folder
+    // (data_file_reference.h); off, such a header is refused.
+    bool allow_outside_data_files = false;
 };
 
 // Half of physical memory: the default limit above.

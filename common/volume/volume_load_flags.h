@@ -1,6 +1,7 @@
 #pragma once
 // The command-line flags that steer how a volume is read, the same on every program that loads
-// one (the trainer and the renderer): --dicom-series, --spacing, --keep-file-axes.
+// one (the trainer and the renderer): --dicom-series, --spacing, --keep-file-axes,
+// --allow-outside-data-files.
 #include <string>
 
 #include "common/base/cli.h"

@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/base/regular_file.h"
+
 namespace volpaint {
 
 MaterialStyle default_style(std::span<const Rgb> used, const std::string& name) {
@@ -23,6 +25,7 @@ MaterialStyle StrokeScript::style_for(std::span<const Rgb> used) const {
 }
 
 StrokeScript read_stroke_script(const std::string& path) {
+    if (const auto why = not_a_regular_file(path)) throw StrokeError(path + ": " + *why);
     std::ifstream in(path, std::ios::binary);
     if (!in) throw StrokeError(path + ": cannot open for reading");
     std::stringstream text;
