@@ -30,9 +30,8 @@ std::optional<std::string> not_a_regular_file(const std::string& path) {
     // wait for a writer; the descriptor's own mode is the answer.
     struct stat st {};
     if (::stat(path.c_str(), &st) != 0)
-        return errno == ENOENT || errno == ENOTDIR
-                   ? "no such file"
-                   : std::string("cannot stat: ") + std::strerror(errno);
+        return std::string("cannot open: ") +
+               (errno == ENOENT || errno == ENOTDIR ? "no such file" : std::strerror(errno));
     if (!S_ISREG(st.st_mode)) return kind_of(st.st_mode);
     const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
     if (fd < 0) return std::string("cannot open: ") + std::strerror(errno);

@@ -7,8 +7,8 @@
 
 namespace volpaint {
 
-// Why `path` is not a regular file (after following symbolic links): "no such file", "is a
-// folder", "is a FIFO (named pipe), not a regular file", ...; nullopt when it is one.
+// Why `path` is not a regular file (after following symbolic links): "cannot open: no such
+// file", "is a folder", "is a FIFO (named pipe), not a regular file", ...; nullopt when it is one.
 std::optional<std::string> not_a_regular_file(const std::string& path);
 
 // Throws VolumeError naming `path` and the reason above.

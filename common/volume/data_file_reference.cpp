@@ -43,7 +43,7 @@ fs::path resolve_data_file(const std::string& header_path, const std::string& re
     const fs::path file = confined_data_file(header_path, reference, allow_outside, role);
     if (const auto why = not_a_regular_file(file.string()))
         throw VolumeError(header_path, role + " '" + reference + "' (" + file.string() + ") " +
-                                           (*why == "no such file" ? "is missing" : *why));
+                                           (*why == "cannot open: no such file" ? "is missing" : *why));
     return file;
 }
 

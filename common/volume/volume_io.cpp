@@ -216,6 +216,7 @@ namespace {
 Volume load_in_file_axes(const std::string& path, const LoadOptions& options) {
     // A folder is a DICOM series or a TIFF stack; anything else must be a regular file, not a
     // FIFO that blocks the open or a device that never ends.
+    if (!std::filesystem::exists(path)) throw VolumeError(path, "no such file");
     if (!std::filesystem::is_directory(path)) require_regular_file(path);
     const std::optional<ItkFormat> itk_format = itk_format_of(path);
     if (options.spacing && itk_format != ItkFormat::Tiff)
