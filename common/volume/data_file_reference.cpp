@@ -42,8 +42,9 @@ fs::path resolve_data_file(const std::string& header_path, const std::string& re
                            bool allow_outside, const std::string& role) {
     const fs::path file = confined_data_file(header_path, reference, allow_outside, role);
     if (const auto why = not_a_regular_file(file.string()))
-        throw VolumeError(header_path, role + " '" + reference + "' (" + file.string() + ") " +
-                                           (*why == "cannot open: no such file" ? "is missing" : *why));
+        throw VolumeError(header_path,
+                          role + " '" + reference + "' (" + file.string() + ") " +
+                              (*why == "cannot open: no such file" ? "is missing" : *why));
     return file;
 }
 

@@ -24,6 +24,9 @@ std::filesystem::path confined_data_file(const std::string& header_path,
                                          const std::string& reference, bool allow_outside,
                                          const std::string& role = "its data file");
 
+// More data files than this is no stack of slices but a header meant to keep the reader busy.
+constexpr std::int64_t kMaxDataFiles = std::int64_t{1} << 16;
+
 // The name a numbered pattern (MetaImage's and NRRD's "slice%03d.raw MIN MAX STEP") gives file
 // `index`. The pattern must hold exactly one integer conversion (both readers hand it to
 // sprintf); else VolumeError naming `header_path`.

@@ -15,6 +15,7 @@ std::string header_prefix(const std::string& path, std::uint64_t max_bytes) {
     std::ifstream in(path, std::ios::binary);
     in.read(text.data(), static_cast<std::streamsize>(text.size()));
     text.resize(static_cast<std::size_t>(in.gcount()));
+    if (!error && text.size() < size) text.resize(text.rfind('\n') + 1);  // npos + 1: empty
     return text;
 }
 

@@ -8,7 +8,8 @@
 
 namespace volpaint {
 
-// Up to `max_bytes` from the start of `path` (a header, possibly followed by voxels).
+// Up to `max_bytes` from the start of `path` (a header, possibly followed by voxels); when the
+// file is longer, only through the last line end within them, so no name is read cut short.
 std::string header_prefix(const std::string& path, std::uint64_t max_bytes);
 
 // Without leading white space, nor trailing white space and unprintable bytes (a "\r").

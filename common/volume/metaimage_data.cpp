@@ -14,8 +14,6 @@ namespace {
 
 // MetaIO copies names into 1024- and 2048-byte buffers with strcpy and sprintf.
 constexpr std::size_t kMaxName = 1000;
-// More files than this is no volume but a header meant to make the reader spin.
-constexpr std::int64_t kMaxFiles = std::int64_t{1} << 20;
 
 // A header line "Key = value" (MetaIO also takes ':'), or nothing when the line has neither.
 struct Field {
@@ -103,7 +101,7 @@ void read_list(MetaImageData& data, std::string_view value, std::string_view res
     }
     data.voxels_per_file = product(dims.first(static_cast<std::size_t>(file_rank)));
     const std::int64_t count = product(dims.subspan(static_cast<std::size_t>(file_rank)));
-    if (count > kMaxFiles)
+    if (count > kMaxDataFiles)
         throw VolumeError(name, "ElementDataFile LIST of " + std::to_string(count) + " files");
     while (static_cast<std::int64_t>(data.files.size()) < count && !rest.empty()) {
         const std::size_t end = rest.find('\n');

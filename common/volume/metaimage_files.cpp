@@ -14,8 +14,19 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A LIST of names lives in the header; anything past this is voxels (.mha) or no header.
+// Most headers end within the first bytes (an .mha's voxels follow); a LIST of names lives in the
+// header, so a header that does not parse within them is read again up to the larger bound.
+constexpr std::uint64_t kFirstHeaderBytes = 64 << 10;
 constexpr std::uint64_t kMaxHeaderBytes = 16 << 20;
+
+MetaImageData read_header(const std::string& path, std::span<const std::int64_t> dims) {
+    try {
+        return parse_metaimage_data(header_prefix(path, kFirstHeaderBytes), dims, path);
+    } catch (const VolumeError&) {
+        if (fs::file_size(path) <= kFirstHeaderBytes) throw;
+    }
+    return parse_metaimage_data(header_prefix(path, kMaxHeaderBytes), dims, path);
+}
 
 // One file of voxels to check: where, from which byte, how many bytes it must give, and what
 // messages call it ("its voxels", "slice 3").
@@ -116,8 +127,7 @@ std::vector<DataPiece> pieces_of(const std::string& header, const MetaImageData&
 
 void check_metaimage_files(const std::string& header_path, const MetaImageVoxels& voxels,
                            bool allow_outside_data_files) {
-    const MetaImageData data =
-        parse_metaimage_data(header_prefix(header_path, kMaxHeaderBytes), voxels.dims, header_path);
+    const MetaImageData data = read_header(header_path, voxels.dims);
     const std::vector<DataPiece> pieces =
         pieces_of(header_path, data, voxels, allow_outside_data_files);
     if (!voxels.binary) return;  // ASCII voxels: MetaIO parses text, no byte count to compare

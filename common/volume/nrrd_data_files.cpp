@@ -14,7 +14,6 @@ namespace volpaint {
 namespace {
 
 constexpr std::size_t kMaxHeaderBytes = 16 << 20;
-constexpr std::int64_t kMaxFiles = std::int64_t{1} << 20;
 
 std::int64_t number(std::string_view word, const std::string& name) {
     std::int64_t value = 0;
@@ -37,18 +36,21 @@ std::vector<std::string> pattern_names(const std::vector<std::string_view>& word
         throw VolumeError(name, "data file pattern from " + std::string(words[1]) + " to " +
                                     std::string(words[2]) + " by " + std::string(words[3]) +
                                     " names no files");
-    if ((last - first) / step >= kMaxFiles)
+    if ((last - first) / step >= kMaxDataFiles)
         throw VolumeError(
-            name, "data file pattern names more than " + std::to_string(kMaxFiles) + " files");
+            name, "data file pattern names more than " + std::to_string(kMaxDataFiles) + " files");
     std::vector<std::string> names;
     for (std::int64_t i = first; step > 0 ? i <= last : i >= last; i += step)
         names.push_back(numbered_name(std::string(words.front()), i, name));
     return names;
 }
 
-std::vector<std::string> list_names(std::string_view rest) {
+std::vector<std::string> list_names(std::string_view rest, const std::string& name) {
     std::vector<std::string> names;
-    while (!rest.empty() && static_cast<std::int64_t>(names.size()) <= kMaxFiles) {
+    while (!rest.empty()) {
+        if (static_cast<std::int64_t>(names.size()) == kMaxDataFiles)
+            throw VolumeError(
+                name, "data file LIST of more than " + std::to_string(kMaxDataFiles) + " files");
         const std::size_t end = rest.find('\n');
         const std::string_view line = trimmed_text(rest.substr(0, end));
         rest = end == std::string_view::npos ? std::string_view{} : rest.substr(end + 1);
@@ -74,7 +76,7 @@ std::vector<std::string> nrrd_data_file_names(std::string_view header, const std
         const std::string_view value = trimmed_text(line.substr(colon + 1));
         const std::vector<std::string_view> words = words_of(value);
         if (words.empty()) throw VolumeError(name, "an empty \"data file:\" field");
-        if (words.front() == "LIST") return list_names(header.substr(at));
+        if (words.front() == "LIST") return list_names(header.substr(at), name);
         if (words.front().find('%') != std::string_view::npos) return pattern_names(words, name);
         return {std::string(value)};
     }

@@ -11,7 +11,7 @@ namespace volpaint {
 
 // The names as the header gives them, in order; empty when the data is in the header's own file.
 // Throws VolumeError naming `name` for a pattern that is not one integer conversion, a zero step
-// or more than a million files.
+// or more than kMaxDataFiles files.
 std::vector<std::string> nrrd_data_file_names(std::string_view header, const std::string& name);
 
 // Reads the header at `path` and checks every data file it names; throws VolumeError naming the
