@@ -108,6 +108,9 @@ TEST(LyingVolumeFiles, MetaImageListWithAShortOrMissingSliceIsRefused) {
     expect_refused(dir / "gap.mhd", {"gap.mhd", "slice 1's data file 'gone.raw'", "is missing"});
     write_text(dir / "few.mhd", metaimage_header(4, "LIST") + "s0.raw\ns1.raw\n");
     expect_refused(dir / "few.mhd", {"few.mhd", "LIST names 2 files; the dimensions need 4"});
+    // MetaIO skips a last name without a line end and leaves its slice as memory held it.
+    write_text(dir / "open.mhd", metaimage_header(4, "LIST") + "s0.raw\ns1.raw\ns3.raw\ns3.raw");
+    expect_refused(dir / "open.mhd", {"open.mhd", "slice 3 ends the file without a line end"});
 }
 
 TEST(LyingVolumeFiles, MetaImagePatternWithAHoleOrAFormatIsRefused) {
@@ -118,6 +121,13 @@ TEST(LyingVolumeFiles, MetaImagePatternWithAHoleOrAFormatIsRefused) {
                    {"pattern.mhd", "slice 2's data file 'p002.raw'", "is missing"});
     write_bytes(dir / "p002.raw", ramp(64));
     EXPECT_EQ(load_error(dir / "pattern.mhd"), "");
+    // NRRD's numbered pattern (Teem, inside ITK) the same.
+    write_text(dir / "pattern.nhdr",
+               "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 8 8 4\nencoding: "
+               "raw\ndata file: q%03d.raw 0 3 1 2\n");
+    for (int z : {0, 1, 3}) write_bytes(dir / numbered("q00", z, ".raw"), ramp(64));
+    expect_refused(dir / "pattern.nhdr",
+                   {"pattern.nhdr", "slice 2's data file 'q002.raw'", "is missing"});
     // MetaIO hands the pattern to sprintf, and divides by a step of (3 - 0) / 4 = 0.
     write_text(dir / "format.mhd", metaimage_header(4, "p%s%n.raw 0 3 1"));
     expect_refused(dir / "format.mhd", {"format.mhd", "one integer conversion"});

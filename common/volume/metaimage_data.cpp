@@ -87,7 +87,7 @@ std::vector<std::string> pattern_files(std::string_view value, std::int64_t slic
 }
 
 // MetaIO's LIST: "LIST [N]" (each file holds N dimensions, default all but the last), then one
-// name per line, trailing spaces dropped.
+// name per line, trailing spaces dropped; every name must end with a line end.
 void read_list(MetaImageData& data, std::string_view value, std::string_view rest,
                std::span<const std::int64_t> dims, const std::string& name) {
     const auto words = words_of(value);
@@ -110,6 +110,13 @@ void read_list(MetaImageData& data, std::string_view value, std::string_view res
         if (line.empty())
             throw VolumeError(name, "ElementDataFile LIST: the name of slice " +
                                         std::to_string(data.files.size()) + " is an empty line");
+        // MetaIO drops a name that ends the file without a line end, and leaves that slice as
+        // the allocator gave it.
+        if (end == std::string_view::npos)
+            throw VolumeError(name,
+                              "ElementDataFile LIST: the name of slice " +
+                                  std::to_string(data.files.size()) +
+                                  " ends the file without a line end, so MetaIO would skip it");
         check_name_length(line, name);
         data.files.emplace_back(line);
     }
