@@ -10,7 +10,7 @@
 #include <sstream>
 #include <string>
 
-#include "tests/scratch_dir.h"
+#include <gtest/gtest.h>
 
 namespace volpaint::testing {
 
