@@ -160,6 +160,16 @@ TEST(LyingVolumeFiles, CompressedMetaImageMustInflateToItsVoxels) {
     write_bytes(dir / "slab.zraw", packed);
     write_text(dir / "slab.mhd", metaimage_header(8, "slab.zraw", "CompressedData = True\n"));
     expect_refused(dir / "slab.mhd", {"slab.mhd", "slab.zraw", "inflate to 256 bytes"});
+    // A LIST of zlib slices: each must inflate to its 64 bytes.
+    std::string names;
+    for (int z = 0; z < 4; ++z) {
+        write_bytes(dir / numbered("z", z, ".zraw"), zlib_of(ramp(z == 1 ? 40 : 64)));
+        names += numbered("z", z, ".zraw\n");
+    }
+    write_text(dir / "slices.mhd", metaimage_header(4, "LIST", "CompressedData = True\n") + names);
+    expect_refused(dir / "slices.mhd", {"slices.mhd", "slice 1", "z1.zraw", "inflate to 40 bytes"});
+    write_bytes(dir / "z1.zraw", zlib_of(ramp(64)));
+    EXPECT_EQ(load_error(dir / "slices.mhd"), "");
 }
 
 void write_tiff_pages(const fs::path& path, const std::vector<std::pair<int, int>>& sizes) {
