@@ -22,10 +22,6 @@ out=$(cd "$out" && pwd)
 export XDG_DATA_HOME="$out/xdg" XDG_CONFIG_HOME="$out/config" NO_AT_BRIDGE=1 GSETTINGS_BACKEND=memory
 trainer= xvfb=
 trap 'stop_watching "$trainer"' EXIT
-wait_for_line() {  # LOG PATTERN SECONDS
-  for _ in $(seq $(($3 * 10))); do grep -q "$2" "$1" && return 0; sleep 0.1; done
-  return 1
-}
 keys() { xdotool keydown "$1" keydown "$2" sleep 0.25 keyup "$2" keyup "$1"; }  # ImGui needs a held key
 repo=$(pwd)
 trainer_bin=$repo/build/bin/volpaint-trainer

@@ -17,10 +17,6 @@ out=$(cd "$out" && pwd)
 export HOME="$out" XDG_DATA_HOME="$out/xdg" XDG_CONFIG_HOME="$out/config"
 trainer= xvfb= holder=
 trap 'stop_watching "$trainer" "$holder"' EXIT
-wait_for_line() {  # LOG PATTERN SECONDS
-  for _ in $(seq $(($3 * 10))); do grep -q "$2" "$1" && return 0; sleep 0.1; done
-  return 1
-}
 port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
 echo s3cret-token >"$out/token"
 probe() { build/bin/volpaint-probe "127.0.0.1:$port" --token-file "$out/token" --timeout "$1" >"$out/probe.txt" 2>&1; }

@@ -45,6 +45,13 @@ find_window() {
   return 1
 }
 
+# wait_for_line LOG PATTERN SECONDS: returns 0 as soon as a line of LOG matches PATTERN (grep),
+# 1 when none has after SECONDS.
+wait_for_line() {
+  for _ in $(seq $(($3 * 10))); do grep -q "$2" "$1" && return 0; sleep 0.1; done
+  return 1
+}
+
 # fail MESSAGE...: ends the test named $name with "FAIL $name: MESSAGE" and exit status 1.
 fail() { echo "FAIL $name: $*"; exit 1; }
 

@@ -1,6 +1,9 @@
-// Where to paint next: the score prefers probabilities near 0.5 (and disagreement) far from paint,
+// Where to paint next: the score prefers probabilities near 0.5 (and disagreement) far from paint
+// but near where the material could be (p >= 0.5 or its paint), never in the air far from both,
 // and the ranking puts the top suggestion on such a spot.
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 #include "trainer/corrective/suggestions.h"
 
@@ -38,11 +41,49 @@ TEST(Suggestions, ScorePrefersUnsureVoxelsFarFromPaint) {
 
 TEST(Suggestions, DisagreementCountsLikeUncertainty) {
     Scene s;
+    s.cube(21, 16, 16, 8, 0.9f);  // the material, its border one voxel from (20, 20, 20)
     std::vector<float> q = s.p;
     q[s.at(20, 20, 20)] = 0.98f;  // both sure, of opposite answers
     const auto score = suggestion_scores(s.p, q, s.paint, {});
-    EXPECT_GT(score[s.at(20, 20, 20)], 0.9f);
+    EXPECT_GT(score[s.at(20, 20, 20)], 0.8f);
     EXPECT_LT(score[s.at(10, 20, 20)], 0.1f);
+}
+
+TEST(Suggestions, DoubtFarFromTheMaterialAndItsPaintScoresNothing) {
+    Scene s;
+    s.cube(4, 4, 4, 6, 0.9f);      // the material, in one corner
+    s.cube(24, 24, 24, 4, 0.45f);  // unsure, in the air across the volume
+    s.p[s.at(11, 6, 6)] = 0.4f;    // unsure, by the material's border
+    const SuggestionOptions o;
+    const auto score = suggestion_scores(s.p, {}, s.paint, o);
+    EXPECT_EQ(score[s.at(26, 26, 26)], 0.0f);
+    EXPECT_GT(score[s.at(11, 6, 6)], 0.5f);
+    for (const Suggestion& g : rank_suggestions(score, s.p, s.dims, o))
+        EXPECT_LT(g.voxel[0], 24) << "a suggestion in the air at " << g.voxel[0] << " "
+                                  << g.voxel[1] << " " << g.voxel[2];
+}
+
+TEST(Suggestions, WithNothingPredictedTheMaterialPaintAnchors) {
+    Scene s;  // nothing reaches p >= 0.5 yet
+    s.paint.apply({.axis = 2, .center = {6, 16, 16}, .radius = 2, .paint = Paint::Material}, 0);
+    s.cube(12, 14, 14, 4, 0.4f);  // unsure, a few voxels from the paint
+    s.cube(26, 14, 14, 4, 0.4f);  // as unsure, twenty voxels from it
+    const SuggestionOptions o;
+    const auto ranked = rank_suggestions(suggestion_scores(s.p, {}, s.paint, o), s.p, s.dims, o);
+    ASSERT_FALSE(ranked.empty());
+    EXPECT_GE(ranked.front().voxel[0], 12);
+    EXPECT_LT(ranked.front().voxel[0], 16);
+    for (const Suggestion& g : ranked) EXPECT_LT(g.voxel[0], 26);
+}
+
+TEST(Suggestions, NothingPredictedNorPaintedMaterialSuggestsNothing) {
+    Scene s;
+    s.cube(12, 12, 12, 6, 0.45f);  // unsure, but nothing says the material is near
+    s.paint.apply({.axis = 2, .center = {14, 14, 14}, .radius = 3, .paint = Paint::Background}, 0);
+    const SuggestionOptions o;
+    const auto score = suggestion_scores(s.p, {}, s.paint, o);
+    EXPECT_EQ(*std::max_element(score.begin(), score.end()), 0.0f);
+    EXPECT_TRUE(rank_suggestions(score, s.p, s.dims, o).empty());
 }
 
 TEST(Suggestions, TheTopSuggestionLiesInTheUnsureRegionFarFromPaint) {

@@ -11,6 +11,18 @@
 
 namespace volpaint {
 
+namespace {
+
+// Where the live material could be: where the network calls it material, and its own paint.
+std::vector<std::uint8_t> material_anchors(std::span<const float> p, const PaintLayer& paint) {
+    std::vector<std::uint8_t> anchor(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i)
+        anchor[i] = p[i] >= 0.5f || paint.at(std::int64_t(i)) == Paint::Material;
+    return anchor;
+}
+
+}  // namespace
+
 std::vector<float> suggestion_scores(std::span<const float> p, std::span<const float> second,
                                      const PaintLayer& paint, const SuggestionOptions& options) {
     const Dims dims = paint.dims();
@@ -19,17 +31,22 @@ std::vector<float> suggestion_scores(std::span<const float> p, std::span<const f
     std::vector<std::uint8_t> painted(p.size());
     for (const std::int64_t i : paint.painted()) painted[std::size_t(i)] = 1;
     const std::vector<float> distance2 = squared_distance_to(painted, dims);
+    const std::vector<float> anchor2 = squared_distance_to(material_anchors(p, paint), dims);
     const float reach = std::max(options.paint_reach, 1e-3f);
+    const float anchor_reach = std::max(options.material_reach, 1e-3f);
     const float near = options.near_paint_share;
     std::vector<float> score(p.size());
     for (std::size_t i = 0; i < p.size(); ++i) {
         const float unsure = 1.0f - std::abs(2.0f * p[i] - 1.0f);
         const float disagree = second.empty() ? 0.0f : std::abs(p[i] - second[i]);
         const float far = std::min(std::sqrt(distance2[i]) / reach, 1.0f);
+        // Doubt in the air far from the material (an early network's p = 0.5 everywhere) asks
+        // nothing worth a stroke: only what lies near where the material could be counts.
+        const float relevant = std::max(0.0f, 1.0f - std::sqrt(anchor2[i]) / anchor_reach);
         // Squared: the whole volume's faint doubt (p = 0.02 everywhere) must not outweigh a
         // patch of real doubt when slices are summed.
         const float doubt = std::max(unsure, disagree);
-        score[i] = doubt * doubt * (near + (1.0f - near) * far);
+        score[i] = doubt * doubt * (near + (1.0f - near) * far) * relevant;
     }
     return score;
 }

@@ -1,6 +1,7 @@
 #pragma once
 // Where to paint next, from what the trainer alone knows (no ground truth): voxels whose
-// probability is near 0.5, where a differently seeded network disagrees, far from any paint.
+// probability is near 0.5, where a differently seeded network disagrees, far from any paint,
+// but near where the material could be (its probable region, p >= 0.5, or its own paint).
 // Slices are ranked by the sum of that score, spots within a slice by connected regions of
 // high score, each spot at the point of its region farthest from the region's border.
 #include <array>
@@ -24,13 +25,17 @@ struct SuggestionOptions {
     // to `near_paint_share` at the paint and is whole from this distance on.
     float paint_reach = 16;
     float near_paint_share = 0.2f;
+    // Only voxels within this many voxels of where the material could be (p >= 0.5 or its
+    // material paint) score: whole at it, fading to nothing at this distance.
+    float material_reach = 12;
     int spots_per_slice = 4;
     // Pixels of a slice scoring at least this share of the slice's best form the regions.
     float region_share = 0.5f;
 };
 
-// Per voxel in [0, 1]: max(1 - |2p - 1|, |p - q|) squared, times the paint-distance factor.
-// `second` (q) may be empty (no second opinion yet).
+// Per voxel in [0, 1]: max(1 - |2p - 1|, |p - q|) squared, times the paint-distance factor,
+// times the nearness to the material (0 beyond material_reach; 0 everywhere when nothing is
+// predicted and nothing painted material). `second` (q) may be empty (no second opinion yet).
 std::vector<float> suggestion_scores(std::span<const float> p, std::span<const float> second,
                                      const PaintLayer& paint, const SuggestionOptions& options);
 

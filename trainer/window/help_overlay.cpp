@@ -15,7 +15,7 @@ const std::vector<std::pair<std::string, std::string>>& trainer_controls() {
         {"Shift + move", "put the crosshair (the other slices) under the cursor"},
         {"Alt + left drag", "grey window: right wider, up brighter (display only)"},
         {"Ctrl+Z / Ctrl+Y", "undo / redo a whole drag"},
-        {"next (panel)", "jump to where the trainer suggests painting"},
+        {"next (panel)", "jump to where the trainer suggests painting, near the material"},
         {"Ctrl+O", "open a volume (or drop a file or folder on the window)"},
         {"Ctrl+S / Ctrl+Shift+S", "save the session / save it as"},
         {"Ctrl+E", "export probability, labels and the slices shown"},

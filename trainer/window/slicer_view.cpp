@@ -35,6 +35,24 @@ std::array<std::int64_t, 3> SlicerView::voxel_of(ImVec2 p) const {
     return slice_voxel(axis, index, u, v);
 }
 
+ImVec2 SlicerView::screen_of(const Engine& engine, const std::array<std::int64_t, 3>& voxel) const {
+    const int lower = axis == 0 ? 1 : 0, higher = axis == 2 ? 1 : 2;  // the slice's u, v axes
+    return screen_at(engine, {float(voxel[lower]) + 0.5f, float(voxel[higher]) + 0.5f});
+}
+
+float SlicerView::ring_radius(const Engine& engine) const {
+    const auto [w, h] = extent(engine);
+    const std::int64_t across = frame.right == (axis == 0 ? 1 : 0) ? w : h;  // voxels
+    return std::max(6.0f, 4.0f * (image_max.x - image_min.x) / float(across));
+}
+
+void SlicerView::bring_into_view(const Engine& engine, const std::array<std::int64_t, 3>& voxel) {
+    if (zoom <= 1.0f && pan.x == 0 && pan.y == 0) return;
+    // The ring whole inside, and a little of what surrounds it.
+    const float margin = ring_radius(engine) + 8;
+    pan = pan_to_show(pan, screen_of(engine, voxel), pane, margin);
+}
+
 std::optional<std::array<std::int64_t, 3>> SlicerView::voxel_at(const Engine& engine,
                                                                 ImVec2 screen) const {
     const ImVec2 p = plane_at(engine, screen);
@@ -112,7 +130,7 @@ bool SlicerView::draw(const Engine& engine, ImVec2 box, ClassifiedView view,
                       const std::array<std::int64_t, 3>& cursor,
                       const std::optional<std::array<std::int64_t, 3>>& marker) {
     const auto [w, h] = extent(engine);
-    const int lower = axis == 0 ? 1 : 0, higher = axis == 2 ? 1 : 2;  // the texture's u, v axes
+    const int lower = axis == 0 ? 1 : 0;  // the voxel axis along the texture's u
     // On screen the frame's right and up axes run across and up, in millimetres: a volume of
     // 0.5 x 0.5 x 3 mm voxels is not shown squashed.
     const Spacing& sp = engine.volume().spacing();
@@ -131,20 +149,21 @@ bool SlicerView::draw(const Engine& engine, ImVec2 box, ClassifiedView view,
     ImDrawList* dl = ImGui::GetWindowDrawList();
     const ImVec2 clip_max{origin.x + box.x / panes, origin.y + box.y};
     dl->PushClipRect(origin, clip_max, true);
+    pane = {origin, clip_max};
     image_min = {origin.x + (box.x / panes - size.x) / 2 + pan.x,
                  origin.y + (box.y - size.y) / 2 + pan.y};
     image_max = {image_min.x + size.x, image_min.y + size.y};
     add_turned_image(dl, texture_id(slice_texture), frame, image_min, image_max);
     // Crosshairs: where the other two slicers' planes cut this one.
-    const ImVec2 c = screen_at(engine, {float(cursor[lower]) + 0.5f, float(cursor[higher]) + 0.5f});
+    const ImVec2 c = screen_of(engine, cursor);
     const ImU32 cross = IM_COL32(255, 220, 60, 140);
     dl->AddLine({c.x, image_min.y}, {c.x, image_max.y}, cross);
     dl->AddLine({image_min.x, c.y}, {image_max.x, c.y}, cross);
-    if (marker && (*marker)[axis] == index) {  // a ring of the simulated user's disk, 4 voxels
-        const ImVec2 m =
-            screen_at(engine, {float((*marker)[lower]) + 0.5f, float((*marker)[higher]) + 0.5f});
-        dl->AddCircle(m, std::max(6.0f, 4.0f * size.x / across * mm[frame.right]),
-                      IM_COL32(80, 255, 120, 230), 24, 2.0f);
+    ring.reset();
+    const ImU32 ring_colour = IM_COL32(80, 255, 120, 230);
+    if (marker && (*marker)[axis] == index) {  // a ring of the simulated user's disk
+        ring = screen_of(engine, *marker);
+        dl->AddCircle(*ring, ring_radius(engine), ring_colour, 24, 2.0f);
     }
     add_edge_labels(dl, frame, image_min, image_max);
     static constexpr const char* kPlanes[] = {"sagittal", "coronal", "axial"};
@@ -154,6 +173,7 @@ bool SlicerView::draw(const Engine& engine, ImVec2 box, ClassifiedView view,
                   kAxes[axis], static_cast<long long>(index));
     dl->AddText({origin.x + 4, origin.y + 2}, IM_COL32(230, 230, 230, 255), label);
     dl->PopClipRect();
+    classified_pane = classified_image = {};
     if (side) {
         ImGui::SameLine(0, 0);
         const ImVec2 o2 = ImGui::GetCursorScreenPos();
@@ -161,21 +181,26 @@ bool SlicerView::draw(const Engine& engine, ImVec2 box, ClassifiedView view,
         // The classified texture is the slice with a colour bar to its right (with_colour_bar).
         const float u_max = float(w) / float(classified_size[0]);
         const float v_max = float(h) / float(classified_size[1]);
-        // It follows the slice's zoom and pan, so the two panes show the same anatomy; the
-        // colour bar stays put at its unzoomed size.
-        constexpr float kScale = 0.9f;
-        const ImVec2 rest{size.x / zoom * kScale, size.y / zoom * kScale};  // at zoom 1
-        // The bar keeps its texels square: (W - w) of them across, h rows down its height.
-        const float bar = float(classified_size[0] - w) * rest.y / float(h);
-        const ImVec2 csize{rest.x * zoom, rest.y * zoom};
-        const ImVec2 centre{o2.x + (box.x / 2 - bar) / 2 + pan.x * kScale,
-                            o2.y + box.y / 2 + pan.y * kScale};
-        const ImVec2 cmin{centre.x - csize.x / 2, centre.y - csize.y / 2};
-        const ImVec2 cmax{cmin.x + csize.x, cmin.y + csize.y};
-        const float bar_x =
-            std::min(o2.x + (box.x / 2 - rest.x - bar) / 2 + rest.x, o2.x + box.x / 2 - bar);
-        dl->PushClipRect(o2, {bar_x, o2.y + box.y}, true);
+        // The classified pane is the slice pane scaled down just enough to leave room for the
+        // bar, and shows what the slice pane shows: the same part of the slice (zoom and pan),
+        // only smaller, so a zoomed-in spot can be read in both. The bar stays put at the
+        // unzoomed picture's height, its texels square: (W - w) across, h rows down.
+        const float pane_w = box.x / 2, rest_h = size.y / zoom;
+        const float bar_at_full = float(classified_size[0] - w) * rest_h / float(h);
+        constexpr float kGap = 4;
+        const float scale = std::max(0.1f, (pane_w - kGap) / (pane_w + bar_at_full));
+        const float bar = bar_at_full * scale;
+        const ImVec2 view_min{o2.x, o2.y + box.y * (1 - scale) / 2};
+        classified_pane = {view_min, {view_min.x + pane_w * scale, view_min.y + box.y * scale}};
+        classified_image =
+            same_field_of_view(pane, {image_min, image_max}, classified_pane.min, scale);
+        const ImVec2 cmin = classified_image.min, cmax = classified_image.max;
+        dl->PushClipRect(classified_pane.min, classified_pane.max, true);
         add_turned_image(dl, texture_id(classified_texture), frame, cmin, cmax, u_max, v_max);
+        if (ring) {  // the same ring on the classification, at the same spot
+            const ImVec2 m = carried_point(pane, *ring, classified_pane.min, scale);
+            dl->AddCircle(m, ring_radius(engine) * scale, ring_colour, 24, 2.0f);
+        }
         if (untrained) {
             const char* note = "not trained yet: paint material and not material";
             const ImVec2 t = ImGui::CalcTextSize(note);
@@ -183,8 +208,9 @@ bool SlicerView::draw(const Engine& engine, ImVec2 box, ClassifiedView view,
                         IM_COL32(220, 220, 220, 255), note);
         }
         dl->PopClipRect();
-        const float bar_y = o2.y + (box.y - rest.y) / 2;
-        dl->AddImage(texture_id(classified_texture), {bar_x, bar_y}, {bar_x + bar, bar_y + rest.y},
+        const float bar_x = classified_pane.max.x + kGap, bar_h = rest_h * scale;
+        const float bar_y = o2.y + (box.y - bar_h) / 2;
+        dl->AddImage(texture_id(classified_texture), {bar_x, bar_y}, {bar_x + bar, bar_y + bar_h},
                      {u_max, 0}, {1, v_max});
     }
     return hovered;

@@ -10,6 +10,7 @@
 
 #include "trainer/window/gl_texture.h"
 #include "trainer/window/slice_orientation.h"
+#include "trainer/window/slicer_viewport.h"
 
 namespace volpaint {
 
@@ -30,7 +31,12 @@ struct SlicerView {
     bool untrained = true;  // the shown material has no weights yet
     GlTexture slice_texture, classified_texture;
     ImVec2 image_min{0, 0}, image_max{0, 0};  // where the slice was drawn last frame
-    std::optional<ImVec2> last_dab;           // in voxel units, while a drag paints
+    ScreenRect pane;                          // the slice pane it was drawn in
+    // Side by side, the classified pane's view (left of its colour bar) and where its picture
+    // lay: the same field of view as the slice pane's (empty in the overlay view).
+    ScreenRect classified_pane, classified_image;
+    std::optional<ImVec2> ring;      // where the marker's ring was drawn last frame, if it was
+    std::optional<ImVec2> last_dab;  // in voxel units, while a drag paints
 
     // Slice extent in voxels (width, height).
     std::array<std::int64_t, 2> extent(const Engine& engine) const;
@@ -41,6 +47,13 @@ struct SlicerView {
     // The screen point of in-plane (u, v) in voxel units: plane_at's inverse.
     ImVec2 screen_at(const Engine& engine, ImVec2 plane) const;
     std::array<std::int64_t, 3> voxel_of(ImVec2 plane) const;
+    // The screen point of a voxel's centre projected onto this slicer's plane (last frame's).
+    ImVec2 screen_of(const Engine& engine, const std::array<std::int64_t, 3>& voxel) const;
+    // The marker's ring: a disk of 4 voxels, as the simulated user paints, at least 6 pixels.
+    float ring_radius(const Engine& engine) const;
+    // Pans a zoomed or panned slicer, keeping its zoom, so that `voxel` shows in the slice pane
+    // with room for its ring; a slicer at rest shows the whole slice already and stays.
+    void bring_into_view(const Engine& engine, const std::array<std::int64_t, 3>& voxel);
 
     // `grey_window`: the values shown black and white (the window and level).
     void refresh_textures(const Engine& engine, std::size_t material, ClassifiedView view,

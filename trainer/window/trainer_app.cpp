@@ -317,7 +317,8 @@ void TrainerApp::paint_panel() {
 }
 
 // "next" jumps the slicers to the trainer's next suggestion of where to paint (suggestions.h),
-// ranking again first when the live material's paint changed since the last ranking.
+// near where the live material could be, ranking again first when its paint changed since the
+// last ranking; a zoomed slicer pans to it.
 void TrainerApp::suggestion_panel() {
     if (!section("Where to paint next")) return;
     if (ImGui::Button("next")) jump_to_next_suggestion();
@@ -332,15 +333,22 @@ void TrainerApp::suggestion_panel() {
                     static_cast<long long>(s.voxel[0]), static_cast<long long>(s.voxel[1]),
                     static_cast<long long>(s.voxel[2]));
     } else {
-        ImGui::TextDisabled("unsure, disputed, far from paint");
+        ImGui::TextDisabled("unsure, disputed, near the material");
     }
 }
 
 void TrainerApp::jump_to_next_suggestion() {
-    if (!engine_->live().weights) {
-        message_ = "no suggestions before the live material has weights";
-        return;
-    }
+    const auto refuse = [this](const char* why) {  // on stdout too, for scripts and the terminal
+        message_ = why;
+        shown_suggestion_.reset();
+        std::printf("suggestion: none, %s\n", why);
+        std::fflush(stdout);
+    };
+    // Without material paint nothing says where the material is: any spot would be arbitrary.
+    if (engine_->live().paint.count(Paint::Material) == 0)
+        return refuse("paint some material first: suggestions lie near it");
+    if (!engine_->live().weights)
+        return refuse("no suggestions before the live material has weights");
     const std::size_t strokes = engine_->live().strokes().size();
     if (suggestions_.empty() || next_suggestion_ >= suggestions_.size() ||
         suggested_for_strokes_ != strokes) {
@@ -349,17 +357,15 @@ void TrainerApp::jump_to_next_suggestion() {
         suggested_for_strokes_ = strokes;
         next_suggestion_ = 0;
     }
-    if (suggestions_.empty()) {
-        message_ = "no suggestion: nothing unsure";
-        shown_suggestion_.reset();
-        return;
-    }
+    if (suggestions_.empty()) return refuse("nothing unsure near the material");
     shown_suggestion_ = suggestions_[next_suggestion_++];
     set_cursor(shown_suggestion_->voxel);
+    for (SlicerView& s : slicers_) s.bring_into_view(*engine_, shown_suggestion_->voxel);
     const auto& v = shown_suggestion_->voxel;  // also on stdout, for scripts and the terminal
     std::printf("suggestion %zu of %zu: axis %d, voxel %lld %lld %lld\n", next_suggestion_,
                 suggestions_.size(), shown_suggestion_->axis, static_cast<long long>(v[0]),
                 static_cast<long long>(v[1]), static_cast<long long>(v[2]));
+    std::fflush(stdout);
 }
 
 // A slider per slicer, beside the wheel, for jumping through the volume.

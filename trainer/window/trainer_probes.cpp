@@ -68,6 +68,36 @@ void TrainerProbes::print_layout(const std::array<SlicerView, 3>& slicers, const
             s.frame.up_flipped ? 1 : 0);
         std::fflush(stdout);
     }
+    for (const SlicerView& s : slicers) print_view(s, engine);
+}
+
+void TrainerProbes::print_view(const SlicerView& s, const Engine& engine) {
+    const auto print_if_changed = [](std::string& printed, const std::string& line) {
+        if (line == printed) return;
+        printed = line;
+        std::printf("%s\n", line.c_str());
+        std::fflush(stdout);
+    };
+    const auto rect = [](const ScreenRect& r) {
+        char text[64];
+        std::snprintf(text, sizeof text, "%.1f %.1f %.1f %.1f", r.min.x, r.min.y, r.max.x, r.max.y);
+        return std::string(text);
+    };
+    char zoom[96];
+    std::snprintf(zoom, sizeof zoom, "layout view %d zoom %.3f pan %.1f %.1f", s.axis, s.zoom,
+                  s.pan.x, s.pan.y);
+    print_if_changed(printed_views_[s.axis], std::string(zoom) + " pane " + rect(s.pane) +
+                                                 " image " + rect({s.image_min, s.image_max}) +
+                                                 " classified_pane " + rect(s.classified_pane) +
+                                                 " classified_image " + rect(s.classified_image));
+    std::string ring = "layout ring " + std::to_string(s.axis) + " none";
+    if (s.ring) {
+        char text[96];
+        std::snprintf(text, sizeof text, "layout ring %d at %.1f %.1f radius %.1f", s.axis,
+                      s.ring->x, s.ring->y, s.ring_radius(engine));
+        ring = text;
+    }
+    print_if_changed(printed_rings_[s.axis], ring);
 }
 
 void TrainerProbes::record_frame(const FrameTimes& times) {

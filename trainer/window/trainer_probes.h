@@ -48,6 +48,9 @@ class TrainerProbes {
     // Call each frame before the buffer swap with the running job's progress, if any: writes
     // job_screenshot_path once, on the first frame past a third of the job (its bar moving).
     void job_frame(std::optional<double> job_fraction, int width, int height);
+    // Each slicer's image rectangle ("layout slicer"), its panes' views ("layout view": the zoom,
+    // the slice pane, the classified pane and its picture) and the suggestion's ring ("layout
+    // ring"), each printed whenever it changes.
     void print_layout(const std::array<SlicerView, 3>& slicers, const Engine& engine);
     // The centre of a panel widget a scripted test clicks, printed whenever it moves (the panel
     // grows as features are added; a fixed coordinate in the test would break).
@@ -57,6 +60,7 @@ class TrainerProbes {
     void write_frame_log() const;
 
   private:
+    void print_view(const SlicerView& slicer, const Engine& engine);
     void write_png(const std::string& path, int width, int height) const;  // the framebuffer
 
     ProbeOptions options_;
@@ -64,6 +68,7 @@ class TrainerProbes {
     std::vector<FrameTimes> frames_;
     bool job_screenshot_written_ = false;
     std::array<ImVec2, 3> printed_layout_{};
+    std::array<std::string, 3> printed_views_, printed_rings_;
     std::map<std::string, ImVec2> printed_widgets_;
 };
 
