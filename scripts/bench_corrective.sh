@@ -5,7 +5,8 @@
 # clipped to their true class, and training goes on warm for 1 s. Two users: "errors" paints the
 # largest wrong regions of the slices (through the structure's bounding box) with the most wrong
 # voxels; "suggestions" paints where the trainer suggests (p near 0.5, a second network disagreeing,
-# far from paint) and asks the ground truth only for the label. Ground truth masks: written from
+# far from paint, near the predicted material or its paint) and asks the ground truth only for the
+# label. Ground truth masks: written from
 # Debian's mricron-data (COLIN_DIR elsewhere) into build/corrective/masks by make_corpus_strokes.py.
 # The trainer's training defaults (no position noise, position jitter 0.01); POSITION_NOISE=S adds
 # position noise (more of it guards three painted slices against overfitting position, but holds
