@@ -183,8 +183,8 @@ bool SlicerView::draw(const Engine& engine, ImVec2 box, ClassifiedView view,
         const float v_max = float(h) / float(classified_size[1]);
         // The classified pane is the slice pane scaled down just enough to leave room for the
         // bar, and shows what the slice pane shows: the same part of the slice (zoom and pan),
-        // only smaller, so a zoomed-in spot can be read in both. The bar stays put at the
-        // unzoomed picture's height, its texels square: (W - w) across, h rows down.
+        // only smaller, so a zoomed-in spot can be read in both. The bar keeps the unzoomed
+        // picture's height, its texels square: (W - w) across, h rows down.
         const float pane_w = box.x / 2, rest_h = size.y / zoom;
         const float bar_at_full = float(classified_size[0] - w) * rest_h / float(h);
         constexpr float kGap = 4;
@@ -208,7 +208,9 @@ bool SlicerView::draw(const Engine& engine, ImVec2 box, ClassifiedView view,
                         IM_COL32(220, 220, 220, 255), note);
         }
         dl->PopClipRect();
-        const float bar_x = classified_pane.max.x + kGap, bar_h = rest_h * scale;
+        // Beside the picture where its right edge shows (unzoomed), else beside the pane.
+        const float bar_x = std::clamp(cmax.x, classified_pane.min.x, classified_pane.max.x) + kGap;
+        const float bar_h = rest_h * scale;
         const float bar_y = o2.y + (box.y - bar_h) / 2;
         dl->AddImage(texture_id(classified_texture), {bar_x, bar_y}, {bar_x + bar, bar_y + bar_h},
                      {u_max, 0}, {1, v_max});
