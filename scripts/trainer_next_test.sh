@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # "next" on zoomed slicers, as a person uses it: under Xvfb, with real X events (xdotool), each
-# slicer is zoomed in with Ctrl + wheel and panned away with a middle drag, then a click on "next"
-# must bring the suggestion's ring inside its slicer's pane without changing the zoom, and every
-# classified pane must show the same field of view as its slice pane (tests/gui/
-# check_next_suggestion.py reads the layout lines the trainer prints). Run at full speed and at
-# five frames a second (--debug-frame-sleep-ms 200). Before any material paint, "next" says so
-# instead of jumping. Prints PASS or SKIP.
+# slicer is zoomed in with Ctrl + wheel and panned away with a middle drag; then each of two clicks
+# on "next" must bring the suggestion's ring inside every slicer's pane (panning only the slicers
+# it was out of) without changing the zoom, and every classified pane must show the same field of
+# view as its slice pane (tests/gui/check_next_suggestion.py reads the layout lines the trainer
+# prints). Run at full speed and at five frames a second (--debug-frame-sleep-ms 200). Before any
+# material paint, "next" says so instead of jumping. Prints PASS or SKIP.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 name=trainer_next
@@ -53,19 +53,27 @@ run_next() {
   sleep 3  # weights first: the button suggests nothing before the live material has some
   for axis in 0 1 2; do zoom_and_pan_away "$log" "$axis" "$3"; done
   sleep 1
-  local click nx ny
-  click=$(wc -l <"$log")
+  # Twice: the first suggestion lies out of the panned-away views; the second is checked against
+  # the views the first left (panned only if it is out of them).
+  local click grab nx ny n
   read -r _ _ _ nx ny <<<"$(grep "layout widget next_suggestion" "$log" | tail -1)"
-  xdotool mousemove "$nx" "$ny" sleep "$3" mousedown 1 sleep "$3" mouseup 1
-  wait_for_line "$log" "^suggestion 1 of " 30 || fail "$1: 'next' suggested nothing: $(tail -3 "$log")"
-  sleep 2  # the panned frames drawn
-  import -window root "$out/$1.png" && convert "$out/$1.png" "$out/$1.ppm" ||
-    fail "$1: could not grab the screen"
+  for n in 1 2; do
+    click[n]=$(wc -l <"$log")
+    xdotool mousemove "$nx" "$ny" sleep "$3" mousedown 1 sleep "$3" mouseup 1
+    wait_for_line "$log" "^suggestion $n of " 30 || fail "$1: 'next' suggested nothing: $(tail -3 "$log")"
+    sleep 2  # the panned frames drawn
+    import -window root "$out/$1-$n.png" && convert "$out/$1-$n.png" "$out/$1-$n.ppm" ||
+      fail "$1: could not grab the screen"
+    grab[n]=$(wc -l <"$log")
+  done
   xdotool key ctrl+q
   for _ in $(seq 300); do kill -0 "$trainer" 2>/dev/null || break; sleep 0.1; done
   wait "$trainer"; local status=$?; trainer=
   [ $status -eq 0 ] || fail "$1: trainer exited with $status: $(tail -5 "$log")"
-  python3 tests/gui/check_next_suggestion.py "$log" "$click" "$out/$1.ppm" || fail "$1: see $log"
+  for n in 1 2; do
+    python3 tests/gui/check_next_suggestion.py "$log" "${click[n]}" "$out/$1-$n.ppm" "${grab[n]}" ||
+      fail "$1, suggestion $n: see $log"
+  done
 }
 
 # No material paint yet: "next" must say so and leave the slicers where they are.
@@ -83,4 +91,4 @@ wait "$trainer"; trainer=
 
 run_next full 0 0.25
 run_next slow 200 0.6
-echo "PASS $name (screenshots: $out/full.png, $out/slow.png)"
+echo "PASS $name (screenshots: $out/full-1.png, $out/slow-1.png)"

@@ -3,9 +3,11 @@ lies inside each zoomed slicer's pane (panned there when it was out of view, the
 slicer's classified pane shows the same field of view as its slice pane, and the screen shows the
 ring, green, on each slice and on its classification.
 
-Usage: check_next_suggestion.py LOG CLICK_LINE SCREEN_PPM
+Usage: check_next_suggestion.py LOG CLICK_LINE SCREEN_PPM [GRAB_LINE]
 LOG: the trainer's stdout with --print-layout; CLICK_LINE: how many lines it had when "next" was
-clicked (what came before is the view before the jump); SCREEN_PPM: the screen grabbed after it.
+clicked (what came before is the view before the jump, the first suggestion after it is the one
+checked); SCREEN_PPM: the screen grabbed after it; GRAB_LINE: how many lines the log had then
+(the whole log when left out).
 """
 import re
 import sys
@@ -18,7 +20,7 @@ VIEW = re.compile(rf"layout view (\d) zoom {NUMBER} pan {NUMBER} {NUMBER} pane {
 RING = re.compile(rf"layout ring (\d) at {NUMBER} {NUMBER} radius {NUMBER}")
 SLICER = re.compile(rf"layout slicer (\d) slice \d+ image {RECT} voxels (\d+) (\d+) turned (\d) "
                     r"flips (\d) (\d)")
-SUGGESTION = re.compile(r"suggestion 1 of \d+: axis (\d), voxel (\d+) (\d+) (\d+)")
+SUGGESTION = re.compile(r"suggestion \d+ of \d+: axis (\d), voxel (\d+) (\d+) (\d+)")
 
 
 def last(pattern, lines, axis=None):
@@ -154,8 +156,10 @@ def check_field_of_view(axis, after, problems):
 def main():
     log, click_line, screen = sys.argv[1], int(sys.argv[2]), sys.argv[3]
     lines = open(log).read().splitlines()
+    if len(sys.argv) > 4:  # the log as it stood when the screen was grabbed
+        lines = lines[:int(sys.argv[4])]
     before = lines[:click_line]
-    s = last(SUGGESTION, lines[click_line:])
+    s = next((m for m in map(SUGGESTION.match, lines[click_line:]) if m), None)
     if not s:
         sys.exit("check: 'next' printed no suggestion after the click")
     voxel = [int(g) for g in s.groups()[1:]]
