@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The trainer window at five frames a second (--debug-frame-sleep-ms 200), driven with real X
 # events: a release and the next press inside one frame stay two drags (no line painted between
-# them), a Ctrl+S tap shorter than a frame saves, a slice scrolled afterwards is saved on quit, and
-# a Ctrl+Q tap a second after that wheel step quits. Prints PASS or SKIP.
+# them), a Ctrl+S tap shorter than a frame saves, three wheel clicks inside one frame step three
+# slices and that view change is saved on quit, and a Ctrl+Q tap a second after them quits.
+# Prints PASS or SKIP.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 name=trainer_slow_frames
@@ -35,8 +36,9 @@ xdotool key ctrl+s  # press and release within milliseconds
 for _ in $(seq 150); do [ -e "$out/session.vps" ] && break; sleep 0.1; done
 [ -e "$out/session.vps" ] || { echo "FAIL $name: a Ctrl+S tap at 5 frames a second did not save"; exit 1; }
 cp "$out/session.vps" "$out/saved_by_ctrl_s.vps"
-# A view change alone (the wheel scrolls the axial slice) must make quitting save again.
-xdotool mousemove "$ax" "$ay" sleep 0.5 click 4 sleep 1
+# A view change alone (the wheel scrolls the axial slice) must make quitting save again; three
+# clicks 10 ms apart fall inside one 200 ms frame and must each step a slice.
+xdotool mousemove "$ax" "$ay" sleep 0.5 click --repeat 3 --delay 10 4 sleep 1
 xdotool key ctrl+q
 # Quitting saves the session (fsync) and joins the training thread: on a loaded machine that
 # takes seconds. Anything before --exit-after's 60 s was the Ctrl+Q.
@@ -67,8 +69,9 @@ between = [(a, b) for a, b in dabs if 84 <= a <= 96 and 104 <= b <= 136]
 if between:
     problems.append(f"{len(between)} dabs between the drags, e.g. {between[:3]}")
 before, after = saved["view"]["cursor"][2], final["view"]["cursor"][2]
-if after != before + 1:
-    problems.append(f"the wheel's slice change was not saved on quit: slice {before} then {after}")
+if after != before + 3:
+    problems.append(f"three wheel clicks in one frame, then quit: slice {before} then {after}, "
+                    f"want {before + 3}")
 for p in problems:
     print("check:", p)
 print(f"{len(dabs)} dabs in {len(ends)} drags")

@@ -65,6 +65,38 @@ TEST(InputQueue, AModifierPressedAfterAKeyIsNotPartOfItsFrame) {
     EXPECT_EQ(keys_of_next_frame(queue, state), (Keys{kCtrl, kQ}));
 }
 
+// Three wheel clicks inside one slow frame step three slices, not one.
+TEST(InputQueue, EveryWheelClickOfASlowFrameCounts) {
+    InputQueue queue;
+    InputState state;
+    for (int i = 0; i < 3; ++i) queue.push_wheel(-1);
+    queue.replay_frame(state);
+    EXPECT_FLOAT_EQ(state.wheel, -3);
+    queue.replay_frame(state);
+    EXPECT_FLOAT_EQ(state.wheel, 0);  // a frame without wheel events has no wheel
+}
+
+// Ctrl pressed, the wheel turned twice, Ctrl released, the wheel turned once more, all inside
+// one frame: the two clicks zoom (seen with Ctrl down), the last steps the slice (without it).
+TEST(InputQueue, TheWheelIsSeenWithTheModifiersItWasTurnedWith) {
+    InputQueue queue;
+    InputState state;
+    push_keys(queue, {{kCtrl, true}});
+    queue.push_wheel(1);
+    queue.push_wheel(1);
+    push_keys(queue, {{kCtrl, false}});
+    queue.push_wheel(1);
+    EXPECT_EQ(keys_of_next_frame(queue, state), Keys{kCtrl});
+    EXPECT_FLOAT_EQ(state.wheel, 0);  // Ctrl went down in this frame: the wheel waits for it
+    EXPECT_EQ(keys_of_next_frame(queue, state), Keys{kCtrl});
+    EXPECT_FLOAT_EQ(state.wheel, 2);
+    EXPECT_EQ(keys_of_next_frame(queue, state), Keys{});
+    EXPECT_FLOAT_EQ(state.wheel, 0);
+    EXPECT_EQ(keys_of_next_frame(queue, state), Keys{});
+    EXPECT_FLOAT_EQ(state.wheel, 1);
+    EXPECT_TRUE(queue.empty());
+}
+
 // Two drags whose release and next press fall between two frames stay two drags: the UI sees
 // the button up for a frame, and the second press where it happened.
 TEST(InputQueue, AReleaseAndTheNextPressInOneFrameStayTwoDrags) {

@@ -19,6 +19,10 @@ void InputQueue::push_cursor_inside(bool inside) {
     events_.push_back({Kind::Inside, 0, inside, {}});
 }
 
+void InputQueue::push_wheel(float steps) {
+    if (steps != 0) events_.push_back({Kind::Wheel, 0, false, {0, steps}});
+}
+
 namespace {
 bool is_modifier(int key) {
     return key >= InputState::kFirstModifier && key <= InputState::kLastModifier;
@@ -27,8 +31,10 @@ bool is_modifier(int key) {
 
 std::size_t InputQueue::replay_frame(InputState& state) {
     state.cursor_path.clear();
+    state.wheel = 0;
     std::array<bool, InputState::kKeys> key_changed{};
     bool key_pressed = false;  // a key other than a modifier went down in this frame
+    bool any_key_changed = false, wheel_turned = false;
     std::size_t applied = 0;
     while (!events_.empty()) {
         const Event& e = events_.front();
@@ -41,9 +47,14 @@ std::size_t InputQueue::replay_frame(InputState& state) {
         if (e.kind == Kind::Key) {
             if (key_changed[e.code]) break;  // the second change of one key: next frame
             if (is_modifier(e.code) && key_pressed) break;  // the chord keeps its modifiers
-            key_changed[e.code] = true;
+            if (wheel_turned) break;  // the wheel's steps keep the keys they were made with
+            key_changed[e.code] = any_key_changed = true;
             key_pressed |= e.down && !is_modifier(e.code);
             state.keys[e.code] = e.down;
+        } else if (e.kind == Kind::Wheel) {
+            if (any_key_changed) break;
+            state.wheel += e.at.y;
+            wheel_turned = true;
         } else if (e.kind == Kind::Cursor) {
             state.cursor = e.at;
             state.cursor_path.push_back(e.at);

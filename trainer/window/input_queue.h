@@ -14,8 +14,12 @@
 //   - a modifier (Ctrl, Shift, Alt, Super) changes after another key went down: a chord's
 //     modifier released just after its key (xdotool's order, and a quick hand's) would otherwise
 //     be up in the very frame the key is seen pressed, and Ctrl+Q arrive as a plain Q.
+//   - the wheel turns after a key or button changed in this frame, or a key or button changes
+//     after the wheel turned: a wheel step is seen with the modifiers held when it happened
+//     (Ctrl + wheel zooms, the wheel alone steps the slice), never with the next ones.
 // Cursor moves applied in a frame are all kept (cursor_path), so a drag paints exactly the
-// samples between its press and its release, however slow the frames.
+// samples between its press and its release, however slow the frames. Wheel steps applied in a
+// frame are summed (wheel), so a slow frame steps the slice as often as the wheel clicked.
 #include <array>
 #include <cstddef>
 #include <deque>
@@ -39,6 +43,7 @@ struct InputState {
     bool cursor_inside = true;  // false after the cursor left the window
     CursorSample cursor;
     std::vector<CursorSample> cursor_path;  // every cursor position applied this frame, in order
+    float wheel = 0;                        // the wheel's steps applied this frame (up > 0)
 };
 
 class InputQueue {
@@ -47,6 +52,7 @@ class InputQueue {
     void push_button(int button, bool down);
     void push_cursor(float x, float y);
     void push_cursor_inside(bool inside);
+    void push_wheel(float steps);
 
     // Applies this frame's share of the queued events to `state` (see the rule above); returns
     // how many were applied.
@@ -54,12 +60,12 @@ class InputQueue {
     bool empty() const { return events_.empty(); }
 
   private:
-    enum class Kind { Key, Button, Cursor, Inside };
+    enum class Kind { Key, Button, Cursor, Inside, Wheel };
     struct Event {
         Kind kind;
         int code = 0;       // key or button
         bool down = false;  // pressed, or inside the window
-        CursorSample at;
+        CursorSample at;    // Cursor: where; Wheel: at.y, the steps
     };
     // Out-of-range codes (GLFW_KEY_UNKNOWN is -1) are never queued, so replay indexes freely.
     std::deque<Event> events_;

@@ -577,14 +577,17 @@ void TrainerApp::handle_slicer_input(SlicerView& s, bool hovered) {
     if (!left && !right) s.last_dab.reset();
     if (!hovered && !s.last_dab) return;
     if (hovered && io.MouseWheel != 0) {
+        // Every click of the wheel counts, however many one slow frame collected; a touchpad's
+        // fraction of a click still moves one.
+        const long clicks = io.MouseWheel > 0 ? std::max(1L, std::lround(io.MouseWheel))
+                                              : std::min(-1L, std::lround(io.MouseWheel));
         if (io.KeyCtrl) {
-            s.zoom = std::clamp(s.zoom * (io.MouseWheel > 0 ? 1.15f : 1 / 1.15f), 0.5f, 12.0f);
+            s.zoom = std::clamp(s.zoom * std::pow(1.15f, float(clicks)), 0.5f, 12.0f);
         } else {
             const Dims d = engine_->volume().dims();
             const std::int64_t n[3] = {d.x, d.y, d.z};
             auto c = cursor_;
-            c[s.axis] = std::clamp<std::int64_t>(c[s.axis] + (io.MouseWheel > 0 ? 1 : -1), 0,
-                                                 n[s.axis] - 1);
+            c[s.axis] = std::clamp<std::int64_t>(c[s.axis] + clicks, 0, n[s.axis] - 1);
             set_cursor(c);
         }
     }

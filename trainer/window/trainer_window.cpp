@@ -35,7 +35,7 @@ TrainerWindow::TrainerWindow(int width, int height, float ui_scale)
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;  // the layout is fixed; no imgui.ini beside the data
     // The backend's own callbacks would write keys and buttons straight into Dear ImGui; ours
-    // queue them and pass on only what needs no order (text, wheel, focus, monitors).
+    // queue them (the wheel too) and pass on only what needs no order (text, focus, monitors).
     ImGui_ImplGlfw_InitForOpenGL(glfw_.handle(), false);
     ImGui_ImplOpenGL3_Init(glsl_version_line().c_str());
     install_callbacks();
@@ -99,7 +99,10 @@ void TrainerWindow::install_callbacks() {
         ImGui_ImplGlfw_CursorEnterCallback(window, entered);
     });
     glfwSetCharCallback(w, ImGui_ImplGlfw_CharCallback);
-    glfwSetScrollCallback(w, ImGui_ImplGlfw_ScrollCallback);
+    glfwSetScrollCallback(w, [](GLFWwindow* window, double x, double y) {
+        events_of<Events>(window).input.push_wheel(float(y));
+        ImGui::GetIO().MouseWheelH += float(x);  // no one reads it in order
+    });
     glfwSetWindowFocusCallback(w, ImGui_ImplGlfw_WindowFocusCallback);
     glfwSetMonitorCallback(ImGui_ImplGlfw_MonitorCallback);
     double x = 0, y = 0;
@@ -120,6 +123,7 @@ void TrainerWindow::replay_input() {
     io.KeyShift = down(GLFW_KEY_LEFT_SHIFT, GLFW_KEY_RIGHT_SHIFT);
     io.KeyAlt = down(GLFW_KEY_LEFT_ALT, GLFW_KEY_RIGHT_ALT);
     io.KeySuper = down(GLFW_KEY_LEFT_SUPER, GLFW_KEY_RIGHT_SUPER);
+    io.MouseWheel += input_.wheel;
 }
 
 bool TrainerWindow::poll_events() {
