@@ -13,9 +13,10 @@ rm -rf "$out"; mkdir -p "$out"
 trainer= xvfb=
 trap 'stop_watching "$trainer"' EXIT
 start_xvfb "$out/xvfb.log" || { echo "FAIL $name: Xvfb did not start: $(tail -2 "$out/xvfb.log")"; exit 1; }
+# --exit-after leaves room for a loaded machine: the drags end about 15 s after a quick start.
 # No 3-D pane here: on llvmpipe auto's trial frames (half a second each, once the first weights
 # come) would swallow the drags' steps; the pane has its own run below.
-build/bin/volpaint-trainer --volume "$volume" --session "$out/session.vps" --exit-after 25 \
+build/bin/volpaint-trainer --volume "$volume" --session "$out/session.vps" --exit-after 40 \
   --screenshot "$out/trainer.png" --frame-log "$out/frames.txt" --print-layout --autosave-seconds 2 \
   --3d-view off >"$out/trainer.log" 2>&1 &
 trainer=$!
