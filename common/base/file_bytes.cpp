@@ -11,6 +11,7 @@
 
 #include <zlib.h>
 
+#include "common/base/byte_stream.h"
 #include "common/base/volume_error.h"
 
 namespace volpaint {
@@ -21,14 +22,6 @@ std::string errno_text() {
     return std::strerror(errno);
 }
 
-struct InflateStream {
-    z_stream zs{};
-    bool open = false;
-    ~InflateStream() {
-        if (open) inflateEnd(&zs);
-    }
-};
-
 }  // namespace
 
 bool is_gzip(std::span<const std::uint8_t> bytes) {
@@ -37,42 +30,8 @@ bool is_gzip(std::span<const std::uint8_t> bytes) {
 
 std::vector<std::uint8_t> gunzip(std::span<const std::uint8_t> compressed, const std::string& name,
                                  std::uint64_t max_bytes) {
-    InflateStream s;
-    // 15 + 32: accept gzip or zlib headers; concatenated gzip members are handled by the loop.
-    if (inflateInit2(&s.zs, 15 + 32) != Z_OK) throw VolumeError(name, "cannot start gzip inflate");
-    s.open = true;
-    std::vector<std::uint8_t> out;
-    out.resize(std::min<std::uint64_t>(max_bytes,
-                                       std::max<std::uint64_t>(compressed.size() * 4, 1 << 16)));
-    s.zs.next_in = const_cast<Bytef*>(compressed.data());
-    s.zs.avail_in = static_cast<uInt>(compressed.size());
-    std::size_t produced = 0;
-    for (;;) {
-        if (produced == out.size()) {
-            if (out.size() >= max_bytes)
-                throw VolumeError(name, "inflated data exceeds the memory limit of " +
-                                            std::to_string(max_bytes) + " bytes");
-            out.resize(std::min<std::uint64_t>(max_bytes, out.size() * 2));
-        }
-        s.zs.next_out = out.data() + produced;
-        s.zs.avail_out = static_cast<uInt>(std::min<std::size_t>(out.size() - produced, 1u << 30));
-        const int rc = inflate(&s.zs, Z_NO_FLUSH);
-        produced = static_cast<std::size_t>(s.zs.next_out - out.data());
-        if (rc == Z_STREAM_END) {
-            if (s.zs.avail_in == 0) break;
-            if (inflateReset(&s.zs) != Z_OK) throw VolumeError(name, "corrupt gzip stream");
-            continue;  // another gzip member follows
-        }
-        if (rc == Z_BUF_ERROR && s.zs.avail_in == 0)
-            throw VolumeError(name, "truncated gzip stream (ended after " +
-                                        std::to_string(produced) + " inflated bytes)");
-        if (rc != Z_OK && rc != Z_BUF_ERROR)
-            throw VolumeError(name,
-                              std::string("corrupt gzip stream: ") +
-                                  (s.zs.msg ? s.zs.msg : "inflate error " + std::to_string(rc)));
-    }
-    out.resize(produced);
-    return out;
+    ByteStream in = ByteStream::over(compressed, name);
+    return read_all(in, max_bytes);
 }
 
 std::vector<std::uint8_t> read_file_bytes(const std::string& path, std::uint64_t max_bytes) {

@@ -1,6 +1,7 @@
 #include "common/session/session.h"
 
 #include <cstring>
+#include <fstream>
 
 #include <zlib.h>
 #include <nlohmann/json.hpp>
@@ -192,7 +193,21 @@ void save_session(const std::string& path, const Session& session) {
     }
 }
 
+namespace {
+
+// The magic before anything else: a foreign file (a gzip named .vps) is refused from its first
+// eight bytes, never read whole or inflated.
+bool starts_with_magic(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    char head[8] = {};
+    return !in || (in.read(head, sizeof head) && std::memcmp(head, kMagic, 8) == 0);
+}
+
+}  // namespace
+
 Session load_session(const std::string& path) {
+    if (!starts_with_magic(path))
+        throw SessionError(path + ": not a volpaint session file (no VPSESS01 header)");
     std::vector<std::uint8_t> bytes;
     try {
         bytes = read_file_bytes(path, kMaxSessionBytes);

@@ -24,6 +24,7 @@
 
 #include "common/base/volume_error.h"
 #include "common/volume/dicom_meta.h"
+#include "common/volume/nrrd_header.h"
 #include "common/volume/orientation.h"
 #include "common/volume/volume_limits.h"
 #include "common/volume/voxel_codec.h"
@@ -179,6 +180,24 @@ void check_metaimage_bytes(itk::MetaImageIO& io, const std::string& path) {
                                              std::to_string(held));
 }
 
+// NRRD's reader allocates and fills the buffer its header declares before it finds the data
+// short (a 32 KB file claiming 800^3 doubles cost 4 GB): compare the two first.
+void check_nrrd_bytes(const itk::ImageIOBase& io, const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::vector<std::uint8_t> head(kNrrdHeaderProbeBytes);
+    in.read(reinterpret_cast<char*>(head.data()), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(in.gcount()));
+    const NrrdLayout layout = parse_nrrd_layout(head, path);
+    if (layout.several_files) return;  // each file is a slab; teem checks each
+    std::filesystem::path data = path;
+    if (!layout.data_file.empty())
+        data = std::filesystem::path(path).parent_path() / layout.data_file;
+    const auto why =
+        nrrd_shortfall(layout, io.GetImageSizeInBytes(), component_bytes(io.GetComponentType()),
+                       std::filesystem::file_size(data));
+    if (why) throw VolumeError(data.string(), *why);
+}
+
 // Slices GDCM or a TIFF folder stacked unevenly (a missing slice) would stretch the volume.
 void check_even_slices(const ItkVolume& image, const std::string& path) {
     double deviation = 0;
@@ -270,6 +289,8 @@ void check_header(itk::ImageIOBase& io, std::size_t file_count, const std::strin
     };
     const Dims dims{extent(0), extent(1), extent(2) * static_cast<std::int64_t>(file_count)};
     checked_float_bytes(dims, channels, memory_limit_of(options), path);
+    checked_stored_bytes(dims, channels, component_bytes(io.GetComponentType()),
+                         memory_limit_of(options), path);
 }
 
 ItkVolume::Pointer read_image(const std::vector<std::string>& files, itk::ImageIOBase* io) {
@@ -309,17 +330,88 @@ Affine tiff_affine(const ItkVolume& image, const std::optional<Spacing>& given) 
     return {{{v.x, 0, 0, 0}, {0, v.y, 0, 0}, {0, 0, v.z, 0}}};
 }
 
-Volume to_volume(const ItkVolume& image, const Affine& affine, DataType type) {
-    const auto size = image.GetLargestPossibleRegion().GetSize();
+Volume to_volume(const ItkVolume& geometry, std::vector<float> data, const Affine& affine,
+                 DataType type) {
+    const auto size = geometry.GetLargestPossibleRegion().GetSize();
     const Dims dims{static_cast<std::int64_t>(size[0]), static_cast<std::int64_t>(size[1]),
                     static_cast<std::int64_t>(size[2])};
-    const int channels = static_cast<int>(image.GetNumberOfComponentsPerPixel());
-    const float* voxels = image.GetBufferPointer();
-    std::vector<float> data(voxels, voxels + dims.count() * channels);
+    const int channels = static_cast<int>(geometry.GetNumberOfComponentsPerPixel());
     Volume volume(dims, channels, spacing_of(affine), std::move(data));
     volume.orientation = orientation_from_affine(affine);
     volume.source.datatype = type;
     return volume;
+}
+
+std::vector<float> copy_of_buffer(const ItkVolume& image) {
+    const float* voxels = image.GetBufferPointer();
+    return std::vector<float>(voxels, voxels + image.GetPixelContainer()->Size());
+}
+
+// The stored types a file's values can be read as into the volume's own buffer: those of 4 bytes
+// or fewer widen there in place, doubles through one buffer of their own. Others (64-bit
+// integers) go through ImageFileReader.
+std::optional<DataType> in_place_type(itk::IOComponentEnum component) {
+    using C = itk::IOComponentEnum;
+    switch (component) {
+        case C::UCHAR:
+            return DataType::UInt8;
+        case C::CHAR:
+            return DataType::Int8;
+        case C::USHORT:
+            return DataType::UInt16;
+        case C::SHORT:
+            return DataType::Int16;
+        case C::UINT:
+            return DataType::UInt32;
+        case C::INT:
+            return DataType::Int32;
+        case C::FLOAT:
+            return DataType::Float32;
+        case C::DOUBLE:
+            return DataType::Float64;
+        default:
+            return std::nullopt;
+    }
+}
+
+// The whole image's voxels as `io` stores them, converted to float32 in `values`.
+void read_values(itk::ImageIOBase& io, DataType stored, std::vector<float>& values) {
+    itk::ImageIORegion region(io.GetNumberOfDimensions());
+    for (unsigned axis = 0; axis < io.GetNumberOfDimensions(); ++axis) {
+        region.SetIndex(axis, 0);
+        region.SetSize(axis, io.GetDimensions(axis));
+    }
+    io.SetIORegion(region);
+    if (stored != DataType::Float64) {
+        io.Read(values.data());
+        widen_in_place(stored, values);
+        return;
+    }
+    std::vector<std::uint8_t> doubles(values.size() * sizeof(double));
+    io.Read(doubles.data());
+    decode_voxels(doubles, DataType::Float64, false, 0, 0, values);
+}
+
+// One file read by its ImageIO straight into the volume's buffer: the volume is held once, where
+// ImageFileReader held its own float buffer (and, for other stored types, one of those) that
+// to_volume then copied. The geometry is the reader's output information, as Update() sets it.
+std::optional<Volume> read_file_in_place(const std::string& file, itk::ImageIOBase& io,
+                                         DataType type, const std::optional<Spacing>& spacing,
+                                         bool tiff) {
+    const std::optional<DataType> stored = in_place_type(io.GetComponentType());
+    if (!stored) return std::nullopt;
+    auto reader = itk::ImageFileReader<ItkVolume>::New();
+    reader->SetImageIO(&io);
+    reader->SetFileName(file);
+    reader->UpdateOutputInformation();
+    const ItkVolume& geometry = *reader->GetOutput();
+    std::vector<float> values(geometry.GetLargestPossibleRegion().GetNumberOfPixels() *
+                              geometry.GetNumberOfComponentsPerPixel());
+    if (values.size() != static_cast<std::size_t>(io.GetImageSizeInComponents()))
+        return std::nullopt;
+    read_values(io, *stored, values);
+    const Affine affine = tiff ? tiff_affine(geometry, spacing) : ras_affine_of(geometry);
+    return to_volume(geometry, std::move(values), affine, type);
 }
 
 Volume read_volume(const std::string& path, ItkFormat format, const LoadOptions& options) {
@@ -332,11 +424,18 @@ Volume read_volume(const std::string& path, ItkFormat format, const LoadOptions&
         check_dicom_pixel_bytes(static_cast<itk::GDCMImageIO&>(*io), files);
     if (format == ItkFormat::MetaImage)
         check_metaimage_bytes(static_cast<itk::MetaImageIO&>(*io), files.front());
-    const ItkVolume::Pointer image = read_image(files, io);
-    if (files.size() > 1) check_even_slices(*image, path);
+    if (format == ItkFormat::Nrrd) check_nrrd_bytes(*io, files.front());
     const bool tiff = format == ItkFormat::Tiff;
-    const Affine affine = tiff ? tiff_affine(*image, options.spacing) : ras_affine_of(*image);
-    Volume volume = to_volume(*image, affine, type);
+    std::optional<Volume> read;
+    if (files.size() == 1)
+        read = read_file_in_place(files.front(), *io, type, options.spacing, tiff);
+    if (!read) {
+        const ItkVolume::Pointer image = read_image(files, io);
+        if (files.size() > 1) check_even_slices(*image, path);
+        const Affine affine = tiff ? tiff_affine(*image, options.spacing) : ras_affine_of(*image);
+        read = to_volume(*image, copy_of_buffer(*image), affine, type);
+    }
+    Volume volume = std::move(*read);
     if (tiff) volume.orientation = Orientation{};  // no qform, no sform: spacing alone
     volume.source.path = path;
     apply_nonfinite_policy(volume, options.nonfinite == NonFinitePolicy::Reject, path);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <optional>
+#include <utility>
 
 #include "common/volume/orientation.h"
 
@@ -47,6 +48,25 @@ std::vector<float> reordered_voxels(const Volume& v, const AxisCodes& order, con
     return out;
 }
 
+// Axes that only reverse (LPS to RAS: the usual case) need no second buffer: each voxel swaps
+// with its mirror image in place.
+void flip_in_place(Volume& v, const AxisCodes& order) {
+    const Dims& d = v.dims();
+    const int channels = v.channels();
+    auto mirror = [&](std::int64_t i, int axis) {
+        return order.negative[axis] ? extent(d, axis) - 1 - i : i;
+    };
+    for (std::int64_t z = 0; z < d.z; ++z)
+        for (std::int64_t y = 0; y < d.y; ++y)
+            for (std::int64_t x = 0; x < d.x; ++x) {
+                const std::size_t at = v.index(x, y, z);
+                const std::size_t to = v.index(mirror(x, 0), mirror(y, 1), mirror(z, 2));
+                if (to <= at) continue;  // each pair once
+                for (int ch = 0; ch < channels; ++ch)
+                    std::swap(v.data()[at + ch], v.data()[to + ch]);
+            }
+}
+
 }  // namespace
 
 bool reorient_to_closest_ras(Volume& volume) {
@@ -58,15 +78,20 @@ bool reorient_to_closest_ras(Volume& volume) {
     for (int c = 0; c < 3; ++c) dims[order->world[c]] = extent(d, c);
     const Dims to{dims[0], dims[1], dims[2]};
     const Affine affine = reordered_affine(m, *order, d);
-    Volume out(to, volume.channels(), spacing_of(affine), reordered_voxels(volume, *order, to));
-    out.source = volume.source;
-    const Orientation& was = volume.orientation;
-    out.orientation = orientation_from_affine(affine);
+    const Orientation was = volume.orientation;
+    if (order->world == std::array<int, 3>{0, 1, 2}) {
+        flip_in_place(volume, *order);
+        volume.set_spacing(spacing_of(affine));
+    } else {
+        Volume out(to, volume.channels(), spacing_of(affine), reordered_voxels(volume, *order, to));
+        out.source = volume.source;
+        volume = std::move(out);
+    }
+    volume.orientation = orientation_from_affine(affine);
     // Keep what the file said the world is (scanner, aligned, MNI...), now for the new grid.
-    if (was.sform_code > 0) out.orientation.sform_code = was.sform_code;
-    if (was.qform_code > 0) out.orientation.qform_code = was.qform_code;
-    out.orientation.xyzt_units = was.xyzt_units;
-    volume = std::move(out);
+    if (was.sform_code > 0) volume.orientation.sform_code = was.sform_code;
+    if (was.qform_code > 0) volume.orientation.qform_code = was.qform_code;
+    volume.orientation.xyzt_units = was.xyzt_units;
     return true;
 }
 

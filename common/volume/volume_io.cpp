@@ -13,10 +13,12 @@
 #include <nlohmann/json.hpp>
 
 #include "common/base/byte_order.h"
+#include "common/base/byte_stream.h"
 #include "common/base/file_bytes.h"
 #include "common/base/volume_error.h"
 #include "common/volume/itk_reader.h"
 #include "common/volume/nifti_header.h"
+#include "common/volume/nifti_reader.h"
 #include "common/volume/reorient.h"
 #include "common/volume/volume_limits.h"
 #include "common/volume/voxel_codec.h"
@@ -24,35 +26,6 @@
 namespace volpaint {
 
 namespace {
-
-Spacing spacing_from_pixdim(const NiftiHeader& h) {
-    auto fix = [](float v) { return std::isfinite(v) && v > 0 ? v : 1.0f; };
-    return {fix(h.pixdim[1]), fix(h.pixdim[2]), fix(h.pixdim[3])};
-}
-
-Volume decode_nifti(const NiftiHeader& h, std::span<const std::uint8_t> voxels,
-                    std::uint64_t offset, const std::string& data_path,
-                    const std::string& header_path, const LoadOptions& options) {
-    const DataType type = data_type_from_nifti(h.datatype, header_path);
-    const int channels = type == DataType::RGB24 ? 3 : 1;
-    checked_float_bytes(h.dims(), channels, memory_limit_of(options), header_path);
-    const std::uint64_t needed =
-        static_cast<std::uint64_t>(h.dims().count()) * bytes_per_voxel(type);
-    if (offset > voxels.size() || voxels.size() - offset < needed)
-        throw VolumeError(data_path,
-                          "truncated: header says " + std::to_string(needed) +
-                              " bytes of voxel data at offset " + std::to_string(offset) +
-                              ", the file holds " +
-                              std::to_string(voxels.size() > offset ? voxels.size() - offset : 0));
-    Volume volume(h.dims(), channels, spacing_from_pixdim(h));
-    decode_voxels(voxels.subspan(offset, needed), type, h.swapped, h.scl_slope, h.scl_inter,
-                  volume.data());
-    volume.orientation = h.orientation;
-    volume.source.path = header_path;
-    volume.source.datatype = type;
-    apply_nonfinite_policy(volume, options.nonfinite == NonFinitePolicy::Reject, data_path);
-    return volume;
-}
 
 std::string pair_partner(const std::string& path, const std::string& from, const std::string& to) {
     std::string base = path;
@@ -70,23 +43,21 @@ std::string pair_partner(const std::string& path, const std::string& from, const
 }
 
 Volume load_nifti(const std::string& path, const LoadOptions& options) {
-    const std::uint64_t limit = memory_limit_of(options);
     const bool is_img = path.ends_with(".img") || path.ends_with(".img.gz");
     const std::string header_path = is_img ? pair_partner(path, ".img", ".hdr") : path;
-    const auto header_bytes = read_file_bytes(header_path, limit + 1024 * 1024);
+    ByteStream header = ByteStream::open_file(header_path);
+    const auto header_bytes = read_nifti_header_bytes(header);
     if (is_analyze_header(header_bytes)) return load_with_itk(path, ItkFormat::Analyze, options);
     const NiftiHeader h = parse_nifti_header(header_bytes, header_path);
     if (h.single_file) {
         if (is_img)
             throw VolumeError(header_path,
                               "header says single-file .nii but was paired with " + path);
-        return decode_nifti(h, header_bytes, static_cast<std::uint64_t>(h.vox_offset), header_path,
-                            header_path, options);
+        return read_nifti_voxels(h, header, header_path, options);
     }
-    const std::string image_path = is_img ? path : pair_partner(header_path, ".hdr", ".img");
-    const auto image_bytes = read_file_bytes(image_path, limit + 1024 * 1024);
-    return decode_nifti(h, image_bytes, static_cast<std::uint64_t>(h.vox_offset), image_path,
-                        header_path, options);
+    ByteStream image =
+        ByteStream::open_file(is_img ? path : pair_partner(header_path, ".hdr", ".img"));
+    return read_nifti_voxels(h, image, header_path, options);
 }
 
 std::string lower_case(std::string text) {
@@ -193,13 +164,11 @@ Volume load_raw(const std::string& sidecar_path, const LoadOptions& options) {
 
 Volume load_nifti_from_memory(std::span<const std::uint8_t> bytes, const std::string& name,
                               const LoadOptions& options) {
-    if (is_gzip(bytes))
-        return load_nifti_from_memory(gunzip(bytes, name, memory_limit_of(options) + (1 << 20)),
-                                      name, options);
-    const NiftiHeader h = parse_nifti_header(bytes, name);
+    ByteStream in = ByteStream::over(bytes, name);
+    const NiftiHeader h = parse_nifti_header(read_nifti_header_bytes(in), name);
     if (!h.single_file)
         throw VolumeError(name, "header of a .hdr/.img pair; its voxels are in the .img file");
-    return decode_nifti(h, bytes, static_cast<std::uint64_t>(h.vox_offset), name, name, options);
+    return read_nifti_voxels(h, in, name, options);
 }
 
 std::uint64_t default_memory_limit() {

@@ -16,5 +16,10 @@ std::uint64_t memory_limit_of(const LoadOptions& options);
 // not positive, the product overflows, or it passes `limit`.
 std::uint64_t checked_float_bytes(Dims dims, int channels, std::uint64_t limit,
                                   const std::string& path);
+// The same for the voxels as the file stores them (`value_bytes` a component), which a reader
+// that widens them to float32 may hold beside the volume: a double volume needs twice its float
+// copy, and the limit counts that.
+std::uint64_t checked_stored_bytes(Dims dims, int channels, std::uint64_t value_bytes,
+                                   std::uint64_t limit, const std::string& path);
 
 }  // namespace volpaint

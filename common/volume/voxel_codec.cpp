@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <stdexcept>
 
 #include "common/base/byte_order.h"
 #include "common/base/volume_error.h"
@@ -19,6 +21,16 @@ void decode_as(std::span<const std::uint8_t> bytes, bool swapped, float slope, f
     for (std::size_t i = 0; i < out.size(); ++i) {
         const double v = static_cast<double>(load_value<T>(p + i * sizeof(T), swapped));
         out[i] = static_cast<float>(scale ? v * slope + inter : v);
+    }
+}
+
+template <typename T>
+void widen_as(std::span<float> values) {
+    const auto* bytes = reinterpret_cast<const unsigned char*>(values.data());
+    for (std::size_t i = values.size(); i-- > 0;) {
+        T v;
+        std::memcpy(&v, bytes + i * sizeof(T), sizeof(T));
+        values[i] = static_cast<float>(v);
     }
 }
 
@@ -74,6 +86,17 @@ void decode_voxels(std::span<const std::uint8_t> bytes, DataType type, bool swap
     if (type == DataType::RGB24) slope = inter = 0.0f;
     with_stored_type(type, swapped, [&](auto stored, bool swap) {
         decode_as<decltype(stored)>(bytes, swap, slope, inter, out);
+    });
+}
+
+void widen_in_place(DataType type, std::span<float> values) {
+    with_stored_type(type, false, [&](auto stored, bool) {
+        using T = decltype(stored);
+        if constexpr (sizeof(T) > sizeof(float))
+            throw std::invalid_argument("widen_in_place: " + to_string(type) +
+                                        " is wider than float");
+        else if constexpr (!std::is_same_v<T, float>)
+            widen_as<T>(values);
     });
 }
 

@@ -1,0 +1,78 @@
+#!/usr/bin/env bash
+# Small hostile files (scripts/volumes/hostile_files.py) that claim, or inflate to, far more than
+# they hold are refused by the trainer (headless) and the renderer with a message naming the file
+# and the byte counts, a non-zero status, and bounded memory and time: peak RSS and CPU and wall
+# seconds measured with GNU time. A 256^3 float MetaImage loads holding the volume about once.
+# The bounds are the measured figures (docs/benchmarks.md, "Bounded reading") with headroom; wall
+# time is loose (a shared machine), CPU time tight. Prints PASS or SKIP.
+set -uo pipefail
+cd "$(dirname "$0")/.."
+name=bounded_reading
+[ -x /usr/bin/time ] || { echo "SKIP $name: GNU time (/usr/bin/time) is not installed"; exit 0; }
+trainer=build/bin/volpaint-trainer renderer=build/bin/volpaint-renderer
+out=${VOLPAINT_TEST_OUT:-build/test-out}/$name
+rm -rf "$out"; mkdir -p "$out"
+fail() { echo "FAIL $name: $*"; exit 1; }
+python3 scripts/volumes/hostile_files.py "$out" --trailing-gib 1 --members 1500 --cap-members 40 \
+  --meta 4 --meta 256 || fail "could not write the hostile files"
+
+# run LABEL -- COMMAND...: runs it under GNU time; sets status, rss_mb, cpu_s, wall_s, text.
+run() {
+  local label=$1; shift 2
+  /usr/bin/time -o "$out/$label.time" -f '%M %U %S %e' "$@" >"$out/$label.log" 2>&1
+  status=$?
+  read -r rss_kb user_s sys_s wall_s <"$out/$label.time"
+  rss_mb=$((rss_kb / 1024))
+  cpu_s=$(echo "$user_s + $sys_s" | bc)
+  text=$(cat "$out/$label.log")
+  echo "  $label: status $status, peak ${rss_mb} MB, cpu ${cpu_s} s, wall ${wall_s} s"
+}
+
+# expect LABEL TEXT MAX_MB MAX_CPU_S MAX_WALL_S: the last run failed naming TEXT within the bounds.
+expect() {
+  [ "$status" -ne 0 ] || fail "$1: exit status 0: $text"
+  [[ "$text" == *"$2"* ]] || fail "$1: no \"$2\" in: $text"
+  [ "$rss_mb" -le "$3" ] || fail "$1: peak RSS $rss_mb MB over $3 MB"
+  (($(echo "$cpu_s <= $4" | bc))) || fail "$1: $cpu_s CPU seconds, over $4"
+  (($(echo "$wall_s <= $5" | bc))) || fail "$1: $wall_s s wall, over $5"
+}
+
+headless() { "$trainer" --headless --volume "$@"; }
+
+# A 32^3 volume and 1 GiB of zeros in one gzip member (1 MB on disk): refused after its voxels.
+trailing="trailing data: more than 1048576 bytes follow the 131072 bytes of voxel data"
+run trailing -- headless "$out/nifti_trailing.nii.gz"
+expect trailing "nifti_trailing.nii.gz: $trailing" 200 2 20
+run trailing_256mb -- headless "$out/nifti_trailing.nii.gz" --max-memory-mb 256
+expect trailing_256mb "$trailing" 200 2 20
+# The same volume, then 1,500 gzip members of 1 MiB of zeros (1.6 MB on disk).
+run members -- headless "$out/nifti_members.nii.gz"
+expect members "nifti_members.nii.gz: $trailing" 200 2 20
+# 40 members of 64 MiB of zeros (2.6 MB on disk, 2.5 GiB inflated).
+run cap -- headless "$out/nifti_cap.nii.gz"
+expect cap "nifti_cap.nii.gz: $trailing" 200 2 20
+# 900 KB of gzip named as a session: refused by its first bytes, never inflated.
+run session -- headless "$out/meta_4.mha" --strokes /dev/null --session "$out/session.vps"
+session_text="session.vps: not a volpaint session file (no VPSESS01 header)"
+# 32 KB of NRRD claiming 800^3 doubles (4 GB): refused before a buffer is allocated.
+run nrrd -- headless "$out/nrrd_double.nrrd"
+nrrd_text="nrrd_double.nrrd: truncated: the header declares 4096000000 bytes of raw voxel data, the file holds 32768 bytes"
+expect nrrd "$nrrd_text" 200 2 20
+
+if [ -x "$renderer" ]; then
+  run renderer_trailing -- "$renderer" --offscreen --frames 1 --volume "$out/nifti_trailing.nii.gz"
+  expect renderer_trailing "nifti_trailing.nii.gz: $trailing" 250 2 20
+  run renderer_nrrd -- "$renderer" --offscreen --frames 1 --volume "$out/nrrd_double.nrrd"
+  expect renderer_nrrd "$nrrd_text" 250 2 20
+fi
+
+# A float MetaImage holds its voxels about once (ITK read into the volume's own buffer, axes
+# flipped in place): peak RSS over a 4^3 file's stays under 1.3 x the 64 MiB of voxels.
+run meta_small -- headless "$out/meta_4.mha"
+small_mb=$rss_mb
+run meta_256 -- headless "$out/meta_256.mha"
+[[ "$text" == *"256x256x256"* ]] || fail "meta_256: the volume did not load: $text"
+extra=$((rss_mb - small_mb))
+[ "$extra" -le $((64 * 13 / 10)) ] || fail "meta_256: $extra MB over the small file's peak, more than 1.3 x 64 MiB"
+rm -f "$out/meta_256.mha"
+echo "PASS $name (meta 256^3: +$extra MB for 64 MiB of voxels)"
