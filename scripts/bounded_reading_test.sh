@@ -51,18 +51,20 @@ expect members "nifti_members.nii.gz: $trailing" 200 2 20
 # 40 members of 64 MiB of zeros (2.6 MB on disk, 2.5 GiB inflated).
 run cap -- headless "$out/nifti_cap.nii.gz"
 expect cap "nifti_cap.nii.gz: $trailing" 200 2 20
-# 900 KB of gzip named as a session: refused by its first bytes, never inflated.
-run session -- headless "$out/meta_4.mha" --strokes /dev/null --session "$out/session.vps"
-session_text="session.vps: not a volpaint session file (no VPSESS01 header)"
+# 900 KB of gzip named as a session: refused by its first bytes, never inflated. Sessions are
+# the window's: a display that cannot be opened gives window mode, which reads the session
+# before any window opens, and ends when the error dialog cannot open either.
+run session -- env DISPLAY=:unreachable "$trainer" --volume "$out/meta_4.mha" --session "$out/session.vps"
+expect session "session.vps: not a volpaint session file (no VPSESS01 header)" 200 2 20
 # 32 KB of NRRD claiming 800^3 doubles (4 GB): refused before a buffer is allocated.
 run nrrd -- headless "$out/nrrd_double.nrrd"
 nrrd_text="nrrd_double.nrrd: truncated: the header declares 4096000000 bytes of raw voxel data, the file holds 32768 bytes"
 expect nrrd "$nrrd_text" 200 2 20
 
 if [ -x "$renderer" ]; then
-  run renderer_trailing -- "$renderer" --offscreen --frames 1 --volume "$out/nifti_trailing.nii.gz"
+  run renderer_trailing -- "$renderer" --offscreen --volume "$out/nifti_trailing.nii.gz"
   expect renderer_trailing "nifti_trailing.nii.gz: $trailing" 250 2 20
-  run renderer_nrrd -- "$renderer" --offscreen --frames 1 --volume "$out/nrrd_double.nrrd"
+  run renderer_nrrd -- "$renderer" --offscreen --volume "$out/nrrd_double.nrrd"
   expect renderer_nrrd "$nrrd_text" 250 2 20
 fi
 

@@ -19,7 +19,14 @@ Spacing spacing_from_pixdim(const NiftiHeader& h) {
     return {fix(h.pixdim[1]), fix(h.pixdim[2]), fix(h.pixdim[3])};
 }
 
-void skip_extensions(ByteStream& data, std::uint64_t offset) {
+VolumeError truncated(const ByteStream& data, std::uint64_t voxel_bytes, std::uint64_t offset,
+                      std::uint64_t held) {
+    return VolumeError(data.name(), "truncated: header says " + std::to_string(voxel_bytes) +
+                                        " bytes of voxel data at offset " + std::to_string(offset) +
+                                        ", the file holds " + std::to_string(held));
+}
+
+void skip_extensions(ByteStream& data, std::uint64_t offset, std::uint64_t voxel_bytes) {
     const std::uint64_t at = data.position();
     if (offset <= at) return;
     if (offset - at > kNiftiMaxExtensionBytes)
@@ -28,11 +35,7 @@ void skip_extensions(ByteStream& data, std::uint64_t offset) {
                                            " bytes of header extensions before the voxels; "
                                            "volpaint reads at most " +
                                            std::to_string(kNiftiMaxExtensionBytes));
-    const std::uint64_t skipped = data.skip(offset - at);
-    if (skipped < offset - at)
-        throw VolumeError(data.name(), "truncated: the file ends at byte " +
-                                           std::to_string(at + skipped) + ", before vox_offset " +
-                                           std::to_string(offset));
+    if (data.skip(offset - at) < offset - at) throw truncated(data, voxel_bytes, offset, 0);
 }
 
 // The voxels a slab at a time: the float buffer grows as stored bytes arrive, so a stream that
@@ -50,12 +53,8 @@ std::vector<float> decode_slabs(const NiftiHeader& h, DataType type, int channel
         const auto bytes = std::span(slab).first(count * stored);
         const std::size_t got = data.read(bytes);
         if (got < bytes.size())
-            throw VolumeError(data.name(),
-                              "truncated: header says " +
-                                  std::to_string(static_cast<std::uint64_t>(voxels) * stored) +
-                                  " bytes of voxel data at offset " + std::to_string(offset) +
-                                  ", the file holds " +
-                                  std::to_string(static_cast<std::uint64_t>(done) * stored + got));
+            throw truncated(data, static_cast<std::uint64_t>(voxels) * stored, offset,
+                            static_cast<std::uint64_t>(done) * stored + got);
         const std::size_t before = values.size();
         values.resize(before + count * channels);
         decode_voxels(bytes, type, h.swapped, h.scl_slope, h.scl_inter,
@@ -96,10 +95,11 @@ Volume read_nifti_voxels(const NiftiHeader& h, ByteStream& data, const std::stri
     const int channels = type == DataType::RGB24 ? 3 : 1;
     checked_float_bytes(h.dims(), channels, memory_limit_of(options), header_path);
     const auto offset = static_cast<std::uint64_t>(h.vox_offset);
-    skip_extensions(data, offset);
+    const std::uint64_t voxel_bytes =
+        static_cast<std::uint64_t>(h.dims().count()) * bytes_per_voxel(type);
+    skip_extensions(data, offset, voxel_bytes);
     std::vector<float> values = decode_slabs(h, type, channels, data, offset);
-    refuse_trailing_data(data, offset,
-                         static_cast<std::uint64_t>(h.dims().count()) * bytes_per_voxel(type));
+    refuse_trailing_data(data, offset, voxel_bytes);
     Volume volume(h.dims(), channels, spacing_from_pixdim(h), std::move(values));
     volume.orientation = h.orientation;
     volume.source.path = header_path;
