@@ -93,6 +93,25 @@ TEST(BoundedReading, NiftiInMemoryStopsAtTheDeclaredVoxelsToo) {
     EXPECT_THROW(load_nifti_from_memory(bytes, "mem"), VolumeError);
 }
 
+TEST(BoundedReading, AGzippedRawFileIsInflatedOnlyAsFarAsItsSidecarSays) {
+    const auto dir = scratch_dir();
+    std::vector<std::uint8_t> voxels(2 * 3 * 4 + 10);  // 10 bytes of offset first
+    for (std::size_t i = 0; i < voxels.size(); ++i) voxels[i] = static_cast<std::uint8_t>(i);
+    write_file_atomically((dir / "v.raw").string(), voxels, true);
+    std::ofstream(dir / "v.raw.json") << R"({"format": "volpaint-raw/1", "file": "v.raw",
+        "dims": [2, 3, 4], "datatype": "uint8", "offset": 10})";
+    const Volume v = load_volume((dir / "v.raw").string(), {.keep_file_axes = true});
+    EXPECT_EQ(v.data().front(), 10.0f);
+    EXPECT_EQ(v.data().back(), 33.0f);
+    std::ofstream(dir / "v.raw.json") << R"({"format": "volpaint-raw/1", "file": "v.raw",
+        "dims": [200, 300, 400], "datatype": "float64", "offset": 10})";
+    const std::string e = load_error((dir / "v.raw").string());
+    EXPECT_NE(e.find("v.raw: truncated: sidecar says 192000000 bytes at offset 10, the file holds "
+                     "34"),
+              std::string::npos)
+        << e;
+}
+
 TEST(BoundedReading, AStreamReadsAcrossGzipMembersOnlyAsFarAsAsked) {
     const auto dir = scratch_dir();
     std::vector<std::uint8_t> all;

@@ -105,6 +105,31 @@ std::string sidecar_for(const std::string& path) {
                       "a JSON sidecar named <file>.json)");
 }
 
+// The `needed` bytes at `offset` of a raw file (inflated if it is gzip), read no further: the
+// buffer grows as they arrive, so a file shorter than its sidecar says costs what it holds.
+std::vector<std::uint8_t> raw_voxel_bytes(const std::string& path, std::uint64_t offset,
+                                          std::uint64_t needed) {
+    constexpr std::uint64_t kPiece = std::uint64_t{16} << 20;
+    ByteStream in = ByteStream::open_file(path);
+    const std::uint64_t skipped = in.skip(offset);
+    std::vector<std::uint8_t> bytes;
+    bytes.reserve(needed);  // reserved, not yet touched
+    while (skipped == offset && bytes.size() < needed) {
+        const std::size_t held = bytes.size();
+        bytes.resize(std::min(needed, held + kPiece));
+        const std::size_t got = in.read(std::span(bytes).subspan(held));
+        if (held + got < bytes.size()) {
+            bytes.resize(held + got);
+            break;
+        }
+    }
+    if (bytes.size() < needed)
+        throw VolumeError(path, "truncated: sidecar says " + std::to_string(needed) +
+                                    " bytes at offset " + std::to_string(offset) +
+                                    ", the file holds " + std::to_string(skipped + bytes.size()));
+    return bytes;
+}
+
 Volume load_raw(const std::string& sidecar_path, const LoadOptions& options) {
     const auto text = read_file_bytes(sidecar_path, 1 << 20);
     nlohmann::json j;
@@ -136,19 +161,14 @@ Volume load_raw(const std::string& sidecar_path, const LoadOptions& options) {
 
         const Dims d{dims[0], dims[1], dims[2]};
         checked_float_bytes(d, channels, memory_limit_of(options), sidecar_path);
-        const auto bytes = read_file_bytes(raw.string(), memory_limit_of(options) + offset);
         const std::size_t scalar_bytes = type == DataType::RGB24 ? 1 : bytes_per_voxel(type);
         const DataType scalar_type = type == DataType::RGB24 ? DataType::UInt8 : type;
         const std::uint64_t needed =
-            static_cast<std::uint64_t>(d.count()) * channels * scalar_bytes;
-        if (offset > bytes.size() || bytes.size() - offset < needed)
-            throw VolumeError(raw.string(), "truncated: sidecar says " + std::to_string(needed) +
-                                                " bytes at offset " + std::to_string(offset) +
-                                                ", the file holds " + std::to_string(bytes.size()));
+            checked_stored_bytes(d, channels, scalar_bytes, memory_limit_of(options), sidecar_path);
+        const auto bytes = raw_voxel_bytes(raw.string(), offset, needed);
         Volume volume(d, channels, {spacing[0], spacing[1], spacing[2]});
         const bool swapped = (endian == "big") != host_is_big_endian();
-        decode_voxels(std::span(bytes).subspan(offset, needed), scalar_type, swapped, 0, 0,
-                      volume.data());
+        decode_voxels(bytes, scalar_type, swapped, 0, 0, volume.data());
         volume.source.path = sidecar_path;
         volume.source.datatype = type;
         apply_nonfinite_policy(volume, options.nonfinite == NonFinitePolicy::Reject, raw.string());
