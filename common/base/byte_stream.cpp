@@ -54,7 +54,7 @@ struct ByteStream::Source {
 struct ByteStream::Inflater {
     z_stream zs{};
     bool member_done = false;
-    Inflater(const std::string& name) {
+    explicit Inflater(const std::string& name) {
         // 15 + 32: a gzip or zlib header; each further gzip member restarts it (inflateReset).
         if (inflateInit2(&zs, 15 + 32) != Z_OK) throw VolumeError(name, "cannot start inflate");
     }

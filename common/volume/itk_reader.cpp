@@ -181,7 +181,7 @@ void check_metaimage_bytes(itk::MetaImageIO& io, const std::string& path) {
 }
 
 // NRRD's reader allocates and fills the buffer its header declares before it finds the data
-// short (a 32 KB file claiming 800^3 doubles cost 4 GB): compare the two first.
+// short (a 32 KB file claiming 800^3 doubles would take 4 GB): compare the two first.
 void check_nrrd_bytes(const itk::ImageIOBase& io, const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     std::vector<std::uint8_t> head(kNrrdHeaderProbeBytes);
