@@ -15,6 +15,7 @@ trainer=build/bin/volpaint-trainer renderer=build/bin/volpaint-renderer
 out=${VOLPAINT_TEST_OUT:-build/test-out}/$name
 rm -rf "$out"; mkdir -p "$out"
 fail() { echo "FAIL $name: $*"; exit 1; }
+trap 'rm -f "$out/meta_256.mha"' EXIT  # the one large file (64 MiB)
 python3 scripts/volumes/hostile_files.py "$out" --trailing-gib 1 --members 1500 --cap-members 40 \
   --meta 4 --meta 256 || fail "could not write the hostile files"
 
@@ -78,5 +79,4 @@ run meta_256 -- "${headless[@]}" "$out/meta_256.mha"
 [[ "$text" == *"256 x 256 x 256 voxels"* ]] || fail "meta_256: the volume did not load: $text"
 extra=$((rss_mb - small_mb))
 [ "$extra" -le $((64 * 13 / 10)) ] || fail "meta_256: $extra MB over the small file's peak, more than 1.3 x 64 MiB"
-rm -f "$out/meta_256.mha"
 echo "PASS $name (meta 256^3: +$extra MB for 64 MiB of voxels)"
