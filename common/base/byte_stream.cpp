@@ -1,6 +1,7 @@
 #include "common/base/byte_stream.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 
 #include <zlib.h>
 
+#include "common/base/regular_file.h"
 #include "common/base/volume_error.h"
 
 namespace volpaint {
@@ -74,10 +76,16 @@ ByteStream& ByteStream::operator=(ByteStream&&) noexcept = default;
 ByteStream::~ByteStream() = default;
 
 ByteStream ByteStream::open_file(const std::string& path) {
+    require_regular_file(path);  // a FIFO would block the read, /dev/zero never end it
     auto source = std::make_unique<Source>();
-    source->fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    // O_NONBLOCK: a FIFO swapped in after the check does not wait for a writer either (the
+    // descriptor's own mode below refuses it); on a regular file the flag changes nothing.
+    source->fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK | O_NOCTTY);
     if (source->fd < 0)
         throw VolumeError(path, std::string("cannot open: ") + std::strerror(errno));
+    struct stat st {};
+    if (::fstat(source->fd, &st) != 0 || !S_ISREG(st.st_mode))
+        throw VolumeError(path, "is not a regular file");
     source->buffer.resize(kReadPiece);
     return ByteStream(std::move(source), path);
 }
