@@ -41,7 +41,7 @@ struct TrainerFlags {
     WindowOptions w;
     std::string file;  // the positional FILE: --volume, as a file manager passes it
     std::string apply;
-    bool headless = false, serve = false, reject_nonfinite = false;
+    bool headless = false, serve = false, reject_nonfinite = false, print_volume = false;
     double max_memory_mb = 0;
     double learning_rate = 0;  // 0: the optimiser's default
     std::string listen = "127.0.0.1:47800";
@@ -67,6 +67,8 @@ void declare_volume_flags(cli::Program& cli, TrainerFlags& f) {
         ->check(cli::at_least(0));
     cli::flag(cli, "reject-nonfinite", f.reject_nonfinite,
               "refuse volumes with NaN/Inf voxels (default: count, report, read as the minimum)");
+    cli::flag(cli, "print-volume", f.print_volume,
+              "load the volume, print its summary and exit (1 with the reason when it is refused)");
 }
 
 void declare_painting_flags(cli::Program& cli, TrainerFlags& f) {
@@ -338,7 +340,9 @@ int main(int argc, char** argv) {
     try {
         if (!cli.parse(argc, argv)) return 0;
         finish(flags);
-        if (!flags.apply.empty())
+        if (flags.print_volume)
+            std::printf("%s\n", describe(load_volume(flags.o.volume, flags.o.load)).c_str());
+        else if (!flags.apply.empty())
             apply_classifier(apply_options(flags));
         else if (!flags.headless && display_available()) {
             window_mode = true;

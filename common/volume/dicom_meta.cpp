@@ -64,6 +64,7 @@ struct Meta {
     std::uint64_t end = kMetaAt;
     bool implicit_vr = false;
     bool walkable = true;
+    bool syntax_named = false;
     std::optional<std::string> truncated;
 };
 
@@ -81,6 +82,7 @@ Meta walk_meta(std::span<const std::uint8_t> head, std::uintmax_t file_size) {
                                     e->length);
             while (!syntax.empty() && (syntax.back() == '\0' || syntax.back() == ' '))
                 syntax.remove_suffix(1);
+            meta.syntax_named = !syntax.empty();
             meta.implicit_vr = syntax == "1.2.840.10008.1.2";
             meta.walkable =
                 syntax == "1.2.840.10008.1.2" || syntax.starts_with("1.2.840.10008.1.2.4") ||
@@ -92,6 +94,14 @@ Meta walk_meta(std::span<const std::uint8_t> head, std::uintmax_t file_size) {
         meta.truncated = "truncated inside its DICOM meta header";
     meta.end = at;
     return meta;
+}
+
+// Whether the data set's first element carries a VR: some writers encode it implicit while the
+// meta header names an explicit syntax (or names none); GDCM and pydicom look, so does this.
+bool data_set_explicit(std::span<const std::uint8_t> head, std::uint64_t at, bool implicit_vr) {
+    if (at + 6 > head.size()) return !implicit_vr;
+    const std::uint8_t* vr = head.data() + at + 4;
+    return vr[0] >= 'A' && vr[0] <= 'Z' && vr[1] >= 'A' && vr[1] <= 'Z';
 }
 
 }  // namespace
@@ -106,8 +116,9 @@ std::optional<std::string> dicom_truncation(std::span<const std::uint8_t> head,
     if (meta.truncated || !meta.walkable) return meta.truncated;
     std::uint64_t at = meta.end;
     if (at >= file_size) return "ends after its DICOM meta header, before any data set";
+    const bool explicit_vr = data_set_explicit(head, at, meta.implicit_vr);
     while (at < file_size) {
-        const auto e = element_at(head, at, !meta.implicit_vr);
+        const auto e = element_at(head, at, explicit_vr);
         if (!e) {
             if (at + 8 > file_size)
                 return "truncated inside an element header at offset " + std::to_string(at);
@@ -119,6 +130,15 @@ std::optional<std::string> dicom_truncation(std::span<const std::uint8_t> head,
         at = e->value_at + e->length;
     }
     return std::nullopt;
+}
+
+bool dicom_implicit_under_explicit(std::span<const std::uint8_t> head) {
+    if (head.size() < kMetaAt ||
+        std::string_view(reinterpret_cast<const char*>(head.data()) + kMarkAt, 4) != "DICM")
+        return false;
+    const Meta meta = walk_meta(head, head.size());
+    if (meta.truncated || !meta.walkable || meta.implicit_vr || !meta.syntax_named) return false;
+    return !data_set_explicit(head, meta.end, false);
 }
 
 }  // namespace volpaint

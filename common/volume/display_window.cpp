@@ -41,6 +41,13 @@ DisplayWindow auto_window(const Volume& volume) {
     return max > min ? DisplayWindow{min, max} : DisplayWindow{min, min + 1};
 }
 
+DisplayWindow initial_window(const Volume& volume) {
+    const SourceInfo& source = volume.source;
+    if (source.window_width > 0)
+        return DisplayWindow::from_level_width(source.window_center, source.window_width);
+    return auto_window(volume);
+}
+
 DisplayWindow dragged(DisplayWindow w, float dx, float dy, float range, float pixels_per_range) {
     const float per_pixel = (range > 0 ? range : 1.0f) / pixels_per_range;
     const float width = std::max(w.width() + dx * per_pixel, per_pixel);

@@ -3,13 +3,18 @@
 #if VOLPAINT_WITH_ITK
 
 #include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <optional>
 #include <set>
 #include <string_view>
+#include <tuple>
 #include <vector>
 
+#include <gdcmAttribute.h>
 #include <gdcmReader.h>
 #include <itkGDCMImageIO.h>
 #include <itkGDCMSeriesFileNames.h>
@@ -23,6 +28,7 @@
 #include <itkVectorImage.h>
 
 #include "common/base/volume_error.h"
+#include "common/volume/child_read.h"
 #include "common/volume/dicom_meta.h"
 #include "common/volume/orientation.h"
 #include "common/volume/volume_limits.h"
@@ -93,21 +99,93 @@ std::size_t component_bytes(itk::IOComponentEnum component) {
     }
 }
 
-// Whether a DICOM file's pixels are compressed (JPEG and other encapsulated or deflated syntaxes),
-// read from its meta header alone.
-bool dicom_pixels_compressed(const std::string& file) {
+// What volpaint asks of a DICOM file's data set before GDCM makes an image of it, read by GDCM's
+// plain parser up to the pixel data (whose value it skips).
+struct DicomFacts {
+    bool readable = false;  // GDCM parsed the data set
+    bool compressed = false;
+    bool has_pixels = false;
+    bool has_frame_count = false;
+    int bits_allocated = 0;
+    std::string sop_class, photometric;
+    std::optional<std::pair<float, float>> window;  // the first WindowCenter, WindowWidth
+};
+
+std::string text_of(const gdcm::DataSet& ds, gdcm::Tag tag) {
+    if (!ds.FindDataElement(tag)) return {};
+    const gdcm::ByteValue* value = ds.GetDataElement(tag).GetByteValue();
+    if (!value) return {};
+    std::string text(value->GetPointer(), value->GetLength());
+    while (!text.empty() && (text.back() == ' ' || text.back() == '\0')) text.pop_back();
+    return text;
+}
+
+// The first of a DS value's numbers (WindowCenter may list several presets).
+std::optional<float> first_number(const std::string& text) {
+    if (text.empty()) return std::nullopt;
+    char* end = nullptr;
+    const float value = std::strtof(text.c_str(), &end);
+    if (end == text.c_str() || !std::isfinite(value)) return std::nullopt;
+    return value;
+}
+
+DicomFacts dicom_facts(const std::string& file) {
     gdcm::Reader reader;
     reader.SetFileName(file.c_str());
-    if (!reader.ReadUpToTag(gdcm::Tag(0x0008, 0x0016))) return true;  // GDCM's read will say why
+    const gdcm::Tag pixel_data(0x7fe0, 0x0010);
+    DicomFacts facts;
+    if (!reader.ReadUpToTag(pixel_data, {pixel_data})) return facts;  // GDCM's read will say why
+    facts.readable = true;
     const gdcm::TransferSyntax& syntax = reader.GetFile().GetHeader().GetDataSetTransferSyntax();
-    return syntax.IsEncapsulated() ||
-           syntax == gdcm::TransferSyntax::DeflatedExplicitVRLittleEndian;
+    facts.compressed =
+        syntax.IsEncapsulated() || syntax == gdcm::TransferSyntax::DeflatedExplicitVRLittleEndian;
+    const gdcm::DataSet& ds = reader.GetFile().GetDataSet();
+    // The read stops at the pixel data's tag, or runs to the end (a position of -1) without one;
+    // float and double pixel data come before it.
+    facts.has_pixels = reader.GetStreamCurrentPosition() != static_cast<std::size_t>(-1) ||
+                       ds.FindDataElement(gdcm::Tag(0x7fe0, 0x0008)) ||
+                       ds.FindDataElement(gdcm::Tag(0x7fe0, 0x0009));
+    facts.has_frame_count = ds.FindDataElement(gdcm::Tag(0x0028, 0x0008));
+    gdcm::Attribute<0x0028, 0x0100> bits{};
+    bits.SetFromDataSet(ds);
+    facts.bits_allocated = bits.GetValue();
+    facts.sop_class = text_of(ds, gdcm::Tag(0x0008, 0x0016));
+    facts.photometric = text_of(ds, gdcm::Tag(0x0028, 0x0004));
+    const auto centre = first_number(text_of(ds, gdcm::Tag(0x0028, 0x1050)));
+    const auto width = first_number(text_of(ds, gdcm::Tag(0x0028, 0x1051)));
+    if (centre && width && *width > 0) facts.window = std::pair{*centre, *width};
+    return facts;
+}
+
+constexpr const char* kRtDoseStorage = "1.2.840.10008.5.1.4.1.1.481.2";
+
+// What volpaint does not read, refused by name before GDCM is given it; GDCM's own answer to
+// some of them is a failed assertion or voxels read from the wrong bytes.
+void check_dicom_supported(const DicomFacts& facts, const std::string& file) {
+    if (!facts.readable) return;  // GDCM's read says why
+    const auto refuse = [&](const std::string& why) {
+        throw VolumeError(file, "unsupported DICOM: " + why);
+    };
+    if (!facts.has_pixels)
+        refuse("no pixel data (SOP class " + facts.sop_class +
+               "): a plan, structure set, report or other object that is not an image");
+    if (facts.bits_allocated == 1)
+        refuse(
+            "1-bit pixels (BitsAllocated 1, a segmentation or overlay bitmap); volpaint reads "
+            "8-, 16- and 32-bit pixels");
+    if (facts.sop_class == kRtDoseStorage && !facts.has_frame_count)
+        refuse("an RT Dose without NumberOfFrames (0028,0008), which GDCM cannot place in 3-D");
+    if (!facts.compressed && facts.photometric.starts_with("YBR_") &&
+        facts.photometric.find("422") != std::string::npos)
+        refuse("uncompressed " + facts.photometric +
+               " pixels (two chroma samples shared by each pair of pixels)");
 }
 
 // Uncompressed DICOM keeps every pixel in the file: one shorter than its pixels is truncated
 // (GDCM would read the missing part as zeros without a word).
-void check_dicom_pixel_bytes(const itk::GDCMImageIO& io, const std::vector<std::string>& files) {
-    if (dicom_pixels_compressed(files.front())) return;  // the decoder checks its stream
+void check_dicom_pixel_bytes(const itk::GDCMImageIO& io, const std::vector<std::string>& files,
+                             const DicomFacts& facts) {
+    if (!facts.readable || facts.compressed) return;  // GDCM's read or the decoder says why
     std::uintmax_t pixel_bytes =
         io.GetNumberOfComponents() * component_bytes(io.GetInternalComponentType());
     for (unsigned axis = 0; axis < io.GetNumberOfDimensions(); ++axis)
@@ -119,7 +197,8 @@ void check_dicom_pixel_bytes(const itk::GDCMImageIO& io, const std::vector<std::
                                         std::to_string(std::filesystem::file_size(file)));
 }
 
-// GDCM aborts on a file cut before its pixels: refuse those by name before it opens them.
+// GDCM aborts on a file cut before its pixels: refuse those by name before it opens them. A data
+// set in another VR form than its syntax says takes GDCM seconds per read: refused as well.
 void check_dicom_complete(const std::filesystem::path& file) {
     std::ifstream in(file, std::ios::binary);
     std::vector<std::uint8_t> head(kDicomProbeBytes);
@@ -127,6 +206,10 @@ void check_dicom_complete(const std::filesystem::path& file) {
     head.resize(static_cast<std::size_t>(in.gcount()));
     if (auto reason = dicom_truncation(head, std::filesystem::file_size(file)))
         throw VolumeError(file.string(), *reason);
+    if (dicom_implicit_under_explicit(head))
+        throw VolumeError(file.string(),
+                          "unsupported DICOM: its data set is implicit VR, but its meta header "
+                          "names an explicit-VR transfer syntax; save it again with a DICOM tool");
 }
 
 void check_folder_meta_headers(const std::string& folder) {
@@ -324,12 +407,14 @@ Volume to_volume(const ItkVolume& image, const Affine& affine, DataType type) {
 
 Volume read_volume(const std::string& path, ItkFormat format, const LoadOptions& options) {
     const std::vector<std::string> files = files_of(path, format, options);
+    const bool dicom = format == ItkFormat::Dicom;
+    DicomFacts facts;
+    if (dicom) check_dicom_supported(facts = dicom_facts(files.front()), files.front());
     itk::ImageIOBase::Pointer io = image_io_for(format);
     check_header(*io, files.size(), files.front(), options);
     const int channels = static_cast<int>(io->GetNumberOfComponents());
     const DataType type = data_type_of(io->GetComponentType(), channels);
-    if (format == ItkFormat::Dicom)
-        check_dicom_pixel_bytes(static_cast<itk::GDCMImageIO&>(*io), files);
+    if (dicom) check_dicom_pixel_bytes(static_cast<itk::GDCMImageIO&>(*io), files, facts);
     if (format == ItkFormat::MetaImage)
         check_metaimage_bytes(static_cast<itk::MetaImageIO&>(*io), files.front());
     const ItkVolume::Pointer image = read_image(files, io);
@@ -339,20 +424,44 @@ Volume read_volume(const std::string& path, ItkFormat format, const LoadOptions&
     Volume volume = to_volume(*image, affine, type);
     if (tiff) volume.orientation = Orientation{};  // no qform, no sform: spacing alone
     volume.source.path = path;
+    if (facts.window)
+        std::tie(volume.source.window_center, volume.source.window_width) = *facts.window;
     apply_nonfinite_policy(volume, options.nonfinite == NonFinitePolicy::Reject, path);
     return volume;
 }
 
-}  // namespace
+// ITK's descriptions start "ITK ERROR: Class(0x55...): ": the address says nothing to a user.
+std::string without_itk_prefix(std::string description) {
+    if (description.starts_with("ITK ERROR: ")) {
+        const auto end = description.find("): ");
+        if (end != std::string::npos) description.erase(0, end + 3);
+    }
+    while (!description.empty() && std::isspace(static_cast<unsigned char>(description.back())))
+        description.pop_back();
+    return description;
+}
 
-Volume load_with_itk(const std::string& path, ItkFormat format, const LoadOptions& options) {
+Volume read_or_explain(const std::string& path, ItkFormat format, const LoadOptions& options) {
     try {
         return read_volume(path, format, options);
     } catch (const itk::ExceptionObject& e) {
-        throw VolumeError(path, std::string("unreadable: ") + e.GetDescription());
+        const std::string why = without_itk_prefix(e.GetDescription());
+        if (format == ItkFormat::Dicom)
+            throw VolumeError(path, "unsupported DICOM: GDCM cannot read it (" + why + ")");
+        throw VolumeError(path, "unreadable: " + why);
     } catch (const std::filesystem::filesystem_error& e) {
         throw VolumeError(path, e.code().message());
     }
+}
+
+}  // namespace
+
+// DICOM is read in a child process (child_read.h): GDCM ends the process on some files.
+Volume load_with_itk(const std::string& path, ItkFormat format, const LoadOptions& options) {
+    if (format != ItkFormat::Dicom) return read_or_explain(path, format, options);
+    return read_in_child(
+        path, [&] { return read_or_explain(path, format, options); },
+        "unsupported DICOM: GDCM stopped the reading process on it");
 }
 
 }  // namespace volpaint

@@ -45,6 +45,9 @@ struct SourceInfo {
     DataType datatype = DataType::Float32;
     float original_min = 0, original_max = 0;  // over finite voxels, after scaling
     std::int64_t nonfinite_count = 0;          // NaN or Inf voxels found (then replaced)
+    // The file's own grey window (DICOM's WindowCenter / WindowWidth), in voxel values; a width
+    // of 0: the file has none.
+    float window_center = 0, window_width = 0;
 };
 
 class Volume {

@@ -31,7 +31,7 @@ void Engine::check_fits_volume(const FeatureSpec& spec) const {
 Engine::Engine(std::shared_ptr<const Volume> volume, FeatureSpec spec, TrainingOptions options)
     : volume_(std::move(volume)), spec_(spec), options_(options) {
     if (!volume_) throw std::invalid_argument("engine: no volume");
-    const DisplayWindow window = auto_window(*volume_);
+    const DisplayWindow window = initial_window(*volume_);
     display_range_ = {window.lo, window.hi};
     check_fits_volume(spec_);
     normalisation_ = normalisation_from_volume(*volume_, spec_);

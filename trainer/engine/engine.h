@@ -46,8 +46,8 @@ class Engine {
     const Volume& volume() const { return *volume_; }
     std::shared_ptr<const Volume> shared_volume() const { return volume_; }
     const FeatureSpec& spec() const { return spec_; }
-    // The grey window slice views start from: the 0.5 to 99.5 percentiles (display only;
-    // common/volume/display_window.h), computed once.
+    // The grey window slice views start from: the file's preset, else the 0.5 to 99.5
+    // percentiles (display only; initial_window in common/volume/display_window.h), computed once.
     std::pair<float, float> display_range() const { return display_range_; }
     const TrainingOptions& options() const { return options_; }
     const std::vector<PaintedMaterial>& materials() const { return materials_; }

@@ -21,4 +21,15 @@ SlicerGrid choose_slicer_grid(ImVec2 area, int count, float content_aspect) {
     return best;
 }
 
+std::array<bool, 3> slicers_to_show(const Dims& dims) {
+    const std::array<std::int64_t, 3> extent{dims.x, dims.y, dims.z};
+    std::array<bool, 3> shown{};
+    bool any = false;
+    for (int axis = 0; axis < 3; ++axis) {
+        shown[axis] = extent[(axis + 1) % 3] > 1 && extent[(axis + 2) % 3] > 1;
+        any |= shown[axis];
+    }
+    return any ? shown : std::array<bool, 3>{true, true, true};
+}
+
 }  // namespace volpaint

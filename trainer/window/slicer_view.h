@@ -30,7 +30,8 @@ struct SlicerView {
     bool untrained = true;  // the shown material has no weights yet
     GlTexture slice_texture, classified_texture;
     ImVec2 image_min{0, 0}, image_max{0, 0};  // where the slice was drawn last frame
-    std::optional<ImVec2> last_dab;           // in voxel units, while a drag paints
+    bool shown = true;  // false: across a one-voxel axis, it gets no cell (slicers_to_show)
+    std::optional<ImVec2> last_dab;  // in voxel units, while a drag paints
 
     // Slice extent in voxels (width, height).
     std::array<std::int64_t, 2> extent(const Engine& engine) const;

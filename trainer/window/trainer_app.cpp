@@ -500,7 +500,8 @@ void TrainerApp::mask_import() {
     }
 }
 
-// The three slicers right of the panel, in the grid that shows them largest (slicer_layout.h).
+// The slicers right of the panel (three, or one for a single slice), in the grid that shows them
+// largest (slicer_layout.h).
 void TrainerApp::slicers_window(ImVec2 origin, ImVec2 area) {
     slicers_min_ = origin;
     slicers_size_ = area;
@@ -515,13 +516,18 @@ void TrainerApp::slicers_window(ImVec2 origin, ImVec2 area) {
                      ImGuiWindowFlags_NoBackground);
     const float readout = ImGui::GetTextLineHeightWithSpacing();  // the line along the foot
     const ImVec2 inner{area.x - 8, area.y - 8 - readout};
+    const std::array<bool, 3> shown = slicers_to_show(engine_->volume().dims());
+    const int count = static_cast<int>(std::count(shown.begin(), shown.end(), true));
     const SlicerGrid grid =
-        choose_slicer_grid(inner, 3, view_ == ClassifiedView::Overlay ? 1.1f : 2.2f);
+        choose_slicer_grid(inner, count, view_ == ClassifiedView::Overlay ? 1.1f : 2.2f);
     std::optional<std::array<std::int64_t, 3>> under_cursor;
-    for (std::size_t i = 0; i < slicers_.size(); ++i) {
-        SlicerView& s = slicers_[i];
+    int cell = 0;
+    for (SlicerView& s : slicers_) {
+        s.shown = shown[std::size_t(s.axis)];
+        if (!s.shown) continue;
         ImGui::PushID(s.axis);
-        const int column = int(i) % grid.columns, row = int(i) / grid.columns;
+        const int column = cell % grid.columns, row = cell / grid.columns;
+        ++cell;
         ImGui::SetCursorScreenPos(
             {origin.x + 4 + float(column) * grid.cell.x, origin.y + 4 + float(row) * grid.cell.y});
         s.refresh_textures(*engine_, shown_material_, view_, {grey_window_.lo, grey_window_.hi});

@@ -53,6 +53,7 @@ void TrainerProbes::print_widget(const char* name, ImVec2 centre) {
 void TrainerProbes::print_layout(const std::array<SlicerView, 3>& slicers, const Engine& engine) {
     if (!options_.print_layout) return;
     for (const SlicerView& s : slicers) {
+        if (!s.shown) continue;
         ImVec2& printed = printed_layout_[s.axis];
         if (printed.x == s.image_min.x && printed.y == s.image_min.y) continue;
         printed = s.image_min;
