@@ -19,8 +19,9 @@ cd "$(dirname "$0")/.."
 # help2man for the man pages made from each program's --help at build time; ITK's image I/O
 # (libinsighttoolkit5-dev: GDCM for DICOM, NRRD, MetaImage, NIfTI-2, Analyze, TIFF) behind one
 # adapter; dcm2niix as the outside referee for DICOM geometry and pydicom to write the DICOM test
-# series (tests/data/write_colin27_formats.py); VTK's filters (libvtk9-dev) for the surface meshes
-# of each material (--export-mesh: flying edges, smoothing, STL and OBJ) behind one adapter; GTK 3
+# series (tests/data/write_colin27_formats.py) and the odd inputs, its test files the DICOM corpus
+# (scripts/dicom_corpus_test.sh); dcmtk's dcmdjpeg the outside referee for 12-bit JPEG; VTK's
+# filters (libvtk9-dev) for the surface meshes of each material (--export-mesh: flying edges, smoothing, STL and OBJ) behind one adapter; GTK 3
 # (libgtk-3-dev) for the window's native file choosers, behind one adapter; DejaVu Sans
 # (fonts-dejavu-core), the window's text, sharp at any UI scale; xrdb (x11-xserver-utils)
 # and ImageMagick's import so the window test sets a HiDPI scale and photographs the open dialog;
@@ -33,7 +34,7 @@ packages=(
   mricron-data clang
   xvfb xdotool python3 iproute2
   python3-numpy python3-scipy python3-nibabel python3-sklearn
-  libdeflate-dev help2man libinsighttoolkit5-dev dcm2niix python3-pydicom libvtk9-dev
+  libdeflate-dev help2man libinsighttoolkit5-dev dcm2niix python3-pydicom dcmtk libvtk9-dev
   libgtk-3-dev fonts-dejavu-core x11-xserver-utils imagemagick python3-xlib
 )
 

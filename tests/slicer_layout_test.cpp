@@ -40,5 +40,17 @@ TEST(SlicerLayout, NeverAnEmptyColumn) {
     }
 }
 
+TEST(SlicerLayout, ASingleSliceGetsTheOneSlicerOfItsPlane) {
+    EXPECT_EQ(slicers_to_show({64, 48, 1}), (std::array<bool, 3>{false, false, true}));
+    EXPECT_EQ(slicers_to_show({1, 48, 30}), (std::array<bool, 3>{true, false, false}));
+    EXPECT_EQ(slicers_to_show({181, 217, 181}), (std::array<bool, 3>{true, true, true}));
+    EXPECT_EQ(slicers_to_show({2, 2, 2}), (std::array<bool, 3>{true, true, true}));
+    // A line of voxels has no plane to show: all three rather than none.
+    EXPECT_EQ(slicers_to_show({50, 1, 1}), (std::array<bool, 3>{true, true, true}));
+    const SlicerGrid one = choose_slicer_grid({1000, 700}, 1, 2.2f);
+    EXPECT_EQ(one.columns * one.rows, 1);
+    EXPECT_FLOAT_EQ(one.cell.x, 1000.0f);
+}
+
 }  // namespace
 }  // namespace volpaint
