@@ -21,10 +21,10 @@ cd "$(dirname "$0")/.."
 # adapter; dcm2niix as the outside referee for DICOM geometry and pydicom to write the DICOM test
 # series (tests/data/write_colin27_formats.py) and the odd inputs, its test files the DICOM corpus
 # (scripts/dicom_corpus_test.sh); dcmtk's dcmdjpeg the outside referee for 12-bit JPEG; VTK's
-# filters (libvtk9-dev) for the surface meshes of each material (--export-mesh: flying edges, smoothing, STL and OBJ) behind one adapter; GTK 3
-# (libgtk-3-dev) for the window's native file choosers, behind one adapter; DejaVu Sans
-# (fonts-dejavu-core), the window's text, sharp at any UI scale; xrdb (x11-xserver-utils)
-# and ImageMagick's import so the window test sets a HiDPI scale and photographs the open dialog;
+# filters (libvtk9-dev) for the surface meshes of each material (--export-mesh: flying edges,
+# smoothing, STL and OBJ) behind one adapter; GTK 3 (libgtk-3-dev) for the window's native file
+# choosers, behind one adapter; DejaVu Sans (fonts-dejavu-core), the window's text, sharp at any
+# UI scale; xrdb (x11-xserver-utils) and ImageMagick's import so the window test sets a HiDPI scale and photographs the open dialog;
 # python3-xlib for the test's drag and drop (tests/gui/xdnd_drop.py speaks XDND).
 packages=(
   build-essential cmake pkg-config
