@@ -167,7 +167,8 @@ void check_dicom_supported(const DicomFacts& facts, const std::string& file) {
         throw VolumeError(file, "unsupported DICOM: " + why);
     };
     if (!facts.has_pixels)
-        refuse("no pixel data (SOP class " + facts.sop_class +
+        refuse("no pixel data (SOP class " +
+               (facts.sop_class.empty() ? std::string("not given") : facts.sop_class) +
                "): a plan, structure set, report or other object that is not an image");
     if (facts.bits_allocated == 1)
         refuse(
