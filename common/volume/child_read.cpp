@@ -105,7 +105,7 @@ bool write_error(int fd, const std::string& file, const std::string& reason) {
 class Mapping {
   public:
     Mapping(int fd, std::size_t bytes) : bytes_(bytes) {
-        data_ = ::mmap(nullptr, bytes, PROT_READ, MAP_SHARED, fd, 0);
+        data_ = ::mmap(nullptr, bytes, PROT_READ, MAP_SHARED | MAP_POPULATE, fd, 0);
         if (data_ == MAP_FAILED) data_ = nullptr;
     }
     Mapping(const Mapping&) = delete;
