@@ -36,6 +36,7 @@ struct SlicerView {
     // lay: the same field of view as the slice pane's (empty in the overlay view).
     ScreenRect classified_pane, classified_image;
     std::optional<ImVec2> ring;      // where the marker's ring was drawn last frame, if it was
+    bool shown = true;  // false: across a one-voxel axis, it gets no cell (slicers_to_show)
     std::optional<ImVec2> last_dab;  // in voxel units, while a drag paints
 
     // Slice extent in voxels (width, height).
