@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/base/json_limits.h"
 #include "protocol/byte_io.h"
 
 namespace volpaint::protocol {
@@ -22,31 +23,6 @@ std::vector<std::uint8_t> json_frame(MessageType type, const nlohmann::json& j) 
     const std::string text = j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
     return encode_frame(type,
                         std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
-}
-
-// The deepest nesting of JSON text, counted without parsing (strings skipped), so a payload
-// nested deeper than kMaxJsonDepth is refused before the parser builds anything.
-int json_nesting_depth(std::span<const std::uint8_t> text) {
-    int depth = 0, deepest = 0;
-    bool in_string = false, escaped = false;
-    for (const std::uint8_t c : text) {
-        if (in_string) {
-            if (escaped)
-                escaped = false;
-            else if (c == '\\')
-                escaped = true;
-            else if (c == '"')
-                in_string = false;
-        } else if (c == '"') {
-            in_string = true;
-        } else if (c == '[' || c == '{') {
-            deepest = std::max(deepest, ++depth);
-            if (deepest > kMaxJsonDepth) break;  // enough to refuse it
-        } else if (c == ']' || c == '}') {
-            --depth;
-        }
-    }
-    return deepest;
 }
 
 // Parses the payload as a JSON object and hands it to read; any fault becomes bad_payload.
@@ -93,6 +69,14 @@ WeightSet read_weight_set(std::span<const std::uint8_t>& bytes) {
     }
 }
 
+// The receiver's refusal, also the sender's: a message every renderer drops is not sent.
+void check_material_count(const char* message, std::size_t count) {
+    if (count > kMaxMaterials)
+        throw ProtocolError(ErrorCode::BadPayload, std::string(message) + ": " +
+                                                       std::to_string(count) + " materials; " +
+                                                       material_limit_reason());
+}
+
 }  // namespace
 
 std::vector<std::uint8_t> encode(const Hello& m) {
@@ -108,6 +92,7 @@ std::vector<std::uint8_t> encode(const Welcome& m) {
 }
 
 std::vector<std::uint8_t> encode(const Scene& m) {
+    check_material_count("SCENE", m.materials.size());
     return json_frame(MessageType::Scene, nlohmann::json(m));
 }
 
@@ -116,6 +101,7 @@ std::vector<std::uint8_t> encode_get_weights(std::uint64_t generation_held) {
 }
 
 std::vector<std::uint8_t> encode(const WeightsMessage& m) {
+    check_material_count("WEIGHTS", m.sets.size());
     std::size_t bytes = sizeof(m.generation) + sizeof(std::uint32_t);
     for (const auto& s : m.sets) bytes += weight_set_record_bytes(s);
     ByteWriter w;
@@ -188,8 +174,12 @@ Scene decode_scene(const Frame& f) {
         throw ProtocolError(ErrorCode::BadPayload,
                             "SCENE payload of " + std::to_string(f.payload.size()) +
                                 " bytes exceeds the maximum of " + std::to_string(kMaxSceneBytes));
-    return from_json_payload(f, MessageType::Scene,
-                             [](const nlohmann::json& j) { return j.get<Scene>(); });
+    return from_json_payload(f, MessageType::Scene, [](const nlohmann::json& j) {
+        const auto materials = j.find("materials");
+        if (materials != j.end() && materials->is_array())  // before any material is built
+            check_material_count("SCENE", materials->size());
+        return j.get<Scene>();
+    });
 }
 
 std::uint64_t decode_get_weights(const Frame& f) {
@@ -202,9 +192,7 @@ WeightsMessage decode_weights(const Frame& f) {
     WeightsMessage m;
     m.generation = r.get<std::uint64_t>();
     const auto count = r.get<std::uint32_t>();
-    if (count > kMaxMaterials)
-        throw ProtocolError(ErrorCode::BadPayload,
-                            "WEIGHTS: " + std::to_string(count) + " materials exceed the maximum");
+    check_material_count("WEIGHTS", count);
     auto records = r.take(r.remaining());
     for (std::uint32_t i = 0; i < count; ++i) m.sets.push_back(read_weight_set(records));
     if (!records.empty())

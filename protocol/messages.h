@@ -13,13 +13,12 @@
 namespace volpaint::protocol {
 
 // Limits a decoder enforces before allocating anything.
-// (Network shapes: kMaxWeightSetInputs and kMaxWeightSetHidden, common/learning/weight_set.h.)
-inline constexpr std::uint32_t kMaxMaterials = 255;
+// (Network shapes: kMaxWeightSetInputs and kMaxWeightSetHidden, common/learning/weight_set.h;
+// materials per SCENE and WEIGHTS: kMaxMaterials, common/paint/material.h.)
 inline constexpr std::size_t kMaxChunkBytes = 4u << 20;
-// A real scene is a few KiB (255 materials: about 50 KiB); a hostile one must cost little.
+// A real scene is a few KiB (9 materials: about 2 KiB); a hostile one must cost little.
 inline constexpr std::size_t kMaxSceneBytes = 1u << 20;
-// JSON nesting of any message: a scene needs 4 levels; 16 MiB of "[" must not build 16 M arrays.
-inline constexpr int kMaxJsonDepth = 32;
+// JSON nesting of any message: kMaxJsonDepth (common/base/json_limits.h), counted before parsing.
 
 struct Hello {  // client -> server, JSON
     std::string client = "volpaint";
@@ -53,6 +52,8 @@ inline constexpr std::size_t kVolumeChunkHeaderBytes = 24;
 
 std::vector<std::uint8_t> encode(const Hello& m);
 std::vector<std::uint8_t> encode(const Welcome& m);
+// SCENE and WEIGHTS with more than kMaxMaterials materials, which every receiver refuses, are
+// not sent: these throw ProtocolError (bad_payload) naming the count instead.
 std::vector<std::uint8_t> encode(const Scene& m);
 std::vector<std::uint8_t> encode_get_weights(std::uint64_t generation_held);
 std::vector<std::uint8_t> encode(const WeightsMessage& m);

@@ -24,7 +24,9 @@ cd "$(dirname "$0")/.."
 # (libgtk-3-dev) for the window's native file choosers, behind one adapter; DejaVu Sans
 # (fonts-dejavu-core), the window's text, sharp at any UI scale; xrdb (x11-xserver-utils)
 # and ImageMagick's import so the window test sets a HiDPI scale and photographs the open dialog;
-# python3-xlib for the test's drag and drop (tests/gui/xdnd_drop.py speaks XDND).
+# python3-xlib for the test's drag and drop (tests/gui/xdnd_drop.py speaks XDND); GNU time
+# (/usr/bin/time -f %M) for the peak memory of refused files in scripts/limits_test.sh and
+# scripts/bench.sh samples.
 packages=(
   build-essential cmake pkg-config
   libglfw3-dev libglm-dev libasio-dev nlohmann-json3-dev libcli11-dev
@@ -34,7 +36,7 @@ packages=(
   xvfb xdotool python3 iproute2
   python3-numpy python3-scipy python3-nibabel python3-sklearn
   libdeflate-dev help2man libinsighttoolkit5-dev dcm2niix python3-pydicom libvtk9-dev
-  libgtk-3-dev fonts-dejavu-core x11-xserver-utils imagemagick python3-xlib
+  libgtk-3-dev fonts-dejavu-core x11-xserver-utils imagemagick python3-xlib time
 )
 
 missing=()

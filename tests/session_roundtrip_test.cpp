@@ -10,11 +10,11 @@
 #include <vector>
 
 #include <gtest/gtest.h>
-#include <zlib.h>
 #include <nlohmann/json.hpp>
 
 #include "common/session/session.h"
 #include "tests/scratch_dir.h"
+#include "tests/session_file_bytes.h"
 #include "tests/session_load_error.h"
 
 namespace volpaint {
@@ -201,18 +201,7 @@ TEST(SessionRoundTrip, EveryFieldOfEveryStructSurvivesSaveAndLoad) {
     EXPECT_TRUE(back == s);
 }
 
-// The bytes of a VPSESS01 file: header, JSON document, weight block, CRC over both.
-std::string session_file(const std::string& json, const std::string& block) {
-    std::string out(28, '\0');
-    std::memcpy(out.data(), "VPSESS01", 8);
-    const std::uint64_t sizes[2] = {json.size(), block.size()};
-    std::memcpy(out.data() + 8, sizes, 16);
-    const std::string body = json + block;
-    const auto crc = static_cast<std::uint32_t>(
-        crc32(0, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size())));
-    std::memcpy(out.data() + 24, &crc, 4);
-    return out + body;
-}
+using testing::session_file;
 
 std::string write_file(const std::string& name, const std::string& bytes) {
     const auto path = (testing::scratch_dir() / name).string();

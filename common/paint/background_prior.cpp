@@ -89,27 +89,33 @@ std::vector<bool> BackgroundPrior::outside_material(const SampleSet& painted) co
     return outside;
 }
 
-SampleSet BackgroundPrior::with_prior(const SampleSet& painted) const {
+std::vector<std::size_t> BackgroundPrior::chosen(const SampleSet& painted) const {
     const std::vector<bool> outside = outside_material(painted);
-    if (outside.empty()) return painted;
-    SampleSet out = painted;
+    std::vector<std::size_t> rows;
+    if (outside.empty()) return rows;
     // Each part of the pool is in random order: its first voxels outside are an even draw of
     // them all. The boundary's allowance is a third of the even draw's, on top of it.
     const auto add_from = [&](std::size_t begin, std::size_t end, float share) {
         auto room = static_cast<std::size_t>(share * float(painted.size()));
         for (std::size_t i = begin; i < end && room > 0; ++i)
             if (outside[i]) {
-                out.add(pool_.row(i), false, kPriorGroup);
+                rows.push_back(i);
                 --room;
             }
     };
     add_from(0, even_, share_);
     add_from(even_, pool_.size(), share_ / 3);
-    return out;
+    return rows;
+}
+
+SampleSet BackgroundPrior::with_prior(SampleSet painted) const {
+    const std::vector<std::size_t> rows = chosen(painted);
+    for (const std::size_t i : rows) painted.add(pool_.row(i), false, kPriorGroup);
+    return painted;
 }
 
 std::size_t BackgroundPrior::added(const SampleSet& painted) const {
-    return with_prior(painted).size() - painted.size();
+    return chosen(painted).size();
 }
 
 }  // namespace volpaint

@@ -30,7 +30,10 @@ class BackgroundPrior {
 
     // `painted` and, after it, the pool's voxels the prior calls not material, in group
     // kPriorGroup. Unchanged where the prior is off or nothing is painted material.
-    SampleSet with_prior(const SampleSet& painted) const;
+    // Appends to `painted` itself, so the painted rows are not copied.
+    SampleSet with_prior(SampleSet painted) const;
+    // The most samples with_prior adds: the pool's size.
+    std::size_t max_added() const { return pool_.size(); }
     // How many of the pool `painted` would add.
     std::size_t added(const SampleSet& painted) const;
 
@@ -38,6 +41,8 @@ class BackgroundPrior {
 
   private:
     std::vector<bool> outside_material(const SampleSet& painted) const;
+    // The pool's rows `painted` gets, in order.
+    std::vector<std::size_t> chosen(const SampleSet& painted) const;
 
     float margin_ = -1.0f;
     float share_ = 0;

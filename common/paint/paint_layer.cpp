@@ -49,6 +49,18 @@ std::int64_t PaintLayer::for_each_voxel(const Stroke& s, OnVoxel on_voxel) const
     return for_each_disk_voxel(s, dims_, on_voxel);
 }
 
+std::string painted_voxels_problem(std::int64_t painted) {
+    if (painted <= kMaxPaintedVoxels) return "";
+    return std::to_string(painted) + " painted voxels, more than the " +
+           std::to_string(kMaxPaintedVoxels) + " training samples one material may have";
+}
+
+std::int64_t painted_voxel_count(std::span<const Stroke> strokes, Dims dims) {
+    PaintLayer layer(dims);
+    for (const Stroke& s : strokes) layer.apply(s, 0);
+    return dims.count() - layer.count(Paint::None);
+}
+
 std::vector<std::int64_t> stroke_voxels(const Stroke& stroke, Dims dims) {
     std::vector<std::int64_t> out;
     for_each_disk_voxel(stroke, dims, [&](std::size_t i) { out.push_back(std::int64_t(i)); });
@@ -97,6 +109,12 @@ std::int64_t PaintLayer::count(Paint paint) const {
     return std::count(paint_.begin(), paint_.end(), static_cast<std::uint8_t>(paint));
 }
 
+std::int64_t PaintLayer::unpainted(const Stroke& s) const {
+    std::int64_t n = 0;
+    for_each_voxel(s, [&](std::size_t i) { n += paint_[i] == 0; });
+    return n;
+}
+
 std::vector<std::int64_t> PaintLayer::painted() const {
     // Paint is sparse: skip unpainted runs eight voxels at a time (this scan runs on every stroke).
     std::vector<std::int64_t> out;
@@ -132,13 +150,25 @@ SampleSet extract_samples(const Volume& volume, const FeatureSpec& spec, const P
 PaintSamples::PaintSamples(const Volume& volume, const FeatureSpec& spec)
     : volume_(&volume), inputs_(spec.inputs()) {}
 
+std::span<float> PaintSamples::row(std::uint32_t slot) {
+    const std::size_t n = inputs_.size();
+    return {row_blocks_[slot / kBlockRows].data() + (slot % kBlockRows) * n, n};
+}
+
+std::span<const float> PaintSamples::row(std::uint32_t slot) const {
+    const std::size_t n = inputs_.size();
+    return {row_blocks_[slot / kBlockRows].data() + (slot % kBlockRows) * n, n};
+}
+
 void PaintSamples::set(std::int64_t voxel, Paint paint, std::int32_t stroke) {
     const auto [it, added] = slot_of_.try_emplace(voxel, 0);
     if (added) {
         const std::size_t n = inputs_.size();
         if (free_slots_.empty()) {
             it->second = static_cast<std::uint32_t>(labels_.size());
-            rows_.resize(rows_.size() + n);
+            if (labels_.size() % kBlockRows == 0)
+                row_blocks_.emplace_back().reserve(kBlockRows * n);
+            row_blocks_.back().resize(row_blocks_.back().size() + n);
             labels_.push_back(0);
             groups_.push_back(0);
         } else {
@@ -148,7 +178,7 @@ void PaintSamples::set(std::int64_t voxel, Paint paint, std::int32_t stroke) {
         // A voxel's features never change; only a newly painted one needs them.
         const Dims& d = volume_->dims();
         extract_features(*volume_, inputs_, voxel % d.x, (voxel / d.x) % d.y, voxel / (d.x * d.y),
-                         std::span<float>(rows_.data() + std::size_t(it->second) * n, n));
+                         row(it->second));
     }
     labels_[it->second] = paint == Paint::Material;
     groups_[it->second] = stroke;
@@ -177,24 +207,22 @@ void PaintSamples::rebuild(const PaintLayer& paint) {
     if (!(volume_->dims() == paint.dims()))
         throw std::invalid_argument("PaintSamples: paint layer and volume differ in size");
     slot_of_.clear();
-    rows_.clear();
+    row_blocks_.clear();
     labels_.clear();
     groups_.clear();
     free_slots_.clear();
     for (const std::int64_t i : paint.painted()) set(i, paint.at(i), paint.stroke_at(i));
 }
 
-SampleSet PaintSamples::samples() const {
+SampleSet PaintSamples::samples(std::size_t spare_rows) const {
     const std::size_t n = inputs_.size();
     std::vector<std::pair<std::int64_t, std::uint32_t>> order(slot_of_.begin(), slot_of_.end());
     std::sort(order.begin(), order.end());
     SampleSet out(static_cast<int>(n));
-    out.features.reserve(order.size() * n);
-    out.labels.reserve(order.size());
-    out.groups.reserve(order.size());
-    for (const auto& [voxel, slot] : order)
-        out.add(std::span<const float>(rows_.data() + std::size_t(slot) * n, n), labels_[slot] != 0,
-                groups_[slot]);
+    out.features.reserve((order.size() + spare_rows) * n);
+    out.labels.reserve(order.size() + spare_rows);
+    out.groups.reserve(order.size() + spare_rows);
+    for (const auto& [voxel, slot] : order) out.add(row(slot), labels_[slot] != 0, groups_[slot]);
     return out;
 }
 

@@ -3,6 +3,7 @@
 // stroke that painted it last. Painted voxels become training samples.
 #include <cstdint>
 #include <span>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
@@ -12,6 +13,14 @@
 #include "common/volume/volume.h"
 
 namespace volpaint {
+
+// The most voxels one material may have painted, hence the most training samples it holds:
+// a fully painted Colin27 (7.1 M voxels) fits, a fully painted 512^3 (134 M) is refused. Each
+// sample costs the engine about samples_bytes_per_voxel (scripts/bench.sh samples) once painted.
+inline constexpr std::int64_t kMaxPaintedVoxels = std::int64_t(1) << 23;
+// "N painted voxels, more than the 8388608 training samples one material may have", or "" when
+// `painted` is within kMaxPaintedVoxels.
+std::string painted_voxels_problem(std::int64_t painted);
 
 // One voxel a stroke changed, and what it held before: enough to undo the stroke and to update
 // the samples of only the voxels it touched.
@@ -48,6 +57,8 @@ class PaintLayer {
         return stroke_[index(x, y, z)];
     }
     std::int64_t count(Paint paint) const;
+    // How many voxels of the stroke's disk hold no paint yet: at most what painting it adds.
+    std::int64_t unpainted(const Stroke& stroke) const;
     // The painted voxels' linear indices, ascending.
     std::vector<std::int64_t> painted() const;
 
@@ -61,6 +72,11 @@ class PaintLayer {
     std::vector<std::uint8_t> paint_;
     std::vector<std::int32_t> stroke_;
 };
+
+// How many voxels `strokes` leave painted on an empty layer of `dims`, counted on a layer of its
+// own (5 bytes a voxel, no samples): what a stroke file or a session would cost, found before
+// painting them.
+std::int64_t painted_voxel_count(std::span<const Stroke> strokes, Dims dims);
 
 // The linear indices (x fastest) of the voxels `stroke`'s disk covers on a volume of `dims`, in
 // the order apply() paints them.
@@ -85,18 +101,25 @@ class PaintSamples {
     // Every painted voxel of `paint` from scratch.
     void rebuild(const PaintLayer& paint);
     std::size_t size() const { return slot_of_.size(); }
-    SampleSet samples() const;
+    // With room reserved for `spare_rows` more (the background prior's), so appending them
+    // does not reallocate, and copy, every row.
+    SampleSet samples(std::size_t spare_rows = 0) const;
 
   private:
     void set(std::int64_t voxel, Paint paint, std::int32_t stroke);
     void remove(std::int64_t voxel);
+    std::span<float> row(std::uint32_t slot);
+    std::span<const float> row(std::uint32_t slot) const;
 
     const Volume* volume_ = nullptr;
     std::vector<FeatureInput> inputs_;
     // voxel -> row; hashed, not ordered: a tree's cache misses per stroke cost more than one
     // sort per hand-over.
     std::unordered_map<std::int64_t, std::uint32_t> slot_of_;
-    std::vector<float> rows_;                // slot x inputs, raw features
+    // slot x inputs, raw features, in blocks of kBlockRows rows: growing one vector would
+    // double its capacity (up to twice the rows' memory) and copy every row when it does.
+    static constexpr std::size_t kBlockRows = 1 << 16;
+    std::vector<std::vector<float>> row_blocks_;
     std::vector<std::uint8_t> labels_;       // per slot
     std::vector<std::int32_t> groups_;       // per slot
     std::vector<std::uint32_t> free_slots_;  // rows of erased voxels, reused first

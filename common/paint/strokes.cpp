@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/base/enum_names.h"
+#include "common/base/json_limits.h"
 
 namespace volpaint {
 
@@ -105,6 +106,8 @@ void from_json(const nlohmann::json& j, Stroke& stroke) {
 }
 
 StrokeFile parse_strokes(const std::string& text, const std::string& name) {
+    if (const std::string why = json_limit_violation(text, kMaxStrokeFileBytes); !why.empty())
+        fail(name, why);
     nlohmann::json j;
     try {
         j = nlohmann::json::parse(text);
@@ -117,6 +120,9 @@ StrokeFile parse_strokes(const std::string& text, const std::string& name) {
     if (j["format"] != kFormat)
         fail(name, "unsupported format " + j["format"].dump() + " (expected \"" + kFormat + "\")");
     if (!j.contains("strokes") || !j["strokes"].is_array()) fail(name, "missing 'strokes' array");
+    if (j["strokes"].size() > kMaxStrokes)
+        fail(name, std::to_string(j["strokes"].size()) + " strokes, more than the " +
+                       std::to_string(kMaxStrokes) + " a file may hold");
     StrokeFile f;
     f.volume = optional_string(j, "volume", name);
     f.task = optional_string(j, "task", name);
@@ -152,13 +158,21 @@ void check_strokes(const StrokeFile& file, const Dims& dims, const std::string& 
             fail(name, "stroke " + std::to_string(i) + ": " + why);
 }
 
-StrokeFile read_strokes(const std::string& path) {
+std::string read_stroke_text(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) fail(path, "cannot open for reading");
-    std::ostringstream text;
-    text << in.rdbuf();
+    std::string text;
+    char chunk[1 << 16];
+    while (text.size() <= kMaxStrokeFileBytes && in.read(chunk, sizeof chunk).gcount() > 0)
+        text.append(chunk, std::size_t(in.gcount()));
     if (in.bad()) fail(path, "read error");
-    return parse_strokes(text.str(), path);
+    if (text.size() > kMaxStrokeFileBytes)  // read no further than a chunk past the limit
+        fail(path, "larger than the limit of " + std::to_string(kMaxStrokeFileBytes) + " bytes");
+    return text;
+}
+
+StrokeFile read_strokes(const std::string& path) {
+    return parse_strokes(read_stroke_text(path), path);
 }
 
 }  // namespace volpaint

@@ -8,6 +8,7 @@
 #include "common/base/byte_order.h"
 #include "common/base/file_bytes.h"
 #include "common/base/json_field.h"
+#include "common/base/json_limits.h"
 #include "common/base/volume_error.h"
 
 namespace volpaint {
@@ -17,6 +18,9 @@ namespace {
 constexpr char kMagic[8] = {'V', 'P', 'S', 'E', 'S', 'S', '0', '1'};
 constexpr std::size_t kHeaderBytes = 8 + 8 + 8 + 4;
 constexpr std::uint64_t kMaxSessionBytes = 1ull << 30;
+// The JSON document: kMaxStrokes strokes (common/paint/strokes.h) of at most about 90 bytes each
+// and their undo groups fit in 13 MiB; parsing 16 MiB costs at most a few hundred MB.
+constexpr std::size_t kMaxSessionJsonBytes = 16u << 20;
 // Version 1 kept each weight set's shape in the JSON and its floats in the weight block; version
 // 2 keeps whole binary records (common/learning/weight_set.h) there; version 3's records end
 // with their position box. All three are read.
@@ -130,8 +134,34 @@ SessionMaterial material_from(const nlohmann::json& j, int format,
     return m;
 }
 
+// At least one material, at most kMaxMaterials (what a renderer shows: common/paint/material.h).
+void check_material_count(std::size_t count) {
+    if (count == 0) throw std::invalid_argument("a session has at least one material");
+    if (count > kMaxMaterials)
+        throw std::invalid_argument("field 'materials': " + std::to_string(count) + " materials; " +
+                                    material_limit_reason());
+}
+
+// All materials' strokes together, as Engine::paint counts them.
+void check_stroke_count(std::size_t count) {
+    if (count > kMaxStrokes)
+        throw std::invalid_argument(std::to_string(count) + " strokes, more than the " +
+                                    std::to_string(kMaxStrokes) + " a session may hold");
+}
+
+std::size_t stroke_count(const nlohmann::json& materials) {
+    std::size_t count = 0;
+    for (const auto& m : materials)
+        if (m.is_object() && m.contains("strokes") && m["strokes"].is_array())
+            count += m["strokes"].size();
+    return count;
+}
+
 nlohmann::json document(const Session& s, std::vector<std::uint8_t>& block) {
-    if (s.materials.empty()) throw std::invalid_argument("a session has at least one material");
+    check_material_count(s.materials.size());
+    std::size_t strokes = 0;
+    for (const SessionMaterial& m : s.materials) strokes += m.strokes.size();
+    check_stroke_count(strokes);
     nlohmann::json materials = nlohmann::json::array();
     for (std::size_t i = 0; i < s.materials.size(); ++i)
         materials.push_back(json_section("materials[" + std::to_string(i) + "]",
@@ -155,11 +185,12 @@ Session session_from(const nlohmann::json& j, std::span<const std::uint8_t> bloc
     s.version = json_field<std::uint64_t>(j, "version");
     const auto materials = json_field<nlohmann::json>(j, "materials");
     if (!materials.is_array()) throw std::invalid_argument("field 'materials': must be a list");
+    check_material_count(materials.size());
+    check_stroke_count(stroke_count(materials));
     for (std::size_t i = 0; i < materials.size(); ++i)
         s.materials.push_back(json_section("materials[" + std::to_string(i) + "]", [&] {
             return material_from(materials[i], format, block);
         }));
-    if (s.materials.empty()) throw std::invalid_argument("a session has at least one material");
     if (j.contains("view"))  // older sessions and headless ones have none
         s.view = json_section("view", [&] { return j.at("view").get<SessionView>(); });
     return s;
@@ -172,6 +203,10 @@ void save_session(const std::string& path, const Session& session) {
     std::string json;
     try {
         json = document(session, block).dump();
+        if (json.size() > kMaxSessionJsonBytes)
+            throw std::invalid_argument("its document of " + std::to_string(json.size()) +
+                                        " bytes exceeds the limit of " +
+                                        std::to_string(kMaxSessionJsonBytes));
     } catch (const std::invalid_argument& e) {  // refused before the previous file is touched
         throw SessionError(path + ": cannot save: " + e.what());
     }
@@ -214,10 +249,12 @@ Session load_session(const std::string& path) {
     if (crc32(0, bytes.data() + kHeaderBytes, static_cast<uInt>(body)) != crc)
         throw fail("CRC mismatch (corrupt file)");
     const auto block = std::span(bytes).subspan(kHeaderBytes + json_bytes);
+    const std::string_view text(reinterpret_cast<const char*>(bytes.data()) + kHeaderBytes,
+                                json_bytes);
+    if (const std::string why = json_limit_violation(text, kMaxSessionJsonBytes); !why.empty())
+        throw fail("session document refused: " + why);
     try {
-        const auto j = nlohmann::json::parse(
-            bytes.begin() + kHeaderBytes,
-            bytes.begin() + static_cast<std::ptrdiff_t>(kHeaderBytes + json_bytes));
+        const auto j = nlohmann::json::parse(text);
         return session_from(j, block);
     } catch (const nlohmann::json::exception& e) {
         throw fail(std::string("bad session document: ") + e.what());

@@ -11,7 +11,8 @@
 
 namespace volpaint {
 
-inline constexpr int kMaxBaked = 8;  // frozen materials per scene, each one texture unit
+// Frozen materials per scene, each one texture unit: all of kMaxMaterials but the live one.
+inline constexpr int kMaxBaked = int(kMaxMaterials) - 1;
 
 class BakedMaterials {
   public:

@@ -181,7 +181,11 @@ void paint_script(Engine& engine, const StrokeScript& script) {
     ProgressStep progress("painting " + script.path);
     const auto& strokes = script.file.strokes;
     for (std::size_t i = 0; i < strokes.size(); ++i) {
-        engine.paint(strokes[i]);
+        try {
+            engine.paint(strokes[i]);
+        } catch (const std::invalid_argument& e) {  // past a limit: name the file and stroke
+            throw StrokeError(script.path + ": stroke " + std::to_string(i) + ": " + e.what());
+        }
         progress.update(double(i + 1) / double(strokes.size()));
     }
 }
@@ -217,6 +221,8 @@ std::unique_ptr<Engine> run_headless(const HeadlessOptions& options,
         scripts.push_back(read_stroke_script(path));
         check_strokes(scripts.back().file, volume->dims(), path);
     }
+    check_material_count(scripts);
+    check_painted_voxels(scripts, volume->dims());
     check_corrective_inputs(options, scripts);
 
     auto engine = std::make_unique<Engine>(volume, options.spec, options.training);

@@ -1,8 +1,6 @@
 #include "trainer/batch/stroke_script.h"
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -22,18 +20,37 @@ MaterialStyle StrokeScript::style_for(std::span<const Rgb> used) const {
     return style;
 }
 
+void check_material_count(std::span<const StrokeScript> scripts) {
+    std::size_t materials = 0;
+    for (std::size_t i = 0; i < scripts.size(); ++i) {
+        if (i > 0 && scripts[i].material == scripts[i - 1].material) continue;
+        if (++materials > kMaxMaterials)
+            throw StrokeError(scripts[i].path + ": starts material '" + scripts[i].material +
+                              "', the " + std::to_string(materials) + "th; " +
+                              material_limit_reason());
+    }
+}
+
+void check_painted_voxels(std::span<const StrokeScript> scripts, Dims dims) {
+    PaintLayer layer(dims);
+    for (std::size_t i = 0; i < scripts.size(); ++i) {
+        if (i > 0 && scripts[i].material != scripts[i - 1].material) layer.clear();
+        for (const Stroke& s : scripts[i].file.strokes) layer.apply(s, 0);
+        const std::int64_t painted = dims.count() - layer.count(Paint::None);
+        if (const std::string why = painted_voxels_problem(painted); !why.empty())
+            throw StrokeError(scripts[i].path + ": material '" + scripts[i].material +
+                              "' would have " + why);
+    }
+}
+
 StrokeScript read_stroke_script(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw StrokeError(path + ": cannot open for reading");
-    std::stringstream text;
-    text << in.rdbuf();
+    const std::string text = read_stroke_text(path);
     StrokeScript script;
     script.path = path;
-    script.file = parse_strokes(text.str(), path);
+    script.file = parse_strokes(text, path);
     script.material =
         script.file.task.empty() ? std::filesystem::path(path).stem().string() : script.file.task;
-    const auto j =
-        nlohmann::json::parse(text.str(), nullptr, false);  // valid: parse_strokes took it
+    const auto j = nlohmann::json::parse(text, nullptr, false);  // valid: parse_strokes took it
     if (!j.contains("material")) return script;
     try {
         const auto& m = j.at("material");

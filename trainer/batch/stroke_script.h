@@ -11,6 +11,7 @@
 
 #include "common/paint/material.h"
 #include "common/paint/material_palette.h"
+#include "common/paint/paint_layer.h"
 #include "common/paint/strokes.h"
 
 namespace volpaint {
@@ -29,6 +30,16 @@ struct StrokeScript {
 
 // Throws StrokeError naming the file for unreadable or malformed files.
 StrokeScript read_stroke_script(const std::string& path);
+
+// Throws StrokeError naming the first file that would start a material past kMaxMaterials
+// (common/paint/material.h), before anything is painted: files apply in order, and each file
+// naming another material than the one before it starts a new one.
+void check_material_count(std::span<const StrokeScript> scripts);
+
+// Throws StrokeError naming the first file after which its material would hold more painted
+// voxels (training samples) than kMaxPaintedVoxels (common/paint/paint_layer.h), counted on a
+// layer of `dims` before anything is painted or sampled.
+void check_painted_voxels(std::span<const StrokeScript> scripts, Dims dims);
 
 // Default look of a material after materials of the colours `used`: the palette's next colour
 // (common/paint/material_palette.h), the first opaque, later ones faint context.

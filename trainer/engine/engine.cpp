@@ -61,10 +61,13 @@ void Engine::restart_loop(const WeightSet* start_from) {
 
 void Engine::hand_over_samples() {
     if (!samples_changed_) return;
-    const SampleSet painted = samples_.samples();
-    const SampleSet samples = prior_.with_prior(painted);
-    prior_samples_ = samples.size() - painted.size();
-    loop_->set_samples(samples);
+    // Moved, not copied, from here to the trainer: each copy of the rows is the bulk of a
+    // sample's cost (samples_bytes_per_voxel, scripts/bench.sh samples).
+    SampleSet samples = samples_.samples(prior_.max_added());
+    const std::size_t painted = samples.size();
+    samples = prior_.with_prior(std::move(samples));
+    prior_samples_ = samples.size() - painted;
+    loop_->set_samples(std::move(samples));
     samples_changed_ = false;
 }
 
@@ -73,7 +76,13 @@ TrainingStatus Engine::status() {
     return loop_->status();
 }
 
+std::string Engine::cannot_add_material() const {
+    return materials_.size() < kMaxMaterials ? "" : material_limit_reason();
+}
+
 void Engine::add_material(MaterialStyle style) {
+    if (const std::string why = cannot_add_material(); !why.empty())
+        throw std::invalid_argument("engine: cannot add material '" + style.name + "': " + why);
     loop_->pause();
     refresh_weights();
     PaintedMaterial& old = materials_.back();
@@ -99,9 +108,27 @@ void Engine::paint(std::span<const Stroke> strokes, bool continue_action) {
     for (const Stroke& s : strokes)  // before any change: a refused action leaves no trace
         if (const std::string why = stroke_problem(s, volume_->dims()); !why.empty())
             throw std::invalid_argument("engine: stroke refused: " + why);
+    if (const std::string why = over_limits(strokes); !why.empty())
+        throw std::invalid_argument("engine: stroke refused: " + why);
     PaintedMaterial& m = materials_.back();
     samples_.update(m.paint, m.history.paint(m.paint, strokes, continue_action));
     samples_changed_ = true;
+}
+
+std::string Engine::over_limits(std::span<const Stroke> strokes) const {
+    std::size_t held = 0;
+    for (const PaintedMaterial& m : materials_) held += m.strokes().size();
+    if (held + strokes.size() > kMaxStrokes)
+        return "the session holds " + std::to_string(held) + " strokes, at most " +
+               std::to_string(kMaxStrokes) + " fit one";
+    // An upper bound (overlapping strokes count twice), so the test costs one pass per stroke.
+    auto painted = std::int64_t(samples_.size());
+    for (const Stroke& s : strokes)
+        if (s.paint != Paint::None) painted += live().paint.unpainted(s);
+    if (const std::string why = painted_voxels_problem(painted); !why.empty())
+        return "the live material would hold up to " + why +
+               " (erase some, or paint a smaller region)";
+    return "";
 }
 
 std::size_t Engine::paint_new(std::span<const Stroke> strokes) {
@@ -236,7 +263,10 @@ Session Engine::to_session(const std::string& volume_path, const std::string& vo
 std::unique_ptr<Engine> Engine::restore(std::shared_ptr<const Volume> volume,
                                         const Session& session) {
     if (volume->dims() != session.dims || volume->channels() != session.channels)
-        throw SessionError("session was painted on a volume of another size or channel count");
+        throw SessionError("session was painted on a volume of " + to_string(session.dims) +
+                           " voxels and " + std::to_string(session.channels) +
+                           " channel(s), this one has " + to_string(volume->dims()) + " and " +
+                           std::to_string(volume->channels()));
     auto engine = std::make_unique<Engine>(std::move(volume), session.spec, session.training);
     engine->loop_.reset();
     engine->materials_.clear();
@@ -247,6 +277,13 @@ std::unique_ptr<Engine> Engine::restore(std::shared_ptr<const Volume> volume,
             if (const std::string why = stroke_problem(s, session.dims); !why.empty())
                 throw SessionError("session stroke of material '" + sm.style.name +
                                    "' refused: " + why);
+        // The live material's samples, bounded as paint() bounds them, before its history
+        // (which records every changed voxel) and its samples are built.
+        if (&sm == &session.materials.back())
+            if (const std::string why =
+                    painted_voxels_problem(painted_voxel_count(sm.strokes, session.dims));
+                !why.empty())
+                throw SessionError("session material '" + sm.style.name + "' has " + why);
         m.history = PaintHistory(sm.strokes, sm.action_ends, m.paint);
         if (sm.weights) {
             if (sm.weights->inputs != session.spec.input_count() || !sm.weights->shape_ok())

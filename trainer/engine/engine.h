@@ -56,7 +56,11 @@ class Engine {
     // Every material's colour, in order: what a new material's colour is picked against
     // (next_material_colour, common/paint/material_palette.h).
     std::vector<Rgb> colours() const;
-    // Freezes the live material at its newest weights and starts a new, untrained one.
+    // Why add_material would refuse (the engine holds kMaxMaterials already), or "" when it
+    // would not.
+    std::string cannot_add_material() const;
+    // Freezes the live material at its newest weights and starts a new, untrained one; throws
+    // std::invalid_argument with cannot_add_material()'s reason, changing nothing, past the limit.
     void add_material(MaterialStyle style);
     void set_style(std::size_t material, MaterialStyle style);
 
@@ -122,6 +126,8 @@ class Engine {
 
   private:
     void check_fits_volume(const FeatureSpec& spec) const;  // throws naming the mismatch
+    // Why painting `strokes` would pass kMaxStrokes or kMaxPaintedVoxels, or "".
+    std::string over_limits(std::span<const Stroke> strokes) const;
     void restart_loop(const WeightSet* start_from = nullptr);
     void hand_over_samples();  // the live material's samples to the loop, if they changed
     // The voxels an undo or redo of the live material changed, to its samples; false when there

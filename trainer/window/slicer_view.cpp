@@ -190,4 +190,9 @@ bool SlicerView::draw(const Engine& engine, ImVec2 box, ClassifiedView view,
     return hovered;
 }
 
+void SlicerView::set_pose(float new_zoom, ImVec2 new_pan) {
+    zoom = std::clamp(new_zoom, kMinZoom, kMaxZoom);
+    pan = {std::clamp(new_pan.x, -kMaxPan, kMaxPan), std::clamp(new_pan.y, -kMaxPan, kMaxPan)};
+}
+
 }  // namespace volpaint

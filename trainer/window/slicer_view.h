@@ -22,6 +22,10 @@ struct SlicerView {
     int axis = 2;                              // the voxel axis normal to it (frame.normal)
     SliceFrame frame;                          // how the slice is turned to show the plane
     std::array<int, 2> classified_size{1, 1};  // the classified texture's, colour bar included
+    // What Ctrl+wheel zooms between, and how far (screen pixels, each way) a pan may move the
+    // slice: far enough to bring any corner of a 12x slice to the middle of an 8K screen.
+    static constexpr float kMinZoom = 0.5f, kMaxZoom = 12.0f, kMaxPan = 16384.0f;
+
     std::int64_t index = 0;
     float zoom = 1.0f;
     ImVec2 pan{0, 0};
@@ -41,6 +45,8 @@ struct SlicerView {
     // The screen point of in-plane (u, v) in voxel units: plane_at's inverse.
     ImVec2 screen_at(const Engine& engine, ImVec2 plane) const;
     std::array<std::int64_t, 3> voxel_of(ImVec2 plane) const;
+    // Zoom and pan clamped to the ranges above: from the wheel, a drag, or a saved session.
+    void set_pose(float new_zoom, ImVec2 new_pan);
 
     // `grey_window`: the values shown black and white (the window and level).
     void refresh_textures(const Engine& engine, std::size_t material, ClassifiedView view,

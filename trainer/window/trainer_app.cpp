@@ -128,6 +128,7 @@ bool TrainerApp::frame() {
     const float panel = panel_width(screen), footer = message_footer_height();
     controls_window({0, top}, {panel, screen.y - top - footer});
     draw_message_footer(message_, {0, screen.y - footer}, panel);
+    probes_.print_message(message_);
     const auto slicers_start = Clock::now();
     const float pane = volume_pane_->width(screen);  // 0 while it is off
     slicers_window({panel, top}, {screen.x - panel - pane, screen.y - top});
@@ -265,7 +266,19 @@ void TrainerApp::materials_panel() {
         unsaved_ = true;
         scene_changed();
     }
-    if (ImGui::Button("freeze live, add material")) {
+    // Past the limit the button stays, disabled, and says why on hover and in the footer.
+    const std::string cannot_add = engine_->cannot_add_material();
+    ImGui::BeginDisabled(!cannot_add.empty());
+    const bool add = ImGui::Button("freeze live, add material");
+    ImGui::EndDisabled();
+    const ImVec2 add_lo = ImGui::GetItemRectMin(), add_hi = ImGui::GetItemRectMax();
+    probes_.print_widget("add_material",
+                         {0.5f * (add_lo.x + add_hi.x), 0.5f * (add_lo.y + add_hi.y)});
+    if (!cannot_add.empty() && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+        ImGui::SetTooltip("%s", cannot_add.c_str());
+        message_ = "cannot add a material: " + cannot_add;
+    }
+    if (add) {
         MaterialStyle s{
             .name = name_edit_[0] ? name_edit_ : "material " + std::to_string(mats.size() + 1),
             .colour = next_material_colour(engine_->colours()),
@@ -572,7 +585,7 @@ void TrainerApp::handle_slicer_input(SlicerView& s, bool hovered) {
     if (!hovered && !s.last_dab) return;
     if (hovered && io.MouseWheel != 0) {
         if (io.KeyCtrl) {
-            s.zoom = std::clamp(s.zoom * (io.MouseWheel > 0 ? 1.15f : 1 / 1.15f), 0.5f, 12.0f);
+            s.set_pose(s.zoom * (io.MouseWheel > 0 ? 1.15f : 1 / 1.15f), s.pan);
         } else {
             const Dims d = engine_->volume().dims();
             const std::int64_t n[3] = {d.x, d.y, d.z};
@@ -583,8 +596,7 @@ void TrainerApp::handle_slicer_input(SlicerView& s, bool hovered) {
         }
     }
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Middle) && hovered) {
-        s.pan.x += io.MouseDelta.x;
-        s.pan.y += io.MouseDelta.y;
+        s.set_pose(s.zoom, {s.pan.x + io.MouseDelta.x, s.pan.y + io.MouseDelta.y});
     }
     if (io.KeyAlt && left) {  // window and level, as the radiology viewers' drag: no paint
         const auto [min, max] = engine_->volume().value_range();
@@ -712,7 +724,12 @@ void TrainerApp::save() {
 
 void TrainerApp::load() {
     try {
-        adopt(Engine::restore(engine_->shared_volume(), load_session(options_.session_path)));
+        const Session session = load_session(options_.session_path);
+        try {
+            adopt(Engine::restore(engine_->shared_volume(), session));
+        } catch (const SessionError& e) {  // what does not fit this volume, without the file
+            throw SessionError(options_.session_path + ": " + e.what());
+        }
         message_ = "reverted to the session saved in " + options_.session_path;
     } catch (const std::exception& e) {
         message_ = e.what();  // the engine in use stays

@@ -433,16 +433,19 @@ void TrainerApp::restore_view(const SessionView& v) {
     shown_material_ = std::min(v.shown_material, engine_->materials().size() - 1);
     for (SlicerView& s : slicers_) {
         const SlicerPose& pose = v.slicers[std::size_t(s.plane)];
-        s.zoom = std::clamp(pose.zoom, 0.5f, 12.0f);
-        s.pan = {pose.pan_x, pose.pan_y};
+        s.set_pose(pose.zoom, {pose.pan_x, pose.pan_y});
     }
     if (v.grey_window && (*v.grey_window)[1] > (*v.grey_window)[0])
         grey_window_ = {(*v.grey_window)[0], (*v.grey_window)[1]};
     mark_all(true, true);
-    std::printf("view restored: slices %lld %lld %lld, brush %.1f, %s, zoom %.2f %.2f %.2f\n",
-                static_cast<long long>(cursor_[0]), static_cast<long long>(cursor_[1]),
-                static_cast<long long>(cursor_[2]), double(brush_radius_), v.mode.c_str(),
-                double(v.slicers[0].zoom), double(v.slicers[1].zoom), double(v.slicers[2].zoom));
+    std::printf(
+        "view restored: slices %lld %lld %lld, brush %.1f, %s, zoom %.2f %.2f %.2f, "
+        "pan %.0f,%.0f %.0f,%.0f %.0f,%.0f\n",
+        static_cast<long long>(cursor_[0]), static_cast<long long>(cursor_[1]),
+        static_cast<long long>(cursor_[2]), double(brush_radius_), v.mode.c_str(),
+        double(slicers_[0].zoom), double(slicers_[1].zoom), double(slicers_[2].zoom),
+        double(slicers_[0].pan.x), double(slicers_[0].pan.y), double(slicers_[1].pan.x),
+        double(slicers_[1].pan.y), double(slicers_[2].pan.x), double(slicers_[2].pan.y));
 }
 
 }  // namespace volpaint

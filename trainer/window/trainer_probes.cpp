@@ -50,6 +50,13 @@ void TrainerProbes::print_widget(const char* name, ImVec2 centre) {
     std::fflush(stdout);
 }
 
+void TrainerProbes::print_message(const std::string& message) {
+    if (!options_.print_layout || message == printed_message_) return;
+    printed_message_ = message;
+    std::printf("layout message %s\n", message.c_str());
+    std::fflush(stdout);
+}
+
 void TrainerProbes::print_layout(const std::array<SlicerView, 3>& slicers, const Engine& engine) {
     if (!options_.print_layout) return;
     for (const SlicerView& s : slicers) {

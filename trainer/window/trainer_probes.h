@@ -52,6 +52,8 @@ class TrainerProbes {
     // The centre of a panel widget a scripted test clicks, printed whenever it moves (the panel
     // grows as features are added; a fixed coordinate in the test would break).
     void print_widget(const char* name, ImVec2 centre);
+    // The footer's message, printed whenever it changes: what a scripted test reads back.
+    void print_message(const std::string& message);
     void record_frame(const FrameTimes& times);
     void slow_down() const;  // frame_sleep_ms
     void write_frame_log() const;
@@ -65,6 +67,7 @@ class TrainerProbes {
     bool job_screenshot_written_ = false;
     std::array<ImVec2, 3> printed_layout_{};
     std::map<std::string, ImVec2> printed_widgets_;
+    std::string printed_message_;
 };
 
 }  // namespace volpaint
