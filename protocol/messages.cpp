@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/base/json_limits.h"
+#include "common/paint/paint_limits.h"
 #include "protocol/byte_io.h"
 
 namespace volpaint::protocol {

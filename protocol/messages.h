@@ -14,7 +14,7 @@ namespace volpaint::protocol {
 
 // Limits a decoder enforces before allocating anything.
 // (Network shapes: kMaxWeightSetInputs and kMaxWeightSetHidden, common/learning/weight_set.h;
-// materials per SCENE and WEIGHTS: kMaxMaterials, common/paint/material.h.)
+// materials per SCENE and WEIGHTS: kMaxMaterials, common/paint/paint_limits.h.)
 inline constexpr std::size_t kMaxChunkBytes = 4u << 20;
 // A real scene is a few KiB (9 materials: about 2 KiB); a hostile one must cost little.
 inline constexpr std::size_t kMaxSceneBytes = 1u << 20;

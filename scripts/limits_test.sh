@@ -50,7 +50,7 @@ refused() {
   shift 4
   script -qec "/usr/bin/time -f '%M %e' -o '$out/$label.time' $*" /dev/null >"$out/$label.log" 2>&1
   status=$?
-  read -r kb s <"$out/$label.time"
+  read -r kb s <<<"$(tail -1 "$out/$label.time")"  # after "Command exited with ..."
   [ "$status" -ne 0 ] || fail "$label: exit status 0; $(tail -3 "$out/$label.log")"
   grep -qF -- "$expected" "$out/$label.log" || fail "$label: no '$expected' in: $(tail -3 "$out/$label.log")"
   [ $((kb / 1024)) -lt "$max_mb" ] || fail "$label: peak RSS $((kb / 1024)) MB, bound $max_mb MB"
@@ -61,20 +61,23 @@ summary=
 headless="$trainer_bin --headless --train-seconds 0.2 --volume"
 small="$out/small.raw"
 
-# Stroke files (headless). Measured: 35 MB 0.3 s; 37 MB 0.2 s; 36 MB 0.2 s; 60 MB 0.9 s; 139 MB 0.8 s.
-refused ten_materials 120 10 "m9.json: starts material 'm9', the 10th; at most 9 materials" \
+# Stroke files (headless). Measured (peak RSS, wall): 50 MB 0.5 s; 79 MB 0.9 s; 50 MB 0.6 s;
+# 145 MB 2.2 s; 120 MB 1.5 s. Before these bounds 20 MB of '[' took 1.67 GB.
+refused ten_materials 150 10 "m9.json: starts material 'm9', the 10th; at most 9 materials" \
   "$headless $small $(for i in $(seq 0 9); do printf -- '--strokes %s ' "$out/m$i.json"; done)"
-refused brackets_strokes 120 10 "brackets.big': larger than the limit of 16777216 bytes" \
+refused brackets_strokes 250 10 "brackets.big': larger than the limit of 16777216 bytes" \
   "$headless $small --strokes $out/brackets.big"
 head -c 100000 "$out/brackets.big" >"$out/deep.json"
-refused deep_strokes 120 10 "deep.json': JSON nests deeper than the limit of 32 levels" \
+refused deep_strokes 150 10 "deep.json': JSON nests deeper than the limit of 32 levels" \
   "$headless $small --strokes $out/deep.json"
-refused many_strokes 200 15 "many.json': 140000 strokes, more than the 131072 a file may hold" \
+refused many_strokes 450 20 "many.json': 140000 strokes, more than the 131072 a file may hold" \
   "$headless $small --strokes $out/many.json"
-refused painted_voxels 400 15 "slices.json: material 'slices' would have 8519680 painted voxels, more than the 8388608" \
+refused painted_voxels 360 20 "slices.json: material 'slices' would have 8519680 painted voxels, more than the 8388608" \
   "$headless $out/wide.raw --strokes $out/slices.json"
 
-# Sessions (the window's start-up reads them). A real session of the small volume first.
+# Sessions (the window's start-up reads them). A real session of the small volume first. The
+# screen is tall enough for the Materials section of nine materials to show its last button.
+XVFB_SCREEN=1280x1600x24
 start_xvfb "$out/xvfb.log" || fail "Xvfb did not start"
 "$trainer_bin" --volume "$small" --session "$out/base.vps" --strokes "$out/m0.json" --exit-after 2 \
   --autosave-seconds 0 --3d-view off >"$out/base.log" 2>&1 || fail "the first window run failed: $(tail -3 "$out/base.log")"
@@ -105,12 +108,13 @@ far["view"]["slicers"] = [{"zoom": 1e30, "pan": [1e30, -1e30]}] * 3
 write("far.vps", far, block)
 EOF
 window="$trainer_bin --3d-view off --autosave-seconds 0 --exit-after 20 --volume $small --session"
-# Measured: 75 MB 0.6 s; 58 MB 0.3 s; 45 MB 0.3 s.
-refused session_300 250 15 "300.vps: bad session document: field 'materials': 300 materials; at most 9 materials" \
+# Measured: 52 MB 0.3 s; 66 MB 0.5 s; 50 MB 0.4 s. Before, 300 materials took 10.9 GB and 20 MB
+# of '[' 1.65 GB.
+refused session_300 160 15 "300.vps: bad session document: field 'materials': 300 materials; at most 9 materials" \
   "$window $out/300.vps"
-refused brackets_session 250 15 "brackets.vps.big: session document refused: JSON of 20000000 bytes exceeds the limit of 16777216" \
+refused brackets_session 200 15 "brackets.vps.big: session document refused: JSON of 20000000 bytes exceeds the limit of 16777216" \
   "$window $out/brackets.vps.big"
-refused other_size 250 15 "other_size.vps: session was painted on a volume of 32x32x33 voxels" \
+refused other_size 160 15 "other_size.vps: session was painted on a volume of 32x32x33 voxels" \
   "$window $out/other_size.vps"
 
 # Zoom and pan far out of range load clamped to what the window allows.
@@ -121,7 +125,7 @@ grep -q "zoom 12.00 12.00 12.00, pan 16384,-16384 16384,-16384 16384,-16384" "$o
 # Nine materials: "freeze live, add material" is disabled, says why on hover, and a click adds
 # nothing.
 cp "$out/nine.vps" "$out/nine_kept.vps"
-$window "$out/nine.vps" --print-layout >"$out/nine.log" 2>&1 &
+$window "$out/nine.vps" --print-layout --size 1280x1600 >"$out/nine.log" 2>&1 &
 trainer=$!
 for _ in $(seq 300); do grep -q "layout widget add_material" "$out/nine.log" && break; sleep 0.1; done
 read -r _ _ _ bx by <<<"$(grep "layout widget add_material" "$out/nine.log" | tail -1)"

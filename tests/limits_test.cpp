@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/base/json_limits.h"
+#include "common/paint/paint_limits.h"
 #include "common/session/session.h"
 #include "common/volume/phantom.h"
 #include "protocol/messages.h"

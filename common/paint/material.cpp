@@ -6,11 +6,6 @@
 
 namespace volpaint {
 
-std::string material_limit_reason() {
-    return "at most " + std::to_string(kMaxMaterials) + " materials (a renderer bakes " +
-           std::to_string(kMaxMaterials - 1) + " frozen ones and evaluates the live one)";
-}
-
 void to_json(nlohmann::json& j, const MaterialStyle& style) {
     j = nlohmann::json{{"name", style.name},
                        {"colour", style.colour},

@@ -4,7 +4,6 @@
 // message's, the renderer's) holds one of these as `style`, so converting between them copies one
 // member.
 #include <array>
-#include <cstddef>
 #include <cstdint>
 #include <string>
 
@@ -13,18 +12,6 @@
 #include "common/paint/opacity_ramp.h"
 
 namespace volpaint {
-
-// The most materials a scene, a session, a run of stroke files and the wire may hold. A renderer
-// evaluates the live material in its fragment shader and bakes every frozen one into a texture of
-// its own, one texture unit each (renderer/components/baked_materials.h: units 4 to 11, after the
-// tap textures and before the transfer function's, within the 16 that OpenGL 3.3 guarantees a
-// fragment shader), so it shows 8 frozen materials and the live one; a tenth would be refused by
-// every renderer. Each material also keeps its paint on the trainer, 5 bytes a voxel (35 MB on
-// Colin27, 670 MB on a 512^3 volume). The label map's uint8 (255 labels) is not what binds.
-inline constexpr std::size_t kMaxMaterials = 9;
-// "at most 9 materials (a renderer bakes 8 frozen ones and evaluates the live one)": the reason
-// every refusal of a tenth material gives.
-std::string material_limit_reason();
 
 struct MaterialStyle {
     std::string name = "material";

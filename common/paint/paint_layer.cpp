@@ -49,12 +49,6 @@ std::int64_t PaintLayer::for_each_voxel(const Stroke& s, OnVoxel on_voxel) const
     return for_each_disk_voxel(s, dims_, on_voxel);
 }
 
-std::string painted_voxels_problem(std::int64_t painted) {
-    if (painted <= kMaxPaintedVoxels) return "";
-    return std::to_string(painted) + " painted voxels, more than the " +
-           std::to_string(kMaxPaintedVoxels) + " training samples one material may have";
-}
-
 std::int64_t painted_voxel_count(std::span<const Stroke> strokes, Dims dims) {
     PaintLayer layer(dims);
     for (const Stroke& s : strokes) layer.apply(s, 0);

@@ -9,18 +9,11 @@
 
 #include "common/features/feature_spec.h"
 #include "common/learning/sample_set.h"
+#include "common/paint/paint_limits.h"
 #include "common/paint/strokes.h"
 #include "common/volume/volume.h"
 
 namespace volpaint {
-
-// The most voxels one material may have painted, hence the most training samples it holds:
-// a fully painted Colin27 (7.1 M voxels) fits, a fully painted 512^3 (134 M) is refused. Each
-// sample costs the engine about samples_bytes_per_voxel (scripts/bench.sh samples) once painted.
-inline constexpr std::int64_t kMaxPaintedVoxels = std::int64_t(1) << 23;
-// "N painted voxels, more than the 8388608 training samples one material may have", or "" when
-// `painted` is within kMaxPaintedVoxels.
-std::string painted_voxels_problem(std::int64_t painted);
 
 // One voxel a stroke changed, and what it held before: enough to undo the stroke and to update
 // the samples of only the voxels it touched.

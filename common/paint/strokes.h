@@ -2,7 +2,6 @@
 // Scripted painting, format volpaint-strokes/1 (../shared/bench/README.md): disks in axis-aligned
 // slices, applied in order, later strokes overwriting earlier ones.
 #include <array>
-#include <cstddef>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -43,19 +42,7 @@ class StrokeError : public std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-// The most strokes a stroke file, a session and the engine (all materials together) hold. A
-// person's drag paints one dab a frame: an hour of dragging at 30 frames a second is 108 000. Each
-// stroke costs about 2 KB while its file is parsed, and its voxels once painted; the cap keeps a
-// session's document under its 16 MiB (common/session/session.cpp).
-inline constexpr std::size_t kMaxStrokes = std::size_t(1) << 17;
-// A stroke file's size: kMaxStrokes strokes of about 90 bytes fit. Nesting: kMaxJsonDepth
-// (common/base/json_limits.h).
-inline constexpr std::size_t kMaxStrokeFileBytes = std::size_t(16) << 20;
-
 StrokeFile read_strokes(const std::string& path);
-// The text of the stroke file `path`; throws StrokeError naming the file when it cannot be read
-// or is larger than kMaxStrokeFileBytes (found without reading past the limit).
-std::string read_stroke_text(const std::string& path);
 
 // The largest radius a stroke may have on a volume of `dims`: the volume's largest extent in
 // voxels. A disk of that radius already covers most of its slice; a larger one is a typing error

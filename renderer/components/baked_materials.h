@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "common/paint/material.h"
+#include "common/paint/paint_limits.h"
 #include "renderer/components/uniform.h"
 #include "renderer/shader_generator.h"
 

@@ -4,6 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/paint/paint_limits.h"
+
 namespace volpaint {
 
 MaterialStyle default_style(std::span<const Rgb> used, const std::string& name) {

@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "common/classify/classify.h"
+#include "common/paint/paint_limits.h"
 #include "common/volume/display_window.h"
 
 namespace volpaint {
