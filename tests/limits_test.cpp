@@ -135,7 +135,7 @@ TEST(MaterialLimit, StrokeFilesStartingATenthAreRefusedNamingTheFile) {
 
 TEST(MaterialLimit, TheWireNeitherSendsNorTakesMore) {
     using namespace protocol;
-    Scene scene = testing::make_scene(1);
+    Scene scene = protocol::testing::make_scene(1);
     scene.materials.clear();
     for (std::uint32_t i = 0; i <= kMaxMaterials; ++i)
         scene.materials.push_back({i, MaterialStyle{}, i < kMaxMaterials, 8});
@@ -151,7 +151,7 @@ TEST(MaterialLimit, TheWireNeitherSendsNorTakesMore) {
 
     WeightsMessage weights{1, {}};
     for (std::uint32_t i = 0; i <= kMaxMaterials; ++i)
-        weights.sets.push_back(testing::make_weights(i, 1));
+        weights.sets.push_back(protocol::testing::make_weights(i, 1));
     EXPECT_THROW(encode(weights), ProtocolError);
     std::vector<std::uint8_t> payload(12, 0);
     payload[8] = std::uint8_t(kMaxMaterials + 1);
