@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include "common/paint/paint_limits.h"
 #include "lying_server.h"
 
 #include "protocol/log_text.h"
@@ -70,14 +71,15 @@ TEST(ProtocolLyingServer, WeightsForAnotherInputCountAreDroppedAndTheGoodOnesKep
 TEST(ProtocolLyingServer, SceneOverTheBakedLimitIsRefusedOnArrival) {
     Scene scene = make_scene(1);
     scene.materials.clear();
-    for (std::uint32_t id = 1; id <= 40; ++id)
+    // As many materials as a scene may hold, all frozen: one more to bake than a renderer can.
+    for (std::uint32_t id = 1; id <= kMaxMaterials; ++id)
         scene.materials.push_back({id, {std::to_string(id), {1, 1, 1}, 0.3f, {}}, true, 8});
     LyingServer server(LyingServer::after_welcome({encode(scene)}));
     ClientOptions o = lying_client_options(server);
     o.limits.max_baked = 8;
     Client client(o);
     const auto start = Clock::now();
-    ASSERT_TRUE(poll_until(client, [&] { return error_says(client, "40 materials to bake"); }))
+    ASSERT_TRUE(poll_until(client, [&] { return error_says(client, "9 materials to bake"); }))
         << client.last_error();
     EXPECT_LT(Clock::now() - start, 1s);
     EXPECT_TRUE(error_says(client, "at most 8")) << client.last_error();

@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/paint/paint_limits.h"
 #include "lying_server.h"
 #include "protocol_test_support.h"
 #include "render_fixtures.h"
@@ -176,10 +177,11 @@ TEST(RenderLyingServer, RendererBinaryKeepsRenderingAfterBadWeights) {
 TEST(RenderLyingServer, SceneWithTooManyFrozenMaterialsIsRefusedBeforeBaking) {
     LyingScene s;
     s.scene.materials.clear();
-    for (std::uint32_t id = 1; id <= 40; ++id)
+    // As many materials as a scene may hold, all frozen: one more to bake than a renderer can.
+    for (std::uint32_t id = 1; id <= kMaxMaterials; ++id)
         s.scene.materials.push_back({id, {std::to_string(id), {1, 1, 1}, 0.3f, {}}, true, 8});
     std::vector<WeightSet> all;
-    for (std::uint32_t id = 1; id <= 40; ++id)
+    for (std::uint32_t id = 1; id <= kMaxMaterials; ++id)
         all.push_back(make_band_network(s.spec, 70, 135, 8, id, 1));
     LyingServer server(LyingServer::after_welcome(
         {protocol::encode(s.scene), protocol::encode(protocol::WeightsMessage{1, all})}));
@@ -191,7 +193,7 @@ TEST(RenderLyingServer, SceneWithTooManyFrozenMaterialsIsRefusedBeforeBaking) {
         EXPECT_EQ(source.poll_scene(), nullptr);
         event = source.take_event();
     }
-    EXPECT_NE(event.find("SCENE has 40 materials to bake, this renderer bakes at most 8"),
+    EXPECT_NE(event.find("SCENE has 9 materials to bake, this renderer bakes at most 8"),
               std::string::npos)
         << event;
     EXPECT_LT(Clock::now() - start, 1s);

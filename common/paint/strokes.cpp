@@ -112,7 +112,7 @@ StrokeFile parse_strokes(const std::string& text, const std::string& name) {
     nlohmann::json j;
     try {
         j = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e400
         fail(name, std::string("not valid JSON: ") + e.what());
     }
     if (!j.is_object()) fail(name, "top level must be a JSON object");
