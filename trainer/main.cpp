@@ -270,7 +270,12 @@ void paint_from_command_line(const HeadlessOptions& o, Engine& engine) {
         const StrokeScript script = read_stroke_script(path);
         check_strokes(script.file, dims, path);
         // A restored session may hold this file's strokes already (the same command run again).
-        const std::size_t skipped = engine.paint_new(script.file.strokes);
+        std::size_t skipped = 0;
+        try {
+            skipped = engine.paint_new(script.file.strokes);
+        } catch (const std::invalid_argument& e) {  // past a limit (kMaxStrokes): name the file
+            throw StrokeError(path + ": " + e.what());
+        }
         if (skipped > 0)
             std::printf("%s: %zu of %zu strokes already in the session, not painted again\n",
                         path.c_str(), skipped, script.file.strokes.size());

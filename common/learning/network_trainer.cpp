@@ -76,21 +76,28 @@ NetworkTrainer::NetworkTrainer(std::vector<bool> is_position, Normalisation norm
 }
 
 void NetworkTrainer::set_samples(const SampleSet& samples) {
+    set_samples(SampleSet(samples));
+}
+
+void NetworkTrainer::set_samples(SampleSet&& samples) {
     if (samples.inputs != inputs_ && samples.size() > 0)
         throw std::invalid_argument("trainer: samples have " + std::to_string(samples.inputs) +
                                     " features, the network " + std::to_string(inputs_));
     const std::size_t n = samples.size();
-    samples_x_.resize(n * inputs_);
-    for (std::size_t i = 0; i < n; ++i)
-        normalisation_.apply(samples.row(i),
-                             std::span<float>(samples_x_.data() + i * inputs_, inputs_));
-    labels_ = samples.labels;
+    const std::size_t n1 = samples.material_count(), n0 = n - n1;
     positions_.clear();
     update_position_box(samples);
     const bool jitter = options_.position_jitter > 0 && has_positions();
     for (std::size_t i = 0; jitter && i < n; ++i)
         for (const int at : position_index_) positions_.push_back(samples.row(i)[at]);
-    const std::size_t n1 = samples.material_count(), n0 = n - n1;
+    // Normalised where they lie: the samples' rows become the trainer's, no second copy.
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::span<float> row(samples.features.data() + i * inputs_, inputs_);
+        normalisation_.apply(row, row);
+    }
+    samples_x_ = std::move(samples.features);
+    samples_x_.resize(n * inputs_);  // an empty set of another width
+    labels_ = std::move(samples.labels);
     class_weight_[0] = class_weight_[1] = 1.0f;
     if (options_.class_balance && n0 > 0 && n1 > 0) {
         class_weight_[0] = static_cast<float>(double(n) / (2.0 * n0));

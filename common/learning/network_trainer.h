@@ -99,8 +99,10 @@ class NetworkTrainer {
     NetworkTrainer(std::vector<bool> is_position, Normalisation normalisation,
                    TrainingOptions options);
 
-    // Replaces the samples; the weights stay, so training continues from where it was.
+    // Replaces the samples; the weights stay, so training continues from where it was. The
+    // second takes the samples' memory over instead of copying it.
     void set_samples(const SampleSet& samples);
+    void set_samples(SampleSet&& samples);
     // Why training cannot proceed on the current samples, or "" when it can.
     std::string cannot_train_reason() const;
     bool ready() const { return cannot_train_reason().empty(); }

@@ -85,7 +85,7 @@ void TrainingLoop::run(std::stop_token stop) {
         {
             std::unique_lock lock(mutex_);
             if (pending_) {
-                trainer.set_samples(*pending_);
+                trainer.set_samples(std::move(*pending_));  // no second copy of the rows
                 pending_.reset();
                 update_status(trainer, loss);
                 // A new stroke should reach the screen soon: publish after a few ms of steps
