@@ -27,7 +27,8 @@ cd "$(dirname "$0")/.."
 # UI scale; xrdb (x11-xserver-utils) and ImageMagick's import so the window test sets a HiDPI scale and photographs the open dialog;
 # python3-xlib for the test's drag and drop (tests/gui/xdnd_drop.py speaks XDND); libtiff-dev so
 # every page of a TIFF stack is checked before ITK reads it; GNU time (time) for the peak memory
-# the tests of hostile files and the benchmarks measure.
+# the tests of hostile files (scripts/bounded_reading_test.sh, scripts/limits_test.sh) and the
+# benchmarks measure.
 packages=(
   build-essential cmake pkg-config
   libglfw3-dev libglm-dev libasio-dev nlohmann-json3-dev libcli11-dev

@@ -8,7 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "common/base/enum_names.h"
-#include "common/base/regular_file.h"
+#include "common/base/json_limits.h"
+#include "common/paint/paint_limits.h"
 
 namespace volpaint {
 
@@ -106,11 +107,12 @@ void from_json(const nlohmann::json& j, Stroke& stroke) {
 }
 
 StrokeFile parse_strokes(const std::string& text, const std::string& name) {
+    if (const std::string why = json_limit_violation(text, kMaxStrokeFileBytes); !why.empty())
+        fail(name, why);
     nlohmann::json j;
     try {
         j = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::exception& e) {
-        // out_of_range too: a number beyond double's range (a radius of 1e400)
+    } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e400
         fail(name, std::string("not valid JSON: ") + e.what());
     }
     if (!j.is_object()) fail(name, "top level must be a JSON object");
@@ -119,6 +121,9 @@ StrokeFile parse_strokes(const std::string& text, const std::string& name) {
     if (j["format"] != kFormat)
         fail(name, "unsupported format " + j["format"].dump() + " (expected \"" + kFormat + "\")");
     if (!j.contains("strokes") || !j["strokes"].is_array()) fail(name, "missing 'strokes' array");
+    if (j["strokes"].size() > kMaxStrokes)
+        fail(name, std::to_string(j["strokes"].size()) + " strokes, more than the " +
+                       std::to_string(kMaxStrokes) + " a file may hold");
     StrokeFile f;
     f.volume = optional_string(j, "volume", name);
     f.task = optional_string(j, "task", name);
@@ -155,13 +160,7 @@ void check_strokes(const StrokeFile& file, const Dims& dims, const std::string& 
 }
 
 StrokeFile read_strokes(const std::string& path) {
-    if (const auto why = not_a_regular_file(path)) fail(path, *why);
-    std::ifstream in(path, std::ios::binary);
-    if (!in) fail(path, "cannot open for reading");
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) fail(path, "read error");
-    return parse_strokes(text.str(), path);
+    return parse_strokes(read_stroke_text(path), path);
 }
 
 }  // namespace volpaint

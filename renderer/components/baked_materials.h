@@ -6,12 +6,14 @@
 #include <vector>
 
 #include "common/paint/material.h"
+#include "common/paint/paint_limits.h"
 #include "renderer/components/uniform.h"
 #include "renderer/shader_generator.h"
 
 namespace volpaint {
 
-inline constexpr int kMaxBaked = 8;  // frozen materials per scene, each one texture unit
+// Frozen materials per scene, each one texture unit: all of kMaxMaterials but the live one.
+inline constexpr int kMaxBaked = int(kMaxMaterials) - 1;
 
 class BakedMaterials {
   public:

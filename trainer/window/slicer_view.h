@@ -23,6 +23,10 @@ struct SlicerView {
     int axis = 2;                              // the voxel axis normal to it (frame.normal)
     SliceFrame frame;                          // how the slice is turned to show the plane
     std::array<int, 2> classified_size{1, 1};  // the classified texture's, colour bar included
+    // What Ctrl+wheel zooms between, and how far (screen pixels, each way) a pan may move the
+    // slice: far enough to bring any corner of a 12x slice to the middle of an 8K screen.
+    static constexpr float kMinZoom = 0.5f, kMaxZoom = 12.0f, kMaxPan = 16384.0f;
+
     std::int64_t index = 0;
     float zoom = 1.0f;
     ImVec2 pan{0, 0};
@@ -35,7 +39,7 @@ struct SlicerView {
     // Side by side, the classified pane's view (left of its colour bar) and where its picture
     // lay: the same field of view as the slice pane's (empty in the overlay view).
     ScreenRect classified_pane, classified_image;
-    std::optional<ImVec2> ring;      // where the marker's ring was drawn last frame, if it was
+    std::optional<ImVec2> ring;  // where the marker's ring was drawn last frame, if it was
     bool shown = true;  // false: across a one-voxel axis, it gets no cell (slicers_to_show)
     std::optional<ImVec2> last_dab;  // in voxel units, while a drag paints
 
@@ -55,6 +59,8 @@ struct SlicerView {
     // Pans a zoomed or panned slicer, keeping its zoom, so that `voxel` shows in the slice pane
     // with room for its ring; a slicer at rest shows the whole slice already and stays.
     void bring_into_view(const Engine& engine, const std::array<std::int64_t, 3>& voxel);
+    // Zoom and pan clamped to the ranges above: from the wheel, a drag, or a saved session.
+    void set_pose(float new_zoom, ImVec2 new_pan);
 
     // `grey_window`: the values shown black and white (the window and level).
     void refresh_textures(const Engine& engine, std::size_t material, ClassifiedView view,
