@@ -32,6 +32,13 @@ std::string write_file(const std::string& path, const std::string& bytes) {
     return path;
 }
 
+// "m3": appended, not "m" + a string (GCC 12 warns of an overlap that cannot happen there).
+std::string numbered_name(std::size_t i) {
+    std::string name = "m";
+    name += std::to_string(i);
+    return name;
+}
+
 Session session_of_materials(std::size_t count) {
     Session s;
     s.dims = {16, 16, 16};
@@ -39,7 +46,7 @@ Session session_of_materials(std::size_t count) {
     for (std::size_t i = 0; i < count; ++i) {
         SessionMaterial m;
         m.id = std::uint32_t(i);
-        m.style.name = "m" + std::to_string(i);
+        m.style.name = numbered_name(i);
         m.frozen = i + 1 < count;
         m.strokes = {{2, {8, 8, 8}, 2, Paint::Material}};
         s.materials.push_back(m);
@@ -101,12 +108,16 @@ TEST(MaterialLimit, TheEngineRefusesATenthAndSaysWhyBeforehand) {
                   FeatureSpec::paper_scalar(), TrainingOptions{});
     for (std::size_t i = 1; i < kMaxMaterials; ++i) {
         EXPECT_EQ(engine.cannot_add_material(), "");
-        engine.add_material(MaterialStyle{.name = "m" + std::to_string(i)});
+        MaterialStyle style;
+        style.name = numbered_name(i);
+        engine.add_material(style);
     }
     EXPECT_EQ(engine.materials().size(), kMaxMaterials);
     EXPECT_TRUE(has(engine.cannot_add_material(), "at most 9 materials"));
     try {
-        engine.add_material(MaterialStyle{.name = "tenth"});
+        MaterialStyle tenth;
+        tenth.name = "tenth";
+        engine.add_material(tenth);
         ADD_FAILURE() << "a tenth material was added";
     } catch (const std::invalid_argument& e) {
         EXPECT_TRUE(has(e.what(), "'tenth'") && has(e.what(), "at most 9")) << e.what();
@@ -118,8 +129,8 @@ TEST(MaterialLimit, TheEngineRefusesATenthAndSaysWhyBeforehand) {
 TEST(MaterialLimit, StrokeFilesStartingATenthAreRefusedNamingTheFile) {
     std::vector<StrokeScript> scripts(kMaxMaterials + 1);
     for (std::size_t i = 0; i < scripts.size(); ++i) {
-        scripts[i].path = "m" + std::to_string(i) + ".json";
-        scripts[i].material = "m" + std::to_string(i);
+        scripts[i].material = numbered_name(i);
+        scripts[i].path = numbered_name(i) + ".json";
     }
     scripts.insert(scripts.begin() + 1, scripts.front());  // the same material again: no new one
     EXPECT_NO_THROW(check_material_count(std::span(scripts).first(kMaxMaterials + 1)));
