@@ -290,7 +290,7 @@ TEST(LyingVolumeFiles, FifosDevicesAndFoldersAreRefusedWithoutBlocking) {
     const std::string from_pipe = stroke_error(dir / "pipe");
     EXPECT_EQ(std::count(from_pipe.begin(), from_pipe.end(), '\n'), 2) << from_pipe;
     EXPECT_NE(from_pipe.find("pipe': is a FIFO"), std::string::npos) << from_pipe;
-    EXPECT_NE(stroke_error("/dev/zero").find("/dev/zero: is a character device"),
+    EXPECT_NE(stroke_error("/dev/zero").find("/dev/zero': is a character device"),
               std::string::npos);
     EXPECT_NE(stroke_error(dir).find("is a folder"), std::string::npos) << stroke_error(dir);
 

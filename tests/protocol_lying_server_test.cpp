@@ -229,7 +229,9 @@ TEST(ProtocolLyingServer, ARefusedSceneIsRetriedWithBackOffAndLoggedOnce) {
     // The reason, then that it keeps retrying (a third only if a loaded machine timed one out).
     ASSERT_GE(lines.size(), 2u) << all;
     EXPECT_LE(lines.size(), 3u) << all;
-    EXPECT_NE(lines[0].find("SCENE has 40 materials to bake"), std::string::npos) << all;
+    EXPECT_NE(lines[0].find("SCENE has " + std::to_string(kMaxMaterials) + " materials to bake"),
+              std::string::npos)
+        << all;
     EXPECT_NE(lines[0].find("127.0.0.1:" + std::to_string(server.port())), std::string::npos);
     EXPECT_NE(all.find("retrying with back-off"), std::string::npos) << all;
 }

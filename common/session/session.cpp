@@ -10,8 +10,9 @@
 #include "common/base/file_bytes.h"
 #include "common/base/json_field.h"
 #include "common/base/json_limits.h"
-#include "common/paint/paint_limits.h"
+#include "common/base/regular_file.h"
 #include "common/base/volume_error.h"
+#include "common/paint/paint_limits.h"
 
 namespace volpaint {
 
@@ -20,8 +21,8 @@ namespace {
 constexpr char kMagic[8] = {'V', 'P', 'S', 'E', 'S', 'S', '0', '1'};
 constexpr std::size_t kHeaderBytes = 8 + 8 + 8 + 4;
 constexpr std::uint64_t kMaxSessionBytes = 1ull << 30;
-// The JSON document: kMaxStrokes strokes (common/paint/paint_limits.h) of at most about 90 bytes each
-// and their undo groups fit in 13 MiB; parsing 16 MiB costs at most a few hundred MB.
+// The JSON document: kMaxStrokes strokes (common/paint/paint_limits.h) of at most about 90 bytes
+// each and their undo groups fit in 13 MiB; parsing 16 MiB costs at most a few hundred MB.
 constexpr std::size_t kMaxSessionJsonBytes = 16u << 20;
 // Version 1 kept each weight set's shape in the JSON and its floats in the weight block; version
 // 2 keeps whole binary records (common/learning/weight_set.h) there; version 3's records end
@@ -136,7 +137,8 @@ SessionMaterial material_from(const nlohmann::json& j, int format,
     return m;
 }
 
-// At least one material, at most kMaxMaterials (what a renderer shows: common/paint/paint_limits.h).
+// At least one material, at most kMaxMaterials (what a renderer shows:
+// common/paint/paint_limits.h).
 void check_material_count(std::size_t count) {
     if (count == 0) throw std::invalid_argument("a session has at least one material");
     if (count > kMaxMaterials)
@@ -242,6 +244,8 @@ bool starts_with_magic(const std::string& path) {
 }  // namespace
 
 Session load_session(const std::string& path) {
+    // A FIFO would block even the magic's eight bytes.
+    if (const auto why = not_a_regular_file(path)) throw SessionError(path + ": " + *why);
     if (!starts_with_magic(path))
         throw SessionError(path + ": not a volpaint session file (no VPSESS01 header)");
     std::vector<std::uint8_t> bytes;
