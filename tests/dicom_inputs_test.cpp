@@ -18,6 +18,7 @@
 #include "common/volume/display_window.h"
 #include "common/volume/volume_io.h"
 #include "tests/scratch_dir.h"
+#include "tests/volume_load_error.h"
 #include "trainer/engine/engine.h"
 
 namespace volpaint {
@@ -29,12 +30,7 @@ const fs::path kPydicomFiles = "/usr/lib/python3/dist-packages/pydicom/data/test
 const char* const kDebianPython = "/usr/bin/python3";
 
 std::string load_error(const fs::path& path) {
-    try {
-        load_volume(path.string());
-    } catch (const VolumeError& e) {
-        return e.what();
-    }
-    return "";
+    return testing::volume_load_error(path.string());
 }
 
 class PydicomFiles : public ::testing::Test {

@@ -18,6 +18,7 @@
 #include "common/volume/orientation.h"
 #include "common/volume/volume_io.h"
 #include "tests/scratch_dir.h"
+#include "tests/volume_load_error.h"
 
 namespace volpaint {
 namespace {
@@ -117,12 +118,7 @@ void expect_same_volume(const Volume& got, const Volume& want, const std::string
 }
 
 std::string load_error(const fs::path& path) {
-    try {
-        load_volume(path.string());
-    } catch (const VolumeError& e) {
-        return e.what();
-    }
-    return "";
+    return testing::volume_load_error(path.string());
 }
 
 TEST_F(ItkFormats, ObliqueReferenceHoldsColin27sVoxels) {

@@ -62,9 +62,10 @@ itk::ImageIOBase::Pointer image_io_for(ItkFormat format) {
     return {};
 }
 
-DataType data_type_of(itk::IOComponentEnum component, int channels) {
+// The stored type of one of ITK's component types; none for 64-bit integers, which no stored
+// type holds exactly.
+std::optional<DataType> stored_type_of(itk::IOComponentEnum component) {
     using C = itk::IOComponentEnum;
-    if (channels == 3 && component == C::UCHAR) return DataType::RGB24;
     switch (component) {
         case C::UCHAR:
             return DataType::UInt8;
@@ -80,9 +81,17 @@ DataType data_type_of(itk::IOComponentEnum component, int channels) {
             return DataType::Int32;
         case C::FLOAT:
             return DataType::Float32;
-        default:  // 64-bit integers and doubles arrive as float32 like everything else
+        case C::DOUBLE:
             return DataType::Float64;
+        default:
+            return std::nullopt;
     }
+}
+
+DataType data_type_of(itk::IOComponentEnum component, int channels) {
+    if (channels == 3 && component == itk::IOComponentEnum::UCHAR) return DataType::RGB24;
+    // 64-bit integers arrive as float32 like everything else, through a double.
+    return stored_type_of(component).value_or(DataType::Float64);
 }
 
 std::size_t component_bytes(itk::IOComponentEnum component) {
@@ -419,33 +428,6 @@ std::vector<float> copy_of_buffer(const ItkVolume& image) {
     return std::vector<float>(voxels, voxels + image.GetPixelContainer()->Size());
 }
 
-// The stored types a file's values can be read as into the volume's own buffer: those of 4 bytes
-// or fewer widen there in place, doubles through one buffer of their own. Others (64-bit
-// integers) go through ImageFileReader.
-std::optional<DataType> in_place_type(itk::IOComponentEnum component) {
-    using C = itk::IOComponentEnum;
-    switch (component) {
-        case C::UCHAR:
-            return DataType::UInt8;
-        case C::CHAR:
-            return DataType::Int8;
-        case C::USHORT:
-            return DataType::UInt16;
-        case C::SHORT:
-            return DataType::Int16;
-        case C::UINT:
-            return DataType::UInt32;
-        case C::INT:
-            return DataType::Int32;
-        case C::FLOAT:
-            return DataType::Float32;
-        case C::DOUBLE:
-            return DataType::Float64;
-        default:
-            return std::nullopt;
-    }
-}
-
 // The whole image's voxels as `io` stores them, converted to float32 in `values`.
 void read_values(itk::ImageIOBase& io, DataType stored, std::vector<float>& values) {
     itk::ImageIORegion region(io.GetNumberOfDimensions());
@@ -470,7 +452,9 @@ void read_values(itk::ImageIOBase& io, DataType stored, std::vector<float>& valu
 std::optional<Volume> read_file_in_place(const std::string& file, itk::ImageIOBase& io,
                                          DataType type, const std::optional<Spacing>& spacing,
                                          bool tiff) {
-    const std::optional<DataType> stored = in_place_type(io.GetComponentType());
+    // Stored types of 4 bytes or fewer widen in the volume's own buffer, doubles through one
+    // buffer of their own; 64-bit integers go through ImageFileReader and to_volume.
+    const std::optional<DataType> stored = stored_type_of(io.GetComponentType());
     if (!stored) return std::nullopt;
     auto reader = itk::ImageFileReader<ItkVolume>::New();
     reader->SetImageIO(&io);
