@@ -28,10 +28,6 @@ inline constexpr std::size_t kMaxStrokes = std::size_t(1) << 17;
 // A stroke file's size: kMaxStrokes strokes of about 90 bytes fit. Nesting: kMaxJsonDepth
 // (common/base/json_limits.h).
 inline constexpr std::size_t kMaxStrokeFileBytes = std::size_t(16) << 20;
-// The text of the stroke file `path`, read no further than a little past kMaxStrokeFileBytes;
-// throws StrokeError (common/paint/strokes.h) naming the file when it cannot be read or is
-// larger.
-std::string read_stroke_text(const std::string& path);
 
 // The most voxels one material may have painted, hence the most training samples it holds: a
 // fully painted Colin27 (7.1 M voxels) fits, a fully painted 512^3 (134 M) is refused. Each

@@ -9,6 +9,7 @@
 
 #include "common/base/enum_names.h"
 #include "common/base/json_limits.h"
+#include "common/base/regular_file.h"
 #include "common/paint/paint_limits.h"
 
 namespace volpaint {
@@ -157,6 +158,21 @@ void check_strokes(const StrokeFile& file, const Dims& dims, const std::string& 
     for (std::size_t i = 0; i < file.strokes.size(); ++i)
         if (const std::string why = stroke_problem(file.strokes[i], dims); !why.empty())
             fail(name, "stroke " + std::to_string(i) + ": " + why);
+}
+
+std::string read_stroke_text(const std::string& path) {
+    // A FIFO would block the read, /dev/zero never end it.
+    if (const auto why = not_a_regular_file(path)) fail(path, *why);
+    std::ifstream in(path, std::ios::binary);
+    if (!in) fail(path, "cannot open for reading");
+    std::string text;
+    char chunk[1 << 16];
+    while (text.size() <= kMaxStrokeFileBytes && in.read(chunk, sizeof chunk).gcount() > 0)
+        text.append(chunk, std::size_t(in.gcount()));
+    if (in.bad()) fail(path, "read error");
+    if (text.size() > kMaxStrokeFileBytes)  // read no further than a chunk past the limit
+        fail(path, "larger than the limit of " + std::to_string(kMaxStrokeFileBytes) + " bytes");
+    return text;
 }
 
 StrokeFile read_strokes(const std::string& path) {

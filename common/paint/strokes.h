@@ -43,6 +43,10 @@ class StrokeError : public std::runtime_error {
 };
 
 StrokeFile read_strokes(const std::string& path);
+// The text of the stroke file `path`, read no further than a little past kMaxStrokeFileBytes
+// (common/paint/paint_limits.h); throws StrokeError naming the file when it cannot be read, is
+// not a regular file or is larger.
+std::string read_stroke_text(const std::string& path);
 
 // The largest radius a stroke may have on a volume of `dims`: the volume's largest extent in
 // voxels. A disk of that radius already covers most of its slice; a larger one is a typing error
