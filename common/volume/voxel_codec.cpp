@@ -8,6 +8,7 @@
 
 #include "common/base/byte_order.h"
 #include "common/base/volume_error.h"
+#include "common/volume/value_map.h"
 
 namespace volpaint {
 
@@ -17,11 +18,9 @@ template <typename T>
 void decode_as(std::span<const std::uint8_t> bytes, bool swapped, float slope, float inter,
                std::span<float> out) {
     const std::uint8_t* p = bytes.data();
-    const bool scale = slope != 0.0f && !(slope == 1.0f && inter == 0.0f);
-    for (std::size_t i = 0; i < out.size(); ++i) {
-        const double v = static_cast<double>(load_value<T>(p + i * sizeof(T), swapped));
-        out[i] = static_cast<float>(scale ? v * slope + inter : v);
-    }
+    const ValueMap map{slope, inter};
+    for (std::size_t i = 0; i < out.size(); ++i)
+        out[i] = map.value(load_value<T>(p + i * sizeof(T), swapped));
 }
 
 template <typename T>
