@@ -131,8 +131,7 @@ void write_nifti(const std::string& path, const FloatPlanes& source,
     check_writable_dims(d, path);
     if (host_is_big_endian())
         throw VolumeError(path, "streamed float export needs a little-endian host");
-    const NiftiHeader h =
-        header_for(d, source.spacing, source.orientation, DataType::Float32, false);
+    const NiftiHeader h = header_for(d, source.spacing, source.orientation, source.datatype, false);
     AtomicFileWriter file(path);
     append_piece(file, path, single_file_header(h, false), nullptr);
     // 32 MiB of voxels a slab: eight 4 MiB gzip members to spread over the cores.
@@ -142,9 +141,13 @@ void write_nifti(const std::string& path, const FloatPlanes& source,
     for_each_plane_slab(d.z, slab, [&](std::int64_t first, std::int64_t last) {
         const std::span<float> out(buffer.data(), static_cast<std::size_t>((last - first) * plane));
         source.planes(first, last, out);
-        append_piece(file, path,
-                     {reinterpret_cast<const std::uint8_t*>(out.data()), out.size_bytes()},
-                     nullptr);
+        if (source.datatype == DataType::Float32) {
+            append_piece(file, path,
+                         {reinterpret_cast<const std::uint8_t*>(out.data()), out.size_bytes()},
+                         nullptr);
+        } else {
+            append_piece(file, path, encode_voxels(out, source.datatype, false), nullptr);
+        }
         if (progress) progress(0.95 * double(last) / double(d.z));
     });
     file.commit();

@@ -72,7 +72,7 @@ void write_nifti(const std::string& path, const Volume& volume,
 void write_nifti(const std::string& path, const LabelVolume& labels,
                  const std::function<void(double)>& progress = {});
 
-// Float32 voxels made a slab of z planes at a time, for volumes never held whole (a 512^3
+// Voxels made as floats a slab of z planes at a time, for volumes never held whole (a 512^3
 // probability): `planes(first, last, out)` fills out with planes [first, last) in Volume index
 // order. Each slab is written (and, for .gz, compressed as its own gzip members on every core)
 // before the next is asked for, so memory stays at one slab and no full-size buffer is zeroed
@@ -82,6 +82,8 @@ struct FloatPlanes {
     Spacing spacing;
     Orientation orientation;
     std::function<void(std::int64_t first, std::int64_t last, std::span<float> out)> planes;
+    // Stored as this type (integer types rounded and clamped), e.g. uint8 labels.
+    DataType datatype = DataType::Float32;
 };
 void write_nifti(const std::string& path, const FloatPlanes& source,
                  const std::function<void(double)>& progress = {});
