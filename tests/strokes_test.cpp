@@ -213,6 +213,51 @@ TEST(PaintLayer, ApplyListsOnlyVoxelsThatChanged) {
     EXPECT_EQ(paint.stroke_at(5, 5, 5), 0);
 }
 
+// A layer holds its paint, not the volume: a 4096^3 grid (68 G voxels, 340 GB as a dense layer)
+// takes a stroke at once, and counts, undo and the plane's painted voxels work as on a small one.
+TEST(PaintLayer, ALayerOverAHugeGridHoldsOnlyItsPaint) {
+    PaintLayer paint({4096, 4096, 4096});
+    std::vector<VoxelChange> changes;
+    const std::int64_t touched =
+        paint.apply({1, {2000, 3000, 1000}, 40.0, Paint::Material}, 0, changes);
+    EXPECT_GT(touched, 5000);
+    EXPECT_EQ(paint.count(Paint::Material), touched);
+    EXPECT_EQ(paint.count(Paint::None), std::int64_t(4096) * 4096 * 4096 - touched);
+    EXPECT_EQ(paint.at(2000, 3000, 1000), Paint::Material);
+    EXPECT_EQ(paint.at(2000, 3001, 1000), Paint::None);
+    EXPECT_EQ(std::int64_t(paint.painted_on_plane(1, 3000).size()), touched);
+    EXPECT_TRUE(paint.painted_on_plane(1, 2999).empty());
+    paint.revert(changes);
+    EXPECT_EQ(paint.count(Paint::Material), 0);
+    EXPECT_TRUE(paint.painted().empty());
+}
+
+// painted_on_plane lists exactly what a scan of the plane finds, in ascending order.
+TEST(PaintLayer, ThePaintedVoxelsOfAPlaneAreThoseAScanFinds) {
+    const Dims d{12, 9, 7};
+    PaintLayer paint(d);
+    paint.apply({0, {4, 4, 3}, 3.0, Paint::Material}, 0);
+    paint.apply({1, {5, 4, 3}, 2.0, Paint::Background}, 1);
+    paint.apply({2, {6, 2, 3}, 2.5, Paint::Material}, 2);
+    paint.apply({2, {6, 2, 3}, 1.0, Paint::None}, 3);
+    for (int axis = 0; axis < 3; ++axis) {
+        const std::int64_t extent[3] = {d.x, d.y, d.z};
+        for (std::int64_t index = 0; index < extent[axis]; ++index) {
+            std::vector<std::int64_t> scan;
+            for (std::int64_t z = 0; z < d.z; ++z)
+                for (std::int64_t y = 0; y < d.y; ++y)
+                    for (std::int64_t x = 0; x < d.x; ++x) {
+                        const std::int64_t at[3] = {x, y, z};
+                        if (at[axis] == index && paint.at(x, y, z) != Paint::None)
+                            scan.push_back((z * d.y + y) * d.x + x);
+                    }
+            EXPECT_EQ(paint.painted_on_plane(axis, index), scan) << axis << " " << index;
+        }
+    }
+    EXPECT_EQ(paint.count(Paint::Material) + paint.count(Paint::Background),
+              std::int64_t(paint.painted().size()));
+}
+
 }  // namespace volpaint
 
 namespace volpaint {

@@ -2,17 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <stdexcept>
 
 #include "common/features/features.h"
 
 namespace volpaint {
 
-PaintLayer::PaintLayer(Dims dims)
-    : dims_(dims),
-      paint_(static_cast<std::size_t>(dims.count()), 0),
-      stroke_(static_cast<std::size_t>(dims.count()), -1) {}
+PaintLayer::PaintLayer(Dims dims) : dims_(dims) {}
 
 namespace {
 // Calls on_voxel(linear index) for each voxel of the stroke's disk inside a volume of `dims`.
@@ -52,7 +48,7 @@ std::int64_t PaintLayer::for_each_voxel(const Stroke& s, OnVoxel on_voxel) const
 std::int64_t painted_voxel_count(std::span<const Stroke> strokes, Dims dims) {
     PaintLayer layer(dims);
     for (const Stroke& s : strokes) layer.apply(s, 0);
-    return dims.count() - layer.count(Paint::None);
+    return layer.count(Paint::Material) + layer.count(Paint::Background);
 }
 
 std::vector<std::int64_t> stroke_voxels(const Stroke& stroke, Dims dims) {
@@ -61,32 +57,53 @@ std::vector<std::int64_t> stroke_voxels(const Stroke& stroke, Dims dims) {
     return out;
 }
 
+PaintLayer::Cell PaintLayer::cell(std::int64_t linear) const {
+    const auto it = cells_.find(linear);
+    return it == cells_.end() ? Cell{} : it->second;
+}
+
+Paint PaintLayer::at(std::int64_t linear) const {
+    return cell(linear).paint;
+}
+
+std::int32_t PaintLayer::stroke_at(std::int64_t linear) const {
+    return cell(linear).stroke;
+}
+
+void PaintLayer::set(std::int64_t linear, Paint paint, std::int32_t stroke) {
+    const auto it = cells_.find(linear);
+    if (it != cells_.end()) {
+        --painted_count_[static_cast<std::size_t>(it->second.paint)];
+        if (paint == Paint::None) {
+            cells_.erase(it);
+            return;
+        }
+        it->second = {paint, stroke};
+    } else {
+        if (paint == Paint::None) return;
+        cells_.emplace(linear, Cell{paint, stroke});
+    }
+    ++painted_count_[static_cast<std::size_t>(paint)];
+}
+
 std::int64_t PaintLayer::apply(const Stroke& s, std::int32_t stroke_id) {
     const std::int32_t id = s.paint == Paint::None ? -1 : stroke_id;
-    return for_each_voxel(s, [&](std::size_t i) {
-        paint_[i] = static_cast<std::uint8_t>(s.paint);
-        stroke_[i] = id;
-    });
+    return for_each_voxel(s, [&](std::size_t i) { set(std::int64_t(i), s.paint, id); });
 }
 
 std::int64_t PaintLayer::apply(const Stroke& s, std::int32_t stroke_id,
                                std::vector<VoxelChange>& changes) {
     const std::int32_t id = s.paint == Paint::None ? -1 : stroke_id;
-    const auto paint = static_cast<std::uint8_t>(s.paint);
     return for_each_voxel(s, [&](std::size_t i) {
-        if (paint_[i] == paint && stroke_[i] == id) return;
-        changes.push_back(
-            {static_cast<std::int64_t>(i), static_cast<Paint>(paint_[i]), stroke_[i]});
-        paint_[i] = paint;
-        stroke_[i] = id;
+        const Cell old = cell(std::int64_t(i));
+        if (old.paint == s.paint && old.stroke == id) return;
+        changes.push_back({static_cast<std::int64_t>(i), old.paint, old.stroke});
+        set(std::int64_t(i), s.paint, id);
     });
 }
 
 void PaintLayer::revert(std::span<const VoxelChange> changes) {
-    for (auto c = changes.rbegin(); c != changes.rend(); ++c) {
-        paint_[static_cast<std::size_t>(c->index)] = static_cast<std::uint8_t>(c->paint);
-        stroke_[static_cast<std::size_t>(c->index)] = c->stroke;
-    }
+    for (auto c = changes.rbegin(); c != changes.rend(); ++c) set(c->index, c->paint, c->stroke);
 }
 
 void PaintLayer::apply_all(const std::vector<Stroke>& strokes) {
@@ -95,34 +112,39 @@ void PaintLayer::apply_all(const std::vector<Stroke>& strokes) {
 }
 
 void PaintLayer::clear() {
-    std::fill(paint_.begin(), paint_.end(), 0);
-    std::fill(stroke_.begin(), stroke_.end(), -1);
+    cells_.clear();
+    painted_count_ = {};
 }
 
 std::int64_t PaintLayer::count(Paint paint) const {
-    return std::count(paint_.begin(), paint_.end(), static_cast<std::uint8_t>(paint));
+    if (paint == Paint::None) return dims_.count() - static_cast<std::int64_t>(cells_.size());
+    return painted_count_[static_cast<std::size_t>(paint)];
 }
 
 std::int64_t PaintLayer::unpainted(const Stroke& s) const {
     std::int64_t n = 0;
-    for_each_voxel(s, [&](std::size_t i) { n += paint_[i] == 0; });
+    for_each_voxel(s, [&](std::size_t i) { n += !cells_.contains(std::int64_t(i)); });
     return n;
 }
 
 std::vector<std::int64_t> PaintLayer::painted() const {
-    // Paint is sparse: skip unpainted runs eight voxels at a time (this scan runs on every stroke).
     std::vector<std::int64_t> out;
-    const std::size_t n = paint_.size();
-    std::size_t i = 0;
-    for (; i + 8 <= n; i += 8) {
-        std::uint64_t word;
-        std::memcpy(&word, paint_.data() + i, 8);
-        if (word == 0) continue;
-        for (std::size_t k = i; k < i + 8; ++k)
-            if (paint_[k] != 0) out.push_back(static_cast<std::int64_t>(k));
+    out.reserve(cells_.size());
+    for (const auto& [linear, cell] : cells_) out.push_back(linear);
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+std::vector<std::int64_t> PaintLayer::painted_on_plane(int axis, std::int64_t index) const {
+    std::vector<std::int64_t> out;
+    const std::int64_t plane = dims_.x * dims_.y;
+    for (const auto& [linear, cell] : cells_) {
+        const std::int64_t at = axis == 0   ? linear % dims_.x
+                                : axis == 1 ? (linear / dims_.x) % dims_.y
+                                            : linear / plane;
+        if (at == index) out.push_back(linear);
     }
-    for (; i < n; ++i)
-        if (paint_[i] != 0) out.push_back(static_cast<std::int64_t>(i));
+    std::sort(out.begin(), out.end());
     return out;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // What the user (or a stroke file) has painted: per voxel none, material or background, and the
 // stroke that painted it last. Painted voxels become training samples.
+#include <array>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -23,11 +24,13 @@ struct VoxelChange {
     std::int32_t stroke = -1;
 };
 
+// Sparse: only painted voxels are held (a hash of linear index to paint and stroke), so a layer
+// costs what was painted, not what the volume holds; a 2048^3 volume's dense layer would be
+// 43 GB, its paint (at most kMaxPaintedVoxels) a few hundred MB at worst.
 class PaintLayer {
   public:
     PaintLayer() = default;
     explicit PaintLayer(Dims dims);
-
     const Dims& dims() const { return dims_; }
     // Paints (or, with Paint::None, erases) the stroke's disk; voxels outside are skipped.
     // Returns how many voxels it touched.
@@ -40,30 +43,37 @@ class PaintLayer {
     void revert(std::span<const VoxelChange> changes);
     void apply_all(const std::vector<Stroke>& strokes);  // stroke ids are the indices
     void clear();
-
-    Paint at(std::int64_t x, std::int64_t y, std::int64_t z) const {
-        return static_cast<Paint>(paint_[index(x, y, z)]);
-    }
-    Paint at(std::int64_t linear) const { return static_cast<Paint>(paint_[std::size_t(linear)]); }
-    std::int32_t stroke_at(std::int64_t linear) const { return stroke_[std::size_t(linear)]; }
+    Paint at(std::int64_t x, std::int64_t y, std::int64_t z) const { return at(linear(x, y, z)); }
+    Paint at(std::int64_t linear) const;
+    std::int32_t stroke_at(std::int64_t linear) const;
     std::int32_t stroke_at(std::int64_t x, std::int64_t y, std::int64_t z) const {
-        return stroke_[index(x, y, z)];
+        return stroke_at(linear(x, y, z));
     }
     std::int64_t count(Paint paint) const;
     // How many voxels of the stroke's disk hold no paint yet: at most what painting it adds.
     std::int64_t unpainted(const Stroke& stroke) const;
     // The painted voxels' linear indices, ascending.
     std::vector<std::int64_t> painted() const;
+    // The painted voxels of the plane normal to `axis` at `index`, linear, ascending: what a
+    // slice view tints, found without visiting the plane's unpainted voxels.
+    std::vector<std::int64_t> painted_on_plane(int axis, std::int64_t index) const;
 
   private:
+    struct Cell {
+        Paint paint = Paint::None;
+        std::int32_t stroke = -1;
+    };
     template <class OnVoxel>
     std::int64_t for_each_voxel(const Stroke& stroke, OnVoxel on_voxel) const;
-    std::size_t index(std::int64_t x, std::int64_t y, std::int64_t z) const {
-        return static_cast<std::size_t>((z * dims_.y + y) * dims_.x + x);
+    std::int64_t linear(std::int64_t x, std::int64_t y, std::int64_t z) const {
+        return (z * dims_.y + y) * dims_.x + x;
     }
+    void set(std::int64_t linear, Paint paint, std::int32_t stroke);
+    Cell cell(std::int64_t linear) const;
+
     Dims dims_;
-    std::vector<std::uint8_t> paint_;
-    std::vector<std::int32_t> stroke_;
+    std::unordered_map<std::int64_t, Cell> cells_;  // painted voxels only
+    std::array<std::int64_t, 3> painted_count_{};   // per Paint value (None unused)
 };
 
 // How many voxels `strokes` leave painted on an empty layer of `dims`, counted on a layer of its

@@ -16,8 +16,9 @@ namespace {
 // Where the live material could be: where the network calls it material, and its own paint.
 std::vector<std::uint8_t> material_anchors(std::span<const float> p, const PaintLayer& paint) {
     std::vector<std::uint8_t> anchor(p.size());
-    for (std::size_t i = 0; i < p.size(); ++i)
-        anchor[i] = p[i] >= 0.5f || paint.at(std::int64_t(i)) == Paint::Material;
+    for (std::size_t i = 0; i < p.size(); ++i) anchor[i] = p[i] >= 0.5f;
+    for (const std::int64_t i : paint.painted())
+        if (paint.at(i) == Paint::Material) anchor[std::size_t(i)] = 1;
     return anchor;
 }
 

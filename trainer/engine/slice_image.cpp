@@ -84,16 +84,17 @@ void tint_with_paint(RgbImage& img, const PaintLayer& paint, int axis, std::int6
                      const std::array<float, 3>& colour, float strength) {
     const auto [w, h] = slice_size(paint.dims(), axis);
     const std::array<float, 3> tint{255 * colour[0], 255 * colour[1], 255 * colour[2]};
-    for (std::int64_t v = 0; v < h; ++v)
-        for (std::int64_t u = 0; u < w; ++u) {
-            const auto [x, y, z] = slice_voxel(axis, index, u, v);
-            const Paint p = paint.at(x, y, z);
-            if (p == Paint::None) continue;
-            const float f =
-                p == Paint::Material || on_hatch_stripe(u, v) ? strength : 0.2f * strength;
-            std::uint8_t* px = img.pixel(static_cast<int>(u), static_cast<int>(h - 1 - v));
-            for (int c = 0; c < 3; ++c) px[c] = to_byte((1 - f) * px[c] + f * tint[c]);
-        }
+    const Dims& d = paint.dims();
+    for (const std::int64_t linear : paint.painted_on_plane(axis, index)) {
+        const std::array<std::int64_t, 3> xyz{linear % d.x, (linear / d.x) % d.y,
+                                              linear / (d.x * d.y)};
+        // The slice's (u, v) are the two in-plane axes in slice_voxel's order.
+        const std::int64_t u = axis == 0 ? xyz[1] : xyz[0], v = axis == 2 ? xyz[1] : xyz[2];
+        const Paint p = paint.at(linear);
+        const float f = p == Paint::Material || on_hatch_stripe(u, v) ? strength : 0.2f * strength;
+        std::uint8_t* px = img.pixel(static_cast<int>(u), static_cast<int>(h - 1 - v));
+        for (int c = 0; c < 3; ++c) px[c] = to_byte((1 - f) * px[c] + f * tint[c]);
+    }
 }
 
 RgbImage probability_slice(std::span<const float> probability, Dims dims, int axis,
