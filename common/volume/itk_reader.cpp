@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <optional>
 #include <set>
 #include <string_view>
@@ -324,19 +325,6 @@ std::vector<std::string> dicom_series_files(const std::string& folder, const std
     return names->GetFileNames(uids.front());
 }
 
-// A TIFF stack's slices: every .tif/.tiff file of the folder, in name order.
-std::vector<std::string> tiff_folder_files(const std::string& folder) {
-    std::vector<std::string> files;
-    for (const auto& entry : std::filesystem::directory_iterator(folder)) {
-        const auto ext = entry.path().extension().string();
-        if (entry.is_regular_file() && (ext == ".tif" || ext == ".tiff" || ext == ".TIF"))
-            files.push_back(entry.path().string());
-    }
-    if (files.empty()) throw VolumeError(folder, "no .tif or .tiff files in this folder");
-    std::sort(files.begin(), files.end());
-    return files;
-}
-
 std::vector<std::string> files_of(const std::string& path, ItkFormat format,
                                   const LoadOptions& options) {
     if (!std::filesystem::is_directory(path)) {
@@ -517,6 +505,35 @@ std::string without_itk_prefix(std::string description) {
     return description;
 }
 
+ItkHeader header_of(const std::string& path, ItkFormat format, const LoadOptions& options) {
+    itk::ImageIOBase::Pointer io = image_io_for(format);
+    if (format == ItkFormat::Nrrd) check_nrrd_data_files(path, options.allow_outside_data_files);
+    check_header(*io, 1, path, LoadOptions{.max_bytes = std::numeric_limits<std::uint64_t>::max()});
+    auto reader = itk::ImageFileReader<ItkVolume>::New();
+    reader->SetImageIO(io);
+    reader->SetFileName(path);
+    reader->UpdateOutputInformation();
+    const ItkVolume& geometry = *reader->GetOutput();
+    const auto size = geometry.GetLargestPossibleRegion().GetSize();
+    ItkHeader h;
+    h.dims = {static_cast<std::int64_t>(size[0]), static_cast<std::int64_t>(size[1]),
+              static_cast<std::int64_t>(size[2])};
+    h.channels = static_cast<int>(io->GetNumberOfComponents());
+    if (h.channels == 3 && io->GetComponentType() == itk::IOComponentEnum::UCHAR)
+        h.type = DataType::RGB24;
+    else
+        h.type = stored_type_of(io->GetComponentType());
+    h.big_endian = io->GetByteOrder() == itk::IOByteOrderEnum::BigEndian;
+    h.affine = ras_affine_of(geometry);
+    if (format == ItkFormat::MetaImage) {
+        const MetaImage& meta = *static_cast<itk::MetaImageIO&>(*io).GetMetaImagePointer();
+        h.binary = meta.BinaryData();
+        h.compressed = meta.CompressedData();
+        h.header_size = meta.HeaderSize();
+    }
+    return h;
+}
+
 Volume read_or_explain(const std::string& path, ItkFormat format, const LoadOptions& options) {
     try {
         return read_volume(path, format, options);
@@ -531,6 +548,16 @@ Volume read_or_explain(const std::string& path, ItkFormat format, const LoadOpti
 }
 
 }  // namespace
+
+ItkHeader read_itk_header(const std::string& path, ItkFormat format, const LoadOptions& options) {
+    try {
+        return header_of(path, format, options);
+    } catch (const itk::ExceptionObject& e) {
+        throw VolumeError(path, "unreadable: " + without_itk_prefix(e.GetDescription()));
+    } catch (const std::filesystem::filesystem_error& e) {
+        throw VolumeError(path, e.code().message());
+    }
+}
 
 // DICOM is read in a child process (child_read.h): GDCM ends the process on some files.
 Volume load_with_itk(const std::string& path, ItkFormat format, const LoadOptions& options) {
@@ -549,6 +576,10 @@ Volume load_with_itk(const std::string& path, ItkFormat format, const LoadOption
 namespace volpaint {
 
 Volume load_with_itk(const std::string& path, ItkFormat, const LoadOptions&) {
+    throw VolumeError(path, "this build of volpaint has no ITK image I/O (build it with GCC)");
+}
+
+ItkHeader read_itk_header(const std::string& path, ItkFormat, const LoadOptions&) {
     throw VolumeError(path, "this build of volpaint has no ITK image I/O (build it with GCC)");
 }
 

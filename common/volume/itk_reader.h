@@ -7,8 +7,11 @@
 // Geometry: ITK gives origin, spacing and direction in LPS (DICOM's patient axes); the Volume's
 // Orientation holds NIfTI's RAS voxel-to-world matrix, i.e. ITK's with its first two rows negated,
 // as sform and qform with code 1 (see common/volume/orientation.h).
+#include <cstdint>
+#include <optional>
 #include <string>
 
+#include "common/volume/orientation.h"
 #include "common/volume/volume.h"
 #include "common/volume/volume_io.h"
 
@@ -20,5 +23,22 @@ enum class ItkFormat { Dicom, Nrrd, MetaImage, Analyze, Tiff };
 // when it holds several; TIFF: the folder's .tif/.tiff files in name order, one slice each).
 // Throws VolumeError naming the file and the reason.
 Volume load_with_itk(const std::string& path, ItkFormat format, const LoadOptions& options);
+
+// What ITK reads from one file's header alone (no voxel is read): the grid and geometry a
+// load_with_itk of that file gives before reordering, and how the voxels are stored. For the
+// sources that read NRRD and MetaImage files in pieces.
+struct ItkHeader {
+    Dims dims;
+    int channels = 1;
+    std::optional<DataType> type;  // none for 64-bit integers
+    bool big_endian = false;
+    Affine affine{};  // RAS voxel-to-world, as load_with_itk stores it
+    // MetaImage only: BinaryData, CompressedData, HeaderSize (-1: the voxels end the file).
+    bool binary = true, compressed = false;
+    std::int64_t header_size = 0;
+};
+// Nrrd or MetaImage; a NRRD's data files are checked (nrrd_data_files.h) before ITK opens them.
+// Throws VolumeError naming the file.
+ItkHeader read_itk_header(const std::string& path, ItkFormat format, const LoadOptions& options);
 
 }  // namespace volpaint

@@ -211,6 +211,11 @@ DataType data_type_from_nifti(std::int16_t code, const std::string& name) {
                                 "float64, RGB24");
 }
 
+Spacing nifti_spacing(const NiftiHeader& h) {
+    auto fix = [](float v) { return std::isfinite(v) && v > 0 ? v : 1.0f; };
+    return {fix(h.pixdim[1]), fix(h.pixdim[2]), fix(h.pixdim[3])};
+}
+
 bool is_analyze_header(std::span<const std::uint8_t> bytes) {
     if (bytes.size() < kNiftiHeaderBytes) return false;
     const auto sizeof_hdr = load_value<std::int32_t>(bytes.data() + kSizeofHdr, false);

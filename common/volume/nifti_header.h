@@ -40,6 +40,9 @@ struct NiftiHeader {
 // vox_offset). `name` is the file named in errors. Throws VolumeError.
 NiftiHeader parse_nifti_header(std::span<const std::uint8_t> bytes, const std::string& name);
 
+// pixdim[1..3], each one that is not a positive number read as 1.
+Spacing nifti_spacing(const NiftiHeader& header);
+
 // An Analyze 7.5 header: NIfTI-1's 348 bytes without its "n+1" / "ni1" magic. load_volume reads
 // these through ITK, whose reader knows Analyze's orientation conventions.
 bool is_analyze_header(std::span<const std::uint8_t> bytes);

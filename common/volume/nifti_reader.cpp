@@ -14,11 +14,6 @@ namespace {
 
 constexpr std::int64_t kSlabVoxels = std::int64_t{1} << 20;
 
-Spacing spacing_from_pixdim(const NiftiHeader& h) {
-    auto fix = [](float v) { return std::isfinite(v) && v > 0 ? v : 1.0f; };
-    return {fix(h.pixdim[1]), fix(h.pixdim[2]), fix(h.pixdim[3])};
-}
-
 VolumeError truncated(const ByteStream& data, std::uint64_t voxel_bytes, std::uint64_t offset,
                       std::uint64_t held) {
     return VolumeError(data.name(), "truncated: header says " + std::to_string(voxel_bytes) +
@@ -100,7 +95,7 @@ Volume read_nifti_voxels(const NiftiHeader& h, ByteStream& data, const std::stri
     skip_extensions(data, offset, voxel_bytes);
     std::vector<float> values = decode_slabs(h, type, channels, data, offset);
     refuse_trailing_data(data, offset, voxel_bytes);
-    Volume volume(h.dims(), channels, spacing_from_pixdim(h), std::move(values));
+    Volume volume(h.dims(), channels, nifti_spacing(h), std::move(values));
     volume.orientation = h.orientation;
     volume.source.path = header_path;
     volume.source.datatype = type;

@@ -69,29 +69,39 @@ void flip_in_place(Volume& v, const AxisCodes& order) {
 
 }  // namespace
 
-bool reorient_to_closest_ras(Volume& volume) {
-    const Affine m = voxel_to_world(volume.orientation, volume.spacing());
+std::optional<RasReordering> closest_ras_reordering(const Orientation& orientation,
+                                                    const Spacing& spacing, const Dims& dims) {
+    const Affine m = voxel_to_world(orientation, spacing);
     const std::optional<AxisCodes> order = closest_world_axes(m);
-    if (!order || order->identity()) return false;
-    const Dims& d = volume.dims();
-    std::array<std::int64_t, 3> dims{};
-    for (int c = 0; c < 3; ++c) dims[order->world[c]] = extent(d, c);
-    const Dims to{dims[0], dims[1], dims[2]};
-    const Affine affine = reordered_affine(m, *order, d);
-    const Orientation was = volume.orientation;
-    if (order->world == std::array<int, 3>{0, 1, 2}) {
-        flip_in_place(volume, *order);
-        volume.set_spacing(spacing_of(affine));
+    if (!order || order->identity()) return std::nullopt;
+    std::array<std::int64_t, 3> to{};
+    for (int c = 0; c < 3; ++c) to[order->world[c]] = extent(dims, c);
+    const Affine affine = reordered_affine(m, *order, dims);
+    RasReordering r{.order = *order,
+                    .dims = {to[0], to[1], to[2]},
+                    .spacing = spacing_of(affine),
+                    .orientation = orientation_from_affine(affine)};
+    // Keep what the file said the world is (scanner, aligned, MNI...), now for the new grid.
+    if (orientation.sform_code > 0) r.orientation.sform_code = orientation.sform_code;
+    if (orientation.qform_code > 0) r.orientation.qform_code = orientation.qform_code;
+    r.orientation.xyzt_units = orientation.xyzt_units;
+    return r;
+}
+
+bool reorient_to_closest_ras(Volume& volume) {
+    const std::optional<RasReordering> r =
+        closest_ras_reordering(volume.orientation, volume.spacing(), volume.dims());
+    if (!r) return false;
+    if (r->order.world == std::array<int, 3>{0, 1, 2}) {
+        flip_in_place(volume, r->order);
+        volume.set_spacing(r->spacing);
     } else {
-        Volume out(to, volume.channels(), spacing_of(affine), reordered_voxels(volume, *order, to));
+        Volume out(r->dims, volume.channels(), r->spacing,
+                   reordered_voxels(volume, r->order, r->dims));
         out.source = volume.source;
         volume = std::move(out);
     }
-    volume.orientation = orientation_from_affine(affine);
-    // Keep what the file said the world is (scanner, aligned, MNI...), now for the new grid.
-    if (was.sform_code > 0) volume.orientation.sform_code = was.sform_code;
-    if (was.qform_code > 0) volume.orientation.qform_code = was.qform_code;
-    volume.orientation.xyzt_units = was.xyzt_units;
+    volume.orientation = r->orientation;
     return true;
 }
 

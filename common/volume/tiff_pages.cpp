@@ -1,14 +1,12 @@
 #include "common/volume/tiff_pages.h"
 
-#include <cstdarg>
+#include <algorithm>
 #include <cstdint>
-#include <cstdio>
-#include <memory>
+#include <filesystem>
 #include <optional>
 
-#include <tiffio.h>
-
 #include "common/base/volume_error.h"
+#include "common/volume/tiff_handle.h"
 
 namespace volpaint {
 
@@ -26,18 +24,6 @@ std::string describe(const PageLayout& p) {
            " bits (format " + std::to_string(p.format) + ")";
 }
 
-// libtiff's complaints go into the refusal, not to stderr.
-int quiet_handler(TIFF*, void* user, const char*, const char* format, va_list args) {
-    char line[256];
-    std::vsnprintf(line, sizeof line, format, args);
-    *static_cast<std::string*>(user) = line;
-    return 1;
-}
-
-struct TiffCloser {
-    void operator()(TIFF* tiff) const { TIFFClose(tiff); }
-};
-
 PageLayout layout_of(TIFF* tiff) {
     PageLayout p;
     TIFFGetField(tiff, TIFFTAG_IMAGEWIDTH, &p.width);
@@ -48,21 +34,9 @@ PageLayout layout_of(TIFF* tiff) {
     return p;
 }
 
-bool is_thumbnail(TIFF* tiff) {
-    std::uint32_t type = 0;
-    return TIFFGetField(tiff, TIFFTAG_SUBFILETYPE, &type) && (type & FILETYPE_REDUCEDIMAGE);
-}
-
 // Checks each page of `file` against `first` (set from the first page seen).
 void check_file(const std::string& file, std::optional<PageLayout>& first, std::string& first_at) {
-    std::string complaint;
-    std::unique_ptr<TIFFOpenOptions, void (*)(TIFFOpenOptions*)> options(TIFFOpenOptionsAlloc(),
-                                                                         TIFFOpenOptionsFree);
-    TIFFOpenOptionsSetErrorHandlerExtR(options.get(), quiet_handler, &complaint);
-    std::string warning;
-    TIFFOpenOptionsSetWarningHandlerExtR(options.get(), quiet_handler, &warning);
-    std::unique_ptr<TIFF, TiffCloser> tiff(TIFFOpenExt(file.c_str(), "r", options.get()));
-    if (!tiff) throw VolumeError(file, "not a readable TIFF file: " + complaint);
+    const TiffHandle tiff(file);
     int page = 0;
     do {
         if (!is_thumbnail(tiff.get())) {
@@ -79,11 +53,23 @@ void check_file(const std::string& file, std::optional<PageLayout>& first, std::
         }
         ++page;
     } while (TIFFReadDirectory(tiff.get()));
-    if (!complaint.empty())
-        throw VolumeError(file, "page " + std::to_string(page) + ": " + complaint);
+    if (!tiff.complaint().empty())
+        throw VolumeError(file, "page " + std::to_string(page) + ": " + tiff.complaint());
 }
 
 }  // namespace
+
+std::vector<std::string> tiff_folder_files(const std::string& folder) {
+    std::vector<std::string> files;
+    for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+        const auto ext = entry.path().extension().string();
+        if (entry.is_regular_file() && (ext == ".tif" || ext == ".tiff" || ext == ".TIF"))
+            files.push_back(entry.path().string());
+    }
+    if (files.empty()) throw VolumeError(folder, "no .tif or .tiff files in this folder");
+    std::sort(files.begin(), files.end());
+    return files;
+}
 
 void check_tiff_pages_agree(const std::vector<std::string>& files) {
     std::optional<PageLayout> first;

@@ -9,6 +9,10 @@
 
 namespace volpaint {
 
+// A TIFF stack's slices: every .tif/.tiff file of the folder, in name order. Throws VolumeError
+// naming the folder when it holds none.
+std::vector<std::string> tiff_folder_files(const std::string& folder);
+
 // Throws VolumeError naming the file and the page (counted from 0) that differs, and how.
 void check_tiff_pages_agree(const std::vector<std::string>& files);
 

@@ -33,6 +33,9 @@ struct LoadOptions {
     // Let a header's data-file reference (NRRD, MetaImage, raw sidecar) leave the header's folder
     // (data_file_reference.h); off, such a header is refused.
     bool allow_outside_data_files = false;
+    // The bytes a volume read in pieces may keep in its brick cache (open_source.h); 0 = a quarter
+    // of the physical RAM (memory_budget.h).
+    std::uint64_t memory_budget = 0;
 };
 
 // Half of physical memory: the default limit above.

@@ -1,0 +1,72 @@
+#include "common/volume/file_voxel_source.h"
+
+#include <algorithm>
+#include <limits>
+
+#include "common/base/volume_error.h"
+#include "common/volume/reorient.h"
+#include "common/volume/volume_limits.h"
+
+namespace volpaint {
+
+namespace {
+
+std::int64_t extent(const Dims& d, int axis) {
+    return axis == 0 ? d.x : axis == 1 ? d.y : d.z;
+}
+
+// Swaps the bytes of each `element`-byte value in place.
+void swap_elements(std::span<std::byte> bytes, std::size_t element) {
+    if (element < 2) return;
+    for (std::size_t at = 0; at + element <= bytes.size(); at += element)
+        std::reverse(bytes.begin() + static_cast<std::ptrdiff_t>(at),
+                     bytes.begin() + static_cast<std::ptrdiff_t>(at + element));
+}
+
+}  // namespace
+
+FileVoxelSource::FileVoxelSource(const VoxelFileLayout& file, bool keep_file_axes,
+                                 FileAccess access)
+    : name_(file.name), offset_(file.offset), swapped_(file.swapped) {
+    if (!is_source_type(file.type))
+        throw VolumeError(file.name, to_string(file.type) + " voxels cannot be read in pieces");
+    layout_.type = file.type;
+    layout_.channels = file.channels;
+    layout_.map = file.type == DataType::RGB24 ? ValueMap{} : file.map;
+    const std::uint64_t bytes =
+        checked_stored_bytes(file.dims, file.channels, element_bytes(file.type),
+                             std::numeric_limits<std::uint64_t>::max(), file.name);
+    file_ = open_stored_file(file.data_file, file.offset + bytes,
+                             "the " + std::to_string(bytes) + " bytes of voxels at offset " +
+                                 std::to_string(file.offset) + " that " + file.name + " declares",
+                             access);
+    const std::array<std::int64_t, 3> file_step{1, file.dims.x, file.dims.x * file.dims.y};
+    std::optional<RasReordering> r;
+    if (!keep_file_axes) r = closest_ras_reordering(file.orientation, file.spacing, file.dims);
+    const AxisCodes order = r ? r->order : AxisCodes{};
+    for (int c = 0; c < 3; ++c) {
+        step_[order.world[c]] = order.negative[c] ? -file_step[c] : file_step[c];
+        if (order.negative[c]) base_ += (extent(file.dims, c) - 1) * file_step[c];
+    }
+    layout_.spacing = r ? r->spacing : file.spacing;
+    layout_.orientation = r ? r->orientation : file.orientation;
+    const Dims dims = r ? r->dims : file.dims;
+    layout_.levels = {SourceLevel{.dims = dims, .factor = {1, 1, 1}, .chunk = {64, 64, 64}}};
+}
+
+void FileVoxelSource::read(int level, const VoxelBox& box, std::span<std::byte> out) const {
+    if (level != 0) throw VolumeError(name_, "has one level; level " + std::to_string(level));
+    const std::size_t voxel = voxel_bytes(layout_);
+    const auto row_voxels = static_cast<std::size_t>(box.hi[0] - box.lo[0]);
+    const std::size_t row_bytes = row_voxels * voxel;
+    std::byte* to = out.data();
+    for (std::int64_t z = box.lo[2]; z < box.hi[2]; ++z)
+        for (std::int64_t y = box.lo[1]; y < box.hi[1]; ++y, to += row_bytes) {
+            const std::int64_t first = base_ + box.lo[0] * step_[0] + y * step_[1] + z * step_[2];
+            file_->gather(offset_ + static_cast<std::uint64_t>(first) * voxel,
+                          step_[0] * static_cast<std::int64_t>(voxel), row_voxels, voxel, to);
+            if (swapped_) swap_elements({to, row_bytes}, element_bytes(layout_.type));
+        }
+}
+
+}  // namespace volpaint

@@ -1,0 +1,50 @@
+#include "common/volume/in_memory_source.h"
+
+#include <cstring>
+#include <stdexcept>
+
+#include "common/base/volume_error.h"
+
+namespace volpaint {
+
+namespace {
+
+// The volume's voxels as a source presents them. The one place that knows how a Volume holds its
+// voxels (float32 values, so an identity map): it changes with the Volume.
+SourceLayout layout_of(const Volume& v) {
+    SourceLayout layout;
+    layout.type = DataType::Float32;
+    layout.channels = v.channels();
+    layout.spacing = v.spacing();
+    layout.orientation = v.orientation;
+    layout.map = ValueMap{};
+    layout.levels = {SourceLevel{.dims = v.dims(), .factor = {1, 1, 1}, .chunk = {64, 64, 64}}};
+    return layout;
+}
+
+const std::byte* voxel_bytes_at(const Volume& v, std::int64_t x, std::int64_t y, std::int64_t z) {
+    return reinterpret_cast<const std::byte*>(v.data().data() + v.index(x, y, z));
+}
+
+}  // namespace
+
+InMemorySource::InMemorySource(std::shared_ptr<const Volume> volume)
+    : volume_(std::move(volume)), layout_(layout_of(*volume_)) {}
+
+void InMemorySource::read(int level, const VoxelBox& box, std::span<std::byte> out) const {
+    if (level != 0) throw VolumeError(name(), "has one level; level " + std::to_string(level));
+    const std::size_t row = static_cast<std::size_t>(box.hi[0] - box.lo[0]) * voxel_bytes(layout_);
+    if (out.size() !=
+        row * static_cast<std::size_t>((box.hi[1] - box.lo[1]) * (box.hi[2] - box.lo[2])))
+        throw std::invalid_argument("InMemorySource::read: output size does not match the box");
+    std::byte* to = out.data();
+    for (std::int64_t z = box.lo[2]; z < box.hi[2]; ++z)
+        for (std::int64_t y = box.lo[1]; y < box.hi[1]; ++y, to += row)
+            std::memcpy(to, voxel_bytes_at(*volume_, box.lo[0], y, z), row);
+}
+
+std::string InMemorySource::name() const {
+    return volume_->source.path.empty() ? std::string("volume in memory") : volume_->source.path;
+}
+
+}  // namespace volpaint
