@@ -530,6 +530,8 @@ ItkHeader header_of(const std::string& path, ItkFormat format, const LoadOptions
         h.binary = meta.BinaryData();
         h.compressed = meta.CompressedData();
         h.header_size = meta.HeaderSize();
+        // MetaImageIO keeps the file's byte order here; its ImageIO's is the order it delivers.
+        h.big_endian = meta.BinaryDataByteOrderMSB();
     }
     return h;
 }
