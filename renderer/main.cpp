@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "common/session/weight_set_io.h"
+#include "common/volume/memory_budget.h"
 #include "common/volume/phantom.h"
 #include "common/volume/volume_io.h"
 #include "renderer/band_network.h"
@@ -111,6 +112,7 @@ int run_connected(const CliOptions& o) {
     TrainerWeightSource source(client, local);
     auto context = make_context(o);
     std::cerr << "volpaint-renderer: " << context->describe() << "\n";
+    std::cerr << "volpaint-renderer: " << memory_budget_line(o.load) << "\n";
     VolumeRenderer renderer(*context);
     set_up(renderer, o);
     source.set_uniform_vectors(renderer.fragment_uniform_vectors());
@@ -154,6 +156,7 @@ int run(const CliOptions& o) {
     }
     auto context = make_context(o);
     std::cerr << "volpaint-renderer: " << context->describe() << "\n";
+    std::cerr << "volpaint-renderer: " << memory_budget_line(o.load) << "\n";
     VolumeRenderer renderer(*context);
     set_up(renderer, o);
     renderer.set_scene(scene);

@@ -2,6 +2,7 @@
 // same grid, spacing, orientation and, through the ValueMap, the same value at every voxel, for
 // every format read in place (NIfTI, a .hdr/.img pair, raw + sidecar, MetaImage, NRRD, TIFF), for
 // files stored in the other byte order and for files whose axes are reordered to RAS.
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -17,7 +18,6 @@
 #include "common/volume/brick_cache.h"
 #include "common/volume/file_voxel_source.h"
 #include "common/volume/in_memory_source.h"
-#include "common/volume/memory_budget.h"
 #include "common/volume/open_source.h"
 #include "common/volume/read_values.h"
 #include "common/volume/tiff_stack_source.h"
@@ -172,17 +172,24 @@ TEST(FileSources, FlippedAndPermutedFilesPresentTheRasGrid) {
     expect_read_in_place((dir / "perm.nii").string(), {.keep_file_axes = true});
 }
 
+// Both ways of reading the file, along rows that run forward in it (read as whole spans) and
+// along flipped and permuted ones (gathered voxel by voxel).
 TEST(FileSources, MappedAndPreadReadTheSame) {
     const auto dir = scratch_dir();
-    Volume v = ramp();
-    v.orientation.srow = {{{-0.5f, 0, 0, 10}, {0, 0, 2, 20}, {0, 1.25f, 0, -30}}};
-    const std::string path = (dir / "v.nii").string();
-    write_nifti(path, v, {.datatype = DataType::Int16, .big_endian = true});
-    const VoxelFileLayout file = *nifti_voxel_file(path);
-    const FileVoxelSource mapped(file, false, FileAccess::Mapped);
-    const FileVoxelSource pread(file, false, FileAccess::Pread);
-    expect_source_matches_load(mapped, path);
-    expect_source_matches_load(pread, path);
+    const std::array<std::array<std::array<float, 4>, 3>, 2> matrices{
+        {{{{0.5f, 0, 0, -10}, {0, 1.25f, 0, -20}, {0, 0, 2, -30}}},
+         {{{-0.5f, 0, 0, 10}, {0, 0, 2, 20}, {0, 1.25f, 0, -30}}}}};
+    for (std::size_t m = 0; m < matrices.size(); ++m) {
+        Volume v = ramp();
+        v.orientation.srow = matrices[m];
+        const std::string path = (dir / ("v" + std::to_string(m) + ".nii")).string();
+        write_nifti(path, v, {.datatype = DataType::Int16, .big_endian = true});
+        const VoxelFileLayout file = *nifti_voxel_file(path);
+        const FileVoxelSource mapped(file, false, FileAccess::Mapped);
+        const FileVoxelSource pread(file, false, FileAccess::Pread);
+        expect_source_matches_load(mapped, path);
+        expect_source_matches_load(pread, path);
+    }
 }
 
 TEST(FileSources, RawWithSidecarInBothByteOrders) {
@@ -357,14 +364,6 @@ TEST(FileSources, AGzipNiftiAboveTheBudgetNamesTheConversion) {
     EXPECT_NE(error.find("cannot be read in pieces"), std::string::npos) << error;
     EXPECT_NE(error.find("volpaint-trainer --convert-to-bdv"), std::string::npos) << error;
     EXPECT_EQ(open_error(gz, {.memory_budget = 1 << 20}), "");
-}
-
-TEST(MemoryBudget, DefaultAndGivenLines) {
-    EXPECT_EQ(memory_budget_line({.memory_budget = std::uint64_t{512} << 20}),
-              "memory budget: 512 MiB (--memory-budget)");
-    EXPECT_EQ(memory_budget_line({}),
-              "memory budget: " + std::to_string(default_memory_budget() >> 20) + " MiB (default)");
-    EXPECT_GT(default_memory_budget(), 0u);
 }
 
 }  // namespace

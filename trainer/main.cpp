@@ -14,6 +14,7 @@
 #include "common/features/feature_spec_text.h"
 #include "common/learning/training_flags.h"
 #include "common/session/session.h"
+#include "common/volume/memory_budget.h"
 #include "common/volume/volume_hash.h"
 #include "common/volume/volume_io.h"
 #include "common/volume/volume_load_flags.h"
@@ -288,6 +289,7 @@ void paint_from_command_line(const HeadlessOptions& o, Engine& engine) {
 
 void run_window_mode(TrainerFlags& f) {
     const HeadlessOptions& o = f.o;
+    std::printf("%s\n", memory_budget_line(o.load).c_str());
     OpenedVolume opened = open_volume_session({.volume_path = o.volume,
                                                .session_path = f.session,
                                                .load = o.load,
@@ -312,6 +314,7 @@ void run_window_mode(TrainerFlags& f) {
 
 void run_headless_mode(const TrainerFlags& f) {
     if (!f.headless) std::printf("no display: running headless\n");
+    std::printf("%s\n", memory_budget_line(f.o.load).c_str());
     // Only a serving run waits for SIGINT/SIGTERM (sigwait, after training); blocked in any
     // other run they would be ignored until it ended, so Ctrl+C or a kill did nothing.
     const sigset_t stop = f.serve ? block_stop_signals() : sigset_t{};

@@ -58,15 +58,26 @@ void FileVoxelSource::read(int level, const VoxelBox& box, std::span<std::byte> 
     if (level != 0) throw VolumeError(name_, "has one level; level " + std::to_string(level));
     const std::size_t voxel = voxel_bytes(layout_);
     const auto row_voxels = static_cast<std::size_t>(box.hi[0] - box.lo[0]);
+    const auto rows = static_cast<std::size_t>(box.hi[1] - box.lo[1]);
     const std::size_t row_bytes = row_voxels * voxel;
+    const auto at = [&](std::int64_t y, std::int64_t z) {
+        const std::int64_t first = base_ + box.lo[0] * step_[0] + y * step_[1] + z * step_[2];
+        return offset_ + static_cast<std::uint64_t>(first) * voxel;
+    };
+    const auto voxel_step = static_cast<std::int64_t>(voxel);
     std::byte* to = out.data();
-    for (std::int64_t z = box.lo[2]; z < box.hi[2]; ++z)
-        for (std::int64_t y = box.lo[1]; y < box.hi[1]; ++y, to += row_bytes) {
-            const std::int64_t first = base_ + box.lo[0] * step_[0] + y * step_[1] + z * step_[2];
-            file_->gather(offset_ + static_cast<std::uint64_t>(first) * voxel,
-                          step_[0] * static_cast<std::int64_t>(voxel), row_voxels, voxel, to);
-            if (swapped_) swap_elements({to, row_bytes}, element_bytes(layout_.type));
+    for (std::int64_t z = box.lo[2]; z < box.hi[2]; ++z, to += rows * row_bytes) {
+        if (step_[0] == 1) {
+            // Rows run forward in the file: one gather of whole rows per plane, which pread
+            // reads as one span.
+            file_->gather(at(box.lo[1], z), step_[1] * voxel_step, rows, row_bytes, to);
+        } else {
+            for (std::size_t r = 0; r < rows; ++r)
+                file_->gather(at(box.lo[1] + static_cast<std::int64_t>(r), z),
+                              step_[0] * voxel_step, row_voxels, voxel, to + r * row_bytes);
         }
+        if (swapped_) swap_elements({to, rows * row_bytes}, element_bytes(layout_.type));
+    }
 }
 
 }  // namespace volpaint
