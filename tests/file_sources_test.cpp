@@ -182,7 +182,7 @@ TEST(FileSources, MappedAndPreadReadTheSame) {
     for (std::size_t m = 0; m < matrices.size(); ++m) {
         Volume v = ramp();
         v.orientation.srow = matrices[m];
-        const std::string path = (dir / ("v" + std::to_string(m) + ".nii")).string();
+        const std::string path = (dir / "v").string() + std::to_string(m) + ".nii";
         write_nifti(path, v, {.datatype = DataType::Int16, .big_endian = true});
         const VoxelFileLayout file = *nifti_voxel_file(path);
         const FileVoxelSource mapped(file, false, FileAccess::Mapped);
