@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cstring>
 #include <random>
+#include <stdexcept>
 #include <thread>
 #include <vector>
 
@@ -176,6 +177,22 @@ TEST(BrickCache, ConcurrentReadersGetCorrectData) {
     for (auto& r : readers) r.join();
     EXPECT_EQ(wrong, 0);
     EXPECT_LE(cache.stats().resident_bytes, 6 * kFullBrick);
+}
+
+// A box outside the level (as a peer might ask for) or an output of the wrong size is refused
+// before any byte is touched, by the cache and by the source alike.
+TEST(BrickCache, BoxesOutsideTheLevelAreRefused) {
+    const auto source = index_source({70, 60, 50});
+    const BrickCache cache(source, 4 * kFullBrick);
+    std::vector<std::byte> out(8 * sizeof(float));
+    for (const VoxelSource* s :
+         {static_cast<const VoxelSource*>(&cache), static_cast<const VoxelSource*>(source.get())}) {
+        EXPECT_THROW(s->read(0, {{69, 0, 0}, {71, 2, 2}}, out), std::out_of_range);
+        EXPECT_THROW(s->read(0, {{-1, 0, 0}, {1, 2, 2}}, out), std::out_of_range);
+        EXPECT_THROW(s->read(1, {{0, 0, 0}, {2, 2, 2}}, out), std::out_of_range);
+        EXPECT_THROW(s->read(0, {{0, 0, 0}, {2, 2, 1}}, out), std::invalid_argument);
+    }
+    EXPECT_THROW(cache.read_ahead(0, {{0, 0, 0}, {80, 1, 1}}, {0, 0, 1}), std::out_of_range);
 }
 
 TEST(BrickCache, StopsCleanlyWithReadAheadQueued) {

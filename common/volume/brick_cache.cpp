@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cstring>
 #include <functional>
-#include <stdexcept>
+
+#include "common/volume/read_checks.h"
 
 namespace volpaint {
 
@@ -116,8 +117,7 @@ void BrickCache::copy_part(const BrickKey& key, const std::vector<std::byte>& by
 }
 
 void BrickCache::read(int level, const VoxelBox& box, std::span<std::byte> out) const {
-    if (out.size() != static_cast<std::size_t>(box.count()) * voxel_bytes_)
-        throw std::invalid_argument("BrickCache::read: output size does not match the box");
+    check_read(layout(), level, box, out.size(), name());
     if (box.empty()) return;
     const BrickGrid& g = grid(level);
     const auto first = g.brick_of(box.lo[0], box.lo[1], box.lo[2]);
@@ -136,6 +136,7 @@ bool BrickCache::resident(const BrickKey& key) const {
 
 void BrickCache::read_ahead(int level, const VoxelBox& box, std::array<int, 3> direction,
                             int depth) const {
+    check_box(layout(), level, box, name());
     if (box.empty()) return;
     const BrickGrid& g = grid(level);
     const auto counts = g.counts();

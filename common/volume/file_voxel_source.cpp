@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "common/base/volume_error.h"
+#include "common/volume/read_checks.h"
 #include "common/volume/reorient.h"
 #include "common/volume/volume_limits.h"
 
@@ -55,7 +56,8 @@ FileVoxelSource::FileVoxelSource(const VoxelFileLayout& file, bool keep_file_axe
 }
 
 void FileVoxelSource::read(int level, const VoxelBox& box, std::span<std::byte> out) const {
-    if (level != 0) throw VolumeError(name_, "has one level; level " + std::to_string(level));
+    check_read(layout_, level, box, out.size(), name_);
+    if (box.empty()) return;
     const std::size_t voxel = voxel_bytes(layout_);
     const auto row_voxels = static_cast<std::size_t>(box.hi[0] - box.lo[0]);
     const auto rows = static_cast<std::size_t>(box.hi[1] - box.lo[1]);

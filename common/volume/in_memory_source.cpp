@@ -1,9 +1,8 @@
 #include "common/volume/in_memory_source.h"
 
 #include <cstring>
-#include <stdexcept>
 
-#include "common/base/volume_error.h"
+#include "common/volume/read_checks.h"
 
 namespace volpaint {
 
@@ -32,11 +31,9 @@ InMemorySource::InMemorySource(std::shared_ptr<const Volume> volume)
     : volume_(std::move(volume)), layout_(layout_of(*volume_)) {}
 
 void InMemorySource::read(int level, const VoxelBox& box, std::span<std::byte> out) const {
-    if (level != 0) throw VolumeError(name(), "has one level; level " + std::to_string(level));
+    check_read(layout_, level, box, out.size(), name());
+    if (box.empty()) return;
     const std::size_t row = static_cast<std::size_t>(box.hi[0] - box.lo[0]) * voxel_bytes(layout_);
-    if (out.size() !=
-        row * static_cast<std::size_t>((box.hi[1] - box.lo[1]) * (box.hi[2] - box.lo[2])))
-        throw std::invalid_argument("InMemorySource::read: output size does not match the box");
     std::byte* to = out.data();
     for (std::int64_t z = box.lo[2]; z < box.hi[2]; ++z)
         for (std::int64_t y = box.lo[1]; y < box.hi[1]; ++y, to += row)

@@ -6,6 +6,7 @@
 
 #include "common/base/volume_error.h"
 #include "common/volume/itk_reader.h"
+#include "common/volume/read_checks.h"
 #include "common/volume/tiff_pages.h"
 #include "common/volume/voxel_file_layout.h"
 
@@ -115,7 +116,8 @@ void TiffStackSource::read_plane(TIFF* tiff, const VoxelBox& box, std::int64_t z
 }
 
 void TiffStackSource::read(int level, const VoxelBox& box, std::span<std::byte> out) const {
-    if (level != 0) throw VolumeError(path_, "has one level; level " + std::to_string(level));
+    check_read(layout_, level, box, out.size(), path_);
+    if (box.empty()) return;
     const std::size_t plane_bytes = static_cast<std::size_t>(box.hi[0] - box.lo[0]) *
                                     static_cast<std::size_t>(box.hi[1] - box.lo[1]) *
                                     voxel_bytes(layout_);
