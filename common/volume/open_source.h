@@ -4,7 +4,9 @@
 // file (file_voxel_source.h); TIFF stacks page by page (tiff_stack_source.h). Every other file
 // (.nii.gz, DICOM, compressed NRRD or MetaImage, Analyze) is loaded whole by load_volume and
 // served from memory (in_memory_source.h). Each source presents the voxels, grid, spacing and
-// orientation load_volume gives for the same file.
+// orientation load_volume gives for the same file, with one difference: a source read in place
+// presents a float32 file's NaN and Inf voxels as stored, where load_volume counts them and reads
+// them as the minimum (or refuses them); it never reads the whole file to find them.
 #include <memory>
 #include <string>
 
