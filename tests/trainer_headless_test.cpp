@@ -156,6 +156,21 @@ TEST(Headless, APlainArgumentIsTheVolume) {
     EXPECT_EQ(rc, 0) << out;
 }
 
+// The memory budget for volumes read in pieces is said at start, given or by default.
+TEST(Headless, PrintsItsMemoryBudget) {
+    const std::string strokes = one_stroke_file(
+        "brain", R"({"axis": 2, "center": [12, 12, 12], "radius": 3, "paint": "material"},
+           {"axis": 2, "center": [2, 2, 12], "radius": 2, "paint": "background"})");
+    std::string out;
+    EXPECT_EQ(run_trainer_on_phantom(24, 3, "brain.json", strokes, " --memory-budget 64MiB", out),
+              0)
+        << out;
+    EXPECT_NE(out.find("memory budget: 64 MiB (--memory-budget)"), std::string::npos) << out;
+    out.clear();
+    EXPECT_EQ(run_trainer_on_phantom(24, 3, "brain.json", strokes, "", out), 0) << out;
+    EXPECT_NE(out.find(" MiB (default)"), std::string::npos) << out;
+}
+
 // The trainer's own command line: a mistyped flag names the nearest ones and fails before any
 // work; --help lists the user's groups apart from the test-only flags.
 TEST(Headless, ATyposFlagNamesTheNearestAndHelpIsGrouped) {
