@@ -210,6 +210,29 @@ TEST(Classify, OneVoxelThickAndExtremeValues) {
     }
 }
 
+// Pre-activations far past where exp overflows float (|a| of hundreds): every kernel gives the
+// saturated sigmoid, 0 or 1, as the reference does, never NaN.
+TEST(Classify, SaturatedUnitsGiveZeroOrOneNotNaN) {
+    const Dims dims{21, 5, 4};
+    const FeatureSpec spec = FeatureSpec::recommended_scalar();
+    const Volume v = random_volume(dims, 1, 8);
+    for (const float bias : {-500.0f, -150.0f, 150.0f, 500.0f}) {
+        WeightSet w = random_weights(v, spec, 8, 14);
+        w.b1[0] = bias;  // one hidden unit saturated at every voxel
+        w.b1[1] = -bias;
+        for (const float out_bias : {0.0f, bias}) {  // the output too, or not
+            w.b2 = out_bias;
+            std::vector<float> ref(dims.count()), fast(dims.count());
+            classify_volume_reference(v, spec, w, ref);
+            for (Kernel k : kernels()) {
+                classify_volume(v, spec, w, fast, {1, k});
+                for (std::size_t i = 0; i < ref.size(); ++i)
+                    ASSERT_NEAR(fast[i], ref[i], 1e-4) << bias << " " << out_bias << " at " << i;
+            }
+        }
+    }
+}
+
 TEST(Classify, MismatchesAreRejectedWithAReason) {
     const Volume v = random_volume({4, 4, 4}, 1, 1);
     const FeatureSpec spec = FeatureSpec::paper_scalar();

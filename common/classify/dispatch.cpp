@@ -18,8 +18,10 @@ Kernel resolve_kernel(Kernel k) {
 
 void evaluate_run(const Plan& plan, std::span<const float* const> inputs,
                   const std::vector<float>& b1, std::int64_t count, float* out, Kernel kernel) {
+    const int weighted = plan.weighted_inputs();
     const RowKernelArgs args{inputs.data(),
-                             static_cast<int>(inputs.size()),
+                             weighted,
+                             plan.run_tables.empty() ? nullptr : inputs.data() + weighted,
                              plan.hidden_padded,
                              plan.w1t.data(),
                              b1.data(),

@@ -1,12 +1,15 @@
 #pragma once
 // The vectorised network evaluation over one row segment, shared by the AVX2 and AVX-512 kernels
-// (classify_avx2.cpp, classify_avx512.cpp). Inputs arrive as structure-of-arrays: one pointer per
+// (kernel_avx2.cpp, kernel_avx512.cpp). Inputs arrive as structure-of-arrays: one pointer per
 // varying input, element x of the segment at inputs[i][x].
 namespace volpaint::detail {
 
 struct RowKernelArgs {
-    const float* const* inputs;  // varying inputs
+    const float* const* inputs;  // varying inputs, each with a weight per hidden unit
     int input_count;
+    // nullptr, or hidden_padded pointers: what the axis-only inputs along the run add to hidden
+    // unit h at element x, run_tables[h][x] (already weighted and scaled).
+    const float* const* run_tables;
     int hidden_padded;  // a multiple of 4; padded units have zero weights
     const float* w1t;   // input_count x hidden_padded: w1t[i * hidden_padded + h]
     const float* b1;    // hidden_padded, this row's constant inputs folded in

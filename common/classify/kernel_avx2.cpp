@@ -35,16 +35,15 @@ struct Avx2 {
     static V sub(V a, V b) { return _mm256_sub_ps(a, b); }
     static V mul(V a, V b) { return _mm256_mul_ps(a, b); }
     static V fmadd(V a, V b, V c) { return _mm256_fmadd_ps(a, b, c); }
-    static V round(V a) {
-        return _mm256_round_ps(a, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+    static V floor(V a) { return _mm256_round_ps(a, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC); }
+    // The exponent trick in scale needs floor(t) in [-126, 127], so t is also held above -126.
+    // max/min return their second operand when either is NaN, so a NaN t stays NaN.
+    static V min_keeping_nan(V bound, V t) {
+        return _mm256_max_ps(_mm256_set1_ps(-126.0f), _mm256_min_ps(bound, t));
     }
-    // The exponent trick below needs n in [-126, 127]; max/min return their second operand for
-    // a NaN, so a NaN t becomes a bound.
-    static V clamp_exponent(V t) {
-        return _mm256_min_ps(_mm256_max_ps(t, _mm256_set1_ps(-126.0f)), _mm256_set1_ps(126.0f));
-    }
-    static V scale(V p, V n) {
-        const __m256i e = _mm256_add_epi32(_mm256_cvtps_epi32(n), _mm256_set1_epi32(127));
+    static V fraction(V t) { return _mm256_sub_ps(t, floor(t)); }
+    static V scale(V p, V t) {
+        const __m256i e = _mm256_add_epi32(_mm256_cvtps_epi32(floor(t)), _mm256_set1_epi32(127));
         return _mm256_mul_ps(p, _mm256_castsi256_ps(_mm256_slli_epi32(e, 23)));
     }
     static V reciprocal(V d) {  // rcp (12 bits) and one Newton step: about 2e-7 relative

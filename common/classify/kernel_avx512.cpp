@@ -33,10 +33,14 @@ struct Avx512 {
     static V sub(V a, V b) { return _mm512_sub_ps(a, b); }
     static V mul(V a, V b) { return _mm512_mul_ps(a, b); }
     static V fmadd(V a, V b, V c) { return _mm512_fmadd_ps(a, b, c); }
-    static V round(V a) { return _mm512_roundscale_ps(a, _MM_FROUND_TO_NEAREST_INT); }
-    // scalef takes any exponent, so no clamp is needed; a NaN t stays NaN and the output too.
-    static V clamp_exponent(V t) { return t; }
-    static V scale(V p, V n) { return _mm512_scalef_ps(p, n); }
+    // max/min return their second operand when either is NaN.
+    static V min_keeping_nan(V bound, V t) { return _mm512_min_ps(bound, t); }
+    // t - floor(t) in one instruction (vreduceps), 1 for tiny negative t (then floor(t) = -1).
+    static V fraction(V t) {
+        return _mm512_reduce_ps(t, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
+    }
+    // p 2^floor(t): scalef floors its exponent operand itself and takes any (-inf gives 0).
+    static V scale(V p, V t) { return _mm512_scalef_ps(p, t); }
     static V reciprocal(V d) {  // rcp14 and one Newton step: about 1e-7 relative error
         const V r = _mm512_rcp14_ps(d);
         return _mm512_mul_ps(r, _mm512_fnmadd_ps(d, r, _mm512_set1_ps(2.0f)));

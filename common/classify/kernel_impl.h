@@ -7,22 +7,22 @@
 namespace volpaint::detail {
 namespace {
 
-// 1 / (1 + 2^t) for t = -a log2(e) (folded into the weights): t = n + r, n = round(t),
-// |r| <= 1/2, 2^r by its degree-5 Taylor polynomial (relative error below 3e-6), 2^n by
-// S::scale, which saturates to 0 or inf for huge |n| (sigmoid 1 or 0), then S::reciprocal.
+// 1 / (1 + 2^t) for t = -a log2(e) (folded into the weights): t = n + r with n = floor(t) and
+// r in [0, 1], 2^r by its degree-4 minimax polynomial (relative error below 2.6e-6), 2^n by
+// S::scale. t is capped at 100 first, so 1 + 2^t stays finite and the sigmoid is 1e-30 rather
+// than the NaN a reciprocal of inf gives; a t of -inf gives 2^t = 0 and the sigmoid 1. The cap
+// passes a NaN t through, so a NaN input stays NaN.
 template <class S>
 inline typename S::V sigmoid_of_t(typename S::V t_raw) {
     using V = typename S::V;
-    const V t = S::clamp_exponent(t_raw);
-    const V n = S::round(t);
-    const V r = S::sub(t, n);
-    V p = S::set1(1.3333558146428443e-3f);
-    p = S::fmadd(p, r, S::set1(9.6181291076284772e-3f));
-    p = S::fmadd(p, r, S::set1(5.5504108664821580e-2f));
-    p = S::fmadd(p, r, S::set1(2.4022650695910071e-1f));
-    p = S::fmadd(p, r, S::set1(6.9314718055994531e-1f));
-    p = S::fmadd(p, r, S::set1(1.0f));
-    return S::reciprocal(S::add(S::scale(p, n), S::set1(1.0f)));
+    const V t = S::min_keeping_nan(S::set1(100.0f), t_raw);
+    const V r = S::fraction(t);
+    V p = S::set1(1.3534167911694569e-2f);
+    p = S::fmadd(p, r, S::set1(5.2011460619055400e-2f));
+    p = S::fmadd(p, r, S::set1(2.4144275688618990e-1f));
+    p = S::fmadd(p, r, S::set1(6.9300383447106400e-1f));
+    p = S::fmadd(p, r, S::set1(1.0000025933706653f));
+    return S::reciprocal(S::add(S::scale(p, t), S::set1(1.0f)));
 }
 
 template <class S>
@@ -43,14 +43,18 @@ inline bool gradient_row(const GradientArgs& g) {
 }
 
 // B hidden units over C vectors of voxels: each weight broadcast feeds C FMAs, and B * C
-// independent chains hide the FMA and sigmoid latencies.
+// independent chains hide the FMA and sigmoid latencies. The run tables start the accumulators.
 template <class S, int B, int C>
 inline void hidden_block(const RowKernelArgs& k, int h0, int x, int n, typename S::V* out) {
     using V = typename S::V;
     V acc[C][B];
     for (int b = 0; b < B; ++b) {
         const V bias = S::set1(k.b1[h0 + b]);
-        for (int c = 0; c < C; ++c) acc[c][b] = bias;
+        for (int c = 0; c < C; ++c)
+            acc[c][b] = k.run_tables == nullptr
+                            ? bias
+                            : S::add(bias, S::load(k.run_tables[h0 + b] + x + c * S::kWidth,
+                                                   n - c * S::kWidth));
     }
     const int inputs = k.input_count, stride = k.hidden_padded;
     const float* w = k.w1t + h0;

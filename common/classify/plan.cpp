@@ -1,6 +1,7 @@
 #include "common/classify/plan.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
@@ -45,8 +46,8 @@ std::vector<float> weight_column(const WeightSet& w, int input, int hidden_padde
     return column;
 }
 
-// The source of one varying input, registering the rows it reads.
-Source source_of(Plan& p, const FeatureInput& in, std::int64_t run_length) {
+// The source of one input that is not axis-only, registering the rows it reads.
+Source source_of(Plan& p, const FeatureInput& in) {
     switch (in.kind) {
         case InputKind::Tap: {
             const Offset o = in.offset;
@@ -63,12 +64,54 @@ Source source_of(Plan& p, const FeatureInput& in, std::int64_t run_length) {
         case InputKind::PositionCosine:
             break;
     }
-    std::vector<float> table(run_length);
-    for (std::int64_t i = 0; i < run_length; ++i)
-        table[i] = axis_input(
-            in, p.box.clamp(in.axis, normalised_position(static_cast<float>(i), run_length)));
-    p.run_tables.push_back(std::move(table));
-    return {.kind = Source::AlongRun, .table = static_cast<int>(p.run_tables.size()) - 1};
+    throw std::logic_error("classify plan: an axis-only input has no source of its own");
+}
+
+// An axis-only input at index i of the n voxels along its axis, clamped into the weights' box.
+float axis_input_at(const Plan& p, const FeatureInput& in, std::int64_t i, std::int64_t n) {
+    return axis_input(in, p.box.clamp(in.axis, normalised_position(static_cast<float>(i), n)));
+}
+
+// The fixed inputs' share of the first-layer biases at every index of the axes they lie on.
+void tabulate_fixed_inputs(Plan& p, const Dims& d) {
+    const std::int64_t extent[3] = {d.x, d.y, d.z};
+    const auto hp = static_cast<std::size_t>(p.hidden_padded);
+    for (const FixedInput& f : p.fixed) {
+        AxisBias& bias = p.axis_bias[f.input.axis];
+        const std::int64_t n = extent[f.input.axis];
+        if (bias.extent == 0) bias = {n, std::vector<float>(static_cast<std::size_t>(n) * hp)};
+        for (std::int64_t i = 0; i < n; ++i) {
+            const float v = axis_input_at(p, f.input, i, n);
+            float* row = bias.table.data() + static_cast<std::size_t>(i) * hp;
+            for (std::size_t h = 0; h < hp; ++h) row[h] += f.weights[h] * v;
+        }
+    }
+}
+
+// The axis-only inputs along the run, weighted and summed per hidden unit at each index along
+// it (in double, rounded once): one AlongRun source per padded hidden unit, after the others.
+void tabulate_run_inputs(Plan& p, const std::vector<FixedInput>& along, std::int64_t n) {
+    if (along.empty()) return;
+    const int hp = p.hidden_padded;
+    std::vector<std::vector<double>> sums(hp, std::vector<double>(static_cast<std::size_t>(n)));
+    for (const FixedInput& f : along)
+        for (std::int64_t i = 0; i < n; ++i) {
+            const double v = axis_input_at(p, f.input, i, n);
+            for (int h = 0; h < hp; ++h) sums[h][i] += double(f.weights[h]) * v;
+        }
+    for (int h = 0; h < hp; ++h) {
+        std::vector<float>& table = p.run_tables.emplace_back(sums[h].size());
+        std::transform(sums[h].begin(), sums[h].end(), table.begin(),
+                       [](double v) { return static_cast<float>(v); });
+        p.sources.push_back({.kind = Source::AlongRun, .table = h});
+    }
+}
+
+// The index i whose normalised_position(i, n) is exactly p, or -1 for any other position.
+std::int64_t index_of_position(float p, std::int64_t n) {
+    const std::int64_t i = n > 1 ? std::lround(double(p) * double(n - 1)) : 0;
+    if (i < 0 || i >= n || normalised_position(static_cast<float>(i), n) != p) return -1;
+    return i;
 }
 
 }  // namespace
@@ -82,16 +125,19 @@ Plan make_plan(const Volume& volume, const FeatureSpec& spec, const WeightSet& w
     const Dims& d = volume.dims();
     const std::int64_t run_length = run_axis == 0 ? d.x : d.y;
     const std::vector<FeatureInput> inputs = spec.inputs();
+    std::vector<FixedInput> along_run;
     for (int i = 0; i < static_cast<int>(inputs.size()); ++i) {
         const FeatureInput& in = inputs[i];
-        if (in.axis_only() && in.axis != run_axis) {
-            p.fixed.push_back({in, weight_column(w, i, hp)});
+        if (in.axis_only()) {
+            (in.axis == run_axis ? along_run : p.fixed).push_back({in, weight_column(w, i, hp)});
             continue;
         }
-        p.sources.push_back(source_of(p, in, run_length));
+        p.sources.push_back(source_of(p, in));
         const std::vector<float> column = weight_column(w, i, hp);
         p.w1t.insert(p.w1t.end(), column.begin(), column.end());
     }
+    tabulate_fixed_inputs(p, d);
+    tabulate_run_inputs(p, along_run, run_length);
     for (const auto& [dy, dz] : p.rows) {
         p.reach_y = std::max(p.reach_y, std::abs(dy));
         p.reach_z = std::max(p.reach_z, std::abs(dz));
@@ -108,9 +154,21 @@ Plan make_plan(const Volume& volume, const FeatureSpec& spec, const WeightSet& w
 
 void fold_fixed_inputs(const Plan& plan, const std::array<float, 3>& at, std::vector<float>& b1) {
     std::copy(plan.b1.begin(), plan.b1.end(), b1.begin());
-    for (const FixedInput& f : plan.fixed) {
-        const float v = axis_input(f.input, plan.box.clamp(f.input.axis, at[f.input.axis]));
-        for (int h = 0; h < plan.hidden_padded; ++h) b1[h] += f.weights[h] * v;
+    const auto hp = static_cast<std::size_t>(plan.hidden_padded);
+    for (int a = 0; a < 3; ++a) {
+        const AxisBias& bias = plan.axis_bias[a];
+        if (bias.extent == 0) continue;
+        const std::int64_t i = index_of_position(at[a], bias.extent);
+        if (i >= 0) {
+            const float* row = bias.table.data() + static_cast<std::size_t>(i) * hp;
+            for (std::size_t h = 0; h < hp; ++h) b1[h] += row[h];
+            continue;
+        }
+        for (const FixedInput& f : plan.fixed) {
+            if (f.input.axis != a) continue;
+            const float v = axis_input(f.input, plan.box.clamp(a, at[a]));
+            for (std::size_t h = 0; h < hp; ++h) b1[h] += f.weights[h] * v;
+        }
     }
 }
 

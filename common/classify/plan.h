@@ -1,8 +1,10 @@
 #pragma once
 // The CPU classifier's plan: what a (spec, weights, volume) triple makes of FeatureSpec::inputs()
 // for runs of voxels along x (rows) or y (columns): the varying inputs and where each comes from,
-// the rows they read, and the axis-only inputs that are constant along a run and folded into the
-// first-layer biases. Shared by the row and column workspaces; internal to classification.
+// the rows they read, and the axis-only inputs, which cost no multiply-add per voxel: those whose
+// axis is constant along a run are folded into the first-layer biases, and those along the run
+// into one table per hidden unit that the kernel adds to its accumulator. Shared by the row and
+// column workspaces; internal to classification.
 #include <array>
 #include <cstdint>
 #include <span>
@@ -18,6 +20,7 @@ namespace volpaint::detail {
 
 // Where a varying input's values come from, relative to the run (a row along x or a column
 // along y).
+// The AlongRun sources come last, one per padded hidden unit (see Plan::run_tables).
 struct Source {
     enum Kind { Shifted, Gradient, AlongRun } kind;
     int channel = 0, dx = 0, dy = 0, dz = 0;  // Shifted: value at (x + dx, y + dy, z + dz)
@@ -31,6 +34,13 @@ struct FixedInput {
     std::vector<float> weights;  // [hidden_padded], pre-scaled like w1t
 };
 
+// The fixed inputs of one axis at every index along it: what they add to each hidden unit's bias,
+// so a run looks its biases up instead of evaluating sines and cosines.
+struct AxisBias {
+    std::int64_t extent = 0;   // voxels along the axis; 0 when no fixed input lies on it
+    std::vector<float> table;  // [extent * hidden_padded]: table[i * hidden_padded + h]
+};
+
 // Everything about a (spec, weights, volume) triple that does not change from run to run.
 struct Plan {
     std::vector<Source> sources;
@@ -39,11 +49,17 @@ struct Plan {
     bool gradient = false;
     std::array<int, 4> gradient_rows{};  // the rows slots of +y, -y, +z, -z
     int hidden_padded = 0;
-    std::vector<float> w1t, b1, w2;
+    std::vector<float> w1t, b1, w2;  // w1t: the sources before the AlongRun ones only
     float b2 = 0;
     std::vector<FixedInput> fixed;
-    std::vector<std::vector<float>> run_tables;  // an axis-only input at each index along the run
-    PositionBox box;  // the weights' own: positions are clamped into it (both of the above)
+    std::array<AxisBias, 3> axis_bias;  // the fixed inputs tabulated per axis
+    // Empty, or one table per padded hidden unit: the sum of the axis-only inputs along the run
+    // times their weights, at each index along the run (pre-scaled like w1t).
+    std::vector<std::vector<float>> run_tables;
+    PositionBox box;  // the weights' own: positions are clamped into it (all of the above)
+
+    // Sources that take a multiply-add per hidden unit (the rest are run tables).
+    int weighted_inputs() const { return static_cast<int>(sources.size() - run_tables.size()); }
 };
 
 // Throws std::invalid_argument naming the mismatch of spec, weights, volume and output size.
@@ -55,7 +71,8 @@ Plan make_plan(const Volume& volume, const FeatureSpec& spec, const WeightSet& w
                int run_axis = 0);
 
 // The first-layer biases of a run whose voxel sits at normalised positions `at` along the axes
-// constant along it (the run axis's entry is not read).
+// constant along it (the run axis's entry is not read). A position that is
+// normalised_position(i, n) of a voxel index i, as the workspaces pass, reads the axis's table.
 void fold_fixed_inputs(const Plan& plan, const std::array<float, 3>& at, std::vector<float>& b1);
 
 // Best resolved to the widest kernel this CPU runs; throws for an explicit one it cannot.
