@@ -25,19 +25,25 @@ inline typename S::V sigmoid_of_t(typename S::V t_raw) {
     return S::reciprocal(S::add(S::scale(p, t), S::set1(1.0f)));
 }
 
+// The row pointers are copied out of the arguments first: stores through out could otherwise
+// alias them, and the compiler would reload all six every vector.
 template <class S>
 inline bool gradient_row(const GradientArgs& g) {
     using V = typename S::V;
+    const float *centre = g.centre, *y_plus = g.y_plus, *y_minus = g.y_minus;
+    const float *z_plus = g.z_plus, *z_minus = g.z_minus;
+    float* out = g.out;
+    const int count = g.count;
     const V hx = S::set1(g.half_inv_x), hy = S::set1(g.half_inv_y), hz = S::set1(g.half_inv_z);
     V largest = S::set1(0.0f);
-    for (int x = 0; x < g.count; x += S::kWidth) {
-        const int n = g.count - x;
-        const V gx = S::mul(S::sub(S::load(g.centre + x + 1, n), S::load(g.centre + x - 1, n)), hx);
-        const V gy = S::mul(S::sub(S::load(g.y_plus + x, n), S::load(g.y_minus + x, n)), hy);
-        const V gz = S::mul(S::sub(S::load(g.z_plus + x, n), S::load(g.z_minus + x, n)), hz);
+    for (int x = 0; x < count; x += S::kWidth) {
+        const int n = count - x;
+        const V gx = S::mul(S::sub(S::load(centre + x + 1, n), S::load(centre + x - 1, n)), hx);
+        const V gy = S::mul(S::sub(S::load(y_plus + x, n), S::load(y_minus + x, n)), hy);
+        const V gz = S::mul(S::sub(S::load(z_plus + x, n), S::load(z_minus + x, n)), hz);
         const V sq = S::fmadd(gx, gx, S::fmadd(gy, gy, S::mul(gz, gz)));
         largest = S::max(largest, sq);
-        S::store(g.out + x, S::sqrt(sq), n);
+        S::store(out + x, S::sqrt(sq), n);
     }
     return S::horizontal_max(largest) < 1e36f;
 }

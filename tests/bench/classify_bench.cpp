@@ -80,13 +80,16 @@ void classify_256_32x8(benchmark::State& s) {
     s.counters["multiply_adds"] = floor_multiply_adds(spec, 8) * double(kSize * kSize * kSize);
 }
 
-// Independent chains of 512-bit FMAs, enough to cover the FMA latency on every FMA pipe.
+// Independent chains of 512-bit FMAs, enough to cover the FMA latency on every FMA pipe; fully
+// unrolled so that the chains stay in registers.
 __attribute__((target("avx512f"))) float fma_chains(std::int64_t rounds) {
     constexpr int kChains = 16;
     __m512 acc[kChains];
+#pragma GCC unroll 16
     for (int c = 0; c < kChains; ++c) acc[c] = _mm512_set1_ps(1.0f + 1e-3f * c);
     const __m512 a = _mm512_set1_ps(0.999999f), b = _mm512_set1_ps(1e-7f);
     for (std::int64_t r = 0; r < rounds; ++r)
+#pragma GCC unroll 16
         for (int c = 0; c < kChains; ++c) acc[c] = _mm512_fmadd_ps(acc[c], a, b);
     alignas(64) float lanes[16];
     float sum = 0.0f;
