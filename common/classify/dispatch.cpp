@@ -21,7 +21,7 @@ void evaluate_run(const Plan& plan, std::span<const float* const> inputs,
     const int weighted = plan.weighted_inputs();
     const RowKernelArgs args{inputs.data(),
                              weighted,
-                             plan.run_tables.empty() ? nullptr : inputs.data() + weighted,
+                             plan.unit_tables == 0 ? nullptr : inputs.data() + weighted,
                              plan.hidden_padded,
                              plan.w1t.data(),
                              b1.data(),

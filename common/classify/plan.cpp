@@ -88,9 +88,19 @@ void tabulate_fixed_inputs(Plan& p, const Dims& d) {
     }
 }
 
-// The axis-only inputs along the run, weighted and summed per hidden unit at each index along
-// it (in double, rounded once): one AlongRun source per padded hidden unit, after the others.
+// The axis-only inputs along the run. One is a varying input like any other, with a table of
+// its values along the run; two or more are weighted and summed per hidden unit at each index
+// along it (in double, rounded once): one AlongRun source per padded hidden unit, after the
+// others, costs an add per unit where they cost a multiply-add each. (For a single input the
+// per-unit tables, hidden_padded of them in the cache, measured slower than its one FMA.)
 void tabulate_run_inputs(Plan& p, const std::vector<FixedInput>& along, std::int64_t n) {
+    if (along.size() == 1) {
+        std::vector<float>& table = p.run_tables.emplace_back(static_cast<std::size_t>(n));
+        for (std::int64_t i = 0; i < n; ++i) table[i] = axis_input_at(p, along[0].input, i, n);
+        p.sources.push_back({.kind = Source::AlongRun, .table = 0});
+        p.w1t.insert(p.w1t.end(), along[0].weights.begin(), along[0].weights.end());
+        return;
+    }
     if (along.empty()) return;
     const int hp = p.hidden_padded;
     std::vector<std::vector<double>> sums(hp, std::vector<double>(static_cast<std::size_t>(n)));
@@ -105,6 +115,7 @@ void tabulate_run_inputs(Plan& p, const std::vector<FixedInput>& along, std::int
                        [](double v) { return static_cast<float>(v); });
         p.sources.push_back({.kind = Source::AlongRun, .table = h});
     }
+    p.unit_tables = hp;
 }
 
 // The index i whose normalised_position(i, n) is exactly p, or -1 for any other position.

@@ -20,7 +20,8 @@ namespace volpaint::detail {
 
 // Where a varying input's values come from, relative to the run (a row along x or a column
 // along y).
-// The AlongRun sources come last, one per padded hidden unit (see Plan::run_tables).
+// The AlongRun sources come last: one axis-only input along the run, or one per padded hidden
+// unit (see Plan::unit_tables).
 struct Source {
     enum Kind { Shifted, Gradient, AlongRun } kind;
     int channel = 0, dx = 0, dy = 0, dz = 0;  // Shifted: value at (x + dx, y + dy, z + dz)
@@ -53,13 +54,15 @@ struct Plan {
     float b2 = 0;
     std::vector<FixedInput> fixed;
     std::array<AxisBias, 3> axis_bias;  // the fixed inputs tabulated per axis
-    // Empty, or one table per padded hidden unit: the sum of the axis-only inputs along the run
-    // times their weights, at each index along the run (pre-scaled like w1t).
+    // The axis-only inputs along the run at each index along it: empty; the values of the one
+    // such input; or, with two or more, one table per padded hidden unit (unit_tables of them):
+    // their sum times their weights for that unit (pre-scaled like w1t).
     std::vector<std::vector<float>> run_tables;
+    int unit_tables = 0;
     PositionBox box;  // the weights' own: positions are clamped into it (all of the above)
 
-    // Sources that take a multiply-add per hidden unit (the rest are run tables).
-    int weighted_inputs() const { return static_cast<int>(sources.size() - run_tables.size()); }
+    // Sources that take a multiply-add per hidden unit (the rest are per-unit tables).
+    int weighted_inputs() const { return static_cast<int>(sources.size()) - unit_tables; }
 };
 
 // Throws std::invalid_argument naming the mismatch of spec, weights, volume and output size.
