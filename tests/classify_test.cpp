@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include "common/classify/plan.h"
 #include "common/features/feature_spec_text.h"
+#include "common/features/features.h"
 #include "common/features/normalisation.h"
 #include "common/learning/network.h"
 #include "synthetic_samples.h"
@@ -230,6 +232,26 @@ TEST(Classify, SaturatedUnitsGiveZeroOrOneNotNaN) {
                     ASSERT_NEAR(fast[i], ref[i], 1e-4) << bias << " " << out_bias << " at " << i;
             }
         }
+    }
+}
+
+// The workspaces fold a row's position inputs from per-axis tables looked up by voxel index; a
+// position between voxels is computed from the inputs themselves, and the two agree.
+TEST(Classify, FoldedBiasesBetweenVoxelsMatchTheTables) {
+    const Dims dims{9, 13, 7};
+    const FeatureSpec spec = most_encodings(FeatureSpec::paper_squared_scalar());
+    const Volume v = random_volume(dims, 1, 10);
+    const detail::Plan plan = detail::make_plan(v, spec, random_weights(v, spec, 8, 15));
+    ASSERT_EQ(plan.axis_bias[1].extent, dims.y);
+    ASSERT_EQ(plan.axis_bias[2].extent, dims.z);
+    std::vector<float> tabled(plan.hidden_padded), computed(plan.hidden_padded);
+    for (std::int64_t y = 0; y < dims.y; ++y) {
+        const float py = normalised_position(static_cast<float>(y), dims.y);
+        const float pz = normalised_position(3.0f, dims.z);
+        detail::fold_fixed_inputs(plan, {0.0f, py, pz}, tabled);
+        detail::fold_fixed_inputs(plan, {0.0f, std::nextafter(py, 2.0f), pz}, computed);
+        for (int h = 0; h < plan.hidden_padded; ++h)
+            EXPECT_NEAR(tabled[h], computed[h], 1e-3f * (1.0f + std::abs(tabled[h]))) << y;
     }
 }
 

@@ -36,9 +36,9 @@ struct Avx2 {
     static V mul(V a, V b) { return _mm256_mul_ps(a, b); }
     static V fmadd(V a, V b, V c) { return _mm256_fmadd_ps(a, b, c); }
     static V floor(V a) { return _mm256_round_ps(a, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC); }
-    // The exponent trick in scale needs floor(t) in [-126, 127], so t is also held above -126.
-    // max/min return their second operand when either is NaN, so a NaN t stays NaN.
-    static V min_keeping_nan(V bound, V t) {
+    // t held at most bound and, for the exponent trick in scale (floor(t) in [-126, 127]), at
+    // least -126; max/min return their second operand when either is NaN, so a NaN t stays NaN.
+    static V cap_exponent(V bound, V t) {
         return _mm256_max_ps(_mm256_set1_ps(-126.0f), _mm256_min_ps(bound, t));
     }
     static V fraction(V t) { return _mm256_sub_ps(t, floor(t)); }

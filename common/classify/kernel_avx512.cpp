@@ -33,8 +33,9 @@ struct Avx512 {
     static V sub(V a, V b) { return _mm512_sub_ps(a, b); }
     static V mul(V a, V b) { return _mm512_mul_ps(a, b); }
     static V fmadd(V a, V b, V c) { return _mm512_fmadd_ps(a, b, c); }
-    // max/min return their second operand when either is NaN.
-    static V min_keeping_nan(V bound, V t) { return _mm512_min_ps(bound, t); }
+    // t held at most bound (scalef needs no lower one); min returns its second operand when
+    // either is NaN, so a NaN t stays NaN.
+    static V cap_exponent(V bound, V t) { return _mm512_min_ps(bound, t); }
     // t - floor(t) in one instruction (vreduceps), 1 for tiny negative t (then floor(t) = -1).
     static V fraction(V t) {
         return _mm512_reduce_ps(t, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);

@@ -15,7 +15,7 @@ namespace {
 template <class S>
 inline typename S::V sigmoid_of_t(typename S::V t_raw) {
     using V = typename S::V;
-    const V t = S::min_keeping_nan(S::set1(100.0f), t_raw);
+    const V t = S::cap_exponent(S::set1(100.0f), t_raw);
     const V r = S::fraction(t);
     V p = S::set1(1.3534167911694569e-2f);
     p = S::fmadd(p, r, S::set1(5.2011460619055400e-2f));
