@@ -7,50 +7,60 @@
 namespace volpaint::detail {
 namespace {
 
-// 1 / (1 + 2^t) for t = -a log2(e) (folded into the weights): t = n + r, n = round(t),
-// |r| <= 1/2, 2^r by its degree-5 Taylor polynomial (relative error below 3e-6), 2^n by
-// S::scale, which saturates to 0 or inf for huge |n| (sigmoid 1 or 0), then S::reciprocal.
+// 1 / (1 + 2^t) for t = -a log2(e) (folded into the weights): t = n + r with n = floor(t) and
+// r in [0, 1], 2^r by its degree-4 minimax polynomial (relative error below 2.6e-6), 2^n by
+// S::scale. t is capped at 100 first, so 1 + 2^t stays finite and the sigmoid is 1e-30 rather
+// than the NaN a reciprocal of inf gives; a t of -inf gives 2^t = 0 and the sigmoid 1. The cap
+// passes a NaN t through, so a NaN input stays NaN.
 template <class S>
 inline typename S::V sigmoid_of_t(typename S::V t_raw) {
     using V = typename S::V;
-    const V t = S::clamp_exponent(t_raw);
-    const V n = S::round(t);
-    const V r = S::sub(t, n);
-    V p = S::set1(1.3333558146428443e-3f);
-    p = S::fmadd(p, r, S::set1(9.6181291076284772e-3f));
-    p = S::fmadd(p, r, S::set1(5.5504108664821580e-2f));
-    p = S::fmadd(p, r, S::set1(2.4022650695910071e-1f));
-    p = S::fmadd(p, r, S::set1(6.9314718055994531e-1f));
-    p = S::fmadd(p, r, S::set1(1.0f));
-    return S::reciprocal(S::add(S::scale(p, n), S::set1(1.0f)));
+    const V t = S::cap_exponent(S::set1(100.0f), t_raw);
+    const V r = S::fraction(t);
+    V p = S::set1(1.3534167911694569e-2f);
+    p = S::fmadd(p, r, S::set1(5.2011460619055400e-2f));
+    p = S::fmadd(p, r, S::set1(2.4144275688618990e-1f));
+    p = S::fmadd(p, r, S::set1(6.9300383447106400e-1f));
+    p = S::fmadd(p, r, S::set1(1.0000025933706653f));
+    return S::reciprocal(S::add(S::scale(p, t), S::set1(1.0f)));
 }
 
+// The row pointers are copied out of the arguments first: stores through out could otherwise
+// alias them, and the compiler would reload all six every vector.
 template <class S>
 inline bool gradient_row(const GradientArgs& g) {
     using V = typename S::V;
+    const float *centre = g.centre, *y_plus = g.y_plus, *y_minus = g.y_minus;
+    const float *z_plus = g.z_plus, *z_minus = g.z_minus;
+    float* out = g.out;
+    const int count = g.count;
     const V hx = S::set1(g.half_inv_x), hy = S::set1(g.half_inv_y), hz = S::set1(g.half_inv_z);
     V largest = S::set1(0.0f);
-    for (int x = 0; x < g.count; x += S::kWidth) {
-        const int n = g.count - x;
-        const V gx = S::mul(S::sub(S::load(g.centre + x + 1, n), S::load(g.centre + x - 1, n)), hx);
-        const V gy = S::mul(S::sub(S::load(g.y_plus + x, n), S::load(g.y_minus + x, n)), hy);
-        const V gz = S::mul(S::sub(S::load(g.z_plus + x, n), S::load(g.z_minus + x, n)), hz);
+    for (int x = 0; x < count; x += S::kWidth) {
+        const int n = count - x;
+        const V gx = S::mul(S::sub(S::load(centre + x + 1, n), S::load(centre + x - 1, n)), hx);
+        const V gy = S::mul(S::sub(S::load(y_plus + x, n), S::load(y_minus + x, n)), hy);
+        const V gz = S::mul(S::sub(S::load(z_plus + x, n), S::load(z_minus + x, n)), hz);
         const V sq = S::fmadd(gx, gx, S::fmadd(gy, gy, S::mul(gz, gz)));
         largest = S::max(largest, sq);
-        S::store(g.out + x, S::sqrt(sq), n);
+        S::store(out + x, S::sqrt(sq), n);
     }
     return S::horizontal_max(largest) < 1e36f;
 }
 
 // B hidden units over C vectors of voxels: each weight broadcast feeds C FMAs, and B * C
-// independent chains hide the FMA and sigmoid latencies.
+// independent chains hide the FMA and sigmoid latencies. The run tables start the accumulators.
 template <class S, int B, int C>
 inline void hidden_block(const RowKernelArgs& k, int h0, int x, int n, typename S::V* out) {
     using V = typename S::V;
     V acc[C][B];
     for (int b = 0; b < B; ++b) {
         const V bias = S::set1(k.b1[h0 + b]);
-        for (int c = 0; c < C; ++c) acc[c][b] = bias;
+        for (int c = 0; c < C; ++c)
+            acc[c][b] = k.run_tables == nullptr
+                            ? bias
+                            : S::add(bias, S::load(k.run_tables[h0 + b] + x + c * S::kWidth,
+                                                   n - c * S::kWidth));
     }
     const int inputs = k.input_count, stride = k.hidden_padded;
     const float* w = k.w1t + h0;
