@@ -110,6 +110,14 @@ void declare_view_flags(cli::Program& cli, RendererFlags& f) {
         [&o](const std::string& w) { o.live_path = parse_live_path(w); },
         "the live network in the fragment shader, or re-baked on the CPU at each weight "
         "version; auto measures both on the first frames and keeps the faster");
+    cli::word(
+        cli, "bricks", {"auto", "on", "off"}, "auto",
+        [&o](const std::string& w) {
+            o.bricks = w == "on" ? BrickMode::On : w == "off" ? BrickMode::Off : BrickMode::Auto;
+        },
+        "the volume in 64^3 bricks in an atlas (only the bricks that can show resident, "
+        "coarser while the view moves); auto: only where whole textures exceed the texture "
+        "budget or GL_MAX_3D_TEXTURE_SIZE");
     cli.app()
         .add_option_function<double>(
             "--texture-budget", [&o](double mib) { o.texture_budget_mib = mib; },

@@ -42,6 +42,7 @@ struct CliOptions {
     std::optional<OpacityRamp> ramp;  // --ramp: every material's probability -> opacity
     LivePath live_path = LivePath::Auto;
     std::optional<double> texture_budget_mib;  // --texture-budget
+    BrickMode bricks = BrickMode::Auto;        // --bricks
     double frame_interval_ms = 0;              // off-screen: start frames at least this far apart
     bool help = false;                         // --help was given and printed
 };

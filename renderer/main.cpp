@@ -46,6 +46,7 @@ void set_up(VolumeRenderer& renderer, const CliOptions& o) {
               << " (" << renderer.texture_budget().source << ")\n";
     renderer.set_ramp_override(o.ramp);
     renderer.set_live_path(o.live_path);
+    renderer.set_brick_mode(o.bricks);
 }
 
 FrameLoopOptions loop_options(const CliOptions& o, const GlContext& context) {

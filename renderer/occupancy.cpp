@@ -19,8 +19,9 @@ int ceil_div(std::int64_t a, std::int64_t b) {
 // Every sample in a brick reads voxels at most 3 away (trilinear footprint plus taps at distance
 // 2): a brick's bounds gather the cells it covers and one more cell on every side.
 template <class Combine>
-std::vector<float> gather_cells(const BrickGrid& g, glm::ivec3 cells, const std::vector<float>& v,
-                                int channels, float start, Combine combine) {
+std::vector<float> gather_cells(const OccupancyGrid& g, glm::ivec3 cells,
+                                const std::vector<float>& v, int channels, float start,
+                                Combine combine) {
     const glm::ivec3 k = g.size / kCellSize;
     std::vector<float> out(std::size_t(g.bricks()) * channels, start);
     for (int z = 0; z < g.count.z; ++z)
@@ -66,8 +67,8 @@ float sigmoid_bound(float a) {
 }
 }  // namespace
 
-BrickGrid brick_grid_for(const Dims& d) {
-    BrickGrid g;
+OccupancyGrid brick_grid_for(const Dims& d) {
+    OccupancyGrid g;
     const std::int64_t n[3] = {d.x, d.y, d.z};
     for (int a = 0; a < 3; ++a) {
         const int cells_per_brick = std::max(1, ceil_div(n[a], kMaxBricksPerAxis * kCellSize));
@@ -224,7 +225,7 @@ void CellMaxima::add_planes(std::int64_t z0, std::int64_t z1, const float* p) {
             }
 }
 
-void mark_baked(const BrickGrid& g, const CellMaxima& maxima, const MaterialStyle& style,
+void mark_baked(const OccupancyGrid& g, const CellMaxima& maxima, const MaterialStyle& style,
                 OccupancyMask& mask) {
     const auto near = gather_cells(g, maxima.cells(), maxima.values(), 1, 0.0f,
                                    [](float a, float c) { return std::max(a, c); });

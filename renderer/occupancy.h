@@ -22,19 +22,19 @@ constexpr int kOccupancyWords = kMaxBricksPerAxis * kMaxBricksPerAxis * kMaxBric
 // A sample whose opacity stays below this is treated as empty (400 of them stay under 0.08).
 constexpr float kInvisibleAlpha = 2e-4f;
 
-struct BrickGrid {
+struct OccupancyGrid {
     glm::ivec3 count{1};  // bricks per axis
     glm::ivec3 size{1};   // voxels per brick (the last one may be partial)
     int bricks() const { return count.x * count.y * count.z; }
     int index(int x, int y, int z) const { return (z * count.y + y) * count.x + x; }
 };
 
-BrickGrid brick_grid_for(const Dims& dims);
+OccupancyGrid brick_grid_for(const Dims& dims);
 
 // What every sample inside a brick can read, over the trilinear and neighbour footprint: value
 // range per channel, largest gradient magnitude, position range.
 struct BrickBounds {
-    BrickGrid grid;
+    OccupancyGrid grid;
     int channels = 1;
     std::vector<float> lo, hi;   // [brick * channels + c]
     std::vector<float> grad_hi;  // [brick]
@@ -68,7 +68,7 @@ class CellMaxima {
     std::vector<float> max_;
 };
 
-void mark_baked(const BrickGrid& grid, const CellMaxima& maxima, const MaterialStyle& style,
+void mark_baked(const OccupancyGrid& grid, const CellMaxima& maxima, const MaterialStyle& style,
                 OccupancyMask& mask);
 void mark_transfer(const BrickBounds& bounds, const std::vector<glm::vec4>& table, float range_lo,
                    float range_width, float opacity, OccupancyMask& mask);

@@ -164,13 +164,23 @@ bool has_central(const ShaderLayout& l) {
     return l.spec.channels == 1 ? l.tap_needs().central : l.spec.neighbours > 0;
 }
 
+// Where the textures are read: the volume texture coordinate, or its place in the brick atlas.
+std::string texture_point(const ShaderLayout& l) {
+    return l.bricked ? "ap.xyz" : "p";
+}
+
+std::string atlas_prelude(const ShaderLayout& l) {
+    return l.bricked ? "    vec4 ap = atlas_point(p);\n" : "";
+}
+
 // The fetch block shared by both modes: every packed texture or RGB offset that the layout
 // needs, fetched once per sample and converted to raw volume units.
 std::string fetch_block(const ShaderLayout& l) {
     std::ostringstream s;
     if (l.spec.channels == 1) {
         for (int t = 0; t < l.tap_needs().texture_count(); ++t)
-            s << "    vec4 t" << t << " = uTapLo + uTapRange * texture(uTaps" << t << ", p);\n";
+            s << "    vec4 t" << t << " = uTapLo + uTapRange * texture(uTaps" << t << ", "
+              << texture_point(l) << ");\n";
         return s.str();
     }
     if (l.live_hidden == 0) return "";
@@ -191,9 +201,11 @@ std::string live_probability_call(const ShaderLayout& l) {
 }
 
 std::string slice_shader(const ShaderLayout& l) {
-    return compose_shader(shaders::kSliceFrag,
-                          {{"Declarations", ShaderComponents().slice_declarations(l)},
-                           {"LiveProbability", cat(fetch_block(l), live_probability_call(l))}});
+    return compose_shader(
+        shaders::kSliceFrag,
+        {{"Declarations", ShaderComponents().slice_declarations(l)},
+         {"Atlas", ShaderComponents().pages.declarations(l)},
+         {"LiveProbability", cat(atlas_prelude(l), fetch_block(l), live_probability_call(l))}});
 }
 
 // The shading gradient comes from the same taps the network reads: central differences when
@@ -222,7 +234,7 @@ std::string gradient_block(const ShaderLayout& l) {
 // One sample's contributions, premultiplied; the materials at a point add their opacities.
 std::string sample_block(const ShaderLayout& l) {
     std::ostringstream s;
-    s << fetch_block(l) << gradient_block(l);
+    s << atlas_prelude(l) << fetch_block(l) << gradient_block(l);
     if (l.shading && (l.live_hidden > 0 || l.transfer_function))
         s << "    float lit = smoothstep(uGradientRamp.x, uGradientRamp.y, length(grad));\n";
     s << "    vec4 sum = vec4(0.0);\n";
@@ -234,7 +246,7 @@ std::string sample_block(const ShaderLayout& l) {
           << ", 1.0);\n";
     }
     for (int b = 0; b < l.baked_count; ++b) {
-        s << "    vec4 b" << b << " = texture(uBaked" << b << ", p);\n";
+        s << "    vec4 b" << b << " = texture(uBaked" << b << ", " << texture_point(l) << ");\n";
         s << "    float aB" << b << " = ramp(b" << b << ".a, uBakedRamp" << b << ") * uBakedColour"
           << b << ".a;\n";
         if (l.shading) {
@@ -253,7 +265,7 @@ std::string sample_block(const ShaderLayout& l) {
           << ", 1.0);\n";
     }
     // Opacities of coincident materials combine as independent absorbers; colours by weight.
-    s << "    float alpha = min(sum.a, 1.0);\n";
+    s << "    float alpha = min(sum.a, 1.0)" << (l.bricked ? " * ap.w" : "") << ";\n";
     s << "    return vec4(sum.rgb / max(sum.a, 1e-6) * alpha, alpha);\n";
     return s.str();
 }
@@ -270,6 +282,7 @@ std::string ray_cast_shader(const ShaderLayout& l) {
     if (l.shading) lighting += shaders::kLighting.text;
     return compose_shader(shaders::kRaycastFrag,
                           {{"Declarations", declarations},
+                           {"Atlas", components.pages.declarations(l)},
                            {"Lighting", lighting},
                            {"March", components.march.declarations()},
                            {"PixelHash", std::string(shaders::kPixelHash.text)},

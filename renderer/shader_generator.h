@@ -19,6 +19,7 @@ struct ShaderLayout {
     int baked_count = 0;
     bool transfer_function = false;
     bool shading = true;
+    bool bricked = false;  // textures are brick atlases read through the page table
 
     static ShaderLayout of(const RenderScene& scene);
     TapNeeds tap_needs() const;  // scalar scenes only; RGB fetches one texel per offset

@@ -6,12 +6,15 @@
 #include <stdexcept>
 
 #include <glm/common.hpp>
+#include <glm/geometric.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat4x4.hpp>
+#include <glm/trigonometric.hpp>
 
 #include "common/classify/classify.h"
 #include "renderer/gl_check.h"
 #include "renderer/interactive_step.h"
+#include "renderer/volume_voxels.h"
 
 namespace volpaint {
 
@@ -96,6 +99,96 @@ VolumeRenderer::VolumeRenderer(GlContext& context)
     gl_.GetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max_3d_texture_size_);
 }
 
+void VolumeRenderer::set_brick_mode(BrickMode mode) {
+    brick_mode_ = mode;
+    if (has_layout_) apply_scene();
+}
+
+void VolumeRenderer::set_texture_size_limit(std::optional<int> texels) {
+    texture_size_limit_ = texels;
+    if (has_layout_) apply_scene();
+}
+
+int VolumeRenderer::texture_size_limit() const {
+    return texture_size_limit_ ? std::min(*texture_size_limit_, max_3d_texture_size_)
+                               : max_3d_texture_size_;
+}
+
+// Auto bricks what whole textures cannot hold: wider than a 3-D texture, or over the budget
+// even with 8-bit baked textures.
+bool VolumeRenderer::wants_bricks(const RenderScene& scene, const ShaderLayout& layout) const {
+    if (brick_mode_ == BrickMode::Off || scene.volume->channels() != 1) return false;
+    if (brick_mode_ == BrickMode::On) return true;
+    const Dims d = scene.volume->dims();
+    if (std::max({d.x, d.y, d.z}) > texture_size_limit()) return true;
+    const std::size_t voxels = std::size_t(d.count());
+    const std::size_t bytes = std::size_t(layout.tap_needs().texture_count()) * 8 * voxels +
+                              std::size_t(baked_count(scene)) * 4 * voxels;
+    return bytes > budget_.bytes;
+}
+
+// The atlas for this scene's textures, kept while the volume and its textures' shape are.
+void VolumeRenderer::make_bricks(bool new_volume) {
+    const int taps = layout_.tap_needs().texture_count(), baked = baked_count(scene_);
+    if (new_volume || !bricks_ || !bricks_->fits(taps, baked, baked_format_)) {
+        bricks_.reset();  // before the new atlas is made: never two at once
+        bricks_ = std::make_unique<BrickedVolume>(
+            gl_, std::make_shared<VolumeVoxels>(scene_.volume), scene_.volume, scene_.spec, taps,
+            baked, baked_format_, range_, budget_.bytes, texture_size_limit());
+        brick_levels_.clear();
+    }
+    std::vector<const Material*> materials;
+    for (const auto& m : scene_.materials)
+        if (m.kind == MaterialKind::Baked) materials.push_back(&m);
+    bricks_->set_baked(materials);
+}
+
+// Where the baked materials show, from the probabilities baked at level 0 (and the transfer
+// function and live network as in the static mask): the whole-texture path's mask there.
+OccupancyMask VolumeRenderer::exact_baked_mask() const {
+    OccupancyMask m = empty_mask();
+    std::size_t b = 0;
+    for (const auto& mat : scene_.materials) {
+        if (mat.kind == MaterialKind::Baked)
+            mark_baked(bounds_.grid, bricks_->baked_maxima()[b++], mat.style, m);
+        if (mat.kind == MaterialKind::TransferFunction)
+            mark_transfer(bounds_, mat.transfer_function, range_.lo, range_.width(),
+                          mat.style.opacity, m);
+    }
+    const Material* live = scene_.live_material();
+    if (live && weights_) mark_live(bounds_, scene_.spec, *weights_, live->style, m);
+    return m;
+}
+
+// Per level-0 brick, the level a frame shows it at. At rest every brick is at full resolution.
+// While the step is coarser than a voxel (the view moves, or new weights stream:
+// interactive_step.h), a brick is shown at the level of that step, or coarser where one of its
+// voxels covers less than a pixel.
+std::vector<int> VolumeRenderer::brick_levels(const OrbitCamera& camera,
+                                              const RenderSettings& rs) const {
+    const BrickGrid& grid = bricks_->residency().grid();
+    std::vector<int> levels(std::size_t(grid.brick_count()), 0);
+    if (rs.step_voxels <= 1.0f) return levels;
+    const int step_level = int(std::floor(std::log2(rs.step_voxels)));
+    const Dims d = grid.dims();
+    const glm::vec3 n(float(d.x), float(d.y), float(d.z));
+    const float voxel = std::min({extent_.x / n.x, extent_.y / n.y, extent_.z / n.z});
+    const float pixels_per_unit =
+        float(context_.height()) / (2.0f * std::tan(glm::radians(camera.fov_deg) * 0.5f));
+    const glm::vec3 eye = camera.eye();
+    for (std::int64_t b = 0; b < grid.brick_count(); ++b) {
+        const VoxelBox box = grid.box(grid.unlinear(b));
+        const glm::vec3 centre(float(box.lo[0] + box.hi[0]) * 0.5f,
+                               float(box.lo[1] + box.hi[1]) * 0.5f,
+                               float(box.lo[2] + box.hi[2]) * 0.5f);
+        const float distance = std::max(1e-3f, glm::length((centre / n - 0.5f) * extent_ - eye));
+        const float pixels = voxel * pixels_per_unit / distance;  // one voxel's screen size
+        const int footprint = pixels < 1.0f ? int(std::floor(-std::log2(pixels))) : 0;
+        levels[std::size_t(b)] = std::max(step_level, footprint);
+    }
+    return levels;
+}
+
 void VolumeRenderer::set_texture_budget(std::optional<double> mebibytes) {
     budget_ = texture_budget_of(gl_, mebibytes);
     if (has_layout_) apply_scene();
@@ -136,10 +229,16 @@ bool VolumeRenderer::baking_live() const {
 void VolumeRenderer::set_scene(const RenderScene& scene) {
     scene.validate();
     const Dims d = scene.volume->dims();
-    if (std::max({d.x, d.y, d.z}) > max_3d_texture_size_)
+    const bool brickable = brick_mode_ != BrickMode::Off && scene.volume->channels() == 1;
+    if (std::max({d.x, d.y, d.z}) > texture_size_limit() && !brickable)
         throw std::invalid_argument("render scene: the volume is " + to_string(d) +
                                     ", this GL's 3-D textures hold at most " +
-                                    std::to_string(max_3d_texture_size_) + " voxels per axis");
+                                    std::to_string(texture_size_limit()) + " voxels per axis" +
+                                    (scene.volume->channels() == 1
+                                         ? " (--bricks auto or on renders it in bricks)"
+                                         : " (a colour volume is not rendered in bricks)"));
+    if (brick_mode_ == BrickMode::On && scene.volume->channels() != 1)
+        throw std::invalid_argument("render scene: --bricks on renders scalar volumes only");
     given_scene_ = scene;
     apply_scene();
 }
@@ -170,10 +269,12 @@ void VolumeRenderer::build_scene(const RenderScene& scene) {
     if (baked > kMaxBaked)
         throw std::invalid_argument("render scene: more than " + std::to_string(kMaxBaked) +
                                     " frozen materials");
-    const ShaderLayout layout = ShaderLayout::of(scene);
+    ShaderLayout layout = ShaderLayout::of(scene);
+    layout.bricked = wants_bricks(scene, layout);
     const bool new_layout = !has_layout_ || !(layout == layout_);
     const bool new_taps =
-        new_layout && layout.tap_needs().texture_count() != layout_.tap_needs().texture_count();
+        new_layout && (layout.tap_needs().texture_count() != layout_.tap_needs().texture_count() ||
+                       layout.bricked != layout_.bricked);
     const bool new_volume =
         scene.volume != uploaded_volume_ || new_taps ||
         (new_layout && layout.live_hidden > 0 && !colour_texture_ && scene.spec.channels == 3);
@@ -189,6 +290,10 @@ void VolumeRenderer::build_scene(const RenderScene& scene) {
         upload_volume_textures();
         bounds_ = brick_bounds(*scene_.volume);
     }
+    if (layout_.bricked)
+        make_bricks(new_volume);
+    else
+        bricks_.reset();
     upload_baked_textures();
     for (const auto& m : scene_.materials)
         if (m.kind == MaterialKind::TransferFunction) upload_transfer_function(m);
@@ -217,7 +322,9 @@ void VolumeRenderer::upload_volume_textures() {
     range_ = {lo, hi};
     tap_textures_.clear();  // before the new ones are made: never two sets at once
     colour_texture_.reset();
-    if (v.channels() == 1) {
+    if (layout_.bricked) {
+        // The atlas holds the volume's texels (make_bricks).
+    } else if (v.channels() == 1) {
         for (int t = 0; t < layout_.tap_needs().texture_count(); ++t) {
             tap_textures_.push_back(allocate_3d(gl_, v.dims(), TexelFormat::Rgba16));
             pack_scalar_taps(v, t, range_,
@@ -249,6 +356,7 @@ void VolumeRenderer::upload_baked_textures() {
     // version must not re-upload every frozen one.
     std::vector<BakedTexture> held = std::move(baked_);
     baked_.clear();
+    if (layout_.bricked) return;  // baked per brick into the atlas (make_bricks)
     std::vector<const Material*> to_bake;
     for (const auto& m : scene_.materials) {
         if (m.kind != MaterialKind::Baked) continue;
@@ -298,9 +406,12 @@ GlTexture VolumeRenderer::bake_texture(const Material& m, GlTexture reuse, CellM
 
 void VolumeRenderer::update_static_occupancy() {
     static_mask_ = empty_mask();
+    // Bricked, the baked materials are bounded through their networks: what to make resident
+    // before anything is baked.
+    if (layout_.bricked) bricks_->mark_baked_bounds(bounds_, static_mask_);
     std::size_t b = 0;
     for (const auto& m : scene_.materials) {
-        if (m.kind == MaterialKind::Baked)
+        if (m.kind == MaterialKind::Baked && !layout_.bricked)
             mark_baked(bounds_.grid, baked_[b++].maxima, m.style, static_mask_);
         if (m.kind == MaterialKind::TransferFunction)
             mark_transfer(bounds_, m.transfer_function, range_.lo, range_.width(), m.style.opacity,
@@ -313,7 +424,15 @@ void VolumeRenderer::upload_occupancy(const VolumeProgram& p) {
     mask_ = static_mask_;
     const Material* live = scene_.live_material();
     if (live && weights_) mark_live(bounds_, scene_.spec, *weights_, live->style, mask_);
-    const BrickGrid& g = bounds_.grid;
+    if (layout_.bricked) {
+        const std::size_t bricks = std::size_t(bricks_->residency().grid().brick_count());
+        if (brick_levels_.size() != bricks) brick_levels_.assign(bricks, 0);
+        const int before = bricks_->uploads();
+        bricks_->make_resident(bounds_, mask_, brick_levels_);
+        counters_.brick_uploads += bricks_->uploads() - before;
+        mask_ = bricks_->shown_mask(bounds_, exact_baked_mask(), mask_);
+    }
+    const OccupancyGrid& g = bounds_.grid;
     glm::ivec3 lo(g.count), hi(-1);
     for (int z = 0; z < g.count.z; ++z)
         for (int y = 0; y < g.count.y; ++y)
@@ -361,6 +480,8 @@ void VolumeRenderer::set_static_uniforms(const VolumeProgram& p) const {
     c.inputs.set(gl_, *scene_.volume, range_);
     c.baked.set_samplers(gl_, baked_count(scene_));
     c.transfer.set_sampler(gl_);
+    if (layout_.bricked)
+        c.pages.set(gl_, bricks_->residency().grid(), bricks_->residency().slots());
 }
 
 // Colour and opacity per material, the opacity corrected for a step of `ratio` voxels:
@@ -414,6 +535,7 @@ bool VolumeRenderer::update_weights(const WeightSet& w) {
 }
 
 void VolumeRenderer::bind_textures() const {
+    if (layout_.bricked) bricks_->bind(BakedMaterials::kFirstUnit, BrickPages::kUnit);
     for (std::size_t t = 0; t < tap_textures_.size(); ++t) {
         gl_.ActiveTexture(GL_TEXTURE0 + GLenum(t));
         gl_.BindTexture(GL_TEXTURE_3D, tap_textures_[t].id());
@@ -450,6 +572,13 @@ void VolumeRenderer::render(const OrbitCamera& camera, const RenderSettings& set
     gl_.Viewport(0, 0, context_.width(), context_.height());
     gl_.UseProgram(program_.program.id());
     gl_.BindVertexArray(vertex_array_.id());
+    if (layout_.bricked) {
+        std::vector<int> levels = brick_levels(camera, settings);
+        if (levels != brick_levels_) {
+            brick_levels_ = std::move(levels);
+            upload_occupancy(program_);
+        }
+    }
     bind_textures();
     set_frame_uniforms(camera, settings);
     if (settings.rows) {

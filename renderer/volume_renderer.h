@@ -4,6 +4,7 @@
 // is new; render draws one frame into the context's framebuffer.
 #include <chrono>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include <glm/vec3.hpp>
 
 #include "common/learning/weight_set.h"
+#include "renderer/bricked_volume.h"
 #include "renderer/components/shader_components.h"
 #include "renderer/gl_context.h"
 #include "renderer/gl_handle.h"
@@ -52,6 +54,7 @@ struct RenderSettings {
 struct RenderCounters {
     int program_builds = 0;
     int texture_uploads = 0;
+    int brick_uploads = 0;  // atlas slots filled (the bricked path)
     int weight_uploads = 0;
     int frames = 0;
 };
@@ -62,6 +65,13 @@ class VolumeRenderer {
 
     // Throws std::invalid_argument (scene) or std::runtime_error (GLSL) naming the reason.
     void set_scene(const RenderScene& scene);
+    // Whole textures or bricks (renderer/bricked_volume.h); default Auto.
+    void set_brick_mode(BrickMode mode);
+    // The widest 3-D texture to make: GL_MAX_3D_TEXTURE_SIZE, or less (null: the driver's).
+    void set_texture_size_limit(std::optional<int> texels);
+    bool bricked() const { return has_layout_ && layout_.bricked; }
+    // The bricked path's atlas and page table while the scene is bricked, else null.
+    const BrickedVolume* bricks() const { return bricked() ? bricks_.get() : nullptr; }
     // Texture memory scenes may take (renderer/texture_budget.h); null: what the driver says.
     void set_texture_budget(std::optional<double> mebibytes);
     const TextureBudget& texture_budget() const { return budget_; }
@@ -116,6 +126,11 @@ class VolumeRenderer {
     void set_frame_uniforms(const OrbitCamera& camera, const RenderSettings& settings) const;
     void bind_textures() const;
     void update_static_occupancy();
+    int texture_size_limit() const;
+    bool wants_bricks(const RenderScene& scene, const ShaderLayout& layout) const;
+    void make_bricks(bool new_volume);
+    OccupancyMask exact_baked_mask() const;
+    std::vector<int> brick_levels(const OrbitCamera& camera, const RenderSettings& settings) const;
     void upload_occupancy(const VolumeProgram& program);
 
     GlContext& context_;
@@ -151,8 +166,12 @@ class VolumeRenderer {
     glm::vec3 occupied_min_{-0.5f}, occupied_max_{0.5f};  // world box of the occupied bricks
     glm::vec3 extent_{1.0f};                              // world size of the whole volume
     BrickBounds bounds_;
-    OccupancyMask static_mask_;  // frozen and transfer-function materials
-    OccupancyMask mask_;         // static_mask_ | the live network's bricks
+    BrickMode brick_mode_ = BrickMode::Auto;
+    std::optional<int> texture_size_limit_;
+    std::unique_ptr<BrickedVolume> bricks_;
+    std::vector<int> brick_levels_;  // per level-0 brick, the level frames ask for
+    OccupancyMask static_mask_;      // frozen and transfer-function materials
+    OccupancyMask mask_;             // static_mask_ | the live network's bricks
     std::optional<WeightSet> weights_;
     std::optional<std::uint64_t> weight_version_;
     RenderCounters counters_;

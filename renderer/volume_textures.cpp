@@ -215,4 +215,16 @@ CellMaxima BakedTexels::pack(const Volume& volume, const ProbabilityPlanes& prob
     return maxima;
 }
 
+const void* BakedTexels::pack_box(const Dims& box, const Spacing& spacing,
+                                  const std::vector<float>& p, TexelFormat format) {
+    smooth_121(box, p, smooth_, scratch_);
+    const auto pack_into = [&](auto& texels) -> const void* {
+        texels.resize(std::size_t(box.count()) * 4);
+        pack_baked_planes(box, spacing, 0, box.z, 0, box.z, smooth_, p, texels.data());
+        return texels.data();
+    };
+    if (format == TexelFormat::Rgba16) return pack_into(texels16_);
+    return pack_into(texels8_);
+}
+
 }  // namespace volpaint

@@ -52,6 +52,11 @@ class BakedTexels {
     // the working-buffer budget allows); returns the probability's cell maxima.
     CellMaxima pack(const Volume& volume, const ProbabilityPlanes& probability, TexelFormat format,
                     const SlabSink& sink, std::int64_t slab_planes = 0);
+    // The texels of every voxel of a box of probabilities (x fastest), its faces clamped as the
+    // volume's are; valid two voxels in from a face the volume does not share (the smoothing and
+    // the central difference each reach one). What an atlas brick is cut from.
+    const void* pack_box(const Dims& box, const Spacing& spacing, const std::vector<float>& p,
+                         TexelFormat format);
 
   private:
     std::vector<float> p_, smooth_, scratch_;

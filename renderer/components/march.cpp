@@ -68,8 +68,8 @@ void March::set_frame(const GlFunctions& gl, const OrbitCamera& camera, const Re
     gl.Uniform2f(gradient_ramp_.location(), 0.01f * per_mm, 0.04f * per_mm);
 }
 
-void March::set_occupancy(const GlFunctions& gl, const OccupancyMask& mask, const BrickGrid& grid,
-                          const Dims& d) const {
+void March::set_occupancy(const GlFunctions& gl, const OccupancyMask& mask,
+                          const OccupancyGrid& grid, const Dims& d) const {
     gl.Uniform1uiv(occupancy_.location(), kOccupancyWords, mask.data());
     gl.Uniform3i(brick_count_.location(), grid.count.x, grid.count.y, grid.count.z);
     gl.Uniform3f(brick_scale_.location(), float(d.x) / float(grid.size.x),

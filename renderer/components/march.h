@@ -36,7 +36,7 @@ class March {
     void set_frame(const GlFunctions& gl, const OrbitCamera& camera, const RenderSettings& settings,
                    int width, int height, const MarchGeometry& geometry, float step_ratio) const;
     // Per weight version: which bricks may show anything.
-    void set_occupancy(const GlFunctions& gl, const OccupancyMask& mask, const BrickGrid& grid,
+    void set_occupancy(const GlFunctions& gl, const OccupancyMask& mask, const OccupancyGrid& grid,
                        const Dims& dims) const;
 
   private:

@@ -18,6 +18,7 @@ void ShaderComponents::locate(const UniformLookup& at) {
     baked.locate(at);
     transfer.locate(at);
     march.locate(at);
+    pages.locate(at);
     slice.locate(at);
 }
 

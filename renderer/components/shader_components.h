@@ -6,6 +6,7 @@
 #include <string>
 
 #include "renderer/components/baked_materials.h"
+#include "renderer/components/brick_pages.h"
 #include "renderer/components/live_material.h"
 #include "renderer/components/march.h"
 #include "renderer/components/transfer_function.h"
@@ -17,7 +18,8 @@
 namespace volpaint {
 
 static_assert(BakedMaterials::kFirstUnit >= kMaxTapTextures &&
-              BakedMaterials::kFirstUnit + kMaxBaked <= TransferFunction::kUnit);
+              BakedMaterials::kFirstUnit + kMaxBaked <= TransferFunction::kUnit &&
+              TransferFunction::kUnit < BrickPages::kUnit);
 
 struct ShaderComponents {
     VolumeInputs inputs;
@@ -25,6 +27,7 @@ struct ShaderComponents {
     BakedMaterials baked;
     TransferFunction transfer;
     March march;
+    BrickPages pages;
     Uniform slice{"float", "uSlice", "the probability slice's z, in voxels"};
 
     // The ray caster's //VP::Declarations; the march fills its own slots (march.h).

@@ -4,8 +4,10 @@ precision highp float;
 // volume's box. What depends on the scene fills the VP:: slots, generated per layout by
 // renderer/shader_generator.cpp: the uniforms of the shader components (renderer/components/:
 // exactly the enabled inputs and materials, the live network, the march's own), and sample_at's
-// body (one sample's fetches, network and material colours).
+// body (one sample's fetches, network and material colours). Bricked scenes fetch through the
+// page table and the brick atlas (the Atlas slot, components/brick_pages.h).
 //VP::Declarations
+//VP::Atlas
 //VP::Lighting
 //VP::March
 out vec4 outColour;

@@ -1,0 +1,113 @@
+#include "renderer/brick_residency.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace volpaint {
+
+namespace {
+BrickKey coarse_key(const BrickGrid& grid, std::int64_t linear, int level) {
+    const auto i = grid.unlinear(linear);
+    return {level, {i[0] >> level, i[1] >> level, i[2] >> level}};
+}
+}  // namespace
+
+BrickResidency::BrickResidency(Dims level0, std::array<int, 3> slots, int levels)
+    : grid_(level0), slots_(slots), levels_(std::max(1, levels)) {
+    if (slots[0] <= 0 || slots[1] <= 0 || slots[2] <= 0)
+        throw std::invalid_argument("brick atlas: no slot fits the texture budget");
+    slot_.resize(std::size_t(slot_count()));
+    pages_.assign(std::size_t(grid_.brick_count()) * 4, 0);
+    shown_.assign(std::size_t(grid_.brick_count()), kNoBrick);
+}
+
+std::array<int, 3> BrickResidency::slot_position(int slot) const {
+    return {slot % slots_[0], (slot / slots_[0]) % slots_[1], slot / (slots_[0] * slots_[1])};
+}
+
+std::vector<BrickUpload> BrickResidency::resident() const {
+    std::vector<BrickUpload> out;
+    for (std::size_t s = 0; s < slot_.size(); ++s)
+        if (slot_[s].used) out.push_back({slot_[s].key, int(s)});
+    return out;
+}
+
+void BrickResidency::clear() {
+    for (Slot& s : slot_) s = Slot{};
+    std::fill(pages_.begin(), pages_.end(), 0);
+    std::fill(shown_.begin(), shown_.end(), kNoBrick);
+}
+
+int BrickResidency::find(const BrickKey& key) const {
+    for (std::size_t s = 0; s < slot_.size(); ++s)
+        if (slot_[s].used && slot_[s].key == key) return int(s);
+    return -1;
+}
+
+// The distinct bricks that levels (per level-0 brick) need, each once.
+std::vector<BrickKey> BrickResidency::keys_for(const std::vector<int>& levels) const {
+    std::vector<BrickKey> keys;
+    for (std::int64_t b = 0; b < grid_.brick_count(); ++b) {
+        if (levels[std::size_t(b)] == kNoBrick) continue;
+        const BrickKey k = coarse_key(grid_, b, levels[std::size_t(b)]);
+        if (std::find(keys.begin(), keys.end(), k) == keys.end()) keys.push_back(k);
+    }
+    return keys;
+}
+
+std::vector<BrickUpload> BrickResidency::update(const std::vector<int>& wanted) {
+    if (wanted.size() != shown_.size())
+        throw std::invalid_argument("brick atlas: one wanted level per brick expected");
+    std::vector<int> levels = wanted;
+    for (int& l : levels)
+        if (l != kNoBrick) l = std::clamp(l, 0, levels_ - 1);
+    std::vector<BrickKey> keys = keys_for(levels);
+    // Too many for the atlas: coarser everywhere, one level at a time.
+    for (int floor = 1; int(keys.size()) > slot_count() && floor < levels_; ++floor) {
+        for (int& l : levels)
+            if (l != kNoBrick) l = std::max(l, floor);
+        keys = keys_for(levels);
+    }
+    if (int(keys.size()) > slot_count()) keys.resize(std::size_t(slot_count()));  // the rest: empty
+    ++clock_;
+    std::vector<BrickUpload> uploads;
+    std::vector<bool> keep(slot_.size(), false);
+    std::vector<BrickKey> missing;
+    for (const BrickKey& k : keys) {
+        const int s = find(k);
+        if (s < 0) {
+            missing.push_back(k);
+            continue;
+        }
+        keep[std::size_t(s)] = true;
+        slot_[std::size_t(s)].last_use = clock_;
+    }
+    // Free slots first, then the least recently used of those not needed now.
+    std::vector<int> order(slot_.size());
+    for (std::size_t s = 0; s < order.size(); ++s) order[s] = int(s);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+        const Slot &x = slot_[std::size_t(a)], &y = slot_[std::size_t(b)];
+        if (x.used != y.used) return !x.used;
+        return x.last_use < y.last_use;
+    });
+    std::size_t next = 0;
+    for (const BrickKey& k : missing) {
+        while (keep[std::size_t(order[next])]) ++next;
+        Slot& s = slot_[std::size_t(order[next])];
+        evictions_ += s.used;
+        s = {true, k, clock_};
+        keep[std::size_t(order[next])] = true;
+        uploads.push_back({k, order[next]});
+    }
+    for (std::int64_t b = 0; b < grid_.brick_count(); ++b) {
+        const std::size_t i = std::size_t(b);
+        const int s = levels[i] == kNoBrick ? -1 : find(coarse_key(grid_, b, levels[i]));
+        shown_[i] = s < 0 ? kNoBrick : levels[i];
+        const auto at = s < 0 ? std::array<int, 3>{0, 0, 0} : slot_position(s);
+        for (int a = 0; a < 3; ++a) pages_[i * 4 + a] = std::uint16_t(at[a]);
+        pages_[i * 4 + 3] = std::uint16_t(s < 0 ? 0 : levels[i] + 1);
+    }
+    return uploads;
+}
+
+}  // namespace volpaint

@@ -1,0 +1,307 @@
+#include "renderer/bricked_volume.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "common/classify/classify.h"
+#include "renderer/brick_levels.h"
+#include "renderer/brick_texels.h"
+
+namespace volpaint {
+
+namespace {
+GLenum texel_type(TexelFormat f) {
+    return f == TexelFormat::Rgba16 ? GL_UNSIGNED_SHORT : GL_UNSIGNED_BYTE;
+}
+
+GlTexture allocate_atlas(const GlFunctions& gl, const std::array<int, 3>& slots, TexelFormat f) {
+    GlTexture t = make_texture(gl);
+    gl.BindTexture(GL_TEXTURE_3D, t.id());
+    gl.TexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    gl.TexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    for (const GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
+        gl.TexParameteri(GL_TEXTURE_3D, wrap, GL_CLAMP_TO_EDGE);
+    gl.TexImage3D(GL_TEXTURE_3D, 0, f == TexelFormat::Rgba16 ? GL_RGBA16 : GL_RGBA8,
+                  slots[0] * kSlotSide, slots[1] * kSlotSide, slots[2] * kSlotSide, 0, GL_RGBA,
+                  texel_type(f), nullptr);
+    return t;
+}
+
+std::size_t slot_bytes(int taps, int baked, TexelFormat f) {
+    const std::size_t texels = std::size_t(kSlotSide) * kSlotSide * kSlotSide;
+    return texels * (std::size_t(taps) * 8 + std::size_t(baked) * texel_bytes(f));
+}
+
+// The planes [z0, z1) of a box cut from full planes of a level (x fastest).
+std::vector<float> crop(const std::vector<float>& planes, std::int64_t plane_z0, const Dims& level,
+                        const VoxelBox& box) {
+    std::vector<float> out;
+    out.reserve(std::size_t(box.count()));
+    for (std::int64_t z = box.lo[2]; z < box.hi[2]; ++z)
+        for (std::int64_t y = box.lo[1]; y < box.hi[1]; ++y) {
+            const float* row =
+                planes.data() + std::size_t(((z - plane_z0) * level.y + y) * level.x);
+            out.insert(out.end(), row + box.lo[0], row + box.hi[0]);
+        }
+    return out;
+}
+
+Dims box_dims(const VoxelBox& b) {
+    return {b.hi[0] - b.lo[0], b.hi[1] - b.lo[1], b.hi[2] - b.lo[2]};
+}
+}  // namespace
+
+std::array<int, 3> atlas_slots(std::size_t budget, std::size_t bytes_per_slot, int max_texels,
+                               std::int64_t bricks) {
+    const std::int64_t per_axis = std::max(1, max_texels / kSlotSide);
+    std::int64_t n = std::min<std::int64_t>(
+        bricks, std::int64_t(budget / std::max<std::size_t>(1, bytes_per_slot)));
+    n = std::min(n, per_axis * per_axis * per_axis);
+    if (n <= 0) return {0, 0, 0};
+    const std::int64_t side = std::min(per_axis, std::int64_t(std::ceil(std::cbrt(double(n)))));
+    const std::int64_t y = std::min(per_axis, (n + side - 1) / side);
+    const std::int64_t z = std::max<std::int64_t>(1, n / (side * y));  // never above the budget
+    return {int(side), int(y), int(std::min(per_axis, z))};
+}
+
+int level_count(const Dims& d) {
+    int levels = 1;
+    for (std::int64_t widest = std::max({d.x, d.y, d.z}); widest > kBrickEdge;
+         widest = (widest + 1) / 2)
+        ++levels;
+    return levels;
+}
+
+BrickedVolume::BrickedVolume(const GlFunctions& gl, std::shared_ptr<const VoxelSource> source,
+                             std::shared_ptr<const Volume> volume, const FeatureSpec& spec,
+                             int taps, int baked, TexelFormat format, ValueRange range,
+                             std::size_t budget, int max_texels)
+    : gl_(gl),
+      source_(std::move(source)),
+      volume_(std::move(volume)),
+      spec_(spec),
+      taps_(taps),
+      format_(format),
+      range_(range),
+      residency_(source_->layout().dims(),
+                 atlas_slots(budget, slot_bytes(taps, baked, format), max_texels,
+                             BrickGrid(source_->layout().dims()).brick_count()),
+                 level_count(source_->layout().dims())) {
+    for (int t = 0; t < taps; ++t)
+        tap_atlases_.push_back(allocate_atlas(gl_, residency_.slots(), TexelFormat::Rgba16));
+    for (int b = 0; b < baked; ++b) {
+        baked_.emplace_back();
+        baked_.back().texture = allocate_atlas(gl_, residency_.slots(), format);
+        maxima_.emplace_back(source_->layout().dims());
+    }
+    coarse_.resize(std::size_t(residency_.levels()));
+    pages_ = make_texture(gl_);
+    gl_.BindTexture(GL_TEXTURE_3D, pages_.id());
+    gl_.TexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    gl_.TexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    upload_pages();
+}
+
+void BrickedVolume::set_baked(const std::vector<const Material*>& materials) {
+    for (std::size_t b = 0; b < baked_.size() && b < materials.size(); ++b) {
+        BakedAtlas& a = baked_[b];
+        const Material& m = *materials[b];
+        const bool same_weights =
+            a.weights == m.weights || (a.weights && m.weights && *a.weights == *m.weights);
+        if (!same_weights || a.probability != m.probability || !a.material) {
+            a.dirty = true;
+            maxima_[b] = CellMaxima(source_->layout().dims());
+        }
+        a.material = &m;
+        a.weights = m.weights;
+        a.probability = m.probability;
+    }
+}
+
+void BrickedVolume::mark_baked_bounds(const BrickBounds& bounds, OccupancyMask& mask) const {
+    for (const BakedAtlas& a : baked_) {
+        if (a.weights) {
+            mark_live(bounds, spec_, *a.weights, a.material->style, mask);
+        } else if (a.probability) {
+            CellMaxima m(volume_->dims());
+            m.add_planes(0, volume_->dims().z, a.probability->data());
+            mark_baked(bounds.grid, m, a.material->style, mask);
+        }
+    }
+}
+
+const Volume& BrickedVolume::level_volume(int level) {
+    if (level == 0) return *volume_;
+    auto& v = coarse_[std::size_t(level)];
+    if (!v) v = read_level_volume(*source_, level);
+    return *v;
+}
+
+void BrickedVolume::upload_slot(const GlTexture& atlas, int slot, GLenum type,
+                                const void* texels) const {
+    const auto at = residency_.slot_position(slot);
+    gl_.BindTexture(GL_TEXTURE_3D, atlas.id());
+    gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    gl_.TexSubImage3D(GL_TEXTURE_3D, 0, at[0] * kSlotSide, at[1] * kSlotSide, at[2] * kSlotSide,
+                      kSlotSide, kSlotSide, kSlotSide, GL_RGBA, type, texels);
+}
+
+void BrickedVolume::upload_pages() const {
+    const auto c = residency_.grid().counts();
+    gl_.BindTexture(GL_TEXTURE_3D, pages_.id());
+    gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    gl_.TexImage3D(GL_TEXTURE_3D, 0, GL_RGBA16UI, GLsizei(c[0]), GLsizei(c[1]), GLsizei(c[2]), 0,
+                   GL_RGBA_INTEGER, GL_UNSIGNED_SHORT, residency_.page_table().data());
+}
+
+void BrickedVolume::upload_taps(const BrickUpload& u) {
+    if (tap_atlases_.empty()) return;
+    const Dims level = level_dims(source_->layout(), u.key.level);
+    const VoxelBox brick = BrickGrid(level).box(u.key.index);
+    const VoxelBox region = slot_region(brick, level);
+    const std::vector<float> values = read_values(*source_, u.key.level, region);
+    for (int t = 0; t < taps_; ++t)
+        upload_slot(tap_atlases_[std::size_t(t)], u.slot, GL_UNSIGNED_SHORT,
+                    slot_taps(values, region, level, brick, t, range_).data());
+}
+
+// Classifies the planes a layer of bricks (one z index at one level) reads, once for all its
+// bricks, and packs each brick's slot from them.
+void BrickedVolume::bake_layer(int level, std::int64_t layer,
+                               const std::vector<BrickUpload>& bricks,
+                               const std::vector<std::size_t>& materials) {
+    const Volume& v = level_volume(level);
+    const Dims d = v.dims();
+    const BrickGrid grid(d);
+    const VoxelBox first = slot_region(grid.box({0, 0, layer}), d);
+    const std::int64_t z0 = first.lo[2], z1 = first.hi[2], plane = d.x * d.y;
+    std::vector<float> planes(std::size_t((z1 - z0) * plane));
+    for (const std::size_t m : materials) {
+        BakedAtlas& a = baked_[m];
+        if (a.weights) {
+            classify_planes(v, spec_, *a.weights, z0, z1, planes);
+        } else if (a.probability) {
+            const Dims d0 = volume_->dims();
+            const std::int64_t f = std::int64_t(1) << level;  // coarse: the level-0 voxel nearest
+            for (std::int64_t z = z0; z < z1; ++z)
+                for (std::int64_t y = 0; y < d.y; ++y)
+                    for (std::int64_t x = 0; x < d.x; ++x)
+                        planes[std::size_t(((z - z0) * d.y + y) * d.x + x)] =
+                            (*a.probability)[std::size_t(
+                                (std::min(z * f, d0.z - 1) * d0.y + std::min(y * f, d0.y - 1)) *
+                                    d0.x +
+                                std::min(x * f, d0.x - 1))];
+        } else {
+            std::fill(planes.begin(), planes.end(), 0.0f);
+        }
+        if (level == 0) maxima_[m].add_planes(z0, z1, planes.data());
+        for (const BrickUpload& u : bricks) {
+            const VoxelBox brick = grid.box(u.key.index);
+            const VoxelBox region = slot_region(brick, d);
+            const void* texels = texels_.pack_box(box_dims(region), v.spacing(),
+                                                  crop(planes, z0, d, region), format_);
+            upload_slot(a.texture, u.slot, texel_type(format_),
+                        cut_slot(texels, region, d, brick, format_).data());
+        }
+    }
+}
+
+void BrickedVolume::make_resident(const BrickBounds& bounds, const OccupancyMask& mask,
+                                  const std::vector<int>& wanted_levels) {
+    const BrickGrid& grid = residency_.grid();
+    const OccupancyGrid& og = bounds.grid;
+    const Dims d = grid.dims();
+    std::vector<int> want(std::size_t(grid.brick_count()), kNoBrick);
+    for (int z = 0; z < og.count.z; ++z)
+        for (int y = 0; y < og.count.y; ++y)
+            for (int x = 0; x < og.count.x; ++x) {
+                const int i = og.index(x, y, z);
+                if (!(mask[std::size_t(i) / 32] >> (i % 32) & 1u)) continue;
+                const auto lo =
+                    grid.brick_of(std::int64_t(x) * og.size.x, std::int64_t(y) * og.size.y,
+                                  std::int64_t(z) * og.size.z);
+                const auto hi = grid.brick_of(std::min(d.x, std::int64_t(x + 1) * og.size.x) - 1,
+                                              std::min(d.y, std::int64_t(y + 1) * og.size.y) - 1,
+                                              std::min(d.z, std::int64_t(z + 1) * og.size.z) - 1);
+                for (std::int64_t bz = lo[2]; bz <= hi[2]; ++bz)
+                    for (std::int64_t by = lo[1]; by <= hi[1]; ++by)
+                        for (std::int64_t bx = lo[0]; bx <= hi[0]; ++bx) {
+                            const std::size_t b = std::size_t(grid.linear({bx, by, bz}));
+                            want[b] = wanted_levels[b];
+                        }
+            }
+    const std::vector<BrickUpload> fresh = residency_.update(want);
+    for (const BrickUpload& u : fresh) upload_taps(u);
+    // Per layer of bricks: the new bricks of every material, and every resident brick of a
+    // material that changed.
+    std::vector<std::size_t> all, dirty;
+    for (std::size_t m = 0; m < baked_.size(); ++m) {
+        all.push_back(m);
+        if (baked_[m].dirty) dirty.push_back(m);
+    }
+    std::map<std::pair<int, std::int64_t>, std::vector<BrickUpload>> fresh_layers, all_layers;
+    for (const BrickUpload& u : fresh) fresh_layers[{u.key.level, u.key.index[2]}].push_back(u);
+    if (!dirty.empty())
+        for (const BrickUpload& u : residency_.resident())
+            all_layers[{u.key.level, u.key.index[2]}].push_back(u);
+    for (const auto& [layer, bricks] : all_layers)
+        bake_layer(layer.first, layer.second, bricks, dirty);
+    std::vector<std::size_t> clean;
+    for (const std::size_t m : all)
+        if (!baked_[m].dirty) clean.push_back(m);
+    if (!clean.empty())
+        for (const auto& [layer, bricks] : fresh_layers)
+            bake_layer(layer.first, layer.second, bricks, clean);
+    for (BakedAtlas& a : baked_) a.dirty = false;
+    uploads_ += int(fresh.size());
+    upload_pages();
+}
+
+OccupancyMask BrickedVolume::shown_mask(const BrickBounds& bounds, const OccupancyMask& exact,
+                                        const OccupancyMask& bound) const {
+    const BrickGrid& grid = residency_.grid();
+    const OccupancyGrid& og = bounds.grid;
+    const Dims d = grid.dims();
+    const std::vector<int>& shown = residency_.shown();
+    OccupancyMask out = empty_mask();
+    for (int z = 0; z < og.count.z; ++z)
+        for (int y = 0; y < og.count.y; ++y)
+            for (int x = 0; x < og.count.x; ++x) {
+                const int i = og.index(x, y, z);
+                const auto lo =
+                    grid.brick_of(std::int64_t(x) * og.size.x, std::int64_t(y) * og.size.y,
+                                  std::int64_t(z) * og.size.z);
+                const auto hi = grid.brick_of(std::min(d.x, std::int64_t(x + 1) * og.size.x) - 1,
+                                              std::min(d.y, std::int64_t(y + 1) * og.size.y) - 1,
+                                              std::min(d.z, std::int64_t(z + 1) * og.size.z) - 1);
+                bool any = false, coarse = false;
+                for (std::int64_t bz = lo[2]; bz <= hi[2]; ++bz)
+                    for (std::int64_t by = lo[1]; by <= hi[1]; ++by)
+                        for (std::int64_t bx = lo[0]; bx <= hi[0]; ++bx) {
+                            const int level = shown[std::size_t(grid.linear({bx, by, bz}))];
+                            any = any || level != kNoBrick;
+                            coarse = coarse || level > 0;
+                        }
+                const OccupancyMask& from = coarse ? bound : exact;
+                if (any && (from[std::size_t(i) / 32] >> (i % 32) & 1u))
+                    out[std::size_t(i) / 32] |= 1u << (i % 32);
+            }
+    return out;
+}
+
+void BrickedVolume::bind(int first_baked_unit, int pages_unit) const {
+    for (std::size_t t = 0; t < tap_atlases_.size(); ++t) {
+        gl_.ActiveTexture(GL_TEXTURE0 + GLenum(t));
+        gl_.BindTexture(GL_TEXTURE_3D, tap_atlases_[t].id());
+    }
+    for (std::size_t b = 0; b < baked_.size(); ++b) {
+        gl_.ActiveTexture(GL_TEXTURE0 + GLenum(first_baked_unit) + GLenum(b));
+        gl_.BindTexture(GL_TEXTURE_3D, baked_[b].texture.id());
+    }
+    gl_.ActiveTexture(GL_TEXTURE0 + GLenum(pages_unit));
+    gl_.BindTexture(GL_TEXTURE_3D, pages_.id());
+    gl_.ActiveTexture(GL_TEXTURE0);
+}
+
+}  // namespace volpaint
