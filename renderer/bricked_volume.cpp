@@ -28,11 +28,6 @@ GlTexture allocate_atlas(const GlFunctions& gl, const std::array<int, 3>& slots,
     return t;
 }
 
-std::size_t slot_bytes(int taps, int baked, TexelFormat f) {
-    const std::size_t texels = std::size_t(kSlotSide) * kSlotSide * kSlotSide;
-    return texels * (std::size_t(taps) * 8 + std::size_t(baked) * texel_bytes(f));
-}
-
 // The planes [z0, z1) of a box cut from full planes of a level (x fastest).
 std::vector<float> crop(const std::vector<float>& planes, std::int64_t plane_z0, const Dims& level,
                         const VoxelBox& box) {
@@ -55,14 +50,34 @@ Dims box_dims(const VoxelBox& b) {
 std::array<int, 3> atlas_slots(std::size_t budget, std::size_t bytes_per_slot, int max_texels,
                                std::int64_t bricks) {
     const std::int64_t per_axis = std::max(1, max_texels / kSlotSide);
-    std::int64_t n = std::min<std::int64_t>(
+    const std::int64_t n = std::min<std::int64_t>(
         bricks, std::int64_t(budget / std::max<std::size_t>(1, bytes_per_slot)));
-    n = std::min(n, per_axis * per_axis * per_axis);
-    if (n <= 0) return {0, 0, 0};
-    const std::int64_t side = std::min(per_axis, std::int64_t(std::ceil(std::cbrt(double(n)))));
-    const std::int64_t y = std::min(per_axis, (n + side - 1) / side);
-    const std::int64_t z = std::max<std::int64_t>(1, n / (side * y));  // never above the budget
-    return {int(side), int(y), int(std::min(per_axis, z))};
+    // The most slots within n, and of those the most cubic box (the smallest largest side).
+    std::array<int, 3> best{0, 0, 0};
+    std::int64_t most = 0, widest = 0;
+    for (std::int64_t x = 1; x <= std::min(per_axis, n); ++x)
+        for (std::int64_t y = 1; y <= std::min(per_axis, n / x); ++y) {
+            const std::int64_t z = std::min(per_axis, n / (x * y));
+            const std::int64_t count = x * y * z, side = std::max({x, y, z});
+            if (count > most || (count == most && side < widest)) {
+                best = {int(x), int(y), int(z)};
+                most = count;
+                widest = side;
+            }
+        }
+    return best;
+}
+
+std::size_t BrickedVolume::slot_bytes(int taps, int baked, TexelFormat f) {
+    const std::size_t texels = std::size_t(kSlotSide) * kSlotSide * kSlotSide;
+    return texels * (std::size_t(taps) * 8 + std::size_t(baked) * texel_bytes(f));
+}
+
+bool BrickedVolume::fits(int taps, int baked, TexelFormat format, std::size_t budget,
+                         int max_texels) const {
+    return taps == taps_ && baked == int(baked_.size()) && format == format_ &&
+           atlas_slots(budget, slot_bytes(taps, baked, format), max_texels,
+                       residency_.grid().brick_count()) == residency_.slots();
 }
 
 int level_count(const Dims& d) {

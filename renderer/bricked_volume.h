@@ -40,9 +40,10 @@ class BrickedVolume {
                   int baked, TexelFormat format, ValueRange range, std::size_t budget,
                   int max_texels);
 
-    bool fits(int taps, int baked, TexelFormat format) const {
-        return taps == taps_ && baked == int(baked_.size()) && format == format_;
-    }
+    // Whether this atlas is the one a scene with these textures and limits gets.
+    bool fits(int taps, int baked, TexelFormat format, std::size_t budget, int max_texels) const;
+    // Bytes of one slot in every atlas.
+    static std::size_t slot_bytes(int taps, int baked, TexelFormat format);
     // The scene's baked materials in order; a changed one is re-baked in every resident slot.
     void set_baked(const std::vector<const Material*>& materials);
     // Bound of each baked material where it may show, for residency (mark_live through its

@@ -69,6 +69,16 @@ ProbabilityPlanes probability_planes(const Material& m, const RenderScene& scene
     };
 }
 
+std::size_t sixteen_bit_texture_bytes(const ShaderLayout& layout, int baked, const Dims& d);
+
+// Bricked: the atlas slots of every level-0 brick; else the whole textures.
+std::size_t sixteen_bit_bytes(const ShaderLayout& layout, int baked, const Dims& d) {
+    if (!layout.bricked) return sixteen_bit_texture_bytes(layout, baked, d);
+    return BrickedVolume::slot_bytes(layout.tap_needs().texture_count(), baked,
+                                     TexelFormat::Rgba16) *
+           std::size_t(BrickGrid(d).brick_count());
+}
+
 // Bytes of a scene's textures with every one in 16 bits: those its layout samples the volume
 // through (taps or colour) and one per baked material.
 std::size_t sixteen_bit_texture_bytes(const ShaderLayout& layout, int baked, const Dims& d) {
@@ -130,7 +140,8 @@ bool VolumeRenderer::wants_bricks(const RenderScene& scene, const ShaderLayout& 
 // The atlas for this scene's textures, kept while the volume and its textures' shape are.
 void VolumeRenderer::make_bricks(bool new_volume) {
     const int taps = layout_.tap_needs().texture_count(), baked = baked_count(scene_);
-    if (new_volume || !bricks_ || !bricks_->fits(taps, baked, baked_format_)) {
+    if (new_volume || !bricks_ ||
+        !bricks_->fits(taps, baked, baked_format_, budget_.bytes, texture_size_limit())) {
         bricks_.reset();  // before the new atlas is made: never two at once
         bricks_ = std::make_unique<BrickedVolume>(
             gl_, std::make_shared<VolumeVoxels>(scene_.volume), scene_.volume, scene_.spec, taps,
@@ -283,7 +294,7 @@ void VolumeRenderer::build_scene(const RenderScene& scene) {
         for (auto& m : scene_.materials) m.style.ramp = *ramp_override_;
     layout_ = layout;
     has_layout_ = true;
-    baked_format_ = sixteen_bit_texture_bytes(layout, baked, scene.volume->dims()) <= budget_.bytes
+    baked_format_ = sixteen_bit_bytes(layout, baked, scene.volume->dims()) <= budget_.bytes
                         ? TexelFormat::Rgba16
                         : TexelFormat::Rgba8;
     if (new_volume) {

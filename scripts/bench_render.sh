@@ -9,7 +9,8 @@
 # 16-hidden brain network: render_real_brain_14inputs_shader_ms. Large volumes: Colin27
 # resampled (trilinear) to 512^3 with its brain strokes scaled, trained there, rendered by the
 # renderer program itself: render_real_512cubed_ms (median of frames 1-8),
-# render_real_512cubed_first_frame_s (after the volume arrived), render_real_512cubed_rss_mb.
+# render_real_512cubed_first_frame_s (after the volume arrived), render_real_512cubed_rss_mb;
+# the same scene in bricks (--bricks on): large_512_frame_ms.
 # Stroke to screen (tests/bench/stroke_to_screen_bench.cpp): stroke_to_screen_{ms,frames}.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -64,6 +65,16 @@ fi
   --weights "$out/brain_512.json" --frames 9 --out "$out/real_512cubed" >"$out/512cubed.log" 2>&1 ||
   { cat "$out/512cubed.log"; exit 1; }
 grep -E '^(live path|volpaint-renderer: texture)' "$out/512cubed.log" | sed 's/^/# 512^3: /' || true
+# The same scene through the brick atlas and page table (--bricks on): large_512_frame_ms.
+build/bin/volpaint-renderer --offscreen --volume "$big" --weights "$out/brain_512.json" \
+  --bricks on --frames 9 --out "$out/large_512" >"$out/large_512.log" 2>&1 ||
+  { cat "$out/large_512.log"; exit 1; }
+python3 - "$out/large_512.log" <<'PY'
+import re, statistics, sys
+frames = [float(ms) for _, ms in re.findall(r"^frame (\d+) ([0-9.]+) ms", open(sys.argv[1]).read(), re.M)][1:]
+print(f"# 512^3 bricked frames 1-8: {', '.join(f'{f:.0f}' for f in frames)} ms")
+print(f"figure large_512_frame_ms {statistics.median(frames):.1f} ms")
+PY
 python3 - "$out/512cubed.log" <<'PY'
 import re, statistics, sys
 log = open(sys.argv[1]).read()

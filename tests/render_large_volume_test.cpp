@@ -1,8 +1,8 @@
 // Large volumes: baking slab by slab gives the texels and bounds a bake of
 // the whole volume gives; a material baked from its network renders as one baked from its
 // probabilities; a texture budget too small for the shader path makes auto bake without trying
-// the shader, in 8-bit texels that render like 16-bit ones; a volume wider than GL's 3-D
-// textures is refused by name.
+// the shader, in 8-bit texels that render like 16-bit ones; with --bricks off a volume wider
+// than GL's 3-D textures is refused by name (tests/render_bricks_test.cpp renders it in bricks).
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -161,8 +161,9 @@ TEST(LargeVolume, OverTheTextureBudgetAutoBakesInEightBitsWithoutTryingTheShader
     EXPECT_LE(total / double(eight.size()), 1.0) << "worst " << worst;
 }
 
-TEST(LargeVolume, AVolumeWiderThanGlsThreeDTexturesIsRefusedByName) {
+TEST(LargeVolume, WithoutBricksAVolumeWiderThanGlsThreeDTexturesIsRefusedByName) {
     Fixture f;
+    f.renderer.set_brick_mode(BrickMode::Off);
     GLint most = 0;
     f.context.gl().GetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &most);
     auto wide = std::make_shared<Volume>(Dims{std::int64_t(most) + 1, 2, 2}, 1);

@@ -88,6 +88,13 @@ std::vector<ShaderLayout> sample_layouts() {
                                            .baked_count = baked,
                                            .transfer_function = tf,
                                            .shading = shading});
+    // Bricked scenes (scalar only) read the same textures through the page table.
+    const std::size_t whole = layouts.size();
+    for (std::size_t i = 0; i < whole; ++i)
+        if (layouts[i].spec.channels == 1) {
+            layouts.push_back(layouts[i]);
+            layouts.back().bricked = true;
+        }
     return layouts;
 }
 
