@@ -50,19 +50,29 @@ Dims box_dims(const VoxelBox& b) {
 std::array<int, 3> atlas_slots(std::size_t budget, std::size_t bytes_per_slot, int max_texels,
                                std::int64_t bricks) {
     const std::int64_t per_axis = std::max(1, max_texels / kSlotSide);
-    const std::int64_t n = std::min<std::int64_t>(
-        bricks, std::int64_t(budget / std::max<std::size_t>(1, bytes_per_slot)));
-    // The most slots within n, and of those the most cubic box (the smallest largest side).
+    const std::int64_t n = std::int64_t(budget / std::max<std::size_t>(1, bytes_per_slot));
+    // The fewest slots that hold every brick, if the budget allows them; else the most it
+    // allows. Among equals, the most cubic box (the smallest largest side).
     std::array<int, 3> best{0, 0, 0};
-    std::int64_t most = 0, widest = 0;
+    std::int64_t best_count = 0, best_side = 0;
+    const auto better = [&](std::int64_t count, std::int64_t side) {
+        const bool holds = count >= bricks, held = best_count >= bricks;
+        if (holds != held) return holds;
+        if (count != best_count) return holds ? count < best_count : count > best_count;
+        return side < best_side;
+    };
     for (std::int64_t x = 1; x <= std::min(per_axis, n); ++x)
         for (std::int64_t y = 1; y <= std::min(per_axis, n / x); ++y) {
-            const std::int64_t z = std::min(per_axis, n / (x * y));
-            const std::int64_t count = x * y * z, side = std::max({x, y, z});
-            if (count > most || (count == most && side < widest)) {
-                best = {int(x), int(y), int(z)};
-                most = count;
-                widest = side;
+            const std::int64_t most = std::min(per_axis, n / (x * y));
+            const std::int64_t enough = (bricks + x * y - 1) / (x * y);
+            for (const std::int64_t z : {std::min(most, enough), most}) {
+                if (z < 1) continue;
+                const std::int64_t count = x * y * z, side = std::max({x, y, z});
+                if (better(count, side)) {
+                    best = {int(x), int(y), int(z)};
+                    best_count = count;
+                    best_side = side;
+                }
             }
         }
     return best;
@@ -78,6 +88,15 @@ bool BrickedVolume::fits(int taps, int baked, TexelFormat format, std::size_t bu
     return taps == taps_ && baked == int(baked_.size()) && format == format_ &&
            atlas_slots(budget, slot_bytes(taps, baked, format), max_texels,
                        residency_.grid().brick_count()) == residency_.slots();
+}
+
+std::string brick_summary(const BrickedVolume& b) {
+    const BrickResidency& r = b.residency();
+    const auto s = r.slots();
+    return "bricks: " + std::to_string(r.resident().size()) + " of " +
+           std::to_string(r.grid().brick_count()) + " resident, atlas " + std::to_string(s[0]) +
+           " x " + std::to_string(s[1]) + " x " + std::to_string(s[2]) + " slots of " +
+           std::to_string(kSlotSide) + "^3 texels";
 }
 
 int level_count(const Dims& d) {
@@ -162,12 +181,31 @@ void BrickedVolume::upload_slot(const GlTexture& atlas, int slot, GLenum type,
                       kSlotSide, kSlotSide, kSlotSide, GL_RGBA, type, texels);
 }
 
+// The page table as the shader reads it: per level-0 brick, atlas texel = voxel * scale + offset,
+// the voxel in level-0 units (components/brick_pages.h). A brick at level k sits in the
+// slot of the level-k brick covering it, whose voxels are 2^k level-0 voxels wide.
 void BrickedVolume::upload_pages() const {
-    const auto c = residency_.grid().counts();
+    const BrickGrid& grid = residency_.grid();
+    const auto& pages = residency_.page_table();
+    std::vector<float> texels(pages.size(), 0.0f);
+    for (std::int64_t b = 0; b < grid.brick_count(); ++b) {
+        const std::size_t i = std::size_t(b) * 4;
+        if (pages[i + 3] == 0) continue;
+        const int level = pages[i + 3] - 1;
+        const auto index = grid.unlinear(b);
+        const float per_voxel = 1.0f / float(1 << level);
+        for (int a = 0; a < 3; ++a) {
+            const float origin = float((index[std::size_t(a)] >> level) * kBrickEdge);
+            texels[i + std::size_t(a)] =
+                float(pages[i + std::size_t(a)]) * kSlotSide + kApron - origin;
+        }
+        texels[i + 3] = per_voxel;
+    }
+    const auto c = grid.counts();
     gl_.BindTexture(GL_TEXTURE_3D, pages_.id());
     gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    gl_.TexImage3D(GL_TEXTURE_3D, 0, GL_RGBA16UI, GLsizei(c[0]), GLsizei(c[1]), GLsizei(c[2]), 0,
-                   GL_RGBA_INTEGER, GL_UNSIGNED_SHORT, residency_.page_table().data());
+    gl_.TexImage3D(GL_TEXTURE_3D, 0, GL_RGBA32F, GLsizei(c[0]), GLsizei(c[1]), GLsizei(c[2]), 0,
+                   GL_RGBA, GL_FLOAT, texels.data());
 }
 
 void BrickedVolume::upload_taps(const BrickUpload& u) {

@@ -10,6 +10,7 @@
 #include <array>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "common/volume/voxel_source.h"
@@ -26,11 +27,15 @@ namespace volpaint {
 enum class BrickMode { Auto, On, Off };
 
 // Atlas slots along x, y and z for `bytes_per_slot` within `budget`, at most `max_texels` per
-// axis and no more than the bricks there are.
+// axis: the fewest that hold all `bricks` where the budget allows, else the most it allows.
 std::array<int, 3> atlas_slots(std::size_t budget, std::size_t bytes_per_slot, int max_texels,
                                std::int64_t bricks);
 // Levels a volume is shown at: down to one brick across its widest axis.
 int level_count(const Dims& dims);
+
+class BrickedVolume;
+// For the log: "bricks: 412 of 512 resident, atlas 8 x 8 x 8 slots of 66^3 texels".
+std::string brick_summary(const BrickedVolume& bricks);
 
 class BrickedVolume {
   public:

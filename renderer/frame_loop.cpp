@@ -151,6 +151,7 @@ std::vector<FrameRecord> run_frame_loop(GlContext& context, VolumeRenderer& rend
         record.weight_version = renderer.weight_version().value_or(0);
         if (timing_first_frame && renderer.has_scene()) {
             log << "first frame " << seconds_since(scene_since) << " s after the volume arrived\n";
+            if (const BrickedVolume* b = renderer.bricks()) log << brick_summary(*b) << "\n";
             timing_first_frame = false;
         }
         if (!decided) {

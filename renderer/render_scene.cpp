@@ -40,6 +40,11 @@ void RenderScene::validate() const {
         throw std::invalid_argument("render scene: feature spec has " +
                                     std::to_string(spec.channels) + " channels, volume has " +
                                     std::to_string(volume->channels()));
+    if (source && (source->layout().dims() != volume->dims() ||
+                   source->layout().channels != volume->channels()))
+        throw std::invalid_argument("render scene: the voxel source " + source->name() + " is " +
+                                    to_string(source->layout().dims()) + ", the volume " +
+                                    to_string(volume->dims()));
     int live = 0;
     for (const auto& m : materials) {
         validate_material(m, *volume, spec);

@@ -16,6 +16,7 @@
 #include "common/learning/weight_set.h"
 #include "common/paint/material.h"
 #include "common/volume/volume.h"
+#include "common/volume/voxel_source.h"
 
 namespace volpaint {
 
@@ -35,6 +36,9 @@ struct Material {
 
 struct RenderScene {
     std::shared_ptr<const Volume> volume;
+    // Where the bricked path reads its bricks (and coarse levels, where the source has them);
+    // null: the volume itself (renderer/volume_voxels.h). Same grid as the volume.
+    std::shared_ptr<const VoxelSource> source;
     FeatureSpec spec;
     std::vector<Material> materials;
     bool shading = true;

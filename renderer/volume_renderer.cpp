@@ -144,8 +144,9 @@ void VolumeRenderer::make_bricks(bool new_volume) {
         !bricks_->fits(taps, baked, baked_format_, budget_.bytes, texture_size_limit())) {
         bricks_.reset();  // before the new atlas is made: never two at once
         bricks_ = std::make_unique<BrickedVolume>(
-            gl_, std::make_shared<VolumeVoxels>(scene_.volume), scene_.volume, scene_.spec, taps,
-            baked, baked_format_, range_, budget_.bytes, texture_size_limit());
+            gl_, scene_.source ? scene_.source : std::make_shared<VolumeVoxels>(scene_.volume),
+            scene_.volume, scene_.spec, taps, baked, baked_format_, range_, budget_.bytes,
+            texture_size_limit());
         brick_levels_.clear();
     }
     std::vector<const Material*> materials;

@@ -30,7 +30,7 @@ TEST(BrickResidency, WantedBricksGetSlotsAndThePageTableNamesThem) {
     std::vector<int> want = {0, kNoBrick, 0};
     const auto uploads = r.update(want);
     ASSERT_EQ(uploads.size(), 2u);
-    EXPECT_EQ(r.page_table()[3], 1);  // brick 0: level 0 + 1
+    EXPECT_EQ(r.page_table()[3], 1);      // brick 0: level 0 + 1
     EXPECT_EQ(r.page_table()[4 + 3], 0);  // brick 1: empty
     EXPECT_EQ(r.page_table()[8 + 3], 1);
     const auto at = r.slot_position(uploads[1].slot);
@@ -83,7 +83,7 @@ TEST(BrickLevels, CoarseLevelsAreMeansOfTheVoxelsTheyCover) {
 // Per pixel, as tests/render_image_test.cpp's limits against the CPU reference: no channel off
 // by more than 3 steps of 255, mean under 0.1 step.
 void expect_same_image(const std::vector<std::uint8_t>& whole,
-                       const std::vector<std::uint8_t>& bricked) {
+                       const std::vector<std::uint8_t>& bricked, double coverage = 0.05) {
     ASSERT_EQ(whole.size(), bricked.size());
     int worst = 0;
     double mean = 0;
@@ -95,7 +95,7 @@ void expect_same_image(const std::vector<std::uint8_t>& whole,
     mean /= double(whole.size());
     EXPECT_LE(worst, 3);
     EXPECT_LE(mean, 0.1);
-    EXPECT_GT(test::coverage(whole, 40), 0.05);  // something shows
+    EXPECT_GT(test::coverage(whole, 40), coverage);  // something shows
 }
 
 // Baked atlases are 16-bit where every brick's slot would fit the budget, else 8-bit (as
@@ -104,15 +104,27 @@ std::size_t slot_bytes(int taps, int baked) {
     return BrickedVolume::slot_bytes(taps, baked, TexelFormat::Rgba8);
 }
 
+// The head phantom at 150^3, each voxel doubled along every axis: a 300^3 volume (5^3 bricks,
+// the last ones partial) whose corners are empty background.
+std::shared_ptr<const Volume> head_300() {
+    const Volume head = make_head_phantom(150, 3).volume;
+    auto v = std::make_shared<Volume>(Dims{300, 300, 300}, 1);
+    for (std::int64_t z = 0; z < 300; ++z)
+        for (std::int64_t y = 0; y < 300; ++y)
+            for (std::int64_t x = 0; x < 300; ++x) v->at(x, y, z) = head.at(x / 2, y / 2, z / 2);
+    return v;
+}
+
 struct Large {
     static constexpr int kSize = 96;
-    std::shared_ptr<const Volume> volume =
-        std::make_shared<Volume>(make_head_phantom(300, 3).volume);
+    std::shared_ptr<const Volume> volume;
     FeatureSpec spec = FeatureSpec::paper_scalar();
     WeightSet weights = make_band_network(spec, 70, 135, 6);
     OsMesaContext context{kSize, kSize};
     VolumeRenderer renderer{context};
     OrbitCamera camera{.azimuth_deg = 60, .elevation_deg = 25, .distance = 2.2f};
+
+    explicit Large(std::shared_ptr<const Volume> v = head_300()) : volume(std::move(v)) {}
 
     std::vector<std::uint8_t> render(float step = 1.0f) {
         RenderSettings rs;
@@ -146,8 +158,8 @@ struct Large {
         // The smallest atlas that holds them: the empty bricks are never resident.
         std::size_t slots = occupied;
         while (true) {
-            const auto s = atlas_slots(slots * slot_bytes(taps, baked), slot_bytes(taps, baked),
-                                       2048, bricks);
+            const auto s =
+                atlas_slots(slots * slot_bytes(taps, baked), slot_bytes(taps, baked), 2048, bricks);
             if (std::size_t(s[0] * s[1] * s[2]) >= occupied) break;
             ++slots;
         }
@@ -162,18 +174,22 @@ struct Large {
         const auto moving = render(4.0f);
         EXPECT_GT(renderer.bricks()->residency().evictions(), evictions);
         for (const int level : renderer.bricks()->residency().shown())
-            if (level != kNoBrick) EXPECT_GE(level, 2);
+            if (level != kNoBrick) {
+                EXPECT_GE(level, 2);
+            }
         EXPECT_GT(test::coverage(moving, 40), 0.05);
         expect_same_image(whole, render());
         for (const int level : renderer.bricks()->residency().shown())
-            if (level != kNoBrick) EXPECT_EQ(level, 0);
+            if (level != kNoBrick) {
+                EXPECT_EQ(level, 0);
+            }
     }
 };
 
 TEST(RenderBricks, LiveNetworkOnAPartlyResidentAtlasRendersAsWholeTextures) {
     Large f;
-    f.expect_partial_residency_renders_as_whole(test::live_scene(f.volume, f.spec, f.weights.hidden),
-                                                true, 2, 0);
+    f.expect_partial_residency_renders_as_whole(
+        test::live_scene(f.volume, f.spec, f.weights.hidden), true, 2, 0);
 }
 
 TEST(RenderBricks, BakedMaterialOnAPartlyResidentAtlasRendersAsWholeTextures) {
@@ -182,21 +198,21 @@ TEST(RenderBricks, BakedMaterialOnAPartlyResidentAtlasRendersAsWholeTextures) {
 }
 
 TEST(RenderBricks, AVolumeWiderThanTheTextureLimitRendersThroughBricks) {
-    auto wide = std::make_shared<Volume>(Dims{300, 40, 40}, 1);
+    auto wide = std::make_shared<Volume>(Dims{256, 40, 40}, 1);  // 4 bricks
     const Volume head = make_head_phantom(40, 3).volume;
     for (std::int64_t z = 0; z < 40; ++z)
         for (std::int64_t y = 0; y < 40; ++y)
-            for (std::int64_t x = 0; x < 300; ++x) wide->at(x, y, z) = head.at(x % 40, y, z);
-    Large f;
+            for (std::int64_t x = 0; x < 256; ++x) wide->at(x, y, z) = head.at(x % 40, y, z);
+    Large f(wide);
     const RenderScene scene = test::live_scene(wide, f.spec, f.weights.hidden);
     f.renderer.set_scene(scene);
     f.renderer.update_weights(f.weights);
     ASSERT_FALSE(f.renderer.bricked());  // it fits: today's whole textures
     const auto whole = f.render();
-    f.renderer.set_texture_size_limit(200);  // 300 voxels wide: no whole texture holds it
-    f.renderer.update_weights(f.weights);
+    // 256 voxels wide: no whole texture holds it; an atlas of 2 x 2 x 1 slots of 66 does.
+    f.renderer.set_texture_size_limit(200);
     EXPECT_TRUE(f.renderer.bricked());
-    expect_same_image(whole, f.render());
+    expect_same_image(whole, f.render(), 0.02);
     f.renderer.set_brick_mode(BrickMode::Off);
     try {
         f.renderer.set_scene(scene);

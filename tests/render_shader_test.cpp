@@ -107,14 +107,13 @@ TEST(RenderShader, BakedAndTransferFunctionLayoutsCompileWithoutNetwork) {
     for (const ShaderLayout& layout :
          {ShaderLayout{.spec = spec, .baked_count = 3},
           ShaderLayout{.spec = spec, .transfer_function = true},
-          ShaderLayout{
-              .spec = spec, .live_hidden = 6, .baked_count = 2, .transfer_function = true},
+          ShaderLayout{.spec = spec, .live_hidden = 6, .baked_count = 2, .transfer_function = true},
           ShaderLayout{.spec = spec, .baked_count = 3, .bricked = true},
           ShaderLayout{.spec = spec,
-                       .live_hidden = 6,
-                       .baked_count = 2,
-                       .transfer_function = true,
-                       .bricked = true}}) {
+          .live_hidden = 6,
+          .baked_count = 2,
+          .transfer_function = true,
+          .bricked = true}}) {
         const std::string src = generate_fragment_shader(layout, ShaderMode::RayCast);
         EXPECT_EQ(src.find("uW1") != std::string::npos, layout.live_hidden > 0);
         EXPECT_EQ(count(src, "texture(uBaked"), layout.baked_count);

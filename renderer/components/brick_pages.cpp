@@ -6,16 +6,12 @@ namespace volpaint {
 
 namespace {
 // xyz: the atlas coordinate of volume texture coordinate p; w: 1 where its brick is resident.
-// A brick shown at level k sits in the slot of the level-k brick that covers it, whose voxels
-// are 2^k level-0 voxels wide.
+// The page of a brick is the affine map from level-0 voxels to the atlas (bricked_volume.h):
+// one fetch and one multiply-add per sample.
 constexpr const char* kAtlasPoint = R"(vec4 atlas_point(vec3 p) {
     vec3 v = clamp(p, 0.0, 1.0) * uVolumeVoxels;
-    ivec3 b = min(ivec3(v * (1.0 / float(kBrickEdge))), uPageCount - 1);
-    uvec4 e = texelFetch(uPages, b, 0);
-    float f = exp2(float(max(int(e.w), 1) - 1));
-    vec3 local = v / f - floor(vec3(b) / f) * float(kBrickEdge);
-    vec3 a = (vec3(e.xyz) * float(kSlotSide) + float(kApron) + local) * uAtlasTexel;
-    return vec4(a, e.w != 0u ? 1.0 : 0.0);
+    vec4 page = texelFetch(uPages, min(ivec3(v * (1.0 / float(kBrickEdge))), uPageCount - 1), 0);
+    return vec4((v * page.w + page.xyz) * uAtlasTexel, page.w > 0.0 ? 1.0 : 0.0);
 }
 )";
 }  // namespace
@@ -23,10 +19,9 @@ constexpr const char* kAtlasPoint = R"(vec4 atlas_point(vec3 p) {
 std::string BrickPages::declarations(const ShaderLayout& l) const {
     if (!l.bricked) return "";
     return "const int kBrickEdge = " + std::to_string(kBrickEdge) +
-           ";  // common/volume/brick_grid.h\nconst int kSlotSide = " + std::to_string(kSlotSide) +
-           ";  // renderer/brick_texels.h\nconst int kApron = " + std::to_string(kApron) + ";\n" +
-           pages_.declaration() + volume_voxels_.declaration() + page_count_.declaration() +
-           atlas_texel_.declaration() + kAtlasPoint;
+           ";  // common/volume/brick_grid.h\n" + pages_.declaration() +
+           volume_voxels_.declaration() + page_count_.declaration() + atlas_texel_.declaration() +
+           kAtlasPoint;
 }
 
 void BrickPages::locate(const UniformLookup& at) {

@@ -1,7 +1,9 @@
 #pragma once
-// The shader component of the bricked path (renderer/bricked_volume.h): the page table, an
-// integer 3-D texture with one texel per level-0 brick (atlas slot x, y, z and level + 1; 0:
-// empty), and the mapping from a volume texture coordinate to the atlas (atlas_point, into the
+// The shader component of the bricked path (renderer/bricked_volume.h): the page table, a float
+// 3-D texture with one texel per level-0 brick (the affine map from level-0 voxels to atlas
+// texels in its slot, which holds the brick at its level: offset in xyz, scale 2^-level in w,
+// 0 where the brick is empty), and the mapping from a volume texture coordinate to the atlas
+// (atlas_point, into the
 // //VP::Atlas slot). Every tap and baked texture of a bricked scene is an atlas with the same
 // slots, so one page lookup per sample serves them all.
 #include <array>
@@ -24,7 +26,7 @@ class BrickPages {
     void set(const GlFunctions& gl, const BrickGrid& grid, const std::array<int, 3>& slots) const;
 
   private:
-    Uniform pages_{"usampler3D", "uPages", "per brick: atlas slot xyz, level + 1 (0: empty)"};
+    Uniform pages_{"sampler3D", "uPages", "per brick: atlas texel = voxel * w + xyz (w 0: empty)"};
     Uniform volume_voxels_{"vec3", "uVolumeVoxels", "level-0 voxels per axis"};
     Uniform page_count_{"ivec3", "uPageCount", "level-0 bricks per axis"};
     Uniform atlas_texel_{"vec3", "uAtlasTexel", "one atlas texel in texture coordinates"};
