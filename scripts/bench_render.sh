@@ -10,7 +10,8 @@
 # resampled (trilinear) to 512^3 with its brain strokes scaled, trained there, rendered by the
 # renderer program itself: render_real_512cubed_ms (median of frames 1-8),
 # render_real_512cubed_first_frame_s (after the volume arrived), render_real_512cubed_rss_mb;
-# the same scene in bricks (--bricks on): large_512_frame_ms.
+# the same scene in bricks (--bricks on): large_512_frame_ms; both in one process, interleaved:
+# large_512_interleaved_{whole,bricked}_{ms,cpu_ms}.
 # Stroke to screen (tests/bench/stroke_to_screen_bench.cpp): stroke_to_screen_{ms,frames}.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -74,6 +75,21 @@ import re, statistics, sys
 frames = [float(ms) for _, ms in re.findall(r"^frame (\d+) ([0-9.]+) ms", open(sys.argv[1]).read(), re.M)][1:]
 print(f"# 512^3 bricked frames 1-8: {', '.join(f'{f:.0f}' for f in frames)} ms")
 print(f"figure large_512_frame_ms {statistics.median(frames):.1f} ms")
+PY
+# Both again in one process, frames interleaved round by round (the same load on both), with CPU
+# time: large_512_interleaved_{whole,bricked}_{ms,cpu_ms}.
+./build/bin/volpaint-bench-render --large "$big" --large-weights "$out/brain_512.json" \
+  --benchmark_filter='^large/' --benchmark_format=json "$@" >"$out/large.json"
+python3 - "$out/large.json" <<'PY'
+import json, sys
+for r in json.load(open(sys.argv[1]))["benchmarks"]:
+    if "whole_ms" not in r:
+        print(f"# {r['name']}: {r.get('error_message', 'no result')}")
+        continue
+    print(f"# {r['name']}: {r.get('label', '?')}")
+    for path in ("whole", "bricked"):
+        print(f"figure large_512_interleaved_{path}_ms {r[path + '_ms']:.1f} ms")
+        print(f"figure large_512_interleaved_{path}_cpu_ms {r[path + '_cpu_ms']:.1f} ms")
 PY
 python3 - "$out/512cubed.log" <<'PY'
 import re, statistics, sys

@@ -8,7 +8,12 @@
 // such): live in the shader, baked, and a 1-D transfer function, on 128^3 and 256^3 phantoms and
 // Colin27. Each case renders warm-up frames, then 20 timed ones, and reports their median.
 // Usage: volpaint-bench-render [--colin27 PATH] [--real-brain W.json] [--real-two W.json]
+//                              [--large V.nii.gz --large-weights W.json]
 //                              [--size N] [google benchmark flags]
+// large/512: a large volume (Colin27 resampled to 512^3, its brain network) on whole textures and
+// through the brick atlas (--bricks on), two renderers in one process, their frames
+// interleaved round by round so that both see the same load: whole_ms, bricked_ms and their
+// CPU times.
 #include <algorithm>
 #include <chrono>
 #include <cstring>
@@ -38,6 +43,7 @@ constexpr int kFrames = 20;
 struct BenchConfig {
     std::string colin27;
     std::string real_brain, real_two;  // volpaint-weights/1 files trained from the strokes
+    std::string large, large_weights;  // a 512^3 volume and its network
     int size = 512;
 };
 
@@ -164,6 +170,63 @@ void render_real(benchmark::State& state, std::string scene_name, std::string mo
                                                           : ": " + renderer.live_path_decision()));
 }
 
+// One renderer of the large scene, whole or bricked, in its own context; the live path as the
+// renderer program picks it (auto: bake, the shader path's textures exceed the budget).
+struct LargeView {
+    OsMesaContext context;
+    VolumeRenderer renderer{context};
+    std::vector<double> ms, cpu_ms;
+    LargeView(int size, const RenderScene& scene, const std::vector<WeightSet>& weights,
+              BrickMode bricks)
+        : context(size, size) {
+        renderer.set_live_path(LivePath::Auto);
+        renderer.set_brick_mode(bricks);
+        renderer.set_scene(scene);
+        for (const WeightSet& w : weights) renderer.update_weights(w);
+    }
+    void frames(int warm_up, int timed) {
+        context.make_current();
+        for (int i = 0; i < warm_up + timed; ++i) {
+            const std::clock_t cpu_start = std::clock();
+            const auto start = std::chrono::steady_clock::now();
+            renderer.render(OrbitCamera{}, RenderSettings{});
+            context.gl().Finish();
+            if (i < warm_up) continue;
+            ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
+                                                                   start)
+                             .count());
+            cpu_ms.push_back(1000.0 * double(std::clock() - cpu_start) / CLOCKS_PER_SEC);
+        }
+    }
+};
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+
+void render_large(benchmark::State& state, const BenchConfig* config) {
+    if (config->large.empty() || config->large_weights.empty()) {
+        state.SkipWithError("no --large VOLUME --large-weights W.json (scripts/bench_render.sh)");
+        return;
+    }
+    const auto volume = std::make_shared<const Volume>(load_volume(config->large));
+    WeightFile file = load_weights_json(config->large_weights);
+    const RenderScene scene =
+        make_weight_scene(volume, file.spec.value_or(FeatureSpec::paper_scalar()),
+                          file.weight_sets, LiveChoice::LastLive, file.styles);
+    LargeView whole(config->size, scene, file.weight_sets, BrickMode::Off);
+    LargeView bricked(config->size, scene, file.weight_sets, BrickMode::On);
+    for (auto _ : state)
+        for (int round = 0; round < 4; ++round)
+            for (LargeView* v : {&whole, &bricked}) v->frames(2, 5);
+    state.counters["whole_ms"] = median(whole.ms);
+    state.counters["bricked_ms"] = median(bricked.ms);
+    state.counters["whole_cpu_ms"] = median(whole.cpu_ms);
+    state.counters["bricked_cpu_ms"] = median(bricked.cpu_ms);
+    state.SetLabel(whole.context.describe() + "; " + brick_summary(*bricked.renderer.bricks()));
+}
+
 void register_real_cases(const BenchConfig& config) {
     const auto add = [&](const std::string& scene, const std::string& mode, int size,
                          bool training) {
@@ -181,6 +244,9 @@ void register_real_cases(const BenchConfig& config) {
             add(scene, mode, config.size, true);
     }
     add("brain", "auto", 1024, false);
+    benchmark::RegisterBenchmark("large/512", render_large, &config)
+        ->Iterations(1)
+        ->Unit(benchmark::kMillisecond);
 }
 
 BenchConfig take_config(int& argc, char** argv) {
@@ -193,6 +259,10 @@ BenchConfig take_config(int& argc, char** argv) {
             c.real_brain = argv[++i];
         else if (!std::strcmp(argv[i], "--real-two") && i + 1 < argc)
             c.real_two = argv[++i];
+        else if (!std::strcmp(argv[i], "--large") && i + 1 < argc)
+            c.large = argv[++i];
+        else if (!std::strcmp(argv[i], "--large-weights") && i + 1 < argc)
+            c.large_weights = argv[++i];
         else if (!std::strcmp(argv[i], "--size") && i + 1 < argc)
             c.size = std::stoi(argv[++i]);
         else
