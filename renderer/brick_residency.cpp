@@ -1,6 +1,7 @@
 #include "renderer/brick_residency.h"
 
 #include <algorithm>
+#include <set>
 #include <stdexcept>
 
 namespace volpaint {
@@ -34,23 +35,28 @@ std::vector<BrickUpload> BrickResidency::resident() const {
 
 void BrickResidency::clear() {
     for (Slot& s : slot_) s = Slot{};
+    slot_of_.clear();
     std::fill(pages_.begin(), pages_.end(), 0);
     std::fill(shown_.begin(), shown_.end(), kNoBrick);
 }
 
+BrickResidency::KeyOrder BrickResidency::order_of(const BrickKey& key) {
+    return {key.level, key.index[0], key.index[1], key.index[2]};
+}
+
 int BrickResidency::find(const BrickKey& key) const {
-    for (std::size_t s = 0; s < slot_.size(); ++s)
-        if (slot_[s].used && slot_[s].key == key) return int(s);
-    return -1;
+    const auto it = slot_of_.find(order_of(key));
+    return it == slot_of_.end() ? -1 : it->second;
 }
 
 // The distinct bricks that levels (per level-0 brick) need, each once.
 std::vector<BrickKey> BrickResidency::keys_for(const std::vector<int>& levels) const {
     std::vector<BrickKey> keys;
+    std::set<KeyOrder> seen;
     for (std::int64_t b = 0; b < grid_.brick_count(); ++b) {
         if (levels[std::size_t(b)] == kNoBrick) continue;
         const BrickKey k = coarse_key(grid_, b, levels[std::size_t(b)]);
-        if (std::find(keys.begin(), keys.end(), k) == keys.end()) keys.push_back(k);
+        if (seen.insert(order_of(k)).second) keys.push_back(k);
     }
     return keys;
 }
@@ -95,7 +101,9 @@ std::vector<BrickUpload> BrickResidency::update(const std::vector<int>& wanted) 
         while (keep[std::size_t(order[next])]) ++next;
         Slot& s = slot_[std::size_t(order[next])];
         evictions_ += s.used;
+        if (s.used) slot_of_.erase(order_of(s.key));
         s = {true, k, clock_};
+        slot_of_[order_of(k)] = order[next];
         keep[std::size_t(order[next])] = true;
         uploads.push_back({k, order[next]});
     }

@@ -7,6 +7,7 @@
 // which bricks can show anything from the network's occupancy bounds).
 #include <array>
 #include <cstdint>
+#include <map>
 #include <vector>
 
 #include "common/volume/brick_grid.h"
@@ -51,6 +52,8 @@ class BrickResidency {
         BrickKey key;
         std::uint64_t last_use = 0;
     };
+    using KeyOrder = std::array<std::int64_t, 4>;  // level, x, y, z: a map key
+    static KeyOrder order_of(const BrickKey& key);
     int find(const BrickKey& key) const;
     std::vector<BrickKey> keys_for(const std::vector<int>& levels) const;
 
@@ -58,6 +61,7 @@ class BrickResidency {
     std::array<int, 3> slots_;
     int levels_;
     std::vector<Slot> slot_;
+    std::map<KeyOrder, int> slot_of_;  // the filled slots by the brick they hold
     std::vector<std::uint16_t> pages_;
     std::vector<int> shown_;
     std::uint64_t clock_ = 0;

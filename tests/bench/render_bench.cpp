@@ -192,9 +192,9 @@ struct LargeView {
             renderer.render(OrbitCamera{}, RenderSettings{});
             context.gl().Finish();
             if (i < warm_up) continue;
-            ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
-                                                                   start)
-                             .count());
+            ms.push_back(
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                    .count());
             cpu_ms.push_back(1000.0 * double(std::clock() - cpu_start) / CLOCKS_PER_SEC);
         }
     }
@@ -213,8 +213,8 @@ void render_large(benchmark::State& state, const BenchConfig* config) {
     const auto volume = std::make_shared<const Volume>(load_volume(config->large));
     WeightFile file = load_weights_json(config->large_weights);
     const RenderScene scene =
-        make_weight_scene(volume, file.spec.value_or(FeatureSpec::paper_scalar()),
-                          file.weight_sets, LiveChoice::LastLive, file.styles);
+        make_weight_scene(volume, file.spec.value_or(FeatureSpec::paper_scalar()), file.weight_sets,
+                          LiveChoice::LastLive, file.styles);
     LargeView whole(config->size, scene, file.weight_sets, BrickMode::Off);
     LargeView bricked(config->size, scene, file.weight_sets, BrickMode::On);
     for (auto _ : state)
