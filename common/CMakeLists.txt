@@ -39,6 +39,18 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   endforeach()
 endif()
 
+# HDF5 (Debian's serial build) for common/volume/hdf5_file.cpp alone, the one file that includes
+# hdf5.h: its include path reaches only that file's flags (as a system header), its library is
+# linked only, so no other file's compile line changes.
+pkg_check_modules(HDF5 REQUIRED hdf5-serial)
+set(hdf5_flags)
+foreach(dir IN LISTS HDF5_INCLUDE_DIRS)
+  list(APPEND hdf5_flags -isystem ${dir})
+endforeach()
+set_source_files_properties(${CMAKE_SOURCE_DIR}/common/volume/hdf5_file.cpp
+                            PROPERTIES COMPILE_OPTIONS "${hdf5_flags}")
+target_link_libraries(volpaint_volume PRIVATE ${HDF5_LINK_LIBRARIES})
+
 volpaint_folder_library(volpaint_features common/features)
 target_link_libraries(volpaint_features PUBLIC volpaint_volume)
 

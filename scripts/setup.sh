@@ -28,7 +28,9 @@ cd "$(dirname "$0")/.."
 # python3-xlib for the test's drag and drop (tests/gui/xdnd_drop.py speaks XDND); libtiff-dev so
 # every page of a TIFF stack is checked before ITK reads it; GNU time (time) for the peak memory
 # the tests of hostile files (scripts/bounded_reading_test.sh, scripts/limits_test.sh) and the
-# benchmarks measure.
+# benchmarks measure; libhdf5-dev (serial) for HDF5 volumes, ilastik exports and BigDataViewer
+# pyramids behind one adapter (common/volume/hdf5_file.cpp), and h5py to write the HDF5 test files
+# and check what volpaint writes (tests/data/write_hdf5_volumes.py).
 packages=(
   build-essential cmake pkg-config
   libglfw3-dev libglm-dev libasio-dev nlohmann-json3-dev libcli11-dev
@@ -39,6 +41,7 @@ packages=(
   python3-numpy python3-scipy python3-nibabel python3-sklearn
   libdeflate-dev help2man libinsighttoolkit5-dev dcm2niix python3-pydicom dcmtk libvtk9-dev
   libgtk-3-dev fonts-dejavu-core x11-xserver-utils imagemagick python3-xlib libtiff-dev time
+  libhdf5-dev python3-h5py
 )
 
 missing=()

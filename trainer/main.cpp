@@ -21,6 +21,7 @@
 #include "protocol/tls_options.h"
 #include "protocol/token_source.h"
 #include "trainer/batch/apply_classifier.h"
+#include "trainer/batch/convert_to_bdv.h"
 #include "trainer/batch/headless.h"
 #include "trainer/batch/mask_strokes.h"
 #include "trainer/batch/stroke_script.h"
@@ -41,6 +42,7 @@ struct TrainerFlags {
     WindowOptions w;
     std::string file;  // the positional FILE: --volume, as a file manager passes it
     std::string apply;
+    std::string convert_to_bdv, output;
     bool headless = false, serve = false, reject_nonfinite = false, print_volume = false;
     double max_memory_mb = 0;
     double learning_rate = 0;  // 0: the optimiser's default
@@ -138,6 +140,11 @@ void declare_export_flags(cli::Program& cli, TrainerFlags& f) {
                "each material's surface at its ramp's centre, smoothed, in world mm (VTK)");
     cli::value(cli, "export-weights", f.o.export_weights, "OUT.json",
                "every material's weights, spec and style (volpaint-renderer --weights)");
+    cli::value(cli, "convert-to-bdv", f.convert_to_bdv, "IN",
+               "write IN as a BigDataViewer XML + HDF5 pyramid (Fiji opens it), with progress; "
+               "a run cut off continues where it stopped");
+    cli::value(cli, "output", f.output, "OUT.xml",
+               "--convert-to-bdv: the XML to write, its .h5 beside it (default: beside IN)");
 }
 
 void declare_serving_flags(cli::Program& cli, TrainerFlags& f) {
@@ -349,6 +356,8 @@ int main(int argc, char** argv) {
             std::printf("%s\n", describe(load_volume(flags.o.volume, flags.o.load)).c_str());
         else if (!flags.apply.empty())
             apply_classifier(apply_options(flags));
+        else if (!flags.convert_to_bdv.empty())
+            convert_to_bdv(flags.convert_to_bdv, flags.output, flags.o.load);
         else if (!flags.headless && display_available()) {
             window_mode = true;
             run_window_mode(flags);

@@ -33,6 +33,8 @@ struct LoadOptions {
     // Let a header's data-file reference (NRRD, MetaImage, raw sidecar) leave the header's folder
     // (data_file_reference.h); off, such a header is refused.
     bool allow_outside_data_files = false;
+    // The dataset to read from an HDF5 file holding several (its path, e.g. /exported_data).
+    std::string dataset{};
 };
 
 // Half of physical memory: the default limit above.

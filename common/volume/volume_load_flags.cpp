@@ -16,6 +16,8 @@ void declare_volume_load_flags(cli::Program& cli, LoadOptions& load) {
     cli::flag(
         cli, "keep-file-axes", load.keep_file_axes,
         "keep the file's voxel order (default: reorder to the closest RAS order, losslessly)");
+    cli::value(cli, "dataset", load.dataset, "PATH",
+               "the dataset to read from an HDF5 file holding several (e.g. /exported_data)");
     cli::flag(cli, "allow-outside-data-files", load.allow_outside_data_files,
               "let a NRRD, MetaImage or raw sidecar header read data files outside its own folder");
 }

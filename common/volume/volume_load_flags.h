@@ -1,7 +1,7 @@
 #pragma once
 // The command-line flags that steer how a volume is read, the same on every program that loads
 // one (the trainer and the renderer): --dicom-series, --spacing, --keep-file-axes,
-// --allow-outside-data-files.
+// --allow-outside-data-files, --dataset.
 #include <string>
 
 #include "common/base/cli.h"

@@ -1,0 +1,102 @@
+// BigDataViewer HDF5 speed: writing an N^3 uint16 volume with its pyramid (write_bdv, from a
+// source in memory), then reading its level 0 back chunk by chunk (open_hdf5_source), for the
+// chunk edges given. MB/s counts level 0's bytes (N^3 x 2), the pyramid's eighth more included
+// in the write's time.
+// Usage: volpaint-bench-bdv DIR [N] [CHUNK...]
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "common/volume/bdv_writer.h"
+#include "common/volume/hdf5_source.h"
+#include "tests/bench/bench_main.h"
+
+namespace volpaint {
+namespace {
+
+// An N^3 uint16 volume held in memory, read row by row.
+class BufferSource final : public VoxelSource {
+  public:
+    explicit BufferSource(std::int64_t n) : voxels_(static_cast<std::size_t>(n * n * n)) {
+        layout_.type = DataType::UInt16;
+        layout_.levels = {SourceLevel{.dims = {n, n, n}}};
+        for (std::size_t i = 0; i < voxels_.size(); ++i)
+            voxels_[i] = static_cast<std::uint16_t>((i * 2654435761u) >> 20);
+    }
+    const SourceLayout& layout() const override { return layout_; }
+    std::string name() const override { return "buffer"; }
+    void read(int, const VoxelBox& box, std::span<std::byte> out) const override {
+        const Dims& d = layout_.dims();
+        const std::size_t row = static_cast<std::size_t>(box.hi[0] - box.lo[0]) * 2;
+        std::size_t at = 0;
+        for (std::int64_t z = box.lo[2]; z < box.hi[2]; ++z)
+            for (std::int64_t y = box.lo[1]; y < box.hi[1]; ++y, at += row)
+                std::memcpy(out.data() + at, voxels_.data() + (z * d.y + y) * d.x + box.lo[0], row);
+    }
+
+  private:
+    SourceLayout layout_;
+    std::vector<std::uint16_t> voxels_;
+};
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+double read_chunk_by_chunk(const std::string& xml) {
+    const auto source = open_hdf5_source(xml);
+    const SourceLevel& level = source->layout().levels.front();
+    const auto [cx, cy, cz] = level.chunk;
+    std::vector<std::byte> box_bytes;
+    const auto start = std::chrono::steady_clock::now();
+    for (std::int64_t z = 0; z < level.dims.z; z += cz)
+        for (std::int64_t y = 0; y < level.dims.y; y += cy)
+            for (std::int64_t x = 0; x < level.dims.x; x += cx) {
+                const VoxelBox box{{x, y, z},
+                                   {std::min(x + cx, level.dims.x), std::min(y + cy, level.dims.y),
+                                    std::min(z + cz, level.dims.z)}};
+                box_bytes.resize(static_cast<std::size_t>(box.count()) * 2);
+                source->read(0, box, box_bytes);
+            }
+    return seconds_since(start);
+}
+
+int run(int argc, char** argv) {
+    if (argc < 2) throw std::invalid_argument("usage: volpaint-bench-bdv DIR [N] [CHUNK...]");
+    const std::filesystem::path dir = argv[1];
+    const std::int64_t n = argc > 2 ? std::stoll(argv[2]) : 512;
+    std::vector<int> chunks;
+    for (int i = 3; i < argc; ++i) chunks.push_back(std::stoi(argv[i]));
+    if (chunks.empty()) chunks = {64, 32};
+    std::filesystem::create_directories(dir);
+    const BufferSource source(n);
+    const double mb = static_cast<double>(n * n * n * 2) / 1e6;
+    for (const int chunk : chunks) {
+        const std::string xml = (dir / ("bench_" + std::to_string(chunk) + ".xml")).string();
+        std::filesystem::remove(xml);
+        std::filesystem::remove(bdv_hdf5_path(xml));
+        auto start = std::chrono::steady_clock::now();
+        write_bdv(source, xml, {}, {.chunk = chunk});
+        const double write_s = seconds_since(start);
+        const double read_s = read_chunk_by_chunk(xml);
+        std::printf(
+            "chunk %d: write %.2f s (%.0f MB/s), read level 0 chunk by chunk %.2f s (%.0f MB/s)\n",
+            chunk, write_s, mb / write_s, read_s, mb / read_s);
+        const std::string tag = std::to_string(n) + "_chunk" + std::to_string(chunk);
+        std::printf("figure bdv_write_%s_mb_s %.0f MB/s\n", tag.c_str(), mb / write_s);
+        std::printf("figure bdv_read_%s_mb_s %.0f MB/s\n", tag.c_str(), mb / read_s);
+        std::filesystem::remove(xml);
+        std::filesystem::remove(bdv_hdf5_path(xml));
+    }
+    return 0;
+}
+
+}  // namespace
+}  // namespace volpaint
+
+int main(int argc, char** argv) {
+    return volpaint::run_bench_main("volpaint-bench-bdv", volpaint::run, argc, argv);
+}
