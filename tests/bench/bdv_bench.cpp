@@ -1,8 +1,7 @@
 // BigDataViewer HDF5 speed: writing an N^3 uint16 volume with its pyramid (write_bdv, from a
-// source in memory), then reading its level 0 back chunk by chunk (open_hdf5_source), for the
-// chunk edges given. MB/s counts level 0's bytes (N^3 x 2), the pyramid's eighth more included
-// in the write's time.
-// Usage: volpaint-bench-bdv DIR [N] [CHUNK...]
+// source in memory), or reading a written file's level 0 chunk by chunk (open_hdf5_source). MB/s
+// counts level 0's bytes (N^3 x 2), the pyramid's eighth more included in the write's time. Usage:
+// volpaint-bench-bdv write OUT.xml N CHUNK | read OUT.xml TAG
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -46,9 +45,8 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-double read_chunk_by_chunk(const std::string& xml) {
-    const auto source = open_hdf5_source(xml);
-    const SourceLevel& level = source->layout().levels.front();
+double read_chunk_by_chunk(const VoxelSource& source) {
+    const SourceLevel& level = source.layout().levels.front();
     const auto [cx, cy, cz] = level.chunk;
     std::vector<std::byte> box_bytes;
     const auto start = std::chrono::steady_clock::now();
@@ -59,38 +57,43 @@ double read_chunk_by_chunk(const std::string& xml) {
                                    {std::min(x + cx, level.dims.x), std::min(y + cy, level.dims.y),
                                     std::min(z + cz, level.dims.z)}};
                 box_bytes.resize(static_cast<std::size_t>(box.count()) * 2);
-                source->read(0, box, box_bytes);
+                source.read(0, box, box_bytes);
             }
     return seconds_since(start);
 }
 
-int run(int argc, char** argv) {
-    if (argc < 2) throw std::invalid_argument("usage: volpaint-bench-bdv DIR [N] [CHUNK...]");
-    const std::filesystem::path dir = argv[1];
-    const std::int64_t n = argc > 2 ? std::stoll(argv[2]) : 512;
-    std::vector<int> chunks;
-    for (int i = 3; i < argc; ++i) chunks.push_back(std::stoi(argv[i]));
-    if (chunks.empty()) chunks = {64, 32};
-    std::filesystem::create_directories(dir);
+void write_file(const std::string& xml, std::int64_t n, int chunk) {
     const BufferSource source(n);
-    const double mb = static_cast<double>(n * n * n * 2) / 1e6;
-    for (const int chunk : chunks) {
-        const std::string xml = (dir / ("bench_" + std::to_string(chunk) + ".xml")).string();
-        std::filesystem::remove(xml);
-        std::filesystem::remove(bdv_hdf5_path(xml));
-        auto start = std::chrono::steady_clock::now();
-        write_bdv(source, xml, {}, {.chunk = chunk});
-        const double write_s = seconds_since(start);
-        const double read_s = read_chunk_by_chunk(xml);
-        std::printf(
-            "chunk %d: write %.2f s (%.0f MB/s), read level 0 chunk by chunk %.2f s (%.0f MB/s)\n",
-            chunk, write_s, mb / write_s, read_s, mb / read_s);
-        const std::string tag = std::to_string(n) + "_chunk" + std::to_string(chunk);
-        std::printf("figure bdv_write_%s_mb_s %.0f MB/s\n", tag.c_str(), mb / write_s);
-        std::printf("figure bdv_read_%s_mb_s %.0f MB/s\n", tag.c_str(), mb / read_s);
-        std::filesystem::remove(xml);
-        std::filesystem::remove(bdv_hdf5_path(xml));
-    }
+    std::filesystem::remove(xml);
+    std::filesystem::remove(bdv_hdf5_path(xml));
+    const auto start = std::chrono::steady_clock::now();
+    write_bdv(source, xml, {}, {.chunk = chunk});
+    const double s = seconds_since(start), mb = static_cast<double>(n * n * n * 2) / 1e6;
+    std::printf("write %lld^3 chunk %d: %.2f s, %.0f MB/s\n", static_cast<long long>(n), chunk, s,
+                mb / s);
+    std::printf("figure bdv_write_%lld_chunk%d_mb_s %.0f MB/s\n", static_cast<long long>(n), chunk,
+                mb / s);
+}
+
+void read_file(const std::string& xml, const std::string& tag) {
+    const auto source = open_hdf5_source(xml);
+    const SourceLevel& level = source->layout().levels.front();
+    const double s = read_chunk_by_chunk(*source),
+                 mb = static_cast<double>(level.dims.count() * 2) / 1e6;
+    std::printf("read %s chunk by chunk (%d^3): %.3f s, %.0f MB/s\n", tag.c_str(), level.chunk[0],
+                s, mb / s);
+    std::printf("figure bdv_read_%s_chunk%d_mb_s %.0f MB/s\n", tag.c_str(), level.chunk[0], mb / s);
+}
+
+int run(int argc, char** argv) {
+    const std::string mode = argc > 1 ? argv[1] : "";
+    if (mode == "write" && argc == 5)
+        write_file(argv[2], std::stoll(argv[3]), std::stoi(argv[4]));
+    else if (mode == "read" && argc == 4)
+        read_file(argv[2], argv[3]);
+    else
+        throw std::invalid_argument(
+            "usage: volpaint-bench-bdv write OUT.xml N CHUNK | read OUT.xml TAG");
     return 0;
 }
 
