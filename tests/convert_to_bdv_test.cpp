@@ -19,13 +19,18 @@ using testing::Hdf5Files;
 
 const char* const kColin27 = "/usr/share/mricron/templates/ch2.nii.gz";
 
-TEST(ConvertToBdv, TheOutputGoesBesideTheInputWithoutItsExtensions) {
+class ConvertToBdv : public ::testing::Test {
+  protected:
+    static void TearDownTestSuite() { Hdf5Files::remove(); }
+};
+
+TEST_F(ConvertToBdv, TheOutputGoesBesideTheInputWithoutItsExtensions) {
     EXPECT_EQ(default_bdv_output("/data/head.nii.gz"), "/data/head.xml");
     EXPECT_EQ(default_bdv_output("scan.ome.h5"), "scan.ome.xml");
     EXPECT_EQ(default_bdv_output("pyramid.xml"), "pyramid-bdv.xml");
 }
 
-TEST(ConvertToBdv, Colin27BecomesAPyramidOfItsOwnVoxels) {
+TEST_F(ConvertToBdv, Colin27BecomesAPyramidOfItsOwnVoxels) {
     if (!fs::exists(kColin27)) GTEST_SKIP() << "mricron-data (Colin27) is not installed";
     if (!Hdf5Files::reason_missing().empty()) GTEST_SKIP() << Hdf5Files::reason_missing();
     const fs::path dir = volpaint::testing::scratch_dir();
@@ -52,7 +57,7 @@ TEST(ConvertToBdv, Colin27BecomesAPyramidOfItsOwnVoxels) {
     EXPECT_EQ(wrong, 0);
 }
 
-TEST(ConvertToBdv, AnHdf5InputItCannotReadIsRefusedLeavingNothing) {
+TEST_F(ConvertToBdv, AnHdf5InputItCannotReadIsRefusedLeavingNothing) {
     if (!Hdf5Files::reason_missing().empty()) GTEST_SKIP() << Hdf5Files::reason_missing();
     const fs::path dir = volpaint::testing::scratch_dir();
     const std::string xml = (dir / "out.xml").string();
@@ -67,7 +72,6 @@ TEST(ConvertToBdv, AnHdf5InputItCannotReadIsRefusedLeavingNothing) {
         "volpaint-trainer", "--convert-to-bdv " + several + " --dataset /raw --output " + xml);
     EXPECT_EQ(chosen.exit_code, 0) << chosen.output;
     EXPECT_TRUE(Hdf5Files::check_bdv(xml).first);
-    Hdf5Files::remove();
 }
 
 }  // namespace

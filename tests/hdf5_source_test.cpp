@@ -175,6 +175,9 @@ TEST_F(Hdf5Source, BrokenFilesAreRefusedNamingFileDatasetAndReason) {
     EXPECT_NE(levels.find("bad_levels.h5:/t00000/s00/1/cells"), std::string::npos) << levels;
     EXPECT_NE(levels.find("resolutions"), std::string::npos) << levels;
     EXPECT_NE(open_error(dir() / "missing.h5").find("no such file"), std::string::npos);
+    const std::string flat = open_error(dir() / "bdv_flat.h5");
+    EXPECT_NE(flat.find("bdv_flat.h5:/t00000/s00/0/cells: is 8x8, not 3-D"), std::string::npos)
+        << flat;
     for (const auto& [file, type] :
          {std::pair{"complex.h5", "compound"}, std::pair{"int64.h5", "64-bit signed integer"},
           std::pair{"strings.h5", "string"}}) {

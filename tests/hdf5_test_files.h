@@ -45,7 +45,7 @@ class Hdf5Files {
     // equal to `reference`, uint16 x fastest, when given); its complaint otherwise.
     static std::pair<bool, std::string> check_bdv(const std::string& xml,
                                                   const std::string& reference = "") {
-        const auto out = dir().string() + ".check.txt";
+        const auto out = (dir() / "check.txt").string();
         const int status = std::system(
             (command("check-bdv") + " " + xml + " " + reference + " >" + out + " 2>&1").c_str());
         std::ifstream in(out);

@@ -175,6 +175,9 @@ void check_type(const std::string& name, const hdf5::DatasetShape& shape) {
 // One dataset, its axes and its stored type; the layout's level 0.
 void describe_volume(const std::string& name, const hdf5::Dataset& set, Roles roles, Opened& o) {
     const hdf5::DatasetShape shape = set.shape();
+    if (shape.dims.size() != roles.size())
+        throw VolumeError(name, "is " + shape_text(shape.dims) + ", not " +
+                                    std::to_string(roles.size()) + "-D");
     check_type(name, shape);
     Dims dims{1, 1, 1};
     std::array<int, 3> chunk{kDefaultChunk, kDefaultChunk, kDefaultChunk};

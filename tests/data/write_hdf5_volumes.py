@@ -188,6 +188,10 @@ def write_broken(d, index):
     with h5py.File(os.path.join(d, "strings.h5"), "w") as f:
         f.create_dataset("volume", data=np.array([[[b"ab"] * 3] * 3] * 3))
     write_bdv(d, index, name="bad_levels", bad_level=True)
+    with h5py.File(os.path.join(d, "bdv_flat.h5"), "w") as f:  # a pyramid of one 2-D level
+        f["s00/resolutions"] = np.array([[1, 1, 1]], dtype=np.float64)
+        f["s00/subdivisions"] = np.array([[8, 8, 1]], dtype=np.int32)
+        f["t00000/s00/0/cells"] = np.zeros((8, 8), dtype=np.int16)
     with open(os.path.join(d, "not_hdf5.h5"), "w") as f:
         f.write("plain text, not HDF5\n")
 
