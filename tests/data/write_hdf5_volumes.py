@@ -209,14 +209,11 @@ def write(d):
 
 def mean_2x2x2(level):
     """Round-half-up mean of each 2x2x2 block (zyx), the voxels present at odd edges."""
-    z, y, x = level.shape
-    pz, py, px = (z + 1) // 2 * 2, (y + 1) // 2 * 2, (x + 1) // 2 * 2
-    values = np.zeros((pz, py, px), np.int64)
-    counts = np.zeros((pz, py, px), np.int64)
-    values[:z, :y, :x] = level
-    counts[:z, :y, :x] = 1
-    s = values.reshape(pz // 2, 2, py // 2, 2, px // 2, 2).sum(axis=(1, 3, 5))
-    n = counts.reshape(pz // 2, 2, py // 2, 2, px // 2, 2).sum(axis=(1, 3, 5))
+    padded = np.pad(level, [(0, n % 2) for n in level.shape])
+    z, y, x = (n // 2 for n in padded.shape)
+    s = padded.reshape(z, 2, y, 2, x, 2).sum(axis=(1, 3, 5), dtype=np.int64)
+    per_axis = [np.array([2] * (n // 2) + [1] * (n % 2)) for n in level.shape]
+    n = per_axis[0][:, None, None] * per_axis[1][None, :, None] * per_axis[2][None, None, :]
     return (2 * s + n) // (2 * n)
 
 
@@ -239,7 +236,7 @@ def check_bdv(xml_path, reference=None):
             expected = [-(-n // int(r)) for n, r in zip(size, resolutions[k])]
             assert list(reversed(cells.shape)) == expected, \
                 f"level {k} is {cells.shape[::-1]}, resolutions say {expected}"
-            levels.append(cells[...].view(np.uint16).astype(np.int64))
+            levels.append(cells[...].view(np.uint16))
         assert list(reversed(levels[0].shape)) == size, "level 0 size"
         assert max(levels[-1].shape) <= 64, "the top level is larger than 64"
         for k in range(1, len(levels)):
