@@ -4,6 +4,9 @@
 #include <cstdint>
 #include <cstring>
 #include <stdexcept>
+#include <type_traits>
+#include <utility>
+#include <vector>
 
 namespace volpaint {
 
@@ -30,9 +33,46 @@ T mean_of(double sum, std::int64_t n) {
     }
 }
 
+// One channel, the common case, fast: at an odd edge the last plane, row or voxel stands in for
+// the missing one. That doubles the sum and the count alike, so every mean is of 8 values and
+// equals the mean of the voxels present exactly (integers: (2 * 2s + 2n) / (2 * 2n) rounds as
+// (2s + n) / 2n; floats: scaling by a power of two is exact).
+template <typename T>
+void downsample_scalar(std::span<const std::byte> finer_bytes, const VoxelBox& coarse,
+                       const VoxelBox& fine, std::span<std::byte> out_bytes) {
+    using Sum = std::conditional_t<std::is_floating_point_v<T>, double, std::int64_t>;
+    std::vector<T> f(finer_bytes.size() / sizeof(T));
+    std::memcpy(f.data(), finer_bytes.data(), finer_bytes.size());
+    std::vector<T> out(static_cast<std::size_t>(coarse.count()));
+    const std::int64_t fx = fine.hi[0] - fine.lo[0], fy = fine.hi[1] - fine.lo[1];
+    const auto pair = [&](std::int64_t c, int axis) {
+        const std::int64_t first = 2 * c - fine.lo[axis];
+        return std::pair{first, std::min(2 * c + 1, fine.hi[axis] - 1) - fine.lo[axis]};
+    };
+    std::size_t at = 0;
+    for (std::int64_t z = coarse.lo[2]; z < coarse.hi[2]; ++z) {
+        const auto [k0, k1] = pair(z, 2);
+        for (std::int64_t y = coarse.lo[1]; y < coarse.hi[1]; ++y) {
+            const auto [j0, j1] = pair(y, 1);
+            const T* a = f.data() + (k0 * fy + j0) * fx;
+            const T* b = f.data() + (k0 * fy + j1) * fx;
+            const T* c = f.data() + (k1 * fy + j0) * fx;
+            const T* d = f.data() + (k1 * fy + j1) * fx;
+            for (std::int64_t x = coarse.lo[0]; x < coarse.hi[0]; ++x) {
+                const auto [i0, i1] = pair(x, 0);
+                const Sum sum = Sum(a[i0]) + Sum(a[i1]) + Sum(b[i0]) + Sum(b[i1]) + Sum(c[i0]) +
+                                Sum(c[i1]) + Sum(d[i0]) + Sum(d[i1]);
+                out[at++] = mean_of<T>(static_cast<double>(sum), 8);
+            }
+        }
+    }
+    std::memcpy(out_bytes.data(), out.data(), out_bytes.size());
+}
+
 template <typename T>
 void downsample_typed(std::span<const std::byte> finer_bytes, const VoxelBox& coarse,
                       const VoxelBox& fine, int channels, std::span<std::byte> out_bytes) {
+    if (channels == 1) return downsample_scalar<T>(finer_bytes, coarse, fine, out_bytes);
     const std::int64_t fx = fine.hi[0] - fine.lo[0], fy = fine.hi[1] - fine.lo[1];
     const std::int64_t nc = channels;
     std::size_t at = 0;
