@@ -11,6 +11,7 @@
 #include "common/base/volume_error.h"
 #include "common/volume/bdv_xml.h"
 #include "common/volume/hdf5_file.h"
+#include "common/volume/read_checks.h"
 
 namespace volpaint {
 
@@ -50,7 +51,8 @@ class Hdf5Source final : public VoxelSource {
     std::string name() const override { return o_.name; }
 
     void read(int level, const VoxelBox& box, std::span<std::byte> out) const override {
-        check(level, box, out.size());
+        check_read(o_.layout, level, box, out.size(), o_.name);
+        if (box.empty()) return;
         hdf5::Extent offset, count;
         for (const char role : o_.roles) {
             const int axis = role == 'x' ? 0 : role == 'y' ? 1 : role == 'z' ? 2 : -1;
@@ -77,18 +79,6 @@ class Hdf5Source final : public VoxelSource {
         for (const char r : roles)
             if (r != '?' && r != 't') kept += r;
         return kept == "zyx" || kept == "zyxc" || kept == "yx" || kept == "yxc";
-    }
-
-    void check(int level, const VoxelBox& box, std::size_t bytes) const {
-        if (level < 0 || level >= static_cast<int>(o_.levels.size()))
-            throw VolumeError(o_.name, "no level " + std::to_string(level));
-        const Dims& d = o_.layout.levels[static_cast<std::size_t>(level)].dims;
-        const std::int64_t size[3] = {d.x, d.y, d.z};
-        for (int a = 0; a < 3; ++a)
-            if (box.lo[a] < 0 || box.hi[a] > size[a] || box.lo[a] >= box.hi[a])
-                throw VolumeError(o_.name, "box outside level " + std::to_string(level));
-        if (bytes != static_cast<std::size_t>(box.count()) * voxel_bytes(o_.layout))
-            throw VolumeError(o_.name, "the buffer does not fit the box");
     }
 
     // From the file's axis order (C order of `count`) to channel, x, y, z.
@@ -176,8 +166,8 @@ void check_type(const std::string& name, const hdf5::DatasetShape& shape) {
 void describe_volume(const std::string& name, const hdf5::Dataset& set, Roles roles, Opened& o) {
     const hdf5::DatasetShape shape = set.shape();
     if (shape.dims.size() != roles.size())
-        throw VolumeError(name, "is " + shape_text(shape.dims) + ", not " +
-                                    std::to_string(roles.size()) + "-D");
+        throw VolumeError(
+            name, "is " + shape_text(shape.dims) + ", not " + std::to_string(roles.size()) + "-D");
     check_type(name, shape);
     Dims dims{1, 1, 1};
     std::array<int, 3> chunk{kDefaultChunk, kDefaultChunk, kDefaultChunk};

@@ -1,5 +1,6 @@
 #include "trainer/batch/convert_to_bdv.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -8,31 +9,50 @@
 
 #include "common/base/volume_error.h"
 #include "common/volume/bdv_writer.h"
-#include "common/volume/hdf5_source.h"
+#include "common/volume/brick_grid.h"
+#include "common/volume/open_source.h"
 #include "common/volume/pyramid.h"
+#include "common/volume/read_checks.h"
+#include "common/volume/read_values.h"
 #include "trainer/batch/progress_reporter.h"
 
 namespace volpaint {
 
 namespace {
 
-// How a loaded volume's float values become BigDataViewer's 16-bit voxels: exactly when they are
-// integers that fit uint16 or int16 (every 8- and 16-bit file, scaled or not), else quantised
-// over their range (value = stored * slope + inter, the ValueMap written beside the voxels).
+// The stored types BigDataViewer's 16-bit voxels hold exactly (bdv_writer.h).
+bool bdv_holds(const SourceLayout& layout) {
+    const DataType t = layout.type;
+    return layout.channels == 1 && (t == DataType::UInt8 || t == DataType::Int8 ||
+                                    t == DataType::UInt16 || t == DataType::Int16);
+}
+
+// How other values (float32 stored, or a volume loaded whole as floats) become 16-bit voxels:
+// exactly when they are integers that fit uint16 or int16 (every 8- and 16-bit file, scaled or
+// not), else quantised over their range (value = stored * slope + inter, the ValueMap written
+// beside the voxels).
 struct Encoding {
     DataType type = DataType::UInt16;
     ValueMap map;
     bool quantised = false;
 };
 
-Encoding encoding_for(const Volume& volume) {
+// One pass over the values, brick by brick.
+Encoding encoding_for(const VoxelSource& source) {
     bool integers = true;
     float lo = std::numeric_limits<float>::max(), hi = std::numeric_limits<float>::lowest();
-    for (const float v : volume.data()) {
-        if (!std::isfinite(v)) continue;
-        lo = std::min(lo, v);
-        hi = std::max(hi, v);
-        integers = integers && v == std::round(v);
+    const BrickGrid grid(source.layout().dims());
+    std::vector<float> values;
+    for (std::int64_t i = 0; i < grid.brick_count(); ++i) {
+        const VoxelBox box = grid.box(grid.unlinear(i));
+        values.resize(static_cast<std::size_t>(box.count()));
+        read_values(source, 0, box, values);
+        for (const float v : values) {
+            if (!std::isfinite(v)) continue;
+            lo = std::min(lo, v);
+            hi = std::max(hi, v);
+            integers = integers && v == std::round(v);
+        }
     }
     if (lo > hi) lo = hi = 0;  // nothing finite
     if (integers && lo >= 0 && hi <= 65535) return {DataType::UInt16, {}, false};
@@ -41,27 +61,27 @@ Encoding encoding_for(const Volume& volume) {
     return {DataType::UInt16, {slope, lo}, true};
 }
 
-// A volume held in memory, read as its 16-bit encoding.
-class EncodedVolume final : public VoxelSource {
+// A one-channel source read as its 16-bit encoding.
+class EncodedSource final : public VoxelSource {
   public:
-    EncodedVolume(const Volume& volume, const Encoding& encoding, std::string name)
-        : volume_(volume), encoding_(encoding), name_(std::move(name)) {
+    EncodedSource(const VoxelSource& source, const Encoding& encoding)
+        : source_(source), encoding_(encoding) {
         layout_.type = encoding.type;
-        layout_.spacing = volume.spacing();
-        layout_.orientation = volume.orientation;
+        layout_.spacing = source.layout().spacing;
+        layout_.orientation = source.layout().orientation;
         layout_.map = encoding.map;
-        layout_.levels = {SourceLevel{.dims = volume.dims()}};
+        layout_.levels = {SourceLevel{.dims = source.layout().dims()}};
     }
     const SourceLayout& layout() const override { return layout_; }
-    std::string name() const override { return name_; }
-    void read(int, const VoxelBox& box, std::span<std::byte> out) const override {
-        std::size_t at = 0;
-        for (std::int64_t z = box.lo[2]; z < box.hi[2]; ++z)
-            for (std::int64_t y = box.lo[1]; y < box.hi[1]; ++y)
-                for (std::int64_t x = box.lo[0]; x < box.hi[0]; ++x, at += 2) {
-                    const std::uint16_t bits = encode(volume_.at(x, y, z));
-                    std::memcpy(out.data() + at, &bits, 2);
-                }
+    std::string name() const override { return source_.name(); }
+    void read(int level, const VoxelBox& box, std::span<std::byte> out) const override {
+        check_read(layout_, level, box, out.size(), name());
+        std::vector<float> values(static_cast<std::size_t>(box.count()));
+        read_values(source_, 0, box, values);
+        for (std::size_t i = 0; i < values.size(); ++i) {
+            const std::uint16_t bits = encode(values[i]);
+            std::memcpy(out.data() + i * 2, &bits, 2);
+        }
     }
 
   private:
@@ -76,9 +96,8 @@ class EncodedVolume final : public VoxelSource {
         return static_cast<std::uint16_t>(v);
     }
 
-    const Volume& volume_;
+    const VoxelSource& source_;
     Encoding encoding_;
-    std::string name_;
     SourceLayout layout_;
 };
 
@@ -115,17 +134,21 @@ void convert_to_bdv(const std::string& input, const std::string& output, const L
         throw VolumeError(out, "a BigDataViewer output is an .xml (its .h5 goes beside it)");
     if (std::filesystem::absolute(out) == std::filesystem::absolute(input))
         throw VolumeError(out, "is the input itself");
-    if (is_hdf5_path(input)) {
-        write_with_progress(*open_hdf5_source(input, load.dataset, load), out);
-        return;
-    }
-    const Volume volume = load_volume(input, load);
-    const Encoding encoding = encoding_for(volume);
+    // Converting is how a file that cannot be read in pieces (a .nii.gz) is made one that can:
+    // such a file is loaded whole whatever the memory budget (the memory limit still holds).
+    LoadOptions whole = load;
+    whole.memory_budget = std::numeric_limits<std::uint64_t>::max();
+    const auto source = open_source(input, whole);
+    if (bdv_holds(source->layout())) return write_with_progress(*source, out);
+    if (source->layout().channels != 1)
+        throw VolumeError(input, std::to_string(source->layout().channels) +
+                                     " channels; BigDataViewer's HDF5 holds one channel");
+    const Encoding encoding = encoding_for(*source);
     if (encoding.quantised)
         std::printf("%s holds non-integer values: quantised to 16 bits over %g..%g (step %g)\n",
                     input.c_str(), encoding.map.inter,
                     encoding.map.inter + 65535.0 * encoding.map.slope, encoding.map.slope);
-    write_with_progress(EncodedVolume(volume, encoding, input), out);
+    write_with_progress(EncodedSource(*source, encoding), out);
 }
 
 }  // namespace volpaint

@@ -1,7 +1,9 @@
 #pragma once
 // --convert-to-bdv: any volume volpaint reads, as BigDataViewer's XML + HDF5 pyramid
-// (common/volume/bdv_writer.h), with progress. An HDF5 input is read box by box; any other file
-// (a .nii.gz, which cannot be read in pieces) is loaded whole first.
+// (common/volume/bdv_writer.h), with progress. The input is opened with open_source: read in
+// pieces where its format allows (uncompressed files in place, TIFF pages, HDF5 chunks), loaded
+// whole otherwise (a .nii.gz, whatever the memory budget). 8- and 16-bit voxels are written as
+// stored; other values as 16-bit integers, exactly where they are integers, else quantised.
 #include <string>
 
 #include "common/volume/volume_io.h"
