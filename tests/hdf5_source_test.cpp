@@ -187,6 +187,35 @@ TEST_F(Hdf5Source, BrokenFilesAreRefusedNamingFileDatasetAndReason) {
     }
 }
 
+// The programs that hold a whole volume read these files through load_volume: the values of
+// level 0, the BigDataViewer voxel size, --dataset's choice.
+TEST_F(Hdf5Source, LoadVolumeReadsLevelZeroAsValues) {
+    const auto source = open_hdf5_source((dir() / "bdv.xml").string());
+    const Volume volume = load_volume((dir() / "bdv.xml").string());
+    ASSERT_EQ(volume.dims(), source->layout().dims());
+    EXPECT_FLOAT_EQ(volume.spacing().z, 2.0f);
+    EXPECT_EQ(volume.source.datatype, DataType::UInt16);
+    const auto stored = read_box(*source, 0, whole(volume.dims()));
+    std::int64_t wrong = 0;
+    for (std::size_t i = 0; i < volume.data().size(); ++i) {
+        std::uint16_t u;
+        std::memcpy(&u, stored.data() + i * 2, 2);
+        wrong += volume.data()[i] != static_cast<float>(u);
+    }
+    EXPECT_EQ(wrong, 0);
+    const Volume chosen =
+        load_volume((dir() / "several.h5").string(), LoadOptions{.dataset = "/labels/seg"});
+    EXPECT_EQ(chosen.dims(), (Dims{6, 5, 4}));
+    LoadOptions small;
+    small.max_bytes = 1000;
+    try {
+        load_volume((dir() / "plain.h5").string(), small);
+        ADD_FAILURE() << "a volume past the memory limit was loaded";
+    } catch (const VolumeError& e) {
+        EXPECT_NE(std::string(e.what()).find("plain.h5:/volume"), std::string::npos) << e.what();
+    }
+}
+
 // HDF5's serial build is not thread-safe: the adapter serialises, so reads from many threads
 // at once give the voxels one thread reads.
 TEST_F(Hdf5Source, ReadsFromSeveralThreadsAtOnceAgree) {

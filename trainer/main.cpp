@@ -63,7 +63,8 @@ void declare_volume_flags(cli::Program& cli, TrainerFlags& f) {
     cli.group("Volume");
     cli::value(cli, "volume", f.o.volume, "PATH",
                "volume: .nii[.gz], .hdr/.img (NIfTI-1/2, Analyze), .nrrd, .nhdr, .mha, .mhd, "
-               ".tif[f], .dcm, a DICOM series or TIFF folder, raw + .json sidecar");
+               ".tif[f], .dcm, a DICOM series or TIFF folder, raw + .json sidecar, .h5 (HDF5, "
+               "ilastik), a BigDataViewer .xml");
     declare_volume_load_flags(cli, f.o.load);
     cli::value(cli, "max-memory-mb", f.max_memory_mb, "MB",
                "refuse volumes larger than this in memory (0: half the RAM)")

@@ -14,6 +14,8 @@
 #include "common/base/byte_stream.h"
 #include "common/base/regular_file.h"
 #include "common/base/volume_error.h"
+#include "common/volume/hdf5_source.h"
+#include "common/volume/hdf5_volume.h"
 #include "common/volume/itk_reader.h"
 #include "common/volume/nifti_header.h"
 #include "common/volume/nifti_pair.h"
@@ -112,6 +114,7 @@ Volume load_in_file_axes(const std::string& path, const LoadOptions& options) {
     // FIFO that blocks the open or a device that never ends.
     if (!std::filesystem::exists(path)) throw VolumeError(path, "no such file");
     if (!std::filesystem::is_directory(path)) require_regular_file(path);
+    if (is_hdf5_path(path)) return load_hdf5_volume(path, options);
     const std::optional<ItkFormat> itk_format = itk_format_of(path);
     if (options.spacing && itk_format != ItkFormat::Tiff)
         throw VolumeError(path,

@@ -46,7 +46,8 @@ std::uint64_t default_memory_limit();
 // Chooses the reader by name: *.nii, *.nii.gz, *.hdr / *.img (pair; Analyze 7.5 when the header
 // has no NIfTI magic), *.json (raw sidecar), *.nrrd / *.nhdr, *.mha / *.mhd, *.tif / *.tiff, *.dcm
 // or a file with DICOM's "DICM" mark, a folder (a DICOM series, or a TIFF stack when it holds .tif
-// files), or a raw file whose sidecar is "<file>.json". Unless options.keep_file_axes, the voxels
+// files), *.h5 / *.hdf5 / a BigDataViewer *.xml (hdf5_volume.h: level 0, options.dataset), or a
+// raw file whose sidecar is "<file>.json". Unless options.keep_file_axes, the voxels
 // are then reordered to the closest RAS order (lossless; the matrix follows), so two files of one
 // scan give the same grid whatever order their writer chose.
 Volume load_volume(const std::string& path, const LoadOptions& options = {});
