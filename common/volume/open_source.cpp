@@ -8,6 +8,7 @@
 #include "common/base/volume_error.h"
 #include "common/volume/brick_cache.h"
 #include "common/volume/file_voxel_source.h"
+#include "common/volume/hdf5_source.h"
 #include "common/volume/in_memory_source.h"
 #include "common/volume/memory_budget.h"
 #include "common/volume/nifti_header.h"
@@ -70,8 +71,9 @@ std::unique_ptr<VoxelSource> in_memory(const std::string& path, const LoadOption
 std::unique_ptr<VoxelSource> open_source(const std::string& path, const LoadOptions& options) {
     if (!std::filesystem::exists(path)) throw VolumeError(path, "no such file");
     if (!std::filesystem::is_directory(path)) require_regular_file(path);
-    // HDF5 and BigDataViewer (.h5, .hdf5, a BigDataViewer .xml): open_hdf5_source is dispatched
-    // here, before the formats below.
+    // HDF5 and BigDataViewer (.h5, .hdf5, a BigDataViewer .xml), before the formats below: read
+    // chunk by chunk, a spacing given replacing the file's.
+    if (is_hdf5_path(path)) return open_hdf5_source(path, options.dataset, options);
     const std::optional<ItkFormat> itk = itk_format_of(path);
     if (options.spacing && itk != ItkFormat::Tiff)
         throw VolumeError(path,

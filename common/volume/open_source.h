@@ -1,7 +1,8 @@
 #pragma once
 // A volume file opened to be read in pieces (voxel_source.h). Uncompressed files are read in
 // place: .nii and .hdr/.img, raw + JSON sidecar, .mha/.mhd and .nrrd/.nhdr with raw voxels in one
-// file (file_voxel_source.h); TIFF stacks page by page (tiff_stack_source.h). Every other file
+// file (file_voxel_source.h); TIFF stacks page by page (tiff_stack_source.h); HDF5, ilastik and
+// BigDataViewer files chunk by chunk (hdf5_source.h). Every other file
 // (.nii.gz, DICOM, compressed NRRD or MetaImage, Analyze) is loaded whole by load_volume and
 // served from memory (in_memory_source.h). Each source presents the voxels, grid, spacing and
 // orientation load_volume gives for the same file, with one difference: a source read in place
