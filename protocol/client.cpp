@@ -77,4 +77,9 @@ std::shared_ptr<const Volume> Client::fetched_volume() const {
     return connection_->volume_fetch().volume();
 }
 
+const SourceDescription* Client::source() const {
+    const auto& s = connection_->source();
+    return s ? &*s : nullptr;
+}
+
 }  // namespace volpaint::protocol

@@ -28,6 +28,7 @@ class io_context;
 namespace volpaint::protocol {
 
 class ClientConnection;
+struct SourceDescription;  // protocol/source_description.h
 
 class Client {
   public:
@@ -61,6 +62,10 @@ class Client {
     void fetch_volume();
     const FetchProgress& volume_progress() const;
     std::shared_ptr<const Volume> fetched_volume() const;  // once Done and hash-checked
+
+    // What the server serves brick by brick (its newest SOURCE), or null; a RemoteSource
+    // (protocol/remote_source.h) fetches those bricks on a connection of its own.
+    const SourceDescription* source() const;
 
   private:
     std::unique_ptr<asio::io_context> owned_io_;    // declared first: outlives connection_

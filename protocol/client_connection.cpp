@@ -130,12 +130,7 @@ void ClientConnection::on_tls_handshake(const asio::error_code& ec) {
     const auto verdict = judge_trainer(options_.tls, options_.server.to_string(),
                                        peer_fingerprint(stream_->tls()->native_handle()));
     if (!verdict.trusted) return lose(verdict.message);
-    if (!verdict.message.empty()) {
-        if (options_.log)
-            options_.log(verdict.message);
-        else
-            write_whole_line(stderr, verdict.message);
-    }
+    if (!verdict.message.empty()) note(verdict.message);
     on_secured();
 }
 
@@ -211,6 +206,10 @@ void ClientConnection::handle(const Frame& frame) {
             return on_error(decode_error(frame));
         case MessageType::VolumeChunk:
             return on_volume_chunk(decode_volume_chunk(frame));
+        case MessageType::Source:
+            return on_source(decode_source(frame));
+        case MessageType::Brick:
+            return on_brick(decode_brick(frame), frame.payload.size());
         default:
             throw ProtocolError(ErrorCode::UnknownType,
                                 "unexpected " + to_string(frame.type) + " from the server");
@@ -230,6 +229,38 @@ void ClientConnection::on_welcome(const Welcome& welcome) {
         self.counters_.good_connects++;
     }));
     fetch_.on_connected();
+    if (bricks_) bricks_->on_connected();
+}
+
+void ClientConnection::attach_bricks(std::shared_ptr<BrickStore> store) {
+    bricks_ = std::make_unique<BrickFetch>(std::move(store));
+}
+
+void ClientConnection::bricks_wanted() {
+    if (!welcomed_ || !bricks_) return;
+    if (auto request = bricks_->next_request()) send(encode(*request));
+}
+
+void ClientConnection::on_source(const SourceDescription& source) {
+    source_ = source;
+    if (!bricks_) return;
+    bricks_->on_source(source, server_text());
+    bricks_wanted();
+}
+
+void ClientConnection::on_brick(const BrickMessage& brick, std::size_t payload_bytes) {
+    if (!bricks_) return;  // never asked for: nothing to check it against
+    if (const std::string line = bricks_->on_brick(brick, payload_bytes, server_text());
+        !line.empty())
+        note(line);
+    bricks_wanted();
+}
+
+void ClientConnection::note(const std::string& line) {
+    if (options_.log)
+        options_.log(line);
+    else
+        write_whole_line(stderr, line);
 }
 
 void ClientConnection::on_scene(Scene scene) {
@@ -344,6 +375,7 @@ void ClientConnection::drop_socket() {
 // Gives up this connection and schedules the next attempt; weights and scene stay.
 void ClientConnection::lose(const std::string& reason, bool already_reported) {
     last_error_ = already_reported ? reason : server_text() + ": " + reason;
+    if (bricks_) bricks_->store().set_connection_error(last_error_);
     counters_.disconnects++;
     drop_socket();
     ++epoch_;  // every handler of this connection is now void

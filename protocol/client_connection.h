@@ -43,6 +43,7 @@
 #include <asio.hpp>
 
 #include "common/learning/weight_set.h"
+#include "protocol/brick_fetch.h"
 #include "protocol/byte_stream.h"
 #include "protocol/client_options.h"
 #include "protocol/client_status.h"
@@ -61,6 +62,9 @@ class ClientConnection : public std::enable_shared_from_this<ClientConnection> {
     void start();  // begins the first connection (needs a shared_ptr owner: handlers hold weak)
     void poll();   // runs ready handlers for at most poll_budget, then updates state()
     void fetch_volume();
+    // Before start(): this connection fetches bricks into `store` (protocol/remote_source.h).
+    void attach_bricks(std::shared_ptr<BrickStore> store);
+    void bricks_wanted();  // the store's wanted lists changed: a request may be due
 
     ClientState state() const { return state_; }
     const std::string& last_error() const { return last_error_; }
@@ -72,6 +76,7 @@ class ClientConnection : public std::enable_shared_from_this<ClientConnection> {
     const std::optional<Scene>& scene() const { return scene_; }
     std::optional<SceneChange> take_scene_change() { return std::exchange(scene_change_, {}); }
     const VolumeFetch& volume_fetch() const { return fetch_; }
+    const std::optional<SourceDescription>& source() const { return source_; }
 
   private:
     using Clock = std::chrono::steady_clock;
@@ -95,6 +100,9 @@ class ClientConnection : public std::enable_shared_from_this<ClientConnection> {
     void request_volume();
     void start_fetch();
     void on_volume_chunk(const VolumeChunk& chunk);
+    void on_source(const SourceDescription& source);
+    void on_brick(const BrickMessage& brick, std::size_t payload_bytes);
+    void note(const std::string& line);  // options_.log, else standard error
     std::string weights_misfit(const WeightsMessage& message) const;
     void send(std::vector<std::uint8_t> frame);
     void write_next();
@@ -125,6 +133,8 @@ class ClientConnection : public std::enable_shared_from_this<ClientConnection> {
     std::optional<Scene> scene_;
     std::optional<SceneChange> scene_change_;
     VolumeFetch fetch_;  // with which request the server still owes an answer to
+    std::optional<SourceDescription> source_;  // the server's newest SOURCE
+    std::unique_ptr<BrickFetch> bricks_;       // only on a RemoteSource's connection
 
     // This connection's bytes.
     FrameDecoder decoder_{kMaxPayloadBytes};

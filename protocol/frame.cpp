@@ -18,6 +18,9 @@ constexpr EnumName<MessageType> kMessageNames[] = {
     {MessageType::Error, "ERROR"},
     {MessageType::VolumeRequest, "VOLUME_REQUEST"},
     {MessageType::VolumeChunk, "VOLUME_CHUNK"},
+    {MessageType::Source, "SOURCE"},
+    {MessageType::BrickRequest, "BRICK_REQUEST"},
+    {MessageType::Brick, "BRICK"},
 };
 }  // namespace
 
@@ -27,7 +30,7 @@ std::string to_string(MessageType type) {
 
 bool is_known(std::uint16_t type) {
     return type >= static_cast<std::uint16_t>(MessageType::Hello) &&
-           type <= static_cast<std::uint16_t>(MessageType::VolumeChunk);
+           type <= static_cast<std::uint16_t>(MessageType::Brick);
 }
 
 namespace {

@@ -19,9 +19,10 @@
 namespace volpaint::protocol {
 
 inline constexpr std::uint8_t kMagic[4] = {'V', 'P', 'W', 'F'};
-// 2: each WEIGHTS record ends with its position box (common/learning/weight_set.h); a peer of
-// version 1 is refused with version_mismatch, naming both versions.
-inline constexpr std::uint16_t kProtocolVersion = 2;
+// 3: SOURCE, BRICK_REQUEST and BRICK (a volume read brick by brick, in its stored type); a peer
+// of version 2 or older is refused with version_mismatch, naming both versions. (2: each WEIGHTS
+// record ends with its position box, common/learning/weight_set.h.)
+inline constexpr std::uint16_t kProtocolVersion = 3;
 inline constexpr std::size_t kHeaderBytes = 16;
 // Hard cap on any payload (a VOLUME_CHUNK is at most 4 MiB; SCENE JSON is a few KiB).
 inline constexpr std::size_t kMaxPayloadBytes = 16u << 20;
@@ -37,6 +38,9 @@ enum class MessageType : std::uint16_t {
     Error = 6,          // either way: JSON {code, reason, fatal}
     VolumeRequest = 7,  // client -> server: volume hash, offset, length
     VolumeChunk = 8,    // server -> client: volume hash, offset, total, bytes
+    Source = 9,         // server -> client: JSON layout of the source bricks are read from
+    BrickRequest = 10,  // client -> server: source id, bricks wanted, most urgent first
+    Brick = 11,         // server -> client: one brick's stored voxels and their XXH64
 };
 std::string to_string(MessageType type);  // "HELLO", ..., or "type 42"
 bool is_known(std::uint16_t type);

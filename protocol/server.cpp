@@ -12,6 +12,7 @@
 
 #include "common/base/whole_line.h"
 #include "common/volume/volume_hash.h"
+#include "protocol/held_volume_source.h"
 #include "protocol/messages.h"
 #include "protocol/server_session.h"
 #include "protocol/server_state.h"
@@ -36,6 +37,9 @@ class Server::Impl final : private SessionEvents {
     explicit Impl(ServerOptions options) : acceptor_(io_) {
         state_.options = std::move(options);
         state_.peers = PeerTable(state_.options.peer_limits);
+        state_.brick_encoder = BrickEncoder(state_.options.brick_compression);
+        state_.bricks_to_corrupt = state_.options.hooks.corrupt_bricks;
+        state_.bricks_until_drop = state_.options.hooks.drop_after_bricks;
         if (state_.options.tls) tls_context_ = make_server_tls_context(*state_.options.tls);
         listen();
         accept_next();
@@ -94,8 +98,21 @@ class Server::Impl final : private SessionEvents {
         if (volume) {
             const std::uint64_t hash = volume_hash(*volume);
             snapshot = std::make_shared<const VolumeSnapshot>(VolumeSnapshot{volume, hash});
+            set_source(std::make_shared<const HeldVolumeSource>(volume), hash);
+        } else {
+            set_source(nullptr, 0);
         }
         state_.volume.store(snapshot);
+    }
+
+    void set_source(std::shared_ptr<const VoxelSource> source, std::uint64_t id) {
+        SourceDescription description;
+        if (source) description = {id, source->layout(), kBrickEdge};
+        auto frame = std::make_shared<const std::vector<std::uint8_t>>(encode(description));
+        std::lock_guard lock(publish_mutex_);
+        state_.source.store(std::make_shared<const SourceSnapshot>(
+            SourceSnapshot{++source_sequence_, std::move(description), std::move(source), frame}));
+        wake_sessions();
     }
 
     std::uint64_t generation() const {
@@ -109,7 +126,8 @@ class Server::Impl final : private SessionEvents {
             c.accepted.load(),          c.handshakes.load(),           c.clients.load(),
             c.refused.load(),           c.write_timeouts.load(),       c.weights_sent.load(),
             c.volume_bytes_sent.load(), c.handshaking.load(),          c.handshakes_evicted.load(),
-            c.token_failures.load(),    c.log_lines_suppressed.load(), c.tls_failures.load()};
+            c.token_failures.load(),    c.log_lines_suppressed.load(), c.tls_failures.load(),
+            c.bricks_sent.load(),       c.brick_bytes_sent.load()};
     }
 
   private:
@@ -297,7 +315,7 @@ class Server::Impl final : private SessionEvents {
     std::unordered_map<std::string, std::size_t> handshakes_per_address_;
     std::size_t authenticated_ = 0;
     std::mutex publish_mutex_;
-    std::uint64_t generation_ = 0, scene_sequence_ = 0;
+    std::uint64_t generation_ = 0, scene_sequence_ = 0, source_sequence_ = 0;
     std::atomic<bool> wake_pending_{false};
     std::thread thread_;
 };
@@ -324,6 +342,9 @@ void Server::set_scene(Scene scene) {
 }
 void Server::set_volume(std::shared_ptr<const Volume> volume) {
     impl_->set_volume(std::move(volume));
+}
+void Server::set_source(std::shared_ptr<const VoxelSource> source, std::uint64_t id) {
+    impl_->set_source(std::move(source), id);
 }
 std::uint64_t Server::generation() const {
     return impl_->generation();

@@ -11,6 +11,7 @@
 
 #include "common/learning/weight_set.h"
 #include "common/volume/volume.h"
+#include "common/volume/voxel_source.h"
 #include "protocol/scene.h"
 #include "protocol/server_options.h"
 
@@ -29,6 +30,8 @@ struct ServerStats {
     std::uint64_t token_failures = 0;        // HELLOs with a missing or wrong token
     std::uint64_t log_lines_suppressed = 0;  // over a peer address's log rate
     std::uint64_t tls_failures = 0;          // TLS handshakes that failed (e.g. a plain peer)
+    std::uint64_t bricks_sent = 0;           // BRICK frames
+    std::uint64_t brick_bytes_sent = 0;      // their payloads, as sent (compressed or not)
 };
 
 class Server {
@@ -51,7 +54,12 @@ class Server {
     std::uint64_t publish(std::vector<WeightSet> sets);
     void set_scene(Scene scene);  // sent to every client now and to each one on HELLO
     // Served to VOLUME_REQUESTs naming its hash (computed here: O(voxels)); nullptr: none.
+    // Also serves it brick by brick (float32, one level; id: that hash) until set_source.
     void set_volume(std::shared_ptr<const Volume> volume);
+    // Served to BRICK_REQUESTs, described to every client in SOURCE (now, and after each HELLO).
+    // `id` names its voxels: a renderer holding bricks of this id keeps them across reconnects,
+    // so another content must get another id. nullptr: none. Reads run on the server thread.
+    void set_source(std::shared_ptr<const VoxelSource> source, std::uint64_t id);
 
     std::uint64_t generation() const;  // of the newest publish, 0 before the first
     ServerStats stats() const;

@@ -13,6 +13,12 @@
 
 namespace volpaint::protocol {
 
+// Faults the tests inject into a real server, since TCP and the frame CRC hide real ones.
+struct ServerTestHooks {
+    int corrupt_bricks = 0;      // flip one voxel byte of the next N bricks after hashing them
+    int drop_after_bricks = 0;   // end the first connection that is sent this many bricks
+};
+
 struct ServerOptions {
     HostPort listen{"127.0.0.1", kDefaultPort};  // port 0: any free port (see Server::port())
     std::string token;                           // empty: no token required
@@ -33,6 +39,10 @@ struct ServerOptions {
     std::size_t max_handshakes_per_address = 64;
     PeerLimits peer_limits;  // per address: back-off after wrong tokens, log lines
     std::size_t volume_chunk_bytes = 1u << 20;  // capped at kMaxChunkBytes
+    // libdeflate level for BRICK data (1 fastest .. 12; 0: never), kept only where it saves an
+    // eighth: see protocol/README.md, "Bricks", for what it costs and saves.
+    int brick_compression = 1;
+    ServerTestHooks hooks;
     // One line per event worth a log (start-up, refusals, drops); default: std::clog.
     std::function<void(const std::string&)> log;
 };

@@ -181,6 +181,8 @@ void ServerSession::handle(const Frame& frame) {
             return handle_get_weights(decode_get_weights(frame));
         case MessageType::VolumeRequest:
             return handle_volume_request(decode_volume_request(frame));
+        case MessageType::BrickRequest:
+            return handle_brick_request(decode_brick_request(frame));
         case MessageType::Error: {
             const auto e = decode_error(frame);
             log("protocol server: " + peer_ + " reported " + log_safe(e.code, 40) + ": " +
@@ -285,6 +287,46 @@ void ServerSession::handle_volume_request(const VolumeRequest& request) {
     pump();
 }
 
+std::string ServerSession::off_grid(const SourceDescription& source,
+                                    const WireBrick& brick) const {
+    const auto levels = source.layout.levels.size();
+    if (std::size_t(brick.level) >= levels)
+        return "BRICK_REQUEST for level " + std::to_string(brick.level) + ", the source has " +
+               std::to_string(levels);
+    const std::uint64_t count = source.brick_count(brick.level);
+    if (brick.index >= count)
+        return "BRICK_REQUEST for brick " + std::to_string(brick.index) + " of level " +
+               std::to_string(brick.level) + ", which has " + std::to_string(count) + " bricks";
+    return {};
+}
+
+// Replaces the queue. A brick already written on this connection is in the client's hands or on
+// its way, so only one asked for `again` (its hash failed) is written twice: a client that
+// re-sends its whole list whenever its priorities change costs no duplicate bytes.
+void ServerSession::handle_brick_request(const BrickRequest& request) {
+    auto source = state_.source.load();
+    if (!source || source->description.empty())
+        return notice(ErrorCode::VolumeUnavailable, "this server serves no bricks");
+    if (source->description.id != request.source)
+        return notice(ErrorCode::VolumeUnavailable,
+                      "this server serves source " + format_volume_hash(source->description.id) +
+                          ", not " + format_volume_hash(request.source));
+    for (const auto& want : request.bricks)
+        if (auto why = off_grid(source->description, want.brick); !why.empty())
+            return fail(ErrorCode::BadRequest, why);
+    BrickQueue queue{source, {}};
+    std::unordered_set<std::uint64_t> queued;
+    for (const auto& want : request.bricks) {
+        const std::uint64_t key = pack(want.brick);
+        if (want.again) bricks_written_.erase(key);
+        if (bricks_written_.count(key) || !queued.insert(key).second) continue;
+        queue.bricks.push_back(want.brick);
+    }
+    bricks_ = std::move(queue);
+    if (bricks_->bricks.empty()) bricks_.reset();
+    pump();
+}
+
 void ServerSession::fail(ErrorCode code, const std::string& reason) {
     if (phase_ == Phase::Closing || phase_ == Phase::Closed) return;
     // Parsers quote the peer's bytes in their reasons, so the reason is peer text too.
@@ -297,6 +339,7 @@ void ServerSession::fail(ErrorCode code, const std::string& reason) {
     hello_timer_.cancel();
     error_frame_ = encode(ErrorMessage{to_string(code), reason, true});
     cursor_.reset();
+    bricks_.reset();
     held_generation_.reset();
     keepalive_timer_.cancel();
     deadline_.cancel();
@@ -333,7 +376,16 @@ bool ServerSession::write_next() {
         write_shared(scene->frame);
         return true;
     }
+    if (auto source = state_.source.load(); source && source->sequence != source_sent_) {
+        source_sent_ = source->sequence;
+        write_shared(source->frame);
+        return true;
+    }
     if (write_weights_if_due()) return true;
+    if (bricks_) {
+        write_brick();
+        return true;
+    }
     if (cursor_) {
         write_chunk();
         return true;
@@ -382,6 +434,47 @@ void ServerSession::write_chunk() {
     start_write(buffers);
 }
 
+std::vector<std::uint8_t> ServerSession::brick_frame(const SourceSnapshot& source,
+                                                      const WireBrick& brick) {
+    const SourceDescription& d = source.description;
+    const BrickGrid grid = d.grid(brick.level);
+    const VoxelBox box = grid.box(grid.unlinear(std::int64_t(brick.index)));
+    std::vector<std::uint8_t> raw(std::size_t(box.count()) * voxel_bytes(d.layout));
+    BrickMessage m{d.id, brick, BrickEncoding::Raw, std::uint32_t(raw.size()), 0, {}};
+    try {
+        source.source->read(brick.level, box, std::as_writable_bytes(std::span(raw)));
+    } catch (const std::exception& e) {  // a disk error is the renderer's news, not our end
+        const std::string reason = e.what();
+        log("protocol server: cannot read brick " + std::to_string(brick.index) + " of level " +
+            std::to_string(brick.level) + " for " + peer_ + ": " + log_safe(reason));
+        m.encoding = BrickEncoding::Unreadable;
+        m.data = std::span(reinterpret_cast<const std::uint8_t*>(reason.data()), reason.size());
+        return encode(m);
+    }
+    m.hash = xxh64(raw);
+    if (state_.bricks_to_corrupt > 0) {  // a test's fault: after hashing, as a bad cache would
+        --state_.bricks_to_corrupt;
+        raw[raw.size() / 2] ^= 0x01;
+    }
+    EncodedBrick encoded = state_.brick_encoder.encode(raw);
+    m.encoding = encoded.encoding;
+    m.data = encoded.data;
+    return encode(m);
+}
+
+void ServerSession::write_brick() {
+    BrickQueue& q = *bricks_;
+    const WireBrick brick = q.bricks.front();
+    q.bricks.pop_front();
+    auto frame = brick_frame(*q.source, brick);
+    if (q.bricks.empty()) bricks_.reset();
+    bricks_written_.insert(pack(brick));
+    state_.counters.bricks_sent++;
+    state_.counters.brick_bytes_sent += frame.size() - kHeaderBytes;
+    if (state_.bricks_until_drop > 0 && --state_.bricks_until_drop == 0) drop_after_write_ = true;
+    write_owned(std::move(frame));
+}
+
 void ServerSession::write_owned(std::vector<std::uint8_t> frame) {
     out_owned_ = std::move(frame);
     start_write(asio::buffer(out_owned_));
@@ -416,6 +509,14 @@ void ServerSession::on_written(const asio::error_code& ec) {
     out_volume_.reset();
     if (phase_ == Phase::Closed) return;
     if (ec) return close();
+    if (drop_after_write_) {  // a test's lost connection: the frames written still arrive
+        phase_ = Phase::Closing;
+        bricks_.reset();
+        cursor_.reset();
+        held_generation_.reset();
+        keepalive_timer_.cancel();
+        close_after_write_ = true;
+    }
     if (close_after_write_) {
         // FIN after the ERROR, then wait (draining reads) so the peer can read it before a reset.
         // Over TLS too: the ERROR is the goodbye, so no close_notify round trip is waited for.

@@ -1,7 +1,8 @@
 #pragma once
 // One client connection on the server thread. It never queues frames: when the socket is free it
-// picks the most urgent thing still true (error, welcome, scene, newest weights, keep-alive,
-// next volume chunk), so its backlog is bounded by construction and is always the newest state.
+// picks the most urgent thing still true (error, welcome, scene, source, newest weights,
+// keep-alive, next brick, next volume chunk), so its backlog is bounded by construction and is
+// always the newest state.
 // Internal to the protocol library; every member runs on the server's io_context thread.
 //
 // States:
@@ -16,10 +17,14 @@
 //   Closing    a fatal ERROR is queued or written; input is drained for linger, then Closed.
 //   Closed     socket closed; the server forgets the session.
 // Limits: one read buffer (4 KiB), the decoder's kMaxClientPayloadBytes, one pending item of
-// each kind to write (see below), one write in flight (write_timeout). What a peer sends reaches
+// each kind to write (see below), one write in flight (write_timeout), a brick queue of at most
+// kMaxBricksPerRequest (each request replaces it), and the set of bricks written on this
+// connection (8 bytes each: a brick is 64^3 voxels, so at most a ten-thousandth of what was sent). What a peer sends reaches
 // the log only through log_safe() and its address's line budget (ServerState::peer_log).
 #include <array>
 #include <chrono>
+#include <deque>
+#include <unordered_set>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -29,6 +34,7 @@
 
 #include <asio.hpp>
 
+#include "protocol/brick_messages.h"
 #include "protocol/byte_stream.h"
 #include "protocol/frame_decoder.h"
 #include "protocol/messages.h"
@@ -79,6 +85,9 @@ class ServerSession : public std::enable_shared_from_this<ServerSession> {
     void log(const std::string& line);
     void handle_get_weights(std::uint64_t held);
     void handle_volume_request(const VolumeRequest& request);
+    void handle_brick_request(const BrickRequest& request);
+    // Why the brick lies outside the source's grid, or "" when it is on it.
+    std::string off_grid(const SourceDescription& source, const WireBrick& brick) const;
     void fail(ErrorCode code, const std::string& reason);
     void notice(ErrorCode code, const std::string& reason);  // non-fatal ERROR
     void arm_deadline(std::chrono::milliseconds after, ErrorCode code, const std::string& reason);
@@ -86,6 +95,9 @@ class ServerSession : public std::enable_shared_from_this<ServerSession> {
     bool write_next();
     bool write_weights_if_due();
     void write_chunk();
+    void write_brick();
+    // The brick's frame: its voxels read, hashed, encoded; or Unreadable with the reason.
+    std::vector<std::uint8_t> brick_frame(const SourceSnapshot& source, const WireBrick& brick);
     void write_owned(std::vector<std::uint8_t> frame);
     void write_shared(SharedBytes frame);
     template <typename Buffers>
@@ -117,6 +129,14 @@ class ServerSession : public std::enable_shared_from_this<ServerSession> {
     std::optional<std::uint64_t> held_generation_;  // a GET_WEIGHTS waits for something newer
     bool keepalive_due_ = false;
     std::optional<VolumeCursor> cursor_;
+    std::uint64_t source_sent_ = 0;
+    struct BrickQueue {
+        std::shared_ptr<const SourceSnapshot> source;  // the one asked for, kept while queued
+        std::deque<WireBrick> bricks;                  // most urgent first
+    };
+    std::optional<BrickQueue> bricks_;
+    std::unordered_set<std::uint64_t> bricks_written_;  // pack(): a plain request skips these
+    bool drop_after_write_ = false;                     // ServerTestHooks::drop_after_bricks
 
     // Kept alive while a write is in flight.
     bool writing_ = false;

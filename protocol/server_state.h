@@ -7,9 +7,12 @@
 #include <vector>
 
 #include "common/volume/volume.h"
+#include "common/volume/voxel_source.h"
+#include "protocol/brick_codec.h"
 #include "protocol/peer_table.h"
 #include "protocol/server_options.h"
 #include "protocol/snapshot_slot.h"
+#include "protocol/source_description.h"
 
 namespace volpaint::protocol {
 
@@ -32,10 +35,19 @@ struct VolumeSnapshot {
     }
 };
 
+// What BRICK_REQUESTs are served from, with its SOURCE frame encoded once.
+struct SourceSnapshot {
+    std::uint64_t sequence = 0;  // the server's count of set_source calls
+    SourceDescription description;
+    std::shared_ptr<const VoxelSource> source;  // null: none (description.empty())
+    SharedBytes frame;
+};
+
 struct ServerCounters {
     std::atomic<std::uint64_t> accepted{0}, handshakes{0}, clients{0}, refused{0},
         write_timeouts{0}, weights_sent{0}, volume_bytes_sent{0}, handshaking{0},
-        handshakes_evicted{0}, token_failures{0}, log_lines_suppressed{0}, tls_failures{0};
+        handshakes_evicted{0}, token_failures{0}, log_lines_suppressed{0}, tls_failures{0},
+        bricks_sent{0}, brick_bytes_sent{0};
 };
 
 struct ServerState {
@@ -43,7 +55,12 @@ struct ServerState {
     SnapshotSlot<WeightsSnapshot> weights;
     SnapshotSlot<SceneSnapshot> scene;
     SnapshotSlot<VolumeSnapshot> volume;
+    SnapshotSlot<SourceSnapshot> source;
     ServerCounters counters;
+    // Server thread only.
+    BrickEncoder brick_encoder{0};  // set from options.brick_compression
+    int bricks_to_corrupt = 0;  // from options.hooks, counted down
+    int bricks_until_drop = 0;
     PeerTable peers;  // server thread only
     void log(const std::string& line) const;
     // A line about a peer: subject to its address's rate limit (peer text already log_safe).
