@@ -100,13 +100,21 @@ void RemoteSource::request(std::span<const BrickKey> bricks) {
     list.reserve(bricks.size());
     const auto levels = int(description_.layout.levels.size());
     for (const auto& k : bricks)
-        if (k.level >= 0 && k.level < levels) list.push_back(wire(k));
+        if (on_grid(k, levels)) list.push_back(wire(k));
     store_->want(std::move(list));
     wake();
 }
 
+bool RemoteSource::on_grid(const BrickKey& key, int levels) const {
+    if (key.level < 0 || key.level >= levels) return false;
+    const auto counts = grid(key.level).counts();
+    for (int a = 0; a < 3; ++a)
+        if (key.index[a] < 0 || key.index[a] >= counts[a]) return false;
+    return true;
+}
+
 BrickBytes RemoteSource::brick(const BrickKey& key) const {
-    if (key.level < 0 || key.level >= int(description_.layout.levels.size())) return nullptr;
+    if (!on_grid(key, int(description_.layout.levels.size()))) return nullptr;
     return store_->brick(wire(key));
 }
 

@@ -59,7 +59,8 @@ class RemoteSource final : public VoxelSource {
     BrickGrid grid(int level) const { return description_.grid(level); }
 
     // Never waits. Replaces the list of bricks wanted (most urgent first); the next request on the
-    // wire carries it, without the ones held. The same list again costs nothing.
+    // wire carries it, without the ones held. The same list again costs nothing; keys off the
+    // grid are left out.
     void request(std::span<const BrickKey> bricks);
     // The brick's stored voxels (its box, channel fastest, then x, y, z), or null until it came.
     BrickBytes brick(const BrickKey& key) const;
@@ -69,6 +70,7 @@ class RemoteSource final : public VoxelSource {
   private:
     RemoteSource(ClientOptions options, std::chrono::milliseconds read_timeout);
     WireBrick wire(const BrickKey& key) const;
+    bool on_grid(const BrickKey& key, int levels) const;
     void wake() const;  // tells the connection's thread that the wanted lists changed
     void run();
 

@@ -98,7 +98,13 @@ class Server::Impl final : private SessionEvents {
         if (volume) {
             const std::uint64_t hash = volume_hash(*volume);
             snapshot = std::make_shared<const VolumeSnapshot>(VolumeSnapshot{volume, hash});
-            set_source(std::make_shared<const HeldVolumeSource>(volume), hash);
+            try {
+                set_source(std::make_shared<const HeldVolumeSource>(volume), hash);
+            } catch (const std::exception& e) {  // the whole fetch still serves it
+                state_.log(std::string("protocol server: not serving the volume as bricks: ") +
+                           e.what());
+                set_source(nullptr, 0);
+            }
         } else {
             set_source(nullptr, 0);
         }

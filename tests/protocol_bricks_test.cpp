@@ -11,6 +11,7 @@
 #include "common/base/volume_error.h"
 #include "common/volume/volume_hash.h"
 #include "lying_server.h"
+#include "protocol/brick_codec.h"
 #include "protocol/brick_messages.h"
 #include "protocol/byte_io.h"
 #include "protocol/remote_source.h"
@@ -97,7 +98,7 @@ TEST(ProtocolBricks, AThreeLevelSourceReadOverTheWireEqualsTheServers) {
 
 TEST(ProtocolBricks, OverTlsTheSameBricksCome) {
     LogSink log;
-    const auto dir = scratch_dir();
+    const auto dir = volpaint::testing::scratch_dir();
     auto options = fast_server_options(log);
     options.tls = load_or_create_tls_identity(dir / "tls");
     Server server(options);

@@ -46,7 +46,7 @@ TEST(ProtocolFrame, HeaderLayoutIsLittleEndianAsSpecified) {
     const auto f = encode_frame(MessageType::Weights, payload);
     ASSERT_EQ(f.size(), kHeaderBytes + 3);
     EXPECT_EQ(std::string(f.begin(), f.begin() + 4), "VPWF");
-    EXPECT_EQ(f[4], 2);  // version 2
+    EXPECT_EQ(f[4], 3);  // version 3
     EXPECT_EQ(f[5], 0);
     EXPECT_EQ(f[6], 4);  // WEIGHTS
     EXPECT_EQ(f[8], 3);  // length

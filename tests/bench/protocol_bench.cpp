@@ -1,10 +1,14 @@
 // Protocol figures on loopback: publish-to-poll latency (1 and 64 clients), WEIGHTS frame size,
 // how many clients one server takes, volume fetch throughput, and how long a renderer with the
 // right token takes to connect while thousands of connections that never send HELLO are held.
-// The same over TLS beside the plain figures: connect time, latency, fetch throughput.
+// The same over TLS beside the plain figures: connect time, latency, fetch throughput. Bricks:
+// bricks/s and MB/s of a RemoteSource over loopback (raw, DEFLATE, TLS), the bytes a renderer
+// needs for the coarsest levels of a 512^3 uint16 pyramid against the whole float32 fetch, and
+// what DEFLATE saves and costs on the bricks of a real scan (Colin27, when --colin names it).
 // Prints `figure NAME VALUE UNIT` lines (scripts/bench_protocol.sh passes them on).
 //
 // Usage: volpaint-bench-protocol [--publishes N] [--max-clients N] [--fetches N] [--unauth N]
+//                                [--bricks-only] [--colin FILE]
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -22,11 +26,16 @@
 #include <asio.hpp>
 
 #include "common/base/cli.h"
+#include "common/volume/brick_grid.h"
+#include "common/volume/volume_io.h"
 #include "protocol/client.h"
+#include "protocol/brick_codec.h"
 #include "protocol/messages.h"
+#include "protocol/remote_source.h"
 #include "protocol/server.h"
 #include "protocol/tls.h"
 #include "tests/bench/bench_main.h"
+#include "tests/brick_test_source.h"
 
 namespace {
 
@@ -40,6 +49,8 @@ struct Args {
     int max_clients = 16384;
     int fetches = 5;
     int unauth = 4000;
+    bool bricks_only = false;
+    std::string colin;
 };
 
 void declare_args(cli::Program& cl, Args& a) {
@@ -50,6 +61,9 @@ void declare_args(cli::Program& cl, Args& a) {
     cli::value(cl, "fetches", a.fetches, "N", "volume fetches timed")->check(cli::positive());
     cli::value(cl, "unauth", a.unauth, "N", "connections held that never send HELLO")
         ->check(cli::at_least(0));
+    cli::flag(cl, "bricks-only", a.bricks_only, "only the brick figures");
+    cli::value(cl, "colin", a.colin, "FILE",
+               "a real scan (Colin27's ch2.nii.gz) for DEFLATE's figures on bricks");
 }
 
 WeightSet network(int inputs, int hidden, std::uint64_t version) {
@@ -372,12 +386,185 @@ void bench_auth_connect_with_unauth(int unauth) {
                 percentile(flooded, 0.5));
 }
 
+// Every level of a source read once into memory, so that a brick bench times the wire, not the
+// voxels' computation.
+class HeldPyramid final : public VoxelSource {
+  public:
+    explicit HeldPyramid(const VoxelSource& from) : layout_(from.layout()), name_(from.name()) {
+        for (int k = 0; k < int(layout_.levels.size()); ++k) {
+            const Dims& d = layout_.levels[k].dims;
+            auto& bytes = levels_.emplace_back(std::size_t(d.count()) * voxel_bytes(layout_));
+            from.read(k, {{0, 0, 0}, {d.x, d.y, d.z}}, std::as_writable_bytes(std::span(bytes)));
+        }
+    }
+    const SourceLayout& layout() const override { return layout_; }
+    std::string name() const override { return name_; }
+    void read(int level, const VoxelBox& box, std::span<std::byte> out) const override {
+        const Dims& d = layout_.levels[level].dims;
+        const std::size_t voxel = voxel_bytes(layout_);
+        const std::size_t row = std::size_t(box.hi[0] - box.lo[0]) * voxel;
+        std::byte* to = out.data();
+        for (std::int64_t z = box.lo[2]; z < box.hi[2]; ++z)
+            for (std::int64_t y = box.lo[1]; y < box.hi[1]; ++y, to += row)
+                std::memcpy(to, &levels_[level][std::size_t((z * d.y + y) * d.x + box.lo[0]) * voxel],
+                            row);
+    }
+
+  private:
+    SourceLayout layout_;
+    std::string name_;
+    std::vector<std::vector<std::uint8_t>> levels_;
+};
+
+std::vector<BrickKey> level_bricks(const BrickGrid& grid, int level) {
+    std::vector<BrickKey> keys;
+    for (std::int64_t i = 0; i < grid.brick_count(); ++i) keys.push_back({level, grid.unlinear(i)});
+    return keys;
+}
+
+struct BrickRun {
+    double seconds = 0;
+    BrickStats stats;
+};
+
+// One fresh RemoteSource fetching every brick of `level` the frame loop's way (request() once,
+// then brick() until all came); the time from the request to the last brick held.
+std::optional<BrickRun> fetch_level(const Server& server, int level) {
+    auto remote = RemoteSource::open(client_for(server), 5s, 60s);
+    const auto keys = level_bricks(remote->grid(level), level);
+    const auto t0 = Clock::now();
+    remote->request(keys);
+    const auto until = t0 + 60s;
+    while (!std::all_of(keys.begin(), keys.end(), [&](const BrickKey& k) { return remote->brick(k); })) {
+        if (Clock::now() > until) {
+            std::printf("brick fetch: not all bricks in 60 s: %s\n", remote->connection_error().c_str());
+            return std::nullopt;
+        }
+        std::this_thread::sleep_for(100us);
+    }
+    return BrickRun{std::chrono::duration<double>(Clock::now() - t0).count(), remote->stats()};
+}
+
+const char* compression_name(int level) {
+    return level == 0 ? "raw" : "DEFLATE level 1";
+}
+
+// bricks/s and MB/s (stored voxels) of level 1 of a 512^3 uint16 pyramid (64 bricks, 32 MiB).
+void bench_brick_fetch(const HeldPyramid& pyramid, int compression, int fetches,
+                       const char* figure, const BenchTls* tls = nullptr) {
+    auto options = quiet_server(tls);
+    options.brick_compression = compression;
+    Server server(options);
+    server.set_source(std::shared_ptr<const VoxelSource>(&pyramid, [](const VoxelSource*) {}), 1);
+    std::vector<double> bricks_per_s, mb_per_s, wire_mb;
+    double wire_fraction = 0;
+    for (int i = 0; i < fetches; ++i) {
+        const auto run = fetch_level(server, 1);
+        if (!run) continue;
+        bricks_per_s.push_back(double(run->stats.bricks_received) / run->seconds);
+        mb_per_s.push_back(double(run->stats.voxel_bytes) / 1e6 / run->seconds);
+        wire_mb.push_back(double(run->stats.bytes_received) / 1e6 / run->seconds);
+        wire_fraction = double(run->stats.bytes_received) / double(run->stats.voxel_bytes);
+    }
+    std::printf(
+        "brick fetch %s, %s, level 1 of a 512^3 uint16 pyramid (64 bricks of 64^3, 33.6 MB), "
+        "hash-checked, %d runs: median %.0f bricks/s, %.0f MB/s of voxels (%.0f MB/s on the "
+        "wire, %.0f %% of the voxels' bytes)\n",
+        transport_of(server), compression_name(compression), fetches, percentile(bricks_per_s, 0.5),
+        percentile(mb_per_s, 0.5), percentile(wire_mb, 0.5), 100 * wire_fraction);
+    std::printf("figure %s_bricks_per_s %.0f bricks/s\n", figure, percentile(bricks_per_s, 0.5));
+    std::printf("figure %s_mb_per_s %.0f MB/s\n", figure, percentile(mb_per_s, 0.5));
+}
+
+// What a renderer must receive before it can draw the coarsest levels, against the whole-volume
+// fetch (float32 voxels in VOLUME_CHUNKs of 1 MiB, each with its 40 bytes of headers).
+void bench_coarse_bytes(const HeldPyramid& pyramid) {
+    Server server(quiet_server());
+    server.set_source(std::shared_ptr<const VoxelSource>(&pyramid, [](const VoxelSource*) {}), 1);
+    const std::uint64_t whole_voxels = std::uint64_t(pyramid.layout().dims().count()) * 4;
+    const std::uint64_t chunks = (whole_voxels + (1u << 20) - 1) >> 20;
+    const std::uint64_t whole = whole_voxels + chunks * (kHeaderBytes + kVolumeChunkHeaderBytes);
+    const int levels = int(pyramid.layout().levels.size());
+    for (int level = levels - 1; level >= levels - 2; --level) {
+        const auto run = fetch_level(server, level);
+        if (!run) continue;
+        const std::uint64_t bytes =
+            run->stats.bytes_received + run->stats.bricks_received * kHeaderBytes;
+        const Dims& d = pyramid.layout().levels[level].dims;
+        std::printf(
+            "level %d (%s, %llu bricks) of a 512^3 uint16 pyramid: %llu bytes on the wire, "
+            "headers included; the whole float32 volume: %llu bytes (%.0f times as many)\n",
+            level, to_string(d).c_str(), static_cast<unsigned long long>(run->stats.bricks_received),
+            static_cast<unsigned long long>(bytes), static_cast<unsigned long long>(whole),
+            double(whole) / double(bytes));
+        if (level == levels - 1) {
+            std::printf("figure coarsest_level_bytes_512_uint16 %llu bytes\n",
+                        static_cast<unsigned long long>(bytes));
+            std::printf("figure whole_volume_fetch_bytes_512 %llu bytes\n",
+                        static_cast<unsigned long long>(whole));
+        }
+    }
+}
+
+// What DEFLATE saves and costs on every 64^3 brick of a real scan, stored as uint8 (its values are
+// whole numbers 0..255): the share of bytes left, and encode / decode MB/s of voxels, one thread.
+void bench_deflate_on_scan(const std::string& path) {
+    const Volume v = load_volume(path);
+    const BrickGrid grid(v.dims());
+    BrickEncoder encoder(1);
+    BrickDecoder decoder;
+    std::uint64_t raw = 0, sent = 0, deflated = 0;
+    double encode_s = 0, decode_s = 0;
+    for (std::int64_t i = 0; i < grid.brick_count(); ++i) {
+        const VoxelBox b = grid.box(grid.unlinear(i));
+        std::vector<std::uint8_t> voxels;
+        for (auto z = b.lo[2]; z < b.hi[2]; ++z)
+            for (auto y = b.lo[1]; y < b.hi[1]; ++y)
+                for (auto x = b.lo[0]; x < b.hi[0]; ++x)
+                    voxels.push_back(std::uint8_t(std::clamp(v.at(x, y, z), 0.0f, 255.0f)));
+        const auto t0 = Clock::now();
+        const auto e = encoder.encode(voxels);
+        const auto t1 = Clock::now();
+        decoder.decode(e.encoding, e.data, voxels.size());
+        decode_s += std::chrono::duration<double>(Clock::now() - t1).count();
+        encode_s += std::chrono::duration<double>(t1 - t0).count();
+        raw += voxels.size();
+        sent += e.data.size();
+        deflated += e.encoding == BrickEncoding::Deflate;
+    }
+    std::printf(
+        "DEFLATE level 1 on the %lld bricks of %s (%s, as uint8): %.0f %% of the bytes left, %llu "
+        "bricks deflated; encode %.0f MB/s, decode %.0f MB/s of voxels\n",
+        static_cast<long long>(grid.brick_count()), path.c_str(), to_string(v.dims()).c_str(),
+        100.0 * double(sent) / double(raw), static_cast<unsigned long long>(deflated),
+        double(raw) / 1e6 / encode_s, double(raw) / 1e6 / decode_s);
+    std::printf("figure brick_deflate_percent_colin27 %.0f %%\n", 100.0 * double(sent) / double(raw));
+    std::printf("figure brick_deflate_encode_mb_per_s %.0f MB/s\n", double(raw) / 1e6 / encode_s);
+}
+
+void bench_bricks(const Args& args, const BenchTls& tls) {
+    const auto t0 = Clock::now();
+    const HeldPyramid pyramid(volpaint::testing::PyramidTestSource({512, 512, 512}, 4));
+    std::printf("brick bench: a 512^3 uint16 pyramid of 4 levels built in %.1f s\n",
+                std::chrono::duration<double>(Clock::now() - t0).count());
+    bench_brick_fetch(pyramid, 0, args.fetches, "brick_fetch_raw");
+    bench_brick_fetch(pyramid, 1, args.fetches, "brick_fetch");
+    bench_brick_fetch(pyramid, 1, args.fetches, "brick_fetch_tls", &tls);
+    bench_coarse_bytes(pyramid);
+    if (!args.colin.empty()) bench_deflate_on_scan(args.colin);
+}
+
 int run_main(int argc, char** argv) {
     cli::Program cl("volpaint-bench-protocol",
                     "Wire latency, frame size, volume fetch and connection limits on 127.0.0.1.");
     Args args;
     declare_args(cl, args);
     if (!cl.parse(argc, argv)) return 0;
+    if (args.bricks_only) {
+        const BenchTls tls;
+        bench_bricks(args, tls);
+        return 0;
+    }
     const auto frame = encode(WeightsMessage{1, {network(11, 8, 1)}});
     const auto rgb = encode(WeightsMessage{1, {network(42, 8, 1)}});
     std::printf("WEIGHTS frame, header included: 11-8-1 %zu bytes, 42-8-1 %zu bytes\n",
@@ -391,6 +578,7 @@ int run_main(int argc, char** argv) {
     bench_connect(tls, 40);
     bench_latency(1, args.publishes / 4, false, "publish_to_poll_p99_ms_tls", &tls);
     bench_volume_fetch(args.fetches, "volume_fetch_mb_per_s_tls", &tls);
+    bench_bricks(args, tls);
     bench_auth_connect_with_unauth(args.unauth);
     bench_max_clients(args.max_clients);
     return 0;

@@ -6,8 +6,10 @@
 #include <cstdint>
 #include <span>
 
+#include "protocol/brick_messages.h"
 #include "protocol/frame_decoder.h"
 #include "protocol/messages.h"
+#include "protocol/source_description.h"
 
 namespace {
 
@@ -34,6 +36,16 @@ void decode_everything(const Frame& f) {
         if (chunk.offset + chunk.bytes.size() > chunk.total) __builtin_trap();
     });
     try_decode(f, [](const Frame& x) {
+        const auto source = decode_source(x);
+        if (source.layout.levels.size() > kMaxSourceLevels) __builtin_trap();
+        for (int k = 0; k < int(source.layout.levels.size()); ++k)
+            if (source.brick_bytes(k, 0) > kMaxBrickBytes) __builtin_trap();
+    });
+    try_decode(f, [](const Frame& x) {
+        if (decode_brick_request(x).bricks.size() > kMaxBricksPerRequest) __builtin_trap();
+    });
+    try_decode(f, [](const Frame& x) { decode_brick(x); });
+    try_decode(f, [](const Frame& x) {
         for (const auto& set : decode_weights(x).sets)
             if (!set.shape_ok()) __builtin_trap();
     });
@@ -56,7 +68,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     // The same bytes with each frame's CRC trusted: fuzz the payload decoders directly.
     Frame raw{
-        kProtocolVersion, static_cast<MessageType>(data[0] % 9), {bytes.begin(), bytes.end()}};
+        kProtocolVersion, static_cast<MessageType>(data[0] % 12), {bytes.begin(), bytes.end()}};
     decode_everything(raw);
     return 0;
 }
