@@ -27,9 +27,9 @@ BrickEncoder::~BrickEncoder() = default;
 BrickEncoder::BrickEncoder(BrickEncoder&&) noexcept = default;
 BrickEncoder& BrickEncoder::operator=(BrickEncoder&&) noexcept = default;
 
-EncodedBrick BrickEncoder::encode(std::span<const std::uint8_t> raw) {
+EncodedBrick BrickEncoder::encode(std::span<const std::uint8_t> raw, bool compress) {
     EncodedBrick out;
-    if (compressor_) {
+    if (compressor_ && compress) {
         const std::size_t worth = raw.size() - raw.size() / 8;
         out.data.resize(worth);
         const std::size_t n = libdeflate_deflate_compress(compressor_.get(), raw.data(), raw.size(),

@@ -27,9 +27,9 @@ class BrickEncoder {
     ~BrickEncoder();
     BrickEncoder(BrickEncoder&&) noexcept;
     BrickEncoder& operator=(BrickEncoder&&) noexcept;
-    // Deflated when that saves at least an eighth of the bytes (noisy voxels barely shrink, and
-    // then the receiver's inflate would cost time for nothing); else the raw bytes.
-    EncodedBrick encode(std::span<const std::uint8_t> raw);
+    // Deflated when `compress` and that saves at least an eighth of the bytes (noisy voxels
+    // barely shrink, and then the receiver's inflate would cost time for nothing); else raw.
+    EncodedBrick encode(std::span<const std::uint8_t> raw, bool compress = true);
 
   private:
     struct Free {

@@ -40,8 +40,10 @@ struct ServerOptions {
     PeerLimits peer_limits;  // per address: back-off after wrong tokens, log lines
     std::size_t volume_chunk_bytes = 1u << 20;  // capped at kMaxChunkBytes
     // libdeflate level for BRICK data (1 fastest .. 12; 0: never), kept only where it saves an
-    // eighth: see protocol/README.md, "Bricks", for what it costs and saves.
+    // eighth, for peers on other hosts: on loopback bytes cost less than deflating them (see
+    // protocol/README.md, "Bricks", for what it costs and saves).
     int brick_compression = 1;
+    bool compress_bricks_on_loopback = false;
     ServerTestHooks hooks;
     // One line per event worth a log (start-up, refusals, drops); default: std::clog.
     std::function<void(const std::string&)> log;

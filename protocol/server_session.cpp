@@ -18,6 +18,12 @@ std::string describe_peer(const asio::ip::tcp::socket& socket) {
     return HostPort{ep.address().to_string(), ep.port()}.to_string();
 }
 
+bool on_loopback(const asio::ip::tcp::socket& socket) {
+    asio::error_code ec;
+    const auto ep = socket.remote_endpoint(ec);
+    return !ec && ep.address().is_loopback();
+}
+
 std::string peer_address(const asio::ip::tcp::socket& socket) {
     asio::error_code ec;
     const auto ep = socket.remote_endpoint(ec);
@@ -42,7 +48,8 @@ ServerSession::ServerSession(ByteStream stream, ServerState& state, SessionEvent
       hello_timer_(stream_.tcp().get_executor()),
       deadline_(stream_.tcp().get_executor()),
       write_timer_(stream_.tcp().get_executor()),
-      keepalive_timer_(stream_.tcp().get_executor()) {
+      keepalive_timer_(stream_.tcp().get_executor()),
+      compress_bricks_(state.options.compress_bricks_on_loopback || !on_loopback(stream_.tcp())) {
     asio::error_code ignored;
     stream_.tcp().set_option(asio::ip::tcp::no_delay(true), ignored);  // small frames, low latency
 }
@@ -456,7 +463,7 @@ std::vector<std::uint8_t> ServerSession::brick_frame(const SourceSnapshot& sourc
         --state_.bricks_to_corrupt;
         raw[raw.size() / 2] ^= 0x01;
     }
-    EncodedBrick encoded = state_.brick_encoder.encode(raw);
+    EncodedBrick encoded = state_.brick_encoder.encode(raw, compress_bricks_);
     m.encoding = encoded.encoding;
     m.data = encoded.data;
     return encode(m);

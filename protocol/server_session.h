@@ -137,6 +137,7 @@ class ServerSession : public std::enable_shared_from_this<ServerSession> {
     std::optional<BrickQueue> bricks_;
     std::unordered_set<std::uint64_t> bricks_written_;  // pack(): a plain request skips these
     bool drop_after_write_ = false;                     // ServerTestHooks::drop_after_bricks
+    bool compress_bricks_ = true;                       // a peer on another host (or told to)
 
     // Kept alive while a write is in flight.
     bool writing_ = false;

@@ -70,7 +70,9 @@ void expect_layout_travelled(const SourceLayout& got, const SourceLayout& sent) 
 
 TEST(ProtocolBricks, AThreeLevelSourceReadOverTheWireEqualsTheServers) {
     LogSink log;
-    Server server(fast_server_options(log));
+    auto options = fast_server_options(log);
+    options.compress_bricks_on_loopback = true;  // as for a peer on another host
+    Server server(options);
     const auto source = pyramid();
     server.set_source(source, kSourceId);
     const auto remote = RemoteSource::open(fast_client_options(server.port()), 3s);
@@ -112,11 +114,10 @@ TEST(ProtocolBricks, OverTlsTheSameBricksCome) {
     EXPECT_EQ(remote->stats().bricks_received, bricks_in(source->layout()));
 }
 
-TEST(ProtocolBricks, UncompressedBricksAreTheStoredVoxelsAsTheyAre) {
+// On loopback (the default) bricks go raw: bytes cost less there than deflating them.
+TEST(ProtocolBricks, OnLoopbackBricksAreTheStoredVoxelsAsTheyAre) {
     LogSink log;
-    auto options = fast_server_options(log);
-    options.brick_compression = 0;
-    Server server(options);
+    Server server(fast_server_options(log));
     const auto source = pyramid();
     server.set_source(source, kSourceId);
     const auto remote = RemoteSource::open(fast_client_options(server.port()), 3s);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "common/volume/volume_hash.h"
+#include "protocol/source_description.h"
 #include "protocol_test_support.h"
 
 namespace volpaint::protocol {
@@ -62,6 +63,12 @@ TEST(ProtocolServer, EveryMessageRoundTripsOverASocket) {
     auto scene_frame = peer.read_frame();
     ASSERT_TRUE(scene_frame);
     EXPECT_EQ(decode_scene(*scene_frame), scene);
+    auto source_frame = peer.read_frame();  // the volume, brick by brick (float32, one level)
+    ASSERT_TRUE(source_frame);
+    const auto source = decode_source(*source_frame);
+    EXPECT_EQ(source.id, volume_hash(*volume));
+    ASSERT_EQ(source.layout.levels.size(), 1u);
+    EXPECT_EQ(source.layout.dims(), volume->dims());
 
     peer.send(encode_get_weights(0));
     auto weights = peer.read_frame();

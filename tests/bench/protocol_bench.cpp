@@ -454,6 +454,7 @@ void bench_brick_fetch(const HeldPyramid& pyramid, int compression, int fetches,
                        const char* figure, const BenchTls* tls = nullptr) {
     auto options = quiet_server(tls);
     options.brick_compression = compression;
+    options.compress_bricks_on_loopback = true;  // what a peer on another host gets
     Server server(options);
     server.set_source(std::shared_ptr<const VoxelSource>(&pyramid, [](const VoxelSource*) {}), 1);
     std::vector<double> bricks_per_s, mb_per_s, wire_mb;
@@ -479,7 +480,9 @@ void bench_brick_fetch(const HeldPyramid& pyramid, int compression, int fetches,
 // What a renderer must receive before it can draw the coarsest levels, against the whole-volume
 // fetch (float32 voxels in VOLUME_CHUNKs of 1 MiB, each with its 40 bytes of headers).
 void bench_coarse_bytes(const HeldPyramid& pyramid) {
-    Server server(quiet_server());
+    auto options = quiet_server();
+    options.compress_bricks_on_loopback = true;  // what a peer on another host gets
+    Server server(options);
     server.set_source(std::shared_ptr<const VoxelSource>(&pyramid, [](const VoxelSource*) {}), 1);
     const std::uint64_t whole_voxels = std::uint64_t(pyramid.layout().dims().count()) * 4;
     const std::uint64_t chunks = (whole_voxels + (1u << 20) - 1) >> 20;
@@ -488,18 +491,24 @@ void bench_coarse_bytes(const HeldPyramid& pyramid) {
     for (int level = levels - 1; level >= levels - 2; --level) {
         const auto run = fetch_level(server, level);
         if (!run) continue;
+        const std::uint64_t headers = run->stats.bricks_received * (kHeaderBytes + kBrickFieldsBytes);
         const std::uint64_t bytes =
             run->stats.bytes_received + run->stats.bricks_received * kHeaderBytes;
+        const std::uint64_t raw = run->stats.voxel_bytes + headers;
         const Dims& d = pyramid.layout().levels[level].dims;
         std::printf(
-            "level %d (%s, %llu bricks) of a 512^3 uint16 pyramid: %llu bytes on the wire, "
-            "headers included; the whole float32 volume: %llu bytes (%.0f times as many)\n",
+            "level %d (%s, %llu bricks) of a 512^3 uint16 pyramid: %llu bytes on the wire with "
+            "DEFLATE, %llu raw, headers included; the whole float32 volume: %llu bytes (%.0f and "
+            "%.0f times as many)\n",
             level, to_string(d).c_str(), static_cast<unsigned long long>(run->stats.bricks_received),
-            static_cast<unsigned long long>(bytes), static_cast<unsigned long long>(whole),
-            double(whole) / double(bytes));
+            static_cast<unsigned long long>(bytes), static_cast<unsigned long long>(raw),
+            static_cast<unsigned long long>(whole), double(whole) / double(bytes),
+            double(whole) / double(raw));
         if (level == levels - 1) {
             std::printf("figure coarsest_level_bytes_512_uint16 %llu bytes\n",
                         static_cast<unsigned long long>(bytes));
+            std::printf("figure coarsest_level_bytes_512_uint16_raw %llu bytes\n",
+                        static_cast<unsigned long long>(raw));
             std::printf("figure whole_volume_fetch_bytes_512 %llu bytes\n",
                         static_cast<unsigned long long>(whole));
         }
@@ -547,6 +556,7 @@ void bench_bricks(const Args& args, const BenchTls& tls) {
     const HeldPyramid pyramid(volpaint::testing::PyramidTestSource({512, 512, 512}, 4));
     std::printf("brick bench: a 512^3 uint16 pyramid of 4 levels built in %.1f s\n",
                 std::chrono::duration<double>(Clock::now() - t0).count());
+    if (args.bricks_only) bench_volume_fetch(args.fetches, "volume_fetch_mb_per_s");
     bench_brick_fetch(pyramid, 0, args.fetches, "brick_fetch_raw");
     bench_brick_fetch(pyramid, 1, args.fetches, "brick_fetch");
     bench_brick_fetch(pyramid, 1, args.fetches, "brick_fetch_tls", &tls);
