@@ -27,20 +27,13 @@ BrickEncoder::~BrickEncoder() = default;
 BrickEncoder::BrickEncoder(BrickEncoder&&) noexcept = default;
 BrickEncoder& BrickEncoder::operator=(BrickEncoder&&) noexcept = default;
 
-EncodedBrick BrickEncoder::encode(std::span<const std::uint8_t> raw, bool compress) {
-    EncodedBrick out;
-    if (compressor_ && compress) {
-        const std::size_t worth = raw.size() - raw.size() / 8;
-        out.data.resize(worth);
-        const std::size_t n = libdeflate_deflate_compress(compressor_.get(), raw.data(), raw.size(),
-                                                          out.data.data(), out.data.size());
-        if (n > 0) {  // 0: it did not fit in `worth` bytes
-            out.data.resize(n);
-            out.encoding = BrickEncoding::Deflate;
-            return out;
-        }
-    }
-    out.data.assign(raw.begin(), raw.end());
+std::optional<std::vector<std::uint8_t>> BrickEncoder::deflate(std::span<const std::uint8_t> raw) {
+    if (!compressor_) return std::nullopt;
+    std::vector<std::uint8_t> out(raw.size() - raw.size() / 8);
+    const std::size_t n = libdeflate_deflate_compress(compressor_.get(), raw.data(), raw.size(),
+                                                      out.data(), out.size());
+    if (n == 0) return std::nullopt;  // it did not fit in seven eighths
+    out.resize(n);
     return out;
 }
 

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -15,11 +16,6 @@ struct libdeflate_decompressor;
 
 namespace volpaint::protocol {
 
-struct EncodedBrick {
-    BrickEncoding encoding = BrickEncoding::Raw;
-    std::vector<std::uint8_t> data;
-};
-
 class BrickEncoder {
   public:
     // level: libdeflate's 1 (fastest) .. 12; 0 never compresses.
@@ -27,9 +23,10 @@ class BrickEncoder {
     ~BrickEncoder();
     BrickEncoder(BrickEncoder&&) noexcept;
     BrickEncoder& operator=(BrickEncoder&&) noexcept;
-    // Deflated when `compress` and that saves at least an eighth of the bytes (noisy voxels
-    // barely shrink, and then the receiver's inflate would cost time for nothing); else raw.
-    EncodedBrick encode(std::span<const std::uint8_t> raw, bool compress = true);
+    // The raw DEFLATE of the voxels when that saves at least an eighth of their bytes (noisy
+    // voxels barely shrink, and then the receiver's inflate would cost time for nothing);
+    // nothing when it does not, or with level 0 (then they travel as they are).
+    std::optional<std::vector<std::uint8_t>> deflate(std::span<const std::uint8_t> raw);
 
   private:
     struct Free {

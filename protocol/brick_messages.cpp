@@ -1,5 +1,7 @@
 #include "protocol/brick_messages.h"
 
+#include <algorithm>
+#include <cstring>
 #include <string>
 
 #include "protocol/byte_io.h"
@@ -40,17 +42,26 @@ std::vector<std::uint8_t> encode(const BrickRequest& m) {
     return encode_frame(MessageType::BrickRequest, w.bytes());
 }
 
+void seal_brick_frame(const BrickMessage& m, std::vector<std::uint8_t>& frame) {
+    std::uint8_t* f = frame.data() + kHeaderBytes;
+    const auto level = static_cast<std::uint8_t>(m.brick.level);
+    const auto encoding = static_cast<std::uint8_t>(m.encoding);
+    std::memcpy(f, &m.source, 8);
+    std::memcpy(f + 8, &m.brick.index, 8);
+    std::memcpy(f + 16, &level, 1);
+    std::memcpy(f + 17, &encoding, 1);
+    std::memcpy(f + 18, &m.raw_bytes, 4);
+    std::memcpy(f + 22, &m.hash, 8);
+    const auto payload = std::span(frame).subspan(kHeaderBytes);
+    const auto header = encode_header(MessageType::Brick, payload.size(), crc32(payload));
+    std::memcpy(frame.data(), header.data(), kHeaderBytes);
+}
+
 std::vector<std::uint8_t> encode(const BrickMessage& m) {
-    ByteWriter w;
-    w.reserve(kBrickFieldsBytes + m.data.size());
-    w.put(m.source);
-    w.put(m.brick.index);
-    w.put(static_cast<std::uint8_t>(m.brick.level));
-    w.put(static_cast<std::uint8_t>(m.encoding));
-    w.put(m.raw_bytes);
-    w.put(m.hash);
-    w.bytes().insert(w.bytes().end(), m.data.begin(), m.data.end());
-    return encode_frame(MessageType::Brick, w.bytes());
+    std::vector<std::uint8_t> frame(kBrickDataOffset + m.data.size());
+    std::copy(m.data.begin(), m.data.end(), frame.begin() + kBrickDataOffset);
+    seal_brick_frame(m, frame);
+    return frame;
 }
 
 BrickRequest decode_brick_request(const Frame& f) {

@@ -55,6 +55,11 @@ inline constexpr std::size_t kBrickFieldsBytes = 30;
 
 std::vector<std::uint8_t> encode(const BrickRequest& m);
 std::vector<std::uint8_t> encode(const BrickMessage& m);
+// Where a BRICK frame's data starts: a sender fills the data in place, then seals the frame.
+inline constexpr std::size_t kBrickDataOffset = kHeaderBytes + kBrickFieldsBytes;
+// Writes the header and the fields of `m` (its data ignored) in front of the data already at
+// kBrickDataOffset, so a raw brick is read from its source straight into the frame it goes in.
+void seal_brick_frame(const BrickMessage& m, std::vector<std::uint8_t>& frame);
 // Throw ProtocolError: bad_payload when the bytes do not add up, bad_request for more than
 // kMaxBricksPerRequest bricks (counted before anything is allocated) or a level past
 // kMaxSourceLevels.

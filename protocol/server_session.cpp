@@ -446,10 +446,12 @@ std::vector<std::uint8_t> ServerSession::brick_frame(const SourceSnapshot& sourc
     const SourceDescription& d = source.description;
     const BrickGrid grid = d.grid(brick.level);
     const VoxelBox box = grid.box(grid.unlinear(std::int64_t(brick.index)));
-    std::vector<std::uint8_t> raw(std::size_t(box.count()) * voxel_bytes(d.layout));
-    BrickMessage m{d.id, brick, BrickEncoding::Raw, std::uint32_t(raw.size()), 0, {}};
+    const std::size_t bytes = std::size_t(box.count()) * voxel_bytes(d.layout);
+    std::vector<std::uint8_t> frame(kBrickDataOffset + bytes);  // read into it: no copy when raw
+    const auto raw = std::span(frame).subspan(kBrickDataOffset);
+    BrickMessage m{d.id, brick, BrickEncoding::Raw, std::uint32_t(bytes), 0, {}};
     try {
-        source.source->read(brick.level, box, std::as_writable_bytes(std::span(raw)));
+        source.source->read(brick.level, box, std::as_writable_bytes(raw));
     } catch (const std::exception& e) {  // a disk error is the renderer's news, not our end
         const std::string reason = e.what();
         log("protocol server: cannot read brick " + std::to_string(brick.index) + " of level " +
@@ -463,10 +465,14 @@ std::vector<std::uint8_t> ServerSession::brick_frame(const SourceSnapshot& sourc
         --state_.bricks_to_corrupt;
         raw[raw.size() / 2] ^= 0x01;
     }
-    EncodedBrick encoded = state_.brick_encoder.encode(raw, compress_bricks_);
-    m.encoding = encoded.encoding;
-    m.data = encoded.data;
-    return encode(m);
+    if (compress_bricks_)
+        if (auto deflated = state_.brick_encoder.deflate(raw)) {
+            m.encoding = BrickEncoding::Deflate;
+            m.data = *deflated;
+            return encode(m);
+        }
+    seal_brick_frame(m, frame);
+    return frame;
 }
 
 void ServerSession::write_brick() {

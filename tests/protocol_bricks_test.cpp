@@ -350,9 +350,9 @@ TEST(ProtocolBricks, ADeflateBombIsRefusedBeforeItGrowsPastItsBox) {
     // A valid DEFLATE stream of 4 MiB of zeros, under a header claiming the box's size.
     std::vector<std::uint8_t> zeros(4u << 20, 0);
     BrickEncoder encoder(6);
-    const auto bomb = encoder.encode(zeros);
-    ASSERT_EQ(bomb.encoding, BrickEncoding::Deflate);
-    BrickMessage lie{kSourceId, {0, 0}, BrickEncoding::Deflate, 64 * 64 * 64 * 2, 0, bomb.data};
+    const auto bomb = encoder.deflate(zeros);
+    ASSERT_TRUE(bomb);
+    BrickMessage lie{kSourceId, {0, 0}, BrickEncoding::Deflate, 64 * 64 * 64 * 2, 0, *bomb};
     LyingServer liar(LyingServer::after_welcome({encode(d)}),
                      {{MessageType::BrickRequest, {encode(lie)}}});
     auto remote = RemoteSource::open(fast_client_options(liar.port()), 3s, 1s);

@@ -532,14 +532,14 @@ void bench_deflate_on_scan(const std::string& path) {
                 for (auto x = b.lo[0]; x < b.hi[0]; ++x)
                     voxels.push_back(std::uint8_t(std::clamp(v.at(x, y, z), 0.0f, 255.0f)));
         const auto t0 = Clock::now();
-        const auto e = encoder.encode(voxels);
+        const auto e = encoder.deflate(voxels);
         const auto t1 = Clock::now();
-        decoder.decode(e.encoding, e.data, voxels.size());
+        if (e) decoder.decode(BrickEncoding::Deflate, *e, voxels.size());
         decode_s += std::chrono::duration<double>(Clock::now() - t1).count();
         encode_s += std::chrono::duration<double>(t1 - t0).count();
         raw += voxels.size();
-        sent += e.data.size();
-        deflated += e.encoding == BrickEncoding::Deflate;
+        sent += e ? e->size() : voxels.size();
+        deflated += e.has_value();
     }
     std::printf(
         "DEFLATE level 1 on the %lld bricks of %s (%s, as uint8): %.0f %% of the bytes left, %llu "
