@@ -59,13 +59,13 @@ std::vector<std::uint8_t> BrickDecoder::decode(BrickEncoding encoding,
     const auto r = libdeflate_deflate_decompress(decompressor_.get(), data.data(), data.size(),
                                                  out.data(), out.size(), &got);
     if (r != LIBDEFLATE_SUCCESS || got != expected)
-        throw ProtocolError(ErrorCode::BadPayload,
-                            "BRICK's DEFLATE data " +
-                                std::string(r == LIBDEFLATE_INSUFFICIENT_SPACE
-                                                ? "inflates to more than"
-                                            : r == LIBDEFLATE_SUCCESS ? "inflates to less than"
-                                                                      : "is broken; its box holds") +
-                                " " + std::to_string(expected) + " bytes");
+        throw ProtocolError(
+            ErrorCode::BadPayload,
+            "BRICK's DEFLATE data " +
+                std::string(r == LIBDEFLATE_INSUFFICIENT_SPACE ? "inflates to more than"
+                            : r == LIBDEFLATE_SUCCESS          ? "inflates to less than"
+                                                               : "is broken; its box holds") +
+                " " + std::to_string(expected) + " bytes");
     return out;
 }
 

@@ -51,15 +51,15 @@ std::string BrickFetch::on_brick(const BrickMessage& m, std::size_t payload_byte
     delivered_.insert(key);
     if (m.encoding == BrickEncoding::Unreadable) {
         const std::string reason(m.data.begin(), m.data.end());
-        store_->unreadable(m.brick, server + ": cannot read " + brick_name(m.brick) + ": " +
-                                        log_safe(reason));
+        store_->unreadable(
+            m.brick, server + ": cannot read " + brick_name(m.brick) + ": " + log_safe(reason));
         return {};
     }
     if (m.raw_bytes != expected)
-        throw ProtocolError(ErrorCode::BadPayload,
-                            "BRICK: " + brick_name(m.brick) + " says " +
-                                std::to_string(m.raw_bytes) + " bytes, its box holds " +
-                                std::to_string(expected));
+        throw ProtocolError(ErrorCode::BadPayload, "BRICK: " + brick_name(m.brick) + " says " +
+                                                       std::to_string(m.raw_bytes) +
+                                                       " bytes, its box holds " +
+                                                       std::to_string(expected));
     auto bytes = decoder_.decode(m.encoding, m.data, expected);
     const std::uint64_t got = xxh64(bytes);
     if (got != m.hash) {

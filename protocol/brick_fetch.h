@@ -28,8 +28,9 @@ class BrickFetch {
     // The first SOURCE binds the store; one naming other voxels (or none) fails it for good.
     void on_source(const SourceDescription& source, const std::string& server);
     // Takes one BRICK; returns a line for the log when its hash failed ("" otherwise): it is then
-    // asked again, up to kHashAttempts times in all, after which it counts as unreadable. Throws ProtocolError (bad_payload) for a brick off the grid, of another size
-    // than its box, or whose data does not decode to that size.
+    // asked again, up to kHashAttempts times in all, after which it counts as unreadable. Throws
+    // ProtocolError (bad_payload) for a brick off the grid, of another size than its box, or whose
+    // data does not decode to that size.
     std::string on_brick(const BrickMessage& brick, std::size_t payload_bytes,
                          const std::string& server);
     // The request to send now: when the wanted lists changed, a hash failed, or everything asked

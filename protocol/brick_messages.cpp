@@ -71,10 +71,10 @@ BrickRequest decode_brick_request(const Frame& f) {
     m.source = r.get<std::uint64_t>();
     const auto count = r.get<std::uint32_t>();
     if (count > kMaxBricksPerRequest)
-        throw ProtocolError(ErrorCode::BadRequest,
-                            "BRICK_REQUEST asks for " + std::to_string(count) +
-                                " bricks, at most " + std::to_string(kMaxBricksPerRequest) +
-                                " at once");
+        throw ProtocolError(ErrorCode::BadRequest, "BRICK_REQUEST asks for " +
+                                                       std::to_string(count) + " bricks, at most " +
+                                                       std::to_string(kMaxBricksPerRequest) +
+                                                       " at once");
     if (r.remaining() != std::size_t(count) * 10)
         throw ProtocolError(ErrorCode::BadPayload,
                             "BRICK_REQUEST names " + std::to_string(count) + " bricks in " +

@@ -47,8 +47,8 @@ struct BrickMessage {
     std::uint64_t source = 0;
     WireBrick brick;
     BrickEncoding encoding = BrickEncoding::Raw;
-    std::uint32_t raw_bytes = 0;  // the stored voxels' size before encoding
-    std::uint64_t hash = 0;       // XXH64 (seed 0) of the stored voxels
+    std::uint32_t raw_bytes = 0;         // the stored voxels' size before encoding
+    std::uint64_t hash = 0;              // XXH64 (seed 0) of the stored voxels
     std::span<const std::uint8_t> data;  // views the frame's payload when decoded
 };
 inline constexpr std::size_t kBrickFieldsBytes = 30;

@@ -94,8 +94,8 @@ void BrickStore::want_also(const std::vector<WireBrick>& bricks) {
     std::lock_guard lock(mutex_);
     bool added = false;
     for (const auto& b : bricks)
-        if (!settled(pack(b)) && std::find(read_wants_.begin(), read_wants_.end(), b) ==
-                                     read_wants_.end()) {
+        if (!settled(pack(b)) &&
+            std::find(read_wants_.begin(), read_wants_.end(), b) == read_wants_.end()) {
             read_wants_.push_back(b);
             added = true;
         }

@@ -32,10 +32,11 @@ void copy_overlap(const VoxelBox& brick, const std::vector<std::uint8_t>& bytes,
     const std::size_t row = std::size_t(hi[0] - lo[0]) * voxel;
     for (std::int64_t z = lo[2]; z < hi[2]; ++z)
         for (std::int64_t y = lo[1]; y < hi[1]; ++y) {
-            const auto from = ((z - brick.lo[2]) * by + (y - brick.lo[1])) * bx + (lo[0] - brick.lo[0]);
+            const auto from =
+                ((z - brick.lo[2]) * by + (y - brick.lo[1])) * bx + (lo[0] - brick.lo[0]);
             const auto to = ((z - box.lo[2]) * oy + (y - box.lo[1])) * ox + (lo[0] - box.lo[0]);
-            std::memcpy(out.data() + std::size_t(to) * voxel, bytes.data() + std::size_t(from) * voxel,
-                        row);
+            std::memcpy(out.data() + std::size_t(to) * voxel,
+                        bytes.data() + std::size_t(from) * voxel, row);
         }
 }
 
@@ -47,10 +48,9 @@ std::unique_ptr<RemoteSource> RemoteSource::open(ClientOptions options,
     std::unique_ptr<RemoteSource> source(new RemoteSource(std::move(options), read_timeout));
     if (!source->store_->wait_bound(std::chrono::steady_clock::now() + timeout)) {
         const std::string why = source->store_->connection_error();
-        throw std::runtime_error(source->server_ + ": no brick source within " +
-                                 std::to_string(timeout.count()) + " ms" +
-                                 (why.empty() ? std::string(" (connected; it serves none)")
-                                              : " (" + why + ")"));
+        throw std::runtime_error(
+            source->server_ + ": no brick source within " + std::to_string(timeout.count()) +
+            " ms" + (why.empty() ? std::string(" (connected; it serves none)") : " (" + why + ")"));
     }
     source->description_ = *source->store_->source();
     return source;
@@ -139,14 +139,13 @@ void RemoteSource::read(int level, const VoxelBox& box, std::span<std::byte> out
         store_->wait(needed, std::chrono::steady_clock::now() + read_timeout_, missing);
     if (missing > 0) {
         const std::string connection = store_->connection_error();
-        throw VolumeError(name(), !why.empty() ? why
-                                               : std::to_string(missing) + " of " +
-                                                     std::to_string(needed.size()) +
-                                                     " bricks not received within " +
-                                                     std::to_string(read_timeout_.count()) +
-                                                     " ms" +
-                                                     (connection.empty() ? std::string()
-                                                                         : " (" + connection + ")"));
+        throw VolumeError(name(),
+                          !why.empty()
+                              ? why
+                              : std::to_string(missing) + " of " + std::to_string(needed.size()) +
+                                    " bricks not received within " +
+                                    std::to_string(read_timeout_.count()) + " ms" +
+                                    (connection.empty() ? std::string() : " (" + connection + ")"));
     }
     for (const auto& b : needed)
         copy_overlap(g.box(g.unlinear(std::int64_t(b.index))), *store_->brick(b), box, voxel, out);

@@ -15,8 +15,8 @@ namespace volpaint::protocol {
 
 // Faults the tests inject into a real server, since TCP and the frame CRC hide real ones.
 struct ServerTestHooks {
-    int corrupt_bricks = 0;      // flip one voxel byte of the next N bricks after hashing them
-    int drop_after_bricks = 0;   // end the first connection that is sent this many bricks
+    int corrupt_bricks = 0;     // flip one voxel byte of the next N bricks after hashing them
+    int drop_after_bricks = 0;  // end the first connection that is sent this many bricks
 };
 
 struct ServerOptions {

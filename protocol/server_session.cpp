@@ -294,8 +294,7 @@ void ServerSession::handle_volume_request(const VolumeRequest& request) {
     pump();
 }
 
-std::string ServerSession::off_grid(const SourceDescription& source,
-                                    const WireBrick& brick) const {
+std::string ServerSession::off_grid(const SourceDescription& source, const WireBrick& brick) const {
     const auto levels = source.layout.levels.size();
     if (std::size_t(brick.level) >= levels)
         return "BRICK_REQUEST for level " + std::to_string(brick.level) + ", the source has " +
@@ -442,7 +441,7 @@ void ServerSession::write_chunk() {
 }
 
 std::vector<std::uint8_t> ServerSession::brick_frame(const SourceSnapshot& source,
-                                                      const WireBrick& brick) {
+                                                     const WireBrick& brick) {
     const SourceDescription& d = source.description;
     const BrickGrid grid = d.grid(brick.level);
     const VoxelBox box = grid.box(grid.unlinear(std::int64_t(brick.index)));

@@ -19,17 +19,18 @@
 // Limits: one read buffer (4 KiB), the decoder's kMaxClientPayloadBytes, one pending item of
 // each kind to write (see below), one write in flight (write_timeout), a brick queue of at most
 // kMaxBricksPerRequest (each request replaces it), and the set of bricks written on this
-// connection (8 bytes each: a brick is 64^3 voxels, so at most a ten-thousandth of what was sent). What a peer sends reaches
-// the log only through log_safe() and its address's line budget (ServerState::peer_log).
+// connection (8 bytes each: a brick is 64^3 voxels, so at most a ten-thousandth of what was sent).
+// What a peer sends reaches the log only through log_safe() and its address's line budget
+// (ServerState::peer_log).
 #include <array>
 #include <chrono>
-#include <deque>
-#include <unordered_set>
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include <asio.hpp>

@@ -59,7 +59,7 @@ struct ServerState {
     ServerCounters counters;
     // Server thread only.
     BrickEncoder brick_encoder{0};  // set from options.brick_compression
-    int bricks_to_corrupt = 0;  // from options.hooks, counted down
+    int bricks_to_corrupt = 0;      // from options.hooks, counted down
     int bricks_until_drop = 0;
     PeerTable peers;  // server thread only
     void log(const std::string& line) const;

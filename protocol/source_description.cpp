@@ -65,11 +65,11 @@ void check(const SourceDescription& m) {
         throw std::invalid_argument(to_string(m.layout.type) + " with " +
                                     std::to_string(m.layout.channels) + " channels");
     if (m.layout.levels.size() > kMaxSourceLevels)
-        throw std::invalid_argument(std::to_string(m.layout.levels.size()) +
-                                    " levels, at most " + std::to_string(kMaxSourceLevels));
+        throw std::invalid_argument(std::to_string(m.layout.levels.size()) + " levels, at most " +
+                                    std::to_string(kMaxSourceLevels));
     if (m.brick_edge < 1 || m.brick_edge > kMaxBrickEdge)
-        throw std::invalid_argument("brick edge " + std::to_string(m.brick_edge) +
-                                    " outside 1.." + std::to_string(kMaxBrickEdge));
+        throw std::invalid_argument("brick edge " + std::to_string(m.brick_edge) + " outside 1.." +
+                                    std::to_string(kMaxBrickEdge));
     const std::size_t edge = std::size_t(m.brick_edge);
     if (edge * edge * edge * voxel_bytes(m.layout) > kMaxBrickBytes)
         throw std::invalid_argument("bricks of edge " + std::to_string(edge) + " exceed " +
@@ -138,12 +138,12 @@ std::vector<std::uint8_t> encode(const SourceDescription& m) {
 
 SourceDescription decode_source(const Frame& f) {
     if (f.type != MessageType::Source)
-        throw ProtocolError(ErrorCode::BadPayload, "expected a SOURCE frame, got " + to_string(f.type));
+        throw ProtocolError(ErrorCode::BadPayload,
+                            "expected a SOURCE frame, got " + to_string(f.type));
     if (f.payload.size() > kMaxSceneBytes)
-        throw ProtocolError(ErrorCode::BadPayload, "SOURCE payload of " +
-                                                       std::to_string(f.payload.size()) +
-                                                       " bytes exceeds " +
-                                                       std::to_string(kMaxSceneBytes));
+        throw ProtocolError(ErrorCode::BadPayload,
+                            "SOURCE payload of " + std::to_string(f.payload.size()) +
+                                " bytes exceeds " + std::to_string(kMaxSceneBytes));
     if (json_nesting_depth(f.payload) > kMaxJsonDepth)
         throw ProtocolError(ErrorCode::BadPayload, "SOURCE payload nests JSON too deep");
     try {

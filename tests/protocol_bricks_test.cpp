@@ -91,8 +91,8 @@ TEST(ProtocolBricks, AThreeLevelSourceReadOverTheWireEqualsTheServers) {
     EXPECT_EQ(stats.bricks_received, bricks_in(source->layout()));  // each once
     EXPECT_EQ(stats.duplicates, 0u);
     EXPECT_EQ(stats.hash_failures, 0u);
-    EXPECT_EQ(stats.voxel_bytes, std::uint64_t(kDims.count()) * 2 + 75 * 65 * 35 * 2 +
-                                     38 * 33 * 18 * 2);
+    EXPECT_EQ(stats.voxel_bytes,
+              std::uint64_t(kDims.count()) * 2 + 75 * 65 * 35 * 2 + 38 * 33 * 18 * 2);
     // Smooth voxels with 4 bits of noise shrink under DEFLATE: fewer bytes came than voxels.
     EXPECT_LT(stats.bytes_received, stats.voxel_bytes);
     EXPECT_EQ(server.stats().bricks_sent, stats.bricks_received);
@@ -210,9 +210,9 @@ TEST(ProtocolBricks, AnOlderRendererIsRefusedByNameWithBothVersions) {
     Server server(fast_server_options(log));
     RawPeer old(server.port());
     const std::string json = R"({"client":"old-renderer"})";
-    old.send(encode_frame(MessageType::Hello,
-                          std::span(reinterpret_cast<const std::uint8_t*>(json.data()), json.size()),
-                          2));
+    old.send(encode_frame(
+        MessageType::Hello,
+        std::span(reinterpret_cast<const std::uint8_t*>(json.data()), json.size()), 2));
     const auto f = old.read_frame_of(MessageType::Error);
     ASSERT_TRUE(f);
     const auto e = decode_error(*f);
@@ -220,7 +220,8 @@ TEST(ProtocolBricks, AnOlderRendererIsRefusedByNameWithBothVersions) {
     EXPECT_NE(e.reason.find("version 2"), std::string::npos) << e.reason;
     EXPECT_NE(e.reason.find("version 3"), std::string::npos) << e.reason;
     EXPECT_TRUE(old.closed_by_server());
-    EXPECT_TRUE(wait_until([&] { return log.text().find("version_mismatch") != std::string::npos; }));
+    EXPECT_TRUE(
+        wait_until([&] { return log.text().find("version_mismatch") != std::string::npos; }));
     EXPECT_NE(log.text().find("refusing 127.0.0.1:"), std::string::npos) << log.text();
 }
 
@@ -324,8 +325,8 @@ SourceDescription lying_description() {
 TEST(ProtocolBricks, ABrickLargerThanItsBoxIsRefusedNamingTheServer) {
     const SourceDescription d = lying_description();
     const std::vector<std::uint8_t> too_many(64 * 64 * 64 * 2 + 2, 7);  // one voxel more
-    BrickMessage lie{kSourceId, {0, 0}, BrickEncoding::Raw, std::uint32_t(too_many.size()), 0,
-                     too_many};
+    BrickMessage lie{kSourceId, {0, 0},  BrickEncoding::Raw, std::uint32_t(too_many.size()),
+                     0,         too_many};
     LyingServer liar(LyingServer::after_welcome({encode(d)}),
                      {{MessageType::BrickRequest, {encode(lie)}}});
     auto options = fast_client_options(liar.port());
@@ -384,7 +385,8 @@ TEST(ProtocolBricks, SourceLayoutsNoRendererCouldTakeAreRefusedByName) {
         R"({"id":"xxh64:0000000000000001","type":"uint16","channels":1,"spacing":[1,1,1],)"
         R"("map":{"slope":0,"inter":0},"brick_edge":64,"levels":)";
     std::string many = "[";
-    for (int i = 0; i < 17; ++i) many += std::string(i ? "," : "") + R"({"dims":[1,1,1],"factor":[1,1,1]})";
+    for (int i = 0; i < 17; ++i)
+        many += std::string(i ? "," : "") + R"({"dims":[1,1,1],"factor":[1,1,1]})";
     refuse(head + many + "]}", "17 levels, at most 16");
     refuse(head + R"([{"dims":[0,5,5],"factor":[1,1,1]}]})", "level dims 0");
     refuse(head + R"([{"dims":[5,5,5],"factor":[2,1,1]}]})", "level 0 has factor 2");

@@ -28,8 +28,8 @@
 #include "common/base/cli.h"
 #include "common/volume/brick_grid.h"
 #include "common/volume/volume_io.h"
-#include "protocol/client.h"
 #include "protocol/brick_codec.h"
+#include "protocol/client.h"
 #include "protocol/messages.h"
 #include "protocol/remote_source.h"
 #include "protocol/server.h"
@@ -406,8 +406,8 @@ class HeldPyramid final : public VoxelSource {
         std::byte* to = out.data();
         for (std::int64_t z = box.lo[2]; z < box.hi[2]; ++z)
             for (std::int64_t y = box.lo[1]; y < box.hi[1]; ++y, to += row)
-                std::memcpy(to, &levels_[level][std::size_t((z * d.y + y) * d.x + box.lo[0]) * voxel],
-                            row);
+                std::memcpy(
+                    to, &levels_[level][std::size_t((z * d.y + y) * d.x + box.lo[0]) * voxel], row);
     }
 
   private:
@@ -435,9 +435,11 @@ std::optional<BrickRun> fetch_level(const Server& server, int level) {
     const auto t0 = Clock::now();
     remote->request(keys);
     const auto until = t0 + 60s;
-    while (!std::all_of(keys.begin(), keys.end(), [&](const BrickKey& k) { return remote->brick(k); })) {
+    while (!std::all_of(keys.begin(), keys.end(),
+                        [&](const BrickKey& k) { return remote->brick(k); })) {
         if (Clock::now() > until) {
-            std::printf("brick fetch: not all bricks in 60 s: %s\n", remote->connection_error().c_str());
+            std::printf("brick fetch: not all bricks in 60 s: %s\n",
+                        remote->connection_error().c_str());
             return std::nullopt;
         }
         std::this_thread::sleep_for(100us);
@@ -450,8 +452,8 @@ const char* compression_name(int level) {
 }
 
 // bricks/s and MB/s (stored voxels) of level 1 of a 512^3 uint16 pyramid (64 bricks, 32 MiB).
-void bench_brick_fetch(const HeldPyramid& pyramid, int compression, int fetches,
-                       const char* figure, const BenchTls* tls = nullptr) {
+void bench_brick_fetch(const HeldPyramid& pyramid, int compression, int fetches, const char* figure,
+                       const BenchTls* tls = nullptr) {
     auto options = quiet_server(tls);
     options.brick_compression = compression;
     options.compress_bricks_on_loopback = true;  // what a peer on another host gets
@@ -491,7 +493,8 @@ void bench_coarse_bytes(const HeldPyramid& pyramid) {
     for (int level = levels - 1; level >= levels - 2; --level) {
         const auto run = fetch_level(server, level);
         if (!run) continue;
-        const std::uint64_t headers = run->stats.bricks_received * (kHeaderBytes + kBrickFieldsBytes);
+        const std::uint64_t headers =
+            run->stats.bricks_received * (kHeaderBytes + kBrickFieldsBytes);
         const std::uint64_t bytes =
             run->stats.bytes_received + run->stats.bricks_received * kHeaderBytes;
         const std::uint64_t raw = run->stats.voxel_bytes + headers;
@@ -500,7 +503,8 @@ void bench_coarse_bytes(const HeldPyramid& pyramid) {
             "level %d (%s, %llu bricks) of a 512^3 uint16 pyramid: %llu bytes on the wire with "
             "DEFLATE, %llu raw, headers included; the whole float32 volume: %llu bytes (%.0f and "
             "%.0f times as many)\n",
-            level, to_string(d).c_str(), static_cast<unsigned long long>(run->stats.bricks_received),
+            level, to_string(d).c_str(),
+            static_cast<unsigned long long>(run->stats.bricks_received),
             static_cast<unsigned long long>(bytes), static_cast<unsigned long long>(raw),
             static_cast<unsigned long long>(whole), double(whole) / double(bytes),
             double(whole) / double(raw));
@@ -547,7 +551,8 @@ void bench_deflate_on_scan(const std::string& path) {
         static_cast<long long>(grid.brick_count()), path.c_str(), to_string(v.dims()).c_str(),
         100.0 * double(sent) / double(raw), static_cast<unsigned long long>(deflated),
         double(raw) / 1e6 / encode_s, double(raw) / 1e6 / decode_s);
-    std::printf("figure brick_deflate_percent_colin27 %.0f %%\n", 100.0 * double(sent) / double(raw));
+    std::printf("figure brick_deflate_percent_colin27 %.0f %%\n",
+                100.0 * double(sent) / double(raw));
     std::printf("figure brick_deflate_encode_mb_per_s %.0f MB/s\n", double(raw) / 1e6 / encode_s);
 }
 
