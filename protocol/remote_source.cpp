@@ -7,17 +7,13 @@
 #include <asio.hpp>
 
 #include "common/base/volume_error.h"
+#include "common/volume/read_checks.h"
 #include "common/volume/volume_hash.h"
 #include "protocol/client_connection.h"
 
 namespace volpaint::protocol {
 
 namespace {
-
-bool inside(const VoxelBox& box, const Dims& d) {
-    return box.lo[0] >= 0 && box.lo[1] >= 0 && box.lo[2] >= 0 && box.hi[0] <= d.x &&
-           box.hi[1] <= d.y && box.hi[2] <= d.z && !box.empty();
-}
 
 // Copies the part of one brick that lies in `box` into `out` (the box's own layout).
 void copy_overlap(const VoxelBox& brick, const std::vector<std::uint8_t>& bytes,
@@ -119,11 +115,9 @@ BrickBytes RemoteSource::brick(const BrickKey& key) const {
 }
 
 void RemoteSource::read(int level, const VoxelBox& box, std::span<std::byte> out) const {
+    check_read(layout(), level, box, out.size(), name());
+    if (box.empty()) return;
     const std::size_t voxel = voxel_bytes(layout());
-    if (level < 0 || level >= int(layout().levels.size()) ||
-        !inside(box, layout().levels[level].dims) || out.size() != std::size_t(box.count()) * voxel)
-        throw VolumeError(name(), "read of a box outside level " + std::to_string(level) +
-                                      " or into a buffer of another size");
     const BrickGrid g = grid(level);
     const auto first = g.brick_of(box.lo[0], box.lo[1], box.lo[2]);
     const auto last = g.brick_of(box.hi[0] - 1, box.hi[1] - 1, box.hi[2] - 1);

@@ -50,8 +50,9 @@ class RemoteSource final : public VoxelSource {
 
     const SourceLayout& layout() const override { return description_.layout; }
     // Requests the bricks covering the box (behind the frame loop's), waits for them up to
-    // read_timeout and copies the box out. Throws VolumeError naming the server and why: a box
-    // outside the level, bricks the server cannot read, the source gone, or the time out.
+    // read_timeout and copies the box out. Throws VolumeError naming the server and why: bricks
+    // the server cannot read, the source gone, or the time out (a box outside the level:
+    // check_read's std::out_of_range, as every source).
     void read(int level, const VoxelBox& box, std::span<std::byte> out) const override;
     std::string name() const override;  // "server HOST:PORT source xxh64:..."
 

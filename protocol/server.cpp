@@ -11,8 +11,8 @@
 #include <asio/ssl.hpp>
 
 #include "common/base/whole_line.h"
+#include "common/volume/in_memory_source.h"
 #include "common/volume/volume_hash.h"
-#include "protocol/held_volume_source.h"
 #include "protocol/messages.h"
 #include "protocol/server_session.h"
 #include "protocol/server_state.h"
@@ -99,7 +99,7 @@ class Server::Impl final : private SessionEvents {
             const std::uint64_t hash = volume_hash(*volume);
             snapshot = std::make_shared<const VolumeSnapshot>(VolumeSnapshot{volume, hash});
             try {
-                set_source(std::make_shared<const HeldVolumeSource>(volume), hash);
+                set_source(std::make_shared<const InMemorySource>(volume), hash);
             } catch (const std::exception& e) {  // the whole fetch still serves it
                 state_.log(std::string("protocol server: not serving the volume as bricks: ") +
                            e.what());

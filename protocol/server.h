@@ -54,7 +54,7 @@ class Server {
     std::uint64_t publish(std::vector<WeightSet> sets);
     void set_scene(Scene scene);  // sent to every client now and to each one on HELLO
     // Served to VOLUME_REQUESTs naming its hash (computed here: O(voxels)); nullptr: none.
-    // Also serves it brick by brick (float32, one level; id: that hash) until set_source.
+    // Also serves it brick by brick (InMemorySource: one level; id: that hash) until set_source.
     void set_volume(std::shared_ptr<const Volume> volume);
     // Served to BRICK_REQUESTs, described to every client in SOURCE (now, and after each HELLO).
     // `id` names its voxels: a renderer holding bricks of this id keeps them across reconnects,
