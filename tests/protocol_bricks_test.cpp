@@ -315,6 +315,62 @@ TEST(ProtocolBricks, RequestsOffTheGridOrOfAbsurdCountsAreRefusedNamingThePeer) 
     EXPECT_EQ(good.counters().disconnects, 0u) << good.last_error();
 }
 
+// A source whose level 1 cannot be read (as a damaged file's region would not be).
+class HalfReadableSource final : public VoxelSource {
+  public:
+    const SourceLayout& layout() const override { return inner_.layout(); }
+    void read(int level, const VoxelBox& box, std::span<std::byte> out) const override {
+        if (level == 1) throw VolumeError(name(), "bytes 4096..8191: input/output error");
+        inner_.read(level, box, out);
+    }
+    std::string name() const override { return "damaged.nii"; }
+
+  private:
+    PyramidTestSource inner_{kDims, 3};
+};
+
+TEST(ProtocolBricks, ABrickTheServerCannotReadIsAnErrorNamingServerAndFileNotAnEnd) {
+    LogSink log;
+    Server server(fast_server_options(log));
+    server.set_source(std::make_shared<HalfReadableSource>(), kSourceId);
+    const auto remote = RemoteSource::open(fast_client_options(server.port()), 3s);
+    std::vector<std::byte> out(2);
+    try {
+        remote->read(1, {{0, 0, 0}, {1, 1, 1}}, out);
+        ADD_FAILURE() << "an unreadable brick was read";
+    } catch (const VolumeError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("server 127.0.0.1:" + std::to_string(server.port())), std::string::npos)
+            << what;
+        EXPECT_NE(what.find("damaged.nii: bytes 4096..8191: input/output error"), std::string::npos)
+            << what;
+    }
+    // The connection stays: level 0 still comes.
+    EXPECT_NO_THROW(whole_level(*remote, 0));
+    EXPECT_EQ(remote->stats().connections, 1u);
+    EXPECT_NE(log.text().find("cannot read brick 0 of level 1"), std::string::npos) << log.text();
+}
+
+TEST(ProtocolBricks, ASourceReplacedOnTheServerEndsTheOldOnesReadsByName) {
+    LogSink log;
+    Server server(fast_server_options(log));
+    server.set_source(pyramid(), kSourceId);
+    const auto remote = RemoteSource::open(fast_client_options(server.port()), 3s);
+    EXPECT_NO_THROW(whole_level(*remote, 2));
+    server.set_source(pyramid(), kSourceId + 1);  // another volume opened in the trainer
+    std::vector<std::byte> out(2);
+    EXPECT_TRUE(wait_until([&] {
+        try {
+            remote->read(0, {{0, 0, 0}, {1, 1, 1}}, out);
+            return false;
+        } catch (const VolumeError& e) {
+            return std::string(e.what()).find("now serves source " +
+                                              format_volume_hash(kSourceId + 1)) !=
+                   std::string::npos;
+        }
+    }));
+}
+
 SourceDescription lying_description() {
     SourceDescription d;
     d.id = kSourceId;
