@@ -1,6 +1,7 @@
 // volpaint-probe HOST:PORT [--token T | --token-file PATH] [--timeout SECONDS] [--fetch-volume]
-// [--name NAME] Connects like a renderer and prints the scene JSON and the newest weights; for
-// checking that a trainer is reachable from another machine. Exit status: 0 with scene and weights,
+// [--fetch-coarsest] [--name NAME] Connects like a renderer and prints the scene JSON and the
+// newest weights (and, asked, the coarsest level read brick by brick); for checking that a
+// trainer is reachable from another machine. Exit status: 0 with scene and weights,
 // 1 when it gave up (the reason is printed), 2 for bad arguments.
 #include <chrono>
 #include <cstdio>
@@ -14,6 +15,7 @@
 #include "common/base/cli.h"
 #include "common/volume/volume_hash.h"
 #include "protocol/client.h"
+#include "protocol/remote_source.h"
 #include "protocol/tls_options.h"
 #include "protocol/token_source.h"
 
@@ -26,6 +28,7 @@ struct ProbeArgs {
     ClientOptions client;
     double timeout_s = 5;
     bool fetch_volume = false;
+    bool fetch_coarsest = false;
 };
 
 // Returns nothing when --help was printed.
@@ -48,6 +51,8 @@ std::optional<ProbeArgs> parse(int argc, char** argv) {
         ->check(cli::at_least(0));
     cli::value(cli, "name", a.client.name, "NAME", "the name the trainer logs for this client");
     cli::flag(cli, "fetch-volume", a.fetch_volume, "also fetch the volume and check its hash");
+    cli::flag(cli, "fetch-coarsest", a.fetch_coarsest,
+              "also read the coarsest level brick by brick (hash-checked) and say what it cost");
     if (!cli.parse(argc, argv)) return std::nullopt;
     if (server.empty()) throw std::invalid_argument("no HOST:PORT (see --help)");
     a.client.server = parse_host_port(server);
@@ -99,6 +104,27 @@ nlohmann::json weights_json(const WeightSet& w) {
             {"b1", w.b1},
             {"w2", w.w2},
             {"b2", w.b2}};
+}
+
+// The coarsest level through a RemoteSource of its own: what a bricked renderer needs first.
+nlohmann::json coarsest_level(const ProbeArgs& args) {
+    auto options = args.client;
+    options.name += "-bricks";
+    const auto timeout = std::chrono::milliseconds(std::int64_t(args.timeout_s * 1000));
+    const auto source = RemoteSource::open(options, timeout, timeout);
+    const int level = int(source->layout().levels.size()) - 1;
+    const Dims& d = source->layout().levels[level].dims;
+    std::vector<std::byte> voxels(std::size_t(d.count()) * voxel_bytes(source->layout()));
+    source->read(level, {{0, 0, 0}, {d.x, d.y, d.z}}, voxels);
+    const auto stats = source->stats();
+    return {{"source", format_volume_hash(source->description().id)},
+            {"type", to_string(source->layout().type)},
+            {"levels", source->layout().levels.size()},
+            {"coarsest_level", {{"level", level}, {"dims", {d.x, d.y, d.z}}}},
+            {"bricks", stats.bricks_received},
+            {"bytes_received", stats.bytes_received},
+            {"voxel_bytes", stats.voxel_bytes},
+            {"hash_failures", stats.hash_failures}};
 }
 
 }  // namespace
@@ -153,8 +179,18 @@ int main(int argc, char** argv) {
         if (auto v = client.fetched_volume())
             out["volume_fetch"]["hash"] = format_volume_hash(volume_hash(*v));
     }
+    bool bricks_failed = false;
+    if (args.fetch_coarsest) try {
+            out["bricks"] = coarsest_level(args);
+        } catch (const std::exception& e) {
+            out["bricks"] = {{"error", e.what()}};
+            bricks_failed = true;
+        }
     std::cout << out.dump(2) << "\n";
     // One compact line per material: readable next to the scene, easy to diff between machines.
     for (const auto& w : client.weights()) std::cout << weights_json(w).dump() << "\n";
-    return args.fetch_volume && client.volume_progress().state != FetchState::Done ? 1 : 0;
+    return bricks_failed ||
+                   (args.fetch_volume && client.volume_progress().state != FetchState::Done)
+               ? 1
+               : 0;
 }
