@@ -7,6 +7,7 @@
 
 #include <cstring>
 
+#include "binary_run.h"
 #include "brick_test_source.h"
 #include "common/base/volume_error.h"
 #include "common/volume/volume_hash.h"
@@ -369,6 +370,23 @@ TEST(ProtocolBricks, ASourceReplacedOnTheServerEndsTheOldOnesReadsByName) {
                    std::string::npos;
         }
     }));
+}
+
+TEST(ProtocolBricks, TheProbeReadsTheCoarsestLevelBrickByBrick) {
+    LogSink log;
+    Server server(fast_server_options(log));
+    server.set_scene(make_scene(1));
+    server.publish({make_weights(1, 1)});
+    server.set_source(pyramid(), kSourceId);
+    const auto run = volpaint::testing::run_binary(
+        "volpaint-probe",
+        "127.0.0.1:" + std::to_string(server.port()) + " --fetch-coarsest --timeout 5");
+    EXPECT_EQ(run.exit_code, 0) << run.output;
+    EXPECT_NE(run.output.find("\"bricks\": 1,"), std::string::npos) << run.output;  // 38x33x18
+    EXPECT_NE(run.output.find("\"voxel_bytes\": " + std::to_string(38 * 33 * 18 * 2)),
+              std::string::npos)
+        << run.output;
+    EXPECT_NE(run.output.find(format_volume_hash(kSourceId)), std::string::npos) << run.output;
 }
 
 SourceDescription lying_description() {
