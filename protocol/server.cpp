@@ -25,6 +25,18 @@ void ServerState::log(const std::string& line) const {
         write_whole_line(stderr, line);  // never mid-line into the trainer's progress
 }
 
+std::span<const std::uint8_t> VolumeSnapshot::float_bytes(
+    std::uint64_t offset, std::uint64_t n, std::vector<std::uint8_t>& scratch) const {
+    if (volume->stored_type() == DataType::Float32)
+        return {reinterpret_cast<const std::uint8_t*>(volume->floats().data()) + offset, n};
+    // The values covering the bytes asked for (a chunk need not start or end on a value).
+    const std::uint64_t first = offset / sizeof(float);
+    const std::uint64_t last = (offset + n + sizeof(float) - 1) / sizeof(float);
+    scratch.resize((last - first) * sizeof(float));
+    volume->values(first, {reinterpret_cast<float*>(scratch.data()), last - first});
+    return std::span<const std::uint8_t>(scratch).subspan(offset - first * sizeof(float), n);
+}
+
 void ServerState::peer_log(const std::string& address, const std::string& line) {
     if (!peers.log(address, line, std::chrono::steady_clock::now(),
                    [this](const std::string& l) { log(l); }))

@@ -367,7 +367,7 @@ void ServerSession::write_chunk() {
         std::clamp<std::uint64_t>(state_.options.volume_chunk_bytes, 1, kMaxChunkBytes);
     const std::uint64_t n = std::min(chunk_cap, c.end - c.offset);
     const VolumeChunk chunk{c.volume->hash, c.offset, c.volume->bytes(),
-                            std::span(c.volume->data() + c.offset, n)};
+                            c.volume->float_bytes(c.offset, n, chunk_body_)};
     const auto header = encode_header(MessageType::VolumeChunk, kVolumeChunkHeaderBytes + n,
                                       volume_chunk_crc(chunk));
     const auto fields = encode_chunk_fields(chunk);

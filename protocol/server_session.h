@@ -125,6 +125,8 @@ class ServerSession : public std::enable_shared_from_this<ServerSession> {
     SharedBytes out_shared_;
     std::shared_ptr<const VolumeSnapshot> out_volume_;
     std::array<std::uint8_t, kHeaderBytes + kVolumeChunkHeaderBytes> chunk_head_{};
+    std::vector<std::uint8_t>
+        chunk_body_;  // a chunk widened to float32 (stored types other than it)
 };
 
 }  // namespace volpaint::protocol

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "common/volume/volume.h"
@@ -23,13 +24,15 @@ struct SceneSnapshot {
     std::uint64_t sequence = 0;  // the server's count of set_scene calls
     SharedBytes frame;
 };
+// The wire carries a volume as float32 values (host byte order), whatever its stored type: a
+// float32 volume's own memory goes out as it is, others are widened a chunk at a time.
 struct VolumeSnapshot {
     std::shared_ptr<const Volume> volume;
     std::uint64_t hash = 0;
-    std::uint64_t bytes() const { return volume->data().size() * sizeof(float); }
-    const std::uint8_t* data() const {
-        return reinterpret_cast<const std::uint8_t*>(volume->data().data());
-    }
+    std::uint64_t bytes() const { return volume->value_count() * sizeof(float); }
+    // Bytes [offset, offset + n) of the float32 image: the volume's memory, or `scratch`.
+    std::span<const std::uint8_t> float_bytes(std::uint64_t offset, std::uint64_t n,
+                                              std::vector<std::uint8_t>& scratch) const;
 };
 
 struct ServerCounters {

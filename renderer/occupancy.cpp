@@ -77,25 +77,30 @@ BrickGrid brick_grid_for(const Dims& d) {
     return g;
 }
 
-// gradient_magnitude along row (y, z) of a scalar volume, a row at a time so that it vectorises.
+// gradient_magnitude along row (y, z) of a scalar volume, a row at a time so that it vectorises;
+// stored values through the volume's map, as at() reads them.
 void gradient_row(const Volume& v, std::int64_t y, std::int64_t z, std::vector<float>& out) {
     const Dims& d = v.dims();
     const Spacing& s = v.spacing();
-    const auto row = [&](std::int64_t ry, std::int64_t rz) {
-        return v.data().data() + v.index(0, std::clamp<std::int64_t>(ry, 0, d.y - 1),
-                                         std::clamp<std::int64_t>(rz, 0, d.z - 1));
-    };
-    const float *mid = row(y, z), *ym = row(y - 1, z), *yp = row(y + 1, z), *zm = row(y, z - 1),
-                *zp = row(y, z + 1);
-    const double kx = 0.5 / s.x, ky = 0.5 / s.y, kz = 0.5 / s.z;
-    const std::int64_t n = d.x;
-    for (std::int64_t x = 0; x < n; ++x) {
-        const std::int64_t xm = x > 0 ? x - 1 : 0, xp = x + 1 < n ? x + 1 : n - 1;
-        const double gx = (double(mid[xp]) - double(mid[xm])) * kx;
-        const double gy = (double(yp[x]) - double(ym[x])) * ky;
-        const double gz = (double(zp[x]) - double(zm[x])) * kz;
-        out[std::size_t(x)] = float(std::sqrt(gx * gx + gy * gy + gz * gz));
-    }
+    const ValueMap map = v.value_map();
+    v.visit_stored([&](auto stored) {
+        const auto row = [&](std::int64_t ry, std::int64_t rz) {
+            return stored.data() + v.index(0, std::clamp<std::int64_t>(ry, 0, d.y - 1),
+                                           std::clamp<std::int64_t>(rz, 0, d.z - 1));
+        };
+        const auto *mid = row(y, z), *ym = row(y - 1, z), *yp = row(y + 1, z), *zm = row(y, z - 1),
+                   *zp = row(y, z + 1);
+        const auto value = [&](auto stored_value) { return double(map.value(stored_value)); };
+        const double kx = 0.5 / s.x, ky = 0.5 / s.y, kz = 0.5 / s.z;
+        const std::int64_t n = d.x;
+        for (std::int64_t x = 0; x < n; ++x) {
+            const std::int64_t xm = x > 0 ? x - 1 : 0, xp = x + 1 < n ? x + 1 : n - 1;
+            const double gx = (value(mid[xp]) - value(mid[xm])) * kx;
+            const double gy = (value(yp[x]) - value(ym[x])) * ky;
+            const double gz = (value(zp[x]) - value(zm[x])) * kz;
+            out[std::size_t(x)] = float(std::sqrt(gx * gx + gy * gy + gz * gz));
+        }
+    });
 }
 
 BrickBounds brick_bounds(const Volume& volume) {

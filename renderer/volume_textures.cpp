@@ -58,7 +58,6 @@ void pack_scalar_taps(const Volume& volume, int texture, ValueRange range, const
 
 void pack_colour(const Volume& volume, ValueRange range, const SlabSink& sink) {
     const Dims d = volume.dims();
-    const auto& data = volume.data();
     const std::size_t plane = std::size_t(d.x * d.y);
     std::vector<std::uint16_t> out;
     for_each_plane_slab(d.z, planes_per_slab(d.x * d.y, 8), [&](std::int64_t z0, std::int64_t z1) {
@@ -66,7 +65,7 @@ void pack_colour(const Volume& volume, ValueRange range, const SlabSink& sink) {
         out.assign(n * 4, 65535);
         for (std::size_t i = 0; i < n; ++i)
             for (int c = 0; c < 3; ++c)
-                out[i * 4 + c] = to_unorm16(data[(first + i) * 3 + c], range);
+                out[i * 4 + c] = to_unorm16(volume.value((first + i) * 3 + c), range);
         sink(z0, z1, out.data());
     });
 }

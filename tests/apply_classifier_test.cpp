@@ -8,6 +8,7 @@
 #include "common/volume/phantom.h"
 #include "common/volume/volume_io.h"
 #include "scratch_dir.h"
+#include "tests/volume_values.h"
 #include "trained_engine.h"
 #include "trainer/batch/apply_classifier.h"
 #include "trainer/batch/exports.h"
@@ -38,7 +39,7 @@ TEST(ApplyClassifier, ExportsWhatTheTrainingSessionExports) {
     apply_classifier(apply_options(dir, "head.nii.gz", "applied.nii.gz", "labels.nii.gz"));
     const Volume a = load_volume((dir / "session.nii.gz").string());
     const Volume b = load_volume((dir / "applied.nii.gz").string());
-    EXPECT_EQ(a.data(), b.data());
+    EXPECT_EQ(test::values_of(a), test::values_of(b));
     EXPECT_TRUE(std::filesystem::exists(dir / "labels.nii.gz"));
 }
 

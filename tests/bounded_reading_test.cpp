@@ -17,6 +17,7 @@
 #include "common/volume/voxel_codec.h"
 #include "tests/scratch_dir.h"
 #include "tests/session_load_error.h"
+#include "tests/volume_values.h"
 
 namespace volpaint {
 namespace {
@@ -43,7 +44,7 @@ std::vector<std::uint8_t> gzip_member(const std::vector<std::uint8_t>& bytes,
 
 Volume small_volume() {
     Volume v({6, 5, 4}, 1);
-    for (std::size_t i = 0; i < v.data().size(); ++i) v.data()[i] = static_cast<float>(i);
+    for (std::size_t i = 0; i < v.floats().size(); ++i) v.floats()[i] = static_cast<float>(i);
     return v;
 }
 
@@ -61,7 +62,8 @@ TEST(BoundedReading, GzipMembersAfterTheVoxelsPastTheSlackAreRefusedByName) {
     const auto path = dir / "v.nii.gz";
     write_nifti(path.string(), small_volume());
     append(path, gzip_member(std::vector<std::uint8_t>(1000), dir / "small.gz"));
-    EXPECT_EQ(load_volume(path.string()).data(), small_volume().data());  // within the slack
+    EXPECT_EQ(test::values_of(load_volume(path.string())),
+              test::values_of(small_volume()));  // within the slack
     append(path, gzip_member(std::vector<std::uint8_t>(kNiftiTrailingSlack), dir / "big.gz"));
     const std::string e = load_error(path.string());
     EXPECT_NE(e.find("v.nii.gz: trailing data: more than 1048576 bytes follow the 480 bytes of "
@@ -87,7 +89,8 @@ TEST(BoundedReading, NiftiInMemoryStopsAtTheDeclaredVoxelsToo) {
     const auto path = dir / "v.nii.gz";
     write_nifti(path.string(), small_volume());
     auto bytes = file_bytes(path);
-    EXPECT_EQ(load_nifti_from_memory(bytes, "mem").data(), small_volume().data());
+    EXPECT_EQ(test::values_of(load_nifti_from_memory(bytes, "mem")),
+              test::values_of(small_volume()));
     const auto zeros = gzip_member(std::vector<std::uint8_t>(2 * kNiftiTrailingSlack), dir / "z");
     bytes.insert(bytes.end(), zeros.begin(), zeros.end());
     EXPECT_THROW(load_nifti_from_memory(bytes, "mem"), VolumeError);
@@ -101,8 +104,8 @@ TEST(BoundedReading, AGzippedRawFileIsInflatedOnlyAsFarAsItsSidecarSays) {
     std::ofstream(dir / "v.raw.json") << R"({"format": "volpaint-raw/1", "file": "v.raw",
         "dims": [2, 3, 4], "datatype": "uint8", "offset": 10})";
     const Volume v = load_volume((dir / "v.raw").string(), {.keep_file_axes = true});
-    EXPECT_EQ(v.data().front(), 10.0f);
-    EXPECT_EQ(v.data().back(), 33.0f);
+    EXPECT_EQ(test::values_of(v).front(), 10.0f);
+    EXPECT_EQ(test::values_of(v).back(), 33.0f);
     std::ofstream(dir / "v.raw.json") << R"({"format": "volpaint-raw/1", "file": "v.raw",
         "dims": [200, 300, 400], "datatype": "float64", "offset": 10})";
     const std::string e = load_error((dir / "v.raw").string());

@@ -22,8 +22,8 @@ Volume random_volume(Dims d, int channels, std::uint64_t seed, float scale = 100
         for (int y = 0; y < d.y; ++y)
             for (int x = 0; x < d.x; ++x)
                 for (int c = 0; c < channels; ++c, ++i)
-                    v.data()[i] = scale * (std::sin(0.4f * x + c) + std::cos(0.3f * y * (c + 1)) +
-                                           0.5f * std::sin(0.5f * z) + 0.5f * rng.unit());
+                    v.floats()[i] = scale * (std::sin(0.4f * x + c) + std::cos(0.3f * y * (c + 1)) +
+                                             0.5f * std::sin(0.5f * z) + 0.5f * rng.unit());
     return v;
 }
 
@@ -176,7 +176,7 @@ TEST(Classify, APositionBoxIsClampedAlikeEverywhere) {
 TEST(Classify, PastThePositionBoxTheNetworkSeesTheBoxFace) {
     const Dims dims{20, 6, 5};
     Volume v(dims, 1, Spacing{1, 1, 1});
-    std::fill(v.data().begin(), v.data().end(), 40.0f);
+    std::fill(v.floats().begin(), v.floats().end(), 40.0f);
     const FeatureSpec spec = kCases[9].spec;  // position, its square and 8 octaves of encodings
     WeightSet w = random_weights(random_volume(dims, 1, 7), spec, 8, 13);
     const WeightSet unclamped = w;

@@ -20,6 +20,7 @@
 #include "common/base/volume_error.h"
 #include "common/volume/volume_io.h"
 #include "tests/scratch_dir.h"
+#include "tests/volume_values.h"
 
 namespace volpaint {
 namespace {
@@ -221,9 +222,9 @@ Volume probability_like_volume() {
     Volume v({128, 96, 100}, 1, {0.9f, 1.1f, 1.5f});
     std::mt19937 rng(5);
     std::uniform_real_distribution<float> p(0.0f, 1.0f);
-    for (std::size_t i = 0; i < v.data().size(); ++i)
-        v.data()[i] = i % 5 == 0 ? 0.0f : i % 11 == 0 ? 1.0f : p(rng);
-    v.data()[3] = std::numeric_limits<float>::min();
+    for (std::size_t i = 0; i < v.floats().size(); ++i)
+        v.floats()[i] = i % 5 == 0 ? 0.0f : i % 11 == 0 ? 1.0f : p(rng);
+    v.floats()[3] = std::numeric_limits<float>::min();
     v.orientation.sform_code = 1;
     v.orientation.srow = {{{0.9f, 0, 0, -57}, {0, 1.1f, 0, -52}, {0, 0, 1.5f, -74}}};
     return v;
@@ -244,8 +245,8 @@ TEST(NiftiExport, MultiMemberGzipReadsBackBitwiseEqual) {
     for (const std::string& path : {gz, plain}) {
         const Volume back = load_volume(path);
         ASSERT_EQ(back.dims(), original.dims()) << path;
-        EXPECT_EQ(std::memcmp(back.data().data(), original.data().data(),
-                              original.data().size() * sizeof(float)),
+        EXPECT_EQ(std::memcmp(test::values_of(back).data(), test::values_of(original).data(),
+                              test::values_of(original).size() * sizeof(float)),
                   0)
             << path;
         EXPECT_EQ(back.orientation.srow, original.orientation.srow) << path;

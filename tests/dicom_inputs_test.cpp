@@ -19,6 +19,7 @@
 #include "common/volume/volume_io.h"
 #include "tests/scratch_dir.h"
 #include "tests/volume_load_error.h"
+#include "tests/volume_values.h"
 #include "trainer/engine/engine.h"
 
 namespace volpaint {
@@ -99,7 +100,8 @@ TEST_F(PydicomFiles, TwelveBitJpegsLoadToDcmtksPixels) {
         in.read(reinterpret_cast<char*>(want.data()), std::streamsize(want.size() * 2));
         ASSERT_TRUE(in) << stem << ": no DCMTK reference";
         std::size_t differ = 0;
-        for (std::size_t i = 0; i < want.size(); ++i) differ += v.data()[i] != float(want[i]);
+        const std::vector<float> got = test::values_of(v);
+        for (std::size_t i = 0; i < want.size(); ++i) differ += got[i] != float(want[i]);
         EXPECT_EQ(differ, 0u) << stem << ": voxels differ from DCMTK's";
         EXPECT_EQ(v.at(140, 420, 0), 244.0f) << stem;  // pydicom's GDCM test values
         EXPECT_EQ(v.at(120, 230, 0), 95.0f) << stem;
@@ -150,7 +152,7 @@ TEST_F(OddDicoms, ASingleSliceLoadsAsOneSlice) {
 
 TEST(ChildRead, TheVolumeComesBackWhole) {
     Volume made(Dims{5, 4, 3}, 3, Spacing{0.5f, 0.25f, 2});
-    for (std::size_t i = 0; i < made.data().size(); ++i) made.data()[i] = float(i) * 0.5f - 7;
+    for (std::size_t i = 0; i < made.floats().size(); ++i) made.floats()[i] = float(i) * 0.5f - 7;
     made.orientation.sform_code = 1;
     made.orientation.srow[0] = {0.5f, 0, 0, -12};
     made.source = {.path = "made.dcm",
@@ -165,7 +167,7 @@ TEST(ChildRead, TheVolumeComesBackWhole) {
     EXPECT_EQ(back.dims(), made.dims());
     EXPECT_EQ(back.channels(), 3);
     EXPECT_EQ(back.spacing(), made.spacing());
-    EXPECT_TRUE(back.data() == made.data());
+    EXPECT_TRUE(test::values_of(back) == test::values_of(made));
     EXPECT_EQ(back.orientation.srow, made.orientation.srow);
     EXPECT_EQ(back.orientation.sform_code, 1);
     EXPECT_EQ(back.source.path, "made.dcm");

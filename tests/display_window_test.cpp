@@ -36,7 +36,7 @@ TEST(DisplayWindow, OneHotVoxelDoesNotSetTheWindow) {
 
 TEST(DisplayWindow, AConstantVolumeStillGetsAWindow) {
     Volume v(Dims{8, 8, 8}, 1);
-    std::fill(v.data().begin(), v.data().end(), 7.0f);
+    std::fill(v.floats().begin(), v.floats().end(), 7.0f);
     const DisplayWindow w = auto_window(v);
     EXPECT_GT(w.width(), 0.0f);
     EXPECT_LE(w.lo, 7.0f);

@@ -10,6 +10,7 @@
 
 #include "common/volume/volume_io.h"
 #include "scratch_dir.h"
+#include "tests/volume_values.h"
 #include "trainer/batch/exports.h"
 
 namespace volpaint {
@@ -35,7 +36,7 @@ ExportSource source_of(std::vector<float> values,
                        std::vector<std::pair<std::string, std::shared_ptr<const WeightSet>>> mats) {
     ExportSource s;
     auto volume = std::make_shared<Volume>(Dims{std::int64_t(values.size()), 1, 1}, 1);
-    volume->data() = std::move(values);
+    std::copy(values.begin(), values.end(), volume->floats().begin());
     s.volume = volume;
     s.spec.gradient = false;
     s.spec.neighbours = 0;
@@ -60,7 +61,7 @@ TEST(ExportLabels, TheInnerMaterialListedLaterKeepsItsVoxels) {
     export_labels(source, path);
     const Volume labels = load_volume(path);
     const std::vector<float> expected = {0, 0, 1, 1, 2, 2, 1, 0};
-    EXPECT_EQ(labels.data(), expected);
+    EXPECT_EQ(test::values_of(labels), expected);
 }
 
 TEST(ExportLabels, AMaterialWithoutWeightsLabelsNothing) {
@@ -70,7 +71,7 @@ TEST(ExportLabels, AMaterialWithoutWeightsLabelsNothing) {
     const std::string path = (dir / "labels.nii").string();
     export_labels(source, path);
     const std::vector<float> expected = {0, 1, 1, 0};
-    EXPECT_EQ(load_volume(path).data(), expected);
+    EXPECT_EQ(test::values_of(load_volume(path)), expected);
 }
 
 }  // namespace

@@ -86,7 +86,7 @@ TEST(FeatureSpec, InputListIsTheOneOrder) {
 
 TEST(FeatureSpec, ExtractionIsEachInputsExpression) {
     Volume v({4, 3, 5}, 1, {0.5f, 1.0f, 2.0f});
-    for (std::size_t i = 0; i < v.data().size(); ++i) v.data()[i] = float((i * 37) % 11) - 3.0f;
+    for (std::size_t i = 0; i < v.floats().size(); ++i) v.floats()[i] = float((i * 37) % 11) - 3.0f;
     FeatureSpec spec = FeatureSpec::paper_squared_scalar();
     spec.neighbours = 12;
     const auto inputs = spec.inputs();

@@ -19,6 +19,7 @@
 #include "common/volume/volume_io.h"
 #include "tests/scratch_dir.h"
 #include "tests/volume_load_error.h"
+#include "tests/volume_values.h"
 
 namespace volpaint {
 namespace {
@@ -110,7 +111,7 @@ Affine world_of(const Volume& v) {
 void expect_same_volume(const Volume& got, const Volume& want, const std::string& what) {
     ASSERT_EQ(got.dims(), want.dims()) << what;
     ASSERT_EQ(got.channels(), want.channels()) << what;
-    EXPECT_TRUE(got.data() == want.data()) << what << ": voxels differ";
+    EXPECT_TRUE(test::values_of(got) == test::values_of(want)) << what << ": voxels differ";
     EXPECT_LT(corner_distance(world_of(got), world_of(want), got.dims()), kWorldToleranceMm)
         << what << ": voxel-to-world differs";
     for (int axis = 0; axis < 3; ++axis)
@@ -124,7 +125,7 @@ std::string load_error(const fs::path& path) {
 TEST_F(ItkFormats, ObliqueReferenceHoldsColin27sVoxels) {
     const Volume colin = load_volume(kColin27);
     const Volume reference = load_volume((data_dir() / "reference.nii.gz").string());
-    EXPECT_TRUE(colin.data() == reference.data());
+    EXPECT_TRUE(test::values_of(colin) == test::values_of(reference));
     // Turned 20 degrees about x: a non-axial grid, so the readers' direction handling is tested.
     EXPECT_GT(std::abs(world_of(reference)[2][1]), 0.3);
 }
@@ -198,7 +199,7 @@ TEST_F(ItkFormats, Nifti2AndAnalyzeLoad) {
     for (const char* half : {"colin_analyze.hdr", "colin_analyze.img"}) {
         const Volume analyze = load_volume((data_dir() / half).string(), {.keep_file_axes = true});
         ASSERT_EQ(analyze.dims(), reference.dims()) << half;
-        EXPECT_TRUE(analyze.data() == reference.data()) << half;
+        EXPECT_TRUE(test::values_of(analyze) == test::values_of(reference)) << half;
         EXPECT_EQ(analyze.spacing(), (Spacing{1, 1, 1})) << half;
         EXPECT_LT(world_of(analyze)[0][0], 0) << half << ": radiological";
     }
@@ -209,12 +210,12 @@ TEST_F(ItkFormats, TiffStacksLoadAsStoredWithTheGivenSpacing) {
     for (const char* name : {"colin_stack.tif", "tiff"}) {
         const Volume stack = load_volume((data_dir() / name).string());
         ASSERT_EQ(stack.dims(), colin.dims()) << name;
-        EXPECT_TRUE(stack.data() == colin.data()) << name;
+        EXPECT_TRUE(test::values_of(stack) == test::values_of(colin)) << name;
         EXPECT_EQ(stack.spacing(), (Spacing{1, 1, 1})) << name;
         const Volume spaced =
             load_volume((data_dir() / name).string(), {.spacing = Spacing{0.5f, 0.5f, 2}});
         EXPECT_EQ(spaced.spacing(), (Spacing{0.5f, 0.5f, 2})) << name;
-        EXPECT_TRUE(spaced.data() == colin.data()) << name;
+        EXPECT_TRUE(test::values_of(spaced) == test::values_of(colin)) << name;
     }
 }
 

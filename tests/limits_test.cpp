@@ -259,7 +259,7 @@ TEST(PaintedVoxelLimit, AStrokeThatWouldPassItIsRefusedBeforePainting) {
     const Dims dims{256, 256, 130};
     ASSERT_GT(dims.count(), kMaxPaintedVoxels);
     Volume ramp(dims, 1);
-    for (std::size_t i = 0; i < ramp.data().size(); ++i) ramp.data()[i] = float(i % 256);
+    for (std::size_t i = 0; i < ramp.floats().size(); ++i) ramp.floats()[i] = float(i % 256);
     Engine engine(std::make_shared<const Volume>(std::move(ramp)), FeatureSpec::paper_scalar(),
                   TrainingOptions{});
     std::vector<Stroke> slices;

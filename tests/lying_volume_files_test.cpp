@@ -24,6 +24,7 @@
 #include "common/session/session.h"
 #include "common/volume/volume_io.h"
 #include "scratch_dir.h"
+#include "tests/volume_values.h"
 #include "trainer/batch/stroke_script.h"
 
 namespace volpaint {
@@ -95,7 +96,7 @@ TEST(LyingVolumeFiles, MetaImageListLoadsWhenEverySliceIsWhole) {
     write_text(dir / "list.mhd", metaimage_header(4, "LIST") + names);
     const Volume v = load_volume((dir / "list.mhd").string(), {.keep_file_axes = true});
     ASSERT_EQ(v.dims(), (Dims{8, 8, 4}));
-    EXPECT_EQ(v.data()[3 * 64 + 5], 3 * 64 + 5);
+    EXPECT_EQ(test::values_of(v)[3 * 64 + 5], 3 * 64 + 5);
 }
 
 TEST(LyingVolumeFiles, MetaImageListWithAShortOrMissingSliceIsRefused) {

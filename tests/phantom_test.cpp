@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "common/volume/phantom.h"
+#include "tests/volume_values.h"
 
 namespace volpaint {
 namespace {
@@ -19,7 +20,7 @@ struct Counts {
 // "target" when more of its voxels are target than not. No 1-D curve a user draws can do better.
 Counts best_1d_transfer_function(const Phantom& p) {
     std::array<double, 256> target{}, other{};
-    const auto& v = p.volume.data();
+    const auto& v = test::values_of(p.volume);
     const int c = p.volume.channels();
     for (std::size_t i = 0; i < p.truth.data().size(); ++i) {
         const auto bin = static_cast<std::size_t>(std::clamp(v[i * c], 0.0f, 255.0f));
@@ -63,10 +64,11 @@ Counts value_and_texture_rule(const Phantom& p, float lo, float hi, float max_ro
 TEST(Phantom, ReproducibleBySeedAndDifferentAcrossSeeds) {
     const Phantom a = make_head_phantom(32, 7), b = make_head_phantom(32, 7),
                   c = make_head_phantom(32, 8);
-    EXPECT_EQ(a.volume.data(), b.volume.data());
+    EXPECT_EQ(test::values_of(a.volume), test::values_of(b.volume));
     EXPECT_EQ(a.truth.data(), b.truth.data());
-    EXPECT_NE(a.volume.data(), c.volume.data());
-    EXPECT_EQ(make_rgb_phantom(24, 1).volume.data(), make_rgb_phantom(24, 1).volume.data());
+    EXPECT_NE(test::values_of(a.volume), test::values_of(c.volume));
+    EXPECT_EQ(test::values_of(make_rgb_phantom(24, 1).volume),
+              test::values_of(make_rgb_phantom(24, 1).volume));
 }
 
 TEST(Phantom, HeadCannotBeSeparatedByValueAloneButCanWithTexture) {
@@ -93,8 +95,9 @@ TEST(Phantom, RgbTargetAndDistractorShareAColour) {
     // Mean colour of target and of the rest of the non-ice voxels agree within a few levels.
     std::array<double, 3> target{}, distractor{};
     double nt = 0, nd = 0;
+    const std::vector<float> values = test::values_of(p.volume);
     for (std::size_t i = 0; i < p.truth.data().size(); ++i) {
-        const float* rgb = &p.volume.data()[i * 3];
+        const float* rgb = &values[i * 3];
         const bool tissue = rgb[2] < 180;  // ice is pale blue-white
         if (!tissue) continue;
         auto& sum = p.truth.data()[i] ? target : distractor;

@@ -4,6 +4,7 @@
 
 #include "common/volume/volume_hash.h"
 #include "protocol_test_support.h"
+#include "tests/volume_values.h"
 
 namespace volpaint::protocol {
 namespace {
@@ -12,8 +13,8 @@ using namespace testing;
 
 std::shared_ptr<Volume> make_volume(Dims dims, float seed) {
     auto v = std::make_shared<Volume>(dims, 1, Spacing{1, 1, 1.5f});
-    for (std::size_t i = 0; i < v->data().size(); ++i)
-        v->data()[i] = float((i * 2654435761u) % 65521) * 0.01f + seed;
+    for (std::size_t i = 0; i < v->floats().size(); ++i)
+        v->floats()[i] = float((i * 2654435761u) % 65521) * 0.01f + seed;
     return v;
 }
 
@@ -294,7 +295,7 @@ TEST(ProtocolVolumeFetch, InterruptedFetchResumesAndIsHashChecked) {
     EXPECT_EQ(fetched->dims(), volume->dims());
     EXPECT_EQ(fetched->spacing(), volume->spacing());
     EXPECT_EQ(volume_hash(*fetched), id.hash);
-    EXPECT_EQ(fetched->data(), volume->data());
+    EXPECT_EQ(test::values_of(*fetched), test::values_of(*volume));
     std::printf("fetched %llu bytes, interrupted at %llu, resumed once\n",
                 static_cast<unsigned long long>(p.total),
                 static_cast<unsigned long long>(stopped_at));
@@ -330,7 +331,7 @@ TEST(ProtocolVolumeFetch, AnotherVolumeAfterARestartStartsAFreshFetch) {
         },
         5s))
         << client.volume_progress().error;
-    EXPECT_EQ(client.fetched_volume()->data(), second->data());
+    EXPECT_EQ(test::values_of(*client.fetched_volume()), test::values_of(*second));
     auto change = client.take_scene_change();
     ASSERT_TRUE(change);
     EXPECT_TRUE(change->volume);
@@ -342,7 +343,7 @@ TEST(ProtocolVolumeFetch, BytesThatDoNotMatchTheHashAreRejected) {
     claimed.hash ^= 0x10;  // what the scene promised is not what arrives
     VolumeFetch fetch;
     fetch.start(claimed);
-    const auto* bytes = reinterpret_cast<const std::uint8_t*>(volume->data().data());
+    const auto* bytes = reinterpret_cast<const std::uint8_t*>(volume->floats().data());
     fetch.accept(VolumeChunk{claimed.hash, 0, claimed.voxel_bytes(),
                              std::span(bytes, claimed.voxel_bytes())});
     EXPECT_EQ(fetch.progress().state, FetchState::Failed);

@@ -125,10 +125,10 @@ TEST(ProtocolLyingServer, DuplicateMaterialIdsOverTheWireAreNamed) {
 // does not start the fetch over (which would hide the reason).
 TEST(ProtocolLyingServer, VolumeWithTheWrongHashIsNamed) {
     auto volume = std::make_shared<Volume>(Dims{8, 8, 8}, 1, Spacing{1, 1, 1});
-    for (std::size_t i = 0; i < volume->data().size(); ++i) volume->data()[i] = float(i % 7);
+    for (std::size_t i = 0; i < volume->floats().size(); ++i) volume->floats()[i] = float(i % 7);
     VolumeIdentity claimed = identify_volume(*volume);
     claimed.hash ^= 0x10;
-    const auto* bytes = reinterpret_cast<const std::uint8_t*>(volume->data().data());
+    const auto* bytes = reinterpret_cast<const std::uint8_t*>(volume->floats().data());
     const VolumeChunk chunk{claimed.hash, 0, claimed.voxel_bytes(),
                             std::span(bytes, claimed.voxel_bytes())};
     LyingServer server(LyingServer::after_welcome({encode(make_scene(1, claimed))}),

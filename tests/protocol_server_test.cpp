@@ -4,6 +4,7 @@
 
 #include "common/volume/volume_hash.h"
 #include "protocol_test_support.h"
+#include "tests/volume_values.h"
 
 namespace volpaint::protocol {
 namespace {
@@ -12,7 +13,7 @@ using namespace testing;
 
 std::shared_ptr<Volume> make_volume(Dims dims) {
     auto v = std::make_shared<Volume>(dims, 1, Spacing{1, 1, 1});
-    for (std::size_t i = 0; i < v->data().size(); ++i) v->data()[i] = float(i % 4099) * 0.5f;
+    for (std::size_t i = 0; i < v->floats().size(); ++i) v->floats()[i] = float(i % 4099) * 0.5f;
     return v;
 }
 
@@ -81,11 +82,12 @@ TEST(ProtocolServer, EveryMessageRoundTripsOverASocket) {
     ASSERT_TRUE(chunk_frame);
     const auto chunk = decode_volume_chunk(*chunk_frame);
     EXPECT_EQ(chunk.offset, 100u);
-    EXPECT_EQ(chunk.total, volume->data().size() * 4);
+    EXPECT_EQ(chunk.total, test::values_of(*volume).size() * 4);
     ASSERT_EQ(chunk.bytes.size(), 400u);
-    EXPECT_EQ(std::memcmp(chunk.bytes.data(),
-                          reinterpret_cast<const std::uint8_t*>(volume->data().data()) + 100, 400),
-              0);
+    EXPECT_EQ(
+        std::memcmp(chunk.bytes.data(),
+                    reinterpret_cast<const std::uint8_t*>(volume->floats().data()) + 100, 400),
+        0);
 
     // A request for another volume is refused without closing the connection.
     peer.send(encode(VolumeRequest{hash ^ 1, 0, 0}));

@@ -14,6 +14,7 @@
 #include "protocol/tls.h"
 #include "protocol_test_support.h"
 #include "scratch_dir.h"
+#include "tests/volume_values.h"
 
 namespace volpaint::protocol {
 namespace {
@@ -412,8 +413,8 @@ TEST(ProtocolTls, AVolumeFetchOverTlsArrivesWholeAndHashChecked) {
     LogSink log;
     const auto dir = volpaint::testing::scratch_dir();
     auto volume = std::make_shared<Volume>(Dims{96, 80, 64}, 1, Spacing{1, 1, 1});
-    for (std::size_t i = 0; i < volume->data().size(); ++i)
-        volume->data()[i] = float((i * 2654435761u) % 65521) * 0.01f;
+    for (std::size_t i = 0; i < volume->floats().size(); ++i)
+        volume->floats()[i] = float((i * 2654435761u) % 65521) * 0.01f;
     const VolumeIdentity id = identify_volume(*volume);
     auto options = tls_server_options(log, dir / "tls");
     options.volume_chunk_bytes = 64u << 10;
@@ -429,7 +430,7 @@ TEST(ProtocolTls, AVolumeFetchOverTlsArrivesWholeAndHashChecked) {
     ASSERT_EQ(client.volume_progress().state, FetchState::Done) << client.volume_progress().error;
     const auto fetched = client.fetched_volume();
     ASSERT_TRUE(fetched);
-    EXPECT_TRUE(std::equal(fetched->data().begin(), fetched->data().end(), volume->data().begin()));
+    EXPECT_EQ(test::values_of(*fetched), test::values_of(*volume));
 }
 
 }  // namespace

@@ -63,8 +63,8 @@ struct LyingScene {
     }
     // Answers VOLUME_REQUEST with the whole volume in one chunk, then `then`.
     LyingServer::Replies volume_replies(LyingServer::Script then = {}) const {
-        const auto* bytes = reinterpret_cast<const std::uint8_t*>(volume->data().data());
-        const std::size_t n = volume->data().size() * sizeof(float);
+        const auto* bytes = reinterpret_cast<const std::uint8_t*>(volume->floats().data());
+        const std::size_t n = volume->floats().size() * sizeof(float);
         then.insert(then.begin(), protocol::encode(protocol::VolumeChunk{scene.volume.hash, 0, n,
                                                                          std::span(bytes, n)}));
         return {{protocol::MessageType::VolumeRequest, std::move(then)}};
@@ -216,8 +216,8 @@ TEST(RenderLyingServer, LargeVolumeCostsNothingBeforeItsBytesCome) {
 TEST(RenderLyingServer, VolumeHashMismatchIsShown) {
     LyingScene s;
     s.scene.volume.hash ^= 0x10;  // the true bytes come under a hash they do not have
-    const auto* bytes = reinterpret_cast<const std::uint8_t*>(s.volume->data().data());
-    const std::size_t n = s.volume->data().size() * sizeof(float);
+    const auto* bytes = reinterpret_cast<const std::uint8_t*>(s.volume->floats().data());
+    const std::size_t n = s.volume->floats().size() * sizeof(float);
     LyingServer server(LyingServer::after_welcome({protocol::encode(s.scene), s.good_weights()}),
                        {{protocol::MessageType::VolumeRequest,
                          {protocol::encode(protocol::VolumeChunk{s.scene.volume.hash, 0, n,

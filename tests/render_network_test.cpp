@@ -97,7 +97,8 @@ TEST(RenderNetwork, SigmoidExtremesGiveZeroOrOneNeverNaN) {
     const FeatureSpec spec{
         .channels = 1, .value = true, .gradient = false, .neighbours = 0, .position = false};
     auto v = std::make_shared<Volume>(Dims{4, 1, 1}, 1);
-    v->data() = {-1.0f, -1.0f, 1.0f, 1.0f};
+    const float values[] = {-1.0f, -1.0f, 1.0f, 1.0f};
+    std::copy(std::begin(values), std::end(values), v->floats().begin());
     OsMesaContext context(8, 8);
     VolumeRenderer r(context);
     r.set_scene(test::live_scene(v, spec, 1));

@@ -2,6 +2,7 @@
 
 #include "common/volume/orientation.h"
 #include "common/volume/reorient.h"
+#include "tests/volume_values.h"
 
 namespace volpaint {
 namespace {
@@ -9,7 +10,7 @@ namespace {
 // A 4 x 3 x 2 volume whose voxels hold their own index, on the given matrix.
 Volume indexed_volume(const Affine& m) {
     Volume v({4, 3, 2}, 1, spacing_of(m));
-    for (std::size_t i = 0; i < v.data().size(); ++i) v.data()[i] = static_cast<float>(i);
+    for (std::size_t i = 0; i < v.floats().size(); ++i) v.floats()[i] = static_cast<float>(i);
     v.orientation = orientation_from_affine(m);
     return v;
 }
@@ -67,7 +68,7 @@ TEST(Reorient, SwappedAndFlippedAxesComeBackAndRasIsLeftAlone) {
     expect_same_world(before, swapped, v);
     Volume again = v;
     EXPECT_FALSE(reorient_to_closest_ras(again));
-    EXPECT_EQ(again.data(), v.data());
+    EXPECT_EQ(test::values_of(again), test::values_of(v));
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "common/volume/phantom.h"
 #include "common/volume/volume_io.h"
 #include "tests/scratch_dir.h"
+#include "tests/volume_values.h"
 
 namespace volpaint {
 namespace {
@@ -19,7 +20,7 @@ FloatPlanes planes_of(const Volume& v) {
             [&v](std::int64_t first, std::int64_t last, std::span<float> out) {
                 const std::int64_t plane = v.dims().x * v.dims().y;
                 ASSERT_EQ(out.size(), std::size_t((last - first) * plane));
-                std::copy_n(v.data().begin() + first * plane, out.size(), out.begin());
+                std::copy_n(test::values_of(v).begin() + first * plane, out.size(), out.begin());
             }};
 }
 
@@ -27,8 +28,8 @@ TEST(StreamedNifti, ReadsBackAsTheWholeVolumeWrite) {
     const auto dir = testing::scratch_dir();
     // 301 x 223 planes: 8 MiB slabs of 31 planes leave a short last slab.
     Volume v(Dims{301, 223, 75}, 1, Spacing{0.5f, 0.75f, 2.0f});
-    for (std::size_t i = 0; i < v.data().size(); ++i)
-        v.data()[i] = float(i % 977) / 977.0f + (i % 3 == 0 ? 1e-7f : 0.0f);
+    for (std::size_t i = 0; i < v.floats().size(); ++i)
+        v.floats()[i] = float(i % 977) / 977.0f + (i % 3 == 0 ? 1e-7f : 0.0f);
     v.orientation = make_head_phantom(8, 1).volume.orientation;
     for (const char* ext : {".nii", ".nii.gz"}) {
         const auto streamed = (dir / (std::string("s") + ext)).string();
@@ -42,8 +43,8 @@ TEST(StreamedNifti, ReadsBackAsTheWholeVolumeWrite) {
         write_nifti(whole, v);
         const Volume a = load_volume(streamed), b = load_volume(whole);
         EXPECT_EQ(a.dims(), v.dims()) << ext;
-        EXPECT_EQ(a.data(), b.data()) << ext;
-        EXPECT_EQ(a.data(), v.data()) << ext;
+        EXPECT_EQ(test::values_of(a), test::values_of(b)) << ext;
+        EXPECT_EQ(test::values_of(a), test::values_of(v)) << ext;
         EXPECT_EQ(a.spacing(), b.spacing()) << ext;
     }
 }

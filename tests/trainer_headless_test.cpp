@@ -11,6 +11,7 @@
 #include "common/volume/segmentation_score.h"
 #include "common/volume/volume_io.h"
 #include "tests/scratch_dir.h"
+#include "tests/volume_values.h"
 #include "trainer/batch/headless.h"
 #include "trainer/engine/engine.h"
 
@@ -65,7 +66,7 @@ TEST(Headless, TrainsExportsAndBuildsTwoMaterials) {
     EXPECT_EQ(engine->materials()[1].style.name, "rest");
     EXPECT_GT(published, 4);
     const Volume brain_p = load_volume(o.export_probability);
-    const SegmentationScore score = score_segmentation(brain_p.data(), p.truth);
+    const SegmentationScore score = score_segmentation(test::values_of(brain_p), p.truth);
     EXPECT_GT(score.dice, 0.65) << "brain Dice " << score.dice;
     EXPECT_TRUE(std::filesystem::exists(dir / "out" / "p-rest.nii.gz"));
     const LabelVolume labels = load_mask(o.export_labels);

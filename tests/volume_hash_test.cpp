@@ -33,21 +33,21 @@ TEST(VolumeHash, StreamingEqualsOneShotForEverySplit) {
 
 TEST(VolumeHash, ChangesWithVoxelsDimsChannelsAndSpacing) {
     Volume a(Dims{4, 3, 2}, 1, Spacing{1, 1, 2});
-    for (std::size_t i = 0; i < a.data().size(); ++i) a.data()[i] = float(i);
+    for (std::size_t i = 0; i < a.floats().size(); ++i) a.floats()[i] = float(i);
     const auto base = volume_hash(a);
     EXPECT_EQ(volume_hash(a), base);
 
     Volume voxel = a;
-    voxel.data()[5] += 1e-6f;
+    voxel.floats()[5] += 1e-6f;
     EXPECT_NE(volume_hash(voxel), base);
     Volume spacing = a;
     spacing.set_spacing({1, 1, 2.5f});
     EXPECT_NE(volume_hash(spacing), base);
     Volume dims(Dims{3, 4, 2}, 1, Spacing{1, 1, 2});
-    dims.data() = a.data();
+    std::copy(a.floats().begin(), a.floats().end(), dims.floats().begin());
     EXPECT_NE(volume_hash(dims), base);
     Volume channels(Dims{4, 1, 2}, 3, Spacing{1, 1, 2});
-    channels.data() = a.data();
+    std::copy(a.floats().begin(), a.floats().end(), channels.floats().begin());
     EXPECT_NE(volume_hash(channels), base);
 }
 

@@ -12,6 +12,7 @@
 #include "common/volume/phantom.h"
 #include "common/volume/volume_io.h"
 #include "tests/scratch_dir.h"
+#include "tests/volume_values.h"
 
 namespace volpaint {
 namespace {
@@ -24,9 +25,9 @@ Volume ramp_volume(DataType type) {
     const bool is_signed = type == DataType::Int8 || type == DataType::Int16 ||
                            type == DataType::Int32 || type == DataType::Float32 ||
                            type == DataType::Float64;
-    for (std::size_t i = 0; i < v.data().size(); ++i)
-        v.data()[i] = static_cast<float>(i % 101) - (is_signed ? 40.0f : 0.0f);
-    if (type == DataType::Float32 || type == DataType::Float64) v.data()[7] = 1.5e-6f;
+    for (std::size_t i = 0; i < v.floats().size(); ++i)
+        v.floats()[i] = static_cast<float>(i % 101) - (is_signed ? 40.0f : 0.0f);
+    if (type == DataType::Float32 || type == DataType::Float64) v.floats()[7] = 1.5e-6f;
     v.orientation.sform_code = 1;
     v.orientation.srow = {{{0.5f, 0, 0, -10}, {0, 1.25f, 0, -20}, {0, 0, 2, -30}}};
     return v;
@@ -66,7 +67,7 @@ TEST_P(EveryDatatype, RoundTripsThroughNifti) {
     EXPECT_EQ(back.source.datatype, type);
     EXPECT_EQ(back.orientation.sform_code, 1);
     EXPECT_FLOAT_EQ(back.orientation.srow[2][3], -30.0f);
-    EXPECT_EQ(back.data(), original.data());
+    EXPECT_EQ(test::values_of(back), test::values_of(original));
     EXPECT_EQ(back.source.nonfinite_count, 0);
 }
 
@@ -100,7 +101,7 @@ TEST(Nifti, GzipRoundTripAndRgb) {
     const Volume back = load_volume(path);
     EXPECT_EQ(back.channels(), 3);
     EXPECT_EQ(back.source.datatype, DataType::RGB24);
-    EXPECT_EQ(back.data(), p.volume.data());
+    EXPECT_EQ(test::values_of(back), test::values_of(p.volume));
 }
 
 TEST(Nifti, PairFoundFromEitherHalfAndGzipped) {
@@ -108,8 +109,8 @@ TEST(Nifti, PairFoundFromEitherHalfAndGzipped) {
     const Volume v = ramp_volume(DataType::UInt8);
     write_nifti((dir / "p.hdr.gz").string(), v, {.datatype = DataType::UInt8, .pair = true});
     EXPECT_TRUE(std::filesystem::exists(dir / "p.img.gz"));
-    EXPECT_EQ(load_volume((dir / "p.img.gz").string()).data(), v.data());
-    EXPECT_EQ(load_volume((dir / "p.hdr.gz").string()).data(), v.data());
+    EXPECT_EQ(test::values_of(load_volume((dir / "p.img.gz").string())), test::values_of(v));
+    EXPECT_EQ(test::values_of(load_volume((dir / "p.hdr.gz").string())), test::values_of(v));
     std::filesystem::remove(dir / "p.img.gz");
     EXPECT_NE(error_of((dir / "p.hdr.gz").string()).find("other half"), std::string::npos);
 }
@@ -130,10 +131,10 @@ TEST(Nifti, ScalingIsAppliedWhenSlopeIsNonZero) {
     patch_header<float>(path, 116, -5.0f);  // scl_inter
     const Volume v = load_volume(path.string());
     const Volume ref = ramp_volume(DataType::Int16);
-    for (std::size_t i = 0; i < v.data().size(); ++i)
-        ASSERT_FLOAT_EQ(v.data()[i], ref.data()[i] * 2 - 5);
+    for (std::size_t i = 0; i < v.value_count(); ++i)
+        ASSERT_FLOAT_EQ(v.value(i), ref.value(i) * 2 - 5);
     patch_header<float>(path, 112, 0.0f);  // slope 0 means "no scaling"
-    EXPECT_EQ(load_volume(path.string()).data(), ref.data());
+    EXPECT_EQ(test::values_of(load_volume(path.string())), test::values_of(ref));
 }
 
 TEST(Nifti, FourDimensionalWithOneVolumeIsAcceptedSeveralRefused) {
@@ -217,16 +218,16 @@ TEST(BadInput, CorruptAndTruncatedGzip) {
 TEST(BadInput, NonFiniteVoxelsAreCountedThenReplacedOrRejected) {
     const auto dir = scratch_dir();
     Volume v = ramp_volume(DataType::Float32);
-    v.data()[3] = std::numeric_limits<float>::quiet_NaN();
-    v.data()[9] = std::numeric_limits<float>::infinity();
+    v.floats()[3] = std::numeric_limits<float>::quiet_NaN();
+    v.floats()[9] = std::numeric_limits<float>::infinity();
     const auto path = (dir / "nan.nii").string();
     write_nifti(path, v);
     const Volume back = load_volume(path);
     EXPECT_EQ(back.source.nonfinite_count, 2);
     const float lowest = back.source.original_min;
     EXPECT_FLOAT_EQ(lowest, -40.0f);
-    EXPECT_EQ(back.data()[3], lowest);
-    EXPECT_EQ(back.data()[9], lowest);
+    EXPECT_EQ(test::values_of(back)[3], lowest);
+    EXPECT_EQ(test::values_of(back)[9], lowest);
     EXPECT_NE(error_of(path, {.nonfinite = NonFinitePolicy::Reject}).find("2 NaN/Inf voxels"),
               std::string::npos);
 }
@@ -245,13 +246,13 @@ TEST(RawSidecar, RoundTripBothByteOrders) {
         const auto raw = (dir / (big ? "b.raw" : "l.raw")).string();
         write_raw_with_sidecar(raw, v, DataType::Int16, big);
         const Volume back = load_volume(raw);
-        EXPECT_EQ(back.data(), v.data());
+        EXPECT_EQ(test::values_of(back), test::values_of(v));
         EXPECT_EQ(back.spacing(), v.spacing());
-        EXPECT_EQ(load_volume(raw + ".json").data(), v.data());
+        EXPECT_EQ(test::values_of(load_volume(raw + ".json")), test::values_of(v));
     }
     const Phantom rgb = make_rgb_phantom(8, 2);
     write_raw_with_sidecar((dir / "c.raw").string(), rgb.volume, DataType::RGB24, false);
-    EXPECT_EQ(load_volume((dir / "c.raw").string()).data(), rgb.volume.data());
+    EXPECT_EQ(test::values_of(load_volume((dir / "c.raw").string())), test::values_of(rgb.volume));
 }
 
 TEST(RawSidecar, BadSidecarsNameTheFieldAndTheFile) {

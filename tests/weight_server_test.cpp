@@ -8,6 +8,7 @@
 #include "common/volume/phantom.h"
 #include "protocol/client.h"
 #include "tests/protocol_test_support.h"
+#include "tests/volume_values.h"
 #include "trainer/engine/engine.h"
 
 namespace volpaint {
@@ -41,7 +42,7 @@ TEST(WeightServer, AVolumeOpenedInTheWindowIsNamedInTheSceneAndServed) {
         },
         5s))
         << client.volume_progress().error;
-    EXPECT_EQ(client.fetched_volume()->data(), second->volume().data());
+    EXPECT_EQ(test::values_of(*client.fetched_volume()), test::values_of(second->volume()));
     EXPECT_EQ(client.fetched_volume()->dims(), (Dims{28, 28, 28}));
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "common/classify/kernel.h"
 #include "common/features/features.h"
@@ -29,14 +30,53 @@ void RowWorkspace::classify(std::int64_t y, std::int64_t z, std::int64_t x0, std
     evaluate_run(plan_, inputs_, b1_, x1 - x0, out, kernel);
 }
 
+namespace {
+
+// Values [x0 - kPad, x1 + kPad) of a stored row into dst[x], clamped at the row's ends, through
+// the volume's map: the values at() gives, bit for bit.
+template <typename T>
+void widen_segment(const T* src, const ValueMap& map, std::int64_t nx, std::int64_t x0,
+                   std::int64_t x1, float* dst) {
+    const std::int64_t lo = std::max<std::int64_t>(x0 - kPad, 0);
+    const std::int64_t hi = std::min<std::int64_t>(x1 + kPad, nx);
+    for (std::int64_t x = x0 - kPad; x < lo; ++x) dst[x] = map.value(src[0]);
+    if (map.identity())
+        for (std::int64_t x = lo; x < hi; ++x) dst[x] = static_cast<float>(src[x]);
+    else
+        for (std::int64_t x = lo; x < hi; ++x) dst[x] = map.value(src[x]);
+    for (std::int64_t x = hi; x < x1 + kPad; ++x) dst[x] = map.value(src[nx - 1]);
+}
+
+// A stored value as a float: float voxels as they are (their map is the identity), others through
+// the map.
+template <typename T>
+float widened(T v, const ValueMap& map) {
+    if constexpr (std::is_same_v<T, float>)
+        return v;
+    else
+        return map.value(v);
+}
+
+}  // namespace
+
 void RowWorkspace::load_row(std::size_t slot, std::int64_t y, std::int64_t z, std::int64_t x0,
                             std::int64_t x1) {
-    const std::int64_t nx = volume_.dims().x;
-    const float* src = volume_.data().data() + volume_.index(0, y, z);
     if (channels_ > 1 && planes_.empty()) {
-        deinterleave_row(slot, src, x0, x1);
+        deinterleave_row(slot, y, z, x0, x1);
         return;
     }
+    const std::int64_t nx = volume_.dims().x;
+    if (channels_ == 1 && volume_.stored_type() != DataType::Float32) {
+        // Stored integers are widened as the row is read; the planes of a float volume are read
+        // where they lie.
+        volume_.visit_stored([&](auto stored) {
+            widen_segment(stored.data() + volume_.index(0, y, z), volume_.value_map(), nx, x0, x1,
+                          row(slot, 0) - x0);
+        });
+        views_[slot] = row(slot, 0);
+        return;
+    }
+    const float* src = channels_ == 1 ? volume_.floats().data() + volume_.index(0, y, z) : nullptr;
     for (int c = 0; c < channels_; ++c) {
         const float* planar = channels_ == 1 ? src : planar_row(y, z, c);
         if (slot != 0) {  // only the centre row is read shifted along x
@@ -56,9 +96,10 @@ void RowWorkspace::load_row(std::size_t slot, std::int64_t y, std::int64_t z, st
 void RowWorkspace::prefetch_next_plane(std::int64_t y, std::int64_t z) const {
     const std::int64_t next = z + plan_.reach_z + 1;
     if (next >= volume_.dims().z) return;
-    const auto* begin =
-        reinterpret_cast<const char*>(volume_.data().data() + volume_.index(0, block_lo_, next));
-    const std::int64_t bytes = (block_hi_ - block_lo_) * volume_.dims().x * channels_ * 4;
+    const std::int64_t value_bytes = static_cast<std::int64_t>(volume_.value_bytes());
+    const auto* begin = reinterpret_cast<const char*>(volume_.stored().data()) +
+                        volume_.index(0, block_lo_, next) * value_bytes;
+    const std::int64_t bytes = (block_hi_ - block_lo_) * volume_.dims().x * channels_ * value_bytes;
     const std::int64_t share = (bytes + block_rows_ - 1) / block_rows_;
     const std::int64_t from = (y - block_y0_) * share, to = std::min(bytes, from + share);
     for (std::int64_t at = from; at < to; at += 64) __builtin_prefetch(begin + at, 0, 2);
@@ -71,32 +112,39 @@ const float* RowWorkspace::planar_row(std::int64_t y, std::int64_t z, int c) {
     std::vector<float>& p = planes_[slot];
     if (held_[slot] != z) {
         p.resize(3 * area);
-        const float* src = volume_.data().data() + volume_.index(0, block_lo_, z);
-        float* __restrict r = p.data();
-        float* __restrict g = r + area;
-        float* __restrict b = g + area;
-        for (std::size_t i = 0; i < area; ++i) {
-            r[i] = src[3 * i];
-            g[i] = src[3 * i + 1];
-            b[i] = src[3 * i + 2];
-        }
+        const ValueMap map = volume_.value_map();
+        volume_.visit_stored([&](auto stored) {
+            const auto* src = stored.data() + volume_.index(0, block_lo_, z);
+            float* __restrict r = p.data();
+            float* __restrict g = r + area;
+            float* __restrict b = g + area;
+            for (std::size_t i = 0; i < area; ++i) {
+                r[i] = widened(src[3 * i], map);
+                g[i] = widened(src[3 * i + 1], map);
+                b[i] = widened(src[3 * i + 2], map);
+            }
+        });
         held_[slot] = z;
     }
     return p.data() + c * area + static_cast<std::size_t>(y - block_lo_) * nx;
 }
 
-void RowWorkspace::deinterleave_row(std::size_t slot, const float* src, std::int64_t x0,
-                                    std::int64_t x1) {
+void RowWorkspace::deinterleave_row(std::size_t slot, std::int64_t y, std::int64_t z,
+                                    std::int64_t x0, std::int64_t x1) {
     const std::int64_t nx = volume_.dims().x;
     float* __restrict r = row(slot, 0) - x0;
     float* __restrict g = row(slot, 1) - x0;
     float* __restrict b = row(slot, 2) - x0;
-    for (std::int64_t x = x0 - kPad; x < x1 + kPad; ++x) {
-        const std::int64_t i = 3 * std::clamp<std::int64_t>(x, 0, nx - 1);
-        r[x] = src[i];
-        g[x] = src[i + 1];
-        b[x] = src[i + 2];
-    }
+    const ValueMap map = volume_.value_map();
+    volume_.visit_stored([&](auto stored) {
+        const auto* src = stored.data() + volume_.index(0, y, z);
+        for (std::int64_t x = x0 - kPad; x < x1 + kPad; ++x) {
+            const std::int64_t i = 3 * std::clamp<std::int64_t>(x, 0, nx - 1);
+            r[x] = widened(src[i], map);
+            g[x] = widened(src[i + 1], map);
+            b[x] = widened(src[i + 2], map);
+        }
+    });
     for (int c = 0; c < 3; ++c) views_[slot * 3 + c] = row(slot, c);
 }
 

@@ -1,6 +1,7 @@
 #pragma once
-// Per-thread buffers for classifying runs along x: planar, x-padded copies of the rows a run's
-// inputs read, the gradient row, and for colour volumes a ring of de-interleaved planes.
+// Per-thread buffers for classifying runs along x: planar, x-padded float copies of the rows a
+// run's inputs read (widened from the volume's stored type through its ValueMap as they load), the
+// gradient row, and for colour volumes a ring of de-interleaved planes.
 #include <cstdint>
 #include <vector>
 
@@ -51,9 +52,11 @@ class RowWorkspace {
     // block's rows, filled on first use.
     const float* planar_row(std::int64_t y, std::int64_t z, int c);
 
-    // One loop over all three channels with a constant stride, which the compiler turns into
-    // vector loads and permutes; per-channel strided loops run scalar.
-    void deinterleave_row(std::size_t slot, const float* src, std::int64_t x0, std::int64_t x1);
+    // Row (y, z) of a colour volume, widened to floats through the volume's map, in one loop over
+    // all three channels with a constant stride, which the compiler turns into vector loads and
+    // permutes; per-channel strided loops run scalar.
+    void deinterleave_row(std::size_t slot, std::int64_t y, std::int64_t z, std::int64_t x0,
+                          std::int64_t x1);
 
     void compute_gradient(std::int64_t count, Kernel kernel);
 

@@ -24,6 +24,8 @@ struct Result {
     Spacing spacing;
     Orientation orientation;
     DataType datatype = DataType::Float32;
+    DataType stored_type = DataType::Float32;
+    ValueMap map;
     float original_min = 0, original_max = 0;
     std::int64_t nonfinite_count = 0;
     float window_center = 0, window_width = 0;
@@ -66,6 +68,8 @@ bool write_volume(int fd, const Volume& v) {
     r.spacing = v.spacing();
     r.orientation = v.orientation;
     r.datatype = v.source.datatype;
+    r.stored_type = v.stored_type();
+    r.map = v.value_map();
     r.original_min = v.source.original_min;
     r.original_max = v.source.original_max;
     r.nonfinite_count = v.source.nonfinite_count;
@@ -73,7 +77,7 @@ bool write_volume(int fd, const Volume& v) {
     r.window_width = v.source.window_width;
     r.text_bytes[0] = v.source.path.size();
     return write_all(fd, &r, sizeof r) && write_all(fd, v.source.path.data(), r.text_bytes[0]) &&
-           write_all(fd, v.data().data(), v.data().size() * sizeof(float));
+           write_all(fd, v.stored().data(), v.memory_bytes());
 }
 
 bool write_error(int fd, const std::string& file, const std::string& reason) {
@@ -122,9 +126,8 @@ class Mapping {
 
 Volume volume_from(const Result& r, const char* text, const char* voxels) {
     const Dims dims{r.dims[0], r.dims[1], r.dims[2]};
-    const auto* first = reinterpret_cast<const float*>(voxels);
-    std::vector<float> data(first, first + dims.count() * r.channels);
-    Volume v(dims, r.channels, r.spacing, std::move(data));
+    Volume v(dims, r.channels, r.spacing, r.stored_type, r.map);
+    std::memcpy(v.stored().data(), voxels, v.memory_bytes());
     v.orientation = r.orientation;
     v.source.path.assign(text, r.text_bytes[0]);
     v.source.datatype = r.datatype;

@@ -16,12 +16,14 @@ namespace {
 // from 4 M of them.
 std::vector<float> sampled_values(const Volume& volume) {
     constexpr std::size_t kSamples = std::size_t(1) << 22;
-    const auto& data = volume.data();
-    const std::size_t stride = std::max<std::size_t>(1, data.size() / kSamples);
+    const std::size_t count = volume.value_count();
+    const std::size_t stride = std::max<std::size_t>(1, count / kSamples);
     std::vector<float> out;
-    out.reserve(data.size() / stride + 1);
-    for (std::size_t i = 0; i < data.size(); i += stride)
-        if (std::isfinite(data[i])) out.push_back(data[i]);
+    out.reserve(count / stride + 1);
+    for (std::size_t i = 0; i < count; i += stride) {
+        const float v = volume.value(i);
+        if (std::isfinite(v)) out.push_back(v);
+    }
     return out;
 }
 

@@ -369,7 +369,8 @@ void check_header(itk::ImageIOBase& io, std::size_t file_count, const std::strin
         return axis < rank ? static_cast<std::int64_t>(io.GetDimensions(axis)) : 1;
     };
     const Dims dims{extent(0), extent(1), extent(2) * static_cast<std::int64_t>(file_count)};
-    checked_float_bytes(dims, channels, memory_limit_of(options), path);
+    checked_kept_bytes(dims, channels, data_type_of(io.GetComponentType(), channels),
+                       memory_limit_of(options), path);
     checked_stored_bytes(dims, channels, component_bytes(io.GetComponentType()),
                          memory_limit_of(options), path);
 }
@@ -411,31 +412,41 @@ Affine tiff_affine(const ItkVolume& image, const std::optional<Spacing>& given) 
     return {{{v.x, 0, 0, 0}, {0, v.y, 0, 0}, {0, 0, v.z, 0}}};
 }
 
-Volume to_volume(const ItkVolume& geometry, std::vector<float> data, const Affine& affine,
-                 DataType type) {
+// A zero volume of the image's grid, stored as `kept`, placed by `affine`.
+Volume volume_of(const ItkVolume& geometry, DataType kept, const Affine& affine, DataType type) {
     const auto size = geometry.GetLargestPossibleRegion().GetSize();
     const Dims dims{static_cast<std::int64_t>(size[0]), static_cast<std::int64_t>(size[1]),
                     static_cast<std::int64_t>(size[2])};
     const int channels = static_cast<int>(geometry.GetNumberOfComponentsPerPixel());
-    Volume volume(dims, channels, spacing_of(affine), std::move(data));
+    Volume volume(dims, channels, spacing_of(affine), kept);
     volume.orientation = orientation_from_affine(affine);
     volume.source.datatype = type;
     return volume;
 }
 
-std::vector<float> copy_of_buffer(const ItkVolume& image) {
+// A series read by ImageSeriesReader as float32, narrowed to the stored type (its values are
+// exact in it), so the volume holds what a single file of the same voxels holds.
+Volume copy_of_buffer(const ItkVolume& image, const Affine& affine, DataType type) {
     const float* voxels = image.GetBufferPointer();
-    return std::vector<float>(voxels, voxels + image.GetPixelContainer()->Size());
+    Volume volume = volume_of(image, DataType::Float32, affine, type);
+    std::copy(voxels, voxels + image.GetPixelContainer()->Size(), volume.floats().begin());
+    return narrowed_to(std::move(volume), kept_type(type));
 }
 
-// The whole image's voxels as `io` stores them, converted to float32 in `values`.
-void read_values(itk::ImageIOBase& io, DataType stored, std::vector<float>& values) {
+// The whole image's voxels as `io` stores them, into the volume's own buffer: as stored where the
+// volume keeps that type, else widened to float32 there (doubles through a buffer of their own).
+void read_values(itk::ImageIOBase& io, DataType stored, Volume& volume) {
     itk::ImageIORegion region(io.GetNumberOfDimensions());
     for (unsigned axis = 0; axis < io.GetNumberOfDimensions(); ++axis) {
         region.SetIndex(axis, 0);
         region.SetSize(axis, io.GetDimensions(axis));
     }
     io.SetIORegion(region);
+    if (volume.stored_type() != DataType::Float32 || stored == DataType::Float32) {
+        io.Read(volume.stored().data());
+        return;
+    }
+    const std::span<float> values = volume.floats();
     if (stored != DataType::Float64) {
         io.Read(values.data());
         widen_in_place(stored, values);
@@ -448,12 +459,11 @@ void read_values(itk::ImageIOBase& io, DataType stored, std::vector<float>& valu
 
 // One file read by its ImageIO straight into the volume's buffer: the volume is held once, where
 // ImageFileReader held its own float buffer (and, for other stored types, one of those) that
-// to_volume then copied. The geometry is the reader's output information, as Update() sets it.
+// a copy then took. The geometry is the reader's output information, as Update() sets it.
 std::optional<Volume> read_file_in_place(const std::string& file, itk::ImageIOBase& io,
                                          DataType type, const std::optional<Spacing>& spacing,
                                          bool tiff) {
-    // Stored types of 4 bytes or fewer widen in the volume's own buffer, doubles through one
-    // buffer of their own; 64-bit integers go through ImageFileReader and to_volume.
+    // 64-bit integers go through ImageFileReader and copy_of_buffer.
     const std::optional<DataType> stored = stored_type_of(io.GetComponentType());
     if (!stored) return std::nullopt;
     auto reader = itk::ImageFileReader<ItkVolume>::New();
@@ -461,13 +471,12 @@ std::optional<Volume> read_file_in_place(const std::string& file, itk::ImageIOBa
     reader->SetFileName(file);
     reader->UpdateOutputInformation();
     const ItkVolume& geometry = *reader->GetOutput();
-    std::vector<float> values(geometry.GetLargestPossibleRegion().GetNumberOfPixels() *
-                              geometry.GetNumberOfComponentsPerPixel());
-    if (values.size() != static_cast<std::size_t>(io.GetImageSizeInComponents()))
-        return std::nullopt;
-    read_values(io, *stored, values);
     const Affine affine = tiff ? tiff_affine(geometry, spacing) : ras_affine_of(geometry);
-    return to_volume(geometry, std::move(values), affine, type);
+    Volume volume = volume_of(geometry, kept_type(type), affine, type);
+    if (volume.value_count() != static_cast<std::size_t>(io.GetImageSizeInComponents()))
+        return std::nullopt;
+    read_values(io, *stored, volume);
+    return volume;
 }
 
 Volume read_volume(const std::string& path, ItkFormat format, const LoadOptions& options) {
@@ -495,7 +504,7 @@ Volume read_volume(const std::string& path, ItkFormat format, const LoadOptions&
         const ItkVolume::Pointer image = read_image(files, io);
         if (files.size() > 1) check_even_slices(*image, path);
         const Affine affine = tiff ? tiff_affine(*image, options.spacing) : ras_affine_of(*image);
-        read = to_volume(*image, copy_of_buffer(*image), affine, type);
+        read = copy_of_buffer(*image, affine, type);
     }
     Volume volume = std::move(*read);
     if (tiff) volume.orientation = Orientation{};  // no qform, no sform: spacing alone

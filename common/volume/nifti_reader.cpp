@@ -38,14 +38,16 @@ void skip_extensions(ByteStream& data, std::uint64_t offset, std::uint64_t voxel
     if (data.skip(offset - at) < offset - at) throw truncated(data, voxel_bytes, offset, 0);
 }
 
-// The voxels a slab at a time: the float buffer grows as stored bytes arrive, so a stream that
-// ends early has cost only what it held, not the volume its header promised.
-std::vector<float> decode_slabs(const NiftiHeader& h, DataType type, int channels, ByteStream& data,
-                                std::uint64_t offset) {
+// The voxels a slab at a time, as the volume keeps them: the buffer grows as stored bytes arrive,
+// so a stream that ends early has cost only what it held, not the volume its header promised.
+std::vector<std::byte> decode_slabs(const NiftiHeader& h, DataType type, int channels,
+                                    ByteStream& data, std::uint64_t offset) {
     const std::int64_t voxels = h.dims().count();
     const std::size_t stored = bytes_per_voxel(type);
-    std::vector<float> values;
-    values.reserve(static_cast<std::size_t>(voxels) * channels);  // reserved, not yet touched
+    const DataType kept = kept_type(type);
+    std::vector<std::byte> values;
+    values.reserve(static_cast<std::size_t>(voxels) * channels *  // reserved, not yet touched
+                   (kept == DataType::RGB24 ? 1 : bytes_per_voxel(kept)));
     std::vector<std::uint8_t> slab(static_cast<std::size_t>(std::min(voxels, kSlabVoxels)) *
                                    stored);
     for (std::int64_t done = 0; done < voxels;) {
@@ -55,10 +57,7 @@ std::vector<float> decode_slabs(const NiftiHeader& h, DataType type, int channel
         if (got < bytes.size())
             throw truncated(data, static_cast<std::uint64_t>(voxels) * stored, offset,
                             static_cast<std::uint64_t>(done) * stored + got);
-        const std::size_t before = values.size();
-        values.resize(before + count * channels);
-        decode_voxels(bytes, type, h.swapped, h.scl_slope, h.scl_inter,
-                      std::span(values).subspan(before));
+        append_kept(bytes, type, h.swapped, h.scl_slope, h.scl_inter, values);
         done += static_cast<std::int64_t>(count);
     }
     return values;
@@ -93,14 +92,16 @@ Volume read_nifti_voxels(const NiftiHeader& h, ByteStream& data, const std::stri
                          const LoadOptions& options) {
     const DataType type = data_type_from_nifti(h.datatype, header_path);
     const int channels = type == DataType::RGB24 ? 3 : 1;
-    checked_float_bytes(h.dims(), channels, memory_limit_of(options), header_path);
+    checked_kept_bytes(h.dims(), channels, type, memory_limit_of(options), header_path);
     const auto offset = static_cast<std::uint64_t>(h.vox_offset);
     const std::uint64_t voxel_bytes =
         static_cast<std::uint64_t>(h.dims().count()) * bytes_per_voxel(type);
     skip_extensions(data, offset, voxel_bytes);
-    std::vector<float> values = decode_slabs(h, type, channels, data, offset);
+    std::vector<std::byte> values = decode_slabs(h, type, channels, data, offset);
     refuse_trailing_data(data, offset, voxel_bytes);
-    Volume volume(h.dims(), channels, spacing_from_pixdim(h), std::move(values));
+    const KeptLayout kept = kept_layout(type, h.scl_slope, h.scl_inter);
+    Volume volume(h.dims(), channels, spacing_from_pixdim(h), kept.type, kept.map,
+                  std::move(values));
     volume.orientation = h.orientation;
     volume.source.path = header_path;
     volume.source.datatype = type;

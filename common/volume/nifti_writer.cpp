@@ -44,15 +44,17 @@ void check_writable_dims(Dims d, const std::string& path) {
         if (v < 1 || v > 32767) throw VolumeError(path, "NIfTI-1 dimensions must be 1..32767");
 }
 
-// The voxels as the file stores them. Float32 in the host's byte order is the volume's own
-// memory (a 512^3 export would otherwise copy 512 MiB first); other types are encoded into
-// `encoded`.
+// The voxels as the file stores them. The volume's own type in the host's byte order is the
+// volume's own memory (a 512^3 export would otherwise copy 512 MiB first); other types are encoded
+// into `encoded`.
 std::span<const std::uint8_t> stored_voxels(const Volume& volume, DataType type, bool swapped,
                                             std::vector<std::uint8_t>& encoded) {
-    if (type == DataType::Float32 && !swapped)
-        return {reinterpret_cast<const std::uint8_t*>(volume.data().data()),
-                volume.data().size() * sizeof(float)};
-    encoded = encode_voxels(volume.data(), type, swapped);
+    const bool same = volume.stored_type() == type ||
+                      (type == DataType::UInt8 && volume.stored_type() == DataType::RGB24);
+    if (same && !swapped && volume.value_map().identity())
+        return {reinterpret_cast<const std::uint8_t*>(volume.stored().data()),
+                volume.memory_bytes()};
+    encoded = encode_volume(volume, type, swapped);
     return encoded;
 }
 
@@ -168,7 +170,7 @@ void write_raw_with_sidecar(const std::string& raw_path, const Volume& volume, D
     const bool rgb = volume.channels() == 3;
     const DataType stored = rgb ? DataType::UInt8 : datatype;
     const bool swapped = big_endian != host_is_big_endian();
-    write_file_atomically(raw_path, encode_voxels(volume.data(), stored, swapped), false);
+    write_file_atomically(raw_path, encode_volume(volume, stored, swapped), false);
     const Spacing s = volume.spacing();
     const Dims d = volume.dims();
     const nlohmann::json sidecar = {

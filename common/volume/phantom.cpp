@@ -107,13 +107,16 @@ float head_value(HeadTissue t, std::uint64_t seed, std::int64_t x, std::int64_t 
 Phantom make_head_phantom(int size, std::uint64_t seed) {
     check_size(size);
     const Dims d{size, size, size};
-    Phantom p{Volume(d, 1), LabelVolume(d)};
+    // Stored as the uint8 a scanner's file of it would hold, one byte a voxel.
+    Phantom p{Volume(d, 1, {}, DataType::UInt8), LabelVolume(d)};
+    const std::span<std::uint8_t> bytes = p.volume.stored_as<std::uint8_t>();
     for (std::int64_t z = 0; z < size; ++z)
         for (std::int64_t y = 0; y < size; ++y)
             for (std::int64_t x = 0; x < size; ++x) {
                 const HeadTissue t =
                     head_tissue(centred(x, size), centred(y, size), centred(z, size));
-                p.volume.at(x, y, z) = std::round(clamp_byte(head_value(t, seed, x, y, z, size)));
+                bytes[p.volume.index(x, y, z)] = static_cast<std::uint8_t>(
+                    std::round(clamp_byte(head_value(t, seed, x, y, z, size))));
                 p.truth.at(x, y, z) = t == HeadTissue::Brain;
             }
     describe_source(p.volume, "phantom:head", DataType::UInt8);
@@ -123,7 +126,8 @@ Phantom make_head_phantom(int size, std::uint64_t seed) {
 Phantom make_rgb_phantom(int size, std::uint64_t seed) {
     check_size(size);
     const Dims d{size, size, size};
-    Phantom p{Volume(d, 3), LabelVolume(d)};
+    Phantom p{Volume(d, 3, {}, DataType::RGB24), LabelVolume(d)};
+    const std::span<std::uint8_t> bytes = p.volume.stored_as<std::uint8_t>();
     constexpr float kTissue[3] = {180, 95, 75};
     constexpr float kIce[3] = {225, 228, 236};
     const float cell = std::max(2.0f, size / 20.0f);
@@ -138,8 +142,8 @@ Phantom make_rgb_phantom(int size, std::uint64_t seed) {
                 if (distractor) shade = 70 * 0.6f * (hash_uniform(seed, x, y, z, 11) - 0.5f);
                 for (int c = 0; c < 3; ++c) {
                     const float base = target || distractor ? kTissue[c] + shade : kIce[c];
-                    p.volume.at(x, y, z, c) =
-                        std::round(clamp_byte(base + 3 * hash_normal(seed, x, y, z, 12 + c)));
+                    bytes[p.volume.index(x, y, z) + std::size_t(c)] = static_cast<std::uint8_t>(
+                        std::round(clamp_byte(base + 3 * hash_normal(seed, x, y, z, 12 + c))));
                 }
                 p.truth.at(x, y, z) = target;
             }

@@ -1,6 +1,8 @@
 #include "common/volume/reorient.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <optional>
 #include <utility>
 
@@ -29,10 +31,12 @@ Affine reordered_affine(const Affine& m, const AxisCodes& order, const Dims& d) 
     return out;
 }
 
-std::vector<float> reordered_voxels(const Volume& v, const AxisCodes& order, const Dims& to) {
+// The stored voxels in the new axis order, as bytes: any stored type, a voxel's bytes at a time.
+std::vector<std::byte> reordered_voxels(const Volume& v, const AxisCodes& order, const Dims& to) {
     const Dims& from = v.dims();
-    const int channels = v.channels();
-    std::vector<float> out(v.data().size());
+    const std::size_t voxel = v.value_bytes() * std::size_t(v.channels());
+    const std::span<const std::byte> in = v.stored();
+    std::vector<std::byte> out(in.size());
     std::size_t next = 0;
     std::array<std::int64_t, 3> n{}, o{};
     for (n[2] = 0; n[2] < to.z; ++n[2])
@@ -42,8 +46,9 @@ std::vector<float> reordered_voxels(const Volume& v, const AxisCodes& order, con
                     const std::int64_t i = n[order.world[c]];
                     o[c] = order.negative[c] ? extent(from, c) - 1 - i : i;
                 }
-                const std::size_t at = v.index(o[0], o[1], o[2]);
-                for (int ch = 0; ch < channels; ++ch) out[next++] = v.data()[at + ch];
+                const std::size_t at = v.index(o[0], o[1], o[2]) * v.value_bytes();
+                std::memcpy(out.data() + next, in.data() + at, voxel);
+                next += voxel;
             }
     return out;
 }
@@ -52,7 +57,8 @@ std::vector<float> reordered_voxels(const Volume& v, const AxisCodes& order, con
 // with its mirror image in place.
 void flip_in_place(Volume& v, const AxisCodes& order) {
     const Dims& d = v.dims();
-    const int channels = v.channels();
+    const std::size_t voxel = v.value_bytes() * std::size_t(v.channels());
+    const std::span<std::byte> bytes = v.stored();
     auto mirror = [&](std::int64_t i, int axis) {
         return order.negative[axis] ? extent(d, axis) - 1 - i : i;
     };
@@ -62,8 +68,9 @@ void flip_in_place(Volume& v, const AxisCodes& order) {
                 const std::size_t at = v.index(x, y, z);
                 const std::size_t to = v.index(mirror(x, 0), mirror(y, 1), mirror(z, 2));
                 if (to <= at) continue;  // each pair once
-                for (int ch = 0; ch < channels; ++ch)
-                    std::swap(v.data()[at + ch], v.data()[to + ch]);
+                std::swap_ranges(bytes.begin() + std::ptrdiff_t(at * v.value_bytes()),
+                                 bytes.begin() + std::ptrdiff_t(at * v.value_bytes() + voxel),
+                                 bytes.begin() + std::ptrdiff_t(to * v.value_bytes()));
             }
 }
 
@@ -83,7 +90,8 @@ bool reorient_to_closest_ras(Volume& volume) {
         flip_in_place(volume, *order);
         volume.set_spacing(spacing_of(affine));
     } else {
-        Volume out(to, volume.channels(), spacing_of(affine), reordered_voxels(volume, *order, to));
+        Volume out(to, volume.channels(), spacing_of(affine), volume.stored_type(),
+                   volume.value_map(), reordered_voxels(volume, *order, to));
         out.source = volume.source;
         volume = std::move(out);
     }

@@ -2,10 +2,12 @@
 
 #include <xxhash.h>
 
+#include <algorithm>
 #include <bit>
 #include <cstring>
 #include <new>
 #include <stdexcept>
+#include <vector>
 
 namespace volpaint {
 
@@ -62,9 +64,20 @@ std::uint64_t volume_hash(const Volume& volume) {
     append_le<float>(h, volume.spacing().x);
     append_le<float>(h, volume.spacing().y);
     append_le<float>(h, volume.spacing().z);
-    const auto& data = volume.data();
-    h.update(
-        std::span(reinterpret_cast<const std::uint8_t*>(data.data()), data.size() * sizeof(float)));
+    // The float32 values, whatever the stored type: a volume hashes the same stored as uint16 or
+    // as its float32 copy, so sessions and results name it the same either way.
+    if (volume.stored_type() == DataType::Float32) {
+        const auto data = volume.floats();
+        h.update(std::span(reinterpret_cast<const std::uint8_t*>(data.data()), data.size_bytes()));
+        return h.digest();
+    }
+    constexpr std::size_t kSlab = std::size_t{1} << 16;
+    std::vector<float> slab(std::min(kSlab, volume.value_count()));
+    for (std::size_t at = 0; at < volume.value_count(); at += slab.size()) {
+        const auto part = std::span(slab).first(std::min(slab.size(), volume.value_count() - at));
+        volume.values(at, part);
+        h.update(std::span(reinterpret_cast<const std::uint8_t*>(part.data()), part.size_bytes()));
+    }
     return h.digest();
 }
 

@@ -109,17 +109,18 @@ std::string sidecar_for(const std::string& path) {
 
 // The `needed` bytes at `offset` of a raw file (inflated if it is gzip), read no further: the
 // buffer grows as they arrive, so a file shorter than its sidecar says costs what it holds.
-std::vector<std::uint8_t> raw_voxel_bytes(const std::string& path, std::uint64_t offset,
-                                          std::uint64_t needed) {
+std::vector<std::byte> raw_voxel_bytes(const std::string& path, std::uint64_t offset,
+                                       std::uint64_t needed) {
     constexpr std::uint64_t kPiece = std::uint64_t{16} << 20;
     ByteStream in = ByteStream::open_file(path);
     const std::uint64_t skipped = in.skip(offset);
-    std::vector<std::uint8_t> bytes;
+    std::vector<std::byte> bytes;
     bytes.reserve(needed);  // reserved, not yet touched
     while (skipped == offset && bytes.size() < needed) {
         const std::size_t held = bytes.size();
         bytes.resize(std::min(needed, held + kPiece));
-        const std::size_t got = in.read(std::span(bytes).subspan(held));
+        const std::size_t got =
+            in.read({reinterpret_cast<std::uint8_t*>(bytes.data()) + held, bytes.size() - held});
         if (held + got < bytes.size()) {
             bytes.resize(held + got);
             break;
@@ -162,15 +163,15 @@ Volume load_raw(const std::string& sidecar_path, const LoadOptions& options) {
             sidecar_path, j.at("file").get<std::string>(), options.allow_outside_data_files);
 
         const Dims d{dims[0], dims[1], dims[2]};
-        checked_float_bytes(d, channels, memory_limit_of(options), sidecar_path);
+        checked_kept_bytes(d, channels, type, memory_limit_of(options), sidecar_path);
         const std::size_t scalar_bytes = type == DataType::RGB24 ? 1 : bytes_per_voxel(type);
         const DataType scalar_type = type == DataType::RGB24 ? DataType::UInt8 : type;
         const std::uint64_t needed =
             checked_stored_bytes(d, channels, scalar_bytes, memory_limit_of(options), sidecar_path);
-        const auto bytes = raw_voxel_bytes(raw.string(), offset, needed);
-        Volume volume(d, channels, {spacing[0], spacing[1], spacing[2]});
         const bool swapped = (endian == "big") != host_is_big_endian();
-        decode_voxels(bytes, scalar_type, swapped, 0, 0, volume.data());
+        Volume volume = volume_of_bytes(d, channels, {spacing[0], spacing[1], spacing[2]},
+                                        scalar_type == DataType::UInt8 ? type : scalar_type,
+                                        swapped, raw_voxel_bytes(raw.string(), offset, needed));
         volume.source.path = sidecar_path;
         volume.source.datatype = type;
         apply_nonfinite_policy(volume, options.nonfinite == NonFinitePolicy::Reject, raw.string());

@@ -42,4 +42,12 @@ std::uint64_t checked_stored_bytes(Dims d, int channels, std::uint64_t value_byt
                          "as stored (" + std::to_string(value_bytes) + " bytes a value)");
 }
 
+std::uint64_t checked_kept_bytes(Dims d, int channels, DataType file_type, std::uint64_t limit,
+                                 const std::string& path) {
+    const DataType kept = kept_type(file_type);
+    if (kept == DataType::Float32) return checked_float_bytes(d, channels, limit, path);
+    return checked_stored_bytes(d, channels, kept == DataType::RGB24 ? 1 : bytes_per_voxel(kept),
+                                limit, path);
+}
+
 }  // namespace volpaint

@@ -12,6 +12,10 @@ namespace volpaint {
 // options.max_bytes, or half the physical RAM when it is 0.
 std::uint64_t memory_limit_of(const LoadOptions& options);
 
+// Bytes of the voxels as a Volume keeps those a file stores as `file_type` (kept_type: float32 for
+// int32, uint32 and float64); throws as below.
+std::uint64_t checked_kept_bytes(Dims dims, int channels, DataType file_type, std::uint64_t limit,
+                                 const std::string& path);
 // Bytes of the float32 copy of dims x channels; throws VolumeError naming `path` when a size is
 // not positive, the product overflows, or it passes `limit`.
 std::uint64_t checked_float_bytes(Dims dims, int channels, std::uint64_t limit,

@@ -129,7 +129,7 @@ std::vector<Stroke> strokes_from_mask_file(const std::string& source, const Dims
                                     " differs from the volume's " + to_string(volume_dims));
     LabelVolume region(d, values.spacing());
     for (std::size_t i = 0; i < region.data().size(); ++i) {
-        const float v = values.data()[i * std::size_t(values.channels())];
+        const float v = values.value(i * std::size_t(values.channels()));
         region.data()[i] = label ? std::lround(v) == label : v > 0;
     }
     std::vector<Stroke> strokes = strokes_from_mask(region, {}, source);
