@@ -211,22 +211,37 @@ void VolumeRenderer::build_scene(const RenderScene& scene) {
     debug_check_gl(gl_, "VolumeRenderer::set_scene");
 }
 
+void VolumeRenderer::choose_tap_format(const Volume& v) {
+    // 8-bit stored voxels fit RGBA8 texels exactly (half the memory of RGBA16). On llvmpipe the
+    // RGBA16 taps render faster (render bench, Colin27 and the 256^3 phantom, live path), so RGBA8
+    // is used where the RGBA16 textures would pass the texture budget.
+    constexpr bool kEightBitWhenItFits = false;
+    const std::optional<ValueRange> exact = exact_byte_range(v);
+    const bool over_budget =
+        sixteen_bit_texture_bytes(layout_, baked_count(scene_), v.dims()) > budget_.bytes;
+    tap_format_ =
+        exact && (kEightBitWhenItFits || over_budget) ? TexelFormat::Rgba8 : TexelFormat::Rgba16;
+    tap_range_ = tap_format_ == TexelFormat::Rgba8 ? *exact : range_;
+}
+
 void VolumeRenderer::upload_volume_textures() {
     const Volume& v = *scene_.volume;
     const auto [lo, hi] = v.value_range();
     range_ = {lo, hi};
+    choose_tap_format(v);
     tap_textures_.clear();  // before the new ones are made: never two sets at once
     colour_texture_.reset();
     if (v.channels() == 1) {
         for (int t = 0; t < layout_.tap_needs().texture_count(); ++t) {
-            tap_textures_.push_back(allocate_3d(gl_, v.dims(), TexelFormat::Rgba16));
-            pack_scalar_taps(v, t, range_,
-                             slab_upload(gl_, tap_textures_.back(), v.dims(), TexelFormat::Rgba16));
+            tap_textures_.push_back(allocate_3d(gl_, v.dims(), tap_format_));
+            pack_scalar_taps(v, t, tap_range_, tap_format_,
+                             slab_upload(gl_, tap_textures_.back(), v.dims(), tap_format_));
             ++counters_.texture_uploads;
         }
     } else if (layout_.live_hidden > 0) {
-        colour_texture_ = allocate_3d(gl_, v.dims(), TexelFormat::Rgba16);
-        pack_colour(v, range_, slab_upload(gl_, colour_texture_, v.dims(), TexelFormat::Rgba16));
+        colour_texture_ = allocate_3d(gl_, v.dims(), tap_format_);
+        pack_colour(v, tap_range_, tap_format_,
+                    slab_upload(gl_, colour_texture_, v.dims(), tap_format_));
         ++counters_.texture_uploads;
     }
     uploaded_volume_ = scene_.volume;
@@ -358,7 +373,7 @@ void VolumeRenderer::build_program() {
 
 void VolumeRenderer::set_static_uniforms(const VolumeProgram& p) const {
     const ShaderComponents& c = p.components;
-    c.inputs.set(gl_, *scene_.volume, range_);
+    c.inputs.set(gl_, *scene_.volume, tap_range_);
     c.baked.set_samplers(gl_, baked_count(scene_));
     c.transfer.set_sampler(gl_);
 }

@@ -105,6 +105,8 @@ class VolumeRenderer {
     void time_frame_for_trial();
     bool shader_path_fits() const;
     void upload_volume_textures();
+    // RGBA8 or RGBA16 taps and colour texels for `v`, and the range they span.
+    void choose_tap_format(const Volume& v);
     void upload_baked_textures();
     GlTexture bake_texture(const Material& m, GlTexture reuse, CellMaxima& maxima);
     void upload_transfer_function(const Material& m);
@@ -147,7 +149,9 @@ class VolumeRenderer {
     BakedTexels baked_texels_;  // buffers kept: the live bake re-packs at each version
     TextureBudget budget_;
     GlTexture transfer_texture_;
-    ValueRange range_;
+    ValueRange range_;      // the volume's values: transfer functions, gradient shading
+    ValueRange tap_range_;  // what the tap and colour texels span: range_, or exact_byte_range
+    TexelFormat tap_format_ = TexelFormat::Rgba16;
     glm::vec3 occupied_min_{-0.5f}, occupied_max_{0.5f};  // world box of the occupied bricks
     glm::vec3 extent_{1.0f};                              // world size of the whole volume
     BrickBounds bounds_;

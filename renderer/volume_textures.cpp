@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 #include <glm/common.hpp>
@@ -33,34 +35,102 @@ std::int64_t planes_per_slab(std::int64_t plane_voxels, std::size_t bytes_per_vo
     return planes_within(kSlabBytes, plane_voxels, bytes_per_voxel);
 }
 
-void pack_scalar_taps(const Volume& volume, int texture, ValueRange range, const SlabSink& sink) {
+std::optional<ValueRange> exact_byte_range(const Volume& volume) {
+    const DataType t = volume.stored_type();
+    if (t != DataType::UInt8 && t != DataType::Int8 && t != DataType::RGB24) return std::nullopt;
+    const ValueMap& map = volume.value_map();
+    if (!map.identity() && !(map.slope > 0)) return std::nullopt;  // lo must map below hi
+    if (t == DataType::Int8) return ValueRange{map.value(-128), map.value(127)};
+    return ValueRange{map.value(0), map.value(255)};
+}
+
+namespace {
+
+// The stored byte as a unorm8 texel over exact_byte_range: itself, int8 offset by 128.
+template <typename T>
+std::uint8_t texel_byte(T stored) {
+    if constexpr (std::is_same_v<T, std::int8_t>)
+        return static_cast<std::uint8_t>(int(stored) + 128);
+    else
+        return static_cast<std::uint8_t>(stored);
+}
+
+// Channel c of the taps of texture `texture`, planes [z0, z1), each texel's value from value(x,
+// y, z) of the tap's clamped neighbour.
+template <typename T, typename Value>
+void pack_taps_into(const Dims& d, int texture, std::int64_t z0, std::int64_t z1, T* out,
+                    const Value& value) {
+    for (int c = 0; c < kTapsPerTexture; ++c) {
+        const int tap = texture * kTapsPerTexture + c;
+        if (tap >= kTapCount) break;
+        const Offset o = tap_offset(tap);
+        for_each_slab(z1 - z0, 0, [&](std::int64_t s0, std::int64_t s1) {
+            std::size_t i = std::size_t(s0 * d.x * d.y) * 4 + std::size_t(c);
+            for (std::int64_t z = z0 + s0; z < z0 + s1; ++z)
+                for (std::int64_t y = 0; y < d.y; ++y)
+                    for (std::int64_t x = 0; x < d.x; ++x, i += 4)
+                        out[i] = value(std::clamp<std::int64_t>(x + o.dx, 0, d.x - 1),
+                                       std::clamp<std::int64_t>(y + o.dy, 0, d.y - 1),
+                                       std::clamp<std::int64_t>(z + o.dz, 0, d.z - 1));
+        });
+    }
+}
+
+}  // namespace
+
+void pack_scalar_taps(const Volume& volume, int texture, ValueRange range, TexelFormat format,
+                      const SlabSink& sink) {
     const Dims d = volume.dims();
+    const std::int64_t planes = planes_per_slab(d.x * d.y, texel_bytes(format));
+    if (format == TexelFormat::Rgba8) {
+        if (!exact_byte_range(volume))
+            throw std::logic_error("pack_scalar_taps: RGBA8 taps need 8-bit stored voxels");
+        std::vector<std::uint8_t> out;
+        volume.visit_stored([&](auto stored) {
+            for_each_plane_slab(d.z, planes, [&](std::int64_t z0, std::int64_t z1) {
+                out.assign(std::size_t((z1 - z0) * d.x * d.y) * 4, 0);
+                pack_taps_into(d, texture, z0, z1, out.data(),
+                               [&](std::int64_t x, std::int64_t y, std::int64_t z) {
+                                   return texel_byte(stored[volume.index(x, y, z)]);
+                               });
+                sink(z0, z1, out.data());
+            });
+        });
+        return;
+    }
     std::vector<std::uint16_t> out;
-    const std::int64_t planes = planes_per_slab(d.x * d.y, 8);
     for_each_plane_slab(d.z, planes, [&](std::int64_t z0, std::int64_t z1) {
         out.assign(std::size_t((z1 - z0) * d.x * d.y) * 4, 0);
-        for (int c = 0; c < kTapsPerTexture; ++c) {
-            const int tap = texture * kTapsPerTexture + c;
-            if (tap >= kTapCount) break;
-            const Offset o = tap_offset(tap);
-            for_each_slab(z1 - z0, 0, [&](std::int64_t s0, std::int64_t s1) {
-                std::size_t i = std::size_t(s0 * d.x * d.y) * 4 + std::size_t(c);
-                for (std::int64_t z = z0 + s0; z < z0 + s1; ++z)
-                    for (std::int64_t y = 0; y < d.y; ++y)
-                        for (std::int64_t x = 0; x < d.x; ++x, i += 4)
-                            out[i] = to_unorm16(
-                                clamped_value(volume, x + o.dx, y + o.dy, z + o.dz, 0), range);
-            });
-        }
+        pack_taps_into(d, texture, z0, z1, out.data(),
+                       [&](std::int64_t x, std::int64_t y, std::int64_t z) {
+                           return to_unorm16(volume.at(x, y, z), range);
+                       });
         sink(z0, z1, out.data());
     });
 }
 
-void pack_colour(const Volume& volume, ValueRange range, const SlabSink& sink) {
+void pack_colour(const Volume& volume, ValueRange range, TexelFormat format, const SlabSink& sink) {
     const Dims d = volume.dims();
     const std::size_t plane = std::size_t(d.x * d.y);
+    const std::int64_t planes = planes_per_slab(d.x * d.y, texel_bytes(format));
+    if (format == TexelFormat::Rgba8) {
+        if (!exact_byte_range(volume))
+            throw std::logic_error("pack_colour: RGBA8 texels need 8-bit stored voxels");
+        std::vector<std::uint8_t> out;
+        volume.visit_stored([&](auto stored) {
+            for_each_plane_slab(d.z, planes, [&](std::int64_t z0, std::int64_t z1) {
+                const std::size_t first = std::size_t(z0) * plane, n = std::size_t(z1 - z0) * plane;
+                out.assign(n * 4, 255);
+                for (std::size_t i = 0; i < n; ++i)
+                    for (int c = 0; c < 3; ++c)
+                        out[i * 4 + c] = texel_byte(stored[(first + i) * 3 + c]);
+                sink(z0, z1, out.data());
+            });
+        });
+        return;
+    }
     std::vector<std::uint16_t> out;
-    for_each_plane_slab(d.z, planes_per_slab(d.x * d.y, 8), [&](std::int64_t z0, std::int64_t z1) {
+    for_each_plane_slab(d.z, planes, [&](std::int64_t z0, std::int64_t z1) {
         const std::size_t first = std::size_t(z0) * plane, n = std::size_t(z1 - z0) * plane;
         out.assign(n * 4, 65535);
         for (std::size_t i = 0; i < n; ++i)

@@ -1,11 +1,13 @@
 #pragma once
 // Texel data for the renderer's 3-D textures, built on the CPU once per scene: packed scalar taps
-// (RGBA16, see tap_layout.h), colour volumes (RGBA16) and baked materials (probability in alpha,
+// (see tap_layout.h) and colour volumes (RGBA16, or RGBA8 holding 8-bit stored voxels exactly),
+// and baked materials (probability in alpha,
 // its gradient direction in rgb, so one fetch gives both opacity and shading normal). Everything
 // is packed slab by slab of z planes and handed on as it is made: a 512^3 volume's textures are
 // gigabytes, and holding them twice (here and in the driver) is what the memory budget forbids.
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -33,10 +35,18 @@ using SlabSink = std::function<void(std::int64_t z0, std::int64_t z1, const void
 // (`bytes_per_voxel` of them per voxel) stay within a fixed budget; at least one plane.
 std::int64_t planes_per_slab(std::int64_t plane_voxels, std::size_t bytes_per_voxel);
 
-// Texture `texture` of the packed scalar taps: four unorm16 values per voxel over `range`.
-void pack_scalar_taps(const Volume& volume, int texture, ValueRange range, const SlabSink& sink);
-// The colour volume as RGBA16 (alpha unused) over `range`.
-void pack_colour(const Volume& volume, ValueRange range, const SlabSink& sink);
+// Where the stored type is 8-bit (uint8, int8, rgb24) under an increasing map, the range over
+// which a unorm8 texel holds each stored value exactly: the type's whole range, mapped. None for
+// other stored types.
+std::optional<ValueRange> exact_byte_range(const Volume& volume);
+
+// Texture `texture` of the packed scalar taps: four values per voxel, as unorm16 over `range`,
+// or (Rgba8, for volumes with an exact_byte_range, which is then the range the shader decodes
+// with) the stored bytes themselves.
+void pack_scalar_taps(const Volume& volume, int texture, ValueRange range, TexelFormat format,
+                      const SlabSink& sink);
+// The colour volume (alpha unused), in the same two ways.
+void pack_colour(const Volume& volume, ValueRange range, TexelFormat format, const SlabSink& sink);
 
 // Fills `out` with the probabilities of planes [z0, z1), x fastest.
 using ProbabilityPlanes =

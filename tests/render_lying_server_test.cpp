@@ -24,6 +24,7 @@
 #include "renderer/shader_generator.h"
 #include "renderer/trainer_weight_source.h"
 #include "scratch_dir.h"
+#include "volume_values.h"
 
 namespace volpaint {
 namespace {
@@ -47,6 +48,7 @@ std::string connect_args(const LyingServer& server) {
 // A small real volume and a scene for it: one live material (8 hidden units, the paper's spec).
 struct LyingScene {
     std::shared_ptr<const Volume> volume = test::small_head(16);
+    std::vector<float> wire = test::values_of(*volume);  // the float32 values a chunk carries
     FeatureSpec spec = FeatureSpec::paper_scalar();
     protocol::Scene scene;
     LyingScene() {
@@ -63,8 +65,8 @@ struct LyingScene {
     }
     // Answers VOLUME_REQUEST with the whole volume in one chunk, then `then`.
     LyingServer::Replies volume_replies(LyingServer::Script then = {}) const {
-        const auto* bytes = reinterpret_cast<const std::uint8_t*>(volume->floats().data());
-        const std::size_t n = volume->floats().size() * sizeof(float);
+        const auto* bytes = reinterpret_cast<const std::uint8_t*>(wire.data());
+        const std::size_t n = wire.size() * sizeof(float);
         then.insert(then.begin(), protocol::encode(protocol::VolumeChunk{scene.volume.hash, 0, n,
                                                                          std::span(bytes, n)}));
         return {{protocol::MessageType::VolumeRequest, std::move(then)}};
@@ -216,8 +218,8 @@ TEST(RenderLyingServer, LargeVolumeCostsNothingBeforeItsBytesCome) {
 TEST(RenderLyingServer, VolumeHashMismatchIsShown) {
     LyingScene s;
     s.scene.volume.hash ^= 0x10;  // the true bytes come under a hash they do not have
-    const auto* bytes = reinterpret_cast<const std::uint8_t*>(s.volume->floats().data());
-    const std::size_t n = s.volume->floats().size() * sizeof(float);
+    const auto* bytes = reinterpret_cast<const std::uint8_t*>(s.wire.data());
+    const std::size_t n = s.wire.size() * sizeof(float);
     LyingServer server(LyingServer::after_welcome({protocol::encode(s.scene), s.good_weights()}),
                        {{protocol::MessageType::VolumeRequest,
                          {protocol::encode(protocol::VolumeChunk{s.scene.volume.hash, 0, n,

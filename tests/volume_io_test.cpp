@@ -180,7 +180,10 @@ TEST(BadInput, DimensionsOverflowOrExceedTheMemoryLimit) {
     const auto dir = scratch_dir();
     const auto path = dir / "v.nii";
     write_nifti(path.string(), ramp_volume(DataType::UInt8), {.datatype = DataType::UInt8});
-    EXPECT_NE(error_of(path.string(), {.max_bytes = 100}).find("over the memory limit of 100"),
+    // The limit counts the voxels as held: 60 uint8 bytes fit 100, not 50 (as float32 they would
+    // need 240).
+    EXPECT_EQ(load_volume(path.string(), {.max_bytes = 100}).memory_bytes(), 60u);
+    EXPECT_NE(error_of(path.string(), {.max_bytes = 50}).find("over the memory limit of 50"),
               std::string::npos);
     // A raw sidecar can state dimensions whose product overflows 64 bits.
     const auto sidecar = dir / "huge.raw.json";

@@ -16,6 +16,10 @@ std::string describe(const Volume& v) {
                   v.channels() == 1 ? "" : "s", to_string(v.source.datatype).c_str(),
                   v.source.original_min, v.source.original_max);
     std::string text = line;
+    std::snprintf(line, sizeof line, "\n  held as %s: %zu bytes, %zu per voxel",
+                  to_string(v.stored_type()).c_str(), v.memory_bytes(),
+                  v.value_bytes() * static_cast<std::size_t>(v.channels()));
+    text += line;
     if (v.source.nonfinite_count > 0)
         text += "\n  warning: " + std::to_string(v.source.nonfinite_count) +
                 " NaN/Inf voxels were replaced by the lowest finite value";
