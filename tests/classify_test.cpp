@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include "common/classify/plan.h"
 #include "common/features/feature_spec_text.h"
+#include "common/features/features.h"
 #include "common/features/normalisation.h"
 #include "common/learning/network.h"
 #include "synthetic_samples.h"
@@ -207,6 +209,49 @@ TEST(Classify, OneVoxelThickAndExtremeValues) {
         classify_volume_reference(v, spec, w, ref);
         classify_volume(v, spec, w, fast);
         for (std::size_t i = 0; i < ref.size(); ++i) EXPECT_NEAR(fast[i], ref[i], 1e-3) << scale;
+    }
+}
+
+// Pre-activations far past where exp overflows float (|a| of hundreds): every kernel gives the
+// saturated sigmoid, 0 or 1, as the reference does, never NaN.
+TEST(Classify, SaturatedUnitsGiveZeroOrOneNotNaN) {
+    const Dims dims{21, 5, 4};
+    const FeatureSpec spec = FeatureSpec::recommended_scalar();
+    const Volume v = random_volume(dims, 1, 8);
+    for (const float bias : {-500.0f, -150.0f, 150.0f, 500.0f}) {
+        WeightSet w = random_weights(v, spec, 8, 14);
+        w.b1[0] = bias;  // one hidden unit saturated at every voxel
+        w.b1[1] = -bias;
+        for (const float out_bias : {0.0f, bias}) {  // the output too, or not
+            w.b2 = out_bias;
+            std::vector<float> ref(dims.count()), fast(dims.count());
+            classify_volume_reference(v, spec, w, ref);
+            for (Kernel k : kernels()) {
+                classify_volume(v, spec, w, fast, {1, k});
+                for (std::size_t i = 0; i < ref.size(); ++i)
+                    ASSERT_NEAR(fast[i], ref[i], 1e-4) << bias << " " << out_bias << " at " << i;
+            }
+        }
+    }
+}
+
+// The workspaces fold a row's position inputs from per-axis tables looked up by voxel index; a
+// position between voxels is computed from the inputs themselves, and the two agree.
+TEST(Classify, FoldedBiasesBetweenVoxelsMatchTheTables) {
+    const Dims dims{9, 13, 7};
+    const FeatureSpec spec = most_encodings(FeatureSpec::paper_squared_scalar());
+    const Volume v = random_volume(dims, 1, 10);
+    const detail::Plan plan = detail::make_plan(v, spec, random_weights(v, spec, 8, 15));
+    ASSERT_EQ(plan.axis_bias[1].extent, dims.y);
+    ASSERT_EQ(plan.axis_bias[2].extent, dims.z);
+    std::vector<float> tabled(plan.hidden_padded), computed(plan.hidden_padded);
+    for (std::int64_t y = 0; y < dims.y; ++y) {
+        const float py = normalised_position(static_cast<float>(y), dims.y);
+        const float pz = normalised_position(3.0f, dims.z);
+        detail::fold_fixed_inputs(plan, {0.0f, py, pz}, tabled);
+        detail::fold_fixed_inputs(plan, {0.0f, std::nextafter(py, 2.0f), pz}, computed);
+        for (int h = 0; h < plan.hidden_padded; ++h)
+            EXPECT_NEAR(tabled[h], computed[h], 1e-3f * (1.0f + std::abs(tabled[h]))) << y;
     }
 }
 
