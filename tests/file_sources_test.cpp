@@ -25,6 +25,7 @@
 #include "common/volume/voxel_codec.h"
 #include "common/volume/voxel_file_layout.h"
 #include "tests/scratch_dir.h"
+#include "tests/volume_values.h"
 
 namespace volpaint {
 namespace {
@@ -35,8 +36,8 @@ using testing::scratch_dir;
 // Values distinct per voxel, negative ones included, on a grid whose sizes all differ.
 Volume ramp(Dims dims = {13, 7, 5}, float low = -50) {
     Volume v(dims, 1, {0.5f, 1.25f, 2.0f});
-    for (std::size_t i = 0; i < v.data().size(); ++i)
-        v.data()[i] = low + static_cast<float>(i % 997);
+    for (std::size_t i = 0; i < v.floats().size(); ++i)
+        v.floats()[i] = low + static_cast<float>(i % 997);
     v.orientation.sform_code = 1;
     v.orientation.srow = {{{0.5f, 0, 0, -10}, {0, 1.25f, 0, -20}, {0, 0, 2, -30}}};
     return v;
@@ -59,9 +60,9 @@ void expect_source_matches_load(const VoxelSource& source, const std::string& pa
     EXPECT_EQ(layout.orientation.sform_code, want.orientation.sform_code);
     EXPECT_EQ(layout.orientation.qform_code, want.orientation.qform_code);
     EXPECT_EQ(layout.orientation.srow, want.orientation.srow);
-    std::vector<float> got(want.data().size());
+    std::vector<float> got(want.value_count());
     read_values(source, 0, whole(layout), got);
-    EXPECT_EQ(got, want.data());
+    EXPECT_EQ(got, test::values_of(want));
     // A box inside, not starting at the origin.
     const Dims& d = layout.dims();
     const VoxelBox box{{1, 2, 1}, {d.x - 1, d.y, d.z - 1}};
@@ -116,7 +117,7 @@ TEST(FileSources, NiftiOfEveryPresentedTypeAndByteOrder) {
             const bool is_unsigned = type == DataType::UInt8 || type == DataType::UInt16;
             const Volume v = ramp({13, 7, 5}, is_unsigned ? 0 : -50);
             Volume small = v;
-            for (float& x : small.data()) x = std::fmod(x, 120.0f);  // int8's range
+            for (float& x : small.floats()) x = std::fmod(x, 120.0f);  // int8's range
             const std::string path =
                 (dir / ("v_" + to_string(type) + (big ? "_be" : "") + ".nii")).string();
             write_nifti(path, small, {.datatype = type, .big_endian = big});
@@ -130,7 +131,7 @@ TEST(FileSources, NiftiPairAndRgb) {
     expect_read_in_place((dir / "p.hdr").string());
     expect_read_in_place((dir / "p.img").string());
     Volume rgb({6, 5, 4}, 3, {1, 1, 1});
-    for (std::size_t i = 0; i < rgb.data().size(); ++i) rgb.data()[i] = float(i % 251);
+    for (std::size_t i = 0; i < rgb.floats().size(); ++i) rgb.floats()[i] = float(i % 251);
     write_nifti((dir / "rgb.nii").string(), rgb);
     // write_nifti stores a 3-channel volume as RGB24.
     expect_read_in_place((dir / "rgb.nii").string());
@@ -210,7 +211,7 @@ TEST(FileSources, RawWithSidecarInBothByteOrders) {
 TEST(FileSources, MetaImageLocalAndDetached) {
     const auto dir = scratch_dir();
     const Volume v = ramp({13, 7, 5}, 0);
-    const auto be = encode_voxels(v.data(), DataType::UInt16, !host_is_big_endian());
+    const auto be = encode_voxels(v.floats(), DataType::UInt16, !host_is_big_endian());
     const auto header = [](const std::string& type) {
         return "ObjectType = Image\nNDims = 3\nDimSize = 13 7 5\nElementSpacing = 0.5 1.25 2\n"
                "Offset = 1 2 3\nElementType = " +
@@ -223,7 +224,7 @@ TEST(FileSources, MetaImageLocalAndDetached) {
                 be);
     expect_read_in_place((dir / "v.mha").string());
     write_bytes(dir / "d.raw", std::string(100, '#'),
-                encode_voxels(v.data(), DataType::Int16, host_is_big_endian()));
+                encode_voxels(v.floats(), DataType::Int16, host_is_big_endian()));
     write_bytes(dir / "d.mhd",
                 header("MET_SHORT") +
                     "HeaderSize = 100\nBinaryDataByteOrderMSB = False\nElementDataFile = d.raw\n",
@@ -234,7 +235,7 @@ TEST(FileSources, MetaImageLocalAndDetached) {
 TEST(FileSources, NrrdAttachedAndDetached) {
     const auto dir = scratch_dir();
     const Volume v = ramp();
-    const auto be = encode_voxels(v.data(), DataType::Int16, !host_is_big_endian());
+    const auto be = encode_voxels(v.floats(), DataType::Int16, !host_is_big_endian());
     const auto header = [](const std::string& type) {
         return "NRRD0004\ntype: " + type +
                "\ndimension: 3\nsizes: 13 7 5\nspace: left-posterior-superior\n"
@@ -243,7 +244,7 @@ TEST(FileSources, NrrdAttachedAndDetached) {
     write_bytes(dir / "v.nrrd", header("short") + "endian: big\nencoding: raw\n\n", be);
     expect_read_in_place((dir / "v.nrrd").string());
     write_bytes(dir / "d.raw", "",
-                encode_voxels(v.data(), DataType::Float32, host_is_big_endian()));
+                encode_voxels(v.floats(), DataType::Float32, host_is_big_endian()));
     write_bytes(dir / "d.nhdr",
                 header("float") + "endian: little\nencoding: raw\ndata file: d.raw\n\n", {});
     expect_read_in_place((dir / "d.nhdr").string());
@@ -268,7 +269,7 @@ void write_tiff_pages(const fs::path& path, const Volume& v, std::int64_t z0, st
         TIFFSetField(tiff, TIFFTAG_ROWSPERSTRIP, 3);
         TIFFSetField(tiff, TIFFTAG_COMPRESSION, COMPRESSION_LZW);
         const std::size_t per_row = std::size_t(v.dims().x) * v.channels();
-        const std::span<const float> plane(v.data().data() + v.index(0, 0, z),
+        const std::span<const float> plane(v.floats().data() + v.index(0, 0, z),
                                            per_row * std::size_t(v.dims().y));
         const auto bytes = encode_voxels(plane, rgb ? DataType::UInt8 : type, false);
         for (std::int64_t y = 0; y < v.dims().y; ++y)
@@ -285,7 +286,7 @@ TEST(FileSources, TiffMultiPageAndFolder) {
     const Volume v = ramp({13, 10, 5}, 0);
     for (DataType type : {DataType::UInt8, DataType::UInt16, DataType::Float32}) {
         Volume small = v;
-        for (float& x : small.data()) x = std::fmod(x, 250.0f);
+        for (float& x : small.floats()) x = std::fmod(x, 250.0f);
         const fs::path file = dir / ("m_" + to_string(type) + ".tif");
         write_tiff_pages(file, small, 0, small.dims().z, type);
         const TiffStackSource source(file.string(), std::nullopt);
@@ -299,7 +300,7 @@ TEST(FileSources, TiffMultiPageAndFolder) {
     expect_read_in_place((dir / "stack").string());
     expect_read_in_place((dir / "stack").string(), {.spacing = Spacing{0.5f, 0.5f, 3.0f}});
     Volume rgb({9, 8, 3}, 3, {1, 1, 1});
-    for (std::size_t i = 0; i < rgb.data().size(); ++i) rgb.data()[i] = float(i % 251);
+    for (std::size_t i = 0; i < rgb.floats().size(); ++i) rgb.floats()[i] = float(i % 251);
     write_tiff_pages(dir / "rgb.tif", rgb, 0, 3, DataType::RGB24);
     expect_read_in_place((dir / "rgb.tif").string());
 }

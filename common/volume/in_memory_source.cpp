@@ -8,21 +8,20 @@ namespace volpaint {
 
 namespace {
 
-// The volume's voxels as a source presents them. The one place that knows how a Volume holds its
-// voxels (float32 values, so an identity map): it changes with the Volume.
+// The volume's voxels as a source presents them: in the type and with the map the volume keeps.
 SourceLayout layout_of(const Volume& v) {
     SourceLayout layout;
-    layout.type = DataType::Float32;
+    layout.type = v.stored_type();
     layout.channels = v.channels();
     layout.spacing = v.spacing();
     layout.orientation = v.orientation;
-    layout.map = ValueMap{};
+    layout.map = v.value_map();
     layout.levels = {SourceLevel{.dims = v.dims(), .factor = {1, 1, 1}, .chunk = {64, 64, 64}}};
     return layout;
 }
 
 const std::byte* voxel_bytes_at(const Volume& v, std::int64_t x, std::int64_t y, std::int64_t z) {
-    return reinterpret_cast<const std::byte*>(v.data().data() + v.index(x, y, z));
+    return v.stored().data() + v.index(x, y, z) * v.value_bytes();
 }
 
 }  // namespace

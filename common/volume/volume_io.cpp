@@ -50,17 +50,18 @@ Volume load_nifti(const std::string& path, const LoadOptions& options) {
 
 // The `needed` bytes at `offset` of a raw file (inflated if it is gzip), read no further: the
 // buffer grows as they arrive, so a file shorter than its sidecar says costs what it holds.
-std::vector<std::uint8_t> raw_voxel_bytes(const std::string& path, std::uint64_t offset,
-                                          std::uint64_t needed) {
+std::vector<std::byte> raw_voxel_bytes(const std::string& path, std::uint64_t offset,
+                                       std::uint64_t needed) {
     constexpr std::uint64_t kPiece = std::uint64_t{16} << 20;
     ByteStream in = ByteStream::open_file(path);
     const std::uint64_t skipped = in.skip(offset);
-    std::vector<std::uint8_t> bytes;
+    std::vector<std::byte> bytes;
     bytes.reserve(needed);  // reserved, not yet touched
     while (skipped == offset && bytes.size() < needed) {
         const std::size_t held = bytes.size();
         bytes.resize(std::min(needed, held + kPiece));
-        const std::size_t got = in.read(std::span(bytes).subspan(held));
+        const std::size_t got =
+            in.read({reinterpret_cast<std::uint8_t*>(bytes.data()) + held, bytes.size() - held});
         if (held + got < bytes.size()) {
             bytes.resize(held + got);
             break;
@@ -75,13 +76,14 @@ std::vector<std::uint8_t> raw_voxel_bytes(const std::string& path, std::uint64_t
 
 Volume load_raw(const std::string& sidecar_path, const LoadOptions& options) {
     const RawSidecar r = read_raw_sidecar(sidecar_path, options.allow_outside_data_files);
-    checked_float_bytes(r.dims, r.channels, memory_limit_of(options), sidecar_path);
+    checked_kept_bytes(r.dims, r.channels, r.type, memory_limit_of(options), sidecar_path);
     const DataType scalar_type = r.type == DataType::RGB24 ? DataType::UInt8 : r.type;
     const std::uint64_t needed = checked_stored_bytes(
         r.dims, r.channels, bytes_per_voxel(scalar_type), memory_limit_of(options), sidecar_path);
-    const auto bytes = raw_voxel_bytes(r.data_file.string(), r.offset, needed);
-    Volume volume(r.dims, r.channels, r.spacing);
-    decode_voxels(bytes, scalar_type, r.big_endian != host_is_big_endian(), 0, 0, volume.data());
+    Volume volume = volume_of_bytes(r.dims, r.channels, r.spacing,
+                                    scalar_type == DataType::UInt8 ? r.type : scalar_type,
+                                    r.big_endian != host_is_big_endian(),
+                                    raw_voxel_bytes(r.data_file.string(), r.offset, needed));
     volume.source.path = sidecar_path;
     volume.source.datatype = r.type;
     apply_nonfinite_policy(volume, options.nonfinite == NonFinitePolicy::Reject,
