@@ -96,6 +96,12 @@ VolumeRenderer::VolumeRenderer(GlContext& context)
     gl_.GetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max_3d_texture_size_);
 }
 
+void VolumeRenderer::set_eight_bit_taps(bool always) {
+    eight_bit_taps_ = always;
+    uploaded_volume_.reset();  // the next scene re-packs the taps
+    if (has_layout_) apply_scene();
+}
+
 void VolumeRenderer::set_texture_budget(std::optional<double> mebibytes) {
     budget_ = texture_budget_of(gl_, mebibytes);
     if (has_layout_) apply_scene();
@@ -212,15 +218,18 @@ void VolumeRenderer::build_scene(const RenderScene& scene) {
 }
 
 void VolumeRenderer::choose_tap_format(const Volume& v) {
-    // 8-bit stored voxels fit RGBA8 texels exactly (half the memory of RGBA16). On llvmpipe the
-    // RGBA16 taps render faster (render bench, Colin27 and the 256^3 phantom, live path), so RGBA8
-    // is used where the RGBA16 textures would pass the texture budget.
-    constexpr bool kEightBitWhenItFits = false;
+    // 8-bit stored voxels fit RGBA8 texels exactly, in half the memory of RGBA16, and on llvmpipe
+    // (Mesa 22.3, 2 cores) the RGBA8 taps cost less: render bench band/live, 512^2, median CPU
+    // ms per frame, RGBA16 -> RGBA8: Colin27 398 / 400 -> 342 / 330, the 256^3 phantom 357 / 353
+    // -> 294 / 291 (two interleaved runs each, --eight-bit-taps). But llvmpipe filters unorm8
+    // texels with 8-bit weights: between voxel centres the image is off the CPU reference by up
+    // to 12-20 steps of 255, against 3 for RGBA16. So RGBA16 where it fits the budget, RGBA8
+    // where memory is short (or set_eight_bit_taps asks).
     const std::optional<ValueRange> exact = exact_byte_range(v);
     const bool over_budget =
         sixteen_bit_texture_bytes(layout_, baked_count(scene_), v.dims()) > budget_.bytes;
     tap_format_ =
-        exact && (kEightBitWhenItFits || over_budget) ? TexelFormat::Rgba8 : TexelFormat::Rgba16;
+        exact && (eight_bit_taps_ || over_budget) ? TexelFormat::Rgba8 : TexelFormat::Rgba16;
     tap_range_ = tap_format_ == TexelFormat::Rgba8 ? *exact : range_;
 }
 

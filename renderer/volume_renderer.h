@@ -65,6 +65,11 @@ class VolumeRenderer {
     // Texture memory scenes may take (renderer/texture_budget.h); null: what the driver says.
     void set_texture_budget(std::optional<double> mebibytes);
     const TextureBudget& texture_budget() const { return budget_; }
+    // True: 8-bit stored volumes take RGBA8 taps and colour texels (the stored bytes exactly, in
+    // half the texture memory) even where RGBA16 fits the budget; default false (see
+    // choose_tap_format).
+    void set_eight_bit_taps(bool always);
+    TexelFormat tap_format() const { return tap_format_; }
     // Set: every material of every scene uses this opacity ramp instead of its own (--ramp).
     void set_ramp_override(std::optional<OpacityRamp> ramp);
     // Where the live network runs (renderer/live_path.h); Auto measures both on the first
@@ -152,6 +157,7 @@ class VolumeRenderer {
     ValueRange range_;      // the volume's values: transfer functions, gradient shading
     ValueRange tap_range_;  // what the tap and colour texels span: range_, or exact_byte_range
     TexelFormat tap_format_ = TexelFormat::Rgba16;
+    bool eight_bit_taps_ = false;
     glm::vec3 occupied_min_{-0.5f}, occupied_max_{0.5f};  // world box of the occupied bricks
     glm::vec3 extent_{1.0f};                              // world size of the whole volume
     BrickBounds bounds_;

@@ -216,29 +216,66 @@ TEST(StoredTypes, FloatAccessToAnIntegerVolumeIsRefused) {
     EXPECT_THROW(Volume(Dims{2, 2, 2}, 1, {}, DataType::Float64), std::invalid_argument);
 }
 
+int worst_difference(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
+    int worst = a.size() == b.size() ? 0 : 255;
+    for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i)
+        worst = std::max(worst, std::abs(int(a[i]) - int(b[i])));
+    return worst;
+}
+
+struct Rendering {
+    OsMesaContext context{64, 64};
+    VolumeRenderer renderer{context};
+    std::vector<std::uint8_t> operator()(const Volume& v, const FeatureSpec& spec,
+                                         const WeightSet& weights) {
+        renderer.set_scene(test::live_scene(std::make_shared<Volume>(v), spec, weights.hidden));
+        renderer.update_weights(weights);
+        renderer.render({.azimuth_deg = 60, .elevation_deg = 25, .distance = 2.2f},
+                        RenderSettings{});
+        return renderer.read_rgb();
+    }
+};
+
+// The tolerance of the GL path against the CPU reference (render_image_test): 3 steps of 255.
+constexpr int kImageTolerance = 3;
+// RGBA8 taps hold the stored bytes exactly, but llvmpipe filters unorm8 texels with 8-bit
+// weights: between voxel centres the image moves further (measured: 12 steps at worst).
+constexpr int kEightBitTapTolerance = 24;
+
 TEST(StoredTypes, EveryStoredTypeRendersAsItsFloatCopy) {
     const FeatureSpec spec = FeatureSpec::paper_scalar();
     const WeightSet weights = make_band_network(spec, 35, 67, 6);
     const Volume base = half_head(32);
-    OsMesaContext context{64, 64};
-    VolumeRenderer renderer{context};
-    const OrbitCamera camera{.azimuth_deg = 60, .elevation_deg = 25, .distance = 2.2f};
-    const auto render = [&](const Volume& v) {
-        renderer.set_scene(test::live_scene(std::make_shared<Volume>(v), spec, weights.hidden));
-        renderer.update_weights(weights);
-        renderer.render(camera, RenderSettings{});
-        return renderer.read_rgb();
-    };
-    const auto reference = render(float_copy(base));
-    EXPECT_GT(test::mean_brightness(reference), 5.0);
-    for (const Volume& v : every_scalar_type(base)) {
-        const auto image = render(v);
-        ASSERT_EQ(image.size(), reference.size());
-        int worst = 0;
-        for (std::size_t i = 0; i < image.size(); ++i)
-            worst = std::max(worst, std::abs(int(image[i]) - int(reference[i])));
-        // The tolerance of the GL path against the CPU reference (render_image_test).
-        EXPECT_LE(worst, 3) << to_string(v.stored_type());
+    for (const bool eight_bit : {false, true}) {
+        Rendering render;
+        render.renderer.set_eight_bit_taps(eight_bit);
+        const auto reference = render(float_copy(base), spec, weights);
+        EXPECT_EQ(render.renderer.tap_format(), TexelFormat::Rgba16);
+        EXPECT_GT(test::mean_brightness(reference), 5.0);
+        for (const Volume& v : every_scalar_type(base)) {
+            const std::string what = to_string(v.stored_type()) + (eight_bit ? ", rgba8" : "");
+            const bool byte = v.value_bytes() == 1;
+            EXPECT_LE(worst_difference(render(v, spec, weights), reference),
+                      eight_bit && byte ? kEightBitTapTolerance : kImageTolerance)
+                << what;
+            EXPECT_EQ(render.renderer.tap_format(),
+                      eight_bit && byte ? TexelFormat::Rgba8 : TexelFormat::Rgba16)
+                << what;
+        }
+    }
+}
+
+TEST(StoredTypes, Rgb24RendersAsThreeFloatChannels) {
+    const FeatureSpec spec = FeatureSpec::paper_rgb(6);
+    const Volume rgb = make_rgb_phantom(24, 5).volume;
+    const WeightSet weights = test::random_weights(spec, 6, 9);
+    for (const bool eight_bit : {false, true}) {
+        Rendering render;
+        render.renderer.set_eight_bit_taps(eight_bit);
+        const auto reference = render(float_copy(rgb), spec, weights);
+        EXPECT_LE(worst_difference(render(rgb, spec, weights), reference),
+                  eight_bit ? kEightBitTapTolerance : kImageTolerance)
+            << (eight_bit ? "rgba8" : "rgba16");
     }
 }
 

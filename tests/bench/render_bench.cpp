@@ -8,7 +8,7 @@
 // such): live in the shader, baked, and a 1-D transfer function, on 128^3 and 256^3 phantoms and
 // Colin27. Each case renders warm-up frames, then 20 timed ones, and reports their median.
 // Usage: volpaint-bench-render [--colin27 PATH] [--real-brain W.json] [--real-two W.json]
-//                              [--size N] [google benchmark flags]
+//                              [--size N] [--eight-bit-taps] [google benchmark flags]
 #include <algorithm>
 #include <chrono>
 #include <cstring>
@@ -39,6 +39,7 @@ struct BenchConfig {
     std::string colin27;
     std::string real_brain, real_two;  // volpaint-weights/1 files trained from the strokes
     int size = 512;
+    bool eight_bit_taps = false;  // --eight-bit-taps: RGBA8 taps for 8-bit stored volumes
 };
 
 // Volumes are loaded or generated once and shared by the three modes.
@@ -76,6 +77,7 @@ void render_case(benchmark::State& state, std::string mode, std::string name,
     }
     OsMesaContext context(config->size, config->size);
     VolumeRenderer renderer(context);
+    renderer.set_eight_bit_taps(config->eight_bit_taps);
     renderer.set_scene(scene_for(mode, name, *config));
     renderer.update_weights(bench_network(name));
     const OrbitCamera camera;
@@ -133,6 +135,7 @@ void render_real(benchmark::State& state, std::string scene_name, std::string mo
         path, *config, mode == "frozen" ? LiveChoice::AllFrozen : LiveChoice::LastLive, weights);
     OsMesaContext context(size, size);
     VolumeRenderer renderer(context);
+    renderer.set_eight_bit_taps(config->eight_bit_taps);
     if (mode != "frozen") renderer.set_live_path(parse_live_path(mode));
     renderer.set_scene(scene);
     for (const WeightSet& w : weights) renderer.update_weights(w);
@@ -193,6 +196,8 @@ BenchConfig take_config(int& argc, char** argv) {
             c.real_brain = argv[++i];
         else if (!std::strcmp(argv[i], "--real-two") && i + 1 < argc)
             c.real_two = argv[++i];
+        else if (!std::strcmp(argv[i], "--eight-bit-taps"))
+            c.eight_bit_taps = true;
         else if (!std::strcmp(argv[i], "--size") && i + 1 < argc)
             c.size = std::stoi(argv[++i]);
         else
