@@ -23,9 +23,9 @@ Volume make_volume(int channels) {
         for (int y = 0; y < kSize; ++y)
             for (int x = 0; x < kSize; ++x)
                 for (int c = 0; c < channels; ++c, ++i)
-                    v.data()[i] = 100.0f * (std::sin(0.05f * x + c) * std::cos(0.07f * y) +
-                                            std::sin(0.03f * z)) +
-                                  10.0f * rng.unit();
+                    v.floats()[i] = 100.0f * (std::sin(0.05f * x + c) * std::cos(0.07f * y) +
+                                              std::sin(0.03f * z)) +
+                                    10.0f * rng.unit();
     return v;
 }
 

@@ -61,7 +61,7 @@ LabelVolume load_truth(const std::string& text, const fs::path& templates) {
     const Volume atlas = load_volume((templates / text.substr(0, in)).string());
     LabelVolume truth(atlas.dims(), atlas.spacing());
     for (std::size_t i = 0; i < truth.data().size(); ++i) {
-        const long v = std::lround(atlas.data()[i]);
+        const long v = std::lround(atlas.value(i));
         truth.data()[i] = v >= 0 && v < 256 && wanted[v];
     }
     return truth;
@@ -109,7 +109,8 @@ void parse_run_name(Run& run) {
 // material has extrapolated by position alone.
 std::vector<std::int64_t> outside_air(const Volume& volume) {
     const Dims& d = volume.dims();
-    const auto& v = volume.data();
+    std::vector<float> v(volume.value_count());
+    volume.values(0, v);
     std::vector<std::uint8_t> seen(v.size(), 0);
     std::vector<std::int64_t> stack, air;
     const auto visit = [&](std::int64_t x, std::int64_t y, std::int64_t z) {

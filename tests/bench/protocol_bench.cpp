@@ -246,7 +246,7 @@ void bench_max_clients(int wanted) {
 
 void bench_volume_fetch(int fetches, const char* figure, const BenchTls* tls = nullptr) {
     auto volume = std::make_shared<Volume>(Dims{181, 217, 181}, 1);
-    for (std::size_t i = 0; i < volume->data().size(); ++i) volume->data()[i] = float(i % 251);
+    for (std::size_t i = 0; i < volume->floats().size(); ++i) volume->floats()[i] = float(i % 251);
     Server server(quiet_server(tls));
     Scene scene;
     scene.volume = identify_volume(*volume);

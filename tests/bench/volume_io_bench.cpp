@@ -46,7 +46,7 @@ BENCHMARK(BM_ChildReadFrom1GiBParent)->Unit(benchmark::kMillisecond)->Repetition
 const volpaint::Volume& volume_256() {
     static const volpaint::Volume v = [] {
         volpaint::Volume made(volpaint::Dims{256, 256, 256}, 1);
-        for (std::size_t i = 0; i < made.data().size(); ++i) made.data()[i] = float(i % 4093);
+        for (std::size_t i = 0; i < made.floats().size(); ++i) made.floats()[i] = float(i % 4093);
         return made;
     }();
     return v;

@@ -12,7 +12,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     try {
         const volpaint::Volume v =
             volpaint::load_nifti_from_memory(std::span(data, size), "fuzz-input", options);
-        if (v.data().size() != static_cast<std::size_t>(v.dims().count()) * v.channels())
+        if (v.value_count() != static_cast<std::size_t>(v.dims().count()) * v.channels())
             __builtin_trap();
     } catch (const volpaint::VolumeError&) {
     }

@@ -18,7 +18,7 @@ void load(std::span<const std::uint8_t> bytes) {
     const volpaint::LoadOptions options{.max_bytes = 64ull << 20};
     try {
         const volpaint::Volume v = volpaint::load_nifti_from_memory(bytes, "fuzz-input", options);
-        if (v.data().size() != static_cast<std::size_t>(v.dims().count()) * v.channels())
+        if (v.value_count() != static_cast<std::size_t>(v.dims().count()) * v.channels())
             __builtin_trap();
     } catch (const volpaint::VolumeError&) {
     }
