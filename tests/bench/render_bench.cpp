@@ -9,7 +9,7 @@
 // Colin27. Each case renders warm-up frames, then 20 timed ones, and reports their median.
 // Usage: volpaint-bench-render [--colin27 PATH] [--real-brain W.json] [--real-two W.json]
 //                              [--large V.nii.gz --large-weights W.json]
-//                              [--size N] [google benchmark flags]
+//                              [--size N] [--eight-bit-taps] [google benchmark flags]
 // large/512: a large volume (Colin27 resampled to 512^3, its brain network) on whole textures and
 // through the brick atlas (--bricks on), two renderers in one process, their frames
 // interleaved round by round so that both see the same load: whole_ms, bricked_ms and their
@@ -45,6 +45,7 @@ struct BenchConfig {
     std::string real_brain, real_two;  // volpaint-weights/1 files trained from the strokes
     std::string large, large_weights;  // a 512^3 volume and its network
     int size = 512;
+    bool eight_bit_taps = false;  // --eight-bit-taps: RGBA8 taps for 8-bit stored volumes
 };
 
 // Volumes are loaded or generated once and shared by the three modes.
@@ -82,6 +83,7 @@ void render_case(benchmark::State& state, std::string mode, std::string name,
     }
     OsMesaContext context(config->size, config->size);
     VolumeRenderer renderer(context);
+    renderer.set_eight_bit_taps(config->eight_bit_taps);
     renderer.set_scene(scene_for(mode, name, *config));
     renderer.update_weights(bench_network(name));
     const OrbitCamera camera;
@@ -139,6 +141,7 @@ void render_real(benchmark::State& state, std::string scene_name, std::string mo
         path, *config, mode == "frozen" ? LiveChoice::AllFrozen : LiveChoice::LastLive, weights);
     OsMesaContext context(size, size);
     VolumeRenderer renderer(context);
+    renderer.set_eight_bit_taps(config->eight_bit_taps);
     if (mode != "frozen") renderer.set_live_path(parse_live_path(mode));
     renderer.set_scene(scene);
     for (const WeightSet& w : weights) renderer.update_weights(w);
@@ -263,6 +266,8 @@ BenchConfig take_config(int& argc, char** argv) {
             c.large = argv[++i];
         else if (!std::strcmp(argv[i], "--large-weights") && i + 1 < argc)
             c.large_weights = argv[++i];
+        else if (!std::strcmp(argv[i], "--eight-bit-taps"))
+            c.eight_bit_taps = true;
         else if (!std::strcmp(argv[i], "--size") && i + 1 < argc)
             c.size = std::stoi(argv[++i]);
         else
