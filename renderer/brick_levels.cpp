@@ -4,51 +4,15 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "common/volume/read_values.h"
+
 namespace volpaint {
 
 namespace {
-template <class T>
-void convert(const std::vector<std::byte>& bytes, const ValueMap& map, std::vector<float>& out) {
-    out.resize(bytes.size() / sizeof(T));
-    for (std::size_t i = 0; i < out.size(); ++i) {
-        T stored;
-        std::memcpy(&stored, bytes.data() + i * sizeof(T), sizeof(T));
-        out[i] = map.value(stored);
-    }
-}
 
 std::vector<float> stored_values(const VoxelSource& source, int level, const VoxelBox& box) {
-    const SourceLayout& l = source.layout();
-    std::vector<std::byte> bytes(std::size_t(box.count()) * voxel_bytes(l));
-    source.read(level, box, bytes);
-    std::vector<float> out;
-    switch (l.type) {
-        case DataType::UInt8:
-        case DataType::RGB24:
-            convert<std::uint8_t>(bytes, l.map, out);
-            break;
-        case DataType::Int8:
-            convert<std::int8_t>(bytes, l.map, out);
-            break;
-        case DataType::Int16:
-            convert<std::int16_t>(bytes, l.map, out);
-            break;
-        case DataType::UInt16:
-            convert<std::uint16_t>(bytes, l.map, out);
-            break;
-        case DataType::Int32:
-            convert<std::int32_t>(bytes, l.map, out);
-            break;
-        case DataType::UInt32:
-            convert<std::uint32_t>(bytes, l.map, out);
-            break;
-        case DataType::Float32:
-            convert<float>(bytes, l.map, out);
-            break;
-        case DataType::Float64:
-            convert<double>(bytes, l.map, out);
-            break;
-    }
+    std::vector<float> out(std::size_t(box.count()) * std::size_t(source.layout().channels));
+    volpaint::read_values(source, level, box, out);
     return out;
 }
 

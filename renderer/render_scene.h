@@ -37,7 +37,7 @@ struct Material {
 struct RenderScene {
     std::shared_ptr<const Volume> volume;
     // Where the bricked path reads its bricks (and coarse levels, where the source has them);
-    // null: the volume itself (renderer/volume_voxels.h). Same grid as the volume.
+    // null: the volume itself (common/volume/in_memory_source.h). Same grid as the volume.
     std::shared_ptr<const VoxelSource> source;
     FeatureSpec spec;
     std::vector<Material> materials;

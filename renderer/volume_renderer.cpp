@@ -14,7 +14,7 @@
 #include "common/classify/classify.h"
 #include "renderer/gl_check.h"
 #include "renderer/interactive_step.h"
-#include "renderer/volume_voxels.h"
+#include "common/volume/in_memory_source.h"
 
 namespace volpaint {
 
@@ -144,7 +144,7 @@ void VolumeRenderer::make_bricks(bool new_volume) {
         !bricks_->fits(taps, baked, baked_format_, budget_.bytes, texture_size_limit())) {
         bricks_.reset();  // before the new atlas is made: never two at once
         bricks_ = std::make_unique<BrickedVolume>(
-            gl_, scene_.source ? scene_.source : std::make_shared<VolumeVoxels>(scene_.volume),
+            gl_, scene_.source ? scene_.source : std::make_shared<InMemorySource>(scene_.volume),
             scene_.volume, scene_.spec, taps, baked, baked_format_, range_, budget_.bytes,
             texture_size_limit());
         brick_levels_.clear();

@@ -20,7 +20,7 @@ namespace {
 // A float volume whose every voxel holds its own index: any misplaced byte shows.
 std::shared_ptr<const InMemorySource> index_source(Dims dims) {
     auto v = std::make_shared<Volume>(dims, 1, Spacing{});
-    for (std::size_t i = 0; i < v->data().size(); ++i) v->data()[i] = static_cast<float>(i);
+    for (std::size_t i = 0; i < v->floats().size(); ++i) v->floats()[i] = static_cast<float>(i);
     return std::make_shared<InMemorySource>(std::move(v));
 }
 

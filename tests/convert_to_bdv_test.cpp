@@ -49,10 +49,10 @@ TEST_F(ConvertToBdv, Colin27BecomesAPyramidOfItsOwnVoxels) {
     std::vector<std::byte> stored(static_cast<std::size_t>(d.count()) * 2);
     source->read(0, {{0, 0, 0}, {d.x, d.y, d.z}}, stored);
     std::int64_t wrong = 0;
-    for (std::size_t i = 0; i < volume.data().size(); ++i) {
+    for (std::size_t i = 0; i < volume.value_count(); ++i) {
         std::uint16_t u;
         std::memcpy(&u, stored.data() + i * 2, 2);
-        wrong += source->layout().map.value(u) != volume.data()[i];
+        wrong += source->layout().map.value(u) != volume.value(i);
     }
     EXPECT_EQ(wrong, 0);
 }

@@ -197,10 +197,10 @@ TEST_F(Hdf5Source, LoadVolumeReadsLevelZeroAsValues) {
     EXPECT_EQ(volume.source.datatype, DataType::UInt16);
     const auto stored = read_box(*source, 0, whole(volume.dims()));
     std::int64_t wrong = 0;
-    for (std::size_t i = 0; i < volume.data().size(); ++i) {
+    for (std::size_t i = 0; i < volume.value_count(); ++i) {
         std::uint16_t u;
         std::memcpy(&u, stored.data() + i * 2, 2);
-        wrong += volume.data()[i] != static_cast<float>(u);
+        wrong += volume.value(i) != static_cast<float>(u);
     }
     EXPECT_EQ(wrong, 0);
     const Volume chosen =

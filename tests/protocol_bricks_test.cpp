@@ -131,15 +131,15 @@ TEST(ProtocolBricks, TheTrainersVolumeIsServedAsOneFloatLevel) {
     LogSink log;
     Server server(fast_server_options(log));
     auto volume = std::make_shared<Volume>(Dims{70, 20, 9}, 1);
-    for (std::size_t i = 0; i < volume->data().size(); ++i) volume->data()[i] = float(i) * 0.5f;
+    for (std::size_t i = 0; i < volume->floats().size(); ++i) volume->floats()[i] = float(i) * 0.5f;
     server.set_volume(volume);
     const auto remote = RemoteSource::open(fast_client_options(server.port()), 3s);
     EXPECT_EQ(remote->description().id, volume_hash(*volume));  // the whole fetch's hash
     EXPECT_EQ(remote->layout().type, DataType::Float32);
     ASSERT_EQ(remote->layout().levels.size(), 1u);
     const auto bytes = whole_level(*remote, 0);
-    ASSERT_EQ(bytes.size(), volume->data().size() * sizeof(float));
-    EXPECT_EQ(std::memcmp(bytes.data(), volume->data().data(), bytes.size()), 0);
+    ASSERT_EQ(bytes.size(), volume->floats().size() * sizeof(float));
+    EXPECT_EQ(std::memcmp(bytes.data(), volume->floats().data(), bytes.size()), 0);
 }
 
 TEST(ProtocolBricks, ABrickCorruptedAfterHashingIsAskedForAgainAndTheFailureLogged) {

@@ -16,7 +16,7 @@
 #include "renderer/brick_texels.h"
 #include "renderer/osmesa_context.h"
 #include "renderer/volume_renderer.h"
-#include "renderer/volume_voxels.h"
+#include "common/volume/in_memory_source.h"
 
 namespace volpaint {
 namespace {
@@ -62,8 +62,8 @@ TEST(BrickResidency, BricksThatDoNotFitAreShownCoarser) {
 
 TEST(BrickLevels, CoarseLevelsAreMeansOfTheVoxelsTheyCover) {
     auto v = std::make_shared<Volume>(Dims{5, 4, 2}, 1);
-    for (std::size_t i = 0; i < v->data().size(); ++i) v->data()[i] = float(i % 7);
-    const VolumeVoxels source(v);
+    for (std::size_t i = 0; i < v->floats().size(); ++i) v->floats()[i] = float(i % 7);
+    const InMemorySource source(v);
     EXPECT_EQ(level_dims(source.layout(), 1), (Dims{3, 2, 1}));
     const auto coarse = read_values(source, 1, VoxelBox{{0, 0, 0}, {3, 2, 1}});
     ASSERT_EQ(coarse.size(), 6u);
@@ -227,7 +227,7 @@ TEST(RenderBricks, AVolumeWiderThanGlsThreeDTexturesRendersThroughBricks) {
     GLint most = 0;
     view.context.gl().GetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &most);
     auto wide = std::make_shared<Volume>(Dims{std::int64_t(most) + 1, 4, 4}, 1);
-    for (std::size_t i = 0; i < wide->data().size(); ++i) wide->data()[i] = float(i % 200);
+    for (std::size_t i = 0; i < wide->floats().size(); ++i) wide->floats()[i] = float(i % 200);
     const FeatureSpec spec = FeatureSpec::paper_scalar();
     view.renderer.set_scene(test::live_scene(wide, spec, 4, 0.3f));
     view.renderer.update_weights(make_band_network(spec, 70, 135, 4));
