@@ -7,7 +7,11 @@ namespace volpaint::detail {
 void ColumnWorkspace::classify(std::int64_t x, std::int64_t z, float* out, Kernel kernel) {
     const Dims& d = volume_.dims();
     for (std::size_t s = 0; s < plan_.sources.size(); ++s) inputs_[s] = gather(s, x, z);
-    fold_fixed_inputs(plan_, {normalised_position(x, d.x), 0.0f, normalised_position(z, d.z)}, b1_);
+    const Dims g = volume_.grid_dims();
+    fold_fixed_inputs(plan_,
+                      {normalised_position(volume_.grid_index(0, x), g.x), 0.0f,
+                       normalised_position(volume_.grid_index(2, z), g.z)},
+                      b1_);
     evaluate_run(plan_, inputs_, b1_, d.y, out, kernel);
 }
 

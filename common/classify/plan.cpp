@@ -73,8 +73,8 @@ float axis_input_at(const Plan& p, const FeatureInput& in, std::int64_t i, std::
 }
 
 // The fixed inputs' share of the first-layer biases at every index of the axes they lie on.
-void tabulate_fixed_inputs(Plan& p, const Dims& d) {
-    const std::int64_t extent[3] = {d.x, d.y, d.z};
+void tabulate_fixed_inputs(Plan& p, const Dims& grid) {
+    const std::int64_t extent[3] = {grid.x, grid.y, grid.z};
     const auto hp = static_cast<std::size_t>(p.hidden_padded);
     for (const FixedInput& f : p.fixed) {
         AxisBias& bias = p.axis_bias[f.input.axis];
@@ -93,10 +93,12 @@ void tabulate_fixed_inputs(Plan& p, const Dims& d) {
 // along it (in double, rounded once): one AlongRun source per padded hidden unit, after the
 // others, costs an add per unit where they cost a multiply-add each. (For a single input the
 // per-unit tables, hidden_padded of them in the cache, measured slower than its one FMA.)
-void tabulate_run_inputs(Plan& p, const std::vector<FixedInput>& along, std::int64_t n) {
+void tabulate_run_inputs(Plan& p, const std::vector<FixedInput>& along, std::int64_t n,
+                         std::int64_t origin, std::int64_t grid) {
     if (along.size() == 1) {
         std::vector<float>& table = p.run_tables.emplace_back(static_cast<std::size_t>(n));
-        for (std::int64_t i = 0; i < n; ++i) table[i] = axis_input_at(p, along[0].input, i, n);
+        for (std::int64_t i = 0; i < n; ++i)
+            table[i] = axis_input_at(p, along[0].input, origin + i, grid);
         p.sources.push_back({.kind = Source::AlongRun, .table = 0});
         p.w1t.insert(p.w1t.end(), along[0].weights.begin(), along[0].weights.end());
         return;
@@ -106,7 +108,7 @@ void tabulate_run_inputs(Plan& p, const std::vector<FixedInput>& along, std::int
     std::vector<std::vector<double>> sums(hp, std::vector<double>(static_cast<std::size_t>(n)));
     for (const FixedInput& f : along)
         for (std::int64_t i = 0; i < n; ++i) {
-            const double v = axis_input_at(p, f.input, i, n);
+            const double v = axis_input_at(p, f.input, origin + i, grid);
             for (int h = 0; h < hp; ++h) sums[h][i] += double(f.weights[h]) * v;
         }
     for (int h = 0; h < hp; ++h) {
@@ -147,8 +149,11 @@ Plan make_plan(const Volume& volume, const FeatureSpec& spec, const WeightSet& w
         const std::vector<float> column = weight_column(w, i, hp);
         p.w1t.insert(p.w1t.end(), column.begin(), column.end());
     }
-    tabulate_fixed_inputs(p, d);
-    tabulate_run_inputs(p, along_run, run_length);
+    // Positions are the grid's: a window of a larger volume classifies as the whole would.
+    const Dims g = volume.grid_dims();
+    tabulate_fixed_inputs(p, g);
+    tabulate_run_inputs(p, along_run, run_length, volume.placement.origin[run_axis],
+                        run_axis == 0 ? g.x : g.y);
     for (const auto& [dy, dz] : p.rows) {
         p.reach_y = std::max(p.reach_y, std::abs(dy));
         p.reach_z = std::max(p.reach_z, std::abs(dz));

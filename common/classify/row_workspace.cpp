@@ -26,7 +26,11 @@ void RowWorkspace::classify(std::int64_t y, std::int64_t z, std::int64_t x0, std
                  std::clamp<std::int64_t>(z + plan_.rows[r].second, 0, d.z - 1), x0, x1);
     if (plan_.gradient) compute_gradient(x1 - x0, kernel);
     for (std::size_t s = 0; s < plan_.sources.size(); ++s) inputs_[s] = source(s, x0);
-    fold_fixed_inputs(plan_, {0.0f, normalised_position(y, d.y), normalised_position(z, d.z)}, b1_);
+    const Dims g = volume_.grid_dims();
+    fold_fixed_inputs(plan_,
+                      {0.0f, normalised_position(volume_.grid_index(1, y), g.y),
+                       normalised_position(volume_.grid_index(2, z), g.z)},
+                      b1_);
     evaluate_run(plan_, inputs_, b1_, x1 - x0, out, kernel);
 }
 

@@ -108,12 +108,29 @@ inline float input_value(const Volume& v, const FeatureInput& in, std::int64_t x
         case InputKind::PositionSquared:
         case InputKind::PositionSine:
         case InputKind::PositionCosine: {
-            const std::int64_t at[3] = {x, y, z}, n[3] = {v.dims().x, v.dims().y, v.dims().z};
-            const float p = normalised_position(static_cast<float>(at[in.axis]), n[in.axis]);
+            const std::int64_t at[3] = {x, y, z};
+            const Dims g = v.grid_dims();
+            const std::int64_t n[3] = {g.x, g.y, g.z};
+            const float p = normalised_position(
+                static_cast<float>(v.grid_index(in.axis, at[in.axis])), n[in.axis]);
             return axis_input(in, box.clamp(in.axis, p));
         }
     }
     return 0.0f;
+}
+
+// How far from a voxel its inputs read (the largest tap offset along any axis, 1 for the
+// gradient): a window read with this reach around a box gives its voxels their whole-volume
+// features (common/volume/volume_window.h).
+inline std::int64_t voxel_reach(std::span<const FeatureInput> inputs) {
+    std::int64_t reach = 0;
+    for (const FeatureInput& in : inputs) {
+        if (in.kind == InputKind::GradientMagnitude) reach = std::max<std::int64_t>(reach, 1);
+        if (in.kind == InputKind::Tap)
+            reach = std::max<std::int64_t>(
+                {reach, std::abs(in.offset.dx), std::abs(in.offset.dy), std::abs(in.offset.dz)});
+    }
+    return reach;
 }
 
 // Writes one raw value per input for voxel (x, y, z) into out (at least inputs.size() long);

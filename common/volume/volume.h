@@ -65,6 +65,14 @@ struct SourceInfo {
     float window_center = 0, window_width = 0;
 };
 
+// Where a volume that is a window of a larger grid sits in it: a box read from a source too big
+// to hold whole (volume_window.h). Position inputs are computed in grid coordinates, so a
+// window's voxels get the features, and so the probabilities, they have in the whole volume.
+struct GridPlacement {
+    std::array<std::int64_t, 3> origin{};
+    Dims grid{};  // empty: the volume is its whole grid
+};
+
 class Volume {
   public:
     Volume() = default;
@@ -189,6 +197,10 @@ class Volume {
 
     SourceInfo source;
     Orientation orientation;
+    GridPlacement placement;
+    // The grid the volume's voxels sit in, and voxel i's index along `axis` in it.
+    Dims grid_dims() const { return placement.grid.count() > 0 ? placement.grid : dims_; }
+    std::int64_t grid_index(int axis, std::int64_t i) const { return placement.origin[axis] + i; }
 
   private:
     Dims dims_;
