@@ -43,6 +43,30 @@ TEST(ApplyClassifier, ExportsWhatTheTrainingSessionExports) {
     EXPECT_TRUE(std::filesystem::exists(dir / "labels.nii.gz"));
 }
 
+// A volume over the memory budget, read in place (an uncompressed .nii), is classified a slab of
+// planes at a time through windows: its probabilities and labels equal those of the volume held
+// whole, voxel for voxel.
+TEST(ApplyClassifier, AVolumeOverTheBudgetIsStreamedToTheSameExports) {
+    const auto dir = testing::scratch_dir();
+    auto volume = std::make_shared<const Volume>(make_head_phantom(72, 5).volume);
+    write_nifti((dir / "head.nii").string(), *volume, {.datatype = DataType::UInt8});
+    auto engine = test::trained_engine(
+        std::make_shared<const Volume>(load_volume((dir / "head.nii").string())));
+    export_weights(export_source(*engine), (dir / "w.json").string());
+    apply_classifier(apply_options(dir, "head.nii", "whole_p.nii", "whole_l.nii"));
+    ApplyOptions streamed = apply_options(dir, "head.nii", "streamed_p.nii", "streamed_l.nii");
+    streamed.load.memory_budget = 64 << 10;  // 64 KiB: the 373 KB volume is read in pieces
+    ::testing::internal::CaptureStdout();
+    apply_classifier(streamed);
+    EXPECT_NE(::testing::internal::GetCapturedStdout().find("read in pieces"), std::string::npos);
+    for (const auto& [whole, piece] :
+         {std::pair{"whole_p", "streamed_p"}, {"whole_l", "streamed_l"}}) {
+        const Volume a = load_volume((dir / (std::string(whole) + ".nii")).string());
+        const Volume b = load_volume((dir / (std::string(piece) + ".nii")).string());
+        EXPECT_EQ(test::values_of(a), test::values_of(b)) << whole;
+    }
+}
+
 TEST(ApplyClassifier, ARgbVolumeIsRefusedByItsChannels) {
     const auto dir = testing::scratch_dir();
     auto volume = std::make_shared<const Volume>(make_head_phantom(24, 5).volume);

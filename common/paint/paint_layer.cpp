@@ -8,7 +8,10 @@
 
 namespace volpaint {
 
-PaintLayer::PaintLayer(Dims dims) : dims_(dims) {}
+PaintLayer::PaintLayer(Dims dims)
+    : dims_(dims),
+      blocks_{(dims.x + kBlockEdge - 1) / kBlockEdge, (dims.y + kBlockEdge - 1) / kBlockEdge,
+              (dims.z + kBlockEdge - 1) / kBlockEdge} {}
 
 namespace {
 // Calls on_voxel(linear index) for each voxel of the stroke's disk inside a volume of `dims`.
@@ -57,9 +60,29 @@ std::vector<std::int64_t> stroke_voxels(const Stroke& stroke, Dims dims) {
     return out;
 }
 
+std::pair<std::int64_t, int> PaintLayer::block_of(std::int64_t linear) const {
+    const std::int64_t x = linear % dims_.x, y = (linear / dims_.x) % dims_.y,
+                       z = linear / (dims_.x * dims_.y);
+    const std::int64_t block =
+        ((z / kBlockEdge) * blocks_[1] + y / kBlockEdge) * blocks_[0] + x / kBlockEdge;
+    const auto at = static_cast<int>(((z % kBlockEdge) * kBlockEdge + y % kBlockEdge) * kBlockEdge +
+                                     x % kBlockEdge);
+    return {block, at};
+}
+
+std::int64_t PaintLayer::voxel_of(std::int64_t block, int at) const {
+    const std::int64_t bx = block % blocks_[0], by = (block / blocks_[0]) % blocks_[1],
+                       bz = block / (blocks_[0] * blocks_[1]);
+    return linear(bx * kBlockEdge + at % kBlockEdge,
+                  by * kBlockEdge + (at / kBlockEdge) % kBlockEdge,
+                  bz * kBlockEdge + at / (kBlockEdge * kBlockEdge));
+}
+
 PaintLayer::Cell PaintLayer::cell(std::int64_t linear) const {
-    const auto it = cells_.find(linear);
-    return it == cells_.end() ? Cell{} : it->second;
+    const auto [block, at] = block_of(linear);
+    const auto it = cells_.find(block);
+    if (it == cells_.end()) return {};
+    return {it->second->paint[std::size_t(at)], it->second->stroke[std::size_t(at)]};
 }
 
 Paint PaintLayer::at(std::int64_t linear) const {
@@ -71,19 +94,25 @@ std::int32_t PaintLayer::stroke_at(std::int64_t linear) const {
 }
 
 void PaintLayer::set(std::int64_t linear, Paint paint, std::int32_t stroke) {
-    const auto it = cells_.find(linear);
-    if (it != cells_.end()) {
-        --painted_count_[static_cast<std::size_t>(it->second.paint)];
-        if (paint == Paint::None) {
-            cells_.erase(it);
-            return;
-        }
-        it->second = {paint, stroke};
-    } else {
+    const auto [block, at] = block_of(linear);
+    auto it = cells_.find(block);
+    if (it == cells_.end()) {
         if (paint == Paint::None) return;
-        cells_.emplace(linear, Cell{paint, stroke});
+        it = cells_.emplace(block, std::make_unique<Block>()).first;
     }
-    ++painted_count_[static_cast<std::size_t>(paint)];
+    Block& b = *it->second;
+    const Paint was = b.paint[std::size_t(at)];
+    if (was != Paint::None) {
+        --painted_count_[static_cast<std::size_t>(was)];
+        --b.painted;
+    }
+    b.paint[std::size_t(at)] = paint;
+    b.stroke[std::size_t(at)] = paint == Paint::None ? -1 : stroke;
+    if (paint != Paint::None) {
+        ++painted_count_[static_cast<std::size_t>(paint)];
+        ++b.painted;
+    }
+    if (b.painted == 0) cells_.erase(it);
 }
 
 std::int64_t PaintLayer::apply(const Stroke& s, std::int32_t stroke_id) {
@@ -117,32 +146,39 @@ void PaintLayer::clear() {
 }
 
 std::int64_t PaintLayer::count(Paint paint) const {
-    if (paint == Paint::None) return dims_.count() - static_cast<std::int64_t>(cells_.size());
+    if (paint == Paint::None) return dims_.count() - painted_count_[1] - painted_count_[2];
     return painted_count_[static_cast<std::size_t>(paint)];
 }
 
 std::int64_t PaintLayer::unpainted(const Stroke& s) const {
     std::int64_t n = 0;
-    for_each_voxel(s, [&](std::size_t i) { n += !cells_.contains(std::int64_t(i)); });
+    for_each_voxel(s, [&](std::size_t i) { n += cell(std::int64_t(i)).paint == Paint::None; });
     return n;
 }
 
 std::vector<std::int64_t> PaintLayer::painted() const {
     std::vector<std::int64_t> out;
-    out.reserve(cells_.size());
-    for (const auto& [linear, cell] : cells_) out.push_back(linear);
+    out.reserve(std::size_t(painted_count_[1] + painted_count_[2]));
+    for (const auto& [block, b] : cells_)
+        for (int at = 0; at < int(kBlockVoxels); ++at)
+            if (b->paint[std::size_t(at)] != Paint::None) out.push_back(voxel_of(block, at));
     std::sort(out.begin(), out.end());
     return out;
 }
 
 std::vector<std::int64_t> PaintLayer::painted_on_plane(int axis, std::int64_t index) const {
     std::vector<std::int64_t> out;
-    const std::int64_t plane = dims_.x * dims_.y;
-    for (const auto& [linear, cell] : cells_) {
-        const std::int64_t at = axis == 0   ? linear % dims_.x
-                                : axis == 1 ? (linear / dims_.x) % dims_.y
-                                            : linear / plane;
-        if (at == index) out.push_back(linear);
+    const std::int64_t layer = index / kBlockEdge, within = index % kBlockEdge;
+    for (const auto& [block, b] : cells_) {
+        const std::int64_t along[3] = {block % blocks_[0], (block / blocks_[0]) % blocks_[1],
+                                       block / (blocks_[0] * blocks_[1])};
+        if (along[axis] != layer) continue;
+        for (int at = 0; at < int(kBlockVoxels); ++at) {
+            const std::int64_t in[3] = {at % kBlockEdge, (at / kBlockEdge) % kBlockEdge,
+                                        at / (kBlockEdge * kBlockEdge)};
+            if (in[axis] == within && b->paint[std::size_t(at)] != Paint::None)
+                out.push_back(voxel_of(block, at));
+        }
     }
     std::sort(out.begin(), out.end());
     return out;

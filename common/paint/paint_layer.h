@@ -3,6 +3,7 @@
 // stroke that painted it last. Painted voxels become training samples.
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 #include <unordered_map>
@@ -24,9 +25,11 @@ struct VoxelChange {
     std::int32_t stroke = -1;
 };
 
-// Sparse: only painted voxels are held (a hash of linear index to paint and stroke), so a layer
-// costs what was painted, not what the volume holds; a 2048^3 volume's dense layer would be
-// 43 GB, its paint (at most kMaxPaintedVoxels) a few hundred MB at worst.
+// Sparse: paint is held in blocks of 8^3 voxels, made when a stroke first touches one and freed
+// when its last voxel is erased, so a layer costs what was painted, not what the volume holds (a
+// 2048^3 volume's dense layer would be 43 GB). A block holds its voxels densely (5 bytes each):
+// a thin stroke wastes at most 8 times its own voxels, and paint that fills the volume costs what
+// a dense layer would.
 class PaintLayer {
   public:
     PaintLayer() = default;
@@ -63,21 +66,32 @@ class PaintLayer {
         Paint paint = Paint::None;
         std::int32_t stroke = -1;
     };
+    static constexpr std::int64_t kBlockEdge = 8, kBlockVoxels = 512;
+    struct Block {
+        std::array<Paint, kBlockVoxels> paint{};
+        std::array<std::int32_t, kBlockVoxels> stroke;
+        std::int32_t painted = 0;
+        Block() { stroke.fill(-1); }
+    };
     template <class OnVoxel>
     std::int64_t for_each_voxel(const Stroke& stroke, OnVoxel on_voxel) const;
     std::int64_t linear(std::int64_t x, std::int64_t y, std::int64_t z) const {
         return (z * dims_.y + y) * dims_.x + x;
     }
+    // A voxel's block (x fastest over the grid of blocks) and its place in it.
+    std::pair<std::int64_t, int> block_of(std::int64_t linear) const;
+    std::int64_t voxel_of(std::int64_t block, int at) const;  // the inverse
     void set(std::int64_t linear, Paint paint, std::int32_t stroke);
     Cell cell(std::int64_t linear) const;
 
     Dims dims_;
-    std::unordered_map<std::int64_t, Cell> cells_;  // painted voxels only
-    std::array<std::int64_t, 3> painted_count_{};   // per Paint value (None unused)
+    std::array<std::int64_t, 3> blocks_{};                            // blocks along x, y, z
+    std::unordered_map<std::int64_t, std::unique_ptr<Block>> cells_;  // blocks holding paint
+    std::array<std::int64_t, 3> painted_count_{};  // per Paint value (None unused)
 };
 
 // How many voxels `strokes` leave painted on an empty layer of `dims`, counted on a layer of its
-// own (5 bytes a voxel, no samples): what a stroke file or a session would cost, found before
+// own (no samples): what a stroke file or a session would cost, found before
 // painting them.
 std::int64_t painted_voxel_count(std::span<const Stroke> strokes, Dims dims);
 

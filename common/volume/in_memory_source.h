@@ -17,6 +17,7 @@ class InMemorySource final : public VoxelSource {
     void read(int level, const VoxelBox& box, std::span<std::byte> out) const override;
     std::string name() const override;
     const Volume& volume() const { return *volume_; }
+    std::shared_ptr<const Volume> shared_volume() const { return volume_; }
 
   private:
     std::shared_ptr<const Volume> volume_;

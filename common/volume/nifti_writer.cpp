@@ -17,6 +17,13 @@ namespace volpaint {
 
 namespace {
 
+// ITK-SNAP, Slicer and FSLeyes show a volume with NIfTI's label intent as labels.
+void mark_as_labels(NiftiHeader& h) {
+    h.descrip = "volpaint labels";
+    h.intent_code = NiftiHeader::kNiftiIntentLabel;
+    h.intent_name = "labels";
+}
+
 NiftiHeader header_for(Dims d, Spacing s, const Orientation& o, DataType type, bool pair) {
     NiftiHeader h;
     h.single_file = !pair;
@@ -133,7 +140,8 @@ void write_nifti(const std::string& path, const FloatPlanes& source,
     check_writable_dims(d, path);
     if (host_is_big_endian())
         throw VolumeError(path, "streamed float export needs a little-endian host");
-    const NiftiHeader h = header_for(d, source.spacing, source.orientation, source.datatype, false);
+    NiftiHeader h = header_for(d, source.spacing, source.orientation, source.datatype, false);
+    if (source.labels) mark_as_labels(h);
     AtomicFileWriter file(path);
     append_piece(file, path, single_file_header(h, false), nullptr);
     // 32 MiB of voxels a slab: eight 4 MiB gzip members to spread over the cores.
@@ -161,10 +169,7 @@ void write_nifti(const std::string& path, const LabelVolume& labels,
     check_writable_dims(labels.dims(), path);
     NiftiHeader h =
         header_for(labels.dims(), labels.spacing(), labels.orientation, DataType::UInt8, false);
-    h.descrip = "volpaint labels";
-    h.intent_code =
-        NiftiHeader::kNiftiIntentLabel;  // ITK-SNAP, Slicer and FSLeyes show it as labels
-    h.intent_name = "labels";
+    mark_as_labels(h);
     write_header_and_voxels(path, h, labels.data(), false, progress);
 }
 

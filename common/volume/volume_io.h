@@ -90,6 +90,8 @@ struct FloatPlanes {
     std::function<void(std::int64_t first, std::int64_t last, std::span<float> out)> planes;
     // Stored as this type (integer types rounded and clamped), e.g. uint8 labels.
     DataType datatype = DataType::Float32;
+    // A label map: the header says so, as write_nifti of a LabelVolume does.
+    bool labels = false;
 };
 void write_nifti(const std::string& path, const FloatPlanes& source,
                  const std::function<void(double)>& progress = {});

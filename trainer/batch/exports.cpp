@@ -24,12 +24,11 @@ constexpr double kClassifyShare = 0.35;
 
 // Classified a slab of planes at a time as the file is written: a 512^3 export never holds the
 // probabilities whole, nor zeroes and faults in 512 MiB for them.
-FloatPlanes probability_planes(const ExportSource& source, std::size_t m) {
-    const Volume& v = *source.volume;
-    return {v.dims(), v.spacing(), v.orientation,
-            [&source, m](std::int64_t first, std::int64_t last, std::span<float> out) {
-                classify_planes(*source.volume, source.spec, *source.materials[m].weights, first,
-                                last, out);
+FloatPlanes probability_planes(const ExportSource& source, std::size_t m, PlaneWindows& windows) {
+    return {export_dims(source), export_spacing(source), export_orientation(source),
+            [&source, &windows, m](std::int64_t first, std::int64_t last, std::span<float> out) {
+                classify_export_planes(source, windows.covering(first, last),
+                                       *source.materials[m].weights, first, last, out);
             }};
 }
 
@@ -64,7 +63,8 @@ void export_probabilities(const ExportSource& source, const std::string& path,
         if (!ms[m].weights) continue;
         const FileProgress file{progress, material_file(path, m, ms[m].style.name)};
         if (progress) progress(file.file, 0.0);
-        write_nifti(file.file, probability_planes(source, m), [&](double f) {
+        PlaneWindows windows(source);
+        write_nifti(file.file, probability_planes(source, m, windows), [&](double f) {
             if (progress) progress(file.file, f);
         });
         std::printf("wrote %s (probability of %s)\n", file.file.c_str(), ms[m].style.name.c_str());
@@ -76,16 +76,32 @@ namespace {
 // Labels slab by slab: each material's probability over a slab of planes, every voxel at
 // p >= 0.5 taking that material's label over any earlier one's (kLabelOrderRule), so no
 // full-size probability (512 MiB at 512^3 per material) is ever made.
-void label_planes(const ExportSource& source, std::int64_t first, std::int64_t last,
-                  std::span<std::uint8_t> labels, std::vector<float>& p) {
-    std::fill(labels.begin(), labels.end(), std::uint8_t{0});
+template <typename Label>
+void label_planes(const ExportSource& source, PlaneWindows& windows, std::int64_t first,
+                  std::int64_t last, std::span<Label> labels, std::vector<float>& p) {
+    std::fill(labels.begin(), labels.end(), Label{0});
     p.resize(labels.size());
+    const ExportPlanes& planes = windows.covering(first, last);
     for (std::size_t m = 0; m < source.materials.size(); ++m) {
         if (!source.materials[m].weights) continue;
-        classify_planes(*source.volume, source.spec, *source.materials[m].weights, first, last, p);
+        classify_export_planes(source, planes, *source.materials[m].weights, first, last, p);
         for (std::size_t i = 0; i < p.size(); ++i)
-            if (p[i] >= 0.5f) labels[i] = static_cast<std::uint8_t>(m + 1);
+            if (p[i] >= 0.5f) labels[i] = static_cast<Label>(m + 1);
     }
+}
+
+// A source too big to hold: its labels are classified and written a slab at a time, never held.
+void write_streamed_labels(const ExportSource& source, const std::string& path,
+                           const FileProgress& file) {
+    std::vector<float> p;
+    PlaneWindows windows(source);
+    FloatPlanes planes{export_dims(source), export_spacing(source), export_orientation(source),
+                       [&](std::int64_t first, std::int64_t last, std::span<float> out) {
+                           label_planes(source, windows, first, last, out, p);
+                       }};
+    planes.datatype = DataType::UInt8;
+    planes.labels = true;
+    write_nifti(path, planes, file.writing());
 }
 
 }  // namespace
@@ -94,25 +110,33 @@ void export_labels(const ExportSource& source, const std::string& path,
                    const ExportProgress& progress) {
     const FileProgress file{progress, path};
     if (progress) progress(path, 0.0);
-    const Volume& volume = *source.volume;
-    LabelVolume labels(volume.dims(), volume.spacing());
-    labels.orientation = volume.orientation;
     std::vector<LabelEntry> entries;
     for (std::size_t m = 0; m < source.materials.size(); ++m)
         if (source.materials[m].weights) {
             const MaterialStyle& style = source.materials[m].style;
             entries.push_back({.value = int(m + 1), .name = style.name, .colour = style.colour});
         }
+    if (!source.volume) {
+        write_streamed_labels(source, path, file);
+        const auto tables = write_label_tables(path, entries);
+        std::printf("wrote %s (labels: 0 none, k = material k; names and colours in %s, %s)\n",
+                    path.c_str(), tables[0].c_str(), tables[1].c_str());
+        return;
+    }
+    const Volume& volume = *source.volume;
+    LabelVolume labels(volume.dims(), volume.spacing());
+    labels.orientation = volume.orientation;
     const Dims d = volume.dims();
     const std::int64_t plane = d.x * d.y;
     std::vector<float> p;  // a slab's, reused
+    PlaneWindows windows(source);
     const auto report = file.classifying(0, kClassifyShare);
     for_each_plane_slab(d.z, planes_within(4 << 20, plane, sizeof(float)),
                         [&](std::int64_t first, std::int64_t last) {
                             const auto out = std::span(labels.data())
                                                  .subspan(std::size_t(first * plane),
                                                           std::size_t((last - first) * plane));
-                            label_planes(source, first, last, out, p);
+                            label_planes(source, windows, first, last, out, p);
                             if (report) report(double(last) / double(d.z));
                         });
     write_nifti(path, labels, file.writing());
@@ -124,6 +148,10 @@ void export_labels(const ExportSource& source, const std::string& path,
 void export_meshes(const ExportSource& source, const std::string& path,
                    const ExportProgress& progress) {
     const auto& ms = source.materials;
+    if (!source.volume)
+        throw std::invalid_argument(path +
+                                    ": a surface mesh needs the whole probability volume, "
+                                    "which a volume larger than memory does not fit");
     const Volume& v = *source.volume;
     for (std::size_t m = 0; m < ms.size(); ++m) {
         if (!ms[m].weights) continue;
