@@ -66,6 +66,16 @@ std::unique_ptr<VoxelSource> in_memory(const std::string& path, const LoadOption
         std::make_shared<const Volume>(load_volume(path, options)));
 }
 
+// Mapped where the voxels fit the memory budget: warm reads are 8.5 times pread's. A file
+// larger than the budget is read with pread: its mapped pages would count as this process's
+// memory (16.8 GB resident converting a 16 GiB file), and cold, which such a file mostly is, the
+// two read alike (463 against 421 MiB/s).
+FileAccess file_access_for(const VoxelFileLayout& file, const LoadOptions& options) {
+    const std::uint64_t bytes =
+        std::uint64_t(file.dims.count()) * std::uint64_t(file.channels) * element_bytes(file.type);
+    return bytes > memory_budget_of(options) ? FileAccess::Pread : FileAccess::Mapped;
+}
+
 }  // namespace
 
 std::unique_ptr<VoxelSource> open_source(const std::string& path, const LoadOptions& options) {
@@ -86,7 +96,8 @@ std::unique_ptr<VoxelSource> open_source(const std::string& path, const LoadOpti
     }
     if (!itk && is_nifti(path) && path.ends_with(".gz")) check_gzip_nifti_fits(path, options);
     if (const auto file = voxel_file_of(path, itk, options))
-        return std::make_unique<FileVoxelSource>(*file, options.keep_file_axes);
+        return std::make_unique<FileVoxelSource>(*file, options.keep_file_axes,
+                                                 file_access_for(*file, options));
     return in_memory(path, options);
 }
 
