@@ -180,6 +180,9 @@ TEST(Headless, ATyposFlagNamesTheNearestAndHelpIsGrouped) {
                          "unknown flag --strokez; did you mean --strokes?");
     out.clear();
     expect_failed_saying(run_trainer("--hidden many", out), out, "--hidden");
+    out.clear();  // alone it would be ignored, and the user would look for a file never written
+    expect_failed_saying(run_trainer("--output x.xml", out), out,
+                         "--output requires --convert-to-bdv");
     out.clear();
     ASSERT_EQ(run_trainer("--help", out), 0) << out;
     EXPECT_EQ(out.rfind("Usage: volpaint-trainer [FILE] [options]\n", 0), 0u) << out;

@@ -142,11 +142,14 @@ void declare_export_flags(cli::Program& cli, TrainerFlags& f) {
                "each material's surface at its ramp's centre, smoothed, in world mm (VTK)");
     cli::value(cli, "export-weights", f.o.export_weights, "OUT.json",
                "every material's weights, spec and style (volpaint-renderer --weights)");
-    cli::value(cli, "convert-to-bdv", f.convert_to_bdv, "IN",
-               "write IN as a BigDataViewer XML + HDF5 pyramid (Fiji opens it), with progress; "
-               "a run cut off continues where it stopped");
+    CLI::Option* convert =
+        cli::value(cli, "convert-to-bdv", f.convert_to_bdv, "IN",
+                   "write IN as a BigDataViewer XML + HDF5 pyramid (Fiji opens it), with progress; "
+                   "a run cut off continues where it stopped");
+    // Given alone it would be ignored: the user would look for a file never written.
     cli::value(cli, "output", f.output, "OUT.xml",
-               "--convert-to-bdv: the XML to write, its .h5 beside it (default: beside IN)");
+               "--convert-to-bdv: the XML to write, its .h5 beside it (default: beside IN)")
+        ->needs(convert);
 }
 
 void declare_serving_flags(cli::Program& cli, TrainerFlags& f) {
