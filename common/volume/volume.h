@@ -14,6 +14,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/volume/value_map.h"
@@ -157,35 +158,11 @@ class Volume {
     // Calls f with stored_as<T>() for the stored T (uint8_t, int8_t, int16_t, uint16_t or float).
     template <typename F>
     decltype(auto) visit_stored(F&& f) const {
-        switch (stored_type_) {
-            case DataType::UInt8:
-            case DataType::RGB24:
-                return f(stored_as<std::uint8_t>());
-            case DataType::Int8:
-                return f(stored_as<std::int8_t>());
-            case DataType::Int16:
-                return f(stored_as<std::int16_t>());
-            case DataType::UInt16:
-                return f(stored_as<std::uint16_t>());
-            default:
-                return f(stored_as<float>());
-        }
+        return visit(*this, std::forward<F>(f));
     }
     template <typename F>
     decltype(auto) visit_stored(F&& f) {
-        switch (stored_type_) {
-            case DataType::UInt8:
-            case DataType::RGB24:
-                return f(stored_as<std::uint8_t>());
-            case DataType::Int8:
-                return f(stored_as<std::int8_t>());
-            case DataType::Int16:
-                return f(stored_as<std::int16_t>());
-            case DataType::UInt16:
-                return f(stored_as<std::uint16_t>());
-            default:
-                return f(stored_as<float>());
-        }
+        return visit(*this, std::forward<F>(f));
     }
 
     // Turns the volume into float32 holding its values (for a reader whose float32 file is
@@ -203,6 +180,24 @@ class Volume {
     std::int64_t grid_index(int axis, std::int64_t i) const { return placement.origin[axis] + i; }
 
   private:
+    // The one switch over stored types, for a const and a mutable volume alike.
+    template <typename Self, typename F>
+    static decltype(auto) visit(Self& self, F&& f) {
+        switch (self.stored_type_) {
+            case DataType::UInt8:
+            case DataType::RGB24:
+                return f(self.template stored_as<std::uint8_t>());
+            case DataType::Int8:
+                return f(self.template stored_as<std::int8_t>());
+            case DataType::Int16:
+                return f(self.template stored_as<std::int16_t>());
+            case DataType::UInt16:
+                return f(self.template stored_as<std::uint16_t>());
+            default:
+                return f(self.template stored_as<float>());
+        }
+    }
+
     Dims dims_;
     int channels_ = 1;
     Spacing spacing_;
