@@ -278,7 +278,7 @@ TEST(PaintedVoxelLimit, AStrokeThatWouldPassItIsRefusedBeforePainting) {
     s.dims = dims;
     s.materials[0].strokes = slices;
     try {
-        Engine::restore(engine.shared_volume(), s);
+        Engine::restore(engine.voxels(), s);
         ADD_FAILURE() << "a session of 8.5 M painted voxels was restored";
     } catch (const SessionError& e) {
         EXPECT_TRUE(has(e.what(), "'m0' has 8519680 painted voxels")) << e.what();

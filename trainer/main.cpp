@@ -279,7 +279,7 @@ bool display_available() {
 }
 
 void paint_from_command_line(const HeadlessOptions& o, Engine& engine) {
-    const Dims dims = engine.volume().dims();
+    const Dims dims = engine.dims();
     for (const auto& path : o.strokes) {
         const StrokeScript script = read_stroke_script(path);
         check_strokes(script.file, dims, path);
@@ -306,7 +306,7 @@ void run_window_mode(TrainerFlags& f) {
                                                .load = o.load,
                                                .spec_for = [&o](const Volume&) { return o.spec; },
                                                .training = o.training});
-    std::printf("%s\n", describe(opened.engine->volume()).c_str());
+    std::printf("%s\n", describe(opened.engine->voxels()).c_str());
     std::printf("session %s\n", opened.session_path.c_str());
     if (opened.restored) std::printf("restored session %s\n", opened.session_path.c_str());
     WindowOptions w = f.w;

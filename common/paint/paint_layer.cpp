@@ -5,6 +5,8 @@
 #include <stdexcept>
 
 #include "common/features/features.h"
+#include "common/volume/brick_grid.h"
+#include "common/volume/volume_window.h"
 
 namespace volpaint {
 
@@ -202,6 +204,13 @@ SampleSet extract_samples(const Volume& volume, const FeatureSpec& spec, const P
 PaintSamples::PaintSamples(const Volume& volume, const FeatureSpec& spec)
     : volume_(&volume), inputs_(spec.inputs()) {}
 
+PaintSamples::PaintSamples(const VoxelSource& source, const FeatureSpec& spec)
+    : source_(&source), inputs_(spec.inputs()) {}
+
+Dims PaintSamples::dims() const {
+    return volume_ ? volume_->dims() : source_->layout().dims();
+}
+
 std::span<float> PaintSamples::row(std::uint32_t slot) {
     const std::size_t n = inputs_.size();
     return {row_blocks_[slot / kBlockRows].data() + (slot % kBlockRows) * n, n};
@@ -212,7 +221,8 @@ std::span<const float> PaintSamples::row(std::uint32_t slot) const {
     return {row_blocks_[slot / kBlockRows].data() + (slot % kBlockRows) * n, n};
 }
 
-void PaintSamples::set(std::int64_t voxel, Paint paint, std::int32_t stroke) {
+void PaintSamples::set(std::int64_t voxel, Paint paint, std::int32_t stroke,
+                       std::vector<std::pair<std::int64_t, std::uint32_t>>& fresh) {
     const auto [it, added] = slot_of_.try_emplace(voxel, 0);
     if (added) {
         const std::size_t n = inputs_.size();
@@ -228,12 +238,53 @@ void PaintSamples::set(std::int64_t voxel, Paint paint, std::int32_t stroke) {
             free_slots_.pop_back();
         }
         // A voxel's features never change; only a newly painted one needs them.
-        const Dims& d = volume_->dims();
-        extract_features(*volume_, inputs_, voxel % d.x, (voxel / d.x) % d.y, voxel / (d.x * d.y),
-                         row(it->second));
+        fresh.emplace_back(voxel, it->second);
     }
     labels_[it->second] = paint == Paint::Material;
     groups_[it->second] = stroke;
+}
+
+void PaintSamples::extract(std::vector<std::pair<std::int64_t, std::uint32_t>>& fresh) {
+    if (fresh.empty()) return;
+    if (!volume_) {
+        // Grouped by brick: each group's window is read once.
+        const Dims d = dims();
+        const auto brick = [&](std::int64_t v) {
+            const std::int64_t x = v % d.x, y = (v / d.x) % d.y, z = v / (d.x * d.y);
+            return std::array{z / kBrickEdge, y / kBrickEdge, x / kBrickEdge};
+        };
+        std::sort(fresh.begin(), fresh.end(),
+                  [&](const auto& a, const auto& b) { return brick(a.first) < brick(b.first); });
+        std::size_t first = 0;
+        for (std::size_t i = 1; i <= fresh.size(); ++i)
+            if (i == fresh.size() || brick(fresh[i].first) != brick(fresh[first].first)) {
+                extract_from_windows(std::span(fresh).subspan(first, i - first));
+                first = i;
+            }
+        return;
+    }
+    const Dims& d = volume_->dims();
+    for (const auto& [voxel, slot] : fresh)
+        extract_features(*volume_, inputs_, voxel % d.x, (voxel / d.x) % d.y, voxel / (d.x * d.y),
+                         row(slot));
+}
+
+void PaintSamples::extract_from_windows(
+    std::span<const std::pair<std::int64_t, std::uint32_t>> fresh) {
+    const Dims d = dims();
+    VoxelBox box{{d.x, d.y, d.z}, {0, 0, 0}};
+    for (const auto& [voxel, slot] : fresh) {
+        const std::array<std::int64_t, 3> at{voxel % d.x, (voxel / d.x) % d.y, voxel / (d.x * d.y)};
+        for (int a = 0; a < 3; ++a) {
+            box.lo[a] = std::min(box.lo[a], at[a]);
+            box.hi[a] = std::max(box.hi[a], at[a] + 1);
+        }
+    }
+    const Volume window = read_window(*source_, box, voxel_reach(inputs_));
+    const auto& o = window.placement.origin;
+    for (const auto& [voxel, slot] : fresh)
+        extract_features(window, inputs_, voxel % d.x - o[0], (voxel / d.x) % d.y - o[1],
+                         voxel / (d.x * d.y) - o[2], row(slot));
 }
 
 void PaintSamples::remove(std::int64_t voxel) {
@@ -244,26 +295,30 @@ void PaintSamples::remove(std::int64_t voxel) {
 }
 
 void PaintSamples::update(const PaintLayer& paint, std::span<const VoxelChange> changes) {
-    if (!volume_) throw std::logic_error("PaintSamples: no volume");
+    if (!volume_ && !source_) throw std::logic_error("PaintSamples: no volume");
+    std::vector<std::pair<std::int64_t, std::uint32_t>> fresh;
     for (const VoxelChange& c : changes) {
         const Paint now = paint.at(c.index);
         if (now == Paint::None)
             remove(c.index);
         else
-            set(c.index, now, paint.stroke_at(c.index));
+            set(c.index, now, paint.stroke_at(c.index), fresh);
     }
+    extract(fresh);
 }
 
 void PaintSamples::rebuild(const PaintLayer& paint) {
-    if (!volume_) throw std::logic_error("PaintSamples: no volume");
-    if (!(volume_->dims() == paint.dims()))
+    if (!volume_ && !source_) throw std::logic_error("PaintSamples: no volume");
+    if (!(dims() == paint.dims()))
         throw std::invalid_argument("PaintSamples: paint layer and volume differ in size");
     slot_of_.clear();
     row_blocks_.clear();
     labels_.clear();
     groups_.clear();
     free_slots_.clear();
-    for (const std::int64_t i : paint.painted()) set(i, paint.at(i), paint.stroke_at(i));
+    std::vector<std::pair<std::int64_t, std::uint32_t>> fresh;
+    for (const std::int64_t i : paint.painted()) set(i, paint.at(i), paint.stroke_at(i), fresh);
+    extract(fresh);
 }
 
 SampleSet PaintSamples::samples(std::size_t spare_rows) const {

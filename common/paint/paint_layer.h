@@ -14,6 +14,7 @@
 #include "common/paint/paint_limits.h"
 #include "common/paint/strokes.h"
 #include "common/volume/volume.h"
+#include "common/volume/voxel_source.h"
 
 namespace volpaint {
 
@@ -112,6 +113,11 @@ class PaintSamples {
     PaintSamples() = default;
     // Holds `volume` by reference: it must outlive this object.
     PaintSamples(const Volume& volume, const FeatureSpec& spec);
+    // For a volume too big to hold: newly painted voxels get their features from windows read
+    // around them (volume_window.h), one per brick they fall in, so a stroke reads the bricks
+    // under the brush and the features' reach, and the rows equal the whole volume's bit for bit.
+    // Holds `source` by reference: it must outlive this object.
+    PaintSamples(const VoxelSource& source, const FeatureSpec& spec);
 
     // Brings the samples of the voxels in `changes` in line with `paint` (what it holds now).
     void update(const PaintLayer& paint, std::span<const VoxelChange> changes);
@@ -123,12 +129,19 @@ class PaintSamples {
     SampleSet samples(std::size_t spare_rows = 0) const;
 
   private:
-    void set(std::int64_t voxel, Paint paint, std::int32_t stroke);
+    // Gives a slot to each voxel of `voxels` not held yet; returns the slots that need features.
+    void set(std::int64_t voxel, Paint paint, std::int32_t stroke,
+             std::vector<std::pair<std::int64_t, std::uint32_t>>& fresh);
     void remove(std::int64_t voxel);
+    // Features of newly painted voxels (voxel, slot), from the volume or from windows.
+    void extract(std::vector<std::pair<std::int64_t, std::uint32_t>>& fresh);
+    void extract_from_windows(std::span<const std::pair<std::int64_t, std::uint32_t>> fresh);
+    Dims dims() const;
     std::span<float> row(std::uint32_t slot);
     std::span<const float> row(std::uint32_t slot) const;
 
     const Volume* volume_ = nullptr;
+    const VoxelSource* source_ = nullptr;  // where volume_ is null
     std::vector<FeatureInput> inputs_;
     // voxel -> row; hashed, not ordered: a tree's cache misses per stroke cost more than one
     // sort per hand-over.

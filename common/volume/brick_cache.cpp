@@ -44,6 +44,7 @@ BrickCache::BrickCache(std::shared_ptr<const VoxelSource> source, std::uint64_t 
     : source_(std::move(source)),
       budget_(budget_bytes),
       voxel_bytes_(voxel_bytes(source_->layout())),
+      memory_(BrickMemory::make(std::size_t(kBrickEdge) * kBrickEdge * kBrickEdge * voxel_bytes_)),
       worker_([this](std::stop_token stop) { serve_read_ahead(stop); }) {
     for (const SourceLevel& level : source_->layout().levels) grids_.emplace_back(level.dims);
 }
@@ -54,10 +55,15 @@ BrickCache::~BrickCache() {
 
 BrickCache::Brick BrickCache::load(const BrickKey& key) const {
     const VoxelBox box = grid(key.level).box(key.index);
-    auto bytes = std::make_shared<std::vector<std::byte>>(static_cast<std::size_t>(box.count()) *
-                                                          voxel_bytes_);
-    source_->read(key.level, box, *bytes);
-    return bytes;
+    const auto bytes = static_cast<std::size_t>(box.count()) * voxel_bytes_;
+    if (bytes > memory_->slot_bytes()) {  // a grid of another edge: a slot of its own
+        auto own = BrickMemory::make(bytes)->take(bytes);
+        source_->read(key.level, box, own->bytes());
+        return own;
+    }
+    auto slot = memory_->take(bytes);
+    source_->read(key.level, box, slot->bytes());
+    return slot;
 }
 
 void BrickCache::hold(const BrickKey& key, Brick bytes) const {
@@ -87,6 +93,11 @@ BrickCache::Brick BrickCache::brick(const BrickKey& key) const {
         changed_.wait(lock);  // another thread reads it: take its copy
     }
     ++stats_.misses;
+    return load_and_hold(key, lock);
+}
+
+BrickCache::Brick BrickCache::load_and_hold(const BrickKey& key,
+                                            std::unique_lock<std::mutex>& lock) const {
     loading_.insert(key);
     lock.unlock();
     Brick bytes;
@@ -105,7 +116,7 @@ BrickCache::Brick BrickCache::brick(const BrickKey& key) const {
     return bytes;
 }
 
-void BrickCache::copy_part(const BrickKey& key, const std::vector<std::byte>& bytes,
+void BrickCache::copy_part(const BrickKey& key, std::span<const std::byte> bytes,
                            const VoxelBox& box, std::span<std::byte> out) const {
     const VoxelBox from = grid(key.level).box(key.index);
     const VoxelBox part = intersection(from, box);
@@ -126,7 +137,7 @@ void BrickCache::read(int level, const VoxelBox& box, std::span<std::byte> out) 
     for (key.index[2] = first[2]; key.index[2] <= last[2]; ++key.index[2])
         for (key.index[1] = first[1]; key.index[1] <= last[1]; ++key.index[1])
             for (key.index[0] = first[0]; key.index[0] <= last[0]; ++key.index[0])
-                copy_part(key, *brick(key), box, out);
+                copy_part(key, brick(key)->bytes(), box, out);
 }
 
 bool BrickCache::resident(const BrickKey& key) const {
@@ -172,22 +183,14 @@ void BrickCache::serve_read_ahead(std::stop_token stop) const {
         const BrickKey key = queue_.front();
         queue_.pop_front();
         if (held_.contains(key) || loading_.contains(key)) continue;
-        loading_.insert(key);
         ++read_ahead_busy_;
-        lock.unlock();
-        Brick bytes;
         try {
-            bytes = load(key);
+            load_and_hold(key, lock);
+            ++stats_.read_ahead_loads;
         } catch (...) {
             // Left for the read that needs it, which reports the error to its caller.
         }
-        lock.lock();
-        loading_.erase(key);
         --read_ahead_busy_;
-        if (bytes) {
-            hold(key, std::move(bytes));
-            ++stats_.read_ahead_loads;
-        }
         changed_.notify_all();
     }
 }

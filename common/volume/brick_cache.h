@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "common/volume/brick_grid.h"
+#include "common/volume/brick_memory.h"
 #include "common/volume/voxel_source.h"
 
 namespace volpaint {
@@ -63,7 +64,7 @@ class BrickCache final : public VoxelSource {
     const BrickGrid& grid(int level) const { return grids_.at(static_cast<std::size_t>(level)); }
 
   private:
-    using Brick = std::shared_ptr<const std::vector<std::byte>>;
+    using Brick = std::shared_ptr<const BrickSlot>;
     struct Entry {
         Brick bytes;
         std::list<BrickKey>::iterator at;  // in lru_
@@ -71,8 +72,11 @@ class BrickCache final : public VoxelSource {
 
     Brick brick(const BrickKey& key) const;
     Brick load(const BrickKey& key) const;
+    // Reads `key` with `lock` (on mutex_) released meanwhile, holds it and wakes the waiters;
+    // rethrows what the read threw, leaving nothing marked loading.
+    Brick load_and_hold(const BrickKey& key, std::unique_lock<std::mutex>& lock) const;
     void hold(const BrickKey& key, Brick bytes) const;  // under mutex_
-    void copy_part(const BrickKey& key, const std::vector<std::byte>& bytes, const VoxelBox& box,
+    void copy_part(const BrickKey& key, std::span<const std::byte> bytes, const VoxelBox& box,
                    std::span<std::byte> out) const;
     void serve_read_ahead(std::stop_token stop) const;
 
@@ -80,6 +84,7 @@ class BrickCache final : public VoxelSource {
     std::uint64_t budget_;
     std::vector<BrickGrid> grids_;
     std::size_t voxel_bytes_;
+    std::shared_ptr<BrickMemory> memory_;  // before the bricks held in it
 
     mutable std::mutex mutex_;
     mutable std::condition_variable_any changed_;  // a load ended, or the queue changed

@@ -13,8 +13,9 @@
 namespace volpaint {
 
 ExportSource export_source(const Engine& engine) {
-    ExportSource source{.volume = engine.shared_volume(),
-                        .voxels = nullptr,
+    const EngineVolume& v = engine.voxels();
+    ExportSource source{.volume = v.shared_volume(),
+                        .voxels = v.held() ? nullptr : v.shared_source(),
                         .spec = engine.spec(),
                         .materials = {}};
     for (const PaintedMaterial& m : engine.materials())

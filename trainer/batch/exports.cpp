@@ -14,6 +14,7 @@
 #include "trainer/batch/label_tables.h"
 #include "trainer/engine/engine.h"
 #include "trainer/engine/slice_image.h"
+#include "trainer/engine/slice_plane.h"
 
 namespace volpaint {
 
@@ -184,7 +185,7 @@ void export_weights(const ExportSource& source, const std::string& path) {
 std::vector<NamedImage> slice_images(const Engine& engine,
                                      const std::optional<std::array<std::int64_t, 3>>& at) {
     std::vector<NamedImage> images;
-    const Dims d = engine.volume().dims();
+    const Dims d = engine.dims();
     for (std::size_t m = 0; m < engine.materials().size(); ++m) {
         const PaintedMaterial& mat = engine.materials()[m];
         if (!mat.weights) continue;
@@ -193,7 +194,8 @@ std::vector<NamedImage> slice_images(const Engine& engine,
             const auto [w, h] = slice_size(d, axis);
             std::vector<float> p(static_cast<std::size_t>(w * h));
             engine.classify_slice(m, axis, index, p);
-            RgbImage grey = grey_slice(engine.volume(), axis, index, engine.display_range());
+            RgbImage grey =
+                grey_plane(full_plane(engine.voxels(), axis, index, 0), engine.display_range());
             tint_with_paint(grey, mat.paint, axis, index, mat.style.colour, 0.6f);
             images.push_back(
                 {slice_image_name(mat.style.name, axis, index),

@@ -29,7 +29,7 @@ bool SecondOpinion::update(const Engine& engine) {
 
 std::vector<float> SecondOpinion::classify(const Engine& engine) const {
     if (!trained()) throw std::logic_error("second opinion: not trained yet");
-    std::vector<float> p(static_cast<std::size_t>(engine.volume().dims().count()));
+    std::vector<float> p(static_cast<std::size_t>(engine.dims().count()));
     classify_volume(engine.volume(), engine.spec(), trainer_.export_weights(), p);
     return p;
 }

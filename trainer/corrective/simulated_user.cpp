@@ -189,7 +189,7 @@ SuggestionOptions spots_like(const SimulatedUserOptions& options) {
 SimulatedUser::SimulatedUser(const Engine& engine, const LabelVolume& truth,
                              SimulatedUserOptions options)
     : truth_(truth), options_(options) {
-    if (truth.dims() != engine.volume().dims())
+    if (truth.dims() != engine.dims())
         throw std::invalid_argument(
             "simulated user: the ground truth's grid differs from the volume's");
     if (options.kind == SimulatedUserKind::Suggestions)

@@ -16,7 +16,7 @@ std::vector<Suggestion> Suggester::suggest(const Engine& engine, std::span<const
     std::vector<float> q;
     if (second_.update(engine)) q = second_.classify(engine);
     const std::vector<float> scores = suggestion_scores(p, q, engine.live().paint, options_);
-    return rank_suggestions(scores, p, engine.volume().dims(), options_);
+    return rank_suggestions(scores, p, engine.dims(), options_);
 }
 
 std::vector<Suggestion> Suggester::suggest(const Engine& engine) {

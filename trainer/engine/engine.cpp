@@ -6,8 +6,11 @@
 #include <tuple>
 
 #include "common/classify/classify.h"
+#include "common/classify/slice_geometry.h"
+#include "common/features/features.h"
 #include "common/paint/paint_limits.h"
 #include "common/volume/display_window.h"
+#include "trainer/engine/slice_plane.h"
 
 namespace volpaint {
 
@@ -23,22 +26,25 @@ PaintedMaterial untrained_material(std::uint32_t id, MaterialStyle style, Dims d
 
 void Engine::check_fits_volume(const FeatureSpec& spec) const {
     spec.validate();
-    if (spec.channels != volume_->channels())
+    if (spec.channels != volume_.channels())
         throw std::invalid_argument("engine: feature spec has " + std::to_string(spec.channels) +
                                     " channel(s), the volume " +
-                                    std::to_string(volume_->channels()));
+                                    std::to_string(volume_.channels()));
 }
 
-Engine::Engine(std::shared_ptr<const Volume> volume, FeatureSpec spec, TrainingOptions options)
+// Where the volume is read in pieces, the statistics that need all of it (the grey window,
+// normalisation, the background prior's pool) come from its overview: a coarser level of the same
+// voxels, whose value statistics match level 0's but for the smoothing. Training and every
+// classifier use the one normalisation they get, so results agree with each other.
+Engine::Engine(EngineVolume volume, FeatureSpec spec, TrainingOptions options)
     : volume_(std::move(volume)), spec_(spec), options_(options) {
-    if (!volume_) throw std::invalid_argument("engine: no volume");
-    const DisplayWindow window = initial_window(*volume_);
+    const DisplayWindow window = initial_window(volume_.overview());
     display_range_ = {window.lo, window.hi};
     check_fits_volume(spec_);
-    normalisation_ = normalisation_from_volume(*volume_, spec_);
+    normalisation_ = normalisation_from_volume(volume_.overview(), spec_);
     MaterialStyle first;
     first.colour = material_palette().front();
-    materials_.push_back(untrained_material(0, std::move(first), volume_->dims()));
+    materials_.push_back(untrained_material(0, std::move(first), volume_.dims()));
     restart_loop();
 }
 
@@ -51,9 +57,10 @@ void Engine::restart_loop(const WeightSet* start_from) {
         spec_, normalisation_, options_, live().id,
         std::chrono::milliseconds(20),  // a stroke reaches renderers in ~a frame
         start_from);
-    samples_ = PaintSamples(*volume_, spec_);
+    samples_ = volume_.held() ? PaintSamples(volume_.volume(), spec_)
+                              : PaintSamples(volume_.painted_source(), spec_);
     samples_.rebuild(live().paint);
-    prior_ = BackgroundPrior(*volume_, spec_, options_.background_prior_margin,
+    prior_ = BackgroundPrior(volume_.overview(), spec_, options_.background_prior_margin,
                              options_.background_prior_share);
     samples_changed_ = true;
     hand_over_samples();
@@ -90,7 +97,7 @@ void Engine::add_material(MaterialStyle style) {
     old.frozen = true;
     old.history.freeze();
     const std::uint32_t id = old.id + 1;
-    materials_.push_back(untrained_material(id, std::move(style), volume_->dims()));
+    materials_.push_back(untrained_material(id, std::move(style), volume_.dims()));
     restart_loop();
 }
 
@@ -107,7 +114,7 @@ void Engine::set_style(std::size_t material, MaterialStyle style) {
 void Engine::paint(std::span<const Stroke> strokes, bool continue_action) {
     if (strokes.empty()) return;
     for (const Stroke& s : strokes)  // before any change: a refused action leaves no trace
-        if (const std::string why = stroke_problem(s, volume_->dims()); !why.empty())
+        if (const std::string why = stroke_problem(s, volume_.dims()); !why.empty())
             throw std::invalid_argument("engine: stroke refused: " + why);
     if (const std::string why = over_limits(strokes); !why.empty())
         throw std::invalid_argument("engine: stroke refused: " + why);
@@ -173,7 +180,7 @@ void Engine::set_spec(FeatureSpec spec) {
             "engine: the feature spec is shared by all materials; change it before adding a "
             "second");
     spec_ = spec;
-    normalisation_ = normalisation_from_volume(*volume_, spec_);
+    normalisation_ = normalisation_from_volume(volume_.overview(), spec_);
     materials_.back().weights.reset();
     restart_loop();
 }
@@ -192,7 +199,7 @@ void Engine::set_background_prior(bool on) {
     options_.background_prior_margin = on ? TrainingOptions{}.background_prior_margin : -1.0f;
     if (on && options_.background_prior_share <= 0)
         options_.background_prior_share = TrainingOptions{}.background_prior_share;
-    prior_ = BackgroundPrior(*volume_, spec_, options_.background_prior_margin,
+    prior_ = BackgroundPrior(volume_.overview(), spec_, options_.background_prior_margin,
                              options_.background_prior_share);
     samples_changed_ = true;
     hand_over_samples();
@@ -243,8 +250,8 @@ Session Engine::to_session(const std::string& volume_path, const std::string& vo
     Session s;
     s.volume_path = volume_path;
     s.volume_hash = volume_hash;
-    s.dims = volume_->dims();
-    s.channels = volume_->channels();
+    s.dims = volume_.dims();
+    s.channels = volume_.channels();
     s.spec = spec_;
     s.training = options_;
     s.version = version_;
@@ -261,18 +268,17 @@ Session Engine::to_session(const std::string& volume_path, const std::string& vo
     return s;
 }
 
-std::unique_ptr<Engine> Engine::restore(std::shared_ptr<const Volume> volume,
-                                        const Session& session) {
-    if (volume->dims() != session.dims || volume->channels() != session.channels)
+std::unique_ptr<Engine> Engine::restore(EngineVolume volume, const Session& session) {
+    if (volume.dims() != session.dims || volume.channels() != session.channels)
         throw SessionError("session was painted on a volume of " + to_string(session.dims) +
                            " voxels and " + std::to_string(session.channels) +
-                           " channel(s), this one has " + to_string(volume->dims()) + " and " +
-                           std::to_string(volume->channels()));
+                           " channel(s), this one has " + to_string(volume.dims()) + " and " +
+                           std::to_string(volume.channels()));
     auto engine = std::make_unique<Engine>(std::move(volume), session.spec, session.training);
     engine->loop_.reset();
     engine->materials_.clear();
     for (const SessionMaterial& sm : session.materials) {
-        PaintedMaterial m = untrained_material(sm.id, sm.style, engine->volume_->dims());
+        PaintedMaterial m = untrained_material(sm.id, sm.style, engine->volume_.dims());
         m.frozen = sm.frozen;
         for (const Stroke& s : sm.strokes)
             if (const std::string why = stroke_problem(s, session.dims); !why.empty())
@@ -304,9 +310,17 @@ std::unique_ptr<Engine> Engine::restore(std::shared_ptr<const Volume> volume,
 
 bool Engine::classify_slice(std::size_t material, int axis, std::int64_t index,
                             std::span<float> out) const {
+    if (!materials_.at(material).weights) return false;
+    return classify_plane(material, full_plane(volume_, axis, index, voxel_reach(spec_.inputs())),
+                          out);
+}
+
+bool Engine::classify_plane(std::size_t material, const SlicePlane& plane,
+                            std::span<float> out) const {
     const auto& w = materials_.at(material).weights;
     if (!w) return false;
-    volpaint::classify_slice(*volume_, spec_, *w, axis, index, out, {.threads = 1});
+    volpaint::classify_slice(*plane.voxels, spec_, *w, plane.axis, plane.local_index, out,
+                             {.threads = 1});
     return true;
 }
 
@@ -315,8 +329,9 @@ std::vector<float> Engine::classify_volume(std::size_t material) const {
     if (!w)
         throw std::logic_error("engine: material '" + materials_.at(material).style.name +
                                "' has no weights yet");
-    std::vector<float> p(static_cast<std::size_t>(volume_->dims().count()));
-    volpaint::classify_volume(*volume_, spec_, *w, p);
+    const Volume& v = volume_.volume();
+    std::vector<float> p(static_cast<std::size_t>(v.dims().count()));
+    volpaint::classify_volume(v, spec_, *w, p);
     return p;
 }
 

@@ -23,6 +23,7 @@
 #include "common/paint/strokes.h"
 #include "common/session/session.h"
 #include "common/volume/volume.h"
+#include "trainer/engine/engine_volume.h"
 
 namespace volpaint {
 
@@ -36,15 +37,23 @@ struct PaintedMaterial {
     std::shared_ptr<const WeightSet> weights;  // frozen: final; live: refreshed from training
 };
 
+struct SlicePlane;
+
 class Engine {
   public:
-    Engine(std::shared_ptr<const Volume> volume, FeatureSpec spec, TrainingOptions options);
+    Engine(EngineVolume volume, FeatureSpec spec, TrainingOptions options);
+    Engine(std::shared_ptr<const Volume> volume, FeatureSpec spec, TrainingOptions options)
+        : Engine(EngineVolume(std::move(volume)), std::move(spec), options) {}
     ~Engine();
     Engine(const Engine&) = delete;
     Engine& operator=(const Engine&) = delete;
 
-    const Volume& volume() const { return *volume_; }
-    std::shared_ptr<const Volume> shared_volume() const { return volume_; }
+    // The voxels, held whole or read in pieces (engine_volume.h).
+    const EngineVolume& voxels() const { return volume_; }
+    const Dims& dims() const { return volume_.dims(); }
+    // The volume held whole; throws std::logic_error naming the file where it is read in pieces
+    // (what needs it checks voxels().held() first and says why it cannot run).
+    const Volume& volume() const { return volume_.volume(); }
     const FeatureSpec& spec() const { return spec_; }
     // The grey window slice views start from: the file's preset, else the 0.5 to 99.5
     // percentiles (display only; initial_window in common/volume/display_window.h), computed once.
@@ -114,14 +123,21 @@ class Engine {
     // The session as it stands (strokes, looks, newest weights), and an engine rebuilt from one:
     // the same paint, the same weights, hence the same classification.
     Session to_session(const std::string& volume_path, const std::string& volume_hash) const;
+    static std::unique_ptr<Engine> restore(EngineVolume volume, const Session& session);
     static std::unique_ptr<Engine> restore(std::shared_ptr<const Volume> volume,
-                                           const Session& session);
+                                           const Session& session) {
+        return restore(EngineVolume(std::move(volume)), session);
+    }
 
     // Probability of material `index` over the slice normal to `axis` (classify_slice layout),
-    // or nothing when that material has no weights yet.
+    // or nothing when that material has no weights yet. Reads the plane where not held.
     bool classify_slice(std::size_t material, int axis, std::int64_t index,
                         std::span<float> out) const;
-    // Probability of material `index` over the whole volume (it must have weights).
+    // The same over a plane a slicer holds (slice_plane.h), at its picture_size: an overview
+    // plane's probabilities are the overview's.
+    bool classify_plane(std::size_t material, const SlicePlane& plane, std::span<float> out) const;
+    // Probability of material `index` over the whole volume (it must have weights, and the
+    // volume must be held: a volume read in pieces is classified by --apply, slab by slab).
     std::vector<float> classify_volume(std::size_t material) const;
 
   private:
@@ -134,7 +150,7 @@ class Engine {
     // was nothing to step (no changes).
     bool resample(std::optional<std::span<const VoxelChange>> changes);
 
-    std::shared_ptr<const Volume> volume_;
+    EngineVolume volume_;
     std::pair<float, float> display_range_;
     FeatureSpec spec_;
     TrainingOptions options_;

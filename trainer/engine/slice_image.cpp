@@ -81,20 +81,39 @@ RgbImage grey_slice(const Volume& volume, int axis, std::int64_t index,
 // a neutral grey would sink into the grey scan, and a second hue would read as another material.
 // The faint fill between the stripes keeps a small dab's extent visible.
 void tint_with_paint(RgbImage& img, const PaintLayer& paint, int axis, std::int64_t index,
-                     const std::array<float, 3>& colour, float strength) {
-    const auto [w, h] = slice_size(paint.dims(), axis);
+                     const std::array<float, 3>& colour, float strength,
+                     std::array<int, 2> factor) {
     const std::array<float, 3> tint{255 * colour[0], 255 * colour[1], 255 * colour[2]};
     const Dims& d = paint.dims();
+    const int fu = std::max(1, factor[0]), fv = std::max(1, factor[1]);
+    const auto blend = [&](std::int64_t u, std::int64_t v, Paint p) {
+        const float f = p == Paint::Material || on_hatch_stripe(u, v) ? strength : 0.2f * strength;
+        std::uint8_t* px = img.pixel(static_cast<int>(u), img.height - 1 - static_cast<int>(v));
+        for (int c = 0; c < 3; ++c) px[c] = to_byte((1 - f) * px[c] + f * tint[c]);
+    };
+    // A coarser picture's pixel covers several painted voxels: it is blended once, as material
+    // where any of them is.
+    std::vector<std::uint8_t> coarse;
+    if (fu > 1 || fv > 1) coarse.assign(std::size_t(img.width) * std::size_t(img.height), 0);
     for (const std::int64_t linear : paint.painted_on_plane(axis, index)) {
         const std::array<std::int64_t, 3> xyz{linear % d.x, (linear / d.x) % d.y,
                                               linear / (d.x * d.y)};
         // The slice's (u, v) are the two in-plane axes in slice_voxel's order.
         const std::int64_t u = axis == 0 ? xyz[1] : xyz[0], v = axis == 2 ? xyz[1] : xyz[2];
         const Paint p = paint.at(linear);
-        const float f = p == Paint::Material || on_hatch_stripe(u, v) ? strength : 0.2f * strength;
-        std::uint8_t* px = img.pixel(static_cast<int>(u), static_cast<int>(h - 1 - v));
-        for (int c = 0; c < 3; ++c) px[c] = to_byte((1 - f) * px[c] + f * tint[c]);
+        if (coarse.empty()) {
+            blend(u, v, p);
+            continue;
+        }
+        const std::int64_t cu = std::min<std::int64_t>(u / fu, img.width - 1),
+                           cv = std::min<std::int64_t>(v / fv, img.height - 1);
+        std::uint8_t& seen = coarse[std::size_t(cv * img.width + cu)];
+        seen = std::max<std::uint8_t>(seen, p == Paint::Material ? 2 : 1);
     }
+    for (std::size_t i = 0; i < coarse.size(); ++i)
+        if (coarse[i] != 0)
+            blend(std::int64_t(i) % img.width, std::int64_t(i) / img.width,
+                  coarse[i] == 2 ? Paint::Material : Paint::Background);
 }
 
 RgbImage probability_slice(std::span<const float> probability, Dims dims, int axis,

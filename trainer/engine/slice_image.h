@@ -37,9 +37,11 @@ inline bool on_hatch_stripe(std::int64_t u, std::int64_t v) {
 // Blends each painted voxel of the slice towards its material's `colour` (0..1) by `strength`
 // (0..1): 0.6 for the live material's paint, less for a frozen material's, shown dimmed beneath
 // it. Material paint is solid; "not material" paint is the same colour hatched (on_hatch_stripe
-// at `strength`, the gaps at a fifth of it).
+// at `strength`, the gaps at a fifth of it). `factor`: voxels per pixel along the picture's two
+// axes, for a picture coarser than the slice (the overview's plane).
 void tint_with_paint(RgbImage& img, const PaintLayer& paint, int axis, std::int64_t index,
-                     const std::array<float, 3>& colour, float strength);
+                     const std::array<float, 3>& colour, float strength,
+                     std::array<int, 2> factor = {1, 1});
 // A probability slice (classify_slice layout) through the colour bar.
 RgbImage probability_slice(std::span<const float> probability, Dims dims, int axis,
                            bool uncertainty = false);

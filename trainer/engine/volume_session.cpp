@@ -32,10 +32,10 @@ OpenedVolume open_volume_session(const VolumeSessionRequest& r, const OpenProgre
         if (progress) progress(step, fraction);
     };
     report("reading " + file_name(r.volume_path), 0.02);
-    auto volume = std::make_shared<const Volume>(load_volume(r.volume_path, r.load));
+    EngineVolume volume = open_engine_volume(r.volume_path, r.load);
     report("hashing the voxels", 0.5);
     OpenedVolume o;
-    o.hash = format_volume_hash(volume_hash(*volume));
+    o.hash = source_hash(volume);
     o.session_path = r.session_path.empty() ? default_session_path(o.hash) : r.session_path;
     report("features and normalisation", 0.7);
     if (std::filesystem::exists(o.session_path)) {
@@ -48,7 +48,7 @@ OpenedVolume open_volume_session(const VolumeSessionRequest& r, const OpenProgre
         }
         o.restored = true;
     } else {
-        o.engine = std::make_unique<Engine>(volume, r.spec_for(*volume), r.training);
+        o.engine = std::make_unique<Engine>(volume, r.spec_for(volume.overview()), r.training);
     }
     report("done", 1);
     return o;

@@ -1,7 +1,8 @@
 #pragma once
 // Opening a volume to paint on, the same from the command line and from the window's File menu:
-// the volume read and hashed, its session found (the one named, else its own per-volume one,
-// session_location.h), and the engine restored from that session or made new.
+// the volume read (or, over the memory budget, opened to be read in pieces) and hashed, its session
+// found (the one named, else its own per-volume one, session_location.h), and the engine restored
+// from that session or made new.
 #include <functional>
 #include <memory>
 #include <optional>
@@ -17,7 +18,7 @@ namespace volpaint {
 
 struct OpenedVolume {
     std::unique_ptr<Engine> engine;
-    std::string hash;                 // format_volume_hash of the voxels
+    std::string hash;                 // source_hash of the voxels (engine_volume.h)
     std::string session_path;         // where the session was read from, or will be saved
     bool restored = false;            // the engine came from that session
     std::optional<SessionView> view;  // where the restored session left the window
@@ -27,8 +28,8 @@ struct VolumeSessionRequest {
     std::string volume_path;
     std::string session_path;  // empty: the volume's own session
     LoadOptions load;
-    // A new engine's features (from the volume: the window keeps the previous volume's spec only
-    // when the channels agree) and training.
+    // A new engine's features (from the volume, or its overview where it is read in pieces: the
+    // window keeps the previous volume's spec only when the channels agree) and training.
     std::function<FeatureSpec(const Volume&)> spec_for;
     TrainingOptions training;
 };

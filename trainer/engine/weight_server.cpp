@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "common/volume/volume_hash.h"
 #include "trainer/engine/engine.h"
 #include "trainer/engine/engine_scene.h"
 
@@ -14,10 +15,9 @@ WeightServer::WeightServer(const Engine& engine, protocol::ServerOptions options
 }
 
 void WeightServer::update_scene(const Engine& engine) {
-    if (engine.shared_volume() != served_) {  // hashed once per volume, not per scene
-        served_ = engine.shared_volume();
-        volume_ = protocol::identify_volume(*served_);
-        server_->set_volume(served_);
+    if (engine.voxels().shared_source() != served_) {  // hashed once per volume, not per scene
+        served_ = engine.voxels().shared_source();
+        serve_voxels(engine.voxels());
     }
     protocol::Scene next = engine_scene(engine, volume_);
     next.version = scene_.version;
@@ -25,6 +25,25 @@ void WeightServer::update_scene(const Engine& engine) {
     next.version = scene_.version + 1;
     scene_ = next;
     server_->set_scene(scene_);
+}
+
+// A volume held whole is fetched whole by renderers that fit it (and brick by brick by those
+// that do not); one read in pieces is served brick by brick only, from its pyramid, so a
+// renderer starts from the coarsest level and never asks for all of it at once.
+void WeightServer::serve_voxels(const EngineVolume& voxels) {
+    if (voxels.held()) {
+        volume_ = protocol::identify_volume(voxels.volume());
+        server_->set_volume(voxels.shared_volume());
+        return;
+    }
+    const SourceLayout& l = voxels.source().layout();
+    volume_ = {.dims = l.dims(),
+               .spacing = l.spacing,
+               .channels = l.channels,
+               .datatype = to_string(l.type),
+               .hash = parse_volume_hash(source_hash(voxels))};
+    server_->set_volume(nullptr);
+    server_->set_source(voxels.shared_source(), volume_.hash);
 }
 
 void WeightServer::publish(const Engine& engine) {

@@ -6,6 +6,7 @@
 
 #include "protocol/scene.h"
 #include "protocol/server.h"
+#include "trainer/engine/engine_volume.h"
 
 namespace volpaint {
 
@@ -26,7 +27,9 @@ class WeightServer {
     protocol::Server& server() { return *server_; }
 
   private:
-    std::shared_ptr<const Volume> served_;  // the volume renderers may fetch
+    void serve_voxels(const EngineVolume& voxels);
+
+    std::shared_ptr<const VoxelSource> served_;  // the voxels renderers may fetch
     protocol::VolumeIdentity volume_;
     std::unique_ptr<protocol::Server> server_;
     protocol::Scene scene_;

@@ -33,13 +33,14 @@ void PaneRenderer::follow(const Engine& engine) {
     protocol::Scene scene = engine_scene(engine);
     FrozenVersions frozen = frozen_versions(engine);
     const std::vector<WeightSet> weights = engine.weights();
-    if (!renderer_.has_scene() || engine.shared_volume() != volume_ || !(scene == scene_) ||
-        frozen != frozen_) {
+    if (!renderer_.has_scene() || engine.voxels().shared_overview() != volume_ ||
+        !(scene == scene_) || frozen != frozen_) {
         // A live network the shader cannot hold is baked instead, as the renderer does.
         const int limit =
             max_live_hidden(renderer_.fragment_uniform_vectors(), scene.spec.input_count());
-        renderer_.set_scene(build_render_scene(scene, engine.shared_volume(), weights, limit));
-        volume_ = engine.shared_volume();
+        renderer_.set_scene(
+            build_render_scene(scene, engine.voxels().shared_overview(), weights, limit));
+        volume_ = engine.voxels().shared_overview();
         scene_ = std::move(scene);
         frozen_ = std::move(frozen);
         stale_ = true;

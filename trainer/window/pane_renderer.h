@@ -75,7 +75,7 @@ class PaneRenderer {
     using FrozenVersions = std::vector<std::pair<std::uint32_t, std::uint64_t>>;
     FramebufferContext target_;
     VolumeRenderer renderer_;
-    std::shared_ptr<const Volume> volume_;  // the scene's, as the engine shares it
+    std::shared_ptr<const Volume> volume_;  // the scene's: the engine's volume, or its overview
     protocol::Scene scene_;
     FrozenVersions frozen_;
     // Nearer and more oblique than volpaint-renderer's default: the pane is small.

@@ -11,7 +11,7 @@
 namespace volpaint {
 
 std::array<std::int64_t, 2> SlicerView::extent(const Engine& engine) const {
-    return slice_size(engine.volume().dims(), axis);
+    return slice_size(engine.dims(), axis);
 }
 
 ImVec2 SlicerView::plane_at(const Engine& engine, ImVec2 screen) const {
@@ -61,22 +61,36 @@ std::optional<std::array<std::int64_t, 3>> SlicerView::voxel_at(const Engine& en
     return voxel_of(p);
 }
 
+void SlicerView::show_plane(SlicePlane next) {
+    const SlicePlane& now = shown_plane;
+    if (next.voxels == now.voxels && next.axis == now.axis && next.index == now.index &&
+        next.local_index == now.local_index)
+        return;
+    shown_plane = std::move(next);
+    paint_dirty = classified_dirty = true;
+}
+
 void SlicerView::refresh_textures(const Engine& engine, std::size_t material, ClassifiedView view,
                                   std::pair<float, float> grey_window) {
     const bool overlay = view == ClassifiedView::Overlay;
     if (!paint_dirty && !classified_dirty) return;
+    if (!shown_plane.shows(axis, index)) show_plane(full_plane(engine.voxels(), axis, index, 0));
     const std::size_t shown = std::min(material, engine.materials().size() - 1);
-    const auto [w, h] = extent(engine);
+    const auto [w, h] = picture_size(shown_plane);
+    const Dims picture = shown_plane.voxels->dims();
     std::vector<float> p(static_cast<std::size_t>(w * h), 0.0f);
-    const bool classified = engine.classify_slice(shown, axis, index, p);
+    const bool classified = engine.classify_plane(shown, shown_plane, p);
     if (paint_dirty || (classified_dirty && overlay)) {
         // Frozen materials' paint stays in view, dimmed, beneath the live material's.
-        RgbImage grey = grey_slice(engine.volume(), axis, index, grey_window);
+        RgbImage grey = grey_plane(shown_plane, grey_window);
+        const auto factor = picture_factor(shown_plane);
         for (const PaintedMaterial& m : engine.materials())
-            if (m.frozen) tint_with_paint(grey, m.paint, axis, index, m.style.colour, 0.25f);
-        tint_with_paint(grey, engine.live().paint, axis, index, engine.live().style.colour, 0.6f);
+            if (m.frozen)
+                tint_with_paint(grey, m.paint, axis, index, m.style.colour, 0.25f, factor);
+        tint_with_paint(grey, engine.live().paint, axis, index, engine.live().style.colour, 0.6f,
+                        factor);
         if (overlay && classified) {
-            const RgbImage cls = probability_slice(p, engine.volume().dims(), axis);
+            const RgbImage cls = probability_slice(p, picture, axis);
             for (std::size_t i = 0; i < grey.rgb.size(); ++i)
                 grey.rgb[i] = static_cast<std::uint8_t>(0.55f * grey.rgb[i] + 0.45f * cls.rgb[i]);
         }
@@ -86,12 +100,12 @@ void SlicerView::refresh_textures(const Engine& engine, std::size_t material, Cl
     if (classified_dirty) {
         // Before any weights the pane is dark grey, not the colour bar's blue, which would
         // read as "nothing here is material".
-        RgbImage cls =
-            probability_slice(p, engine.volume().dims(), axis, view == ClassifiedView::Uncertainty);
+        RgbImage cls = probability_slice(p, picture, axis, view == ClassifiedView::Uncertainty);
         if (!classified) std::fill(cls.rgb.begin(), cls.rgb.end(), std::uint8_t{40});
         untrained = !classified;
         const RgbImage barred = with_colour_bar(cls, view == ClassifiedView::Uncertainty);
         classified_size = {barred.width, barred.height};
+        classified_picture = {cls.width, cls.height};
         classified_texture.upload(barred);
         classified_dirty = false;
     }
@@ -133,7 +147,7 @@ bool SlicerView::draw(const Engine& engine, ImVec2 box, ClassifiedView view,
     const int lower = axis == 0 ? 1 : 0;  // the voxel axis along the texture's u
     // On screen the frame's right and up axes run across and up, in millimetres: a volume of
     // 0.5 x 0.5 x 3 mm voxels is not shown squashed.
-    const Spacing& sp = engine.volume().spacing();
+    const Spacing& sp = engine.voxels().spacing();
     const float mm[3] = {sp.x, sp.y, sp.z};
     const float across = float(frame.right == lower ? w : h) * mm[frame.right],
                 tall = float(frame.right == lower ? h : w) * mm[frame.up];
@@ -168,9 +182,12 @@ bool SlicerView::draw(const Engine& engine, ImVec2 box, ClassifiedView view,
     add_edge_labels(dl, frame, image_min, image_max);
     static constexpr const char* kPlanes[] = {"sagittal", "coronal", "axial"};
     static constexpr char kAxes[] = {'x', 'y', 'z'};
-    char label[64];
-    std::snprintf(label, sizeof label, "%s (%c)  %lld", kPlanes[static_cast<int>(plane)],
-                  kAxes[axis], static_cast<long long>(index));
+    char label[96];
+    // A plane shown from the overview says so until level 0's is in.
+    const bool coarse = shown_plane.shows(axis, index) && !shown_plane.full_resolution();
+    std::snprintf(label, sizeof label, "%s (%c)  %lld%s", kPlanes[static_cast<int>(plane)],
+                  kAxes[axis], static_cast<long long>(index),
+                  coarse ? "  (coarse: reading full resolution)" : "");
     dl->AddText({origin.x + 4, origin.y + 2}, IM_COL32(230, 230, 230, 255), label);
     dl->PopClipRect();
     classified_pane = classified_image = {};
@@ -179,14 +196,15 @@ bool SlicerView::draw(const Engine& engine, ImVec2 box, ClassifiedView view,
         const ImVec2 o2 = ImGui::GetCursorScreenPos();
         ImGui::Dummy(ImVec2(box.x / 2, box.y));
         // The classified texture is the slice with a colour bar to its right (with_colour_bar).
-        const float u_max = float(w) / float(classified_size[0]);
-        const float v_max = float(h) / float(classified_size[1]);
+        const float u_max = float(classified_picture[0]) / float(classified_size[0]);
+        const float v_max = float(classified_picture[1]) / float(classified_size[1]);
         // The classified pane is the slice pane scaled down just enough to leave room for the
         // bar, and shows what the slice pane shows: the same part of the slice (zoom and pan),
         // only smaller, so a zoomed-in spot can be read in both. The bar keeps the unzoomed
         // picture's height, its texels square: (W - w) across, h rows down.
         const float pane_w = box.x / 2, rest_h = size.y / zoom;
-        const float bar_at_full = float(classified_size[0] - w) * rest_h / float(h);
+        const float bar_at_full = float(classified_size[0] - classified_picture[0]) * rest_h /
+                                  float(classified_picture[1]);
         constexpr float kGap = 4;
         const float scale = std::max(0.1f, (pane_w - kGap) / (pane_w + bar_at_full));
         const float bar = bar_at_full * scale;

@@ -8,6 +8,7 @@
 
 #include <imgui.h>
 
+#include "trainer/engine/slice_plane.h"
 #include "trainer/window/gl_texture.h"
 #include "trainer/window/slice_orientation.h"
 #include "trainer/window/slicer_viewport.h"
@@ -19,15 +20,19 @@ class Engine;
 enum class ClassifiedView { SideBySide, Overlay, Uncertainty };
 
 struct SlicerView {
-    Plane plane = Plane::Axial;                // the anatomical plane it shows
-    int axis = 2;                              // the voxel axis normal to it (frame.normal)
-    SliceFrame frame;                          // how the slice is turned to show the plane
-    std::array<int, 2> classified_size{1, 1};  // the classified texture's, colour bar included
+    Plane plane = Plane::Axial;                   // the anatomical plane it shows
+    int axis = 2;                                 // the voxel axis normal to it (frame.normal)
+    SliceFrame frame;                             // how the slice is turned to show the plane
+    std::array<int, 2> classified_size{1, 1};     // the classified texture's, colour bar included
+    std::array<int, 2> classified_picture{1, 1};  // the slice's part of it
     // What Ctrl+wheel zooms between, and how far (screen pixels, each way) a pan may move the
     // slice: far enough to bring any corner of a 12x slice to the middle of an 8K screen.
     static constexpr float kMinZoom = 0.5f, kMaxZoom = 12.0f, kMaxPan = 16384.0f;
 
     std::int64_t index = 0;
+    // The voxels of the plane at `index` it shows: level 0's, or the overview's while level 0's
+    // is read (plane_loader.h); set before refresh_textures.
+    SlicePlane shown_plane;
     float zoom = 1.0f;
     ImVec2 pan{0, 0};
     bool paint_dirty = true;
@@ -62,6 +67,8 @@ struct SlicerView {
     // Zoom and pan clamped to the ranges above: from the wheel, a drag, or a saved session.
     void set_pose(float new_zoom, ImVec2 new_pan);
 
+    // Takes `next` as the plane shown, marking the textures dirty when it is another.
+    void show_plane(SlicePlane next);
     // `grey_window`: the values shown black and white (the window and level).
     void refresh_textures(const Engine& engine, std::size_t material, ClassifiedView view,
                           std::pair<float, float> grey_window);

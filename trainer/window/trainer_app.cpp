@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "common/features/feature_spec_text.h"
+#include "common/features/features.h"
 #include "common/session/session.h"
 #include "common/volume/orientation.h"
 #include "trainer/batch/exports.h"
@@ -79,6 +80,7 @@ TrainerApp::TrainerApp(std::unique_ptr<Engine> engine, WindowOptions options)
                                            : std::filesystem::path(options_.recent_file)) {
     pending_spec_ = engine_->spec();
     pending_hidden_ = engine_->options().hidden;
+    planes_ = std::make_unique<PlaneLoader>(engine_->voxels());
     reset_grey_window();
     if (!recent_.load_error().empty()) std::fprintf(stderr, "%s\n", recent_.load_error().c_str());
     present_volume(options_.view);
@@ -90,8 +92,8 @@ TrainerApp::~TrainerApp() = default;
 
 // Each slicer shows one anatomical plane, turned by the volume's voxel-to-world matrix.
 void TrainerApp::orient_slicers() {
-    const AxisCodes codes =
-        axis_codes(voxel_to_world(engine_->volume().orientation, engine_->volume().spacing()));
+    const AxisCodes codes = axis_codes(
+        voxel_to_world(engine_->voxels().overview().orientation, engine_->voxels().spacing()));
     for (int p = 0; p < 3; ++p) {
         SlicerView& s = slicers_[std::size_t(p)];
         s.plane = static_cast<Plane>(p);
@@ -362,6 +364,9 @@ void TrainerApp::jump_to_next_suggestion() {
         return refuse("paint some material first: suggestions lie near it");
     if (!engine_->live().weights)
         return refuse("no suggestions before the live material has weights");
+    // The second opinion trains on, and the ranking reads, the whole classified volume.
+    if (!engine_->voxels().held())
+        return refuse("no suggestions on a volume read in pieces: they rank the whole volume");
     const std::size_t strokes = engine_->live().strokes().size();
     if (suggestions_.empty() || next_suggestion_ >= suggestions_.size() ||
         suggested_for_strokes_ != strokes) {
@@ -385,7 +390,7 @@ void TrainerApp::jump_to_next_suggestion() {
 void TrainerApp::slice_sliders() {
     if (!section("Slices")) return;
     static constexpr const char* kPlanes[] = {"sagittal", "coronal", "axial"};
-    const Dims d = engine_->volume().dims();
+    const Dims d = engine_->dims();
     const std::int64_t n[3] = {d.x, d.y, d.z};
     for (int a = 0; a < 3; ++a) {
         int index = static_cast<int>(cursor_[a]);
@@ -405,7 +410,7 @@ void TrainerApp::slice_sliders() {
 
 // Window and level of the grey slices (display only), also Alt + drag on a slicer.
 void TrainerApp::grey_window_controls() {
-    const auto [min, max] = engine_->volume().value_range();
+    const auto [min, max] = engine_->voxels().overview().value_range();
     float level = grey_window_.level(), width = grey_window_.width();
     const float range = std::max(max - min, 1e-6f);
     ImGui::SetNextItemWidth(em(5.5f));
@@ -508,9 +513,8 @@ void TrainerApp::mask_import() {
     ImGui::SameLine();
     if (!ImGui::Button("paint from mask")) return;
     try {
-        engine_->paint(
-            strokes_from_mask_file(mask_path_.data(), engine_->volume().dims(), LoadOptions{}),
-            false);
+        engine_->paint(strokes_from_mask_file(mask_path_.data(), engine_->dims(), LoadOptions{}),
+                       false);
         message_ = std::string("painted from ") + mask_path_.data();
         unsaved_ = true;
         mark_all(true, false);
@@ -535,11 +539,12 @@ void TrainerApp::slicers_window(ImVec2 origin, ImVec2 area) {
                      ImGuiWindowFlags_NoBackground);
     const float readout = ImGui::GetTextLineHeightWithSpacing();  // the line along the foot
     const ImVec2 inner{area.x - 8, area.y - 8 - readout};
-    const std::array<bool, 3> shown = slicers_to_show(engine_->volume().dims());
+    const std::array<bool, 3> shown = slicers_to_show(engine_->dims());
     const int count = static_cast<int>(std::count(shown.begin(), shown.end(), true));
     const SlicerGrid grid =
         choose_slicer_grid(inner, count, view_ == ClassifiedView::Overlay ? 1.1f : 2.2f);
     std::optional<std::array<std::int64_t, 3>> under_cursor;
+    const SlicePlane* hovered_plane = nullptr;
     int cell = 0;
     for (SlicerView& s : slicers_) {
         s.shown = shown[std::size_t(s.axis)];
@@ -549,17 +554,23 @@ void TrainerApp::slicers_window(ImVec2 origin, ImVec2 area) {
         ++cell;
         ImGui::SetCursorScreenPos(
             {origin.x + 4 + float(column) * grid.cell.x, origin.y + 4 + float(row) * grid.cell.y});
+        s.show_plane(
+            planes_->plane(s.axis, s.axis, s.index, voxel_reach(engine_->spec().inputs())));
         s.refresh_textures(*engine_, shown_material_, view_, {grey_window_.lo, grey_window_.hi});
         std::optional<std::array<std::int64_t, 3>> marker;
         if (shown_suggestion_) marker = shown_suggestion_->voxel;
         const bool hovered =
             s.draw(*engine_, {grid.cell.x - 4, grid.cell.y - 4}, view_, cursor_, marker);
-        if (hovered) under_cursor = s.voxel_at(*engine_, ImGui::GetIO().MousePos);
+        if (hovered) {
+            under_cursor = s.voxel_at(*engine_, ImGui::GetIO().MousePos);
+            hovered_plane = &s.shown_plane;
+        }
         handle_slicer_input(s, hovered);
         ImGui::PopID();
     }
+    if (const std::string why = planes_->take_error(); !why.empty()) message_ = why;
     if (under_cursor) {  // what is under the cursor, along the window's foot
-        const std::string line = voxel_readout(*engine_, *under_cursor);
+        const std::string line = voxel_readout(*engine_, *under_cursor, hovered_plane);
         ImGui::GetWindowDrawList()->AddText({origin.x + 6, origin.y + area.y - readout},
                                             IM_COL32(240, 240, 200, 255), line.c_str());
     }
@@ -570,7 +581,7 @@ void TrainerApp::slicers_window(ImVec2 origin, ImVec2 area) {
 // The brush never exceeds what the engine accepts (max_stroke_radius, strokes.h): on a small
 // volume the slider stops at its largest extent.
 float TrainerApp::max_brush() const {
-    return std::min(40.0f, static_cast<float>(max_stroke_radius(engine_->volume().dims())));
+    return std::min(40.0f, static_cast<float>(max_stroke_radius(engine_->dims())));
 }
 
 void TrainerApp::handle_keys() {
@@ -603,7 +614,7 @@ void TrainerApp::handle_slicer_input(SlicerView& s, bool hovered) {
         if (io.KeyCtrl) {
             s.set_pose(s.zoom * std::pow(1.15f, float(clicks)), s.pan);
         } else {
-            const Dims d = engine_->volume().dims();
+            const Dims d = engine_->dims();
             const std::int64_t n[3] = {d.x, d.y, d.z};
             auto c = cursor_;
             c[s.axis] = std::clamp<std::int64_t>(c[s.axis] + clicks, 0, n[s.axis] - 1);
@@ -614,7 +625,7 @@ void TrainerApp::handle_slicer_input(SlicerView& s, bool hovered) {
         s.set_pose(s.zoom, {s.pan.x + io.MouseDelta.x, s.pan.y + io.MouseDelta.y});
     }
     if (io.KeyAlt && left) {  // window and level, as the radiology viewers' drag: no paint
-        const auto [min, max] = engine_->volume().value_range();
+        const auto [min, max] = engine_->voxels().overview().value_range();
         grey_window_ = dragged(grey_window_, io.MouseDelta.x, io.MouseDelta.y, max - min);
         mark_all(true, false);
         return;
@@ -741,7 +752,7 @@ void TrainerApp::load() {
     try {
         const Session session = load_session(options_.session_path);
         try {
-            adopt(Engine::restore(engine_->shared_volume(), session));
+            adopt(Engine::restore(engine_->voxels(), session));
         } catch (const SessionError& e) {  // what does not fit this volume, without the file
             throw SessionError(options_.session_path + ": " + e.what());
         }
@@ -756,6 +767,8 @@ void TrainerApp::load() {
 void TrainerApp::adopt(std::unique_ptr<Engine> engine) {
     const bool was_training = engine_->training();
     forget_suggestions();  // its second network was made for the old engine
+    if (&engine->voxels().source() != &engine_->voxels().source())
+        planes_ = std::make_unique<PlaneLoader>(engine->voxels());
     engine_ = std::move(engine);
     if (was_training) engine_->start_training();
     pending_spec_ = engine_->spec();

@@ -22,6 +22,7 @@
 #include "trainer/corrective/suggester.h"
 #include "trainer/window/background_job.h"
 #include "trainer/window/pane_mode.h"
+#include "trainer/window/plane_loader.h"
 #include "trainer/window/recent_volumes.h"
 #include "trainer/window/serve_control.h"
 #include "trainer/window/slicer_view.h"
@@ -146,6 +147,7 @@ class TrainerApp {
 
     // What the UI remembers between frames.
     std::array<SlicerView, 3> slicers_;
+    std::unique_ptr<PlaneLoader> planes_;   // the engine's: made anew with each volume
     std::array<std::int64_t, 3> cursor_{};  // the voxel where the three planes meet
     DisplayWindow grey_window_;             // of the grey slices: display only
     std::array<char, 512> mask_path_{};     // the panel's "paint from mask" field
@@ -169,8 +171,8 @@ class TrainerApp {
     std::optional<Suggestion> shown_suggestion_;  // the marker on the slicers
 
     RecentVolumes recent_;
-    std::unique_ptr<BackgroundJob> job_;             // opening a volume or exporting; one at a time
-    bool resume_training_after_job_ = false;         // an export paused it
+    std::unique_ptr<BackgroundJob> job_;      // opening a volume or exporting; one at a time
+    bool resume_training_after_job_ = false;  // an export paused it
     std::string export_base_;  // folder/name of the last export, where the next dialog starts
     // An export whose files exist already, waiting for "overwrite" or "cancel".
     std::optional<std::vector<std::string>> export_would_overwrite_;

@@ -226,7 +226,7 @@ void TrainerApp::adopt_volume(std::unique_ptr<Engine> engine, const std::string&
     options_.session_path = session_path;
     adopt(std::move(engine));
     present_volume(view);
-    std::printf("%s\n", describe(engine_->volume()).c_str());
+    std::printf("%s\n", describe(engine_->voxels()).c_str());
 }
 
 // What a volume shown anew starts from, at start-up and after opening one: the slicers oriented
@@ -234,7 +234,7 @@ void TrainerApp::adopt_volume(std::unique_ptr<Engine> engine, const std::string&
 // window's title name it.
 void TrainerApp::present_volume(const std::optional<SessionView>& view) {
     orient_slicers();
-    const Dims d = engine_->volume().dims();
+    const Dims d = engine_->dims();
     set_cursor({d.x / 2, d.y / 2, d.z / 2});
     for (SlicerView& s : slicers_) {
         s.zoom = 1;
@@ -421,7 +421,7 @@ SessionView TrainerApp::view_state() const {
 // A view saved for this volume; what no longer fits it (a slice past the end, a material that
 // is gone) is clamped rather than refused, since the rest of the view is still worth having.
 void TrainerApp::restore_view(const SessionView& v) {
-    const Dims d = engine_->volume().dims();
+    const Dims d = engine_->dims();
     const std::int64_t n[3] = {d.x, d.y, d.z};
     auto c = v.cursor;
     for (int a = 0; a < 3; ++a) c[a] = std::clamp<std::int64_t>(c[a], 0, n[a] - 1);

@@ -1,0 +1,49 @@
+#include "trainer/engine/slice_plane.h"
+
+#include <algorithm>
+
+#include "common/classify/slice_geometry.h"
+#include "common/volume/volume_window.h"
+
+namespace volpaint {
+
+namespace {
+// The slice's two in-plane axes (u fastest), as classify_slice lays them out.
+std::array<int, 2> in_plane_axes(int axis) {
+    return {axis == 0 ? 1 : 0, axis == 2 ? 1 : 2};
+}
+}  // namespace
+
+SlicePlane full_plane(const EngineVolume& volume, int axis, std::int64_t index,
+                      std::int64_t reach) {
+    if (volume.held()) return {axis, index, volume.shared_volume(), index, {1, 1, 1}};
+    auto window = std::make_shared<const Volume>(
+        read_window(volume.source(), plane_box(volume.dims(), axis, index), reach));
+    const std::int64_t local = index - window->placement.origin[std::size_t(axis)];
+    return {axis, index, std::move(window), local, {1, 1, 1}};
+}
+
+SlicePlane overview_plane(const EngineVolume& volume, int axis, std::int64_t index) {
+    if (volume.held()) return full_plane(volume, axis, index, 0);
+    const auto f = volume.overview_factor();
+    const Dims& od = volume.overview().dims();
+    const std::int64_t extent[3] = {od.x, od.y, od.z};
+    const std::int64_t local =
+        std::clamp<std::int64_t>(index / f[std::size_t(axis)], 0, extent[axis] - 1);
+    return {axis, index, volume.shared_overview(), local, f};
+}
+
+std::array<std::int64_t, 2> picture_size(const SlicePlane& plane) {
+    return slice_size(plane.voxels->dims(), plane.axis);
+}
+
+std::array<int, 2> picture_factor(const SlicePlane& plane) {
+    const auto [ua, va] = in_plane_axes(plane.axis);
+    return {plane.factor[std::size_t(ua)], plane.factor[std::size_t(va)]};
+}
+
+RgbImage grey_plane(const SlicePlane& plane, std::pair<float, float> range) {
+    return grey_slice(*plane.voxels, plane.axis, plane.local_index, range);
+}
+
+}  // namespace volpaint
