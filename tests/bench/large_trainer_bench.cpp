@@ -42,7 +42,7 @@ void picture(const Engine& engine, const SlicePlane& plane) {
     const auto [w, h] = picture_size(plane);
     std::vector<float> p(static_cast<std::size_t>(w * h));
     if (engine.classify_plane(0, plane, p))
-        (void)probability_slice(p, plane.voxels->dims(), plane.axis);
+        (void)probability_slice(p, picture_dims(plane), plane.axis);
 }
 
 struct Figures {

@@ -319,8 +319,7 @@ bool Engine::classify_plane(std::size_t material, const SlicePlane& plane,
                             std::span<float> out) const {
     const auto& w = materials_.at(material).weights;
     if (!w) return false;
-    volpaint::classify_slice(*plane.voxels, spec_, *w, plane.axis, plane.local_index, out,
-                             {.threads = 1});
+    classify_picture(plane, spec_, *w, out);
     return true;
 }
 

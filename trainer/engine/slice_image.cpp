@@ -60,14 +60,15 @@ std::array<std::uint8_t, 3> uncertainty_colour(float p) {
 }
 
 RgbImage grey_slice(const Volume& volume, int axis, std::int64_t index,
-                    std::pair<float, float> range) {
-    const auto [w, h] = slice_size(volume.dims(), axis);
+                    std::pair<float, float> range, int stride) {
+    const auto [sw, sh] = slice_size(volume.dims(), axis);
+    const std::int64_t k = std::max(1, stride), w = (sw + k - 1) / k, h = (sh + k - 1) / k;
     RgbImage img(static_cast<int>(w), static_cast<int>(h));
     const auto [lo, hi] = range;
     const float scale = hi > lo ? 255.0f / (hi - lo) : 0.0f;
     for (std::int64_t v = 0; v < h; ++v)
         for (std::int64_t u = 0; u < w; ++u) {
-            const auto [x, y, z] = slice_voxel(axis, index, u, v);
+            const auto [x, y, z] = slice_voxel(axis, index, u * k, v * k);
             std::uint8_t* px = img.pixel(static_cast<int>(u), static_cast<int>(h - 1 - v));
             for (int c = 0; c < 3; ++c)
                 px[c] = to_byte((volume.at(x, y, z, c % volume.channels()) - lo) * scale);

@@ -27,8 +27,9 @@ std::array<std::uint8_t, 3> probability_colour(float p);
 std::array<std::uint8_t, 3> uncertainty_colour(float p);
 
 // The grey slice, windowed to `range` (lo, hi): the engine's display_range(), computed once.
+// With `stride`, every stride-th voxel along the slice's two axes.
 RgbImage grey_slice(const Volume& volume, int axis, std::int64_t index,
-                    std::pair<float, float> range);
+                    std::pair<float, float> range, int stride = 1);
 // Whether slice pixel (u, v) lies on a stripe of the hatching that marks "not material" paint:
 // diagonal bands two voxels wide, two apart.
 inline bool on_hatch_stripe(std::int64_t u, std::int64_t v) {

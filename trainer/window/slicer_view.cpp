@@ -61,25 +61,64 @@ std::optional<std::array<std::int64_t, 3>> SlicerView::voxel_at(const Engine& en
     return voxel_of(p);
 }
 
+int SlicerView::stride_for(const Engine& engine) const {
+    if (engine.voxels().held()) return 1;
+    const auto [w, h] = extent(engine);
+    const float pixels = std::max(image_max.x - image_min.x, image_max.y - image_min.y);
+    return picture_stride(std::max(w, h), pixels);
+}
+
 void SlicerView::show_plane(SlicePlane next) {
     const SlicePlane& now = shown_plane;
     if (next.voxels == now.voxels && next.axis == now.axis && next.index == now.index &&
-        next.local_index == now.local_index)
+        next.local_index == now.local_index && next.stride == now.stride)
         return;
     shown_plane = std::move(next);
     paint_dirty = classified_dirty = true;
 }
 
+// Whether the shown plane is classified on the background thread: a level-0 plane of a volume read
+// in pieces (held volumes' slices and overview planes take milliseconds).
+bool classified_in_background(const Engine& engine, const SlicePlane& plane) {
+    return !engine.voxels().held() && plane.full_resolution();
+}
+
 void SlicerView::refresh_textures(const Engine& engine, std::size_t material, ClassifiedView view,
-                                  std::pair<float, float> grey_window) {
+                                  std::pair<float, float> grey_window,
+                                  PlaneClassifier& background) {
     const bool overlay = view == ClassifiedView::Overlay;
-    if (!paint_dirty && !classified_dirty) return;
     if (!shown_plane.shows(axis, index)) show_plane(full_plane(engine.voxels(), axis, index, 0));
     const std::size_t shown = std::min(material, engine.materials().size() - 1);
     const auto [w, h] = picture_size(shown_plane);
-    const Dims picture = shown_plane.voxels->dims();
-    std::vector<float> p(static_cast<std::size_t>(w * h), 0.0f);
-    const bool classified = engine.classify_plane(shown, shown_plane, p);
+    const Dims picture = picture_dims(shown_plane);
+    if (auto r = background.take(axis); r && r->plane.voxels == shown_plane.voxels &&
+                                        r->plane.index == shown_plane.index &&
+                                        r->plane.stride == shown_plane.stride) {
+        probability = std::move(r->probability);
+        classified = true;
+        classifying = false;
+        classified_dirty = true;  // show it
+        if (engine.materials()[shown].weights &&
+            r->weights != engine.materials()[shown].weights) {  // newer ones came meanwhile
+            background.request(axis, shown_plane, engine.spec(), engine.materials()[shown].weights);
+            classifying = true;
+        }
+    } else if (classified_dirty && classified_in_background(engine, shown_plane) &&
+               engine.materials()[shown].weights) {
+        if (probability.size() != std::size_t(w * h)) classified = false;  // another plane's
+        if (!classifying || !classified) {
+            background.request(axis, shown_plane, engine.spec(), engine.materials()[shown].weights);
+            classifying = true;
+        }
+        if (classified) classified_dirty = false;  // the last picture stays until the new one
+    } else if (classified_dirty) {
+        probability.assign(std::size_t(w * h), 0.0f);
+        classified = engine.classify_plane(shown, shown_plane, probability);
+        classifying = false;
+    }
+    if (!paint_dirty && !classified_dirty) return;
+    if (probability.size() != std::size_t(w * h)) probability.assign(std::size_t(w * h), 0.0f);
+    const std::vector<float>& p = probability;
     if (paint_dirty || (classified_dirty && overlay)) {
         // Frozen materials' paint stays in view, dimmed, beneath the live material's.
         RgbImage grey = grey_plane(shown_plane, grey_window);
@@ -102,7 +141,7 @@ void SlicerView::refresh_textures(const Engine& engine, std::size_t material, Cl
         // read as "nothing here is material".
         RgbImage cls = probability_slice(p, picture, axis, view == ClassifiedView::Uncertainty);
         if (!classified) std::fill(cls.rgb.begin(), cls.rgb.end(), std::uint8_t{40});
-        untrained = !classified;
+        untrained = !engine.materials()[shown].weights;
         const RgbImage barred = with_colour_bar(cls, view == ClassifiedView::Uncertainty);
         classified_size = {barred.width, barred.height};
         classified_picture = {cls.width, cls.height};

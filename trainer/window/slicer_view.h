@@ -10,6 +10,7 @@
 
 #include "trainer/engine/slice_plane.h"
 #include "trainer/window/gl_texture.h"
+#include "trainer/window/plane_classifier.h"
 #include "trainer/window/slice_orientation.h"
 #include "trainer/window/slicer_viewport.h"
 
@@ -38,6 +39,11 @@ struct SlicerView {
     bool paint_dirty = true;
     bool classified_dirty = true;
     bool untrained = true;  // the shown material has no weights yet
+    // The shown plane's classification (picture_size), when `classified` says it is one; while a
+    // level-0 plane of a volume read in pieces is classified in the background, the last one.
+    std::vector<float> probability;
+    bool classified = false;
+    bool classifying = false;  // a background classification of the shown plane is under way
     GlTexture slice_texture, classified_texture;
     ImVec2 image_min{0, 0}, image_max{0, 0};  // where the slice was drawn last frame
     ScreenRect pane;                          // the slice pane it was drawn in
@@ -67,11 +73,15 @@ struct SlicerView {
     // Zoom and pan clamped to the ranges above: from the wheel, a drag, or a saved session.
     void set_pose(float new_zoom, ImVec2 new_pan);
 
+    // The picture stride for a level-0 plane of a volume read in pieces at this zoom (1 where the
+    // volume is held): one picture pixel per screen pixel of last frame's image.
+    int stride_for(const Engine& engine) const;
     // Takes `next` as the plane shown, marking the textures dirty when it is another.
     void show_plane(SlicePlane next);
     // `grey_window`: the values shown black and white (the window and level).
+    // `background` classifies level-0 planes of a volume read in pieces.
     void refresh_textures(const Engine& engine, std::size_t material, ClassifiedView view,
-                          std::pair<float, float> grey_window);
+                          std::pair<float, float> grey_window, PlaneClassifier& background);
     // Draws the slice (and, side by side, its classification) into a box; returns true if hovered.
     // A marker (the suggested next stroke) shows as a ring when it lies on this slice.
     bool draw(const Engine& engine, ImVec2 box, ClassifiedView view,

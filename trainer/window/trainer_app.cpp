@@ -554,9 +554,12 @@ void TrainerApp::slicers_window(ImVec2 origin, ImVec2 area) {
         ++cell;
         ImGui::SetCursorScreenPos(
             {origin.x + 4 + float(column) * grid.cell.x, origin.y + 4 + float(row) * grid.cell.y});
-        s.show_plane(
-            planes_->plane(s.axis, s.axis, s.index, voxel_reach(engine_->spec().inputs())));
-        s.refresh_textures(*engine_, shown_material_, view_, {grey_window_.lo, grey_window_.hi});
+        SlicePlane plane =
+            planes_->plane(s.axis, s.axis, s.index, voxel_reach(engine_->spec().inputs()));
+        if (plane.full_resolution()) plane.stride = s.stride_for(*engine_);
+        s.show_plane(std::move(plane));
+        s.refresh_textures(*engine_, shown_material_, view_, {grey_window_.lo, grey_window_.hi},
+                           classifier_);
         std::optional<std::array<std::int64_t, 3>> marker;
         if (shown_suggestion_) marker = shown_suggestion_->voxel;
         const bool hovered =

@@ -148,6 +148,7 @@ class TrainerApp {
     // What the UI remembers between frames.
     std::array<SlicerView, 3> slicers_;
     std::unique_ptr<PlaneLoader> planes_;   // the engine's: made anew with each volume
+    PlaneClassifier classifier_;            // level-0 planes of a volume read in pieces
     std::array<std::int64_t, 3> cursor_{};  // the voxel where the three planes meet
     DisplayWindow grey_window_;             // of the grey slices: display only
     std::array<char, 512> mask_path_{};     // the panel's "paint from mask" field
