@@ -4,27 +4,11 @@
 #include <limits>
 
 #include "common/base/volume_error.h"
+#include "common/volume/file_axes.h"
 #include "common/volume/read_checks.h"
-#include "common/volume/reorient.h"
 #include "common/volume/volume_limits.h"
 
 namespace volpaint {
-
-namespace {
-
-std::int64_t extent(const Dims& d, int axis) {
-    return axis == 0 ? d.x : axis == 1 ? d.y : d.z;
-}
-
-// Swaps the bytes of each `element`-byte value in place.
-void swap_elements(std::span<std::byte> bytes, std::size_t element) {
-    if (element < 2) return;
-    for (std::size_t at = 0; at + element <= bytes.size(); at += element)
-        std::reverse(bytes.begin() + static_cast<std::ptrdiff_t>(at),
-                     bytes.begin() + static_cast<std::ptrdiff_t>(at + element));
-}
-
-}  // namespace
 
 FileVoxelSource::FileVoxelSource(const VoxelFileLayout& file, bool keep_file_axes,
                                  FileAccess access)
@@ -41,17 +25,12 @@ FileVoxelSource::FileVoxelSource(const VoxelFileLayout& file, bool keep_file_axe
                              "the " + std::to_string(bytes) + " bytes of voxels at offset " +
                                  std::to_string(file.offset) + " that " + file.name + " declares",
                              access);
-    const std::array<std::int64_t, 3> file_step{1, file.dims.x, file.dims.x * file.dims.y};
-    std::optional<RasReordering> r;
-    if (!keep_file_axes) r = closest_ras_reordering(file.orientation, file.spacing, file.dims);
-    const AxisCodes order = r ? r->order : AxisCodes{};
-    for (int c = 0; c < 3; ++c) {
-        step_[order.world[c]] = order.negative[c] ? -file_step[c] : file_step[c];
-        if (order.negative[c]) base_ += (extent(file.dims, c) - 1) * file_step[c];
-    }
-    layout_.spacing = r ? r->spacing : file.spacing;
-    layout_.orientation = r ? r->orientation : file.orientation;
-    const Dims dims = r ? r->dims : file.dims;
+    const FileAxes axes = file_axes(file, keep_file_axes);
+    base_ = axes.base;
+    step_ = axes.step;
+    layout_.spacing = axes.spacing;
+    layout_.orientation = axes.orientation;
+    const Dims dims = axes.dims;
     layout_.levels = {SourceLevel{.dims = dims, .factor = {1, 1, 1}, .chunk = {64, 64, 64}}};
 }
 

@@ -23,12 +23,16 @@ bool is_source_type(DataType type) {
     }
 }
 
-std::optional<VoxelFileLayout> nifti_voxel_file(const std::string& path) {
-    if (path.ends_with(".gz")) return std::nullopt;
+namespace {
+
+// The layout of a single file or pair; `gzip`: also where the header or the voxels are
+// compressed (offsets then count inflated bytes).
+std::optional<VoxelFileLayout> nifti_layout(const std::string& path, bool gzip) {
+    if (!gzip && path.ends_with(".gz")) return std::nullopt;
     const bool is_img = is_nifti_image_half(path);
     const std::string header_path = is_img ? nifti_pair_partner(path, ".img", ".hdr") : path;
     ByteStream header = ByteStream::open_file(header_path);
-    if (header.compressed()) return std::nullopt;
+    if (!gzip && header.compressed()) return std::nullopt;
     const auto header_bytes = read_nifti_header_bytes(header);
     if (is_analyze_header(header_bytes)) return std::nullopt;  // ITK's conventions: read whole
     const NiftiHeader h = parse_nifti_header(header_bytes, header_path);
@@ -36,7 +40,7 @@ std::optional<VoxelFileLayout> nifti_voxel_file(const std::string& path) {
     const std::string data_file =
         h.single_file ? header_path
                       : (is_img ? path : nifti_pair_partner(header_path, ".hdr", ".img"));
-    if (!is_source_type(type) || data_file.ends_with(".gz")) return std::nullopt;
+    if (!is_source_type(type) || (!gzip && data_file.ends_with(".gz"))) return std::nullopt;
     return VoxelFileLayout{.name = header_path,
                            .data_file = data_file,
                            .offset = h.single_file ? static_cast<std::uint64_t>(h.vox_offset) : 0,
@@ -47,6 +51,16 @@ std::optional<VoxelFileLayout> nifti_voxel_file(const std::string& path) {
                            .spacing = nifti_spacing(h),
                            .orientation = h.orientation,
                            .map = {h.scl_slope, h.scl_inter}};
+}
+
+}  // namespace
+
+std::optional<VoxelFileLayout> nifti_voxel_file(const std::string& path) {
+    return nifti_layout(path, false);
+}
+
+std::optional<VoxelFileLayout> gzip_nifti_voxel_file(const std::string& path) {
+    return nifti_layout(path, true);
 }
 
 }  // namespace volpaint

@@ -31,6 +31,9 @@ bool is_source_type(DataType type);
 
 // .nii (uncompressed), or a .hdr/.img pair whose image half is uncompressed.
 std::optional<VoxelFileLayout> nifti_voxel_file(const std::string& path);
+// The same, compressed or not: data_file may be gzip, the offset then counting inflated bytes
+// (what a streamed reader, streamed_nifti_source.h, skips).
+std::optional<VoxelFileLayout> gzip_nifti_voxel_file(const std::string& path);
 // A raw file and its JSON sidecar (raw_sidecar.h).
 std::optional<VoxelFileLayout> raw_voxel_file(const std::string& sidecar_path,
                                               bool allow_outside_data_files);

@@ -6,14 +6,19 @@
 #include <cstring>
 #include <filesystem>
 #include <limits>
+#include <memory>
+#include <optional>
 
 #include "common/base/volume_error.h"
 #include "common/volume/bdv_writer.h"
 #include "common/volume/brick_grid.h"
+#include "common/volume/memory_budget.h"
 #include "common/volume/open_source.h"
 #include "common/volume/pyramid.h"
 #include "common/volume/read_checks.h"
 #include "common/volume/read_values.h"
+#include "common/volume/streamed_nifti_source.h"
+#include "common/volume/voxel_file_layout.h"
 #include "trainer/batch/progress_reporter.h"
 
 namespace volpaint {
@@ -37,14 +42,17 @@ struct Encoding {
     bool quantised = false;
 };
 
-// One pass over the values, brick by brick.
-Encoding encoding_for(const VoxelSource& source) {
+// One pass over the values, chunk by chunk in the order the write reads them (a streamed
+// source is then inflated once for it).
+Encoding encoding_for(const VoxelSource& source, const BdvWriteOptions& options,
+                      const std::function<void(double)>& progress) {
     bool integers = true;
     float lo = std::numeric_limits<float>::max(), hi = std::numeric_limits<float>::lowest();
-    const BrickGrid grid(source.layout().dims());
+    const Dims& dims = source.layout().dims();
+    const std::int64_t chunks = BrickGrid(dims, options.chunk).brick_count();
     std::vector<float> values;
-    for (std::int64_t i = 0; i < grid.brick_count(); ++i) {
-        const VoxelBox box = grid.box(grid.unlinear(i));
+    for (std::int64_t i = 0; i < chunks; ++i) {
+        const VoxelBox box = bdv_chunk_box(dims, i, options);
         values.resize(static_cast<std::size_t>(box.count()));
         read_values(source, 0, box, values);
         for (const float v : values) {
@@ -53,6 +61,7 @@ Encoding encoding_for(const VoxelSource& source) {
             hi = std::max(hi, v);
             integers = integers && v == std::round(v);
         }
+        progress(static_cast<double>(i + 1) / static_cast<double>(chunks));
     }
     if (lo > hi) lo = hi = 0;  // nothing finite
     if (integers && lo >= 0 && hi <= 65535) return {DataType::UInt16, {}, false};
@@ -101,16 +110,48 @@ class EncodedSource final : public VoxelSource {
     SourceLayout layout_;
 };
 
-void write_with_progress(const VoxelSource& source, const std::string& output) {
-    std::printf("writing %s and %s\n", output.c_str(), bdv_hdf5_path(output).c_str());
-    {
-        ProgressStep step("BigDataViewer pyramid");
-        write_bdv(source, output, [&step](double fraction) { step.update(fraction); });
+bool is_gzip_nifti(const std::string& path) {
+    return path.ends_with(".nii.gz") || path.ends_with(".img.gz") || path.ends_with(".hdr.gz");
+}
+
+struct OpenedInput {
+    std::unique_ptr<VoxelSource> source;
+    BdvWriteOptions options;
+    bool streamed = false;
+};
+
+// A .nii.gz over the memory budget is inflated front to back, the write following its planes
+// (one slab of kBrickEdge file planes held); every other input is opened as everywhere else, under
+// the budget (a file larger than it is then read with pread, not mapped: its mapped pages would
+// count as this process's memory).
+OpenedInput open_input(const std::string& input, const LoadOptions& load) {
+    OpenedInput opened;
+    if (is_gzip_nifti(input)) {
+        if (const auto file = gzip_nifti_voxel_file(input)) {
+            const std::uint64_t stored = static_cast<std::uint64_t>(file->dims.count()) *
+                                         std::uint64_t(file->channels) * element_bytes(file->type);
+            if (stored > memory_budget_of(load)) {
+                auto streamed = std::make_unique<StreamedNiftiSource>(input, load.keep_file_axes);
+                opened.options.slab_axis = streamed->plane_axis();
+                opened.options.slab_descending = streamed->planes_descending();
+                opened.source = std::move(streamed);
+                opened.streamed = true;
+                return opened;
+            }
+        }
     }
-    const auto levels = pyramid_dims(source.layout().dims());
-    std::printf("wrote %s: %s, %zu levels, the top %s\n", output.c_str(),
-                to_string(source.layout().dims()).c_str(), levels.size(),
-                to_string(levels.back()).c_str());
+    LoadOptions options = load;
+    // A .nii.gz that cannot be streamed (a stored type the sources do not present) is loaded
+    // whole whatever the budget: converting is how such a file becomes one read in pieces.
+    if (is_gzip_nifti(input)) options.memory_budget = std::numeric_limits<std::uint64_t>::max();
+    opened.source = open_source(input, options);
+    return opened;
+}
+
+std::string summary_of(const std::string& output, const SourceLayout& layout) {
+    const auto levels = pyramid_dims(layout.dims());
+    return "wrote " + output + ": " + to_string(layout.dims()) + ", " +
+           std::to_string(levels.size()) + " levels, the top " + to_string(levels.back());
 }
 
 }  // namespace
@@ -128,27 +169,67 @@ std::string default_bdv_output(const std::string& input) {
     return path.string() + (input.ends_with(".xml") ? "-bdv.xml" : ".xml");
 }
 
-void convert_to_bdv(const std::string& input, const std::string& output, const LoadOptions& load) {
-    const std::string out = output.empty() ? default_bdv_output(input) : output;
+BdvConversion convert_to_bdv(const std::string& input, const std::string& output,
+                             const LoadOptions& load, const ConvertProgress& progress,
+                             const std::atomic<bool>* stop) {
+    BdvConversion result;
+    result.output = output.empty() ? default_bdv_output(input) : output;
+    const std::string& out = result.output;
     if (!out.ends_with(".xml"))
         throw VolumeError(out, "a BigDataViewer output is an .xml (its .h5 goes beside it)");
     if (std::filesystem::absolute(out) == std::filesystem::absolute(input))
         throw VolumeError(out, "is the input itself");
-    // Converting is how a file that cannot be read in pieces (a .nii.gz) is made one that can:
-    // such a file is loaded whole whatever the memory budget (the memory limit still holds).
-    LoadOptions whole = load;
-    whole.memory_budget = std::numeric_limits<std::uint64_t>::max();
-    const auto source = open_source(input, whole);
-    if (bdv_holds(source->layout())) return write_with_progress(*source, out);
-    if (source->layout().channels != 1)
-        throw VolumeError(input, std::to_string(source->layout().channels) +
+    const auto report = [&](const std::string& step) {
+        return [&, step](double fraction) {
+            if (stop && stop->load()) throw ConversionStopped();
+            if (progress) progress(step, fraction);
+        };
+    };
+    OpenedInput opened = open_input(input, load);
+    result.streamed = opened.streamed;
+    const VoxelSource& source = *opened.source;
+    if (!bdv_holds(source.layout()) && source.layout().channels != 1)
+        throw VolumeError(input, std::to_string(source.layout().channels) +
                                      " channels; BigDataViewer's HDF5 holds one channel");
-    const Encoding encoding = encoding_for(*source);
-    if (encoding.quantised)
-        std::printf("%s holds non-integer values: quantised to 16 bits over %g..%g (step %g)\n",
-                    input.c_str(), encoding.map.inter,
-                    encoding.map.inter + 65535.0 * encoding.map.slope, encoding.map.slope);
-    write_with_progress(EncodedSource(*source, encoding), out);
+    std::optional<EncodedSource> encoded;
+    if (!bdv_holds(source.layout())) {
+        const Encoding encoding =
+            encoding_for(source, opened.options, report("finding the range of values"));
+        if (encoding.quantised) {
+            char note[256];
+            std::snprintf(note, sizeof note,
+                          "%s holds non-integer values: quantised to 16 bits over %g..%g (step %g)",
+                          input.c_str(), encoding.map.inter,
+                          encoding.map.inter + 65535.0 * encoding.map.slope, encoding.map.slope);
+            result.notes.emplace_back(note);
+        }
+        encoded.emplace(source, encoding);
+    }
+    const VoxelSource& written = encoded ? static_cast<const VoxelSource&>(*encoded) : source;
+    write_bdv(written, out, report("BigDataViewer pyramid"), opened.options);
+    result.summary = summary_of(out, written.layout());
+    return result;
+}
+
+void convert_to_bdv(const std::string& input, const std::string& output, const LoadOptions& load) {
+    const std::string out = output.empty() ? default_bdv_output(input) : output;
+    std::printf("writing %s and %s\n", out.c_str(), bdv_hdf5_path(out).c_str());
+    std::optional<ProgressStep> step;
+    std::string step_name;
+    const BdvConversion result =
+        convert_to_bdv(input, out, load, [&](const std::string& name, double fraction) {
+            if (name != step_name) {
+                step.reset();
+                step.emplace(name);
+                step_name = name;
+            }
+            step->update(fraction);
+        });
+    step.reset();
+    if (result.streamed)
+        std::printf("%s was inflated front to back, a slab of planes at a time\n", input.c_str());
+    for (const auto& note : result.notes) std::printf("%s\n", note.c_str());
+    std::printf("%s\n", result.summary.c_str());
 }
 
 }  // namespace volpaint

@@ -1,0 +1,29 @@
+#pragma once
+// Where the pyramid cache of a file that has only level 0 lives, and which input it was made
+// from. Beside the input when its folder is writable (NAME.pyramid.xml + NAME.pyramid.h5, NAME
+// the input's whole file name), else under $XDG_CACHE_HOME/volpaint/pyramids (default
+// ~/.cache/volpaint/pyramids), named after the input's absolute path. Either way the cache
+// records the input's identity (absolute path, size, modification time), so a changed input is
+// never served a stale pyramid.
+#include <filesystem>
+#include <string>
+
+namespace volpaint {
+
+// $XDG_CACHE_HOME/volpaint/pyramids, else $HOME/.cache/volpaint/pyramids. Throws VolumeError
+// naming `input` when neither variable is set.
+std::filesystem::path user_pyramid_cache_dir(const std::string& input);
+
+// The cache's XML for `input` under `cache_dir`: NAME-HASH.pyramid.xml, HASH of the absolute path
+// (two files of one name in different folders get different caches).
+std::string pyramid_cache_xml_in(const std::filesystem::path& cache_dir, const std::string& input);
+
+// Beside the input when its folder is writable, else pyramid_cache_xml_in(user cache dir).
+std::string pyramid_cache_xml(const std::string& input);
+
+// "path P size S mtime T" of a file; for a folder (a TIFF stack) the sum of its files' sizes and
+// the latest modification time among them and the folder. Throws VolumeError naming the input
+// when it cannot be examined.
+std::string input_identity(const std::string& input);
+
+}  // namespace volpaint
