@@ -348,8 +348,12 @@ void write_pyramid_cache(const VoxelSource& source, const std::string& xml_path,
     plan.first_cost = 8;
     plan.signature = pyramid_cache_signature(source, identity, options);
     plan.voxel_size = {layout.spacing.x * 2, layout.spacing.y * 2, layout.spacing.z * 2};
+    std::vector<std::byte> finer;  // kept from chunk to chunk: no allocation per chunk
     plan.read_first = [&](const VoxelBox& box, std::span<std::byte> out) {
-        downsample_from(source, 0, box, out);
+        const VoxelBox fine = finer_box(box, layout.dims());
+        finer.resize(static_cast<std::size_t>(fine.count()) * voxel_bytes(layout));
+        source.read(0, fine, finer);
+        downsample(finer, box, layout.dims(), layout.type, layout.channels, out);
     };
     write_plan(plan, xml_path, progress, options);
 }

@@ -41,32 +41,39 @@ template <typename T>
 void downsample_scalar(std::span<const std::byte> finer_bytes, const VoxelBox& coarse,
                        const VoxelBox& fine, std::span<std::byte> out_bytes) {
     using Sum = std::conditional_t<std::is_floating_point_v<T>, double, std::int64_t>;
-    std::vector<T> f(finer_bytes.size() / sizeof(T));
-    std::memcpy(f.data(), finer_bytes.data(), finer_bytes.size());
-    std::vector<T> out(static_cast<std::size_t>(coarse.count()));
+    // Values loaded and stored through memcpy, straight from and into the byte buffers: no copy
+    // of either box (a 128^3 uint16 box copied per chunk cost a pyramid build a third of its time
+    // in page faults).
+    const std::byte* f = finer_bytes.data();
+    const auto load = [](const std::byte* row, std::int64_t i) {
+        T v;
+        std::memcpy(&v, row + i * static_cast<std::int64_t>(sizeof(T)), sizeof(T));
+        return Sum(v);
+    };
+    std::byte* out = out_bytes.data();
     const std::int64_t fx = fine.hi[0] - fine.lo[0], fy = fine.hi[1] - fine.lo[1];
     const auto pair = [&](std::int64_t c, int axis) {
         const std::int64_t first = 2 * c - fine.lo[axis];
         return std::pair{first, std::min(2 * c + 1, fine.hi[axis] - 1) - fine.lo[axis]};
     };
-    std::size_t at = 0;
+    const auto row_at = [&](std::int64_t k, std::int64_t j) {
+        return f + (k * fy + j) * fx * static_cast<std::int64_t>(sizeof(T));
+    };
     for (std::int64_t z = coarse.lo[2]; z < coarse.hi[2]; ++z) {
         const auto [k0, k1] = pair(z, 2);
         for (std::int64_t y = coarse.lo[1]; y < coarse.hi[1]; ++y) {
             const auto [j0, j1] = pair(y, 1);
-            const T* a = f.data() + (k0 * fy + j0) * fx;
-            const T* b = f.data() + (k0 * fy + j1) * fx;
-            const T* c = f.data() + (k1 * fy + j0) * fx;
-            const T* d = f.data() + (k1 * fy + j1) * fx;
-            for (std::int64_t x = coarse.lo[0]; x < coarse.hi[0]; ++x) {
+            const std::byte *a = row_at(k0, j0), *b = row_at(k0, j1), *c = row_at(k1, j0),
+                            *d = row_at(k1, j1);
+            for (std::int64_t x = coarse.lo[0]; x < coarse.hi[0]; ++x, out += sizeof(T)) {
                 const auto [i0, i1] = pair(x, 0);
-                const Sum sum = Sum(a[i0]) + Sum(a[i1]) + Sum(b[i0]) + Sum(b[i1]) + Sum(c[i0]) +
-                                Sum(c[i1]) + Sum(d[i0]) + Sum(d[i1]);
-                out[at++] = mean_of<T>(static_cast<double>(sum), 8);
+                const Sum sum = load(a, i0) + load(a, i1) + load(b, i0) + load(b, i1) +
+                                load(c, i0) + load(c, i1) + load(d, i0) + load(d, i1);
+                const T mean = mean_of<T>(static_cast<double>(sum), 8);
+                std::memcpy(out, &mean, sizeof(T));
             }
         }
     }
-    std::memcpy(out_bytes.data(), out.data(), out_bytes.size());
 }
 
 template <typename T>

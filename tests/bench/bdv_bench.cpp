@@ -1,7 +1,8 @@
 // BigDataViewer HDF5 speed: writing an N^3 uint16 volume with its pyramid (write_bdv, from a
 // source in memory), or reading a written file's level 0 chunk by chunk (open_hdf5_source). MB/s
 // counts level 0's bytes (N^3 x 2), the pyramid's eighth more included in the write's time. Usage:
-// volpaint-bench-bdv write OUT.xml N CHUNK | read OUT.xml TAG
+// volpaint-bench-bdv write OUT.xml N CHUNK | read OUT.xml TAG | pyramid IN CACHE.xml (the pyramid
+// cache of a file read in place, pyramid_source.h: its time and size against the input's)
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -11,6 +12,8 @@
 
 #include "common/volume/bdv_writer.h"
 #include "common/volume/hdf5_source.h"
+#include "common/volume/open_source.h"
+#include "common/volume/pyramid_source.h"
 #include "tests/bench/bench_main.h"
 
 namespace volpaint {
@@ -85,15 +88,34 @@ void read_file(const std::string& xml, const std::string& tag) {
     std::printf("figure bdv_read_%s_chunk%d_mb_s %.0f MB/s\n", tag.c_str(), level.chunk[0], mb / s);
 }
 
+void build_pyramid(const std::string& input, const std::string& xml) {
+    std::filesystem::remove(xml);
+    std::filesystem::remove(bdv_hdf5_path(xml));
+    const std::shared_ptr<const VoxelSource> source = open_source(input);
+    const auto start = std::chrono::steady_clock::now();
+    const auto pyramid = ensure_pyramid(source, input, {}, xml);
+    const double s = seconds_since(start);
+    const auto in = std::filesystem::file_size(input),
+               out = std::filesystem::file_size(bdv_hdf5_path(xml));
+    std::printf("pyramid of %s: %zu levels in %.2f s, cache %.0f MB (%.1f %% of the input)\n",
+                input.c_str(), pyramid->layout().levels.size(), s, static_cast<double>(out) / 1e6,
+                100.0 * static_cast<double>(out) / static_cast<double>(in));
+    std::printf("figure pyramid_build_s %.2f s\n", s);
+    std::printf("figure pyramid_cache_mb %.0f MB\n", static_cast<double>(out) / 1e6);
+}
+
 int run(int argc, char** argv) {
     const std::string mode = argc > 1 ? argv[1] : "";
     if (mode == "write" && argc == 5)
         write_file(argv[2], std::stoll(argv[3]), std::stoi(argv[4]));
     else if (mode == "read" && argc == 4)
         read_file(argv[2], argv[3]);
+    else if (mode == "pyramid" && argc == 4)
+        build_pyramid(argv[2], argv[3]);
     else
         throw std::invalid_argument(
-            "usage: volpaint-bench-bdv write OUT.xml N CHUNK | read OUT.xml TAG");
+            "usage: volpaint-bench-bdv write OUT.xml N CHUNK | read OUT.xml TAG | pyramid IN "
+            "CACHE.xml");
     return 0;
 }
 
