@@ -2,8 +2,10 @@
 # volpaint-trainer --convert-to-bdv as a person runs it: a 512^3 uint16 .nii.gz (nibabel writes
 # it) becomes BigDataViewer's XML + HDF5 pyramid; a run killed (SIGKILL) once its progress shows
 # leaves no file under the final names, and running it again continues (its progress starts past
-# zero) to the same .h5 bytes as an uninterrupted run; h5py finds the pyramid well made (levels
-# the 2x2x2 means, dims, resolutions, subdivisions). Prints PASS, or SKIP without nibabel/h5py.
+# zero) to the same .h5 bytes as an uninterrupted run; under a memory budget below its voxels the
+# file is inflated front to back instead of loaded whole, to the same voxels at every level; h5py finds the
+# pyramid well made (levels the 2x2x2 means, dims, resolutions, subdivisions). Prints PASS, or
+# SKIP without nibabel/h5py.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 name=convert_bdv
@@ -11,7 +13,7 @@ python=/usr/bin/python3
 $python -c 'import nibabel, h5py' 2>/dev/null || { echo "SKIP $name: /usr/bin/python3 lacks nibabel or h5py"; exit 0; }
 fail() { echo "FAIL $name: $*"; exit 1; }
 out=build/convert-bdv-test
-rm -rf "$out"; mkdir -p "$out/whole" "$out/cut"
+rm -rf "$out"; mkdir -p "$out/whole" "$out/cut" "$out/streamed"
 $python - "$out/volume.nii" <<'PY' || fail "nibabel could not write the volume"
 import sys
 import nibabel as nib
@@ -26,6 +28,23 @@ start=$(date +%s.%N)
 $trainer --convert-to-bdv "$out/volume.nii.gz" --output "$out/whole/v.xml" >"$out/whole.log" 2>&1 ||
   fail "the uninterrupted conversion failed: $(tail -2 "$out/whole.log")"
 seconds=$(echo "$(date +%s.%N) - $start" | bc)
+# 256 MiB of voxels over a 64 MiB budget: streamed.
+$trainer --convert-to-bdv "$out/volume.nii.gz" --output "$out/streamed/v.xml" --memory-budget 64M \
+  >"$out/streamed.log" 2>&1 || fail "the streamed conversion failed: $(tail -2 "$out/streamed.log")"
+grep -q 'inflated front to back' "$out/streamed.log" || fail "not streamed under a 64M budget: $(tail -2 "$out/streamed.log")"
+# The same voxels at every level (the files' records of their source may word an identity value
+# map differently: a volume loaded whole keeps NIfTI's slope 0).
+$python - "$out/streamed/v.h5" "$out/whole/v.h5" <<'PY' || fail "the streamed pyramid differs from the one loaded whole"
+import sys
+import h5py
+import numpy as np
+a, b = h5py.File(sys.argv[1], "r"), h5py.File(sys.argv[2], "r")
+levels = len(b["s00/resolutions"])
+assert len(a["s00/resolutions"]) == levels
+for k in range(levels):
+    name = f"t00000/s00/{k}/cells"
+    assert np.array_equal(a[name][...], b[name][...]), name
+PY
 # Cut off once its progress shows (plain lines a second apart: stdout is a file).
 $trainer --convert-to-bdv "$out/volume.nii.gz" --output "$out/cut/v.xml" >"$out/cut.log" 2>&1 &
 pid=$!
@@ -49,5 +68,5 @@ else
 fi
 $python tests/data/write_hdf5_volumes.py check-bdv "$out/whole/v.xml" >"$out/check.txt" 2>&1 ||
   fail "$(tail -1 "$out/check.txt")"
-echo "PASS $name (512^3 uint16 .nii.gz in ${seconds%.*}.$(echo "$seconds" | cut -d. -f2 | cut -c1) s;$resumed $(cat "$out/check.txt"))"
+echo "PASS $name (512^3 uint16 .nii.gz in ${seconds%.*}.$(echo "$seconds" | cut -d. -f2 | cut -c1) s; streamed under a 64M budget to the same voxels;$resumed $(cat "$out/check.txt"))"
 rm -rf "$out"

@@ -11,6 +11,7 @@
 #include "common/base/volume_error.h"
 #include "common/volume/bdv_xml.h"
 #include "common/volume/brick_grid.h"
+#include "common/volume/chunk_row_reader.h"
 #include "common/volume/hdf5_file.h"
 #include "common/volume/pyramid.h"
 
@@ -61,13 +62,14 @@ void widen(std::span<const std::byte> in, std::int32_t offset, std::span<std::ui
 }
 
 // A box of level 0 as BigDataViewer's uint16.
-void read_level0(const VoxelSource& source, const VoxelBox& box, const Shift& shift,
-                 std::vector<std::byte>& scratch, std::span<std::byte> out_bytes) {
+void read_level0(const VoxelSource& source, ChunkRowReader& reader, const VoxelBox& box,
+                 const Shift& shift, std::vector<std::byte>& scratch,
+                 std::span<std::byte> out_bytes) {
     const std::span<std::uint16_t> out(reinterpret_cast<std::uint16_t*>(out_bytes.data()),
                                        out_bytes.size() / 2);
     const DataType type = source.layout().type;
     scratch.resize(static_cast<std::size_t>(box.count()) * element_bytes(type));
-    source.read(0, box, scratch);
+    reader.read(box, scratch);
     switch (type) {
         case DataType::UInt8:
             return widen<std::uint8_t>(scratch, shift.offset, out);
@@ -187,13 +189,18 @@ struct Progress {
     }
 };
 
+// The axis consecutive chunks of a slab follow each other along (chunk_at's fastest).
+int fastest_axis(int slab_axis) {
+    return slab_axis == 0 ? 1 : 0;
+}
+
 // The i-th chunk written: slabs along the slab axis (ascending or descending), x fastest within
 // each. Level 0 follows the options' order, so a source read front to back (a streamed .nii.gz)
 // is read once in its own order; the other levels, read from the file, go in the grid's order.
 std::array<std::int64_t, 3> chunk_at(const BrickGrid& grid, std::int64_t i, int axis,
                                      bool descending) {
     const auto n = grid.counts();
-    int others[2] = {axis == 0 ? 1 : 0, axis == 2 ? 1 : 2};
+    const int others[2] = {fastest_axis(axis), axis == 2 ? 1 : 2};
     const std::int64_t per_slab = n[others[0]] * n[others[1]];
     std::array<std::int64_t, 3> at{};
     at[axis] = i / per_slab;
@@ -320,8 +327,9 @@ void write_bdv(const VoxelSource& source, const std::string& xml_path, const Bdv
     plan.map = shift.map;
     plan.voxel_size = layout.spacing;
     std::vector<std::byte> scratch;
+    ChunkRowReader reader(source, 0, fastest_axis(options.slab_axis));
     plan.read_first = [&](const VoxelBox& box, std::span<std::byte> out) {
-        read_level0(source, box, shift, scratch, out);
+        read_level0(source, reader, box, shift, scratch, out);
     };
     write_plan(plan, xml_path, progress, options);
 }
@@ -349,10 +357,11 @@ void write_pyramid_cache(const VoxelSource& source, const std::string& xml_path,
     plan.signature = pyramid_cache_signature(source, identity, options);
     plan.voxel_size = {layout.spacing.x * 2, layout.spacing.y * 2, layout.spacing.z * 2};
     std::vector<std::byte> finer;  // kept from chunk to chunk: no allocation per chunk
+    ChunkRowReader reader(source, 0, fastest_axis(options.slab_axis));
     plan.read_first = [&](const VoxelBox& box, std::span<std::byte> out) {
         const VoxelBox fine = finer_box(box, layout.dims());
         finer.resize(static_cast<std::size_t>(fine.count()) * voxel_bytes(layout));
-        source.read(0, fine, finer);
+        reader.read(fine, finer);
         downsample(finer, box, layout.dims(), layout.type, layout.channels, out);
     };
     write_plan(plan, xml_path, progress, options);

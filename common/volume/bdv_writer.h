@@ -18,9 +18,11 @@
 // that has only level 0, in its stored type, laid out as a BigDataViewer file whose level 0 is
 // the source's level 1 (so Fiji opens a cache of a uint8 or uint16 file as a half-size volume).
 //
-// Memory: one chunk of the level written and its 2x2x2 box of the level below (at 64^3 uint16
-// under 5 MiB), HDF5's chunk cache of each open dataset (16 MiB), and what the source holds
-// (the brick cache of a file read in place is bounded by the memory budget).
+// Memory: level 0 read a row of chunks at a time (at most 64 MiB, chunk_row_reader.h), one chunk
+// of the level written and its 2x2x2 box of the level below (at 64^3 uint16 under 5 MiB),
+// HDF5's chunk cache of each open dataset (16 MiB), and what the source holds (a file read in
+// place: nothing, or its mapped pages where it fits the memory budget; a streamed .nii.gz: one
+// slab of planes).
 #include <cstddef>
 #include <functional>
 #include <string>
