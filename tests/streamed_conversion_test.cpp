@@ -74,6 +74,10 @@ TEST(StreamedConversion, GivesThePyramidOfTheFileLoadedWhole) {
         EXPECT_FALSE(convert(in, whole, 0).streamed);
         const BdvConversion s = convert(in, streamed, kSmallBudget);
         EXPECT_TRUE(s.streamed);
+        // A slab of 64 planes (2.5 MB) is held although the budget is 1 MiB, and said so.
+        ASSERT_EQ(s.notes.size(), 1u);
+        EXPECT_NE(s.notes[0].find("more than the memory budget of 1 MiB"), std::string::npos)
+            << s.notes[0];
         const SourceLayout whole_layout = open_hdf5_source(whole)->layout();
         EXPECT_EQ(s.summary, "wrote " + streamed + ": " + to_string(whole_layout.dims()) +
                                  ", 3 levels, the top " + to_string(whole_layout.levels[2].dims));
@@ -88,7 +92,8 @@ TEST(StreamedConversion, FloatVoxelsAreQuantisedAlikeStreamed) {
     const std::string in = write_gz(dir / "f.nii.gz", kDown, DataType::Float32);
     const std::string whole = (dir / "whole.xml").string(), streamed = (dir / "s.xml").string();
     const auto w = convert(in, whole, 0);
-    const auto s = convert(in, streamed, kSmallBudget * 4);
+    // 11 MB of float voxels over 8 MiB; a slab of 64 planes (5 MB) within it.
+    const auto s = convert(in, streamed, std::uint64_t{8} << 20);
     EXPECT_TRUE(s.streamed);
     ASSERT_EQ(s.notes.size(), 1u);
     EXPECT_EQ(w.notes, s.notes);

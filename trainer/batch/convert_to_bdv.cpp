@@ -118,6 +118,7 @@ struct OpenedInput {
     std::unique_ptr<VoxelSource> source;
     BdvWriteOptions options;
     bool streamed = false;
+    std::vector<std::string> notes;
 };
 
 // A .nii.gz over the memory budget is inflated front to back, the write following its planes
@@ -136,6 +137,18 @@ OpenedInput open_input(const std::string& input, const LoadOptions& load) {
                 opened.options.slab_descending = streamed->planes_descending();
                 opened.source = std::move(streamed);
                 opened.streamed = true;
+                // The least a stream read front to back into 64^3 chunks can hold: a slab of
+                // kBrickEdge whole planes. Under a budget below that, the slab is held anyway.
+                const std::uint64_t slab =
+                    stored / std::uint64_t(file->dims.z) *
+                    std::uint64_t(std::min<std::int64_t>(kBrickEdge, file->dims.z));
+                if (slab > memory_budget_of(load))
+                    opened.notes.push_back("a slab of " + std::to_string(kBrickEdge) +
+                                           " planes of " + input + " takes " +
+                                           std::to_string(slab >> 20) +
+                                           " MiB, more than the memory budget of " +
+                                           std::to_string(memory_budget_of(load) >> 20) +
+                                           " MiB: it is held nonetheless");
                 return opened;
             }
         }
@@ -187,6 +200,7 @@ BdvConversion convert_to_bdv(const std::string& input, const std::string& output
     };
     OpenedInput opened = open_input(input, load);
     result.streamed = opened.streamed;
+    result.notes = opened.notes;
     const VoxelSource& source = *opened.source;
     if (!bdv_holds(source.layout()) && source.layout().channels != 1)
         throw VolumeError(input, std::to_string(source.layout().channels) +
