@@ -158,6 +158,27 @@ TEST(PyramidSource, AChangedInputGetsARebuiltPyramid) {
     EXPECT_EQ(level1, means);
 }
 
+// A .hdr/.img pair keeps its voxels in the .img: a rewritten .img under an untouched .hdr is a
+// changed input.
+TEST(PyramidSource, APairWhoseImageChangedGetsARebuiltPyramid) {
+    const auto dir = testing::scratch_dir();
+    const fs::path hdr = dir / "pair.hdr", img = dir / "pair.img";
+    Volume v(Dims{90, 70, 66}, 1);
+    for (std::size_t i = 0; i < v.floats().size(); ++i) v.floats()[i] = float(i % 251);
+    write_nifti(hdr.string(), v, {.datatype = DataType::UInt8, .pair = true});
+    const auto first = ensure_pyramid(opened(hdr.string()), hdr.string());
+    const auto hdr_time = fs::last_write_time(hdr);
+    for (std::size_t i = 0; i < v.floats().size(); ++i) v.floats()[i] = float(i % 239);
+    write_nifti(hdr.string(), v, {.datatype = DataType::UInt8, .pair = true});
+    fs::last_write_time(hdr, hdr_time);
+    fs::last_write_time(img, fs::last_write_time(img) + std::chrono::seconds(5));
+    bool built = false;
+    const auto second =
+        ensure_pyramid(opened(hdr.string()), hdr.string(), [&](double) { built = true; });
+    EXPECT_TRUE(built);
+    EXPECT_NE(read_level(*second, 1), read_level(*first, 1));
+}
+
 TEST(PyramidSource, ACacheCutShortOrOfAnotherFileIsRefusedByNameAndRebuilt) {
     const auto dir = testing::scratch_dir();
     const std::string input = write_input(dir / "in.nii", DataType::UInt16);

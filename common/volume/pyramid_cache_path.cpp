@@ -8,8 +8,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
+#include <utility>
 
 #include "common/base/volume_error.h"
+#include "common/volume/nifti_pair.h"
 
 namespace volpaint {
 
@@ -27,6 +29,14 @@ std::uint64_t stable_hash(const std::string& text) {
 std::int64_t mtime_ns(const fs::path& path) {
     const auto t = fs::last_write_time(path).time_since_epoch();
     return std::chrono::duration_cast<std::chrono::nanoseconds>(t).count();
+}
+
+std::string identity_of_file(const std::string& path) {
+    try {
+        return std::to_string(fs::file_size(path)) + " " + std::to_string(mtime_ns(path));
+    } catch (const fs::filesystem_error& e) {
+        throw VolumeError(path, std::string("cannot examine it: ") + e.code().message());
+    }
 }
 
 bool writable_folder(const fs::path& dir) {
@@ -84,6 +94,13 @@ std::string input_identity(const std::string& input) {
     }
     std::ostringstream out;
     out << "path " << absolute.string() << " size " << size << " mtime " << mtime;
+    // A pair's voxels are in its other half: a rewritten .img changes the identity too.
+    const std::string name = absolute.string();
+    for (const auto& [from, to] : {std::pair{".hdr", ".img"}, std::pair{".img", ".hdr"}})
+        if (name.ends_with(from) || name.ends_with(std::string(from) + ".gz")) {
+            const std::string partner = nifti_pair_partner(name, from, to);
+            out << " pair " << identity_of_file(partner);
+        }
     return out.str();
 }
 

@@ -21,8 +21,9 @@ std::string pyramid_cache_xml_in(const std::filesystem::path& cache_dir, const s
 // Beside the input when its folder is writable, else pyramid_cache_xml_in(user cache dir).
 std::string pyramid_cache_xml(const std::string& input);
 
-// "path P size S mtime T" of a file; for a folder (a TIFF stack) the sum of its files' sizes and
-// the latest modification time among them and the folder. Throws VolumeError naming the input
+// "path P size S mtime T" of a file (and of the other half of a .hdr/.img pair); for a folder (a
+// TIFF stack) the sum of its files' sizes and the latest modification time among them and the
+// folder. Throws VolumeError naming the input
 // when it cannot be examined.
 std::string input_identity(const std::string& input);
 
