@@ -16,6 +16,7 @@
 
 #include "common/base/volume_error.h"
 #include "common/volume/bdv_writer.h"
+#include "common/volume/brick_cache.h"
 #include "common/volume/open_source.h"
 #include "common/volume/pyramid.h"
 #include "common/volume/pyramid_cache_path.h"
@@ -247,6 +248,20 @@ TEST(PyramidSource, TheCacheGoesBesideTheInputElseUnderTheUserCache) {
     EXPECT_NE(id.find("size " + std::to_string(fs::file_size(input))), std::string::npos) << id;
     write_input(dir / "in.nii", DataType::UInt8, 0, {40, 30, 21});
     EXPECT_NE(input_identity(input), id);
+}
+
+TEST(PyramidSource, OpenedFromAPathItIsCachedWithItsLevels) {
+    const auto dir = testing::scratch_dir();
+    const std::string input = write_input(dir / "in.nii", DataType::Int16);
+    const auto cached = open_pyramid_source(input);
+    EXPECT_NE(dynamic_cast<const BrickCache*>(cached.get()), nullptr);
+    EXPECT_EQ(cached->layout().levels.size(), pyramid_dims(cached->layout().dims()).size());
+    const auto file = opened(input);
+    EXPECT_EQ(read_level(*cached, 0), read_level(*file, 0));
+    EXPECT_EQ(read_level(*cached, 2), read_level(*open_pyramid(file, input + ".pyramid.xml"), 2));
+    // A .nii.gz held in memory gets no pyramid.
+    write_input(dir / "in.nii.gz", DataType::Int16);
+    EXPECT_EQ(open_pyramid_source((dir / "in.nii.gz").string())->layout().levels.size(), 1u);
 }
 
 TEST(PyramidSource, ASourceWithLevelsOrOfOneBrickIsServedAsItIs) {

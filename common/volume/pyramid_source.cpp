@@ -3,6 +3,10 @@
 #include <filesystem>
 
 #include "common/base/volume_error.h"
+#include "common/volume/brick_cache.h"
+#include "common/volume/in_memory_source.h"
+#include "common/volume/memory_budget.h"
+#include "common/volume/open_source.h"
 #include "common/volume/pyramid.h"
 #include "common/volume/pyramid_cache_path.h"
 #include "common/volume/read_checks.h"
@@ -123,6 +127,16 @@ std::shared_ptr<const VoxelSource> ensure_pyramid(std::shared_ptr<const VoxelSou
             xml, "cannot make its folder for the pyramid of " + input + ": " + error.message());
     write_pyramid_cache(*source, xml, identity, progress);
     return open_pyramid(source, xml);
+}
+
+std::unique_ptr<VoxelSource> open_pyramid_source(const std::string& path,
+                                                 const LoadOptions& options,
+                                                 const BdvProgress& progress) {
+    std::unique_ptr<VoxelSource> source = open_source(path, options);
+    if (dynamic_cast<const InMemorySource*>(source.get())) return source;
+    std::shared_ptr<const VoxelSource> pyramid =
+        ensure_pyramid(std::shared_ptr<const VoxelSource>(std::move(source)), path, progress);
+    return std::make_unique<BrickCache>(std::move(pyramid), memory_budget_of(options));
 }
 
 }  // namespace volpaint

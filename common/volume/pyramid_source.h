@@ -14,6 +14,7 @@
 
 #include "common/volume/bdv_writer.h"
 #include "common/volume/hdf5_file.h"
+#include "common/volume/volume_io.h"
 #include "common/volume/voxel_source.h"
 
 namespace volpaint {
@@ -53,5 +54,12 @@ std::shared_ptr<const VoxelSource> ensure_pyramid(std::shared_ptr<const VoxelSou
                                                   const std::string& input,
                                                   const BdvProgress& progress = {},
                                                   const std::string& cache_xml = "");
+
+// open_cached_source with coarser levels: the file's source (open_source) given its pyramid
+// (ensure_pyramid, `progress` as there) where it is read from disk, behind a BrickCache of the
+// memory budget. A volume held in memory gets neither (its voxels would be held twice).
+std::unique_ptr<VoxelSource> open_pyramid_source(const std::string& path,
+                                                 const LoadOptions& options = {},
+                                                 const BdvProgress& progress = {});
 
 }  // namespace volpaint
