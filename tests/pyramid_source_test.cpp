@@ -3,6 +3,7 @@
 // voxels; a build stopped through its progress and run again gives the same file as one
 // uninterrupted build; a changed input, a cache cut short or made for another file is rebuilt,
 // never served; where the cache lives.
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -11,6 +12,7 @@
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -248,6 +250,35 @@ TEST(PyramidSource, TheCacheGoesBesideTheInputElseUnderTheUserCache) {
     EXPECT_NE(id.find("size " + std::to_string(fs::file_size(input))), std::string::npos) << id;
     write_input(dir / "in.nii", DataType::UInt8, 0, {40, 30, 21});
     EXPECT_NE(input_identity(input), id);
+}
+
+// Two processes opening one input at once: one builds, the other waits and serves its cache.
+TEST(PyramidSource, TwoProcessesAtOnceBuildItOnce) {
+    const auto dir = testing::scratch_dir();
+    const std::string input = write_input(dir / "in.nii", DataType::UInt16);
+    const auto build = [&] {
+        bool built = false;
+        const auto pyramid = ensure_pyramid(opened(input), input, [&](double) { built = true; });
+        return std::pair{built, read_level(*pyramid, 1)};
+    };
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        int code = 3;
+        try {
+            code = build().first ? 1 : 0;
+        } catch (...) {
+        }
+        std::_Exit(code);
+    }
+    const auto [built, level1] = build();
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFEXITED(status));
+    const int child_built = WEXITSTATUS(status);
+    ASSERT_NE(child_built, 3) << "the child's build failed";
+    EXPECT_NE(built, child_built == 1) << "built by " << (built ? "both" : "neither");
+    EXPECT_EQ(level1, build().second);
 }
 
 TEST(PyramidSource, OpenedFromAPathItIsCachedWithItsLevels) {

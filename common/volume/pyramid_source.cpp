@@ -1,9 +1,13 @@
 #include "common/volume/pyramid_source.h"
 
+#include <sys/file.h>
+
+#include <cerrno>
 #include <filesystem>
 
 #include "common/base/volume_error.h"
 #include "common/volume/brick_cache.h"
+#include "common/volume/file_descriptor.h"
 #include "common/volume/in_memory_source.h"
 #include "common/volume/memory_budget.h"
 #include "common/volume/open_source.h"
@@ -104,6 +108,12 @@ std::shared_ptr<const VoxelSource> ensure_pyramid(std::shared_ptr<const VoxelSou
                                                   const std::string& cache_xml) {
     const SourceLayout& layout = source->layout();
     if (layout.levels.size() > 1 || pyramid_dims(layout.dims()).size() < 2) return source;
+    // Two processes opening one input build its pyramid once: the second waits for the first
+    // here, on an advisory lock of the input itself (nothing else locks it; where the file
+    // system has no locks, each goes on without).
+    const FileDescriptor lock(input);
+    while (::flock(lock.get(), LOCK_EX) != 0 && errno == EINTR) {
+    }
     const std::string xml = cache_xml.empty() ? pyramid_cache_xml(input) : cache_xml;
     const std::string h5 = bdv_hdf5_path(xml);
     const std::string identity = input_identity(input);
