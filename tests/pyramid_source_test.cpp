@@ -19,6 +19,8 @@
 #include "common/base/volume_error.h"
 #include "common/volume/bdv_writer.h"
 #include "common/volume/brick_cache.h"
+#include "common/volume/hdf5_file.h"
+#include "common/volume/hdf5_source.h"
 #include "common/volume/open_source.h"
 #include "common/volume/pyramid.h"
 #include "common/volume/pyramid_cache_path.h"
@@ -214,6 +216,40 @@ TEST(PyramidSource, ACacheCutShortOrOfAnotherFileIsRefusedByNameAndRebuilt) {
     built = false;
     EXPECT_EQ(read_level(*ensure_pyramid(file, input, [&](double) { built = true; }), 1), good);
     EXPECT_TRUE(built);
+}
+
+// An HDF5 file of two datasets: a cache for each, neither taken for the other's.
+TEST(PyramidSource, EachDatasetOfAFileHasItsOwnCache) {
+    const auto dir = testing::scratch_dir();
+    const std::string path = (dir / "two.h5").string();
+    {
+        const hdf5::File file(path, hdf5::File::Mode::Create);
+        for (const int seed : {1, 2}) {
+            std::vector<std::uint8_t> voxels(80 * 90 * 100);
+            for (std::size_t i = 0; i < voxels.size(); ++i)
+                voxels[i] = static_cast<std::uint8_t>((i * seed * 7 + i / 100) % 251);
+            file.create_dataset("/v" + std::to_string(seed), {80, 90, 100}, {40, 45, 50},
+                                DataType::UInt8)
+                .write({0, 0, 0}, {80, 90, 100}, DataType::UInt8, std::as_bytes(std::span(voxels)));
+        }
+    }
+    std::vector<std::byte> level1[2];
+    for (const int seed : {1, 2}) {
+        const std::shared_ptr<const VoxelSource> source =
+            open_hdf5_source(path, "/v" + std::to_string(seed));
+        const auto pyramid = ensure_pyramid(source, path);
+        EXPECT_TRUE(fs::exists(dir / ("two.h5-v" + std::to_string(seed) + ".pyramid.h5")));
+        level1[seed - 1] = read_level(*pyramid, 1);
+        const Dims d1 = pyramid->layout().levels[1].dims;
+        std::vector<std::byte> means(level1[seed - 1].size());
+        downsample(read_level(*source, 0), {{0, 0, 0}, {d1.x, d1.y, d1.z}}, source->layout().dims(),
+                   DataType::UInt8, 1, means);
+        EXPECT_EQ(level1[seed - 1], means);
+    }
+    EXPECT_NE(level1[0], level1[1]);
+    bool built = false;
+    ensure_pyramid(open_hdf5_source(path, "/v1"), path, [&](double) { built = true; });
+    EXPECT_FALSE(built);
 }
 
 TEST(PyramidSource, TheCacheGoesBesideTheInputElseUnderTheUserCache) {

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -39,6 +40,17 @@ std::string identity_of_file(const std::string& path) {
     }
 }
 
+// "/raw/data" as "-raw_data": a file name's part.
+std::string volume_suffix(const std::string& volume) {
+    std::string out;
+    for (const char c : volume) {
+        const bool plain = std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_';
+        if (out.empty() && !plain) continue;
+        out += plain ? c : '_';
+    }
+    return out.empty() ? "" : "-" + out;
+}
+
 bool writable_folder(const fs::path& dir) {
     return ::access(dir.empty() ? "." : dir.c_str(), W_OK) == 0;
 }
@@ -55,22 +67,36 @@ fs::path user_pyramid_cache_dir(const std::string& input) {
                       "nowhere to keep its pyramid");
 }
 
-std::string pyramid_cache_xml_in(const fs::path& cache_dir, const std::string& input) {
+std::string pyramid_cache_xml_in(const fs::path& cache_dir, const std::string& input,
+                                 const std::string& volume) {
     const fs::path absolute = fs::absolute(input).lexically_normal();
     char hash[17];
     std::snprintf(hash, sizeof hash, "%016llx",
                   static_cast<unsigned long long>(stable_hash(absolute.string())));
     std::string name = absolute.filename().string();
     if (name.empty()) name = absolute.parent_path().filename().string();  // "folder/"
-    return (cache_dir / (name + "-" + hash + ".pyramid.xml")).string();
+    return (cache_dir / (name + volume_suffix(volume) + "-" + hash + ".pyramid.xml")).string();
 }
 
-std::string pyramid_cache_xml(const std::string& input) {
+std::string pyramid_cache_xml(const std::string& input, const std::string& volume) {
     fs::path absolute = fs::absolute(input).lexically_normal();
     if (!absolute.has_filename()) absolute = absolute.parent_path();
     if (writable_folder(absolute.parent_path()))
-        return (absolute.parent_path() / (absolute.filename().string() + ".pyramid.xml")).string();
-    return pyramid_cache_xml_in(user_pyramid_cache_dir(input), input);
+        return (absolute.parent_path() /
+                (absolute.filename().string() + volume_suffix(volume) + ".pyramid.xml"))
+            .string();
+    return pyramid_cache_xml_in(user_pyramid_cache_dir(input), input, volume);
+}
+
+std::optional<std::string> pyramid_lock_path(const std::string& cache_xml) {
+    try {
+        std::string path =
+            pyramid_cache_xml_in(user_pyramid_cache_dir(cache_xml) / "locks", cache_xml);
+        path.replace(path.size() - std::string(".pyramid.xml").size(), std::string::npos, ".lock");
+        return path;
+    } catch (const VolumeError&) {
+        return std::nullopt;
+    }
 }
 
 std::string input_identity(const std::string& input) {

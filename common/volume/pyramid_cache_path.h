@@ -6,6 +6,7 @@
 // records the input's identity (absolute path, size, modification time), so a changed input is
 // never served a stale pyramid.
 #include <filesystem>
+#include <optional>
 #include <string>
 
 namespace volpaint {
@@ -15,11 +16,18 @@ namespace volpaint {
 std::filesystem::path user_pyramid_cache_dir(const std::string& input);
 
 // The cache's XML for `input` under `cache_dir`: NAME-HASH.pyramid.xml, HASH of the absolute path
-// (two files of one name in different folders get different caches).
-std::string pyramid_cache_xml_in(const std::filesystem::path& cache_dir, const std::string& input);
+// (two files of one name in different folders get different caches). `volume` names one of the
+// several volumes a file may hold (an HDF5 dataset, "/raw"): NAME-raw-HASH.pyramid.xml.
+std::string pyramid_cache_xml_in(const std::filesystem::path& cache_dir, const std::string& input,
+                                 const std::string& volume = "");
 
-// Beside the input when its folder is writable, else pyramid_cache_xml_in(user cache dir).
-std::string pyramid_cache_xml(const std::string& input);
+// Beside the input when its folder is writable (NAME[-volume].pyramid.xml), else
+// pyramid_cache_xml_in(user cache dir).
+std::string pyramid_cache_xml(const std::string& input, const std::string& volume = "");
+
+// The lock file two processes building the cache at `cache_xml` meet on, under the user cache
+// dir (locks/NAME-HASH.lock: nothing beside the input); nullopt where there is no user cache dir.
+std::optional<std::string> pyramid_lock_path(const std::string& cache_xml);
 
 // "path P size S mtime T" of a file (and of the other half of a .hdr/.img pair); for a folder (a
 // TIFF stack) the sum of its files' sizes and the latest modification time among them and the

@@ -1,13 +1,14 @@
 #include "common/volume/pyramid_source.h"
 
+#include <fcntl.h>
 #include <sys/file.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <filesystem>
 
 #include "common/base/volume_error.h"
 #include "common/volume/brick_cache.h"
-#include "common/volume/file_descriptor.h"
 #include "common/volume/in_memory_source.h"
 #include "common/volume/memory_budget.h"
 #include "common/volume/open_source.h"
@@ -59,6 +60,32 @@ hdf5::Dataset checked_level(const hdf5::File& file, std::size_t level, const Dim
     return set;
 }
 
+// Two processes opening one input build its pyramid once: the second waits here for the
+// first, on a lock file under the user cache dir (not the input: HDF5 locks the files it opens
+// itself, and a source open on an HDF5 input would hold off its own build). Where no lock file
+// can be made, each goes on without.
+class BuildLock {
+  public:
+    explicit BuildLock(const std::string& cache_xml) {
+        const auto path = pyramid_lock_path(cache_xml);
+        if (!path) return;
+        std::error_code ignored;
+        fs::create_directories(fs::path(*path).parent_path(), ignored);
+        fd_ = ::open(path->c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0600);
+        if (fd_ < 0) return;
+        while (::flock(fd_, LOCK_EX) != 0 && errno == EINTR) {
+        }
+    }
+    ~BuildLock() {
+        if (fd_ >= 0) ::close(fd_);  // releases the lock
+    }
+    BuildLock(const BuildLock&) = delete;
+    BuildLock& operator=(const BuildLock&) = delete;
+
+  private:
+    int fd_ = -1;
+};
+
 }  // namespace
 
 PyramidSource::PyramidSource(std::shared_ptr<const VoxelSource> base, const std::string& cache_xml)
@@ -108,13 +135,13 @@ std::shared_ptr<const VoxelSource> ensure_pyramid(std::shared_ptr<const VoxelSou
                                                   const std::string& cache_xml) {
     const SourceLayout& layout = source->layout();
     if (layout.levels.size() > 1 || pyramid_dims(layout.dims()).size() < 2) return source;
-    // Two processes opening one input build its pyramid once: the second waits for the first
-    // here, on an advisory lock of the input itself (nothing else locks it; where the file
-    // system has no locks, each goes on without).
-    const FileDescriptor lock(input);
-    while (::flock(lock.get(), LOCK_EX) != 0 && errno == EINTR) {
-    }
-    const std::string xml = cache_xml.empty() ? pyramid_cache_xml(input) : cache_xml;
+    // A file of several volumes keeps a cache per volume: the source's name past the input's path
+    // ("scan.h5:/raw") names it.
+    const std::string name = source->name();
+    const std::string volume =
+        name.starts_with(input) && name.size() > input.size() ? name.substr(input.size()) : "";
+    const std::string xml = cache_xml.empty() ? pyramid_cache_xml(input, volume) : cache_xml;
+    const BuildLock lock(xml);
     const std::string h5 = bdv_hdf5_path(xml);
     const std::string identity = input_identity(input);
     const std::string signature = pyramid_cache_signature(*source, identity);

@@ -45,12 +45,12 @@ std::unique_ptr<VoxelSource> open_pyramid(std::shared_ptr<const VoxelSource> bas
                                           const std::string& cache_xml);
 
 // `source` (read from `input`) with coarser levels: itself when it has several levels already or
-// is no larger than one brick; else its cache (`cache_xml`, default pyramid_cache_xml(input)),
-// used when it was made from the same input (identity and layout) and is well formed, else
-// (missing, stale, mismatched, truncated) built anew, a partial build of the same input
-// continued; a second process asking meanwhile waits for the first's build (an advisory lock
-// of the input). `progress` as write_bdv's: it may throw to stop, leaving the partial file for the
-// next call. Throws VolumeError naming the file and the reason.
+// is no larger than one brick; else its cache (`cache_xml`, default pyramid_cache_xml(input), per
+// dataset of an HDF5 file), used when it was made from the same input (identity and layout) and is
+// well formed, else (missing, stale, mismatched, truncated) built anew, a partial build of the same
+// input continued; a second process asking meanwhile waits for the first's build (a lock file
+// under the user cache dir). `progress` as write_bdv's: it may throw to stop, leaving the partial
+// file for the next call. Throws VolumeError naming the file and the reason.
 std::shared_ptr<const VoxelSource> ensure_pyramid(std::shared_ptr<const VoxelSource> source,
                                                   const std::string& input,
                                                   const BdvProgress& progress = {},
