@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # volpaint-trainer --convert-to-bdv as a person runs it: a 512^3 uint16 .nii.gz (nibabel writes
-# it) becomes BigDataViewer's XML + HDF5 pyramid; a run killed (SIGKILL) once its progress shows
+# it) becomes BigDataViewer's XML + HDF5 pyramid; a run killed (SIGKILL) while it writes
 # leaves no file under the final names, and running it again continues (its progress starts past
 # zero) to the same .h5 bytes as an uninterrupted run; under a memory budget below its voxels the
 # file is inflated front to back instead of loaded whole, to the same voxels at every level; h5py finds the
@@ -45,11 +45,15 @@ for k in range(levels):
     name = f"t00000/s00/{k}/cells"
     assert np.array_equal(a[name][...], b[name][...]), name
 PY
-# Cut off once its progress shows (plain lines a second apart: stdout is a file).
+# Cut off once its progress shows (plain lines a second apart: stdout is a file), or a few
+# tenths of a second into writing its partial file (a run of little over a second prints none).
 $trainer --convert-to-bdv "$out/volume.nii.gz" --output "$out/cut/v.xml" >"$out/cut.log" 2>&1 &
 pid=$!
+writing=0
 for _ in $(seq 600); do
   grep -q 'BigDataViewer pyramid.*%' "$out/cut.log" && break
+  [ -e "$out/cut/v.h5.partial" ] && writing=$((writing + 1))
+  [ "$writing" -ge 6 ] && break
   kill -0 "$pid" 2>/dev/null || break
   sleep 0.05
 done
