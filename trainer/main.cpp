@@ -301,11 +301,26 @@ void paint_from_command_line(const HeadlessOptions& o, Engine& engine) {
 void run_window_mode(TrainerFlags& f) {
     const HeadlessOptions& o = f.o;
     std::printf("%s\n", memory_budget_line(o.load).c_str());
+    // Before the window opens, a long step (coarser levels built once) is told on the terminal.
+    std::string last_step;
+    int last_tenth = -1;
+    const auto told = [&](const std::string& step, double fraction) {
+        const int tenth = static_cast<int>(fraction * 10);
+        if (!step.starts_with("building") || (step == last_step && tenth == last_tenth)) return;
+        if (step != last_step)
+            std::printf("%s\n", step.c_str());
+        else
+            std::printf("  %d %%\n", tenth * 10);
+        std::fflush(stdout);
+        last_step = step;
+        last_tenth = tenth;
+    };
     OpenedVolume opened = open_volume_session({.volume_path = o.volume,
                                                .session_path = f.session,
                                                .load = o.load,
                                                .spec_for = [&o](const Volume&) { return o.spec; },
-                                               .training = o.training});
+                                               .training = o.training},
+                                              told);
     std::printf("%s\n", describe(opened.engine->voxels()).c_str());
     std::printf("session %s\n", opened.session_path.c_str());
     if (opened.restored) std::printf("restored session %s\n", opened.session_path.c_str());

@@ -9,6 +9,7 @@
 #include "common/volume/in_memory_source.h"
 #include "common/volume/memory_budget.h"
 #include "common/volume/open_source.h"
+#include "common/volume/pyramid_source.h"
 #include "common/volume/volume_hash.h"
 #include "common/volume/volume_summary.h"
 #include "common/volume/volume_window.h"
@@ -74,7 +75,8 @@ float EngineVolume::value(std::int64_t x, std::int64_t y, std::int64_t z, int c)
     return one.at(0, 0, 0, c);
 }
 
-EngineVolume open_engine_volume(const std::string& path, const LoadOptions& load) {
+EngineVolume open_engine_volume(const std::string& path, const LoadOptions& load,
+                                const std::function<void(double)>& pyramid_progress) {
     std::shared_ptr<const VoxelSource> source = open_source(path, load);
     if (const auto* in_memory = dynamic_cast<const InMemorySource*>(source.get()))
         return EngineVolume(in_memory->shared_volume());
@@ -84,7 +86,7 @@ EngineVolume open_engine_volume(const std::string& path, const LoadOptions& load
         source.reset();  // the file's mapping goes before its voxels are read whole
         return EngineVolume(std::make_shared<const Volume>(load_volume(path, load)));
     }
-    return EngineVolume(std::move(source), budget);
+    return EngineVolume(ensure_pyramid(std::move(source), path, pyramid_progress), budget);
 }
 
 std::string describe(const EngineVolume& volume) {

@@ -6,6 +6,7 @@
 // prior's pool, the grey window, and a slicer's picture until its full-resolution plane is in.
 // Copies share their voxels.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -67,8 +68,12 @@ class EngineVolume {
 
 // Opens `path` as open_source does; held whole (load_volume) where its stored voxels fit the
 // memory budget or it cannot be read in pieces, else read in pieces, its brick cache taking the
-// budget. Throws VolumeError naming the file and the reason.
-EngineVolume open_engine_volume(const std::string& path, const LoadOptions& load);
+// budget. A file read in pieces that has no coarser levels gets them once (ensure_pyramid in
+// pyramid_source.h: a cache file beside it, built with `progress` and continued if cut off), so
+// slicers, the 3-D pane and renderers start coarse. Throws VolumeError naming the file and the
+// reason.
+EngineVolume open_engine_volume(const std::string& path, const LoadOptions& load,
+                                const std::function<void(double)>& pyramid_progress = {});
 
 // describe() of the volume held, or for one read in pieces its grid, type, levels and overview.
 std::string describe(const EngineVolume& volume);

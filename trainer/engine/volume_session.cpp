@@ -32,7 +32,11 @@ OpenedVolume open_volume_session(const VolumeSessionRequest& r, const OpenProgre
         if (progress) progress(step, fraction);
     };
     report("reading " + file_name(r.volume_path), 0.02);
-    EngineVolume volume = open_engine_volume(r.volume_path, r.load);
+    // Coarser levels are built once for a big file without them: the longest step of a first
+    // open (a minute for 2048^3); its bar runs from empty to full on its own.
+    EngineVolume volume = open_engine_volume(r.volume_path, r.load, [&](double f) {
+        report("building coarser levels of " + file_name(r.volume_path) + " (once)", f);
+    });
     report("hashing the voxels", 0.5);
     OpenedVolume o;
     o.hash = source_hash(volume);
