@@ -21,6 +21,25 @@
 
 namespace volpaint {
 
+// A gzip NIfTI is inflated from its start to reach any voxel: above the budget it is refused,
+// naming the conversion to a format read in pieces, rather than held whole.
+std::string too_big_to_inflate(const std::string& path, const LoadOptions& options) {
+    const bool gzip_nifti =
+        path.ends_with(".nii.gz") || path.ends_with(".hdr.gz") || path.ends_with(".img.gz");
+    if (!gzip_nifti) return "";
+    const std::string header_path =
+        is_nifti_image_half(path) ? nifti_pair_partner(path, ".img", ".hdr") : path;
+    ByteStream in = ByteStream::open_file(header_path);
+    const NiftiHeader h = parse_nifti_header(read_nifti_header_bytes(in), header_path);
+    const std::uint64_t stored = static_cast<std::uint64_t>(h.dims().count()) *
+                                 bytes_per_voxel(data_type_from_nifti(h.datatype, header_path));
+    const std::uint64_t budget = memory_budget_of(options);
+    if (stored <= budget) return "";
+    return "a gzip-compressed NIfTI cannot be read in pieces, and its " +
+           std::to_string(stored >> 20) + " MiB of voxels exceed the memory budget of " +
+           std::to_string(budget >> 20) + " MiB";
+}
+
 namespace {
 
 bool is_nifti(const std::string& name) {
@@ -29,23 +48,10 @@ bool is_nifti(const std::string& name) {
     return false;
 }
 
-// A gzip NIfTI is inflated from its start to reach any voxel: above the budget it is refused,
-// naming the conversion to a format read in pieces, rather than held whole.
 void check_gzip_nifti_fits(const std::string& path, const LoadOptions& options) {
-    const std::string header_path =
-        is_nifti_image_half(path) ? nifti_pair_partner(path, ".img", ".hdr") : path;
-    ByteStream in = ByteStream::open_file(header_path);
-    const NiftiHeader h = parse_nifti_header(read_nifti_header_bytes(in), header_path);
-    const std::uint64_t stored = static_cast<std::uint64_t>(h.dims().count()) *
-                                 bytes_per_voxel(data_type_from_nifti(h.datatype, header_path));
-    const std::uint64_t budget = memory_budget_of(options);
-    if (stored > budget)
-        throw VolumeError(
-            path, "a gzip-compressed NIfTI cannot be read in pieces, and its " +
-                      std::to_string(stored >> 20) + " MiB of voxels exceed the memory budget of " +
-                      std::to_string(budget >> 20) +
-                      " MiB; convert it once with volpaint-trainer --convert-to-bdv " + path +
-                      " (or raise --memory-budget)");
+    if (const std::string why = too_big_to_inflate(path, options); !why.empty())
+        throw VolumeError(path, why + "; convert it once with volpaint-trainer --convert-to-bdv " +
+                                    path + " (or raise --memory-budget)");
 }
 
 // Where an uncompressed file of the given format keeps its voxels; nullopt when it cannot be read

@@ -16,6 +16,11 @@
 
 namespace volpaint {
 
+// Why `path` cannot be opened within the memory budget and must be converted first (a
+// gzip-compressed NIfTI whose voxels exceed it: gzip has no random access), or "". Reads the
+// header only; throws VolumeError for an unreadable one.
+std::string too_big_to_inflate(const std::string& path, const LoadOptions& options = {});
+
 // Throws VolumeError naming the file and the reason; for a .nii.gz whose voxels take more than
 // the memory budget (memory_budget.h), that it cannot be read in pieces and how to convert it.
 std::unique_ptr<VoxelSource> open_source(const std::string& path, const LoadOptions& options = {});

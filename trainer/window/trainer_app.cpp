@@ -130,6 +130,7 @@ bool TrainerApp::frame() {
     const float panel = panel_width(screen), footer = message_footer_height();
     controls_window({0, top}, {panel, screen.y - top - footer});
     draw_message_footer(message_, {0, screen.y - footer}, panel);
+    conversion_offer();
     probes_.print_message(message_);
     const auto slicers_start = Clock::now();
     const float pane = volume_pane_->width(screen);  // 0 while it is off

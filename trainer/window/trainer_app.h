@@ -88,6 +88,10 @@ class TrainerApp {
     void open_session_file(const std::string& path);
     void present_volume(const std::optional<SessionView>& view);
     void open_volume(const std::string& path, const std::string& session_path = "");
+    // The offer shown when a volume cannot be opened before it is converted (a .nii.gz over the
+    // memory budget): convert it once to BigDataViewer, with progress, then open that.
+    void conversion_offer();
+    void convert_and_open(const std::string& input);
     void adopt_volume(std::unique_ptr<Engine> engine, const std::string& path,
                       const std::string& hash, const std::string& session_path,
                       const std::optional<SessionView>& view);
@@ -161,6 +165,7 @@ class TrainerApp {
     FeatureSpec pending_spec_;
     int pending_hidden_ = 8;
     std::string message_;
+    std::string conversion_offer_;  // the file conversion_offer() asks about, or ""
     char name_edit_[64] = {};
 
     // Where to paint next: ranked when "next" is pressed after the paint changed, kept warm

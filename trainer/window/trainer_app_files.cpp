@@ -2,6 +2,7 @@
 // "save as", and the background jobs that keep the window drawing meanwhile. The rest of the
 // app is trainer/window/trainer_app.cpp.
 #include <GLFW/glfw3.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -14,8 +15,11 @@
 
 #include "common/base/enum_names.h"
 #include "common/session/session.h"
+#include "common/volume/open_source.h"
+#include "common/volume/pyramid_cache_path.h"
 #include "common/volume/volume_hash.h"
 #include "common/volume/volume_summary.h"
+#include "trainer/batch/convert_to_bdv.h"
 #include "trainer/batch/export_files.h"
 #include "trainer/batch/exports.h"
 #include "trainer/batch/output_names.h"
@@ -201,6 +205,16 @@ void TrainerApp::open_volume(const std::string& path, const std::string& session
         message_ = "busy (" + job_->title() + "): open " + path + " when it is done";
         return;
     }
+    try {
+        if (const std::string why = too_big_to_inflate(path, options_.load); !why.empty()) {
+            message_ = path + ": " + why;
+            conversion_offer_ = path;
+            return;
+        }
+    } catch (const std::exception& e) {  // an unreadable header: said, nothing opened
+        message_ = e.what();
+        return;
+    }
     save();
     const LoadOptions load = options_.load;
     const FeatureSpec spec = engine_->spec();
@@ -215,6 +229,62 @@ void TrainerApp::open_volume(const std::string& path, const std::string& session
                     adopt_volume(std::move(opened->engine), path, opened->hash,
                                  opened->session_path, opened->view);
                 }};
+    });
+}
+
+namespace {
+// Beside the input where its folder is writable (BigDataViewer's XML + HDF5, so Fiji opens it
+// too), else in the user's cache folder.
+std::string converted_path(const std::string& input) {
+    const std::string beside = default_bdv_output(input);
+    const auto folder = std::filesystem::path(beside).parent_path();
+    if (access(folder.empty() ? "." : folder.c_str(), W_OK) == 0) return beside;
+    const auto dir = user_pyramid_cache_dir(input).parent_path() / "converted";
+    std::filesystem::create_directories(dir);
+    return (dir / std::filesystem::path(beside).filename()).string();
+}
+}  // namespace
+
+void TrainerApp::conversion_offer() {
+    if (conversion_offer_.empty()) return;
+    ImGui::OpenPopup("Convert to open?");
+    if (!ImGui::BeginPopupModal("Convert to open?", nullptr, ImGuiWindowFlags_AlwaysAutoResize))
+        return;
+    ImGui::TextUnformatted(file_name(conversion_offer_).c_str());
+    ImGui::TextWrapped(
+        "is a gzip-compressed NIfTI larger than the memory budget: gzip has no random access, so "
+        "it cannot be read in pieces. Convert it once to a chunked BigDataViewer file with a "
+        "pyramid (%s), then open that?",
+        converted_path(conversion_offer_).c_str());
+    const bool convert = ImGui::Button("convert and open");
+    const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+    probes_.print_widget("convert_and_open", {0.5f * (lo.x + hi.x), 0.5f * (lo.y + hi.y)});
+    ImGui::SameLine();
+    const bool dismiss = ImGui::Button("not now");
+    if (convert || dismiss) {
+        const std::string input = std::exchange(conversion_offer_, {});
+        ImGui::CloseCurrentPopup();
+        if (convert) convert_and_open(input);
+    }
+    ImGui::EndPopup();
+}
+
+// On a worker with the job's bar; a conversion cut off (the window closed) is continued by the
+// next one.
+void TrainerApp::convert_and_open(const std::string& input) {
+    std::string output;
+    try {
+        output = converted_path(input);
+    } catch (const std::exception& e) {
+        message_ = e.what();
+        return;
+    }
+    const LoadOptions load = options_.load;
+    start_job("converting " + file_name(input), [=, this](JobProgress& p) -> BackgroundJob::Result {
+        const BdvConversion done = convert_to_bdv(
+            input, output, load, [&p](const std::string& step, double f) { p.report(step, f); });
+        return {.message = done.summary,
+                .on_ui_thread = [this, xml = done.output] { open_volume(xml); }};
     });
 }
 
