@@ -22,7 +22,7 @@ trap 'stop_watching "$trainer"' EXIT
 repo=$(pwd)
 cp "$colin27" "$out/colin27.nii.gz"
 "$repo/build/bin/volpaint-bench-large" --make-volume "$colin27" --size 48 --out "$out/small.nii" \
-  >/dev/null || fail "could not make the small volume"
+  >/dev/null 2>&1 || fail "could not make the small volume"
 start_xvfb "$out/xvfb.log" || fail "Xvfb did not start"
 
 (cd "$out" && "$repo/build/bin/volpaint-trainer" --volume "$out/small.nii" --memory-budget 6M \
