@@ -52,6 +52,17 @@ std::unique_ptr<RemoteSource> RemoteSource::open(ClientOptions options,
     return source;
 }
 
+std::unique_ptr<RemoteSource> RemoteSource::connect(ClientOptions options,
+                                                    std::chrono::milliseconds read_timeout) {
+    return std::unique_ptr<RemoteSource>(new RemoteSource(std::move(options), read_timeout));
+}
+
+bool RemoteSource::described() {
+    if (!description_.empty()) return true;
+    if (auto bound = store_->source()) description_ = *bound;
+    return !description_.empty();
+}
+
 RemoteSource::RemoteSource(ClientOptions options, std::chrono::milliseconds read_timeout)
     : server_("server " + options.server.to_string()),
       read_timeout_(read_timeout),

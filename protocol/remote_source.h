@@ -44,6 +44,13 @@ class RemoteSource final : public VoxelSource {
     static std::unique_ptr<RemoteSource> open(
         ClientOptions options, std::chrono::milliseconds timeout,
         std::chrono::milliseconds read_timeout = std::chrono::milliseconds(10000));
+    // The same without waiting: described() says when the SOURCE has come (only then do
+    // layout(), grid(), request() and brick() answer for it).
+    static std::unique_ptr<RemoteSource> connect(
+        ClientOptions options,
+        std::chrono::milliseconds read_timeout = std::chrono::milliseconds(10000));
+    // Whether the server's SOURCE has come; never waits.
+    bool described();
     ~RemoteSource() override;
     RemoteSource(const RemoteSource&) = delete;
     RemoteSource& operator=(const RemoteSource&) = delete;

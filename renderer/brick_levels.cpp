@@ -4,44 +4,26 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "common/volume/pyramid.h"
 #include "common/volume/read_values.h"
+#include "common/volume/voxel_codec.h"
 
 namespace volpaint {
 
 namespace {
 
-std::vector<float> stored_values(const VoxelSource& source, int level, const VoxelBox& box) {
-    std::vector<float> out(std::size_t(box.count()) * std::size_t(source.layout().channels));
-    volpaint::read_values(source, level, box, out);
-    return out;
-}
-
-// The mean of each 2^k-cube of level 0 under `box` at level k (cut by the volume's faces).
-std::vector<float> mean_values(const VoxelSource& source, int level, const VoxelBox& box) {
-    const Dims d0 = source.layout().dims();
-    const std::int64_t f = std::int64_t(1) << level;
-    const std::array<std::int64_t, 3> n0{d0.x, d0.y, d0.z};
-    VoxelBox fine;
-    for (int a = 0; a < 3; ++a) {
-        fine.lo[a] = box.lo[a] * f;
-        fine.hi[a] = std::min(box.hi[a] * f, n0[a]);
+// The stored voxels of `box` at `level`: the source's own level, else the pyramid's 2x2x2 means
+// (common/volume/pyramid.h) of the level above, down from the finest level the source has.
+std::vector<std::byte> stored_box(const VoxelSource& source, int level, const VoxelBox& box) {
+    const SourceLayout& layout = source.layout();
+    std::vector<std::byte> out(std::size_t(box.count()) * voxel_bytes(layout));
+    if (level < int(layout.levels.size())) {
+        source.read(level, box, out);
+        return out;
     }
-    const std::vector<float> v = stored_values(source, 0, fine);
-    const int c = source.layout().channels;
-    const std::int64_t fx = fine.hi[0] - fine.lo[0], fy = fine.hi[1] - fine.lo[1];
-    const std::int64_t bx = box.hi[0] - box.lo[0], by = box.hi[1] - box.lo[1];
-    std::vector<double> sum(std::size_t(box.count()) * c, 0.0);
-    std::vector<int> count(std::size_t(box.count()), 0);
-    for (std::int64_t z = 0; z < fine.hi[2] - fine.lo[2]; ++z)
-        for (std::int64_t y = 0; y < fy; ++y)
-            for (std::int64_t x = 0; x < fx; ++x) {
-                const std::size_t o = std::size_t(((z / f) * by + y / f) * bx + x / f);
-                ++count[o];
-                for (int k = 0; k < c; ++k)
-                    sum[o * c + k] += v[std::size_t(((z * fy + y) * fx + x) * c + k)];
-            }
-    std::vector<float> out(sum.size());
-    for (std::size_t i = 0; i < out.size(); ++i) out[i] = float(sum[i] / count[i / c]);
+    const Dims finer = level_dims(layout, level - 1);
+    const std::vector<std::byte> above = stored_box(source, level - 1, finer_box(box, finer));
+    downsample(above, box, finer, layout.type, layout.channels, out);
     return out;
 }
 }  // namespace
@@ -55,8 +37,16 @@ Dims level_dims(const SourceLayout& layout, int level) {
 
 std::vector<float> read_values(const VoxelSource& source, int level, const VoxelBox& box) {
     if (level < 0) throw std::invalid_argument(source.name() + ": negative level");
-    if (level < int(source.layout().levels.size())) return stored_values(source, level, box);
-    return mean_values(source, level, box);
+    const SourceLayout& layout = source.layout();
+    std::vector<float> out(std::size_t(box.count()) * std::size_t(layout.channels));
+    if (level < int(layout.levels.size())) {
+        volpaint::read_values(source, level, box, out);
+        return out;
+    }
+    const std::vector<std::byte> stored = stored_box(source, level, box);
+    decode_voxels({reinterpret_cast<const std::uint8_t*>(stored.data()), stored.size()},
+                  layout.type, false, layout.map.slope, layout.map.inter, out);
+    return out;
 }
 
 Volume read_level_volume(const VoxelSource& source, int level) {

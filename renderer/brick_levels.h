@@ -1,7 +1,9 @@
 #pragma once
 // Values of boxes at a resolution level, read from a VoxelSource: from the source's own level
-// where it has one, else made from level 0 by 2x2x2 means applied k times (each level-k voxel the
-// mean of the level-0 voxels it covers). The renderer's coarse bricks come from here.
+// where it has one, else the pyramid's 2x2x2 means (common/volume/pyramid.h: rounded as the
+// stored type rounds, the same voxels a BigDataViewer file written by volpaint holds) of the
+// level above, down from the finest level the source has. The renderer's coarse bricks come from
+// here.
 #include <cstdint>
 #include <vector>
 
@@ -9,7 +11,7 @@
 
 namespace volpaint {
 
-// Level k's grid: the source's own, else ceil(level 0 / 2^k) per axis.
+// Level k's grid: the source's own, else half the level above, rounded up (pyramid_dims).
 Dims level_dims(const SourceLayout& layout, int level);
 
 // Values (stored -> value through the layout's ValueMap), channel fastest, then x, y, z.

@@ -61,19 +61,22 @@ std::vector<BrickKey> BrickResidency::keys_for(const std::vector<int>& levels) c
     return keys;
 }
 
-std::vector<BrickUpload> BrickResidency::update(const std::vector<int>& wanted) {
+std::vector<int> BrickResidency::fit(const std::vector<int>& wanted) const {
     if (wanted.size() != shown_.size())
         throw std::invalid_argument("brick atlas: one wanted level per brick expected");
     std::vector<int> levels = wanted;
     for (int& l : levels)
         if (l != kNoBrick) l = std::clamp(l, 0, levels_ - 1);
-    std::vector<BrickKey> keys = keys_for(levels);
     // Too many for the atlas: coarser everywhere, one level at a time.
-    for (int floor = 1; int(keys.size()) > slot_count() && floor < levels_; ++floor) {
+    for (int floor = 1; int(keys_for(levels).size()) > slot_count() && floor < levels_; ++floor)
         for (int& l : levels)
             if (l != kNoBrick) l = std::max(l, floor);
-        keys = keys_for(levels);
-    }
+    return levels;
+}
+
+std::vector<BrickUpload> BrickResidency::update(const std::vector<int>& wanted) {
+    const std::vector<int> levels = fit(wanted);
+    std::vector<BrickKey> keys = keys_for(levels);
     if (int(keys.size()) > slot_count()) keys.resize(std::size_t(slot_count()));  // the rest: empty
     ++clock_;
     std::vector<BrickUpload> uploads;

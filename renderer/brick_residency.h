@@ -36,6 +36,10 @@ class BrickResidency {
     // `wanted[b]`: the level level-0 brick b (BrickGrid::linear) asks for, or kNoBrick. Returns the
     // bricks to upload into their slots; afterwards the page table maps every wanted brick.
     std::vector<BrickUpload> update(const std::vector<int>& wanted);
+    // The levels update(wanted) shows: clamped to the levels, and coarser everywhere until the
+    // bricks fit the atlas. What a streamed source is asked for, so nothing that would not fit
+    // is fetched.
+    std::vector<int> fit(const std::vector<int>& wanted) const;
     // Per level-0 brick: slot x, y, z and level + 1 (0: empty), what the shader's usampler3D reads.
     const std::vector<std::uint16_t>& page_table() const { return pages_; }
     // The level each level-0 brick is shown at now (kNoBrick: empty).

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 
 #include "common/classify/classify.h"
 #include "renderer/brick_levels.h"
@@ -44,6 +45,31 @@ std::vector<float> crop(const std::vector<float>& planes, std::int64_t plane_z0,
 
 Dims box_dims(const VoxelBox& b) {
     return {b.hi[0] - b.lo[0], b.hi[1] - b.lo[1], b.hi[2] - b.lo[2]};
+}
+
+// Calls f(b) for each level-0 brick (BrickGrid::linear) under occupancy brick (x, y, z).
+template <class F>
+void for_each_brick_under(const BrickGrid& grid, const OccupancyGrid& og, int x, int y, int z,
+                          F f) {
+    const Dims d = grid.dims();
+    const auto lo = grid.brick_of(std::int64_t(x) * og.size.x, std::int64_t(y) * og.size.y,
+                                  std::int64_t(z) * og.size.z);
+    const auto hi = grid.brick_of(std::min(d.x, std::int64_t(x + 1) * og.size.x) - 1,
+                                  std::min(d.y, std::int64_t(y + 1) * og.size.y) - 1,
+                                  std::min(d.z, std::int64_t(z + 1) * og.size.z) - 1);
+    for (std::int64_t bz = lo[2]; bz <= hi[2]; ++bz)
+        for (std::int64_t by = lo[1]; by <= hi[1]; ++by)
+            for (std::int64_t bx = lo[0]; bx <= hi[0]; ++bx)
+                f(std::size_t(grid.linear({bx, by, bz})));
+}
+
+// What a slot of level-0 brick `b` shown at `level` is read from: the level-k brick covering
+// it, with its apron and reach.
+VoxelBox slot_region_at(const SourceLayout& layout, const BrickGrid& grid, std::int64_t b,
+                        int level) {
+    const auto i = grid.unlinear(b);
+    const Dims d = level_dims(layout, level);
+    return slot_region(BrickGrid(d).box({i[0] >> level, i[1] >> level, i[2] >> level}), d);
 }
 }  // namespace
 
@@ -108,12 +134,14 @@ int level_count(const Dims& d) {
 }
 
 BrickedVolume::BrickedVolume(const GlFunctions& gl, std::shared_ptr<const VoxelSource> source,
-                             std::shared_ptr<const Volume> volume, const FeatureSpec& spec,
-                             int taps, int baked, TexelFormat format, ValueRange range,
-                             std::size_t budget, int max_texels)
+                             std::shared_ptr<const Volume> volume, int volume_level,
+                             const FeatureSpec& spec, int taps, int baked, TexelFormat format,
+                             ValueRange range, std::size_t budget, int max_texels)
     : gl_(gl),
       source_(std::move(source)),
       volume_(std::move(volume)),
+      volume_level_(volume_level),
+      streamed_(volume_level > 0 ? dynamic_cast<const StreamedSource*>(source_.get()) : nullptr),
       spec_(spec),
       taps_(taps),
       format_(format),
@@ -129,6 +157,9 @@ BrickedVolume::BrickedVolume(const GlFunctions& gl, std::shared_ptr<const VoxelS
         baked_.back().texture = allocate_atlas(gl_, residency_.slots(), format);
         maxima_.emplace_back(source_->layout().dims());
     }
+    if (volume_level_ > 0 && !streamed_)
+        throw std::invalid_argument("bricks: " + source_->name() + " is held only from level " +
+                                    std::to_string(volume_level_) + " but streams no finer level");
     coarse_.resize(std::size_t(residency_.levels()));
     pages_ = make_texture(gl_);
     gl_.BindTexture(GL_TEXTURE_3D, pages_.id());
@@ -165,8 +196,10 @@ void BrickedVolume::mark_baked_bounds(const BrickBounds& bounds, OccupancyMask& 
     }
 }
 
+// Levels finer than the one held whole are never read whole: a streamed scene bakes only at the
+// held level and coarser (streamed_levels).
 const Volume& BrickedVolume::level_volume(int level) {
-    if (level == 0) return *volume_;
+    if (level == volume_level_) return *volume_;
     auto& v = coarse_[std::size_t(level)];
     if (!v) v = read_level_volume(*source_, level);
     return *v;
@@ -260,30 +293,82 @@ void BrickedVolume::bake_layer(int level, std::int64_t layer,
     }
 }
 
-void BrickedVolume::make_resident(const BrickBounds& bounds, const OccupancyMask& mask,
-                                  const std::vector<int>& wanted_levels) {
+// Per level-0 brick, the level `wanted_levels` asks for where `mask` marks an occupancy brick
+// over it, else kNoBrick.
+std::vector<int> BrickedVolume::wanted_per_brick(const BrickBounds& bounds,
+                                                 const OccupancyMask& mask,
+                                                 const std::vector<int>& wanted_levels) const {
     const BrickGrid& grid = residency_.grid();
     const OccupancyGrid& og = bounds.grid;
-    const Dims d = grid.dims();
     std::vector<int> want(std::size_t(grid.brick_count()), kNoBrick);
     for (int z = 0; z < og.count.z; ++z)
         for (int y = 0; y < og.count.y; ++y)
             for (int x = 0; x < og.count.x; ++x) {
                 const int i = og.index(x, y, z);
                 if (!(mask[std::size_t(i) / 32] >> (i % 32) & 1u)) continue;
-                const auto lo =
-                    grid.brick_of(std::int64_t(x) * og.size.x, std::int64_t(y) * og.size.y,
-                                  std::int64_t(z) * og.size.z);
-                const auto hi = grid.brick_of(std::min(d.x, std::int64_t(x + 1) * og.size.x) - 1,
-                                              std::min(d.y, std::int64_t(y + 1) * og.size.y) - 1,
-                                              std::min(d.z, std::int64_t(z + 1) * og.size.z) - 1);
-                for (std::int64_t bz = lo[2]; bz <= hi[2]; ++bz)
-                    for (std::int64_t by = lo[1]; by <= hi[1]; ++by)
-                        for (std::int64_t bx = lo[0]; bx <= hi[0]; ++bx) {
-                            const std::size_t b = std::size_t(grid.linear({bx, by, bz}));
-                            want[b] = wanted_levels[b];
-                        }
+                for_each_brick_under(grid, og, x, y, z,
+                                     [&](std::size_t b) { want[b] = wanted_levels[b]; });
             }
+    return want;
+}
+
+// Streamed: the levels the atlas holds (BrickResidency::fit), each made coarser until its slot's
+// voxels are held; what was missing on the way is asked for, coarsest first, so a brick refines
+// level by level as they come. Baked materials are classified on whole levels: they show at the
+// held level and coarser only.
+std::vector<int> BrickedVolume::streamed_levels(std::vector<int> levels) {
+    levels = residency_.fit(levels);
+    arrivals_seen_ = streamed_->arrivals();
+    const int held = streamed_->held_level();
+    const SourceLayout& layout = source_->layout();
+    const BrickGrid& grid = residency_.grid();
+    std::map<std::array<std::int64_t, 4>, bool> checked;  // level, brick at level -> held
+    std::set<std::array<std::int64_t, 4>> asked;
+    std::vector<BrickKey> fetch;
+    for (std::int64_t b = 0; b < grid.brick_count(); ++b) {
+        int& level = levels[std::size_t(b)];
+        if (level == kNoBrick) continue;
+        if (!baked_.empty()) level = std::max(level, held);
+        for (; level < held; ++level) {
+            const auto i = grid.unlinear(b);
+            const auto [it, fresh] =
+                checked.try_emplace({level, i[0] >> level, i[1] >> level, i[2] >> level}, false);
+            if (fresh) {
+                it->second = true;
+                for (const BrickKey& k :
+                     bricks_under(layout, level, slot_region_at(layout, grid, b, level))) {
+                    if (streamed_->holds(level, BrickGrid(level_dims(layout, level)).box(k.index)))
+                        continue;
+                    it->second = false;
+                    if (asked.insert({k.level, k.index[0], k.index[1], k.index[2]}).second)
+                        fetch.push_back(k);
+                }
+            }
+            if (it->second) break;
+        }
+    }
+    std::stable_sort(fetch.begin(), fetch.end(),
+                     [](const BrickKey& a, const BrickKey& b) { return a.level > b.level; });
+    streamed_->want(std::move(fetch));
+    return levels;
+}
+
+bool BrickedVolume::news() const {
+    return streamed_ && streamed_->arrivals() != arrivals_seen_;
+}
+
+int BrickedVolume::finest_shown() const {
+    if (!streamed_) return 0;
+    int finest = residency_.levels();
+    for (const int l : residency_.shown())
+        if (l != kNoBrick) finest = std::min(finest, l);
+    return finest == residency_.levels() ? 0 : finest;
+}
+
+void BrickedVolume::make_resident(const BrickBounds& bounds, const OccupancyMask& mask,
+                                  const std::vector<int>& wanted_levels) {
+    std::vector<int> want = wanted_per_brick(bounds, mask, wanted_levels);
+    if (streamed_) want = streamed_levels(std::move(want));
     const std::vector<BrickUpload> fresh = residency_.update(want);
     for (const BrickUpload& u : fresh) upload_taps(u);
     // Per layer of bricks: the new bricks of every material, and every resident brick of a
@@ -315,27 +400,17 @@ OccupancyMask BrickedVolume::shown_mask(const BrickBounds& bounds, const Occupan
                                         const OccupancyMask& bound) const {
     const BrickGrid& grid = residency_.grid();
     const OccupancyGrid& og = bounds.grid;
-    const Dims d = grid.dims();
     const std::vector<int>& shown = residency_.shown();
     OccupancyMask out = empty_mask();
     for (int z = 0; z < og.count.z; ++z)
         for (int y = 0; y < og.count.y; ++y)
             for (int x = 0; x < og.count.x; ++x) {
                 const int i = og.index(x, y, z);
-                const auto lo =
-                    grid.brick_of(std::int64_t(x) * og.size.x, std::int64_t(y) * og.size.y,
-                                  std::int64_t(z) * og.size.z);
-                const auto hi = grid.brick_of(std::min(d.x, std::int64_t(x + 1) * og.size.x) - 1,
-                                              std::min(d.y, std::int64_t(y + 1) * og.size.y) - 1,
-                                              std::min(d.z, std::int64_t(z + 1) * og.size.z) - 1);
                 bool any = false, coarse = false;
-                for (std::int64_t bz = lo[2]; bz <= hi[2]; ++bz)
-                    for (std::int64_t by = lo[1]; by <= hi[1]; ++by)
-                        for (std::int64_t bx = lo[0]; bx <= hi[0]; ++bx) {
-                            const int level = shown[std::size_t(grid.linear({bx, by, bz}))];
-                            any = any || level != kNoBrick;
-                            coarse = coarse || level > 0;
-                        }
+                for_each_brick_under(grid, og, x, y, z, [&](std::size_t b) {
+                    any = any || shown[b] != kNoBrick;
+                    coarse = coarse || shown[b] > 0;
+                });
                 const OccupancyMask& from = coarse ? bound : exact;
                 if (any && (from[std::size_t(i) / 32] >> (i % 32) & 1u))
                     out[std::size_t(i) / 32] |= 1u << (i % 32);

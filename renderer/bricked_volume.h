@@ -18,6 +18,7 @@
 #include "renderer/gl_handle.h"
 #include "renderer/occupancy.h"
 #include "renderer/render_scene.h"
+#include "renderer/streamed_source.h"
 #include "renderer/volume_textures.h"
 
 namespace volpaint {
@@ -39,10 +40,12 @@ std::string brick_summary(const BrickedVolume& bricks);
 
 class BrickedVolume {
   public:
-    // `taps`: packed tap atlases; `baked`: baked atlases of `format`.
+    // `taps`: packed tap atlases; `baked`: baked atlases of `format`. `volume` is the source's
+    // level `volume_level`, held whole; where that is above 0 the source is a StreamedSource
+    // (renderer/streamed_source.h) and finer bricks are shown as they arrive.
     BrickedVolume(const GlFunctions& gl, std::shared_ptr<const VoxelSource> source,
-                  std::shared_ptr<const Volume> volume, const FeatureSpec& spec, int taps,
-                  int baked, TexelFormat format, ValueRange range, std::size_t budget,
+                  std::shared_ptr<const Volume> volume, int volume_level, const FeatureSpec& spec,
+                  int taps, int baked, TexelFormat format, ValueRange range, std::size_t budget,
                   int max_texels);
 
     // Whether this atlas is the one a scene with these textures and limits gets.
@@ -66,11 +69,20 @@ class BrickedVolume {
     // The baked materials' occupancy from what was baked at level 0 (mark_baked's input).
     const std::vector<CellMaxima>& baked_maxima() const { return maxima_; }
 
+    // Streamed: whether bricks came since the last make_resident (then a frame makes them
+    // resident). Never waits.
+    bool news() const;
+    // Streamed: the finest level any brick shows at now (0 when not streamed).
+    int finest_shown() const;
+
     void bind(int first_baked_unit, int pages_unit) const;
     const BrickResidency& residency() const { return residency_; }
     int uploads() const { return uploads_; }
 
   private:
+    std::vector<int> wanted_per_brick(const BrickBounds& bounds, const OccupancyMask& mask,
+                                      const std::vector<int>& wanted_levels) const;
+    std::vector<int> streamed_levels(std::vector<int> levels);
     void upload_taps(const BrickUpload& u);
     void bake_layer(int level, std::int64_t layer, const std::vector<BrickUpload>& bricks,
                     const std::vector<std::size_t>& materials);
@@ -81,6 +93,9 @@ class BrickedVolume {
     const GlFunctions& gl_;
     std::shared_ptr<const VoxelSource> source_;
     std::shared_ptr<const Volume> volume_;
+    int volume_level_;
+    const StreamedSource* streamed_ = nullptr;  // source_, where it streams
+    std::uint64_t arrivals_seen_ = 0;
     FeatureSpec spec_;
     int taps_;
     TexelFormat format_;

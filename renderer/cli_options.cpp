@@ -142,6 +142,9 @@ void declare_test_flags(cli::Program& cli, CliOptions& o) {
     cli::value(cli, "frame-interval", o.frame_interval_ms, "MS",
                "off-screen: start frames at least MS apart")
         ->check(cli::at_least(0));
+    cli::value(cli, "turn", o.turn_deg, "DEG",
+               "turn the camera DEG about the volume each frame, as a drag does (the frames of "
+               "a moving view: coarser steps and bricks)");
     cli::flag(cli, "print-shader", o.print_shader, "print the generated fragment shader");
 }
 

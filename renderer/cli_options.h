@@ -44,6 +44,7 @@ struct CliOptions {
     std::optional<double> texture_budget_mib;  // --texture-budget
     BrickMode bricks = BrickMode::Auto;        // --bricks
     double frame_interval_ms = 0;              // off-screen: start frames at least this far apart
+    float turn_deg = 0;                        // --turn: degrees per frame, a moving view
     bool help = false;                         // --help was given and printed
 };
 

@@ -127,6 +127,7 @@ std::vector<FrameRecord> run_frame_loop(GlContext& context, VolumeRenderer& rend
         const InputDelta input = context.take_input();
         apply_input(input, home, view);
         if (view.quit) break;
+        if (o.turn_deg != 0) view.camera.azimuth_deg += o.turn_deg;
         o.camera = view.camera;
         o.settings.cuts = active_cuts(view);
         FrameRecord record;
@@ -139,7 +140,8 @@ std::vector<FrameRecord> run_frame_loop(GlContext& context, VolumeRenderer& rend
         // Progressive refinement in a window: coarser steps while the view moves or weights
         // keep arriving (training), full quality on the first frame at rest. Off-screen runs
         // write every frame at the quality asked for.
-        const bool refining = moves_view(input) || (record.uploaded && o.frames < 0);
+        const bool refining =
+            moves_view(input) || o.turn_deg != 0 || (record.uploaded && o.frames < 0);
         o.settings.step_voxels =
             interactive_step(rest_step, o.settings.step_voxels, refining, last_ms, o.budget_ms);
         const auto start = std::chrono::steady_clock::now();

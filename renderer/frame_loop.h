@@ -24,6 +24,9 @@ struct FrameLoopOptions {
     double frame_interval_ms = 0;  // start frames at least this far apart (off-screen runs)
     bool overlay = false;          // the status line drawn over the image (and into the PNGs)
     bool help_hint = false;        // the status line ends "h: help" (windows, where keys work)
+    // Degrees the camera turns about the volume each frame, as a drag would (0: none); such
+    // frames count as a moving view (coarser steps and bricks), for benchmarks of moving frames.
+    float turn_deg = 0;
     // When the volume of a scene set before the loop arrived: the first frame logs how long
     // after it ("first frame 2.1 s after the volume arrived"). A scene the source hands over
     // in the loop is timed from then.

@@ -61,6 +61,7 @@ FrameLoopOptions loop_options(const CliOptions& o, const GlContext& context) {
     loop.settings = o.settings;
     loop.overlay = o.overlay || !context.offscreen();
     loop.help_hint = !context.offscreen();
+    loop.turn_deg = o.turn_deg;
     return loop;
 }
 
@@ -117,6 +118,7 @@ int run_connected(const CliOptions& o) {
     VolumeRenderer renderer(*context);
     set_up(renderer, o);
     source.set_uniform_vectors(renderer.fragment_uniform_vectors());
+    source.set_brick_rule(o.bricks, renderer.texture_budget().bytes, renderer.texture_size_limit());
     FrameLoopOptions loop = loop_options(o, *context);
     if (context->offscreen() && !wait_for_scene(source, renderer, o.wait_s, loop.volume_arrived))
         return 1;

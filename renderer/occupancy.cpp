@@ -158,6 +158,80 @@ BrickBounds brick_bounds(const Volume& volume) {
     return b;
 }
 
+BrickBounds coarse_brick_bounds(const Volume& held, int level, const Dims& level0) {
+    BrickBounds b;
+    b.grid = brick_grid_for(level0);  // level 0's bricks: the march skips as on level 0
+    b.channels = held.channels();
+    const Dims dc = held.dims();
+    const std::int64_t f = std::int64_t(1) << level;
+    std::vector<float> grad(std::size_t(dc.count()), 0.0f);
+    if (b.channels == 1)
+        for_each_slab(dc.z, 0, [&](std::int64_t z0, std::int64_t z1) {
+            std::vector<float> row(std::size_t(dc.x));
+            for (std::int64_t z = z0; z < z1; ++z)
+                for (std::int64_t y = 0; y < dc.y; ++y) {
+                    gradient_row(held, y, z, row);
+                    std::copy(row.begin(), row.end(),
+                              grad.begin() + std::ptrdiff_t((z * dc.y + y) * dc.x));
+                }
+        });
+    const int bricks = b.grid.bricks();
+    b.lo.assign(std::size_t(bricks) * b.channels, 0.0f);
+    b.hi.assign(std::size_t(bricks) * b.channels, 0.0f);
+    b.grad_hi.assign(std::size_t(bricks), 0.0f);
+    const Spacing s = held.spacing();
+    const float voxel = 2.0f * std::max({s.x, s.y, s.z});
+    const std::int64_t n0[3] = {level0.x, level0.y, level0.z}, nc[3] = {dc.x, dc.y, dc.z};
+    constexpr std::int64_t kReach = 3;  // level-0 voxels a sample reads around it
+    for_each_slab(b.grid.count.z, 0, [&](std::int64_t bz0, std::int64_t bz1) {
+        constexpr float kInf = std::numeric_limits<float>::infinity();
+        for (int z = int(bz0); z < int(bz1); ++z)
+            for (int y = 0; y < b.grid.count.y; ++y)
+                for (int x = 0; x < b.grid.count.x; ++x) {
+                    const int br[3] = {x, y, z};
+                    std::int64_t lo[3], hi[3];  // the coarse voxels under the footprint
+                    for (int a = 0; a < 3; ++a) {
+                        const std::int64_t first = std::int64_t(br[a]) * b.grid.size[a] - kReach;
+                        const std::int64_t last =
+                            std::min(n0[a], std::int64_t(br[a] + 1) * b.grid.size[a]) + kReach;
+                        lo[a] = std::max<std::int64_t>(0, first < 0 ? 0 : first / f);
+                        hi[a] = std::min(nc[a], (last + f - 1) / f);
+                    }
+                    const std::size_t i = std::size_t(b.grid.index(x, y, z));
+                    std::vector<float> vlo(std::size_t(b.channels), kInf),
+                        vhi(std::size_t(b.channels), -kInf);
+                    float g = 0;
+                    for (std::int64_t cz = lo[2]; cz < hi[2]; ++cz)
+                        for (std::int64_t cy = lo[1]; cy < hi[1]; ++cy)
+                            for (std::int64_t cx = lo[0]; cx < hi[0]; ++cx) {
+                                for (int c = 0; c < b.channels; ++c) {
+                                    const float v = held.at(cx, cy, cz, c);
+                                    vlo[std::size_t(c)] = std::min(vlo[std::size_t(c)], v);
+                                    vhi[std::size_t(c)] = std::max(vhi[std::size_t(c)], v);
+                                }
+                                g = std::max(g, grad[std::size_t((cz * dc.y + cy) * dc.x + cx)]);
+                            }
+                    for (int c = 0; c < b.channels; ++c) {
+                        const float grow = (vhi[std::size_t(c)] - vlo[std::size_t(c)]) + g * voxel;
+                        b.lo[i * b.channels + c] = vlo[std::size_t(c)] - grow;
+                        b.hi[i * b.channels + c] = vhi[std::size_t(c)] + grow;
+                    }
+                    b.grad_hi[i] = g * float(f);
+                }
+    });
+    for (int z = 0; z < b.grid.count.z; ++z)
+        for (int y = 0; y < b.grid.count.y; ++y)
+            for (int x = 0; x < b.grid.count.x; ++x) {
+                const glm::vec3 first = glm::vec3(glm::ivec3(x, y, z) * b.grid.size);
+                const glm::vec3 last = glm::vec3((glm::ivec3(x, y, z) + 1) * b.grid.size);
+                b.pos_lo.push_back({position_at(first.x, n0[0]), position_at(first.y, n0[1]),
+                                    position_at(first.z, n0[2])});
+                b.pos_hi.push_back({position_at(last.x, n0[0]), position_at(last.y, n0[1]),
+                                    position_at(last.z, n0[2])});
+            }
+    return b;
+}
+
 OccupancyMask empty_mask() {
     return OccupancyMask(kOccupancyWords, 0u);
 }

@@ -42,6 +42,14 @@ struct BrickBounds {
 };
 
 BrickBounds brick_bounds(const Volume& volume);
+// Bounds of level 0's bricks (brick_grid_for(level0), so the march skips as it would on level 0)
+// from its level `level` held whole (a streamed source): over the coarse voxels under each
+// brick's footprint. A coarse voxel is the mean of the 2^level-cube it covers, so the finer
+// voxels spread around it: each brick's value range is grown by its own width on either side and
+// by the largest step between neighbouring coarse voxels there, its gradient bound by 2^level (an
+// edge the mean spreads over 2^level voxels is that much steeper at level 0). A heuristic, not a
+// proof: a feature finer than a coarse voxel that leaves no trace in the means can be skipped.
+BrickBounds coarse_brick_bounds(const Volume& held, int level, const Dims& level0);
 
 using OccupancyMask = std::vector<std::uint32_t>;  // kOccupancyWords words, bit = brick index
 

@@ -40,17 +40,37 @@ void RenderScene::validate() const {
         throw std::invalid_argument("render scene: feature spec has " +
                                     std::to_string(spec.channels) + " channels, volume has " +
                                     std::to_string(volume->channels()));
-    if (source && (source->layout().dims() != volume->dims() ||
-                   source->layout().channels != volume->channels()))
-        throw std::invalid_argument("render scene: the voxel source " + source->name() + " is " +
-                                    to_string(source->layout().dims()) + ", the volume " +
-                                    to_string(volume->dims()));
+    if (volume_level < 0 ||
+        (volume_level > 0 && (!source || volume_level >= int(source->layout().levels.size()))))
+        throw std::invalid_argument("render scene: the volume is level " +
+                                    std::to_string(volume_level) + " of a source that has none");
+    const Dims held = source && volume_level > 0
+                          ? source->layout().levels[std::size_t(volume_level)].dims
+                          : (source ? source->layout().dims() : volume->dims());
+    if (source && (held != volume->dims() || source->layout().channels != volume->channels()))
+        throw std::invalid_argument("render scene: the voxel source " + source->name() + " level " +
+                                    std::to_string(volume_level) + " is " + to_string(held) +
+                                    ", the volume " + to_string(volume->dims()));
+    if (volume_level > 0 && volume->channels() != 1)
+        throw std::invalid_argument("render scene: a colour volume is not streamed in bricks");
     int live = 0;
     for (const auto& m : materials) {
         validate_material(m, *volume, spec);
+        if (volume_level > 0 && m.probability)
+            throw std::invalid_argument("render scene: material '" + m.style.name +
+                                        "' is baked from probabilities of the held level only; "
+                                        "a streamed scene bakes from weights");
         live += m.kind == MaterialKind::Live;
     }
     if (live > 1) throw std::invalid_argument("render scene: more than one live material");
+}
+
+Dims RenderScene::grid_dims() const {
+    return volume_level > 0 ? source->layout().dims() : volume->dims();
+}
+
+Spacing RenderScene::grid_spacing() const {
+    return volume_level > 0 ? source->layout().spacing : volume->spacing();
 }
 
 const Material* RenderScene::live_material() const {

@@ -39,6 +39,10 @@ struct RenderScene {
     // Where the bricked path reads its bricks (and coarse levels, where the source has them);
     // null: the volume itself (common/volume/in_memory_source.h). Same grid as the volume.
     std::shared_ptr<const VoxelSource> source;
+    // Which level of `source` the volume is: 0, the same grid; k > 0, the source's level k held
+    // whole (a volume too big to hold, its finer levels streamed: renderer/streamed_source.h),
+    // and then the grid drawn is the source's level 0 and the scene is always bricked.
+    int volume_level = 0;
     FeatureSpec spec;
     std::vector<Material> materials;
     bool shading = true;
@@ -46,6 +50,9 @@ struct RenderScene {
     // Throws std::invalid_argument naming the material or field that cannot be rendered.
     void validate() const;
     const Material* live_material() const;
+    // The grid drawn: the source's level 0 where the volume is a coarser level, else the volume's.
+    Dims grid_dims() const;
+    Spacing grid_spacing() const;
 };
 
 }  // namespace volpaint

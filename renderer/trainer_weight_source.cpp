@@ -21,7 +21,8 @@ protocol::ClientOptions with_renderer_limits(protocol::ClientOptions o) {
 
 TrainerWeightSource::TrainerWeightSource(protocol::ClientOptions options,
                                          std::shared_ptr<const Volume> local)
-    : client_(with_renderer_limits(options)),
+    : options_(with_renderer_limits(options)),
+      client_(options_),
       server_(options.server.to_string()),
       local_(std::move(local)),
       failures_("trainer " + server_) {
@@ -54,6 +55,41 @@ bool TrainerWeightSource::frozen_weights_changed() const {
         if (w && w->version != version) return true;
     }
     return false;
+}
+
+void TrainerWeightSource::set_brick_rule(BrickMode mode, std::size_t texture_budget,
+                                         int max_texture_size, std::size_t first_frame_bytes) {
+    brick_mode_ = mode;
+    first_frame_bytes_ = first_frame_bytes;
+    texture_budget_ = texture_budget;
+    max_texture_size_ = max_texture_size;
+}
+
+bool TrainerWeightSource::streams(const protocol::Scene& scene) const {
+    if (brick_mode_ == BrickMode::Off || (local_ && local_hash_ == scene.volume.hash)) return false;
+    const protocol::SourceDescription* s = client_.source();
+    if (!s || s->empty() || s->id != scene.volume.hash || s->layout.channels != 1) return false;
+    if (!coarse_level(s->layout, first_frame_bytes_)) return false;
+    if (brick_mode_ == BrickMode::On) return true;
+    const Dims d = scene.volume.dims;
+    const std::size_t voxels = std::size_t(d.count());
+    return scene.volume.voxel_bytes() > options_.limits.max_volume_bytes ||
+           (texture_budget_ > 0 && voxels * 8 > texture_budget_) ||
+           (max_texture_size_ > 0 && std::max({d.x, d.y, d.z}) > max_texture_size_);
+}
+
+// The coarse level as the scene's volume, the source behind it; null until the level is held.
+std::shared_ptr<const RenderScene> TrainerWeightSource::streamed_scene(
+    const protocol::Scene& scene) {
+    if (!remote_ || (remote_->id() != 0 && remote_->id() != scene.volume.hash))
+        remote_ = std::make_unique<RemoteVolume>(options_, first_frame_bytes_);
+    if (!remote_->ready()) return nullptr;
+    scene_pending_ = false;
+    auto out = std::make_shared<RenderScene>(build_scene(scene, remote_->coarse_volume()));
+    out->source = remote_->source();
+    out->volume_level = remote_->level();
+    note_ = "trainer " + server_ + ": " + remote_->summary();
+    return out;
 }
 
 std::shared_ptr<const Volume> TrainerWeightSource::volume_for(const protocol::Scene& scene) {
@@ -99,6 +135,7 @@ RenderScene TrainerWeightSource::build_scene(const protocol::Scene& scene,
 
 std::shared_ptr<const RenderScene> TrainerWeightSource::poll_scene() {
     if (!scene_pending_ || !client_.scene()) return nullptr;
+    if (streams(*client_.scene())) return streamed_scene(*client_.scene());
     auto volume = volume_for(*client_.scene());
     if (!volume) return nullptr;  // fetching: keep showing the last scene
     scene_pending_ = false;
@@ -122,6 +159,10 @@ std::string TrainerWeightSource::take_event() {
 std::string TrainerWeightSource::failure() const {
     const auto& scene = client_.scene();
     if (!scene || (local_ && local_hash_ == scene->volume.hash)) return {};
+    if (streams(*scene))
+        return remote_ && !remote_->failure().empty()
+                   ? "trainer " + server_ + ": " + remote_->failure()
+                   : std::string();
     const auto& fetch = client_.volume_progress();
     if (fetch.state != protocol::FetchState::Failed) return {};
     return "trainer " + server_ + ": volume fetch failed: " + fetch.error;
@@ -132,8 +173,9 @@ std::string TrainerWeightSource::failure() const {
 std::string TrainerWeightSource::preparing() const {
     if (!scene_pending_ || !client_.scene()) return {};
     const protocol::Scene& scene = *client_.scene();
-    const bool have_volume =
-        (local_ && local_hash_ == scene.volume.hash) || client_.fetched_volume() != nullptr;
+    const bool have_volume = (local_ && local_hash_ == scene.volume.hash) ||
+                             client_.fetched_volume() != nullptr ||
+                             (remote_ && remote_->coarse_volume() && streams(scene));
     if (!have_volume) return {};
     const int baked = protocol::baked_material_count(scene);
     if (baked == 0) return "building the scene";
@@ -143,7 +185,9 @@ std::string TrainerWeightSource::preparing() const {
 std::string TrainerWeightSource::state() const {
     std::string s = protocol::to_string(client_.state()) + " " + server_;
     const auto& fetch = client_.volume_progress();
-    if (fetch.state == protocol::FetchState::Failed)
+    if (remote_ && client_.scene() && streams(*client_.scene()))
+        s += ", " + remote_->progress();
+    else if (fetch.state == protocol::FetchState::Failed)
         s += ", volume fetch failed: " + fetch.error;
     else if (fetch.total && fetch.received < fetch.total)
         s += ", volume " + std::to_string(int(100 * fetch.fraction())) + "%";

@@ -12,9 +12,9 @@
 #include <glm/trigonometric.hpp>
 
 #include "common/classify/classify.h"
+#include "common/volume/in_memory_source.h"
 #include "renderer/gl_check.h"
 #include "renderer/interactive_step.h"
-#include "common/volume/in_memory_source.h"
 
 namespace volpaint {
 
@@ -88,6 +88,29 @@ std::size_t sixteen_bit_texture_bytes(const ShaderLayout& layout, int baked, con
     return (volume_textures + std::size_t(baked)) * std::size_t(d.count()) * 8;
 }
 
+// Streamed, the level-0 values are not all seen before the taps are packed: the texels span the
+// stored type's whole range (exact for 8- and 16-bit integers), and for floats the held level's
+// range grown by its width on either side (a finer voxel past that clamps).
+ValueRange streamed_tap_range(const Volume& held, ValueRange range) {
+    const ValueMap map = held.value_map();
+    const auto mapped = [&](double lo, double hi) {
+        const float a = map.value(lo), b = map.value(hi);
+        return ValueRange{std::min(a, b), std::max(a, b)};
+    };
+    switch (held.stored_type()) {
+        case DataType::UInt8:
+            return mapped(0, 255);
+        case DataType::Int8:
+            return mapped(-128, 127);
+        case DataType::UInt16:
+            return mapped(0, 65535);
+        case DataType::Int16:
+            return mapped(-32768, 32767);
+        default:
+            return {range.lo - range.width(), range.hi + range.width()};
+    }
+}
+
 int baked_count(const RenderScene& scene) {
     int baked = 0;
     for (const auto& m : scene.materials) baked += m.kind == MaterialKind::Baked;
@@ -126,7 +149,9 @@ int VolumeRenderer::texture_size_limit() const {
 
 // Auto bricks what whole textures cannot hold: wider than a 3-D texture, or over the budget
 // even with 8-bit baked textures.
+// A scene whose volume is a coarse level of a streamed source is always bricked.
 bool VolumeRenderer::wants_bricks(const RenderScene& scene, const ShaderLayout& layout) const {
+    if (scene.volume_level > 0) return true;
     if (brick_mode_ == BrickMode::Off || scene.volume->channels() != 1) return false;
     if (brick_mode_ == BrickMode::On) return true;
     const Dims d = scene.volume->dims();
@@ -145,8 +170,8 @@ void VolumeRenderer::make_bricks(bool new_volume) {
         bricks_.reset();  // before the new atlas is made: never two at once
         bricks_ = std::make_unique<BrickedVolume>(
             gl_, scene_.source ? scene_.source : std::make_shared<InMemorySource>(scene_.volume),
-            scene_.volume, scene_.spec, taps, baked, baked_format_, range_, budget_.bytes,
-            texture_size_limit());
+            scene_.volume, scene_.volume_level, scene_.spec, taps, baked, baked_format_, tap_range_,
+            budget_.bytes, texture_size_limit());
         brick_levels_.clear();
     }
     std::vector<const Material*> materials;
@@ -215,7 +240,7 @@ void VolumeRenderer::set_texture_budget(std::optional<double> mebibytes) {
 // The live shader path's textures (taps, and every frozen material in 16 bits) within budget.
 bool VolumeRenderer::shader_path_fits() const {
     return sixteen_bit_texture_bytes(ShaderLayout::of(given_scene_), baked_count(given_scene_),
-                                     given_scene_.volume->dims()) <= budget_.bytes;
+                                     given_scene_.grid_dims()) <= budget_.bytes;
 }
 
 void VolumeRenderer::set_ramp_override(std::optional<OpacityRamp> ramp) {
@@ -239,14 +264,17 @@ std::string VolumeRenderer::live_path_decision() const {
 }
 
 // Baked only while there is room for one more baked material beside the frozen ones.
+// A streamed scene never bakes its live network: baking classifies whole levels, and the finer
+// ones are never held whole (the shader classifies whatever level a brick shows at).
 bool VolumeRenderer::baking_live() const {
     if (live_path() != LivePath::Bake || !given_scene_.live_material()) return false;
+    if (given_scene_.volume_level > 0) return false;
     return baked_count(given_scene_) < kMaxBaked;
 }
 
 void VolumeRenderer::set_scene(const RenderScene& scene) {
     scene.validate();
-    const Dims d = scene.volume->dims();
+    const Dims d = scene.grid_dims();
     const bool brickable = brick_mode_ != BrickMode::Off && scene.volume->channels() == 1;
     if (std::max({d.x, d.y, d.z}) > texture_size_limit() && !brickable)
         throw std::invalid_argument("render scene: the volume is " + to_string(d) +
@@ -255,6 +283,10 @@ void VolumeRenderer::set_scene(const RenderScene& scene) {
                                     (scene.volume->channels() == 1
                                          ? " (--bricks auto or on renders it in bricks)"
                                          : " (a colour volume is not rendered in bricks)"));
+    if (brick_mode_ == BrickMode::Off && scene.volume_level > 0)
+        throw std::invalid_argument("render scene: --bricks off, but only level " +
+                                    std::to_string(scene.volume_level) + " of " +
+                                    scene.source->name() + " is held whole");
     if (brick_mode_ == BrickMode::On && scene.volume->channels() != 1)
         throw std::invalid_argument("render scene: --bricks on renders scalar volumes only");
     given_scene_ = scene;
@@ -262,6 +294,11 @@ void VolumeRenderer::set_scene(const RenderScene& scene) {
 }
 
 void VolumeRenderer::apply_scene() {
+    if (trial_ && !trial_->decided() && given_scene_.live_material() &&
+        given_scene_.volume_level > 0)
+        trial_->settle(LivePath::Shader,
+                       "the volume streams in bricks: only the shader path "
+                       "classifies what is not held whole");
     // Auto does not try a path whose textures would not fit: it is no choice there.
     if (trial_ && !trial_->decided() && given_scene_.live_material() && !shader_path_fits())
         trial_->settle(LivePath::Bake, "the shader path's textures exceed the texture budget (" +
@@ -301,12 +338,14 @@ void VolumeRenderer::build_scene(const RenderScene& scene) {
         for (auto& m : scene_.materials) m.style.ramp = *ramp_override_;
     layout_ = layout;
     has_layout_ = true;
-    baked_format_ = sixteen_bit_bytes(layout, baked, scene.volume->dims()) <= budget_.bytes
+    baked_format_ = sixteen_bit_bytes(layout, baked, scene.grid_dims()) <= budget_.bytes
                         ? TexelFormat::Rgba16
                         : TexelFormat::Rgba8;
     if (new_volume) {
         upload_volume_textures();
-        bounds_ = brick_bounds(*scene_.volume);
+        bounds_ = scene_.volume_level > 0
+                      ? coarse_brick_bounds(*scene_.volume, scene_.volume_level, scene_.grid_dims())
+                      : brick_bounds(*scene_.volume);
     }
     if (layout_.bricked)
         make_bricks(new_volume);
@@ -344,10 +383,12 @@ void VolumeRenderer::choose_tap_format(const Volume& v) {
     // where memory is short (or set_eight_bit_taps asks).
     const std::optional<ValueRange> exact = exact_byte_range(v);
     const bool over_budget =
-        sixteen_bit_texture_bytes(layout_, baked_count(scene_), v.dims()) > budget_.bytes;
+        sixteen_bit_texture_bytes(layout_, baked_count(scene_), scene_.grid_dims()) > budget_.bytes;
     tap_format_ =
         exact && (eight_bit_taps_ || over_budget) ? TexelFormat::Rgba8 : TexelFormat::Rgba16;
-    tap_range_ = tap_format_ == TexelFormat::Rgba8 ? *exact : range_;
+    tap_range_ = tap_format_ == TexelFormat::Rgba8 ? *exact
+                 : scene_.volume_level > 0         ? streamed_tap_range(v, range_)
+                                                   : range_;
 }
 
 void VolumeRenderer::upload_volume_textures() {
@@ -373,8 +414,8 @@ void VolumeRenderer::upload_volume_textures() {
         ++counters_.texture_uploads;
     }
     uploaded_volume_ = scene_.volume;
-    const Dims d = v.dims();
-    const Spacing s = v.spacing();
+    const Dims d = scene_.grid_dims();
+    const Spacing s = scene_.grid_spacing();
     const glm::vec3 mm(float(d.x) * s.x, float(d.y) * s.y, float(d.z) * s.z);
     extent_ = mm / std::max({mm.x, mm.y, mm.z});
 }
@@ -478,7 +519,7 @@ void VolumeRenderer::upload_occupancy(const VolumeProgram& p) {
                 lo = glm::min(lo, glm::ivec3(x, y, z));
                 hi = glm::max(hi, glm::ivec3(x, y, z));
             }
-    const Dims d = scene_.volume->dims();
+    const Dims d = scene_.grid_dims();
     const glm::vec3 n(float(d.x), float(d.y), float(d.z));
     if (hi.x < 0) {
         occupied_min_ = occupied_max_ = glm::vec3(0.0f);
@@ -513,7 +554,7 @@ void VolumeRenderer::build_program() {
 
 void VolumeRenderer::set_static_uniforms(const VolumeProgram& p) const {
     const ShaderComponents& c = p.components;
-    c.inputs.set(gl_, *scene_.volume, tap_range_);
+    c.inputs.set(gl_, scene_.grid_dims(), scene_.grid_spacing(), tap_range_);
     c.baked.set_samplers(gl_, baked_count(scene_));
     c.transfer.set_sampler(gl_);
     if (layout_.bricked)
@@ -592,10 +633,14 @@ void VolumeRenderer::bind_textures() const {
 }
 
 void VolumeRenderer::set_frame_uniforms(const OrbitCamera& camera, const RenderSettings& rs) const {
-    const Volume& v = *scene_.volume;
-    const MarchGeometry geometry{extent_,  occupied_min_, occupied_max_,
-                                 v.dims(), v.spacing(),   range_.width()};
-    const float ratio = std::clamp(rs.step_voxels, 0.05f, kMaxInteractiveStep);
+    const MarchGeometry geometry{
+        extent_,       occupied_min_, occupied_max_, scene_.grid_dims(), scene_.grid_spacing(),
+        range_.width()};
+    float ratio = std::clamp(rs.step_voxels, 0.05f, kMaxInteractiveStep);
+    // Streamed, no sample needs to be finer than the finest level shown: while only coarse
+    // bricks are there, the step is one of their voxels.
+    if (layout_.bricked && scene_.volume_level > 0)
+        ratio = std::max(ratio, float(1 << bricks_->finest_shown()));
     program_.components.march.set_frame(gl_, camera, rs, context_.width(), context_.height(),
                                         geometry, ratio);
     set_material_uniforms(program_, ratio);
@@ -610,7 +655,7 @@ void VolumeRenderer::render(const OrbitCamera& camera, const RenderSettings& set
     gl_.BindVertexArray(vertex_array_.id());
     if (layout_.bricked) {
         std::vector<int> levels = brick_levels(camera, settings);
-        if (levels != brick_levels_) {
+        if (levels != brick_levels_ || bricks_->news()) {
             brick_levels_ = std::move(levels);
             upload_occupancy(program_);
         }
@@ -653,7 +698,7 @@ std::vector<std::uint8_t> VolumeRenderer::read_rgb() const {
 
 std::vector<float> VolumeRenderer::render_probability_slice(int z) {
     if (!weights_) throw std::logic_error("probability slice before any live weights");
-    const Dims d = scene_.volume->dims();
+    const Dims d = scene_.grid_dims();
     if (z < 0 || z >= d.z) throw std::out_of_range("probability slice z out of range");
     if (!slice_program_) build_slice_program();
     GlTexture target = make_texture(gl_);

@@ -70,6 +70,8 @@ class VolumeRenderer {
     // The widest 3-D texture to make: GL_MAX_3D_TEXTURE_SIZE, or less (null: the driver's).
     void set_texture_size_limit(std::optional<int> texels);
     bool bricked() const { return has_layout_ && layout_.bricked; }
+    // The widest 3-D texture made: GL_MAX_3D_TEXTURE_SIZE or the limit set above.
+    int texture_size_limit() const;
     // The bricked path's atlas and page table while the scene is bricked, else null.
     const BrickedVolume* bricks() const { return bricked() ? bricks_.get() : nullptr; }
     // Texture memory scenes may take (renderer/texture_budget.h); null: what the driver says.
@@ -101,6 +103,8 @@ class VolumeRenderer {
     // GL_MAX_FRAGMENT_UNIFORM_VECTORS of this context: what bounds a live network's size.
     int fragment_uniform_vectors() const { return fragment_uniform_vectors_; }
     const RenderCounters& counters() const { return counters_; }
+    // The occupancy bits the march skips by (occupancy.h): what the last frame could show.
+    const OccupancyMask& occupancy() const { return mask_; }
     const std::string& fragment_source() const { return fragment_source_; }
     std::optional<std::uint64_t> weight_version() const { return weight_version_; }
 
@@ -133,7 +137,6 @@ class VolumeRenderer {
     void set_frame_uniforms(const OrbitCamera& camera, const RenderSettings& settings) const;
     void bind_textures() const;
     void update_static_occupancy();
-    int texture_size_limit() const;
     bool wants_bricks(const RenderScene& scene, const ShaderLayout& layout) const;
     void make_bricks(bool new_volume);
     OccupancyMask exact_baked_mask() const;

@@ -46,9 +46,8 @@ void VolumeInputs::locate(const UniformLookup& at) {
     for (Uniform& t : taps_) t.locate(at);
 }
 
-void VolumeInputs::set(const GlFunctions& gl, const Volume& v, const ValueRange& range) const {
-    const Dims d = v.dims();
-    const Spacing s = v.spacing();
+void VolumeInputs::set(const GlFunctions& gl, const Dims& d, const Spacing& s,
+                       const ValueRange& range) const {
     gl.Uniform3f(voxel_.location(), 1.0f / float(d.x), 1.0f / float(d.y), 1.0f / float(d.z));
     gl.Uniform3f(half_inv_spacing_.location(), 0.5f / s.x, 0.5f / s.y, 0.5f / s.z);
     const glm::vec3 ps = position_scale(d), po = position_offset(d);

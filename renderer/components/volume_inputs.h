@@ -20,8 +20,10 @@ class VolumeInputs {
     VolumeInputs();
     std::string declarations(const ShaderLayout& layout) const;
     void locate(const UniformLookup& at);
-    // Once per scene: the volume's grid and the raw value range its textures were packed with.
-    void set(const GlFunctions& gl, const Volume& volume, const ValueRange& range) const;
+    // Once per scene: the grid drawn (its voxels and spacing) and the raw value range its
+    // textures were packed with.
+    void set(const GlFunctions& gl, const Dims& dims, const Spacing& spacing,
+             const ValueRange& range) const;
 
   private:
     Uniform voxel_{"vec3", "uVoxel", "one voxel in texture coordinates"};

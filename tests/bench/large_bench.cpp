@@ -6,6 +6,12 @@
 //
 //   volpaint-bench-large --make-volume IN.nii.gz --size N --out OUT.nii
 //   volpaint-bench-large --scale-strokes IN.json --from IN.nii.gz --size N --out OUT.json
+//
+// And a trainer's serving of a volume too big to hold, for the renderer's figures
+// (scripts/bench_large_renderer.sh): the file's pyramid as a source (set_source, no set_volume),
+// a SCENE naming it (dims, spacing and type of level 0, hash == the source's id), the weights.
+//
+//   volpaint-bench-large --serve-source FILE.xml --weights W.json --port P [--seconds S]
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -14,13 +20,18 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "common/base/parallel_slabs.h"
+#include "common/session/weight_set_io.h"
+#include "common/volume/open_source.h"
+#include "common/volume/volume_hash.h"
 #include "common/volume/volume_io.h"
+#include "protocol/server.h"
 #include "tests/bench/bench_main.h"
 
 namespace volpaint {
@@ -136,16 +147,69 @@ void scale_strokes(const std::string& in_path, const std::string& volume_path, s
     std::ofstream(out_path) << strokes.dump(1) << "\n";
 }
 
+// An id for the file's voxels: its path and size (a trainer may choose any id, as long as
+// another content gets another one).
+std::uint64_t source_id(const std::string& path) {
+    const std::string key = std::filesystem::absolute(path).string() + ":" +
+                            std::to_string(std::filesystem::file_size(path));
+    return xxh64(std::span(reinterpret_cast<const std::uint8_t*>(key.data()), key.size()));
+}
+
+protocol::Scene scene_for(const SourceLayout& layout, std::uint64_t id, const WeightFile& w) {
+    protocol::Scene scene;
+    scene.version = 1;
+    scene.volume = {layout.dims(), layout.spacing, layout.channels, to_string(layout.type), id};
+    scene.spec = w.spec.value_or(FeatureSpec::paper_scalar());
+    for (std::size_t i = 0; i < w.weight_sets.size(); ++i)
+        scene.materials.push_back({.id = w.weight_sets[i].material_id,
+                                   .style = i < w.styles.size() ? w.styles[i] : MaterialStyle{},
+                                   .frozen = i + 1 < w.weight_sets.size(),  // the last one live
+                                   .hidden = w.weight_sets[i].hidden});
+    return scene;
+}
+
+void serve_source(const std::string& path, const std::string& weights, int port, double seconds) {
+    std::shared_ptr<const VoxelSource> source = open_cached_source(path);
+    const WeightFile w = load_weights_json(weights);
+    protocol::ServerOptions options;
+    options.listen = {"127.0.0.1", std::uint16_t(port)};
+    protocol::Server server(options);
+    const std::uint64_t id = source_id(path);
+    server.set_source(source, id);
+    server.set_scene(scene_for(source->layout(), id, w));
+    server.publish(w.weight_sets);
+    std::fprintf(stderr, "serving %s (%s) on %s\n", path.c_str(),
+                 to_string(source->layout().dims()).c_str(), server.listen_address().c_str());
+    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (std::chrono::steady_clock::now() < until)
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    const auto st = server.stats();
+    std::fprintf(stderr, "served %llu bricks, %.1f MiB\n", (unsigned long long)st.bricks_sent,
+                 double(st.brick_bytes_sent) / double(1 << 20));
+}
+
 int run(int argc, char** argv) {
     CLI::App app{"The big volumes of scripts/bench.sh large"};
-    std::string make, strokes, from, out;
+    std::string make, strokes, from, out, serve, weights;
     std::int64_t size = 1024;
+    int port = 0;
+    double seconds = 600;
+    app.add_option("--serve-source", serve, "file to serve brick by brick (a trainer's part)");
+    app.add_option("--weights", weights, "weights file served with it");
+    app.add_option("--port", port, "port on 127.0.0.1")->check(CLI::Range(0, 65535));
+    app.add_option("--seconds", seconds, "how long to serve");
     app.add_option("--make-volume", make, "volume to resample");
     app.add_option("--scale-strokes", strokes, "stroke file to scale");
     app.add_option("--from", from, "the volume the stroke file was painted on");
     app.add_option("--size", size, "edge of the resampled cube")->check(CLI::Range(2, 8192));
-    app.add_option("--out", out, "output file")->required();
+    app.add_option("--out", out, "output file");
     CLI11_PARSE(app, argc, argv);
+    if (!serve.empty()) {
+        if (weights.empty()) throw std::invalid_argument("--serve-source needs --weights");
+        serve_source(serve, weights, port, seconds);
+        return 0;
+    }
+    if (out.empty()) throw std::invalid_argument("--out is required");
     if (!make.empty()) make_volume(make, size, out);
     if (!strokes.empty()) scale_strokes(strokes, from, size, out);
     return 0;
