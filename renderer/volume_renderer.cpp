@@ -238,7 +238,9 @@ void VolumeRenderer::set_texture_budget(std::optional<double> mebibytes) {
 }
 
 // The live shader path's textures (taps, and every frozen material in 16 bits) within budget.
+// Streamed, the atlas holds what fits by construction (its bricks coarser where not).
 bool VolumeRenderer::shader_path_fits() const {
+    if (given_scene_.volume_level > 0) return true;
     return sixteen_bit_texture_bytes(ShaderLayout::of(given_scene_), baked_count(given_scene_),
                                      given_scene_.grid_dims()) <= budget_.bytes;
 }
@@ -264,11 +266,8 @@ std::string VolumeRenderer::live_path_decision() const {
 }
 
 // Baked only while there is room for one more baked material beside the frozen ones.
-// A streamed scene never bakes its live network: baking classifies whole levels, and the finer
-// ones are never held whole (the shader classifies whatever level a brick shows at).
 bool VolumeRenderer::baking_live() const {
     if (live_path() != LivePath::Bake || !given_scene_.live_material()) return false;
-    if (given_scene_.volume_level > 0) return false;
     return baked_count(given_scene_) < kMaxBaked;
 }
 
@@ -294,11 +293,6 @@ void VolumeRenderer::set_scene(const RenderScene& scene) {
 }
 
 void VolumeRenderer::apply_scene() {
-    if (trial_ && !trial_->decided() && given_scene_.live_material() &&
-        given_scene_.volume_level > 0)
-        trial_->settle(LivePath::Shader,
-                       "the volume streams in bricks: only the shader path "
-                       "classifies what is not held whole");
     // Auto does not try a path whose textures would not fit: it is no choice there.
     if (trial_ && !trial_->decided() && given_scene_.live_material() && !shader_path_fits())
         trial_->settle(LivePath::Bake, "the shader path's textures exceed the texture budget (" +
