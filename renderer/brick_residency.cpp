@@ -61,6 +61,29 @@ std::vector<BrickKey> BrickResidency::keys_for(const std::vector<int>& levels) c
     return keys;
 }
 
+// How many distinct bricks keys_for(levels) gives, without building them: one flag per brick of
+// each level's grid (fit runs per frame while the view moves, over every level-0 brick).
+int BrickResidency::key_count(const std::vector<int>& levels) const {
+    const auto c = grid_.counts();
+    std::vector<std::vector<bool>> seen(static_cast<std::size_t>(levels_));
+    int n = 0;
+    for (std::int64_t b = 0; b < grid_.brick_count(); ++b) {
+        const int l = levels[std::size_t(b)];
+        if (l == kNoBrick) continue;
+        const auto i = grid_.unlinear(b);
+        const std::int64_t nx = ((c[0] - 1) >> l) + 1, ny = ((c[1] - 1) >> l) + 1;
+        const std::int64_t nz = ((c[2] - 1) >> l) + 1;
+        auto& s = seen[std::size_t(l)];
+        if (s.empty()) s.assign(std::size_t(nx * ny * nz), false);
+        const std::size_t k = std::size_t(((i[2] >> l) * ny + (i[1] >> l)) * nx + (i[0] >> l));
+        if (!s[k]) {
+            s[k] = true;
+            ++n;
+        }
+    }
+    return n;
+}
+
 std::vector<int> BrickResidency::fit(const std::vector<int>& wanted) const {
     if (wanted.size() != shown_.size())
         throw std::invalid_argument("brick atlas: one wanted level per brick expected");
@@ -68,7 +91,7 @@ std::vector<int> BrickResidency::fit(const std::vector<int>& wanted) const {
     for (int& l : levels)
         if (l != kNoBrick) l = std::clamp(l, 0, levels_ - 1);
     // Too many for the atlas: coarser everywhere, one level at a time.
-    for (int floor = 1; int(keys_for(levels).size()) > slot_count() && floor < levels_; ++floor)
+    for (int floor = 1; key_count(levels) > slot_count() && floor < levels_; ++floor)
         for (int& l : levels)
             if (l != kNoBrick) l = std::max(l, floor);
     return levels;

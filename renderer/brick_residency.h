@@ -60,6 +60,7 @@ class BrickResidency {
     static KeyOrder order_of(const BrickKey& key);
     int find(const BrickKey& key) const;
     std::vector<BrickKey> keys_for(const std::vector<int>& levels) const;
+    int key_count(const std::vector<int>& levels) const;
 
     BrickGrid grid_;
     std::array<int, 3> slots_;

@@ -369,6 +369,11 @@ void BrickedVolume::make_resident(const BrickBounds& bounds, const OccupancyMask
                                   const std::vector<int>& wanted_levels) {
     std::vector<int> want = wanted_per_brick(bounds, mask, wanted_levels);
     if (streamed_) want = streamed_levels(std::move(want));
+    // Streamed, a moving view asks anew every frame, mostly for what is shown already.
+    const bool dirty_baked =
+        std::any_of(baked_.begin(), baked_.end(), [](const BakedAtlas& a) { return a.dirty; });
+    if (streamed_ && want == last_want_ && !dirty_baked) return;
+    if (streamed_) last_want_ = want;
     const std::vector<BrickUpload> fresh = residency_.update(want);
     for (const BrickUpload& u : fresh) upload_taps(u);
     // Per layer of bricks: the new bricks of every material, and every resident brick of a

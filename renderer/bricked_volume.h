@@ -96,6 +96,7 @@ class BrickedVolume {
     int volume_level_;
     const StreamedSource* streamed_ = nullptr;  // source_, where it streams
     std::uint64_t arrivals_seen_ = 0;
+    std::vector<int> last_want_;  // streamed: the levels the residency was last updated to
     FeatureSpec spec_;
     int taps_;
     TexelFormat format_;
