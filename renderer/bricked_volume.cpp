@@ -6,6 +6,8 @@
 #include <set>
 
 #include "common/classify/classify.h"
+#include "common/features/features.h"
+#include "common/volume/volume_window.h"
 #include "renderer/brick_levels.h"
 #include "renderer/brick_texels.h"
 
@@ -38,6 +40,22 @@ std::vector<float> crop(const std::vector<float>& planes, std::int64_t plane_z0,
         for (std::int64_t y = box.lo[1]; y < box.hi[1]; ++y) {
             const float* row =
                 planes.data() + std::size_t(((z - plane_z0) * level.y + y) * level.x);
+            out.insert(out.end(), row + box.lo[0], row + box.hi[0]);
+        }
+    return out;
+}
+
+// The voxels of `box` cut from values of `from` (x fastest), box inside from.
+std::vector<float> crop_box(const std::vector<float>& values, const VoxelBox& from,
+                            const VoxelBox& box) {
+    const std::int64_t fx = from.hi[0] - from.lo[0], fy = from.hi[1] - from.lo[1];
+    std::vector<float> out;
+    out.reserve(std::size_t(box.count()));
+    for (std::int64_t z = box.lo[2]; z < box.hi[2]; ++z)
+        for (std::int64_t y = box.lo[1]; y < box.hi[1]; ++y) {
+            const float* row =
+                values.data() +
+                std::size_t(((z - from.lo[2]) * fy + (y - from.lo[1])) * fx - from.lo[0]);
             out.insert(out.end(), row + box.lo[0], row + box.hi[0]);
         }
     return out;
@@ -155,7 +173,7 @@ BrickedVolume::BrickedVolume(const GlFunctions& gl, std::shared_ptr<const VoxelS
     for (int b = 0; b < baked; ++b) {
         baked_.emplace_back();
         baked_.back().texture = allocate_atlas(gl_, residency_.slots(), format);
-        maxima_.emplace_back(source_->layout().dims());
+        maxima_.push_back(level0_maxima());
     }
     if (volume_level_ > 0 && !streamed_)
         throw std::invalid_argument("bricks: " + source_->name() + " is held only from level " +
@@ -168,6 +186,16 @@ BrickedVolume::BrickedVolume(const GlFunctions& gl, std::shared_ptr<const VoxelS
     upload_pages();
 }
 
+// Streamed, baked materials never show at level 0 (streamed_levels): no maxima to gather, and
+// none to allocate (a 2048^3 grid's would be 512^3 floats).
+std::int64_t BrickedVolume::feature_reach() const {
+    return voxel_reach(spec_.inputs());
+}
+
+CellMaxima BrickedVolume::level0_maxima() const {
+    return streamed_ ? CellMaxima() : CellMaxima(source_->layout().dims());
+}
+
 void BrickedVolume::set_baked(const std::vector<const Material*>& materials) {
     for (std::size_t b = 0; b < baked_.size() && b < materials.size(); ++b) {
         BakedAtlas& a = baked_[b];
@@ -176,7 +204,7 @@ void BrickedVolume::set_baked(const std::vector<const Material*>& materials) {
             a.weights == m.weights || (a.weights && m.weights && *a.weights == *m.weights);
         if (!same_weights || a.probability != m.probability || !a.material) {
             a.dirty = true;
-            maxima_[b] = CellMaxima(source_->layout().dims());
+            maxima_[b] = level0_maxima();
         }
         a.material = &m;
         a.weights = m.weights;
@@ -254,9 +282,41 @@ void BrickedVolume::upload_taps(const BrickUpload& u) {
 
 // Classifies the planes a layer of bricks (one z index at one level) reads, once for all its
 // bricks, and packs each brick's slot from them.
+// Streamed, below the held level: each brick classified on a window of its level, its slot's
+// region and the features' reach around it, placed in the level's grid (so positions and the
+// faces' clamping are the whole level's: common/volume/volume_window.h).
+void BrickedVolume::bake_bricks(int level, const std::vector<BrickUpload>& bricks,
+                                const std::vector<std::size_t>& materials) {
+    const SourceLayout& layout = source_->layout();
+    const Dims d = level_dims(layout, level);
+    const float f = float(std::int64_t(1) << level);
+    const Spacing s{layout.spacing.x * f, layout.spacing.y * f, layout.spacing.z * f};
+    for (const BrickUpload& u : bricks) {
+        const VoxelBox brick = BrickGrid(d).box(u.key.index);
+        const VoxelBox region = slot_region(brick, d);
+        const VoxelBox window = grown_box(region, feature_reach(), d);
+        Volume w(box_dims(window), layout.channels, s, layout.type, layout.map);
+        source_->read(level, window, w.stored());
+        w.placement = {window.lo, d};
+        std::vector<float> planes(std::size_t(window.count()));
+        for (const std::size_t m : materials) {
+            BakedAtlas& a = baked_[m];
+            if (a.weights)
+                classify_planes(w, spec_, *a.weights, 0, w.dims().z, planes);
+            else
+                std::fill(planes.begin(), planes.end(), 0.0f);
+            const void* texels =
+                texels_.pack_box(box_dims(region), s, crop_box(planes, window, region), format_);
+            upload_slot(a.texture, u.slot, texel_type(format_),
+                        cut_slot(texels, region, d, brick, format_).data());
+        }
+    }
+}
+
 void BrickedVolume::bake_layer(int level, std::int64_t layer,
                                const std::vector<BrickUpload>& bricks,
                                const std::vector<std::size_t>& materials) {
+    if (level < volume_level_) return bake_bricks(level, bricks, materials);
     const Volume& v = level_volume(level);
     const Dims d = v.dims();
     const BrickGrid grid(d);
@@ -281,7 +341,7 @@ void BrickedVolume::bake_layer(int level, std::int64_t layer,
         } else {
             std::fill(planes.begin(), planes.end(), 0.0f);
         }
-        if (level == 0) maxima_[m].add_planes(z0, z1, planes.data());
+        if (level == 0 && !streamed_) maxima_[m].add_planes(z0, z1, planes.data());
         for (const BrickUpload& u : bricks) {
             const VoxelBox brick = grid.box(u.key.index);
             const VoxelBox region = slot_region(brick, d);
@@ -314,8 +374,8 @@ std::vector<int> BrickedVolume::wanted_per_brick(const BrickBounds& bounds,
 
 // Streamed: the levels the atlas holds (BrickResidency::fit), each made coarser until its slot's
 // voxels are held; what was missing on the way is asked for, coarsest first, so a brick refines
-// level by level as they come. Baked materials are classified on whole levels: they show at the
-// held level and coarser only.
+// level by level as they come. Below the held level a baked material is classified on a window
+// of its brick (bake_bricks), which reaches feature_reach() further.
 std::vector<int> BrickedVolume::streamed_levels(std::vector<int> levels) {
     levels = residency_.fit(levels);
     arrivals_seen_ = streamed_->arrivals();
@@ -328,15 +388,16 @@ std::vector<int> BrickedVolume::streamed_levels(std::vector<int> levels) {
     for (std::int64_t b = 0; b < grid.brick_count(); ++b) {
         int& level = levels[std::size_t(b)];
         if (level == kNoBrick) continue;
-        if (!baked_.empty()) level = std::max(level, held);
         for (; level < held; ++level) {
             const auto i = grid.unlinear(b);
             const auto [it, fresh] =
                 checked.try_emplace({level, i[0] >> level, i[1] >> level, i[2] >> level}, false);
             if (fresh) {
                 it->second = true;
-                for (const BrickKey& k :
-                     bricks_under(layout, level, slot_region_at(layout, grid, b, level))) {
+                VoxelBox region = slot_region_at(layout, grid, b, level);
+                if (!baked_.empty())  // classified on a window (bake_bricks)
+                    region = grown_box(region, feature_reach(), level_dims(layout, level));
+                for (const BrickKey& k : bricks_under(layout, level, region)) {
                     if (streamed_->holds(level, BrickGrid(level_dims(layout, level)).box(k.index)))
                         continue;
                     it->second = false;
@@ -416,7 +477,8 @@ OccupancyMask BrickedVolume::shown_mask(const BrickBounds& bounds, const Occupan
                     any = any || shown[b] != kNoBrick;
                     coarse = coarse || shown[b] > 0;
                 });
-                const OccupancyMask& from = coarse ? bound : exact;
+                // Streamed, nothing is baked whole at level 0: the bound everywhere.
+                const OccupancyMask& from = coarse || streamed_ ? bound : exact;
                 if (any && (from[std::size_t(i) / 32] >> (i % 32) & 1u))
                     out[std::size_t(i) / 32] |= 1u << (i % 32);
             }

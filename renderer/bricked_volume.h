@@ -83,7 +83,11 @@ class BrickedVolume {
     std::vector<int> wanted_per_brick(const BrickBounds& bounds, const OccupancyMask& mask,
                                       const std::vector<int>& wanted_levels) const;
     std::vector<int> streamed_levels(std::vector<int> levels);
+    CellMaxima level0_maxima() const;
+    std::int64_t feature_reach() const;  // voxels a feature reads around its own
     void upload_taps(const BrickUpload& u);
+    void bake_bricks(int level, const std::vector<BrickUpload>& bricks,
+                     const std::vector<std::size_t>& materials);
     void bake_layer(int level, std::int64_t layer, const std::vector<BrickUpload>& bricks,
                     const std::vector<std::size_t>& materials);
     const Volume& level_volume(int level);

@@ -134,8 +134,11 @@ TEST(RenderRemoteBricks, TheCoarsestLevelThatFitsIsTheFirstScenesVolume) {
     EXPECT_EQ(coarse_level(layout, kFirstFrameBytes), std::nullopt);  // one level: fetch whole
 }
 
-TEST(RenderRemoteBricks, FirstFrameFromTheCoarseLevelThenRefinedToTheWholeVolumesImage) {
+// The live network on `path`: in the shader on the atlas's samples, or baked brick by brick
+// (below the held level on a window of each brick, bake_bricks).
+void first_frame_coarse_then_refined_to_the_whole_image(LivePath path) {
     Streamed f;
+    f.renderer.set_live_path(path);
     TrainerWeightSource source(f.client_options(), nullptr);
     source.set_brick_rule(BrickMode::Auto, 1 << 20, 2048, kFirstFrameCap);  // 1 MiB of textures
     std::shared_ptr<const RenderScene> scene;
@@ -162,10 +165,14 @@ TEST(RenderRemoteBricks, FirstFrameFromTheCoarseLevelThenRefinedToTheWholeVolume
     ASSERT_TRUE(f.renderer.bricked());
     const auto first = f.render();
     EXPECT_TRUE(f.all_shown_at(2)) << brick_summary(*f.renderer.bricks());
-    for (const int level : f.renderer.bricks()->residency().shown())
-        if (level != kNoBrick) {
-            EXPECT_EQ(level, 2);
-        }
+    // On the bake path the weights' update builds the scene again, and bricks asked for by the
+    // first build may have come by then: only the shader path's first frame is the coarse level
+    // for certain.
+    if (path == LivePath::Shader)
+        for (const int level : f.renderer.bricks()->residency().shown())
+            if (level != kNoBrick) {
+                EXPECT_EQ(level, 2);
+            }
     EXPECT_GT(test::coverage(first, 40), 0.05);
 
     // Frames never wait: each shows what has come, until every brick is at level 0.
@@ -196,6 +203,14 @@ TEST(RenderRemoteBricks, FirstFrameFromTheCoarseLevelThenRefinedToTheWholeVolume
     f.skip_empty = false;
     expect_same_image(f.render(), refined);
     EXPECT_NE(first, refined);  // the coarse level is not the volume
+}
+
+TEST(RenderRemoteBricks, FirstFrameFromTheCoarseLevelThenRefinedToTheWholeVolumesImage) {
+    first_frame_coarse_then_refined_to_the_whole_image(LivePath::Shader);
+}
+
+TEST(RenderRemoteBricks, BakedBrickByBrickTheRefinedImageIsTheWholeVolumesToo) {
+    first_frame_coarse_then_refined_to_the_whole_image(LivePath::Bake);
 }
 
 TEST(RenderRemoteBricks, OnlyAVolumeThatWouldNotFitStreams) {
