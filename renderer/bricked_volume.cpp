@@ -137,10 +137,16 @@ bool BrickedVolume::fits(int taps, int baked, TexelFormat format, std::size_t bu
 std::string brick_summary(const BrickedVolume& b) {
     const BrickResidency& r = b.residency();
     const auto s = r.slots();
+    std::map<int, int> slots_at;  // level -> resident slots
+    for (const BrickUpload& u : r.resident()) ++slots_at[u.key.level];
+    std::string levels;
+    for (const auto& [level, n] : slots_at)
+        levels +=
+            (levels.empty() ? "" : ", ") + std::to_string(n) + " at level " + std::to_string(level);
     return "bricks: " + std::to_string(r.resident().size()) + " of " +
-           std::to_string(r.grid().brick_count()) + " resident, atlas " + std::to_string(s[0]) +
-           " x " + std::to_string(s[1]) + " x " + std::to_string(s[2]) + " slots of " +
-           std::to_string(kSlotSide) + "^3 texels";
+           std::to_string(r.grid().brick_count()) + " resident (" + levels + "), atlas " +
+           std::to_string(s[0]) + " x " + std::to_string(s[1]) + " x " + std::to_string(s[2]) +
+           " slots of " + std::to_string(kSlotSide) + "^3 texels";
 }
 
 int level_count(const Dims& d) {

@@ -174,6 +174,8 @@ std::vector<FrameRecord> run_frame_loop(GlContext& context, VolumeRenderer& rend
         }
         records.push_back(record);
     }
+    if (const BrickedVolume* b = renderer.bricks(); b && o.frames >= 0)
+        log << "at the end: " << brick_summary(*b) << "\n";
     return records;
 }
 

@@ -632,9 +632,13 @@ void VolumeRenderer::set_frame_uniforms(const OrbitCamera& camera, const RenderS
         range_.width()};
     float ratio = std::clamp(rs.step_voxels, 0.05f, kMaxInteractiveStep);
     // Streamed, no sample needs to be finer than the finest level shown: while only coarse
-    // bricks are there, the step is one of their voxels.
-    if (layout_.bricked && scene_.volume_level > 0)
-        ratio = std::max(ratio, float(1 << bricks_->finest_shown()));
+    // bricks are there, the step is one of their voxels; while the view moves (a step over a
+    // voxel), one of the next coarser level's, as the whole path's interactive step halves the
+    // samples (a 2048^3 volume already shown at 4 voxels a sample: 8 while moving).
+    if (layout_.bricked && scene_.volume_level > 0) {
+        const int finest = bricks_->finest_shown() + (rs.step_voxels > 1.0f ? 1 : 0);
+        ratio = std::max(ratio, float(1 << finest));
+    }
     program_.components.march.set_frame(gl_, camera, rs, context_.width(), context_.height(),
                                         geometry, ratio);
     set_material_uniforms(program_, ratio);
@@ -643,6 +647,7 @@ void VolumeRenderer::set_frame_uniforms(const OrbitCamera& camera, const RenderS
 void VolumeRenderer::render(const OrbitCamera& camera, const RenderSettings& settings) {
     if (!has_layout_) throw std::logic_error("VolumeRenderer::render before set_scene");
     frame_start_ = std::chrono::steady_clock::now();
+    const int uploads_before = counters_.brick_uploads;
     gl_.BindFramebuffer(GL_FRAMEBUFFER, context_.framebuffer());
     gl_.Viewport(0, 0, context_.width(), context_.height());
     gl_.UseProgram(program_.program.id());
@@ -665,7 +670,10 @@ void VolumeRenderer::render(const OrbitCamera& camera, const RenderSettings& set
     if (settings.rows) gl_.Disable(GL_SCISSOR_TEST);
     ++counters_.frames;
     debug_check_gl(gl_, "VolumeRenderer::render");
-    if (trial_ && !trial_->decided() && weights_) time_frame_for_trial();
+    // A frame that filled atlas slots (bricks arriving, baked there) times the stream, not the
+    // path: auto's trial waits for frames without.
+    if (trial_ && !trial_->decided() && weights_ && counters_.brick_uploads == uploads_before)
+        time_frame_for_trial();
 }
 
 // Auto's trial times whole frames (glFinish): only while it measures, a few frames at start.

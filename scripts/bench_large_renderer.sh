@@ -6,7 +6,7 @@
 # volpaint-renderer --connect draws it headless. Figures per N in 1024 2048:
 # large_N_renderer_rss_mb (peak, GNU time, over both runs), large_N_first_frame_s (from
 # connecting the brick connection to the end of the first frame), large_N_bytes_before_first_frame_mb
-# (brick payloads before the first scene), large_N_frame_ms_moving (median, the camera turning
+# (brick payloads before the first scene), large_N_frame_ms_moving (median of the last 20 of 40 frames, the camera turning
 # 2 degrees a frame as a drag does), large_N_frame_ms_rest (median of the last 10 of 60 frames
 # at rest, bricks refined meanwhile). serve() is the one place that names the server.
 set -euo pipefail
@@ -38,7 +38,7 @@ for n in $sizes; do
       >"$out/${name}_$n.log" 2>&1 || { tail -20 "$out/${name}_$n.log"; exit 1; }
   }
   run rest --frames 60
-  run moving --frames 30 --turn 2
+  run moving --frames 40 --turn 2
   kill "$server" 2>/dev/null || true
   wait "$server" 2>/dev/null || true
   trap - EXIT
@@ -48,8 +48,9 @@ for n in $sizes; do
   bytes=$(grep -o "s and [0-9.]* MiB of bricks" "$out/rest_$n.log" | awk '{printf "%.1f", $3 * 1.048576}')
   first=$(grep -o "first frame [0-9.]* s" "$out/rest_$n.log" | head -1 | awk '{print $3}')
   rest=$(grep -E "^frame [0-9]+ " "$out/rest_$n.log" | tail -10 | awk '{print $3}' | median)
-  moving=$(grep -E "^frame [0-9]+ " "$out/moving_$n.log" | tail -n +4 | awk '{print $3}' | median)
-  grep -h "bricks:\|streamed:" "$out/rest_$n.log" | sed 's/^/# /'
+  moving=$(grep -E "^frame [0-9]+ " "$out/moving_$n.log" | tail -20 | awk '{print $3}' | median)
+  grep -h "bricks:\|streamed:\|live path" "$out/rest_$n.log" "$out/moving_$n.log" |
+    cut -c1-200 | sed 's/^/# rest, moving: /'
   grep -E "^frame 59 " "$out/rest_$n.log" | sed 's/^/# /'
   echo "figure large_${n}_renderer_rss_mb $rss MB"
   echo "figure large_${n}_first_frame_s $(awk -v a="$ready" -v b="$first" 'BEGIN {printf "%.2f", a + b}') s"

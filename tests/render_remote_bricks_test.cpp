@@ -163,16 +163,16 @@ void first_frame_coarse_then_refined_to_the_whole_image(LivePath path) {
     for (const WeightSet& w : source.poll()) f.renderer.update_weights(w);
     ASSERT_TRUE(f.renderer.weight_version().has_value());
     ASSERT_TRUE(f.renderer.bricked());
-    const auto first = f.render();
+    // The scene as built for the first frame: every brick at the coarse level (the shader path
+    // builds it once the weights are here, before any finer brick was asked for; the bake path
+    // builds it twice, and the second build may find some already come).
     EXPECT_TRUE(f.all_shown_at(2)) << brick_summary(*f.renderer.bricks());
-    // On the bake path the weights' update builds the scene again, and bricks asked for by the
-    // first build may have come by then: only the shader path's first frame is the coarse level
-    // for certain.
     if (path == LivePath::Shader)
         for (const int level : f.renderer.bricks()->residency().shown())
             if (level != kNoBrick) {
                 EXPECT_EQ(level, 2);
             }
+    const auto first = f.render();  // shows what has come by now, without waiting
     EXPECT_GT(test::coverage(first, 40), 0.05);
 
     // Frames never wait: each shows what has come, until every brick is at level 0.
