@@ -143,6 +143,16 @@ std::string brick_summary(const BrickedVolume& b) {
     for (const auto& [level, n] : slots_at)
         levels +=
             (levels.empty() ? "" : ", ") + std::to_string(n) + " at level " + std::to_string(level);
+    std::map<int, int> shown_at;  // level -> level-0 bricks shown there
+    for (const int l : r.shown())
+        if (l != kNoBrick) ++shown_at[l];
+    levels += "; level-0 bricks shown:";
+    for (const auto& [level, n] : shown_at) {
+        levels += ' ';
+        levels += std::to_string(n);
+        levels += " at level ";
+        levels += std::to_string(level);
+    }
     return "bricks: " + std::to_string(r.resident().size()) + " of " +
            std::to_string(r.grid().brick_count()) + " resident (" + levels + "), atlas " +
            std::to_string(s[0]) + " x " + std::to_string(s[1]) + " x " + std::to_string(s[2]) +
