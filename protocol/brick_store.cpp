@@ -48,6 +48,8 @@ void BrickStore::put(const WireBrick& brick, BrickBytes bytes, std::size_t wire_
     }
     stats_.bricks_received++;
     stats_.voxel_bytes += bytes->size();
+    stats_.held_bytes += bytes->size();
+    used_[key] = tick_;
     held_.emplace(key, std::move(bytes));
     std::erase_if(read_wants_, [&](const WireBrick& b) { return b == brick; });
     changed_.notify_all();
@@ -88,6 +90,36 @@ void BrickStore::want(std::vector<WireBrick> bricks) {
     if (bricks == frame_wants_) return;  // the same list every frame costs no request
     frame_wants_ = std::move(bricks);
     ++wants_version_;
+    ++tick_;
+    for (const auto& b : frame_wants_)
+        if (const auto it = used_.find(pack(b)); it != used_.end()) it->second = tick_;
+    trim();
+}
+
+void BrickStore::set_budget(std::size_t bytes, int pinned_from) {
+    std::lock_guard lock(mutex_);
+    budget_ = bytes;
+    pinned_from_ = pinned_from;
+    trim();
+}
+
+void BrickStore::trim() {
+    if (budget_ == 0 || stats_.held_bytes <= budget_) return;
+    std::unordered_set<std::uint64_t> waited;
+    for (const auto& b : read_wants_) waited.insert(pack(b));
+    std::vector<std::pair<std::uint64_t, std::uint64_t>> order;  // tick, key
+    for (const auto& [key, tick] : used_)
+        if (tick < tick_ && unpack(key).level < pinned_from_ && !waited.count(key))
+            order.emplace_back(tick, key);
+    std::sort(order.begin(), order.end());
+    for (const auto& [tick, key] : order) {
+        if (stats_.held_bytes <= budget_) break;
+        const auto it = held_.find(key);
+        stats_.held_bytes -= it->second->size();
+        held_.erase(it);
+        used_.erase(key);
+        stats_.evicted++;
+    }
 }
 
 void BrickStore::want_also(const std::vector<WireBrick>& bricks) {

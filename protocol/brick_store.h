@@ -26,6 +26,8 @@ struct BrickStats {
     std::uint64_t duplicates = 0;       // bricks that came while already held
     std::uint64_t requests_sent = 0;    // BRICK_REQUEST frames
     std::uint64_t connections = 0;      // connections the source was served on
+    std::uint64_t evicted = 0;          // held bricks dropped to stay within the budget
+    std::uint64_t held_bytes = 0;       // the stored voxels held now
 };
 
 using BrickBytes = std::shared_ptr<const std::vector<std::uint8_t>>;
@@ -49,8 +51,13 @@ class BrickStore {
 
     // The readers' side.
     // Replaces the frame loop's list (most urgent first); bricks no longer in it are not sent
-    // any more unless read() wants them.
+    // any more unless read() wants them. Held bricks in it are what the frame loop reads next:
+    // they count as used now, and are never dropped while the list names them.
     void want(std::vector<WireBrick> bricks);
+    // Past `bytes` of held voxels, each new list drops held bricks the list does not name, least
+    // recently named first, never those read() still waits for nor those of level `pinned_from`
+    // and coarser (what a renderer holds whole). 0: nothing is dropped (the default).
+    void set_budget(std::size_t bytes, int pinned_from);
     // Adds read()'s bricks behind the frame loop's; they stay wanted until they come.
     void want_also(const std::vector<WireBrick>& bricks);
     BrickBytes brick(const WireBrick& brick) const;
@@ -65,6 +72,7 @@ class BrickStore {
 
   private:
     bool settled(std::uint64_t key) const;  // held or failed; mutex held
+    void trim();                            // mutex held
     mutable std::mutex mutex_;
     mutable std::condition_variable changed_;
     std::optional<SourceDescription> source_;
@@ -74,6 +82,10 @@ class BrickStore {
     std::uint64_t wants_version_ = 0;
     std::string fatal_, connection_error_;
     BrickStats stats_;
+    std::size_t budget_ = 0;
+    int pinned_from_ = 0;
+    std::uint64_t tick_ = 0;                                 // bumped by each new frame list
+    std::unordered_map<std::uint64_t, std::uint64_t> used_;  // held key -> tick last named
 };
 
 }  // namespace volpaint::protocol

@@ -13,8 +13,8 @@
 //   source->read(level, box, out);                        // blocks up to read_timeout
 //
 // It reconnects as the Client does (same options) and then asks only for the bricks it does not
-// hold; bricks are kept for the life of the source (an atlas in front of it decides what stays
-// on the GPU).
+// hold; bricks are kept for the life of the source unless set_budget bounds them (an atlas in
+// front of it decides what stays on the GPU).
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -73,6 +73,9 @@ class RemoteSource final : public VoxelSource {
     // The brick's stored voxels (its box, channel fastest, then x, y, z), or null until it came.
     BrickBytes brick(const BrickKey& key) const;
     BrickStats stats() const { return store_->stats(); }
+    // Held bricks past `bytes` are dropped, least recently asked for first, keeping every one
+    // the last request() named and levels `pinned_from` and coarser (BrickStore::set_budget).
+    void set_budget(std::size_t bytes, int pinned_from) { store_->set_budget(bytes, pinned_from); }
     std::string connection_error() const { return store_->connection_error(); }
 
   private:

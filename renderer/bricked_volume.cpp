@@ -400,7 +400,7 @@ std::vector<int> BrickedVolume::streamed_levels(std::vector<int> levels) {
     const BrickGrid& grid = residency_.grid();
     std::map<std::array<std::int64_t, 4>, bool> checked;  // level, brick at level -> held
     std::set<std::array<std::int64_t, 4>> asked;
-    std::vector<BrickKey> fetch;
+    std::vector<BrickKey> fetch, keep;  // keep: held, and read by this update's uploads
     for (std::int64_t b = 0; b < grid.brick_count(); ++b) {
         int& level = levels[std::size_t(b)];
         if (level == kNoBrick) continue;
@@ -413,19 +413,28 @@ std::vector<int> BrickedVolume::streamed_levels(std::vector<int> levels) {
                 VoxelBox region = slot_region_at(layout, grid, b, level);
                 if (!baked_.empty())  // classified on a window (bake_bricks)
                     region = grown_box(region, feature_reach(), level_dims(layout, level));
+                std::vector<BrickKey> held_here;
                 for (const BrickKey& k : bricks_under(layout, level, region)) {
-                    if (streamed_->holds(level, BrickGrid(level_dims(layout, level)).box(k.index)))
+                    const bool fresh_key =
+                        asked.insert({k.level, k.index[0], k.index[1], k.index[2]}).second;
+                    if (streamed_->holds(level,
+                                         BrickGrid(level_dims(layout, level)).box(k.index))) {
+                        if (fresh_key) held_here.push_back(k);
                         continue;
+                    }
                     it->second = false;
-                    if (asked.insert({k.level, k.index[0], k.index[1], k.index[2]}).second)
-                        fetch.push_back(k);
+                    if (fresh_key) fetch.push_back(k);
                 }
+                keep.insert(keep.end(), held_here.begin(), held_here.end());
             }
             if (it->second) break;
         }
     }
     std::stable_sort(fetch.begin(), fetch.end(),
                      [](const BrickKey& a, const BrickKey& b) { return a.level > b.level; });
+    // The held ones last: they are sent for nothing, but named they stay held (a bounded
+    // store drops what its list does not name).
+    fetch.insert(fetch.end(), keep.begin(), keep.end());
     streamed_->want(std::move(fetch));
     return levels;
 }

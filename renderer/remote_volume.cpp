@@ -45,9 +45,11 @@ void RemoteBricks::want(std::vector<BrickKey> bricks) const {
     remote_->request(bricks);
 }
 
-RemoteVolume::RemoteVolume(protocol::ClientOptions options, std::size_t first_frame_bytes)
+RemoteVolume::RemoteVolume(protocol::ClientOptions options, std::size_t first_frame_bytes,
+                           std::size_t brick_bytes)
     : remote_(protocol::RemoteSource::connect(std::move(options))),
-      first_frame_bytes_(first_frame_bytes) {}
+      first_frame_bytes_(first_frame_bytes),
+      brick_bytes_(brick_bytes) {}
 
 std::uint64_t RemoteVolume::id() const {
     return remote_->description().id;
@@ -72,6 +74,7 @@ bool RemoteVolume::ready() {
             for (const BrickKey& k :
                  bricks_under(layout, level, whole(layout.levels[std::size_t(level)].dims)))
                 coarse_.push_back(k);
+        remote_->set_budget(brick_bytes_, *level_);
         remote_->request(coarse_);
     }
     const bool all = std::all_of(coarse_.begin(), coarse_.end(),

@@ -51,8 +51,11 @@ class RemoteVolume {
   public:
     // Connects its own brick connection (RemoteSource::connect); never waits. The coarse level
     // is the finest within `first_frame_bytes` (coarse_level).
+    // Held bricks beyond `brick_bytes` are dropped, least recently asked for first (0: none;
+    // RemoteSource::set_budget), the coarse levels never.
     explicit RemoteVolume(protocol::ClientOptions options,
-                          std::size_t first_frame_bytes = kFirstFrameBytes);
+                          std::size_t first_frame_bytes = kFirstFrameBytes,
+                          std::size_t brick_bytes = 0);
     // Polled once per frame: true once the source is described and its coarse levels are held;
     // until then it asks for them. Never waits.
     bool ready();
@@ -64,6 +67,9 @@ class RemoteVolume {
     std::shared_ptr<const StreamedSource> source() const { return bricks_; }
     // Bytes received on the brick connection so far (BRICK payloads as they came).
     std::uint64_t bytes_received() const;
+    // The bricks' stored voxels held now, and how many were dropped to stay within the bound.
+    std::uint64_t bricks_held_bytes() const { return remote_->stats().held_bytes; }
+    std::uint64_t bricks_evicted() const { return remote_->stats().evicted; }
     // "coarse level 43%": the coarse levels' bricks held so far; then the bricks received.
     std::string progress() const;
     // Once ready: "streamed: level 3 (256 x 256 x 256) of 6 held whole after 1.92 s and
@@ -73,6 +79,7 @@ class RemoteVolume {
   private:
     std::shared_ptr<protocol::RemoteSource> remote_;
     std::size_t first_frame_bytes_;
+    std::size_t brick_bytes_;
     std::optional<int> level_;
     std::vector<BrickKey> coarse_;  // every brick of the coarse levels, coarsest first
     std::shared_ptr<const Volume> volume_;

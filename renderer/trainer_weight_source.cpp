@@ -82,7 +82,9 @@ bool TrainerWeightSource::streams(const protocol::Scene& scene) const {
 std::shared_ptr<const RenderScene> TrainerWeightSource::streamed_scene(
     const protocol::Scene& scene) {
     if (!remote_ || (remote_->id() != 0 && remote_->id() != scene.volume.hash))
-        remote_ = std::make_unique<RemoteVolume>(options_, first_frame_bytes_);
+        // The bricks held within the memory a whole volume may take (--memory-budget).
+        remote_ = std::make_unique<RemoteVolume>(options_, first_frame_bytes_,
+                                                 options_.limits.max_volume_bytes);
     if (!remote_->ready()) return nullptr;
     scene_pending_ = false;
     auto out = std::make_shared<RenderScene>(build_scene(scene, remote_->coarse_volume()));

@@ -14,6 +14,7 @@
 #include "lying_server.h"
 #include "protocol/brick_codec.h"
 #include "protocol/brick_messages.h"
+#include "protocol/brick_store.h"
 #include "protocol/byte_io.h"
 #include "protocol/remote_source.h"
 #include "protocol/source_description.h"
@@ -67,6 +68,33 @@ void expect_layout_travelled(const SourceLayout& got, const SourceLayout& sent) 
         EXPECT_EQ(got.levels[k].dims, sent.levels[k].dims) << "level " << k;
         EXPECT_EQ(got.levels[k].factor, sent.levels[k].factor) << "level " << k;
     }
+}
+
+// A renderer's store within a budget: past it, each new list drops the held bricks it does not
+// name, least recently named first, never a pinned (coarse) level's.
+TEST(ProtocolBricks, AStoreOverItsBudgetDropsTheLeastRecentlyNamedFirst) {
+    BrickStore store;
+    const auto bytes = std::make_shared<const std::vector<std::uint8_t>>(1000, 7);
+    const WireBrick a{0, 1}, b{0, 2}, c{0, 3}, coarse{2, 0};
+    store.set_budget(2500, 2);
+    store.want({a, b, c, coarse});
+    for (const WireBrick& w : {a, b, c, coarse}) store.put(w, bytes, 1000);
+    EXPECT_EQ(store.stats().held_bytes, 4000u);  // none dropped until a new list comes
+    store.want({a});                             // b and c unnamed: dropped; coarse pinned
+    EXPECT_NE(store.brick(a), nullptr);
+    EXPECT_EQ(store.brick(b), nullptr);
+    EXPECT_EQ(store.brick(c), nullptr);
+    EXPECT_NE(store.brick(coarse), nullptr);
+    EXPECT_EQ(store.stats().evicted, 2u);
+    store.want({c});
+    store.put(c, bytes, 1000);
+    EXPECT_EQ(store.stats().held_bytes, 3000u);
+    store.want({c, b});  // a, named longest ago, goes
+    EXPECT_EQ(store.brick(a), nullptr);
+    EXPECT_NE(store.brick(c), nullptr);
+    EXPECT_EQ(store.stats().held_bytes, 2000u);
+    ASSERT_EQ(store.outstanding(8).size(), 1u);  // b is asked for again
+    EXPECT_EQ(store.outstanding(8).front(), b);
 }
 
 TEST(ProtocolBricks, AThreeLevelSourceReadOverTheWireEqualsTheServers) {

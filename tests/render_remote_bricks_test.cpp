@@ -135,11 +135,14 @@ TEST(RenderRemoteBricks, TheCoarsestLevelThatFitsIsTheFirstScenesVolume) {
 }
 
 // The live network on `path`: in the shader on the atlas's samples, or baked brick by brick
-// (below the held level on a window of each brick, bake_bricks).
-void first_frame_coarse_then_refined_to_the_whole_image(LivePath path) {
+// (below the held level on a window of each brick, bake_bricks). `memory`: the renderer's memory
+// limit, which bounds the bricks it holds (0: its default).
+void first_frame_coarse_then_refined_to_the_whole_image(LivePath path, std::size_t memory = 0) {
     Streamed f;
     f.renderer.set_live_path(path);
-    TrainerWeightSource source(f.client_options(), nullptr);
+    protocol::ClientOptions options = f.client_options();
+    options.limits.max_volume_bytes = memory;
+    TrainerWeightSource source(options, nullptr);
     source.set_brick_rule(BrickMode::Auto, 1 << 20, 2048, kFirstFrameCap);  // 1 MiB of textures
     std::shared_ptr<const RenderScene> scene;
     for (int i = 0; i < 1000 && !scene; ++i) {
@@ -203,10 +206,21 @@ void first_frame_coarse_then_refined_to_the_whole_image(LivePath path) {
     f.skip_empty = false;
     expect_same_image(f.render(), refined);
     EXPECT_NE(first, refined);  // the coarse level is not the volume
+    if (memory > 0) {
+        // Level 1's bricks went once level 0 showed; what stays is what the frames read (all of
+        // level 0: every brick is occupied here) and the coarse level, never dropped.
+        EXPECT_GT(source.remote()->bricks_evicted(), 0u);
+        EXPECT_EQ(source.remote()->bricks_held_bytes(), (192u * 192 * 192 + 48 * 48 * 48) * 2);
+    }
 }
 
 TEST(RenderRemoteBricks, FirstFrameFromTheCoarseLevelThenRefinedToTheWholeVolumesImage) {
     first_frame_coarse_then_refined_to_the_whole_image(LivePath::Shader);
+}
+
+// Within 1 MiB the renderer holds the coarse levels and the bricks its frames read, no more.
+TEST(RenderRemoteBricks, BoundedByTheMemoryLimitTheRefinedImageIsTheSame) {
+    first_frame_coarse_then_refined_to_the_whole_image(LivePath::Shader, 1 << 20);
 }
 
 TEST(RenderRemoteBricks, BakedBrickByBrickTheRefinedImageIsTheWholeVolumesToo) {
