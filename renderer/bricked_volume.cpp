@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 
 #include "common/classify/classify.h"
+#include "common/features/features.h"
+#include "common/volume/volume_window.h"
 #include "renderer/brick_levels.h"
 #include "renderer/brick_texels.h"
 
@@ -42,8 +45,49 @@ std::vector<float> crop(const std::vector<float>& planes, std::int64_t plane_z0,
     return out;
 }
 
+// The voxels of `box` cut from values of `from` (x fastest), box inside from.
+std::vector<float> crop_box(const std::vector<float>& values, const VoxelBox& from,
+                            const VoxelBox& box) {
+    const std::int64_t fx = from.hi[0] - from.lo[0], fy = from.hi[1] - from.lo[1];
+    std::vector<float> out;
+    out.reserve(std::size_t(box.count()));
+    for (std::int64_t z = box.lo[2]; z < box.hi[2]; ++z)
+        for (std::int64_t y = box.lo[1]; y < box.hi[1]; ++y) {
+            const float* row =
+                values.data() +
+                std::size_t(((z - from.lo[2]) * fy + (y - from.lo[1])) * fx - from.lo[0]);
+            out.insert(out.end(), row + box.lo[0], row + box.hi[0]);
+        }
+    return out;
+}
+
 Dims box_dims(const VoxelBox& b) {
     return {b.hi[0] - b.lo[0], b.hi[1] - b.lo[1], b.hi[2] - b.lo[2]};
+}
+
+// Calls f(b) for each level-0 brick (BrickGrid::linear) under occupancy brick (x, y, z).
+template <class F>
+void for_each_brick_under(const BrickGrid& grid, const OccupancyGrid& og, int x, int y, int z,
+                          F f) {
+    const Dims d = grid.dims();
+    const auto lo = grid.brick_of(std::int64_t(x) * og.size.x, std::int64_t(y) * og.size.y,
+                                  std::int64_t(z) * og.size.z);
+    const auto hi = grid.brick_of(std::min(d.x, std::int64_t(x + 1) * og.size.x) - 1,
+                                  std::min(d.y, std::int64_t(y + 1) * og.size.y) - 1,
+                                  std::min(d.z, std::int64_t(z + 1) * og.size.z) - 1);
+    for (std::int64_t bz = lo[2]; bz <= hi[2]; ++bz)
+        for (std::int64_t by = lo[1]; by <= hi[1]; ++by)
+            for (std::int64_t bx = lo[0]; bx <= hi[0]; ++bx)
+                f(std::size_t(grid.linear({bx, by, bz})));
+}
+
+// What a slot of level-0 brick `b` shown at `level` is read from: the level-k brick covering
+// it, with its apron and reach.
+VoxelBox slot_region_at(const SourceLayout& layout, const BrickGrid& grid, std::int64_t b,
+                        int level) {
+    const auto i = grid.unlinear(b);
+    const Dims d = level_dims(layout, level);
+    return slot_region(BrickGrid(d).box({i[0] >> level, i[1] >> level, i[2] >> level}), d);
 }
 }  // namespace
 
@@ -93,10 +137,26 @@ bool BrickedVolume::fits(int taps, int baked, TexelFormat format, std::size_t bu
 std::string brick_summary(const BrickedVolume& b) {
     const BrickResidency& r = b.residency();
     const auto s = r.slots();
+    std::map<int, int> slots_at;  // level -> resident slots
+    for (const BrickUpload& u : r.resident()) ++slots_at[u.key.level];
+    std::string levels;
+    for (const auto& [level, n] : slots_at)
+        levels +=
+            (levels.empty() ? "" : ", ") + std::to_string(n) + " at level " + std::to_string(level);
+    std::map<int, int> shown_at;  // level -> level-0 bricks shown there
+    for (const int l : r.shown())
+        if (l != kNoBrick) ++shown_at[l];
+    levels += "; level-0 bricks shown:";
+    for (const auto& [level, n] : shown_at) {
+        levels += ' ';
+        levels += std::to_string(n);
+        levels += " at level ";
+        levels += std::to_string(level);
+    }
     return "bricks: " + std::to_string(r.resident().size()) + " of " +
-           std::to_string(r.grid().brick_count()) + " resident, atlas " + std::to_string(s[0]) +
-           " x " + std::to_string(s[1]) + " x " + std::to_string(s[2]) + " slots of " +
-           std::to_string(kSlotSide) + "^3 texels";
+           std::to_string(r.grid().brick_count()) + " resident (" + levels + "), atlas " +
+           std::to_string(s[0]) + " x " + std::to_string(s[1]) + " x " + std::to_string(s[2]) +
+           " slots of " + std::to_string(kSlotSide) + "^3 texels";
 }
 
 int level_count(const Dims& d) {
@@ -108,12 +168,14 @@ int level_count(const Dims& d) {
 }
 
 BrickedVolume::BrickedVolume(const GlFunctions& gl, std::shared_ptr<const VoxelSource> source,
-                             std::shared_ptr<const Volume> volume, const FeatureSpec& spec,
-                             int taps, int baked, TexelFormat format, ValueRange range,
-                             std::size_t budget, int max_texels)
+                             std::shared_ptr<const Volume> volume, int volume_level,
+                             const FeatureSpec& spec, int taps, int baked, TexelFormat format,
+                             ValueRange range, std::size_t budget, int max_texels)
     : gl_(gl),
       source_(std::move(source)),
       volume_(std::move(volume)),
+      volume_level_(volume_level),
+      streamed_(volume_level > 0 ? dynamic_cast<const StreamedSource*>(source_.get()) : nullptr),
       spec_(spec),
       taps_(taps),
       format_(format),
@@ -127,14 +189,27 @@ BrickedVolume::BrickedVolume(const GlFunctions& gl, std::shared_ptr<const VoxelS
     for (int b = 0; b < baked; ++b) {
         baked_.emplace_back();
         baked_.back().texture = allocate_atlas(gl_, residency_.slots(), format);
-        maxima_.emplace_back(source_->layout().dims());
+        maxima_.push_back(level0_maxima());
     }
+    if (volume_level_ > 0 && !streamed_)
+        throw std::invalid_argument("bricks: " + source_->name() + " is held only from level " +
+                                    std::to_string(volume_level_) + " but streams no finer level");
     coarse_.resize(std::size_t(residency_.levels()));
     pages_ = make_texture(gl_);
     gl_.BindTexture(GL_TEXTURE_3D, pages_.id());
     gl_.TexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     gl_.TexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     upload_pages();
+}
+
+// Streamed, baked materials never show at level 0 (streamed_levels): no maxima to gather, and
+// none to allocate (a 2048^3 grid's would be 512^3 floats).
+std::int64_t BrickedVolume::feature_reach() const {
+    return voxel_reach(spec_.inputs());
+}
+
+CellMaxima BrickedVolume::level0_maxima() const {
+    return streamed_ ? CellMaxima() : CellMaxima(source_->layout().dims());
 }
 
 void BrickedVolume::set_baked(const std::vector<const Material*>& materials) {
@@ -145,7 +220,7 @@ void BrickedVolume::set_baked(const std::vector<const Material*>& materials) {
             a.weights == m.weights || (a.weights && m.weights && *a.weights == *m.weights);
         if (!same_weights || a.probability != m.probability || !a.material) {
             a.dirty = true;
-            maxima_[b] = CellMaxima(source_->layout().dims());
+            maxima_[b] = level0_maxima();
         }
         a.material = &m;
         a.weights = m.weights;
@@ -165,8 +240,10 @@ void BrickedVolume::mark_baked_bounds(const BrickBounds& bounds, OccupancyMask& 
     }
 }
 
+// Levels finer than the one held whole are never read whole: a streamed scene bakes only at the
+// held level and coarser (streamed_levels).
 const Volume& BrickedVolume::level_volume(int level) {
-    if (level == 0) return *volume_;
+    if (level == volume_level_) return *volume_;
     auto& v = coarse_[std::size_t(level)];
     if (!v) v = read_level_volume(*source_, level);
     return *v;
@@ -221,9 +298,41 @@ void BrickedVolume::upload_taps(const BrickUpload& u) {
 
 // Classifies the planes a layer of bricks (one z index at one level) reads, once for all its
 // bricks, and packs each brick's slot from them.
+// Streamed, below the held level: each brick classified on a window of its level, its slot's
+// region and the features' reach around it, placed in the level's grid (so positions and the
+// faces' clamping are the whole level's: common/volume/volume_window.h).
+void BrickedVolume::bake_bricks(int level, const std::vector<BrickUpload>& bricks,
+                                const std::vector<std::size_t>& materials) {
+    const SourceLayout& layout = source_->layout();
+    const Dims d = level_dims(layout, level);
+    const float f = float(std::int64_t(1) << level);
+    const Spacing s{layout.spacing.x * f, layout.spacing.y * f, layout.spacing.z * f};
+    for (const BrickUpload& u : bricks) {
+        const VoxelBox brick = BrickGrid(d).box(u.key.index);
+        const VoxelBox region = slot_region(brick, d);
+        const VoxelBox window = grown_box(region, feature_reach(), d);
+        Volume w(box_dims(window), layout.channels, s, layout.type, layout.map);
+        source_->read(level, window, w.stored());
+        w.placement = {window.lo, d};
+        std::vector<float> planes(std::size_t(window.count()));
+        for (const std::size_t m : materials) {
+            BakedAtlas& a = baked_[m];
+            if (a.weights)
+                classify_planes(w, spec_, *a.weights, 0, w.dims().z, planes);
+            else
+                std::fill(planes.begin(), planes.end(), 0.0f);
+            const void* texels =
+                texels_.pack_box(box_dims(region), s, crop_box(planes, window, region), format_);
+            upload_slot(a.texture, u.slot, texel_type(format_),
+                        cut_slot(texels, region, d, brick, format_).data());
+        }
+    }
+}
+
 void BrickedVolume::bake_layer(int level, std::int64_t layer,
                                const std::vector<BrickUpload>& bricks,
                                const std::vector<std::size_t>& materials) {
+    if (level < volume_level_) return bake_bricks(level, bricks, materials);
     const Volume& v = level_volume(level);
     const Dims d = v.dims();
     const BrickGrid grid(d);
@@ -248,7 +357,7 @@ void BrickedVolume::bake_layer(int level, std::int64_t layer,
         } else {
             std::fill(planes.begin(), planes.end(), 0.0f);
         }
-        if (level == 0) maxima_[m].add_planes(z0, z1, planes.data());
+        if (level == 0 && !streamed_) maxima_[m].add_planes(z0, z1, planes.data());
         for (const BrickUpload& u : bricks) {
             const VoxelBox brick = grid.box(u.key.index);
             const VoxelBox region = slot_region(brick, d);
@@ -260,30 +369,97 @@ void BrickedVolume::bake_layer(int level, std::int64_t layer,
     }
 }
 
-void BrickedVolume::make_resident(const BrickBounds& bounds, const OccupancyMask& mask,
-                                  const std::vector<int>& wanted_levels) {
+// Per level-0 brick, the level `wanted_levels` asks for where `mask` marks an occupancy brick
+// over it, else kNoBrick.
+std::vector<int> BrickedVolume::wanted_per_brick(const BrickBounds& bounds,
+                                                 const OccupancyMask& mask,
+                                                 const std::vector<int>& wanted_levels) const {
     const BrickGrid& grid = residency_.grid();
     const OccupancyGrid& og = bounds.grid;
-    const Dims d = grid.dims();
     std::vector<int> want(std::size_t(grid.brick_count()), kNoBrick);
     for (int z = 0; z < og.count.z; ++z)
         for (int y = 0; y < og.count.y; ++y)
             for (int x = 0; x < og.count.x; ++x) {
                 const int i = og.index(x, y, z);
                 if (!(mask[std::size_t(i) / 32] >> (i % 32) & 1u)) continue;
-                const auto lo =
-                    grid.brick_of(std::int64_t(x) * og.size.x, std::int64_t(y) * og.size.y,
-                                  std::int64_t(z) * og.size.z);
-                const auto hi = grid.brick_of(std::min(d.x, std::int64_t(x + 1) * og.size.x) - 1,
-                                              std::min(d.y, std::int64_t(y + 1) * og.size.y) - 1,
-                                              std::min(d.z, std::int64_t(z + 1) * og.size.z) - 1);
-                for (std::int64_t bz = lo[2]; bz <= hi[2]; ++bz)
-                    for (std::int64_t by = lo[1]; by <= hi[1]; ++by)
-                        for (std::int64_t bx = lo[0]; bx <= hi[0]; ++bx) {
-                            const std::size_t b = std::size_t(grid.linear({bx, by, bz}));
-                            want[b] = wanted_levels[b];
-                        }
+                for_each_brick_under(grid, og, x, y, z,
+                                     [&](std::size_t b) { want[b] = wanted_levels[b]; });
             }
+    return want;
+}
+
+// Streamed: the levels the atlas holds (BrickResidency::fit), each made coarser until its slot's
+// voxels are held; what was missing on the way is asked for, coarsest first, so a brick refines
+// level by level as they come. Below the held level a baked material is classified on a window
+// of its brick (bake_bricks), which reaches feature_reach() further.
+std::vector<int> BrickedVolume::streamed_levels(std::vector<int> levels) {
+    levels = residency_.fit(levels);
+    arrivals_seen_ = streamed_->arrivals();
+    const int held = streamed_->held_level();
+    const SourceLayout& layout = source_->layout();
+    const BrickGrid& grid = residency_.grid();
+    std::map<std::array<std::int64_t, 4>, bool> checked;  // level, brick at level -> held
+    std::set<std::array<std::int64_t, 4>> asked;
+    std::vector<BrickKey> fetch, keep;  // keep: held, and read by this update's uploads
+    for (std::int64_t b = 0; b < grid.brick_count(); ++b) {
+        int& level = levels[std::size_t(b)];
+        if (level == kNoBrick) continue;
+        for (; level < held; ++level) {
+            const auto i = grid.unlinear(b);
+            const auto [it, fresh] =
+                checked.try_emplace({level, i[0] >> level, i[1] >> level, i[2] >> level}, false);
+            if (fresh) {
+                it->second = true;
+                VoxelBox region = slot_region_at(layout, grid, b, level);
+                if (!baked_.empty())  // classified on a window (bake_bricks)
+                    region = grown_box(region, feature_reach(), level_dims(layout, level));
+                std::vector<BrickKey> held_here;
+                for (const BrickKey& k : bricks_under(layout, level, region)) {
+                    const bool fresh_key =
+                        asked.insert({k.level, k.index[0], k.index[1], k.index[2]}).second;
+                    if (streamed_->holds(level,
+                                         BrickGrid(level_dims(layout, level)).box(k.index))) {
+                        if (fresh_key) held_here.push_back(k);
+                        continue;
+                    }
+                    it->second = false;
+                    if (fresh_key) fetch.push_back(k);
+                }
+                keep.insert(keep.end(), held_here.begin(), held_here.end());
+            }
+            if (it->second) break;
+        }
+    }
+    std::stable_sort(fetch.begin(), fetch.end(),
+                     [](const BrickKey& a, const BrickKey& b) { return a.level > b.level; });
+    // The held ones last: they are sent for nothing, but named they stay held (a bounded
+    // store drops what its list does not name).
+    fetch.insert(fetch.end(), keep.begin(), keep.end());
+    streamed_->want(std::move(fetch));
+    return levels;
+}
+
+bool BrickedVolume::news() const {
+    return streamed_ && streamed_->arrivals() != arrivals_seen_;
+}
+
+int BrickedVolume::finest_shown() const {
+    if (!streamed_) return 0;
+    int finest = residency_.levels();
+    for (const int l : residency_.shown())
+        if (l != kNoBrick) finest = std::min(finest, l);
+    return finest == residency_.levels() ? 0 : finest;
+}
+
+void BrickedVolume::make_resident(const BrickBounds& bounds, const OccupancyMask& mask,
+                                  const std::vector<int>& wanted_levels) {
+    std::vector<int> want = wanted_per_brick(bounds, mask, wanted_levels);
+    if (streamed_) want = streamed_levels(std::move(want));
+    // Streamed, a moving view asks anew every frame, mostly for what is shown already.
+    const bool dirty_baked =
+        std::any_of(baked_.begin(), baked_.end(), [](const BakedAtlas& a) { return a.dirty; });
+    if (streamed_ && want == last_want_ && !dirty_baked) return;
+    if (streamed_) last_want_ = want;
     const std::vector<BrickUpload> fresh = residency_.update(want);
     for (const BrickUpload& u : fresh) upload_taps(u);
     // Per layer of bricks: the new bricks of every material, and every resident brick of a
@@ -315,28 +491,19 @@ OccupancyMask BrickedVolume::shown_mask(const BrickBounds& bounds, const Occupan
                                         const OccupancyMask& bound) const {
     const BrickGrid& grid = residency_.grid();
     const OccupancyGrid& og = bounds.grid;
-    const Dims d = grid.dims();
     const std::vector<int>& shown = residency_.shown();
     OccupancyMask out = empty_mask();
     for (int z = 0; z < og.count.z; ++z)
         for (int y = 0; y < og.count.y; ++y)
             for (int x = 0; x < og.count.x; ++x) {
                 const int i = og.index(x, y, z);
-                const auto lo =
-                    grid.brick_of(std::int64_t(x) * og.size.x, std::int64_t(y) * og.size.y,
-                                  std::int64_t(z) * og.size.z);
-                const auto hi = grid.brick_of(std::min(d.x, std::int64_t(x + 1) * og.size.x) - 1,
-                                              std::min(d.y, std::int64_t(y + 1) * og.size.y) - 1,
-                                              std::min(d.z, std::int64_t(z + 1) * og.size.z) - 1);
                 bool any = false, coarse = false;
-                for (std::int64_t bz = lo[2]; bz <= hi[2]; ++bz)
-                    for (std::int64_t by = lo[1]; by <= hi[1]; ++by)
-                        for (std::int64_t bx = lo[0]; bx <= hi[0]; ++bx) {
-                            const int level = shown[std::size_t(grid.linear({bx, by, bz}))];
-                            any = any || level != kNoBrick;
-                            coarse = coarse || level > 0;
-                        }
-                const OccupancyMask& from = coarse ? bound : exact;
+                for_each_brick_under(grid, og, x, y, z, [&](std::size_t b) {
+                    any = any || shown[b] != kNoBrick;
+                    coarse = coarse || shown[b] > 0;
+                });
+                // Streamed, nothing is baked whole at level 0: the bound everywhere.
+                const OccupancyMask& from = coarse || streamed_ ? bound : exact;
                 if (any && (from[std::size_t(i) / 32] >> (i % 32) & 1u))
                     out[std::size_t(i) / 32] |= 1u << (i % 32);
             }
