@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The renderer on volumes too big to hold, streamed brick by brick over loopback (OSMesa, 512^2).
-# A server (volpaint-bench-large --serve-source: the file's BigDataViewer pyramid as a source,
-# no whole volume) serves colin27_N.xml of `scripts/bench.sh large`'s cache with brain_1024.json
-# (the network trained at 1024^3; positions are normalised, so it fits 2048^3 as well), and
-# volpaint-renderer --connect draws it headless. Figures per N in 1024 2048:
+# The trainer (headless, training 4 s on the brain strokes scaled to the volume, then serving)
+# serves colin27_N.xml of `scripts/bench.sh large`'s cache read in pieces (--memory-budget 1G:
+# under its default budget the trainer would hold the 2 GiB of 1024^3 whole and serve it whole):
+# its BigDataViewer pyramid brick by brick, no whole volume. volpaint-renderer --connect draws it
+# headless. Figures per N in 1024 2048:
 # large_N_renderer_rss_mb (peak, GNU time, over both runs), large_N_first_frame_s (from
 # connecting the brick connection to the end of the first frame), large_N_bytes_before_first_frame_mb
 # (brick payloads before the first scene), large_N_frame_ms_moving (median of the last 20 of 40 frames, the camera turning
@@ -11,16 +12,16 @@
 # at rest, bricks refined meanwhile). serve() is the one place that names the server.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cmake --build build -j2 --target volpaint-bench-large volpaint-renderer >/dev/null
-cache=${VOLPAINT_BENCH_LARGE:-$HOME/.cache/volpaint/bench-large}
-weights=$cache/brain_1024.json
+cmake --build build -j2 --target volpaint-trainer volpaint-renderer >/dev/null
+cache=${VOLPAINT_BENCH_LARGE_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/volpaint/bench-large}
 out=build/bench-large-renderer
 mkdir -p "$out"
-sizes=${SIZES:-1024 2048}
+sizes=${VOLPAINT_BENCH_LARGE_SIZES:-1024 2048}
 echo "# load average before: $(cut -d' ' -f1-3 /proc/loadavg), $(nproc) cores"
-serve() {  # $1: xml, $2: port, $3: log; prints the server's pid
-  build/bin/volpaint-bench-large --serve-source "$1" --weights "$weights" --port "$2" \
-    --seconds 1800 >"$3" 2>&1 &
+serve() {  # $1: edge, $2: port, $3: log; prints the server's pid
+  build/bin/volpaint-trainer --headless --volume "$cache/colin27_$1.xml" \
+    --strokes "$cache/colin27_$1_brain.json" --train-seconds 4 --seed 1 --memory-budget 1G --serve \
+    --listen "127.0.0.1:$2" --serve-seconds 1800 >"$3" 2>&1 &
   echo $!
 }
 median() { sort -n | awk '{a[NR]=$1} END {if (NR) print (NR % 2 ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2)}'; }
@@ -28,9 +29,10 @@ for n in $sizes; do
   xml=$cache/colin27_$n.xml
   [ -e "$xml" ] || { echo "bench_large_renderer: $xml missing (scripts/bench.sh large makes it)" >&2; exit 2; }
   port=$((47900 + n / 64))
-  server=$(serve "$xml" "$port" "$out/serve_$n.log")
+  server=$(serve "$n" "$port" "$out/serve_$n.log")
   trap 'kill $server 2>/dev/null || true' EXIT
-  for i in $(seq 100); do grep -q "serving\|listening" "$out/serve_$n.log" && break; sleep 0.2; done
+  # Its first weights are out once training has begun.
+  for i in $(seq 150); do grep -q "^training:" "$out/serve_$n.log" && break; sleep 0.2; done
   run() {  # $1: name, then renderer options
     local name=$1; shift
     /usr/bin/time -v build/bin/volpaint-renderer --offscreen --context osmesa \

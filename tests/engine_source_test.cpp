@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <stdexcept>
 #include <vector>
@@ -23,6 +24,8 @@
 #include "tests/protocol_test_support.h"
 #include "tests/scratch_dir.h"
 #include "tests/trained_engine.h"
+#include "trainer/batch/apply_classifier.h"
+#include "trainer/batch/headless.h"
 #include "trainer/engine/engine.h"
 #include "trainer/engine/slice_plane.h"
 #include "trainer/engine/weight_server.h"
@@ -209,6 +212,48 @@ TEST(EngineSource, AFileOverTheBudgetIsReadInPiecesAndKeepsItsHash) {
     EXPECT_EQ(source_hash(open_engine_volume(nii, small)), source_hash(pieces));
     EXPECT_NE(source_hash(pieces), source_hash(EngineVolume(h.source, 1 << 20, kSmallOverview)));
     EXPECT_NE(describe(pieces).find("read in pieces"), std::string::npos);
+}
+
+// A headless run on a file over the budget reads it in pieces: it trains on the strokes and
+// exports the labels the same volume held whole gives; a ground truth, scored against the whole
+// volume classified, is refused naming both files.
+TEST(EngineSource, AHeadlessRunOverTheBudgetTrainsAndExportsInPieces) {
+    const HeadFiles h = head_files();
+    const auto dir = testing::scratch_dir();
+    const std::string nii = (dir / "head.nii").string();
+    write_nifti(nii, *h.held);
+    std::ofstream(dir / "brain.json")
+        << R"({"format": "volpaint-strokes/1", "material": {"name": "brain"}, "strokes": [)"
+        << R"({"axis": 2, "center": [40, 40, 40], "radius": 8, "paint": "material"},)"
+        << R"({"axis": 2, "center": [3, 3, 40], "radius": 3, "paint": "background"},)"
+        << R"({"axis": 0, "center": [40, 76, 40], "radius": 3, "paint": "background"}]})";
+    HeadlessOptions o;
+    o.volume = nii;
+    o.strokes = {(dir / "brain.json").string()};
+    o.train_seconds = 0.3;
+    o.load.memory_budget = 64 << 10;
+    o.export_labels = (dir / "labels.nii").string();
+    o.export_weights = (dir / "weights.json").string();
+    const auto engine = run_headless(o, nullptr);
+    EXPECT_FALSE(engine->voxels().held());
+    ASSERT_TRUE(engine->live().weights);
+    // The same weights on the volume held whole give the same labels, voxel for voxel.
+    ApplyOptions a;
+    a.weights = o.export_weights;
+    a.volume = nii;
+    a.export_labels = (dir / "labels_whole.nii").string();
+    apply_classifier(a);
+    const LabelVolume pieces = load_mask(o.export_labels), whole = load_mask(a.export_labels);
+    EXPECT_GT(pieces.count_nonzero(), 0);
+    EXPECT_TRUE(pieces.data() == whole.data());
+
+    o.ground_truth = nii;
+    try {
+        run_headless(o, nullptr);
+        FAIL() << "a ground truth was accepted on a volume read in pieces";
+    } catch (const std::exception& e) {
+        EXPECT_NE(std::string(e.what()).find("read in pieces"), std::string::npos) << e.what();
+    }
 }
 
 }  // namespace

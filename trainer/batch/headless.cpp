@@ -5,6 +5,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <thread>
 
 #include "common/base/png_writer.h"
@@ -46,6 +47,14 @@ ErrorRow evaluate(Engine& engine, const LabelVolume* truth, double seconds) {
     // at each row of the table cost 3 minutes of a 4 s training run. Dice needs it all.
     std::vector<float> p;
     if (truth) p = engine.classify_volume(engine.materials().size() - 1);
+    if (!truth && !engine.voxels().held()) {  // the painted voxels' own rows, in pieces
+        const SampleSet rows = engine.painted_samples();
+        std::int64_t wrong = 0;
+        for (std::size_t i = 0; i < rows.size(); ++i)
+            wrong += (w.evaluate(rows.row(i)) >= 0.5f) != (rows.labels[i] != 0);
+        row.sample_error = rows.size() ? double(wrong) / double(rows.size()) : 0;
+        return row;
+    }
     const auto inputs = engine.spec().inputs();
     std::vector<float> features(inputs.size());
     std::int64_t wrong = 0, painted = 0;
@@ -204,25 +213,34 @@ std::unique_ptr<Engine> run_headless(const HeadlessOptions& options,
          {&options.error_csv, &options.export_probability, &options.export_labels,
           &options.export_weights, &options.export_mesh})
         if (!out->empty()) make_parent_folder(*out);
-    auto volume = std::make_shared<Volume>(load_volume(options.volume, options.load));
-    std::printf("%s\n", describe(*volume).c_str());
+    // Over the memory budget it is read in pieces, as the window reads it; what needs the whole
+    // volume classified (a ground truth's Dice, the simulated user) needs it held.
+    EngineVolume volume = open_engine_volume(options.volume, options.load);
+    std::printf("%s\n", describe(volume).c_str());
     std::optional<LabelVolume> truth;
     if (!options.ground_truth.empty()) {
+        if (!volume.held())
+            throw std::runtime_error(options.ground_truth +
+                                     ": a ground truth is scored against the whole volume "
+                                     "classified, and " +
+                                     options.volume +
+                                     " is read in pieces (over the memory budget; raise "
+                                     "--memory-budget to hold it)");
         truth = load_mask(options.ground_truth, options.load);
-        if (truth->dims() != volume->dims())
+        if (truth->dims() != volume.dims())
             throw std::runtime_error(options.ground_truth + ": ground truth grid " +
                                      to_string(truth->dims()) + " differs from the volume's " +
-                                     to_string(volume->dims()));
+                                     to_string(volume.dims()));
     }
     if (options.strokes.empty() && options.paint_from.empty())
         throw std::runtime_error("headless mode needs a --strokes file or --paint-from MASK");
     std::vector<StrokeScript> scripts;
     for (const auto& path : options.strokes) {
         scripts.push_back(read_stroke_script(path));
-        check_strokes(scripts.back().file, volume->dims(), path);
+        check_strokes(scripts.back().file, volume.dims(), path);
     }
     check_material_count(scripts);
-    check_painted_voxels(scripts, volume->dims());
+    check_painted_voxels(scripts, volume.dims());
     check_corrective_inputs(options, scripts);
 
     auto engine = std::make_unique<Engine>(volume, options.spec, options.training);
@@ -235,7 +253,7 @@ std::unique_ptr<Engine> run_headless(const HeadlessOptions& options,
     std::vector<ErrorRow> table;
     if (!scripts.empty()) engine->set_style(0, scripts.front().style_for({}));
     if (!options.paint_from.empty())
-        engine->paint(strokes_from_mask_file(options.paint_from, volume->dims(), options.load),
+        engine->paint(strokes_from_mask_file(options.paint_from, volume.dims(), options.load),
                       false);
     for (const StrokeScript& script : scripts) {
         if (script.material != engine->live().style.name) {
