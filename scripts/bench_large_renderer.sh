@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The renderer on volumes too big to hold, streamed brick by brick over loopback (OSMesa, 512^2).
 # The trainer (headless, training 4 s on the brain strokes scaled to the volume, then serving)
-# serves colin27_N.xml of `scripts/bench.sh large`'s cache read in pieces (--memory-budget 1G:
-# under its default budget the trainer would hold the 2 GiB of 1024^3 whole and serve it whole):
-# its BigDataViewer pyramid brick by brick, no whole volume. volpaint-renderer --connect draws it
+# serves colin27_N.xml of `scripts/bench.sh large`'s cache brick by brick: 2048^3 read in pieces
+# (its BigDataViewer pyramid), 1024^3 held whole under the default budget (2 GiB) with a pyramid
+# made in memory. volpaint-renderer --connect draws it
 # headless. Figures per N in 1024 2048:
 # large_N_renderer_rss_mb (peak, GNU time, over both runs), large_N_first_frame_s (from
 # connecting the brick connection to the end of the first frame), large_N_bytes_before_first_frame_mb
@@ -20,7 +20,7 @@ sizes=${VOLPAINT_BENCH_LARGE_SIZES:-1024 2048}
 echo "# load average before: $(cut -d' ' -f1-3 /proc/loadavg), $(nproc) cores"
 serve() {  # $1: edge, $2: port, $3: log; prints the server's pid
   build/bin/volpaint-trainer --headless --volume "$cache/colin27_$1.xml" \
-    --strokes "$cache/colin27_$1_brain.json" --train-seconds 4 --seed 1 --memory-budget 1G --serve \
+    --strokes "$cache/colin27_$1_brain.json" --train-seconds 4 --seed 1 --serve \
     --listen "127.0.0.1:$2" --serve-seconds 1800 >"$3" 2>&1 &
   echo $!
 }

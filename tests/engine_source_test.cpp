@@ -17,6 +17,7 @@
 #include "common/volume/in_memory_source.h"
 #include "common/volume/open_source.h"
 #include "common/volume/phantom.h"
+#include "common/volume/pyramid.h"
 #include "common/volume/volume_hash.h"
 #include "common/volume/volume_io.h"
 #include "common/volume/volume_window.h"
@@ -198,6 +199,34 @@ TEST(EngineSource, RenderersGetItsPyramidBrickByBrickAndNoWholeVolume) {
     remote->read(0, box, a);
     h.source->read(0, box, b);
     EXPECT_TRUE(a == b);
+}
+
+// A volume held whole but too big to send before a first frame is served with its pyramid too:
+// each level the 2x2x2 means of the one below, as a file's pyramid would be.
+TEST(EngineSource, AHeldVolumeOverTheThresholdIsServedWithCoarserLevels) {
+    const HeadFiles h = head_files();
+    Engine engine(EngineVolume(h.held), FeatureSpec::recommended_scalar(), TrainingOptions{});
+    protocol::ServerOptions options;
+    options.listen.port = 0;
+    options.log = [](const std::string&) {};
+    WeightServer server(engine, options, 1 << 10);
+    const auto remote = protocol::RemoteSource::open(
+        protocol::testing::fast_client_options(server.server().port()), 3s);
+    const SourceLayout& l = remote->layout();
+    ASSERT_EQ(l.levels.size(), 2u);  // 80, 40 (pyramid_dims stops at 64 or below)
+    EXPECT_EQ(l.levels[1].dims, (Dims{40, 40, 40}));
+    EXPECT_EQ(remote->description().id, volume_hash(*h.held));
+    const VoxelBox all{{0, 0, 0}, {40, 40, 40}};
+    const std::size_t bytes = std::size_t(all.count()) * voxel_bytes(l);
+    std::vector<std::byte> got(bytes), want(bytes);
+    remote->read(1, all, got);
+    downsample_from(InMemorySource(h.held), 0, all, want);
+    EXPECT_TRUE(got == want);
+    // Below the threshold, one level, as before.
+    WeightServer plain(engine, options);
+    const auto one = protocol::RemoteSource::open(
+        protocol::testing::fast_client_options(plain.server().port()), 3s);
+    EXPECT_EQ(one->layout().levels.size(), 1u);
 }
 
 TEST(EngineSource, AFileOverTheBudgetIsReadInPiecesAndKeepsItsHash) {

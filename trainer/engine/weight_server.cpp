@@ -2,14 +2,17 @@
 
 #include <cstdio>
 
+#include "common/volume/memory_pyramid.h"
 #include "common/volume/volume_hash.h"
 #include "trainer/engine/engine.h"
 #include "trainer/engine/engine_scene.h"
 
 namespace volpaint {
 
-WeightServer::WeightServer(const Engine& engine, protocol::ServerOptions options)
-    : server_(std::make_unique<protocol::Server>(std::move(options))) {
+WeightServer::WeightServer(const Engine& engine, protocol::ServerOptions options,
+                           std::uint64_t pyramid_above)
+    : pyramid_above_(pyramid_above),
+      server_(std::make_unique<protocol::Server>(std::move(options))) {
     update_scene(engine);
     publish(engine);
 }
@@ -34,6 +37,9 @@ void WeightServer::serve_voxels(const EngineVolume& voxels) {
     if (voxels.held()) {
         volume_ = protocol::identify_volume(voxels.volume());
         server_->set_volume(voxels.shared_volume());
+        if (voxels.volume().memory_bytes() > pyramid_above_)
+            server_->set_source(std::make_shared<MemoryPyramid>(voxels.shared_volume()),
+                                volume_.hash);
         return;
     }
     const SourceLayout& l = voxels.source().layout();
