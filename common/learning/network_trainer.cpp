@@ -98,6 +98,7 @@ void NetworkTrainer::set_samples(SampleSet&& samples) {
     samples_x_ = std::move(samples.features);
     samples_x_.resize(n * inputs_);  // an empty set of another width
     labels_ = std::move(samples.labels);
+    material_count_ = n1;
     class_weight_[0] = class_weight_[1] = 1.0f;
     if (options_.class_balance && n0 > 0 && n1 > 0) {
         class_weight_[0] = static_cast<float>(double(n) / (2.0 * n0));
@@ -109,7 +110,7 @@ void NetworkTrainer::set_samples(SampleSet&& samples) {
     // New paint may legitimately raise the loss: judge explosions against the new baseline.
     const auto p = network_.parameters();
     std::copy(p.begin(), p.end(), good_params_.begin());
-    good_loss_ = ready() ? score().loss : std::log(2.0);
+    good_loss_ = ready() ? baseline_loss() : std::log(2.0);
     window_loss_ = 0;
     window_steps_ = 0;
 }
@@ -130,9 +131,10 @@ void NetworkTrainer::update_position_box(const SampleSet& samples) {
 
 std::string NetworkTrainer::cannot_train_reason() const {
     if (labels_.empty()) return "no painted samples: paint some material and some background";
-    const auto n1 = std::count(labels_.begin(), labels_.end(), 1);
+    // Counted when the samples came: this is asked at every step.
+    const std::size_t n1 = material_count_;
     if (n1 == 0) return "no material samples: paint some material as well as background";
-    if (n1 == static_cast<std::int64_t>(labels_.size()))
+    if (n1 == labels_.size())
         return "no background samples: paint some background as well as material";
     if (optimiser_.learning_rate() < kSmallestLearningRate)
         return "training diverged repeatedly; the step shrank below " +
@@ -255,6 +257,25 @@ void NetworkTrainer::maybe_checkpoint(double batch_loss) {
     const auto p = network_.parameters();
     std::copy(p.begin(), p.end(), good_params_.begin());
     good_loss_ = mean;
+}
+
+// The loss a divergence is judged against, from at most kBaselineRows rows spread evenly over
+// the samples: scoring all of them at each stroke cost 7 % of a 2048^3 painting session's time
+// (100 000 samples), and the mean of a few thousand is as good a baseline.
+double NetworkTrainer::baseline_loss() const {
+    const std::size_t n = labels_.size();
+    if (n <= kBaselineRows) return score().loss;
+    std::vector<float> x;
+    std::vector<std::uint8_t> y;
+    x.reserve(kBaselineRows * inputs_);
+    y.reserve(kBaselineRows);
+    for (std::size_t k = 0; k < kBaselineRows; ++k) {
+        const std::size_t i = k * n / kBaselineRows;
+        x.insert(x.end(), samples_x_.begin() + std::ptrdiff_t(i * inputs_),
+                 samples_x_.begin() + std::ptrdiff_t((i + 1) * inputs_));
+        y.push_back(labels_[i]);
+    }
+    return score(x, y).loss;
 }
 
 SampleScore NetworkTrainer::score(const SampleSet& samples) const {

@@ -135,7 +135,9 @@ class NetworkTrainer {
     std::size_t sample_count() const { return labels_.size(); }
 
   private:
+    static constexpr std::size_t kBaselineRows = 4096;
     SampleScore score(const std::vector<float>& x, const std::vector<std::uint8_t>& labels) const;
+    double baseline_loss() const;
     void next_batch();
     void jitter_position(std::size_t sample, std::span<float> row);
     bool jitters() const { return !positions_.empty(); }
@@ -167,6 +169,7 @@ class NetworkTrainer {
 
     std::vector<float> samples_x_;  // normalised, row-major
     std::vector<std::uint8_t> labels_;
+    std::size_t material_count_ = 0;  // labels_ that are 1
     float class_weight_[2] = {1, 1};
     std::vector<std::uint32_t> order_;  // shuffled sample order, consumed a batch at a time
     std::size_t cursor_ = 0;

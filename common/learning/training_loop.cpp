@@ -46,7 +46,7 @@ void TrainingLoop::pause() {
     std::unique_lock lock(mutex_);
     want_running_ = false;
     changed_.notify_all();
-    changed_.wait(lock, [&] { return worker_idle_ && !pending_; });
+    changed_.wait(lock, [&] { return worker_idle_ && !pending_ && !digesting_; });
 }
 
 TrainingStatus TrainingLoop::status() const {
@@ -85,8 +85,15 @@ void TrainingLoop::run(std::stop_token stop) {
         {
             std::unique_lock lock(mutex_);
             if (pending_) {
-                trainer.set_samples(std::move(*pending_));  // no second copy of the rows
+                // Taken in without the lock (normalising 100 000 rows takes milliseconds): the
+                // UI thread's next hand-over or status never waits on it. pause() waits for it.
+                SampleSet samples = std::move(*pending_);
                 pending_.reset();
+                digesting_ = true;
+                lock.unlock();
+                trainer.set_samples(std::move(samples));  // no second copy of the rows
+                lock.lock();
+                digesting_ = false;
                 update_status(trainer, loss);
                 // A new stroke should reach the screen soon: publish after a few ms of steps
                 // with it instead of waiting out the interval (stroke_to_screen_ms, bench render).

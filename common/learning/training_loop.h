@@ -69,6 +69,7 @@ class TrainingLoop {
     std::optional<SampleSet> pending_;
     bool want_running_ = false;
     bool worker_idle_ = true;
+    bool digesting_ = false;  // the worker is taking in samples, outside the lock
     TrainingStatus status_;
 
     std::atomic<std::shared_ptr<const WeightSet>> latest_;

@@ -239,6 +239,7 @@ void PaintSamples::set(std::int64_t voxel, Paint paint, std::int32_t stroke,
         }
         // A voxel's features never change; only a newly painted one needs them.
         fresh.emplace_back(voxel, it->second);
+        unsorted_.emplace_back(voxel, it->second);
     }
     labels_[it->second] = paint == Paint::Material;
     groups_[it->second] = stroke;
@@ -282,9 +283,27 @@ void PaintSamples::extract_from_windows(
     }
     const Volume window = read_window(*source_, box, voxel_reach(inputs_));
     const auto& o = window.placement.origin;
-    for (const auto& [voxel, slot] : fresh)
-        extract_features(window, inputs_, voxel % d.x - o[0], (voxel / d.x) % d.y - o[1],
-                         voxel / (d.x * d.y) - o[2], row(slot));
+    // An input of position alone (its square, sines and cosines) is the same at every voxel of a
+    // plane: computed once per plane of the window, not per voxel (a large dab's sines and
+    // cosines were most of its features' time). The same expression, so the same floats.
+    const Dims wd = window.dims();
+    const std::int64_t extent[3] = {wd.x, wd.y, wd.z};
+    std::vector<std::vector<float>> along(inputs_.size());
+    for (std::size_t i = 0; i < inputs_.size(); ++i) {
+        if (!inputs_[i].axis_only()) continue;
+        const int a = inputs_[i].axis;
+        for (std::int64_t k = 0; k < extent[a]; ++k)
+            along[i].push_back(
+                input_value(window, inputs_[i], a == 0 ? k : 0, a == 1 ? k : 0, a == 2 ? k : 0));
+    }
+    for (const auto& [voxel, slot] : fresh) {
+        const std::int64_t at[3] = {voxel % d.x - o[0], (voxel / d.x) % d.y - o[1],
+                                    voxel / (d.x * d.y) - o[2]};
+        const std::span<float> out = row(slot);
+        for (std::size_t i = 0; i < inputs_.size(); ++i)
+            out[i] = along[i].empty() ? input_value(window, inputs_[i], at[0], at[1], at[2])
+                                      : along[i][std::size_t(at[inputs_[i].axis])];
+    }
 }
 
 void PaintSamples::remove(std::int64_t voxel) {
@@ -292,6 +311,7 @@ void PaintSamples::remove(std::int64_t voxel) {
     if (it == slot_of_.end()) return;
     free_slots_.push_back(it->second);
     slot_of_.erase(it);
+    order_stale_ = true;  // rare (erasing, undo): the next hand-over sorts afresh
 }
 
 void PaintSamples::update(const PaintLayer& paint, std::span<const VoxelChange> changes) {
@@ -312,6 +332,9 @@ void PaintSamples::rebuild(const PaintLayer& paint) {
     if (!(dims() == paint.dims()))
         throw std::invalid_argument("PaintSamples: paint layer and volume differ in size");
     slot_of_.clear();
+    sorted_.clear();
+    unsorted_.clear();
+    order_stale_ = false;
     row_blocks_.clear();
     labels_.clear();
     groups_.clear();
@@ -321,10 +344,27 @@ void PaintSamples::rebuild(const PaintLayer& paint) {
     extract(fresh);
 }
 
+// The painted voxels in ascending order, kept between hand-overs: newly painted ones are sorted
+// on their own and merged in (a stroke's few thousand, not every sample), and only a removal
+// sorts them all again. Sorting 100 000 samples at each stroke was a third of a hand-over.
+const std::vector<std::pair<std::int64_t, std::uint32_t>>& PaintSamples::ascending() const {
+    if (order_stale_) {
+        sorted_.assign(slot_of_.begin(), slot_of_.end());
+        std::sort(sorted_.begin(), sorted_.end());
+        unsorted_.clear();
+        order_stale_ = false;
+    } else if (!unsorted_.empty()) {
+        std::sort(unsorted_.begin(), unsorted_.end());
+        const auto middle = sorted_.insert(sorted_.end(), unsorted_.begin(), unsorted_.end());
+        std::inplace_merge(sorted_.begin(), middle, sorted_.end());
+        unsorted_.clear();
+    }
+    return sorted_;
+}
+
 SampleSet PaintSamples::samples(std::size_t spare_rows) const {
     const std::size_t n = inputs_.size();
-    std::vector<std::pair<std::int64_t, std::uint32_t>> order(slot_of_.begin(), slot_of_.end());
-    std::sort(order.begin(), order.end());
+    const auto& order = ascending();
     SampleSet out(static_cast<int>(n));
     out.features.reserve((order.size() + spare_rows) * n);
     out.labels.reserve(order.size() + spare_rows);

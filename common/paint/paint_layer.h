@@ -153,6 +153,10 @@ class PaintSamples {
     std::vector<std::uint8_t> labels_;       // per slot
     std::vector<std::int32_t> groups_;       // per slot
     std::vector<std::uint32_t> free_slots_;  // rows of erased voxels, reused first
+    // samples()'s order: (voxel, slot) ascending, and the newly painted not merged in yet.
+    const std::vector<std::pair<std::int64_t, std::uint32_t>>& ascending() const;
+    mutable std::vector<std::pair<std::int64_t, std::uint32_t>> sorted_, unsorted_;
+    mutable bool order_stale_ = false;
 };
 
 }  // namespace volpaint
