@@ -76,13 +76,26 @@ void LivePathTrial::settle(LivePath path, std::string reason) {
     reason_ = std::move(reason);
 }
 
+void LivePathTrial::weights_still_for(int frames) {
+    if (!decided_ || !reason_.empty()) return;
+    const bool settled = frames >= kSettledFrames;
+    if (settled && current_ == LivePath::Shader && median(baked_ms_) < median(shader_ms_)) {
+        current_ = LivePath::Bake;
+        baking_settled_ = true;
+    } else if (!settled && baking_settled_ && frames == 0) {
+        current_ = LivePath::Shader;
+        baking_settled_ = false;
+    }
+}
+
 std::string LivePathTrial::summary() const {
     if (!reason_.empty()) return to_string(current_) + " (" + reason_ + ")";
-    char text[160];
+    char text[224];
     std::snprintf(text, sizeof text,
-                  "%s (measured: shader %.0f ms per frame; bake %.0f ms + baked render %.0f ms)",
+                  "%s (measured: shader %.0f ms per frame; bake %.0f ms + baked render %.0f ms)%s",
                   to_string(current_).c_str(), median(shader_ms_), median(bake_ms_),
-                  median(baked_ms_));
+                  median(baked_ms_),
+                  baking_settled_ ? ", baked while the weights stand still" : "");
     return text;
 }
 

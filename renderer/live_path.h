@@ -31,18 +31,25 @@ class LivePathTrial {
     void bake(double ms);   // one bake on the bake path
     // Decided without measuring, for `reason` (e.g. one path does not fit in memory).
     void settle(LivePath path, std::string reason);
+    // Each frame once decided: frames since the live material's last new weight version. The
+    // measurement assumed weights changing every frame; weights that settled (training done)
+    // cost the bake path one bake and then its baked frames alone, so a shader choice turns to
+    // the bake path where those are cheaper, and back to the shader when weights stream again.
+    void weights_still_for(int frames);
     std::string summary() const;  // "bake (measured: shader 703 ms per frame; bake ...)"
 
   private:
-    static constexpr int kSkip = 1;    // the first frame on a path builds its program
-    static constexpr int kFrames = 3;  // then the median of these
+    static constexpr int kSkip = 1;            // the first frame on a path builds its program
+    static constexpr int kFrames = 3;          // then the median of these
+    static constexpr int kSettledFrames = 10;  // this many frames without a new version: settled
     void decide();
 
     LivePath current_ = LivePath::Shader;
     bool decided_ = false;
     int skipped_ = 0;
     std::vector<double> shader_ms_, baked_ms_, bake_ms_;
-    std::string reason_;  // settled: why
+    std::string reason_;           // settled: why
+    bool baking_settled_ = false;  // on the bake path while the weights stand still
 };
 
 }  // namespace volpaint

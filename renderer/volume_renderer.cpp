@@ -585,6 +585,15 @@ bool VolumeRenderer::update_weights(const WeightSet& w) {
                                     std::to_string(scene_.spec.input_count()));
     weights_ = w;
     weight_version_ = w.version;
+    frames_since_new_weights_ = 0;
+    if (trial_ && trial_->decided()) {  // weights streaming again: back to the measured path
+        const LivePath before = trial_->current();
+        trial_->weights_still_for(0);
+        if (trial_->current() != before) {
+            apply_scene();
+            return true;
+        }
+    }
     if (baking_live()) {
         apply_scene();  // bakes this version: the network never reaches the shader
         ++counters_.weight_uploads;
@@ -674,6 +683,15 @@ void VolumeRenderer::render(const OrbitCamera& camera, const RenderSettings& set
     // path: auto's trial waits for frames without.
     if (trial_ && !trial_->decided() && weights_ && counters_.brick_uploads == uploads_before)
         time_frame_for_trial();
+    else if (trial_ && trial_->decided() && weights_)
+        note_still_weights();
+}
+
+// Weights that stood still for a few frames may turn auto to the bake path (live_path.h).
+void VolumeRenderer::note_still_weights() {
+    const LivePath before = trial_->current();
+    trial_->weights_still_for(++frames_since_new_weights_);
+    if (trial_->current() != before) apply_scene();
 }
 
 // Auto's trial times whole frames (glFinish): only while it measures, a few frames at start.

@@ -115,6 +115,7 @@ class VolumeRenderer {
     // The live path: the scene as given, and the bake of the live network on the bake path.
     LivePath live_path_ = LivePath::Shader;
     std::optional<LivePathTrial> trial_;
+    int frames_since_new_weights_ = 0;  // frames drawn since the live weights last changed
     RenderScene given_scene_;
     std::optional<std::uint64_t> live_bake_version_;
     std::chrono::steady_clock::time_point frame_start_;
@@ -122,6 +123,7 @@ class VolumeRenderer {
     void apply_scene();
     void build_scene(const RenderScene& scene);
     void time_frame_for_trial();
+    void note_still_weights();
     bool shader_path_fits() const;
     void upload_volume_textures();
     // RGBA8 or RGBA16 taps and colour texels for `v`, and the range they span.
