@@ -92,6 +92,33 @@ TEST(LivePath, AutoMeasuresBothPathsThenKeepsOne) {
     EXPECT_EQ(f.renderer.live_path(), kept);
 }
 
+// The shader path measured cheaper while weights changed at every frame (each version a slow
+// bake); once they stand still its baked frames alone are cheaper, and auto turns to them until
+// the next version.
+TEST(LivePath, AutoTurnsToBakingWhenWeightsStandStillAndBackWhenTheyStream) {
+    LivePathTrial trial;
+    for (int i = 0; i < 4; ++i) trial.frame(100);  // the shader path: 100 ms a frame
+    ASSERT_EQ(trial.current(), LivePath::Bake);
+    for (int i = 0; i < 4; ++i) {
+        trial.bake(500);  // each version's bake: 500 ms
+        trial.frame(30);  // a baked frame: 30 ms
+    }
+    ASSERT_TRUE(trial.decided());
+    EXPECT_EQ(trial.current(), LivePath::Shader);  // 500 + 30 against 100
+    trial.weights_still_for(3);
+    EXPECT_EQ(trial.current(), LivePath::Shader);  // not settled yet
+    trial.weights_still_for(10);
+    EXPECT_EQ(trial.current(), LivePath::Bake);
+    EXPECT_NE(trial.summary().find("stand still"), std::string::npos) << trial.summary();
+    trial.weights_still_for(0);  // a new version
+    EXPECT_EQ(trial.current(), LivePath::Shader);
+    // A path settled for a reason stays.
+    LivePathTrial settled;
+    settled.settle(LivePath::Shader, "a reason");
+    settled.weights_still_for(50);
+    EXPECT_EQ(settled.current(), LivePath::Shader);
+}
+
 TEST(LivePath, ParsesItsNames) {
     EXPECT_EQ(parse_live_path("shader"), LivePath::Shader);
     EXPECT_EQ(parse_live_path("bake"), LivePath::Bake);
