@@ -110,7 +110,7 @@ void NetworkTrainer::set_samples(SampleSet&& samples) {
     // New paint may legitimately raise the loss: judge explosions against the new baseline.
     const auto p = network_.parameters();
     std::copy(p.begin(), p.end(), good_params_.begin());
-    good_loss_ = ready() ? baseline_loss() : std::log(2.0);
+    good_loss_ = ready() ? score().loss : std::log(2.0);
     window_loss_ = 0;
     window_steps_ = 0;
 }
@@ -257,25 +257,6 @@ void NetworkTrainer::maybe_checkpoint(double batch_loss) {
     const auto p = network_.parameters();
     std::copy(p.begin(), p.end(), good_params_.begin());
     good_loss_ = mean;
-}
-
-// The loss a divergence is judged against, from at most kBaselineRows rows spread evenly over
-// the samples: scoring all of them at each stroke cost 7 % of a 2048^3 painting session's time
-// (100 000 samples), and the mean of a few thousand is as good a baseline.
-double NetworkTrainer::baseline_loss() const {
-    const std::size_t n = labels_.size();
-    if (n <= kBaselineRows) return score().loss;
-    std::vector<float> x;
-    std::vector<std::uint8_t> y;
-    x.reserve(kBaselineRows * inputs_);
-    y.reserve(kBaselineRows);
-    for (std::size_t k = 0; k < kBaselineRows; ++k) {
-        const std::size_t i = k * n / kBaselineRows;
-        x.insert(x.end(), samples_x_.begin() + std::ptrdiff_t(i * inputs_),
-                 samples_x_.begin() + std::ptrdiff_t((i + 1) * inputs_));
-        y.push_back(labels_[i]);
-    }
-    return score(x, y).loss;
 }
 
 SampleScore NetworkTrainer::score(const SampleSet& samples) const {

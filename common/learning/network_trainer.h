@@ -135,9 +135,7 @@ class NetworkTrainer {
     std::size_t sample_count() const { return labels_.size(); }
 
   private:
-    static constexpr std::size_t kBaselineRows = 4096;
     SampleScore score(const std::vector<float>& x, const std::vector<std::uint8_t>& labels) const;
-    double baseline_loss() const;
     void next_batch();
     void jitter_position(std::size_t sample, std::span<float> row);
     bool jitters() const { return !positions_.empty(); }
