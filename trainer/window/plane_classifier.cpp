@@ -1,5 +1,7 @@
 #include "trainer/window/plane_classifier.h"
 
+#include "trainer/window/slicer_requests.h"
+
 #include <exception>
 #include <utility>
 
@@ -29,23 +31,13 @@ std::optional<PlaneClassifier::Result> PlaneClassifier::take(int slicer) {
 
 void PlaneClassifier::wait_idle() {
     std::unique_lock lock(mutex_);
-    changed_.wait(lock, [&] {
-        if (busy_ > 0) return false;
-        for (const Slot& s : slots_)
-            if (s.queued) return false;
-        return true;
-    });
+    changed_.wait(lock, [&] { return idle(slots_, busy_); });
 }
 
 void PlaneClassifier::serve(std::stop_token stop) {
     std::unique_lock lock(mutex_);
-    const auto queued = [&]() -> Slot* {
-        for (Slot& s : slots_)
-            if (s.queued) return &s;
-        return nullptr;
-    };
-    while (changed_.wait(lock, stop, [&] { return queued() != nullptr; })) {
-        Slot* slot = queued();
+    while (changed_.wait(lock, stop, [&] { return first_queued(slots_) != nullptr; })) {
+        Slot* slot = first_queued(slots_);
         Request r = std::move(*slot->queued);
         slot->queued.reset();
         ++busy_;

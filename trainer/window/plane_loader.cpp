@@ -1,5 +1,7 @@
 #include "trainer/window/plane_loader.h"
 
+#include "trainer/window/slicer_requests.h"
+
 #include <exception>
 #include <utility>
 
@@ -36,12 +38,7 @@ bool PlaneLoader::take_arrival() {
 
 void PlaneLoader::wait_idle() {
     std::unique_lock lock(mutex_);
-    changed_.wait(lock, [&] {
-        if (busy_ > 0) return false;
-        for (const Slot& s : slots_)
-            if (s.queued) return false;
-        return true;
-    });
+    changed_.wait(lock, [&] { return idle(slots_, busy_); });
 }
 
 std::string PlaneLoader::take_error() {
@@ -52,18 +49,9 @@ std::string PlaneLoader::take_error() {
 void PlaneLoader::serve(std::stop_token stop) {
     std::unique_lock lock(mutex_);
     while (!stop.stop_requested()) {
-        Slot* next = nullptr;
-        for (Slot& s : slots_)
-            if (s.queued) {
-                next = &s;
-                break;
-            }
+        Slot* next = first_queued(slots_);
         if (!next) {
-            changed_.wait(lock, stop, [&] {
-                for (const Slot& s : slots_)
-                    if (s.queued) return true;
-                return false;
-            });
+            changed_.wait(lock, stop, [&] { return first_queued(slots_) != nullptr; });
             continue;
         }
         const Request r = *next->queued;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "common/classify/slice_geometry.h"
+#include "common/features/features.h"
 #include "trainer/engine/engine.h"
 #include "trainer/engine/slice_image.h"
 
@@ -87,7 +88,8 @@ void SlicerView::refresh_textures(const Engine& engine, std::size_t material, Cl
                                   std::pair<float, float> grey_window,
                                   PlaneClassifier& background) {
     const bool overlay = view == ClassifiedView::Overlay;
-    if (!shown_plane.shows(axis, index)) show_plane(full_plane(engine.voxels(), axis, index, 0));
+    if (!shown_plane.shows(axis, index))  // not handed one: level 0's, read here
+        show_plane(full_plane(engine.voxels(), axis, index, voxel_reach(engine.spec().inputs())));
     const std::size_t shown = std::min(material, engine.materials().size() - 1);
     const auto [w, h] = picture_size(shown_plane);
     const Dims picture = picture_dims(shown_plane);
